@@ -1,0 +1,41 @@
+# tiago-ftc — the two set-up commands are `make run` and `make test`.
+PYTHON ?= python3
+VENV   ?= .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+OUT    ?= results
+
+.PHONY: install test run lint model synthesize bench clean
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+
+$(STAMP): pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	touch $(STAMP)
+
+install: $(STAMP)
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+run: $(STAMP)
+	$(BIN)/tiago-ftc model
+	$(BIN)/tiago-ftc synthesize --variant all --out $(OUT)
+
+model: $(STAMP)
+	$(BIN)/tiago-ftc model
+
+synthesize: $(STAMP)
+	$(BIN)/tiago-ftc synthesize --variant all --out $(OUT)
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/bench_synthesis.py
+
+lint: $(STAMP)
+	$(BIN)/ruff check tiago_ftc tests benchmarks
+	$(BIN)/ruff format --check tiago_ftc tests benchmarks
+
+clean:
+	rm -rf $(OUT)/synthesis $(OUT)/runs $(OUT)/tables $(OUT)/figures $(OUT)/report.*
