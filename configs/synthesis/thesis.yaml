@@ -1,0 +1,35 @@
+# Synthesis of the thesis's designs (SPEC §5–§7, thesis Tables 7.1, eq. 7.4).
+ts: 0.01                 # s, sample time (thesis §7: Ts = 10 ms)
+premises: exact          # exact: zeta1 = 1/M11, zeta2 = C21*dtheta1 (SPEC §4); thesis: z1 = M11
+psi: null                # 1/s, Apkarian filter gain; null = 1/ts (one-sample delay; thesis: psi <= 1/Ts)
+weights:                 # Bryson-style weights, thesis Table 7.1; Q_ii = rho_i / e_i**exponent
+  e_integral_deg: [150.0, 105.0]   # deg (converted to rad), integral states x_I
+  e_velocity: [3.0, 3.0]           # rad/s
+  e_position_deg: [75.0, 60.0]     # deg (converted to rad)
+  e_torque: [1.0, 1.0]             # N·m, Apkarian filter states tau
+  e_input: [1.0, 1.0]              # N·m, filter input u_f
+  rho_integral: 1.0e-6
+  rho_velocity: 0.999
+  rho_position: 0.01
+  rho_torque: 0.05
+  rho_input: 0.05
+  exponent: 2.0          # the thesis prints rho/e (exponent 1); SPEC default is 2
+region:                  # D-stability strip beta < Re(z) < alpha (thesis §4.3, §7.1)
+  alpha: 0.993
+  beta: 0.9
+solver:
+  name: CLARABEL         # CLARABEL (default) or SCS
+  eps: 1.0e-6            # strict LMIs imposed as >= eps*I; verified with margin >= eps/2
+  options: {}            # passed to the solver, e.g. {max_iter: 200}
+variants:                # PDC tunings (thesis Tables 7.1, 7.2)
+  stable: {tuning: stable}
+  identity-lqr: {tuning: identity}
+  bryson: {tuning: bryson}
+  weighted-bryson: {tuning: weighted-bryson}
+  no-integral: {tuning: weighted-bryson, integral: false}
+ruio:
+  region: {sigma: 0.2391, r: 0.2391}   # disk D(sigma, r), thesis eq. 7.4
+  fault_direction: nominal             # nominal: rule-independent R̄ (exact decoupling); rule-dependent: thesis eq. 5.10 (least squares)
+  nominal: mean                        # B(1,1) of R̄: mean of the vertices
+pio:
+  region: {sigma: 0.5, r: 0.45}        # disk of the TS PI observer (SPEC §7)

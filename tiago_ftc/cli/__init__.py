@@ -1,0 +1,1 @@
+"""Command-line interface; the only layer that reads files, prints or chooses exit codes."""

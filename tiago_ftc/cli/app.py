@@ -1,0 +1,25 @@
+"""The ``tiago-ftc`` typer application: one thin command per stage."""
+
+from __future__ import annotations
+
+import typer
+
+from tiago_ftc.cli.config_cmd import config_app
+from tiago_ftc.cli.model_cmd import model
+from tiago_ftc.cli.synthesize_cmd import synthesize
+
+app = typer.Typer(
+    name="tiago-ftc",
+    help="Fault-tolerant control of the TIAGo head: model → synthesize → simulate → evaluate.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+app.command("model")(model)
+app.command("synthesize")(synthesize)
+app.add_typer(config_app, name="config")
+
+
+def main() -> None:
+    """Console-script entry point."""
+    app()

@@ -1,0 +1,54 @@
+"""Shared CLI plumbing: error → exit code mapping, JSON output, rich console on stderr."""
+
+from __future__ import annotations
+
+import functools
+import json
+import os
+import sys
+import traceback
+from collections.abc import Callable
+from typing import Any
+
+import typer
+from rich.console import Console
+
+from tiago_ftc.errors import TiagoFtcError
+from tiago_ftc.io import to_jsonable
+
+__all__ = ["console", "handle_errors", "print_json"]
+
+#: Human-readable output goes to stderr so that ``--json`` stdout stays machine-readable.
+console = Console(stderr=True, highlight=False, width=None if sys.stderr.isatty() else 140)
+
+
+def print_json(obj: Any) -> None:
+    """Print one JSON object on stdout."""
+    sys.stdout.write(json.dumps(to_jsonable(obj), indent=2) + "\n")
+    sys.stdout.flush()
+
+
+def handle_errors(fn: Callable) -> Callable:
+    """Turn project errors into one message on stderr and their exit code (SPEC §12.2)."""
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except typer.Exit:
+            raise
+        except TiagoFtcError as exc:
+            console.print(f"[bold red]error:[/] {exc}", markup=True, soft_wrap=True)
+            raise typer.Exit(exc.exit_code) from None
+        except KeyboardInterrupt:
+            console.print("interrupted")
+            raise typer.Exit(130) from None
+        except Exception as exc:  # unexpected: exit 1, traceback only on request
+            console.print(f"[bold red]internal error:[/] {type(exc).__name__}: {exc}", soft_wrap=True)
+            if os.environ.get("TIAGO_FTC_DEBUG"):
+                traceback.print_exc()
+            else:
+                console.print("(set TIAGO_FTC_DEBUG=1 for the traceback)")
+            raise typer.Exit(1) from None
+
+    return wrapper

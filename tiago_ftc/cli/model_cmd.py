@@ -1,0 +1,47 @@
+"""``tiago-ftc model``: derive the dynamics and print the closed forms and premise bounds."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+from rich.table import Table
+
+from tiago_ftc.cli.common import console, handle_errors, print_json
+from tiago_ftc.config.loader import default_config_path
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.model.summary import model_summary
+
+
+@handle_errors
+def model(
+    robot: Path = typer.Option(None, "--robot", help="Robot YAML (default configs/robot/tiago_head.yaml)."),
+    json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
+) -> None:
+    """Derive the head dynamics (Newton–Euler, CasADi) and summarise the TS premises."""
+    path = robot or default_config_path("robot", "tiago_head")
+    dyn = HeadDynamics.from_yaml(path)
+    s = model_summary(dyn)
+    if json_out:
+        print_json(s)
+        return
+    console.print(f"[bold]{s['robot']}[/] ({path})")
+    console.print(
+        f"M11 ∈ [{s['M11']['lower']:.6f}, {s['M11']['upper']:.6f}] kg·m², "
+        f"M22 = {s['M22']:.6f} kg·m², |C21|max = {s['C21_amplitude']:.6f} kg·m²"
+    )
+    for k, v in s["gravity_torque_at_limits"].items():
+        console.print(f"G2 at {k} ({v['theta2_deg']:.0f}°) = {v['G2']:.4f} N·m")
+    for title, key in (("exact premises (default)", "premises"), ("thesis premises", "thesis_premises")):
+        t = Table(title=title)
+        for c in ("premise", "lower", "upper", "thesis lower", "thesis upper"):
+            t.add_column(c, justify="right" if c != "premise" else "left")
+        for p in s[key]:
+            t.add_row(p["name"], f"{p['lower']:.6g}", f"{p['upper']:.6g}", f"{p['thesis_lower']:.6g}", f"{p['thesis_upper']:.6g}")
+        console.print(t)
+    e, te = s["exact_embedding_error"], s["thesis_embedding_error"]
+    console.print(f"TS embedding error, exact premises: max rel {e['max_rel']:.2e}")
+    console.print(
+        f"TS embedding error, thesis premises: max rel {te['max_rel']:.3f}, RMS rel {te['rms_rel']:.3f}, "
+        f"max abs {te['max_abs']:.3g} rad/s²"
+    )

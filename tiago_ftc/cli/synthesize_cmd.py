@@ -1,0 +1,70 @@
+"""``tiago-ftc synthesize``: PDC variants + observers, verified, cached by config hash."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import typer
+from rich.table import Table
+
+from tiago_ftc.cli.common import console, handle_errors, print_json
+from tiago_ftc.config.loader import default_config_path, load_config
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.synthesis.stage import resolve_variants
+from tiago_ftc.synthesis.store import ensure_synthesis
+
+__all__ = ["synthesize"]
+
+
+@handle_errors
+def synthesize(
+    config: Path = typer.Option(None, "--config", help="Synthesis YAML (default configs/synthesis/thesis.yaml)."),
+    robot: Path = typer.Option(None, "--robot", help="Robot YAML (default configs/robot/tiago_head.yaml)."),
+    variant: str = typer.Option("all", "--variant", help="PDC variant name or 'all'."),
+    out: Path = typer.Option(Path("results"), "--out", help="Output folder."),
+    force: bool = typer.Option(False, "--force", help="Redo even if a cached result exists."),
+    json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
+) -> None:
+    """Solve the LMIs, verify every block in NumPy, store gains and certificates."""
+    cfg_path = config or default_config_path("synthesis", "thesis")
+    rob_path = robot or default_config_path("robot", "tiago_head")
+    cfg = load_config(cfg_path, SynthesisConfig)
+    rob = load_config(rob_path, RobotConfig)
+    names = resolve_variants(cfg, variant)
+    t0 = time.perf_counter()
+    summary, directory, cached = ensure_synthesis(rob, cfg, names, out, force=force)
+    wall = time.perf_counter() - t0
+    shown = {k: v for k, v in summary["controllers"].items() if k in names}
+    result = {
+        "hash": summary["hash"],
+        "dir": str(directory),
+        "cached": cached,
+        "wall_time_s": wall,
+        "controllers": shown,
+        "observers": summary["observers"],
+        "timings_s": summary.get("timings_s", {}),
+    }
+    _table(result)
+    if json_out:
+        print_json(result)
+
+
+def _table(res: dict) -> None:
+    t = Table(title=f"synthesis {res['hash']} ({'cached' if res['cached'] else 'solved'}, {res['wall_time_s']:.2f} s)")
+    for c in ("design", "status", "verified", "γ", "min margin", "Re(λ) range / |λ-σ|max", "|λ|max", "time [s]"):
+        t.add_column(c)
+    for name, d in res["controllers"].items():
+        g = "—" if d["gamma"] is None else f"{d['gamma']:.4g}"
+        lo, hi = d["pole_real_range"]
+        t.add_row(name, d["status"], str(d["verified"]), g, f"{d['min_margin']:.2e}",
+                  f"[{lo:.4f}, {hi:.4f}]", f"{d['max_pole_modulus']:.4f}", f"{d['solve_time_s']:.2f}")
+    for name, d in res["observers"].items():
+        extra = f" ‖TR‖={d['decoupling_residual']:.1e}" if "decoupling_residual" in d else ""
+        t.add_row(name, d["status"], str(d["verified"]), "—", f"{d['min_margin']:.2e}",
+                  f"{d['max_distance_from_centre']:.4f} (r={d['region']['r']}){extra}",
+                  f"{d['max_pole_modulus']:.4f}", f"{d['solve_time_s']:.2f}")
+    console.print(t)
+    console.print(f"artifacts: {res['dir']}")
+
+

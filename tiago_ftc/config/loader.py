@@ -1,0 +1,78 @@
+"""Read YAML into the pydantic models; turn every problem into one readable ConfigError."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, TypeVar
+
+import yaml
+from pydantic import BaseModel, ValidationError
+
+from tiago_ftc.errors import ConfigError
+
+__all__ = ["load_yaml", "load_config", "format_loc", "default_config_path", "CONFIG_ROOT"]
+
+M = TypeVar("M", bound=BaseModel)
+
+#: Shipped configs live beside the package in a source checkout.
+CONFIG_ROOT = Path(__file__).resolve().parents[2] / "configs"
+
+
+def default_config_path(kind: str, name: str) -> Path:
+    """Path of a shipped config, e.g. ``default_config_path("robot", "tiago_head")``."""
+    return CONFIG_ROOT / kind / f"{name}.yaml"
+
+
+def format_loc(loc: tuple[Any, ...]) -> str:
+    """Render a pydantic error location as ``joints[1].link.mass``."""
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += f".{part}" if out else str(part)
+    return out or "(top level)"
+
+
+def load_yaml(path: str | Path) -> dict[str, Any]:
+    """Parse a YAML mapping, raising :class:`ConfigError` for every failure mode."""
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError("file not found (expected a YAML file)", file=str(path))
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise ConfigError(f"malformed YAML: {where}{problem}", file=str(path)) from None
+    except UnicodeDecodeError:
+        raise ConfigError("not a UTF-8 text file", file=str(path)) from None
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise ConfigError(
+            f"expected a mapping at the top level, got {type(data).__name__}", file=str(path)
+        )
+    return data
+
+
+def validate(data: dict[str, Any], model: type[M], file: str | None = None) -> M:
+    """Validate a mapping against ``model``; errors become one message with key paths."""
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        lines = []
+        for err in exc.errors():
+            msg = err["msg"].removeprefix("Value error, ")
+            got = err.get("input")
+            got_txt = "" if isinstance(got, dict | list) or got is None else f" (got {got!r})"
+            lines.append((format_loc(err["loc"]), msg + got_txt))
+        first_path, first_msg = lines[0]
+        more = "".join(f"\n  {p}: {m}" for p, m in lines[1:])
+        raise ConfigError(first_msg + more, file=file, key_path=first_path) from None
+
+
+def load_config(path: str | Path, model: type[M]) -> M:
+    """Load and validate a YAML file against a pydantic model."""
+    return validate(load_yaml(path), model, file=str(path))

@@ -1,0 +1,258 @@
+"""Pydantic v2 models of every YAML file the project reads.
+
+Every model forbids unknown keys, so a typo is an error instead of a silently ignored value.
+Angles are given in degrees in YAML (the keys say so) and converted by the consumers.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, field_validator, model_validator
+
+__all__ = [
+    "StrictModel",
+    "DHRow",
+    "Inertia",
+    "Link",
+    "JointLimits",
+    "Joint",
+    "FaultPoint",
+    "RobotConfig",
+    "Weights",
+    "Region",
+    "DiskRegion",
+    "SolverOptions",
+    "PDCVariant",
+    "RUIOConfig",
+    "PIObserverConfig",
+    "SynthesisConfig",
+]
+
+
+class StrictModel(BaseModel):
+    """Base: unknown keys are errors, instances are immutable."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+# --------------------------------------------------------------------------- robot
+
+
+class DHRow(StrictModel):
+    """One modified-DH row (Craig): ``T = RotX(alpha) TransX(a) RotZ(theta + offset) TransZ(d)``."""
+
+    alpha_deg: float = Field(description="link twist alpha_{i-1}, deg")
+    a: float = Field(description="link length a_{i-1}, m")
+    d: float = Field(description="link offset d_i, m")
+    theta_offset_deg: float = Field(0.0, description="constant added to the joint angle, deg")
+
+
+class Inertia(StrictModel):
+    """Inertia tensor about the link's centre of gravity, in the link frame, kg·m²."""
+
+    ixx: float
+    iyy: float
+    izz: float
+    ixy: float = 0.0
+    ixz: float = 0.0
+    iyz: float = 0.0
+
+    @model_validator(mode="after")
+    def _positive_definite(self) -> Inertia:
+        eig = np.linalg.eigvalsh(self.matrix())
+        if eig.min() <= 0.0:
+            raise ValueError(
+                f"inertia tensor must be positive definite (smallest eigenvalue {eig.min():.3g})"
+            )
+        # A physical body also satisfies the triangle inequality of its principal moments.
+        e = np.sort(eig)
+        if e[0] + e[1] < e[2] * (1 - 1e-9):
+            raise ValueError(
+                "principal moments violate the triangle inequality I1 + I2 >= I3 "
+                f"({e[0]:.3g} + {e[1]:.3g} < {e[2]:.3g})"
+            )
+        return self
+
+    def matrix(self) -> np.ndarray:
+        """The 3×3 tensor as an ndarray."""
+        return np.array(
+            [
+                [self.ixx, self.ixy, self.ixz],
+                [self.ixy, self.iyy, self.iyz],
+                [self.ixz, self.iyz, self.izz],
+            ]
+        )
+
+
+class Link(StrictModel):
+    """Rigid link carried by a joint."""
+
+    name: str
+    mass: PositiveFloat = Field(description="kg")
+    com: tuple[float, float, float] = Field(description="centre of gravity in the link frame, m")
+    inertia: Inertia
+
+
+class JointLimits(StrictModel):
+    """Operating box of one joint (thesis Table 3.3)."""
+
+    position_deg: tuple[float, float]
+    velocity: PositiveFloat = Field(description="|dtheta| limit, rad/s")
+
+    @field_validator("position_deg")
+    @classmethod
+    def _ordered(cls, v: tuple[float, float]) -> tuple[float, float]:
+        if v[0] >= v[1]:
+            raise ValueError(f"lower limit {v[0]} must be below upper limit {v[1]}")
+        return v
+
+
+class Joint(StrictModel):
+    """A revolute joint: its DH row, the link it carries and its limits."""
+
+    name: str
+    dh: DHRow
+    link: Link
+    limits: JointLimits
+
+
+class FaultPoint(StrictModel):
+    """Where the external force acts: a point on a link (default the last link's COG)."""
+
+    link: int = Field(-1, description="index into joints (Python convention, -1 = last)")
+    point: tuple[float, float, float] | Literal["com"] = "com"
+
+
+class RobotConfig(StrictModel):
+    """A serial revolute chain (the TIAGo head by default)."""
+
+    name: str
+    gravity: tuple[float, float, float] = Field(description="gravity in the base frame, m/s²")
+    joints: list[Joint] = Field(min_length=1)
+    torque_limit: PositiveFloat = Field(description="actuator torque saturation, N·m")
+    fault_point: FaultPoint = FaultPoint()
+    fault_axis: Literal["x", "y"] = Field(
+        "x", description="base axis about which the fault orientation phi leans the force"
+    )
+
+    @model_validator(mode="after")
+    def _fault_link_exists(self) -> RobotConfig:
+        n = len(self.joints)
+        if not -n <= self.fault_point.link < n:
+            raise ValueError(f"fault_point.link {self.fault_point.link} is not a joint index")
+        return self
+
+
+# --------------------------------------------------------------------------- synthesis
+
+
+class Weights(StrictModel):
+    """Bryson weights of SPEC §5.3 (thesis Table 7.1): Q_ii = rho_i / e_i**exponent."""
+
+    e_integral_deg: tuple[PositiveFloat, PositiveFloat] = (150.0, 105.0)
+    e_velocity: tuple[PositiveFloat, PositiveFloat] = (3.0, 3.0)
+    e_position_deg: tuple[PositiveFloat, PositiveFloat] = (75.0, 60.0)
+    e_torque: tuple[PositiveFloat, PositiveFloat] = (1.0, 1.0)
+    e_input: tuple[PositiveFloat, PositiveFloat] = (1.0, 1.0)
+    rho_integral: PositiveFloat = 1e-6
+    rho_velocity: PositiveFloat = 0.999
+    rho_position: PositiveFloat = 0.01
+    rho_torque: PositiveFloat = 0.05
+    rho_input: PositiveFloat = 0.05
+    exponent: PositiveFloat = 2.0
+
+
+class Region(StrictModel):
+    """Vertical strip beta < Re(z) < alpha of the discrete z-plane (SPEC §5.2)."""
+
+    alpha: float = 0.993
+    beta: float = 0.9
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Region:
+        if not -1.0 < self.beta < self.alpha <= 1.0:
+            raise ValueError(f"need -1 < beta < alpha <= 1, got beta={self.beta}, alpha={self.alpha}")
+        return self
+
+
+class DiskRegion(StrictModel):
+    """Disk |z - sigma| < r of the discrete z-plane."""
+
+    sigma: float
+    r: PositiveFloat
+
+    @model_validator(mode="after")
+    def _inside_unit_circle(self) -> DiskRegion:
+        if abs(self.sigma) + self.r > 1.0 + 1e-12:
+            raise ValueError("the disk must lie inside the unit circle: |sigma| + r <= 1")
+        return self
+
+
+class SolverOptions(StrictModel):
+    """Conic solver used by cvxpy and its tolerances."""
+
+    name: Literal["CLARABEL", "SCS"] = "CLARABEL"
+    eps: PositiveFloat = Field(1e-6, description="strict LMIs are imposed as >= eps*I")
+    options: dict[str, float | int | bool] = Field(default_factory=dict)
+
+
+VariantName = Literal["stable", "identity-lqr", "bryson", "weighted-bryson", "no-integral"]
+
+
+class PDCVariant(StrictModel):
+    """One PDC tuning (SPEC §5.3)."""
+
+    tuning: Literal["stable", "identity", "bryson", "weighted-bryson"]
+    integral: bool = True
+    strip: bool = True
+
+
+class RUIOConfig(StrictModel):
+    """RUIO-TS design (SPEC §6)."""
+
+    region: DiskRegion = DiskRegion(sigma=0.2391, r=0.2391)
+    fault_direction: Literal["nominal", "rule-dependent"] = "nominal"
+    nominal: Literal["mean", "min", "max"] = Field(
+        "mean", description="vertex statistic used for the rule-independent direction R̄"
+    )
+
+
+class PIObserverConfig(StrictModel):
+    """TS proportional-integral observer design (SPEC §7)."""
+
+    region: DiskRegion = DiskRegion(sigma=0.5, r=0.45)
+
+
+class SynthesisConfig(StrictModel):
+    """Everything the synthesize stage needs besides the robot."""
+
+    ts: PositiveFloat = Field(0.01, description="sample time, s")
+    premises: Literal["exact", "thesis"] = "exact"
+    psi: PositiveFloat | None = Field(None, description="Apkarian filter gain, 1/s (None = 1/ts)")
+    weights: Weights = Weights()
+    region: Region = Region()
+    solver: SolverOptions = SolverOptions()
+    variants: dict[str, PDCVariant] = Field(
+        default_factory=lambda: {
+            "stable": PDCVariant(tuning="stable"),
+            "identity-lqr": PDCVariant(tuning="identity"),
+            "bryson": PDCVariant(tuning="bryson"),
+            "weighted-bryson": PDCVariant(tuning="weighted-bryson"),
+            "no-integral": PDCVariant(tuning="weighted-bryson", integral=False),
+        }
+    )
+    ruio: RUIOConfig = RUIOConfig()
+    pio: PIObserverConfig = PIObserverConfig()
+
+    @model_validator(mode="after")
+    def _psi_range(self) -> SynthesisConfig:
+        if self.psi is not None and self.psi * self.ts > 1.0 + 1e-12:
+            raise ValueError(f"psi must satisfy 0 < psi <= 1/ts = {1 / self.ts:g}")
+        return self
+
+    @property
+    def psi_value(self) -> float:
+        """The Apkarian gain actually used, 1/s."""
+        return self.psi if self.psi is not None else 1.0 / self.ts

@@ -1,0 +1,24 @@
+"""Config kinds by name, and guessing the kind of a file from its folder."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from pydantic import BaseModel
+
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+
+__all__ = ["KINDS", "detect_kind"]
+
+KINDS: dict[str, type[BaseModel]] = {
+    "robot": RobotConfig,
+    "synthesis": SynthesisConfig,
+}
+
+
+def detect_kind(path: str | Path) -> str:
+    """Kind of a config file from its parent folder (``configs/robot/x.yaml`` → ``robot``)."""
+    parent = Path(path).resolve().parent.name
+    aliases = {"scenarios": "scenario", "controllers": "controller"}
+    kind = aliases.get(parent, parent)
+    return kind if kind in KINDS else "robot"

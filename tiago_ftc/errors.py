@@ -1,0 +1,73 @@
+"""The project's exception hierarchy; the CLI maps each class to an exit code (SPEC §12.2)."""
+
+from __future__ import annotations
+
+__all__ = [
+    "TiagoFtcError",
+    "ConfigError",
+    "ModelStructureError",
+    "InfeasibleError",
+    "DivergenceError",
+]
+
+
+class TiagoFtcError(Exception):
+    """Base class of every error the project raises on purpose."""
+
+    exit_code = 1
+
+
+class ConfigError(TiagoFtcError):
+    """Invalid user input: a config file, an argument or a data file (exit code 2).
+
+    Parameters
+    ----------
+    message : str
+        What was wrong and what was expected.
+    file : str, optional
+        The file the problem is in.
+    key_path : str, optional
+        Dotted key path inside the file, e.g. ``links[1].inertia.ixx``.
+    """
+
+    exit_code = 2
+
+    def __init__(self, message: str, file: str | None = None, key_path: str | None = None):
+        self.file = file
+        self.key_path = key_path
+        self.detail = message
+        where = ": ".join(p for p in (file, key_path) if p)
+        super().__init__(f"{where}: {message}" if where else message)
+
+
+class ModelStructureError(TiagoFtcError):
+    """The robot chain does not have the structure the TS model of SPEC §4 assumes."""
+
+    exit_code = 2
+
+
+class InfeasibleError(TiagoFtcError):
+    """An LMI problem is infeasible or its solution failed independent verification (exit 3).
+
+    Parameters
+    ----------
+    message : str
+        Human-readable explanation.
+    group : str
+        Name of the failing constraint group (e.g. ``strip-lower``, ``disk``).
+    problem : str
+        Which synthesis problem failed (``pdc:weighted-bryson``, ``ruio`` ...).
+    """
+
+    exit_code = 3
+
+    def __init__(self, message: str, group: str, problem: str):
+        self.group = group
+        self.problem = problem
+        super().__init__(f"{problem}: constraint group '{group}': {message}")
+
+
+class DivergenceError(TiagoFtcError):
+    """A simulation diverged (NaN, or states beyond 10x the operating limits) (exit 4)."""
+
+    exit_code = 4

@@ -1,0 +1,1 @@
+"""Evaluation: metrics, tables, figures and the report (they read files, never rerun anything)."""

@@ -1,0 +1,255 @@
+"""Symbolic rigid-body dynamics of a serial chain and its NumPy facade :class:`HeadDynamics`.
+
+All functions are CasADi ``Function`` objects derived once from the recursive Newton–Euler
+algorithm; the later stages (TS model, compiled simulation) reuse them directly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+from tiago_ftc.config.loader import default_config_path, load_config
+from tiago_ftc.config.models import RobotConfig
+from tiago_ftc.model.chain import Chain
+from tiago_ftc.model.rnea import forward_kinematics, rnea
+
+__all__ = ["HeadDynamics", "derive_dynamics", "DynamicsFunctions", "force_vector"]
+
+
+@dataclass(frozen=True)
+class DynamicsFunctions:
+    """CasADi functions of the chain (``n`` joints; all column vectors).
+
+    Attributes
+    ----------
+    inverse : Function
+        ``(q, qd, qdd) -> tau``.
+    mass : Function
+        ``q -> M (n×n)``, ``M = ∂tau/∂qdd``.
+    gravity : Function
+        ``q -> G``, ``G = tau(q, 0, 0)``.
+    bias : Function
+        ``(q, qd) -> h``, Coriolis and centrifugal torques.
+    coriolis : Function
+        ``(q, qd) -> C`` with ``C qd = h`` (Christoffel symbols), so ``Ṁ - 2C`` is skew.
+    forward : Function
+        ``(q, qd, tau, f) -> qdd`` solving ``M qdd = tau + f - h - G``.
+    fault_point : Function
+        ``q -> p (3)``, point of application of the external force in the base frame.
+    fault_jacobian : Function
+        ``q -> J (3×n)``, translational Jacobian of that point.
+    fault_torques : Function
+        ``(q, F) -> f = Jᵀ F``.
+    potential : Function
+        ``q -> V``, gravitational potential energy, J.
+    kinetic : Function
+        ``(q, qd) -> T``, kinetic energy, J.
+    com_positions : Function
+        ``q -> (3×n)`` COG of every link in the base frame.
+    """
+
+    inverse: ca.Function
+    mass: ca.Function
+    gravity: ca.Function
+    bias: ca.Function
+    coriolis: ca.Function
+    forward: ca.Function
+    fault_point: ca.Function
+    fault_jacobian: ca.Function
+    fault_torques: ca.Function
+    potential: ca.Function
+    kinetic: ca.Function
+    com_positions: ca.Function
+
+
+def derive_dynamics(chain: Chain) -> DynamicsFunctions:
+    """Derive M, G, h, C and forward dynamics symbolically (SPEC §2.3).
+
+    Parameters
+    ----------
+    chain : Chain
+
+    Returns
+    -------
+    DynamicsFunctions
+    """
+    n = chain.n
+    q, qd, qdd = ca.SX.sym("q", n), ca.SX.sym("qd", n), ca.SX.sym("qdd", n)
+    tau_full = rnea(chain, q, qd, qdd)
+    M = ca.jacobian(tau_full, qdd)
+    G = ca.substitute(tau_full, ca.vertcat(qd, qdd), ca.SX.zeros(2 * n))
+    h = ca.simplify(ca.substitute(tau_full, qdd, ca.SX.zeros(n)) - G)
+    # Christoffel symbols of the first kind: C_kj = Σ_i c_ijk qd_i.
+    dM = [ca.jacobian(M[:, j], q) for j in range(n)]  # dM[j][k, i] = ∂M_kj/∂q_i
+    C = ca.SX.zeros(n, n)
+    for k in range(n):
+        for j in range(n):
+            for i in range(n):
+                c = 0.5 * (dM[j][k, i] + dM[i][k, j] - dM[j][i, k])
+                C[k, j] += c * qd[i]
+    tau, fext = ca.SX.sym("tau", n), ca.SX.sym("f", n)
+    qdd_sol = ca.solve(M, tau + fext - h - G)
+
+    frames = forward_kinematics(chain, q)
+    coms = [frames[i][1] + frames[i][0] @ ca.DM(chain.com[i]) for i in range(n)]
+    R_f, p_f = frames[chain.fault_link]
+    point = p_f + R_f @ ca.DM(chain.fault_point)
+    J = ca.jacobian(point, q)
+    force = ca.SX.sym("F", 3)
+    g = ca.DM(chain.gravity)
+    V = sum(-float(chain.mass[i]) * ca.dot(g, coms[i]) for i in range(n))
+    T = 0.5 * ca.dot(qd, M @ qd)
+
+    return DynamicsFunctions(
+        inverse=ca.Function("inverse_dynamics", [q, qd, qdd], [tau_full], ["q", "qd", "qdd"], ["tau"]),
+        mass=ca.Function("mass_matrix", [q], [M], ["q"], ["M"]),
+        gravity=ca.Function("gravity", [q], [G], ["q"], ["G"]),
+        bias=ca.Function("bias", [q, qd], [h], ["q", "qd"], ["h"]),
+        coriolis=ca.Function("coriolis", [q, qd], [C], ["q", "qd"], ["C"]),
+        forward=ca.Function(
+            "forward_dynamics", [q, qd, tau, fext], [qdd_sol], ["q", "qd", "tau", "f"], ["qdd"]
+        ),
+        fault_point=ca.Function("fault_point", [q], [point], ["q"], ["p"]),
+        fault_jacobian=ca.Function("fault_jacobian", [q], [J], ["q"], ["J"]),
+        fault_torques=ca.Function("fault_torques", [q, force], [J.T @ force], ["q", "F"], ["f"]),
+        potential=ca.Function("potential", [q], [V], ["q"], ["V"]),
+        kinetic=ca.Function("kinetic", [q, qd], [T], ["q", "qd"], ["T"]),
+        com_positions=ca.Function("com_positions", [q], [ca.horzcat(*coms)], ["q"], ["p"]),
+    )
+
+
+def force_vector(magnitude, phi, axis: str = "x"):
+    """External force in the base frame from magnitude and orientation (SPEC §2.4).
+
+    ``phi = 0`` presses straight down; ``phi`` leans the force about the base ``axis``:
+    ``F = |F|·Rot_axis(phi)·(0, 0, -1)``. Works on floats, NumPy arrays and CasADi symbols.
+
+    Parameters
+    ----------
+    magnitude : float or array, N
+    phi : float or array, rad
+    axis : {"x", "y"}
+
+    Returns
+    -------
+    F : (3,) sequence (list of three entries of the input's type)
+    """
+    sin = ca.sin if isinstance(phi, ca.SX | ca.MX) else np.sin
+    cos = ca.cos if isinstance(phi, ca.SX | ca.MX) else np.cos
+    if axis == "x":
+        return [0.0 * magnitude, magnitude * sin(phi), -magnitude * cos(phi)]
+    if axis == "y":
+        return [-magnitude * sin(phi), 0.0 * magnitude, -magnitude * cos(phi)]
+    raise ValueError(f"unknown fault axis {axis!r}; expected 'x' or 'y'")
+
+
+def _vec(x, n: int, name: str) -> np.ndarray:
+    arr = np.asarray(x, dtype=float).reshape(-1)
+    if arr.shape != (n,):
+        raise ValueError(f"{name} must have shape ({n},), got {np.shape(x)}")
+    return arr
+
+
+@dataclass(frozen=True)
+class HeadDynamics:
+    """NumPy facade over the CasADi dynamics of a pan–tilt head (SPEC §12.4).
+
+    Examples
+    --------
+    >>> dyn = HeadDynamics.default()
+    >>> round(float(dyn.mass_matrix([0.0, 0.0])[0, 0]), 6)
+    0.005509
+    """
+
+    config: RobotConfig
+    chain: Chain = field(repr=False)
+    fn: DynamicsFunctions = field(repr=False)
+
+    @classmethod
+    def from_config(cls, cfg: RobotConfig) -> HeadDynamics:
+        """Build from a validated :class:`RobotConfig`."""
+        chain = Chain.from_config(cfg)
+        return cls(config=cfg, chain=chain, fn=derive_dynamics(chain))
+
+    @classmethod
+    def from_yaml(cls, path: str | Path) -> HeadDynamics:
+        """Build from a robot YAML file (raises :class:`~tiago_ftc.errors.ConfigError`)."""
+        return cls.from_config(load_config(path, RobotConfig))
+
+    @classmethod
+    def default(cls) -> HeadDynamics:
+        """The TIAGo head of thesis Table 3.2 (``configs/robot/tiago_head.yaml``)."""
+        return cls.from_yaml(default_config_path("robot", "tiago_head"))
+
+    @property
+    def n(self) -> int:
+        """Number of joints."""
+        return self.chain.n
+
+    def inverse_dynamics(self, q, qd, qdd) -> np.ndarray:
+        """``tau = M qdd + h + G``, N·m, shape (n,)."""
+        n = self.n
+        out = self.fn.inverse(_vec(q, n, "q"), _vec(qd, n, "qd"), _vec(qdd, n, "qdd"))
+        return np.asarray(out).reshape(n)
+
+    def mass_matrix(self, q) -> np.ndarray:
+        """Joint-space inertia matrix M(q), kg·m², shape (n, n)."""
+        return np.asarray(self.fn.mass(_vec(q, self.n, "q")))
+
+    def gravity(self, q) -> np.ndarray:
+        """Gravity torques G(q), N·m, shape (n,)."""
+        return np.asarray(self.fn.gravity(_vec(q, self.n, "q"))).reshape(self.n)
+
+    def bias(self, q, qd) -> np.ndarray:
+        """Coriolis and centrifugal torques h(q, qd), N·m, shape (n,)."""
+        return np.asarray(self.fn.bias(_vec(q, self.n, "q"), _vec(qd, self.n, "qd"))).reshape(
+            self.n
+        )
+
+    def coriolis_matrix(self, q, qd) -> np.ndarray:
+        """Christoffel Coriolis matrix C(q, qd) with ``C qd = h``, shape (n, n)."""
+        return np.asarray(self.fn.coriolis(_vec(q, self.n, "q"), _vec(qd, self.n, "qd")))
+
+    def forward_dynamics(self, q, qd, tau, f_ext=None) -> np.ndarray:
+        """Accelerations from torques: ``M qdd = tau + f_ext - h - G``, rad/s², shape (n,).
+
+        Parameters
+        ----------
+        q, qd : (n,) array_like
+        tau : (n,) array_like
+            Actuator torques, N·m.
+        f_ext : (n,) array_like, optional
+            External joint torques (e.g. from :meth:`fault_torques`), N·m.
+        """
+        n = self.n
+        f = np.zeros(n) if f_ext is None else _vec(f_ext, n, "f_ext")
+        out = self.fn.forward(_vec(q, n, "q"), _vec(qd, n, "qd"), _vec(tau, n, "tau"), f)
+        return np.asarray(out).reshape(n)
+
+    def cog_position(self, q) -> np.ndarray:
+        """Point of application of the fault force (COG2) in the base frame, m, shape (3,)."""
+        return np.asarray(self.fn.fault_point(_vec(q, self.n, "q"))).reshape(3)
+
+    def fault_jacobian(self, q) -> np.ndarray:
+        """Translational Jacobian of that point, shape (3, n)."""
+        return np.asarray(self.fn.fault_jacobian(_vec(q, self.n, "q")))
+
+    def fault_torques(self, q, force) -> np.ndarray:
+        """Joint torques ``Jᵀ F`` of a base-frame force at COG2, N·m, shape (n,)."""
+        return np.asarray(
+            self.fn.fault_torques(_vec(q, self.n, "q"), _vec(force, 3, "force"))
+        ).reshape(self.n)
+
+    def fault_torques_polar(self, q, magnitude: float, phi: float) -> np.ndarray:
+        """Joint torques of a force given by magnitude (N) and orientation phi (rad)."""
+        return self.fault_torques(q, force_vector(magnitude, phi, self.chain.fault_axis))
+
+    def energy(self, q, qd) -> float:
+        """Total mechanical energy ``T + V``, J."""
+        n = self.n
+        T = float(self.fn.kinetic(_vec(q, n, "q"), _vec(qd, n, "qd")))
+        return T + float(self.fn.potential(_vec(q, n, "q")))

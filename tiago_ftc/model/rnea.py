@@ -1,0 +1,102 @@
+"""Recursive Newton–Euler algorithm in CasADi SX over a modified-DH chain (thesis eqs. 3.1a–j).
+
+Craig's convention: quantities of link ``i`` are expressed in frame ``i``; ``R[i]`` rotates
+frame ``i`` into frame ``i-1`` and ``p[i]`` is the origin of frame ``i`` in frame ``i-1``.
+The base does not rotate; gravity enters as an upward acceleration of the base, ``v̇0 = -g``.
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+
+from tiago_ftc.model.chain import Chain
+
+__all__ = ["link_transforms", "rnea", "forward_kinematics"]
+
+
+def link_transforms(chain: Chain, q: ca.SX) -> tuple[list[ca.SX], list[ca.SX]]:
+    """Rotation ``R_{i-1,i}`` (3×3) and translation ``p_{i-1,i}`` (3×1) of every joint."""
+    rots, trans = [], []
+    for i in range(chain.n):
+        al, a, d = float(chain.alpha[i]), float(chain.a[i]), float(chain.d[i])
+        th = q[i] + float(chain.offset[i])
+        c, s = ca.cos(th), ca.sin(th)
+        cal, sal = ca.cos(al), ca.sin(al)
+        R = ca.vertcat(
+            ca.horzcat(c, -s, 0),
+            ca.horzcat(s * cal, c * cal, -sal),
+            ca.horzcat(s * sal, c * sal, cal),
+        )
+        p = ca.vertcat(a, -sal * d, cal * d)
+        rots.append(R)
+        trans.append(p)
+    return rots, trans
+
+
+def forward_kinematics(chain: Chain, q: ca.SX) -> list[tuple[ca.SX, ca.SX]]:
+    """Pose (R_0i, p_0i) of every link frame in the base frame."""
+    rots, trans = link_transforms(chain, q)
+    R0 = ca.SX.eye(3)
+    p0 = ca.SX.zeros(3, 1)
+    out = []
+    for R, p in zip(rots, trans, strict=True):
+        p0 = p0 + R0 @ p
+        R0 = R0 @ R
+        out.append((R0, p0))
+    return out
+
+
+def rnea(chain: Chain, q: ca.SX, qd: ca.SX, qdd: ca.SX, gravity: bool = True) -> ca.SX:
+    """Joint torques ``tau = M(q) qdd + h(q, qd) + G(q)`` by recursive Newton–Euler.
+
+    Parameters
+    ----------
+    chain : Chain
+        The robot.
+    q, qd, qdd : (n, 1) SX
+        Joint positions (rad), velocities (rad/s), accelerations (rad/s²).
+    gravity : bool
+        Include gravity (``False`` gives ``M qdd + h``).
+
+    Returns
+    -------
+    tau : (n, 1) SX
+        N·m.
+    """
+    n = chain.n
+    rots, trans = link_transforms(chain, q)
+    z = ca.DM([0.0, 0.0, 1.0])
+    w = ca.SX.zeros(3, 1)
+    wd = ca.SX.zeros(3, 1)
+    vd = ca.SX(-chain.gravity.reshape(3, 1)) if gravity else ca.SX.zeros(3, 1)
+    F, N = [], []
+    # Outward recursion (3.1a–e): angular velocity/acceleration and linear accelerations.
+    for i in range(n):
+        Rt = rots[i].T
+        p = trans[i]
+        vd = Rt @ (ca.cross(wd, p) + ca.cross(w, ca.cross(w, p)) + vd)
+        w_new = Rt @ w + qd[i] * z
+        wd = Rt @ wd + ca.cross(Rt @ w, qd[i] * z) + qdd[i] * z
+        w = w_new
+        pc = ca.DM(chain.com[i].reshape(3, 1))
+        vdc = ca.cross(wd, pc) + ca.cross(w, ca.cross(w, pc)) + vd
+        Ic = ca.DM(chain.inertia[i])
+        F.append(float(chain.mass[i]) * vdc)
+        N.append(Ic @ wd + ca.cross(w, Ic @ w))
+    # Inward recursion (3.1f–j): forces and moments, joint torque = n_i · z_i.
+    f = ca.SX.zeros(3, 1)
+    nm = ca.SX.zeros(3, 1)
+    tau = [None] * n
+    for i in reversed(range(n)):
+        pc = ca.DM(chain.com[i].reshape(3, 1))
+        if i + 1 < n:
+            R_next, p_next = rots[i + 1], trans[i + 1]
+            f_child = R_next @ f
+            n_child = R_next @ nm + ca.cross(p_next, f_child)
+        else:
+            f_child = ca.SX.zeros(3, 1)
+            n_child = ca.SX.zeros(3, 1)
+        f = f_child + F[i]
+        nm = N[i] + n_child + ca.cross(pc, F[i])
+        tau[i] = nm[2]
+    return ca.vertcat(*tau)

@@ -1,0 +1,61 @@
+"""The numbers ``tiago-ftc model`` prints: closed forms, premise bounds, embedding error."""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.ts.model import THESIS_TABLE_3_4, build_ts_model, embedding_error
+from tiago_ftc.ts.premises import bound_over_box
+
+__all__ = ["model_summary"]
+
+
+def model_summary(dyn: HeadDynamics, ts: float = 0.01, n_samples: int = 2000) -> dict:
+    """Summarise the derived model (SPEC §12.2 ``model --json`` keys).
+
+    Returns
+    -------
+    dict
+        ``M11`` {lower, upper} (kg·m²), ``M22``, ``gravity_torque_at_limits`` (N·m),
+        ``premises`` (exact, with the thesis's Table 3.4 values converted to ζ1 = 1/M11),
+        ``thesis_premises`` (z1 = M11, z2 = C21·θ̇1 beside Table 3.4) and
+        ``thesis_embedding_error`` / ``exact_embedding_error`` (relative, sampled).
+    """
+    ch = dyn.chain
+    q = ca.SX.sym("q", 2)
+    m11 = ca.Function("m11", [q], [dyn.fn.mass(q)[0, 0]])
+    m_lo, m_hi = bound_over_box(m11, ch.q_min, ch.q_max)
+    exact = build_ts_model(dyn, ts, "exact")
+    thesis = build_ts_model(dyn, ts, "thesis")
+
+    def rows(model):
+        return [
+            {
+                "name": p.name,
+                "key": p.key,
+                "lower": p.lower,
+                "upper": p.upper,
+                "thesis_lower": p.thesis_lower,
+                "thesis_upper": p.thesis_upper,
+            }
+            for p in model.premises
+        ]
+
+    g_lim = {}
+    for label, th2 in (("theta2_min", ch.q_min[1]), ("theta2_max", ch.q_max[1])):
+        g_lim[label] = {"theta2_deg": float(np.rad2deg(th2)), "G2": float(dyn.gravity([0.0, th2])[1])}
+    return {
+        "robot": dyn.config.name,
+        "M11": {"lower": m_lo, "upper": m_hi, "at_zero": float(dyn.mass_matrix([0, 0])[0, 0])},
+        "M22": float(dyn.mass_matrix([0.0, 0.0])[1, 1]),
+        "C21_amplitude": float(max(abs(exact.premises[1].lower), abs(exact.premises[1].upper)) / ch.qd_max[0]),
+        "gravity_torque_at_limits": g_lim,
+        "premises": rows(exact),
+        "thesis_premises": rows(thesis),
+        "thesis_table_3_4": {k: list(v) for k, v in THESIS_TABLE_3_4.items()},
+        "exact_embedding_error": embedding_error(exact, n_samples),
+        "thesis_embedding_error": embedding_error(thesis, n_samples),
+        "rules": exact.names,
+    }

@@ -1,0 +1,221 @@
+"""LMI building blocks: one description serves the cvxpy problem and the NumPy verifier.
+
+Each constraint is a function ``build(values, bmat) -> matrix`` that must satisfy
+``matrix ⪰ eps·I``. With cvxpy variables and ``cp.bmat`` it yields the constraint; with the
+recovered NumPy matrices and ``np.block`` the verifier rebuilds the same block independently of
+the solver and checks its smallest eigenvalue (SPEC §5.4: never trust a status alone).
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import cvxpy as cp
+import numpy as np
+
+from tiago_ftc.config.models import SolverOptions
+from tiago_ftc.errors import InfeasibleError
+
+__all__ = [
+    "LMI",
+    "LMIProblem",
+    "SolveInfo",
+    "Verification",
+    "verify_lmis",
+    "sym",
+]
+
+Builder = Callable[[dict[str, Any], Callable], Any]
+
+_OK = {cp.OPTIMAL, cp.OPTIMAL_INACCURATE}
+
+
+def sym(X):
+    """Symmetric part ``(X + Xᵀ)/2`` (cvxpy needs an exactly symmetric expression)."""
+    return (X + X.T) / 2
+
+
+@dataclass(frozen=True)
+class LMI:
+    """One block constraint ``build(values, bmat) ⪰ eps·I``.
+
+    Attributes
+    ----------
+    group : str
+        Constraint group reported on failure (``lqr``, ``strip-upper``, ``disk`` ...).
+    name : str
+        Unique label, e.g. ``lqr[z1lo-z2hi]``.
+    build : callable
+        ``(values: dict, bmat) -> square matrix`` for cvxpy expressions and NumPy arrays alike.
+    """
+
+    group: str
+    name: str
+    build: Builder
+
+
+@dataclass(frozen=True)
+class Verification:
+    """Smallest eigenvalue of every LMI block, rebuilt in NumPy.
+
+    Attributes
+    ----------
+    margins : dict[str, float]
+        Per constraint name.
+    group_margins : dict[str, float]
+        Minimum per group.
+    min_margin : float
+        Over all blocks.
+    threshold : float
+        ``eps / 2``: a block passes if its smallest eigenvalue is at least this.
+    verified : bool
+    failing_groups : list of str
+    """
+
+    margins: dict[str, float]
+    group_margins: dict[str, float]
+    min_margin: float
+    threshold: float
+    verified: bool
+    failing_groups: list[str]
+
+
+def verify_lmis(lmis: list[LMI], values: dict[str, Any], eps: float, extra: dict[str, float] | None = None) -> Verification:
+    """Rebuild every block with NumPy and check ``λ_min ≥ eps/2``.
+
+    Parameters
+    ----------
+    lmis : list of LMI
+    values : dict
+        NumPy values of the decision variables (recomputed from the recovered gains).
+    eps : float
+        The margin the problem was posed with.
+    extra : dict, optional
+        Additional named margins (must be ≥ 0 to pass), e.g. ``decoupling: tol - residual``.
+    """
+    margins: dict[str, float] = {}
+    groups: dict[str, float] = {}
+    for c in lmis:
+        Mx = np.asarray(c.build(values, np.block), dtype=float)
+        if not np.all(np.isfinite(Mx)):
+            lam = -np.inf
+        else:
+            lam = float(np.linalg.eigvalsh(0.5 * (Mx + Mx.T)).min())
+        margins[c.name] = lam
+        groups[c.group] = min(groups.get(c.group, np.inf), lam)
+    thr = eps / 2
+    failing = [g for g, m in groups.items() if not m >= thr]
+    for name, m in (extra or {}).items():
+        margins[name] = m
+        groups[name] = m
+        if not m >= 0:
+            failing.append(name)
+    finite = [m for n, m in margins.items() if n not in (extra or {})]
+    return Verification(
+        margins=margins,
+        group_margins=groups,
+        min_margin=float(min(finite)) if finite else float("nan"),
+        threshold=thr,
+        verified=not failing,
+        failing_groups=failing,
+    )
+
+
+@dataclass(frozen=True)
+class SolveInfo:
+    """What the solver reported."""
+
+    solver: str
+    status: str
+    solve_time_s: float
+    objective: float | None
+    iterations: int | None = None
+
+
+@dataclass
+class LMIProblem:
+    """A set of LMIs over named cvxpy variables, with an objective and equality constraints.
+
+    Parameters
+    ----------
+    name : str
+        Problem label for messages (``pdc:weighted-bryson``).
+    variables : dict[str, cvxpy.Variable]
+    lmis : list of LMI
+    objective : cvxpy expression
+        Minimised.
+    equalities : list of (group, cvxpy constraint)
+    """
+
+    name: str
+    variables: dict[str, Any]
+    lmis: list[LMI]
+    objective: Any
+    equalities: list[tuple[str, Any]] = field(default_factory=list)
+
+    def _constraints(self, eps: float, groups: set[str] | None = None) -> list:
+        cons = []
+        for c in self.lmis:
+            if groups is not None and c.group not in groups:
+                continue
+            X = sym(c.build(self.variables, cp.bmat))
+            cons.append(X >> eps * np.eye(X.shape[0]))
+        for g, e in self.equalities:
+            if groups is None or g in groups:
+                cons.append(e)
+        return cons
+
+    def _run(self, cons: list, opts: SolverOptions, objective=None) -> tuple[str, float, float | None]:
+        prob = cp.Problem(cp.Minimize(objective if objective is not None else self.objective), cons)
+        t0 = time.perf_counter()
+        try:
+            with warnings.catch_warnings():
+                # "Solution may be inaccurate" is not a verdict: the NumPy verifier decides.
+                warnings.simplefilter("ignore", UserWarning)
+                prob.solve(solver=getattr(cp, opts.name), **opts.options)
+            status = prob.status
+        except cp.SolverError:
+            # Clarabel reports some infeasible problems as a numerical error (SPEC §5.4).
+            status = "solver_error"
+        dt = time.perf_counter() - t0
+        val = prob.value if status in _OK else None
+        return status, dt, (float(val) if val is not None and np.isfinite(val) else None)
+
+    def groups(self) -> list[str]:
+        """Constraint groups in order of first appearance."""
+        seen: list[str] = []
+        for g in [c.group for c in self.lmis] + [g for g, _ in self.equalities]:
+            if g not in seen:
+                seen.append(g)
+        return seen
+
+    def diagnose(self, opts: SolverOptions, eps: float) -> str:
+        """The first group whose addition makes the feasibility problem fail."""
+        active: set[str] = set()
+        for g in self.groups():
+            active.add(g)
+            status, _, _ = self._run(self._constraints(eps, active), opts, objective=cp.Constant(0.0))
+            if status not in _OK:
+                return g
+        return "objective"
+
+    def solve(self, opts: SolverOptions) -> tuple[dict[str, np.ndarray], SolveInfo]:
+        """Solve; on failure raise :class:`InfeasibleError` naming the failing group.
+
+        Returns
+        -------
+        values : dict[str, ndarray]
+            Variable values (not yet verified).
+        info : SolveInfo
+        """
+        status, dt, val = self._run(self._constraints(opts.eps), opts)
+        info = SolveInfo(solver=opts.name, status=status, solve_time_s=dt, objective=val)
+        if status not in _OK:
+            group = self.diagnose(opts, opts.eps)
+            raise InfeasibleError(f"solver status '{status}'", group=group, problem=self.name)
+        values = {k: np.asarray(v.value, dtype=float) for k, v in self.variables.items()}
+        return values, info

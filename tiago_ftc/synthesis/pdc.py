@@ -1,0 +1,280 @@
+"""PDC state-feedback synthesis with the LQR-LMI cost and the D-stability strip (SPEC §5).
+
+Decision variables ``Y = Yᵀ ≻ 0`` and ``W_i`` (``K_i = W_i Y⁻¹``), ``M_i = Ã_i Y − B̃ W_i``:
+
+* stability (Lyapunov, discrete):  ``[[Y, M_iᵀ], [M_i, Y]] ≻ 0``
+* LQR (thesis eq. 4.6):  minimise γ s.t. ``[[γI, I], [I, Y]] ⪰ 0`` and
+  ``[[Y, M_iᵀ, Y Q½, W_iᵀ], [M_i, Y, 0, 0], [Q½ Y, 0, I, 0], [W_i, 0, 0, R⁻¹]] ⪰ 0``
+* strip β < Re(λ) < α (thesis §4.3):  ``2αY − M_i − M_iᵀ ≻ 0`` and ``M_i + M_iᵀ − 2βY ≻ 0``
+
+The problem is posed in scaled coordinates ``ξ = S ξ_s``, ``u = S_u u_s`` (S = diag ē) with the
+cost normalised by an estimate of 1/γ from the DARE of one vertex, which makes every variant
+well conditioned (SPEC §5.4). Gains are returned in physical units.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cvxpy as cp
+import numpy as np
+from scipy.linalg import solve_discrete_are
+
+from tiago_ftc.config.models import PDCVariant, Region, SolverOptions, Weights
+from tiago_ftc.errors import InfeasibleError
+from tiago_ftc.synthesis.lmi import LMI, LMIProblem, SolveInfo, Verification, verify_lmis
+from tiago_ftc.ts.augment import AugmentedModel
+
+__all__ = ["PDCDesign", "synthesize_pdc", "pdc_weights", "pdc_scaling", "pdc_lmis"]
+
+
+@dataclass(frozen=True)
+class PDCDesign:
+    """A verified PDC design.
+
+    Attributes
+    ----------
+    name : str
+        Variant name.
+    K : (n_rules, n_u, n_x) ndarray
+        Gains in physical units, ``u_f = −Σ h_i K_i ξ``.
+    Y : (n_x, n_x) ndarray
+        Lyapunov matrix in scaled coordinates (``P_s = Y⁻¹``).
+    S, S_u : (n_x,), (n_u,) ndarray
+        State and input scaling.
+    Q, R : (n_x,), (n_u,) ndarray
+        Diagonal LQR weights in physical units (before normalisation).
+    cost_scale : float
+        Normalisation c applied to Q and R in scaled coordinates.
+    gamma : float or None
+        Optimal γ (scaled, normalised cost); None for ``stable``.
+    poles : (n_rules, n_x) complex ndarray
+        Vertex closed-loop poles of ``Ã_i − B̃ K_i``.
+    info : SolveInfo
+    verification : Verification
+    integral : bool
+    """
+
+    name: str
+    K: np.ndarray
+    Y: np.ndarray
+    S: np.ndarray
+    S_u: np.ndarray
+    Q: np.ndarray
+    R: np.ndarray
+    cost_scale: float
+    gamma: float | None
+    poles: np.ndarray
+    info: SolveInfo
+    verification: Verification
+    integral: bool
+    region: Region | None
+
+    @property
+    def pole_real_range(self) -> tuple[float, float]:
+        """(min, max) real part over all vertex poles."""
+        return float(self.poles.real.min()), float(self.poles.real.max())
+
+    @property
+    def max_pole_modulus(self) -> float:
+        """Largest |λ| over all vertex poles."""
+        return float(np.abs(self.poles).max())
+
+
+def pdc_scaling(weights: Weights, integral: bool) -> tuple[np.ndarray, np.ndarray]:
+    """Diagonal scalings ``S = diag(ē_ξ)`` and ``S_u = diag(ē_u)`` in SI units (rad, rad/s, N·m)."""
+    e = []
+    if integral:
+        e += list(np.deg2rad(weights.e_integral_deg))
+    e += list(weights.e_velocity) + list(np.deg2rad(weights.e_position_deg)) + list(weights.e_torque)
+    return np.array(e), np.array(weights.e_input, dtype=float)
+
+
+def pdc_weights(tuning: str, weights: Weights, integral: bool) -> tuple[np.ndarray, np.ndarray]:
+    """Diagonal Q and R of a tuning (SPEC §5.3), physical units.
+
+    ``identity``: Q = I, R = I; ``bryson``: Q_ii = 1/ē_i², R likewise; ``weighted-bryson``:
+    Q_ii = ρ_i/ē_i^k with k = ``weights.exponent`` (the thesis prints k = 1, SPEC default 2).
+    """
+    S, S_u = pdc_scaling(weights, integral)
+    if tuning == "identity":
+        return np.ones_like(S), np.ones_like(S_u)
+    if tuning == "bryson":
+        return 1.0 / S**2, 1.0 / S_u**2
+    if tuning == "weighted-bryson":
+        k = weights.exponent
+        rho = ([weights.rho_integral] * 2 if integral else []) + [weights.rho_velocity] * 2
+        rho += [weights.rho_position] * 2 + [weights.rho_torque] * 2
+        return np.array(rho) / S**k, np.full(2, weights.rho_input) / S_u**k
+    raise ValueError(f"tuning {tuning!r} has no LQR weights")
+
+
+def pdc_lmis(A: np.ndarray, B: np.ndarray, names: list[str], lqr: bool, region: Region | None,
+             Qh: np.ndarray | None = None, Rinv: np.ndarray | None = None) -> list[LMI]:
+    """The LMI list of SPEC §5.2 in (scaled) coordinates.
+
+    Variables in ``values``: ``Y`` (n×n), ``W{i}`` (m×n) and, with ``lqr``, ``gamma``.
+    """
+    n, m = B.shape
+    I_n = np.eye(n)
+    lmis: list[LMI] = []
+    if lqr:
+        lmis.append(LMI("gamma", "gamma", lambda v, bm: bm([[v["gamma"] * I_n, I_n], [I_n, v["Y"]]])))
+    else:
+        lmis.append(LMI("positivity", "Y>=I", lambda v, bm: v["Y"] - I_n))
+
+    def M(v, i):
+        return A[i] @ v["Y"] - B @ v[f"W{i}"]
+
+    for i, rn in enumerate(names):
+        if lqr:
+            def lqr_block(v, bm, i=i):
+                Mi, Y, W = M(v, i), v["Y"], v[f"W{i}"]
+                Z = np.zeros
+                return bm([
+                    [Y, Mi.T, Y @ np.diag(Qh), W.T],
+                    [Mi, Y, Z((n, n)), Z((n, m))],
+                    [np.diag(Qh) @ Y, Z((n, n)), np.eye(n), Z((n, m))],
+                    [W, Z((m, n)), Z((m, n)), np.diag(Rinv)],
+                ])
+
+            lmis.append(LMI("lqr", f"lqr[{rn}]", lqr_block))
+        else:
+            lmis.append(LMI("stability", f"stability[{rn}]",
+                            lambda v, bm, i=i: bm([[v["Y"], M(v, i).T], [M(v, i), v["Y"]]])))
+        if region is not None:
+            a, b = region.alpha, region.beta
+            lmis.append(LMI("strip-upper", f"strip-upper[{rn}]",
+                            lambda v, bm, i=i: 2 * a * v["Y"] - M(v, i) - M(v, i).T))
+            lmis.append(LMI("strip-lower", f"strip-lower[{rn}]",
+                            lambda v, bm, i=i: M(v, i) + M(v, i).T - 2 * b * v["Y"]))
+    return lmis
+
+
+def synthesize_pdc(name: str, aug: AugmentedModel, variant: PDCVariant, weights: Weights,
+                   region: Region, solver: SolverOptions, rule_names: list[str]) -> PDCDesign:
+    """Synthesise and verify one PDC variant.
+
+    Parameters
+    ----------
+    name : str
+        Variant name used in messages.
+    aug : AugmentedModel
+        Vertices ``Ã_i`` and common ``B̃`` (physical units).
+    variant : PDCVariant
+    weights : Weights
+    region : Region
+        Strip; used when ``variant.strip``.
+    solver : SolverOptions
+    rule_names : list of str
+
+    Returns
+    -------
+    PDCDesign
+
+    Raises
+    ------
+    InfeasibleError
+        Infeasible, solver failure, or failed verification (names the constraint group).
+    """
+    S, S_u = pdc_scaling(weights, aug.integral)
+    A_s = np.array([np.diag(1 / S) @ Ai @ np.diag(S) for Ai in aug.A])
+    B_s = np.diag(1 / S) @ aug.B @ np.diag(S_u)
+    n, m = B_s.shape
+    lqr = variant.tuning != "stable"
+    reg = region if variant.strip else None
+    Q = R = None
+    c = 1.0
+    Qh = Rinv = None
+    if lqr:
+        Q, R = pdc_weights(variant.tuning, weights, aug.integral)
+        Q_s, R_s = Q * S**2, R * S_u**2
+        # Normalise the cost so that the optimal γ is O(1) (SPEC §5.4).
+        try:
+            P0 = solve_discrete_are(A_s[0], B_s, np.diag(Q_s), np.diag(R_s))
+            c = 1.0 / float(np.linalg.eigvalsh(P0).max())
+        except (np.linalg.LinAlgError, ValueError):
+            c = 1.0
+        Qh, Rinv = np.sqrt(c * Q_s), 1.0 / (c * R_s)
+    Y = cp.Variable((n, n), symmetric=True)
+    variables = {"Y": Y} | {f"W{i}": cp.Variable((m, n)) for i in range(len(aug.A))}
+    if lqr:
+        variables["gamma"] = cp.Variable()
+    lmis = pdc_lmis(A_s, B_s, rule_names, lqr, reg, Qh, Rinv)
+    objective = variables["gamma"] if lqr else cp.trace(Y) / n
+    problem = LMIProblem(f"pdc:{name}", variables, lmis, objective)
+    values, info = problem.solve(solver)
+
+    # Recover physical gains, then rebuild the scaled variables from them for verification.
+    Yv = values["Y"]
+    Ks = [values[f"W{i}"] @ np.linalg.inv(Yv) for i in range(len(aug.A))]
+    K = np.array([np.diag(S_u) @ Ki @ np.diag(1 / S) for Ki in Ks])
+    check = {"Y": Yv} | {f"W{i}": (np.diag(1 / S_u) @ K[i] @ np.diag(S)) @ Yv for i in range(len(K))}
+    if lqr:
+        check["gamma"] = values["gamma"]
+    ver = verify_lmis(lmis, check, solver.eps)
+    poles = np.array([np.linalg.eigvals(aug.A[i] - aug.B @ K[i]) for i in range(len(K))])
+    if not ver.verified:
+        g = ver.failing_groups[0]
+        raise InfeasibleError(
+            f"solver reported '{info.status}' but the NumPy check fails: smallest eigenvalue "
+            f"{ver.group_margins[g]:.3g} < {ver.threshold:.3g}", group=g, problem=f"pdc:{name}")
+    return PDCDesign(
+        name=name, K=K, Y=Yv, S=S, S_u=S_u,
+        Q=Q if Q is not None else np.zeros(n), R=R if R is not None else np.zeros(m),
+        cost_scale=c, gamma=float(values["gamma"]) if lqr else None, poles=poles, info=info,
+        verification=ver, integral=aug.integral, region=reg,
+    )
+
+
+def lqr_lmi_gain(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray,
+                 solver: SolverOptions) -> tuple[np.ndarray, np.ndarray]:
+    """Single-model LMI-LQR with a trace objective: the cross-check against the DARE (SPEC §5.4).
+
+    Minimises ``trace(X)`` subject to ``[[X, I], [I, Y]] ⪰ 0`` (so ``X ⪰ Y⁻¹ = P``) and the LQR
+    block of eq. 4.6; at the optimum ``P`` is the stabilising DARE solution.
+
+    Parameters
+    ----------
+    A : (n, n) ndarray
+    B : (n, m) ndarray
+    Q : (n, n) ndarray
+        Positive definite.
+    R : (m, m) ndarray
+        Positive definite.
+
+    Returns
+    -------
+    K : (m, n) ndarray
+        ``u = −K x``.
+    P : (n, n) ndarray
+        ``Y⁻¹``.
+    """
+    n, m = B.shape
+    Qh = np.real(_sqrtm_psd(Q))
+    Rinv = np.linalg.inv(R)
+    Y = cp.Variable((n, n), symmetric=True)
+    X = cp.Variable((n, n), symmetric=True)
+    W = cp.Variable((m, n))
+    I_n = np.eye(n)
+    Z = np.zeros
+
+    def block(v, bm):
+        Mi = A @ v["Y"] - B @ v["W"]
+        return bm([
+            [v["Y"], Mi.T, v["Y"] @ Qh, v["W"].T],
+            [Mi, v["Y"], Z((n, n)), Z((n, m))],
+            [Qh @ v["Y"], Z((n, n)), I_n, Z((n, m))],
+            [v["W"], Z((m, n)), Z((m, n)), Rinv],
+        ])
+
+    lmis = [LMI("trace", "trace", lambda v, bm: bm([[v["X"], I_n], [I_n, v["Y"]]])), LMI("lqr", "lqr", block)]
+    problem = LMIProblem("lqr-lmi", {"Y": Y, "X": X, "W": W}, lmis, cp.trace(X))
+    values, _ = problem.solve(solver)
+    K = values["W"] @ np.linalg.inv(values["Y"])
+    return K, np.linalg.inv(values["Y"])
+
+
+def _sqrtm_psd(Q: np.ndarray) -> np.ndarray:
+    w, V = np.linalg.eigh(0.5 * (Q + Q.T))
+    return V @ np.diag(np.sqrt(np.clip(w, 0, None))) @ V.T

@@ -1,0 +1,126 @@
+"""Augmented discrete models for synthesis: PDC (SPEC §5.1), RUIO (§6), PI observer (§7)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from tiago_ftc.ts.model import TSModel
+
+__all__ = ["AugmentedModel", "augment_pdc", "ruio_fault_directions", "pi_observer_model", "POSITION_SELECT"]
+
+#: C_des: selects [θ1, θ2] from x = [θ̇1, θ̇2, θ1, θ2].
+POSITION_SELECT = np.array([[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
+
+
+@dataclass(frozen=True)
+class AugmentedModel:
+    """Vertex models with a common input matrix.
+
+    Attributes
+    ----------
+    A : (n_rules, n_x, n_x) ndarray
+    B : (n_x, n_u) ndarray
+        Common to all rules.
+    state_names : list of str
+    integral : bool
+        Whether the first two states are the integral states.
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    state_names: list[str]
+    integral: bool
+
+    @property
+    def n_x(self) -> int:
+        """Number of states."""
+        return self.A.shape[1]
+
+    @property
+    def n_u(self) -> int:
+        """Number of inputs."""
+        return self.B.shape[1]
+
+
+def augment_pdc(model: TSModel, psi: float, integral: bool = True) -> AugmentedModel:
+    """Apkarian-filtered (and optionally integral-augmented) vertices (SPEC §5.1).
+
+    ``ξ = [x_I (2); x (4); τ (2)]`` with
+
+        Ã_i = [[I, C_des, 0], [0, A_i, B_i], [0, 0, (1 − ψ Ts) I]],   B̃ = [0; 0; ψ Ts I]
+
+    (sign-corrected eq. 4.3: the filter pole is 1 − ψTs, stable for 0 < ψ ≤ 1/Ts).
+
+    Parameters
+    ----------
+    model : TSModel
+    psi : float
+        Filter gain, 1/s.
+    integral : bool
+        Include the integral states ``x_I(k+1) = x_I(k) + θ(k) − θ_des(k)``.
+    """
+    ts = model.ts
+    a_f = 1.0 - psi * ts
+    if not -1.0 < a_f < 1.0 + 1e-12:
+        raise ValueError(f"Apkarian filter pole 1 - psi*ts = {a_f} is not stable")
+    n_r = model.n_rules
+    n_i = 2 if integral else 0
+    n = n_i + 4 + 2
+    A = np.zeros((n_r, n, n))
+    for i in range(n_r):
+        if integral:
+            A[i, :2, :2] = np.eye(2)
+            A[i, :2, 2:6] = POSITION_SELECT
+        A[i, n_i : n_i + 4, n_i : n_i + 4] = model.Ad[i]
+        A[i, n_i : n_i + 4, n_i + 4 :] = model.Bd[i]
+        A[i, n_i + 4 :, n_i + 4 :] = a_f * np.eye(2)
+    B = np.zeros((n, 2))
+    B[n_i + 4 :, :] = psi * ts * np.eye(2)
+    names = (["xI1", "xI2"] if integral else []) + ["dtheta1", "dtheta2", "theta1", "theta2", "tau1", "tau2"]
+    return AugmentedModel(A=A, B=B, state_names=names, integral=integral)
+
+
+def ruio_fault_directions(model: TSModel, nominal: str = "mean") -> tuple[np.ndarray, np.ndarray]:
+    """Fault directions for the RUIO (SPEC §6).
+
+    Returns
+    -------
+    R_bar : (4, 1) ndarray
+        Rule-independent direction ``[B11_nom, B22, 0, 0]ᵀ`` of the discrete vertices.
+    R_rules : (n_rules, 4, 1) ndarray
+        The thesis's rule-dependent ``R_i = [B_i(1,1), B_i(2,2), 0, 0]ᵀ`` (eq. 5.10).
+    """
+    b11 = model.Bd[:, 0, 0]
+    b22 = model.Bd[:, 1, 1]
+    stat = {"mean": np.mean, "min": np.min, "max": np.max}[nominal]
+    R_bar = np.array([[stat(b11)], [stat(b22)], [0.0], [0.0]])
+    R_rules = np.zeros((model.n_rules, 4, 1))
+    R_rules[:, 0, 0] = b11
+    R_rules[:, 1, 0] = b22
+    return R_bar, R_rules
+
+
+def pi_observer_model(model: TSModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Fault-augmented vertices ``x_a = [x; f]`` of the TS PI observer (SPEC §7).
+
+    Returns
+    -------
+    A_a : (n_rules, 6, 6) ndarray
+        ``[[A_i, B_i], [0, I]]`` — the joint fault torques enter like the input.
+    B_a : (n_rules, 6, 2) ndarray
+        ``[B_i; 0]``.
+    C_a : (3, 6) ndarray
+        ``[C, 0]``.
+    """
+    n_r = model.n_rules
+    A_a = np.zeros((n_r, 6, 6))
+    B_a = np.zeros((n_r, 6, 2))
+    for i in range(n_r):
+        A_a[i, :4, :4] = model.Ad[i]
+        A_a[i, :4, 4:] = model.Bd[i]
+        A_a[i, 4:, 4:] = np.eye(2)
+        B_a[i, :4] = model.Bd[i]
+    C_a = np.hstack([model.C, np.zeros((3, 2))])
+    return A_a, B_a, C_a

@@ -1,0 +1,301 @@
+"""Takagi–Sugeno model of the pan–tilt head (SPEC §4, thesis ch. 3.2).
+
+State ``x = [θ̇1, θ̇2, θ1, θ2]`` (rad/s, rad), input ``u = [τ1, τ2]`` (N·m), with gravity kept
+outside: ``ẋ = A(x) x + B(x) u + g_v(θ2)``. The nonlinear entries are functions of two
+scheduling quantities derived from the CasADi model,
+
+    ζ1 = 1/M11(θ2),    ζ2 = C21(θ2)·θ̇1,    C21 = -½ dM11/dθ2,
+
+    A = [[0, 2ζ1ζ2, 0, 0], [-ζ2/M22, 0, 0, 0], [1, 0, 0, 0], [0, 1, 0, 0]]
+    B = [[ζ1, 0], [0, 1/M22], [0, 0], [0, 0]]
+
+Every entry is affine in each ζ separately, so product memberships on (ζ1, ζ2) reproduce
+A(x), B(x) exactly. The thesis schedules on z1 = M11 instead, whose vertex blend is not exact.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Literal
+
+import casadi as ca
+import numpy as np
+from scipy.linalg import expm
+
+from tiago_ftc.errors import ModelStructureError
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.ts.premises import Premise, bound_over_box, corner_bits, memberships, rule_names
+
+__all__ = [
+    "TSModel",
+    "build_ts_model",
+    "zoh",
+    "THESIS_TABLE_3_4",
+    "OUTPUT_MATRIX",
+    "embedding_error",
+]
+
+#: Thesis Table 3.4: bounds of z1 = M11 and z2 = C21·θ̇1 as printed.
+THESIS_TABLE_3_4 = {"z1": (0.0055, 0.0091), "z2": (-0.0110, 0.0110)}
+
+#: Measured outputs [θ̇2, θ1, θ2] (θ̇1 is not measured), SPEC §6.
+OUTPUT_MATRIX = np.array([[0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
+
+
+def zoh(A: np.ndarray, B: np.ndarray, ts: float) -> tuple[np.ndarray, np.ndarray]:
+    """Zero-order-hold discretisation ``expm([[A, B], [0, 0]] ts)``.
+
+    Parameters
+    ----------
+    A : (n, n) ndarray
+    B : (n, m) ndarray
+    ts : float, s
+
+    Returns
+    -------
+    Ad : (n, n) ndarray
+    Bd : (n, m) ndarray
+    """
+    n, m = B.shape
+    blk = np.zeros((n + m, n + m))
+    blk[:n, :n] = A
+    blk[:n, n:] = B
+    E = expm(blk * ts)
+    return E[:n, :n], E[:n, n:]
+
+
+def _check_structure(dyn: HeadDynamics) -> None:
+    """The TS form assumes a 2R head with M12 ≡ 0, M22 constant, G1 ≡ 0, M11 = M11(θ2)."""
+    if dyn.n != 2:
+        raise ModelStructureError(f"the TS model needs a 2-joint pan–tilt chain, got {dyn.n} joints")
+    rng = np.random.default_rng(0)
+    ch = dyn.chain
+    qs = rng.uniform(ch.q_min, ch.q_max, size=(16, 2))
+    M0 = dyn.mass_matrix(qs[0])
+    for q in qs:
+        M = dyn.mass_matrix(q)
+        scale = abs(M0).max()
+        if abs(M[0, 1]) > 1e-9 * scale:
+            raise ModelStructureError("M12 is not zero: the pan and tilt inertias are coupled")
+        if abs(M[1, 1] - M0[1, 1]) > 1e-9 * scale:
+            raise ModelStructureError("M22 depends on the configuration")
+        if abs(M[0, 0] - dyn.mass_matrix([0.0, q[1]])[0, 0]) > 1e-9 * scale:
+            raise ModelStructureError("M11 depends on the pan angle")
+        if abs(dyn.gravity(q)[0]) > 1e-9:
+            raise ModelStructureError("gravity loads the pan joint: its axis is not vertical")
+
+
+@dataclass(frozen=True)
+class TSModel:
+    """Vertex models and scheduling of the TS representation.
+
+    Attributes
+    ----------
+    kind : {"exact", "thesis"}
+        Premise choice.
+    premises : tuple of Premise
+        The p = 2 premise variables with their bounds.
+    A, B : (n_rules, 4, 4), (n_rules, 4, 2) ndarray
+        Continuous vertex matrices (without gravity).
+    Ad, Bd : (n_rules, 4, 4), (n_rules, 4, 2) ndarray
+        ZOH-discretised vertices at ``ts``.
+    ts : float
+        Sample time, s.
+    M22 : float
+        Constant tilt inertia, kg·m².
+    C : (3, 4) ndarray
+        Output matrix.
+    names : list of str
+        Rule names by corner.
+    """
+
+    kind: str
+    premises: tuple[Premise, ...]
+    A: np.ndarray
+    B: np.ndarray
+    Ad: np.ndarray
+    Bd: np.ndarray
+    ts: float
+    M22: float
+    C: np.ndarray
+    names: list[str]
+    dyn: HeadDynamics = field(repr=False)
+    _zeta_fn: ca.Function = field(repr=False)
+    _matrices_fn: ca.Function = field(repr=False)
+
+    @property
+    def n_rules(self) -> int:
+        """Number of rules, 2^p."""
+        return self.A.shape[0]
+
+    @property
+    def lower(self) -> np.ndarray:
+        """Premise lower bounds, (p,)."""
+        return np.array([p.lower for p in self.premises])
+
+    @property
+    def upper(self) -> np.ndarray:
+        """Premise upper bounds, (p,)."""
+        return np.array([p.upper for p in self.premises])
+
+    def premise_values(self, x: np.ndarray) -> np.ndarray:
+        """Premises at states ``x`` (4,) or (N, 4) → (p,) or (N, p)."""
+        x = np.asarray(x, float)
+        z = np.stack([p(x) for p in self.premises], axis=-1)
+        return z[0] if x.ndim == 1 else z
+
+    def memberships(self, x: np.ndarray) -> np.ndarray:
+        """Memberships at states ``x`` → (n_rules,) or (N, n_rules)."""
+        return memberships(self.premise_values(x), self.lower, self.upper)
+
+    def blend(self, h: np.ndarray, discrete: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """``Σ h_i A_i`` and ``Σ h_i B_i`` (continuous or discrete vertices)."""
+        A, B = (self.Ad, self.Bd) if discrete else (self.A, self.B)
+        return np.tensordot(h, A, axes=1), np.tensordot(h, B, axes=1)
+
+    def matrices(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The exact nonlinear A(x), B(x) of the quasi-LPV form (not blended)."""
+        out = self._matrices_fn(np.asarray(x, float))
+        return np.asarray(out[0]), np.asarray(out[1])
+
+    def gravity_term(self, x: np.ndarray) -> np.ndarray:
+        """``g_v = [0, -G2/M22, 0, 0]``, rad/s² (4,)."""
+        G = self.dyn.gravity([x[2], x[3]])
+        return np.array([-G[0] / self.dyn.mass_matrix([x[2], x[3]])[0, 0], -G[1] / self.M22, 0, 0])
+
+    def vector_field(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """The nonlinear model ``ẋ`` from forward dynamics, (4,)."""
+        qdd = self.dyn.forward_dynamics(x[2:], x[:2], u)
+        return np.concatenate([qdd, x[:2]])
+
+
+def _zeta_expressions(dyn: HeadDynamics):
+    """Symbolic M11(θ2), C21(θ2) derived from the CasADi mass matrix."""
+    th2 = ca.SX.sym("th2")
+    M = dyn.fn.mass(ca.vertcat(0, th2))
+    M11 = M[0, 0]
+    C21 = -0.5 * ca.jacobian(M11, th2)
+    return th2, M11, C21
+
+
+def build_ts_model(dyn: HeadDynamics, ts: float = 0.01, premises: Literal["exact", "thesis"] = "exact") -> TSModel:
+    """Build the TS model of SPEC §4 from the CasADi dynamics.
+
+    Parameters
+    ----------
+    dyn : HeadDynamics
+    ts : float
+        Sample time for the ZOH vertices, s.
+    premises : {"exact", "thesis"}
+        ``exact``: ζ1 = 1/M11, ζ2 = C21·θ̇1 (default); ``thesis``: z1 = M11, z2 = C21·θ̇1.
+
+    Returns
+    -------
+    TSModel
+    """
+    if premises not in ("exact", "thesis"):
+        raise ValueError(f"unknown premises {premises!r}")
+    _check_structure(dyn)
+    th2, M11e, C21e = _zeta_expressions(dyn)
+    M22 = float(dyn.mass_matrix([0.0, 0.0])[1, 1])
+    x = ca.SX.sym("x", 4)
+    sub = lambda e: ca.substitute(e, th2, x[3])  # noqa: E731
+    M11x, C21x = sub(M11e), sub(C21e)
+    z2 = C21x * x[0]
+    z1 = 1.0 / M11x if premises == "exact" else M11x
+
+    # A(ζ1, ζ2), B(ζ1, ζ2); the thesis's premise enters as ζ1 = 1/z1.
+    zs = ca.SX.sym("z", 2)
+    zeta1 = zs[0] if premises == "exact" else 1.0 / zs[0]
+    zeta2 = zs[1]
+    A_sym = ca.vertcat(
+        ca.horzcat(0, 2 * zeta1 * zeta2, 0, 0),
+        ca.horzcat(-zeta2 / M22, 0, 0, 0),
+        ca.horzcat(1, 0, 0, 0),
+        ca.horzcat(0, 1, 0, 0),
+    )
+    B_sym = ca.vertcat(ca.horzcat(zeta1, 0), ca.horzcat(0, 1.0 / M22), ca.SX.zeros(2, 2))
+    AB_of_z = ca.Function("AB_of_z", [zs], [A_sym, B_sym])
+    zx = ca.vertcat(z1, z2)
+    matrices_fn = ca.Function("AB_of_x", [x], list(AB_of_z(zx)))
+    zeta_fn = ca.Function("z_of_x", [x], [zx])
+
+    ch = dyn.chain
+    box_lo = np.array([-ch.qd_max[0], -ch.qd_max[1], ch.q_min[0], ch.q_min[1]])
+    box_hi = np.array([ch.qd_max[0], ch.qd_max[1], ch.q_max[0], ch.q_max[1]])
+    keys = ("z1", "z2")
+    labels = ("zeta1 = 1/M11(theta2)", "zeta2 = C21(theta2)*dtheta1") if premises == "exact" else (
+        "z1 = M11(theta2)",
+        "z2 = C21(theta2)*dtheta1",
+    )
+    prem = []
+    for k, (key, label) in enumerate(zip(keys, labels, strict=True)):
+        fn = ca.Function(key, [x], [zx[k]])
+        lo, hi = bound_over_box(fn, box_lo, box_hi)
+        th = THESIS_TABLE_3_4[key]
+        if premises == "exact" and key == "z1":
+            th = (1.0 / th[1], 1.0 / th[0])  # the thesis bounds M11; ζ1 = 1/M11
+        prem.append(Premise(label, key, fn, lo, hi, th[0], th[1]))
+
+    bits = corner_bits(2)
+    lo = np.array([p.lower for p in prem])
+    hi = np.array([p.upper for p in prem])
+    As, Bs, Ads, Bds = [], [], [], []
+    for row in bits:
+        zc = np.where(row == 1, hi, lo)
+        Ai, Bi = (np.asarray(m) for m in AB_of_z(zc))
+        Adi, Bdi = zoh(Ai, Bi, ts)
+        As.append(Ai)
+        Bs.append(Bi)
+        Ads.append(Adi)
+        Bds.append(Bdi)
+    return TSModel(
+        kind=premises,
+        premises=tuple(prem),
+        A=np.array(As),
+        B=np.array(Bs),
+        Ad=np.array(Ads),
+        Bd=np.array(Bds),
+        ts=float(ts),
+        M22=M22,
+        C=OUTPUT_MATRIX.copy(),
+        names=rule_names(prem),
+        dyn=dyn,
+        _zeta_fn=zeta_fn,
+        _matrices_fn=matrices_fn,
+    )
+
+
+def embedding_error(model: TSModel, n_samples: int = 2000, seed: int = 0) -> dict[str, float]:
+    """Relative error of the blended TS vector field against the nonlinear model.
+
+    Samples states uniformly in the operating box and torques within the actuator limit, and
+    compares ``Σ h_i (A_i x + B_i u)`` with ``f(x, u) - g_v``.
+
+    Returns
+    -------
+    dict
+        ``max_rel`` and ``rms_rel`` (relative to ``‖f - g_v‖``), and ``max_abs`` (rad/s²).
+    """
+    rng = np.random.default_rng(seed)
+    ch = model.dyn.chain
+    lo = np.array([-ch.qd_max[0], -ch.qd_max[1], ch.q_min[0], ch.q_min[1]])
+    hi = -lo.copy()
+    hi[2:] = [ch.q_max[0], ch.q_max[1]]
+    X = rng.uniform(lo, hi, size=(n_samples, 4))
+    U = rng.uniform(-ch.torque_limit, ch.torque_limit, size=(n_samples, 2))
+    H = model.memberships(X)
+    rel, ab = [], []
+    for x, u, h in zip(X, U, H, strict=True):
+        A, B = model.blend(h)
+        ts_f = A @ x + B @ u
+        ref = model.vector_field(x, u) - model.gravity_term(x)
+        err = np.linalg.norm(ts_f - ref)
+        ab.append(err)
+        rel.append(err / max(np.linalg.norm(ref), 1e-12))
+    rel_a = np.array(rel)
+    return {
+        "max_rel": float(rel_a.max()),
+        "rms_rel": float(np.sqrt(np.mean(rel_a**2))),
+        "max_abs": float(np.max(ab)),
+    }
