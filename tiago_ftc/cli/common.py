@@ -44,7 +44,9 @@ def handle_errors(fn: Callable) -> Callable:
             console.print("interrupted")
             raise typer.Exit(130) from None
         except Exception as exc:  # unexpected: exit 1, traceback only on request
-            console.print(f"[bold red]internal error:[/] {type(exc).__name__}: {exc}", soft_wrap=True)
+            console.print(
+                f"[bold red]internal error:[/] {type(exc).__name__}: {exc}", soft_wrap=True
+            )
             if os.environ.get("TIAGO_FTC_DEBUG"):
                 traceback.print_exc()
             else:

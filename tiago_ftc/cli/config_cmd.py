@@ -12,11 +12,15 @@ from tiago_ftc.config.loader import load_yaml, validate
 from tiago_ftc.config.registry import KINDS, detect_kind
 from tiago_ftc.errors import ConfigError
 
-config_app = typer.Typer(help="Validate configs, print their JSON schema or the resolved values.", no_args_is_help=True)
+config_app = typer.Typer(
+    help="Validate configs, print their JSON schema or the resolved values.", no_args_is_help=True
+)
 
 
 def _kind_option():
-    return typer.Option(None, "--kind", help=f"Config kind ({', '.join(KINDS)}); guessed from the path if omitted.")
+    return typer.Option(
+        None, "--kind", help=f"Config kind ({', '.join(KINDS)}); guessed from the path if omitted."
+    )
 
 
 @config_app.command("validate")
@@ -25,7 +29,9 @@ def validate_cmd(path: Path, kind: str = _kind_option()) -> None:
     """Check a YAML config file; exit 2 with the key path of the first problem."""
     k = kind or detect_kind(path)
     if k not in KINDS:
-        raise ConfigError(f"unknown config kind {k!r}; expected one of {', '.join(KINDS)}", file=str(path))
+        raise ConfigError(
+            f"unknown config kind {k!r}; expected one of {', '.join(KINDS)}", file=str(path)
+        )
     validate(load_yaml(path), KINDS[k], file=str(path))
     console.print(f"{path}: valid {k} config")
 
@@ -45,6 +51,8 @@ def show_cmd(path: Path, kind: str = _kind_option()) -> None:
     """Print the resolved config (defaults filled in) as JSON."""
     k = kind or detect_kind(path)
     if k not in KINDS:
-        raise ConfigError(f"unknown config kind {k!r}; expected one of {', '.join(KINDS)}", file=str(path))
+        raise ConfigError(
+            f"unknown config kind {k!r}; expected one of {', '.join(KINDS)}", file=str(path)
+        )
     cfg = validate(load_yaml(path), KINDS[k], file=str(path))
     print_json(json.loads(cfg.model_dump_json()))

@@ -15,7 +15,9 @@ from tiago_ftc.model.summary import model_summary
 
 @handle_errors
 def model(
-    robot: Path = typer.Option(None, "--robot", help="Robot YAML (default configs/robot/tiago_head.yaml)."),
+    robot: Path = typer.Option(
+        None, "--robot", help="Robot YAML (default configs/robot/tiago_head.yaml)."
+    ),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Derive the head dynamics (Newton–Euler, CasADi) and summarise the TS premises."""
@@ -32,12 +34,21 @@ def model(
     )
     for k, v in s["gravity_torque_at_limits"].items():
         console.print(f"G2 at {k} ({v['theta2_deg']:.0f}°) = {v['G2']:.4f} N·m")
-    for title, key in (("exact premises (default)", "premises"), ("thesis premises", "thesis_premises")):
+    for title, key in (
+        ("exact premises (default)", "premises"),
+        ("thesis premises", "thesis_premises"),
+    ):
         t = Table(title=title)
         for c in ("premise", "lower", "upper", "thesis lower", "thesis upper"):
             t.add_column(c, justify="right" if c != "premise" else "left")
         for p in s[key]:
-            t.add_row(p["name"], f"{p['lower']:.6g}", f"{p['upper']:.6g}", f"{p['thesis_lower']:.6g}", f"{p['thesis_upper']:.6g}")
+            t.add_row(
+                p["name"],
+                f"{p['lower']:.6g}",
+                f"{p['upper']:.6g}",
+                f"{p['thesis_lower']:.6g}",
+                f"{p['thesis_upper']:.6g}",
+            )
         console.print(t)
     e, te = s["exact_embedding_error"], s["thesis_embedding_error"]
     console.print(f"TS embedding error, exact premises: max rel {e['max_rel']:.2e}")

@@ -19,8 +19,12 @@ __all__ = ["synthesize"]
 
 @handle_errors
 def synthesize(
-    config: Path = typer.Option(None, "--config", help="Synthesis YAML (default configs/synthesis/thesis.yaml)."),
-    robot: Path = typer.Option(None, "--robot", help="Robot YAML (default configs/robot/tiago_head.yaml)."),
+    config: Path = typer.Option(
+        None, "--config", help="Synthesis YAML (default configs/synthesis/thesis.yaml)."
+    ),
+    robot: Path = typer.Option(
+        None, "--robot", help="Robot YAML (default configs/robot/tiago_head.yaml)."
+    ),
     variant: str = typer.Option("all", "--variant", help="PDC variant name or 'all'."),
     out: Path = typer.Option(Path("results"), "--out", help="Output folder."),
     force: bool = typer.Option(False, "--force", help="Redo even if a cached result exists."),
@@ -51,20 +55,44 @@ def synthesize(
 
 
 def _table(res: dict) -> None:
-    t = Table(title=f"synthesis {res['hash']} ({'cached' if res['cached'] else 'solved'}, {res['wall_time_s']:.2f} s)")
-    for c in ("design", "status", "verified", "γ", "min margin", "Re(λ) range / |λ-σ|max", "|λ|max", "time [s]"):
+    t = Table(
+        title=f"synthesis {res['hash']} ({'cached' if res['cached'] else 'solved'}, {res['wall_time_s']:.2f} s)"
+    )
+    for c in (
+        "design",
+        "status",
+        "verified",
+        "γ",
+        "min margin",
+        "Re(λ) range / |λ-σ|max",
+        "|λ|max",
+        "time [s]",
+    ):
         t.add_column(c)
     for name, d in res["controllers"].items():
         g = "—" if d["gamma"] is None else f"{d['gamma']:.4g}"
         lo, hi = d["pole_real_range"]
-        t.add_row(name, d["status"], str(d["verified"]), g, f"{d['min_margin']:.2e}",
-                  f"[{lo:.4f}, {hi:.4f}]", f"{d['max_pole_modulus']:.4f}", f"{d['solve_time_s']:.2f}")
+        t.add_row(
+            name,
+            d["status"],
+            str(d["verified"]),
+            g,
+            f"{d['min_margin']:.2e}",
+            f"[{lo:.4f}, {hi:.4f}]",
+            f"{d['max_pole_modulus']:.4f}",
+            f"{d['solve_time_s']:.2f}",
+        )
     for name, d in res["observers"].items():
         extra = f" ‖TR‖={d['decoupling_residual']:.1e}" if "decoupling_residual" in d else ""
-        t.add_row(name, d["status"], str(d["verified"]), "—", f"{d['min_margin']:.2e}",
-                  f"{d['max_distance_from_centre']:.4f} (r={d['region']['r']}){extra}",
-                  f"{d['max_pole_modulus']:.4f}", f"{d['solve_time_s']:.2f}")
+        t.add_row(
+            name,
+            d["status"],
+            str(d["verified"]),
+            "—",
+            f"{d['min_margin']:.2e}",
+            f"{d['max_distance_from_centre']:.4f} (r={d['region']['r']}){extra}",
+            f"{d['max_pole_modulus']:.4f}",
+            f"{d['solve_time_s']:.2f}",
+        )
     console.print(t)
     console.print(f"artifacts: {res['dir']}")
-
-

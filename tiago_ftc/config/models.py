@@ -173,7 +173,9 @@ class Region(StrictModel):
     @model_validator(mode="after")
     def _ordered(self) -> Region:
         if not -1.0 < self.beta < self.alpha <= 1.0:
-            raise ValueError(f"need -1 < beta < alpha <= 1, got beta={self.beta}, alpha={self.alpha}")
+            raise ValueError(
+                f"need -1 < beta < alpha <= 1, got beta={self.beta}, alpha={self.alpha}"
+            )
         return self
 
 

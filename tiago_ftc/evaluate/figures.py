@@ -50,7 +50,13 @@ def plot_pole_maps(controllers: dict[str, dict], observers: dict[str, dict]) -> 
         reg = np.asarray(d["region"], dtype=float)
         if name in observers:
             s, r = reg
-            ax.fill(s + r * np.cos(t), r * np.sin(t), color="tab:green", alpha=0.15, label=f"D({s:.3g}, {r:.3g})")
+            ax.fill(
+                s + r * np.cos(t),
+                r * np.sin(t),
+                color="tab:green",
+                alpha=0.15,
+                label=f"D({s:.3g}, {r:.3g})",
+            )
         elif np.all(np.isfinite(reg)):
             b, a = reg
             ax.axvspan(b, a, color="tab:blue", alpha=0.15, label=f"{b:.3g} < Re < {a:.3g}")
@@ -64,7 +70,7 @@ def plot_pole_maps(controllers: dict[str, dict], observers: dict[str, dict]) -> 
         lo = min(poles.real.min(), reg[0] - (reg[1] if name in observers else 0)) - 0.05
         ax.set_xlim(max(-1.05, lo), 1.05)
         ax.legend(fontsize=6, loc="lower left")
-    for ax in list(axes.flat)[len(items):]:
+    for ax in list(axes.flat)[len(items) :]:
         ax.axis("off")
     fig.suptitle("Vertex closed-loop poles and LMI regions")
     fig.tight_layout()

@@ -3,4 +3,11 @@
 from tiago_ftc.model.chain import Chain, dh_transform
 from tiago_ftc.model.dynamics import DynamicsFunctions, HeadDynamics, derive_dynamics, force_vector
 
-__all__ = ["Chain", "DynamicsFunctions", "HeadDynamics", "derive_dynamics", "dh_transform", "force_vector"]
+__all__ = [
+    "Chain",
+    "DynamicsFunctions",
+    "HeadDynamics",
+    "derive_dynamics",
+    "dh_transform",
+    "force_vector",
+]

@@ -105,7 +105,9 @@ def derive_dynamics(chain: Chain) -> DynamicsFunctions:
     T = 0.5 * ca.dot(qd, M @ qd)
 
     return DynamicsFunctions(
-        inverse=ca.Function("inverse_dynamics", [q, qd, qdd], [tau_full], ["q", "qd", "qdd"], ["tau"]),
+        inverse=ca.Function(
+            "inverse_dynamics", [q, qd, qdd], [tau_full], ["q", "qd", "qdd"], ["tau"]
+        ),
         mass=ca.Function("mass_matrix", [q], [M], ["q"], ["M"]),
         gravity=ca.Function("gravity", [q], [G], ["q"], ["G"]),
         bias=ca.Function("bias", [q, qd], [h], ["q", "qd"], ["h"]),

@@ -45,12 +45,17 @@ def model_summary(dyn: HeadDynamics, ts: float = 0.01, n_samples: int = 2000) ->
 
     g_lim = {}
     for label, th2 in (("theta2_min", ch.q_min[1]), ("theta2_max", ch.q_max[1])):
-        g_lim[label] = {"theta2_deg": float(np.rad2deg(th2)), "G2": float(dyn.gravity([0.0, th2])[1])}
+        g_lim[label] = {
+            "theta2_deg": float(np.rad2deg(th2)),
+            "G2": float(dyn.gravity([0.0, th2])[1]),
+        }
     return {
         "robot": dyn.config.name,
         "M11": {"lower": m_lo, "upper": m_hi, "at_zero": float(dyn.mass_matrix([0, 0])[0, 0])},
         "M22": float(dyn.mass_matrix([0.0, 0.0])[1, 1]),
-        "C21_amplitude": float(max(abs(exact.premises[1].lower), abs(exact.premises[1].upper)) / ch.qd_max[0]),
+        "C21_amplitude": float(
+            max(abs(exact.premises[1].lower), abs(exact.premises[1].upper)) / ch.qd_max[0]
+        ),
         "gravity_torque_at_limits": g_lim,
         "premises": rows(exact),
         "thesis_premises": rows(thesis),

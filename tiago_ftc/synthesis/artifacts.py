@@ -16,7 +16,14 @@ from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.io import atomic_write, atomic_write_text, config_hash, package_versions, to_jsonable
 from tiago_ftc.synthesis.stage import SynthesisResult
 
-__all__ = ["synthesis_key", "result_arrays", "write_arrays", "load_arrays", "read_summary", "write_summary"]
+__all__ = [
+    "synthesis_key",
+    "result_arrays",
+    "write_arrays",
+    "load_arrays",
+    "read_summary",
+    "write_summary",
+]
 
 
 def synthesis_key(robot: RobotConfig, cfg: SynthesisConfig) -> tuple[str, dict]:
@@ -34,24 +41,57 @@ def result_arrays(res: SynthesisResult) -> dict[str, dict[str, np.ndarray]]:
     m = res.ts_model
     out = {
         "ts_model": {
-            "A": m.A, "B": m.B, "Ad": m.Ad, "Bd": m.Bd, "C": m.C, "lower": m.lower, "upper": m.upper,
-            "M22": np.array(m.M22), "ts": np.array(m.ts), "rule_names": np.array(m.names),
+            "A": m.A,
+            "B": m.B,
+            "Ad": m.Ad,
+            "Bd": m.Bd,
+            "C": m.C,
+            "lower": m.lower,
+            "upper": m.upper,
+            "M22": np.array(m.M22),
+            "ts": np.array(m.ts),
+            "rule_names": np.array(m.names),
         }
     }
     for name, d in res.controllers.items():
         out[f"pdc_{name}"] = {
-            "K": d.K, "Y": d.Y, "S": d.S, "S_u": d.S_u, "Q": d.Q, "R": d.R, "poles": d.poles,
+            "K": d.K,
+            "Y": d.Y,
+            "S": d.S,
+            "S_u": d.S_u,
+            "Q": d.Q,
+            "R": d.R,
+            "poles": d.poles,
             "integral": np.array(d.integral),
-            "region": np.array([d.region.beta, d.region.alpha]) if d.region else np.array([np.nan, np.nan]),
+            "region": np.array([d.region.beta, d.region.alpha])
+            if d.region
+            else np.array([np.nan, np.nan]),
         }
     if res.ruio is not None:
         r = res.ruio
-        out["ruio"] = {"E": r.E, "T": r.T, "K": r.K, "N": r.N, "G": r.G, "L": r.L, "P": r.P, "R": r.R,
-                       "poles": r.poles, "region": np.array([r.region.sigma, r.region.r])}
+        out["ruio"] = {
+            "E": r.E,
+            "T": r.T,
+            "K": r.K,
+            "N": r.N,
+            "G": r.G,
+            "L": r.L,
+            "P": r.P,
+            "R": r.R,
+            "poles": r.poles,
+            "region": np.array([r.region.sigma, r.region.r]),
+        }
     if res.pio is not None:
         p = res.pio
-        out["pio"] = {"L": p.L, "P": p.P, "A_a": p.A_a, "B_a": p.B_a, "C_a": p.C_a, "poles": p.poles,
-                      "region": np.array([p.region.sigma, p.region.r])}
+        out["pio"] = {
+            "L": p.L,
+            "P": p.P,
+            "A_a": p.A_a,
+            "B_a": p.B_a,
+            "C_a": p.C_a,
+            "poles": p.poles,
+            "region": np.array([p.region.sigma, p.region.r]),
+        }
     return out
 
 
@@ -89,5 +129,7 @@ def write_summary(directory: Path, summary: dict, resolved: dict, key: str) -> d
     full["hash"] = key
     full["resolved_config"] = resolved
     full["versions"] = package_versions()
-    atomic_write_text(directory / "summary.json", json.dumps(to_jsonable(full), indent=2, sort_keys=True))
+    atomic_write_text(
+        directory / "summary.json", json.dumps(to_jsonable(full), indent=2, sort_keys=True)
+    )
     return full

@@ -84,7 +84,9 @@ class Verification:
     failing_groups: list[str]
 
 
-def verify_lmis(lmis: list[LMI], values: dict[str, Any], eps: float, extra: dict[str, float] | None = None) -> Verification:
+def verify_lmis(
+    lmis: list[LMI], values: dict[str, Any], eps: float, extra: dict[str, float] | None = None
+) -> Verification:
     """Rebuild every block with NumPy and check ``λ_min ≥ eps/2``.
 
     Parameters
@@ -169,7 +171,9 @@ class LMIProblem:
                 cons.append(e)
         return cons
 
-    def _run(self, cons: list, opts: SolverOptions, objective=None) -> tuple[str, float, float | None]:
+    def _run(
+        self, cons: list, opts: SolverOptions, objective=None
+    ) -> tuple[str, float, float | None]:
         prob = cp.Problem(cp.Minimize(objective if objective is not None else self.objective), cons)
         t0 = time.perf_counter()
         try:
@@ -198,7 +202,9 @@ class LMIProblem:
         active: set[str] = set()
         for g in self.groups():
             active.add(g)
-            status, _, _ = self._run(self._constraints(eps, active), opts, objective=cp.Constant(0.0))
+            status, _, _ = self._run(
+                self._constraints(eps, active), opts, objective=cp.Constant(0.0)
+            )
             if status not in _OK:
                 return g
         return "objective"

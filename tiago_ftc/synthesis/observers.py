@@ -167,9 +167,17 @@ def project_decoupling(E: np.ndarray, C: np.ndarray, R: np.ndarray) -> np.ndarra
     return E - (R + E @ CR) @ np.linalg.pinv(CR)
 
 
-def synthesize_ruio(Ad: np.ndarray, Bd: np.ndarray, C: np.ndarray, R_bar: np.ndarray,
-                    R_rules: np.ndarray, region: DiskRegion, solver: SolverOptions,
-                    rule_names: list[str], fault_direction: str = "nominal") -> RUIODesign:
+def synthesize_ruio(
+    Ad: np.ndarray,
+    Bd: np.ndarray,
+    C: np.ndarray,
+    R_bar: np.ndarray,
+    R_rules: np.ndarray,
+    region: DiskRegion,
+    solver: SolverOptions,
+    rule_names: list[str],
+    fault_direction: str = "nominal",
+) -> RUIODesign:
     """Convex RUIO-TS synthesis (SPEC §6).
 
     Parameters
@@ -202,7 +210,9 @@ def synthesize_ruio(Ad: np.ndarray, Bd: np.ndarray, C: np.ndarray, R_bar: np.nda
 
     lmis = [LMI("positivity", "P>=I", lambda v, bm: v["P"] - np.eye(n))]
     for i, rn in enumerate(rule_names):
-        lmis.append(LMI("disk", f"disk[{rn}]", lambda v, bm, i=i: _disk_block(v["P"], PN(v, i), region, bm)))
+        lmis.append(
+            LMI("disk", f"disk[{rn}]", lambda v, bm, i=i: _disk_block(v["P"], PN(v, i), region, bm))
+        )
     equalities = []
     objective = cp.trace(P) / n
     if fault_direction == "nominal":
@@ -230,16 +240,38 @@ def synthesize_ruio(Ad: np.ndarray, Bd: np.ndarray, C: np.ndarray, R_bar: np.nda
     poles = np.array([np.linalg.eigvals(Ni) for Ni in N])
     if not ver.verified:
         g = ver.failing_groups[0]
-        raise InfeasibleError(f"solver reported '{info.status}' but the NumPy check fails "
-                              f"(margin {ver.group_margins[g]:.3g})", group=g, problem="ruio")
-    return RUIODesign(E=E, T=T, K=K, N=N, G=G, L=L, P=Pv,
-                      R=R_bar if fault_direction == "nominal" else R_rules,
-                      fault_direction=fault_direction, decoupling_residual=residual, poles=poles,
-                      region=region, info=info, verification=ver)
+        raise InfeasibleError(
+            f"solver reported '{info.status}' but the NumPy check fails "
+            f"(margin {ver.group_margins[g]:.3g})",
+            group=g,
+            problem="ruio",
+        )
+    return RUIODesign(
+        E=E,
+        T=T,
+        K=K,
+        N=N,
+        G=G,
+        L=L,
+        P=Pv,
+        R=R_bar if fault_direction == "nominal" else R_rules,
+        fault_direction=fault_direction,
+        decoupling_residual=residual,
+        poles=poles,
+        region=region,
+        info=info,
+        verification=ver,
+    )
 
 
-def synthesize_pio(A_a: np.ndarray, B_a: np.ndarray, C_a: np.ndarray, region: DiskRegion,
-                   solver: SolverOptions, rule_names: list[str]) -> PIODesign:
+def synthesize_pio(
+    A_a: np.ndarray,
+    B_a: np.ndarray,
+    C_a: np.ndarray,
+    region: DiskRegion,
+    solver: SolverOptions,
+    rule_names: list[str],
+) -> PIODesign:
     """TS PI observer gains from the disk LMI with a common P (SPEC §7).
 
     ``P (A_a,i − L_i C_a) = P A_a,i − Y_i C_a``; ``L_i = P⁻¹ Y_i``.
@@ -250,8 +282,15 @@ def synthesize_pio(A_a: np.ndarray, B_a: np.ndarray, C_a: np.ndarray, region: Di
     variables = {"P": P} | {f"Y{i}": cp.Variable((n, p)) for i in range(n_r)}
     lmis = [LMI("positivity", "P>=I", lambda v, bm: v["P"] - np.eye(n))]
     for i, rn in enumerate(rule_names):
-        lmis.append(LMI("disk", f"disk[{rn}]", lambda v, bm, i=i: _disk_block(
-            v["P"], v["P"] @ A_a[i] - v[f"Y{i}"] @ C_a, region, bm)))
+        lmis.append(
+            LMI(
+                "disk",
+                f"disk[{rn}]",
+                lambda v, bm, i=i: _disk_block(
+                    v["P"], v["P"] @ A_a[i] - v[f"Y{i}"] @ C_a, region, bm
+                ),
+            )
+        )
     problem = LMIProblem("pio", variables, lmis, cp.trace(P) / n)
     values, info = problem.solve(solver)
     Pv = values["P"]
@@ -260,7 +299,20 @@ def synthesize_pio(A_a: np.ndarray, B_a: np.ndarray, C_a: np.ndarray, region: Di
     poles = np.array([np.linalg.eigvals(A_a[i] - L[i] @ C_a) for i in range(n_r)])
     if not ver.verified:
         g = ver.failing_groups[0]
-        raise InfeasibleError(f"solver reported '{info.status}' but the NumPy check fails "
-                              f"(margin {ver.group_margins[g]:.3g})", group=g, problem="pio")
-    return PIODesign(L=L, P=Pv, A_a=A_a, B_a=B_a, C_a=C_a, poles=poles, region=region, info=info,
-                     verification=ver)
+        raise InfeasibleError(
+            f"solver reported '{info.status}' but the NumPy check fails "
+            f"(margin {ver.group_margins[g]:.3g})",
+            group=g,
+            problem="pio",
+        )
+    return PIODesign(
+        L=L,
+        P=Pv,
+        A_a=A_a,
+        B_a=B_a,
+        C_a=C_a,
+        poles=poles,
+        region=region,
+        info=info,
+        verification=ver,
+    )

@@ -86,7 +86,9 @@ def pdc_scaling(weights: Weights, integral: bool) -> tuple[np.ndarray, np.ndarra
     e = []
     if integral:
         e += list(np.deg2rad(weights.e_integral_deg))
-    e += list(weights.e_velocity) + list(np.deg2rad(weights.e_position_deg)) + list(weights.e_torque)
+    e += (
+        list(weights.e_velocity) + list(np.deg2rad(weights.e_position_deg)) + list(weights.e_torque)
+    )
     return np.array(e), np.array(weights.e_input, dtype=float)
 
 
@@ -109,8 +111,15 @@ def pdc_weights(tuning: str, weights: Weights, integral: bool) -> tuple[np.ndarr
     raise ValueError(f"tuning {tuning!r} has no LQR weights")
 
 
-def pdc_lmis(A: np.ndarray, B: np.ndarray, names: list[str], lqr: bool, region: Region | None,
-             Qh: np.ndarray | None = None, Rinv: np.ndarray | None = None) -> list[LMI]:
+def pdc_lmis(
+    A: np.ndarray,
+    B: np.ndarray,
+    names: list[str],
+    lqr: bool,
+    region: Region | None,
+    Qh: np.ndarray | None = None,
+    Rinv: np.ndarray | None = None,
+) -> list[LMI]:
     """The LMI list of SPEC §5.2 in (scaled) coordinates.
 
     Variables in ``values``: ``Y`` (n×n), ``W{i}`` (m×n) and, with ``lqr``, ``gamma``.
@@ -119,7 +128,9 @@ def pdc_lmis(A: np.ndarray, B: np.ndarray, names: list[str], lqr: bool, region: 
     I_n = np.eye(n)
     lmis: list[LMI] = []
     if lqr:
-        lmis.append(LMI("gamma", "gamma", lambda v, bm: bm([[v["gamma"] * I_n, I_n], [I_n, v["Y"]]])))
+        lmis.append(
+            LMI("gamma", "gamma", lambda v, bm: bm([[v["gamma"] * I_n, I_n], [I_n, v["Y"]]]))
+        )
     else:
         lmis.append(LMI("positivity", "Y>=I", lambda v, bm: v["Y"] - I_n))
 
@@ -128,31 +139,56 @@ def pdc_lmis(A: np.ndarray, B: np.ndarray, names: list[str], lqr: bool, region: 
 
     for i, rn in enumerate(names):
         if lqr:
+
             def lqr_block(v, bm, i=i):
                 Mi, Y, W = M(v, i), v["Y"], v[f"W{i}"]
                 Z = np.zeros
-                return bm([
-                    [Y, Mi.T, Y @ np.diag(Qh), W.T],
-                    [Mi, Y, Z((n, n)), Z((n, m))],
-                    [np.diag(Qh) @ Y, Z((n, n)), np.eye(n), Z((n, m))],
-                    [W, Z((m, n)), Z((m, n)), np.diag(Rinv)],
-                ])
+                return bm(
+                    [
+                        [Y, Mi.T, Y @ np.diag(Qh), W.T],
+                        [Mi, Y, Z((n, n)), Z((n, m))],
+                        [np.diag(Qh) @ Y, Z((n, n)), np.eye(n), Z((n, m))],
+                        [W, Z((m, n)), Z((m, n)), np.diag(Rinv)],
+                    ]
+                )
 
             lmis.append(LMI("lqr", f"lqr[{rn}]", lqr_block))
         else:
-            lmis.append(LMI("stability", f"stability[{rn}]",
-                            lambda v, bm, i=i: bm([[v["Y"], M(v, i).T], [M(v, i), v["Y"]]])))
+            lmis.append(
+                LMI(
+                    "stability",
+                    f"stability[{rn}]",
+                    lambda v, bm, i=i: bm([[v["Y"], M(v, i).T], [M(v, i), v["Y"]]]),
+                )
+            )
         if region is not None:
             a, b = region.alpha, region.beta
-            lmis.append(LMI("strip-upper", f"strip-upper[{rn}]",
-                            lambda v, bm, i=i: 2 * a * v["Y"] - M(v, i) - M(v, i).T))
-            lmis.append(LMI("strip-lower", f"strip-lower[{rn}]",
-                            lambda v, bm, i=i: M(v, i) + M(v, i).T - 2 * b * v["Y"]))
+            lmis.append(
+                LMI(
+                    "strip-upper",
+                    f"strip-upper[{rn}]",
+                    lambda v, bm, i=i, a=a: 2 * a * v["Y"] - M(v, i) - M(v, i).T,
+                )
+            )
+            lmis.append(
+                LMI(
+                    "strip-lower",
+                    f"strip-lower[{rn}]",
+                    lambda v, bm, i=i, b=b: M(v, i) + M(v, i).T - 2 * b * v["Y"],
+                )
+            )
     return lmis
 
 
-def synthesize_pdc(name: str, aug: AugmentedModel, variant: PDCVariant, weights: Weights,
-                   region: Region, solver: SolverOptions, rule_names: list[str]) -> PDCDesign:
+def synthesize_pdc(
+    name: str,
+    aug: AugmentedModel,
+    variant: PDCVariant,
+    weights: Weights,
+    region: Region,
+    solver: SolverOptions,
+    rule_names: list[str],
+) -> PDCDesign:
     """Synthesise and verify one PDC variant.
 
     Parameters
@@ -177,58 +213,139 @@ def synthesize_pdc(name: str, aug: AugmentedModel, variant: PDCVariant, weights:
     InfeasibleError
         Infeasible, solver failure, or failed verification (names the constraint group).
     """
-    S, S_u = pdc_scaling(weights, aug.integral)
-    A_s = np.array([np.diag(1 / S) @ Ai @ np.diag(S) for Ai in aug.A])
-    B_s = np.diag(1 / S) @ aug.B @ np.diag(S_u)
-    n, m = B_s.shape
-    lqr = variant.tuning != "stable"
-    reg = region if variant.strip else None
-    Q = R = None
-    c = 1.0
-    Qh = Rinv = None
-    if lqr:
-        Q, R = pdc_weights(variant.tuning, weights, aug.integral)
-        Q_s, R_s = Q * S**2, R * S_u**2
-        # Normalise the cost so that the optimal γ is O(1) (SPEC §5.4).
-        try:
-            P0 = solve_discrete_are(A_s[0], B_s, np.diag(Q_s), np.diag(R_s))
-            c = 1.0 / float(np.linalg.eigvalsh(P0).max())
-        except (np.linalg.LinAlgError, ValueError):
-            c = 1.0
-        Qh, Rinv = np.sqrt(c * Q_s), 1.0 / (c * R_s)
+    data = _problem_data(aug, variant, weights, region)
+    n, m = data["B_s"].shape
+    lqr = data["lqr"]
     Y = cp.Variable((n, n), symmetric=True)
     variables = {"Y": Y} | {f"W{i}": cp.Variable((m, n)) for i in range(len(aug.A))}
     if lqr:
         variables["gamma"] = cp.Variable()
-    lmis = pdc_lmis(A_s, B_s, rule_names, lqr, reg, Qh, Rinv)
+    lmis = pdc_lmis(
+        data["A_s"], data["B_s"], rule_names, lqr, data["region"], data["Qh"], data["Rinv"]
+    )
     objective = variables["gamma"] if lqr else cp.trace(Y) / n
     problem = LMIProblem(f"pdc:{name}", variables, lmis, objective)
     values, info = problem.solve(solver)
 
-    # Recover physical gains, then rebuild the scaled variables from them for verification.
+    # Recover physical gains; the verifier rebuilds the scaled variables from them.
+    S, S_u = data["S"], data["S_u"]
     Yv = values["Y"]
-    Ks = [values[f"W{i}"] @ np.linalg.inv(Yv) for i in range(len(aug.A))]
-    K = np.array([np.diag(S_u) @ Ki @ np.diag(1 / S) for Ki in Ks])
-    check = {"Y": Yv} | {f"W{i}": (np.diag(1 / S_u) @ K[i] @ np.diag(S)) @ Yv for i in range(len(K))}
-    if lqr:
-        check["gamma"] = values["gamma"]
-    ver = verify_lmis(lmis, check, solver.eps)
+    K = np.array(
+        [
+            np.diag(S_u) @ values[f"W{i}"] @ np.linalg.inv(Yv) @ np.diag(1 / S)
+            for i in range(len(aug.A))
+        ]
+    )
+    gamma = float(values["gamma"]) if lqr else None
+    ver = verify_pdc_gains(aug, K, Yv, gamma, variant, weights, region, solver.eps, rule_names)
     poles = np.array([np.linalg.eigvals(aug.A[i] - aug.B @ K[i]) for i in range(len(K))])
     if not ver.verified:
         g = ver.failing_groups[0]
         raise InfeasibleError(
             f"solver reported '{info.status}' but the NumPy check fails: smallest eigenvalue "
-            f"{ver.group_margins[g]:.3g} < {ver.threshold:.3g}", group=g, problem=f"pdc:{name}")
+            f"{ver.group_margins[g]:.3g} < {ver.threshold:.3g}",
+            group=g,
+            problem=f"pdc:{name}",
+        )
+    Q, R = (data["Q"], data["R"]) if lqr else (np.zeros(n), np.zeros(m))
+    c = data["c"]
+    reg = data["region"]
     return PDCDesign(
-        name=name, K=K, Y=Yv, S=S, S_u=S_u,
-        Q=Q if Q is not None else np.zeros(n), R=R if R is not None else np.zeros(m),
-        cost_scale=c, gamma=float(values["gamma"]) if lqr else None, poles=poles, info=info,
-        verification=ver, integral=aug.integral, region=reg,
+        name=name,
+        K=K,
+        Y=Yv,
+        S=S,
+        S_u=S_u,
+        Q=Q,
+        R=R,
+        cost_scale=c,
+        gamma=gamma,
+        poles=poles,
+        info=info,
+        verification=ver,
+        integral=aug.integral,
+        region=reg,
     )
 
 
-def lqr_lmi_gain(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray,
-                 solver: SolverOptions) -> tuple[np.ndarray, np.ndarray]:
+def _problem_data(
+    aug: AugmentedModel, variant: PDCVariant, weights: Weights, region: Region
+) -> dict:
+    """Scaled vertices, normalised weights and the region of one variant (deterministic)."""
+    S, S_u = pdc_scaling(weights, aug.integral)
+    A_s = np.array([np.diag(1 / S) @ Ai @ np.diag(S) for Ai in aug.A])
+    B_s = np.diag(1 / S) @ aug.B @ np.diag(S_u)
+    lqr = variant.tuning != "stable"
+    out = {
+        "S": S,
+        "S_u": S_u,
+        "A_s": A_s,
+        "B_s": B_s,
+        "lqr": lqr,
+        "c": 1.0,
+        "Qh": None,
+        "Rinv": None,
+        "Q": None,
+        "R": None,
+        "region": region if variant.strip else None,
+    }
+    if lqr:
+        Q, R = pdc_weights(variant.tuning, weights, aug.integral)
+        Q_s, R_s = Q * S**2, R * S_u**2
+        # Normalise the cost so that the optimal γ is O(1) (SPEC §5.4): 1/λmax of one vertex's DARE.
+        try:
+            P0 = solve_discrete_are(A_s[0], B_s, np.diag(Q_s), np.diag(R_s))
+            c = 1.0 / float(np.linalg.eigvalsh(P0).max())
+        except (np.linalg.LinAlgError, ValueError):
+            c = 1.0
+        out |= {"c": c, "Qh": np.sqrt(c * Q_s), "Rinv": 1.0 / (c * R_s), "Q": Q, "R": R}
+    return out
+
+
+def verify_pdc_gains(
+    aug: AugmentedModel,
+    K: np.ndarray,
+    Y: np.ndarray,
+    gamma: float | None,
+    variant: PDCVariant,
+    weights: Weights,
+    region: Region,
+    eps: float,
+    rule_names: list[str],
+) -> Verification:
+    """Rebuild every LMI of a PDC design from its physical gains ``K`` and ``Y`` and check it.
+
+    Parameters
+    ----------
+    aug : AugmentedModel
+    K : (n_rules, n_u, n_x) ndarray
+        Gains in physical units.
+    Y : (n_x, n_x) ndarray
+        Scaled Lyapunov matrix.
+    gamma : float or None
+        LQR bound (None for the ``stable`` tuning).
+    eps : float
+        Margin the problem was posed with; blocks pass at ``λ_min ≥ eps/2``.
+    """
+    data = _problem_data(aug, variant, weights, region)
+    S, S_u = data["S"], data["S_u"]
+    lmis = pdc_lmis(
+        data["A_s"], data["B_s"], rule_names, data["lqr"], data["region"], data["Qh"], data["Rinv"]
+    )
+    values = {"Y": Y} | {f"W{i}": (np.diag(1 / S_u) @ K[i] @ np.diag(S)) @ Y for i in range(len(K))}
+    if data["lqr"]:
+        values["gamma"] = gamma
+    return verify_lmis(lmis, values, eps)
+
+
+def lqr_lmi_gain(
+    A: np.ndarray,
+    B: np.ndarray,
+    Q: np.ndarray,
+    R: np.ndarray,
+    solver: SolverOptions,
+    passes: int = 2,
+) -> tuple[np.ndarray, np.ndarray]:
     """Single-model LMI-LQR with a trace objective: the cross-check against the DARE (SPEC §5.4).
 
     Minimises ``trace(X)`` subject to ``[[X, I], [I, Y]] ⪰ 0`` (so ``X ⪰ Y⁻¹ = P``) and the LQR
@@ -242,14 +359,26 @@ def lqr_lmi_gain(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray,
         Positive definite.
     R : (m, m) ndarray
         Positive definite.
+    passes : int
+        Solves; after each, Q and R are rescaled by 1/trace(P) so that the next solve sees
+        trace(P) ≈ 1 (the gain is invariant to a common scaling of Q and R).
 
     Returns
     -------
     K : (m, n) ndarray
         ``u = −K x``.
     P : (n, n) ndarray
-        ``Y⁻¹``.
+        ``Y⁻¹`` for the original Q and R.
     """
+    c = 1.0
+    for _ in range(max(1, passes)):
+        K, P_c = _lqr_lmi_once(A, B, c * Q, c * R, solver)
+        P = P_c / c  # P scales linearly with a common factor on Q and R
+        c = 1.0 / float(np.trace(P))
+    return K, P
+
+
+def _lqr_lmi_once(A, B, Q, R, solver):
     n, m = B.shape
     Qh = np.real(_sqrtm_psd(Q))
     Rinv = np.linalg.inv(R)
@@ -261,14 +390,19 @@ def lqr_lmi_gain(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray,
 
     def block(v, bm):
         Mi = A @ v["Y"] - B @ v["W"]
-        return bm([
-            [v["Y"], Mi.T, v["Y"] @ Qh, v["W"].T],
-            [Mi, v["Y"], Z((n, n)), Z((n, m))],
-            [Qh @ v["Y"], Z((n, n)), I_n, Z((n, m))],
-            [v["W"], Z((m, n)), Z((m, n)), Rinv],
-        ])
+        return bm(
+            [
+                [v["Y"], Mi.T, v["Y"] @ Qh, v["W"].T],
+                [Mi, v["Y"], Z((n, n)), Z((n, m))],
+                [Qh @ v["Y"], Z((n, n)), I_n, Z((n, m))],
+                [v["W"], Z((m, n)), Z((m, n)), Rinv],
+            ]
+        )
 
-    lmis = [LMI("trace", "trace", lambda v, bm: bm([[v["X"], I_n], [I_n, v["Y"]]])), LMI("lqr", "lqr", block)]
+    lmis = [
+        LMI("trace", "trace", lambda v, bm: bm([[v["X"], I_n], [I_n, v["Y"]]])),
+        LMI("lqr", "lqr", block),
+    ]
     problem = LMIProblem("lqr-lmi", {"Y": Y, "X": X, "W": W}, lmis, cp.trace(X))
     values, _ = problem.solve(solver)
     K = values["W"] @ np.linalg.inv(values["Y"])

@@ -51,13 +51,19 @@ def resolve_variants(cfg: SynthesisConfig, variant: str) -> list[str]:
     if variant == "all":
         return list(cfg.variants)
     if variant not in cfg.variants:
-        raise ConfigError(f"unknown variant {variant!r}; valid: all, {', '.join(cfg.variants)}",
-                          key_path="--variant")
+        raise ConfigError(
+            f"unknown variant {variant!r}; valid: all, {', '.join(cfg.variants)}",
+            key_path="--variant",
+        )
     return [variant]
 
 
-def synthesize(robot: RobotConfig, cfg: SynthesisConfig, variants: list[str] | None = None,
-               observers: bool = True) -> SynthesisResult:
+def synthesize(
+    robot: RobotConfig,
+    cfg: SynthesisConfig,
+    variants: list[str] | None = None,
+    observers: bool = True,
+) -> SynthesisResult:
     """Build the TS model and synthesise the requested PDC variants and the observers.
 
     Parameters
@@ -83,15 +89,26 @@ def synthesize(robot: RobotConfig, cfg: SynthesisConfig, variants: list[str] | N
         v = cfg.variants[name]
         t = time.perf_counter()
         aug = augment_pdc(model, cfg.psi_value, v.integral)
-        controllers[name] = synthesize_pdc(name, aug, v, cfg.weights, cfg.region, cfg.solver, model.names)
+        controllers[name] = synthesize_pdc(
+            name, aug, v, cfg.weights, cfg.region, cfg.solver, model.names
+        )
         timings[f"pdc:{name}"] = time.perf_counter() - t
     ruio = pio = None
     R_bar, R_rules = ruio_fault_directions(model, cfg.ruio.nominal)
     exist = ruio_existence(model.Ad, model.C, R_bar)
     if observers:
         t = time.perf_counter()
-        ruio = synthesize_ruio(model.Ad, model.Bd, model.C, R_bar, R_rules, cfg.ruio.region,
-                               cfg.solver, model.names, cfg.ruio.fault_direction)
+        ruio = synthesize_ruio(
+            model.Ad,
+            model.Bd,
+            model.C,
+            R_bar,
+            R_rules,
+            cfg.ruio.region,
+            cfg.solver,
+            model.names,
+            cfg.ruio.fault_direction,
+        )
         timings["ruio"] = time.perf_counter() - t
         t = time.perf_counter()
         A_a, B_a, C_a = pi_observer_model(model)
@@ -116,7 +133,9 @@ def design_summary(res: SynthesisResult) -> dict:
             "cost_scale": d.cost_scale,
             "pole_real_range": list(d.pole_real_range),
             "max_pole_modulus": d.max_pole_modulus,
-            "region": None if d.region is None else {"alpha": d.region.alpha, "beta": d.region.beta},
+            "region": None
+            if d.region is None
+            else {"alpha": d.region.alpha, "beta": d.region.beta},
             "integral": d.integral,
             "n_states": int(d.K.shape[2]),
             "solver": d.info.solver,

@@ -24,8 +24,9 @@ def synthesis_dir(out: Path, robot: RobotConfig, cfg: SynthesisConfig) -> Path:
     return Path(out) / "synthesis" / key
 
 
-def ensure_synthesis(robot: RobotConfig, cfg: SynthesisConfig, variants: list[str], out: Path,
-                     force: bool = False) -> tuple[dict, Path, bool]:
+def ensure_synthesis(
+    robot: RobotConfig, cfg: SynthesisConfig, variants: list[str], out: Path, force: bool = False
+) -> tuple[dict, Path, bool]:
     """Make sure ``variants`` and both observers exist under ``out/synthesis/<hash>``.
 
     Everything is solved and verified before the first byte is written, so an infeasible or
@@ -46,7 +47,8 @@ def ensure_synthesis(robot: RobotConfig, cfg: SynthesisConfig, variants: list[st
     if old is not None:
         have = {v for v in old.get("controllers", {}) if (directory / f"pdc_{v}.npz").is_file()}
         have_obs = all((directory / f"{o}.npz").is_file() for o in ("ruio", "pio")) and set(
-            old.get("observers", {})) >= {"ruio", "pio"}
+            old.get("observers", {})
+        ) >= {"ruio", "pio"}
     missing = [v for v in variants if v not in have]
     if not missing and have_obs:
         return old, directory, True

@@ -1,7 +1,19 @@
 """Takagi–Sugeno model: premises, memberships, vertices, ZOH, augmented models."""
 
-from tiago_ftc.ts.augment import AugmentedModel, augment_pdc, pi_observer_model, ruio_fault_directions
-from tiago_ftc.ts.model import OUTPUT_MATRIX, THESIS_TABLE_3_4, TSModel, build_ts_model, embedding_error, zoh
+from tiago_ftc.ts.augment import (
+    AugmentedModel,
+    augment_pdc,
+    pi_observer_model,
+    ruio_fault_directions,
+)
+from tiago_ftc.ts.model import (
+    OUTPUT_MATRIX,
+    THESIS_TABLE_3_4,
+    TSModel,
+    build_ts_model,
+    embedding_error,
+    zoh,
+)
 from tiago_ftc.ts.premises import Premise, memberships, memberships_casadi, rule_names
 
 __all__ = [

@@ -8,7 +8,13 @@ import numpy as np
 
 from tiago_ftc.ts.model import TSModel
 
-__all__ = ["AugmentedModel", "augment_pdc", "ruio_fault_directions", "pi_observer_model", "POSITION_SELECT"]
+__all__ = [
+    "AugmentedModel",
+    "augment_pdc",
+    "ruio_fault_directions",
+    "pi_observer_model",
+    "POSITION_SELECT",
+]
 
 #: C_des: selects [θ1, θ2] from x = [θ̇1, θ̇2, θ1, θ2].
 POSITION_SELECT = np.array([[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
@@ -78,7 +84,14 @@ def augment_pdc(model: TSModel, psi: float, integral: bool = True) -> AugmentedM
         A[i, n_i + 4 :, n_i + 4 :] = a_f * np.eye(2)
     B = np.zeros((n, 2))
     B[n_i + 4 :, :] = psi * ts * np.eye(2)
-    names = (["xI1", "xI2"] if integral else []) + ["dtheta1", "dtheta2", "theta1", "theta2", "tau1", "tau2"]
+    names = (["xI1", "xI2"] if integral else []) + [
+        "dtheta1",
+        "dtheta2",
+        "theta1",
+        "theta2",
+        "tau1",
+        "tau2",
+    ]
     return AugmentedModel(A=A, B=B, state_names=names, integral=integral)
 
 

@@ -67,7 +67,9 @@ def zoh(A: np.ndarray, B: np.ndarray, ts: float) -> tuple[np.ndarray, np.ndarray
 def _check_structure(dyn: HeadDynamics) -> None:
     """The TS form assumes a 2R head with M12 ≡ 0, M22 constant, G1 ≡ 0, M11 = M11(θ2)."""
     if dyn.n != 2:
-        raise ModelStructureError(f"the TS model needs a 2-joint pan–tilt chain, got {dyn.n} joints")
+        raise ModelStructureError(
+            f"the TS model needs a 2-joint pan–tilt chain, got {dyn.n} joints"
+        )
     rng = np.random.default_rng(0)
     ch = dyn.chain
     qs = rng.uniform(ch.q_min, ch.q_max, size=(16, 2))
@@ -178,7 +180,9 @@ def _zeta_expressions(dyn: HeadDynamics):
     return th2, M11, C21
 
 
-def build_ts_model(dyn: HeadDynamics, ts: float = 0.01, premises: Literal["exact", "thesis"] = "exact") -> TSModel:
+def build_ts_model(
+    dyn: HeadDynamics, ts: float = 0.01, premises: Literal["exact", "thesis"] = "exact"
+) -> TSModel:
     """Build the TS model of SPEC §4 from the CasADi dynamics.
 
     Parameters
@@ -224,9 +228,13 @@ def build_ts_model(dyn: HeadDynamics, ts: float = 0.01, premises: Literal["exact
     box_lo = np.array([-ch.qd_max[0], -ch.qd_max[1], ch.q_min[0], ch.q_min[1]])
     box_hi = np.array([ch.qd_max[0], ch.qd_max[1], ch.q_max[0], ch.q_max[1]])
     keys = ("z1", "z2")
-    labels = ("zeta1 = 1/M11(theta2)", "zeta2 = C21(theta2)*dtheta1") if premises == "exact" else (
-        "z1 = M11(theta2)",
-        "z2 = C21(theta2)*dtheta1",
+    labels = (
+        ("zeta1 = 1/M11(theta2)", "zeta2 = C21(theta2)*dtheta1")
+        if premises == "exact"
+        else (
+            "z1 = M11(theta2)",
+            "z2 = C21(theta2)*dtheta1",
+        )
     )
     prem = []
     for k, (key, label) in enumerate(zip(keys, labels, strict=True)):

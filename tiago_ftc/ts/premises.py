@@ -62,7 +62,10 @@ def corner_bits(n_premises: int) -> np.ndarray:
 def rule_names(premises: tuple[Premise, ...] | list[Premise]) -> list[str]:
     """Names like ``"z1lo-z2hi"`` of the 2^p rules."""
     bits = corner_bits(len(premises))
-    return ["-".join(f"{p.key}{'hi' if b else 'lo'}" for p, b in zip(premises, row, strict=True)) for row in bits]
+    return [
+        "-".join(f"{p.key}{'hi' if b else 'lo'}" for p, b in zip(premises, row, strict=True))
+        for row in bits
+    ]
 
 
 def memberships(z: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
@@ -112,7 +115,9 @@ def memberships_casadi(z: ca.SX | ca.MX, lower: np.ndarray, upper: np.ndarray):
     return ca.vertcat(*hs)
 
 
-def bound_over_box(fn: ca.Function, lo: np.ndarray, hi: np.ndarray, grid: int = 9) -> tuple[float, float]:
+def bound_over_box(
+    fn: ca.Function, lo: np.ndarray, hi: np.ndarray, grid: int = 9
+) -> tuple[float, float]:
     """Minimum and maximum of a scalar function over a box, by grid search + L-BFGS-B polish.
 
     The grid (``grid`` points per dimension, corners included) finds the basin; a bounded
@@ -135,7 +140,9 @@ def bound_over_box(fn: ca.Function, lo: np.ndarray, hi: np.ndarray, grid: int = 
     x = ca.SX.sym("x", n)
     expr = fn(x)
     val_grad = ca.Function("vg", [x], [expr, ca.gradient(expr, x)])
-    axes = [np.linspace(lo[k], hi[k], grid) if hi[k] > lo[k] else np.array([lo[k]]) for k in range(n)]
+    axes = [
+        np.linspace(lo[k], hi[k], grid) if hi[k] > lo[k] else np.array([lo[k]]) for k in range(n)
+    ]
     pts = np.array(np.meshgrid(*axes, indexing="ij")).reshape(n, -1)
     vals = np.asarray(fn.map(pts.shape[1])(pts)).reshape(-1)
     out = []
@@ -143,12 +150,19 @@ def bound_over_box(fn: ca.Function, lo: np.ndarray, hi: np.ndarray, grid: int = 
         best = float(np.min(sign * vals))
         starts = pts[:, np.argsort(sign * vals)[:4]]
         for x0 in starts.T:
+
             def obj(xv, s=sign):
                 v, g = val_grad(xv)
                 return s * float(v), s * np.asarray(g).reshape(-1)
 
-            res = minimize(obj, x0, jac=True, method="L-BFGS-B", bounds=list(zip(lo, hi, strict=True)),
-                           options={"ftol": 1e-15, "gtol": 1e-12, "maxiter": 200})
+            res = minimize(
+                obj,
+                x0,
+                jac=True,
+                method="L-BFGS-B",
+                bounds=list(zip(lo, hi, strict=True)),
+                options={"ftol": 1e-15, "gtol": 1e-12, "maxiter": 200},
+            )
             best = min(best, float(res.fun))
         out.append(sign * best)
     return out[0], out[1]

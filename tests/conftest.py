@@ -1,0 +1,52 @@
+"""Shared fixtures and the tolerance tiers of STYLE.md."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tiago_ftc.config.loader import default_config_path, load_config
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.ts.model import build_ts_model
+
+#: Exact algebra (symbolic identities evaluated in floating point).
+TOL_EXACT = 1e-10
+#: One integration step against a tight reference, rad.
+TOL_STEP = 1e-9
+#: Interior-point solutions.
+TOL_IPM = 1e-6
+
+
+@pytest.fixture(scope="session")
+def robot_cfg() -> RobotConfig:
+    return load_config(default_config_path("robot", "tiago_head"), RobotConfig)
+
+
+@pytest.fixture(scope="session")
+def synth_cfg() -> SynthesisConfig:
+    return load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
+
+
+@pytest.fixture(scope="session")
+def dyn() -> HeadDynamics:
+    return HeadDynamics.default()
+
+
+@pytest.fixture(scope="session")
+def ts_exact(dyn):
+    return build_ts_model(dyn, 0.01, "exact")
+
+
+@pytest.fixture(scope="session")
+def ts_thesis(dyn):
+    return build_ts_model(dyn, 0.01, "thesis")
+
+
+def box_samples(dyn: HeadDynamics, n: int, seed: int) -> np.ndarray:
+    """States x = [θ̇1, θ̇2, θ1, θ2] uniform in the operating box, (n, 4)."""
+    ch = dyn.chain
+    rng = np.random.default_rng(seed)
+    lo = np.array([-ch.qd_max[0], -ch.qd_max[1], ch.q_min[0], ch.q_min[1]])
+    hi = np.array([ch.qd_max[0], ch.qd_max[1], ch.q_max[0], ch.q_max[1]])
+    return rng.uniform(lo, hi, size=(n, 4))

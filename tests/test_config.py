@@ -1,0 +1,110 @@
+"""Config validation and the exit-code-2 paths of the CLI."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from tiago_ftc.cli.app import app
+from tiago_ftc.config.loader import default_config_path
+
+runner = CliRunner()
+
+
+def _robot() -> dict:
+    return yaml.safe_load(default_config_path("robot", "tiago_head").read_text())
+
+
+def _write(tmp_path: Path, data, name="robot.yaml") -> Path:
+    p = tmp_path / name
+    p.write_text(data if isinstance(data, str) else yaml.safe_dump(data))
+    return p
+
+
+def _bad_cases():
+    def mutate(fn):
+        d = _robot()
+        fn(d)
+        return d
+
+    return {
+        "malformed": ("name: [unclosed\n", "malformed YAML"),
+        "unknown-key": (mutate(lambda d: d.update(colour="red")), "colour"),
+        "wrong-type": (
+            mutate(lambda d: d["joints"][0]["link"].update(mass=[1, 2])),
+            "joints[0].link.mass",
+        ),
+        "negative-mass": (
+            mutate(lambda d: d["joints"][1]["link"].update(mass=-0.5)),
+            "joints[1].link.mass",
+        ),
+        "inertia-not-pd": (
+            mutate(lambda d: d["joints"][1]["link"]["inertia"].update(ixx=-0.001)),
+            "joints[1].link.inertia",
+        ),
+        "limits-reversed": (
+            mutate(lambda d: d["joints"][1]["limits"].update(position_deg=[50.0, 45.0])),
+            "joints[1].limits.position_deg",
+        ),
+        "non-numeric": (mutate(lambda d: d.update(torque_limit="lots")), "torque_limit"),
+        "missing-key": (mutate(lambda d: d.pop("gravity")), "gravity"),
+        "not-a-mapping": ("- 1\n- 2\n", "mapping"),
+    }
+
+
+@pytest.mark.parametrize("case", list(_bad_cases()))
+@pytest.mark.parametrize("command", ["validate", "model"])
+def test_bad_robot_config_exits_2_with_key_path(tmp_path, case, command):
+    data, expected = _bad_cases()[case]
+    path = _write(tmp_path, data)
+    args = (
+        ["config", "validate", str(path)]
+        if command == "validate"
+        else ["model", "--robot", str(path)]
+    )
+    res = runner.invoke(app, args)
+    assert res.exit_code == 2, res.output
+    assert str(path) in res.output
+    assert expected in res.output
+    assert "Traceback" not in res.output
+
+
+def test_missing_file_exits_2(tmp_path):
+    res = runner.invoke(app, ["model", "--robot", str(tmp_path / "nope.yaml")])
+    assert res.exit_code == 2
+    assert "file not found" in res.output and "nope.yaml" in res.output
+
+
+def test_bad_synthesis_config_exits_2(tmp_path):
+    d = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
+    d["region"] = {"alpha": 0.8, "beta": 0.9}
+    p = _write(tmp_path, d, "synthesis.yaml")
+    res = runner.invoke(app, ["synthesize", "--config", str(p), "--out", str(tmp_path / "out")])
+    assert res.exit_code == 2
+    assert "region" in res.output and "beta" in res.output
+    assert not (tmp_path / "out").exists()
+
+
+def test_unknown_variant_lists_valid_ones(tmp_path):
+    res = runner.invoke(app, ["synthesize", "--variant", "fancy", "--out", str(tmp_path)])
+    assert res.exit_code == 2
+    assert "weighted-bryson" in res.output
+
+
+def test_shipped_configs_validate():
+    for kind in ("robot", "synthesis"):
+        for p in sorted((default_config_path(kind, "x").parent).glob("*.yaml")):
+            res = runner.invoke(app, ["config", "validate", str(p)])
+            assert res.exit_code == 0, res.output
+
+
+def test_schema_and_show(tmp_path):
+    res = runner.invoke(app, ["config", "schema", "robot"])
+    assert res.exit_code == 0 and '"joints"' in res.stdout
+    res = runner.invoke(app, ["config", "show", str(default_config_path("synthesis", "thesis"))])
+    assert res.exit_code == 0 and '"psi"' in res.stdout
+    res = runner.invoke(app, ["config", "schema", "nonsense"])
+    assert res.exit_code == 2
