@@ -6,6 +6,7 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
+from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 
 __all__ = ["KINDS", "detect_kind"]
@@ -13,6 +14,8 @@ __all__ = ["KINDS", "detect_kind"]
 KINDS: dict[str, type[BaseModel]] = {
     "robot": RobotConfig,
     "synthesis": SynthesisConfig,
+    "scenario": ScenarioConfig,
+    "controller": ControllerConfig,
 }
 
 

@@ -1,0 +1,16 @@
+# The robot's stock joint position loop (thesis Table 7.3): a PD per joint in Dynamixel units,
+# dtheta1 from the RUIO-TS, gravity compensated so that it tracks without fault.
+name: pid
+law: pd
+variant: null
+observer: ruio
+estimator: none
+compensate_gravity: true
+compensate_fault: false
+reference: trajectory              # the D term acts on dtheta_des − dtheta
+pd:
+  P: [1.0, 5.0]                    # register units, pan and tilt (Table 7.3)
+  I: [0.0, 0.0]
+  D: [32.0, 34.0]
+  kp_per_unit: 0.125               # N·m/rad per unit: MX-64 convention Kp = P/8
+  kd_per_unit: 0.004               # N·m·s/rad per unit: MX-64 convention Kd = 4·D/1000

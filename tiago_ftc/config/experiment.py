@@ -1,0 +1,177 @@
+"""Pydantic models of scenario and controller YAML files (SPEC §8, §9)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt, model_validator
+
+from tiago_ftc.config.models import StrictModel
+
+__all__ = [
+    "SineReference",
+    "StepReference",
+    "ReferenceConfig",
+    "MagnitudeProfile",
+    "OrientationProfile",
+    "FaultConfig",
+    "NoiseConfig",
+    "MismatchConfig",
+    "ScenarioConfig",
+    "PDGains",
+    "ControllerConfig",
+]
+
+
+class SineReference(StrictModel):
+    """``θ_des(t) = A·sin(ω t + c t²)`` for one joint (thesis §7.3)."""
+
+    amplitude_deg: float
+    omega: float = Field(description="rad/s")
+    chirp: float = Field(0.0, description="c in rad/s², the quadratic phase term")
+
+
+class StepReference(StrictModel):
+    """Constant set-point; the plant starts at ``from_deg`` (thesis §7.1 step tests)."""
+
+    from_deg: float
+    to_deg: float
+
+
+class ReferenceConfig(StrictModel):
+    """Reference trajectories of both joints."""
+
+    kind: Literal["sine", "step"] = "sine"
+    sine: tuple[SineReference, SineReference] | None = None
+    step: tuple[StepReference, StepReference] | None = None
+
+    @model_validator(mode="after")
+    def _present(self) -> ReferenceConfig:
+        if getattr(self, self.kind) is None:
+            raise ValueError(f"reference kind '{self.kind}' needs the '{self.kind}' entry (two joints)")
+        return self
+
+
+class MagnitudeProfile(StrictModel):
+    """Force magnitude |F|(t), N.
+
+    ``none``: 0. ``trapezoid``: ``mass·g`` (or ``magnitude``) switched on at ``t_on`` with a
+    raised-cosine rise of ``rise`` s and off at ``t_off`` with a fall of ``fall`` s.
+    ``scenario2``: for t ≥ t_on, ``slope·(t − t_on) + amplitude·sin(t − t_on)/(t − t_on)``.
+    """
+
+    kind: Literal["none", "trapezoid", "scenario2"] = "none"
+    mass: NonNegativeFloat | None = Field(None, description="kg; |F| = mass·g")
+    magnitude: NonNegativeFloat | None = Field(None, description="N; alternative to mass")
+    t_on: NonNegativeFloat = 0.0
+    t_off: float | None = None
+    rise: NonNegativeFloat = 1.0
+    fall: NonNegativeFloat = 1.0
+    slope: float = 0.05
+    amplitude: float = 3.0
+
+    @model_validator(mode="after")
+    def _consistent(self) -> MagnitudeProfile:
+        if self.kind == "trapezoid":
+            if (self.mass is None) == (self.magnitude is None):
+                raise ValueError("a trapezoid needs exactly one of 'mass' (kg) or 'magnitude' (N)")
+            if self.t_off is not None and self.t_off < self.t_on + self.rise:
+                raise ValueError(f"t_off {self.t_off} is before the end of the rise ({self.t_on + self.rise})")
+        return self
+
+
+class OrientationProfile(StrictModel):
+    """Orientation φ(t) of the force about the fault axis: ``phi_deg + amplitude_deg·sin(ω t)``."""
+
+    phi_deg: float = 0.0
+    amplitude_deg: float = 0.0
+    omega: float = 0.0
+
+
+class FaultConfig(StrictModel):
+    """External force at COG2 (SPEC §2.4)."""
+
+    magnitude: MagnitudeProfile = MagnitudeProfile()
+    orientation: OrientationProfile = OrientationProfile()
+
+
+class NoiseConfig(StrictModel):
+    """Gaussian measurement noise on y = [θ̇2, θ1, θ2] (rad/s, rad, rad), seeded."""
+
+    sigma: tuple[NonNegativeFloat, NonNegativeFloat, NonNegativeFloat] = (0.0, 0.0, 0.0)
+
+
+class MismatchConfig(StrictModel):
+    """Relative errors of the plant's parameters with respect to the model's (0 = none)."""
+
+    m2: float = Field(0.0, gt=-1.0)
+    L: float = Field(0.0, gt=-1.0)
+    inertia: float = Field(0.0, gt=-1.0, description="common relative error of both inertia tensors")
+
+
+class ScenarioConfig(StrictModel):
+    """One closed-loop experiment (SPEC §9)."""
+
+    name: str
+    description: str = ""
+    duration: PositiveFloat = Field(60.0, description="s (the thesis does not state it)")
+    reference: ReferenceConfig
+    fault: FaultConfig = FaultConfig()
+    noise: NoiseConfig = NoiseConfig()
+    mismatch: MismatchConfig = MismatchConfig()
+    initial_velocity: tuple[float, float] = (0.0, 0.0)
+    substeps: PositiveInt = Field(4, description="RK4 sub-steps per 10 ms sample")
+    controllers: list[str] = Field(
+        default_factory=lambda: ["complete", "complete-pio", "no-integral", "pid"],
+        description="what '--controller all' means for this scenario",
+    )
+
+
+class PDGains(StrictModel):
+    """The robot's joint position loop (thesis Table 7.3), in Dynamixel register units.
+
+    SI gains: ``Kp = P·kp_per_unit`` (N·m/rad), ``Kd = D·kd_per_unit`` (N·m·s/rad).
+    """
+
+    P: tuple[NonNegativeFloat, NonNegativeFloat] = (1.0, 5.0)
+    I: tuple[NonNegativeFloat, NonNegativeFloat] = (0.0, 0.0)
+    D: tuple[NonNegativeFloat, NonNegativeFloat] = (32.0, 34.0)
+    kp_per_unit: PositiveFloat = 1.0 / 8.0
+    kd_per_unit: PositiveFloat = 4.0 / 1000.0
+
+    @model_validator(mode="after")
+    def _no_integral(self) -> PDGains:
+        if any(self.I):
+            raise ValueError("the robot's loop is a PD (Table 7.3: I = 0); integral gains are not supported")
+        return self
+
+
+class ControllerConfig(StrictModel):
+    """A controller: law, observer, estimator and compensation (SPEC §8)."""
+
+    name: str
+    description: str = ""
+    law: Literal["pdc", "pd"] = "pdc"
+    variant: str | None = Field("weighted-bryson", description="synthesis variant of the PDC law")
+    observer: Literal["ruio", "pio", "none"] = "ruio"
+    estimator: Literal["reference", "pio", "none"] = "reference"
+    compensate_gravity: bool = True
+    compensate_fault: bool = True
+    reference: Literal["trajectory", "pose"] = Field(
+        "trajectory", description="trajectory: x − [θ̇_des, θ_des]; pose: x − [0, 0, θ_des]"
+    )
+    pd: PDGains | None = None
+
+    @model_validator(mode="after")
+    def _consistent(self) -> ControllerConfig:
+        if self.estimator == "pio" and self.observer != "pio":
+            raise ValueError("estimator 'pio' needs observer 'pio'")
+        if self.estimator == "reference" and self.observer == "none":
+            raise ValueError("estimator 'reference' needs an observer (ruio or pio)")
+        if self.compensate_fault and self.estimator == "none":
+            raise ValueError("compensate_fault needs an estimator")
+        if self.law == "pd" and self.pd is None:
+            raise ValueError("law 'pd' needs the 'pd' gains")
+        if self.law == "pdc" and not self.variant:
+            raise ValueError("law 'pdc' needs a synthesis 'variant'")
+        return self

@@ -1,0 +1,1 @@
+"""Runtime control laws, observers and estimators as symbolic CasADi blocks."""

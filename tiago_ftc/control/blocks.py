@@ -1,0 +1,213 @@
+"""Runtime laws as symbolic CasADi blocks with one step interface (SPEC §7, §8).
+
+Every block is a small object with ``n_state``, ``initial()`` (NumPy) and a ``step`` that maps
+its state and the signals of sample ``k`` to its next state and outputs. The closed loop
+(:mod:`tiago_ftc.sim.closed_loop`) composes them into one CasADi function, so the same code
+serves a one-step call and the compiled horizon.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from tiago_ftc.ts.premises import memberships_casadi
+
+__all__ = [
+    "PIO_FIELDS",
+    "Scheduler",
+    "PDCLaw",
+    "ApkarianFilter",
+    "IntegralStates",
+    "PDLaw",
+    "RUIO",
+    "PIObserver",
+    "FullState",
+    "ReferenceEstimator",
+    "NoEstimator",
+    "blend",
+    "saturate",
+]
+
+
+#: Arrays of a PI observer design that the runtime block needs.
+PIO_FIELDS = ("A_a", "B_a", "C_a", "L")
+
+
+def blend(h: ca.SX, mats: np.ndarray) -> ca.SX:
+    """``Σ_i h_i M_i`` for constant vertex matrices ``mats`` (n_rules, r, c)."""
+    out = 0
+    for i in range(mats.shape[0]):
+        out = out + h[i] * ca.DM(mats[i])
+    return out
+
+
+def saturate(u: ca.SX, limit: float) -> ca.SX:
+    """Element-wise clip to ``[−limit, limit]``."""
+    return ca.fmin(ca.fmax(u, -limit), limit)
+
+
+@dataclass(frozen=True)
+class Scheduler:
+    """Premises of an (estimated) state and their product memberships (SPEC §4)."""
+
+    premise_fns: tuple[ca.Function, ...]
+    lower: np.ndarray
+    upper: np.ndarray
+
+    def premises(self, x: ca.SX) -> ca.SX:
+        """z (p×1) at state x = [θ̇1, θ̇2, θ1, θ2]."""
+        return ca.vertcat(*[f(x) for f in self.premise_fns])
+
+    def memberships(self, x: ca.SX) -> tuple[ca.SX, ca.SX]:
+        """(z, h) with z clipped inside :func:`memberships_casadi`."""
+        z = self.premises(x)
+        return z, memberships_casadi(z, self.lower, self.upper)
+
+
+@dataclass(frozen=True)
+class PDCLaw:
+    """``u_f = −Σ h_i K_i ξ̃`` (eq. 4.1) with ξ̃ = [x_I; x − x_ref; τ]."""
+
+    K: np.ndarray  # (n_rules, 2, n_xi)
+
+    def __call__(self, h: ca.SX, xi: ca.SX) -> ca.SX:
+        return -blend(h, self.K) @ xi
+
+
+@dataclass(frozen=True)
+class ApkarianFilter:
+    """``τ(k+1) = (1 − ψTs) τ(k) + ψTs u_f(k)`` (eq. 4.3, sign corrected)."""
+
+    psi: float
+    ts: float
+    n_state: int = 2
+
+    def initial(self) -> np.ndarray:
+        return np.zeros(2)
+
+    def step(self, tau: ca.SX, u_f: ca.SX) -> ca.SX:
+        return (1.0 - self.psi * self.ts) * tau + self.psi * self.ts * u_f
+
+
+@dataclass(frozen=True)
+class IntegralStates:
+    """``x_I(k+1) = x_I(k) + θ(k) − θ_des(k)`` (eq. 4.10)."""
+
+    n_state: int = 2
+
+    def initial(self) -> np.ndarray:
+        return np.zeros(2)
+
+    def step(self, xi: ca.SX, theta: ca.SX, theta_des: ca.SX) -> ca.SX:
+        return xi + theta - theta_des
+
+
+@dataclass(frozen=True)
+class PDLaw:
+    """``τ = Kp (θ_des − θ) + Kd (θ̇_des − θ̂̇)`` per joint, SI gains (SPEC §8)."""
+
+    Kp: np.ndarray
+    Kd: np.ndarray
+
+    def __call__(self, x: ca.SX, theta_des: ca.SX, dtheta_des: ca.SX) -> ca.SX:
+        return ca.DM(self.Kp) * (theta_des - x[2:4]) + ca.DM(self.Kd) * (dtheta_des - x[0:2])
+
+
+@dataclass(frozen=True)
+class RUIO:
+    """RUIO-TS (eq. 5.4): ``ν⁺ = Σh(N_i ν + G_i u + L_i y)``, ``x̂ = ν − E y``."""
+
+    E: np.ndarray
+    N: np.ndarray
+    G: np.ndarray
+    L: np.ndarray
+    n_state: int = 4
+    estimates_fault: bool = False
+
+    def initial(self) -> np.ndarray:
+        return np.zeros(4)  # SPEC §9: the observer starts at ν = 0
+
+    def estimate(self, nu: ca.SX, y: ca.SX) -> tuple[ca.SX, ca.SX]:
+        """(x̂, f̂) — the RUIO has no fault estimate of its own (zeros)."""
+        return nu - ca.DM(self.E) @ y, ca.SX.zeros(2)
+
+    def step(self, nu: ca.SX, h: ca.SX, u: ca.SX, y: ca.SX) -> ca.SX:
+        return blend(h, self.N) @ nu + blend(h, self.G) @ u + blend(h, self.L) @ y
+
+
+@dataclass(frozen=True)
+class PIObserver:
+    """TS PI observer on ``[x; f]`` (SPEC §7), predictor form."""
+
+    A_a: np.ndarray
+    B_a: np.ndarray
+    C_a: np.ndarray
+    L: np.ndarray
+    n_state: int = 6
+    estimates_fault: bool = True
+
+    def initial(self) -> np.ndarray:
+        return np.zeros(6)
+
+    def estimate(self, xa: ca.SX, y: ca.SX) -> tuple[ca.SX, ca.SX]:
+        return xa[0:4], xa[4:6]
+
+    def step(self, xa: ca.SX, h: ca.SX, u: ca.SX, y: ca.SX) -> ca.SX:
+        innov = y - ca.DM(self.C_a) @ xa
+        return blend(h, self.A_a) @ xa + blend(h, self.B_a) @ u + blend(h, self.L) @ innov
+
+
+@dataclass(frozen=True)
+class FullState:
+    """No observer: θ̇1 is measured (step tests of thesis §7.1)."""
+
+    n_state: int = 0
+    estimates_fault: bool = False
+
+    def initial(self) -> np.ndarray:
+        return np.zeros(0)
+
+    def estimate(self, s: ca.SX, y: ca.SX, dtheta1: ca.SX) -> tuple[ca.SX, ca.SX]:
+        return ca.vertcat(dtheta1, y), ca.SX.zeros(2)
+
+    def step(self, s, h, u, y):
+        return s
+
+
+@dataclass(frozen=True)
+class ReferenceEstimator:
+    """Reference-control fault estimate (SPEC §7 reading of eqs. 5.11–5.12).
+
+    ``f̂(k−1) = Θ_f [x̂(k) − (A(x̂(k−1)) x̂(k−1) + B(x̂(k−1)) u(k−1))]_vel`` with Θ_f the inverse
+    of the velocity rows of the blended discrete B. State: ``[x̂(k−1) (4); u(k−1) (2); valid]``.
+    """
+
+    Ad: np.ndarray
+    Bd: np.ndarray
+    n_state: int = 7
+
+    def initial(self) -> np.ndarray:
+        return np.zeros(7)
+
+    def estimate(self, s: ca.SX, h_prev: ca.SX, x_hat: ca.SX) -> ca.SX:
+        x_prev, u_prev, valid = s[0:4], s[4:6], s[6]
+        A = blend(h_prev, self.Ad)
+        B = blend(h_prev, self.Bd)
+        resid = x_hat - (A @ x_prev + B @ u_prev)
+        return valid * ca.solve(B[0:2, :], resid[0:2])
+
+    def step(self, x_hat: ca.SX, u: ca.SX) -> ca.SX:
+        return ca.vertcat(x_hat, u, 1.0)
+
+
+@dataclass(frozen=True)
+class NoEstimator:
+    """f̂ ≡ 0."""
+
+    n_state: int = 0
+
+    def initial(self) -> np.ndarray:
+        return np.zeros(0)

@@ -1,0 +1,1 @@
+"""Simulation: scenarios, the compiled closed loop, runs."""

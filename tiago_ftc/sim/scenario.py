@@ -1,0 +1,90 @@
+"""Reference trajectories and fault profiles as functions of time (SPEC §9). NumPy only.
+
+They are sampled on the controller's grid (references) and on the RK4 stage times (fault)
+before the compiled loop runs, so the loop itself never calls back into Python.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tiago_ftc.config.experiment import MagnitudeProfile, OrientationProfile, ScenarioConfig
+
+__all__ = ["reference", "fault_magnitude", "fault_orientation", "initial_position", "stage_times"]
+
+G0 = 9.8  # m/s², as in the robot config; the trapezoid's mass is converted with it
+
+
+def reference(cfg: ScenarioConfig, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Desired positions and velocities.
+
+    Parameters
+    ----------
+    cfg : ScenarioConfig
+    t : (N,) ndarray, s
+
+    Returns
+    -------
+    theta_des : (N, 2) ndarray, rad
+    dtheta_des : (N, 2) ndarray, rad/s
+    """
+    t = np.asarray(t, float)
+    th = np.zeros((t.size, 2))
+    dth = np.zeros((t.size, 2))
+    ref = cfg.reference
+    if ref.kind == "sine":
+        for j, s in enumerate(ref.sine):
+            A = np.deg2rad(s.amplitude_deg)
+            phase = s.omega * t + s.chirp * t**2
+            th[:, j] = A * np.sin(phase)
+            dth[:, j] = A * np.cos(phase) * (s.omega + 2 * s.chirp * t)
+    else:
+        for j, s in enumerate(ref.step):
+            th[:, j] = np.deg2rad(s.to_deg)
+    return th, dth
+
+
+def initial_position(cfg: ScenarioConfig) -> np.ndarray:
+    """Plant start pose, rad: 0 for trajectories, the step's origin for steps."""
+    if cfg.reference.kind == "step":
+        return np.deg2rad([s.from_deg for s in cfg.reference.step])
+    return np.zeros(2)
+
+
+def _raised_cosine(x: np.ndarray) -> np.ndarray:
+    x = np.clip(x, 0.0, 1.0)
+    return 0.5 * (1.0 - np.cos(np.pi * x))
+
+
+def fault_magnitude(p: MagnitudeProfile, t: np.ndarray, g: float = G0) -> np.ndarray:
+    """|F|(t), N (see :class:`MagnitudeProfile`)."""
+    t = np.asarray(t, float)
+    if p.kind == "none":
+        return np.zeros_like(t)
+    if p.kind == "trapezoid":
+        F = p.mass * g if p.mass is not None else p.magnitude
+        up = _raised_cosine((t - p.t_on) / p.rise) if p.rise > 0 else (t >= p.t_on).astype(float)
+        if p.t_off is None:
+            down = np.ones_like(t)
+        elif p.fall > 0:
+            down = 1.0 - _raised_cosine((t - p.t_off) / p.fall)
+        else:
+            down = (t < p.t_off).astype(float)
+        return F * up * down
+    # scenario2: slope·τ + amplitude·sinc(τ), τ = t − t_on ≥ 0 (sin(τ)/τ → 1 at τ = 0)
+    tau = t - p.t_on
+    mag = p.slope * tau + p.amplitude * np.sinc(tau / np.pi)
+    return np.where(tau >= 0, mag, 0.0)
+
+
+def fault_orientation(p: OrientationProfile, t: np.ndarray) -> np.ndarray:
+    """φ(t), rad."""
+    t = np.asarray(t, float)
+    return np.deg2rad(p.phi_deg + p.amplitude_deg * np.sin(p.omega * t))
+
+
+def stage_times(t_k: np.ndarray, ts: float, substeps: int) -> np.ndarray:
+    """RK4 stage times of every sample: (N, 2·substeps + 1), from t_k to t_k + ts in h/2 steps."""
+    h = ts / substeps
+    offs = np.arange(2 * substeps + 1) * (h / 2)
+    return t_k[:, None] + offs[None, :]
