@@ -17,4 +17,4 @@ fault:
     fall: 1.0                      # s
   orientation: {phi_deg: 0.0}      # straight down: loads the tilt joint only
 noise: {sigma: [0.0, 0.0, 0.0]}
-substeps: 4
+substeps: 6

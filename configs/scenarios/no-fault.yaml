@@ -10,4 +10,4 @@ reference:
 fault:
   magnitude: {kind: none}
 noise: {sigma: [0.0, 0.0, 0.0]}    # rad/s, rad, rad on [dtheta2, theta1, theta2]
-substeps: 4                        # RK4 sub-steps per 10 ms sample
+substeps: 6                        # RK4 sub-steps per 10 ms sample (one-step error < 1e-9 rad)

@@ -9,5 +9,5 @@ reference:
     - {from_deg: -30.0, to_deg: 22.5}   # theta2: limits −60°, 45°
 fault:
   magnitude: {kind: none}
-substeps: 4
+substeps: 6
 controllers: [tuning-stable, tuning-identity-lqr, tuning-bryson, tuning-weighted-bryson]

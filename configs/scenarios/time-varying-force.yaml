@@ -15,4 +15,4 @@ fault:
     amplitude: 3.0                 # N
   orientation: {phi_deg: 0.0, amplitude_deg: 45.0, omega: 0.17}   # about the base x-axis
 noise: {sigma: [0.0, 0.0, 0.0]}
-substeps: 4
+substeps: 6

@@ -48,7 +48,9 @@ class ReferenceConfig(StrictModel):
     @model_validator(mode="after")
     def _present(self) -> ReferenceConfig:
         if getattr(self, self.kind) is None:
-            raise ValueError(f"reference kind '{self.kind}' needs the '{self.kind}' entry (two joints)")
+            raise ValueError(
+                f"reference kind '{self.kind}' needs the '{self.kind}' entry (two joints)"
+            )
         return self
 
 
@@ -76,7 +78,9 @@ class MagnitudeProfile(StrictModel):
             if (self.mass is None) == (self.magnitude is None):
                 raise ValueError("a trapezoid needs exactly one of 'mass' (kg) or 'magnitude' (N)")
             if self.t_off is not None and self.t_off < self.t_on + self.rise:
-                raise ValueError(f"t_off {self.t_off} is before the end of the rise ({self.t_on + self.rise})")
+                raise ValueError(
+                    f"t_off {self.t_off} is before the end of the rise ({self.t_on + self.rise})"
+                )
         return self
 
 
@@ -106,7 +110,9 @@ class MismatchConfig(StrictModel):
 
     m2: float = Field(0.0, gt=-1.0)
     L: float = Field(0.0, gt=-1.0)
-    inertia: float = Field(0.0, gt=-1.0, description="common relative error of both inertia tensors")
+    inertia: float = Field(
+        0.0, gt=-1.0, description="common relative error of both inertia tensors"
+    )
 
 
 class ScenarioConfig(StrictModel):
@@ -120,7 +126,9 @@ class ScenarioConfig(StrictModel):
     noise: NoiseConfig = NoiseConfig()
     mismatch: MismatchConfig = MismatchConfig()
     initial_velocity: tuple[float, float] = (0.0, 0.0)
-    substeps: PositiveInt = Field(4, description="RK4 sub-steps per 10 ms sample")
+    substeps: PositiveInt = Field(
+        6, description="RK4 sub-steps per 10 ms sample (6: one-step error < 1e-9 rad)"
+    )
     controllers: list[str] = Field(
         default_factory=lambda: ["complete", "complete-pio", "no-integral", "pid"],
         description="what '--controller all' means for this scenario",
@@ -142,7 +150,9 @@ class PDGains(StrictModel):
     @model_validator(mode="after")
     def _no_integral(self) -> PDGains:
         if any(self.I):
-            raise ValueError("the robot's loop is a PD (Table 7.3: I = 0); integral gains are not supported")
+            raise ValueError(
+                "the robot's loop is a PD (Table 7.3: I = 0); integral gains are not supported"
+            )
         return self
 
 
@@ -154,13 +164,19 @@ class ControllerConfig(StrictModel):
     law: Literal["pdc", "pd"] = "pdc"
     variant: str | None = Field("weighted-bryson", description="synthesis variant of the PDC law")
     observer: Literal["ruio", "pio", "none"] = "ruio"
-    estimator: Literal["reference", "pio", "none"] = "reference"
+    estimator: Literal["reference", "pio", "oracle", "none"] = Field(
+        "reference", description="oracle: the true fault torques (an upper bound, and for tests)"
+    )
     compensate_gravity: bool = True
     compensate_fault: bool = True
     reference: Literal["trajectory", "pose"] = Field(
         "trajectory", description="trajectory: x − [θ̇_des, θ_des]; pose: x − [0, 0, θ_des]"
     )
     pd: PDGains | None = None
+    observer_init: Literal["zero", "measured"] = Field(
+        "zero",
+        description="zero: ν = 0 (thesis, SPEC §9); measured: start at the measured state, θ̇1 = 0",
+    )
 
     @model_validator(mode="after")
     def _consistent(self) -> ControllerConfig:

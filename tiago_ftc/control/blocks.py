@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
+from tiago_ftc.ts.model import OUTPUT_MATRIX as OUTPUT_C
 from tiago_ftc.ts.premises import memberships_casadi
 
 __all__ = [
@@ -127,8 +128,11 @@ class RUIO:
     n_state: int = 4
     estimates_fault: bool = False
 
-    def initial(self) -> np.ndarray:
-        return np.zeros(4)  # SPEC §9: the observer starts at ν = 0
+    def initial(self, x0: np.ndarray | None = None) -> np.ndarray:
+        """ν(0): zero (SPEC §9), or such that x̂(0) = x0 (``x0`` with the measured channels)."""
+        if x0 is None:
+            return np.zeros(4)
+        return np.asarray(x0, float) + self.E @ (OUTPUT_C @ np.asarray(x0, float))
 
     def estimate(self, nu: ca.SX, y: ca.SX) -> tuple[ca.SX, ca.SX]:
         """(x̂, f̂) — the RUIO has no fault estimate of its own (zeros)."""
@@ -149,8 +153,9 @@ class PIObserver:
     n_state: int = 6
     estimates_fault: bool = True
 
-    def initial(self) -> np.ndarray:
-        return np.zeros(6)
+    def initial(self, x0: np.ndarray | None = None) -> np.ndarray:
+        """x̂_a(0): zero, or ``[x0; 0]``."""
+        return np.zeros(6) if x0 is None else np.concatenate([np.asarray(x0, float), np.zeros(2)])
 
     def estimate(self, xa: ca.SX, y: ca.SX) -> tuple[ca.SX, ca.SX]:
         return xa[0:4], xa[4:6]
@@ -167,7 +172,7 @@ class FullState:
     n_state: int = 0
     estimates_fault: bool = False
 
-    def initial(self) -> np.ndarray:
+    def initial(self, x0: np.ndarray | None = None) -> np.ndarray:
         return np.zeros(0)
 
     def estimate(self, s: ca.SX, y: ca.SX, dtheta1: ca.SX) -> tuple[ca.SX, ca.SX]:

@@ -7,7 +7,6 @@ needs arrives as plain data (:class:`LoopSpec`), so a worker process can rebuild
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -30,16 +29,46 @@ from tiago_ftc.control.blocks import (
     saturate,
 )
 from tiago_ftc.model.dynamics import HeadDynamics, force_vector
+from tiago_ftc.sim.codegen import compiled, compiler_available
 from tiago_ftc.ts.model import build_ts_model
 
 __all__ = ["LoopSpec", "ClosedLoop", "build_closed_loop", "LOG_COLUMNS", "STATE_NAMES"]
 
 #: Logged signals per sample, in order (SI units).
 LOG_COLUMNS = [
-    "theta1", "theta2", "dtheta1", "dtheta2", "theta1_des", "theta2_des", "dtheta1_des",
-    "dtheta2_des", "dtheta1_hat", "tau1", "tau2", "f1", "f2", "f1_hat", "f2_hat", "xI1", "xI2",
-    "tauf1", "tauf2", "uf1", "uf2", "z1", "z2", "h1", "h2", "h3", "h4", "xhat1", "xhat2",
-    "xhat3", "xhat4", "force", "phi",
+    "theta1",
+    "theta2",
+    "dtheta1",
+    "dtheta2",
+    "theta1_des",
+    "theta2_des",
+    "dtheta1_des",
+    "dtheta2_des",
+    "dtheta1_hat",
+    "tau1",
+    "tau2",
+    "f1",
+    "f2",
+    "f1_hat",
+    "f2_hat",
+    "xI1",
+    "xI2",
+    "tauf1",
+    "tauf2",
+    "uf1",
+    "uf2",
+    "z1",
+    "z2",
+    "h1",
+    "h2",
+    "h3",
+    "h4",
+    "xhat1",
+    "xhat2",
+    "xhat3",
+    "xhat4",
+    "force",
+    "phi",
 ]
 STATE_NAMES = ["q1", "q2", "qd1", "qd2", "xI1", "xI2", "tauf1", "tauf2"]
 
@@ -76,12 +105,22 @@ class LoopSpec:
     arrays: dict = field(repr=False)
 
     def key(self) -> str:
-        """Hash of the spec (arrays included) for caching compiled code."""
-        from tiago_ftc.io import config_hash
+        """Hash of the spec, arrays included (dtype, shape and bytes)."""
+        import hashlib
 
-        meta = {k: getattr(self, k) for k in ("robot", "plant_robot", "controller", "premises", "ts", "psi", "substeps")}
-        arr = {g: {k: np.asarray(v).tolist() for k, v in sorted(d.items())} for g, d in sorted(self.arrays.items())}
-        return config_hash({"meta": json.loads(json.dumps(meta)), "arrays": arr})
+        from tiago_ftc.io import canonical_json
+
+        meta = {
+            k: getattr(self, k)
+            for k in ("robot", "plant_robot", "controller", "premises", "ts", "psi", "substeps")
+        }
+        hsh = hashlib.sha256(canonical_json(meta).encode())
+        for group in sorted(self.arrays):
+            for name in sorted(self.arrays[group]):
+                a = np.ascontiguousarray(self.arrays[group][name])
+                hsh.update(f"{group}/{name}:{a.dtype.str}:{a.shape}".encode())
+                hsh.update(a.tobytes())
+        return hsh.hexdigest()[:16]
 
 
 @dataclass
@@ -103,12 +142,19 @@ class ClosedLoop:
     n_input: int
     substeps: int
     ts: float
-    _x0_tail: np.ndarray
+    _observer: object
+    _n_est: int
+    _observer_init: str
     _horizons: dict = field(default_factory=dict)
 
     def x0(self, q0, qd0) -> np.ndarray:
-        """Initial state: plant at (q0, qd0), controller and observer states at their defaults."""
-        return np.concatenate([np.asarray(q0, float), np.asarray(qd0, float), self._x0_tail])
+        """Initial state: plant at (q0, qd0), controller states zero, observer per ``observer_init``."""
+        q0, qd0 = np.asarray(q0, float), np.asarray(qd0, float)
+        x_meas = (
+            np.array([0.0, qd0[1], q0[0], q0[1]]) if self._observer_init == "measured" else None
+        )
+        obs0 = self._observer.initial(x_meas)
+        return np.concatenate([q0, qd0, np.zeros(4), obs0, np.zeros(self._n_est)])
 
     def horizon(self, n: int) -> ca.Function:
         """``mapaccum`` of the step over ``n`` samples (cached per length)."""
@@ -136,6 +182,14 @@ class ClosedLoop:
         return np.asarray(S).T, np.asarray(Y).T
 
 
+def _select_backend(step: ca.Function, backend: str) -> ca.Function:
+    if backend not in ("auto", "compiled", "vm"):
+        raise ValueError(f"unknown backend {backend!r}; expected auto, compiled or vm")
+    if backend == "vm" or (backend == "auto" and compiler_available() is None):
+        return step
+    return compiled(step)
+
+
 def _plant_rk4(dyn: HeadDynamics, q, qd, tau, mags, phis, ts: float, n_sub: int):
     """Fixed-step RK4 of the continuous plant with the torque held and the force at stage times."""
     h = ts / n_sub
@@ -157,12 +211,15 @@ def _plant_rk4(dyn: HeadDynamics, q, qd, tau, mags, phis, ts: float, n_sub: int)
     return q, qd
 
 
-def build_closed_loop(spec: LoopSpec) -> ClosedLoop:
+def build_closed_loop(spec: LoopSpec, backend: str = "auto") -> ClosedLoop:
     """Compose plant, observer, estimator, law and compensation into one CasADi step.
 
     Parameters
     ----------
     spec : LoopSpec
+    backend : {"auto", "compiled", "vm"}
+        ``compiled``: generated C (cached); ``vm``: CasADi's virtual machine; ``auto``: compiled
+        when a C compiler is available, else the VM.
 
     Returns
     -------
@@ -186,7 +243,11 @@ def build_closed_loop(spec: LoopSpec) -> ClosedLoop:
         obs = PIObserver(**{k: p[k] for k in PIO_FIELDS})
     else:
         obs = FullState()
-    est = ReferenceEstimator(Ad=ts_model.Ad, Bd=ts_model.Bd) if ctrl.estimator == "reference" else NoEstimator()
+    est = (
+        ReferenceEstimator(Ad=ts_model.Ad, Bd=ts_model.Bd)
+        if ctrl.estimator == "reference"
+        else NoEstimator()
+    )
     integral = False
     if ctrl.law == "pdc":
         K = spec.arrays["pdc"]["K"]
@@ -223,16 +284,24 @@ def build_closed_loop(spec: LoopSpec) -> ClosedLoop:
     z, h = sched.memberships(x_ctrl)
     theta_meas = y[1:3]
 
+    F0 = ca.vertcat(*force_vector(mags[0], phis[0], plant.chain.fault_axis))
+    f_true = plant.fn.fault_torques(q, F0)
     if isinstance(est, ReferenceEstimator):
         _, h_prev = sched.memberships(s_est[0:4])
         f_hat = est.estimate(s_est, h_prev, x_hat)
+    elif ctrl.estimator == "oracle":
+        f_hat = f_true
     elif obs.estimates_fault and ctrl.estimator == "pio":
         f_hat = f_obs
     else:
         f_hat = ca.SX.zeros(2)
 
     if ctrl.law == "pdc":
-        x_ref = ca.vertcat(dth_des, th_des) if ctrl.reference == "trajectory" else ca.vertcat(0, 0, th_des)
+        x_ref = (
+            ca.vertcat(dth_des, th_des)
+            if ctrl.reference == "trajectory"
+            else ca.vertcat(0, 0, th_des)
+        )
         parts = ([xI] if integral else []) + [x_ctrl - x_ref, tauf]
         u_f = law(h, ca.vertcat(*parts))
         tau = tauf
@@ -252,13 +321,36 @@ def build_closed_loop(spec: LoopSpec) -> ClosedLoop:
     est_next = est.step(x_hat, u_obs) if isinstance(est, ReferenceEstimator) else s_est
 
     q_next, qd_next = _plant_rk4(plant, q, qd, tau_app, mags, phis, spec.ts, n_sub)
-    F0 = ca.vertcat(*force_vector(mags[0], phis[0], plant.chain.fault_axis))
-    f_true = plant.fn.fault_torques(q, F0)
 
     s_next = ca.vertcat(q_next, qd_next, xI_next, tauf_next, obs_next, est_next)
-    log = ca.vertcat(q, qd, th_des, dth_des, x_hat[0], tau_app, f_true, f_hat, xI, tauf, u_f, z, h,
-                     x_hat, mags[0], phis[0])
+    log = ca.vertcat(
+        q,
+        qd,
+        th_des,
+        dth_des,
+        x_hat[0],
+        tau_app,
+        f_true,
+        f_hat,
+        xI,
+        tauf,
+        u_f,
+        z,
+        h,
+        x_hat,
+        mags[0],
+        phis[0],
+    )
     assert log.shape[0] == len(LOG_COLUMNS)
     step = ca.Function("closed_loop_step", [s, u_in], [s_next, log], ["s", "u"], ["s_next", "log"])
-    tail = np.concatenate([np.zeros(4), obs.initial(), est.initial()])
-    return ClosedLoop(step=step, n_state=n_s, n_input=n_in, substeps=n_sub, ts=spec.ts, _x0_tail=tail)
+    step = _select_backend(step, backend)
+    return ClosedLoop(
+        step=step,
+        n_state=n_s,
+        n_input=n_in,
+        substeps=n_sub,
+        ts=spec.ts,
+        _observer=obs,
+        _n_est=n_est,
+        _observer_init=ctrl.observer_init,
+    )

@@ -20,7 +20,14 @@ from tiago_ftc.sim.scenario import (
     stage_times,
 )
 
-__all__ = ["RunResult", "loop_spec", "scenario_inputs", "simulate", "plant_config", "divergence_index"]
+__all__ = [
+    "RunResult",
+    "loop_spec",
+    "scenario_inputs",
+    "simulate",
+    "plant_config",
+    "divergence_index",
+]
 
 
 @dataclass(frozen=True)
@@ -56,7 +63,9 @@ class RunResult:
     def mse_deg2(self) -> list[float]:
         """MSE of θ1 and θ2 against their references, deg²."""
         d = self.data
-        return [float(np.mean(np.rad2deg(d[f"theta{j}"] - d[f"theta{j}_des"]) ** 2)) for j in (1, 2)]
+        return [
+            float(np.mean(np.rad2deg(d[f"theta{j}"] - d[f"theta{j}_des"]) ** 2)) for j in (1, 2)
+        ]
 
 
 def plant_config(robot: RobotConfig, scenario: ScenarioConfig) -> RobotConfig:
@@ -74,8 +83,13 @@ def plant_config(robot: RobotConfig, scenario: ScenarioConfig) -> RobotConfig:
     return RobotConfig.model_validate(data)
 
 
-def loop_spec(robot: RobotConfig, synth: SynthesisConfig, scenario: ScenarioConfig,
-              controller: ControllerConfig, arrays: dict) -> LoopSpec:
+def loop_spec(
+    robot: RobotConfig,
+    synth: SynthesisConfig,
+    scenario: ScenarioConfig,
+    controller: ControllerConfig,
+    arrays: dict,
+) -> LoopSpec:
     """Plain-data spec of the loop; ``arrays`` holds the synthesis NPZ contents by stem."""
     need = {"ts_model": arrays["ts_model"]}
     if controller.law == "pdc":
@@ -94,7 +108,9 @@ def loop_spec(robot: RobotConfig, synth: SynthesisConfig, scenario: ScenarioConf
     )
 
 
-def scenario_inputs(scenario: ScenarioConfig, ts: float, seed: int, duration: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+def scenario_inputs(
+    scenario: ScenarioConfig, ts: float, seed: int, duration: float | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """Per-sample inputs of the compiled loop and the sample times.
 
     Returns
@@ -117,7 +133,9 @@ def scenario_inputs(scenario: ScenarioConfig, ts: float, seed: int, duration: fl
 
 def divergence_index(log: np.ndarray, robot: RobotConfig) -> int | None:
     """First sample whose plant state is not finite or beyond 10× the operating limits."""
-    q_lim = np.array([max(abs(j.limits.position_deg[0]), abs(j.limits.position_deg[1])) for j in robot.joints])
+    q_lim = np.array(
+        [max(abs(j.limits.position_deg[0]), abs(j.limits.position_deg[1])) for j in robot.joints]
+    )
     v_lim = np.array([j.limits.velocity for j in robot.joints])
     q = log[:, 0:2]
     qd = log[:, 2:4]
@@ -128,9 +146,17 @@ def divergence_index(log: np.ndarray, robot: RobotConfig) -> int | None:
     return int(idx[0]) if idx.size else None
 
 
-def simulate(robot: RobotConfig, synth: SynthesisConfig, scenario: ScenarioConfig,
-             controller: ControllerConfig, arrays: dict, seed: int = 0,
-             duration: float | None = None, loop: ClosedLoop | None = None) -> RunResult:
+def simulate(
+    robot: RobotConfig,
+    synth: SynthesisConfig,
+    scenario: ScenarioConfig,
+    controller: ControllerConfig,
+    arrays: dict,
+    seed: int = 0,
+    duration: float | None = None,
+    loop: ClosedLoop | None = None,
+    backend: str = "auto",
+) -> RunResult:
     """Run one scenario with one controller.
 
     Parameters
@@ -145,12 +171,15 @@ def simulate(robot: RobotConfig, synth: SynthesisConfig, scenario: ScenarioConfi
         Override of ``scenario.duration``, s.
     loop : ClosedLoop, optional
         A loop already built for the same spec (reused across runs of a sweep).
+    backend : {"auto", "compiled", "vm"}
+        See :func:`~tiago_ftc.sim.closed_loop.build_closed_loop`.
     """
     t0 = time.perf_counter()
     if loop is None:
-        loop = build_closed_loop(loop_spec(robot, synth, scenario, controller, arrays))
-    build = time.perf_counter() - t0
+        loop = build_closed_loop(loop_spec(robot, synth, scenario, controller, arrays), backend)
     t, inputs = scenario_inputs(scenario, synth.ts, seed, duration)
+    loop.horizon(len(t))  # the mapaccum is part of building, not of the simulation
+    build = time.perf_counter() - t0
     x0 = loop.x0(initial_position(scenario), scenario.initial_velocity)
     t1 = time.perf_counter()
     _, log = loop.run(x0, inputs)
@@ -161,6 +190,14 @@ def simulate(robot: RobotConfig, synth: SynthesisConfig, scenario: ScenarioConfi
         t = t[: k + 1]
     data = pd.DataFrame(log, columns=LOG_COLUMNS)
     data.insert(0, "t", t)
-    return RunResult(scenario=scenario.name, controller=controller.name, data=data,
-                     diverged=k is not None, diverged_at=None if k is None else float(t[k]),
-                     wall_time_s=wall, build_time_s=build, steps=len(t), seed=seed)
+    return RunResult(
+        scenario=scenario.name,
+        controller=controller.name,
+        data=data,
+        diverged=k is not None,
+        diverged_at=None if k is None else float(t[k]),
+        wall_time_s=wall,
+        build_time_s=build,
+        steps=len(t),
+        seed=seed,
+    )

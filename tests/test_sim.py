@@ -1,0 +1,399 @@
+"""Closed-loop simulation: plant accuracy, physical checks, reference loop, reproducibility."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import yaml
+from scipy.integrate import solve_ivp
+from typer.testing import CliRunner
+
+from tests.conftest import TOL_STEP
+from tiago_ftc.cli.app import app
+from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
+from tiago_ftc.config.names import load_controller, load_scenario
+from tiago_ftc.model.dynamics import force_vector
+from tiago_ftc.sim.closed_loop import LOG_COLUMNS, LoopSpec, _plant_rk4
+from tiago_ftc.sim.run import scenario_inputs, simulate
+from tiago_ftc.sim.scenario import fault_magnitude, reference
+from tiago_ftc.synthesis.store import ensure_synthesis, load_designs
+from tiago_ftc.ts.model import build_ts_model
+
+runner = CliRunner()
+
+
+@pytest.fixture(scope="module")
+def arrays(robot_cfg, synth_cfg, tmp_path_factory):
+    out = tmp_path_factory.mktemp("synth")
+    _, d, _ = ensure_synthesis(robot_cfg, synth_cfg, list(synth_cfg.variants), out)
+    return load_designs(d)
+
+
+def _scenario(**changes) -> ScenarioConfig:
+    data = load_scenario("no-fault").model_dump()
+    data.update(changes)
+    return ScenarioConfig.model_validate(data)
+
+
+def test_plant_rk4_one_step_against_tight_solve_ivp(dyn):
+    import casadi as ca
+
+    q, qd, tau = ca.SX.sym("q", 2), ca.SX.sym("qd", 2), ca.SX.sym("tau", 2)
+    ns = ScenarioConfig.model_fields["substeps"].default
+    mags, phis = ca.SX.sym("m", 2 * ns + 1), ca.SX.sym("p", 2 * ns + 1)
+    qn, qdn = _plant_rk4(dyn, q, qd, tau, mags, phis, 0.01, ns)
+    step = ca.Function("s", [q, qd, tau, mags, phis], [qn, qdn])
+    rng = np.random.default_rng(0)
+    worst = 0.0
+    for _ in range(20):
+        q0, v0, u = rng.uniform(-1, 1, 2), rng.uniform(-3, 3, 2), rng.uniform(-3, 3, 2)
+        F, phi = rng.uniform(0, 6), rng.uniform(-1, 1)
+        qn_v, qdn_v = (
+            np.asarray(a).ravel()
+            for a in step(q0, v0, u, np.full(2 * ns + 1, F), np.full(2 * ns + 1, phi))
+        )
+
+        def rhs(_t, s, u=u, F=F, phi=phi):
+            f = dyn.fault_torques(s[:2], force_vector(F, phi))
+            return np.concatenate([s[2:], dyn.forward_dynamics(s[:2], s[2:], u, f)])
+
+        ref = solve_ivp(
+            rhs, (0, 0.01), np.concatenate([q0, v0]), method="DOP853", rtol=1e-13, atol=1e-14
+        ).y[:, -1]
+        worst = max(worst, np.abs(qn_v - ref[:2]).max())
+    assert worst <= TOL_STEP, worst
+
+
+def test_scenario_profiles():
+    mot = load_scenario("mass-on-top")
+    t = np.array([0.0, 9.99, 10.5, 11.0, 30.0, 50.5, 51.0, 59.0])
+    m = fault_magnitude(mot.fault.magnitude, t)
+    np.testing.assert_allclose(m, [0, 0, 0.5 * 4.9, 4.9, 4.9, 0.5 * 4.9, 0, 0], atol=1e-12)
+    tvf = load_scenario("time-varying-force")
+    m2 = fault_magnitude(tvf.fault.magnitude, np.array([19.9, 20.0, 25.0]))
+    np.testing.assert_allclose(m2, [0.0, 3.0, 0.05 * 5 + 3 * np.sin(5) / 5], atol=1e-12)
+    th, dth = reference(mot, np.array([10.0]))
+    assert th[0, 0] == pytest.approx(np.deg2rad(75) * np.sin(1.0))
+    assert th[0, 1] == pytest.approx(np.deg2rad(45) * np.sin(2.0 - 0.66))
+    assert dth[0, 1] == pytest.approx(np.deg2rad(45) * np.cos(2.0 - 0.66) * (0.2 - 2 * 6.6e-3 * 10))
+
+
+def test_gravity_compensation_and_constant_reference_hold_still(robot_cfg, synth_cfg, arrays):
+    scen = _scenario(
+        reference={
+            "kind": "step",
+            "step": [{"from_deg": 20, "to_deg": 20}, {"from_deg": 30, "to_deg": 30}],
+        },
+        duration=3.0,
+    )
+    for name in ("tuning-weighted-bryson", "complete-pio", "complete"):
+        ctrl = ControllerConfig.model_validate(
+            load_controller(name).model_dump() | {"observer_init": "measured"}
+        )
+        res = simulate(robot_cfg, synth_cfg, scen, ctrl, arrays)
+        assert np.abs(res.data.theta1 - np.deg2rad(20)).max() < 1e-9, name
+        assert np.abs(res.data.theta2 - np.deg2rad(30)).max() < 1e-9, name
+        assert (
+            np.abs(
+                res.data.tau2
+                - robot_cfg.joints[1].link.mass * 9.8 * 0.098 * -np.sin(np.deg2rad(30))
+            ).max()
+            < 1e-9
+        )
+
+
+def test_known_constant_fault_with_perfect_estimate_gives_zero_steady_state_error(
+    robot_cfg, synth_cfg, arrays
+):
+    scen = _scenario(
+        reference={
+            "kind": "step",
+            "step": [{"from_deg": 0, "to_deg": 10}, {"from_deg": 0, "to_deg": 20}],
+        },
+        fault={
+            "magnitude": {"kind": "trapezoid", "mass": 0.5, "t_on": 0.0, "rise": 0.0},
+            "orientation": {"phi_deg": 30},
+        },
+        duration=30.0,
+    )
+    base = load_controller("no-integral").model_dump()
+    oracle = ControllerConfig.model_validate(
+        base | {"name": "oracle", "observer": "none", "estimator": "oracle"}
+    )
+    blind = ControllerConfig.model_validate(
+        base | {"name": "blind", "observer": "none", "estimator": "none", "compensate_fault": False}
+    )
+    r_ok = simulate(robot_cfg, synth_cfg, scen, oracle, arrays)
+    r_blind = simulate(robot_cfg, synth_cfg, scen, blind, arrays)
+    tail = r_ok.data.t > 27
+    err_ok = np.abs(r_ok.data[tail][["theta1", "theta2"]].values - np.deg2rad([10, 20])).max()
+    err_blind = np.abs(r_blind.data[tail][["theta1", "theta2"]].values - np.deg2rad([10, 20])).max()
+    assert np.abs(r_ok.data[tail][["f1", "f2"]].values).min() > 0.05  # the fault loads both joints
+    assert err_ok < 1e-6
+    assert err_blind > 1e-2  # without integral action or compensation the error stays
+
+
+def test_ruio_velocity_estimate_converges_without_fault(robot_cfg, synth_cfg, arrays):
+    res = simulate(
+        robot_cfg,
+        synth_cfg,
+        load_scenario("no-fault"),
+        load_controller("complete"),
+        arrays,
+        duration=10.0,
+    )
+    d = res.data
+    err = np.abs(d.dtheta1_hat - d.dtheta1)
+    assert err[d.t > 1.0].max() < 1e-2
+    assert err[d.t > 5.0].max() < err[d.t < 0.5].max()
+
+
+def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
+    """Reference implementation of the closed loop: a Python loop with NumPy, sample by sample."""
+    from tiago_ftc.model.dynamics import HeadDynamics
+
+    dyn = HeadDynamics.from_config(robot_cfg)
+    ts_m = build_ts_model(dyn, synth_cfg.ts, synth_cfg.premises)
+    ts, psi, ns = synth_cfg.ts, synth_cfg.psi_value, scen.substeps
+    K = arrays[f"pdc_{ctrl.variant}"]["K"]
+    t, inp = scenario_inputs(scen, ts, 0)
+    q, qd = np.zeros(2), np.zeros(2)
+    xI, tauf = np.zeros(2), np.zeros(2)
+    ru, pio = arrays["ruio"], arrays["pio"]
+    nu, xa = np.zeros(4), np.zeros(6)
+    x_prev, u_prev, valid = np.zeros(4), np.zeros(2), 0.0
+    rows = []
+    for k in range(n):
+        th_d, dth_d = inp[k, 0:2], inp[k, 2:4]
+        mags, phis = inp[k, 4 : 4 + 2 * ns + 1], inp[k, 4 + 2 * ns + 1 : 4 + 4 * ns + 2]
+        y = np.array([qd[1], q[0], q[1]])
+        if ctrl.observer == "ruio":
+            x_hat = nu - ru["E"] @ y
+        else:
+            x_hat = xa[:4]
+        x_c = np.concatenate([[x_hat[0]], y])
+        h = ts_m.memberships(x_c)
+        if ctrl.estimator == "reference":
+            hp = ts_m.memberships(x_prev)
+            A = np.tensordot(hp, ts_m.Ad, 1)
+            B = np.tensordot(hp, ts_m.Bd, 1)
+            f_hat = valid * np.linalg.solve(B[:2], (x_hat - A @ x_prev - B @ u_prev)[:2])
+        else:
+            f_hat = xa[4:]
+        xi = np.concatenate([xI, x_c - np.concatenate([dth_d, th_d]), tauf])
+        u_f = -np.tensordot(h, K, 1) @ xi
+        G = dyn.gravity(y[1:])
+        tau_app = np.clip(tauf + G - f_hat, -3, 3)
+        u_obs = tau_app - G
+        rows.append(np.concatenate([q, qd, [x_hat[0]], tau_app, f_hat]))
+        if ctrl.observer == "ruio":
+            nu = (
+                np.tensordot(h, ru["N"], 1) @ nu
+                + np.tensordot(h, ru["G"], 1) @ u_obs
+                + np.tensordot(h, ru["L"], 1) @ y
+            )
+        else:
+            innov = y - pio["C_a"] @ xa
+            xa = (
+                np.tensordot(h, pio["A_a"], 1) @ xa
+                + np.tensordot(h, pio["B_a"], 1) @ u_obs
+                + np.tensordot(h, pio["L"], 1) @ innov
+            )
+        x_prev, u_prev, valid = x_hat, u_obs, 1.0
+        xI = xI + y[1:] - th_d
+        tauf = (1 - psi * ts) * tauf + psi * ts * u_f
+        hh = ts / ns
+
+        def acc(qq, vv, j):
+            f = dyn.fault_torques(qq, force_vector(mags[j], phis[j]))
+            return dyn.forward_dynamics(qq, vv, tau_app, f)
+
+        for j in range(ns):
+            a = 2 * j
+            k1q, k1v = qd, acc(q, qd, a)
+            k2q, k2v = qd + hh / 2 * k1v, acc(q + hh / 2 * k1q, qd + hh / 2 * k1v, a + 1)
+            k3q, k3v = qd + hh / 2 * k2v, acc(q + hh / 2 * k2q, qd + hh / 2 * k2v, a + 1)
+            k4q, k4v = qd + hh * k3v, acc(q + hh * k3q, qd + hh * k3v, a + 2)
+            q = q + hh / 6 * (k1q + 2 * k2q + 2 * k3q + k4q)
+            qd = qd + hh / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
+    return np.array(rows)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("controller", ["complete", "complete-pio"])
+def test_compiled_loop_matches_plain_step_loop(robot_cfg, synth_cfg, arrays, controller):
+    scen = load_scenario("time-varying-force")
+    data = scen.model_dump()
+    data["fault"]["magnitude"]["t_on"] = 1.0  # the force acts inside the 5 s window
+    scen = ScenarioConfig.model_validate(data)
+    ctrl = load_controller(controller)
+    n = 500
+    ref = _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n)
+    res = simulate(robot_cfg, synth_cfg, scen, ctrl, arrays, duration=n * synth_cfg.ts)
+    cols = [
+        "theta1",
+        "theta2",
+        "dtheta1",
+        "dtheta2",
+        "dtheta1_hat",
+        "tau1",
+        "tau2",
+        "f1_hat",
+        "f2_hat",
+    ]
+    got = res.data[cols].values
+    assert np.abs(res.data[["f1", "f2"]].values).max() > 0.02
+    assert np.abs(got - ref).max() <= 1e-9
+
+
+def test_vm_and_compiled_backends_agree(robot_cfg, synth_cfg, arrays):
+    scen, ctrl = load_scenario("mass-on-top"), load_controller("complete-pio")
+    a = simulate(robot_cfg, synth_cfg, scen, ctrl, arrays, duration=12.0, backend="vm")
+    b = simulate(robot_cfg, synth_cfg, scen, ctrl, arrays, duration=12.0, backend="compiled")
+    assert np.abs(a.data.values - b.data.values).max() < 1e-9
+
+
+def _noisy_scenario(tmp_path):
+    d = yaml.safe_load(
+        open(load_scenario.__globals__["CONFIG_ROOT"] / "scenarios" / "mass-on-top.yaml")
+    )
+    d["name"] = "noisy"
+    d["noise"] = {"sigma": [0.01, 0.001, 0.001]}
+    p = tmp_path / "noisy.yaml"
+    p.write_text(yaml.safe_dump(d))
+    return p
+
+
+def test_same_seed_gives_byte_identical_csv(tmp_path):
+    scen = _noisy_scenario(tmp_path)
+    outs = []
+    for k in range(2):
+        out = tmp_path / f"out{k}"
+        res = runner.invoke(
+            app,
+            [
+                "simulate",
+                "--scenario",
+                str(scen),
+                "--controller",
+                "complete-pio",
+                "--out",
+                str(out),
+                "--duration",
+                "3",
+                "--seed",
+                "7",
+                "--json",
+            ],
+        )
+        assert res.exit_code == 0, res.output
+        outs.append((out / "runs" / "noisy" / "complete-pio.csv").read_bytes())
+    assert outs[0] == outs[1]
+    res = runner.invoke(
+        app,
+        [
+            "simulate",
+            "--scenario",
+            str(scen),
+            "--controller",
+            "complete-pio",
+            "--out",
+            str(tmp_path / "o3"),
+            "--duration",
+            "3",
+            "--seed",
+            "8",
+        ],
+    )
+    assert (tmp_path / "o3" / "runs" / "noisy" / "complete-pio.csv").read_bytes() != outs[0]
+
+
+def test_cli_simulate_json_files_and_sidecar(tmp_path):
+    res = runner.invoke(
+        app,
+        [
+            "simulate",
+            "--scenario",
+            "mass-on-top",
+            "--controller",
+            "all",
+            "--out",
+            str(tmp_path),
+            "--duration",
+            "2",
+            "--json",
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    js = json.loads(res.stdout)
+    assert [r["controller"] for r in js["runs"]] == [
+        "complete",
+        "complete-pio",
+        "no-integral",
+        "pid",
+    ]
+    for r in js["runs"]:
+        assert r["steps"] == 200 and not r["diverged"] and len(r["mse_deg2"]) == 2
+        header = open(r["csv"]).readline().strip().split(",")
+        assert header == ["t", *LOG_COLUMNS]
+        side = json.loads(open(r["sidecar"]).read())
+        assert {"key", "seed", "versions", "resolved_config", "diverged", "wall_time_s"} <= set(
+            side
+        )
+        assert side["resolved_config"]["controller"]["name"] == r["controller"]
+
+
+def test_divergence_exits_4_and_is_recorded(tmp_path):
+    d = load_scenario("mass-on-top").model_dump()
+    d["name"] = "crush"
+    d["fault"]["magnitude"] = {"kind": "trapezoid", "magnitude": 2000.0, "t_on": 0.5, "rise": 0.1}
+    p = tmp_path / "crush.yaml"
+    p.write_text(yaml.safe_dump(json.loads(ScenarioConfig.model_validate(d).model_dump_json())))
+    res = runner.invoke(
+        app,
+        [
+            "simulate",
+            "--scenario",
+            str(p),
+            "--controller",
+            "pid",
+            "--out",
+            str(tmp_path),
+            "--duration",
+            "5",
+            "--json",
+        ],
+    )
+    assert res.exit_code == 4, res.output
+    run = json.loads(res.stdout)["runs"][0]
+    assert run["diverged"] and run["diverged_at_s"] < 5
+    assert json.loads(open(run["sidecar"]).read())["diverged"] is True
+
+
+@pytest.mark.parametrize(
+    "args, expected",
+    [
+        (["--scenario", "no-such"], "mass-on-top"),
+        (["--scenario", "mass-on-top", "--controller", "lqg"], "complete-pio"),
+        (["--scenario", "mass-on-top", "--duration", "-1"], "--duration"),
+    ],
+)
+def test_unknown_names_exit_2_listing_valid_ones(tmp_path, args, expected):
+    res = runner.invoke(app, ["simulate", *args, "--out", str(tmp_path / "o")])
+    assert res.exit_code == 2, res.output
+    assert expected in res.output
+    assert not (tmp_path / "o").exists()
+
+
+def test_loop_spec_is_plain_data(robot_cfg, synth_cfg, arrays):
+    import pickle
+
+    from tiago_ftc.sim.run import loop_spec
+
+    spec = loop_spec(
+        robot_cfg, synth_cfg, load_scenario("no-fault"), load_controller("complete"), arrays
+    )
+    again = pickle.loads(pickle.dumps(spec))
+    assert isinstance(again, LoopSpec) and again.key() == spec.key()

@@ -1,0 +1,83 @@
+"""``tiago-ftc simulate``: closed-loop runs of a scenario for one or all controllers."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+from rich.table import Table
+
+from tiago_ftc.cli.common import console, handle_errors, print_json
+from tiago_ftc.config.loader import default_config_path, load_config
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.names import load_controller, load_scenario
+from tiago_ftc.errors import ConfigError
+from tiago_ftc.sim.experiment import run_scenario
+
+__all__ = ["simulate"]
+
+
+@handle_errors
+def simulate(
+    scenario: str = typer.Option(
+        ..., "--scenario", help="Scenario name or path to a scenario YAML."
+    ),
+    controller: str = typer.Option(
+        "all", "--controller", help="Controller name, path, or 'all' (the scenario's list)."
+    ),
+    out: Path = typer.Option(Path("results"), "--out", help="Output folder."),
+    duration: float = typer.Option(None, "--duration", help="Override the scenario duration, s."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the measurement noise."),
+    config: Path = typer.Option(
+        None, "--config", help="Synthesis YAML (default configs/synthesis/thesis.yaml)."
+    ),
+    robot: Path = typer.Option(
+        None, "--robot", help="Robot YAML (default configs/robot/tiago_head.yaml)."
+    ),
+    backend: str = typer.Option(
+        "auto", "--backend", help="auto | compiled (generated C) | vm (CasADi VM)."
+    ),
+    json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
+) -> None:
+    """Simulate the closed loop; writes DIR/runs/<scenario>/<controller>.csv + .json."""
+    if duration is not None and duration <= 0:
+        raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
+    if backend not in ("auto", "compiled", "vm"):
+        raise ConfigError(
+            f"unknown backend {backend!r}; valid: auto, compiled, vm", key_path="--backend"
+        )
+    scen = load_scenario(scenario)
+    names = scen.controllers if controller == "all" else [controller]
+    ctrls = [load_controller(n) for n in names]
+    syn = load_config(config or default_config_path("synthesis", "thesis"), SynthesisConfig)
+    rob = load_config(robot or default_config_path("robot", "tiago_head"), RobotConfig)
+    runs = run_scenario(rob, syn, scen, ctrls, out, seed=seed, duration=duration, backend=backend)
+    t = Table(title=f"scenario {scen.name}")
+    for c in (
+        "controller",
+        "θ1 MSE [deg²]",
+        "θ2 MSE [deg²]",
+        "diverged",
+        "steps",
+        "sim wall [ms]",
+        "csv",
+    ):
+        t.add_column(c)
+    for r in runs:
+        t.add_row(
+            r["controller"],
+            f"{r['mse_deg2'][0]:.4g}",
+            f"{r['mse_deg2'][1]:.4g}",
+            str(r["diverged"]),
+            str(r["steps"]),
+            f"{1e3 * r['wall_time_s']:.1f}",
+            r["csv"],
+        )
+    console.print(t)
+    if json_out:
+        print_json({"runs": runs})
+    if any(r["diverged"] for r in runs):
+        console.print(
+            "[bold red]diverged:[/] " + ", ".join(r["controller"] for r in runs if r["diverged"])
+        )
+        raise typer.Exit(4)
