@@ -206,7 +206,7 @@ def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
         tauf = (1 - psi * ts) * tauf + psi * ts * u_f
         hh = ts / ns
 
-        def acc(qq, vv, j):
+        def acc(qq, vv, j, mags=mags, phis=phis, tau_app=tau_app):
             f = dyn.fault_torques(qq, force_vector(mags[j], phis[j]))
             return dyn.forward_dynamics(qq, vv, tau_app, f)
 
