@@ -32,6 +32,7 @@ synthesize: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_synthesis.py
+	$(BIN)/python benchmarks/bench_simulation.py
 
 lint: $(STAMP)
 	$(BIN)/ruff check tiago_ftc tests benchmarks

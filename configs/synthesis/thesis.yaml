@@ -32,4 +32,4 @@ ruio:
   fault_direction: nominal             # nominal: rule-independent R̄ (exact decoupling); rule-dependent: thesis eq. 5.10 (least squares)
   nominal: mean                        # B(1,1) of R̄: mean of the vertices
 pio:
-  region: {sigma: 0.5, r: 0.45}        # disk of the TS PI observer (SPEC §7)
+  region: {sigma: 0.4, r: 0.35}        # disk of the TS PI observer: poles in [0.05, 0.75] (docs/synthesis.md)

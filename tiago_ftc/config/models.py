@@ -224,7 +224,7 @@ class RUIOConfig(StrictModel):
 class PIObserverConfig(StrictModel):
     """TS proportional-integral observer design (SPEC §7)."""
 
-    region: DiskRegion = DiskRegion(sigma=0.5, r=0.45)
+    region: DiskRegion = DiskRegion(sigma=0.4, r=0.35)
 
 
 class SynthesisConfig(StrictModel):

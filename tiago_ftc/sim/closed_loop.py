@@ -29,7 +29,7 @@ from tiago_ftc.control.blocks import (
     saturate,
 )
 from tiago_ftc.model.dynamics import HeadDynamics, force_vector
-from tiago_ftc.sim.codegen import compiled, compiler_available
+from tiago_ftc.sim.codegen import CompiledLoop, compile_loop, compiler_available
 from tiago_ftc.ts.model import build_ts_model
 
 __all__ = ["LoopSpec", "ClosedLoop", "build_closed_loop", "LOG_COLUMNS", "STATE_NAMES"]
@@ -142,6 +142,7 @@ class ClosedLoop:
     n_input: int
     substeps: int
     ts: float
+    compiled: CompiledLoop | None
     _observer: object
     _n_est: int
     _observer_init: str
@@ -156,8 +157,15 @@ class ClosedLoop:
         obs0 = self._observer.initial(x_meas)
         return np.concatenate([q0, qd0, np.zeros(4), obs0, np.zeros(self._n_est)])
 
-    def horizon(self, n: int) -> ca.Function:
-        """``mapaccum`` of the step over ``n`` samples (cached per length)."""
+    @property
+    def backend(self) -> str:
+        """``compiled`` (generated C) or ``vm`` (CasADi's virtual machine)."""
+        return "compiled" if self.compiled is not None else "vm"
+
+    def horizon(self, n: int) -> ca.Function | None:
+        """``mapaccum`` of the step over ``n`` samples for the VM (None when compiled)."""
+        if self.compiled is not None:
+            return None
         if n not in self._horizons:
             self._horizons[n] = self.step.mapaccum("loop", n)
         return self._horizons[n]
@@ -177,17 +185,19 @@ class ClosedLoop:
         log : (N, len(LOG_COLUMNS)) ndarray
             Signals at each sample time.
         """
+        if self.compiled is not None:
+            return self.compiled.run(x0, inputs)
         F = self.horizon(inputs.shape[0])
         S, Y = F(x0, inputs.T)
-        return np.asarray(S).T, np.asarray(Y).T
+        return S.full().T, Y.full().T
 
 
-def _select_backend(step: ca.Function, backend: str) -> ca.Function:
+def _select_backend(step: ca.Function, backend: str) -> CompiledLoop | None:
     if backend not in ("auto", "compiled", "vm"):
         raise ValueError(f"unknown backend {backend!r}; expected auto, compiled or vm")
     if backend == "vm" or (backend == "auto" and compiler_available() is None):
-        return step
-    return compiled(step)
+        return None
+    return compile_loop(step)
 
 
 def _plant_rk4(dyn: HeadDynamics, q, qd, tau, mags, phis, ts: float, n_sub: int):
@@ -341,15 +351,17 @@ def build_closed_loop(spec: LoopSpec, backend: str = "auto") -> ClosedLoop:
         mags[0],
         phis[0],
     )
-    assert log.shape[0] == len(LOG_COLUMNS)
+    if log.shape[0] != len(LOG_COLUMNS):
+        raise AssertionError("log layout out of sync with LOG_COLUMNS")
     step = ca.Function("closed_loop_step", [s, u_in], [s_next, log], ["s", "u"], ["s_next", "log"])
-    step = _select_backend(step, backend)
+    runner = _select_backend(step, backend)
     return ClosedLoop(
         step=step,
         n_state=n_s,
         n_input=n_in,
         substeps=n_sub,
         ts=spec.ts,
+        compiled=runner,
         _observer=obs,
         _n_est=n_est,
         _observer_init=ctrl.observer_init,

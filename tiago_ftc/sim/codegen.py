@@ -1,13 +1,17 @@
-"""Compile a CasADi step function to C once and load it back (cached by its hash).
+"""Compile the closed-loop step to C with a horizon driver, and call it through ctypes.
 
-CasADi's virtual machine already runs the loop without Python per step; generated C compiled
-with the system compiler is 3–4× faster again. The shared object is cached under
-``$TIAGO_FTC_CACHE`` (default ``~/.cache/tiago-ftc``) by the hash of the generated source,
-written atomically so that concurrent workers can share it.
+CasADi's virtual machine already runs ``mapaccum`` without Python per step; generated C is
+faster, and a small C driver that loops over the samples lets the whole horizon run on NumPy
+buffers with no conversion (CasADi's DM ↔ NumPy conversions cost more than the simulation).
+
+The shared object is cached under ``$TIAGO_FTC_CACHE`` (default ``~/.cache/tiago-ftc``) by the
+hash of the generated source and the compiler flags, written atomically so that concurrent
+workers can share it.
 """
 
 from __future__ import annotations
 
+import ctypes
 import hashlib
 import os
 import shutil
@@ -16,11 +20,42 @@ import tempfile
 from pathlib import Path
 
 import casadi as ca
+import numpy as np
 
-__all__ = ["cache_dir", "compiled", "compiler_available", "CFLAGS"]
+__all__ = ["cache_dir", "compiler_available", "CompiledLoop", "compile_loop", "CFLAGS"]
 
-#: No -march=native and no FMA contraction, so results do not depend on the CPU's extensions.
+#: No -march=native and no FMA contraction: results do not depend on the CPU's extensions.
 CFLAGS = ["-O2", "-ffp-contract=off", "-fPIC", "-shared"]
+
+_DRIVER = r"""
+#include <stdlib.h>
+#include <string.h>
+
+/* Run N samples: s(k+1), log(k) = {name}(s(k), u(k)); row-major buffers. */
+CASADI_SYMBOL_EXPORT int tiago_ftc_run(const casadi_real* x0, const casadi_real* U,
+                                       casadi_real* S, casadi_real* Y, long long N) {{
+  const casadi_real* arg[{sz_arg}];
+  casadi_real* res[{sz_res}];
+  casadi_int* iw = (casadi_int*) malloc(sizeof(casadi_int) * ({sz_iw} + 1));
+  casadi_real* w = (casadi_real*) malloc(sizeof(casadi_real) * ({sz_w} + 1));
+  casadi_real s[{ns}];
+  long long k;
+  int flag = 0;
+  if (!iw || !w) {{ free(iw); free(w); return -1; }}
+  memcpy(s, x0, sizeof(casadi_real) * {ns});
+  for (k = 0; k < N; ++k) {{
+    arg[0] = s;
+    arg[1] = U + k * {nu};
+    res[0] = S + k * {ns};
+    res[1] = Y + k * {ny};
+    if ({name}(arg, res, iw, w, 0)) {{ flag = 1; break; }}
+    memcpy(s, S + k * {ns}, sizeof(casadi_real) * {ns});
+  }}
+  free(iw);
+  free(w);
+  return flag;
+}}
+"""
 
 
 def cache_dir() -> Path:
@@ -36,8 +71,59 @@ def compiler_available() -> str | None:
     return None
 
 
-def compiled(fn: ca.Function) -> ca.Function:
-    """The same function, generated as C, compiled and loaded with ``casadi.external``.
+class CompiledLoop:
+    """A compiled horizon runner: ``run(x0, U) -> (S, Y)`` on NumPy arrays.
+
+    Parameters
+    ----------
+    library : Path
+        Shared object exporting ``tiago_ftc_run``.
+    n_state, n_input, n_output : int
+    """
+
+    def __init__(self, library: Path, n_state: int, n_input: int, n_output: int):
+        self.library = Path(library)
+        self.n_state, self.n_input, self.n_output = n_state, n_input, n_output
+        self._lib = ctypes.CDLL(str(self.library))
+        fn = self._lib.tiago_ftc_run
+        ptr = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
+        fn.argtypes = [ptr, ptr, ptr, ptr, ctypes.c_longlong]
+        fn.restype = ctypes.c_int
+        self._fn = fn
+
+    def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Simulate ``inputs.shape[0]`` samples.
+
+        Parameters
+        ----------
+        x0 : (n_state,) ndarray
+        inputs : (N, n_input) ndarray
+
+        Returns
+        -------
+        S : (N, n_state) ndarray
+        Y : (N, n_output) ndarray
+        """
+        U = np.ascontiguousarray(inputs, dtype=np.float64)
+        if U.ndim != 2 or U.shape[1] != self.n_input:
+            raise ValueError(f"inputs must have shape (N, {self.n_input}), got {U.shape}")
+        n = U.shape[0]
+        S = np.empty((n, self.n_state))
+        Y = np.empty((n, self.n_output))
+        flag = self._fn(np.ascontiguousarray(x0, dtype=np.float64), U, S, Y, n)
+        if flag != 0:
+            raise RuntimeError(f"compiled loop failed with flag {flag}")
+        return S, Y
+
+    def __getstate__(self):  # ctypes handles do not pickle; reload from the cached file
+        return {"library": str(self.library), "n": (self.n_state, self.n_input, self.n_output)}
+
+    def __setstate__(self, st):
+        self.__init__(Path(st["library"]), *st["n"])
+
+
+def compile_loop(step: ca.Function) -> CompiledLoop:
+    """Generate C for ``step(s, u) -> (s⁺, log)`` plus the horizon driver, compile, load.
 
     Raises
     ------
@@ -47,17 +133,29 @@ def compiled(fn: ca.Function) -> ca.Function:
     cc = compiler_available()
     if cc is None:
         raise RuntimeError("no C compiler found (set CC or install gcc)")
-    name = fn.name()
+    name = step.name()
+    ns, nu, ny = step.size1_in(0), step.size1_in(1), step.size1_out(1)
+    driver = _DRIVER.format(
+        name=name,
+        sz_arg=step.sz_arg(),
+        sz_res=step.sz_res(),
+        sz_iw=step.sz_iw(),
+        sz_w=step.sz_w(),
+        ns=ns,
+        nu=nu,
+        ny=ny,
+    )
     with tempfile.TemporaryDirectory() as tmp:
-        src = Path(tmp) / f"{name}.c"
         cwd = os.getcwd()
         try:
             os.chdir(tmp)
-            fn.generate(src.name)
+            step.generate(f"{name}.c")
         finally:
             os.chdir(cwd)
-        code = src.read_bytes()
-        key = hashlib.sha256(code + " ".join(CFLAGS).encode() + cc.encode()).hexdigest()[:20]
+        src = Path(tmp) / f"{name}.c"
+        code = src.read_text() + driver
+        src.write_text(code)
+        key = hashlib.sha256((code + " ".join(CFLAGS) + cc).encode()).hexdigest()[:20]
         target = cache_dir() / f"{name}_{key}.so"
         if not target.is_file():
             target.parent.mkdir(parents=True, exist_ok=True)
@@ -71,4 +169,4 @@ def compiled(fn: ca.Function) -> ca.Function:
             os.close(fd)
             shutil.copyfile(out, part)
             os.replace(part, target)
-    return ca.external(name, str(target))
+    return CompiledLoop(target, ns, nu, ny)

@@ -1,0 +1,136 @@
+"""Benchmark: µs per closed-loop step and runs per second for each controller (60 s runs),
+beside a plain SciPy ``solve_ivp`` loop of the same plant in the same process.
+
+Run with ``make bench``. Targets (SPEC, issue): a 60 s ``complete-pio`` run ≤ 50 ms of
+simulation wall time (≤ 8 µs per step) after compilation and ≥ 30× faster than solve_ivp.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+from rich.console import Console
+from rich.table import Table
+from scipy.integrate import solve_ivp
+
+from tiago_ftc.config.loader import default_config_path, load_config
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.names import load_controller, load_scenario
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.sim.closed_loop import build_closed_loop
+from tiago_ftc.sim.run import initial_position, loop_spec, scenario_inputs
+from tiago_ftc.synthesis.store import ensure_synthesis, load_designs
+
+REPEATS = 5
+
+
+def _closed_form_plant(dyn: HeadDynamics):
+    """NumPy closed forms of SPEC §2.3, parameters read off the derived model.
+
+    Returns ``(rhs, gravity)``: ``rhs(x, tau, mag)`` for a vertical force of ``mag`` N at COG2
+    (φ = 0, which loads the tilt joint only) and ``gravity(theta2) -> G2``.
+    """
+    M0 = dyn.mass_matrix([0.0, 0.0])
+    k = dyn.mass_matrix([0.0, np.pi / 2])[0, 0] - M0[0, 0]
+    M11_0, M22 = M0[0, 0], M0[1, 1]
+    mgl = -dyn.gravity([0.0, np.pi / 2])[1]
+    L = float(dyn.chain.com[-1][0])
+
+    def gravity(q2: float) -> float:
+        return -mgl * np.sin(q2)
+
+    def rhs(x, tau, mag):
+        _, q2, v1, v2 = x
+        s2 = np.sin(q2)
+        M11 = M11_0 + k * s2 * s2
+        C21 = -0.5 * np.sin(2 * q2) * k
+        a1 = (tau[0] + 2 * C21 * v1 * v2) / M11
+        a2 = (tau[1] + mag * L * s2 - C21 * v1 * v1 - gravity(q2)) / M22
+        return np.array([v1, v2, a1, a2])
+
+    return rhs, gravity
+
+
+def scipy_loop(dyn: HeadDynamics, scenario, n_steps: int, ts: float) -> float:
+    """Seconds per step of a Python loop calling solve_ivp once per sample with a PD law."""
+    t, inp = scenario_inputs(scenario, ts, 0)
+    rhs, gravity = _closed_form_plant(dyn)
+    Kp, Kd = np.array([0.125, 0.625]), np.array([0.128, 0.136])
+    s = np.zeros(4)
+    t0 = time.perf_counter()
+    for k in range(n_steps):
+        q, qd = s[:2], s[2:]
+        tau = Kp * (inp[k, 0:2] - q) + Kd * (inp[k, 2:4] - qd) + np.array([0.0, gravity(q[1])])
+        mag = inp[k, 4]
+        s = solve_ivp(
+            lambda _t, x, tau=tau, mag=mag: rhs(x, tau, mag), (0.0, ts), s, rtol=1e-8, atol=1e-10
+        ).y[:, -1]
+    return (time.perf_counter() - t0) / n_steps
+
+
+def main() -> None:
+    robot = load_config(default_config_path("robot", "tiago_head"), RobotConfig)
+    syn = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
+    scen = load_scenario("mass-on-top")
+    with tempfile.TemporaryDirectory() as tmp:
+        _, d, _ = ensure_synthesis(robot, syn, list(syn.variants), Path(tmp))
+        arrays = load_designs(d)
+    t, inp = scenario_inputs(scen, syn.ts, 0)
+    n = len(t)
+    rows = []
+    for name in ("complete", "complete-pio", "no-integral", "pid"):
+        ctrl = load_controller(name)
+        for backend in ("compiled", "vm"):
+            tb = time.perf_counter()
+            loop = build_closed_loop(loop_spec(robot, syn, scen, ctrl, arrays), backend)
+            loop.horizon(n)
+            build = time.perf_counter() - tb
+            x0 = loop.x0(initial_position(scen), (0.0, 0.0))
+            times = []
+            for _ in range(REPEATS):
+                t0 = time.perf_counter()
+                loop.run(x0, inp)
+                times.append(time.perf_counter() - t0)
+            best = min(times)
+            rows.append((name, backend, build, best, best / n * 1e6, 1.0 / best))
+    dyn = HeadDynamics.default()
+    n_ivp = 500
+    per_step_ivp = scipy_loop(dyn, scen, n_ivp, syn.ts)
+    tab = Table(title=f"closed loop, 60 s mass-on-top ({n} steps), best of {REPEATS}")
+    for c in (
+        "controller",
+        "backend",
+        "build+compile [s]",
+        "run [ms]",
+        "µs/step",
+        "runs/s",
+        "× solve_ivp",
+    ):
+        tab.add_column(c)
+    for name, backend, build, best, us, rps in rows:
+        tab.add_row(
+            name,
+            backend,
+            f"{build:.2f}",
+            f"{best * 1e3:.1f}",
+            f"{us:.2f}",
+            f"{rps:.1f}",
+            f"{per_step_ivp * 1e6 / us:.0f}",
+        )
+    tab.add_row(
+        "PD + solve_ivp loop",
+        "python",
+        "—",
+        f"{per_step_ivp * n * 1e3:.0f} (extrapolated)",
+        f"{per_step_ivp * 1e6:.1f}",
+        f"{1 / (per_step_ivp * n):.2f}",
+        "1",
+    )
+    Console(width=150).print(tab)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,122 @@
+"""Metrics of SPEC §10 on run tables (pure functions of arrays; no simulation here)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "mse_deg2",
+    "cumulative_abs_error",
+    "estimation_error",
+    "observer_error",
+    "state_maxima",
+    "reconstruct_force",
+]
+
+
+def mse_deg2(theta: np.ndarray, theta_des: np.ndarray) -> float:
+    """Mean squared tracking error in deg² over the whole run.
+
+    Parameters
+    ----------
+    theta, theta_des : (N,) ndarray, rad
+    """
+    e = np.rad2deg(np.asarray(theta, float) - np.asarray(theta_des, float))
+    return float(np.mean(e**2))
+
+
+def cumulative_abs_error(theta: np.ndarray, theta_des: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Absolute error (deg) and its cumulative sum normalised by the number of samples.
+
+    The last value of the cumulative curve is the mean absolute error (thesis Figs 7.9, 7.14).
+
+    Returns
+    -------
+    abs_err : (N,) ndarray, deg
+    cum : (N,) ndarray, deg
+    """
+    a = np.abs(np.rad2deg(np.asarray(theta, float) - np.asarray(theta_des, float)))
+    return a, np.cumsum(a) / a.size
+
+
+def estimation_error(
+    f: np.ndarray, f_hat: np.ndarray, threshold: float = 0.1, zero_tol: float = 1e-9
+) -> dict[str, float | None]:
+    """Fault-torque estimation errors in % (SPEC §10, thesis Table 7.7).
+
+    Over the samples where ``|f| ≥ threshold·max|f|``: the mean and the max of
+    ``|f̂ − f| / |f|``; and the peak-normalised ``max|f̂ − f| / max|f|`` over the whole run.
+
+    Parameters
+    ----------
+    f, f_hat : (N,) ndarray, N·m
+    threshold : float
+        Fraction of the peak below which samples are left out of the relative errors.
+    zero_tol : float
+        Peaks below this (N·m) mean "no fault on this joint": every entry is None.
+
+    Returns
+    -------
+    dict
+        ``mean_pct``, ``max_pct``, ``peak_normalised_pct`` (None where f ≡ 0), ``samples``.
+    """
+    f = np.asarray(f, float)
+    f_hat = np.asarray(f_hat, float)
+    peak = float(np.max(np.abs(f))) if f.size else 0.0
+    if peak <= zero_tol:
+        return {"mean_pct": None, "max_pct": None, "peak_normalised_pct": None, "samples": 0}
+    m = np.abs(f) >= threshold * peak
+    rel = np.abs(f_hat[m] - f[m]) / np.abs(f[m])
+    return {
+        "mean_pct": float(100 * rel.mean()),
+        "max_pct": float(100 * rel.max()),
+        "peak_normalised_pct": float(100 * np.max(np.abs(f_hat - f)) / peak),
+        "samples": int(m.sum()),
+    }
+
+
+def observer_error(x: np.ndarray, x_hat: np.ndarray) -> dict[str, float]:
+    """RMS and max of an estimation error (same units as x)."""
+    e = np.asarray(x_hat, float) - np.asarray(x, float)
+    return {"rms": float(np.sqrt(np.mean(e**2))), "max": float(np.max(np.abs(e)))}
+
+
+def state_maxima(columns: dict[str, np.ndarray]) -> dict[str, float]:
+    """Maximum absolute value of every given signal (thesis Table 7.2)."""
+    return {k: float(np.max(np.abs(np.asarray(v, float)))) for k, v in columns.items()}
+
+
+def reconstruct_force(
+    J: np.ndarray, f_hat: np.ndarray, axis: str = "x", min_gain: float = 1e-6
+) -> tuple[np.ndarray, np.ndarray]:
+    """Force magnitude and orientation from estimated joint torques (Figs 7.10, 7.15).
+
+    Solves ``Jᵀ F = f̂`` for ``F = |F|·Rot_axis(φ)(0, 0, −1)``, i.e. for the two in-plane
+    components of F, sample by sample.
+
+    Parameters
+    ----------
+    J : (N, 3, 2) ndarray
+        Translational Jacobians of COG2.
+    f_hat : (N, 2) ndarray, N·m
+    axis : {"x", "y"}
+        Base axis of the orientation angle.
+    min_gain : float
+        Samples whose 2×2 system is this close to singular (head pointing straight up for a
+        vertical force) are returned as NaN.
+
+    Returns
+    -------
+    magnitude : (N,) ndarray, N
+    phi : (N,) ndarray, rad
+    """
+    lateral = 1 if axis == "x" else 0  # the component the lean angle moves the force into
+    sign = 1.0 if axis == "x" else -1.0
+    A = np.stack([J[:, lateral, :], J[:, 2, :]], axis=-1)  # (N, 2 joints, 2 components)
+    det = np.linalg.det(A)
+    ok = np.abs(det) > min_gain
+    comp = np.full((len(J), 2), np.nan)
+    comp[ok] = np.linalg.solve(A[ok], f_hat[ok][..., None])[..., 0]
+    a = sign * comp[:, 0]  # |F| sin φ
+    b = -comp[:, 1]  # |F| cos φ
+    return np.hypot(a, b), np.arctan2(a, b)
