@@ -4,8 +4,10 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 OUT    ?= results
+SCENARIO   ?= mass-on-top
+CONTROLLER ?= all
 
-.PHONY: install test run lint model synthesize bench clean
+.PHONY: install test run lint model synthesize simulate bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -23,12 +25,17 @@ test: $(STAMP)
 run: $(STAMP)
 	$(BIN)/tiago-ftc model
 	$(BIN)/tiago-ftc synthesize --variant all --out $(OUT)
+	for s in no-fault mass-on-top time-varying-force step; do \
+	  $(BIN)/tiago-ftc simulate --scenario $$s --controller all --out $(OUT) || exit $$?; done
 
 model: $(STAMP)
 	$(BIN)/tiago-ftc model
 
 synthesize: $(STAMP)
 	$(BIN)/tiago-ftc synthesize --variant all --out $(OUT)
+
+simulate: $(STAMP)
+	$(BIN)/tiago-ftc simulate --scenario $(SCENARIO) --controller $(CONTROLLER) --out $(OUT)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_synthesis.py
