@@ -7,7 +7,7 @@ OUT    ?= results
 SCENARIO   ?= mass-on-top
 CONTROLLER ?= all
 
-.PHONY: install test run lint model synthesize simulate bench clean
+.PHONY: install test run lint model synthesize simulate evaluate bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -23,10 +23,7 @@ test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
 run: $(STAMP)
-	$(BIN)/tiago-ftc model
-	$(BIN)/tiago-ftc synthesize --variant all --out $(OUT)
-	for s in no-fault mass-on-top time-varying-force step; do \
-	  $(BIN)/tiago-ftc simulate --scenario $$s --controller all --out $(OUT) || exit $$?; done
+	$(BIN)/tiago-ftc run experiments/thesis.yaml --out $(OUT)
 
 model: $(STAMP)
 	$(BIN)/tiago-ftc model
@@ -37,6 +34,9 @@ synthesize: $(STAMP)
 simulate: $(STAMP)
 	$(BIN)/tiago-ftc simulate --scenario $(SCENARIO) --controller $(CONTROLLER) --out $(OUT)
 
+evaluate: $(STAMP)
+	$(BIN)/tiago-ftc evaluate --out $(OUT)
+
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_synthesis.py
 	$(BIN)/python benchmarks/bench_simulation.py
@@ -46,4 +46,4 @@ lint: $(STAMP)
 	$(BIN)/ruff format --check tiago_ftc tests benchmarks
 
 clean:
-	rm -rf $(OUT)/synthesis $(OUT)/runs $(OUT)/tables $(OUT)/figures $(OUT)/report.*
+	rm -rf $(OUT)/synthesis $(OUT)/runs $(OUT)/tables $(OUT)/figures $(OUT)/report.* $(OUT)/evaluate.json

@@ -6,6 +6,7 @@ import typer
 
 from tiago_ftc.cli.config_cmd import config_app
 from tiago_ftc.cli.model_cmd import model
+from tiago_ftc.cli.run_cmd import evaluate_cmd, run
 from tiago_ftc.cli.simulate_cmd import simulate
 from tiago_ftc.cli.synthesize_cmd import synthesize
 
@@ -19,6 +20,8 @@ app = typer.Typer(
 app.command("model")(model)
 app.command("synthesize")(synthesize)
 app.command("simulate")(simulate)
+app.command("evaluate")(evaluate_cmd)
+app.command("run")(run)
 app.add_typer(config_app, name="config")
 
 

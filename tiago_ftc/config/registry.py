@@ -6,6 +6,7 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
+from tiago_ftc.config.batch import ExperimentConfig
 from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 
@@ -16,12 +17,13 @@ KINDS: dict[str, type[BaseModel]] = {
     "synthesis": SynthesisConfig,
     "scenario": ScenarioConfig,
     "controller": ControllerConfig,
+    "experiment": ExperimentConfig,
 }
 
 
 def detect_kind(path: str | Path) -> str:
     """Kind of a config file from its parent folder (``configs/robot/x.yaml`` → ``robot``)."""
     parent = Path(path).resolve().parent.name
-    aliases = {"scenarios": "scenario", "controllers": "controller"}
+    aliases = {"scenarios": "scenario", "controllers": "controller", "experiments": "experiment"}
     kind = aliases.get(parent, parent)
     return kind if kind in KINDS else "robot"

@@ -102,8 +102,8 @@ def reconstruct_force(
     axis : {"x", "y"}
         Base axis of the orientation angle.
     min_gain : float
-        Samples whose 2×2 system is this close to singular (head pointing straight up for a
-        vertical force) are returned as NaN.
+        Samples whose 2×2 system has |det| below this fraction of the run's largest |det| (near
+        singular: the head pointing straight up cannot feel a vertical force) are NaN.
 
     Returns
     -------
@@ -114,7 +114,7 @@ def reconstruct_force(
     sign = 1.0 if axis == "x" else -1.0
     A = np.stack([J[:, lateral, :], J[:, 2, :]], axis=-1)  # (N, 2 joints, 2 components)
     det = np.linalg.det(A)
-    ok = np.abs(det) > min_gain
+    ok = np.abs(det) > min_gain * max(float(np.max(np.abs(det))), 1e-300)
     comp = np.full((len(J), 2), np.nan)
     comp[ok] = np.linalg.solve(A[ok], f_hat[ok][..., None])[..., 0]
     a = sign * comp[:, 0]  # |F| sin φ

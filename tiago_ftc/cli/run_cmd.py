@@ -1,0 +1,97 @@
+"""``tiago-ftc run`` and ``tiago-ftc evaluate``."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import typer
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from tiago_ftc.cli.common import console, handle_errors, print_json
+from tiago_ftc.config.loader import CONFIG_ROOT
+from tiago_ftc.errors import ConfigError
+
+__all__ = ["run", "evaluate_cmd"]
+
+DEFAULT_EXPERIMENT = CONFIG_ROOT.parent / "experiments" / "thesis.yaml"
+
+
+def _evaluation_json(ev) -> dict:
+    return {
+        "tables": {k: str(v) for k, v in ev.tables.items()},
+        "figures": [str(f) for f in ev.figures],
+        "report": {"md": str(ev.report_md), "html": str(ev.report_html)},
+        "missing": ev.missing,
+        "cached": ev.cached,
+        "runs": ev.n_runs,
+    }
+
+
+@handle_errors
+def run(
+    experiment: Path = typer.Argument(None, help="Experiment YAML (default experiments/thesis.yaml)."),
+    out: Path = typer.Option(Path("results"), "--out", help="Output folder."),
+    jobs: int = typer.Option(None, "--jobs", help="Worker processes (default: all cores)."),
+    duration: float = typer.Option(None, "--duration", help="Override every scenario's duration, s."),
+    backend: str = typer.Option("auto", "--backend", help="auto | compiled | vm."),
+    json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
+) -> None:
+    """Synthesize (cached) → simulate (unchanged runs skipped) → evaluate; resumable."""
+    from tiago_ftc.evaluate.stage import evaluate
+    from tiago_ftc.sim.batch import execute_batch, plan_batch
+
+    if jobs is not None and jobs < 1:
+        raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
+    if duration is not None and duration <= 0:
+        raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
+    if backend not in ("auto", "compiled", "vm"):
+        raise ConfigError(f"unknown backend {backend!r}; valid: auto, compiled, vm", key_path="--backend")
+    plan = plan_batch(experiment or DEFAULT_EXPERIMENT, out)
+    n_jobs = jobs or os.cpu_count() or 1
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  console=console, transient=False) as prog:
+        task = prog.add_task(f"{plan.experiment.name}: runs", total=len(plan.pairs))
+
+        def done(row):
+            tag = "skipped" if row["skipped"] else f"{1e3 * row['wall_time_s']:.0f} ms"
+            prog.update(task, advance=1, description=f"{row['scenario']}/{row['controller']} ({tag})")
+
+        res = execute_batch(plan, jobs=n_jobs, duration=duration, backend=backend, on_done=done)
+    ev = evaluate(out, expected=plan.expected, title=plan.experiment.title)
+    skipped = sum(r["skipped"] for r in res["runs"])
+    console.print(f"synthesis {res['synthesis']['hash']} ({'cached' if res['synthesis']['cached'] else 'solved'}); "
+                  f"{len(res['runs']) - skipped} runs simulated, {skipped} reused; evaluation "
+                  f"{'reused' if ev.cached else 'written'}: {len(ev.tables)} tables, {len(ev.figures)} figures, "
+                  f"{ev.report_html}")
+    if json_out:
+        print_json(res | {"evaluation": _evaluation_json(ev)})
+    diverged = [f"{r['scenario']}/{r['controller']}" for r in res["runs"] if r["diverged"]]
+    if diverged:
+        console.print("[bold red]diverged:[/] " + ", ".join(diverged))
+        raise typer.Exit(4)
+
+
+@handle_errors
+def evaluate_cmd(
+    out: Path = typer.Option(Path("results"), "--out", help="Results folder with runs/."),
+    force: bool = typer.Option(False, "--force", help="Recompute even if nothing changed."),
+    json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
+) -> None:
+    """Tables, figures and the report from whatever runs exist in DIR; says what is missing."""
+    from tiago_ftc.evaluate.stage import evaluate
+
+    ev = evaluate(out, force=force)
+    if ev.missing:
+        console.print("[yellow]missing runs:[/] " + ", ".join(ev.missing))
+    t = Table(title=f"evaluation of {ev.n_runs} runs ({'reused' if ev.cached else 'written'})")
+    t.add_column("output")
+    t.add_column("path")
+    for k, v in ev.tables.items():
+        t.add_row(f"table {k}", str(v))
+    t.add_row("figures", f"{len(ev.figures)} in {out / 'figures'}")
+    t.add_row("report", f"{ev.report_md}, {ev.report_html}")
+    console.print(t)
+    if json_out:
+        print_json(_evaluation_json(ev))
