@@ -31,10 +31,14 @@ def _evaluation_json(ev) -> dict:
 
 @handle_errors
 def run(
-    experiment: Path = typer.Argument(None, help="Experiment YAML (default experiments/thesis.yaml)."),
+    experiment: Path = typer.Argument(
+        None, help="Experiment YAML (default experiments/thesis.yaml)."
+    ),
     out: Path = typer.Option(Path("results"), "--out", help="Output folder."),
     jobs: int = typer.Option(None, "--jobs", help="Worker processes (default: all cores)."),
-    duration: float = typer.Option(None, "--duration", help="Override every scenario's duration, s."),
+    duration: float = typer.Option(
+        None, "--duration", help="Override every scenario's duration, s."
+    ),
     backend: str = typer.Option("auto", "--backend", help="auto | compiled | vm."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
@@ -47,24 +51,36 @@ def run(
     if duration is not None and duration <= 0:
         raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
     if backend not in ("auto", "compiled", "vm"):
-        raise ConfigError(f"unknown backend {backend!r}; valid: auto, compiled, vm", key_path="--backend")
+        raise ConfigError(
+            f"unknown backend {backend!r}; valid: auto, compiled, vm", key_path="--backend"
+        )
     plan = plan_batch(experiment or DEFAULT_EXPERIMENT, out)
     n_jobs = jobs or os.cpu_count() or 1
-    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                  console=console, transient=False) as prog:
+    with Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=console,
+        transient=False,
+    ) as prog:
         task = prog.add_task(f"{plan.experiment.name}: runs", total=len(plan.pairs))
 
         def done(row):
             tag = "skipped" if row["skipped"] else f"{1e3 * row['wall_time_s']:.0f} ms"
-            prog.update(task, advance=1, description=f"{row['scenario']}/{row['controller']} ({tag})")
+            prog.update(
+                task, advance=1, description=f"{row['scenario']}/{row['controller']} ({tag})"
+            )
 
         res = execute_batch(plan, jobs=n_jobs, duration=duration, backend=backend, on_done=done)
     ev = evaluate(out, expected=plan.expected, title=plan.experiment.title)
     skipped = sum(r["skipped"] for r in res["runs"])
-    console.print(f"synthesis {res['synthesis']['hash']} ({'cached' if res['synthesis']['cached'] else 'solved'}); "
-                  f"{len(res['runs']) - skipped} runs simulated, {skipped} reused; evaluation "
-                  f"{'reused' if ev.cached else 'written'}: {len(ev.tables)} tables, {len(ev.figures)} figures, "
-                  f"{ev.report_html}")
+    console.print(
+        f"synthesis {res['synthesis']['hash']} ({'cached' if res['synthesis']['cached'] else 'solved'}); "
+        f"{len(res['runs']) - skipped} runs simulated, {skipped} reused; evaluation "
+        f"{'reused' if ev.cached else 'written'}: {len(ev.tables)} tables, {len(ev.figures)} figures, "
+        f"{ev.report_html}"
+    )
     if json_out:
         print_json(res | {"evaluation": _evaluation_json(ev)})
     diverged = [f"{r['scenario']}/{r['controller']}" for r in res["runs"] if r["diverged"]]

@@ -23,7 +23,12 @@ __all__ = [
 ]
 
 DEG = 180.0 / np.pi
-COLORS = {"complete": "tab:blue", "complete-pio": "tab:green", "no-integral": "tab:orange", "pid": "tab:red"}
+COLORS = {
+    "complete": "tab:blue",
+    "complete-pio": "tab:green",
+    "no-integral": "tab:orange",
+    "pid": "tab:red",
+}
 
 
 def _legend(ax):
@@ -81,9 +86,16 @@ def fig_ts_matrices(run: dict, ts_model: dict, kind: str, title: str) -> plt.Fig
     d = run["data"]
     M22 = float(ts_model["M22"])
     zeta1 = d.z1 if kind == "exact" else 1.0 / d.z1
-    entries = {"A(1,2) = 2ζ1ζ2 [1/s]": 2 * zeta1 * d.z2, "A(2,1) = −ζ2/M22 [1/s]": -d.z2 / M22,
-               "B(1,1) = ζ1 [1/(kg·m²)]": zeta1}
-    idx = {"A(1,2) = 2ζ1ζ2 [1/s]": ("A", 0, 1), "A(2,1) = −ζ2/M22 [1/s]": ("A", 1, 0), "B(1,1) = ζ1 [1/(kg·m²)]": ("B", 0, 0)}
+    entries = {
+        "A(1,2) = 2ζ1ζ2 [1/s]": 2 * zeta1 * d.z2,
+        "A(2,1) = −ζ2/M22 [1/s]": -d.z2 / M22,
+        "B(1,1) = ζ1 [1/(kg·m²)]": zeta1,
+    }
+    idx = {
+        "A(1,2) = 2ζ1ζ2 [1/s]": ("A", 0, 1),
+        "A(2,1) = −ζ2/M22 [1/s]": ("A", 1, 0),
+        "B(1,1) = ζ1 [1/(kg·m²)]": ("B", 0, 0),
+    }
     fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
     for ax, (label, y) in zip(axes, entries.items(), strict=True):
         m, r, c = idx[label]
@@ -145,7 +157,13 @@ def fig_compensation(runs: dict[str, dict], title: str) -> plt.Figure:
     for j, ax in enumerate(axes, start=1):
         ax.plot(first.t, first[f"f{j}"], "k", lw=1.4, label=f"f{j} true")
         for name, r in runs.items():
-            ax.plot(r["data"].t, r["data"][f"f{j}_hat"], "--", color=COLORS.get(name), label=f"f̂{j} {name}")
+            ax.plot(
+                r["data"].t,
+                r["data"][f"f{j}_hat"],
+                "--",
+                color=COLORS.get(name),
+                label=f"f̂{j} {name}",
+            )
         ax.set_ylabel(f"f{j} [N·m]")
         _legend(ax)
     axes[-1].set_xlabel("t [s]")
@@ -161,7 +179,9 @@ def fig_errors(runs: dict[str, dict], title: str) -> plt.Figure:
         d = r["data"]
         for j in (1, 2):
             a, c = cumulative_abs_error(d[f"theta{j}"], d[f"theta{j}_des"])
-            axes[0, j - 1].semilogy(d.t, np.maximum(a, 1e-8), color=COLORS.get(name), lw=0.8, label=name)
+            axes[0, j - 1].semilogy(
+                d.t, np.maximum(a, 1e-8), color=COLORS.get(name), lw=0.8, label=name
+            )
             axes[1, j - 1].semilogy(d.t, np.maximum(c, 1e-10), color=COLORS.get(name), label=name)
     for j in (1, 2):
         axes[0, j - 1].set_ylabel(f"|e{j}| [deg]")
@@ -202,7 +222,9 @@ def fig_force(run: dict, J: np.ndarray, axis: str, title: str) -> plt.Figure:
 def fig_observer_error(runs: dict[tuple[str, str], dict]) -> plt.Figure:
     """θ̂̇1 − θ̇1 of every observer in every tracking scenario."""
     scenarios = sorted({sc for sc, _ in runs})
-    fig, axes = plt.subplots(len(scenarios), 1, figsize=(8, 2.6 * len(scenarios)), sharex=True, squeeze=False)
+    fig, axes = plt.subplots(
+        len(scenarios), 1, figsize=(8, 2.6 * len(scenarios)), sharex=True, squeeze=False
+    )
     for ax, sc in zip(axes[:, 0], scenarios, strict=True):
         for (s, name), r in sorted(runs.items()):
             if s != sc:

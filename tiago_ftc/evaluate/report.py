@@ -55,21 +55,43 @@ def verdicts(tables: dict[str, pd.DataFrame]) -> dict[str, str]:
         pio = mse[mse.controller == "complete-pio"]
         ok = pio[pio.mse_deg2 <= pio.thesis_complete_mse_deg2]
         bad = pio[~(pio.mse_deg2 <= pio.thesis_complete_mse_deg2)]
-        txt = (f"complete-pio is at or below the thesis's complete value on {len(ok)} of {len(pio)} rows"
-               + (": all of them." if len(bad) == 0 else "; not on " + ", ".join(f"{r.scenario}/{r.joint}" for r in bad.itertuples()) + "."))
+        txt = (
+            f"complete-pio is at or below the thesis's complete value on {len(ok)} of {len(pio)} rows"
+            + (
+                ": all of them."
+                if len(bad) == 0
+                else "; not on "
+                + ", ".join(f"{r.scenario}/{r.joint}" for r in bad.itertuples())
+                + "."
+            )
+        )
         comp = mse[mse.controller == "complete"]
         worse = comp[comp.mse_deg2 > comp.thesis_mse_deg2]
         if len(comp):
-            txt += (" The thesis's scheme (complete) is below the thesis's numbers on "
-                    f"{len(comp) - len(worse)} of {len(comp)} rows")
-            txt += (", above them on " + ", ".join(f"{r.scenario}/{r.joint} ({r.mse_deg2:.3g} vs {r.thesis_mse_deg2:.3g})" for r in worse.itertuples())
-                    + " — the RUIO decouples faults along R̄ only, so a tilt-only load perturbs θ̂̇1." if len(worse) else ".")
+            txt += (
+                " The thesis's scheme (complete) is below the thesis's numbers on "
+                f"{len(comp) - len(worse)} of {len(comp)} rows"
+            )
+            txt += (
+                ", above them on "
+                + ", ".join(
+                    f"{r.scenario}/{r.joint} ({r.mse_deg2:.3g} vs {r.thesis_mse_deg2:.3g})"
+                    for r in worse.itertuples()
+                )
+                + " — the RUIO decouples faults along R̄ only, so a tilt-only load perturbs θ̂̇1."
+                if len(worse)
+                else "."
+            )
         pid = mse[(mse.controller == "pid") & (mse.joint == "theta2")].set_index("scenario")
         if {"no-fault", "mass-on-top"} <= set(pid.index) and len(comp):
             c2 = comp[(comp.scenario == "mass-on-top") & (comp.joint == "theta2")].mse_deg2
-            ratio = pid.loc["mass-on-top", "mse_deg2"] / float(c2.iloc[0]) if len(c2) else float("nan")
-            txt += (f" The stock PD tracks without fault (θ2 MSE {pid.loc['no-fault', 'mse_deg2']:.3g} deg²) and fails "
-                    f"under the mass on top (θ2 MSE {pid.loc['mass-on-top', 'mse_deg2']:.4g} deg², {ratio:.3g}× complete).")
+            ratio = (
+                pid.loc["mass-on-top", "mse_deg2"] / float(c2.iloc[0]) if len(c2) else float("nan")
+            )
+            txt += (
+                f" The stock PD tracks without fault (θ2 MSE {pid.loc['no-fault', 'mse_deg2']:.3g} deg²) and fails "
+                f"under the mass on top (θ2 MSE {pid.loc['mass-on-top', 'mse_deg2']:.4g} deg², {ratio:.3g}× complete)."
+            )
         v["mse"] = txt
     est = tables.get("estimation_error")
     if est is not None and len(est):
@@ -78,58 +100,90 @@ def verdicts(tables: dict[str, pd.DataFrame]) -> dict[str, str]:
         for (sc, tq), g in faulted.groupby(["scenario", "torque"]):
             best = g.loc[g.mean_pct.idxmin()]
             th = g.thesis_mean_pct.iloc[0]
-            parts.append(f"{sc}/{tq}: best {best.controller} ({best.estimator}) {best.mean_pct:.2f} % mean"
-                         + ("" if math.isnan(th) else f" vs thesis {th:.2f} %")
-                         + (" ✓" if best.mean_pct <= 5 else " ✗ above 5 %"))
-        v["estimation_error"] = ("Mean relative error over the samples with |f| ≥ 10 % of its peak. " + "; ".join(parts)
-                                 + ". The maxima and peak-normalised errors are dominated by the Scenario II force "
-                                 "jumping to 3 N at 20 s and by zero crossings of the pan torque.")
+            parts.append(
+                f"{sc}/{tq}: best {best.controller} ({best.estimator}) {best.mean_pct:.2f} % mean"
+                + ("" if math.isnan(th) else f" vs thesis {th:.2f} %")
+                + (" ✓" if best.mean_pct <= 5 else " ✗ above 5 %")
+            )
+        v["estimation_error"] = (
+            "Mean relative error over the samples with |f| ≥ 10 % of its peak. "
+            + "; ".join(parts)
+            + ". The maxima and peak-normalised errors are dominated by the Scenario II force "
+            "jumping to 3 N at 20 s and by zero crossings of the pan torque."
+        )
     step = tables.get("step_maxima")
     if step is not None and len(step):
         g = step.pivot_table(index="variant", columns="quantity", values="max")
-        v["step_maxima"] = ("Maxima of the augmented states in the step tests. Torques: "
-                            + ", ".join(f"{k} {g.loc[k, 'tau']:.2f} N·m" for k in g.index)
-                            + ". The ordering of the thesis (stable and identity-LQR aggressive, the Bryson "
-                            "tunings gentle) is compared row by row with Table 7.2 above.")
+        v["step_maxima"] = (
+            "Maxima of the augmented states in the step tests. Torques: "
+            + ", ".join(f"{k} {g.loc[k, 'tau']:.2f} N·m" for k in g.index)
+            + ". The ordering of the thesis (stable and identity-LQR aggressive, the Bryson "
+            "tunings gentle) is compared row by row with Table 7.2 above."
+        )
     obs = tables.get("observer_error")
     if obs is not None and len(obs):
         g = obs.groupby("observer").rms_rad_s.max()
-        v["observer_error"] = ("Worst RMS error of θ̂̇1 per observer: "
-                               + ", ".join(f"{k} {val:.3g} rad/s" for k, val in g.items())
-                               + ". The PI observer estimates θ̇1 and both fault torques without assuming the fault "
-                               "direction; the RUIO is exact only for faults along R̄.")
+        v["observer_error"] = (
+            "Worst RMS error of θ̂̇1 per observer: "
+            + ", ".join(f"{k} {val:.3g} rad/s" for k, val in g.items())
+            + ". The PI observer estimates θ̇1 and both fault torques without assuming the fault "
+            "direction; the RUIO is exact only for faults along R̄."
+        )
     pb = tables.get("premise_bounds")
     if pb is not None and len(pb):
-        v["premise_bounds"] = ("Bounds by optimisation over the operating box. The thesis's M11 upper bound (0.0091) "
-                               "misses the lower tilt limit, where M11 is largest; its C21·θ̇1 bound is 11 % wider than "
-                               "the extremum.")
+        v["premise_bounds"] = (
+            "Bounds by optimisation over the operating box. The thesis's M11 upper bound (0.0091) "
+            "misses the lower tilt limit, where M11 is largest; its C21·θ̇1 bound is 11 % wider than "
+            "the extremum."
+        )
     return v
 
 
-def render_markdown(tables: dict[str, pd.DataFrame], verdict: dict[str, str], figures: list[Path],
-                    missing: list[str], title: str) -> str:
+def render_markdown(
+    tables: dict[str, pd.DataFrame],
+    verdict: dict[str, str],
+    figures: list[Path],
+    missing: list[str],
+    title: str,
+) -> str:
     """The Markdown report; figure links are relative to the report's folder."""
-    out = [f"# {title}", "", "Our numbers beside the thesis's (SPEC §10.1). Generated by `tiago-ftc evaluate`.", ""]
+    out = [
+        f"# {title}",
+        "",
+        "Our numbers beside the thesis's (SPEC §10.1). Generated by `tiago-ftc evaluate`.",
+        "",
+    ]
     if missing:
         out += ["**Missing runs:** " + ", ".join(missing), ""]
     for name, df in tables.items():
         out += [f"## {name}", "", verdict.get(name, ""), "", markdown_table(df), ""]
-    out += ["## Assumptions where the thesis is silent", ""] + [f"- {a}" for a in ASSUMPTIONS] + [""]
+    out += (
+        ["## Assumptions where the thesis is silent", ""] + [f"- {a}" for a in ASSUMPTIONS] + [""]
+    )
     out += ["## Figures", ""]
     for f in figures:
         out += [f"![{f.stem}](figures/{f.name})", ""]
     return "\n".join(out)
 
 
-def render_html(tables: dict[str, pd.DataFrame], verdict: dict[str, str], figures: list[Path],
-                missing: list[str], title: str) -> str:
+def render_html(
+    tables: dict[str, pd.DataFrame],
+    verdict: dict[str, str],
+    figures: list[Path],
+    missing: list[str],
+    title: str,
+) -> str:
     """Self-contained HTML: tables inline, figures embedded as base64 PNG."""
-    css = ("body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
-           "table{border-collapse:collapse;font-size:12px;margin-bottom:1em}"
-           "td,th{border:1px solid #ccc;padding:3px 6px;text-align:right}th{background:#f2f2f2}"
-           "img{max-width:100%;border:1px solid #ddd;margin:0.5em 0}")
-    parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
-             f"<style>{css}</style></head><body><h1>{html.escape(title)}</h1>"]
+    css = (
+        "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+        "table{border-collapse:collapse;font-size:12px;margin-bottom:1em}"
+        "td,th{border:1px solid #ccc;padding:3px 6px;text-align:right}th{background:#f2f2f2}"
+        "img{max-width:100%;border:1px solid #ddd;margin:0.5em 0}"
+    )
+    parts = [
+        f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
+        f"<style>{css}</style></head><body><h1>{html.escape(title)}</h1>"
+    ]
     if missing:
         parts.append("<p><b>Missing runs:</b> " + html.escape(", ".join(missing)) + "</p>")
     for name, df in tables.items():
@@ -140,7 +194,9 @@ def render_html(tables: dict[str, pd.DataFrame], verdict: dict[str, str], figure
     parts.append("</ul><h2>Figures</h2>")
     for f in figures:
         b64 = base64.b64encode(f.read_bytes()).decode()
-        parts.append(f"<figure><img alt='{html.escape(f.stem)}' src='data:image/png;base64,{b64}'>"
-                     f"<figcaption>{html.escape(f.stem)}</figcaption></figure>")
+        parts.append(
+            f"<figure><img alt='{html.escape(f.stem)}' src='data:image/png;base64,{b64}'>"
+            f"<figcaption>{html.escape(f.stem)}</figcaption></figure>"
+        )
     parts.append("</body></html>")
     return "\n".join(parts)

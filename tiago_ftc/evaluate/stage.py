@@ -73,8 +73,13 @@ def load_runs(out: Path) -> dict[tuple[str, str], dict]:
 
 
 def _inputs_key(runs: dict, synth_hash: str | None) -> str:
-    return config_hash({"runs": {f"{k[0]}/{k[1]}": r["meta"].get("key") for k, r in sorted(runs.items())},
-                        "synthesis": synth_hash, "version": __version__})
+    return config_hash(
+        {
+            "runs": {f"{k[0]}/{k[1]}": r["meta"].get("key") for k, r in sorted(runs.items())},
+            "synthesis": synth_hash,
+            "version": __version__,
+        }
+    )
 
 
 def _synthesis_dir(out: Path, runs: dict) -> Path | None:
@@ -85,8 +90,12 @@ def _synthesis_dir(out: Path, runs: dict) -> Path | None:
     return None
 
 
-def evaluate(out: Path, expected: list[tuple[str, str]] | None = None, force: bool = False,
-             title: str = "tiago-ftc: thesis chapter 7 reproduced") -> EvaluationResult:
+def evaluate(
+    out: Path,
+    expected: list[tuple[str, str]] | None = None,
+    force: bool = False,
+    title: str = "tiago-ftc: thesis chapter 7 reproduced",
+) -> EvaluationResult:
     """Compute tables, figures and the report from the runs in ``out``.
 
     Parameters
@@ -106,8 +115,11 @@ def evaluate(out: Path, expected: list[tuple[str, str]] | None = None, force: bo
     out = Path(out)
     runs = load_runs(out)
     if not runs:
-        raise ConfigError(f"no runs found under {out / 'runs'}; run 'tiago-ftc simulate' or "
-                          "'tiago-ftc run' first", key_path="--out")
+        raise ConfigError(
+            f"no runs found under {out / 'runs'}; run 'tiago-ftc simulate' or "
+            "'tiago-ftc run' first",
+            key_path="--out",
+        )
     expected = EXPECTED_THESIS_RUNS if expected is None else expected
     missing = [f"{s}/{c}" for s, c in expected if (s, c) not in runs]
     sdir = _synthesis_dir(out, runs)
@@ -116,9 +128,17 @@ def evaluate(out: Path, expected: list[tuple[str, str]] | None = None, force: bo
     if not force and stamp.is_file():
         old = json.loads(stamp.read_text())
         if old.get("key") == key and all((out / p).is_file() for p in old.get("outputs", [])):
-            return EvaluationResult(out, {k: out / v for k, v in old["tables"].items()},
-                                    [out / f for f in old["figures"]], out / "report.md", out / "report.html",
-                                    old["missing"], True, len(runs), old.get("headline", {}))
+            return EvaluationResult(
+                out,
+                {k: out / v for k, v in old["tables"].items()},
+                [out / f for f in old["figures"]],
+                out / "report.md",
+                out / "report.html",
+                old["missing"],
+                True,
+                len(runs),
+                old.get("headline", {}),
+            )
     for r in runs.values():
         r["data"] = pd.read_csv(r["csv"])
 
@@ -132,16 +152,22 @@ def evaluate(out: Path, expected: list[tuple[str, str]] | None = None, force: bo
     if sdir is not None and (sdir / "ts_model.npz").is_file():
         with np.load(sdir / "ts_model.npz", allow_pickle=False) as z:
             ts_model = {k: z[k] for k in z.files}
-        kind = json.loads((sdir / "summary.json").read_text())["resolved_config"]["synthesis"]["premises"]
+        kind = json.loads((sdir / "summary.json").read_text())["resolved_config"]["synthesis"][
+            "premises"
+        ]
         tables["premise_bounds"] = premise_table(ts_model, THESIS_TABLE_3_4, kind)
     else:
         kind = "exact"
-        tables["premise_bounds"] = pd.DataFrame(columns=["premise", "unit", "lower", "upper", "thesis_lower", "thesis_upper"])
+        tables["premise_bounds"] = pd.DataFrame(
+            columns=["premise", "unit", "lower", "upper", "thesis_lower", "thesis_upper"]
+        )
 
     table_paths = {}
     for name, df in tables.items():
         p = out / "tables" / f"{name}.csv"
-        atomic_write(p, lambda t, df=df: df.to_csv(t, index=False, float_format="%.6g", lineterminator="\n"))
+        atomic_write(
+            p, lambda t, df=df: df.to_csv(t, index=False, float_format="%.6g", lineterminator="\n")
+        )
         table_paths[name] = p
 
     figs = _figures(out, runs, ts_model, kind, sdir)
@@ -150,42 +176,77 @@ def evaluate(out: Path, expected: list[tuple[str, str]] | None = None, force: bo
     atomic_write_text(out / "report.md", md)
     atomic_write_text(out / "report.html", render_html(tables, verdict, figs, missing, title))
     headline = _headline(tables)
-    outputs = [str(p.relative_to(out)) for p in table_paths.values()] + [str(f.relative_to(out)) for f in figs]
+    outputs = [str(p.relative_to(out)) for p in table_paths.values()] + [
+        str(f.relative_to(out)) for f in figs
+    ]
     outputs += ["report.md", "report.html"]
-    atomic_write_text(stamp, json.dumps({
-        "key": key, "outputs": outputs, "missing": missing, "headline": headline,
-        "tables": {k: str(p.relative_to(out)) for k, p in table_paths.items()},
-        "figures": [str(f.relative_to(out)) for f in figs],
-    }, indent=2, default=float))
-    return EvaluationResult(out, table_paths, figs, out / "report.md", out / "report.html", missing, False,
-                            len(runs), headline)
+    atomic_write_text(
+        stamp,
+        json.dumps(
+            {
+                "key": key,
+                "outputs": outputs,
+                "missing": missing,
+                "headline": headline,
+                "tables": {k: str(p.relative_to(out)) for k, p in table_paths.items()},
+                "figures": [str(f.relative_to(out)) for f in figs],
+            },
+            indent=2,
+            default=float,
+        ),
+    )
+    return EvaluationResult(
+        out,
+        table_paths,
+        figs,
+        out / "report.md",
+        out / "report.html",
+        missing,
+        False,
+        len(runs),
+        headline,
+    )
 
 
 def _headline(tables: dict[str, pd.DataFrame]) -> dict:
     mse = tables["mse"]
     est = tables["estimation_error"]
     return {
-        "mse": mse[["scenario", "controller", "joint", "mse_deg2", "thesis_mse_deg2"]].to_dict("records"),
-        "estimation": est[["scenario", "controller", "torque", "mean_pct", "thesis_mean_pct"]].to_dict("records"),
+        "mse": mse[["scenario", "controller", "joint", "mse_deg2", "thesis_mse_deg2"]].to_dict(
+            "records"
+        ),
+        "estimation": est[
+            ["scenario", "controller", "torque", "mean_pct", "thesis_mean_pct"]
+        ].to_dict("records"),
     }
 
 
-def _figures(out: Path, runs: dict, ts_model: dict | None, kind: str, sdir: Path | None) -> list[Path]:
+def _figures(
+    out: Path, runs: dict, ts_model: dict | None, kind: str, sdir: Path | None
+) -> list[Path]:
     fdir = out / "figures"
     paths: list[Path] = []
 
     def save(fig, stem):
         paths.append(save_figure(fig, fdir / stem)[0])
 
-    step = {r["meta"]["resolved_config"]["controller"].get("variant") or c: r
-            for (s, c), r in sorted(runs.items()) if s == "step"}
+    step = {
+        r["meta"]["resolved_config"]["controller"].get("variant") or c: r
+        for (s, c), r in sorted(runs.items())
+        if s == "step"
+    }
     if step:
         save(plots.fig_step_responses(step), "fig7_01_step_responses")
-    sched = runs.get(("time-varying-force", "complete-pio")) or runs.get(("time-varying-force", "complete"))
+    sched = runs.get(("time-varying-force", "complete-pio")) or runs.get(
+        ("time-varying-force", "complete")
+    )
     if sched is not None:
         save(plots.fig_premises(sched, "time-varying-force"), "fig7_02_premises_memberships")
         if ts_model is not None:
-            save(plots.fig_ts_matrices(sched, ts_model, kind, "time-varying-force"), "fig7_03_ts_matrices")
+            save(
+                plots.fig_ts_matrices(sched, ts_model, kind, "time-varying-force"),
+                "fig7_03_ts_matrices",
+            )
     if sdir is not None:
         ctrl, obs = {}, {}
         for f in sorted(sdir.glob("pdc_*.npz")):
@@ -204,18 +265,29 @@ def _figures(out: Path, runs: dict, ts_model: dict | None, kind: str, sdir: Path
         if comp is not None:
             save(plots.fig_states(comp, f"complete, {sc}"), f"fig7_{n[0]:02d}_states_{sc}")
             save(plots.fig_torques(comp, f"complete, {sc}"), f"fig7_{n[1]:02d}_torques_{sc}")
-        est = {c: runs[(sc, c)] for c in ("complete", "complete-pio", "no-integral") if (sc, c) in runs}
+        est = {
+            c: runs[(sc, c)] for c in ("complete", "complete-pio", "no-integral") if (sc, c) in runs
+        }
         if est:
             save(plots.fig_compensation(est, sc), f"fig7_{n[2]:02d}_compensation_{sc}")
-        allc = {c: runs[(sc, c)] for c in ("complete", "complete-pio", "no-integral", "pid") if (sc, c) in runs}
+        allc = {
+            c: runs[(sc, c)]
+            for c in ("complete", "complete-pio", "no-integral", "pid")
+            if (sc, c) in runs
+        }
         if allc:
             save(plots.fig_errors(allc, sc), f"fig7_{n[3]:02d}_errors_{sc}")
-        best = runs.get((sc, "complete-pio")) or comp
+        name = "complete-pio" if (sc, "complete-pio") in runs else "complete"
+        best = runs.get((sc, name))
         if best is not None:
             J, axis = _jacobians(best)
-            save(plots.fig_force(best, J, axis, f"{best['meta']['controller']}, {sc}"), f"fig7_{n[4]:02d}_force_{sc}")
-    obs_runs = {k: r for k, r in runs.items() if k[0] != "step"
-                and r["meta"]["resolved_config"]["controller"].get("observer", "none") != "none"}
+            save(plots.fig_force(best, J, axis, f"{name}, {sc}"), f"fig7_{n[4]:02d}_force_{sc}")
+    obs_runs = {
+        k: r
+        for k, r in runs.items()
+        if k[0] != "step"
+        and r["meta"]["resolved_config"]["controller"].get("observer", "none") != "none"
+    }
     if obs_runs:
         save(plots.fig_observer_error(obs_runs), "fig_observer_error")
     return paths

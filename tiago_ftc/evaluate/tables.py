@@ -6,7 +6,12 @@ import numpy as np
 import pandas as pd
 
 from tiago_ftc.evaluate.metrics import estimation_error, mse_deg2, observer_error, state_maxima
-from tiago_ftc.evaluate.thesis import STEP_QUANTITIES, THESIS_ESTIMATION, THESIS_MSE, THESIS_STEP_MAXIMA
+from tiago_ftc.evaluate.thesis import (
+    STEP_QUANTITIES,
+    THESIS_ESTIMATION,
+    THESIS_MSE,
+    THESIS_STEP_MAXIMA,
+)
 
 __all__ = [
     "mse_table",
@@ -30,20 +35,29 @@ def mse_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
     """``scenario, controller, joint, mse_deg2, thesis_mse_deg2, thesis_complete_mse_deg2, diverged``."""
     rows = []
     for (sc, ctrl), r in sorted(runs.items()):
-        if r["meta"].get("resolved_config", {}).get("scenario", {}).get("reference", {}).get("kind") == "step":
+        if (
+            r["meta"]
+            .get("resolved_config", {})
+            .get("scenario", {})
+            .get("reference", {})
+            .get("kind")
+            == "step"
+        ):
             continue
         d = r["data"]
         for j in (1, 2):
             joint = f"theta{j}"
-            rows.append({
-                "scenario": sc,
-                "controller": ctrl,
-                "joint": joint,
-                "mse_deg2": mse_deg2(d[joint], d[f"{joint}_des"]),
-                "thesis_mse_deg2": THESIS_MSE.get((sc, ctrl, joint), np.nan),
-                "thesis_complete_mse_deg2": THESIS_MSE.get((sc, "complete", joint), np.nan),
-                "diverged": bool(r["meta"].get("diverged", False)),
-            })
+            rows.append(
+                {
+                    "scenario": sc,
+                    "controller": ctrl,
+                    "joint": joint,
+                    "mse_deg2": mse_deg2(d[joint], d[f"{joint}_des"]),
+                    "thesis_mse_deg2": THESIS_MSE.get((sc, ctrl, joint), np.nan),
+                    "thesis_complete_mse_deg2": THESIS_MSE.get((sc, "complete", joint), np.nan),
+                    "diverged": bool(r["meta"].get("diverged", False)),
+                }
+            )
     return pd.DataFrame(rows)
 
 
@@ -61,17 +75,19 @@ def estimation_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
         for k in (1, 2):
             e = estimation_error(d[f"f{k}"], d[f"f{k}_hat"])
             th = THESIS_ESTIMATION.get((sc, f"f{k}"), (np.nan, np.nan))
-            rows.append({
-                "scenario": sc,
-                "controller": ctrl,
-                "estimator": est,
-                "torque": f"f{k}",
-                "mean_pct": _nan(e["mean_pct"]),
-                "max_pct": _nan(e["max_pct"]),
-                "peak_normalised_pct": _nan(e["peak_normalised_pct"]),
-                "thesis_mean_pct": th[0],
-                "thesis_max_pct": th[1],
-            })
+            rows.append(
+                {
+                    "scenario": sc,
+                    "controller": ctrl,
+                    "estimator": est,
+                    "torque": f"f{k}",
+                    "mean_pct": _nan(e["mean_pct"]),
+                    "max_pct": _nan(e["max_pct"]),
+                    "peak_normalised_pct": _nan(e["peak_normalised_pct"]),
+                    "thesis_mean_pct": th[0],
+                    "thesis_max_pct": th[1],
+                }
+            )
     return pd.DataFrame(rows)
 
 
@@ -84,7 +100,15 @@ def observer_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
             continue
         d = r["data"]
         e = observer_error(d["dtheta1"], d["dtheta1_hat"])
-        rows.append({"scenario": sc, "controller": ctrl, "observer": obs, "rms_rad_s": e["rms"], "max_rad_s": e["max"]})
+        rows.append(
+            {
+                "scenario": sc,
+                "controller": ctrl,
+                "observer": obs,
+                "rms_rad_s": e["rms"],
+                "max_rad_s": e["max"],
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -97,23 +121,35 @@ def step_maxima_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
             continue
         variant = cfg.get("controller", {}).get("variant") or ctrl
         d = r["data"]
-        m = state_maxima({
-            "xI_theta1": np.rad2deg(d["xI1"]),
-            "xI_theta2": np.rad2deg(d["xI2"]),
-            "dtheta": np.concatenate([d["dtheta1"], d["dtheta2"]]),
-            "theta1": np.rad2deg(d["theta1"]),
-            "theta2": np.rad2deg(d["theta2"]),
-            "tau": np.concatenate([d["tauf1"], d["tauf2"]]),
-            "u_f": np.concatenate([d["uf1"], d["uf2"]]),
-        })
+        m = state_maxima(
+            {
+                "xI_theta1": np.rad2deg(d["xI1"]),
+                "xI_theta2": np.rad2deg(d["xI2"]),
+                "dtheta": np.concatenate([d["dtheta1"], d["dtheta2"]]),
+                "theta1": np.rad2deg(d["theta1"]),
+                "theta2": np.rad2deg(d["theta2"]),
+                "tau": np.concatenate([d["tauf1"], d["tauf2"]]),
+                "u_f": np.concatenate([d["uf1"], d["uf2"]]),
+            }
+        )
         thesis = THESIS_STEP_MAXIMA.get(variant)
         for i, (q, unit) in enumerate(STEP_QUANTITIES):
-            rows.append({"scenario": sc, "variant": variant, "quantity": q, "unit": unit, "max": m[q],
-                         "thesis_max": thesis[i] if thesis else np.nan})
+            rows.append(
+                {
+                    "scenario": sc,
+                    "variant": variant,
+                    "quantity": q,
+                    "unit": unit,
+                    "max": m[q],
+                    "thesis_max": thesis[i] if thesis else np.nan,
+                }
+            )
     return pd.DataFrame(rows)
 
 
-def premise_table(ts_model: dict, thesis_bounds: dict[str, tuple[float, float]], kind: str) -> pd.DataFrame:
+def premise_table(
+    ts_model: dict, thesis_bounds: dict[str, tuple[float, float]], kind: str
+) -> pd.DataFrame:
     """Premise bounds beside the thesis's Table 3.4 (both premise conventions).
 
     Parameters
@@ -135,4 +171,6 @@ def premise_table(ts_model: dict, thesis_bounds: dict[str, tuple[float, float]],
         rows = []
     rows.insert(0, ("z1 = M11", "kg·m²", m11[0], m11[1], *thesis_bounds["z1"]))
     rows.append(("z2 = C21*dtheta1", "kg·m²/s", lo[1], hi[1], *thesis_bounds["z2"]))
-    return pd.DataFrame(rows, columns=["premise", "unit", "lower", "upper", "thesis_lower", "thesis_upper"])
+    return pd.DataFrame(
+        rows, columns=["premise", "unit", "lower", "upper", "thesis_lower", "thesis_upper"]
+    )

@@ -9,7 +9,10 @@ THESIS_MSE: dict[tuple[str, str, str], float] = {}
 for _sc, _rows in {
     "no-fault": {"theta1": (0.2672, 22.4914, 0.1588), "theta2": (0.7585, 13.9740, 0.8299)},
     "mass-on-top": {"theta1": (0.2672, 22.5578, 0.1584), "theta2": (3.3504, 56.0422, 2789.7548)},
-    "time-varying-force": {"theta1": (0.5037, 34.9081, 6982.1631), "theta2": (2.7949, 71.5806, 10276.7359)},
+    "time-varying-force": {
+        "theta1": (0.5037, 34.9081, 6982.1631),
+        "theta2": (2.7949, 71.5806, 10276.7359),
+    },
 }.items():
     for _joint, (_c, _n, _p) in _rows.items():
         THESIS_MSE[(_sc, "complete", _joint)] = _c

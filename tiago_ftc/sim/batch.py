@@ -70,8 +70,13 @@ def clean_partial_files(out: Path) -> int:
     return n
 
 
-def execute_batch(plan: BatchPlan, jobs: int = 1, duration: float | None = None, backend: str = "auto",
-                  on_done: Callable[[dict], None] | None = None) -> dict:
+def execute_batch(
+    plan: BatchPlan,
+    jobs: int = 1,
+    duration: float | None = None,
+    backend: str = "auto",
+    on_done: Callable[[dict], None] | None = None,
+) -> dict:
     """Synthesize, then run every pair whose inputs changed.
 
     Parameters
@@ -100,24 +105,49 @@ def execute_batch(plan: BatchPlan, jobs: int = 1, duration: float | None = None,
     synth_d = json.loads(plan.synthesis.model_dump_json())
     tasks, results = [], []
     for scen, ctrl in plan.pairs:
-        resolved = resolved_inputs(plan.robot, plan.synthesis, scen, ctrl, plan.experiment.seed, dur, summary["hash"])
+        resolved = resolved_inputs(
+            plan.robot, plan.synthesis, scen, ctrl, plan.experiment.seed, dur, summary["hash"]
+        )
         key = run_key(resolved)
         csv, side = run_paths(out, scen.name, ctrl.name)
         meta = read_sidecar(side)
         if meta is not None and meta.get("key") == key and csv.is_file():
-            row = {"scenario": scen.name, "controller": ctrl.name, "csv": str(csv), "sidecar": str(side),
-                   "diverged": meta["diverged"], "diverged_at_s": meta.get("diverged_at_s"),
-                   "mse_deg2": meta["mse_deg2"], "wall_time_s": meta["wall_time_s"],
-                   "build_time_s": meta.get("build_time_s"), "steps": meta["steps"], "skipped": True}
+            row = {
+                "scenario": scen.name,
+                "controller": ctrl.name,
+                "csv": str(csv),
+                "sidecar": str(side),
+                "diverged": meta["diverged"],
+                "diverged_at_s": meta.get("diverged_at_s"),
+                "mse_deg2": meta["mse_deg2"],
+                "wall_time_s": meta["wall_time_s"],
+                "build_time_s": meta.get("build_time_s"),
+                "steps": meta["steps"],
+                "skipped": True,
+            }
             results.append(row)
             if on_done:
                 on_done(row)
             continue
-        need = {k: v for k, v in arrays.items() if k in ("ts_model", "ruio", "pio", f"pdc_{ctrl.variant}")}
-        tasks.append({"robot": robot_d, "synthesis": synth_d, "scenario": json.loads(scen.model_dump_json()),
-                      "controller": json.loads(ctrl.model_dump_json()), "arrays": need,
-                      "seed": plan.experiment.seed, "duration": dur, "out": str(out), "resolved": resolved,
-                      "backend": backend})
+        need = {
+            k: v
+            for k, v in arrays.items()
+            if k in ("ts_model", "ruio", "pio", f"pdc_{ctrl.variant}")
+        }
+        tasks.append(
+            {
+                "robot": robot_d,
+                "synthesis": synth_d,
+                "scenario": json.loads(scen.model_dump_json()),
+                "controller": json.loads(ctrl.model_dump_json()),
+                "arrays": need,
+                "seed": plan.experiment.seed,
+                "duration": dur,
+                "out": str(out),
+                "resolved": resolved,
+                "backend": backend,
+            }
+        )
     if jobs <= 1 or len(tasks) <= 1:
         for t in tasks:
             row = run_task(t)
@@ -126,7 +156,9 @@ def execute_batch(plan: BatchPlan, jobs: int = 1, duration: float | None = None,
                 on_done(row)
     else:
         # spawn: CasADi and BLAS state do not survive fork reliably; tasks are plain data.
-        with ProcessPoolExecutor(max_workers=min(jobs, len(tasks)), mp_context=mp.get_context("spawn")) as pool:
+        with ProcessPoolExecutor(
+            max_workers=min(jobs, len(tasks)), mp_context=mp.get_context("spawn")
+        ) as pool:
             futures = [pool.submit(run_task, t) for t in tasks]
             for f in as_completed(futures):
                 row = f.result()
@@ -135,5 +167,8 @@ def execute_batch(plan: BatchPlan, jobs: int = 1, duration: float | None = None,
                     on_done(row)
     order = {p: i for i, p in enumerate(plan.expected)}
     results.sort(key=lambda r: order.get((r["scenario"], r["controller"]), 0))
-    return {"synthesis": {"hash": summary["hash"], "cached": cached, "dir": str(sdir)}, "runs": results,
-            "wall_time_s": time.perf_counter() - t0}
+    return {
+        "synthesis": {"hash": summary["hash"], "cached": cached, "dir": str(sdir)},
+        "runs": results,
+        "wall_time_s": time.perf_counter() - t0,
+    }

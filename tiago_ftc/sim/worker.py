@@ -33,8 +33,16 @@ def run_task(task: dict) -> dict:
     synth = SynthesisConfig.model_validate(task["synthesis"])
     scen = ScenarioConfig.model_validate(task["scenario"])
     ctrl = ControllerConfig.model_validate(task["controller"])
-    res = simulate(robot, synth, scen, ctrl, task["arrays"], seed=task["seed"], duration=task["duration"],
-                   backend=task["backend"])
+    res = simulate(
+        robot,
+        synth,
+        scen,
+        ctrl,
+        task["arrays"],
+        seed=task["seed"],
+        duration=task["duration"],
+        backend=task["backend"],
+    )
     csv, side = write_run(Path(task["out"]), res, task["resolved"], task["backend"])
     return {
         "scenario": res.scenario,

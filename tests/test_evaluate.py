@@ -1,0 +1,217 @@
+"""Evaluate stage and batch: metrics with known answers, synthetic runs, end to end, resume."""
+
+from __future__ import annotations
+
+import base64
+import json
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from tiago_ftc.cli.app import app
+from tiago_ftc.config.loader import CONFIG_ROOT
+from tiago_ftc.evaluate.metrics import (
+    cumulative_abs_error,
+    estimation_error,
+    mse_deg2,
+    observer_error,
+    reconstruct_force,
+    state_maxima,
+)
+from tiago_ftc.evaluate.stage import evaluate
+from tiago_ftc.model.dynamics import HeadDynamics, force_vector
+from tiago_ftc.sim.closed_loop import LOG_COLUMNS
+
+runner = CliRunner()
+
+
+def test_mse_and_cumulative_error_known_answers():
+    t = np.linspace(0, 1, 101)
+    des = np.zeros_like(t)
+    theta = np.full_like(t, np.deg2rad(2.0))
+    assert mse_deg2(theta, des) == pytest.approx(4.0)
+    a, c = cumulative_abs_error(theta, des)
+    np.testing.assert_allclose(a, 2.0)
+    assert c[-1] == pytest.approx(2.0) and c[0] == pytest.approx(2.0 / 101)
+    s = np.deg2rad(3.0) * np.sin(2 * np.pi * 5 * np.arange(1000) / 1000)
+    assert mse_deg2(s, np.zeros(1000)) == pytest.approx(4.5, rel=1e-9)  # A²/2
+
+
+def test_estimation_error_known_answers():
+    f = np.concatenate([np.zeros(10), np.full(10, 2.0), np.full(10, 0.1)])
+    f_hat = f * 1.1  # 10 % everywhere
+    e = estimation_error(f, f_hat)
+    assert e["mean_pct"] == pytest.approx(10.0) and e["max_pct"] == pytest.approx(10.0)
+    assert e["samples"] == 10  # 0.1 < 10 % of the peak 2.0 is left out
+    assert e["peak_normalised_pct"] == pytest.approx(10.0)
+    none = estimation_error(np.zeros(5), np.ones(5))
+    assert none["mean_pct"] is None and none["peak_normalised_pct"] is None
+    o = observer_error(np.zeros(4), np.array([1.0, -1.0, 1.0, -1.0]))
+    assert o == {"rms": 1.0, "max": 1.0}
+    assert state_maxima({"a": np.array([-3.0, 2.0])}) == {"a": 3.0}
+
+
+def test_force_reconstruction_inverts_fault_torques():
+    dyn = HeadDynamics.default()
+    rng = np.random.default_rng(4)
+    q = np.column_stack([rng.uniform(-1, 1, 50), rng.uniform(0.3, 0.7, 50)])
+    mag = rng.uniform(1, 5, 50)
+    phi = rng.uniform(-0.7, 0.7, 50)
+    f = np.array(
+        [dyn.fault_torques(qq, force_vector(m, p)) for qq, m, p in zip(q, mag, phi, strict=True)]
+    )
+    J = np.array([dyn.fault_jacobian(qq) for qq in q])
+    m_hat, phi_hat = reconstruct_force(J, f, "x")
+    np.testing.assert_allclose(m_hat, mag, rtol=1e-9)
+    np.testing.assert_allclose(phi_hat, phi, atol=1e-9)
+
+
+def _synthetic_run(out: Path, scenario: str, controller: str, fault: float, err_deg: float):
+    n = 200
+    t = np.arange(n) * 0.01
+    d = pd.DataFrame(0.0, index=range(n), columns=["t", *LOG_COLUMNS])
+    d["t"] = t
+    d["theta1_des"] = 0.1 * np.sin(t)
+    d["theta1"] = d.theta1_des + np.deg2rad(err_deg)
+    d["theta2_des"] = 0.2 * np.sin(t)
+    d["theta2"] = d.theta2_des
+    d["f2"] = fault
+    d["f2_hat"] = 0.95 * fault
+    d["dtheta1_hat"] = 0.01
+    p = out / "runs" / scenario
+    p.mkdir(parents=True, exist_ok=True)
+    d.to_csv(p / f"{controller}.csv", index=False)
+    meta = {
+        "key": f"{scenario}-{controller}",
+        "diverged": False,
+        "mse_deg2": [err_deg**2, 0.0],
+        "steps": n,
+        "resolved_config": {
+            "scenario": {"reference": {"kind": "sine"}},
+            "robot": yaml.safe_load((CONFIG_ROOT / "robot" / "tiago_head.yaml").read_text()),
+            "controller": {"estimator": "pio", "observer": "pio", "variant": "weighted-bryson"},
+        },
+    }
+    (p / f"{controller}.json").write_text(json.dumps(meta))
+
+
+def test_evaluate_on_small_synthetic_runs(tmp_path):
+    _synthetic_run(tmp_path, "mass-on-top", "complete-pio", 0.4, 0.5)
+    _synthetic_run(tmp_path, "no-fault", "complete-pio", 0.0, 0.1)
+    res = runner.invoke(app, ["evaluate", "--out", str(tmp_path), "--json"])
+    assert res.exit_code == 0, res.output
+    js = json.loads(res.stdout)
+    assert "step/tuning-stable" in js["missing"]
+    mse = pd.read_csv(tmp_path / "tables" / "mse.csv")
+    row = mse[(mse.scenario == "mass-on-top") & (mse.joint == "theta1")].iloc[0]
+    assert row.mse_deg2 == pytest.approx(0.25, rel=1e-6)
+    assert row.thesis_complete_mse_deg2 == pytest.approx(0.2672)
+    est = pd.read_csv(tmp_path / "tables" / "estimation_error.csv")
+    e2 = est[(est.scenario == "mass-on-top") & (est.torque == "f2")].iloc[0]
+    assert e2.mean_pct == pytest.approx(5.0, rel=1e-6) and e2.thesis_mean_pct == pytest.approx(
+        11.11
+    )
+    assert np.isnan(est[(est.scenario == "mass-on-top") & (est.torque == "f1")].iloc[0].mean_pct)
+    obs = pd.read_csv(tmp_path / "tables" / "observer_error.csv")
+    assert obs.rms_rad_s.iloc[0] == pytest.approx(0.01)
+    assert (tmp_path / "report.md").is_file() and (tmp_path / "report.html").is_file()
+
+
+def test_evaluate_without_runs_exits_2(tmp_path):
+    res = runner.invoke(app, ["evaluate", "--out", str(tmp_path)])
+    assert res.exit_code == 2
+    assert "no runs" in res.output and "Traceback" not in res.output
+    assert not (tmp_path / "tables").exists()
+
+
+def _experiment(tmp_path: Path, duration: float) -> Path:
+    d = yaml.safe_load((CONFIG_ROOT.parent / "experiments" / "thesis.yaml").read_text())
+    d["robot"] = str(CONFIG_ROOT / "robot" / "tiago_head.yaml")
+    d["synthesis"] = str(CONFIG_ROOT / "synthesis" / "thesis.yaml")
+    d["duration"] = duration
+    p = tmp_path / "exp.yaml"
+    p.write_text(yaml.safe_dump(d))
+    return p
+
+
+def _check_html_images(html_path: Path) -> int:
+    html = html_path.read_text()
+    srcs = re.findall(r"<img [^>]*src='([^']+)'", html)
+    for s in srcs:
+        assert s.startswith("data:image/png;base64,")
+        assert base64.b64decode(s.split(",", 1)[1])[:8] == b"\x89PNG\r\n\x1a\n"
+    return len(srcs)
+
+
+@pytest.mark.slow
+def test_batch_end_to_end_2s(tmp_path):
+    exp = _experiment(tmp_path, 2.0)
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["run", str(exp), "--out", str(out), "--jobs", "2", "--json"])
+    assert res.exit_code == 0, res.output
+    js = json.loads(res.stdout)
+    assert len(js["runs"]) == 16 and not any(r["skipped"] for r in js["runs"])
+    assert all(r["steps"] == 200 for r in js["runs"])
+    for t in ("mse", "estimation_error", "step_maxima", "observer_error", "premise_bounds"):
+        assert (out / "tables" / f"{t}.csv").is_file(), t
+    assert len(list((out / "figures").glob("*.png"))) >= 14
+    assert len(list((out / "figures").glob("*.pdf"))) >= 14
+    assert js["evaluation"]["missing"] == []
+    assert _check_html_images(out / "report.html") >= 14
+    md = (out / "report.md").read_text()
+    for f in (out / "figures").glob("*.png"):
+        assert f"figures/{f.name}" in md
+    again = json.loads(runner.invoke(app, ["run", str(exp), "--out", str(out), "--json"]).stdout)
+    assert all(r["skipped"] for r in again["runs"]) and again["synthesis"]["cached"]
+    assert again["evaluation"]["cached"]
+
+
+@pytest.mark.slow
+def test_interrupted_batch_resumes_without_truncated_files(tmp_path):
+    exp = _experiment(tmp_path, 3.0)
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "tiago_ftc.cli", "run", str(exp), "--out", str(out), "--jobs", "1"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and len(list((out / "runs").glob("*/*.json"))) < 3:
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    done_before = {p.stem for p in (out / "runs").glob("*/*.json")}
+    assert 3 <= len(done_before) < 16
+    res = subprocess.run(cmd + ["--json"], capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    js = json.loads(res.stdout)
+    skipped = {r["controller"] for r in js["runs"] if r["skipped"]}
+    assert len(skipped) >= 3
+    assert not list(out.rglob("*.tmp"))
+    for csv in (out / "runs").glob("*/*.csv"):
+        d = pd.read_csv(csv)
+        assert len(d) == 300 and list(d.columns) == ["t", *LOG_COLUMNS]
+    assert len(list((out / "runs").glob("*/*.csv"))) == 16
+
+
+def test_bad_experiment_exits_2(tmp_path):
+    p = tmp_path / "bad.yaml"
+    p.write_text(
+        yaml.safe_dump(
+            {
+                "name": "x",
+                "runs": [{"scenario": "no-fault", "controllers": ["nope"]}],
+                "robot": str(CONFIG_ROOT / "robot" / "tiago_head.yaml"),
+                "synthesis": str(CONFIG_ROOT / "synthesis" / "thesis.yaml"),
+            }
+        )
+    )
+    res = runner.invoke(app, ["run", str(p), "--out", str(tmp_path / "o")])
+    assert res.exit_code == 2 and "complete-pio" in res.output
+    assert not (tmp_path / "o").exists()
