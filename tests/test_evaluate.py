@@ -27,7 +27,6 @@ from tiago_ftc.evaluate.metrics import (
     reconstruct_force,
     state_maxima,
 )
-from tiago_ftc.evaluate.stage import evaluate
 from tiago_ftc.model.dynamics import HeadDynamics, force_vector
 from tiago_ftc.sim.closed_loop import LOG_COLUMNS
 
