@@ -14,7 +14,7 @@ from tests.conftest import TOL_STEP
 from tiago_ftc.cli.app import app
 from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
 from tiago_ftc.config.names import load_controller, load_scenario
-from tiago_ftc.model.dynamics import force_vector
+from tiago_ftc.model.dynamics import derive_plant, force_vector
 from tiago_ftc.sim.closed_loop import LOG_COLUMNS, LoopSpec, _plant_rk4
 from tiago_ftc.sim.run import scenario_inputs, simulate
 from tiago_ftc.sim.scenario import fault_magnitude, reference
@@ -43,7 +43,8 @@ def test_plant_rk4_one_step_against_tight_solve_ivp(dyn):
     q, qd, tau = ca.SX.sym("q", 2), ca.SX.sym("qd", 2), ca.SX.sym("tau", 2)
     ns = ScenarioConfig.model_fields["substeps"].default
     mags, phis = ca.SX.sym("m", 2 * ns + 1), ca.SX.sym("p", 2 * ns + 1)
-    qn, qdn = _plant_rk4(dyn, q, qd, tau, mags, phis, 0.01, ns)
+    fw, ft = derive_plant(dyn.chain)
+    qn, qdn = _plant_rk4(fw, ft, "x", q, qd, tau, mags, phis, ca.DM.zeros(3), 0.01, ns)
     step = ca.Function("s", [q, qd, tau, mags, phis], [qn, qdn])
     rng = np.random.default_rng(0)
     worst = 0.0
@@ -397,3 +398,32 @@ def test_loop_spec_is_plain_data(robot_cfg, synth_cfg, arrays):
     )
     again = pickle.loads(pickle.dumps(spec))
     assert isinstance(again, LoopSpec) and again.key() == spec.key()
+
+
+def test_symbolic_mismatch_equals_a_modified_robot(robot_cfg, dyn):
+    """The plant's relative parameter errors (loop inputs) equal a robot built with them."""
+    from tiago_ftc.config.models import RobotConfig
+    from tiago_ftc.model.dynamics import HeadDynamics
+
+    dm, dL, dI = 0.2, -0.1, 0.3
+    data = robot_cfg.model_dump()
+    last = data["joints"][-1]["link"]
+    last["mass"] *= 1 + dm
+    last["com"] = tuple(c * (1 + dL) for c in last["com"])
+    for j in data["joints"]:
+        for k in ("ixx", "iyy", "izz"):
+            j["link"]["inertia"][k] *= 1 + dI
+    other = HeadDynamics.from_config(RobotConfig.model_validate(data))
+    fw, ft = derive_plant(dyn.chain)
+    rng = np.random.default_rng(9)
+    for _ in range(20):
+        q, qd, tau = rng.uniform(-1, 1, 2), rng.uniform(-3, 3, 2), rng.uniform(-3, 3, 2)
+        F = rng.uniform(-5, 5, 3)
+        f_ref = other.fault_torques(q, F)
+        np.testing.assert_allclose(np.asarray(ft(q, F, [dm, dL, dI])).ravel(), f_ref, atol=1e-12)
+        np.testing.assert_allclose(
+            np.asarray(fw(q, qd, tau, f_ref, [dm, dL, dI])).ravel(),
+            other.forward_dynamics(q, qd, tau, f_ref),
+            rtol=1e-10,
+            atol=1e-10,
+        )

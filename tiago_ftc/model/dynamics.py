@@ -255,3 +255,42 @@ class HeadDynamics:
         n = self.n
         T = float(self.fn.kinetic(_vec(q, n, "q"), _vec(qd, n, "qd")))
         return T + float(self.fn.potential(_vec(q, n, "q")))
+
+
+def derive_plant(chain: Chain) -> tuple[ca.Function, ca.Function]:
+    """Forward dynamics and fault torques with symbolic plant/model mismatch (SPEC §9).
+
+    Returns
+    -------
+    forward : Function
+        ``(q, qd, tau, f, p) -> qdd`` with ``p = [δm2, δL, δI]`` relative parameter errors.
+    fault_torques : Function
+        ``(q, F, p) -> Jᵀ F`` at the (possibly displaced) COG2.
+    """
+    from tiago_ftc.model.rnea import link_inertials
+
+    n = chain.n
+    q, qd, qdd = ca.SX.sym("q", n), ca.SX.sym("qd", n), ca.SX.sym("qdd", n)
+    p = ca.SX.sym("p", 3)
+    tau_full = rnea(chain, q, qd, qdd, mismatch=p)
+    M = ca.jacobian(tau_full, qdd)
+    b = ca.substitute(tau_full, qdd, ca.SX.zeros(n))  # h + G
+    tau, fext = ca.SX.sym("tau", n), ca.SX.sym("f", n)
+    forward = ca.Function(
+        "plant_forward",
+        [q, qd, tau, fext, p],
+        [ca.solve(M, tau + fext - b)],
+        ["q", "qd", "tau", "f", "p"],
+        ["qdd"],
+    )
+    _, com, _ = link_inertials(chain, p)
+    R_f, p_f = forward_kinematics(chain, q)[chain.fault_link]
+    point = np.asarray(chain.fault_point, float).reshape(3)
+    if chain.fault_link == n - 1 and np.allclose(point, chain.com[-1]):
+        pt = com[-1]  # the force acts at the (displaced) COG2
+    else:
+        pt = ca.DM(point)
+    J = ca.jacobian(p_f + R_f @ pt, q)
+    force = ca.SX.sym("F", 3)
+    fault = ca.Function("plant_fault_torques", [q, force, p], [J.T @ force], ["q", "F", "p"], ["f"])
+    return forward, fault

@@ -11,7 +11,7 @@ import casadi as ca
 
 from tiago_ftc.model.chain import Chain
 
-__all__ = ["link_transforms", "rnea", "forward_kinematics"]
+__all__ = ["link_transforms", "link_inertials", "rnea", "forward_kinematics"]
 
 
 def link_transforms(chain: Chain, q: ca.SX) -> tuple[list[ca.SX], list[ca.SX]]:
@@ -46,7 +46,40 @@ def forward_kinematics(chain: Chain, q: ca.SX) -> list[tuple[ca.SX, ca.SX]]:
     return out
 
 
-def rnea(chain: Chain, q: ca.SX, qd: ca.SX, qdd: ca.SX, gravity: bool = True) -> ca.SX:
+def link_inertials(chain: Chain, mismatch: ca.SX | None = None) -> tuple[list, list, list]:
+    """Masses, COGs and inertia tensors of the links, optionally scaled symbolically.
+
+    Parameters
+    ----------
+    chain : Chain
+    mismatch : (3, 1) SX, optional
+        Relative errors ``[δm, δL, δI]``: the last link's mass ×(1+δm), its COG ×(1+δL), and
+        every inertia tensor ×(1+δI) — the plant/model mismatch of a scenario, kept symbolic so
+        that one compiled loop serves every value.
+
+    Returns
+    -------
+    mass, com, inertia : lists of scalars, (3, 1) and (3, 3) CasADi matrices
+    """
+    n = chain.n
+    mass = [ca.DM(float(chain.mass[i])) for i in range(n)]
+    com = [ca.DM(chain.com[i].reshape(3, 1)) for i in range(n)]
+    inertia = [ca.DM(chain.inertia[i]) for i in range(n)]
+    if mismatch is not None:
+        mass[-1] = mass[-1] * (1 + mismatch[0])
+        com[-1] = com[-1] * (1 + mismatch[1])
+        inertia = [Ic * (1 + mismatch[2]) for Ic in inertia]
+    return mass, com, inertia
+
+
+def rnea(
+    chain: Chain,
+    q: ca.SX,
+    qd: ca.SX,
+    qdd: ca.SX,
+    gravity: bool = True,
+    mismatch: ca.SX | None = None,
+) -> ca.SX:
     """Joint torques ``tau = M(q) qdd + h(q, qd) + G(q)`` by recursive Newton–Euler.
 
     Parameters
@@ -57,6 +90,8 @@ def rnea(chain: Chain, q: ca.SX, qd: ca.SX, qdd: ca.SX, gravity: bool = True) ->
         Joint positions (rad), velocities (rad/s), accelerations (rad/s²).
     gravity : bool
         Include gravity (``False`` gives ``M qdd + h``).
+    mismatch : (3, 1) SX, optional
+        Symbolic relative parameter errors, see :func:`link_inertials`.
 
     Returns
     -------
@@ -64,6 +99,7 @@ def rnea(chain: Chain, q: ca.SX, qd: ca.SX, qdd: ca.SX, gravity: bool = True) ->
         N·m.
     """
     n = chain.n
+    mass, com, inertia = link_inertials(chain, mismatch)
     rots, trans = link_transforms(chain, q)
     z = ca.DM([0.0, 0.0, 1.0])
     w = ca.SX.zeros(3, 1)
@@ -78,17 +114,17 @@ def rnea(chain: Chain, q: ca.SX, qd: ca.SX, qdd: ca.SX, gravity: bool = True) ->
         w_new = Rt @ w + qd[i] * z
         wd = Rt @ wd + ca.cross(Rt @ w, qd[i] * z) + qdd[i] * z
         w = w_new
-        pc = ca.DM(chain.com[i].reshape(3, 1))
+        pc = com[i]
         vdc = ca.cross(wd, pc) + ca.cross(w, ca.cross(w, pc)) + vd
-        Ic = ca.DM(chain.inertia[i])
-        F.append(float(chain.mass[i]) * vdc)
+        Ic = inertia[i]
+        F.append(mass[i] * vdc)
         N.append(Ic @ wd + ca.cross(w, Ic @ w))
     # Inward recursion (3.1f–j): forces and moments, joint torque = n_i · z_i.
     f = ca.SX.zeros(3, 1)
     nm = ca.SX.zeros(3, 1)
     tau = [None] * n
     for i in reversed(range(n)):
-        pc = ca.DM(chain.com[i].reshape(3, 1))
+        pc = com[i]
         if i + 1 < n:
             R_next, p_next = rots[i + 1], trans[i + 1]
             f_child = R_next @ f

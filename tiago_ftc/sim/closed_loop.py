@@ -28,7 +28,7 @@ from tiago_ftc.control.blocks import (
     Scheduler,
     saturate,
 )
-from tiago_ftc.model.dynamics import HeadDynamics, force_vector
+from tiago_ftc.model.dynamics import HeadDynamics, derive_plant, force_vector
 from tiago_ftc.sim.codegen import CompiledLoop, compile_loop, compiler_available
 from tiago_ftc.ts.model import build_ts_model
 
@@ -80,9 +80,8 @@ class LoopSpec:
     Attributes
     ----------
     robot : dict
-        Model robot config (what the controller believes).
-    plant_robot : dict
-        Plant robot config (after parameter mismatch).
+        Robot config. The plant is this robot with the scenario's relative parameter errors,
+        which enter the loop as inputs (so one compiled loop serves every mismatch).
     controller : dict
         :class:`ControllerConfig` as a dict.
     premises : str
@@ -96,7 +95,6 @@ class LoopSpec:
     """
 
     robot: dict
-    plant_robot: dict
     controller: dict
     premises: str
     ts: float
@@ -112,7 +110,7 @@ class LoopSpec:
 
         meta = {
             k: getattr(self, k)
-            for k in ("robot", "plant_robot", "controller", "premises", "ts", "psi", "substeps")
+            for k in ("robot", "controller", "premises", "ts", "psi", "substeps")
         }
         hsh = hashlib.sha256(canonical_json(meta).encode())
         for group in sorted(self.arrays):
@@ -134,7 +132,8 @@ class ClosedLoop:
     x0 : callable
         ``(q0, qd0) -> state`` initial state vector.
     n_input : int
-        Rows of the per-sample input: ``[θ_des (2), θ̇_des (2), |F| (2s+1), φ (2s+1), noise (3)]``.
+        Rows of the per-sample input: ``[θ_des (2), θ̇_des (2), |F| (2s+1), φ (2s+1), noise (3),
+        mismatch (3)]``.
     """
 
     step: ca.Function
@@ -200,15 +199,29 @@ def _select_backend(step: ca.Function, backend: str) -> CompiledLoop | None:
     return compile_loop(step)
 
 
-def _plant_rk4(dyn: HeadDynamics, q, qd, tau, mags, phis, ts: float, n_sub: int):
-    """Fixed-step RK4 of the continuous plant with the torque held and the force at stage times."""
+def _plant_rk4(
+    forward: ca.Function,
+    fault: ca.Function,
+    axis: str,
+    q,
+    qd,
+    tau,
+    mags,
+    phis,
+    p,
+    ts: float,
+    n_sub: int,
+):
+    """Fixed-step RK4 of the continuous plant with the torque held and the force at stage times.
+
+    ``forward(q, qd, tau, f, p)`` and ``fault(q, F, p)`` come from
+    :func:`~tiago_ftc.model.dynamics.derive_plant`; ``p`` holds the plant/model mismatch.
+    """
     h = ts / n_sub
-    axis = dyn.chain.fault_axis
 
     def f(qq, vv, k):
         F = ca.vertcat(*force_vector(mags[k], phis[k], axis))
-        fe = dyn.fn.fault_torques(qq, F)
-        return vv, dyn.fn.forward(qq, vv, tau, fe)
+        return vv, forward(qq, vv, tau, fault(qq, F, p), p)
 
     for j in range(n_sub):
         a = 2 * j
@@ -237,7 +250,8 @@ def build_closed_loop(spec: LoopSpec, backend: str = "auto") -> ClosedLoop:
     """
     ctrl = ControllerConfig.model_validate(spec.controller)
     model = HeadDynamics.from_config(RobotConfig.model_validate(spec.robot))
-    plant = HeadDynamics.from_config(RobotConfig.model_validate(spec.plant_robot))
+    plant_forward, plant_fault = derive_plant(model.chain)
+    axis = model.chain.fault_axis
     ts_model = build_ts_model(model, spec.ts, spec.premises)
     sched = Scheduler(tuple(p.fn for p in ts_model.premises), ts_model.lower, ts_model.upper)
     limit = model.chain.torque_limit
@@ -275,7 +289,7 @@ def build_closed_loop(spec: LoopSpec, backend: str = "auto") -> ClosedLoop:
     n_obs, n_est = obs.n_state, est.n_state
     n_s = 8 + n_obs + n_est
     s = ca.SX.sym("s", n_s)
-    n_in = 4 + 2 * n_stage + 3
+    n_in = 4 + 2 * n_stage + 3 + 3
     u_in = ca.SX.sym("u", n_in)
     q, qd, xI, tauf = s[0:2], s[2:4], s[4:6], s[6:8]
     s_obs = s[8 : 8 + n_obs]
@@ -283,7 +297,8 @@ def build_closed_loop(spec: LoopSpec, backend: str = "auto") -> ClosedLoop:
     th_des, dth_des = u_in[0:2], u_in[2:4]
     mags = u_in[4 : 4 + n_stage]
     phis = u_in[4 + n_stage : 4 + 2 * n_stage]
-    noise = u_in[4 + 2 * n_stage :]
+    noise = u_in[4 + 2 * n_stage : 4 + 2 * n_stage + 3]
+    mism = u_in[4 + 2 * n_stage + 3 :]  # plant/model mismatch [δm2, δL, δI], constant per run
 
     y = ca.vertcat(qd[1], q[0], q[1]) + noise
     if isinstance(obs, FullState):
@@ -294,8 +309,8 @@ def build_closed_loop(spec: LoopSpec, backend: str = "auto") -> ClosedLoop:
     z, h = sched.memberships(x_ctrl)
     theta_meas = y[1:3]
 
-    F0 = ca.vertcat(*force_vector(mags[0], phis[0], plant.chain.fault_axis))
-    f_true = plant.fn.fault_torques(q, F0)
+    F0 = ca.vertcat(*force_vector(mags[0], phis[0], axis))
+    f_true = plant_fault(q, F0, mism)
     if isinstance(est, ReferenceEstimator):
         _, h_prev = sched.memberships(s_est[0:4])
         f_hat = est.estimate(s_est, h_prev, x_hat)
@@ -330,7 +345,9 @@ def build_closed_loop(spec: LoopSpec, backend: str = "auto") -> ClosedLoop:
     obs_next = obs.step(s_obs, h, u_obs, y)
     est_next = est.step(x_hat, u_obs) if isinstance(est, ReferenceEstimator) else s_est
 
-    q_next, qd_next = _plant_rk4(plant, q, qd, tau_app, mags, phis, spec.ts, n_sub)
+    q_next, qd_next = _plant_rk4(
+        plant_forward, plant_fault, axis, q, qd, tau_app, mags, phis, mism, spec.ts, n_sub
+    )
 
     s_next = ca.vertcat(q_next, qd_next, xI_next, tauf_next, obs_next, est_next)
     log = ca.vertcat(

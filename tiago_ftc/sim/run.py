@@ -25,7 +25,6 @@ __all__ = [
     "loop_spec",
     "scenario_inputs",
     "simulate",
-    "plant_config",
     "divergence_index",
 ]
 
@@ -68,21 +67,6 @@ class RunResult:
         ]
 
 
-def plant_config(robot: RobotConfig, scenario: ScenarioConfig) -> RobotConfig:
-    """The plant's robot: the model with the scenario's relative parameter errors applied."""
-    mm = scenario.mismatch
-    if mm.m2 == 0 and mm.L == 0 and mm.inertia == 0:
-        return robot
-    data = json.loads(robot.model_dump_json())
-    last = data["joints"][-1]["link"]
-    last["mass"] *= 1.0 + mm.m2
-    last["com"] = [c * (1.0 + mm.L) for c in last["com"]]
-    for j in data["joints"]:
-        for k in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz"):
-            j["link"]["inertia"][k] *= 1.0 + mm.inertia
-    return RobotConfig.model_validate(data)
-
-
 def loop_spec(
     robot: RobotConfig,
     synth: SynthesisConfig,
@@ -98,7 +82,6 @@ def loop_spec(
         need[controller.observer] = arrays[controller.observer]
     return LoopSpec(
         robot=json.loads(robot.model_dump_json()),
-        plant_robot=json.loads(plant_config(robot, scenario).model_dump_json()),
         controller=json.loads(controller.model_dump_json()),
         premises=synth.premises,
         ts=synth.ts,
@@ -116,8 +99,8 @@ def scenario_inputs(
     Returns
     -------
     t : (N,) ndarray, s
-    inputs : (N, 4 + 2(2s+1) + 3) ndarray
-        ``[θ_des, θ̇_des, |F| at the RK4 stage times, φ at the stage times, noise]``.
+    inputs : (N, 4 + 2(2s+1) + 6) ndarray
+        ``[θ_des, θ̇_des, |F| at the RK4 stage times, φ at the stage times, noise, mismatch]``.
     """
     T = scenario.duration if duration is None else duration
     n = int(round(T / ts))
@@ -128,7 +111,9 @@ def scenario_inputs(
     phis = fault_orientation(scenario.fault.orientation, st)
     rng = np.random.default_rng(seed)
     noise = rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma)
-    return t, np.hstack([th, dth, mags, phis, noise])
+    mm = scenario.mismatch
+    mism = np.tile([mm.m2, mm.L, mm.inertia], (n, 1))
+    return t, np.hstack([th, dth, mags, phis, noise, mism])
 
 
 def divergence_index(log: np.ndarray, robot: RobotConfig) -> int | None:
