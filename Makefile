@@ -7,7 +7,7 @@ OUT    ?= results
 SCENARIO   ?= mass-on-top
 CONTROLLER ?= all
 
-.PHONY: install test run lint model synthesize simulate evaluate bench clean
+.PHONY: install test run lint model synthesize simulate evaluate sweep bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -37,13 +37,17 @@ simulate: $(STAMP)
 evaluate: $(STAMP)
 	$(BIN)/tiago-ftc evaluate --out $(OUT)
 
+sweep: $(STAMP)
+	$(BIN)/tiago-ftc sweep experiments/robustness.yaml --out $(OUT)
+
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_synthesis.py
 	$(BIN)/python benchmarks/bench_simulation.py
+	$(BIN)/python benchmarks/bench_sweep.py
 
 lint: $(STAMP)
 	$(BIN)/ruff check tiago_ftc tests benchmarks
 	$(BIN)/ruff format --check tiago_ftc tests benchmarks
 
 clean:
-	rm -rf $(OUT)/synthesis $(OUT)/runs $(OUT)/tables $(OUT)/figures $(OUT)/report.* $(OUT)/evaluate.json
+	rm -rf $(OUT)/synthesis $(OUT)/runs $(OUT)/tables $(OUT)/figures $(OUT)/report.* $(OUT)/evaluate.json $(OUT)/sweeps

@@ -8,6 +8,7 @@ from tiago_ftc.cli.config_cmd import config_app
 from tiago_ftc.cli.model_cmd import model
 from tiago_ftc.cli.run_cmd import evaluate_cmd, run
 from tiago_ftc.cli.simulate_cmd import simulate
+from tiago_ftc.cli.sweep_cmd import sweep
 from tiago_ftc.cli.synthesize_cmd import synthesize
 
 app = typer.Typer(
@@ -22,6 +23,7 @@ app.command("synthesize")(synthesize)
 app.command("simulate")(simulate)
 app.command("evaluate")(evaluate_cmd)
 app.command("run")(run)
+app.command("sweep")(sweep)
 app.add_typer(config_app, name="config")
 
 

@@ -95,9 +95,21 @@ def evaluate_cmd(
     force: bool = typer.Option(False, "--force", help="Recompute even if nothing changed."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
-    """Tables, figures and the report from whatever runs exist in DIR; says what is missing."""
+    """Tables, figures and the report from whatever runs exist in DIR; says what is missing.
+
+    On a sweep folder (one with ``sweep.json``) it writes the sweep summary instead.
+    """
     from tiago_ftc.evaluate.stage import evaluate
 
+    if (Path(out) / "sweep.json").is_file():
+        from tiago_ftc.cli.sweep_cmd import print_sweep_summary
+        from tiago_ftc.evaluate.sweep_summary import summarise_sweep
+
+        s = summarise_sweep(Path(out))
+        print_sweep_summary(s)
+        if json_out:
+            print_json(s)
+        return
     ev = evaluate(out, force=force)
     if ev.missing:
         console.print("[yellow]missing runs:[/] " + ", ".join(ev.missing))

@@ -103,6 +103,9 @@ class NoiseConfig(StrictModel):
     """Gaussian measurement noise on y = [θ̇2, θ1, θ2] (rad/s, rad, rad), seeded."""
 
     sigma: tuple[NonNegativeFloat, NonNegativeFloat, NonNegativeFloat] = (0.0, 0.0, 0.0)
+    seed: int | None = Field(
+        None, ge=0, description="fixes the noise stream; overrides --seed when set"
+    )
 
 
 class MismatchConfig(StrictModel):
@@ -125,7 +128,10 @@ class ScenarioConfig(StrictModel):
     fault: FaultConfig = FaultConfig()
     noise: NoiseConfig = NoiseConfig()
     mismatch: MismatchConfig = MismatchConfig()
-    initial_velocity: tuple[float, float] = (0.0, 0.0)
+    initial_velocity: tuple[float, float] = Field((0.0, 0.0), description="rad/s")
+    initial_position_deg: tuple[float, float] | None = Field(
+        None, description="deg; default 0 for trajectories, the step origin for steps"
+    )
     substeps: PositiveInt = Field(
         6, description="RK4 sub-steps per 10 ms sample (6: one-step error < 1e-9 rad)"
     )

@@ -9,6 +9,7 @@ from pydantic import BaseModel
 from tiago_ftc.config.batch import ExperimentConfig
 from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.sweep import SweepConfig
 
 __all__ = ["KINDS", "detect_kind"]
 
@@ -18,6 +19,7 @@ KINDS: dict[str, type[BaseModel]] = {
     "scenario": ScenarioConfig,
     "controller": ControllerConfig,
     "experiment": ExperimentConfig,
+    "sweep": SweepConfig,
 }
 
 

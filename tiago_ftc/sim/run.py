@@ -109,7 +109,7 @@ def scenario_inputs(
     st = stage_times(t, ts, scenario.substeps)
     mags = fault_magnitude(scenario.fault.magnitude, st)
     phis = fault_orientation(scenario.fault.orientation, st)
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(seed if scenario.noise.seed is None else scenario.noise.seed)
     noise = rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma)
     mm = scenario.mismatch
     mism = np.tile([mm.m2, mm.L, mm.inertia], (n, 1))

@@ -45,7 +45,9 @@ def reference(cfg: ScenarioConfig, t: np.ndarray) -> tuple[np.ndarray, np.ndarra
 
 
 def initial_position(cfg: ScenarioConfig) -> np.ndarray:
-    """Plant start pose, rad: 0 for trajectories, the step's origin for steps."""
+    """Plant start pose, rad: as configured, else 0 for trajectories and the step's origin for steps."""
+    if cfg.initial_position_deg is not None:
+        return np.deg2rad(cfg.initial_position_deg)
     if cfg.reference.kind == "step":
         return np.deg2rad([s.from_deg for s in cfg.reference.step])
     return np.zeros(2)

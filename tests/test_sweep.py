@@ -1,0 +1,225 @@
+"""Robustness sweeps: executor independence, resume, worst-case reproduction, bad input."""
+
+from __future__ import annotations
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from tiago_ftc.cli.app import app
+from tiago_ftc.config.loader import CONFIG_ROOT
+from tiago_ftc.config.sweep import SweepConfig
+from tiago_ftc.sim.sweep import read_shards, sample_runs
+
+runner = CliRunner()
+METRICS = [
+    "mse_theta1_deg2",
+    "mse_theta2_deg2",
+    "max_err_theta1_deg",
+    "max_err_theta2_deg",
+    "f1_mean_pct",
+    "f2_mean_pct",
+    "f1_peak_pct",
+    "f2_peak_pct",
+    "dtheta1_rms",
+    "diverged",
+    "noise_seed",
+]
+
+
+def _sweep(tmp_path: Path, name="small", runs=6, shard=2, duration=4.0, **changes) -> Path:
+    d = {
+        "name": name,
+        "scenario": "mass-on-top",
+        "controllers": ["complete-pio", "pid"],
+        "robot": str(CONFIG_ROOT / "robot" / "tiago_head.yaml"),
+        "synthesis": str(CONFIG_ROOT / "synthesis" / "thesis.yaml"),
+        "runs": runs,
+        "seed": 7,
+        "shard_size": shard,
+        "duration": duration,
+        "failure_mse_deg2": 1.0,
+        "dimensions": {
+            "fault.mass": {"dist": "uniform", "low": 0.0, "high": 2.0},
+            "fault.t_on": {"dist": "uniform", "low": 0.5, "high": 2.0},
+            "fault.phi_deg": {"dist": "choice", "values": [-30.0, 0.0, 30.0]},
+            "noise.position": {"dist": "uniform", "low": 0.0, "high": 1e-3},
+            "mismatch.m2": {"dist": "normal", "mean": 0.0, "std": 0.1},
+        },
+        "heatmap": ["fault.mass", "fault.t_on"],
+        "worst": 2,
+    } | changes
+    p = tmp_path / f"{name}.yaml"
+    p.write_text(yaml.safe_dump(d))
+    return p
+
+
+def _rows(out: Path) -> pd.DataFrame:
+    (d,) = list((out / "sweeps").iterdir())
+    return read_shards(d)
+
+
+def test_sampling_is_per_run_and_reproducible(tmp_path):
+    cfg = SweepConfig.model_validate(yaml.safe_load(_sweep(tmp_path, runs=5).read_text()))
+    a, b = sample_runs(cfg), sample_runs(cfg)
+    assert a == b and len(a) == 5
+    assert len({r["noise_seed"] for r in a}) == 5
+    more = SweepConfig.model_validate(cfg.model_dump() | {"runs": 8})
+    assert sample_runs(more)[:5] == a  # a run's draws depend only on its index
+    g = SweepConfig.model_validate(
+        cfg.model_dump()
+        | {
+            "dimensions": cfg.model_dump()["dimensions"]
+            | {"fault.mass": {"dist": "grid", "values": [0.5, 1.0, 1.5]}},
+            "heatmap": None,
+        }
+    )
+    rg = sample_runs(g)
+    assert len(rg) == 15 and sorted({r["params"]["fault.mass"] for r in rg}) == [0.5, 1.0, 1.5]
+
+
+@pytest.mark.slow
+def test_same_numbers_with_jobs_1_jobs_2_and_dask_local(tmp_path):
+    sw = _sweep(tmp_path)
+    tables = {}
+    for label, extra in (
+        ("j1", ["--jobs", "1"]),
+        ("j2", ["--jobs", "2"]),
+        ("dask", ["--jobs", "2", "--scheduler", "local"]),
+    ):
+        out = tmp_path / label
+        res = runner.invoke(app, ["sweep", str(sw), "--out", str(out), *extra, "--no-summarise"])
+        assert res.exit_code == 0, res.output
+        tables[label] = _rows(out)
+    ref = tables["j1"]
+    assert len(ref) == 12
+    for label in ("j2", "dask"):
+        pd.testing.assert_frame_equal(
+            ref.drop(columns="wall_time_s"), tables[label].drop(columns="wall_time_s")
+        )
+
+
+@pytest.mark.slow
+def test_killed_sweep_resumes_without_redoing_shards(tmp_path):
+    sw = _sweep(tmp_path, name="resume", runs=8, shard=1, duration=5.0)
+    out = tmp_path / "out"
+    cmd = [
+        sys.executable,
+        "-m",
+        "tiago_ftc.cli",
+        "sweep",
+        str(sw),
+        "--out",
+        str(out),
+        "--jobs",
+        "1",
+        "--no-summarise",
+    ]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and len(list(out.glob("sweeps/*/shards/shard-*.csv"))) < 2:
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    shards = sorted(out.glob("sweeps/*/shards/shard-*.csv"))
+    assert 2 <= len(shards) < 8
+    mtimes = {p.name: p.stat().st_mtime_ns for p in shards}
+    res = subprocess.run(cmd + ["--json"], capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    js = json.loads(res.stdout)
+    assert js["skipped"] >= len(shards) and js["shards"] == 8
+    for p in shards:
+        assert p.stat().st_mtime_ns == mtimes[p.name]  # finished shards were not redone
+    assert not list(out.rglob("*.tmp"))
+    df = _rows(out)
+    assert len(df) == 16 and sorted(df.run.unique()) == list(range(8))
+    fresh = tmp_path / "fresh"
+    assert (
+        runner.invoke(
+            app, ["sweep", str(sw), "--out", str(fresh), "--jobs", "1", "--no-summarise"]
+        ).exit_code
+        == 0
+    )
+    pd.testing.assert_frame_equal(
+        df.drop(columns="wall_time_s"), _rows(fresh).drop(columns="wall_time_s")
+    )
+
+
+@pytest.mark.slow
+def test_worst_case_scenario_reproduces_its_row(tmp_path):
+    sw = _sweep(tmp_path, name="worst", runs=4, shard=2)
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", str(sw), "--out", str(out), "--jobs", "1", "--json"])
+    assert res.exit_code == 0, res.output
+    summary = json.loads(res.stdout)["summary"]
+    assert set(summary["failure_rate"]) == {"complete-pio", "pid"}
+    for f in summary["figures"]:
+        assert Path(f).is_file()
+    w = summary["worst"]["pid"][0]
+    sim = runner.invoke(
+        app,
+        [
+            "simulate",
+            "--scenario",
+            w["scenario"],
+            "--controller",
+            "pid",
+            "--out",
+            str(tmp_path / "re"),
+            "--json",
+        ],
+    )
+    assert sim.exit_code == 0, sim.output
+    run = json.loads(sim.stdout)["runs"][0]
+    np.testing.assert_allclose(run["mse_deg2"], w["mse_deg2"], rtol=1e-9)
+    again = runner.invoke(
+        app, ["evaluate", "--out", str(next((out / "sweeps").iterdir())), "--json"]
+    )
+    assert again.exit_code == 0 and json.loads(again.stdout)["worst"]["pid"][0]["run"] == w["run"]
+
+
+@pytest.mark.parametrize(
+    "change, expected",
+    [
+        (
+            {"dimensions": {"fault.colour": {"dist": "uniform", "low": 0, "high": 1}}},
+            "unknown dimension",
+        ),
+        (
+            {"dimensions": {"fault.mass": {"dist": "uniform", "low": 1.0, "high": 1.0}}},
+            "empty range",
+        ),
+        ({"runs": -5}, "runs"),
+        ({"dimensions": {"fault.mass": {"dist": "choice", "values": []}}}, "non-empty"),
+    ],
+)
+def test_bad_sweep_exits_2_writing_nothing(tmp_path, change, expected):
+    sw = _sweep(tmp_path, **change)
+    d = yaml.safe_load(sw.read_text())
+    d.pop("heatmap")
+    sw.write_text(yaml.safe_dump(d))
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", str(sw), "--out", str(out)])
+    assert res.exit_code == 2, res.output
+    assert expected in res.output and "Traceback" not in res.output
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("address", ["tcp://127.0.0.1:1", "not-an-address"])
+def test_unreachable_or_malformed_scheduler_exits_2(tmp_path, address):
+    out = tmp_path / "out"
+    res = runner.invoke(
+        app, ["sweep", str(_sweep(tmp_path)), "--out", str(out), "--scheduler", address]
+    )
+    assert res.exit_code == 2, res.output
+    assert "--scheduler" in res.output
+    assert not out.exists()

@@ -1,0 +1,101 @@
+"""``tiago-ftc sweep``: robustness campaigns on a process pool or a Dask cluster."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import typer
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from tiago_ftc.cli.common import console, handle_errors, print_json
+from tiago_ftc.errors import ConfigError
+
+__all__ = ["sweep", "print_sweep_summary"]
+
+
+def print_sweep_summary(s: dict) -> None:
+    """Rich table of a sweep summary on stderr."""
+    t = Table(
+        title=f"sweep {s['name']}: {s['runs']} runs, failure = divergence or MSE > {s['failure_threshold_mse_deg2']} deg²"
+    )
+    for c in (
+        "controller",
+        "failures",
+        "failure rate",
+        "diverged",
+        "first failing",
+        "≥ 50 % failing from",
+    ):
+        t.add_column(c)
+    for c, rate in s["failure_rate"].items():
+        ff = s["first_failure"].get(c, {})
+        sm = ff.get("smallest_failing")
+        hf = ff.get("half_failing_from")
+        t.add_row(
+            c,
+            str(s["failures"][c]),
+            f"{100 * rate:.1f} %",
+            str(s["diverged"][c]),
+            "—" if sm is None else f"{ff['dimension']} = {sm:.3g}",
+            "—" if hf is None else f"{hf:.3g}",
+        )
+    console.print(t)
+
+
+@handle_errors
+def sweep(
+    experiment: Path = typer.Argument(..., help="Sweep YAML (e.g. experiments/robustness.yaml)."),
+    out: Path = typer.Option(Path("results"), "--out", help="Output folder."),
+    jobs: int = typer.Option(None, "--jobs", help="Processes (default: all cores)."),
+    scheduler: str = typer.Option(
+        None, "--scheduler", help="'local' (Dask LocalCluster) or tcp://host:8786."
+    ),
+    summarise: bool = typer.Option(
+        True, "--summarise/--no-summarise", help="Write the summary afterwards."
+    ),
+    json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
+) -> None:
+    """Run a sweep in shards (finished shards are skipped on rerun), then summarise it."""
+    from tiago_ftc.evaluate.sweep_summary import summarise_sweep
+    from tiago_ftc.sim.sweep import check_scheduler, execute_sweep, plan_sweep
+
+    if jobs is not None and jobs < 1:
+        raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
+    if scheduler is not None:
+        check_scheduler(scheduler)
+    plan = plan_sweep(experiment, out)
+    n_jobs = jobs or os.cpu_count() or 1
+    if scheduler not in (None, "local"):
+        from tiago_ftc.sim.sweep import _dask_client
+
+        client, _ = _dask_client(scheduler, n_jobs)  # reachability check before writing anything
+        client.close()
+    n_rows = len(plan.runs) * len(plan.controllers)
+    fails = 0
+    with Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=console,
+    ) as prog:
+        task = prog.add_task(f"{plan.config.name}", total=n_rows)
+
+        def on_shard(rows, f, _done):
+            nonlocal fails
+            fails += f
+            prog.update(task, advance=rows, description=f"{plan.config.name} (failures: {fails})")
+
+        res = execute_sweep(plan, jobs=n_jobs, scheduler=scheduler, on_shard=on_shard)
+        prog.update(task, completed=n_rows)
+    console.print(
+        f"{res['shards']} shards ({res['skipped']} reused) in {res['wall_time_s']:.1f} s → {res['directory']}"
+    )
+    summary = None
+    if summarise:
+        summary = summarise_sweep(Path(res["directory"]))
+        print_sweep_summary(summary)
+    if json_out:
+        print_json(res | {"summary": summary})

@@ -1,0 +1,101 @@
+"""Pydantic model of a robustness sweep (``experiments/robustness.yaml``)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, PositiveFloat, PositiveInt, field_validator, model_validator
+
+from tiago_ftc.config.models import StrictModel
+
+__all__ = ["Distribution", "SweepConfig", "DIMENSIONS"]
+
+#: Dimensions a sweep may vary, with their unit and meaning.
+DIMENSIONS: dict[str, str] = {
+    "fault.mass": "kg — mass on COG2 (trapezoid magnitude m·g)",
+    "fault.magnitude": "N — trapezoid force magnitude",
+    "fault.t_on": "s — fault onset (the fault keeps its duration)",
+    "fault.duration": "s — time from onset to the start of the fall",
+    "fault.phi_deg": "deg — constant orientation of the force about the fault axis",
+    "noise.dtheta2": "rad/s — σ of the tilt-velocity measurement noise",
+    "noise.theta1": "rad — σ of the pan-angle measurement noise",
+    "noise.theta2": "rad — σ of the tilt-angle measurement noise",
+    "noise.position": "rad — σ of both angle channels",
+    "mismatch.m2": "relative error of the tilt link's mass in the plant",
+    "mismatch.L": "relative error of the COG2 distance L in the plant",
+    "mismatch.inertia": "relative error of both inertia tensors in the plant",
+    "initial.theta1_deg": "deg — initial pan angle",
+    "initial.theta2_deg": "deg — initial tilt angle",
+    "initial.dtheta1": "rad/s — initial pan velocity",
+    "initial.dtheta2": "rad/s — initial tilt velocity",
+}
+
+
+class Distribution(StrictModel):
+    """How one dimension varies: a random draw per run, or a grid (cartesian product)."""
+
+    dist: Literal["uniform", "normal", "choice", "grid"]
+    low: float | None = None
+    high: float | None = None
+    mean: float | None = None
+    std: float | None = None
+    values: list[float] | None = None
+
+    @model_validator(mode="after")
+    def _complete(self) -> Distribution:
+        if self.dist == "uniform":
+            if self.low is None or self.high is None:
+                raise ValueError("uniform needs 'low' and 'high'")
+            if not self.low < self.high:
+                raise ValueError(f"empty range: low {self.low} must be below high {self.high}")
+        elif self.dist == "normal":
+            if self.mean is None or self.std is None:
+                raise ValueError("normal needs 'mean' and 'std'")
+            if self.std <= 0:
+                raise ValueError(f"std must be positive, got {self.std}")
+        elif not self.values:
+            raise ValueError(f"{self.dist} needs a non-empty 'values' list")
+        return self
+
+
+class SweepConfig(StrictModel):
+    """A Monte-Carlo / grid robustness campaign over one base scenario."""
+
+    name: str
+    description: str = ""
+    scenario: str = Field(description="base scenario name or path")
+    controllers: list[str] = Field(min_length=1)
+    robot: str = "../configs/robot/tiago_head.yaml"
+    synthesis: str = "../configs/synthesis/thesis.yaml"
+    runs: PositiveInt = Field(description="random draws (per grid point when grids are present)")
+    seed: int = Field(
+        0, ge=0, description="root of numpy.random.SeedSequence; every run spawns its own stream"
+    )
+    shard_size: PositiveInt = Field(50, description="runs per shard file")
+    duration: PositiveFloat | None = Field(None, description="s; overrides the scenario's")
+    failure_mse_deg2: PositiveFloat = Field(
+        10.0, description="a run fails when a joint's MSE exceeds this"
+    )
+    dimensions: dict[str, Distribution] = Field(min_length=1)
+    heatmap: tuple[str, str] | None = None
+    worst: PositiveInt = Field(3, description="worst cases kept per controller")
+
+    @field_validator("dimensions")
+    @classmethod
+    def _known(cls, v: dict[str, Distribution]) -> dict[str, Distribution]:
+        unknown = sorted(set(v) - set(DIMENSIONS))
+        if unknown:
+            raise ValueError(
+                f"unknown dimension(s) {', '.join(unknown)}; valid: {', '.join(DIMENSIONS)}"
+            )
+        if "fault.mass" in v and "fault.magnitude" in v:
+            raise ValueError("vary either fault.mass or fault.magnitude, not both")
+        return v
+
+    @model_validator(mode="after")
+    def _heatmap_dims(self) -> SweepConfig:
+        if self.heatmap is not None:
+            missing = [d for d in self.heatmap if d not in self.dimensions]
+            if missing:
+                raise ValueError(f"heatmap dimension(s) {', '.join(missing)} are not swept")
+        return self

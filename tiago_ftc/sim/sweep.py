@@ -1,0 +1,300 @@
+"""Robustness sweeps: sampling with per-run seed streams, sharded execution, resume.
+
+Executors: in-process (``jobs=1``), a local process pool (default), or a Dask distributed
+cluster (``scheduler="local"`` for an in-process ``LocalCluster``, or ``tcp://host:port``).
+All of them get the same plain-data shard tasks, so per-run numbers do not depend on the
+executor.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import multiprocessing as mp
+import time
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from tiago_ftc.config.batch import resolve_relative
+from tiago_ftc.config.loader import load_config
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.names import load_controller, load_scenario
+from tiago_ftc.config.sweep import SweepConfig
+from tiago_ftc.errors import ConfigError
+from tiago_ftc.io import atomic_write, atomic_write_text, config_hash, package_versions
+from tiago_ftc.sim.experiment import required_variants
+from tiago_ftc.sim.sweep_worker import run_shard
+
+__all__ = [
+    "SweepPlan",
+    "plan_sweep",
+    "sample_runs",
+    "execute_sweep",
+    "sweep_dir",
+    "read_shards",
+    "check_scheduler",
+]
+
+
+@dataclass
+class SweepPlan:
+    """A validated sweep: configs, sampled runs and the output folder."""
+
+    config: SweepConfig
+    robot: RobotConfig
+    synthesis: SynthesisConfig
+    base: dict
+    controllers: list[dict]
+    runs: list[dict]
+    key: str
+    directory: Path
+
+
+def sample_runs(cfg: SweepConfig) -> list[dict]:
+    """Every run's parameters and noise seed.
+
+    Grid dimensions form a cartesian product; at each grid point ``cfg.runs`` random draws are
+    made. Run ``i`` draws from ``SeedSequence(cfg.seed).spawn(N)[i]`` (its parameters in the
+    sorted order of the dimension names, then its noise seed), so a run's numbers depend only
+    on its index.
+    """
+    grid_keys = sorted(k for k, d in cfg.dimensions.items() if d.dist == "grid")
+    rand_keys = sorted(k for k, d in cfg.dimensions.items() if d.dist != "grid")
+    grid = list(itertools.product(*[cfg.dimensions[k].values for k in grid_keys])) or [()]
+    n = len(grid) * cfg.runs
+    children = np.random.SeedSequence(cfg.seed).spawn(n)
+    runs = []
+    for i in range(n):
+        rng = np.random.default_rng(children[i])
+        params = dict(zip(grid_keys, (float(v) for v in grid[i // cfg.runs]), strict=True))
+        for k in rand_keys:
+            d = cfg.dimensions[k]
+            if d.dist == "uniform":
+                params[k] = float(rng.uniform(d.low, d.high))
+            elif d.dist == "normal":
+                params[k] = float(rng.normal(d.mean, d.std))
+            else:
+                params[k] = float(d.values[int(rng.integers(len(d.values)))])
+        noise_seed = int(children[i].generate_state(1, dtype=np.uint32)[0])
+        runs.append({"run": i, "params": params, "noise_seed": noise_seed})
+    return runs
+
+
+def sweep_dir(out: Path, cfg: SweepConfig, key: str) -> Path:
+    """``out/sweeps/<name>-<hash>``."""
+    return Path(out) / "sweeps" / f"{cfg.name}-{key[:10]}"
+
+
+def plan_sweep(path: Path, out: Path) -> SweepPlan:
+    """Validate the sweep file and everything it names; sample the runs. Writes nothing."""
+    path = Path(path)
+    cfg = load_config(path, SweepConfig)
+    base_dir = path.resolve().parent
+    robot = load_config(resolve_relative(cfg.robot, base_dir), RobotConfig)
+    synth = load_config(resolve_relative(cfg.synthesis, base_dir), SynthesisConfig)
+    scen = load_scenario(resolve_relative(cfg.scenario, base_dir))
+    ctrls = [load_controller(resolve_relative(c, base_dir)) for c in cfg.controllers]
+    required_variants(synth, ctrls)
+    runs = sample_runs(cfg)
+    resolved = {
+        "sweep": json.loads(cfg.model_dump_json()),
+        "robot": json.loads(robot.model_dump_json()),
+        "synthesis": json.loads(synth.model_dump_json()),
+        "scenario": json.loads(scen.model_dump_json()),
+        "controllers": [json.loads(c.model_dump_json()) for c in ctrls],
+    }
+    key = config_hash(resolved)
+    return SweepPlan(
+        cfg,
+        robot,
+        synth,
+        json.loads(scen.model_dump_json()),
+        [json.loads(c.model_dump_json()) for c in ctrls],
+        runs,
+        key,
+        sweep_dir(out, cfg, key),
+    )
+
+
+def check_scheduler(address: str) -> None:
+    """Reject a malformed scheduler address before anything runs."""
+    if address == "local":
+        return
+    if (
+        not address.startswith(("tcp://", "tls://", "inproc://"))
+        or ":" not in address.split("://", 1)[1]
+    ):
+        raise ConfigError(
+            f"expected 'local' or an address like tcp://host:8786, got {address!r}",
+            key_path="--scheduler",
+        )
+
+
+def _dask_client(address: str, jobs: int):
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError:
+        raise ConfigError(
+            "Dask is not installed: pip install 'tiago-ftc[dask]'", key_path="--scheduler"
+        ) from None
+    if address == "local":
+        cluster = LocalCluster(
+            n_workers=jobs, threads_per_worker=1, processes=True, dashboard_address=None
+        )
+        return Client(cluster), cluster
+    try:
+        return Client(address, timeout="3s"), None
+    except (OSError, TimeoutError) as exc:
+        raise ConfigError(
+            f"scheduler {address} is unreachable: {exc}", key_path="--scheduler"
+        ) from None
+
+
+def _shard_path(directory: Path, shard: int) -> Path:
+    return directory / "shards" / f"shard-{shard:05d}.csv"
+
+
+def read_shards(directory: Path) -> pd.DataFrame:
+    """All finished shards of a sweep as one table (sorted by run and controller)."""
+    files = sorted((Path(directory) / "shards").glob("shard-*.csv"))
+    if not files:
+        return pd.DataFrame()
+    df = pd.concat([pd.read_csv(f) for f in files], ignore_index=True)
+    return df.sort_values(["run", "controller"], kind="stable").reset_index(drop=True)
+
+
+def execute_sweep(
+    plan: SweepPlan,
+    jobs: int = 1,
+    scheduler: str | None = None,
+    on_shard: Callable[[int, int, int], None] | None = None,
+) -> dict:
+    """Run every unfinished shard and write it as it completes.
+
+    Parameters
+    ----------
+    plan : SweepPlan
+    jobs : int
+        Processes (pool or LocalCluster workers); 1 with no scheduler runs in this process.
+    scheduler : str, optional
+        ``"local"`` or a Dask scheduler address.
+    on_shard : callable, optional
+        ``(rows_in_shard, failures_in_shard, shards_done)`` after each shard (progress).
+
+    Returns
+    -------
+    dict
+        ``directory``, ``shards`` (total), ``skipped`` (already finished), ``wall_time_s``.
+    """
+    from tiago_ftc.synthesis.store import ensure_synthesis, load_designs
+    from tiago_ftc.sim.batch import clean_partial_files
+
+    t0 = time.perf_counter()
+    cfg = plan.config
+    d = plan.directory
+    out_root = d.parents[1]
+    d.mkdir(parents=True, exist_ok=True)
+    clean_partial_files(d)
+    ctrls = [load_controller_dict(c) for c in plan.controllers]
+    variants = required_variants(plan.synthesis, ctrls)
+    summary, sdir, _ = ensure_synthesis(plan.robot, plan.synthesis, variants, out_root)
+    arrays = {
+        k: v
+        for k, v in load_designs(sdir).items()
+        if k in ("ts_model", "ruio", "pio") or k in {f"pdc_{v}" for v in variants}
+    }
+    atomic_write_text(
+        d / "sweep.json",
+        json.dumps(
+            {
+                "name": cfg.name,
+                "key": plan.key,
+                "synthesis_hash": summary["hash"],
+                "versions": package_versions(),
+                "config": json.loads(cfg.model_dump_json()),
+                "base_scenario": plan.base,
+                "controllers": plan.controllers,
+                "robot": json.loads(plan.robot.model_dump_json()),
+                "runs": len(plan.runs),
+            },
+            indent=2,
+        ),
+    )
+    common = {
+        "base": plan.base,
+        "controllers": plan.controllers,
+        "robot": json.loads(plan.robot.model_dump_json()),
+        "synthesis": json.loads(plan.synthesis.model_dump_json()),
+        "arrays": arrays,
+        "duration": cfg.duration,
+    }
+    n_shards = (len(plan.runs) + cfg.shard_size - 1) // cfg.shard_size
+    tasks, skipped = [], 0
+    for s in range(n_shards):
+        if _shard_path(d, s).is_file():
+            skipped += 1
+            continue
+        tasks.append(
+            common | {"shard": s, "runs": plan.runs[s * cfg.shard_size : (s + 1) * cfg.shard_size]}
+        )
+    done = skipped
+
+    def finish(result: dict) -> None:
+        nonlocal done
+        df = pd.DataFrame(result["rows"])
+        atomic_write(
+            _shard_path(d, result["shard"]),
+            lambda p: df.to_csv(p, index=False, float_format="%.12g", lineterminator="\n"),
+        )
+        done += 1
+        if on_shard:
+            fails = int(
+                (
+                    (df.diverged.astype(bool))
+                    | (
+                        df[["mse_theta1_deg2", "mse_theta2_deg2"]].max(axis=1)
+                        > cfg.failure_mse_deg2
+                    )
+                ).sum()
+            )
+            on_shard(len(df), fails, done)
+
+    if scheduler is not None:
+        client, cluster = _dask_client(scheduler, jobs)
+        try:
+            from dask.distributed import as_completed as dask_completed
+
+            futures = client.map(run_shard, tasks, pure=False)
+            for f in dask_completed(futures):
+                finish(f.result())
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    elif jobs <= 1 or len(tasks) <= 1:
+        for t in tasks:
+            finish(run_shard(t))
+    else:
+        with ProcessPoolExecutor(
+            max_workers=min(jobs, len(tasks)), mp_context=mp.get_context("spawn")
+        ) as pool:
+            for f in as_completed([pool.submit(run_shard, t) for t in tasks]):
+                finish(f.result())
+    return {
+        "directory": str(d),
+        "shards": n_shards,
+        "skipped": skipped,
+        "wall_time_s": time.perf_counter() - t0,
+    }
+
+
+def load_controller_dict(c: dict):
+    """A controller config from its dict."""
+    from tiago_ftc.config.experiment import ControllerConfig
+
+    return ControllerConfig.model_validate(c)
