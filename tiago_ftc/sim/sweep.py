@@ -191,8 +191,8 @@ def execute_sweep(
     dict
         ``directory``, ``shards`` (total), ``skipped`` (already finished), ``wall_time_s``.
     """
-    from tiago_ftc.synthesis.store import ensure_synthesis, load_designs
     from tiago_ftc.sim.batch import clean_partial_files
+    from tiago_ftc.synthesis.store import ensure_synthesis, load_designs
 
     t0 = time.perf_counter()
     cfg = plan.config
