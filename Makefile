@@ -7,7 +7,7 @@ OUT    ?= results
 SCENARIO   ?= mass-on-top
 CONTROLLER ?= all
 
-.PHONY: install test run lint model synthesize simulate evaluate sweep bench clean
+.PHONY: install test run lint model synthesize simulate evaluate actuator sweep bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -37,6 +37,12 @@ simulate: $(STAMP)
 evaluate: $(STAMP)
 	$(BIN)/tiago-ftc evaluate --out $(OUT)
 
+actuator: $(STAMP)
+	$(BIN)/tiago-ftc actuator identify --data data/actuator/mx64_torque.csv --onset data/actuator/mx64_onset_tilt.csv \
+	  --test data/actuator/mx64_torque_test.csv --out $(OUT)
+	for j in pan tilt; do for c in --compensation --no-compensation; do \
+	  $(BIN)/tiago-ftc actuator bench --joint $$j $$c --out $(OUT) || exit $$?; done; done
+
 sweep: $(STAMP)
 	$(BIN)/tiago-ftc sweep experiments/robustness.yaml --out $(OUT)
 
@@ -46,8 +52,8 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_sweep.py
 
 lint: $(STAMP)
-	$(BIN)/ruff check tiago_ftc tests benchmarks
-	$(BIN)/ruff format --check tiago_ftc tests benchmarks
+	$(BIN)/ruff check tiago_ftc tests benchmarks scripts
+	$(BIN)/ruff format --check tiago_ftc tests benchmarks scripts
 
 clean:
-	rm -rf $(OUT)/synthesis $(OUT)/runs $(OUT)/tables $(OUT)/figures $(OUT)/report.* $(OUT)/evaluate.json $(OUT)/sweeps
+	rm -rf $(OUT)/synthesis $(OUT)/runs $(OUT)/tables $(OUT)/figures $(OUT)/report.* $(OUT)/evaluate.json $(OUT)/sweeps $(OUT)/actuator

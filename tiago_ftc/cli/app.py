@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import typer
 
+from tiago_ftc.cli.actuator_cmd import actuator_app
 from tiago_ftc.cli.config_cmd import config_app
 from tiago_ftc.cli.model_cmd import model
 from tiago_ftc.cli.run_cmd import evaluate_cmd, run
@@ -25,6 +26,7 @@ app.command("evaluate")(evaluate_cmd)
 app.command("run")(run)
 app.command("sweep")(sweep)
 app.add_typer(config_app, name="config")
+app.add_typer(actuator_app, name="actuator")
 
 
 def main() -> None:

@@ -6,6 +6,7 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
+from tiago_ftc.config.actuator import ActuatorConfig
 from tiago_ftc.config.batch import ExperimentConfig
 from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
@@ -20,6 +21,7 @@ KINDS: dict[str, type[BaseModel]] = {
     "controller": ControllerConfig,
     "experiment": ExperimentConfig,
     "sweep": SweepConfig,
+    "actuator": ActuatorConfig,
 }
 
 
@@ -27,5 +29,6 @@ def detect_kind(path: str | Path) -> str:
     """Kind of a config file from its parent folder (``configs/robot/x.yaml`` → ``robot``)."""
     parent = Path(path).resolve().parent.name
     aliases = {"scenarios": "scenario", "controllers": "controller", "experiments": "experiment"}
+    aliases["actuator"] = "actuator"
     kind = aliases.get(parent, parent)
     return kind if kind in KINDS else "robot"

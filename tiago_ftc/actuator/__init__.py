@@ -1,0 +1,1 @@
+"""Dynamixel MX-64 actuator: model, identification, compensation, test bench (thesis ch. 8)."""

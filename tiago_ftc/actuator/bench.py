@@ -1,0 +1,213 @@
+"""The single-joint test bench of thesis §8.4: one servo, a pendulum mass, a PDC law.
+
+The plant is the "true" actuator with stick–slip (Karnopp) friction at the output; the
+controller knows only the identified model. The PDC is designed with the same weighted-Bryson
+weights and D-stability strip as the head (one rule: the bench joint is linear once gravity is
+compensated), and its velocity is measured with noise (the RUIO cannot exist for one joint).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cvxpy as cp
+import numpy as np
+import pandas as pd
+from scipy.linalg import solve_discrete_are
+
+from tiago_ftc.actuator.compensation import current_for_torque, linear_current
+from tiago_ftc.actuator.model import cemf_coefficient, torque_from_current
+from tiago_ftc.config.actuator import ActuatorConfig, BenchConfig
+from tiago_ftc.config.models import Region, SolverOptions, Weights
+from tiago_ftc.errors import InfeasibleError
+from tiago_ftc.synthesis.lmi import LMIProblem, verify_lmis
+from tiago_ftc.synthesis.pdc import pdc_lmis
+from tiago_ftc.ts.model import zoh
+
+__all__ = ["BenchDesign", "bench_geometry", "design_bench_pdc", "simulate_bench", "bench_metrics"]
+
+G0 = 9.8
+HEAD_GRAVITY_TORQUE = 0.661 * G0 * 0.098  # m2·g·L of the head, N·m (thesis Table 3.2)
+
+
+@dataclass(frozen=True)
+class BenchDesign:
+    """Gains of the bench PDC on ξ = [x_I, θ̇, θ, τ] and their certificate."""
+
+    K: np.ndarray
+    poles: np.ndarray
+    min_margin: float
+    verified: bool
+    inertia: float
+
+
+def bench_geometry(bench: BenchConfig, act: ActuatorConfig) -> tuple[float, float]:
+    """(distance d, total inertia J): d gives m·g·d = m2·g·L of the head."""
+    d = bench.distance if bench.distance is not None else HEAD_GRAVITY_TORQUE / (bench.mass * G0)
+    return d, act.rotor_inertia + bench.mass * d * d
+
+
+def design_bench_pdc(
+    J: float,
+    ts: float,
+    weights: Weights,
+    region: Region,
+    solver: SolverOptions,
+    psi: float | None = None,
+) -> BenchDesign:
+    """Weighted-Bryson LQR-LMI with the strip for the 1-DOF bench (integral + Apkarian)."""
+    psi = 1.0 / ts if psi is None else psi
+    Ad, Bd = zoh(np.array([[0.0, 0.0], [1.0, 0.0]]), np.array([[1.0 / J], [0.0]]), ts)
+    A = np.zeros((4, 4))
+    A[0, 0], A[0, 2] = 1.0, 1.0
+    A[1:3, 1:3] = Ad
+    A[1:3, 3:4] = Bd
+    A[3, 3] = 1.0 - psi * ts
+    B = np.array([[0.0], [0.0], [0.0], [psi * ts]])
+    e = np.array(
+        [
+            np.deg2rad(weights.e_integral_deg[1]),
+            weights.e_velocity[1],
+            np.deg2rad(weights.e_position_deg[1]),
+            weights.e_torque[1],
+        ]
+    )
+    eu = np.array([weights.e_input[1]])
+    k = weights.exponent
+    Q = (
+        np.array(
+            [weights.rho_integral, weights.rho_velocity, weights.rho_position, weights.rho_torque]
+        )
+        / e**k
+    )
+    R = np.array([weights.rho_input]) / eu**k
+    A_s = np.diag(1 / e) @ A @ np.diag(e)
+    B_s = np.diag(1 / e) @ B @ np.diag(eu)
+    Q_s, R_s = Q * e**2, R * eu**2
+    c = 1.0 / float(
+        np.linalg.eigvalsh(solve_discrete_are(A_s, B_s, np.diag(Q_s), np.diag(R_s))).max()
+    )
+    Qh, Rinv = np.sqrt(c * Q_s), 1.0 / (c * R_s)
+    lmis = pdc_lmis(A_s[None], B_s, ["bench"], True, region, Qh, Rinv)
+    Y = cp.Variable((4, 4), symmetric=True)
+    variables = {"Y": Y, "W0": cp.Variable((1, 4)), "gamma": cp.Variable()}
+    values, _ = LMIProblem("bench-pdc", variables, lmis, variables["gamma"]).solve(solver)
+    K_s = values["W0"] @ np.linalg.inv(values["Y"])
+    K = np.diag(eu) @ K_s @ np.diag(1 / e)
+    check = {
+        "Y": values["Y"],
+        "W0": (np.diag(1 / eu) @ K @ np.diag(e)) @ values["Y"],
+        "gamma": values["gamma"],
+    }
+    ver = verify_lmis(lmis, check, solver.eps)
+    if not ver.verified:
+        raise InfeasibleError(
+            "bench PDC failed verification", group=ver.failing_groups[0], problem="bench-pdc"
+        )
+    return BenchDesign(
+        K=K, poles=np.linalg.eigvals(A - B @ K), min_margin=ver.min_margin, verified=True, inertia=J
+    )
+
+
+def _stribeck(act: ActuatorConfig, v: float, load: float, joint: str) -> float:
+    f = act.friction
+    tc = float(f.coulomb(load, joint))
+    return tc + (f.static - tc) * math.exp(-((v / f.stribeck_velocity) ** 2))
+
+
+def simulate_bench(
+    true: ActuatorConfig,
+    model: ActuatorConfig,
+    bench: BenchConfig,
+    design: BenchDesign,
+    joint: str,
+    compensation: bool,
+) -> pd.DataFrame:
+    """Run the bench; returns one row per 10 ms sample (SI units, current in mA).
+
+    Plant integration: semi-implicit Euler at ``ts/substeps`` with Karnopp stick–slip friction
+    (the joint sticks while |θ̇| is below 1e-4 rad/s and the driving torque is below stiction).
+    """
+    d, J = bench_geometry(bench, true)
+    mgd = bench.mass * G0 * d
+    n = int(round(bench.duration / bench.ts))
+    t = np.arange(n) * bench.ts
+    A = np.deg2rad(45.0)
+    phase = 0.2 * t - 6.6e-3 * t**2
+    th_des, dth_des = A * np.sin(phase), A * np.cos(phase) * (0.2 - 2 * 6.6e-3 * t)
+    rng = np.random.default_rng(bench.seed)
+    nv = rng.normal(0.0, bench.velocity_noise, n)
+    npos = rng.normal(0.0, bench.position_noise, n)
+    K = design.K.ravel()
+    psi_ts = 1.0
+    kc = cemf_coefficient(true)
+    grav = joint == "tilt"
+    h = bench.ts / bench.substeps
+    v_stick = 1e-4
+    th, v, xI, tauf = 0.0, 0.0, 0.0, 0.0
+    rows = np.zeros((n, 10))
+    for k in range(n):
+        th_m, v_m = th + npos[k], v + nv[k]
+        u_f = -(K[0] * xI + K[1] * (v_m - dth_des[k]) + K[2] * (th_m - th_des[k]) + K[3] * tauf)
+        G_m = (
+            -mgd * math.sin(th_m) if grav else 0.0
+        )  # gravity torque to hold the pendulum (inverted)
+        tau_des = tauf + G_m
+        load = abs(G_m)
+        if compensation:
+            # Friction is fed forward with the reference velocity's sign: the measured one is noisy.
+            i = float(current_for_torque(model, tau_des, dth_des[k], load, joint))
+        else:
+            i = float(linear_current(model, tau_des))
+        tau_m = float(torque_from_current(true, i))
+        fric_out = 0.0
+        for _ in range(bench.substeps):
+            G = -mgd * math.sin(th) if grav else 0.0
+            drive = tau_m - kc * v - G
+            L = abs(G)
+            if abs(v) < v_stick and abs(drive) <= true.friction.static:
+                v, a, fr = 0.0, 0.0, drive
+            else:
+                s = math.copysign(1.0, v if abs(v) >= v_stick else drive)
+                fr = s * _stribeck(true, v, L, joint) + true.friction.viscous * v
+                a = (drive - fr) / J
+                v_new = v + h * a
+                if abs(v) >= v_stick and v * v_new < 0 and abs(drive) <= true.friction.static:
+                    v_new = 0.0  # friction cannot reverse the motion: stick at the crossing
+                v = v_new
+            th += h * v
+            fric_out = fr
+        rows[k] = (t[k], th, th_des[k], v, v_m, tau_des, i, tau_m, fric_out, u_f)
+        xI += th_m - th_des[k]
+        tauf = (1.0 - psi_ts) * tauf + psi_ts * u_f
+    return pd.DataFrame(
+        rows,
+        columns=[
+            "t",
+            "theta",
+            "theta_des",
+            "dtheta",
+            "dtheta_meas",
+            "tau_des",
+            "current_mA",
+            "tau_motor",
+            "friction",
+            "u_f",
+        ],
+    )
+
+
+def bench_metrics(df: pd.DataFrame, bench: BenchConfig) -> dict:
+    """Tracking errors (deg): over the whole run and after ``settle_time``."""
+    e = np.rad2deg(df.theta - df.theta_des).values
+    after = df.t.values >= bench.settle_time
+    return {
+        "mse_deg2": float(np.mean(e**2)),
+        "rms_after_settle_deg": float(np.sqrt(np.mean(e[after] ** 2))),
+        "max_abs_after_settle_deg": float(np.max(np.abs(e[after]))),
+        "within_band": bool(np.max(np.abs(e[after])) <= bench.band_deg),
+        "band_deg": bench.band_deg,
+        "settle_time_s": bench.settle_time,
+        "max_current_mA": float(np.max(np.abs(df.current_mA))),
+    }
