@@ -11,7 +11,6 @@ from typer.testing import CliRunner
 
 from tiago_ftc.actuator.compensation import current_for_torque, invert_torque_map
 from tiago_ftc.actuator.identify import (
-    ONSET_COLUMNS,
     TORQUE_COLUMNS,
     fit_coulomb,
     fit_torque_map,
