@@ -95,10 +95,22 @@ def test_unknown_variant_lists_valid_ones(tmp_path):
 
 
 def test_shipped_configs_validate():
-    for kind in ("robot", "synthesis"):
-        for p in sorted((default_config_path(kind, "x").parent).glob("*.yaml")):
-            res = runner.invoke(app, ["config", "validate", str(p)])
-            assert res.exit_code == 0, res.output
+    root = default_config_path("robot", "x").parents[1]
+    files = sorted(root.glob("*/*.yaml")) + sorted((root.parent / "experiments").glob("*.yaml"))
+    kinds = set()
+    for p in files:
+        res = runner.invoke(app, ["config", "validate", str(p)])
+        assert res.exit_code == 0, res.output
+        kinds.add(res.output.split("valid ")[1].split()[0])
+    assert kinds == {
+        "robot",
+        "synthesis",
+        "scenario",
+        "controller",
+        "actuator",
+        "experiment",
+        "sweep",
+    }
 
 
 def test_schema_and_show(tmp_path):

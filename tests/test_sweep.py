@@ -21,19 +21,6 @@ from tiago_ftc.config.sweep import SweepConfig
 from tiago_ftc.sim.sweep import read_shards, sample_runs
 
 runner = CliRunner()
-METRICS = [
-    "mse_theta1_deg2",
-    "mse_theta2_deg2",
-    "max_err_theta1_deg",
-    "max_err_theta2_deg",
-    "f1_mean_pct",
-    "f2_mean_pct",
-    "f1_peak_pct",
-    "f2_peak_pct",
-    "dtheta1_rms",
-    "diverged",
-    "noise_seed",
-]
 
 
 def _sweep(tmp_path: Path, name="small", runs=6, shard=2, duration=4.0, **changes) -> Path:

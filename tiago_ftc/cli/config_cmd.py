@@ -23,16 +23,22 @@ def _kind_option():
     )
 
 
-@config_app.command("validate")
-@handle_errors
-def validate_cmd(path: Path, kind: str = _kind_option()) -> None:
-    """Check a YAML config file; exit 2 with the key path of the first problem."""
-    k = kind or detect_kind(path)
+def _kind(path: Path, kind: str | None, data: dict) -> str:
+    k = kind or detect_kind(path, data)
     if k not in KINDS:
         raise ConfigError(
             f"unknown config kind {k!r}; expected one of {', '.join(KINDS)}", file=str(path)
         )
-    validate(load_yaml(path), KINDS[k], file=str(path))
+    return k
+
+
+@config_app.command("validate")
+@handle_errors
+def validate_cmd(path: Path, kind: str = _kind_option()) -> None:
+    """Check a YAML config file; exit 2 with the key path of the first problem."""
+    data = load_yaml(path)
+    k = _kind(path, kind, data)
+    validate(data, KINDS[k], file=str(path))
     console.print(f"{path}: valid {k} config")
 
 
@@ -49,10 +55,7 @@ def schema_cmd(kind: str = typer.Argument("robot", help=f"One of: {', '.join(KIN
 @handle_errors
 def show_cmd(path: Path, kind: str = _kind_option()) -> None:
     """Print the resolved config (defaults filled in) as JSON."""
-    k = kind or detect_kind(path)
-    if k not in KINDS:
-        raise ConfigError(
-            f"unknown config kind {k!r}; expected one of {', '.join(KINDS)}", file=str(path)
-        )
-    cfg = validate(load_yaml(path), KINDS[k], file=str(path))
+    data = load_yaml(path)
+    k = _kind(path, kind, data)
+    cfg = validate(data, KINDS[k], file=str(path))
     print_json(json.loads(cfg.model_dump_json()))

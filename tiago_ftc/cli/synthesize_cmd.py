@@ -14,7 +14,7 @@ from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.synthesis.stage import resolve_variants
 from tiago_ftc.synthesis.store import ensure_synthesis
 
-__all__ = ["synthesize"]
+__all__ = ["synthesize", "synthesis_table"]
 
 
 @handle_errors
@@ -49,24 +49,25 @@ def synthesize(
         "observers": summary["observers"],
         "timings_s": summary.get("timings_s", {}),
     }
-    _table(result)
+    console.print(synthesis_table(result))
+    console.print(f"artifacts: {result['dir']}")
     if json_out:
         print_json(result)
 
 
-def _table(res: dict) -> None:
-    t = Table(
-        title=f"synthesis {res['hash']} ({'cached' if res['cached'] else 'solved'}, {res['wall_time_s']:.2f} s)"
-    )
+def synthesis_table(res: dict) -> Table:
+    """Rich table of a synthesis summary: status, verification, γ, margin, poles, time."""
+    state = "cached" if res.get("cached") else "solved"
+    t = Table(title=f"synthesis {res.get('hash', '')} ({state}, {res['wall_time_s']:.2f} s)")
     for c in (
         "design",
         "status",
         "verified",
         "γ",
         "min margin",
-        "Re(λ) range / |λ-σ|max",
+        "pole Re range / max |λ−σ|",
         "|λ|max",
-        "time [s]",
+        "solve [s]",
     ):
         t.add_column(c)
     for name, d in res["controllers"].items():
@@ -77,22 +78,21 @@ def _table(res: dict) -> None:
             d["status"],
             str(d["verified"]),
             g,
-            f"{d['min_margin']:.2e}",
+            f"{d['min_margin']:.3e}",
             f"[{lo:.4f}, {hi:.4f}]",
             f"{d['max_pole_modulus']:.4f}",
-            f"{d['solve_time_s']:.2f}",
+            f"{d['solve_time_s']:.3f}",
         )
     for name, d in res["observers"].items():
-        extra = f" ‖TR‖={d['decoupling_residual']:.1e}" if "decoupling_residual" in d else ""
+        extra = f", ‖TR̄‖ = {d['decoupling_residual']:.1e}" if "decoupling_residual" in d else ""
         t.add_row(
             name,
             d["status"],
             str(d["verified"]),
             "—",
-            f"{d['min_margin']:.2e}",
-            f"{d['max_distance_from_centre']:.4f} (r={d['region']['r']}){extra}",
+            f"{d['min_margin']:.3e}",
+            f"{d['max_distance_from_centre']:.4f} < r = {d['region']['r']}{extra}",
             f"{d['max_pole_modulus']:.4f}",
-            f"{d['solve_time_s']:.2f}",
+            f"{d['solve_time_s']:.3f}",
         )
-    console.print(t)
-    console.print(f"artifacts: {res['dir']}")
+    return t

@@ -25,10 +25,12 @@ KINDS: dict[str, type[BaseModel]] = {
 }
 
 
-def detect_kind(path: str | Path) -> str:
-    """Kind of a config file from its parent folder (``configs/robot/x.yaml`` → ``robot``)."""
+def detect_kind(path: str | Path, data: dict | None = None) -> str:
+    """Kind of a config file from its folder (``configs/robot/x.yaml`` → ``robot``); in
+    ``experiments/`` a file with ``dimensions`` is a sweep, otherwise a batch experiment."""
     parent = Path(path).resolve().parent.name
     aliases = {"scenarios": "scenario", "controllers": "controller", "experiments": "experiment"}
-    aliases["actuator"] = "actuator"
     kind = aliases.get(parent, parent)
+    if kind == "experiment" and data is not None and "dimensions" in data:
+        return "sweep"
     return kind if kind in KINDS else "robot"

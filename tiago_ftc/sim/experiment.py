@@ -8,7 +8,7 @@ from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.sim.run import simulate
-from tiago_ftc.sim.store import resolved_inputs, write_run
+from tiago_ftc.sim.store import resolved_inputs, run_summary, write_run
 from tiago_ftc.synthesis.store import ensure_synthesis, load_designs
 
 __all__ = ["run_scenario", "required_variants"]
@@ -57,18 +57,5 @@ def run_scenario(
         )
         resolved = resolved_inputs(robot, synth, scenario, c, seed, duration, summary["hash"])
         csv, side = write_run(out, res, resolved, backend)
-        rows.append(
-            {
-                "scenario": res.scenario,
-                "controller": res.controller,
-                "csv": str(csv),
-                "sidecar": str(side),
-                "diverged": res.diverged,
-                "diverged_at_s": res.diverged_at,
-                "mse_deg2": res.mse_deg2(),
-                "wall_time_s": res.wall_time_s,
-                "build_time_s": res.build_time_s,
-                "steps": res.steps,
-            }
-        )
+        rows.append(run_summary(res, csv, side))
     return rows

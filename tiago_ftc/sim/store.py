@@ -10,7 +10,7 @@ from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.io import atomic_write, atomic_write_text, config_hash, package_versions, to_jsonable
 from tiago_ftc.sim.run import RunResult
 
-__all__ = ["run_paths", "run_key", "write_run", "read_sidecar", "CSV_FLOAT_FORMAT"]
+__all__ = ["run_paths", "run_key", "write_run", "read_sidecar", "run_summary", "CSV_FLOAT_FORMAT"]
 
 #: Nine significant digits: sub-µrad resolution at a third of the file size of full precision.
 CSV_FLOAT_FORMAT = "%.9g"
@@ -82,3 +82,20 @@ def read_sidecar(path: Path) -> dict | None:
         return json.loads(Path(path).read_text())
     except (OSError, json.JSONDecodeError):
         return None
+
+
+def run_summary(res: RunResult, csv: Path, side: Path, skipped: bool = False) -> dict:
+    """The per-run summary of ``simulate --json`` / ``run --json`` (SPEC §12.2)."""
+    return {
+        "scenario": res.scenario,
+        "controller": res.controller,
+        "csv": str(csv),
+        "sidecar": str(side),
+        "diverged": res.diverged,
+        "diverged_at_s": res.diverged_at,
+        "mse_deg2": res.mse_deg2(),
+        "wall_time_s": res.wall_time_s,
+        "build_time_s": res.build_time_s,
+        "steps": res.steps,
+        "skipped": skipped,
+    }

@@ -10,7 +10,7 @@ from pathlib import Path
 from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.sim.run import simulate
-from tiago_ftc.sim.store import write_run
+from tiago_ftc.sim.store import run_summary, write_run
 
 __all__ = ["run_task"]
 
@@ -44,16 +44,4 @@ def run_task(task: dict) -> dict:
         backend=task["backend"],
     )
     csv, side = write_run(Path(task["out"]), res, task["resolved"], task["backend"])
-    return {
-        "scenario": res.scenario,
-        "controller": res.controller,
-        "csv": str(csv),
-        "sidecar": str(side),
-        "diverged": res.diverged,
-        "diverged_at_s": res.diverged_at,
-        "mse_deg2": res.mse_deg2(),
-        "wall_time_s": res.wall_time_s,
-        "build_time_s": res.build_time_s,
-        "steps": res.steps,
-        "skipped": False,
-    }
+    return run_summary(res, csv, side)
