@@ -97,7 +97,7 @@ def test_same_numbers_with_jobs_1_jobs_2_and_dask_local(tmp_path):
 
 @pytest.mark.slow
 def test_killed_sweep_resumes_without_redoing_shards(tmp_path):
-    sw = _sweep(tmp_path, name="resume", runs=8, shard=1, duration=5.0)
+    sw = _sweep(tmp_path, name="resume", runs=24, shard=1, duration=20.0)
     out = tmp_path / "out"
     cmd = [
         sys.executable,
@@ -118,17 +118,17 @@ def test_killed_sweep_resumes_without_redoing_shards(tmp_path):
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     shards = sorted(out.glob("sweeps/*/shards/shard-*.csv"))
-    assert 2 <= len(shards) < 8
+    assert 2 <= len(shards) < 24
     mtimes = {p.name: p.stat().st_mtime_ns for p in shards}
     res = subprocess.run(cmd + ["--json"], capture_output=True, text=True, timeout=300)
     assert res.returncode == 0, res.stderr
     js = json.loads(res.stdout)
-    assert js["skipped"] >= len(shards) and js["shards"] == 8
+    assert js["skipped"] >= len(shards) and js["shards"] == 24
     for p in shards:
         assert p.stat().st_mtime_ns == mtimes[p.name]  # finished shards were not redone
     assert not list(out.rglob("*.tmp"))
     df = _rows(out)
-    assert len(df) == 16 and sorted(df.run.unique()) == list(range(8))
+    assert len(df) == 48 and sorted(df.run.unique()) == list(range(24))
     fresh = tmp_path / "fresh"
     assert (
         runner.invoke(
