@@ -143,29 +143,25 @@ def design_summary(res: SynthesisResult) -> dict:
     obs = {}
     if res.ruio is not None:
         r = res.ruio
-        obs["ruio"] = {
-            "status": r.info.status,
-            "verified": r.verification.verified,
-            "min_margin": r.verification.min_margin,
-            "solve_time_s": r.info.solve_time_s,
-            "max_pole_modulus": r.max_pole_modulus,
-            "max_distance_from_centre": float(np.abs(r.poles - r.region.sigma).max()),
-            "region": {"sigma": r.region.sigma, "r": r.region.r},
+        obs["ruio"] = _observer_summary(r) | {
             "decoupling_residual": r.decoupling_residual,
             "fault_direction": r.fault_direction,
             "existence": res.ruio_existence,
-            "solver": r.info.solver,
         }
     if res.pio is not None:
-        p = res.pio
-        obs["pio"] = {
-            "status": p.info.status,
-            "verified": p.verification.verified,
-            "min_margin": p.verification.min_margin,
-            "solve_time_s": p.info.solve_time_s,
-            "max_pole_modulus": p.max_pole_modulus,
-            "max_distance_from_centre": float(np.abs(p.poles - p.region.sigma).max()),
-            "region": {"sigma": p.region.sigma, "r": p.region.r},
-            "solver": p.info.solver,
-        }
+        obs["pio"] = _observer_summary(res.pio)
     return {"controllers": ctrl, "observers": obs, "timings_s": res.timings}
+
+
+def _observer_summary(d: RUIODesign | PIODesign) -> dict:
+    """Status, certificate and disk-region figures common to both observers."""
+    return {
+        "status": d.info.status,
+        "verified": d.verification.verified,
+        "min_margin": d.verification.min_margin,
+        "solve_time_s": d.info.solve_time_s,
+        "max_pole_modulus": d.max_pole_modulus,
+        "max_distance_from_centre": float(np.abs(d.poles - d.region.sigma).max()),
+        "region": {"sigma": d.region.sigma, "r": d.region.r},
+        "solver": d.info.solver,
+    }
