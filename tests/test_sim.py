@@ -269,46 +269,28 @@ def _noisy_scenario(tmp_path):
 
 def test_same_seed_gives_byte_identical_csv(tmp_path):
     scen = _noisy_scenario(tmp_path)
-    outs = []
-    for k in range(2):
-        out = tmp_path / f"out{k}"
-        res = runner.invoke(
-            app,
-            [
-                "simulate",
-                "--scenario",
-                str(scen),
-                "--controller",
-                "complete-pio",
-                "--out",
-                str(out),
-                "--duration",
-                "3",
-                "--seed",
-                "7",
-                "--json",
-            ],
-        )
-        assert res.exit_code == 0, res.output
-        outs.append((out / "runs" / "noisy" / "complete-pio.csv").read_bytes())
-    assert outs[0] == outs[1]
-    res = runner.invoke(
-        app,
-        [
+
+    def csv_bytes(out, seed):
+        args = [
             "simulate",
             "--scenario",
             str(scen),
             "--controller",
             "complete-pio",
             "--out",
-            str(tmp_path / "o3"),
+            str(out),
             "--duration",
             "3",
             "--seed",
-            "8",
-        ],
-    )
-    assert (tmp_path / "o3" / "runs" / "noisy" / "complete-pio.csv").read_bytes() != outs[0]
+            str(seed),
+        ]
+        res = runner.invoke(app, args)
+        assert res.exit_code == 0, res.output
+        return (out / "runs" / "noisy" / "complete-pio.csv").read_bytes()
+
+    first, second = csv_bytes(tmp_path / "out0", 7), csv_bytes(tmp_path / "out1", 7)
+    assert first == second
+    assert csv_bytes(tmp_path / "o3", 8) != first
 
 
 def test_cli_simulate_json_files_and_sidecar(tmp_path):
