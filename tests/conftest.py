@@ -8,7 +8,7 @@ import pytest
 from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.model.dynamics import HeadDynamics
-from tiago_ftc.ts.model import build_ts_model
+from tiago_ftc.takagi_sugeno.model import build_ts_model
 
 #: Exact algebra (symbolic identities evaluated in floating point).
 TOL_EXACT = 1e-10

@@ -12,14 +12,15 @@ from typer.testing import CliRunner
 
 from tests.conftest import TOL_STEP
 from tiago_ftc.cli.app import app
-from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
+from tiago_ftc.config.controller import ControllerConfig
+from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.model.dynamics import derive_plant, force_vector
 from tiago_ftc.sim.closed_loop import LOG_COLUMNS, LoopSpec, _plant_rk4
 from tiago_ftc.sim.run import scenario_inputs, simulate
 from tiago_ftc.sim.scenario import fault_magnitude, reference
 from tiago_ftc.synthesis.store import ensure_synthesis, load_designs
-from tiago_ftc.ts.model import build_ts_model
+from tiago_ftc.takagi_sugeno.model import build_ts_model
 
 runner = CliRunner()
 

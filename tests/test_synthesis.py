@@ -17,7 +17,7 @@ from tiago_ftc.errors import InfeasibleError
 from tiago_ftc.synthesis.observers import ruio_existence, synthesize_pio
 from tiago_ftc.synthesis.pdc import lqr_lmi_gain, pdc_scaling, synthesize_pdc, verify_pdc_gains
 from tiago_ftc.synthesis.stage import synthesize
-from tiago_ftc.ts.augment import augment_pdc, pi_observer_model, ruio_fault_directions
+from tiago_ftc.takagi_sugeno.augment import augment_pdc, pi_observer_model, ruio_fault_directions
 
 TIGHT = SolverOptions(
     eps=1e-10, options={"tol_gap_abs": 1e-11, "tol_gap_rel": 1e-11, "tol_feas": 1e-11}

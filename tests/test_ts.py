@@ -11,9 +11,9 @@ from scipy.linalg import expm
 from scipy.signal import cont2discrete
 
 from tests.conftest import TOL_EXACT
-from tiago_ftc.ts.augment import augment_pdc, pi_observer_model, ruio_fault_directions
-from tiago_ftc.ts.model import embedding_error, zoh
-from tiago_ftc.ts.premises import memberships
+from tiago_ftc.takagi_sugeno.augment import augment_pdc, pi_observer_model, ruio_fault_directions
+from tiago_ftc.takagi_sugeno.model import embedding_error, zoh
+from tiago_ftc.takagi_sugeno.premises import memberships
 
 deg = np.deg2rad
 box = st.tuples(

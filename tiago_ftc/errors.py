@@ -8,6 +8,7 @@ __all__ = [
     "ModelStructureError",
     "InfeasibleError",
     "DivergenceError",
+    "RunConflictError",
 ]
 
 
@@ -68,6 +69,24 @@ class InfeasibleError(TiagoFtcError):
 
 
 class DivergenceError(TiagoFtcError):
-    """A simulation diverged (NaN, or states beyond 10x the operating limits) (exit 4)."""
+    """A simulation diverged (NaN, or states beyond 10x the operating limits) (exit 4).
+
+    Raised after the diverged runs were stored (they are recorded as diverged).
+
+    Parameters
+    ----------
+    message : str
+        Which runs diverged and when.
+    detail : object, optional
+        The summary of everything that ran (printed by the CLI with ``--json``).
+    """
 
     exit_code = 4
+
+    def __init__(self, message: str, detail: object = None):
+        self.detail = detail
+        super().__init__(message)
+
+
+class RunConflictError(ConfigError):
+    """A stored run of the same name was made from other inputs (exit 2, nothing written)."""

@@ -1,4 +1,8 @@
-"""Small file helpers used by the CLI: atomic writes, canonical hashing, version stamps."""
+"""The file-system primitives: atomic writes, NPZ+JSON artifacts, canonical hashing, versions.
+
+Together with :mod:`tiago_ftc.pipeline` and :mod:`tiago_ftc.cli` this is the only code that
+touches the disk (an import-linter contract and a test keep it so).
+"""
 
 from __future__ import annotations
 
@@ -16,6 +20,11 @@ import numpy as np
 __all__ = [
     "atomic_write",
     "atomic_write_text",
+    "read_json",
+    "read_npz_artifact",
+    "remove_partial_files",
+    "write_json",
+    "write_npz_artifact",
     "canonical_json",
     "config_hash",
     "package_versions",
@@ -97,3 +106,56 @@ def _umask() -> int:
 def atomic_write_text(path: str | Path, text: str) -> Path:
     """Atomically write a text file (UTF-8)."""
     return atomic_write(path, lambda p: p.write_text(text, encoding="utf-8"))
+
+
+def write_json(path: str | Path, obj: Any) -> Path:
+    """Atomically write ``obj`` as indented, key-sorted JSON (NumPy values converted)."""
+    return atomic_write_text(path, json.dumps(to_jsonable(obj), indent=2, sort_keys=True))
+
+
+def read_json(path: str | Path) -> dict | None:
+    """A JSON file as a dict, or None when it is missing or unreadable."""
+    try:
+        return json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError):
+        return None
+
+
+#: Key of the JSON metadata stored inside an artifact NPZ (a unicode array: no pickle needed).
+META_KEY = "__meta__"
+
+
+def write_npz_artifact(path: str | Path, arrays: dict[str, np.ndarray], meta: dict) -> Path:
+    """One artifact file: its arrays plus its JSON metadata, atomically, never pickled."""
+    payload = {k: np.asarray(v) for k, v in arrays.items()}
+    if META_KEY in payload:
+        raise ValueError(f"array name {META_KEY!r} is reserved")
+    if any(a.dtype == object for a in payload.values()):
+        raise TypeError("object arrays would need pickle; convert them first")
+    payload[META_KEY] = np.array(canonical_json(meta))
+
+    def _save(p: Path) -> None:
+        with open(p, "wb") as fh:
+            np.savez(fh, **payload)
+
+    return atomic_write(path, _save)
+
+
+def read_npz_artifact(path: str | Path) -> tuple[dict[str, np.ndarray], dict]:
+    """The arrays and metadata written by :func:`write_npz_artifact` (``allow_pickle=False``)."""
+    with np.load(path, allow_pickle=False) as z:
+        arrays = {k: z[k] for k in z.files if k != META_KEY}
+        meta = json.loads(str(z[META_KEY])) if META_KEY in z.files else {}
+    return arrays, meta
+
+
+def remove_partial_files(root: str | Path) -> int:
+    """Remove temporary files left by an interrupted :func:`atomic_write`; returns how many."""
+    root = Path(root)
+    if not root.is_dir():
+        return 0
+    n = 0
+    for p in list(root.rglob(".*.tmp")):
+        p.unlink(missing_ok=True)
+        n += 1
+    return n

@@ -23,7 +23,7 @@ from tiago_ftc.config.models import Region, SolverOptions, Weights
 from tiago_ftc.errors import InfeasibleError
 from tiago_ftc.synthesis.lmi import LMIProblem, verify_lmis
 from tiago_ftc.synthesis.pdc import pdc_lmis
-from tiago_ftc.ts.model import zoh
+from tiago_ftc.takagi_sugeno.model import zoh
 
 __all__ = ["BenchDesign", "bench_geometry", "design_bench_pdc", "simulate_bench", "bench_metrics"]
 

@@ -43,8 +43,8 @@ def identify_cmd(
     from tiago_ftc.actuator import identify as idf
     from tiago_ftc.actuator.plots import fig_coulomb_fit, fig_torque_fit
     from tiago_ftc.config.actuator import ActuatorConfig
-    from tiago_ftc.evaluate.figures import save_figure
     from tiago_ftc.io import atomic_write_text
+    from tiago_ftc.pipeline.figures import save_figure
 
     if joint not in ("tilt", "pan"):
         raise ConfigError(f"expected tilt or pan, got {joint!r}", key_path="--joint")
@@ -136,8 +136,8 @@ def bench_cmd(
     from tiago_ftc.actuator.plots import fig_bench
     from tiago_ftc.config.actuator import ActuatorConfig, BenchConfig
     from tiago_ftc.config.models import SynthesisConfig
-    from tiago_ftc.evaluate.figures import save_figure
     from tiago_ftc.io import atomic_write
+    from tiago_ftc.pipeline.figures import save_figure
 
     if joint not in ("pan", "tilt"):
         raise ConfigError(f"expected pan or tilt, got {joint!r}", key_path="--joint")

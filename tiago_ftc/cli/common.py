@@ -37,7 +37,7 @@ def handle_errors(fn: Callable) -> Callable:
             return fn(*args, **kwargs)
         except typer.Exit:
             raise
-        except TiagoFtcError as exc:
+        except TiagoFtcError as exc:  # DivergenceError included: exit 4, the one mapping
             console.print(f"[bold red]error:[/] {exc}", markup=True, soft_wrap=True)
             raise typer.Exit(exc.exit_code) from None
         except KeyboardInterrupt:

@@ -10,7 +10,7 @@ from rich.table import Table
 from tiago_ftc.cli.common import console, handle_errors, print_json
 from tiago_ftc.config.loader import default_config_path
 from tiago_ftc.model.dynamics import HeadDynamics
-from tiago_ftc.model.summary import model_summary
+from tiago_ftc.takagi_sugeno.summary import model_summary
 
 
 @handle_errors

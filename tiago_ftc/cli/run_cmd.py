@@ -11,7 +11,7 @@ from rich.table import Table
 
 from tiago_ftc.cli.common import console, handle_errors, print_json
 from tiago_ftc.config.loader import CONFIG_ROOT
-from tiago_ftc.errors import ConfigError
+from tiago_ftc.errors import ConfigError, DivergenceError
 
 __all__ = ["run", "evaluate_cmd"]
 
@@ -20,6 +20,7 @@ DEFAULT_EXPERIMENT = CONFIG_ROOT.parent / "experiments" / "thesis.yaml"
 
 def _evaluation_json(ev) -> dict:
     return {
+        "experiment": ev.experiment,
         "tables": {k: str(v) for k, v in ev.tables.items()},
         "figures": [str(f) for f in ev.figures],
         "report": {"md": str(ev.report_md), "html": str(ev.report_html)},
@@ -43,8 +44,8 @@ def run(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Synthesize (cached) → simulate (unchanged runs skipped) → evaluate; resumable."""
-    from tiago_ftc.evaluate.stage import evaluate
-    from tiago_ftc.sim.batch import execute_batch, plan_batch
+    from tiago_ftc.pipeline.batch import execute_batch, plan_batch
+    from tiago_ftc.pipeline.evaluation import evaluate_experiment
 
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
@@ -72,8 +73,14 @@ def run(
                 task, advance=1, description=f"{row['scenario']}/{row['controller']} ({tag})"
             )
 
-        res = execute_batch(plan, jobs=n_jobs, duration=duration, backend=backend, on_done=done)
-    ev = evaluate(out, expected=plan.expected, title=plan.experiment.title)
+        try:
+            res = execute_batch(
+                plan, jobs=n_jobs, duration=duration, backend=backend, on_done=done
+            )
+            diverged = None
+        except DivergenceError as exc:
+            res, diverged = exc.detail, exc
+    ev = evaluate_experiment(out=out, experiment=plan.experiment.name)
     skipped = sum(r["skipped"] for r in res["runs"])
     console.print(
         f"synthesis {res['synthesis']['hash']} ({'cached' if res['synthesis']['cached'] else 'solved'}); "
@@ -83,15 +90,16 @@ def run(
     )
     if json_out:
         print_json(res | {"evaluation": _evaluation_json(ev)})
-    diverged = [f"{r['scenario']}/{r['controller']}" for r in res["runs"] if r["diverged"]]
-    if diverged:
-        console.print("[bold red]diverged:[/] " + ", ".join(diverged))
-        raise typer.Exit(4)
+    if diverged is not None:
+        raise diverged
 
 
 @handle_errors
 def evaluate_cmd(
-    out: Path = typer.Option(Path("results"), "--out", help="Results folder with runs/."),
+    out: Path = typer.Option(Path("results"), "--out", help="Results folder."),
+    experiment: str = typer.Option(
+        None, "--experiment", help="Experiment to evaluate (default: the only one stored)."
+    ),
     force: bool = typer.Option(False, "--force", help="Recompute even if nothing changed."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
@@ -99,26 +107,28 @@ def evaluate_cmd(
 
     On a sweep folder (one with ``sweep.json``) it writes the sweep summary instead.
     """
-    from tiago_ftc.evaluate.stage import evaluate
+    from tiago_ftc.pipeline.evaluation import evaluate_experiment, resolve_experiment
 
     if (Path(out) / "sweep.json").is_file():
         from tiago_ftc.cli.sweep_cmd import print_sweep_summary
-        from tiago_ftc.evaluate.sweep_summary import summarise_sweep
+        from tiago_ftc.pipeline.sweep_summary import summarise_sweep
 
         s = summarise_sweep(Path(out))
         print_sweep_summary(s)
         if json_out:
             print_json(s)
         return
-    ev = evaluate(out, force=force)
+    ev = evaluate_experiment(
+        out=out, experiment=resolve_experiment(out, experiment), force=force
+    )
     if ev.missing:
         console.print("[yellow]missing runs:[/] " + ", ".join(ev.missing))
-    t = Table(title=f"evaluation of {ev.n_runs} runs ({'reused' if ev.cached else 'written'})")
+    t = Table(title=f"evaluation of {ev.experiment}: {ev.n_runs} runs ({'reused' if ev.cached else 'written'})")
     t.add_column("output")
     t.add_column("path")
     for k, v in ev.tables.items():
         t.add_row(f"table {k}", str(v))
-    t.add_row("figures", f"{len(ev.figures)} in {out / 'figures'}")
+    t.add_row("figures", f"{len(ev.figures)} in {ev.directory / 'figures'}")
     t.add_row("report", f"{ev.report_md}, {ev.report_html}")
     console.print(t)
     if json_out:

@@ -8,11 +8,12 @@ import typer
 from rich.table import Table
 
 from tiago_ftc.cli.common import console, handle_errors, print_json
+from tiago_ftc.config.experiment import ADHOC_EXPERIMENT
 from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario
-from tiago_ftc.errors import ConfigError
-from tiago_ftc.sim.experiment import run_scenario
+from tiago_ftc.errors import ConfigError, DivergenceError
+from tiago_ftc.pipeline.batch import simulate_runs
 
 __all__ = ["simulate"]
 
@@ -37,9 +38,15 @@ def simulate(
     backend: str = typer.Option(
         "auto", "--backend", help="auto | compiled (generated C) | vm (CasADi VM)."
     ),
+    experiment: str = typer.Option(
+        ADHOC_EXPERIMENT, "--experiment", help="Experiment the runs are stored under."
+    ),
+    replace: bool = typer.Option(
+        False, "--replace", help="Overwrite a stored run of the same name made from other inputs."
+    ),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
-    """Simulate the closed loop; writes DIR/runs/<scenario>/<controller>.csv + .json."""
+    """Simulate the closed loop; writes DIR/<experiment>/runs/<scenario>/<controller>.csv + .json."""
     if duration is not None and duration <= 0:
         raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
     if backend not in ("auto", "compiled", "vm"):
@@ -51,7 +58,23 @@ def simulate(
     ctrls = [load_controller(n) for n in names]
     syn = load_config(config or default_config_path("synthesis", "thesis"), SynthesisConfig)
     rob = load_config(robot or default_config_path("robot", "tiago_head"), RobotConfig)
-    runs = run_scenario(rob, syn, scen, ctrls, out, seed=seed, duration=duration, backend=backend)
+    try:
+        res = simulate_runs(
+            scenario=scen,
+            controllers=ctrls,
+            robot=rob,
+            synthesis=syn,
+            out=out,
+            experiment=experiment,
+            seed=seed,
+            duration=duration,
+            backend=backend,
+            replace=replace,
+        )
+        diverged = None
+    except DivergenceError as exc:
+        res, diverged = exc.detail, exc
+    runs = res["runs"]
     t = Table(title=f"scenario {scen.name}")
     for c in (
         "controller",
@@ -75,9 +98,6 @@ def simulate(
         )
     console.print(t)
     if json_out:
-        print_json({"runs": runs})
-    if any(r["diverged"] for r in runs):
-        console.print(
-            "[bold red]diverged:[/] " + ", ".join(r["controller"] for r in runs if r["diverged"])
-        )
-        raise typer.Exit(4)
+        print_json(res)
+    if diverged is not None:
+        raise diverged

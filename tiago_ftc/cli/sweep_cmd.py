@@ -58,8 +58,8 @@ def sweep(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Run a sweep in shards (finished shards are skipped on rerun), then summarise it."""
-    from tiago_ftc.evaluate.sweep_summary import summarise_sweep
-    from tiago_ftc.sim.sweep import check_scheduler, execute_sweep, plan_sweep
+    from tiago_ftc.pipeline.sweep import check_scheduler, execute_sweep, plan_sweep
+    from tiago_ftc.pipeline.sweep_summary import summarise_sweep
 
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
@@ -68,7 +68,7 @@ def sweep(
     plan = plan_sweep(experiment, out)
     n_jobs = jobs or os.cpu_count() or 1
     if scheduler not in (None, "local"):
-        from tiago_ftc.sim.sweep import _dask_client
+        from tiago_ftc.pipeline.sweep import _dask_client
 
         client, _ = _dask_client(scheduler, n_jobs)  # reachability check before writing anything
         client.close()

@@ -11,8 +11,8 @@ from rich.table import Table
 from tiago_ftc.cli.common import console, handle_errors, print_json
 from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.synthesis.stage import resolve_variants
-from tiago_ftc.synthesis.store import ensure_synthesis
 
 __all__ = ["synthesize", "synthesis_table"]
 
@@ -37,7 +37,8 @@ def synthesize(
     rob = load_config(rob_path, RobotConfig)
     names = resolve_variants(cfg, variant)
     t0 = time.perf_counter()
-    summary, directory, cached = ensure_synthesis(rob, cfg, names, out, force=force)
+    stored = ensure_synthesis(robot=rob, synthesis=cfg, variants=names, out=out, force=force)
+    summary, directory, cached = stored.summary, stored.directory, stored.cached
     wall = time.perf_counter() - t0
     shown = {k: v for k, v in summary["controllers"].items() if k in names}
     result = {

@@ -1,199 +1,117 @@
-"""Pydantic models of scenario and controller YAML files (SPEC §8, §9)."""
+"""Pydantic model of a batch experiment file (``experiments/*.yaml``) and its report section."""
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
 from typing import Literal
 
-from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt, model_validator
+from pydantic import Field, PositiveFloat, field_validator
 
 from tiago_ftc.config.models import StrictModel
 
 __all__ = [
-    "SineReference",
-    "StepReference",
-    "ReferenceConfig",
-    "MagnitudeProfile",
-    "OrientationProfile",
-    "FaultConfig",
-    "NoiseConfig",
-    "MismatchConfig",
-    "ScenarioConfig",
-    "PDGains",
-    "ControllerConfig",
+    "RunGroup",
+    "FigureSpec",
+    "ReportSpec",
+    "ExperimentConfig",
+    "resolve_relative",
+    "ADHOC_EXPERIMENT",
+    "FIGURE_KINDS",
 ]
 
+#: Experiment that ad-hoc ``tiago-ftc simulate`` runs are stored under by default.
+ADHOC_EXPERIMENT = "adhoc"
 
-class SineReference(StrictModel):
-    """``θ_des(t) = A·sin(ω t + c t²)`` for one joint (thesis §7.3)."""
+#: Figure kinds the evaluate stage can draw (what each shows is in ``docs/evaluate.md``).
+FIGURE_KINDS = (
+    "step_responses",  # θ and τ of every listed controller (thesis Fig 7.1)
+    "premises",  # premises and memberships along one run (Fig 7.2)
+    "ts_matrices",  # scheduled TS entries along one run (Fig 7.3)
+    "pole_maps",  # vertex poles and LMI regions of every design (Fig 7.4)
+    "states",  # states and references of one run (Figs 7.6, 7.11)
+    "torques",  # torque split of one run (Figs 7.7, 7.12)
+    "compensation",  # true and estimated fault torques (Figs 7.8, 7.13)
+    "errors",  # tracking errors of several controllers (Figs 7.9, 7.14)
+    "force",  # force reconstructed from the fault estimate (Figs 7.10, 7.15)
+    "observer_error",  # θ̂̇1 error of every observer run
+)
 
-    amplitude_deg: float
-    omega: float = Field(description="rad/s")
-    chirp: float = Field(0.0, description="c in rad/s², the quadratic phase term")
-
-
-class StepReference(StrictModel):
-    """Constant set-point; the plant starts at ``from_deg`` (thesis §7.1 step tests)."""
-
-    from_deg: float
-    to_deg: float
-
-
-class ReferenceConfig(StrictModel):
-    """Reference trajectories of both joints."""
-
-    kind: Literal["sine", "step"] = "sine"
-    sine: tuple[SineReference, SineReference] | None = None
-    step: tuple[StepReference, StepReference] | None = None
-
-    @model_validator(mode="after")
-    def _present(self) -> ReferenceConfig:
-        if getattr(self, self.kind) is None:
-            raise ValueError(
-                f"reference kind '{self.kind}' needs the '{self.kind}' entry (two joints)"
-            )
-        return self
+_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
 
 
-class MagnitudeProfile(StrictModel):
-    """Force magnitude |F|(t), N.
+class RunGroup(StrictModel):
+    """One scenario with the controllers to run on it."""
 
-    ``none``: 0. ``trapezoid``: ``mass·g`` (or ``magnitude``) switched on at ``t_on`` with a
-    raised-cosine rise of ``rise`` s and off at ``t_off`` with a fall of ``fall`` s.
-    ``scenario2``: for t ≥ t_on, ``slope·(t − t_on) + amplitude·sin(t − t_on)/(t − t_on)``.
-    """
-
-    kind: Literal["none", "trapezoid", "scenario2"] = "none"
-    mass: NonNegativeFloat | None = Field(None, description="kg; |F| = mass·g")
-    magnitude: NonNegativeFloat | None = Field(None, description="N; alternative to mass")
-    t_on: NonNegativeFloat = 0.0
-    t_off: float | None = None
-    rise: NonNegativeFloat = 1.0
-    fall: NonNegativeFloat = 1.0
-    slope: float = 0.05
-    amplitude: float = 3.0
-
-    @model_validator(mode="after")
-    def _consistent(self) -> MagnitudeProfile:
-        if self.kind == "trapezoid":
-            if (self.mass is None) == (self.magnitude is None):
-                raise ValueError("a trapezoid needs exactly one of 'mass' (kg) or 'magnitude' (N)")
-            if self.t_off is not None and self.t_off < self.t_on + self.rise:
-                raise ValueError(
-                    f"t_off {self.t_off} is before the end of the rise ({self.t_on + self.rise})"
-                )
-        return self
+    scenario: str = Field(description="scenario name or path (relative to the experiment file)")
+    controllers: list[str] = Field(min_length=1)
 
 
-class OrientationProfile(StrictModel):
-    """Orientation φ(t) of the force about the fault axis: ``phi_deg + amplitude_deg·sin(ω t)``."""
+class FigureSpec(StrictModel):
+    """One figure of the report: what it shows and which runs it shows."""
 
-    phi_deg: float = 0.0
-    amplitude_deg: float = 0.0
-    omega: float = 0.0
-
-
-class FaultConfig(StrictModel):
-    """External force at COG2 (SPEC §2.4)."""
-
-    magnitude: MagnitudeProfile = MagnitudeProfile()
-    orientation: OrientationProfile = OrientationProfile()
-
-
-class NoiseConfig(StrictModel):
-    """Gaussian measurement noise on y = [θ̇2, θ1, θ2] (rad/s, rad, rad), seeded."""
-
-    sigma: tuple[NonNegativeFloat, NonNegativeFloat, NonNegativeFloat] = (0.0, 0.0, 0.0)
-    seed: int | None = Field(
-        None, ge=0, description="fixes the noise stream; overrides --seed when set"
-    )
-
-
-class MismatchConfig(StrictModel):
-    """Relative errors of the plant's parameters with respect to the model's (0 = none)."""
-
-    m2: float = Field(0.0, gt=-1.0)
-    L: float = Field(0.0, gt=-1.0)
-    inertia: float = Field(
-        0.0, gt=-1.0, description="common relative error of both inertia tensors"
-    )
-
-
-class ScenarioConfig(StrictModel):
-    """One closed-loop experiment (SPEC §9)."""
-
-    name: str
-    description: str = ""
-    duration: PositiveFloat = Field(60.0, description="s (the thesis does not state it)")
-    reference: ReferenceConfig
-    fault: FaultConfig = FaultConfig()
-    noise: NoiseConfig = NoiseConfig()
-    mismatch: MismatchConfig = MismatchConfig()
-    initial_velocity: tuple[float, float] = Field((0.0, 0.0), description="rad/s")
-    initial_position_deg: tuple[float, float] | None = Field(
-        None, description="deg; default 0 for trajectories, the step origin for steps"
-    )
-    substeps: PositiveInt = Field(
-        6, description="RK4 sub-steps per 10 ms sample (6: one-step error < 1e-9 rad)"
-    )
+    kind: Literal[FIGURE_KINDS]  # type: ignore[valid-type]
+    stem: str = Field(description="file name without extension, under figures/")
+    scenario: str | None = Field(None, description="scenario name (not for pole_maps)")
     controllers: list[str] = Field(
-        default_factory=lambda: ["complete", "complete-pio", "no-integral", "pid"],
-        description="what '--controller all' means for this scenario",
+        default_factory=list,
+        description="controllers shown (the first available one for single-run kinds)",
     )
+    caption: str = ""
+
+    @field_validator("stem")
+    @classmethod
+    def _safe_stem(cls, v: str) -> str:
+        if not _NAME.match(v):
+            raise ValueError("letters, digits, '.', '_' and '-' only")
+        return v
 
 
-class PDGains(StrictModel):
-    """The robot's joint position loop (thesis Table 7.3), in Dynamixel register units.
+class ReportSpec(StrictModel):
+    """What the report of an experiment shows and against what it is judged."""
 
-    SI gains: ``Kp = P·kp_per_unit`` (N·m/rad), ``Kd = D·kd_per_unit`` (N·m·s/rad).
+    thesis_comparison: bool = Field(
+        False,
+        description="the scenarios are the thesis's: tables carry Tables 7.2, 7.4-7.7 beside ours",
+    )
+    thesis_controller: str = Field(
+        "complete", description="our run of the thesis's scheme (compared row by row)"
+    )
+    candidate_controller: str | None = Field(
+        "complete-pio", description="the controller we claim improves on the thesis's numbers"
+    )
+    baseline_controller: str | None = Field("pid", description="the robot's stock loop")
+    figures: list[FigureSpec] = Field(default_factory=list)
+
+
+class ExperimentConfig(StrictModel):
+    """A batch: synthesis (cached) → runs (skipped when unchanged) → evaluate.
+
+    Its runs are stored under ``<out>/<name>/runs/`` and its report covers exactly them.
     """
 
-    P: tuple[NonNegativeFloat, NonNegativeFloat] = (1.0, 5.0)
-    I: tuple[NonNegativeFloat, NonNegativeFloat] = (0.0, 0.0)
-    D: tuple[NonNegativeFloat, NonNegativeFloat] = (32.0, 34.0)
-    kp_per_unit: PositiveFloat = 1.0 / 8.0
-    kd_per_unit: PositiveFloat = 4.0 / 1000.0
-
-    @model_validator(mode="after")
-    def _no_integral(self) -> PDGains:
-        if any(self.I):
-            raise ValueError(
-                "the robot's loop is a PD (Table 7.3: I = 0); integral gains are not supported"
-            )
-        return self
-
-
-class ControllerConfig(StrictModel):
-    """A controller: law, observer, estimator and compensation (SPEC §8)."""
-
     name: str
-    description: str = ""
-    law: Literal["pdc", "pd"] = "pdc"
-    variant: str | None = Field("weighted-bryson", description="synthesis variant of the PDC law")
-    observer: Literal["ruio", "pio", "none"] = "ruio"
-    estimator: Literal["reference", "pio", "oracle", "none"] = Field(
-        "reference", description="oracle: the true fault torques (an upper bound, and for tests)"
-    )
-    compensate_gravity: bool = True
-    compensate_fault: bool = True
-    reference: Literal["trajectory", "pose"] = Field(
-        "trajectory", description="trajectory: x − [θ̇_des, θ_des]; pose: x − [0, 0, θ_des]"
-    )
-    pd: PDGains | None = None
-    observer_init: Literal["zero", "measured"] = Field(
-        "zero",
-        description="zero: ν = 0 (thesis, SPEC §9); measured: start at the measured state, θ̇1 = 0",
-    )
+    title: str = "tiago-ftc experiment"
+    robot: str = "../configs/robot/tiago_head.yaml"
+    synthesis: str = "../configs/synthesis/thesis.yaml"
+    seed: int = 0
+    duration: PositiveFloat | None = None
+    runs: list[RunGroup] = Field(min_length=1)
+    report: ReportSpec = Field(default_factory=ReportSpec)
 
-    @model_validator(mode="after")
-    def _consistent(self) -> ControllerConfig:
-        if self.estimator == "pio" and self.observer != "pio":
-            raise ValueError("estimator 'pio' needs observer 'pio'")
-        if self.estimator == "reference" and self.observer == "none":
-            raise ValueError("estimator 'reference' needs an observer (ruio or pio)")
-        if self.compensate_fault and self.estimator == "none":
-            raise ValueError("compensate_fault needs an estimator")
-        if self.law == "pd" and self.pd is None:
-            raise ValueError("law 'pd' needs the 'pd' gains")
-        if self.law == "pdc" and not self.variant:
-            raise ValueError("law 'pdc' needs a synthesis 'variant'")
-        return self
+    @field_validator("name")
+    @classmethod
+    def _safe_name(cls, v: str) -> str:
+        if not _NAME.match(v):
+            raise ValueError("a folder name: letters, digits, '.', '_' and '-' only")
+        if v in ("synthesis", "sweeps", "actuator"):
+            raise ValueError(f"{v!r} is reserved for the shared stores under the results folder")
+        return v
+
+
+def resolve_relative(value: str, base: Path) -> str:
+    """A path given relative to the experiment file, or a shipped config name unchanged."""
+    p = Path(value)
+    if p.suffix in (".yaml", ".yml") and not p.is_absolute():
+        return str((base / p).resolve())
+    return value

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
+from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.loader import CONFIG_ROOT, load_config
+from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import ConfigError
 
 __all__ = ["available", "load_scenario", "load_controller"]

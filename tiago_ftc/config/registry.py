@@ -7,9 +7,10 @@ from pathlib import Path
 from pydantic import BaseModel
 
 from tiago_ftc.config.actuator import ActuatorConfig
-from tiago_ftc.config.batch import ExperimentConfig
-from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
+from tiago_ftc.config.controller import ControllerConfig
+from tiago_ftc.config.experiment import ExperimentConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import SweepConfig
 
 __all__ = ["KINDS", "detect_kind"]

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import copy
 from typing import Literal
 
 from pydantic import Field, PositiveFloat, PositiveInt, field_validator, model_validator
 
 from tiago_ftc.config.models import StrictModel
 
-__all__ = ["Distribution", "SweepConfig", "DIMENSIONS"]
+__all__ = ["Distribution", "SweepConfig", "DIMENSIONS", "apply_parameters"]
 
 #: Dimensions a sweep may vary, with their unit and meaning.
 DIMENSIONS: dict[str, str] = {
@@ -99,3 +100,61 @@ class SweepConfig(StrictModel):
             if missing:
                 raise ValueError(f"heatmap dimension(s) {', '.join(missing)} are not swept")
         return self
+
+
+def apply_parameters(
+    base: dict, params: dict[str, float], noise_seed: int, duration: float | None
+) -> dict:
+    """A scenario dict with one run's sampled parameters applied (see ``DIMENSIONS``)."""
+    s = copy.deepcopy(base)
+    mag = s["fault"]["magnitude"]
+    fault_len = (mag["t_off"] - mag["t_on"]) if mag.get("t_off") is not None else None
+    sigma = list(s["noise"]["sigma"])
+    init_pos = list(
+        s.get("initial_position_deg")
+        or (
+            [0.0, 0.0]
+            if s["reference"]["kind"] == "sine"
+            else [st["from_deg"] for st in s["reference"]["step"]]
+        )
+    )
+    init_vel = list(s["initial_velocity"])
+    for key, v in params.items():
+        if key in ("fault.mass", "fault.magnitude"):
+            mag.update({"kind": "trapezoid", "mass": None, "magnitude": None})
+            mag["mass" if key == "fault.mass" else "magnitude"] = float(v)
+        elif key == "fault.t_on":
+            mag["t_on"] = float(v)
+        elif key == "fault.duration":
+            fault_len = float(v)
+        elif key == "fault.phi_deg":
+            s["fault"]["orientation"]["phi_deg"] = float(v)
+        elif key == "noise.dtheta2":
+            sigma[0] = float(v)
+        elif key == "noise.theta1":
+            sigma[1] = float(v)
+        elif key == "noise.theta2":
+            sigma[2] = float(v)
+        elif key == "noise.position":
+            sigma[1] = sigma[2] = float(v)
+        elif key.startswith("mismatch."):
+            s["mismatch"][key.split(".", 1)[1]] = float(v)
+        elif key == "initial.theta1_deg":
+            init_pos[0] = float(v)
+        elif key == "initial.theta2_deg":
+            init_pos[1] = float(v)
+        elif key == "initial.dtheta1":
+            init_vel[0] = float(v)
+        elif key == "initial.dtheta2":
+            init_vel[1] = float(v)
+        else:  # validated by SweepConfig; kept as a guard for direct callers
+            raise ValueError(f"unknown dimension {key!r}")
+    if fault_len is not None and mag["kind"] == "trapezoid":
+        mag["t_off"] = mag["t_on"] + fault_len
+    s["noise"]["sigma"] = sigma
+    s["noise"]["seed"] = int(noise_seed)
+    s["initial_position_deg"] = init_pos
+    s["initial_velocity"] = init_vel
+    if duration is not None:
+        s["duration"] = float(duration)
+    return s

@@ -1,23 +1,27 @@
-"""Runtime laws as symbolic CasADi blocks with one step interface (SPEC §7, §8).
+"""Runtime laws, observers and estimators as symbolic CasADi blocks (SPEC §7, §8).
 
-Every block is a small object with ``n_state``, ``initial()`` (NumPy) and a ``step`` that maps
-its state and the signals of sample ``k`` to its next state and outputs. The closed loop
+Observers and fault estimators share one protocol, :class:`Block`: ``n_state``,
+``initial(x0)`` (NumPy), ``estimate(s, sig)`` returning the named signals the block provides at
+sample ``k``, and ``step(s, sig)`` returning its next state. ``sig`` (:class:`Signals`) holds the
+symbolic signals of sample ``k`` that blocks may read. The closed loop
 (:mod:`tiago_ftc.sim.closed_loop`) composes them into one CasADi function, so the same code
 serves a one-step call and the compiled horizon.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Protocol
 
 import casadi as ca
 import numpy as np
 
-from tiago_ftc.ts.model import OUTPUT_MATRIX as OUTPUT_C
-from tiago_ftc.ts.premises import memberships_casadi
+from tiago_ftc.takagi_sugeno.model import OUTPUT_MATRIX as OUTPUT_C
+from tiago_ftc.takagi_sugeno.premises import memberships_casadi
 
 __all__ = [
-    "PIO_FIELDS",
+    "Block",
+    "Signals",
     "Scheduler",
     "PDCLaw",
     "ApkarianFilter",
@@ -27,14 +31,62 @@ __all__ = [
     "PIObserver",
     "FullState",
     "ReferenceEstimator",
+    "OracleEstimator",
+    "ObserverEstimator",
     "NoEstimator",
     "blend",
     "saturate",
 ]
 
 
-#: Arrays of a PI observer design that the runtime block needs.
-PIO_FIELDS = ("A_a", "B_a", "C_a", "L")
+@dataclass
+class Signals:
+    """Symbolic signals of one sample that blocks read (filled in as the loop is composed).
+
+    Attributes
+    ----------
+    y : (3,) SX
+        Measurements ``[θ̇2, θ1, θ2]`` (with noise), rad/s, rad.
+    qd : (2,) SX
+        True joint velocities (only :class:`FullState` reads them: θ̇1 measured), rad/s.
+    f_true : (2,) SX
+        True fault torques at the sample time (only :class:`OracleEstimator`), N·m.
+    h : (n_rules,) SX
+        Memberships at the controller's state estimate.
+    u : (2,) SX
+        Known input of the gravity-free TS model, ``τ_applied − G(θ)``, N·m.
+    x_hat : (4,) SX
+        State estimate ``[θ̇1, θ̇2, θ1, θ2]`` (set by the observer).
+    f_obs : (2,) SX
+        The observer's own fault estimate (zeros when it has none), N·m.
+    """
+
+    y: ca.SX
+    qd: ca.SX
+    f_true: ca.SX
+    h: ca.SX | None = None
+    u: ca.SX | None = None
+    x_hat: ca.SX | None = None
+    f_obs: ca.SX | None = None
+    extra: dict = field(default_factory=dict)
+
+
+class Block(Protocol):
+    """What the loop needs of an observer or an estimator."""
+
+    n_state: int
+
+    def initial(self, x0: np.ndarray | None = None) -> np.ndarray:
+        """Initial state (NumPy), optionally consistent with a known plant state ``x0``."""
+        ...
+
+    def estimate(self, s: ca.SX, sig: Signals) -> dict[str, ca.SX]:
+        """Signals this block provides at sample ``k`` (``x_hat``/``f_obs`` or ``f_hat``)."""
+        ...
+
+    def step(self, s: ca.SX, sig: Signals) -> ca.SX:
+        """Next state of the block."""
+        ...
 
 
 def blend(h: ca.SX, mats: np.ndarray) -> ca.SX:
@@ -126,7 +178,6 @@ class RUIO:
     G: np.ndarray
     L: np.ndarray
     n_state: int = 4
-    estimates_fault: bool = False
 
     def initial(self, x0: np.ndarray | None = None) -> np.ndarray:
         """ν(0): zero (SPEC §9), or such that x̂(0) = x0 (``x0`` with the measured channels)."""
@@ -134,12 +185,13 @@ class RUIO:
             return np.zeros(4)
         return np.asarray(x0, float) + self.E @ (OUTPUT_C @ np.asarray(x0, float))
 
-    def estimate(self, nu: ca.SX, y: ca.SX) -> tuple[ca.SX, ca.SX]:
-        """(x̂, f̂) — the RUIO has no fault estimate of its own (zeros)."""
-        return nu - ca.DM(self.E) @ y, ca.SX.zeros(2)
+    def estimate(self, nu: ca.SX, sig: Signals) -> dict[str, ca.SX]:
+        """x̂; the RUIO has no fault estimate of its own (zeros)."""
+        return {"x_hat": nu - ca.DM(self.E) @ sig.y, "f_obs": ca.SX.zeros(2)}
 
-    def step(self, nu: ca.SX, h: ca.SX, u: ca.SX, y: ca.SX) -> ca.SX:
-        return blend(h, self.N) @ nu + blend(h, self.G) @ u + blend(h, self.L) @ y
+    def step(self, nu: ca.SX, sig: Signals) -> ca.SX:
+        h = sig.h
+        return blend(h, self.N) @ nu + blend(h, self.G) @ sig.u + blend(h, self.L) @ sig.y
 
 
 @dataclass(frozen=True)
@@ -151,18 +203,18 @@ class PIObserver:
     C_a: np.ndarray
     L: np.ndarray
     n_state: int = 6
-    estimates_fault: bool = True
 
     def initial(self, x0: np.ndarray | None = None) -> np.ndarray:
         """x̂_a(0): zero, or ``[x0; 0]``."""
         return np.zeros(6) if x0 is None else np.concatenate([np.asarray(x0, float), np.zeros(2)])
 
-    def estimate(self, xa: ca.SX, y: ca.SX) -> tuple[ca.SX, ca.SX]:
-        return xa[0:4], xa[4:6]
+    def estimate(self, xa: ca.SX, sig: Signals) -> dict[str, ca.SX]:
+        return {"x_hat": xa[0:4], "f_obs": xa[4:6]}
 
-    def step(self, xa: ca.SX, h: ca.SX, u: ca.SX, y: ca.SX) -> ca.SX:
-        innov = y - ca.DM(self.C_a) @ xa
-        return blend(h, self.A_a) @ xa + blend(h, self.B_a) @ u + blend(h, self.L) @ innov
+    def step(self, xa: ca.SX, sig: Signals) -> ca.SX:
+        h = sig.h
+        innov = sig.y - ca.DM(self.C_a) @ xa
+        return blend(h, self.A_a) @ xa + blend(h, self.B_a) @ sig.u + blend(h, self.L) @ innov
 
 
 @dataclass(frozen=True)
@@ -170,15 +222,14 @@ class FullState:
     """No observer: θ̇1 is measured (step tests of thesis §7.1)."""
 
     n_state: int = 0
-    estimates_fault: bool = False
 
     def initial(self, x0: np.ndarray | None = None) -> np.ndarray:
         return np.zeros(0)
 
-    def estimate(self, s: ca.SX, y: ca.SX, dtheta1: ca.SX) -> tuple[ca.SX, ca.SX]:
-        return ca.vertcat(dtheta1, y), ca.SX.zeros(2)
+    def estimate(self, s: ca.SX, sig: Signals) -> dict[str, ca.SX]:
+        return {"x_hat": ca.vertcat(sig.qd[0], sig.y), "f_obs": ca.SX.zeros(2)}
 
-    def step(self, s, h, u, y):
+    def step(self, s: ca.SX, sig: Signals) -> ca.SX:
         return s
 
 
@@ -192,27 +243,56 @@ class ReferenceEstimator:
 
     Ad: np.ndarray
     Bd: np.ndarray
+    scheduler: Scheduler
     n_state: int = 7
 
-    def initial(self) -> np.ndarray:
+    def initial(self, x0: np.ndarray | None = None) -> np.ndarray:
         return np.zeros(7)
 
-    def estimate(self, s: ca.SX, h_prev: ca.SX, x_hat: ca.SX) -> ca.SX:
+    def estimate(self, s: ca.SX, sig: Signals) -> dict[str, ca.SX]:
         x_prev, u_prev, valid = s[0:4], s[4:6], s[6]
+        _, h_prev = self.scheduler.memberships(x_prev)
         A = blend(h_prev, self.Ad)
         B = blend(h_prev, self.Bd)
-        resid = x_hat - (A @ x_prev + B @ u_prev)
-        return valid * ca.solve(B[0:2, :], resid[0:2])
+        resid = sig.x_hat - (A @ x_prev + B @ u_prev)
+        return {"f_hat": valid * ca.solve(B[0:2, :], resid[0:2])}
 
-    def step(self, x_hat: ca.SX, u: ca.SX) -> ca.SX:
-        return ca.vertcat(x_hat, u, 1.0)
+    def step(self, s: ca.SX, sig: Signals) -> ca.SX:
+        return ca.vertcat(sig.x_hat, sig.u, 1.0)
 
 
 @dataclass(frozen=True)
-class NoEstimator:
-    """f̂ ≡ 0."""
+class _Stateless:
+    """Base of the estimators without state."""
 
     n_state: int = 0
 
-    def initial(self) -> np.ndarray:
+    def initial(self, x0: np.ndarray | None = None) -> np.ndarray:
         return np.zeros(0)
+
+    def step(self, s: ca.SX, sig: Signals) -> ca.SX:
+        return s
+
+
+@dataclass(frozen=True)
+class OracleEstimator(_Stateless):
+    """f̂ = the true fault torque (a reference for what perfect estimation would give)."""
+
+    def estimate(self, s: ca.SX, sig: Signals) -> dict[str, ca.SX]:
+        return {"f_hat": sig.f_true}
+
+
+@dataclass(frozen=True)
+class ObserverEstimator(_Stateless):
+    """f̂ = the observer's own fault estimate (the TS PI observer's f̂)."""
+
+    def estimate(self, s: ca.SX, sig: Signals) -> dict[str, ca.SX]:
+        return {"f_hat": sig.f_obs}
+
+
+@dataclass(frozen=True)
+class NoEstimator(_Stateless):
+    """f̂ ≡ 0."""
+
+    def estimate(self, s: ca.SX, sig: Signals) -> dict[str, ca.SX]:
+        return {"f_hat": ca.SX.zeros(2)}

@@ -1,8 +1,6 @@
-"""Figures. Saved with fixed metadata so that the same data give the same files."""
+"""The pole-map figure of a synthesis result (thesis Fig 7.4)."""
 
 from __future__ import annotations
-
-from pathlib import Path
 
 import matplotlib
 
@@ -10,35 +8,23 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from tiago_ftc.io import atomic_write  # noqa: E402
+from tiago_ftc.synthesis.stage import SynthesisResult  # noqa: E402
 
-__all__ = ["save_figure", "plot_pole_maps"]
-
-_META_PNG = {"Software": "tiago-ftc"}
-_META_PDF = {"Creator": "tiago-ftc", "Producer": "tiago-ftc", "CreationDate": None, "ModDate": None}
+__all__ = ["plot_pole_maps"]
 
 
-def save_figure(fig, path_stem: Path) -> list[Path]:
-    """Save ``fig`` as PNG and PDF (atomic, fixed metadata) and close it."""
-    out = []
-    for ext, meta in (("png", _META_PNG), ("pdf", _META_PDF)):
-        p = Path(f"{path_stem}.{ext}")
-        atomic_write(p, lambda t, e=ext, m=meta: fig.savefig(t, format=e, metadata=m, dpi=120))
-        out.append(p)
-    plt.close(fig)
-    return out
-
-
-def plot_pole_maps(controllers: dict[str, dict], observers: dict[str, dict]) -> plt.Figure:
-    """Vertex closed-loop poles with their LMI regions (thesis Fig 7.4).
-
-    Parameters
-    ----------
-    controllers : dict
-        ``name -> {"poles": (n_rules, n) complex, "region": (beta, alpha)}``.
-    observers : dict
-        ``name -> {"poles": ..., "region": (sigma, r)}``.
-    """
+def plot_pole_maps(result: SynthesisResult) -> plt.Figure:
+    """Vertex closed-loop poles of every design with its LMI region (thesis Fig 7.4)."""
+    nan = np.array([np.nan, np.nan])
+    controllers = {
+        n: {"poles": d.poles, "region": nan if d.region is None else [d.region.beta, d.region.alpha]}
+        for n, d in result.controllers.items()
+    }
+    observers = {
+        n: {"poles": d.poles, "region": [d.region.sigma, d.region.r]}
+        for n, d in (("ruio", result.ruio), ("pio", result.pio))
+        if d is not None
+    }
     items = list(controllers.items()) + list(observers.items())
     ncol = min(4, len(items))
     nrow = int(np.ceil(len(items) / ncol))

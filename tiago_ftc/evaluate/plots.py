@@ -36,15 +36,15 @@ def _legend(ax):
     ax.grid(True, lw=0.3)
 
 
-def fig_step_responses(runs: dict[str, dict]) -> plt.Figure:
+def fig_step_responses(runs: dict) -> plt.Figure:
     """Fig 7.1: step responses of the tunings (``runs``: variant -> run)."""
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for variant, r in runs.items():
-        d = r["data"]
+        d = r.data
         for j, ax in enumerate(axes, start=1):
             ax.plot(d.t, d[f"theta{j}"] * DEG, label=variant)
     for j, ax in enumerate(axes, start=1):
-        d = next(iter(runs.values()))["data"]
+        d = next(iter(runs.values())).data
         ax.plot(d.t, d[f"theta{j}_des"] * DEG, "k--", lw=0.8, label="reference")
         ax.set_ylabel(f"θ{j} [deg]")
         _legend(ax)
@@ -54,9 +54,9 @@ def fig_step_responses(runs: dict[str, dict]) -> plt.Figure:
     return fig
 
 
-def fig_premises(run: dict, title: str) -> plt.Figure:
+def fig_premises(run, title: str) -> plt.Figure:
     """Fig 7.2: θ̇1 (true and estimated), θ2, premises and memberships."""
-    d = run["data"]
+    d = run.data
     fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
     axes[0].plot(d.t, d.dtheta1, label="θ̇1")
     axes[0].plot(d.t, d.dtheta1_hat, "--", label="θ̂̇1")
@@ -81,10 +81,10 @@ def fig_premises(run: dict, title: str) -> plt.Figure:
     return fig
 
 
-def fig_ts_matrices(run: dict, ts_model: dict, kind: str, title: str) -> plt.Figure:
+def fig_ts_matrices(run, ts_model, kind: str, title: str) -> plt.Figure:
     """Fig 7.3: the nonlinear entries of A(z), B(z) against the vertex bounding box."""
-    d = run["data"]
-    M22 = float(ts_model["M22"])
+    d = run.data
+    M22 = float(ts_model.M22)
     zeta1 = d.z1 if kind == "exact" else 1.0 / d.z1
     entries = {
         "A(1,2) = 2ζ1ζ2 [1/s]": 2 * zeta1 * d.z2,
@@ -99,7 +99,7 @@ def fig_ts_matrices(run: dict, ts_model: dict, kind: str, title: str) -> plt.Fig
     fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
     for ax, (label, y) in zip(axes, entries.items(), strict=True):
         m, r, c = idx[label]
-        v = np.asarray(ts_model[m])[:, r, c]
+        v = np.asarray(getattr(ts_model, m))[:, r, c]
         ax.plot(d.t, y, label="along the run")
         ax.axhspan(v.min(), v.max(), color="tab:gray", alpha=0.15, label="vertex bounding box")
         ax.axhline(v.min(), color="k", lw=0.6)
@@ -112,9 +112,9 @@ def fig_ts_matrices(run: dict, ts_model: dict, kind: str, title: str) -> plt.Fig
     return fig
 
 
-def fig_states(run: dict, title: str) -> plt.Figure:
+def fig_states(run, title: str) -> plt.Figure:
     """Figs 7.6 / 7.11: joint positions against the references and velocities with estimates."""
-    d = run["data"]
+    d = run.data
     fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True)
     for j in (1, 2):
         ax = axes[0, j - 1]
@@ -134,9 +134,9 @@ def fig_states(run: dict, title: str) -> plt.Figure:
     return fig
 
 
-def fig_torques(run: dict, title: str) -> plt.Figure:
+def fig_torques(run, title: str) -> plt.Figure:
     """Figs 7.7 / 7.12: PDC torque, applied (compensated) torque and the fault estimate."""
-    d = run["data"]
+    d = run.data
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for j, ax in enumerate(axes, start=1):
         ax.plot(d.t, d[f"tauf{j}"], label=f"τ{j} (PDC, filtered)")
@@ -150,16 +150,16 @@ def fig_torques(run: dict, title: str) -> plt.Figure:
     return fig
 
 
-def fig_compensation(runs: dict[str, dict], title: str) -> plt.Figure:
+def fig_compensation(runs: dict, title: str) -> plt.Figure:
     """Figs 7.8 / 7.13: true fault torques against each estimator's f̂."""
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    first = next(iter(runs.values()))["data"]
+    first = next(iter(runs.values())).data
     for j, ax in enumerate(axes, start=1):
         ax.plot(first.t, first[f"f{j}"], "k", lw=1.4, label=f"f{j} true")
         for name, r in runs.items():
             ax.plot(
-                r["data"].t,
-                r["data"][f"f{j}_hat"],
+                r.data.t,
+                r.data[f"f{j}_hat"],
                 "--",
                 color=COLORS.get(name),
                 label=f"f̂{j} {name}",
@@ -172,11 +172,11 @@ def fig_compensation(runs: dict[str, dict], title: str) -> plt.Figure:
     return fig
 
 
-def fig_errors(runs: dict[str, dict], title: str) -> plt.Figure:
+def fig_errors(runs: dict, title: str) -> plt.Figure:
     """Figs 7.9 / 7.14: absolute tracking errors and their normalised cumulative sums."""
     fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True)
     for name, r in runs.items():
-        d = r["data"]
+        d = r.data
         for j in (1, 2):
             a, c = cumulative_abs_error(d[f"theta{j}"], d[f"theta{j}_des"])
             axes[0, j - 1].semilogy(
@@ -194,9 +194,9 @@ def fig_errors(runs: dict[str, dict], title: str) -> plt.Figure:
     return fig
 
 
-def fig_force(run: dict, J: np.ndarray, axis: str, title: str) -> plt.Figure:
+def fig_force(run, J: np.ndarray, axis: str, title: str) -> plt.Figure:
     """Figs 7.10 / 7.15: true and reconstructed force magnitude and orientation, joint torques."""
-    d = run["data"]
+    d = run.data
     mag, phi = reconstruct_force(J, d[["f1_hat", "f2_hat"]].values, axis)
     on = d.force.values > 1e-9
     fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
@@ -219,7 +219,7 @@ def fig_force(run: dict, J: np.ndarray, axis: str, title: str) -> plt.Figure:
     return fig
 
 
-def fig_observer_error(runs: dict[tuple[str, str], dict]) -> plt.Figure:
+def fig_observer_error(runs: dict) -> plt.Figure:
     """θ̂̇1 − θ̇1 of every observer in every tracking scenario."""
     scenarios = sorted({sc for sc, _ in runs})
     fig, axes = plt.subplots(
@@ -229,7 +229,7 @@ def fig_observer_error(runs: dict[tuple[str, str], dict]) -> plt.Figure:
         for (s, name), r in sorted(runs.items()):
             if s != sc:
                 continue
-            d = r["data"]
+            d = r.data
             ax.plot(d.t, d.dtheta1_hat - d.dtheta1, color=COLORS.get(name), lw=0.8, label=name)
         ax.set_ylabel("θ̂̇1 − θ̇1 [rad/s]")
         ax.set_title(sc, fontsize=9)

@@ -10,24 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-__all__ = ["markdown_table", "verdicts", "render_markdown", "render_html", "ASSUMPTIONS"]
-
-ASSUMPTIONS = [
-    "Duration of every tracking scenario: 60 s (the thesis does not state it).",
-    "Scenario I mass: 0.5 kg (the thesis's bench load), on at 10 s and off at 50 s with 1 s raised-cosine edges.",
-    "Scenario II orientation φ leans the force about the base x-axis; the force jumps to 3 N at t = 20 s.",
-    "Premises ζ1 = 1/M11, ζ2 = C21·θ̇1 (exact TS embedding) instead of the thesis's z1 = M11.",
-    "Apkarian filter gain ψ = 1/Ts (sign-corrected eq. 4.3); Bryson exponent 2 (the thesis prints 1).",
-    "RUIO fault direction: rule-independent R̄ = [mean B11, B22, 0, 0]ᵀ (exact decoupling is impossible "
-    "for the thesis's rule-dependent R_i).",
-    "Reference-control estimator read as f̂(k−1) = Θ_f[x̂(k) − A x̂(k−1) − B u(k−1)]_vel, Θ_f = B_vel⁻¹.",
-    "Reference input: trajectory (x − [θ̇_des, θ_des]); step tests use the pose reference.",
-    "PD baseline gains: Kp = P/8 N·m/rad, Kd = 4·D/1000 N·m·s/rad (MX-64 convention), gravity compensated, "
-    "θ̇1 from the RUIO.",
-    "TS PI observer disk D(0.4, 0.35); RUIO disk D(0.2391, 0.2391) as in the thesis.",
-    "Plant: RK4 with 6 sub-steps per 10 ms, torque saturation ±3 N·m, no measurement noise.",
-]
-
+__all__ = ["markdown_table", "verdicts", "assumptions", "render_markdown", "render_html"]
 
 def _fmt(v) -> str:
     if isinstance(v, float | np.floating):
@@ -47,52 +30,59 @@ def markdown_table(df: pd.DataFrame) -> str:
     return "\n".join(out)
 
 
-def verdicts(tables: dict[str, pd.DataFrame]) -> dict[str, str]:
-    """One paragraph per table, computed from the numbers (not hand-written)."""
+def _fmt_list(items) -> str:
+    return ", ".join(items) if items else "none"
+
+
+def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
+    """One paragraph per table, computed from the table's numbers only.
+
+    ``spec`` (:class:`~tiago_ftc.config.experiment.ReportSpec`) names the controllers compared:
+    our run of the thesis's scheme, the candidate improvement and the stock baseline.
+    """
     v = {}
     mse = tables.get("mse")
     if mse is not None and len(mse):
-        pio = mse[mse.controller == "complete-pio"]
-        ok = pio[pio.mse_deg2 <= pio.thesis_complete_mse_deg2]
-        bad = pio[~(pio.mse_deg2 <= pio.thesis_complete_mse_deg2)]
-        txt = (
-            f"complete-pio is at or below the thesis's complete value on {len(ok)} of {len(pio)} rows"
-            + (
-                ": all of them."
-                if len(bad) == 0
-                else "; not on "
-                + ", ".join(f"{r.scenario}/{r.joint}" for r in bad.itertuples())
+        parts = []
+        with_thesis = mse.dropna(subset=["thesis_mse_deg2"])
+        for name, role in ((spec.thesis_controller, "the thesis's scheme"),):
+            rows = with_thesis[with_thesis.controller == name]
+            if len(rows):
+                above = rows[rows.mse_deg2 > rows.thesis_mse_deg2]
+                parts.append(
+                    f"{name} ({role}) is at or below the thesis's value on "
+                    f"{len(rows) - len(above)} of {len(rows)} rows; above it on "
+                    + _fmt_list(
+                        f"{r.scenario}/{r.joint} ({r.mse_deg2:.3g} vs {r.thesis_mse_deg2:.3g})"
+                        for r in above.itertuples()
+                    )
+                    + "."
+                )
+        cand = spec.candidate_controller
+        rows = mse[(mse.controller == cand) & mse.thesis_complete_mse_deg2.notna()]
+        if cand and len(rows):
+            bad = rows[~(rows.mse_deg2 <= rows.thesis_complete_mse_deg2)]
+            parts.append(
+                f"{cand} is at or below the thesis's {spec.thesis_controller} value on "
+                f"{len(rows) - len(bad)} of {len(rows)} rows; not on "
+                + _fmt_list(f"{r.scenario}/{r.joint}" for r in bad.itertuples())
                 + "."
             )
-        )
-        comp = mse[mse.controller == "complete"]
-        worse = comp[comp.mse_deg2 > comp.thesis_mse_deg2]
-        if len(comp):
-            txt += (
-                " The thesis's scheme (complete) is below the thesis's numbers on "
-                f"{len(comp) - len(worse)} of {len(comp)} rows"
+        base = spec.baseline_controller
+        b = mse[mse.controller == base] if base else mse.iloc[0:0]
+        if len(b):
+            worst = b.loc[b.mse_deg2.idxmax()]
+            best = b.loc[b.mse_deg2.idxmin()]
+            parts.append(
+                f"{base}: best row {best.scenario}/{best.joint} {best.mse_deg2:.3g} deg², worst "
+                f"{worst.scenario}/{worst.joint} {worst.mse_deg2:.4g} deg²."
             )
-            txt += (
-                ", above them on "
-                + ", ".join(
-                    f"{r.scenario}/{r.joint} ({r.mse_deg2:.3g} vs {r.thesis_mse_deg2:.3g})"
-                    for r in worse.itertuples()
-                )
-                + " — the RUIO decouples faults along R̄ only, so a tilt-only load perturbs θ̂̇1."
-                if len(worse)
-                else "."
+        div = mse[mse.diverged]
+        if len(div):
+            parts.append(
+                "Diverged: " + _fmt_list(sorted({f"{r.scenario}/{r.controller}" for r in div.itertuples()})) + "."
             )
-        pid = mse[(mse.controller == "pid") & (mse.joint == "theta2")].set_index("scenario")
-        if {"no-fault", "mass-on-top"} <= set(pid.index) and len(comp):
-            c2 = comp[(comp.scenario == "mass-on-top") & (comp.joint == "theta2")].mse_deg2
-            ratio = (
-                pid.loc["mass-on-top", "mse_deg2"] / float(c2.iloc[0]) if len(c2) else float("nan")
-            )
-            txt += (
-                f" The stock PD tracks without fault (θ2 MSE {pid.loc['no-fault', 'mse_deg2']:.3g} deg²) and fails "
-                f"under the mass on top (θ2 MSE {pid.loc['mass-on-top', 'mse_deg2']:.4g} deg², {ratio:.3g}× complete)."
-            )
-        v["mse"] = txt
+        v["mse"] = " ".join(parts) or f"{len(mse)} rows."
     est = tables.get("estimation_error")
     if est is not None and len(est):
         faulted = est.dropna(subset=["mean_pct"])
@@ -107,36 +97,104 @@ def verdicts(tables: dict[str, pd.DataFrame]) -> dict[str, str]:
             )
         v["estimation_error"] = (
             "Mean relative error over the samples with |f| ≥ 10 % of its peak. "
-            + "; ".join(parts)
-            + ". The maxima and peak-normalised errors are dominated by the Scenario II force "
-            "jumping to 3 N at 20 s and by zero crossings of the pan torque."
+            + ("; ".join(parts) if parts else "No faulted torque in these runs")
+            + "."
         )
     step = tables.get("step_maxima")
     if step is not None and len(step):
         g = step.pivot_table(index="variant", columns="quantity", values="max")
-        v["step_maxima"] = (
-            "Maxima of the augmented states in the step tests. Torques: "
-            + ", ".join(f"{k} {g.loc[k, 'tau']:.2f} N·m" for k in g.index)
-            + ". The ordering of the thesis (stable and identity-LQR aggressive, the Bryson "
-            "tunings gentle) is compared row by row with Table 7.2 above."
+        txt = "Peak torque per tuning: " + ", ".join(
+            f"{k} {g.loc[k, 'tau']:.2f} N·m" for k in g.index
         )
+        th = step.pivot_table(index="variant", columns="quantity", values="thesis_max")
+        if "tau" in th and th["tau"].notna().sum() >= 2:
+            ours = list(g["tau"].sort_values().index)
+            theirs = [k for k in th["tau"].dropna().sort_values().index if k in ours]
+            ours = [k for k in ours if k in theirs]
+            same = ours == theirs
+            txt += (
+                ". Ordering by peak torque (gentlest first): ours "
+                + " < ".join(ours)
+                + ", thesis "
+                + " < ".join(theirs)
+                + (" — the same." if same else " — different.")
+            )
+        v["step_maxima"] = txt + ("" if txt.endswith(".") else ".")
     obs = tables.get("observer_error")
     if obs is not None and len(obs):
-        g = obs.groupby("observer").rms_rad_s.max()
-        v["observer_error"] = (
-            "Worst RMS error of θ̂̇1 per observer: "
-            + ", ".join(f"{k} {val:.3g} rad/s" for k, val in g.items())
-            + ". The PI observer estimates θ̇1 and both fault torques without assuming the fault "
-            "direction; the RUIO is exact only for faults along R̄."
-        )
+        gmax = obs.groupby("observer").rms_rad_s.max()
+        v["observer_error"] = "Worst RMS error of θ̂̇1 per observer: " + ", ".join(
+            f"{k} {val:.3g} rad/s" for k, val in gmax.items()
+        ) + "."
     pb = tables.get("premise_bounds")
     if pb is not None and len(pb):
-        v["premise_bounds"] = (
-            "Bounds by optimisation over the operating box. The thesis's M11 upper bound (0.0091) "
-            "misses the lower tilt limit, where M11 is largest; its C21·θ̇1 bound is 11 % wider than "
-            "the extremum."
-        )
+        parts = []
+        for r in pb.itertuples():
+            if np.isnan(r.thesis_lower) or np.isnan(r.thesis_upper):
+                continue
+            parts.append(
+                f"{r.premise}: ours [{r.lower:.4g}, {r.upper:.4g}] vs thesis "
+                f"[{r.thesis_lower:.4g}, {r.thesis_upper:.4g}]"
+                + (
+                    " (the thesis's interval misses part of ours)"
+                    if r.lower < r.thesis_lower - 1e-12 or r.upper > r.thesis_upper + 1e-12
+                    else " (ours lies inside the thesis's)"
+                )
+            )
+        v["premise_bounds"] = "Bounds by optimisation over the operating box. " + "; ".join(parts) + "."
     return v
+
+
+def assumptions(runs: list) -> list[str]:
+    """The modelling choices of these runs, rendered from their resolved configs.
+
+    One line per setting with every distinct value found (so a line never goes stale when a
+    config changes).
+    """
+    lines: dict[str, set] = {}
+
+    def add(key: str, value: str) -> None:
+        lines.setdefault(key, set()).add(value)
+
+    for r in runs:
+        sc, ctrl, syn, rob = r.scenario, r.controller, r.synthesis, r.robot
+        if sc.reference.kind != "step":
+            add("Duration of the tracking scenarios", f"{sc.duration:g} s")
+        m = sc.fault.magnitude
+        if m.kind == "trapezoid":
+            amount = f"{m.mass:g} kg" if m.mass is not None else f"{m.magnitude:g} N"
+            off = "" if m.t_off is None else f", off at {m.t_off:g} s"
+            add(
+                f"Fault of {sc.name}",
+                f"{amount} on at {m.t_on:g} s{off} ({m.rise:g} s / {m.fall:g} s raised-cosine edges)",
+            )
+        elif m.kind == "scenario2":
+            add(
+                f"Fault of {sc.name}",
+                f"|F| = {m.slope:g}·(t − {m.t_on:g}) + {m.amplitude:g}·sinc from {m.t_on:g} s, "
+                f"φ = {sc.fault.orientation.phi_deg:g}° + {sc.fault.orientation.amplitude_deg:g}°·"
+                f"sin({sc.fault.orientation.omega:g} t)",
+            )
+        add("Plant integration", f"RK4, {sc.substeps} sub-steps per {syn.ts * 1e3:g} ms sample")
+        add("Measurement noise σ [θ̇2, θ1, θ2]", str(list(sc.noise.sigma)))
+        add("Torque limit", f"±{rob.torque_limit:g} N·m")
+        add("TS premises", syn.premises)
+        add("Apkarian filter gain ψ", f"{syn.psi_value:g} 1/s")
+        add("Bryson exponent", f"{syn.weights.exponent:g}")
+        add(
+            "RUIO fault direction",
+            f"{syn.ruio.fault_direction} ({syn.ruio.nominal} B11), disk "
+            f"D({syn.ruio.region.sigma:g}, {syn.ruio.region.r:g})",
+        )
+        add("TS PI observer disk", f"D({syn.pio.region.sigma:g}, {syn.pio.region.r:g})")
+        if ctrl.law == "pd":
+            add(
+                "PD baseline gains",
+                f"Kp = {list(ctrl.pd.P)}·{ctrl.pd.kp_per_unit:g} N·m/rad, "
+                f"Kd = {list(ctrl.pd.D)}·{ctrl.pd.kd_per_unit:g} N·m·s/rad",
+            )
+        add(f"Reference reading of {sc.name}", ctrl.reference)
+    return [f"{k}: {', '.join(sorted(v))}." for k, v in sorted(lines.items())]
 
 
 def render_markdown(
@@ -145,6 +203,7 @@ def render_markdown(
     figures: list[Path],
     missing: list[str],
     title: str,
+    assumption_lines: list[str],
 ) -> str:
     """The Markdown report; figure links are relative to the report's folder."""
     out = [
@@ -158,7 +217,9 @@ def render_markdown(
     for name, df in tables.items():
         out += [f"## {name}", "", verdict.get(name, ""), "", markdown_table(df), ""]
     out += (
-        ["## Assumptions where the thesis is silent", ""] + [f"- {a}" for a in ASSUMPTIONS] + [""]
+        ["## Assumptions where the thesis is silent", ""]
+        + [f"- {a}" for a in assumption_lines]
+        + [""]
     )
     out += ["## Figures", ""]
     for f in figures:
@@ -169,11 +230,15 @@ def render_markdown(
 def render_html(
     tables: dict[str, pd.DataFrame],
     verdict: dict[str, str],
-    figures: list[Path],
+    images: dict[str, tuple[bytes, str]],
     missing: list[str],
     title: str,
+    assumption_lines: list[str],
 ) -> str:
-    """Self-contained HTML: tables inline, figures embedded as base64 PNG."""
+    """Self-contained HTML: tables inline, figures embedded as base64 PNG.
+
+    ``images``: stem → (PNG bytes, caption).
+    """
     css = (
         "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
         "table{border-collapse:collapse;font-size:12px;margin-bottom:1em}"
@@ -190,13 +255,13 @@ def render_html(
         parts.append(f"<h2>{html.escape(name)}</h2><p>{html.escape(verdict.get(name, ''))}</p>")
         parts.append(df.to_html(index=False, na_rep="—", float_format=lambda x: _fmt(float(x))))
     parts.append("<h2>Assumptions where the thesis is silent</h2><ul>")
-    parts += [f"<li>{html.escape(a)}</li>" for a in ASSUMPTIONS]
+    parts += [f"<li>{html.escape(a)}</li>" for a in assumption_lines]
     parts.append("</ul><h2>Figures</h2>")
-    for f in figures:
-        b64 = base64.b64encode(f.read_bytes()).decode()
+    for stem, (png, caption) in images.items():
+        b64 = base64.b64encode(png).decode()
         parts.append(
-            f"<figure><img alt='{html.escape(f.stem)}' src='data:image/png;base64,{b64}'>"
-            f"<figcaption>{html.escape(f.stem)}</figcaption></figure>"
+            f"<figure><img alt='{html.escape(stem)}' src='data:image/png;base64,{b64}'>"
+            f"<figcaption>{html.escape(caption or stem)}</figcaption></figure>"
         )
     parts.append("</body></html>")
     return "\n".join(parts)

@@ -31,20 +31,13 @@ def _nan(x):
     return np.nan if x is None else x
 
 
-def mse_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
+def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
     """``scenario, controller, joint, mse_deg2, thesis_mse_deg2, thesis_complete_mse_deg2, diverged``."""
     rows = []
     for (sc, ctrl), r in sorted(runs.items()):
-        if (
-            r["meta"]
-            .get("resolved_config", {})
-            .get("scenario", {})
-            .get("reference", {})
-            .get("kind")
-            == "step"
-        ):
+        if r.scenario.reference.kind == "step":
             continue
-        d = r["data"]
+        d = r.data
         for j in (1, 2):
             joint = f"theta{j}"
             rows.append(
@@ -53,28 +46,32 @@ def mse_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
                     "controller": ctrl,
                     "joint": joint,
                     "mse_deg2": mse_deg2(d[joint], d[f"{joint}_des"]),
-                    "thesis_mse_deg2": THESIS_MSE.get((sc, ctrl, joint), np.nan),
-                    "thesis_complete_mse_deg2": THESIS_MSE.get((sc, "complete", joint), np.nan),
-                    "diverged": bool(r["meta"].get("diverged", False)),
+                    "thesis_mse_deg2": THESIS_MSE.get((sc, ctrl, joint), np.nan)
+                    if thesis
+                    else np.nan,
+                    "thesis_complete_mse_deg2": THESIS_MSE.get((sc, "complete", joint), np.nan)
+                    if thesis
+                    else np.nan,
+                    "diverged": r.record.diverged,
                 }
             )
     return pd.DataFrame(rows)
 
 
-def estimation_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
+def estimation_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
     """``scenario, controller, torque, mean_pct, max_pct, peak_normalised_pct, thesis_*``.
 
     Only controllers with a fault estimator; "—" (NaN) where the true torque is identically zero.
     """
     rows = []
     for (sc, ctrl), r in sorted(runs.items()):
-        est = r["meta"].get("resolved_config", {}).get("controller", {}).get("estimator", "none")
+        est = r.controller.estimator
         if est == "none":
             continue
-        d = r["data"]
+        d = r.data
         for k in (1, 2):
             e = estimation_error(d[f"f{k}"], d[f"f{k}_hat"])
-            th = THESIS_ESTIMATION.get((sc, f"f{k}"), (np.nan, np.nan))
+            th = THESIS_ESTIMATION.get((sc, f"f{k}"), (np.nan, np.nan)) if thesis else (np.nan, np.nan)
             rows.append(
                 {
                     "scenario": sc,
@@ -91,14 +88,14 @@ def estimation_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def observer_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
+def observer_table(runs: dict) -> pd.DataFrame:
     """``scenario, controller, observer, rms_rad_s, max_rad_s`` of θ̂̇1 − θ̇1."""
     rows = []
     for (sc, ctrl), r in sorted(runs.items()):
-        obs = r["meta"].get("resolved_config", {}).get("controller", {}).get("observer", "none")
+        obs = r.controller.observer
         if obs == "none":
             continue
-        d = r["data"]
+        d = r.data
         e = observer_error(d["dtheta1"], d["dtheta1_hat"])
         rows.append(
             {
@@ -112,15 +109,14 @@ def observer_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def step_maxima_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
+def step_maxima_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
     """Maxima of every augmented state and input in the step tests (Table 7.2), tidy."""
     rows = []
     for (sc, ctrl), r in sorted(runs.items()):
-        cfg = r["meta"].get("resolved_config", {})
-        if cfg.get("scenario", {}).get("reference", {}).get("kind") != "step":
+        if r.scenario.reference.kind != "step":
             continue
-        variant = cfg.get("controller", {}).get("variant") or ctrl
-        d = r["data"]
+        variant = r.controller.variant or ctrl
+        d = r.data
         m = state_maxima(
             {
                 "xI_theta1": np.rad2deg(d["xI1"]),
@@ -132,7 +128,7 @@ def step_maxima_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
                 "u_f": np.concatenate([d["uf1"], d["uf2"]]),
             }
         )
-        thesis = THESIS_STEP_MAXIMA.get(variant)
+        thesis_row = THESIS_STEP_MAXIMA.get(variant) if thesis else None
         for i, (q, unit) in enumerate(STEP_QUANTITIES):
             rows.append(
                 {
@@ -141,27 +137,27 @@ def step_maxima_table(runs: dict[tuple[str, str], dict]) -> pd.DataFrame:
                     "quantity": q,
                     "unit": unit,
                     "max": m[q],
-                    "thesis_max": thesis[i] if thesis else np.nan,
+                    "thesis_max": thesis_row[i] if thesis_row else np.nan,
                 }
             )
     return pd.DataFrame(rows)
 
 
 def premise_table(
-    ts_model: dict, thesis_bounds: dict[str, tuple[float, float]], kind: str
+    ts_model, thesis_bounds: dict[str, tuple[float, float]], kind: str
 ) -> pd.DataFrame:
     """Premise bounds beside the thesis's Table 3.4 (both premise conventions).
 
     Parameters
     ----------
-    ts_model : dict
-        ``ts_model.npz`` arrays (``lower``, ``upper``).
+    ts_model : TSModel
+        Gives the bounds the synthesis used.
     thesis_bounds : dict
         Table 3.4: ``{"z1": (lo, hi), "z2": (lo, hi)}`` for z1 = M11, z2 = C21·θ̇1.
     kind : {"exact", "thesis"}
         Premises the synthesis used.
     """
-    lo, hi = np.asarray(ts_model["lower"]), np.asarray(ts_model["upper"])
+    lo, hi = np.asarray(ts_model.lower), np.asarray(ts_model.upper)
     if kind == "exact":
         m11 = (1.0 / hi[0], 1.0 / lo[0])
         zeta1_thesis = (1.0 / thesis_bounds["z1"][1], 1.0 / thesis_bounds["z1"][0])

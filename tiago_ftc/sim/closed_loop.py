@@ -1,160 +1,144 @@
-"""The compiled closed loop: plant RK4 + observer + estimator + law + compensation (SPEC §13).
+"""The closed loop: plant RK4 + observer + estimator + law + compensation (SPEC §13).
 
-One sample is one symbolic CasADi function ``step(state, input) -> (state⁺, log)``; the horizon
-is ``step.mapaccum(N)``, a single CasADi call with no Python per step. Everything this module
-needs arrives as plain data (:class:`LoopSpec`), so a worker process can rebuild it.
+One sample is one symbolic CasADi function ``step(state, input) -> (state⁺, log)`` whose
+vectors follow a :class:`~tiago_ftc.sim.layout.LoopLayout`; the horizon is
+``step.mapaccum(N)`` (CasADi's VM) or a compiled C driver supplied by the caller. Everything the
+loop needs arrives in a :class:`LoopSpec` of typed designs.
 """
 
 from __future__ import annotations
 
+import hashlib
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Protocol
 
 import casadi as ca
 import numpy as np
 
-from tiago_ftc.config.experiment import ControllerConfig
+from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig
-from tiago_ftc.control.blocks import (
-    PIO_FIELDS,
-    RUIO,
-    ApkarianFilter,
-    FullState,
-    IntegralStates,
-    NoEstimator,
-    PDCLaw,
-    PDLaw,
-    PIObserver,
-    ReferenceEstimator,
-    Scheduler,
-    saturate,
-)
+from tiago_ftc.control.blocks import Signals, saturate
+from tiago_ftc.control.factory import ControllerBlocks, controller_blocks
+from tiago_ftc.io import canonical_json
 from tiago_ftc.model.dynamics import HeadDynamics, derive_plant, force_vector
-from tiago_ftc.sim.codegen import CompiledLoop, compile_loop, compiler_available
-from tiago_ftc.ts.model import build_ts_model
+from tiago_ftc.sim.layout import LoopLayout
+from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
+from tiago_ftc.synthesis.pdc import PDCDesign
+from tiago_ftc.takagi_sugeno.model import TSModel
 
-__all__ = ["LoopSpec", "ClosedLoop", "build_closed_loop", "LOG_COLUMNS", "STATE_NAMES"]
+__all__ = ["LoopSpec", "ClosedLoop", "HorizonRunner", "build_closed_loop"]
 
-#: Logged signals per sample, in order (SI units).
-LOG_COLUMNS = [
-    "theta1",
-    "theta2",
-    "dtheta1",
-    "dtheta2",
-    "theta1_des",
-    "theta2_des",
-    "dtheta1_des",
-    "dtheta2_des",
-    "dtheta1_hat",
-    "tau1",
-    "tau2",
-    "f1",
-    "f2",
-    "f1_hat",
-    "f2_hat",
-    "xI1",
-    "xI2",
-    "tauf1",
-    "tauf2",
-    "uf1",
-    "uf2",
-    "z1",
-    "z2",
-    "h1",
-    "h2",
-    "h3",
-    "h4",
-    "xhat1",
-    "xhat2",
-    "xhat3",
-    "xhat4",
-    "force",
-    "phi",
-]
-STATE_NAMES = ["q1", "q2", "qd1", "qd2", "xI1", "xI2", "tauf1", "tauf2"]
+
+class HorizonRunner(Protocol):
+    """A compiled horizon: ``run(x0, U) -> (S, Y)`` on NumPy arrays."""
+
+    def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
 
 
 @dataclass(frozen=True)
 class LoopSpec:
-    """Plain-data description of one closed loop (picklable, JSON-able but for the arrays).
+    """Everything one closed loop is built from (picklable: designs travel as payloads).
 
     Attributes
     ----------
-    robot : dict
-        Robot config. The plant is this robot with the scenario's relative parameter errors,
-        which enter the loop as inputs (so one compiled loop serves every mismatch).
-    controller : dict
-        :class:`ControllerConfig` as a dict.
-    premises : str
-        TS premise kind used by the synthesis.
-    ts, psi : float
-        Sample time (s) and Apkarian gain (1/s).
+    robot : RobotConfig
+        The plant is this robot with the scenario's relative parameter errors, which enter the
+        loop as inputs (so one compiled loop serves every mismatch).
+    controller : ControllerConfig
+    ts_model : TSModel
+        Scheduling and vertices; its ``ts`` is the sample time, s.
+    pdc : PDCDesign or None
+        The controller's PDC variant (None for the PD law).
+    observer : RUIODesign, PIODesign or None
+        The controller's observer (None for ``observer: none``).
+    psi : float
+        Apkarian filter gain, 1/s.
     substeps : int
         RK4 sub-steps per sample.
-    arrays : dict
-        Synthesis arrays needed: ``pdc`` (K), ``ruio`` or ``pio``, ``ts_model``.
     """
 
-    robot: dict
-    controller: dict
-    premises: str
-    ts: float
+    robot: RobotConfig
+    controller: ControllerConfig
+    ts_model: TSModel = field(repr=False)
+    pdc: PDCDesign | None = field(repr=False)
+    observer: RUIODesign | PIODesign | None = field(repr=False)
     psi: float
     substeps: int
-    arrays: dict = field(repr=False)
+
+    @property
+    def ts(self) -> float:
+        """Sample time, s."""
+        return self.ts_model.ts
 
     def key(self) -> str:
-        """Hash of the spec, arrays included (dtype, shape and bytes)."""
-        import hashlib
-
-        from tiago_ftc.io import canonical_json
-
-        meta = {
-            k: getattr(self, k)
-            for k in ("robot", "controller", "premises", "ts", "psi", "substeps")
-        }
-        hsh = hashlib.sha256(canonical_json(meta).encode())
-        for group in sorted(self.arrays):
-            for name in sorted(self.arrays[group]):
-                a = np.ascontiguousarray(self.arrays[group][name])
-                hsh.update(f"{group}/{name}:{a.dtype.str}:{a.shape}".encode())
+        """Hash of the spec: configs, scalars and every design array (dtype, shape, bytes)."""
+        hsh = hashlib.sha256(
+            canonical_json(
+                {
+                    "robot": self.robot.model_dump(mode="json"),
+                    "controller": self.controller.model_dump(mode="json"),
+                    "psi": self.psi,
+                    "substeps": self.substeps,
+                }
+            ).encode()
+        )
+        for label, d in (("ts", self.ts_model), ("pdc", self.pdc), ("obs", self.observer)):
+            if d is None:
+                continue
+            arrays, meta = d.to_payload()
+            hsh.update(f"{label}:{canonical_json(meta)}".encode())
+            for name in sorted(arrays):
+                a = np.ascontiguousarray(arrays[name])
+                hsh.update(f"{label}/{name}:{a.dtype.str}:{a.shape}".encode())
                 hsh.update(a.tobytes())
         return hsh.hexdigest()[:16]
 
 
 @dataclass
 class ClosedLoop:
-    """The built loop.
+    """A built loop.
 
     Attributes
     ----------
     step : casadi.Function
         ``(state, input) -> (state⁺, log)``.
-    x0 : callable
-        ``(q0, qd0) -> state`` initial state vector.
-    n_input : int
-        Rows of the per-sample input: ``[θ_des (2), θ̇_des (2), |F| (2s+1), φ (2s+1), noise (3),
-        mismatch (3)]``.
+    layout : LoopLayout
+    blocks : ControllerBlocks
+    ts : float
+        Sample time, s.
+    compiled : HorizonRunner or None
+        Generated-C horizon; None runs CasADi's VM.
+    observer_init : {"zero", "measured"}
     """
 
     step: ca.Function
-    n_state: int
-    n_input: int
-    substeps: int
+    layout: LoopLayout
+    blocks: ControllerBlocks
     ts: float
-    compiled: CompiledLoop | None
-    _observer: object
-    _n_est: int
-    _observer_init: str
-    _horizons: dict = field(default_factory=dict)
+    compiled: HorizonRunner | None
+    observer_init: str
+    _horizons: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def n_state(self) -> int:
+        return self.layout.n_state
+
+    @property
+    def n_input(self) -> int:
+        return self.layout.n_input
+
+    @property
+    def substeps(self) -> int:
+        return self.layout.substeps
 
     def x0(self, q0, qd0) -> np.ndarray:
         """Initial state: plant at (q0, qd0), controller states zero, observer per ``observer_init``."""
         q0, qd0 = np.asarray(q0, float), np.asarray(qd0, float)
-        x_meas = (
-            np.array([0.0, qd0[1], q0[0], q0[1]]) if self._observer_init == "measured" else None
+        x_meas = np.array([0.0, qd0[1], q0[0], q0[1]]) if self.observer_init == "measured" else None
+        return self.layout.initial_state(
+            q0, qd0, self.blocks.observer.initial(x_meas), self.blocks.estimator.initial()
         )
-        obs0 = self._observer.initial(x_meas)
-        return np.concatenate([q0, qd0, np.zeros(4), obs0, np.zeros(self._n_est)])
 
     @property
     def backend(self) -> str:
@@ -170,7 +154,7 @@ class ClosedLoop:
         return self._horizons[n]
 
     def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Simulate ``inputs.shape[0]`` samples in one compiled call.
+        """Simulate ``inputs.shape[0]`` samples in one call.
 
         Parameters
         ----------
@@ -181,7 +165,7 @@ class ClosedLoop:
         -------
         states : (N, n_state) ndarray
             State after each sample.
-        log : (N, len(LOG_COLUMNS)) ndarray
+        log : (N, layout.n_log) ndarray
             Signals at each sample time.
         """
         if self.compiled is not None:
@@ -189,14 +173,6 @@ class ClosedLoop:
         F = self.horizon(inputs.shape[0])
         S, Y = F(x0, inputs.T)
         return S.full().T, Y.full().T
-
-
-def _select_backend(step: ca.Function, backend: str) -> CompiledLoop | None:
-    if backend not in ("auto", "compiled", "vm"):
-        raise ValueError(f"unknown backend {backend!r}; expected auto, compiled or vm")
-    if backend == "vm" or (backend == "auto" and compiler_available() is None):
-        return None
-    return compile_loop(step)
 
 
 def _plant_rk4(
@@ -234,152 +210,124 @@ def _plant_rk4(
     return q, qd
 
 
-def build_closed_loop(spec: LoopSpec, backend: str = "auto") -> ClosedLoop:
+def build_closed_loop(
+    spec: LoopSpec, *, compiler: Callable[[ca.Function], HorizonRunner] | None = None
+) -> ClosedLoop:
     """Compose plant, observer, estimator, law and compensation into one CasADi step.
 
     Parameters
     ----------
     spec : LoopSpec
-    backend : {"auto", "compiled", "vm"}
-        ``compiled``: generated C (cached); ``vm``: CasADi's virtual machine; ``auto``: compiled
-        when a C compiler is available, else the VM.
+    compiler : callable, optional
+        ``step -> HorizonRunner`` (the pipeline's compile cache); None runs CasADi's VM.
 
     Returns
     -------
     ClosedLoop
     """
-    ctrl = ControllerConfig.model_validate(spec.controller)
-    model = HeadDynamics.from_config(RobotConfig.model_validate(spec.robot))
+    ctrl = spec.controller
+    model = HeadDynamics.from_config(spec.robot)
     plant_forward, plant_fault = derive_plant(model.chain)
     axis = model.chain.fault_axis
-    ts_model = build_ts_model(model, spec.ts, spec.premises)
-    sched = Scheduler(tuple(p.fn for p in ts_model.premises), ts_model.lower, ts_model.upper)
-    limit = model.chain.torque_limit
-    n_sub = spec.substeps
-    n_stage = 2 * n_sub + 1
-
-    # ---- blocks
-    if ctrl.observer == "ruio":
-        r = spec.arrays["ruio"]
-        obs = RUIO(E=r["E"], N=r["N"], G=r["G"], L=r["L"])
-    elif ctrl.observer == "pio":
-        p = spec.arrays["pio"]
-        obs = PIObserver(**{k: p[k] for k in PIO_FIELDS})
-    else:
-        obs = FullState()
-    est = (
-        ReferenceEstimator(Ad=ts_model.Ad, Bd=ts_model.Bd)
-        if ctrl.estimator == "reference"
-        else NoEstimator()
+    blocks = controller_blocks(
+        ctrl, ts_model=spec.ts_model, pdc=spec.pdc, observer=spec.observer, psi=spec.psi
     )
-    integral = False
-    if ctrl.law == "pdc":
-        K = spec.arrays["pdc"]["K"]
-        integral = bool(spec.arrays["pdc"]["integral"])
-        law = PDCLaw(K=K)
-        filt = ApkarianFilter(psi=spec.psi, ts=spec.ts)
-    else:
-        Kp = np.array(ctrl.pd.P) * ctrl.pd.kp_per_unit
-        Kd = np.array(ctrl.pd.D) * ctrl.pd.kd_per_unit
-        law = PDLaw(Kp=Kp, Kd=Kd)
-        filt = None
-    integ = IntegralStates()
+    obs, est = blocks.observer, blocks.estimator
+    lay = LoopLayout(
+        n_observer=obs.n_state,
+        n_estimator=est.n_state,
+        n_premises=len(spec.ts_model.premises),
+        n_rules=spec.ts_model.n_rules,
+        substeps=spec.substeps,
+    )
+    s = ca.SX.sym("s", lay.n_state)
+    u_in = ca.SX.sym("u", lay.n_input)
+    x, w = lay.split_state(s), lay.split_input(u_in)
+    q, qd, th_des, dth_des = x["q"], x["qd"], w["theta_des"], w["dtheta_des"]
 
-    # ---- symbolic state and input
-    n_obs, n_est = obs.n_state, est.n_state
-    n_s = 8 + n_obs + n_est
-    s = ca.SX.sym("s", n_s)
-    n_in = 4 + 2 * n_stage + 3 + 3
-    u_in = ca.SX.sym("u", n_in)
-    q, qd, xI, tauf = s[0:2], s[2:4], s[4:6], s[6:8]
-    s_obs = s[8 : 8 + n_obs]
-    s_est = s[8 + n_obs :]
-    th_des, dth_des = u_in[0:2], u_in[2:4]
-    mags = u_in[4 : 4 + n_stage]
-    phis = u_in[4 + n_stage : 4 + 2 * n_stage]
-    noise = u_in[4 + 2 * n_stage : 4 + 2 * n_stage + 3]
-    mism = u_in[4 + 2 * n_stage + 3 :]  # plant/model mismatch [δm2, δL, δI], constant per run
-
-    y = ca.vertcat(qd[1], q[0], q[1]) + noise
-    if isinstance(obs, FullState):
-        x_hat, f_obs = obs.estimate(s_obs, y, qd[0])
-    else:
-        x_hat, f_obs = obs.estimate(s_obs, y)
-    x_ctrl = ca.vertcat(x_hat[0], y)  # measured channels are used as measured
-    z, h = sched.memberships(x_ctrl)
+    # Measurements, the true fault (for the log and the oracle) and the state estimate.
+    y = ca.vertcat(qd[1], q[0], q[1]) + w["noise"]
+    F0 = ca.vertcat(*force_vector(w["force"][0], w["phi"][0], axis))
+    sig = Signals(y=y, qd=qd, f_true=plant_fault(q, F0, w["mismatch"]))
+    out = obs.estimate(x["observer"], sig)
+    sig.x_hat, sig.f_obs = out["x_hat"], out["f_obs"]
+    x_ctrl = ca.vertcat(sig.x_hat[0], y)  # measured channels are used as measured
+    z, sig.h = blocks.scheduler.memberships(x_ctrl)
     theta_meas = y[1:3]
+    f_hat = est.estimate(x["estimator"], sig)["f_hat"]
 
-    F0 = ca.vertcat(*force_vector(mags[0], phis[0], axis))
-    f_true = plant_fault(q, F0, mism)
-    if isinstance(est, ReferenceEstimator):
-        _, h_prev = sched.memberships(s_est[0:4])
-        f_hat = est.estimate(s_est, h_prev, x_hat)
-    elif ctrl.estimator == "oracle":
-        f_hat = f_true
-    elif obs.estimates_fault and ctrl.estimator == "pio":
-        f_hat = f_obs
-    else:
-        f_hat = ca.SX.zeros(2)
-
-    if ctrl.law == "pdc":
+    # Control law (PDC with Apkarian filter and integral states, or the stock PD).
+    xI, tauf = x["xI"], x["tauf"]
+    if blocks.filter is not None:
         x_ref = (
             ca.vertcat(dth_des, th_des)
             if ctrl.reference == "trajectory"
             else ca.vertcat(0, 0, th_des)
         )
-        parts = ([xI] if integral else []) + [x_ctrl - x_ref, tauf]
-        u_f = law(h, ca.vertcat(*parts))
+        parts = ([xI] if blocks.integral else []) + [x_ctrl - x_ref, tauf]
+        u_f = blocks.law(sig.h, ca.vertcat(*parts))
         tau = tauf
-        tauf_next = filt.step(tauf, u_f)
-        xI_next = integ.step(xI, theta_meas, th_des) if integral else xI
+        tauf_next = blocks.filter.step(tauf, u_f)
+        xI_next = blocks.integral.step(xI, theta_meas, th_des) if blocks.integral else xI
     else:
-        tau = law(x_ctrl, th_des, dth_des)
-        u_f = tau
-        tauf_next = tauf
-        xI_next = xI
+        tau = blocks.law(x_ctrl, th_des, dth_des)
+        u_f, tauf_next, xI_next = tau, tauf, xI
 
+    # Gravity and fault compensation, saturation; the observer sees the gravity-free input.
     G = model.fn.gravity(theta_meas)
     tau_c = tau + (G if ctrl.compensate_gravity else 0) - (f_hat if ctrl.compensate_fault else 0)
-    tau_app = saturate(tau_c, limit)
-    u_obs = tau_app - G  # the known input of the gravity-free TS model (SPEC §7)
-    obs_next = obs.step(s_obs, h, u_obs, y)
-    est_next = est.step(x_hat, u_obs) if isinstance(est, ReferenceEstimator) else s_est
+    tau_app = saturate(tau_c, model.chain.torque_limit)
+    sig.u = tau_app - G  # the known input of the gravity-free TS model (SPEC §7)
 
     q_next, qd_next = _plant_rk4(
-        plant_forward, plant_fault, axis, q, qd, tau_app, mags, phis, mism, spec.ts, n_sub
-    )
-
-    s_next = ca.vertcat(q_next, qd_next, xI_next, tauf_next, obs_next, est_next)
-    log = ca.vertcat(
+        plant_forward,
+        plant_fault,
+        axis,
         q,
         qd,
-        th_des,
-        dth_des,
-        x_hat[0],
         tau_app,
-        f_true,
-        f_hat,
-        xI,
-        tauf,
-        u_f,
-        z,
-        h,
-        x_hat,
-        mags[0],
-        phis[0],
+        w["force"],
+        w["phi"],
+        w["mismatch"],
+        spec.ts,
+        spec.substeps,
     )
-    if log.shape[0] != len(LOG_COLUMNS):
-        raise AssertionError("log layout out of sync with LOG_COLUMNS")
+    s_next = lay.join_state(
+        {
+            "q": q_next,
+            "qd": qd_next,
+            "xI": xI_next,
+            "tauf": tauf_next,
+            "observer": obs.step(x["observer"], sig),
+            "estimator": est.step(x["estimator"], sig),
+        }
+    )
+    log = lay.join_log(
+        {
+            "q": q,
+            "qd": qd,
+            "theta_des": th_des,
+            "dtheta_des": dth_des,
+            "dtheta1_hat": sig.x_hat[0],
+            "tau": tau_app,
+            "f": sig.f_true,
+            "f_hat": f_hat,
+            "xI": xI,
+            "tauf": tauf,
+            "u_f": u_f,
+            "z": z,
+            "h": sig.h,
+            "x_hat": sig.x_hat,
+            "force": w["force"][0],
+            "phi": w["phi"][0],
+        }
+    )
     step = ca.Function("closed_loop_step", [s, u_in], [s_next, log], ["s", "u"], ["s_next", "log"])
-    runner = _select_backend(step, backend)
     return ClosedLoop(
         step=step,
-        n_state=n_s,
-        n_input=n_in,
-        substeps=n_sub,
+        layout=lay,
+        blocks=blocks,
         ts=spec.ts,
-        compiled=runner,
-        _observer=obs,
-        _n_est=n_est,
-        _observer_init=ctrl.observer_init,
+        compiled=None if compiler is None else compiler(step),
+        observer_init=ctrl.observer_init,
     )

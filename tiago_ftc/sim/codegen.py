@@ -4,25 +4,21 @@ CasADi's virtual machine already runs ``mapaccum`` without Python per step; gene
 faster, and a small C driver that loops over the samples lets the whole horizon run on NumPy
 buffers with no conversion (CasADi's DM ↔ NumPy conversions cost more than the simulation).
 
-The shared object is cached under ``$TIAGO_FTC_CACHE`` (default ``~/.cache/tiago-ftc``) by the
-hash of the generated source and the compiler flags, written atomically so that concurrent
-workers can share it.
+This module generates the source and loads a built library; compiling and caching the shared
+object is the pipeline's job (:mod:`tiago_ftc.pipeline.compile_cache`).
 """
 
 from __future__ import annotations
 
 import ctypes
-import hashlib
 import os
 import shutil
-import subprocess
-import tempfile
 from pathlib import Path
 
 import casadi as ca
 import numpy as np
 
-__all__ = ["cache_dir", "compiler_available", "CompiledLoop", "compile_loop", "CFLAGS"]
+__all__ = ["compiler_available", "CompiledLoop", "generate_source", "CFLAGS"]
 
 #: No -march=native and no FMA contraction: results do not depend on the CPU's extensions.
 CFLAGS = ["-O2", "-ffp-contract=off", "-fPIC", "-shared"]
@@ -56,11 +52,6 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run(const casadi_real* x0, const casadi_real*
   return flag;
 }}
 """
-
-
-def cache_dir() -> Path:
-    """Folder of compiled loops."""
-    return Path(os.environ.get("TIAGO_FTC_CACHE", Path.home() / ".cache" / "tiago-ftc"))
 
 
 def compiler_available() -> str | None:
@@ -122,51 +113,23 @@ class CompiledLoop:
         self.__init__(Path(st["library"]), *st["n"])
 
 
-def compile_loop(step: ca.Function) -> CompiledLoop:
-    """Generate C for ``step(s, u) -> (s⁺, log)`` plus the horizon driver, compile, load.
+def generate_source(step: ca.Function) -> str:
+    """C source of ``step(s, u) -> (s⁺, log)`` followed by the horizon driver ``tiago_ftc_run``.
 
-    Raises
-    ------
-    RuntimeError
-        No C compiler, or compilation failed.
+    Deterministic for a given CasADi version and expression graph, so its hash keys the
+    compile cache.
     """
-    cc = compiler_available()
-    if cc is None:
-        raise RuntimeError("no C compiler found (set CC or install gcc)")
     name = step.name()
-    ns, nu, ny = step.size1_in(0), step.size1_in(1), step.size1_out(1)
     driver = _DRIVER.format(
         name=name,
         sz_arg=step.sz_arg(),
         sz_res=step.sz_res(),
         sz_iw=step.sz_iw(),
         sz_w=step.sz_w(),
-        ns=ns,
-        nu=nu,
-        ny=ny,
+        ns=step.size1_in(0),
+        nu=step.size1_in(1),
+        ny=step.size1_out(1),
     )
-    with tempfile.TemporaryDirectory() as tmp:
-        cwd = os.getcwd()
-        try:
-            os.chdir(tmp)
-            step.generate(f"{name}.c")
-        finally:
-            os.chdir(cwd)
-        src = Path(tmp) / f"{name}.c"
-        code = src.read_text() + driver
-        src.write_text(code)
-        key = hashlib.sha256((code + " ".join(CFLAGS) + cc).encode()).hexdigest()[:20]
-        target = cache_dir() / f"{name}_{key}.so"
-        if not target.is_file():
-            target.parent.mkdir(parents=True, exist_ok=True)
-            out = Path(tmp) / "out.so"
-            res = subprocess.run(
-                [cc, *CFLAGS, str(src), "-o", str(out), "-lm"], capture_output=True, text=True
-            )
-            if res.returncode != 0:
-                raise RuntimeError(f"C compilation failed: {res.stderr[-2000:]}")
-            fd, part = tempfile.mkstemp(dir=target.parent, suffix=".so.part")
-            os.close(fd)
-            shutil.copyfile(out, part)
-            os.replace(part, target)
-    return CompiledLoop(target, ns, nu, ny)
+    cg = ca.CodeGenerator(f"{name}.c")
+    cg.add(step)
+    return cg.dump() + driver

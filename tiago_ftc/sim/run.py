@@ -1,17 +1,24 @@
-"""One closed-loop run: scenario + controller + synthesis arrays → a tidy table (SPEC §12.3)."""
+"""One closed-loop run: a built loop + a scenario → a :class:`RunResult` (SPEC §12.3).
+
+Pure: nothing here reads or writes files. The pipeline builds the loop (with its compile cache),
+stores the result as CSV + sidecar (:class:`RunRecord`), and reads it back.
+"""
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+from pydantic import BaseModel, ConfigDict, Field
 
-from tiago_ftc.config.experiment import ControllerConfig, ScenarioConfig
+from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
-from tiago_ftc.sim.closed_loop import LOG_COLUMNS, ClosedLoop, LoopSpec, build_closed_loop
+from tiago_ftc.config.scenario import ScenarioConfig
+from tiago_ftc.errors import DivergenceError
+from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec
+from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.scenario import (
     fault_magnitude,
     fault_orientation,
@@ -19,13 +26,16 @@ from tiago_ftc.sim.scenario import (
     reference,
     stage_times,
 )
+from tiago_ftc.synthesis.stage import SynthesisResult
 
 __all__ = [
     "RunResult",
+    "RunRecord",
     "loop_spec",
     "scenario_inputs",
     "simulate",
     "divergence_index",
+    "raise_if_diverged",
 ]
 
 
@@ -37,16 +47,18 @@ class RunResult:
     ----------
     scenario, controller : str
     data : pandas.DataFrame
-        ``t`` and :data:`LOG_COLUMNS`, one row per sample (truncated at divergence).
+        ``t`` and the layout's log columns, one row per sample (truncated at divergence).
     diverged : bool
     diverged_at : float or None
         Time of the first sample beyond 10× the operating limits or not finite, s.
     wall_time_s : float
-        Simulation wall time (compiled call only).
+        Simulation wall time (the horizon call only).
     build_time_s : float
-        Time to build the CasADi loop.
+        Time to prepare the horizon.
     steps : int
     seed : int
+    backend : str
+        ``compiled`` or ``vm``.
     """
 
     scenario: str
@@ -58,6 +70,7 @@ class RunResult:
     build_time_s: float
     steps: int
     seed: int
+    backend: str = "vm"
 
     def mse_deg2(self) -> list[float]:
         """MSE of θ1 and θ2 against their references, deg²."""
@@ -66,64 +79,143 @@ class RunResult:
             float(np.mean(np.rad2deg(d[f"theta{j}"] - d[f"theta{j}_des"]) ** 2)) for j in (1, 2)
         ]
 
+    @property
+    def name(self) -> str:
+        """``scenario/controller``."""
+        return f"{self.scenario}/{self.controller}"
+
+
+class RunRecord(BaseModel):
+    """The sidecar of a stored run (``<controller>.json`` beside its CSV).
+
+    ``key`` is the hash of ``resolved_config`` (every input the numbers depend on); a run is
+    identified by experiment, scenario, controller *and* key.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    experiment: str
+    scenario: str
+    controller: str
+    key: str
+    seed: int
+    steps: int
+    diverged: bool
+    diverged_at_s: float | None
+    mse_deg2: list[float | None] = Field(min_length=2, max_length=2)
+    wall_time_s: float
+    build_time_s: float | None = None
+    backend: str
+    versions: dict[str, str]
+    resolved_config: dict
+
+    @property
+    def name(self) -> str:
+        """``scenario/controller``."""
+        return f"{self.scenario}/{self.controller}"
+
+    def configs(self) -> tuple[RobotConfig, SynthesisConfig, ScenarioConfig, ControllerConfig]:
+        """The validated configs the run was made with."""
+        r = self.resolved_config
+        return (
+            RobotConfig.model_validate(r["robot"]),
+            SynthesisConfig.model_validate(r["synthesis"]),
+            ScenarioConfig.model_validate(r["scenario"]),
+            ControllerConfig.model_validate(r["controller"]),
+        )
+
+    @property
+    def synthesis_hash(self) -> str | None:
+        return self.resolved_config.get("synthesis_hash")
+
+    def summary(self, csv: str, sidecar: str, skipped: bool) -> dict:
+        """The per-run summary of ``simulate --json`` / ``run --json`` (SPEC §12.2)."""
+        return {
+            "experiment": self.experiment,
+            "scenario": self.scenario,
+            "controller": self.controller,
+            "key": self.key,
+            "csv": csv,
+            "sidecar": sidecar,
+            "diverged": self.diverged,
+            "diverged_at_s": self.diverged_at_s,
+            "mse_deg2": self.mse_deg2,
+            "wall_time_s": self.wall_time_s,
+            "build_time_s": self.build_time_s,
+            "steps": self.steps,
+            "skipped": skipped,
+        }
+
 
 def loop_spec(
     robot: RobotConfig,
     synth: SynthesisConfig,
     scenario: ScenarioConfig,
     controller: ControllerConfig,
-    arrays: dict,
+    designs: SynthesisResult,
 ) -> LoopSpec:
-    """Plain-data spec of the loop; ``arrays`` holds the synthesis NPZ contents by stem."""
-    need = {"ts_model": arrays["ts_model"]}
-    if controller.law == "pdc":
-        need["pdc"] = arrays[f"pdc_{controller.variant}"]
-    if controller.observer in ("ruio", "pio"):
-        need[controller.observer] = arrays[controller.observer]
+    """The loop of ``controller`` on ``robot`` with the designs it names from ``designs``.
+
+    Raises
+    ------
+    KeyError
+        A design the controller needs is not in ``designs``.
+    """
     return LoopSpec(
-        robot=json.loads(robot.model_dump_json()),
-        controller=json.loads(controller.model_dump_json()),
-        premises=synth.premises,
-        ts=synth.ts,
+        robot=robot,
+        controller=controller,
+        ts_model=designs.ts_model,
+        pdc=designs.controllers[controller.variant] if controller.law == "pdc" else None,
+        observer=designs.observer(controller.observer),
         psi=synth.psi_value,
         substeps=scenario.substeps,
-        arrays=need,
     )
 
 
 def scenario_inputs(
-    scenario: ScenarioConfig, ts: float, seed: int, duration: float | None = None
+    scenario: ScenarioConfig,
+    layout: LoopLayout,
+    ts: float,
+    seed: int,
+    duration: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Per-sample inputs of the compiled loop and the sample times.
+    """Per-sample inputs of the loop and the sample times.
 
     Returns
     -------
     t : (N,) ndarray, s
-    inputs : (N, 4 + 2(2s+1) + 6) ndarray
-        ``[θ_des, θ̇_des, |F| at the RK4 stage times, φ at the stage times, noise, mismatch]``.
+    inputs : (N, layout.n_input) ndarray
     """
+    if scenario.substeps != layout.substeps:
+        raise ValueError(
+            f"scenario has {scenario.substeps} RK4 sub-steps, the loop {layout.substeps}"
+        )
     T = scenario.duration if duration is None else duration
     n = int(round(T / ts))
     t = np.arange(n) * ts
     th, dth = reference(scenario, t)
     st = stage_times(t, ts, scenario.substeps)
-    mags = fault_magnitude(scenario.fault.magnitude, st)
-    phis = fault_orientation(scenario.fault.orientation, st)
     rng = np.random.default_rng(seed if scenario.noise.seed is None else scenario.noise.seed)
-    noise = rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma)
     mm = scenario.mismatch
-    mism = np.tile([mm.m2, mm.L, mm.inertia], (n, 1))
-    return t, np.hstack([th, dth, mags, phis, noise, mism])
+    inputs = layout.pack_inputs(
+        theta_des=th,
+        dtheta_des=dth,
+        force=fault_magnitude(scenario.fault.magnitude, st),
+        phi=fault_orientation(scenario.fault.orientation, st),
+        noise=rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma),
+        mismatch=np.tile([mm.m2, mm.L, mm.inertia], (n, 1)),
+    )
+    return t, inputs
 
 
-def divergence_index(log: np.ndarray, robot: RobotConfig) -> int | None:
+def divergence_index(log: np.ndarray, layout: LoopLayout, robot: RobotConfig) -> int | None:
     """First sample whose plant state is not finite or beyond 10× the operating limits."""
     q_lim = np.array(
         [max(abs(j.limits.position_deg[0]), abs(j.limits.position_deg[1])) for j in robot.joints]
     )
     v_lim = np.array([j.limits.velocity for j in robot.joints])
-    q = log[:, 0:2]
-    qd = log[:, 2:4]
+    q = log[:, layout.log["q"]]
+    qd = log[:, layout.log["qd"]]
     bad = ~np.all(np.isfinite(log), axis=1)
     bad |= np.any(np.abs(np.rad2deg(q)) > 10 * q_lim, axis=1)
     bad |= np.any(np.abs(qd) > 10 * v_lim, axis=1)
@@ -132,52 +224,47 @@ def divergence_index(log: np.ndarray, robot: RobotConfig) -> int | None:
 
 
 def simulate(
-    robot: RobotConfig,
-    synth: SynthesisConfig,
+    loop: ClosedLoop,
     scenario: ScenarioConfig,
-    controller: ControllerConfig,
-    arrays: dict,
+    *,
+    robot: RobotConfig,
+    controller: str,
     seed: int = 0,
     duration: float | None = None,
-    loop: ClosedLoop | None = None,
-    backend: str = "auto",
 ) -> RunResult:
-    """Run one scenario with one controller.
+    """Run one scenario through a built loop.
 
     Parameters
     ----------
-    robot, synth, scenario, controller
-        Validated configs.
-    arrays : dict
-        Synthesis arrays by stem (``ts_model``, ``pdc_<variant>``, ``ruio``, ``pio``).
+    loop : ClosedLoop
+        Built by :func:`~tiago_ftc.sim.closed_loop.build_closed_loop` for this controller.
+    scenario : ScenarioConfig
+    robot : RobotConfig
+        Gives the operating limits that define divergence.
+    controller : str
+        Name recorded with the result.
     seed : int
-        Seed of the measurement noise.
+        Seed of the measurement noise (unless the scenario fixes its own).
     duration : float, optional
         Override of ``scenario.duration``, s.
-    loop : ClosedLoop, optional
-        A loop already built for the same spec (reused across runs of a sweep).
-    backend : {"auto", "compiled", "vm"}
-        See :func:`~tiago_ftc.sim.closed_loop.build_closed_loop`.
     """
     t0 = time.perf_counter()
-    if loop is None:
-        loop = build_closed_loop(loop_spec(robot, synth, scenario, controller, arrays), backend)
-    t, inputs = scenario_inputs(scenario, synth.ts, seed, duration)
+    t, inputs = scenario_inputs(scenario, loop.layout, loop.ts, seed, duration)
     loop.horizon(len(t))  # the mapaccum is part of building, not of the simulation
     build = time.perf_counter() - t0
     x0 = loop.x0(initial_position(scenario), scenario.initial_velocity)
     t1 = time.perf_counter()
     _, log = loop.run(x0, inputs)
     wall = time.perf_counter() - t1
-    k = divergence_index(log, robot)
+    k = divergence_index(log, loop.layout, robot)
     if k is not None:
         log = log[: k + 1]
         t = t[: k + 1]
-    data = pd.DataFrame(log, columns=LOG_COLUMNS)
+    data = pd.DataFrame(log, columns=loop.layout.log_columns)
     data.insert(0, "t", t)
     return RunResult(
         scenario=scenario.name,
-        controller=controller.name,
+        controller=controller,
         data=data,
         diverged=k is not None,
         diverged_at=None if k is None else float(t[k]),
@@ -185,4 +272,23 @@ def simulate(
         build_time_s=build,
         steps=len(t),
         seed=seed,
+        backend=loop.backend,
     )
+
+
+def raise_if_diverged(names_and_times: list[tuple[str, float | None]], detail: object = None):
+    """Raise :class:`DivergenceError` naming every diverged run (after they were stored).
+
+    Parameters
+    ----------
+    names_and_times : list of (name, diverged_at_s)
+        The diverged runs.
+    detail : object, optional
+        Attached as ``DivergenceError.detail`` (the caller's summary, for ``--json``).
+    """
+    if not names_and_times:
+        return
+    what = ", ".join(
+        f"{n} at {t:.2f} s" if t is not None else n for n, t in names_and_times
+    )
+    raise DivergenceError(f"diverged: {what}", detail=detail)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from tiago_ftc.config.experiment import MagnitudeProfile, OrientationProfile, ScenarioConfig
+from tiago_ftc.config.scenario import MagnitudeProfile, OrientationProfile, ScenarioConfig
 
 __all__ = ["reference", "fault_magnitude", "fault_orientation", "initial_position", "stage_times"]
 

@@ -21,6 +21,7 @@ from tiago_ftc.config.models import SolverOptions
 from tiago_ftc.errors import InfeasibleError
 
 __all__ = [
+    "DesignPayload",
     "LMI",
     "LMIProblem",
     "SolveInfo",
@@ -82,6 +83,27 @@ class Verification:
     threshold: float
     verified: bool
     failing_groups: list[str]
+
+    def raise_if_failed(self, problem: str, status: str | None = None) -> None:
+        """Raise :class:`InfeasibleError` naming the first failing group, if any.
+
+        Parameters
+        ----------
+        problem : str
+            Problem label (``pdc:weighted-bryson``, ``ruio`` ...).
+        status : str, optional
+            What the solver reported, quoted in the message.
+        """
+        if self.verified:
+            return
+        g = self.failing_groups[0]
+        said = f"solver reported '{status}' but " if status else ""
+        raise InfeasibleError(
+            f"{said}the NumPy check fails: smallest eigenvalue "
+            f"{self.group_margins[g]:.3g} < {self.threshold:.3g}",
+            group=g,
+            problem=problem,
+        )
 
 
 def verify_lmis(
@@ -225,3 +247,53 @@ class LMIProblem:
             raise InfeasibleError(f"solver status '{status}'", group=group, problem=self.name)
         values = {k: np.asarray(v.value, dtype=float) for k, v in self.variables.items()}
         return values, info
+
+
+class DesignPayload:
+    """Mixin: a frozen design dataclass ⇄ (arrays, JSON metadata), its one serialised form.
+
+    NumPy fields go to the arrays; :class:`SolveInfo`, :class:`Verification` and pydantic
+    regions go to the metadata, as do plain values. Subclasses list their pydantic-typed
+    fields in ``_MODELS`` (field name → model class) so that :meth:`from_payload` can rebuild
+    them.
+    """
+
+    _MODELS: dict[str, type] = {}
+
+    def to_payload(self) -> tuple[dict[str, np.ndarray], dict]:
+        """``(arrays, meta)``; see the class docstring."""
+        import dataclasses
+
+        arrays: dict[str, np.ndarray] = {}
+        meta: dict[str, Any] = {}
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, np.ndarray):
+                arrays[f.name] = v
+            elif isinstance(v, SolveInfo | Verification):
+                meta[f.name] = dataclasses.asdict(v)
+            elif hasattr(v, "model_dump"):
+                meta[f.name] = v.model_dump(mode="json")
+            else:
+                meta[f.name] = v
+        return arrays, meta
+
+    @classmethod
+    def from_payload(cls, arrays: dict[str, np.ndarray], meta: dict):
+        """Inverse of :meth:`to_payload`."""
+        import dataclasses
+
+        kwargs: dict[str, Any] = {}
+        for f in dataclasses.fields(cls):
+            if f.name in arrays:
+                kwargs[f.name] = np.asarray(arrays[f.name])
+            elif f.name == "info":
+                kwargs[f.name] = SolveInfo(**meta[f.name])
+            elif f.name == "verification":
+                kwargs[f.name] = Verification(**meta[f.name])
+            elif f.name in cls._MODELS:
+                v = meta.get(f.name)
+                kwargs[f.name] = None if v is None else cls._MODELS[f.name].model_validate(v)
+            else:
+                kwargs[f.name] = meta[f.name]
+        return cls(**kwargs)

@@ -16,8 +16,14 @@ import cvxpy as cp
 import numpy as np
 
 from tiago_ftc.config.models import DiskRegion, SolverOptions
-from tiago_ftc.errors import InfeasibleError
-from tiago_ftc.synthesis.lmi import LMI, LMIProblem, SolveInfo, Verification, verify_lmis
+from tiago_ftc.synthesis.lmi import (
+    LMI,
+    DesignPayload,
+    LMIProblem,
+    SolveInfo,
+    Verification,
+    verify_lmis,
+)
 
 __all__ = [
     "RUIODesign",
@@ -41,7 +47,7 @@ def _disk_block(P, PN, region: DiskRegion, bm):
 
 
 @dataclass(frozen=True)
-class RUIODesign:
+class RUIODesign(DesignPayload):
     """A verified RUIO-TS (eq. 5.4): ``ν⁺ = Σh(N_i ν + G_i u + L_i y)``, ``x̂ = ν − E y``.
 
     Attributes
@@ -75,6 +81,8 @@ class RUIODesign:
     info: SolveInfo
     verification: Verification
 
+    _MODELS = {"region": DiskRegion}
+
     @property
     def max_pole_modulus(self) -> float:
         """Largest |λ(N_i)|."""
@@ -82,7 +90,7 @@ class RUIODesign:
 
 
 @dataclass(frozen=True)
-class PIODesign:
+class PIODesign(DesignPayload):
     """A verified TS PI observer on ``x_a = [x; f]``: ``x̂_a⁺ = Σh(A_a,i x̂_a + B_a,i u + L_i(y − C_a x̂_a))``.
 
     Attributes
@@ -103,6 +111,8 @@ class PIODesign:
     region: DiskRegion
     info: SolveInfo
     verification: Verification
+
+    _MODELS = {"region": DiskRegion}
 
     @property
     def max_pole_modulus(self) -> float:
@@ -238,14 +248,7 @@ def synthesize_ruio(
     extra = {"decoupling": DECOUPLING_TOL - residual} if fault_direction == "nominal" else None
     ver = verify_lmis(lmis, check, solver.eps, extra)
     poles = np.array([np.linalg.eigvals(Ni) for Ni in N])
-    if not ver.verified:
-        g = ver.failing_groups[0]
-        raise InfeasibleError(
-            f"solver reported '{info.status}' but the NumPy check fails "
-            f"(margin {ver.group_margins[g]:.3g})",
-            group=g,
-            problem="ruio",
-        )
+    ver.raise_if_failed("ruio", info.status)
     return RUIODesign(
         E=E,
         T=T,
@@ -297,14 +300,7 @@ def synthesize_pio(
     L = np.array([np.linalg.solve(Pv, values[f"Y{i}"]) for i in range(n_r)])
     ver = verify_lmis(lmis, {"P": Pv} | {f"Y{i}": Pv @ L[i] for i in range(n_r)}, solver.eps)
     poles = np.array([np.linalg.eigvals(A_a[i] - L[i] @ C_a) for i in range(n_r)])
-    if not ver.verified:
-        g = ver.failing_groups[0]
-        raise InfeasibleError(
-            f"solver reported '{info.status}' but the NumPy check fails "
-            f"(margin {ver.group_margins[g]:.3g})",
-            group=g,
-            problem="pio",
-        )
+    ver.raise_if_failed("pio", info.status)
     return PIODesign(
         L=L,
         P=Pv,

@@ -21,15 +21,21 @@ import numpy as np
 from scipy.linalg import solve_discrete_are
 
 from tiago_ftc.config.models import PDCVariant, Region, SolverOptions, Weights
-from tiago_ftc.errors import InfeasibleError
-from tiago_ftc.synthesis.lmi import LMI, LMIProblem, SolveInfo, Verification, verify_lmis
-from tiago_ftc.ts.augment import AugmentedModel
+from tiago_ftc.synthesis.lmi import (
+    LMI,
+    DesignPayload,
+    LMIProblem,
+    SolveInfo,
+    Verification,
+    verify_lmis,
+)
+from tiago_ftc.takagi_sugeno.augment import AugmentedModel
 
 __all__ = ["PDCDesign", "synthesize_pdc", "pdc_weights", "pdc_scaling", "pdc_lmis"]
 
 
 @dataclass(frozen=True)
-class PDCDesign:
+class PDCDesign(DesignPayload):
     """A verified PDC design.
 
     Attributes
@@ -69,6 +75,8 @@ class PDCDesign:
     verification: Verification
     integral: bool
     region: Region | None
+
+    _MODELS = {"region": Region}
 
     @property
     def pole_real_range(self) -> tuple[float, float]:
@@ -239,14 +247,7 @@ def synthesize_pdc(
     gamma = float(values["gamma"]) if lqr else None
     ver = verify_pdc_gains(aug, K, Yv, gamma, variant, weights, region, solver.eps, rule_names)
     poles = np.array([np.linalg.eigvals(aug.A[i] - aug.B @ K[i]) for i in range(len(K))])
-    if not ver.verified:
-        g = ver.failing_groups[0]
-        raise InfeasibleError(
-            f"solver reported '{info.status}' but the NumPy check fails: smallest eigenvalue "
-            f"{ver.group_margins[g]:.3g} < {ver.threshold:.3g}",
-            group=g,
-            problem=f"pdc:{name}",
-        )
+    ver.raise_if_failed(f"pdc:{name}", info.status)
     Q, R = (data["Q"], data["R"]) if lqr else (np.zeros(n), np.zeros(m))
     c = data["c"]
     reg = data["region"]

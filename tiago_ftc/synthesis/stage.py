@@ -18,10 +18,22 @@ from tiago_ftc.synthesis.observers import (
     synthesize_ruio,
 )
 from tiago_ftc.synthesis.pdc import PDCDesign, synthesize_pdc
-from tiago_ftc.ts.augment import augment_pdc, pi_observer_model, ruio_fault_directions
-from tiago_ftc.ts.model import TSModel, build_ts_model
+from tiago_ftc.takagi_sugeno.augment import augment_pdc, pi_observer_model, ruio_fault_directions
+from tiago_ftc.takagi_sugeno.model import TSModel, build_ts_model
 
-__all__ = ["SynthesisResult", "synthesize", "resolve_variants", "design_summary"]
+__all__ = ["SynthesisResult", "synthesize", "resolve_variants", "design_summary", "pdc_stem"]
+
+#: Artifact names of a synthesis (file stems of its NPZ files); spelled here and nowhere else.
+TS_MODEL_STEM = "ts_model"
+RUIO_STEM = "ruio"
+PIO_STEM = "pio"
+RESULT_STEM = "synthesis"
+_PDC_PREFIX = "pdc_"
+
+
+def pdc_stem(variant: str) -> str:
+    """Artifact name of a PDC variant."""
+    return f"{_PDC_PREFIX}{variant}"
 
 
 @dataclass(frozen=True)
@@ -44,6 +56,71 @@ class SynthesisResult:
     pio: PIODesign | None
     ruio_existence: dict
     timings: dict[str, float] = field(default_factory=dict)
+
+    def observer(self, name: str) -> RUIODesign | PIODesign | None:
+        """``ruio``, ``pio`` or ``none`` → the design (None for ``none``).
+
+        Raises
+        ------
+        KeyError
+            The observer is named but was not synthesised.
+        """
+        if name == "none":
+            return None
+        d = {"ruio": self.ruio, "pio": self.pio}[name]
+        if d is None:
+            raise KeyError(f"observer {name!r} was not synthesised")
+        return d
+
+    def artifacts(self) -> dict[str, tuple[dict[str, np.ndarray], dict]]:
+        """Every design as ``stem -> (arrays, meta)``: what a store writes, one file each."""
+        out = {TS_MODEL_STEM: self.ts_model.to_payload()}
+        for name, d in self.controllers.items():
+            out[pdc_stem(name)] = d.to_payload()
+        if self.ruio is not None:
+            out[RUIO_STEM] = self.ruio.to_payload()
+        if self.pio is not None:
+            out[PIO_STEM] = self.pio.to_payload()
+        out[RESULT_STEM] = (
+            {},
+            {
+                "ruio_existence": self.ruio_existence,
+                "timings": self.timings,
+                "controllers": list(self.controllers),
+            },
+        )
+        return out
+
+    @classmethod
+    def from_artifacts(cls, artifacts: dict[str, tuple[dict, dict]]) -> SynthesisResult:
+        """Inverse of :meth:`artifacts` (designs missing from ``artifacts`` stay absent)."""
+        meta = artifacts.get(RESULT_STEM, ({}, {}))[1]
+        controllers = {
+            stem.removeprefix(_PDC_PREFIX): PDCDesign.from_payload(*payload)
+            for stem, payload in sorted(artifacts.items())
+            if stem.startswith(_PDC_PREFIX)
+        }
+        order = [c for c in meta.get("controllers", []) if c in controllers]
+        controllers = {k: controllers[k] for k in order + sorted(set(controllers) - set(order))}
+        return cls(
+            ts_model=TSModel.from_payload(*artifacts[TS_MODEL_STEM]),
+            controllers=controllers,
+            ruio=RUIODesign.from_payload(*artifacts[RUIO_STEM]) if RUIO_STEM in artifacts else None,
+            pio=PIODesign.from_payload(*artifacts[PIO_STEM]) if PIO_STEM in artifacts else None,
+            ruio_existence=meta.get("ruio_existence", {}),
+            timings=meta.get("timings", {}),
+        )
+
+    def merged_with(self, newer: SynthesisResult) -> SynthesisResult:
+        """This result with ``newer``'s designs added (``newer`` wins where both have one)."""
+        return SynthesisResult(
+            ts_model=newer.ts_model,
+            controllers=self.controllers | newer.controllers,
+            ruio=newer.ruio or self.ruio,
+            pio=newer.pio or self.pio,
+            ruio_existence=newer.ruio_existence or self.ruio_existence,
+            timings=self.timings | newer.timings,
+        )
 
 
 def resolve_variants(cfg: SynthesisConfig, variant: str) -> list[str]:

@@ -13,11 +13,11 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
 
+from tiago_ftc.config.sweep import apply_parameters  # noqa: E402
 from tiago_ftc.errors import ConfigError  # noqa: E402
-from tiago_ftc.evaluate.figures import save_figure  # noqa: E402
 from tiago_ftc.io import atomic_write, atomic_write_text, to_jsonable  # noqa: E402
-from tiago_ftc.sim.sweep import read_shards  # noqa: E402
-from tiago_ftc.sim.sweep_worker import apply_parameters  # noqa: E402
+from tiago_ftc.pipeline.figures import save_figure  # noqa: E402
+from tiago_ftc.pipeline.sweep import read_shards  # noqa: E402
 
 __all__ = ["summarise_sweep", "failure_flags", "SUMMARY_METRICS"]
 

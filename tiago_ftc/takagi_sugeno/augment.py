@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tiago_ftc.ts.model import TSModel
+from tiago_ftc.takagi_sugeno.model import TSModel
 
 __all__ = [
     "AugmentedModel",

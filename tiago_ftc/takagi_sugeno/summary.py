@@ -6,8 +6,8 @@ import casadi as ca
 import numpy as np
 
 from tiago_ftc.model.dynamics import HeadDynamics
-from tiago_ftc.ts.model import THESIS_TABLE_3_4, build_ts_model, embedding_error
-from tiago_ftc.ts.premises import bound_over_box
+from tiago_ftc.takagi_sugeno.model import THESIS_TABLE_3_4, build_ts_model, embedding_error
+from tiago_ftc.takagi_sugeno.premises import bound_over_box
 
 __all__ = ["model_summary"]
 

@@ -20,15 +20,24 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from tiago_ftc.config.batch import resolve_relative
+from tiago_ftc.config.controller import ControllerConfig, required_variants
+from tiago_ftc.config.experiment import resolve_relative
 from tiago_ftc.config.loader import load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario
+from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import SweepConfig
 from tiago_ftc.errors import ConfigError
-from tiago_ftc.io import atomic_write, atomic_write_text, config_hash, package_versions
-from tiago_ftc.sim.experiment import required_variants
-from tiago_ftc.sim.sweep_worker import run_shard
+from tiago_ftc.io import (
+    atomic_write,
+    config_hash,
+    package_versions,
+    remove_partial_files,
+    write_json,
+)
+from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+from tiago_ftc.pipeline.workers import ShardTask, run_shard
+from tiago_ftc.sim.run import loop_spec
 
 __all__ = [
     "SweepPlan",
@@ -191,48 +200,33 @@ def execute_sweep(
     dict
         ``directory``, ``shards`` (total), ``skipped`` (already finished), ``wall_time_s``.
     """
-    from tiago_ftc.sim.batch import clean_partial_files
-    from tiago_ftc.synthesis.store import ensure_synthesis, load_designs
-
     t0 = time.perf_counter()
     cfg = plan.config
     d = plan.directory
     out_root = d.parents[1]
     d.mkdir(parents=True, exist_ok=True)
-    clean_partial_files(d)
-    ctrls = [load_controller_dict(c) for c in plan.controllers]
+    remove_partial_files(d)
+    ctrls = [ControllerConfig.model_validate(c) for c in plan.controllers]
     variants = required_variants(plan.synthesis, ctrls)
-    summary, sdir, _ = ensure_synthesis(plan.robot, plan.synthesis, variants, out_root)
-    arrays = {
-        k: v
-        for k, v in load_designs(sdir).items()
-        if k in ("ts_model", "ruio", "pio") or k in {f"pdc_{v}" for v in variants}
-    }
-    atomic_write_text(
-        d / "sweep.json",
-        json.dumps(
-            {
-                "name": cfg.name,
-                "key": plan.key,
-                "synthesis_hash": summary["hash"],
-                "versions": package_versions(),
-                "config": json.loads(cfg.model_dump_json()),
-                "base_scenario": plan.base,
-                "controllers": plan.controllers,
-                "robot": json.loads(plan.robot.model_dump_json()),
-                "runs": len(plan.runs),
-            },
-            indent=2,
-        ),
+    stored = ensure_synthesis(
+        robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out_root
     )
-    common = {
-        "base": plan.base,
-        "controllers": plan.controllers,
-        "robot": json.loads(plan.robot.model_dump_json()),
-        "synthesis": json.loads(plan.synthesis.model_dump_json()),
-        "arrays": arrays,
-        "duration": cfg.duration,
-    }
+    base = ScenarioConfig.model_validate(plan.base)
+    specs = [loop_spec(plan.robot, plan.synthesis, base, c, stored.result) for c in ctrls]
+    write_json(
+        d / "sweep.json",
+        {
+            "name": cfg.name,
+            "key": plan.key,
+            "synthesis_hash": stored.key,
+            "versions": package_versions(),
+            "config": cfg.model_dump(mode="json"),
+            "base_scenario": plan.base,
+            "controllers": plan.controllers,
+            "robot": plan.robot.model_dump(mode="json"),
+            "runs": len(plan.runs),
+        },
+    )
     n_shards = (len(plan.runs) + cfg.shard_size - 1) // cfg.shard_size
     tasks, skipped = [], 0
     for s in range(n_shards):
@@ -240,7 +234,13 @@ def execute_sweep(
             skipped += 1
             continue
         tasks.append(
-            common | {"shard": s, "runs": plan.runs[s * cfg.shard_size : (s + 1) * cfg.shard_size]}
+            ShardTask(
+                shard=s,
+                runs=plan.runs[s * cfg.shard_size : (s + 1) * cfg.shard_size],
+                base=plan.base,
+                specs=specs,
+                duration=cfg.duration,
+            )
         )
     done = skipped
 
@@ -291,10 +291,3 @@ def execute_sweep(
         "skipped": skipped,
         "wall_time_s": time.perf_counter() - t0,
     }
-
-
-def load_controller_dict(c: dict):
-    """A controller config from its dict."""
-    from tiago_ftc.config.experiment import ControllerConfig
-
-    return ControllerConfig.model_validate(c)

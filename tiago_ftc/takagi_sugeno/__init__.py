@@ -1,12 +1,12 @@
 """Takagi–Sugeno model: premises, memberships, vertices, ZOH, augmented models."""
 
-from tiago_ftc.ts.augment import (
+from tiago_ftc.takagi_sugeno.augment import (
     AugmentedModel,
     augment_pdc,
     pi_observer_model,
     ruio_fault_directions,
 )
-from tiago_ftc.ts.model import (
+from tiago_ftc.takagi_sugeno.model import (
     OUTPUT_MATRIX,
     THESIS_TABLE_3_4,
     TSModel,
@@ -14,7 +14,7 @@ from tiago_ftc.ts.model import (
     embedding_error,
     zoh,
 )
-from tiago_ftc.ts.premises import Premise, memberships, memberships_casadi, rule_names
+from tiago_ftc.takagi_sugeno.premises import Premise, memberships, memberships_casadi, rule_names
 
 __all__ = [
     "OUTPUT_MATRIX",

@@ -15,6 +15,7 @@ A(x), B(x) exactly. The thesis schedules on z1 = M11 instead, whose vertex blend
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -22,9 +23,16 @@ import casadi as ca
 import numpy as np
 from scipy.linalg import expm
 
+from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.errors import ModelStructureError
 from tiago_ftc.model.dynamics import HeadDynamics
-from tiago_ftc.ts.premises import Premise, bound_over_box, corner_bits, memberships, rule_names
+from tiago_ftc.takagi_sugeno.premises import (
+    Premise,
+    bound_over_box,
+    corner_bits,
+    memberships,
+    rule_names,
+)
 
 __all__ = [
     "TSModel",
@@ -122,8 +130,58 @@ class TSModel:
     C: np.ndarray
     names: list[str]
     dyn: HeadDynamics = field(repr=False)
-    _zeta_fn: ca.Function = field(repr=False)
     _matrices_fn: ca.Function = field(repr=False)
+
+    def to_payload(self) -> tuple[dict[str, np.ndarray], dict]:
+        """Arrays and JSON metadata of this model: the one serialised form (NPZ + JSON).
+
+        The symbolic parts (premise functions, dynamics) are rebuilt from the robot config in
+        the metadata by :meth:`from_payload`; the premise bounds come from the arrays, so the
+        bound optimisation is not repeated.
+        """
+        arrays = {
+            "A": self.A,
+            "B": self.B,
+            "Ad": self.Ad,
+            "Bd": self.Bd,
+            "C": self.C,
+            "lower": self.lower,
+            "upper": self.upper,
+        }
+        meta = {
+            "kind": self.kind,
+            "ts": self.ts,
+            "M22": self.M22,
+            "names": list(self.names),
+            "premises": [
+                {"key": p.key, "name": p.name, "thesis": [p.thesis_lower, p.thesis_upper]}
+                for p in self.premises
+            ],
+            "robot": json.loads(self.dyn.config.model_dump_json()),
+        }
+        return arrays, meta
+
+    @classmethod
+    def from_payload(cls, arrays: dict[str, np.ndarray], meta: dict) -> TSModel:
+        """Inverse of :meth:`to_payload`; refuses a payload whose vertices its robot does not give.
+
+        Raises
+        ------
+        ValueError
+            The stored vertices differ from those rebuilt from the stored robot and bounds.
+        """
+        dyn = HeadDynamics.from_config(RobotConfig.model_validate(meta["robot"]))
+        model = build_ts_model(
+            dyn, meta["ts"], meta["kind"], bounds=(arrays["lower"], arrays["upper"])
+        )
+        for k in ("A", "B", "Ad", "Bd", "C"):
+            if not np.array_equal(getattr(model, k), arrays[k]):
+                raise ValueError(f"TS model artifact: {k} does not match its robot and bounds")
+        return model
+
+    def __reduce__(self):
+        # Pickled (process pools) through the same payload as on disk: CasADi objects stay out.
+        return (_ts_model_from_payload, self.to_payload())
 
     @property
     def n_rules(self) -> int:
@@ -171,6 +229,10 @@ class TSModel:
         return np.concatenate([qdd, x[:2]])
 
 
+def _ts_model_from_payload(arrays: dict, meta: dict) -> TSModel:
+    return TSModel.from_payload(arrays, meta)
+
+
 def _zeta_expressions(dyn: HeadDynamics):
     """Symbolic M11(θ2), C21(θ2) derived from the CasADi mass matrix."""
     th2 = ca.SX.sym("th2")
@@ -181,7 +243,10 @@ def _zeta_expressions(dyn: HeadDynamics):
 
 
 def build_ts_model(
-    dyn: HeadDynamics, ts: float = 0.01, premises: Literal["exact", "thesis"] = "exact"
+    dyn: HeadDynamics,
+    ts: float = 0.01,
+    premises: Literal["exact", "thesis"] = "exact",
+    bounds: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> TSModel:
     """Build the TS model of SPEC §4 from the CasADi dynamics.
 
@@ -192,6 +257,9 @@ def build_ts_model(
         Sample time for the ZOH vertices, s.
     premises : {"exact", "thesis"}
         ``exact``: ζ1 = 1/M11, ζ2 = C21·θ̇1 (default); ``thesis``: z1 = M11, z2 = C21·θ̇1.
+    bounds : ((p,), (p,)) ndarray, optional
+        Premise bounds found earlier (a stored model); by default they are found by
+        optimisation over the operating box.
 
     Returns
     -------
@@ -222,7 +290,6 @@ def build_ts_model(
     AB_of_z = ca.Function("AB_of_z", [zs], [A_sym, B_sym])
     zx = ca.vertcat(z1, z2)
     matrices_fn = ca.Function("AB_of_x", [x], list(AB_of_z(zx)))
-    zeta_fn = ca.Function("z_of_x", [x], [zx])
 
     ch = dyn.chain
     box_lo = np.array([-ch.qd_max[0], -ch.qd_max[1], ch.q_min[0], ch.q_min[1]])
@@ -239,7 +306,10 @@ def build_ts_model(
     prem = []
     for k, (key, label) in enumerate(zip(keys, labels, strict=True)):
         fn = ca.Function(key, [x], [zx[k]])
-        lo, hi = bound_over_box(fn, box_lo, box_hi)
+        if bounds is None:
+            lo, hi = bound_over_box(fn, box_lo, box_hi)
+        else:
+            lo, hi = float(bounds[0][k]), float(bounds[1][k])
         th = THESIS_TABLE_3_4[key]
         if premises == "exact" and key == "z1":
             th = (1.0 / th[1], 1.0 / th[0])  # the thesis bounds M11; ζ1 = 1/M11
@@ -269,7 +339,6 @@ def build_ts_model(
         C=OUTPUT_MATRIX.copy(),
         names=rule_names(prem),
         dyn=dyn,
-        _zeta_fn=zeta_fn,
         _matrices_fn=matrices_fn,
     )
 

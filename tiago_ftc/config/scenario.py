@@ -1,0 +1,139 @@
+"""Pydantic models of scenario YAML files (SPEC §9): references, fault profiles, noise, mismatch."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt, model_validator
+
+from tiago_ftc.config.models import StrictModel
+
+__all__ = [
+    "SineReference",
+    "StepReference",
+    "ReferenceConfig",
+    "MagnitudeProfile",
+    "OrientationProfile",
+    "FaultConfig",
+    "NoiseConfig",
+    "MismatchConfig",
+    "ScenarioConfig",
+]
+
+
+class SineReference(StrictModel):
+    """``θ_des(t) = A·sin(ω t + c t²)`` for one joint (thesis §7.3)."""
+
+    amplitude_deg: float
+    omega: float = Field(description="rad/s")
+    chirp: float = Field(0.0, description="c in rad/s², the quadratic phase term")
+
+
+class StepReference(StrictModel):
+    """Constant set-point; the plant starts at ``from_deg`` (thesis §7.1 step tests)."""
+
+    from_deg: float
+    to_deg: float
+
+
+class ReferenceConfig(StrictModel):
+    """Reference trajectories of both joints."""
+
+    kind: Literal["sine", "step"] = "sine"
+    sine: tuple[SineReference, SineReference] | None = None
+    step: tuple[StepReference, StepReference] | None = None
+
+    @model_validator(mode="after")
+    def _present(self) -> ReferenceConfig:
+        if getattr(self, self.kind) is None:
+            raise ValueError(
+                f"reference kind '{self.kind}' needs the '{self.kind}' entry (two joints)"
+            )
+        return self
+
+
+class MagnitudeProfile(StrictModel):
+    """Force magnitude |F|(t), N.
+
+    ``none``: 0. ``trapezoid``: ``mass·g`` (or ``magnitude``) switched on at ``t_on`` with a
+    raised-cosine rise of ``rise`` s and off at ``t_off`` with a fall of ``fall`` s.
+    ``scenario2``: for t ≥ t_on, ``slope·(t − t_on) + amplitude·sin(t − t_on)/(t − t_on)``.
+    """
+
+    kind: Literal["none", "trapezoid", "scenario2"] = "none"
+    mass: NonNegativeFloat | None = Field(None, description="kg; |F| = mass·g")
+    magnitude: NonNegativeFloat | None = Field(None, description="N; alternative to mass")
+    t_on: NonNegativeFloat = 0.0
+    t_off: float | None = None
+    rise: NonNegativeFloat = 1.0
+    fall: NonNegativeFloat = 1.0
+    slope: float = 0.05
+    amplitude: float = 3.0
+
+    @model_validator(mode="after")
+    def _consistent(self) -> MagnitudeProfile:
+        if self.kind == "trapezoid":
+            if (self.mass is None) == (self.magnitude is None):
+                raise ValueError("a trapezoid needs exactly one of 'mass' (kg) or 'magnitude' (N)")
+            if self.t_off is not None and self.t_off < self.t_on + self.rise:
+                raise ValueError(
+                    f"t_off {self.t_off} is before the end of the rise ({self.t_on + self.rise})"
+                )
+        return self
+
+
+class OrientationProfile(StrictModel):
+    """Orientation φ(t) of the force about the fault axis: ``phi_deg + amplitude_deg·sin(ω t)``."""
+
+    phi_deg: float = 0.0
+    amplitude_deg: float = 0.0
+    omega: float = 0.0
+
+
+class FaultConfig(StrictModel):
+    """External force at COG2 (SPEC §2.4)."""
+
+    magnitude: MagnitudeProfile = MagnitudeProfile()
+    orientation: OrientationProfile = OrientationProfile()
+
+
+class NoiseConfig(StrictModel):
+    """Gaussian measurement noise on y = [θ̇2, θ1, θ2] (rad/s, rad, rad), seeded."""
+
+    sigma: tuple[NonNegativeFloat, NonNegativeFloat, NonNegativeFloat] = (0.0, 0.0, 0.0)
+    seed: int | None = Field(
+        None, ge=0, description="fixes the noise stream; overrides --seed when set"
+    )
+
+
+class MismatchConfig(StrictModel):
+    """Relative errors of the plant's parameters with respect to the model's (0 = none)."""
+
+    m2: float = Field(0.0, gt=-1.0)
+    L: float = Field(0.0, gt=-1.0)
+    inertia: float = Field(
+        0.0, gt=-1.0, description="common relative error of both inertia tensors"
+    )
+
+
+class ScenarioConfig(StrictModel):
+    """One closed-loop experiment (SPEC §9)."""
+
+    name: str
+    description: str = ""
+    duration: PositiveFloat = Field(60.0, description="s (the thesis does not state it)")
+    reference: ReferenceConfig
+    fault: FaultConfig = FaultConfig()
+    noise: NoiseConfig = NoiseConfig()
+    mismatch: MismatchConfig = MismatchConfig()
+    initial_velocity: tuple[float, float] = Field((0.0, 0.0), description="rad/s")
+    initial_position_deg: tuple[float, float] | None = Field(
+        None, description="deg; default 0 for trajectories, the step origin for steps"
+    )
+    substeps: PositiveInt = Field(
+        6, description="RK4 sub-steps per 10 ms sample (6: one-step error < 1e-9 rad)"
+    )
+    controllers: list[str] = Field(
+        default_factory=lambda: ["complete", "complete-pio", "no-integral", "pid"],
+        description="what '--controller all' means for this scenario",
+    )

@@ -1,0 +1,171 @@
+"""The evaluate stage, pure: stored runs + designs + a report spec → tables, figures, verdicts.
+
+It never simulates and never touches the disk: the pipeline loads the runs an experiment lists
+and saves what this returns.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from tiago_ftc.config.controller import ControllerConfig
+from tiago_ftc.config.experiment import FigureSpec, ReportSpec
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.scenario import ScenarioConfig
+from tiago_ftc.evaluate import plots
+from tiago_ftc.evaluate.figures import plot_pole_maps
+from tiago_ftc.evaluate.report import assumptions, verdicts
+from tiago_ftc.evaluate.tables import (
+    estimation_table,
+    mse_table,
+    observer_table,
+    premise_table,
+    step_maxima_table,
+)
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.sim.run import RunRecord
+from tiago_ftc.synthesis.stage import SynthesisResult
+from tiago_ftc.takagi_sugeno.model import THESIS_TABLE_3_4
+
+__all__ = ["EvaluatedRun", "Evaluation", "evaluate_runs"]
+
+
+@dataclass(frozen=True)
+class EvaluatedRun:
+    """A stored run as the evaluate stage sees it: its record, its samples, its configs."""
+
+    record: RunRecord
+    data: pd.DataFrame
+    robot: RobotConfig = field(repr=False)
+    synthesis: SynthesisConfig = field(repr=False)
+    scenario: ScenarioConfig = field(repr=False)
+    controller: ControllerConfig = field(repr=False)
+
+    @classmethod
+    def from_record(cls, record: RunRecord, data: pd.DataFrame) -> EvaluatedRun:
+        return cls(record, data, *record.configs())
+
+
+@dataclass
+class Evaluation:
+    """What the evaluate stage produced (nothing saved yet).
+
+    Attributes
+    ----------
+    tables : dict[str, DataFrame]
+    figures : dict[str, (matplotlib Figure, caption)]
+        By file stem, in the report's order.
+    verdicts : dict[str, str]
+        One computed paragraph per table.
+    assumptions : list of str
+        Rendered from the resolved configs of the runs.
+    missing : list of str
+        Runs the experiment lists that are not stored.
+    """
+
+    tables: dict[str, pd.DataFrame]
+    figures: dict[str, tuple[object, str]]
+    verdicts: dict[str, str]
+    assumptions: list[str]
+    missing: list[str]
+
+    def headline(self) -> dict:
+        """MSE and estimation rows beside the thesis (``evaluate --json``)."""
+        mse, est = self.tables["mse"], self.tables["estimation_error"]
+        cols_m = ["scenario", "controller", "joint", "mse_deg2", "thesis_mse_deg2"]
+        cols_e = ["scenario", "controller", "torque", "mean_pct", "thesis_mean_pct"]
+        return {
+            "mse": mse[cols_m].to_dict("records") if len(mse) else [],
+            "estimation": est[cols_e].to_dict("records") if len(est) else [],
+        }
+
+
+def evaluate_runs(
+    runs: dict[tuple[str, str], EvaluatedRun],
+    *,
+    spec: ReportSpec,
+    designs: SynthesisResult | None,
+    missing: list[str] | None = None,
+) -> Evaluation:
+    """Tables, figures and verdicts of exactly ``runs``.
+
+    Parameters
+    ----------
+    runs : dict
+        ``(scenario, controller) -> EvaluatedRun``: the runs the experiment lists.
+    spec : ReportSpec
+        Which figures show which runs, and whether the thesis's numbers go beside ours.
+    designs : SynthesisResult or None
+        The synthesis the runs used (pole maps, premise bounds).
+    missing : list of str, optional
+        Listed runs that are not stored (reported).
+    """
+    thesis = spec.thesis_comparison
+    tables = {
+        "mse": mse_table(runs, thesis),
+        "estimation_error": estimation_table(runs, thesis),
+        "step_maxima": step_maxima_table(runs, thesis),
+        "observer_error": observer_table(runs),
+    }
+    kind = next(iter(runs.values())).synthesis.premises if runs else "exact"
+    if designs is not None:
+        tables["premise_bounds"] = premise_table(designs.ts_model, THESIS_TABLE_3_4, kind)
+    figures = {}
+    for f in spec.figures:
+        fig = _figure(f, runs, designs, kind)
+        if fig is not None:
+            figures[f.stem] = (fig, f.caption)
+    return Evaluation(
+        tables=tables,
+        figures=figures,
+        verdicts=verdicts(tables, spec),
+        assumptions=assumptions(list(runs.values())),
+        missing=list(missing or []),
+    )
+
+
+def _pick(f: FigureSpec, runs: dict) -> dict[str, EvaluatedRun]:
+    return {c: runs[(f.scenario, c)] for c in f.controllers if (f.scenario, c) in runs}
+
+
+def _figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, kind: str):
+    """One figure of the spec, or None when none of its runs (or designs) exist."""
+    if f.kind == "pole_maps":
+        return plot_pole_maps(designs) if designs is not None else None
+    if f.kind == "observer_error":
+        obs = {k: r for k, r in runs.items() if r.scenario.reference.kind != "step"}
+        obs = {k: r for k, r in obs.items() if r.controller.observer != "none"}
+        return plots.fig_observer_error(obs) if obs else None
+    chosen = _pick(f, runs)
+    if not chosen:
+        return None
+    if f.kind == "step_responses":
+        return plots.fig_step_responses({(r.controller.variant or c): r for c, r in chosen.items()})
+    if f.kind in ("compensation", "errors"):
+        fn = plots.fig_compensation if f.kind == "compensation" else plots.fig_errors
+        return fn(chosen, f.scenario)
+    name, run = next(iter(chosen.items()))
+    title = f"{name}, {f.scenario}"
+    if f.kind == "premises":
+        return plots.fig_premises(run, f.scenario)
+    if f.kind == "ts_matrices":
+        return None if designs is None else plots.fig_ts_matrices(run, designs.ts_model, kind, f.scenario)
+    if f.kind == "states":
+        return plots.fig_states(run, title)
+    if f.kind == "torques":
+        return plots.fig_torques(run, title)
+    if f.kind == "force":
+        J, axis = _jacobians(run)
+        return plots.fig_force(run, J, axis, title)
+    raise ValueError(f"unknown figure kind {f.kind!r}")
+
+
+def _jacobians(run: EvaluatedRun) -> tuple[np.ndarray, str]:
+    """COG2 Jacobians along a run, from the plant robot of its record (kinematics only)."""
+    dyn = HeadDynamics.from_config(run.robot)
+    q = run.data[["theta1", "theta2"]].values
+    J = np.asarray(dyn.fn.fault_jacobian.map(len(q))(q.T))  # (3, 2N)
+    return J.reshape(3, len(q), 2).transpose(1, 0, 2), run.robot.fault_axis

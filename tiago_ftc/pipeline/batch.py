@@ -1,0 +1,267 @@
+"""Batch experiments and ad-hoc runs: synthesize (cached) → simulate (unchanged runs skipped).
+
+Runs go to a process pool as :class:`~tiago_ftc.pipeline.workers.RunTask` objects; each run's
+files are written atomically, so an interrupted batch resumes by skipping the runs whose sidecar
+carries the same input key. Every run is stored under its experiment (see
+:mod:`tiago_ftc.pipeline.run_store`).
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import time
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from pathlib import Path
+
+from tiago_ftc.config.controller import ControllerConfig, required_variants
+from tiago_ftc.config.experiment import ADHOC_EXPERIMENT, ExperimentConfig, resolve_relative
+from tiago_ftc.config.loader import load_config
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.names import load_controller, load_scenario
+from tiago_ftc.config.scenario import ScenarioConfig
+from tiago_ftc.errors import ConfigError
+from tiago_ftc.io import remove_partial_files
+from tiago_ftc.pipeline.run_store import (
+    check_conflict,
+    read_manifest,
+    read_record,
+    resolved_inputs,
+    run_key,
+    run_paths,
+    write_manifest,
+)
+from tiago_ftc.pipeline.synthesis_store import StoredSynthesis, ensure_synthesis
+from tiago_ftc.pipeline.workers import RunTask, run_task
+from tiago_ftc.sim.run import loop_spec, raise_if_diverged
+
+__all__ = ["BatchPlan", "plan_batch", "execute_batch", "simulate_runs"]
+
+
+@dataclass
+class BatchPlan:
+    """Everything a batch needs, validated before anything is written."""
+
+    experiment: ExperimentConfig
+    robot: RobotConfig
+    synthesis: SynthesisConfig
+    pairs: list[tuple[ScenarioConfig, ControllerConfig]]
+    out: Path
+
+    @property
+    def expected(self) -> list[tuple[str, str]]:
+        """(scenario, controller) names of every run."""
+        return [(s.name, c.name) for s, c in self.pairs]
+
+
+def plan_batch(path: Path, out: Path) -> BatchPlan:
+    """Load and validate the experiment file and every config it names. Writes nothing.
+
+    Raises
+    ------
+    ConfigError
+        Any invalid file; two runs with the same scenario and controller names; a report
+        figure naming a scenario the experiment does not run.
+    """
+    path = Path(path)
+    exp = load_config(path, ExperimentConfig)
+    base = path.resolve().parent
+    robot = load_config(resolve_relative(exp.robot, base), RobotConfig)
+    synth = load_config(resolve_relative(exp.synthesis, base), SynthesisConfig)
+    pairs, seen = [], {}
+    for gi, g in enumerate(exp.runs):
+        scen = load_scenario(resolve_relative(g.scenario, base))
+        for c in g.controllers:
+            ctrl = load_controller(resolve_relative(c, base))
+            name = (scen.name, ctrl.name)
+            if name in seen:
+                raise ConfigError(
+                    f"run {scen.name}/{ctrl.name} is listed twice (runs[{seen[name]}] and "
+                    f"runs[{gi}]); give one of the scenarios or controllers another name",
+                    file=str(path),
+                    key_path=f"runs[{gi}]",
+                )
+            seen[name] = gi
+            pairs.append((scen, ctrl))
+    required_variants(synth, [c for _, c in pairs])
+    scen_names = {s.name for s, _ in pairs}
+    for i, f in enumerate(exp.report.figures):
+        if f.scenario is not None and f.scenario not in scen_names:
+            raise ConfigError(
+                f"scenario {f.scenario!r} is not run by this experiment "
+                f"(runs: {', '.join(sorted(scen_names))})",
+                file=str(path),
+                key_path=f"report.figures[{i}].scenario",
+            )
+    return BatchPlan(exp, robot, synth, pairs, Path(out))
+
+
+def _task(plan_out, experiment, robot, synth, stored, scen, ctrl, seed, dur, backend):
+    resolved = resolved_inputs(robot, synth, scen, ctrl, seed, dur, stored.key)
+    spec = loop_spec(robot, synth, scen, ctrl, stored.result)
+    return RunTask(spec, scen, seed, dur, plan_out, experiment, resolved, backend)
+
+
+def _execute(tasks: list[RunTask], jobs: int, on_done) -> list[dict]:
+    rows = []
+    if jobs <= 1 or len(tasks) <= 1:
+        for t in tasks:
+            rows.append(run_task(t))
+            if on_done:
+                on_done(rows[-1])
+        return rows
+    # spawn: CasADi and BLAS state do not survive fork reliably.
+    with ProcessPoolExecutor(
+        max_workers=min(jobs, len(tasks)), mp_context=mp.get_context("spawn")
+    ) as pool:
+        for f in as_completed([pool.submit(run_task, t) for t in tasks]):
+            rows.append(f.result())
+            if on_done:
+                on_done(rows[-1])
+    return rows
+
+
+def _manifest(name, title, report, runs: list[dict], synthesis: StoredSynthesis) -> dict:
+    return {
+        "name": name,
+        "title": title,
+        "report": report,
+        "synthesis_hash": synthesis.key,
+        "runs": [
+            {"scenario": r["scenario"], "controller": r["controller"], "key": r["key"]}
+            for r in runs
+        ],
+    }
+
+
+def execute_batch(
+    plan: BatchPlan,
+    *,
+    jobs: int = 1,
+    duration: float | None = None,
+    backend: str = "auto",
+    on_done: Callable[[dict], None] | None = None,
+) -> dict:
+    """Synthesize, then run every pair whose inputs changed; write the experiment's manifest.
+
+    A listed run whose stored key differs (the experiment's definition changed) is simulated
+    again and replaced: the experiment owns its runs.
+
+    Returns
+    -------
+    dict
+        ``experiment``, ``synthesis`` (hash, cached, dir), ``runs`` (summaries, skipped ones
+        flagged), ``wall_time_s``.
+
+    Raises
+    ------
+    DivergenceError
+        After every run was stored, if any diverged (``detail`` is the returned dict).
+    """
+    t0 = time.perf_counter()
+    out, name = plan.out, plan.experiment.name
+    remove_partial_files(out / name)
+    dur = duration if duration is not None else plan.experiment.duration
+    variants = required_variants(plan.synthesis, [c for _, c in plan.pairs])
+    stored = ensure_synthesis(
+        robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out
+    )
+    seed = plan.experiment.seed
+    tasks, results = [], []
+    for scen, ctrl in plan.pairs:
+        t = _task(out, name, plan.robot, plan.synthesis, stored, scen, ctrl, seed, dur, backend)
+        csv, side = run_paths(out, name, scen.name, ctrl.name)
+        rec = read_record(side)
+        if rec is not None and rec.key == run_key(t.resolved) and csv.is_file():
+            results.append(rec.summary(str(csv), str(side), skipped=True))
+            if on_done:
+                on_done(results[-1])
+            continue
+        tasks.append(t)
+    results += _execute(tasks, jobs, on_done)
+    order = {p: i for i, p in enumerate(plan.expected)}
+    results.sort(key=lambda r: order[(r["scenario"], r["controller"])])
+    write_manifest(
+        out,
+        name,
+        _manifest(
+            name,
+            plan.experiment.title,
+            plan.experiment.report.model_dump(mode="json"),
+            results,
+            stored,
+        ),
+    )
+    res = {
+        "experiment": name,
+        "synthesis": {"hash": stored.key, "cached": stored.cached, "dir": str(stored.directory)},
+        "runs": results,
+        "wall_time_s": time.perf_counter() - t0,
+    }
+    raise_if_diverged(
+        [(f"{r['scenario']}/{r['controller']}", r["diverged_at_s"]) for r in results if r["diverged"]],
+        detail=res,
+    )
+    return res
+
+
+def simulate_runs(
+    *,
+    scenario: ScenarioConfig,
+    controllers: list[ControllerConfig],
+    robot: RobotConfig,
+    synthesis: SynthesisConfig,
+    out: Path,
+    experiment: str = ADHOC_EXPERIMENT,
+    seed: int = 0,
+    duration: float | None = None,
+    backend: str = "auto",
+    replace: bool = False,
+) -> dict:
+    """Ad-hoc runs of one scenario, stored under ``experiment`` (default ``adhoc``).
+
+    Every conflict is checked before anything is written: a stored run of the same name with
+    other inputs is refused unless ``replace``.
+
+    Returns
+    -------
+    dict
+        ``experiment``, ``runs`` (summaries).
+
+    Raises
+    ------
+    RunConflictError
+        A run of the same name exists with other inputs and ``replace`` is False.
+    DivergenceError
+        After storing, if a run diverged.
+    """
+    variants = required_variants(synthesis, controllers)
+    stored = ensure_synthesis(robot=robot, synthesis=synthesis, variants=variants, out=out)
+    tasks = [
+        _task(out, experiment, robot, synthesis, stored, scenario, c, seed, duration, backend)
+        for c in controllers
+    ]
+    if not replace:
+        for t in tasks:
+            check_conflict(out, experiment, scenario.name, t.spec.controller.name, run_key(t.resolved))
+    rows = _execute(tasks, 1, None)
+    manifest = read_manifest(out, experiment) or _manifest(
+        experiment, f"tiago-ftc: {experiment} runs", {}, [], stored
+    )
+    listed = {(r["scenario"], r["controller"]): r for r in manifest["runs"]}
+    for r in rows:
+        listed[(r["scenario"], r["controller"])] = {
+            "scenario": r["scenario"],
+            "controller": r["controller"],
+            "key": r["key"],
+        }
+    manifest["runs"] = list(listed.values())
+    manifest["synthesis_hash"] = stored.key
+    write_manifest(out, experiment, manifest)
+    res = {"experiment": experiment, "runs": rows}
+    raise_if_diverged(
+        [(f"{r['scenario']}/{r['controller']}", r["diverged_at_s"]) for r in rows if r["diverged"]],
+        detail=res,
+    )
+    return res

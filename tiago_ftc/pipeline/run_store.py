@@ -1,0 +1,169 @@
+"""The run store: runs belong to the experiment that made them.
+
+Layout under the results folder ``out``::
+
+    <out>/<experiment>/experiment.json              manifest: the runs it lists, their keys
+    <out>/<experiment>/runs/<scenario>/<controller>.csv   one row per sample, SI units
+    <out>/<experiment>/runs/<scenario>/<controller>.json  RunRecord sidecar
+
+A run is identified by experiment, scenario and controller names *and* the hash of its resolved
+inputs (``key``). Ad-hoc ``simulate`` runs go to the ``adhoc`` experiment; writing a run whose
+name exists with another key is refused (:class:`RunConflictError`, exit 2) unless the caller
+replaces it on purpose — an experiment re-running its own changed run does.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+
+from tiago_ftc.config.controller import ControllerConfig
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.scenario import ScenarioConfig
+from tiago_ftc.errors import RunConflictError
+from tiago_ftc.io import atomic_write, config_hash, package_versions, read_json, write_json
+from tiago_ftc.sim.run import RunRecord, RunResult
+
+__all__ = [
+    "CSV_FLOAT_FORMAT",
+    "experiment_dir",
+    "run_paths",
+    "resolved_inputs",
+    "run_key",
+    "read_record",
+    "check_conflict",
+    "write_run",
+    "read_run",
+    "read_manifest",
+    "write_manifest",
+]
+
+#: Nine significant digits: sub-µrad resolution at a third of the file size of full precision.
+CSV_FLOAT_FORMAT = "%.9g"
+MANIFEST = "experiment.json"
+
+
+def experiment_dir(out: Path, experiment: str) -> Path:
+    """``<out>/<experiment>``."""
+    return Path(out) / experiment
+
+
+def run_paths(out: Path, experiment: str, scenario: str, controller: str) -> tuple[Path, Path]:
+    """(csv, sidecar) paths of a run."""
+    d = experiment_dir(out, experiment) / "runs" / scenario
+    return d / f"{controller}.csv", d / f"{controller}.json"
+
+
+def resolved_inputs(
+    robot: RobotConfig,
+    synth: SynthesisConfig,
+    scenario: ScenarioConfig,
+    controller: ControllerConfig,
+    seed: int,
+    duration: float | None,
+    synthesis_hash: str,
+) -> dict:
+    """Everything a run's numbers depend on, as plain JSON."""
+    return {
+        "robot": robot.model_dump(mode="json"),
+        "synthesis": synth.model_dump(mode="json"),
+        "synthesis_hash": synthesis_hash,
+        "scenario": scenario.model_dump(mode="json"),
+        "controller": controller.model_dump(mode="json"),
+        "seed": seed,
+        "duration": scenario.duration if duration is None else duration,
+    }
+
+
+def run_key(resolved: dict) -> str:
+    """Hash of a run's resolved inputs."""
+    return config_hash(resolved)
+
+
+def read_record(sidecar: Path) -> RunRecord | None:
+    """The sidecar of a run, or None if missing, unreadable or of another schema."""
+    data = read_json(sidecar)
+    if data is None:
+        return None
+    try:
+        return RunRecord.model_validate(data)
+    except ValueError:
+        return None
+
+
+def check_conflict(out: Path, experiment: str, scenario: str, controller: str, key: str) -> None:
+    """Refuse to overwrite a stored run of the same name that was made from other inputs.
+
+    Raises
+    ------
+    RunConflictError
+        With the stored and the new key and what to do instead.
+    """
+    csv, side = run_paths(out, experiment, scenario, controller)
+    rec = read_record(side)
+    if rec is not None and rec.key != key and csv.is_file():
+        raise RunConflictError(
+            f"run {scenario}/{controller} of experiment {experiment!r} exists with other inputs "
+            f"(stored key {rec.key}, new key {key}); give the scenario another name, store it "
+            "elsewhere with --experiment NAME, or overwrite it on purpose with --replace",
+            file=str(side),
+        )
+
+
+def write_run(
+    out: Path, experiment: str, result: RunResult, resolved: dict
+) -> tuple[RunRecord, Path, Path]:
+    """Write the CSV and its sidecar atomically; returns the record and both paths."""
+    csv, side = run_paths(out, experiment, result.scenario, result.controller)
+    atomic_write(
+        csv,
+        lambda p: result.data.to_csv(
+            p, index=False, float_format=CSV_FLOAT_FORMAT, lineterminator="\n"
+        ),
+    )
+    rec = RunRecord(
+        experiment=experiment,
+        scenario=result.scenario,
+        controller=result.controller,
+        key=run_key(resolved),
+        seed=result.seed,
+        steps=result.steps,
+        diverged=result.diverged,
+        diverged_at_s=result.diverged_at,
+        mse_deg2=result.mse_deg2(),
+        wall_time_s=result.wall_time_s,
+        build_time_s=result.build_time_s,
+        backend=result.backend,
+        versions=package_versions(),
+        resolved_config=resolved,
+    )
+    write_json(side, rec.model_dump(mode="json"))
+    return rec, csv, side
+
+
+def read_run(out: Path, experiment: str, scenario: str, controller: str):
+    """(RunRecord, DataFrame) of a stored run, or None when it is missing or incomplete."""
+    csv, side = run_paths(out, experiment, scenario, controller)
+    rec = read_record(side)
+    if rec is None or not csv.is_file():
+        return None
+    return rec, pd.read_csv(csv)
+
+
+def read_manifest(out: Path, experiment: str) -> dict | None:
+    """``experiment.json`` of an experiment, or None."""
+    return read_json(experiment_dir(out, experiment) / MANIFEST)
+
+
+def write_manifest(out: Path, experiment: str, manifest: dict) -> Path:
+    """Write ``experiment.json`` atomically."""
+    return write_json(experiment_dir(out, experiment) / MANIFEST, manifest)
+
+
+def list_experiments(out: Path) -> list[str]:
+    """Names of the experiments with a manifest under ``out``."""
+    root = Path(out)
+    if not root.is_dir():
+        return []
+    return sorted(p.parent.name for p in root.glob(f"*/{MANIFEST}"))

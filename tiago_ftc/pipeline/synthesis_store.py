@@ -1,0 +1,115 @@
+"""The synthesis store: ``<out>/synthesis/<hash>/``, one NPZ artifact per design, cached by hash.
+
+Layout: ``ts_model.npz``, ``pdc_<variant>.npz``, ``ruio.npz``, ``pio.npz``, ``synthesis.npz``
+(each the arrays of a design plus its JSON metadata, no pickle), ``summary.json`` (status,
+certificates, resolved config, versions) and ``pole_map.png`` / ``.pdf``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from tiago_ftc import __version__
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.evaluate.figures import plot_pole_maps
+from tiago_ftc.io import (
+    config_hash,
+    package_versions,
+    read_json,
+    read_npz_artifact,
+    write_json,
+    write_npz_artifact,
+)
+from tiago_ftc.pipeline.figures import save_figure
+from tiago_ftc.synthesis.stage import SynthesisResult, design_summary, pdc_stem, synthesize
+
+__all__ = ["StoredSynthesis", "synthesis_key", "ensure_synthesis", "load_synthesis"]
+
+
+@dataclass(frozen=True)
+class StoredSynthesis:
+    """A synthesis result and where it lives.
+
+    Attributes
+    ----------
+    result : SynthesisResult
+    summary : dict
+        ``summary.json``: per-design status and certificates, ``hash``, ``resolved_config``.
+    directory : Path
+    cached : bool
+        True when nothing had to be solved.
+    """
+
+    result: SynthesisResult
+    summary: dict
+    directory: Path
+    cached: bool
+
+    @property
+    def key(self) -> str:
+        return self.summary["hash"]
+
+
+def synthesis_key(robot: RobotConfig, cfg: SynthesisConfig) -> tuple[str, dict]:
+    """Hash and resolved input of a synthesis (robot + synthesis config + package version)."""
+    resolved = {
+        "robot": robot.model_dump(mode="json"),
+        "synthesis": cfg.model_dump(mode="json"),
+        "tiago_ftc": __version__,
+    }
+    return config_hash(resolved), resolved
+
+
+def load_synthesis(directory: Path, variants: list[str] | None = None) -> SynthesisResult:
+    """The stored result of a synthesis folder (only ``variants`` of the PDC designs if given)."""
+    directory = Path(directory)
+    arts = {}
+    for f in sorted(directory.glob("*.npz")):
+        if variants is not None and f.stem.startswith("pdc_"):
+            if f.stem not in {pdc_stem(v) for v in variants}:
+                continue
+        arts[f.stem] = read_npz_artifact(f)
+    return SynthesisResult.from_artifacts(arts)
+
+
+def ensure_synthesis(
+    *,
+    robot: RobotConfig,
+    synthesis: SynthesisConfig,
+    variants: list[str],
+    out: Path,
+    force: bool = False,
+) -> StoredSynthesis:
+    """Make sure ``variants`` and both observers exist under ``out/synthesis/<hash>``.
+
+    Everything is solved and verified before the first byte is written, so an infeasible or
+    unverified design leaves the folder as it was.
+    """
+    key, resolved = synthesis_key(robot, synthesis)
+    directory = Path(out) / "synthesis" / key
+    old_summary = None if force else read_json(directory / "summary.json")
+    old: SynthesisResult | None = None
+    if old_summary is not None:
+        try:
+            old = load_synthesis(directory)
+        except (OSError, KeyError, ValueError):
+            old, old_summary = None, None
+    have = set(old.controllers) if old else set()
+    have_obs = bool(old and old.ruio is not None and old.pio is not None)
+    missing = [v for v in variants if v not in have]
+    if old is not None and not missing and have_obs:
+        return StoredSynthesis(old, old_summary, directory, True)
+    new = synthesize(robot, synthesis, missing, observers=not have_obs)
+    merged = old.merged_with(new) if old is not None else new
+    summary = design_summary(merged) | {
+        "hash": key,
+        "resolved_config": resolved,
+        "versions": package_versions(),
+    }
+    directory.mkdir(parents=True, exist_ok=True)
+    for stem, (arrays, meta) in merged.artifacts().items():
+        write_npz_artifact(directory / f"{stem}.npz", arrays, meta)
+    save_figure(plot_pole_maps(merged), directory / "pole_map")
+    write_json(directory / "summary.json", summary)
+    return StoredSynthesis(merged, read_json(directory / "summary.json"), directory, False)

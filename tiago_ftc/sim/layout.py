@@ -1,0 +1,174 @@
+"""Named layout of the closed loop's state, per-sample input and log vectors.
+
+One :class:`LoopLayout` is sized from the designs of a loop (observer and estimator states,
+number of premises and rules, RK4 sub-steps). The input builder, the loop, the log columns and
+the tests all take their slices from it, so no offset is spelled twice.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import casadi as ca
+import numpy as np
+
+__all__ = ["LoopLayout"]
+
+
+@dataclass(frozen=True)
+class LoopLayout:
+    """Slices of the loop vectors.
+
+    State ``s``: ``q (2), qd (2), xI (2), tauf (2), observer (n_observer), estimator
+    (n_estimator)``. Input ``u`` per sample: ``theta_des (2), dtheta_des (2), force (2s+1),
+    phi (2s+1), noise (3), mismatch (3)`` (force magnitude and orientation at the RK4 stage
+    times; measurement noise on ``[θ̇2, θ1, θ2]``; relative plant errors ``[m2, L, I]``).
+
+    Parameters
+    ----------
+    n_observer, n_estimator : int
+        State sizes of the observer and estimator blocks.
+    n_premises, n_rules : int
+        Of the TS model (sizes of the logged ``z`` and ``h``).
+    substeps : int
+        RK4 sub-steps per sample.
+    """
+
+    n_observer: int
+    n_estimator: int
+    n_premises: int
+    n_rules: int
+    substeps: int
+
+    @property
+    def n_stage(self) -> int:
+        """Stage times per sample at which the force is given (2·substeps + 1)."""
+        return 2 * self.substeps + 1
+
+    @cached_property
+    def state_blocks(self) -> tuple[tuple[str, int], ...]:
+        return (
+            ("q", 2),
+            ("qd", 2),
+            ("xI", 2),
+            ("tauf", 2),
+            ("observer", self.n_observer),
+            ("estimator", self.n_estimator),
+        )
+
+    @cached_property
+    def input_blocks(self) -> tuple[tuple[str, int], ...]:
+        return (
+            ("theta_des", 2),
+            ("dtheta_des", 2),
+            ("force", self.n_stage),
+            ("phi", self.n_stage),
+            ("noise", 3),
+            ("mismatch", 3),
+        )
+
+    @cached_property
+    def log_blocks(self) -> tuple[tuple[str, tuple[str, ...]], ...]:
+        """Logged signals and their CSV columns, in column order (SI units)."""
+        return (
+            ("q", ("theta1", "theta2")),
+            ("qd", ("dtheta1", "dtheta2")),
+            ("theta_des", ("theta1_des", "theta2_des")),
+            ("dtheta_des", ("dtheta1_des", "dtheta2_des")),
+            ("dtheta1_hat", ("dtheta1_hat",)),
+            ("tau", ("tau1", "tau2")),
+            ("f", ("f1", "f2")),
+            ("f_hat", ("f1_hat", "f2_hat")),
+            ("xI", ("xI1", "xI2")),
+            ("tauf", ("tauf1", "tauf2")),
+            ("u_f", ("uf1", "uf2")),
+            ("z", tuple(f"z{i + 1}" for i in range(self.n_premises))),
+            ("h", tuple(f"h{i + 1}" for i in range(self.n_rules))),
+            ("x_hat", ("xhat1", "xhat2", "xhat3", "xhat4")),
+            ("force", ("force",)),
+            ("phi", ("phi",)),
+        )
+
+    @staticmethod
+    def _slices(blocks) -> dict[str, slice]:
+        out, k = {}, 0
+        for name, n in blocks:
+            n = n if isinstance(n, int) else len(n)
+            out[name] = slice(k, k + n)
+            k += n
+        return out
+
+    @cached_property
+    def state(self) -> dict[str, slice]:
+        """Name → slice of the state vector."""
+        return self._slices(self.state_blocks)
+
+    @cached_property
+    def inputs(self) -> dict[str, slice]:
+        """Name → slice of the per-sample input vector."""
+        return self._slices(self.input_blocks)
+
+    @cached_property
+    def log(self) -> dict[str, slice]:
+        """Signal name → slice of the log vector (and of the CSV columns after ``t``)."""
+        return self._slices(self.log_blocks)
+
+    @cached_property
+    def log_columns(self) -> list[str]:
+        """CSV column names of the log, in order."""
+        return [c for _, cols in self.log_blocks for c in cols]
+
+    @property
+    def n_state(self) -> int:
+        return sum(n for _, n in self.state_blocks)
+
+    @property
+    def n_input(self) -> int:
+        return sum(n for _, n in self.input_blocks)
+
+    @property
+    def n_log(self) -> int:
+        return len(self.log_columns)
+
+    def split_state(self, s: ca.SX) -> dict[str, ca.SX]:
+        """Symbolic state → named parts."""
+        return {k: s[sl] for k, sl in self.state.items()}
+
+    def split_input(self, u: ca.SX) -> dict[str, ca.SX]:
+        """Symbolic input → named parts."""
+        return {k: u[sl] for k, sl in self.inputs.items()}
+
+    def join_state(self, parts: dict[str, ca.SX]) -> ca.SX:
+        """Named parts → state vector (every block present)."""
+        return ca.vertcat(*[parts[k] for k, _ in self.state_blocks])
+
+    def join_log(self, signals: dict[str, ca.SX]) -> ca.SX:
+        """Named signals → log vector; checks every block's size."""
+        parts = []
+        for k, cols in self.log_blocks:
+            v = signals[k]
+            if v.shape[0] != len(cols):
+                raise ValueError(f"log signal {k!r} has {v.shape[0]} rows, expected {len(cols)}")
+            parts.append(v)
+        return ca.vertcat(*parts)
+
+    def pack_inputs(self, **parts: np.ndarray) -> np.ndarray:
+        """Per-sample input array ``(N, n_input)`` from named ``(N, size)`` arrays."""
+        missing = [k for k, _ in self.input_blocks if k not in parts]
+        if missing:
+            raise ValueError(f"missing loop inputs: {', '.join(missing)}")
+        cols = []
+        for k, n in self.input_blocks:
+            a = np.asarray(parts[k], float)
+            a = a.reshape(len(a), -1)
+            if a.shape[1] != n:
+                raise ValueError(f"loop input {k!r} has {a.shape[1]} columns, expected {n}")
+            cols.append(a)
+        return np.hstack(cols)
+
+    def initial_state(
+        self, q0: np.ndarray, qd0: np.ndarray, observer0: np.ndarray, estimator0: np.ndarray
+    ) -> np.ndarray:
+        """Initial state: plant at ``(q0, qd0)``, filter and integral states zero."""
+        return np.concatenate([q0, qd0, np.zeros(4), observer0, estimator0])
