@@ -28,7 +28,14 @@ from tiago_ftc.evaluate.metrics import (
     state_maxima,
 )
 from tiago_ftc.model.dynamics import HeadDynamics, force_vector
-from tiago_ftc.sim.closed_loop import LOG_COLUMNS
+from tiago_ftc.config.loader import default_config_path, load_config
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.names import load_controller, load_scenario
+from tiago_ftc.pipeline.run_store import resolved_inputs, write_manifest, write_run
+from tiago_ftc.sim.layout import LoopLayout
+from tiago_ftc.sim.run import RunResult
+
+LOG_COLUMNS = LoopLayout(n_observer=6, n_estimator=0, n_premises=2, n_rules=4, substeps=6).log_columns
 
 runner = CliRunner()
 
@@ -75,6 +82,7 @@ def test_force_reconstruction_inverts_fault_torques():
 
 
 def _synthetic_run(out: Path, scenario: str, controller: str, fault: float, err_deg: float):
+    """Store a synthetic run of the 'synthetic' experiment, with real configs in its record."""
     n = 200
     t = np.arange(n) * 0.01
     d = pd.DataFrame(0.0, index=range(n), columns=["t", *LOG_COLUMNS])
@@ -86,30 +94,32 @@ def _synthetic_run(out: Path, scenario: str, controller: str, fault: float, err_
     d["f2"] = fault
     d["f2_hat"] = 0.95 * fault
     d["dtheta1_hat"] = 0.01
-    p = out / "runs" / scenario
-    p.mkdir(parents=True, exist_ok=True)
-    d.to_csv(p / f"{controller}.csv", index=False)
-    meta = {
-        "key": f"{scenario}-{controller}",
-        "diverged": False,
-        "mse_deg2": [err_deg**2, 0.0],
-        "steps": n,
-        "resolved_config": {
-            "scenario": {"reference": {"kind": "sine"}},
-            "robot": yaml.safe_load((CONFIG_ROOT / "robot" / "tiago_head.yaml").read_text()),
-            "controller": {"estimator": "pio", "observer": "pio", "variant": "weighted-bryson"},
-        },
-    }
-    (p / f"{controller}.json").write_text(json.dumps(meta))
+    robot = load_config(default_config_path("robot", "tiago_head"), RobotConfig)
+    synth = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
+    resolved = resolved_inputs(
+        robot, synth, load_scenario(scenario), load_controller(controller), 0, 2.0, "none"
+    )
+    res = RunResult(scenario, controller, d, False, None, 0.0, 0.0, n, 0)
+    rec, _, _ = write_run(out, "synthetic", res, resolved)
+    return {"scenario": scenario, "controller": controller, "key": rec.key}
 
 
 def test_evaluate_on_small_synthetic_runs(tmp_path):
-    _synthetic_run(tmp_path, "mass-on-top", "complete-pio", 0.4, 0.5)
-    _synthetic_run(tmp_path, "no-fault", "complete-pio", 0.0, 0.1)
+    runs = [
+        _synthetic_run(tmp_path, "mass-on-top", "complete-pio", 0.4, 0.5),
+        _synthetic_run(tmp_path, "no-fault", "complete-pio", 0.0, 0.1),
+        {"scenario": "step", "controller": "tuning-stable", "key": "never-stored"},
+    ]
+    write_manifest(
+        tmp_path,
+        "synthetic",
+        {"name": "synthetic", "title": "t", "report": {"thesis_comparison": True}, "runs": runs},
+    )
     res = runner.invoke(app, ["evaluate", "--out", str(tmp_path), "--json"])
     assert res.exit_code == 0, res.output
     js = json.loads(res.stdout)
-    assert "step/tuning-stable" in js["missing"]
+    assert js["missing"] == ["step/tuning-stable"]
+    tmp_path = tmp_path / "synthetic"
     mse = pd.read_csv(tmp_path / "tables" / "mse.csv")
     row = mse[(mse.scenario == "mass-on-top") & (mse.joint == "theta1")].iloc[0]
     assert row.mse_deg2 == pytest.approx(0.25, rel=1e-6)
@@ -160,6 +170,7 @@ def test_batch_end_to_end_2s(tmp_path):
     js = json.loads(res.stdout)
     assert len(js["runs"]) == 16 and not any(r["skipped"] for r in js["runs"])
     assert all(r["steps"] == 200 for r in js["runs"])
+    out = out / "thesis"
     for t in ("mse", "estimation_error", "step_maxima", "observer_error", "premise_bounds"):
         assert (out / "tables" / f"{t}.csv").is_file(), t
     assert len(list((out / "figures").glob("*.png"))) >= 14
@@ -169,7 +180,9 @@ def test_batch_end_to_end_2s(tmp_path):
     md = (out / "report.md").read_text()
     for f in (out / "figures").glob("*.png"):
         assert f"figures/{f.name}" in md
-    again = json.loads(runner.invoke(app, ["run", str(exp), "--out", str(out), "--json"]).stdout)
+    again = json.loads(
+        runner.invoke(app, ["run", str(exp), "--out", str(out.parent), "--json"]).stdout
+    )
     assert all(r["skipped"] for r in again["runs"]) and again["synthesis"]["cached"]
     assert again["evaluation"]["cached"]
 
@@ -181,11 +194,12 @@ def test_interrupted_batch_resumes_without_truncated_files(tmp_path):
     cmd = [sys.executable, "-m", "tiago_ftc.cli", "run", str(exp), "--out", str(out), "--jobs", "1"]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 120
-    while time.time() < deadline and len(list((out / "runs").glob("*/*.json"))) < 3:
+    runs_dir = out / "thesis" / "runs"
+    while time.time() < deadline and len(list(runs_dir.glob("*/*.json"))) < 3:
         time.sleep(0.02)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
-    done_before = {p.stem for p in (out / "runs").glob("*/*.json")}
+    done_before = {p.stem for p in runs_dir.glob("*/*.json")}
     assert 3 <= len(done_before) < 16
     res = subprocess.run(cmd + ["--json"], capture_output=True, text=True, timeout=300)
     assert res.returncode == 0, res.stderr
@@ -193,10 +207,10 @@ def test_interrupted_batch_resumes_without_truncated_files(tmp_path):
     skipped = {r["controller"] for r in js["runs"] if r["skipped"]}
     assert len(skipped) >= 3
     assert not list(out.rglob("*.tmp"))
-    for csv in (out / "runs").glob("*/*.csv"):
+    for csv in runs_dir.glob("*/*.csv"):
         d = pd.read_csv(csv)
-        assert len(d) == 300 and list(d.columns) == ["t", *LOG_COLUMNS]
-    assert len(list((out / "runs").glob("*/*.csv"))) == 16
+        assert len(d) == 300 and d.columns[0] == "t" and "h4" in d.columns and "h5" not in d.columns
+    assert len(list(runs_dir.glob("*/*.csv"))) == 16
 
 
 def test_bad_experiment_exits_2(tmp_path):
@@ -214,3 +228,49 @@ def test_bad_experiment_exits_2(tmp_path):
     res = runner.invoke(app, ["run", str(p), "--out", str(tmp_path / "o")])
     assert res.exit_code == 2 and "complete-pio" in res.output
     assert not (tmp_path / "o").exists()
+
+
+def _files(root: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
+
+
+@pytest.mark.slow
+def test_adhoc_runs_never_touch_the_experiment(tmp_path):
+    """Ad-hoc runs (new name; a copied mass-on-top with another mass) leave the batch alone."""
+    exp = _experiment(tmp_path, 1.0)
+    out = tmp_path / "out"
+    assert runner.invoke(app, ["run", str(exp), "--out", str(out), "--jobs", "1"]).exit_code == 0
+    before = _files(out / "thesis")
+    scen = yaml.safe_load((CONFIG_ROOT / "scenarios" / "mass-on-top.yaml").read_text())
+    scen["fault"]["magnitude"]["mass"] = 1.0
+    same_name = tmp_path / "heavy.yaml"
+    same_name.write_text(yaml.safe_dump(scen))
+    scen["name"] = "my-mass"
+    new_name = tmp_path / "my_mass.yaml"
+    new_name.write_text(yaml.safe_dump(scen))
+    common = ["--controller", "complete", "--out", str(out), "--duration", "1"]
+    r1 = runner.invoke(app, ["simulate", "--scenario", str(new_name), *common])
+    r2 = runner.invoke(app, ["simulate", "--scenario", str(same_name), *common])
+    assert r1.exit_code == 0 and r2.exit_code == 0, r1.output + r2.output
+    assert (out / "adhoc" / "runs" / "my-mass" / "complete.csv").is_file()
+    assert (out / "adhoc" / "runs" / "mass-on-top" / "complete.csv").is_file()
+    # the same name with other inputs into the thesis experiment is refused, nothing written
+    r3 = runner.invoke(app, ["simulate", "--scenario", str(same_name), *common, "--experiment", "thesis"])
+    assert r3.exit_code == 2 and "--replace" in r3.output and "Traceback" not in r3.output
+    # ... and so is a second, different run under the same ad-hoc name
+    scen["name"] = "mass-on-top"
+    scen["fault"]["magnitude"]["mass"] = 1.5
+    same_name.write_text(yaml.safe_dump(scen))
+    r4 = runner.invoke(app, ["simulate", "--scenario", str(same_name), *common])
+    assert r4.exit_code == 2 and "exists with other inputs" in r4.output
+    assert runner.invoke(app, ["run", str(exp), "--out", str(out), "--jobs", "1"]).exit_code == 0
+    after = _files(out / "thesis")
+    assert after == before  # run CSVs, sidecars, tables, figures, report: byte-identical
+    report = (out / "thesis" / "report.md").read_text()
+    assert "my-mass" not in report
+    mse = pd.read_csv(out / "thesis" / "tables" / "mse.csv")
+    assert len(mse) == 24 and set(mse.scenario) == {"no-fault", "mass-on-top", "time-varying-force"}
+    ev = runner.invoke(app, ["evaluate", "--out", str(out), "--experiment", "adhoc", "--json"])
+    assert ev.exit_code == 0, ev.output
+    adhoc = pd.read_csv(out / "adhoc" / "tables" / "mse.csv")
+    assert set(adhoc.scenario) == {"my-mass", "mass-on-top"} and adhoc.thesis_mse_deg2.isna().all()

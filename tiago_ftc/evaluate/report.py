@@ -31,6 +31,7 @@ def markdown_table(df: pd.DataFrame) -> str:
 
 
 def _fmt_list(items) -> str:
+    items = list(items)
     return ", ".join(items) if items else "none"
 
 
