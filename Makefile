@@ -54,6 +54,7 @@ bench: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check tiago_ftc tests benchmarks scripts
 	$(BIN)/ruff format --check tiago_ftc tests benchmarks scripts
+	$(BIN)/lint-imports --no-cache
 
 clean:
-	rm -rf $(OUT)/synthesis $(OUT)/runs $(OUT)/tables $(OUT)/figures $(OUT)/report.* $(OUT)/evaluate.json $(OUT)/sweeps $(OUT)/actuator
+	find $(OUT) -mindepth 1 -maxdepth 1 ! -name .gitkeep ! -name README.md -exec rm -rf {} +

@@ -20,9 +20,11 @@ from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.pipeline.compile_cache import select_compiler
+from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.sim.closed_loop import build_closed_loop
+from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.run import initial_position, loop_spec, scenario_inputs
-from tiago_ftc.synthesis.store import ensure_synthesis, load_designs
 
 REPEATS = 5
 
@@ -56,15 +58,17 @@ def _closed_form_plant(dyn: HeadDynamics):
 
 def scipy_loop(dyn: HeadDynamics, scenario, n_steps: int, ts: float) -> float:
     """Seconds per step of a Python loop calling solve_ivp once per sample with a PD law."""
-    t, inp = scenario_inputs(scenario, ts, 0)
+    lay = LoopLayout(0, 0, 2, 4, scenario.substeps)
+    t, inp = scenario_inputs(scenario, lay, ts, 0)
+    th, dth, force = lay.inputs["theta_des"], lay.inputs["dtheta_des"], lay.inputs["force"]
     rhs, gravity = _closed_form_plant(dyn)
     Kp, Kd = np.array([0.125, 0.625]), np.array([0.128, 0.136])
     s = np.zeros(4)
     t0 = time.perf_counter()
     for k in range(n_steps):
         q, qd = s[:2], s[2:]
-        tau = Kp * (inp[k, 0:2] - q) + Kd * (inp[k, 2:4] - qd) + np.array([0.0, gravity(q[1])])
-        mag = inp[k, 4]
+        tau = Kp * (inp[k, th] - q) + Kd * (inp[k, dth] - qd) + np.array([0.0, gravity(q[1])])
+        mag = inp[k, force][0]
         s = solve_ivp(
             lambda _t, x, tau=tau, mag=mag: rhs(x, tau, mag), (0.0, ts), s, rtol=1e-8, atol=1e-10
         ).y[:, -1]
@@ -76,16 +80,19 @@ def main() -> None:
     syn = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
     scen = load_scenario("mass-on-top")
     with tempfile.TemporaryDirectory() as tmp:
-        _, d, _ = ensure_synthesis(robot, syn, list(syn.variants), Path(tmp))
-        arrays = load_designs(d)
-    t, inp = scenario_inputs(scen, syn.ts, 0)
-    n = len(t)
+        designs = ensure_synthesis(
+            robot=robot, synthesis=syn, variants=list(syn.variants), out=Path(tmp)
+        ).result
     rows = []
     for name in ("complete", "complete-pio", "no-integral", "pid"):
         ctrl = load_controller(name)
         for backend in ("compiled", "vm"):
             tb = time.perf_counter()
-            loop = build_closed_loop(loop_spec(robot, syn, scen, ctrl, arrays), backend)
+            loop = build_closed_loop(
+                loop_spec(robot, syn, scen, ctrl, designs), compiler=select_compiler(backend)
+            )
+            t, inp = scenario_inputs(scen, loop.layout, syn.ts, 0)
+            n = len(t)
             loop.horizon(n)
             build = time.perf_counter() - tb
             x0 = loop.x0(initial_position(scen), (0.0, 0.0))

@@ -18,7 +18,9 @@ import yaml
 from typer.testing import CliRunner
 
 from tiago_ftc.cli.app import app
-from tiago_ftc.config.loader import CONFIG_ROOT
+from tiago_ftc.config.loader import CONFIG_ROOT, default_config_path, load_config
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.evaluate.metrics import (
     cumulative_abs_error,
     estimation_error,
@@ -28,14 +30,13 @@ from tiago_ftc.evaluate.metrics import (
     state_maxima,
 )
 from tiago_ftc.model.dynamics import HeadDynamics, force_vector
-from tiago_ftc.config.loader import default_config_path, load_config
-from tiago_ftc.config.models import RobotConfig, SynthesisConfig
-from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.pipeline.run_store import resolved_inputs, write_manifest, write_run
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.run import RunResult
 
-LOG_COLUMNS = LoopLayout(n_observer=6, n_estimator=0, n_premises=2, n_rules=4, substeps=6).log_columns
+LOG_COLUMNS = LoopLayout(
+    n_observer=6, n_estimator=0, n_premises=2, n_rules=4, substeps=6
+).log_columns
 
 runner = CliRunner()
 
@@ -231,7 +232,9 @@ def test_bad_experiment_exits_2(tmp_path):
 
 
 def _files(root: Path) -> dict[str, bytes]:
-    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
+    return {
+        str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()
+    }
 
 
 @pytest.mark.slow
@@ -255,7 +258,9 @@ def test_adhoc_runs_never_touch_the_experiment(tmp_path):
     assert (out / "adhoc" / "runs" / "my-mass" / "complete.csv").is_file()
     assert (out / "adhoc" / "runs" / "mass-on-top" / "complete.csv").is_file()
     # the same name with other inputs into the thesis experiment is refused, nothing written
-    r3 = runner.invoke(app, ["simulate", "--scenario", str(same_name), *common, "--experiment", "thesis"])
+    r3 = runner.invoke(
+        app, ["simulate", "--scenario", str(same_name), *common, "--experiment", "thesis"]
+    )
     assert r3.exit_code == 2 and "--replace" in r3.output and "Traceback" not in r3.output
     # ... and so is a second, different run under the same ad-hoc name
     scen["name"] = "mass-on-top"

@@ -13,23 +13,42 @@ from typer.testing import CliRunner
 from tests.conftest import TOL_STEP
 from tiago_ftc.cli.app import app
 from tiago_ftc.config.controller import ControllerConfig
-from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.names import load_controller, load_scenario
+from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.model.dynamics import derive_plant, force_vector
-from tiago_ftc.sim.closed_loop import LOG_COLUMNS, LoopSpec, _plant_rk4
-from tiago_ftc.sim.run import scenario_inputs, simulate
+from tiago_ftc.pipeline.batch import simulate_one
+from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+from tiago_ftc.sim.closed_loop import LoopSpec, _plant_rk4
+from tiago_ftc.sim.layout import LoopLayout
+from tiago_ftc.sim.run import scenario_inputs
 from tiago_ftc.sim.scenario import fault_magnitude, reference
-from tiago_ftc.synthesis.store import ensure_synthesis, load_designs
 from tiago_ftc.takagi_sugeno.model import build_ts_model
 
 runner = CliRunner()
 
 
 @pytest.fixture(scope="module")
-def arrays(robot_cfg, synth_cfg, tmp_path_factory):
+def designs(robot_cfg, synth_cfg, tmp_path_factory):
     out = tmp_path_factory.mktemp("synth")
-    _, d, _ = ensure_synthesis(robot_cfg, synth_cfg, list(synth_cfg.variants), out)
-    return load_designs(d)
+    return ensure_synthesis(
+        robot=robot_cfg, synthesis=synth_cfg, variants=list(synth_cfg.variants), out=out
+    ).result
+
+
+@pytest.fixture(scope="module")
+def arrays(designs):
+    """Plain arrays of every design, by artifact name (what the reference loop reads)."""
+    return {stem: payload[0] for stem, payload in designs.artifacts().items()}
+
+
+def simulate(robot, synth, scen, ctrl, designs, **kw):
+    return simulate_one(
+        robot=robot, synthesis=synth, scenario=scen, controller=ctrl, designs=designs, **kw
+    )
+
+
+LAYOUT6 = LoopLayout(n_observer=4, n_estimator=7, n_premises=2, n_rules=4, substeps=6)
+LOG_COLUMNS = LAYOUT6.log_columns
 
 
 def _scenario(**changes) -> ScenarioConfig:
@@ -82,7 +101,7 @@ def test_scenario_profiles():
     assert dth[0, 1] == pytest.approx(np.deg2rad(45) * np.cos(2.0 - 0.66) * (0.2 - 2 * 6.6e-3 * 10))
 
 
-def test_gravity_compensation_and_constant_reference_hold_still(robot_cfg, synth_cfg, arrays):
+def test_gravity_compensation_and_constant_reference_hold_still(robot_cfg, synth_cfg, designs):
     scen = _scenario(
         reference={
             "kind": "step",
@@ -94,7 +113,7 @@ def test_gravity_compensation_and_constant_reference_hold_still(robot_cfg, synth
         ctrl = ControllerConfig.model_validate(
             load_controller(name).model_dump() | {"observer_init": "measured"}
         )
-        res = simulate(robot_cfg, synth_cfg, scen, ctrl, arrays)
+        res = simulate(robot_cfg, synth_cfg, scen, ctrl, designs)
         assert np.abs(res.data.theta1 - np.deg2rad(20)).max() < 1e-9, name
         assert np.abs(res.data.theta2 - np.deg2rad(30)).max() < 1e-9, name
         assert (
@@ -107,7 +126,7 @@ def test_gravity_compensation_and_constant_reference_hold_still(robot_cfg, synth
 
 
 def test_known_constant_fault_with_perfect_estimate_gives_zero_steady_state_error(
-    robot_cfg, synth_cfg, arrays
+    robot_cfg, synth_cfg, designs
 ):
     scen = _scenario(
         reference={
@@ -127,8 +146,8 @@ def test_known_constant_fault_with_perfect_estimate_gives_zero_steady_state_erro
     blind = ControllerConfig.model_validate(
         base | {"name": "blind", "observer": "none", "estimator": "none", "compensate_fault": False}
     )
-    r_ok = simulate(robot_cfg, synth_cfg, scen, oracle, arrays)
-    r_blind = simulate(robot_cfg, synth_cfg, scen, blind, arrays)
+    r_ok = simulate(robot_cfg, synth_cfg, scen, oracle, designs)
+    r_blind = simulate(robot_cfg, synth_cfg, scen, blind, designs)
     tail = r_ok.data.t > 27
     err_ok = np.abs(r_ok.data[tail][["theta1", "theta2"]].values - np.deg2rad([10, 20])).max()
     err_blind = np.abs(r_blind.data[tail][["theta1", "theta2"]].values - np.deg2rad([10, 20])).max()
@@ -137,13 +156,13 @@ def test_known_constant_fault_with_perfect_estimate_gives_zero_steady_state_erro
     assert err_blind > 1e-2  # without integral action or compensation the error stays
 
 
-def test_ruio_velocity_estimate_converges_without_fault(robot_cfg, synth_cfg, arrays):
+def test_ruio_velocity_estimate_converges_without_fault(robot_cfg, synth_cfg, designs):
     res = simulate(
         robot_cfg,
         synth_cfg,
         load_scenario("no-fault"),
         load_controller("complete"),
-        arrays,
+        designs,
         duration=10.0,
     )
     d = res.data
@@ -160,7 +179,8 @@ def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
     ts_m = build_ts_model(dyn, synth_cfg.ts, synth_cfg.premises)
     ts, psi, ns = synth_cfg.ts, synth_cfg.psi_value, scen.substeps
     K = arrays[f"pdc_{ctrl.variant}"]["K"]
-    t, inp = scenario_inputs(scen, ts, 0)
+    lay = LoopLayout(n_observer=4, n_estimator=0, n_premises=2, n_rules=4, substeps=ns)
+    t, inp = scenario_inputs(scen, lay, ts, 0)
     q, qd = np.zeros(2), np.zeros(2)
     xI, tauf = np.zeros(2), np.zeros(2)
     ru, pio = arrays["ruio"], arrays["pio"]
@@ -168,8 +188,8 @@ def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
     x_prev, u_prev, valid = np.zeros(4), np.zeros(2), 0.0
     rows = []
     for k in range(n):
-        th_d, dth_d = inp[k, 0:2], inp[k, 2:4]
-        mags, phis = inp[k, 4 : 4 + 2 * ns + 1], inp[k, 4 + 2 * ns + 1 : 4 + 4 * ns + 2]
+        th_d, dth_d = inp[k, lay.inputs["theta_des"]], inp[k, lay.inputs["dtheta_des"]]
+        mags, phis = inp[k, lay.inputs["force"]], inp[k, lay.inputs["phi"]]
         y = np.array([qd[1], q[0], q[1]])
         if ctrl.observer == "ruio":
             x_hat = nu - ru["E"] @ y
@@ -225,7 +245,7 @@ def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("controller", ["complete", "complete-pio"])
-def test_compiled_loop_matches_plain_step_loop(robot_cfg, synth_cfg, arrays, controller):
+def test_compiled_loop_matches_plain_step_loop(robot_cfg, synth_cfg, designs, arrays, controller):
     scen = load_scenario("time-varying-force")
     data = scen.model_dump()
     data["fault"]["magnitude"]["t_on"] = 1.0  # the force acts inside the 5 s window
@@ -233,7 +253,7 @@ def test_compiled_loop_matches_plain_step_loop(robot_cfg, synth_cfg, arrays, con
     ctrl = load_controller(controller)
     n = 500
     ref = _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n)
-    res = simulate(robot_cfg, synth_cfg, scen, ctrl, arrays, duration=n * synth_cfg.ts)
+    res = simulate(robot_cfg, synth_cfg, scen, ctrl, designs, duration=n * synth_cfg.ts)
     cols = [
         "theta1",
         "theta2",
@@ -250,10 +270,10 @@ def test_compiled_loop_matches_plain_step_loop(robot_cfg, synth_cfg, arrays, con
     assert np.abs(got - ref).max() <= 1e-9
 
 
-def test_vm_and_compiled_backends_agree(robot_cfg, synth_cfg, arrays):
+def test_vm_and_compiled_backends_agree(robot_cfg, synth_cfg, designs):
     scen, ctrl = load_scenario("mass-on-top"), load_controller("complete-pio")
-    a = simulate(robot_cfg, synth_cfg, scen, ctrl, arrays, duration=12.0, backend="vm")
-    b = simulate(robot_cfg, synth_cfg, scen, ctrl, arrays, duration=12.0, backend="compiled")
+    a = simulate(robot_cfg, synth_cfg, scen, ctrl, designs, duration=12.0, backend="vm")
+    b = simulate(robot_cfg, synth_cfg, scen, ctrl, designs, duration=12.0, backend="compiled")
     assert np.abs(a.data.values - b.data.values).max() < 1e-9
 
 
@@ -287,7 +307,7 @@ def test_same_seed_gives_byte_identical_csv(tmp_path):
         ]
         res = runner.invoke(app, args)
         assert res.exit_code == 0, res.output
-        return (out / "runs" / "noisy" / "complete-pio.csv").read_bytes()
+        return (out / "adhoc" / "runs" / "noisy" / "complete-pio.csv").read_bytes()
 
     first, second = csv_bytes(tmp_path / "out0", 7), csv_bytes(tmp_path / "out1", 7)
     assert first == second
@@ -371,13 +391,13 @@ def test_unknown_names_exit_2_listing_valid_ones(tmp_path, args, expected):
     assert not (tmp_path / "o").exists()
 
 
-def test_loop_spec_is_plain_data(robot_cfg, synth_cfg, arrays):
+def test_loop_spec_is_plain_data(robot_cfg, synth_cfg, designs):
     import pickle
 
     from tiago_ftc.sim.run import loop_spec
 
     spec = loop_spec(
-        robot_cfg, synth_cfg, load_scenario("no-fault"), load_controller("complete"), arrays
+        robot_cfg, synth_cfg, load_scenario("no-fault"), load_controller("complete"), designs
     )
     again = pickle.loads(pickle.dumps(spec))
     assert isinstance(again, LoopSpec) and again.key() == spec.key()

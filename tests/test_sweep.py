@@ -18,7 +18,7 @@ from typer.testing import CliRunner
 from tiago_ftc.cli.app import app
 from tiago_ftc.config.loader import CONFIG_ROOT
 from tiago_ftc.config.sweep import SweepConfig
-from tiago_ftc.sim.sweep import read_shards, sample_runs
+from tiago_ftc.pipeline.sweep import read_shards, sample_runs
 
 runner = CliRunner()
 

@@ -74,9 +74,7 @@ def run(
             )
 
         try:
-            res = execute_batch(
-                plan, jobs=n_jobs, duration=duration, backend=backend, on_done=done
-            )
+            res = execute_batch(plan, jobs=n_jobs, duration=duration, backend=backend, on_done=done)
             diverged = None
         except DivergenceError as exc:
             res, diverged = exc.detail, exc
@@ -118,12 +116,12 @@ def evaluate_cmd(
         if json_out:
             print_json(s)
         return
-    ev = evaluate_experiment(
-        out=out, experiment=resolve_experiment(out, experiment), force=force
-    )
+    ev = evaluate_experiment(out=out, experiment=resolve_experiment(out, experiment), force=force)
     if ev.missing:
         console.print("[yellow]missing runs:[/] " + ", ".join(ev.missing))
-    t = Table(title=f"evaluation of {ev.experiment}: {ev.n_runs} runs ({'reused' if ev.cached else 'written'})")
+    t = Table(
+        title=f"evaluation of {ev.experiment}: {ev.n_runs} runs ({'reused' if ev.cached else 'written'})"
+    )
     t.add_column("output")
     t.add_column("path")
     for k, v in ev.tables.items():

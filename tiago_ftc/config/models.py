@@ -200,9 +200,6 @@ class SolverOptions(StrictModel):
     options: dict[str, float | int | bool] = Field(default_factory=dict)
 
 
-VariantName = Literal["stable", "identity-lqr", "bryson", "weighted-bryson", "no-integral"]
-
-
 class PDCVariant(StrictModel):
     """One PDC tuning (SPEC §5.3)."""
 

@@ -152,7 +152,11 @@ def _figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, kind: st
     if f.kind == "premises":
         return plots.fig_premises(run, f.scenario)
     if f.kind == "ts_matrices":
-        return None if designs is None else plots.fig_ts_matrices(run, designs.ts_model, kind, f.scenario)
+        return (
+            None
+            if designs is None
+            else plots.fig_ts_matrices(run, designs.ts_model, kind, f.scenario)
+        )
     if f.kind == "states":
         return plots.fig_states(run, title)
     if f.kind == "torques":

@@ -17,7 +17,10 @@ def plot_pole_maps(result: SynthesisResult) -> plt.Figure:
     """Vertex closed-loop poles of every design with its LMI region (thesis Fig 7.4)."""
     nan = np.array([np.nan, np.nan])
     controllers = {
-        n: {"poles": d.poles, "region": nan if d.region is None else [d.region.beta, d.region.alpha]}
+        n: {
+            "poles": d.poles,
+            "region": nan if d.region is None else [d.region.beta, d.region.alpha],
+        }
         for n, d in result.controllers.items()
     }
     observers = {

@@ -12,6 +12,7 @@ import pandas as pd
 
 __all__ = ["markdown_table", "verdicts", "assumptions", "render_markdown", "render_html"]
 
+
 def _fmt(v) -> str:
     if isinstance(v, float | np.floating):
         if math.isnan(v):
@@ -81,7 +82,9 @@ def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
         div = mse[mse.diverged]
         if len(div):
             parts.append(
-                "Diverged: " + _fmt_list(sorted({f"{r.scenario}/{r.controller}" for r in div.itertuples()})) + "."
+                "Diverged: "
+                + _fmt_list(sorted({f"{r.scenario}/{r.controller}" for r in div.itertuples()}))
+                + "."
             )
         v["mse"] = " ".join(parts) or f"{len(mse)} rows."
     est = tables.get("estimation_error")
@@ -124,9 +127,11 @@ def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
     obs = tables.get("observer_error")
     if obs is not None and len(obs):
         gmax = obs.groupby("observer").rms_rad_s.max()
-        v["observer_error"] = "Worst RMS error of θ̂̇1 per observer: " + ", ".join(
-            f"{k} {val:.3g} rad/s" for k, val in gmax.items()
-        ) + "."
+        v["observer_error"] = (
+            "Worst RMS error of θ̂̇1 per observer: "
+            + ", ".join(f"{k} {val:.3g} rad/s" for k, val in gmax.items())
+            + "."
+        )
     pb = tables.get("premise_bounds")
     if pb is not None and len(pb):
         parts = []
@@ -142,7 +147,9 @@ def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
                     else " (ours lies inside the thesis's)"
                 )
             )
-        v["premise_bounds"] = "Bounds by optimisation over the operating box. " + "; ".join(parts) + "."
+        v["premise_bounds"] = (
+            "Bounds by optimisation over the operating box. " + "; ".join(parts) + "."
+        )
     return v
 
 

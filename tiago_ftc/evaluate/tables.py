@@ -19,12 +19,7 @@ __all__ = [
     "observer_table",
     "step_maxima_table",
     "premise_table",
-    "FAULT_SCENARIOS",
-    "TRACKING_SCENARIOS",
 ]
-
-TRACKING_SCENARIOS = ("no-fault", "mass-on-top", "time-varying-force")
-FAULT_SCENARIOS = ("mass-on-top", "time-varying-force")
 
 
 def _nan(x):
@@ -71,7 +66,11 @@ def estimation_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
         d = r.data
         for k in (1, 2):
             e = estimation_error(d[f"f{k}"], d[f"f{k}_hat"])
-            th = THESIS_ESTIMATION.get((sc, f"f{k}"), (np.nan, np.nan)) if thesis else (np.nan, np.nan)
+            th = (
+                THESIS_ESTIMATION.get((sc, f"f{k}"), (np.nan, np.nan))
+                if thesis
+                else (np.nan, np.nan)
+            )
             rows.append(
                 {
                     "scenario": sc,

@@ -36,7 +36,7 @@ from tiago_ftc.pipeline.synthesis_store import StoredSynthesis, ensure_synthesis
 from tiago_ftc.pipeline.workers import RunTask, run_task
 from tiago_ftc.sim.run import loop_spec, raise_if_diverged
 
-__all__ = ["BatchPlan", "plan_batch", "execute_batch", "simulate_runs"]
+__all__ = ["BatchPlan", "plan_batch", "execute_batch", "simulate_runs", "simulate_one"]
 
 
 @dataclass
@@ -200,7 +200,11 @@ def execute_batch(
         "wall_time_s": time.perf_counter() - t0,
     }
     raise_if_diverged(
-        [(f"{r['scenario']}/{r['controller']}", r["diverged_at_s"]) for r in results if r["diverged"]],
+        [
+            (f"{r['scenario']}/{r['controller']}", r["diverged_at_s"])
+            for r in results
+            if r["diverged"]
+        ],
         detail=res,
     )
     return res
@@ -244,7 +248,9 @@ def simulate_runs(
     ]
     if not replace:
         for t in tasks:
-            check_conflict(out, experiment, scenario.name, t.spec.controller.name, run_key(t.resolved))
+            check_conflict(
+                out, experiment, scenario.name, t.spec.controller.name, run_key(t.resolved)
+            )
     rows = _execute(tasks, 1, None)
     manifest = read_manifest(out, experiment) or _manifest(
         experiment, f"tiago-ftc: {experiment} runs", {}, [], stored
@@ -265,3 +271,34 @@ def simulate_runs(
         detail=res,
     )
     return res
+
+
+def simulate_one(
+    *,
+    robot: RobotConfig,
+    synthesis: SynthesisConfig,
+    scenario: ScenarioConfig,
+    controller: ControllerConfig,
+    designs,
+    seed: int = 0,
+    duration: float | None = None,
+    backend: str = "auto",
+):
+    """One run in memory (nothing stored): the Python API behind a single ``simulate``.
+
+    Parameters
+    ----------
+    designs : SynthesisResult
+        E.g. ``ensure_synthesis(...).result``.
+
+    Returns
+    -------
+    RunResult
+    """
+    from tiago_ftc.pipeline.workers import build_loop
+    from tiago_ftc.sim.run import simulate
+
+    loop = build_loop(loop_spec(robot, synthesis, scenario, controller, designs), backend)
+    return simulate(
+        loop, scenario, robot=robot, controller=controller.name, seed=seed, duration=duration
+    )

@@ -151,7 +151,8 @@ def evaluate_experiment(*, out: Path, experiment: str, force: bool = False) -> E
         render_markdown(ev.tables, ev.verdicts, figs, missing, title, ev.assumptions),
     )
     atomic_write_text(
-        d / "report.html", render_html(ev.tables, ev.verdicts, images, missing, title, ev.assumptions)
+        d / "report.html",
+        render_html(ev.tables, ev.verdicts, images, missing, title, ev.assumptions),
     )
     headline = ev.headline()
     rel = lambda p: str(p.relative_to(d))  # noqa: E731

@@ -288,7 +288,5 @@ def raise_if_diverged(names_and_times: list[tuple[str, float | None]], detail: o
     """
     if not names_and_times:
         return
-    what = ", ".join(
-        f"{n} at {t:.2f} s" if t is not None else n for n, t in names_and_times
-    )
+    what = ", ".join(f"{n} at {t:.2f} s" if t is not None else n for n, t in names_and_times)
     raise DivergenceError(f"diverged: {what}", detail=detail)
