@@ -20,7 +20,6 @@ from tiago_ftc.actuator.compensation import current_for_torque, linear_current
 from tiago_ftc.actuator.model import cemf_coefficient, torque_from_current
 from tiago_ftc.config.actuator import ActuatorConfig, BenchConfig
 from tiago_ftc.config.models import Region, SolverOptions, Weights
-from tiago_ftc.errors import InfeasibleError
 from tiago_ftc.synthesis.lmi import LMIProblem, verify_lmis
 from tiago_ftc.synthesis.pdc import pdc_lmis
 from tiago_ftc.takagi_sugeno.model import zoh
@@ -40,6 +39,7 @@ class BenchDesign:
     min_margin: float
     verified: bool
     inertia: float
+    psi: float  # Apkarian filter gain the gains were designed for, 1/s
 
 
 def bench_geometry(bench: BenchConfig, act: ActuatorConfig) -> tuple[float, float]:
@@ -101,12 +101,14 @@ def design_bench_pdc(
         "gamma": values["gamma"],
     }
     ver = verify_lmis(lmis, check, solver.eps)
-    if not ver.verified:
-        raise InfeasibleError(
-            "bench PDC failed verification", group=ver.failing_groups[0], problem="bench-pdc"
-        )
+    ver.raise_if_failed("bench-pdc")
     return BenchDesign(
-        K=K, poles=np.linalg.eigvals(A - B @ K), min_margin=ver.min_margin, verified=True, inertia=J
+        K=K,
+        poles=np.linalg.eigvals(A - B @ K),
+        min_margin=ver.min_margin,
+        verified=ver.verified,
+        inertia=J,
+        psi=psi,
     )
 
 
@@ -140,7 +142,7 @@ def simulate_bench(
     nv = rng.normal(0.0, bench.velocity_noise, n)
     npos = rng.normal(0.0, bench.position_noise, n)
     K = design.K.ravel()
-    psi_ts = 1.0
+    psi_ts = design.psi * bench.ts  # the filter the gains were designed with
     kc = cemf_coefficient(true)
     grav = joint == "tilt"
     h = bench.ts / bench.substeps
