@@ -26,6 +26,9 @@ def _writes(path: Path) -> list[str]:
         if isinstance(node, ast.Call):
             f = node.func
             name = f.attr if isinstance(f, ast.Attribute) else getattr(f, "id", None)
+            base = getattr(getattr(f, "value", None), "id", None)
+            if name in ("replace", "copy") and base not in ("os", "shutil"):
+                continue  # str.replace, dict.copy: not file operations
             if name in WRITERS:
                 hits.append(f"{path.relative_to(PKG)}:{node.lineno} {name}")
             if name == "open" and any(
@@ -45,16 +48,17 @@ def test_no_file_system_write_outside_the_disk_layers():
         if rel.parts[0] in ALLOWED:
             continue
         offenders += _writes(p)
-    # str.replace and string .copy() are not file operations: only flag them on path-like code
-    offenders = [o for o in offenders if not o.endswith((" replace", " copy"))]
     assert offenders == []
 
 
 def test_the_scanner_finds_a_write(tmp_path):
     bad = PKG / "_probe_tmp.py"
     try:
-        bad.write_text("import pandas as pd\npd.DataFrame().to_csv('x.csv')\nopen('y', 'w')\n")
-        assert len(_writes(bad)) == 2
+        bad.write_text(
+            "import os\nimport pandas as pd\npd.DataFrame().to_csv('x.csv')\nopen('y', 'w')\n"
+            "os.replace('a', 'b')\n'x'.replace('a', 'b')\n"
+        )
+        assert len(_writes(bad)) == 3
     finally:
         bad.unlink()
 
