@@ -183,7 +183,8 @@ def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
     t, inp = scenario_inputs(scen, lay, ts, 0)
     q, qd = np.zeros(2), np.zeros(2)
     xI, tauf = np.zeros(2), np.zeros(2)
-    ru, pio = arrays["ruio"], arrays["pio"]
+    ru, pio = arrays["ruio-tilt" if ctrl.observer == "ruio-tilt" else "ruio-literal"], arrays["pio"]
+    kappa = synth_cfg.integral_gain
     nu, xa = np.zeros(4), np.zeros(6)
     x_prev, u_prev, valid = np.zeros(4), np.zeros(2), 0.0
     rows = []
@@ -191,7 +192,7 @@ def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
         th_d, dth_d = inp[k, lay.inputs["theta_des"]], inp[k, lay.inputs["dtheta_des"]]
         mags, phis = inp[k, lay.inputs["force"]], inp[k, lay.inputs["phi"]]
         y = np.array([qd[1], q[0], q[1]])
-        if ctrl.observer == "ruio":
+        if ctrl.observer.startswith("ruio"):
             x_hat = nu - ru["E"] @ y
         else:
             x_hat = xa[:4]
@@ -210,7 +211,7 @@ def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
         tau_app = np.clip(tauf + G - f_hat, -3, 3)
         u_obs = tau_app - G
         rows.append(np.concatenate([q, qd, [x_hat[0]], tau_app, f_hat]))
-        if ctrl.observer == "ruio":
+        if ctrl.observer.startswith("ruio"):
             nu = (
                 np.tensordot(h, ru["N"], 1) @ nu
                 + np.tensordot(h, ru["G"], 1) @ u_obs
@@ -224,7 +225,7 @@ def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
                 + np.tensordot(h, pio["L"], 1) @ innov
             )
         x_prev, u_prev, valid = x_hat, u_obs, 1.0
-        xI = xI + y[1:] - th_d
+        xI = xI + kappa * (y[1:] - th_d)
         tauf = (1 - psi * ts) * tauf + psi * ts * u_f
         hh = ts / ns
 

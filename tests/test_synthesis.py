@@ -127,7 +127,16 @@ def test_verifier_rejects_perturbed_gain(result, synth_cfg):
     aug = augment_pdc(result.ts_model, synth_cfg.psi_value, True)
     names = result.ts_model.names
     ok = verify_pdc_gains(
-        aug, d.K, d.Y, d.gamma, v, synth_cfg.weights, synth_cfg.region, synth_cfg.solver.eps, names
+        aug,
+        d.K,
+        d.Y,
+        d.gamma,
+        v,
+        synth_cfg.weights,
+        synth_cfg.region,
+        synth_cfg.solver.eps,
+        names,
+        d.cost_scale,
     )
     assert ok.verified
     K_bad = d.K.copy()
@@ -142,6 +151,7 @@ def test_verifier_rejects_perturbed_gain(result, synth_cfg):
         synth_cfg.region,
         synth_cfg.solver.eps,
         names,
+        d.cost_scale,
     )
     assert not bad.verified
     assert bad.failing_groups
@@ -193,9 +203,16 @@ def test_cli_synthesize_json_and_cache(tmp_path):
     for name, c in js["controllers"].items():
         assert c["verified"] and c["status"] in ("optimal", "optimal_inaccurate"), name
         assert 0.9 < c["pole_real_range"][0] <= c["pole_real_range"][1] < 0.993
-    assert js["observers"]["ruio"]["decoupling_residual"] <= 1e-9
+    assert js["observers"]["ruio-tilt"]["decoupling_residual"] <= 1e-9
     d = tmp_path / "synthesis" / js["hash"]
-    for f in ("summary.json", "pdc_weighted-bryson.npz", "ruio.npz", "pio.npz", "pole_map.png"):
+    for f in (
+        "summary.json",
+        "pdc_weighted-bryson.npz",
+        "ruio-tilt.npz",
+        "ruio-literal.npz",
+        "pio.npz",
+        "pole_map.png",
+    ):
         assert (d / f).is_file(), f
     summary = json.loads((d / "summary.json").read_text())
     assert summary["hash"] == js["hash"] and "versions" in summary and "resolved_config" in summary

@@ -7,6 +7,8 @@ __all__ = [
     "ConfigError",
     "ModelStructureError",
     "InfeasibleError",
+    "NumericalError",
+    "SynthesisFailures",
     "DivergenceError",
     "RunConflictError",
 ]
@@ -66,6 +68,45 @@ class InfeasibleError(TiagoFtcError):
         self.group = group
         self.problem = problem
         super().__init__(f"{problem}: constraint group '{group}': {message}")
+
+
+class NumericalError(TiagoFtcError):
+    """The solver failed without a certificate of infeasibility (exit 3, "numerical: …").
+
+    Parameters
+    ----------
+    message : str
+        What every attempt returned.
+    problem : str
+        Which synthesis problem failed.
+    suggestion : str
+        What the user can change.
+    """
+
+    exit_code = 3
+
+    def __init__(self, message: str, problem: str, suggestion: str = ""):
+        self.problem = problem
+        self.group = "numerical"
+        self.suggestion = suggestion
+        tail = f" — {suggestion}" if suggestion else ""
+        super().__init__(f"numerical: {problem}: {message}{tail}")
+
+
+class SynthesisFailures(TiagoFtcError):
+    """Several designs of one synthesis failed; each failure is listed (exit 3).
+
+    Parameters
+    ----------
+    failures : list of InfeasibleError or NumericalError
+    """
+
+    exit_code = 3
+
+    def __init__(self, failures: list[TiagoFtcError]):
+        self.failures = list(failures)
+        lines = "\n".join(f"  - {f}" for f in self.failures)
+        super().__init__(f"{len(self.failures)} design(s) failed:\n{lines}")
 
 
 class DivergenceError(TiagoFtcError):

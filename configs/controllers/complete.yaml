@@ -3,7 +3,7 @@
 name: complete
 law: pdc
 variant: weighted-bryson
-observer: ruio
+observer: ruio-tilt                 # R = [0, B22, 0, 0]ᵀ: rejects every tilt load exactly (SPEC §14)
 estimator: reference
 compensate_gravity: true
 compensate_fault: true

@@ -29,7 +29,7 @@ variants:                # PDC tunings (thesis Tables 7.1, 7.2)
   no-integral: {tuning: weighted-bryson, integral: false}
 ruio:
   region: {sigma: 0.2391, r: 0.2391}   # disk D(sigma, r), thesis eq. 7.4
-  fault_direction: nominal             # nominal: rule-independent R̄ (exact decoupling); rule-dependent: thesis eq. 5.10 (least squares)
+  fault_direction: tilt                # observer "ruio": tilt R = [0, B22, 0, 0]ᵀ (default), literal (eq. 5.10 at nominal B11) or rule-dependent (least squares); all three are synthesised
   nominal: mean                        # B(1,1) of R̄: mean of the vertices
 pio:
   region: {sigma: 0.4, r: 0.35}        # disk of the TS PI observer: poles in [0.05, 0.75] (docs/synthesis.md)

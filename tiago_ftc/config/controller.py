@@ -40,7 +40,13 @@ class ControllerConfig(StrictModel):
     description: str = ""
     law: Literal["pdc", "pd"] = "pdc"
     variant: str | None = Field("weighted-bryson", description="synthesis variant of the PDC law")
-    observer: Literal["ruio", "pio", "none"] = "ruio"
+    observer: Literal["ruio", "ruio-tilt", "ruio-literal", "ruio-rule-dependent", "pio", "none"] = (
+        Field(
+            "ruio",
+            description="ruio: the RUIO-TS with the synthesis's fault_direction; ruio-<direction>: "
+            "a given direction (SPEC §14); pio: the TS PI observer; none: full state",
+        )
+    )
     estimator: Literal["reference", "pio", "oracle", "none"] = Field(
         "reference", description="oracle: the true fault torques (an upper bound, and for tests)"
     )

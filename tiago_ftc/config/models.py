@@ -26,6 +26,7 @@ __all__ = [
     "SolverOptions",
     "PDCVariant",
     "RUIOConfig",
+    "RUIO_DIRECTIONS",
     "PIObserverConfig",
     "SynthesisConfig",
 ]
@@ -208,14 +209,28 @@ class PDCVariant(StrictModel):
     strip: bool = True
 
 
+#: RUIO fault directions (SPEC §6, §14): ``tilt`` R = [0, B22, 0, 0]ᵀ rejects every tilt load
+#: exactly; ``literal`` R̄ = [B11, B22, 0, 0]ᵀ is eq. 5.10 with B11 at a nominal value;
+#: ``rule-dependent`` is eq. 5.10 per rule, decoupled in the least-squares sense.
+RUIO_DIRECTIONS = ("tilt", "literal", "rule-dependent")
+
+
 class RUIOConfig(StrictModel):
-    """RUIO-TS design (SPEC §6)."""
+    """RUIO-TS design (SPEC §6): every direction is synthesised; ``fault_direction`` is ``ruio``."""
 
     region: DiskRegion = DiskRegion(sigma=0.2391, r=0.2391)
-    fault_direction: Literal["nominal", "rule-dependent"] = "nominal"
-    nominal: Literal["mean", "min", "max"] = Field(
-        "mean", description="vertex statistic used for the rule-independent direction R̄"
+    fault_direction: Literal["tilt", "literal", "rule-dependent"] = Field(
+        "tilt", description="direction of the observer named plain 'ruio' (SPEC §14)"
     )
+    nominal: Literal["mean", "min", "max"] = Field(
+        "mean", description="vertex statistic of B11, B22 in the rule-independent directions"
+    )
+
+    @field_validator("fault_direction", mode="before")
+    @classmethod
+    def _legacy_name(cls, v: object) -> object:
+        # Earlier configs called the literal eq. 5.10 direction 'nominal'.
+        return "literal" if v == "nominal" else v
 
 
 class PIObserverConfig(StrictModel):
@@ -230,6 +245,11 @@ class SynthesisConfig(StrictModel):
     ts: PositiveFloat = Field(0.01, description="sample time, s")
     premises: Literal["exact", "thesis"] = "exact"
     psi: PositiveFloat | None = Field(None, description="Apkarian filter gain, 1/s (None = 1/ts)")
+    integral: Literal["sample", "time"] = Field(
+        "sample",
+        description="x_I⁺ = x_I + κ(θ − θ_des): sample → κ = 1 (eq. 4.10, rad); "
+        "time → κ = ts (Σ e·Ts, rad·s, the scale of Table 7.2)",
+    )
     weights: Weights = Weights()
     region: Region = Region()
     solver: SolverOptions = SolverOptions()
@@ -250,6 +270,11 @@ class SynthesisConfig(StrictModel):
         if self.psi is not None and self.psi * self.ts > 1.0 + 1e-12:
             raise ValueError(f"psi must satisfy 0 < psi <= 1/ts = {1 / self.ts:g}")
         return self
+
+    @property
+    def integral_gain(self) -> float:
+        """κ of the integral states: 1 (per-sample sum) or ts (time integral), s or 1."""
+        return self.ts if self.integral == "time" else 1.0
 
     @property
     def psi_value(self) -> float:

@@ -147,15 +147,16 @@ class ApkarianFilter:
 
 @dataclass(frozen=True)
 class IntegralStates:
-    """``x_I(k+1) = x_I(k) + θ(k) − θ_des(k)`` (eq. 4.10)."""
+    """``x_I(k+1) = x_I(k) + κ (θ(k) − θ_des(k))`` (eq. 4.10; κ = 1 per sample or Ts, SPEC §14)."""
 
+    gain: float = 1.0
     n_state: int = 2
 
     def initial(self) -> np.ndarray:
         return np.zeros(2)
 
     def step(self, xi: ca.SX, theta: ca.SX, theta_des: ca.SX) -> ca.SX:
-        return xi + theta - theta_des
+        return xi + self.gain * (theta - theta_des)
 
 
 @dataclass(frozen=True)

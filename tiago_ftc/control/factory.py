@@ -91,7 +91,7 @@ def controller_blocks(
         A design the controller needs is missing, or the estimator cannot work with the observer.
     """
     sched = scheduler_of(ts_model)
-    if controller.observer == "ruio":
+    if controller.observer.startswith("ruio"):
         if not isinstance(observer, RUIODesign):
             raise ConfigError("needs a RUIO design", key_path=f"{controller.name}.observer")
         obs: Block = RUIO(E=observer.E, N=observer.N, G=observer.G, L=observer.L)
@@ -121,7 +121,7 @@ def controller_blocks(
             raise ConfigError("needs a PDC design", key_path=f"{controller.name}.variant")
         law: PDCLaw | PDLaw = PDCLaw(K=pdc.K)
         filt = ApkarianFilter(psi=psi, ts=ts_model.ts)
-        integ = IntegralStates() if pdc.integral else None
+        integ = IntegralStates(gain=pdc.integral_gain) if pdc.integral else None
     else:
         Kp = np.array(controller.pd.P) * controller.pd.kp_per_unit
         Kd = np.array(controller.pd.D) * controller.pd.kd_per_unit

@@ -25,8 +25,7 @@ def plot_pole_maps(result: SynthesisResult) -> plt.Figure:
     }
     observers = {
         n: {"poles": d.poles, "region": [d.region.sigma, d.region.r]}
-        for n, d in (("ruio", result.ruio), ("pio", result.pio))
-        if d is not None
+        for n, d in result.observers.items()
     }
     items = list(controllers.items()) + list(observers.items())
     ncol = min(4, len(items))

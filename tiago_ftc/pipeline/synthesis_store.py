@@ -96,7 +96,7 @@ def ensure_synthesis(
         except (OSError, KeyError, ValueError):
             old, old_summary = None, None
     have = set(old.controllers) if old else set()
-    have_obs = bool(old and old.ruio is not None and old.pio is not None)
+    have_obs = old is not None and old.has_all_observers()
     missing = [v for v in variants if v not in have]
     if old is not None and not missing and have_obs:
         return StoredSynthesis(old, old_summary, directory, True)

@@ -18,7 +18,7 @@ import cvxpy as cp
 import numpy as np
 
 from tiago_ftc.config.models import SolverOptions
-from tiago_ftc.errors import InfeasibleError
+from tiago_ftc.errors import InfeasibleError, NumericalError
 
 __all__ = [
     "DesignPayload",
@@ -33,6 +33,11 @@ __all__ = [
 Builder = Callable[[dict[str, Any], Callable], Any]
 
 _OK = {cp.OPTIMAL, cp.OPTIMAL_INACCURATE}
+#: Statuses that carry a certificate of (primal) infeasibility — Clarabel's "almost infeasible"
+#: (cvxpy's infeasible_inaccurate) is a certificate met at its reduced tolerances and is named as
+#: such in the message; anything else that is not optimal is a numerical failure and is never
+#: reported as infeasibility.
+_CERTIFIED_INFEASIBLE = {cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE}
 
 
 def sym(X):
@@ -158,6 +163,7 @@ class SolveInfo:
     solve_time_s: float
     objective: float | None
     iterations: int | None = None
+    attempts: list[str] = field(default_factory=list)
 
 
 @dataclass
@@ -220,19 +226,60 @@ class LMIProblem:
         return seen
 
     def diagnose(self, opts: SolverOptions, eps: float) -> str:
-        """The first group whose addition makes the feasibility problem fail."""
+        """The first group whose addition makes the feasibility problem infeasible.
+
+        Only called once the whole problem was certified infeasible; this localises the
+        certificate (an inaccurate infeasibility status counts here), and falls back to the last
+        group, without which the certified problem would be a strict prefix.
+        """
         active: set[str] = set()
-        for g in self.groups():
+        groups = self.groups()
+        for g in groups:
             active.add(g)
             status, _, _ = self._run(
                 self._constraints(eps, active), opts, objective=cp.Constant(0.0)
             )
-            if status not in _OK:
+            if status in _CERTIFIED_INFEASIBLE:
                 return g
-        return "objective"
+        return groups[-1]
+
+    def attempt(self, opts: SolverOptions) -> tuple[dict[str, np.ndarray] | None, SolveInfo]:
+        """One solve that never raises: ``(values or None, info)``.
+
+        ``values`` is None unless the solver returned a (possibly inaccurate) optimum; the caller
+        verifies it in NumPy either way.
+        """
+        status, dt, val = self._run(self._constraints(opts.eps), opts)
+        info = SolveInfo(solver=opts.name, status=status, solve_time_s=dt, objective=val)
+        if status not in _OK:
+            return None, info
+        values = {k: np.asarray(v.value, dtype=float) for k, v in self.variables.items()}
+        return values, info
+
+    def certified_infeasible(self, info: SolveInfo) -> bool:
+        """Whether the solver's status is a certificate of infeasibility."""
+        return info.status in _CERTIFIED_INFEASIBLE
+
+    def raise_failure(self, opts: SolverOptions, infos: list[SolveInfo]) -> None:
+        """Raise the right error after failed attempts: certified infeasible or numerical."""
+        said = ", ".join(f"'{i.status}'" for i in infos)
+        if any(self.certified_infeasible(i) for i in infos):
+            group = self.diagnose(opts, opts.eps)
+            raise InfeasibleError(
+                f"certified infeasible by {opts.name} (statuses {said})",
+                group=group,
+                problem=self.name,
+            )
+        raise NumericalError(
+            f"{len(infos)} attempt(s) returned {said} without a certificate of infeasibility",
+            problem=self.name,
+            suggestion="try solver.eps 1e-7, a wider region, or solver.options such as "
+            "{max_iter: 500}; the problem has not been shown infeasible",
+        )
 
     def solve(self, opts: SolverOptions) -> tuple[dict[str, np.ndarray], SolveInfo]:
-        """Solve; on failure raise :class:`InfeasibleError` naming the failing group.
+        """Solve once; on failure raise :class:`InfeasibleError` (certificate) or
+        :class:`NumericalError` (anything else).
 
         Returns
         -------
@@ -240,12 +287,9 @@ class LMIProblem:
             Variable values (not yet verified).
         info : SolveInfo
         """
-        status, dt, val = self._run(self._constraints(opts.eps), opts)
-        info = SolveInfo(solver=opts.name, status=status, solve_time_s=dt, objective=val)
-        if status not in _OK:
-            group = self.diagnose(opts, opts.eps)
-            raise InfeasibleError(f"solver status '{status}'", group=group, problem=self.name)
-        values = {k: np.asarray(v.value, dtype=float) for k, v in self.variables.items()}
+        values, info = self.attempt(opts)
+        if values is None:
+            self.raise_failure(opts, [info])
         return values, info
 
 

@@ -186,7 +186,7 @@ def synthesize_ruio(
     region: DiskRegion,
     solver: SolverOptions,
     rule_names: list[str],
-    fault_direction: str = "nominal",
+    fault_direction: str = "tilt",
 ) -> RUIODesign:
     """Convex RUIO-TS synthesis (SPEC §6).
 
@@ -196,18 +196,23 @@ def synthesize_ruio(
         Discrete TS vertices (no filter, no integral states).
     C : (3, 4) ndarray
     R_bar : (4, 1) ndarray
-        Rule-independent fault direction (used for ``fault_direction="nominal"``).
+        Rule-independent fault direction, exactly decoupled (``tilt`` and ``literal``).
     R_rules : (n_rules, 4, 1) ndarray
         Thesis's rule-dependent directions (``fault_direction="rule-dependent"``: least-squares
         decoupling, minimising ``Σ‖P R_i + U C R_i‖``).
     region : DiskRegion
     solver : SolverOptions
     rule_names : list of str
+    fault_direction : {"tilt", "literal", "rule-dependent"}
+        Label stored with the design; ``rule-dependent`` decouples ``R_rules`` in the
+        least-squares sense, the others ``R_bar`` exactly.
 
     Raises
     ------
     InfeasibleError
+    NumericalError
     """
+    exact = fault_direction != "rule-dependent"
     n_r, n, _ = Ad.shape
     p = C.shape[0]
     P = cp.Variable((n, n), symmetric=True)
@@ -225,30 +230,30 @@ def synthesize_ruio(
         )
     equalities = []
     objective = cp.trace(P) / n
-    if fault_direction == "nominal":
+    if exact:
         equalities.append(("decoupling", P @ R_bar + U @ C @ R_bar == 0))
     else:
         objective = sum(cp.norm(P @ Ri + U @ C @ Ri) for Ri in R_rules) + 1e-6 * objective
-    problem = LMIProblem("ruio", variables, lmis, objective, equalities)
+    problem = LMIProblem(f"ruio-{fault_direction}", variables, lmis, objective, equalities)
     values, info = problem.solve(solver)
 
     Pv = values["P"]
     Pinv = np.linalg.inv(Pv)
     E = Pinv @ values["U"]
-    if fault_direction == "nominal":
+    if exact:
         E = project_decoupling(E, C, R_bar)
     K = np.array([Pinv @ values[f"Y{i}"] for i in range(n_r)])
     T = np.eye(n) + E @ C
     N = np.array([T @ Ad[i] - K[i] @ C for i in range(n_r)])
     G = np.array([T @ Bd[i] for i in range(n_r)])
     L = np.array([K[i] - N[i] @ E for i in range(n_r)])
-    Rs = [R_bar] if fault_direction == "nominal" else list(R_rules)
+    Rs = [R_bar] if exact else list(R_rules)
     residual = max(float(np.linalg.norm(T @ Ri)) for Ri in Rs)
     check = {"P": Pv, "U": Pv @ E} | {f"Y{i}": Pv @ K[i] for i in range(n_r)}
-    extra = {"decoupling": DECOUPLING_TOL - residual} if fault_direction == "nominal" else None
+    extra = {"decoupling": DECOUPLING_TOL - residual} if exact else None
     ver = verify_lmis(lmis, check, solver.eps, extra)
     poles = np.array([np.linalg.eigvals(Ni) for Ni in N])
-    ver.raise_if_failed("ruio", info.status)
+    ver.raise_if_failed(f"ruio-{fault_direction}", info.status)
     return RUIODesign(
         E=E,
         T=T,
@@ -257,7 +262,7 @@ def synthesize_ruio(
         G=G,
         L=L,
         P=Pv,
-        R=R_bar if fault_direction == "nominal" else R_rules,
+        R=R_bar if exact else R_rules,
         fault_direction=fault_direction,
         decoupling_residual=residual,
         poles=poles,

@@ -21,6 +21,7 @@ import numpy as np
 from scipy.linalg import solve_discrete_are
 
 from tiago_ftc.config.models import PDCVariant, Region, SolverOptions, Weights
+from tiago_ftc.errors import InfeasibleError
 from tiago_ftc.synthesis.lmi import (
     LMI,
     DesignPayload,
@@ -31,7 +32,15 @@ from tiago_ftc.synthesis.lmi import (
 )
 from tiago_ftc.takagi_sugeno.augment import AugmentedModel
 
-__all__ = ["PDCDesign", "synthesize_pdc", "pdc_weights", "pdc_scaling", "pdc_lmis"]
+__all__ = [
+    "PDCDesign",
+    "synthesize_pdc",
+    "pdc_weights",
+    "pdc_scaling",
+    "pdc_lmis",
+    "verify_pdc_gains",
+    "COST_LADDER",
+]
 
 
 @dataclass(frozen=True)
@@ -59,6 +68,10 @@ class PDCDesign(DesignPayload):
     info : SolveInfo
     verification : Verification
     integral : bool
+    region : Region or None
+        The strip the design was verified in (None without one).
+    integral_gain : float
+        κ of the integral states, ``x_I⁺ = x_I + κ (θ − θ_des)``: 1 or Ts (s).
     """
 
     name: str
@@ -75,6 +88,7 @@ class PDCDesign(DesignPayload):
     verification: Verification
     integral: bool
     region: Region | None
+    integral_gain: float = 1.0
 
     _MODELS = {"region": Region}
 
@@ -188,6 +202,13 @@ def pdc_lmis(
     return lmis
 
 
+#: Multipliers tried on the DARE cost normalisation, in order (SPEC §5.4). The gains do not
+#: depend on a common scaling of Q and R (Y scales by 1/c, W likewise), only the conditioning
+#: does: a strip shifts the optimal γ away from the DARE estimate by one to two decades, and
+#: Clarabel's interior point then stalls on some (α, β); one of these lands γ near O(1).
+COST_LADDER = (1.0, 0.1, 0.01, 10.0, 1e-3)
+
+
 def synthesize_pdc(
     name: str,
     aug: AugmentedModel,
@@ -198,6 +219,9 @@ def synthesize_pdc(
     rule_names: list[str],
 ) -> PDCDesign:
     """Synthesise and verify one PDC variant.
+
+    Tries the cost normalisations of :data:`COST_LADDER` in turn and accepts the first solution
+    that passes the NumPy verification; every attempt is recorded in ``info.attempts``.
 
     Parameters
     ----------
@@ -219,65 +243,131 @@ def synthesize_pdc(
     Raises
     ------
     InfeasibleError
-        Infeasible, solver failure, or failed verification (names the constraint group).
+        The solver certified infeasibility (names the constraint group), or no attempt's
+        solution passed the verification.
+    NumericalError
+        Every attempt failed numerically, without a certificate.
     """
-    data = _problem_data(aug, variant, weights, region)
+    label = f"pdc:{name}"
+    base = _problem_data(aug, variant, weights, region)
+    ladder = COST_LADDER if base["lqr"] else (1.0,)
+    infos, notes, last_ver = [], [], None
+    for mult in ladder:
+        data = _problem_data(aug, variant, weights, region, cost_scale=base["c"] * mult)
+        data["name"] = name
+        problem, variables = _problem(data, rule_names)
+        values, info = problem.attempt(solver)
+        infos.append(info)
+        if values is None:
+            notes.append(f"c×{mult:g}: {info.status}")
+            if problem.certified_infeasible(info):
+                break
+            continue
+        K, Yv, gamma = _gains(values, data, len(aug.A))
+        ver = verify_pdc_gains(
+            aug, K, Yv, gamma, variant, weights, region, solver.eps, rule_names, data["c"]
+        )
+        if not ver.verified:
+            last_ver = (ver, info)
+            notes.append(
+                f"c×{mult:g}: {info.status}, check fails in {', '.join(ver.failing_groups)}"
+            )
+            continue
+        notes.append(f"c×{mult:g}: {info.status}, verified")
+        info = SolveInfo(
+            solver=info.solver,
+            status=info.status,
+            solve_time_s=sum(i.solve_time_s for i in infos),
+            objective=info.objective,
+            iterations=info.iterations,
+            attempts=notes,
+        )
+        poles = np.array([np.linalg.eigvals(aug.A[i] - aug.B @ K[i]) for i in range(len(K))])
+        n, m = data["B_s"].shape
+        Q, R = (data["Q"], data["R"]) if data["lqr"] else (np.zeros(n), np.zeros(m))
+        return PDCDesign(
+            name=name,
+            K=K,
+            Y=Yv,
+            S=data["S"],
+            S_u=data["S_u"],
+            Q=Q,
+            R=R,
+            cost_scale=data["c"],
+            gamma=gamma,
+            poles=poles,
+            info=info,
+            verification=ver,
+            integral=aug.integral,
+            region=data["region"],
+            integral_gain=aug.integral_gain,
+        )
+    if not any(problem.certified_infeasible(i) for i in infos) and base["lqr"]:
+        # No certificate from the LQR problem. Its stability and region LMIs alone are a
+        # necessary condition (homogeneous in (Y, W), so Y ⪰ I loses nothing), and that smaller
+        # problem is well conditioned: a certificate there is a certificate for the variant.
+        feas = _problem_data(aug, PDCVariant(tuning="stable", strip=variant.strip), weights, region)
+        feas["name"] = f"{name} (stability and region only)"
+        fproblem, _ = _problem(feas, rule_names)
+        _, finfo = fproblem.attempt(solver)
+        if fproblem.certified_infeasible(finfo):
+            group = fproblem.diagnose(solver, solver.eps)
+            raise InfeasibleError(
+                f"certified infeasible by {solver.name}: no common Lyapunov matrix places every "
+                "vertex in the region, whatever the cost",
+                group=group,
+                problem=label,
+            )
+    if last_ver is not None and not any(problem.certified_infeasible(i) for i in infos):
+        # A solution came back but none passes the independent check: refuse it.
+        ver, info = last_ver
+        ver.raise_if_failed(label, info.status)
+    problem.raise_failure(solver, infos)
+    raise AssertionError("unreachable")  # raise_failure always raises
+
+
+def _problem(data: dict, rule_names: list[str]) -> tuple[LMIProblem, dict]:
+    """The cvxpy problem of one set of problem data (scaled coordinates)."""
     n, m = data["B_s"].shape
-    lqr = data["lqr"]
     Y = cp.Variable((n, n), symmetric=True)
-    variables = {"Y": Y} | {f"W{i}": cp.Variable((m, n)) for i in range(len(aug.A))}
-    if lqr:
+    variables = {"Y": Y} | {f"W{i}": cp.Variable((m, n)) for i in range(len(data["A_s"]))}
+    if data["lqr"]:
         variables["gamma"] = cp.Variable()
     lmis = pdc_lmis(
-        data["A_s"], data["B_s"], rule_names, lqr, data["region"], data["Qh"], data["Rinv"]
+        data["A_s"], data["B_s"], rule_names, data["lqr"], data["region"], data["Qh"], data["Rinv"]
     )
-    objective = variables["gamma"] if lqr else cp.trace(Y) / n
-    problem = LMIProblem(f"pdc:{name}", variables, lmis, objective)
-    values, info = problem.solve(solver)
+    objective = variables["gamma"] if data["lqr"] else cp.trace(Y) / n
+    return LMIProblem(f"pdc:{data['name']}", variables, lmis, objective), variables
 
-    # Recover physical gains; the verifier rebuilds the scaled variables from them.
+
+def _gains(values: dict, data: dict, n_rules: int) -> tuple[np.ndarray, np.ndarray, float | None]:
+    """Physical gains K_i, the scaled Y and γ from a solution in scaled coordinates."""
     S, S_u = data["S"], data["S_u"]
     Yv = values["Y"]
-    K = np.array(
-        [
-            np.diag(S_u) @ values[f"W{i}"] @ np.linalg.inv(Yv) @ np.diag(1 / S)
-            for i in range(len(aug.A))
-        ]
-    )
-    gamma = float(values["gamma"]) if lqr else None
-    ver = verify_pdc_gains(aug, K, Yv, gamma, variant, weights, region, solver.eps, rule_names)
-    poles = np.array([np.linalg.eigvals(aug.A[i] - aug.B @ K[i]) for i in range(len(K))])
-    ver.raise_if_failed(f"pdc:{name}", info.status)
-    Q, R = (data["Q"], data["R"]) if lqr else (np.zeros(n), np.zeros(m))
-    c = data["c"]
-    reg = data["region"]
-    return PDCDesign(
-        name=name,
-        K=K,
-        Y=Yv,
-        S=S,
-        S_u=S_u,
-        Q=Q,
-        R=R,
-        cost_scale=c,
-        gamma=gamma,
-        poles=poles,
-        info=info,
-        verification=ver,
-        integral=aug.integral,
-        region=reg,
-    )
+    Yinv = np.linalg.inv(Yv)
+    K = np.array([np.diag(S_u) @ values[f"W{i}"] @ Yinv @ np.diag(1 / S) for i in range(n_rules)])
+    gamma = float(values["gamma"]) if data["lqr"] else None
+    return K, Yv, gamma
 
 
 def _problem_data(
-    aug: AugmentedModel, variant: PDCVariant, weights: Weights, region: Region
+    aug: AugmentedModel,
+    variant: PDCVariant,
+    weights: Weights,
+    region: Region,
+    cost_scale: float | None = None,
 ) -> dict:
-    """Scaled vertices, normalised weights and the region of one variant (deterministic)."""
+    """Scaled vertices, normalised weights and the region of one variant (deterministic).
+
+    ``cost_scale`` is the normalisation c of Q and R in scaled coordinates; None estimates it
+    as 1/λmax of one vertex's DARE solution.
+    """
     S, S_u = pdc_scaling(weights, aug.integral)
     A_s = np.array([np.diag(1 / S) @ Ai @ np.diag(S) for Ai in aug.A])
     B_s = np.diag(1 / S) @ aug.B @ np.diag(S_u)
     lqr = variant.tuning != "stable"
     out = {
+        "name": "",
         "S": S,
         "S_u": S_u,
         "A_s": A_s,
@@ -293,12 +383,14 @@ def _problem_data(
     if lqr:
         Q, R = pdc_weights(variant.tuning, weights, aug.integral)
         Q_s, R_s = Q * S**2, R * S_u**2
-        # Normalise the cost so that the optimal γ is O(1) (SPEC §5.4): 1/λmax of one vertex's DARE.
-        try:
-            P0 = solve_discrete_are(A_s[0], B_s, np.diag(Q_s), np.diag(R_s))
-            c = 1.0 / float(np.linalg.eigvalsh(P0).max())
-        except (np.linalg.LinAlgError, ValueError):
-            c = 1.0
+        c = cost_scale
+        if c is None:
+            # Normalise so that the optimal γ is O(1) (SPEC §5.4): 1/λmax of one vertex's DARE.
+            try:
+                P0 = solve_discrete_are(A_s[0], B_s, np.diag(Q_s), np.diag(R_s))
+                c = 1.0 / float(np.linalg.eigvalsh(P0).max())
+            except (np.linalg.LinAlgError, ValueError):
+                c = 1.0
         out |= {"c": c, "Qh": np.sqrt(c * Q_s), "Rinv": 1.0 / (c * R_s), "Q": Q, "R": R}
     return out
 
@@ -313,6 +405,7 @@ def verify_pdc_gains(
     region: Region,
     eps: float,
     rule_names: list[str],
+    cost_scale: float | None = None,
 ) -> Verification:
     """Rebuild every LMI of a PDC design from its physical gains ``K`` and ``Y`` and check it.
 
@@ -327,8 +420,11 @@ def verify_pdc_gains(
         LQR bound (None for the ``stable`` tuning).
     eps : float
         Margin the problem was posed with; blocks pass at ``λ_min ≥ eps/2``.
+    cost_scale : float, optional
+        The cost normalisation the design was solved with (``PDCDesign.cost_scale``); None
+        re-estimates it from the DARE, as the first attempt does.
     """
-    data = _problem_data(aug, variant, weights, region)
+    data = _problem_data(aug, variant, weights, region, cost_scale)
     S, S_u = data["S"], data["S_u"]
     lmis = pdc_lmis(
         data["A_s"], data["B_s"], rule_names, data["lqr"], data["region"], data["Qh"], data["Rinv"]

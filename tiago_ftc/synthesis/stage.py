@@ -7,8 +7,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from tiago_ftc.config.models import RobotConfig, SynthesisConfig
-from tiago_ftc.errors import ConfigError
+from tiago_ftc.config.models import RUIO_DIRECTIONS, RobotConfig, SynthesisConfig
+from tiago_ftc.errors import (
+    ConfigError,
+    InfeasibleError,
+    NumericalError,
+    SynthesisFailures,
+    TiagoFtcError,
+)
 from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.synthesis.observers import (
     PIODesign,
@@ -21,19 +27,31 @@ from tiago_ftc.synthesis.pdc import PDCDesign, synthesize_pdc
 from tiago_ftc.takagi_sugeno.augment import augment_pdc, pi_observer_model, ruio_fault_directions
 from tiago_ftc.takagi_sugeno.model import TSModel, build_ts_model
 
-__all__ = ["SynthesisResult", "synthesize", "resolve_variants", "design_summary", "pdc_stem"]
+__all__ = [
+    "SynthesisResult",
+    "synthesize",
+    "resolve_variants",
+    "design_summary",
+    "pdc_stem",
+    "ruio_name",
+]
 
 #: Artifact names of a synthesis (file stems of its NPZ files); spelled here and nowhere else.
 TS_MODEL_STEM = "ts_model"
-RUIO_STEM = "ruio"
 PIO_STEM = "pio"
 RESULT_STEM = "synthesis"
 _PDC_PREFIX = "pdc_"
+_RUIO_PREFIX = "ruio-"
 
 
 def pdc_stem(variant: str) -> str:
     """Artifact name of a PDC variant."""
     return f"{_PDC_PREFIX}{variant}"
+
+
+def ruio_name(direction: str) -> str:
+    """Observer (and artifact) name of the RUIO-TS with a fault direction: ``ruio-tilt`` …"""
+    return f"{_RUIO_PREFIX}{direction}"
 
 
 @dataclass(frozen=True)
@@ -44,21 +62,42 @@ class SynthesisResult:
     ----------
     ts_model : TSModel
     controllers : dict[str, PDCDesign]
-    ruio : RUIODesign or None
-    pio : PIODesign or None
+    observers : dict[str, RUIODesign | PIODesign]
+        ``ruio-<direction>`` for every RUIO fault direction (SPEC §14) and ``pio``.
+    default_ruio : str
+        Name of the observer a controller's plain ``observer: ruio`` means.
+    ruio_existence : dict
+        Existence check (eq. 5.3) per RUIO observer name.
     timings : dict[str, float]
         Wall time per design, s (model building included under ``model``).
     """
 
     ts_model: TSModel
     controllers: dict[str, PDCDesign]
-    ruio: RUIODesign | None
-    pio: PIODesign | None
+    observers: dict[str, RUIODesign | PIODesign]
+    default_ruio: str
     ruio_existence: dict
     timings: dict[str, float] = field(default_factory=dict)
 
+    @property
+    def ruio(self) -> RUIODesign | None:
+        """The default RUIO-TS (what ``observer: ruio`` means), if synthesised."""
+        d = self.observers.get(self.default_ruio)
+        return d if isinstance(d, RUIODesign) else None
+
+    @property
+    def pio(self) -> PIODesign | None:
+        """The TS PI observer, if synthesised."""
+        d = self.observers.get(PIO_STEM)
+        return d if isinstance(d, PIODesign) else None
+
+    def has_all_observers(self) -> bool:
+        """Whether every RUIO direction and the PI observer are present."""
+        need = {ruio_name(d) for d in RUIO_DIRECTIONS} | {PIO_STEM}
+        return need <= set(self.observers)
+
     def observer(self, name: str) -> RUIODesign | PIODesign | None:
-        """``ruio``, ``pio`` or ``none`` → the design (None for ``none``).
+        """``ruio``, ``ruio-<direction>``, ``pio`` or ``none`` → the design (None for ``none``).
 
         Raises
         ------
@@ -67,26 +106,26 @@ class SynthesisResult:
         """
         if name == "none":
             return None
-        d = {"ruio": self.ruio, "pio": self.pio}[name]
-        if d is None:
+        key = self.default_ruio if name == "ruio" else name
+        if key not in self.observers:
             raise KeyError(f"observer {name!r} was not synthesised")
-        return d
+        return self.observers[key]
 
     def artifacts(self) -> dict[str, tuple[dict[str, np.ndarray], dict]]:
         """Every design as ``stem -> (arrays, meta)``: what a store writes, one file each."""
         out = {TS_MODEL_STEM: self.ts_model.to_payload()}
         for name, d in self.controllers.items():
             out[pdc_stem(name)] = d.to_payload()
-        if self.ruio is not None:
-            out[RUIO_STEM] = self.ruio.to_payload()
-        if self.pio is not None:
-            out[PIO_STEM] = self.pio.to_payload()
+        for name, d in self.observers.items():
+            out[name] = d.to_payload()
         out[RESULT_STEM] = (
             {},
             {
                 "ruio_existence": self.ruio_existence,
                 "timings": self.timings,
                 "controllers": list(self.controllers),
+                "observers": list(self.observers),
+                "default_ruio": self.default_ruio,
             },
         )
         return out
@@ -102,11 +141,17 @@ class SynthesisResult:
         }
         order = [c for c in meta.get("controllers", []) if c in controllers]
         controllers = {k: controllers[k] for k in order + sorted(set(controllers) - set(order))}
+        observers: dict[str, RUIODesign | PIODesign] = {}
+        for name in meta.get("observers", []):
+            if name not in artifacts:
+                continue
+            kind = PIODesign if name == PIO_STEM else RUIODesign
+            observers[name] = kind.from_payload(*artifacts[name])
         return cls(
             ts_model=TSModel.from_payload(*artifacts[TS_MODEL_STEM]),
             controllers=controllers,
-            ruio=RUIODesign.from_payload(*artifacts[RUIO_STEM]) if RUIO_STEM in artifacts else None,
-            pio=PIODesign.from_payload(*artifacts[PIO_STEM]) if PIO_STEM in artifacts else None,
+            observers=observers,
+            default_ruio=meta.get("default_ruio", ruio_name("tilt")),
             ruio_existence=meta.get("ruio_existence", {}),
             timings=meta.get("timings", {}),
         )
@@ -116,9 +161,9 @@ class SynthesisResult:
         return SynthesisResult(
             ts_model=newer.ts_model,
             controllers=self.controllers | newer.controllers,
-            ruio=newer.ruio or self.ruio,
-            pio=newer.pio or self.pio,
-            ruio_existence=newer.ruio_existence or self.ruio_existence,
+            observers=self.observers | newer.observers,
+            default_ruio=newer.default_ruio,
+            ruio_existence=self.ruio_existence | newer.ruio_existence,
             timings=self.timings | newer.timings,
         )
 
@@ -143,6 +188,8 @@ def synthesize(
 ) -> SynthesisResult:
     """Build the TS model and synthesise the requested PDC variants and the observers.
 
+    Every requested design is attempted; failures are collected and raised together.
+
     Parameters
     ----------
     robot : RobotConfig
@@ -150,49 +197,76 @@ def synthesize(
     variants : list of str, optional
         Subset of ``cfg.variants`` (default all).
     observers : bool
-        Also synthesise the RUIO-TS and the TS PI observer.
+        Also synthesise the RUIO-TS (every fault direction of SPEC §14) and the TS PI observer.
 
     Raises
     ------
-    InfeasibleError
-        On the first design that is infeasible or fails verification.
+    InfeasibleError or NumericalError
+        The one design that failed.
+    SynthesisFailures
+        Several designs failed; each is listed.
     """
     t0 = time.perf_counter()
     dyn = HeadDynamics.from_config(robot)
     model = build_ts_model(dyn, cfg.ts, cfg.premises)
     timings = {"model": time.perf_counter() - t0}
+    failures: list[TiagoFtcError] = []
     controllers = {}
     for name in variants if variants is not None else list(cfg.variants):
         v = cfg.variants[name]
         t = time.perf_counter()
-        aug = augment_pdc(model, cfg.psi_value, v.integral)
-        controllers[name] = synthesize_pdc(
-            name, aug, v, cfg.weights, cfg.region, cfg.solver, model.names
-        )
+        aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.integral_gain)
+        try:
+            controllers[name] = synthesize_pdc(
+                name, aug, v, cfg.weights, cfg.region, cfg.solver, model.names
+            )
+        except (InfeasibleError, NumericalError) as exc:
+            failures.append(exc)
         timings[f"pdc:{name}"] = time.perf_counter() - t
-    ruio = pio = None
-    R_bar, R_rules = ruio_fault_directions(model, cfg.ruio.nominal)
-    exist = ruio_existence(model.Ad, model.C, R_bar)
+    designs: dict[str, RUIODesign | PIODesign] = {}
+    exist = {}
+    for direction in RUIO_DIRECTIONS:
+        R_bar, R_rules = ruio_fault_directions(model, cfg.ruio.nominal, direction)
+        name = ruio_name(direction)
+        exist[name] = ruio_existence(
+            model.Ad, model.C, np.hstack(list(R_rules)) if direction == "rule-dependent" else R_bar
+        )
+        if not observers:
+            continue
+        t = time.perf_counter()
+        try:
+            designs[name] = synthesize_ruio(
+                model.Ad,
+                model.Bd,
+                model.C,
+                R_bar,
+                R_rules,
+                cfg.ruio.region,
+                cfg.solver,
+                model.names,
+                direction,
+            )
+        except (InfeasibleError, NumericalError) as exc:
+            failures.append(exc)
+        timings[name] = time.perf_counter() - t
     if observers:
         t = time.perf_counter()
-        ruio = synthesize_ruio(
-            model.Ad,
-            model.Bd,
-            model.C,
-            R_bar,
-            R_rules,
-            cfg.ruio.region,
-            cfg.solver,
-            model.names,
-            cfg.ruio.fault_direction,
-        )
-        timings["ruio"] = time.perf_counter() - t
-        t = time.perf_counter()
         A_a, B_a, C_a = pi_observer_model(model)
-        pio = synthesize_pio(A_a, B_a, C_a, cfg.pio.region, cfg.solver, model.names)
-        timings["pio"] = time.perf_counter() - t
+        try:
+            designs[PIO_STEM] = synthesize_pio(
+                A_a, B_a, C_a, cfg.pio.region, cfg.solver, model.names
+            )
+        except (InfeasibleError, NumericalError) as exc:
+            failures.append(exc)
+        timings[PIO_STEM] = time.perf_counter() - t
+    if len(failures) == 1:
+        raise failures[0]
+    if failures:
+        raise SynthesisFailures(failures)
     timings["total"] = time.perf_counter() - t0
-    return SynthesisResult(model, controllers, ruio, pio, exist, timings)
+    return SynthesisResult(
+        model, controllers, designs, ruio_name(cfg.ruio.fault_direction), exist, timings
+    )
 
 
 def design_summary(res: SynthesisResult) -> dict:
@@ -218,16 +292,21 @@ def design_summary(res: SynthesisResult) -> dict:
             "solver": d.info.solver,
         }
     obs = {}
-    if res.ruio is not None:
-        r = res.ruio
-        obs["ruio"] = _observer_summary(r) | {
-            "decoupling_residual": r.decoupling_residual,
-            "fault_direction": r.fault_direction,
-            "existence": res.ruio_existence,
-        }
-    if res.pio is not None:
-        obs["pio"] = _observer_summary(res.pio)
-    return {"controllers": ctrl, "observers": obs, "timings_s": res.timings}
+    for name, d in res.observers.items():
+        obs[name] = _observer_summary(d)
+        if isinstance(d, RUIODesign):
+            obs[name] |= {
+                "decoupling_residual": d.decoupling_residual,
+                "fault_direction": d.fault_direction,
+                "fault_vector": [float(v) for v in np.ravel(d.R)[:4]] if d.R.ndim == 2 else None,
+                "existence": res.ruio_existence.get(name),
+            }
+    return {
+        "controllers": ctrl,
+        "observers": obs,
+        "default_ruio": res.default_ruio,
+        "timings_s": res.timings,
+    }
 
 
 def _observer_summary(d: RUIODesign | PIODesign) -> dict:

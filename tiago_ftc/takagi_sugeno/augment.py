@@ -32,12 +32,15 @@ class AugmentedModel:
     state_names : list of str
     integral : bool
         Whether the first two states are the integral states.
+    integral_gain : float
+        κ of ``x_I(k+1) = x_I(k) + κ (θ − θ_des)``: 1 (per-sample sum) or Ts (time integral).
     """
 
     A: np.ndarray
     B: np.ndarray
     state_names: list[str]
     integral: bool
+    integral_gain: float = 1.0
 
     @property
     def n_x(self) -> int:
@@ -50,12 +53,14 @@ class AugmentedModel:
         return self.B.shape[1]
 
 
-def augment_pdc(model: TSModel, psi: float, integral: bool = True) -> AugmentedModel:
+def augment_pdc(
+    model: TSModel, psi: float, integral: bool = True, integral_gain: float = 1.0
+) -> AugmentedModel:
     """Apkarian-filtered (and optionally integral-augmented) vertices (SPEC §5.1).
 
     ``ξ = [x_I (2); x (4); τ (2)]`` with
 
-        Ã_i = [[I, C_des, 0], [0, A_i, B_i], [0, 0, (1 − ψ Ts) I]],   B̃ = [0; 0; ψ Ts I]
+        Ã_i = [[I, κ C_des, 0], [0, A_i, B_i], [0, 0, (1 − ψ Ts) I]],   B̃ = [0; 0; ψ Ts I]
 
     (sign-corrected eq. 4.3: the filter pole is 1 − ψTs, stable for 0 < ψ ≤ 1/Ts).
 
@@ -65,7 +70,10 @@ def augment_pdc(model: TSModel, psi: float, integral: bool = True) -> AugmentedM
     psi : float
         Filter gain, 1/s.
     integral : bool
-        Include the integral states ``x_I(k+1) = x_I(k) + θ(k) − θ_des(k)``.
+        Include the integral states ``x_I(k+1) = x_I(k) + κ (θ(k) − θ_des(k))``.
+    integral_gain : float
+        κ: 1 sums the error per sample (eq. 4.10 as printed, rad); ``Ts`` makes x_I the time
+        integral Σ e·Ts (rad·s), the scale of the thesis's Table 7.2 maxima (SPEC §14).
     """
     ts = model.ts
     a_f = 1.0 - psi * ts
@@ -78,7 +86,7 @@ def augment_pdc(model: TSModel, psi: float, integral: bool = True) -> AugmentedM
     for i in range(n_r):
         if integral:
             A[i, :2, :2] = np.eye(2)
-            A[i, :2, 2:6] = POSITION_SELECT
+            A[i, :2, 2:6] = integral_gain * POSITION_SELECT
         A[i, n_i : n_i + 4, n_i : n_i + 4] = model.Ad[i]
         A[i, n_i : n_i + 4, n_i + 4 :] = model.Bd[i]
         A[i, n_i + 4 :, n_i + 4 :] = a_f * np.eye(2)
@@ -92,23 +100,43 @@ def augment_pdc(model: TSModel, psi: float, integral: bool = True) -> AugmentedM
         "tau1",
         "tau2",
     ]
-    return AugmentedModel(A=A, B=B, state_names=names, integral=integral)
+    return AugmentedModel(
+        A=A,
+        B=B,
+        state_names=names,
+        integral=integral,
+        integral_gain=integral_gain if integral else 1.0,
+    )
 
 
-def ruio_fault_directions(model: TSModel, nominal: str = "mean") -> tuple[np.ndarray, np.ndarray]:
-    """Fault directions for the RUIO (SPEC §6).
+def ruio_fault_directions(
+    model: TSModel, nominal: str = "mean", direction: str = "literal"
+) -> tuple[np.ndarray, np.ndarray]:
+    """Fault directions for the RUIO (SPEC §6, §14).
+
+    Parameters
+    ----------
+    model : TSModel
+    nominal : {"mean", "min", "max"}
+        Vertex statistic of the discrete B11 and B22 in the rule-independent direction.
+    direction : {"literal", "tilt", "rule-dependent"}
+        ``literal``: R̄ = [B11, B22, 0, 0]ᵀ (eq. 5.10 at a nominal B11); ``tilt``:
+        R̄ = [0, B22, 0, 0]ᵀ, which a tilt-only load excites exactly (θ̇1 is unmeasured, so a
+        decoupled direction [a, B22] leaves a θ̂̇1 disturbance ∝ B11 f1 − a f2: a = 0 rejects
+        every f1 = 0 load). ``rule-dependent`` returns the literal R̄ beside the per-rule R_i.
 
     Returns
     -------
     R_bar : (4, 1) ndarray
-        Rule-independent direction ``[B11_nom, B22, 0, 0]ᵀ`` of the discrete vertices.
+        Rule-independent direction of the discrete vertices.
     R_rules : (n_rules, 4, 1) ndarray
         The thesis's rule-dependent ``R_i = [B_i(1,1), B_i(2,2), 0, 0]ᵀ`` (eq. 5.10).
     """
     b11 = model.Bd[:, 0, 0]
     b22 = model.Bd[:, 1, 1]
     stat = {"mean": np.mean, "min": np.min, "max": np.max}[nominal]
-    R_bar = np.array([[stat(b11)], [stat(b22)], [0.0], [0.0]])
+    a = 0.0 if direction == "tilt" else stat(b11)
+    R_bar = np.array([[a], [stat(b22)], [0.0], [0.0]])
     R_rules = np.zeros((model.n_rules, 4, 1))
     R_rules[:, 0, 0] = b11
     R_rules[:, 1, 0] = b22
