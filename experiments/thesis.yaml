@@ -6,25 +6,34 @@ robot: ../configs/robot/tiago_head.yaml          # relative to this file
 synthesis: ../configs/synthesis/thesis.yaml
 seed: 0                                          # seed of the measurement noise (none by default)
 duration: null                                   # s; null = each scenario's own duration
-runs:
+runs:                                            # the thesis's reading (-pose) beside ours (SPEC §14)
   - scenario: no-fault
-    controllers: [complete, complete-pio, no-integral, pid]
+    controllers: &tracking [complete-pose, complete-literal-pose, no-integral-pose, pid-pose,
+                            complete, complete-literal, no-integral, pid, complete-pio]
   - scenario: mass-on-top
-    controllers: [complete, complete-pio, no-integral, pid]
+    controllers: *tracking
   - scenario: time-varying-force
-    controllers: [complete, complete-pio, no-integral, pid]
+    controllers: *tracking
   - scenario: step
     controllers: [tuning-stable, tuning-identity-lqr, tuning-bryson, tuning-weighted-bryson]
 # What the report shows and against what it is judged (tiago_ftc.config.experiment.ReportSpec).
 report:
   thesis_comparison: true          # these scenarios are the thesis's: its numbers go beside ours
-  thesis_controller: complete      # our run of the thesis's scheme
+  thesis_controller: complete-pose # our run of the thesis's scheme, in the thesis's reading
+  trajectory_controller: complete  # the same scheme with velocity feed-forward (ours)
+  literal_controller: complete-literal   # the literal eq. 5.10 RUIO direction
   candidate_controller: complete-pio
-  baseline_controller: pid         # the robot's stock loop
+  baseline_controller: pid-pose    # the robot's stock loop with position set-points
+  ratio_tolerance: 2.0             # a like-for-like row reproduces the thesis within 2x ...
+  ratio_floor: 3.0                 # ... and does not at all beyond 3x
   figures:
+    - {kind: mse_vs_thesis, stem: fig_mse_vs_thesis,
+       caption: "Tracking MSE of every run beside the thesis's Tables 7.4–7.6; filled diamonds where the run reads the reference as the thesis does (pose)."}
+    - {kind: step_maxima, stem: fig_step_maxima,
+       caption: "Step-test maxima of the four tunings beside the thesis's Table 7.2 (diamonds)."}
     - {kind: step_responses, stem: fig7_01_step_responses, scenario: step,
        controllers: [tuning-stable, tuning-identity-lqr, tuning-bryson, tuning-weighted-bryson],
-       caption: "Step responses of the four PDC tunings (thesis Fig 7.1)."}
+       caption: "Step responses of the four PDC tunings with the position and velocity limits dotted (thesis Fig 7.1)."}
     - {kind: premises, stem: fig7_02_premises_memberships, scenario: time-varying-force,
        controllers: [complete-pio, complete],
        caption: "Premises and rule memberships along the time-varying-force run (Fig 7.2)."}
@@ -33,31 +42,31 @@ report:
        caption: "Scheduled TS matrix entries along the same run (Fig 7.3)."}
     - {kind: pole_maps, stem: fig7_04_pole_maps,
        caption: "Vertex closed-loop poles of every design inside its LMI region (Fig 7.4)."}
-    - {kind: states, stem: fig7_06_states_mass-on-top, scenario: mass-on-top, controllers: [complete],
-       caption: "States and references, complete, mass on top (Fig 7.6)."}
-    - {kind: torques, stem: fig7_07_torques_mass-on-top, scenario: mass-on-top, controllers: [complete],
-       caption: "Torques, complete, mass on top (Fig 7.7)."}
+    - {kind: states, stem: fig7_06_states_mass-on-top, scenario: mass-on-top, controllers: [complete-pose],
+       caption: "States and references of the thesis's scheme in its reading, mass on top (Fig 7.6)."}
+    - {kind: torques, stem: fig7_07_torques_mass-on-top, scenario: mass-on-top, controllers: [complete-pose],
+       caption: "Torque split τ' = τ + G − f̂ of the thesis's scheme, mass on top (Fig 7.7)."}
     - {kind: compensation, stem: fig7_08_compensation_mass-on-top, scenario: mass-on-top,
-       controllers: [complete, complete-pio, no-integral],
-       caption: "True and estimated fault torques, mass on top (Fig 7.8)."}
+       controllers: [complete-pose, complete-literal-pose, complete-pio],
+       caption: "True and estimated fault torques, mass on top: tilt and literal RUIO directions, and the PI observer (Fig 7.8)."}
     - {kind: errors, stem: fig7_09_errors_mass-on-top, scenario: mass-on-top,
-       controllers: [complete, complete-pio, no-integral, pid],
-       caption: "Tracking errors of every controller, mass on top (Fig 7.9)."}
+       controllers: [complete-pose, no-integral-pose, pid-pose, complete, complete-pio],
+       caption: "Absolute tracking errors and their normalised cumulative sums, mass on top; dashed: the thesis's reading (Fig 7.9)."}
     - {kind: force, stem: fig7_10_force_mass-on-top, scenario: mass-on-top,
        controllers: [complete-pio, complete],
-       caption: "Force reconstructed from the fault-torque estimate, mass on top (Fig 7.10)."}
+       caption: "Force magnitude and orientation reconstructed from the PI observer's fault estimate, mass on top (Fig 7.10)."}
     - {kind: states, stem: fig7_11_states_time-varying-force, scenario: time-varying-force,
-       controllers: [complete], caption: "States and references, complete, time-varying force (Fig 7.11)."}
+       controllers: [complete-pose], caption: "States and references of the thesis's scheme in its reading, time-varying force (Fig 7.11)."}
     - {kind: torques, stem: fig7_12_torques_time-varying-force, scenario: time-varying-force,
-       controllers: [complete], caption: "Torques, complete, time-varying force (Fig 7.12)."}
+       controllers: [complete-pose], caption: "Torque split τ' = τ + G − f̂ of the thesis's scheme, time-varying force (Fig 7.12)."}
     - {kind: compensation, stem: fig7_13_compensation_time-varying-force, scenario: time-varying-force,
-       controllers: [complete, complete-pio, no-integral],
+       controllers: [complete-pose, complete-literal-pose, complete-pio],
        caption: "True and estimated fault torques, time-varying force (Fig 7.13)."}
     - {kind: errors, stem: fig7_14_errors_time-varying-force, scenario: time-varying-force,
-       controllers: [complete, complete-pio, no-integral, pid],
-       caption: "Tracking errors of every controller, time-varying force (Fig 7.14)."}
+       controllers: [complete-pose, no-integral-pose, pid-pose, complete, complete-pio],
+       caption: "Absolute tracking errors and their normalised cumulative sums, time-varying force; dashed: the thesis's reading (Fig 7.14)."}
     - {kind: force, stem: fig7_15_force_time-varying-force, scenario: time-varying-force,
        controllers: [complete-pio, complete],
-       caption: "Force reconstructed from the fault-torque estimate, time-varying force (Fig 7.15)."}
+       caption: "Force magnitude and orientation reconstructed from the PI observer's fault estimate, time-varying force (Fig 7.15)."}
     - {kind: observer_error, stem: fig_observer_error,
-       caption: "Error of the estimated pan velocity for every observer run."}
+       caption: "Error of the estimated pan velocity θ̂̇1 − θ̇1 of every observer run; dashed: the thesis's reading."}

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import base64
+import html as html_lib
 import json
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -162,30 +164,153 @@ def _check_html_images(html_path: Path) -> int:
     return len(srcs)
 
 
-@pytest.mark.slow
-def test_batch_end_to_end_2s(tmp_path):
-    exp = _experiment(tmp_path, 2.0)
-    out = tmp_path / "out"
+def _n_runs(exp: Path) -> int:
+    d = yaml.safe_load(exp.read_text())
+    return sum(len(g["controllers"]) for g in d["runs"])
+
+
+@pytest.fixture(scope="module")
+def thesis_batch(tmp_path_factory):
+    """The thesis experiment at 2 s per run, run once for every test that reads it."""
+    tmp = tmp_path_factory.mktemp("batch")
+    exp = _experiment(tmp, 2.0)
+    out = tmp / "out"
     res = runner.invoke(app, ["run", str(exp), "--out", str(out), "--jobs", "2", "--json"])
     assert res.exit_code == 0, res.output
-    js = json.loads(res.stdout)
-    assert len(js["runs"]) == 16 and not any(r["skipped"] for r in js["runs"])
+    return exp, out, json.loads(res.stdout)
+
+
+@pytest.mark.slow
+def test_batch_end_to_end_2s(thesis_batch):
+    exp, out, js = thesis_batch
+    assert len(js["runs"]) == _n_runs(exp) and not any(r["skipped"] for r in js["runs"])
     assert all(r["steps"] == 200 for r in js["runs"])
     out = out / "thesis"
-    for t in ("mse", "estimation_error", "step_maxima", "observer_error", "premise_bounds"):
+    for t in (
+        "summary",
+        "mse",
+        "estimation_error",
+        "step_maxima",
+        "observer_error",
+        "limits",
+        "premise_bounds",
+    ):
         assert (out / "tables" / f"{t}.csv").is_file(), t
-    assert len(list((out / "figures").glob("*.png"))) >= 14
-    assert len(list((out / "figures").glob("*.pdf"))) >= 14
+    assert len(list((out / "figures").glob("*.png"))) >= 16
+    assert len(list((out / "figures").glob("*.pdf"))) >= 16
     assert js["evaluation"]["missing"] == []
-    assert _check_html_images(out / "report.html") >= 14
+    assert _check_html_images(out / "report.html") >= 16
     md = (out / "report.md").read_text()
     for f in (out / "figures").glob("*.png"):
         assert f"figures/{f.name}" in md
+    mse = pd.read_csv(out / "tables" / "mse.csv")
+    assert {"reference", "limits_ok", "like_for_like", "ratio_to_thesis"} <= set(mse.columns)
+    assert set(mse.reference) == {"pose", "trajectory"}
+    like = mse[mse.like_for_like]
+    assert set(like.controller) == {
+        "complete-pose",
+        "complete-literal-pose",
+        "no-integral-pose",
+        "pid-pose",
+    }
     again = json.loads(
         runner.invoke(app, ["run", str(exp), "--out", str(out.parent), "--json"]).stdout
     )
     assert all(r["skipped"] for r in again["runs"]) and again["synthesis"]["cached"]
     assert again["evaluation"]["cached"]
+
+
+def _independent_flags(d: pd.DataFrame, robot: RobotConfig, lower, upper, z) -> dict:
+    """The four limit flags recomputed from a run's own samples, without the library."""
+    q = np.rad2deg(d[["theta1", "theta2"]].to_numpy())
+    lo = np.array([j.limits.position_deg[0] for j in robot.joints])
+    hi = np.array([j.limits.position_deg[1] for j in robot.joints])
+    v = np.array([j.limits.velocity for j in robot.joints])
+    return {
+        "position_exceeded": bool(((q < lo) | (q > hi)).any()),
+        "velocity_exceeded": bool((np.abs(d[["dtheta1", "dtheta2"]].to_numpy()) > v).any()),
+        "torque_saturated": bool(
+            (np.abs(d[["tau1", "tau2"]].to_numpy()) >= robot.torque_limit * (1 - 1e-9)).any()
+        ),
+        "ts_box_left": bool(((z < lower) | (z > upper)).any()),
+    }
+
+
+@pytest.mark.slow
+def test_every_runs_limit_flags_agree_with_its_samples(thesis_batch):
+    """The sidecar's ``limits`` is what the run's own CSV says (SPEC §14)."""
+    from tiago_ftc.pipeline.synthesis_store import load_synthesis
+
+    _, out, js = thesis_batch
+    designs = load_synthesis(out / "synthesis" / js["synthesis"]["hash"])
+    prem = designs.ts_model.premises
+    lower = np.array([p.lower for p in prem])
+    upper = np.array([p.upper for p in prem])
+    n_flagged = 0
+    for side in sorted((out / "thesis" / "runs").glob("*/*.json")):
+        rec = json.loads(side.read_text())
+        d = pd.read_csv(side.with_suffix(".csv"))
+        robot = RobotConfig.model_validate(rec["resolved_config"]["robot"])
+        x = d[["dtheta1", "dtheta2", "theta1", "theta2"]].to_numpy()
+        z = np.column_stack([p(x) for p in prem])
+        want = _independent_flags(d, robot, lower, upper, z)
+        lim = rec["limits"]
+        got = {k: lim[k] for k in want}
+        assert got == want, side
+        assert lim["ok"] == (not any(want.values()))
+        # the worst values are samples of the run, at their stated times
+        for key, col_deg in (("position", True), ("velocity", False), ("torque", False)):
+            e = lim[key]
+            k = int(np.argmin(np.abs(d.t.to_numpy() - e["t_s"])))
+            v = d[e["channel"]].iloc[k]
+            assert (np.rad2deg(v) if col_deg else v) == pytest.approx(e["value"], rel=1e-6)
+        n_flagged += not lim["ok"]
+    assert n_flagged >= 1  # the step tests exceed the velocity limit: the flags do fire
+
+
+@pytest.mark.slow
+def test_report_renders_in_headless_chromium(thesis_batch, tmp_path):
+    """Every image of report.html decodes and is visible in a real browser; the summary is there."""
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    assert chromium, "chromium is installed by .ci/run (Debian package 'chromium')"
+    _, out, _ = thesis_batch
+    page = (out / "thesis" / "report.html").read_text()
+    probe = """<script>
+window.addEventListener('load', () => {
+  const imgs = Array.from(document.images);
+  const bad = imgs.filter(i => !(i.complete && i.naturalWidth > 0 && i.naturalHeight > 0
+      && i.getBoundingClientRect().width > 100 && i.getBoundingClientRect().height > 50
+      && getComputedStyle(i).visibility !== 'hidden' && getComputedStyle(i).display !== 'none'));
+  const s = document.getElementById('summary');
+  const rows = s ? s.querySelectorAll('tr').length : 0;
+  const r = document.createElement('pre'); r.id = 'probe';
+  r.textContent = JSON.stringify({n: imgs.length, bad: bad.map(i => i.alt), summary_rows: rows,
+      summary_visible: !!s && s.getBoundingClientRect().height > 0});
+  document.body.appendChild(r);
+});
+</script></body>"""
+    probed = tmp_path / "report_probe.html"
+    probed.write_text(page.replace("</body>", probe))
+    flags = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"]
+    flags += [f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=10000"]
+    dom = subprocess.run(
+        [chromium, *flags, "--dump-dom", probed.as_uri()],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    m = re.search(r'<pre id="probe">(.*?)</pre>', dom.stdout, re.S)
+    assert m, dom.stderr[-2000:]
+    result = json.loads(html_lib.unescape(m.group(1)))
+    assert result["n"] >= 16 and result["bad"] == []
+    assert result["summary_visible"] and result["summary_rows"] >= 5
+    shot = tmp_path / "report.png"
+    subprocess.run(
+        [chromium, *flags, "--window-size=1280,2400", f"--screenshot={shot}", probed.as_uri()],
+        capture_output=True,
+        timeout=120,
+    )
+    assert shot.is_file() and shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 @pytest.mark.slow
@@ -201,7 +326,7 @@ def test_interrupted_batch_resumes_without_truncated_files(tmp_path):
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     done_before = {p.stem for p in runs_dir.glob("*/*.json")}
-    assert 3 <= len(done_before) < 16
+    assert 3 <= len(done_before) < _n_runs(exp)
     res = subprocess.run(cmd + ["--json"], capture_output=True, text=True, timeout=300)
     assert res.returncode == 0, res.stderr
     js = json.loads(res.stdout)
@@ -211,7 +336,7 @@ def test_interrupted_batch_resumes_without_truncated_files(tmp_path):
     for csv in runs_dir.glob("*/*.csv"):
         d = pd.read_csv(csv)
         assert len(d) == 300 and d.columns[0] == "t" and "h4" in d.columns and "h5" not in d.columns
-    assert len(list(runs_dir.glob("*/*.csv"))) == 16
+    assert len(list(runs_dir.glob("*/*.csv"))) == _n_runs(exp)
 
 
 def test_bad_experiment_exits_2(tmp_path):
@@ -238,10 +363,11 @@ def _files(root: Path) -> dict[str, bytes]:
 
 
 @pytest.mark.slow
-def test_adhoc_runs_never_touch_the_experiment(tmp_path):
+def test_adhoc_runs_never_touch_the_experiment(thesis_batch, tmp_path):
     """Ad-hoc runs (new name; a copied mass-on-top with another mass) leave the batch alone."""
-    exp = _experiment(tmp_path, 1.0)
+    exp, batch_out, _ = thesis_batch
     out = tmp_path / "out"
+    shutil.copytree(batch_out, out)
     assert runner.invoke(app, ["run", str(exp), "--out", str(out), "--jobs", "1"]).exit_code == 0
     before = _files(out / "thesis")
     scen = yaml.safe_load((CONFIG_ROOT / "scenarios" / "mass-on-top.yaml").read_text())
@@ -251,7 +377,7 @@ def test_adhoc_runs_never_touch_the_experiment(tmp_path):
     scen["name"] = "my-mass"
     new_name = tmp_path / "my_mass.yaml"
     new_name.write_text(yaml.safe_dump(scen))
-    common = ["--controller", "complete", "--out", str(out), "--duration", "1"]
+    common = ["--controller", "complete", "--out", str(out), "--duration", "2"]
     r1 = runner.invoke(app, ["simulate", "--scenario", str(new_name), *common])
     r2 = runner.invoke(app, ["simulate", "--scenario", str(same_name), *common])
     assert r1.exit_code == 0 and r2.exit_code == 0, r1.output + r2.output
@@ -274,7 +400,11 @@ def test_adhoc_runs_never_touch_the_experiment(tmp_path):
     report = (out / "thesis" / "report.md").read_text()
     assert "my-mass" not in report
     mse = pd.read_csv(out / "thesis" / "tables" / "mse.csv")
-    assert len(mse) == 24 and set(mse.scenario) == {"no-fault", "mass-on-top", "time-varying-force"}
+    assert len(mse) == 2 * 27 and set(mse.scenario) == {
+        "no-fault",
+        "mass-on-top",
+        "time-varying-force",
+    }
     ev = runner.invoke(app, ["evaluate", "--out", str(out), "--experiment", "adhoc", "--json"])
     assert ev.exit_code == 0, ev.output
     adhoc = pd.read_csv(out / "adhoc" / "tables" / "mse.csv")

@@ -431,3 +431,21 @@ def test_symbolic_mismatch_equals_a_modified_robot(robot_cfg, dyn):
             rtol=1e-10,
             atol=1e-10,
         )
+
+
+def test_pd_law_honours_the_reference_reading():
+    """pose: position set-points only (D acts on −θ̂̇); trajectory: D acts on θ̇_des − θ̂̇."""
+    import casadi as ca
+
+    from tiago_ftc.control.blocks import PDLaw
+
+    x = ca.DM([0.2, -0.1, 0.3, 0.4])  # [θ̇1, θ̇2, θ1, θ2]
+    th_d, dth_d = ca.DM([0.5, 0.1]), ca.DM([1.0, -2.0])
+    Kp, Kd = np.array([0.125, 0.625]), np.array([0.128, 0.136])
+    pose = np.asarray(PDLaw(Kp, Kd, "pose")(x, th_d, dth_d)).ravel()
+    traj = np.asarray(PDLaw(Kp, Kd, "trajectory")(x, th_d, dth_d)).ravel()
+    e = np.array([0.5 - 0.3, 0.1 - 0.4])
+    np.testing.assert_allclose(pose, Kp * e - Kd * np.array([0.2, -0.1]), atol=1e-15)
+    np.testing.assert_allclose(
+        traj, Kp * e + Kd * (np.array([1.0, -2.0]) - [0.2, -0.1]), atol=1e-15
+    )

@@ -110,7 +110,7 @@ def test_random_memberships_blended_loop_in_strip_and_lyapunov(result, synth_cfg
     rng = np.random.default_rng(0)
     a, b = synth_cfg.region.alpha, synth_cfg.region.beta
     for name, d in result.controllers.items():
-        aug = augment_pdc(result.ts_model, synth_cfg.psi_value, d.integral)
+        aug = augment_pdc(result.ts_model, synth_cfg.psi_value, d.integral, d.integral_gain)
         S, _ = scaling(synth_cfg.weights, d.integral)
         P_s = np.linalg.inv(d.Y)
         P = np.diag(1 / S) @ P_s @ np.diag(1 / S)  # physical coordinates
@@ -124,7 +124,7 @@ def test_random_memberships_blended_loop_in_strip_and_lyapunov(result, synth_cfg
 def test_verifier_rejects_perturbed_gain(result, synth_cfg):
     d = result.controllers["weighted-bryson"]
     v = synth_cfg.variants["weighted-bryson"]
-    aug = augment_pdc(result.ts_model, synth_cfg.psi_value, True)
+    aug = augment_pdc(result.ts_model, synth_cfg.psi_value, True, d.integral_gain)
     names = result.ts_model.names
     ok = verify_pdc_gains(
         aug,
@@ -222,3 +222,153 @@ def test_cli_synthesize_json_and_cache(tmp_path):
         runner.invoke(app, ["synthesize", "--out", str(tmp_path), "--json", "--force"]).stdout
     )
     assert forced["cached"] is False
+
+
+# --------------------------------------------------------------------------- RUIO directions
+
+
+def test_every_ruio_direction_is_synthesised(result):
+    """tilt and literal decouple exactly; rule-dependent is a least-squares residual (SPEC §14)."""
+    assert result.default_ruio == "ruio-tilt" and result.ruio is result.observers["ruio-tilt"]
+    tilt, lit = result.observers["ruio-tilt"], result.observers["ruio-literal"]
+    b22 = result.ts_model.Bd[:, 1, 1].mean()
+    np.testing.assert_allclose(tilt.R[:, 0], [0.0, b22, 0.0, 0.0], atol=1e-15)
+    assert lit.R[0, 0] == pytest.approx(result.ts_model.Bd[:, 0, 0].mean())
+    for d in (tilt, lit):
+        assert d.verification.verified and d.decoupling_residual <= 1e-9
+    rd = result.observers["ruio-rule-dependent"]
+    assert rd.verification.verified and rd.decoupling_residual > 1e-6
+
+
+def _observer_error_under_fault(design, model, direction, n=400):
+    """θ̇1 estimation error of a RUIO on its own TS model, fault along ``direction``.
+
+    The plant is the blended discrete TS model with fixed memberships, closed by a stabilising
+    state feedback on the *estimate* (so the fault changes the trajectory); only the observer's
+    error dynamics e⁺ = N e + T R f can make the error depend on f.
+    """
+    h = np.array([0.1, 0.2, 0.3, 0.4])
+    A = np.tensordot(h, model.Ad, 1)
+    B = np.tensordot(h, model.Bd, 1)
+    N = np.tensordot(h, design.N, 1)
+    G = np.tensordot(h, design.G, 1)
+    L = np.tensordot(h, design.L, 1)
+    C = model.C
+    K = np.array([[0.02, 0.0, 0.3, 0.0], [0.0, 0.02, 0.0, 0.3]])
+    out = {}
+    for amp in (0.0, 0.4):
+        x = np.array([0.1, -0.2, 0.3, -0.1])
+        nu = np.zeros(4)
+        err = []
+        for k in range(n):
+            y = C @ x
+            x_hat = nu - design.E @ y
+            err.append(x_hat[0] - x[0])
+            u = -K @ x_hat
+            f = amp * (1.0 + np.sin(0.05 * k))
+            nu = N @ nu + G @ u + L @ y
+            x = A @ x + B @ u + direction * f
+        out[amp] = np.array(err)
+    return out
+
+
+def test_fault_along_the_decoupled_direction_leaves_the_estimate_unchanged(result):
+    """A fault along R leaves θ̂̇1 − θ̇1 unchanged (≤ 1e-9 rad/s); off R it does not."""
+    m = result.ts_model
+    tilt, lit = result.observers["ruio-tilt"], result.observers["ruio-literal"]
+    e = _observer_error_under_fault(tilt, m, tilt.R[:, 0])
+    assert np.abs(e[0.4] - e[0.0]).max() <= 1e-9
+    # a tilt-only load (f1 = 0) is along the tilt direction but not the literal one
+    tilt_load = np.array([0.0, m.Bd[:, 1, 1].mean(), 0.0, 0.0])
+    e_lit = _observer_error_under_fault(lit, m, tilt_load)
+    assert np.abs(e_lit[0.4] - e_lit[0.0]).max() > 1e-3
+
+
+def test_a_pan_fault_cannot_be_decoupled(ts_exact, synth_cfg):
+    """Why pan faults are estimated, not decoupled (SPEC §14).
+
+    A pan torque enters the discrete model along the first column of B_i (θ̇1 and, through the
+    hold, θ1). Decoupling it leaves T A_i with an eigenvalue at z ≈ −1 (the ZOH sampling zero
+    of the pan double integrator seen through θ1) that the output cannot move: even the disk
+    |z| < 0.999 is certified infeasible.
+    """
+    from tiago_ftc.synthesis.observers import synthesize_ruio
+
+    R = ts_exact.Bd[:, :, [0]].mean(axis=0)
+    C = ts_exact.C
+    T = np.eye(4) - R @ np.linalg.pinv(C @ R) @ C
+    for Ai in ts_exact.Ad:
+        lam = np.linalg.eigvals(T @ Ai)
+        assert np.abs(lam + 1.0).min() < 1e-4
+    with pytest.raises(InfeasibleError) as exc:
+        synthesize_ruio(
+            ts_exact.Ad,
+            ts_exact.Bd,
+            C,
+            R,
+            None,
+            DiskRegion(sigma=0.0, r=0.999),
+            synth_cfg.solver,
+            ts_exact.names,
+            "pan",
+        )
+    assert "certified infeasible" in str(exc.value)
+
+
+# --------------------------------------------------------------------------- robust numerics
+
+
+@pytest.mark.parametrize("alpha,beta", [(0.98, 0.9), (0.99, 0.85), (0.995, 0.9), (0.998, 0.85)])
+def test_neighbouring_strips_verify(robot_cfg, synth_cfg, alpha, beta):
+    """Tunings that used to fail with 'solver_error' now verify (full grid in docs/synthesis.md)."""
+    cfg = synth_cfg.model_copy(update={"region": Region(alpha=alpha, beta=beta)})
+    res = synthesize(robot_cfg, cfg, ["identity-lqr", "bryson", "weighted-bryson"], observers=False)
+    for name, d in res.controllers.items():
+        assert d.verification.verified, name
+        assert beta < d.poles.real.min() and d.poles.real.max() < alpha, name
+        assert d.info.attempts and d.info.attempts[-1].endswith("verified")
+
+
+def test_numerical_failure_is_not_called_infeasible(monkeypatch, ts_exact, synth_cfg):
+    """A solver that never converges and gives no certificate → NumericalError, 'numerical: …'."""
+    from tiago_ftc.errors import NumericalError
+    from tiago_ftc.synthesis import lmi
+
+    monkeypatch.setattr(
+        lmi.LMIProblem, "_run", lambda self, cons, opts, objective=None: ("solver_error", 0.0, None)
+    )
+    aug = augment_pdc(ts_exact, synth_cfg.psi_value, True)
+    with pytest.raises(NumericalError) as exc:
+        synthesize_pdc(
+            "weighted-bryson",
+            aug,
+            synth_cfg.variants["weighted-bryson"],
+            synth_cfg.weights,
+            synth_cfg.region,
+            synth_cfg.solver,
+            ts_exact.names,
+        )
+    msg = str(exc.value)
+    assert (
+        msg.startswith("numerical: pdc:weighted-bryson") and "infeasib" in msg
+    )  # "without a certificate of infeasibility"
+    assert "try" in msg and exc.value.exit_code == 3
+
+
+def test_variant_all_reports_every_failure(monkeypatch, robot_cfg, synth_cfg):
+    """One failing tuning does not stop the others: every failure is listed together."""
+    from tiago_ftc.errors import NumericalError, SynthesisFailures
+    from tiago_ftc.synthesis import stage
+
+    real = stage.synthesize_pdc
+
+    def flaky(name, *args, **kwargs):
+        if name in ("stable", "bryson"):
+            raise NumericalError("forced", problem=f"pdc:{name}")
+        return real(name, *args, **kwargs)
+
+    monkeypatch.setattr(stage, "synthesize_pdc", flaky)
+    with pytest.raises(SynthesisFailures) as exc:
+        synthesize(robot_cfg, synth_cfg, ["stable", "identity-lqr", "bryson"], observers=False)
+    assert [f.problem for f in exc.value.failures] == ["pdc:stable", "pdc:bryson"]
+    assert exc.value.exit_code == 3 and "2 design(s) failed" in str(exc.value)

@@ -8,3 +8,4 @@ estimator: reference
 compensate_gravity: true
 compensate_fault: true
 reference: trajectory              # x − [dtheta_des, theta_des] (velocity feed-forward), SPEC §5.1
+thesis_counterpart: complete    # thesis column compared with (like for like only in the pose reading)

@@ -7,3 +7,4 @@ estimator: reference
 compensate_gravity: true
 compensate_fault: true
 reference: trajectory
+thesis_counterpart: no-integral    # thesis column compared with (like for like only in the pose reading)

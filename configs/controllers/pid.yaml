@@ -14,3 +14,4 @@ pd:
   D: [32.0, 34.0]
   kp_per_unit: 0.125               # N·m/rad per unit: MX-64 convention Kp = P/8
   kd_per_unit: 0.004               # N·m·s/rad per unit: MX-64 convention Kd = 4·D/1000
+thesis_counterpart: pid    # thesis column compared with (like for like only in the pose reading)

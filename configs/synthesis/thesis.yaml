@@ -1,9 +1,10 @@
 # Synthesis of the thesis's designs (SPEC §5–§7, thesis Tables 7.1, eq. 7.4).
 ts: 0.01                 # s, sample time (thesis §7: Ts = 10 ms)
 premises: exact          # exact: zeta1 = 1/M11, zeta2 = C21*dtheta1 (SPEC §4); thesis: z1 = M11
+integral: time           # x_I⁺ = x_I + Ts·(θ − θ_des): Σ e·Ts, the scale of Table 7.2 (SPEC §14); sample = eq. 4.10 as printed
 psi: null                # 1/s, Apkarian filter gain; null = 1/ts (one-sample delay; thesis: psi <= 1/Ts)
 weights:                 # Bryson-style weights, thesis Table 7.1; Q_ii = rho_i / e_i**exponent
-  e_integral_deg: [150.0, 105.0]   # deg (converted to rad), integral states x_I
+  e_integral_deg: [150.0, 105.0]   # deg (deg·s with integral: time; converted to rad), x_I: each joint's full range
   e_velocity: [3.0, 3.0]           # rad/s
   e_position_deg: [75.0, 60.0]     # deg (converted to rad)
   e_torque: [1.0, 1.0]             # N·m, Apkarian filter states tau

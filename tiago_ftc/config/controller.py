@@ -56,6 +56,11 @@ class ControllerConfig(StrictModel):
         "trajectory", description="trajectory: x − [θ̇_des, θ_des]; pose: x − [0, 0, θ_des]"
     )
     pd: PDGains | None = None
+    thesis_counterpart: Literal["complete", "no-integral", "pid"] | None = Field(
+        None,
+        description="the column of the thesis's Tables 7.4-7.6 this controller is compared with "
+        "(like for like only with reference: pose, SPEC §14)",
+    )
     observer_init: Literal["zero", "measured"] = Field(
         "zero",
         description="zero: ν = 0 (thesis, SPEC §9); measured: start at the measured state, θ̇1 = 0",

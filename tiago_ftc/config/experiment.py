@@ -35,6 +35,8 @@ FIGURE_KINDS = (
     "errors",  # tracking errors of several controllers (Figs 7.9, 7.14)
     "force",  # force reconstructed from the fault estimate (Figs 7.10, 7.15)
     "observer_error",  # θ̂̇1 error of every observer run
+    "mse_vs_thesis",  # MSE of every tracking run beside Tables 7.4–7.6
+    "step_maxima",  # step-test maxima beside Table 7.2
 )
 
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
@@ -68,19 +70,32 @@ class FigureSpec(StrictModel):
 
 
 class ReportSpec(StrictModel):
-    """What the report of an experiment shows and against what it is judged."""
+    """What the report of an experiment shows and against what it is judged (SPEC §14)."""
 
     thesis_comparison: bool = Field(
         False,
         description="the scenarios are the thesis's: tables carry Tables 7.2, 7.4-7.7 beside ours",
     )
     thesis_controller: str = Field(
-        "complete", description="our run of the thesis's scheme (compared row by row)"
+        "complete-pose",
+        description="our run of the thesis's scheme in the thesis's reading (like for like)",
+    )
+    trajectory_controller: str | None = Field(
+        "complete", description="the same scheme in our reading (velocity feed-forward)"
+    )
+    literal_controller: str | None = Field(
+        "complete-literal", description="the scheme with the literal eq. 5.10 RUIO direction"
     )
     candidate_controller: str | None = Field(
         "complete-pio", description="the controller we claim improves on the thesis's numbers"
     )
-    baseline_controller: str | None = Field("pid", description="the robot's stock loop")
+    baseline_controller: str | None = Field("pid-pose", description="the robot's stock loop")
+    ratio_tolerance: float = Field(
+        2.0, gt=1.0, description="a like-for-like row reproduces the thesis within this factor"
+    )
+    ratio_floor: float = Field(
+        3.0, gt=1.0, description="beyond this factor a row does not reproduce the thesis at all"
+    )
     figures: list[FigureSpec] = Field(default_factory=list)
 
 

@@ -161,13 +161,20 @@ class IntegralStates:
 
 @dataclass(frozen=True)
 class PDLaw:
-    """``τ = Kp (θ_des − θ) + Kd (θ̇_des − θ̂̇)`` per joint, SI gains (SPEC §8)."""
+    """The robot's joint loop, per joint, SI gains (SPEC §8).
+
+    ``reference="trajectory"``: ``τ = Kp (θ_des − θ) + Kd (θ̇_des − θ̂̇)``;
+    ``reference="pose"``: position set-points only, ``τ = Kp (θ_des − θ) − Kd θ̂̇`` (what a
+    Dynamixel position loop does with a goal position and no velocity profile).
+    """
 
     Kp: np.ndarray
     Kd: np.ndarray
+    reference: str = "trajectory"
 
     def __call__(self, x: ca.SX, theta_des: ca.SX, dtheta_des: ca.SX) -> ca.SX:
-        return ca.DM(self.Kp) * (theta_des - x[2:4]) + ca.DM(self.Kd) * (dtheta_des - x[0:2])
+        v_ref = dtheta_des if self.reference == "trajectory" else 0.0
+        return ca.DM(self.Kp) * (theta_des - x[2:4]) + ca.DM(self.Kd) * (v_ref - x[0:2])
 
 
 @dataclass(frozen=True)

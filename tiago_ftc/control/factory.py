@@ -125,5 +125,5 @@ def controller_blocks(
     else:
         Kp = np.array(controller.pd.P) * controller.pd.kp_per_unit
         Kd = np.array(controller.pd.D) * controller.pd.kd_per_unit
-        law, filt, integ = PDLaw(Kp=Kp, Kd=Kd), None, None
+        law, filt, integ = PDLaw(Kp=Kp, Kd=Kd, reference=controller.reference), None, None
     return ControllerBlocks(sched, obs, est, law, filt, integ)

@@ -17,9 +17,16 @@ from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.evaluate import plots
 from tiago_ftc.evaluate.figures import plot_pole_maps
-from tiago_ftc.evaluate.report import assumptions, verdicts
+from tiago_ftc.evaluate.report import (
+    assumptions,
+    limit_flags,
+    row_explanations,
+    summary_claims,
+    verdicts,
+)
 from tiago_ftc.evaluate.tables import (
     estimation_table,
+    limits_table,
     mse_table,
     observer_table,
     premise_table,
@@ -64,6 +71,12 @@ class Evaluation:
         Rendered from the resolved configs of the runs.
     missing : list of str
         Runs the experiment lists that are not stored.
+    summary : DataFrame
+        The headline claims (:func:`~tiago_ftc.evaluate.report.summary_claims`).
+    explanations : list of str
+        Measured causes of the like-for-like rows beyond the tolerance.
+    flags : list of str
+        One line per run that leaves an operating limit.
     """
 
     tables: dict[str, pd.DataFrame]
@@ -71,13 +84,26 @@ class Evaluation:
     verdicts: dict[str, str]
     assumptions: list[str]
     missing: list[str]
+    summary: pd.DataFrame = field(default_factory=pd.DataFrame)
+    explanations: list[str] = field(default_factory=list)
+    flags: list[str] = field(default_factory=list)
 
     def headline(self) -> dict:
         """MSE and estimation rows beside the thesis (``evaluate --json``)."""
         mse, est = self.tables["mse"], self.tables["estimation_error"]
-        cols_m = ["scenario", "controller", "joint", "mse_deg2", "thesis_mse_deg2"]
+        cols_m = [
+            "scenario",
+            "controller",
+            "reference",
+            "joint",
+            "mse_deg2",
+            "thesis_mse_deg2",
+            "like_for_like",
+            "limits_ok",
+        ]
         cols_e = ["scenario", "controller", "torque", "mean_pct", "thesis_mean_pct"]
         return {
+            "summary": self.summary.to_dict("records") if len(self.summary) else [],
             "mse": mse[cols_m].to_dict("records") if len(mse) else [],
             "estimation": est[cols_e].to_dict("records") if len(est) else [],
         }
@@ -109,21 +135,30 @@ def evaluate_runs(
         "estimation_error": estimation_table(runs, thesis),
         "step_maxima": step_maxima_table(runs, thesis),
         "observer_error": observer_table(runs),
+        "limits": limits_table(runs),
     }
     kind = next(iter(runs.values())).synthesis.premises if runs else "exact"
     if designs is not None:
         tables["premise_bounds"] = premise_table(designs.ts_model, THESIS_TABLE_3_4, kind)
     figures = {}
     for f in spec.figures:
-        fig = _figure(f, runs, designs, kind)
+        fig = _figure(f, runs, designs, kind, tables)
         if fig is not None:
             figures[f.stem] = (fig, f.caption)
+    details = {
+        f"{sc}/{c}": r.record.limits.violations()
+        for (sc, c), r in runs.items()
+        if r.record.limits is not None
+    }
     return Evaluation(
         tables=tables,
         figures=figures,
         verdicts=verdicts(tables, spec),
         assumptions=assumptions(list(runs.values())),
         missing=list(missing or []),
+        summary=summary_claims(tables, spec),
+        explanations=row_explanations(tables["mse"], spec),
+        flags=limit_flags(tables["limits"], details),
     )
 
 
@@ -131,8 +166,16 @@ def _pick(f: FigureSpec, runs: dict) -> dict[str, EvaluatedRun]:
     return {c: runs[(f.scenario, c)] for c in f.controllers if (f.scenario, c) in runs}
 
 
-def _figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, kind: str):
+def _figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, kind: str, tables: dict):
     """One figure of the spec, or None when none of its runs (or designs) exist."""
+    if f.kind == "mse_vs_thesis":
+        mse = tables["mse"]
+        if f.controllers:
+            mse = mse[mse.controller.isin(f.controllers)]
+        return plots.fig_mse_vs_thesis(mse) if len(mse) else None
+    if f.kind == "step_maxima":
+        step = tables["step_maxima"]
+        return plots.fig_step_maxima(step) if len(step) else None
     if f.kind == "pole_maps":
         return plot_pole_maps(designs) if designs is not None else None
     if f.kind == "observer_error":
@@ -143,7 +186,13 @@ def _figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, kind: st
     if not chosen:
         return None
     if f.kind == "step_responses":
-        return plots.fig_step_responses({(r.controller.variant or c): r for c, r in chosen.items()})
+        rob = next(iter(chosen.values())).robot
+        limits = {f"theta{i + 1}": j.limits.position_deg for i, j in enumerate(rob.joints[:2])} | {
+            "velocity": min(j.limits.velocity for j in rob.joints)
+        }
+        return plots.fig_step_responses(
+            {(r.controller.variant or c): r for c, r in chosen.items()}, limits
+        )
     if f.kind in ("compensation", "errors"):
         fn = plots.fig_compensation if f.kind == "compensation" else plots.fig_errors
         return fn(chosen, f.scenario)
@@ -160,7 +209,8 @@ def _figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, kind: st
     if f.kind == "states":
         return plots.fig_states(run, title)
     if f.kind == "torques":
-        return plots.fig_torques(run, title)
+        G = _gravity(run) if run.controller.compensate_gravity else None
+        return plots.fig_torques(run, title, G)
     if f.kind == "force":
         J, axis = _jacobians(run)
         return plots.fig_force(run, J, axis, title)
@@ -173,3 +223,10 @@ def _jacobians(run: EvaluatedRun) -> tuple[np.ndarray, str]:
     q = run.data[["theta1", "theta2"]].values
     J = np.asarray(dyn.fn.fault_jacobian.map(len(q))(q.T))  # (3, 2N)
     return J.reshape(3, len(q), 2).transpose(1, 0, 2), run.robot.fault_axis
+
+
+def _gravity(run: EvaluatedRun) -> np.ndarray:
+    """Gravity torque G(θ) the controller compensates along a run, (N, 2) N·m."""
+    dyn = HeadDynamics.from_config(run.robot)
+    q = run.data[["theta1", "theta2"]].values
+    return np.asarray(dyn.fn.gravity.map(len(q))(q.T)).T

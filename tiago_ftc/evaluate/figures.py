@@ -12,54 +12,90 @@ from tiago_ftc.synthesis.stage import SynthesisResult  # noqa: E402
 
 __all__ = ["plot_pole_maps"]
 
+_RULE_MARKERS = ("x", "+", "1", "4", "3", "2", "^", "v")
+_BLUE, _GREEN = "#0072B2", "#009E73"
+
 
 def plot_pole_maps(result: SynthesisResult) -> plt.Figure:
-    """Vertex closed-loop poles of every design with its LMI region (thesis Fig 7.4)."""
-    nan = np.array([np.nan, np.nan])
-    controllers = {
-        n: {
-            "poles": d.poles,
-            "region": nan if d.region is None else [d.region.beta, d.region.alpha],
-        }
-        for n, d in result.controllers.items()
-    }
-    observers = {
-        n: {"poles": d.poles, "region": [d.region.sigma, d.region.r]}
-        for n, d in result.observers.items()
-    }
-    items = list(controllers.items()) + list(observers.items())
-    ncol = min(4, len(items))
-    nrow = int(np.ceil(len(items) / ncol))
-    fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.4 * nrow), squeeze=False)
+    """Vertex closed-loop poles of every design with its LMI region (thesis Fig 7.4).
+
+    One panel per design: the PDC designs on the first row with shared axes zoomed on the strip,
+    the observers on the second with shared axes over their disks; one legend outside the panels.
+    """
+    ctrl = list(result.controllers.items())
+    obs = list(result.observers.items())
+    ncol = max(len(ctrl), len(obs), 1)
+    nrow = (1 if ctrl else 0) + (1 if obs else 0)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(2.7 * ncol, 2.9 * nrow + 0.8), squeeze=False)
     t = np.linspace(0, 2 * np.pi, 400)
-    for ax, (name, d) in zip(axes.flat, items, strict=False):
-        poles = np.asarray(d["poles"])
-        ax.plot(np.cos(t), np.sin(t), color="0.6", lw=0.8, label="unit circle")
-        reg = np.asarray(d["region"], dtype=float)
-        if name in observers:
-            s, r = reg
-            ax.fill(
-                s + r * np.cos(t),
-                r * np.sin(t),
-                color="tab:green",
-                alpha=0.15,
-                label=f"D({s:.3g}, {r:.3g})",
-            )
-        elif np.all(np.isfinite(reg)):
-            b, a = reg
-            ax.axvspan(b, a, color="tab:blue", alpha=0.15, label=f"{b:.3g} < Re < {a:.3g}")
-        for i, row in enumerate(poles):
-            ax.plot(row.real, row.imag, "x", ms=5, label=f"rule {i + 1}")
-        ax.set_title(name)
-        ax.set_xlabel("Re(z)")
-        ax.set_ylabel("Im(z)")
-        ax.set_aspect("equal", adjustable="box")
-        ax.grid(True, lw=0.3)
-        lo = min(poles.real.min(), reg[0] - (reg[1] if name in observers else 0)) - 0.05
-        ax.set_xlim(max(-1.05, lo), 1.05)
-        ax.legend(fontsize=6, loc="lower left")
-    for ax in list(axes.flat)[len(items) :]:
-        ax.axis("off")
-    fig.suptitle("Vertex closed-loop poles and LMI regions")
-    fig.tight_layout()
+    handles: dict[str, object] = {}
+    row = 0
+    if ctrl:
+        allp = np.concatenate([d.poles.ravel() for _, d in ctrl])
+        regs = [d.region for _, d in ctrl if d.region is not None]
+        x_lo = min([allp.real.min()] + [r.beta for r in regs]) - 0.02
+        x_hi = max([min(1.0, allp.real.max())] + [r.alpha for r in regs]) + 0.01
+        y = max(float(np.abs(allp.imag).max()), 0.05) * 1.15
+        for k, (name, d) in enumerate(ctrl):
+            ax = axes[row, k]
+            if d.region is not None:
+                h = ax.axvspan(d.region.beta, d.region.alpha, color=_BLUE, alpha=0.15)
+                handles.setdefault("strip β < Re z < α", h)
+            h = ax.plot(np.cos(t), np.sin(t), color="0.5", lw=0.8)[0]
+            handles.setdefault("unit circle", h)
+            for i, p in enumerate(d.poles):
+                h = ax.plot(p.real, p.imag, _RULE_MARKERS[i % 8], color="k", ms=5, ls="none")[0]
+                handles.setdefault(f"rule {i + 1}", h)
+            ax.set_xlim(x_lo, x_hi)
+            ax.set_ylim(-y, y)
+            reg = "" if d.region is None else f"\n{d.region.beta:g} < Re z < {d.region.alpha:g}"
+            ax.set_title(f"PDC {name}{reg}", fontsize=8)
+            ax.set_xlabel("Re z", fontsize=8)
+            ax.tick_params(labelsize=7)
+            ax.locator_params(axis="x", nbins=4)
+            ax.grid(True, lw=0.3)
+            if k:
+                ax.set_yticklabels([])
+            else:
+                ax.set_ylabel("Im z", fontsize=8)
+        for ax in axes[row, len(ctrl) :]:
+            ax.axis("off")
+        row += 1
+    if obs:
+        lo = min(d.region.sigma - d.region.r for _, d in obs)
+        hi = max(d.region.sigma + d.region.r for _, d in obs)
+        r_max = max(d.region.r for _, d in obs)
+        pad = 0.05
+        for k, (name, d) in enumerate(obs):
+            ax = axes[row, k]
+            s, r = d.region.sigma, d.region.r
+            h = ax.fill(s + r * np.cos(t), r * np.sin(t), color=_GREEN, alpha=0.15)[0]
+            handles.setdefault("disk D(σ, r)", h)
+            ax.plot(np.cos(t), np.sin(t), color="0.5", lw=0.8)
+            for i, p in enumerate(d.poles):
+                ax.plot(p.real, p.imag, _RULE_MARKERS[i % 8], color="k", ms=5, ls="none")
+            ax.set_xlim(lo - pad, hi + pad)
+            ax.set_ylim(-r_max - pad, r_max + pad)
+            ax.set_aspect("equal", adjustable="box")
+            ax.set_title(f"{name}\nD({s:.3g}, {r:.3g})", fontsize=8)
+            ax.set_xlabel("Re z", fontsize=8)
+            ax.tick_params(labelsize=7)
+            ax.locator_params(axis="x", nbins=4)
+            ax.grid(True, lw=0.3)
+            if k:
+                ax.set_yticklabels([])
+            else:
+                ax.set_ylabel("Im z", fontsize=8)
+        for ax in axes[row, len(obs) :]:
+            ax.axis("off")
+    fig.legend(
+        list(handles.values()),
+        list(handles.keys()),
+        loc="lower center",
+        ncol=min(len(handles), 8),
+        fontsize=7,
+        frameon=False,
+    )
+    fig.suptitle("Vertex poles of every design and its LMI region (thesis Fig 7.4)", fontsize=10)
+    fig.tight_layout(rect=(0, 0.07, 1, 0.95))
     return fig

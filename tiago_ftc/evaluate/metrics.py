@@ -11,6 +11,7 @@ __all__ = [
     "observer_error",
     "state_maxima",
     "reconstruct_force",
+    "error_decomposition",
 ]
 
 
@@ -120,3 +121,41 @@ def reconstruct_force(
     a = sign * comp[:, 0]  # |F| sin φ
     b = -comp[:, 1]  # |F| cos φ
     return np.hypot(a, b), np.arctan2(a, b)
+
+
+def error_decomposition(
+    t: np.ndarray, theta: np.ndarray, theta_des: np.ndarray, dtheta_des: np.ndarray
+) -> dict[str, float]:
+    """Least-squares split of a tracking error into lag and acceleration terms.
+
+    Fits ``e = θ_des − θ ≈ a·θ̇_des + b·θ̈_des`` (θ̈_des by central differences). A type-1 loop
+    (pure lag) has ``e ≈ a·θ̇_des`` with a the lag in s; a loop whose integral action dominates at
+    the reference's frequencies (type 2) has ``e ≈ b·θ̈_des``. This is how the report explains a
+    row that is far from the thesis's with a measured cause.
+
+    Parameters
+    ----------
+    t : (N,) ndarray, s
+    theta, theta_des : (N,) ndarray, rad
+    dtheta_des : (N,) ndarray, rad/s
+
+    Returns
+    -------
+    dict
+        ``lag_s`` (a), ``accel_s2`` (b), ``share_lag``, ``share_accel`` (fractions of the error's
+        mean square carried by each fitted term), ``r2`` (fraction explained by the fit).
+    """
+    e = np.asarray(theta_des, float) - np.asarray(theta, float)
+    v = np.asarray(dtheta_des, float)
+    acc = np.gradient(v, np.asarray(t, float))
+    X = np.column_stack([v, acc])
+    coef, *_ = np.linalg.lstsq(X, e, rcond=None)
+    ms = float(np.mean(e**2)) or 1.0
+    fit = X @ coef
+    return {
+        "lag_s": float(coef[0]),
+        "accel_s2": float(coef[1]),
+        "share_lag": float(np.mean((coef[0] * v) ** 2) / ms),
+        "share_accel": float(np.mean((coef[1] * acc) ** 2) / ms),
+        "r2": float(1.0 - np.mean((e - fit) ** 2) / ms),
+    }

@@ -20,15 +20,54 @@ __all__ = [
     "fig_errors",
     "fig_force",
     "fig_observer_error",
+    "fig_mse_vs_thesis",
+    "fig_step_maxima",
+    "color_of",
+    "style_of",
+    "OKABE_ITO",
 ]
 
 DEG = 180.0 / np.pi
-COLORS = {
-    "complete": "tab:blue",
-    "complete-pio": "tab:green",
-    "no-integral": "tab:orange",
-    "pid": "tab:red",
+
+#: Okabe–Ito palette: distinguishable with every common colour-vision deficiency.
+OKABE_ITO = (
+    "#0072B2",  # blue
+    "#E69F00",  # orange
+    "#009E73",  # bluish green
+    "#D55E00",  # vermillion
+    "#CC79A7",  # reddish purple
+    "#56B4E9",  # sky blue
+    "#F0E442",  # yellow
+    "#000000",
+)
+_BASE_COLORS = {
+    "complete": OKABE_ITO[0],
+    "complete-pio": OKABE_ITO[2],
+    "no-integral": OKABE_ITO[1],
+    "pid": OKABE_ITO[3],
+    "complete-literal": OKABE_ITO[4],
+    "stable": OKABE_ITO[3],
+    "identity-lqr": OKABE_ITO[1],
+    "bryson": OKABE_ITO[5],
+    "weighted-bryson": OKABE_ITO[0],
 }
+plt.rcParams["axes.prop_cycle"] = matplotlib.cycler(color=list(OKABE_ITO))
+
+
+def color_of(name: str) -> str:
+    """Colour of a controller or tuning, stable across figures (the ``-pose`` twin shares it)."""
+    base = name.removesuffix("-pose").removeprefix("tuning-")
+    if base in _BASE_COLORS:
+        return _BASE_COLORS[base]
+    return OKABE_ITO[sum(map(ord, base)) % 6]
+
+
+def style_of(name: str) -> str:
+    """Line style: dashed for the thesis's (pose) reading, solid for ours."""
+    return "--" if name.endswith("-pose") else "-"
+
+
+COLORS = _BASE_COLORS
 
 
 def _legend(ax):
@@ -36,20 +75,36 @@ def _legend(ax):
     ax.grid(True, lw=0.3)
 
 
-def fig_step_responses(runs: dict) -> plt.Figure:
-    """Fig 7.1: step responses of the tunings (``runs``: variant -> run)."""
-    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+def fig_step_responses(runs: dict, limits: dict | None = None) -> plt.Figure:
+    """Fig 7.1: step responses of the tunings (``runs``: variant -> run), with the limits.
+
+    ``limits``: ``{"theta1": (lo, hi), "theta2": (lo, hi)}`` in deg and ``"velocity"`` in rad/s,
+    drawn as dotted lines so that a response leaving its operating box is seen at once.
+    """
+    fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     for variant, r in runs.items():
         d = r.data
-        for j, ax in enumerate(axes, start=1):
-            ax.plot(d.t, d[f"theta{j}"] * DEG, label=variant)
-    for j, ax in enumerate(axes, start=1):
-        d = next(iter(runs.values())).data
+        c = color_of(variant)
+        for j, ax in enumerate(axes[:2], start=1):
+            ax.plot(d.t, d[f"theta{j}"] * DEG, color=c, label=variant)
+        axes[2].plot(d.t, d.dtheta1, color=c, label=f"{variant} θ̇1")
+        axes[2].plot(d.t, d.dtheta2, color=c, ls=":", label=f"{variant} θ̇2")
+    d = next(iter(runs.values())).data
+    for j, ax in enumerate(axes[:2], start=1):
         ax.plot(d.t, d[f"theta{j}_des"] * DEG, "k--", lw=0.8, label="reference")
+        if limits and f"theta{j}" in limits:
+            for v in limits[f"theta{j}"]:
+                ax.axhline(v, color="0.3", ls=":", lw=1.0)
         ax.set_ylabel(f"θ{j} [deg]")
         _legend(ax)
+    if limits and "velocity" in limits:
+        for v in (-limits["velocity"], limits["velocity"]):
+            axes[2].axhline(v, color="0.3", ls=":", lw=1.0)
+    axes[2].set_ylabel("θ̇ [rad/s]")
+    axes[2].legend(fontsize=6, ncol=2, loc="best")
+    axes[2].grid(True, lw=0.3)
     axes[-1].set_xlabel("t [s]")
-    fig.suptitle("Step responses of the PDC tunings (thesis Fig 7.1)")
+    fig.suptitle("Step responses of the PDC tunings (thesis Fig 7.1); dotted: operating limits")
     fig.tight_layout()
     return fig
 
@@ -134,18 +189,29 @@ def fig_states(run, title: str) -> plt.Figure:
     return fig
 
 
-def fig_torques(run, title: str) -> plt.Figure:
-    """Figs 7.7 / 7.12: PDC torque, applied (compensated) torque and the fault estimate."""
+def fig_torques(run, title: str, gravity: np.ndarray | None = None) -> plt.Figure:
+    """Figs 7.7 / 7.12: the torque split τ' = τ + G − f̂ (saturated) per joint.
+
+    Parameters
+    ----------
+    run : EvaluatedRun
+    title : str
+    gravity : (N, 2) ndarray, optional
+        Gravity torque G(θ) along the run, N·m (drawn when the controller compensates it).
+    """
     d = run.data
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for j, ax in enumerate(axes, start=1):
-        ax.plot(d.t, d[f"tauf{j}"], label=f"τ{j} (PDC, filtered)")
-        ax.plot(d.t, d[f"tau{j}"], label=f"τ'{j} applied")
-        ax.plot(d.t, -d[f"f{j}_hat"], "--", label=f"−f̂{j} (compensation)")
+        ax.plot(d.t, d[f"tauf{j}"], color=OKABE_ITO[0], label=f"τ{j} state feedback (filtered)")
+        if gravity is not None:
+            ax.plot(d.t, gravity[:, j - 1], color=OKABE_ITO[1], label=f"G{j}(θ) gravity")
+        ax.plot(d.t, -d[f"f{j}_hat"], "--", color=OKABE_ITO[2], label=f"−f̂{j} fault")
+        ax.plot(d.t, d[f"tau{j}"], color="k", lw=0.9, label=f"τ'{j} applied")
+        ax.plot(d.t, -d[f"f{j}"], ":", color=OKABE_ITO[3], label=f"−f{j} true fault")
         ax.set_ylabel(f"joint {j} [N·m]")
         _legend(ax)
     axes[-1].set_xlabel("t [s]")
-    fig.suptitle(f"Torques — {title}")
+    fig.suptitle(f"Torque split τ' = τ + G − f̂ — {title}")
     fig.tight_layout()
     return fig
 
@@ -161,7 +227,7 @@ def fig_compensation(runs: dict, title: str) -> plt.Figure:
                 r.data.t,
                 r.data[f"f{j}_hat"],
                 "--",
-                color=COLORS.get(name),
+                color=color_of(name),
                 label=f"f̂{j} {name}",
             )
         ax.set_ylabel(f"f{j} [N·m]")
@@ -180,9 +246,16 @@ def fig_errors(runs: dict, title: str) -> plt.Figure:
         for j in (1, 2):
             a, c = cumulative_abs_error(d[f"theta{j}"], d[f"theta{j}_des"])
             axes[0, j - 1].semilogy(
-                d.t, np.maximum(a, 1e-8), color=COLORS.get(name), lw=0.8, label=name
+                d.t,
+                np.maximum(a, 1e-8),
+                color=color_of(name),
+                ls=style_of(name),
+                lw=0.8,
+                label=name,
             )
-            axes[1, j - 1].semilogy(d.t, np.maximum(c, 1e-10), color=COLORS.get(name), label=name)
+            axes[1, j - 1].semilogy(
+                d.t, np.maximum(c, 1e-10), color=color_of(name), ls=style_of(name), label=name
+            )
     for j in (1, 2):
         axes[0, j - 1].set_ylabel(f"|e{j}| [deg]")
         axes[1, j - 1].set_ylabel(f"Σ|e{j}|/N [deg]")
@@ -194,27 +267,47 @@ def fig_errors(runs: dict, title: str) -> plt.Figure:
     return fig
 
 
-def fig_force(run, J: np.ndarray, axis: str, title: str) -> plt.Figure:
-    """Figs 7.10 / 7.15: true and reconstructed force magnitude and orientation, joint torques."""
+def fig_force(run, J: np.ndarray, axis: str, title: str, mask_fraction: float = 0.1) -> plt.Figure:
+    """Figs 7.10 / 7.15: true and reconstructed force magnitude and orientation, joint torques.
+
+    The force is recovered from f̂ through the Jacobian; where the joint torques pass through
+    zero that inversion is singular and produces spikes. Samples whose true joint-torque norm is
+    below ``mask_fraction`` of its peak are masked (and the figure says so), and the axes are
+    scaled to the true force, not to the spikes.
+    """
     d = run.data
     mag, phi = reconstruct_force(J, d[["f1_hat", "f2_hat"]].values, axis)
     on = d.force.values > 1e-9
+    fnorm = np.hypot(d.f1.values, d.f2.values)
+    keep = on & (fnorm >= mask_fraction * max(float(fnorm.max()), 1e-12))
+    masked = int(np.sum(on & ~keep))
     fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     axes[0].plot(d.t, d.force, "k", label="|F| true")
-    axes[0].plot(d.t, np.where(on | (mag > 0.05), mag, np.nan), "--", label="|F| from f̂")
+    axes[0].plot(d.t, np.where(keep, mag, np.nan), "--", color=OKABE_ITO[0], label="|F| from f̂")
+    fmax = float(d.force.max()) if len(d) else 1.0
+    axes[0].set_ylim(0.0, 1.5 * fmax if fmax > 0 else 1.0)
     axes[0].set_ylabel("|F| [N]")
     axes[1].plot(d.t, np.where(on, d.phi * DEG, np.nan), "k", label="φ true")
-    axes[1].plot(d.t, np.where(on, phi * DEG, np.nan), "--", label="φ from f̂")
+    axes[1].plot(d.t, np.where(keep, phi * DEG, np.nan), "--", color=OKABE_ITO[0], label="φ from f̂")
     axes[1].set_ylabel("φ [deg]")
     axes[1].set_ylim(-100, 100)
-    for j, c in ((1, "tab:blue"), (2, "tab:orange")):
+    for j, c in ((1, OKABE_ITO[0]), (2, OKABE_ITO[1])):
         axes[2].plot(d.t, d[f"f{j}"], color=c, label=f"f{j} true")
         axes[2].plot(d.t, d[f"f{j}_hat"], "--", color=c, label=f"f̂{j}")
+    ft = np.abs(d[["f1", "f2"]].values)
+    lim = 1.3 * float(ft.max()) if ft.size and ft.max() > 0 else 1.0
+    axes[2].set_ylim(-lim, lim)
     axes[2].set_ylabel("[N·m]")
     for ax in axes:
         _legend(ax)
     axes[-1].set_xlabel("t [s]")
-    fig.suptitle(f"Force reconstruction — {title}")
+    note = (
+        f"; {masked} samples near torque zero crossings masked (|f| < {100 * mask_fraction:g} % "
+        "of peak)"
+        if masked
+        else ""
+    )
+    fig.suptitle(f"Force reconstruction — {title}{note}", fontsize=10)
     fig.tight_layout()
     return fig
 
@@ -230,11 +323,85 @@ def fig_observer_error(runs: dict) -> plt.Figure:
             if s != sc:
                 continue
             d = r.data
-            ax.plot(d.t, d.dtheta1_hat - d.dtheta1, color=COLORS.get(name), lw=0.8, label=name)
+            ax.plot(
+                d.t,
+                d.dtheta1_hat - d.dtheta1,
+                color=color_of(name),
+                ls=style_of(name),
+                lw=0.8,
+                label=name,
+            )
         ax.set_ylabel("θ̂̇1 − θ̇1 [rad/s]")
         ax.set_title(sc, fontsize=9)
         _legend(ax)
     axes[-1, 0].set_xlabel("t [s]")
     fig.suptitle("Observer error of the unmeasured pan velocity")
+    fig.tight_layout()
+    return fig
+
+
+def fig_mse_vs_thesis(mse) -> plt.Figure:
+    """Our MSE per scenario and joint beside the thesis's Tables 7.4–7.6 (log scale).
+
+    ``mse``: the tidy ``mse`` table. Bars: every controller; black markers: the thesis's value
+    of each bar's ``thesis_counterpart`` (hollow where the reading is not the thesis's).
+    """
+    keys = [(sc, j) for sc in dict.fromkeys(mse.scenario) for j in ("theta1", "theta2")]
+    ctrls = list(dict.fromkeys(mse.controller))
+    fig, axes = plt.subplots(len(keys), 1, figsize=(9, 2.0 * len(keys)), sharex=True)
+    axes = np.atleast_1d(axes)
+    x = np.arange(len(ctrls))
+    for ax, (sc, j) in zip(axes, keys, strict=True):
+        rows = mse[(mse.scenario == sc) & (mse.joint == j)].set_index("controller")
+        vals = [rows.mse_deg2.get(c, np.nan) for c in ctrls]
+        ax.bar(x, vals, color=[color_of(c) for c in ctrls], hatch=None)
+        for k, c in enumerate(ctrls):
+            th = rows.thesis_mse_deg2.get(c, np.nan) if c in rows.index else np.nan
+            if np.isfinite(th):
+                like = bool(rows.like_for_like.get(c, False))
+                ax.plot(
+                    k,
+                    th,
+                    "D",
+                    ms=6,
+                    mec="k",
+                    mfc="k" if like else "none",
+                    label="thesis (same reading)" if like else "thesis (other reading)",
+                )
+        ax.set_yscale("log")
+        ax.set_ylabel(f"{sc}\n{j} [deg²]", fontsize=7)
+        ax.grid(True, axis="y", lw=0.3)
+        h, lab = ax.get_legend_handles_labels()
+        if h:
+            uniq = dict(zip(lab, h, strict=True))
+            ax.legend(uniq.values(), uniq.keys(), fontsize=6, loc="upper left")
+    axes[-1].set_xticks(x)
+    axes[-1].set_xticklabels(ctrls, rotation=30, ha="right", fontsize=7)
+    fig.suptitle("Tracking MSE beside the thesis's Tables 7.4–7.6 (log scale)")
+    fig.tight_layout()
+    return fig
+
+
+def fig_step_maxima(step) -> plt.Figure:
+    """Our step-test maxima per tuning beside the thesis's Table 7.2 (diamonds)."""
+    quantities = list(dict.fromkeys(step.quantity))
+    variants = list(dict.fromkeys(step.variant))
+    fig, axes = plt.subplots(1, len(quantities), figsize=(2.0 * len(quantities), 3.6))
+    axes = np.atleast_1d(axes)
+    x = np.arange(len(variants))
+    for ax, q in zip(axes, quantities, strict=True):
+        rows = step[step.quantity == q].set_index("variant")
+        ax.bar(
+            x, [rows["max"].get(v, np.nan) for v in variants], color=[color_of(v) for v in variants]
+        )
+        th = [rows["thesis_max"].get(v, np.nan) for v in variants]
+        ax.plot(x, th, "D", ms=6, mfc="k", mec="k", ls="none", label="thesis")
+        unit = rows["unit"].iloc[0] if len(rows) else ""
+        ax.set_title(f"{q} [{unit}]", fontsize=8)
+        ax.set_xticks(x)
+        ax.set_xticklabels(variants, rotation=45, ha="right", fontsize=6)
+        ax.grid(True, axis="y", lw=0.3)
+    axes[0].legend(fontsize=6)
+    fig.suptitle("Step-test maxima beside the thesis's Table 7.2 (diamonds)")
     fig.tight_layout()
     return fig

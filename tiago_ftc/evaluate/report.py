@@ -10,7 +10,17 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-__all__ = ["markdown_table", "verdicts", "assumptions", "render_markdown", "render_html"]
+__all__ = [
+    "markdown_table",
+    "verdicts",
+    "summary_claims",
+    "row_explanations",
+    "limit_flags",
+    "assumptions",
+    "render_markdown",
+    "render_html",
+    "TABLE_INFO",
+]
 
 
 def _fmt(v) -> str:
@@ -36,57 +46,243 @@ def _fmt_list(items) -> str:
     return ", ".join(items) if items else "none"
 
 
-def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
-    """One paragraph per table, computed from the table's numbers only.
+#: Human title and one-line explanation of every table the evaluate stage writes.
+TABLE_INFO: dict[str, tuple[str, str]] = {
+    "summary": (
+        "Summary: what reproduces the thesis, and where we do better",
+        "Each claim with its tolerance, the measured number and the verdict, computed from the "
+        "tables below.",
+    ),
+    "mse": (
+        "Tracking error (MSE) beside Tables 7.4–7.6",
+        "Mean squared error of each joint over the run, deg². 'like_for_like' rows read the "
+        "reference as the thesis does (pose); lag_s / accel_s2 fit e ≈ a·θ̇_des + b·θ̈_des.",
+    ),
+    "estimation_error": (
+        "Fault-torque estimation error beside Table 7.7",
+        "Relative error |f̂ − f|/|f| in % over the samples with |f| ≥ 10 % of its peak; "
+        "peak-normalised max|f̂ − f|/max|f| is robust near zero crossings.",
+    ),
+    "step_maxima": (
+        "Step tests: maxima of every state and input beside Table 7.2",
+        "Steps from half the lower to half the upper limit, no fault, full state; x_I in the "
+        "unit of the synthesis's integral convention.",
+    ),
+    "observer_error": (
+        "Error of the unmeasured pan velocity estimate",
+        "RMS and maximum of θ̂̇1 − θ̇1 per run, rad/s.",
+    ),
+    "limits": (
+        "Operating limits per run",
+        "Position and velocity limits (Table 3.3), torque saturation and the TS model's box "
+        "(true premises inside the synthesis bounds); worst value and its time.",
+    ),
+    "premise_bounds": (
+        "Premise bounds beside Table 3.4",
+        "Bounds of the premise variables by optimisation over the operating box.",
+    ),
+}
 
-    ``spec`` (:class:`~tiago_ftc.config.experiment.ReportSpec`) names the controllers compared:
-    our run of the thesis's scheme, the candidate improvement and the stock baseline.
+
+def _claim(claim: str, tolerance: str, measured: str, status: str, detail: str = "") -> dict:
+    return {
+        "claim": claim,
+        "tolerance": tolerance,
+        "measured": measured,
+        "status": status,
+        "detail": detail,
+    }
+
+
+def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
+    """The report's headline: each claim, its tolerance, the number and pass/fail.
+
+    Computed from the tables only; a claim whose runs are absent is left out. ``status`` is
+    ``pass``, ``fail`` or ``info`` (a number shown without a verdict).
     """
+    rows: list[dict] = []
+    mse = tables.get("mse", pd.DataFrame())
+    tol, floor = spec.ratio_tolerance, spec.ratio_floor
+    if len(mse):
+        like = mse[(mse.controller == spec.thesis_controller) & mse.like_for_like]
+        if len(like):
+            worst = like.loc[like.ratio_to_thesis.abs().idxmax()]
+            within = like[(like.ratio_to_thesis <= tol) & (like.ratio_to_thesis >= 1 / tol)]
+            above_floor = like[(like.ratio_to_thesis > floor) | (like.ratio_to_thesis < 1 / floor)]
+            rows.append(
+                _claim(
+                    f"{spec.thesis_controller} (thesis reading) reproduces Tables 7.4–7.6",
+                    f"every row within {tol:g}× of the thesis",
+                    f"{len(within)} of {len(like)} rows; worst {worst.scenario}/{worst.joint} "
+                    f"{worst.mse_deg2:.3g} vs {worst.thesis_mse_deg2:.3g} deg² "
+                    f"({worst.ratio_to_thesis:.2g}×)",
+                    "pass" if len(within) == len(like) else "fail",
+                    "rows beyond the tolerance are explained below",
+                )
+            )
+            rows.append(
+                _claim(
+                    f"{spec.thesis_controller}: no row beyond the hard floor",
+                    f"within {floor:g}×",
+                    f"{len(like) - len(above_floor)} of {len(like)} rows",
+                    "pass" if not len(above_floor) else "fail",
+                )
+            )
+            nf = like[like.scenario == "no-fault"].set_index("joint").mse_deg2
+            mt = like[like.scenario == "mass-on-top"].set_index("joint").mse_deg2
+            if "theta1" in nf and "theta1" in mt:
+                change = abs(mt["theta1"] - nf["theta1"]) / max(nf["theta1"], 1e-12)
+                rows.append(
+                    _claim(
+                        "A tilt-only load leaves θ1 unchanged (Tables 7.4/7.5)",
+                        "θ1 MSE changes by ≤ 10 %",
+                        f"{nf['theta1']:.4g} → {mt['theta1']:.4g} deg² ({100 * change:.2g} %)",
+                        "pass" if change <= 0.10 else "fail",
+                    )
+                )
+        for name, label in (
+            (spec.trajectory_controller, "our reading"),
+            (spec.literal_controller, "literal eq. 5.10 RUIO direction"),
+        ):
+            r = mse[
+                (mse.controller == name) & (mse.scenario == "mass-on-top") & (mse.joint == "theta1")
+            ]
+            if name and len(r):
+                r = r.iloc[0]
+                th = r.thesis_complete_mse_deg2
+                ok = r.mse_deg2 <= th
+                rows.append(
+                    _claim(
+                        f"{name} ({label}): θ1 under the mass at or below the thesis",
+                        f"≤ {th:.4g} deg² (thesis complete)",
+                        f"{r.mse_deg2:.4g} deg²",
+                        "pass" if ok else ("info" if name == spec.literal_controller else "fail"),
+                        "" if ok else "the tilt load is not along R̄: it perturbs θ̂̇1",
+                    )
+                )
+        cand = spec.candidate_controller
+        c = mse[(mse.controller == cand) & mse.thesis_complete_mse_deg2.notna()] if cand else []
+        if cand and len(c):
+            better = c[c.mse_deg2 <= c.thesis_complete_mse_deg2]
+            rows.append(
+                _claim(
+                    f"{cand} improves on the thesis's complete scheme",
+                    "every row at or below Tables 7.4–7.6 (complete)",
+                    f"{len(better)} of {len(c)} rows",
+                    "pass" if len(better) == len(c) else "fail",
+                )
+            )
+        base = spec.baseline_controller
+        b = mse[mse.controller == base] if base else []
+        if base and len(b):
+            worst = b.loc[b.mse_deg2.idxmax()]
+            rows.append(
+                _claim(
+                    f"{base} (stock loop) under load",
+                    "information",
+                    f"worst {worst.scenario}/{worst.joint} {worst.mse_deg2:.4g} deg²"
+                    + (
+                        ""
+                        if np.isnan(worst.thesis_mse_deg2)
+                        else f" (thesis {worst.thesis_mse_deg2:.4g})"
+                    ),
+                    "info",
+                )
+            )
+    est = tables.get("estimation_error", pd.DataFrame())
+    if len(est):
+        g = est.dropna(subset=["mean_pct", "thesis_mean_pct"])
+        if len(g):
+            best = g.groupby(["scenario", "torque"]).mean_pct.min()
+            th = g.groupby(["scenario", "torque"]).thesis_mean_pct.first()
+            ok = (best <= th).sum()
+            rows.append(
+                _claim(
+                    "Fault estimation at least as accurate as Table 7.7",
+                    "best estimator's mean error ≤ the thesis's, per torque",
+                    f"{ok} of {len(best)} rows",
+                    "pass" if ok == len(best) else "fail",
+                )
+            )
+    step = tables.get("step_maxima", pd.DataFrame())
+    if len(step) and step.thesis_max.notna().any():
+        same, total, diffs = 0, 0, []
+        for q, g in step.groupby("quantity", sort=False):
+            g = g.dropna(subset=["thesis_max"])
+            if len(g) < 2:
+                continue
+            total += 1
+            ours = list(g.sort_values("max").variant)
+            theirs = list(g.sort_values("thesis_max").variant)
+            if ours == theirs:
+                same += 1
+            else:
+                diffs.append(f"{q}: ours {' < '.join(ours)}; thesis {' < '.join(theirs)}")
+        if total:
+            rows.append(
+                _claim(
+                    "Step-test ordering of the tunings as in Table 7.2",
+                    "same ordering of the maxima, per quantity",
+                    f"{same} of {total} quantities",
+                    "pass" if same == total else "fail",
+                    "; ".join(diffs),
+                )
+            )
+    lim = tables.get("limits", pd.DataFrame())
+    if len(lim):
+        bad = lim[~lim.limits_ok.astype(bool)]
+        rows.append(
+            _claim(
+                "Every run stays inside its operating limits",
+                "position, velocity, torque and TS box",
+                f"{len(lim) - len(bad)} of {len(lim)} runs",
+                "pass" if not len(bad) else "fail",
+                ", ".join(f"{r.scenario}/{r.controller}" for r in bad.itertuples()),
+            )
+        )
+    return pd.DataFrame(rows, columns=["claim", "tolerance", "measured", "status", "detail"])
+
+
+def row_explanations(mse: pd.DataFrame, spec) -> list[str]:
+    """A measured cause for every like-for-like row beyond the tolerance.
+
+    The cause is read from the error's decomposition ``e ≈ a·θ̇_des + b·θ̈_des``: a lag-dominated
+    error is a type-1 loop; an acceleration-dominated error is a loop whose integral action is
+    still effective at the reference's frequencies, where the thesis's row corresponds to the lag
+    ``sqrt(MSE_thesis / mean θ̇_des²)``.
+    """
+    out = []
+    if not len(mse):
+        return out
+    like = mse[mse.like_for_like & mse.ratio_to_thesis.notna()]
+    tol = spec.ratio_tolerance
+    for r in like.itertuples():
+        if 1 / tol <= r.ratio_to_thesis <= tol:
+            continue
+        kind = "acceleration (θ̈_des)" if r.share_accel >= 0.5 else "lag (θ̇_des)"
+        out.append(
+            f"{r.controller} {r.scenario}/{r.joint}: {r.mse_deg2:.3g} vs {r.thesis_mse_deg2:.3g} "
+            f"deg² ({r.ratio_to_thesis:.2g}×). The error is dominated by the {kind} term: "
+            f"e ≈ {r.lag_s:.3g} s·θ̇_des + {r.accel_s2:.3g} s²·θ̈_des, the acceleration term "
+            f"carrying {100 * r.share_accel:.0f} % of the MSE."
+        )
+    return out
+
+
+def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
+    """One short computed paragraph per table (the claims are in :func:`summary_claims`)."""
     v = {}
     mse = tables.get("mse")
     if mse is not None and len(mse):
-        parts = []
-        with_thesis = mse.dropna(subset=["thesis_mse_deg2"])
-        for name, role in ((spec.thesis_controller, "the thesis's scheme"),):
-            rows = with_thesis[with_thesis.controller == name]
-            if len(rows):
-                above = rows[rows.mse_deg2 > rows.thesis_mse_deg2]
-                parts.append(
-                    f"{name} ({role}) is at or below the thesis's value on "
-                    f"{len(rows) - len(above)} of {len(rows)} rows; above it on "
-                    + _fmt_list(
-                        f"{r.scenario}/{r.joint} ({r.mse_deg2:.3g} vs {r.thesis_mse_deg2:.3g})"
-                        for r in above.itertuples()
-                    )
-                    + "."
-                )
-        cand = spec.candidate_controller
-        rows = mse[(mse.controller == cand) & mse.thesis_complete_mse_deg2.notna()]
-        if cand and len(rows):
-            bad = rows[~(rows.mse_deg2 <= rows.thesis_complete_mse_deg2)]
-            parts.append(
-                f"{cand} is at or below the thesis's {spec.thesis_controller} value on "
-                f"{len(rows) - len(bad)} of {len(rows)} rows; not on "
-                + _fmt_list(f"{r.scenario}/{r.joint}" for r in bad.itertuples())
-                + "."
-            )
-        base = spec.baseline_controller
-        b = mse[mse.controller == base] if base else mse.iloc[0:0]
-        if len(b):
-            worst = b.loc[b.mse_deg2.idxmax()]
-            best = b.loc[b.mse_deg2.idxmin()]
-            parts.append(
-                f"{base}: best row {best.scenario}/{best.joint} {best.mse_deg2:.3g} deg², worst "
-                f"{worst.scenario}/{worst.joint} {worst.mse_deg2:.4g} deg²."
-            )
+        n_like = int(mse.like_for_like.sum())
         div = mse[mse.diverged]
-        if len(div):
-            parts.append(
-                "Diverged: "
-                + _fmt_list(sorted({f"{r.scenario}/{r.controller}" for r in div.itertuples()}))
-                + "."
-            )
-        v["mse"] = " ".join(parts) or f"{len(mse)} rows."
+        v["mse"] = f"{len(mse)} rows, {n_like} like for like with the thesis." + (
+            " Diverged: "
+            + _fmt_list(sorted({f"{r.scenario}/{r.controller}" for r in div.itertuples()}))
+            + "."
+            if len(div)
+            else ""
+        )
     est = tables.get("estimation_error")
     if est is not None and len(est):
         faulted = est.dropna(subset=["mean_pct"])
@@ -95,42 +291,33 @@ def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
             best = g.loc[g.mean_pct.idxmin()]
             th = g.thesis_mean_pct.iloc[0]
             parts.append(
-                f"{sc}/{tq}: best {best.controller} ({best.estimator}) {best.mean_pct:.2f} % mean"
+                f"{sc}/{tq}: best {best.controller} ({best.estimator}) {best.mean_pct:.2f} %"
                 + ("" if math.isnan(th) else f" vs thesis {th:.2f} %")
-                + (" ✓" if best.mean_pct <= 5 else " ✗ above 5 %")
             )
-        v["estimation_error"] = (
-            "Mean relative error over the samples with |f| ≥ 10 % of its peak. "
-            + ("; ".join(parts) if parts else "No faulted torque in these runs")
-            + "."
-        )
+        v["estimation_error"] = ("; ".join(parts) if parts else "No faulted torque") + "."
     step = tables.get("step_maxima")
     if step is not None and len(step):
-        g = step.pivot_table(index="variant", columns="quantity", values="max")
-        txt = "Peak torque per tuning: " + ", ".join(
-            f"{k} {g.loc[k, 'tau']:.2f} N·m" for k in g.index
+        cons = step.drop_duplicates("variant")[["variant", "constraints"]]
+        v["step_maxima"] = (
+            "Constraints per tuning: "
+            + "; ".join(f"{r.variant}: {r.constraints}" for r in cons.itertuples())
+            + "."
         )
-        th = step.pivot_table(index="variant", columns="quantity", values="thesis_max")
-        if "tau" in th and th["tau"].notna().sum() >= 2:
-            ours = list(g["tau"].sort_values().index)
-            theirs = [k for k in th["tau"].dropna().sort_values().index if k in ours]
-            ours = [k for k in ours if k in theirs]
-            same = ours == theirs
-            txt += (
-                ". Ordering by peak torque (gentlest first): ours "
-                + " < ".join(ours)
-                + ", thesis "
-                + " < ".join(theirs)
-                + (" — the same." if same else " — different.")
-            )
-        v["step_maxima"] = txt + ("" if txt.endswith(".") else ".")
     obs = tables.get("observer_error")
     if obs is not None and len(obs):
         gmax = obs.groupby("observer").rms_rad_s.max()
         v["observer_error"] = (
-            "Worst RMS error of θ̂̇1 per observer: "
+            "Worst RMS per observer: "
             + ", ".join(f"{k} {val:.3g} rad/s" for k, val in gmax.items())
             + "."
+        )
+    lim = tables.get("limits")
+    if lim is not None and len(lim):
+        bad = lim[~lim.limits_ok.astype(bool)]
+        v["limits"] = (
+            f"{len(bad)} of {len(lim)} runs leave a limit."
+            if len(bad)
+            else f"All {len(lim)} runs stay inside their limits."
         )
     pb = tables.get("premise_bounds")
     if pb is not None and len(pb):
@@ -141,16 +328,20 @@ def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
             parts.append(
                 f"{r.premise}: ours [{r.lower:.4g}, {r.upper:.4g}] vs thesis "
                 f"[{r.thesis_lower:.4g}, {r.thesis_upper:.4g}]"
-                + (
-                    " (the thesis's interval misses part of ours)"
-                    if r.lower < r.thesis_lower - 1e-12 or r.upper > r.thesis_upper + 1e-12
-                    else " (ours lies inside the thesis's)"
-                )
             )
-        v["premise_bounds"] = (
-            "Bounds by optimisation over the operating box. " + "; ".join(parts) + "."
-        )
+        v["premise_bounds"] = "; ".join(parts) + "."
     return v
+
+
+def limit_flags(limit_rows: pd.DataFrame, details: dict[str, list[str]]) -> list[str]:
+    """One line per run that leaves a limit: ``scenario/controller: what, where, when``."""
+    out = []
+    for r in limit_rows.itertuples():
+        if r.limits_ok:
+            continue
+        key = f"{r.scenario}/{r.controller}"
+        out.append(f"{key}: " + "; ".join(details.get(key, ["a limit is exceeded"])))
+    return out
 
 
 def assumptions(runs: list) -> list[str]:
@@ -189,10 +380,17 @@ def assumptions(runs: list) -> list[str]:
         add("TS premises", syn.premises)
         add("Apkarian filter gain ψ", f"{syn.psi_value:g} 1/s")
         add("Bryson exponent", f"{syn.weights.exponent:g}")
+        if ctrl.observer.startswith("ruio"):
+            direction = syn.ruio.fault_direction if ctrl.observer == "ruio" else ctrl.observer[5:]
+            add(
+                f"RUIO fault direction of {ctrl.name}",
+                f"{direction}, disk D({syn.ruio.region.sigma:g}, {syn.ruio.region.r:g})",
+            )
         add(
-            "RUIO fault direction",
-            f"{syn.ruio.fault_direction} ({syn.ruio.nominal} B11), disk "
-            f"D({syn.ruio.region.sigma:g}, {syn.ruio.region.r:g})",
+            "Integral states",
+            "Σ e·Ts (rad·s, Table 7.2's scale)"
+            if syn.integral == "time"
+            else "Σ e per sample (eq. 4.10, rad)",
         )
         add("TS PI observer disk", f"D({syn.pio.region.sigma:g}, {syn.pio.region.r:g})")
         if ctrl.law == "pd":
@@ -201,37 +399,56 @@ def assumptions(runs: list) -> list[str]:
                 f"Kp = {list(ctrl.pd.P)}·{ctrl.pd.kp_per_unit:g} N·m/rad, "
                 f"Kd = {list(ctrl.pd.D)}·{ctrl.pd.kd_per_unit:g} N·m·s/rad",
             )
-        add(f"Reference reading of {sc.name}", ctrl.reference)
+        add(f"Reference reading of {ctrl.name}", ctrl.reference)
     return [f"{k}: {', '.join(sorted(v))}." for k, v in sorted(lines.items())]
+
+
+def _title(name: str) -> tuple[str, str]:
+    return TABLE_INFO.get(name, (name.replace("_", " ").capitalize(), ""))
+
+
+def _status_md(v: str) -> str:
+    return {"pass": "✓ pass", "fail": "✗ fail", "info": "ℹ info"}.get(v, v)
 
 
 def render_markdown(
     tables: dict[str, pd.DataFrame],
     verdict: dict[str, str],
-    figures: list[Path],
+    figures: list[tuple[Path, str]],
     missing: list[str],
     title: str,
     assumption_lines: list[str],
+    summary: pd.DataFrame | None = None,
+    explanations: list[str] | None = None,
+    flags: list[str] | None = None,
 ) -> str:
-    """The Markdown report; figure links are relative to the report's folder."""
-    out = [
-        f"# {title}",
-        "",
-        "Our numbers beside the thesis's (SPEC §10.1). Generated by `tiago-ftc evaluate`.",
-        "",
-    ]
+    """The Markdown report; figure links are relative to the report's folder.
+
+    ``figures``: (path, caption) pairs.
+    """
+    out = [f"# {title}", "", "Generated by `tiago-ftc evaluate`; every number is computed.", ""]
     if missing:
         out += ["**Missing runs:** " + ", ".join(missing), ""]
+    if summary is not None and len(summary):
+        t, expl = _title("summary")
+        df = summary.assign(status=summary.status.map(_status_md))
+        out += [f"## {t}", "", expl, "", markdown_table(df), ""]
+    if explanations:
+        out += ["### Rows beyond the tolerance, and why", ""] + [f"- {e}" for e in explanations]
+        out += [""]
+    if flags:
+        out += ["### Limit violations", ""] + [f"- {f}" for f in flags] + [""]
     for name, df in tables.items():
-        out += [f"## {name}", "", verdict.get(name, ""), "", markdown_table(df), ""]
+        t, expl = _title(name)
+        out += [f"## {t}", "", expl, "", verdict.get(name, ""), "", markdown_table(df), ""]
     out += (
         ["## Assumptions where the thesis is silent", ""]
         + [f"- {a}" for a in assumption_lines]
         + [""]
     )
     out += ["## Figures", ""]
-    for f in figures:
-        out += [f"![{f.stem}](figures/{f.name})", ""]
+    for f, caption in figures:
+        out += [f"![{caption or f.stem}](figures/{f.name})", "", f"*{caption or f.stem}*", ""]
     return "\n".join(out)
 
 
@@ -242,34 +459,69 @@ def render_html(
     missing: list[str],
     title: str,
     assumption_lines: list[str],
+    summary: pd.DataFrame | None = None,
+    explanations: list[str] | None = None,
+    flags: list[str] | None = None,
 ) -> str:
-    """Self-contained HTML: tables inline, figures embedded as base64 PNG.
+    """Self-contained HTML: summary first, tables inline, figures embedded as base64 PNG.
 
     ``images``: stem → (PNG bytes, caption).
     """
     css = (
-        "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+        "body{font-family:sans-serif;max-width:1150px;margin:2em auto;color:#222;line-height:1.4}"
         "table{border-collapse:collapse;font-size:12px;margin-bottom:1em}"
         "td,th{border:1px solid #ccc;padding:3px 6px;text-align:right}th{background:#f2f2f2}"
+        "td.claim,td.detail,td.tolerance,td.measured{text-align:left}"
+        ".pass{background:#cfe3f3;font-weight:bold}.fail{background:#f6d5b9;font-weight:bold}"
+        ".info{background:#eee}p.expl{color:#555;font-style:italic}"
         "img{max-width:100%;border:1px solid #ddd;margin:0.5em 0}"
+        "figcaption{font-size:13px;color:#333;margin-bottom:1.5em}"
+        ".wide{overflow-x:auto}"
     )
+    esc = html.escape
     parts = [
-        f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
-        f"<style>{css}</style></head><body><h1>{html.escape(title)}</h1>"
+        f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{esc(title)}</title>"
+        f"<style>{css}</style></head><body><h1>{esc(title)}</h1>"
+        "<p>Generated by <code>tiago-ftc evaluate</code>; every number is computed.</p>"
     ]
     if missing:
-        parts.append("<p><b>Missing runs:</b> " + html.escape(", ".join(missing)) + "</p>")
+        parts.append("<p><b>Missing runs:</b> " + esc(", ".join(missing)) + "</p>")
+    if summary is not None and len(summary):
+        t, expl = _title("summary")
+        parts.append(f"<section id='summary'><h2>{esc(t)}</h2><p class='expl'>{esc(expl)}</p>")
+        parts.append("<table><tr>" + "".join(f"<th>{c}</th>" for c in summary.columns) + "</tr>")
+        for r in summary.itertuples(index=False):
+            cells = []
+            for c, v in zip(summary.columns, r, strict=True):
+                cls = v if c == "status" else c
+                text = _status_md(v) if c == "status" else v
+                cells.append(f"<td class='{esc(str(cls))}'>{esc(str(text))}</td>")
+            parts.append("<tr>" + "".join(cells) + "</tr>")
+        parts.append("</table>")
+        if explanations:
+            parts.append("<h3>Rows beyond the tolerance, and why</h3><ul>")
+            parts += [f"<li>{esc(e)}</li>" for e in explanations]
+            parts.append("</ul>")
+        if flags:
+            parts.append("<h3>Limit violations</h3><ul>")
+            parts += [f"<li>{esc(f)}</li>" for f in flags]
+            parts.append("</ul>")
+        parts.append("</section>")
     for name, df in tables.items():
-        parts.append(f"<h2>{html.escape(name)}</h2><p>{html.escape(verdict.get(name, ''))}</p>")
+        t, expl = _title(name)
+        parts.append(f"<h2 id='{esc(name)}'>{esc(t)}</h2><p class='expl'>{esc(expl)}</p>")
+        parts.append(f"<p>{esc(verdict.get(name, ''))}</p><div class='wide'>")
         parts.append(df.to_html(index=False, na_rep="—", float_format=lambda x: _fmt(float(x))))
+        parts.append("</div>")
     parts.append("<h2>Assumptions where the thesis is silent</h2><ul>")
-    parts += [f"<li>{html.escape(a)}</li>" for a in assumption_lines]
+    parts += [f"<li>{esc(a)}</li>" for a in assumption_lines]
     parts.append("</ul><h2>Figures</h2>")
-    for stem, (png, caption) in images.items():
+    for n, (stem, (png, caption)) in enumerate(images.items(), start=1):
         b64 = base64.b64encode(png).decode()
         parts.append(
-            f"<figure><img alt='{html.escape(stem)}' src='data:image/png;base64,{b64}'>"
-            f"<figcaption>{html.escape(caption or stem)}</figcaption></figure>"
+            f"<figure id='fig-{esc(stem)}'><img alt='{esc(caption or stem)}' "
+            f"src='data:image/png;base64,{b64}'>"
+            f"<figcaption>Figure {n}. {esc(caption or stem)}</figcaption></figure>"
         )
     parts.append("</body></html>")
     return "\n".join(parts)

@@ -5,7 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from tiago_ftc.evaluate.metrics import estimation_error, mse_deg2, observer_error, state_maxima
+from tiago_ftc.evaluate.metrics import (
+    error_decomposition,
+    estimation_error,
+    mse_deg2,
+    observer_error,
+    state_maxima,
+)
 from tiago_ftc.evaluate.thesis import (
     STEP_QUANTITIES,
     THESIS_ESTIMATION,
@@ -18,6 +24,7 @@ __all__ = [
     "estimation_table",
     "observer_table",
     "step_maxima_table",
+    "limits_table",
     "premise_table",
 ]
 
@@ -26,30 +33,90 @@ def _nan(x):
     return np.nan if x is None else x
 
 
+def _limits_ok(r) -> bool | None:
+    lim = r.record.limits
+    return None if lim is None else bool(lim.ok)
+
+
 def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
-    """``scenario, controller, joint, mse_deg2, thesis_mse_deg2, thesis_complete_mse_deg2, diverged``."""
+    """MSE per scenario × controller × joint beside the thesis (Tables 7.4–7.6), tidy.
+
+    Columns: ``scenario, controller, reference, joint, mse_deg2, thesis_counterpart,
+    thesis_mse_deg2, like_for_like, ratio_to_thesis, thesis_complete_mse_deg2, lag_s, accel_s2,
+    share_accel, limits_ok, diverged``. ``thesis_mse_deg2`` is the thesis's value of the
+    controller's ``thesis_counterpart``; ``like_for_like`` is true when the run also reads the
+    reference as the thesis does (``pose``, SPEC §14). ``lag_s``/``accel_s2``/``share_accel`` are
+    the :func:`~tiago_ftc.evaluate.metrics.error_decomposition` of the error.
+    """
     rows = []
     for (sc, ctrl), r in sorted(runs.items()):
         if r.scenario.reference.kind == "step":
             continue
         d = r.data
+        counterpart = r.controller.thesis_counterpart
         for j in (1, 2):
             joint = f"theta{j}"
+            mse = mse_deg2(d[joint], d[f"{joint}_des"])
+            th = THESIS_MSE.get((sc, counterpart, joint), np.nan) if thesis else np.nan
+            dec = error_decomposition(
+                d["t"].to_numpy(), d[joint], d[f"{joint}_des"], d[f"dtheta{j}_des"]
+            )
             rows.append(
                 {
                     "scenario": sc,
                     "controller": ctrl,
+                    "reference": r.controller.reference,
                     "joint": joint,
-                    "mse_deg2": mse_deg2(d[joint], d[f"{joint}_des"]),
-                    "thesis_mse_deg2": THESIS_MSE.get((sc, ctrl, joint), np.nan)
-                    if thesis
-                    else np.nan,
+                    "mse_deg2": mse,
+                    "thesis_counterpart": counterpart or "",
+                    "thesis_mse_deg2": th,
+                    "like_for_like": bool(
+                        counterpart and r.controller.reference == "pose" and not np.isnan(th)
+                    ),
+                    "ratio_to_thesis": mse / th if th and not np.isnan(th) else np.nan,
                     "thesis_complete_mse_deg2": THESIS_MSE.get((sc, "complete", joint), np.nan)
                     if thesis
                     else np.nan,
+                    "lag_s": dec["lag_s"],
+                    "accel_s2": dec["accel_s2"],
+                    "share_accel": dec["share_accel"],
+                    "limits_ok": _limits_ok(r),
                     "diverged": r.record.diverged,
                 }
             )
+    return pd.DataFrame(rows)
+
+
+def limits_table(runs: dict) -> pd.DataFrame:
+    """One row per run: the four limit flags and the worst value of each (SPEC §14)."""
+    rows = []
+    for (sc, ctrl), r in sorted(runs.items()):
+        lim = r.record.limits
+        if lim is None:
+            continue
+        row = {
+            "scenario": sc,
+            "controller": ctrl,
+            "reference": r.controller.reference,
+            "limits_ok": lim.ok,
+            "position_exceeded": lim.position_exceeded,
+            "velocity_exceeded": lim.velocity_exceeded,
+            "torque_saturated": lim.torque_saturated,
+            "ts_box_left": lim.ts_box_left,
+        }
+        for key, e in (
+            ("position", lim.position),
+            ("velocity", lim.velocity),
+            ("torque", lim.torque),
+            ("premise", lim.premises),
+        ):
+            row |= {
+                f"worst_{key}": e.channel,
+                f"worst_{key}_value": e.value,
+                f"{key}_limit": e.limit,
+                f"worst_{key}_t_s": e.t_s,
+            }
+        rows.append(row)
     return pd.DataFrame(rows)
 
 
@@ -75,6 +142,7 @@ def estimation_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
                 {
                     "scenario": sc,
                     "controller": ctrl,
+                    "reference": r.controller.reference,
                     "estimator": est,
                     "torque": f"f{k}",
                     "mean_pct": _nan(e["mean_pct"]),
@@ -100,6 +168,7 @@ def observer_table(runs: dict) -> pd.DataFrame:
             {
                 "scenario": sc,
                 "controller": ctrl,
+                "reference": r.controller.reference,
                 "observer": obs,
                 "rms_rad_s": e["rms"],
                 "max_rad_s": e["max"],
@@ -109,7 +178,12 @@ def observer_table(runs: dict) -> pd.DataFrame:
 
 
 def step_maxima_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
-    """Maxima of every augmented state and input in the step tests (Table 7.2), tidy."""
+    """Maxima of every augmented state and input in the step tests (Table 7.2), tidy.
+
+    The integral states are reported in the convention the synthesis used (``deg`` for the
+    per-sample sum of eq. 4.10, ``deg·s`` for Σ e·Ts, the scale of the thesis's Table 7.2), and
+    ``constraints`` says what each variant's synthesis imposed.
+    """
     rows = []
     for (sc, ctrl), r in sorted(runs.items()):
         if r.scenario.reference.kind != "step":
@@ -128,15 +202,28 @@ def step_maxima_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
             }
         )
         thesis_row = THESIS_STEP_MAXIMA.get(variant) if thesis else None
+        syn = r.synthesis
+        v = syn.variants.get(variant)
+        if v is None:
+            constraints = ""
+        else:
+            parts = ["Lyapunov" if v.tuning == "stable" else f"LQR ({v.tuning})"]
+            if v.strip:
+                parts.append(f"strip {syn.region.beta:g} < Re z < {syn.region.alpha:g}")
+            constraints = " + ".join(parts)
+        xi_unit = "deg·s" if syn.integral == "time" else "deg"
+        lim = r.record.limits
         for i, (q, unit) in enumerate(STEP_QUANTITIES):
             rows.append(
                 {
                     "scenario": sc,
                     "variant": variant,
+                    "constraints": constraints,
                     "quantity": q,
-                    "unit": unit,
+                    "unit": xi_unit if q.startswith("xI") else unit,
                     "max": m[q],
                     "thesis_max": thesis_row[i] if thesis_row else np.nan,
+                    "limits_ok": None if lim is None else lim.ok,
                 }
             )
     return pd.DataFrame(rows)

@@ -141,18 +141,24 @@ def evaluate_experiment(*, out: Path, experiment: str, force: bool = False) -> E
             p, lambda t, df=df: df.to_csv(t, index=False, float_format="%.6g", lineterminator="\n")
         )
         table_paths[name] = p
-    images, figs = {}, []
+    images, figs, captioned = {}, [], []
     for stem, (fig, caption) in ev.figures.items():
         images[stem] = (_png(fig), caption)
         figs.append(save_figure(fig, d / "figures" / stem)[0])
+        captioned.append((figs[-1], caption))
+    if len(ev.summary):
+        p = d / "tables" / "summary.csv"
+        atomic_write(p, lambda t: ev.summary.to_csv(t, index=False, lineterminator="\n"))
+        table_paths["summary"] = p
     title = manifest.get("title") or f"tiago-ftc: {experiment}"
+    extra = {"summary": ev.summary, "explanations": ev.explanations, "flags": ev.flags}
     atomic_write_text(
         d / "report.md",
-        render_markdown(ev.tables, ev.verdicts, figs, missing, title, ev.assumptions),
+        render_markdown(ev.tables, ev.verdicts, captioned, missing, title, ev.assumptions, **extra),
     )
     atomic_write_text(
         d / "report.html",
-        render_html(ev.tables, ev.verdicts, images, missing, title, ev.assumptions),
+        render_html(ev.tables, ev.verdicts, images, missing, title, ev.assumptions, **extra),
     )
     headline = ev.headline()
     rel = lambda p: str(p.relative_to(d))  # noqa: E731

@@ -135,6 +135,7 @@ def write_run(
         wall_time_s=result.wall_time_s,
         build_time_s=result.build_time_s,
         backend=result.backend,
+        limits=result.limits,
         versions=package_versions(),
         resolved_config=resolved,
     )

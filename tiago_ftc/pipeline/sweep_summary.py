@@ -194,7 +194,7 @@ def _figures(df: pd.DataFrame, cfg: dict, sdir: Path, thr: float) -> list[Path]:
             bad, _, _ = np.histogram2d(g[dx][g.failed], g[dy][g.failed], bins=[ex, ey])
             with np.errstate(invalid="ignore", divide="ignore"):
                 rate = np.where(tot > 0, bad / tot, np.nan)
-            im = ax.pcolormesh(ex, ey, rate.T, vmin=0, vmax=1, cmap="RdYlGn_r")
+            im = ax.pcolormesh(ex, ey, rate.T, vmin=0, vmax=1, cmap="cividis")
             ax.set_title(c, fontsize=9)
             ax.set_xlabel(dx)
             ax.set_ylabel(dy)

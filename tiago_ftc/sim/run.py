@@ -19,6 +19,7 @@ from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import DivergenceError
 from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec
 from tiago_ftc.sim.layout import LoopLayout
+from tiago_ftc.sim.limits import RunLimits, run_limits
 from tiago_ftc.sim.scenario import (
     fault_magnitude,
     fault_orientation,
@@ -59,6 +60,8 @@ class RunResult:
     seed : int
     backend : str
         ``compiled`` or ``vm``.
+    limits : RunLimits or None
+        Where the run left its operating limits (SPEC §14).
     """
 
     scenario: str
@@ -71,6 +74,7 @@ class RunResult:
     steps: int
     seed: int
     backend: str = "vm"
+    limits: RunLimits | None = None
 
     def mse_deg2(self) -> list[float]:
         """MSE of θ1 and θ2 against their references, deg²."""
@@ -106,6 +110,7 @@ class RunRecord(BaseModel):
     wall_time_s: float
     build_time_s: float | None = None
     backend: str
+    limits: RunLimits | None = None
     versions: dict[str, str]
     resolved_config: dict
 
@@ -143,6 +148,7 @@ class RunRecord(BaseModel):
             "wall_time_s": self.wall_time_s,
             "build_time_s": self.build_time_s,
             "steps": self.steps,
+            "limits_ok": None if self.limits is None else self.limits.ok,
             "skipped": skipped,
         }
 
@@ -262,6 +268,18 @@ def simulate(
         t = t[: k + 1]
     data = pd.DataFrame(log, columns=loop.layout.log_columns)
     data.insert(0, "t", t)
+    sched = loop.blocks.scheduler
+    x_true = data[["dtheta1", "dtheta2", "theta1", "theta2"]].to_numpy()
+    z_true = np.column_stack(
+        [np.asarray(fn.map(len(t))(x_true.T)).reshape(-1) for fn in sched.premise_fns]
+    )
+    limits = run_limits(
+        data,
+        robot=robot,
+        premise_values=z_true,
+        premise_lower=np.asarray(sched.lower),
+        premise_upper=np.asarray(sched.upper),
+    )
     return RunResult(
         scenario=scenario.name,
         controller=controller,
@@ -273,6 +291,7 @@ def simulate(
         steps=len(t),
         seed=seed,
         backend=loop.backend,
+        limits=limits,
     )
 
 

@@ -1,0 +1,12 @@
+# 'complete' in the thesis's reading of the reference (SPEC §14): desired poses injected as equilibria.
+# The thesis's scheme (SPEC §8): PDC + integral + Apkarian, RUIO-TS, reference-control estimator,
+# active compensation of gravity and fault.
+name: complete-pose
+law: pdc
+variant: weighted-bryson
+observer: ruio-tilt                 # R = [0, B22, 0, 0]ᵀ: rejects every tilt load exactly (SPEC §14)
+estimator: reference
+compensate_gravity: true
+compensate_fault: true
+reference: pose                    # the thesis's reading (§4.4): desired poses as equilibria, x − [0, 0, θ_des]
+thesis_counterpart: complete    # thesis column compared with (like for like only in the pose reading)
