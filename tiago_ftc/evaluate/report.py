@@ -217,7 +217,7 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
             if ours == theirs:
                 same += 1
             else:
-                diffs.append(f"{q}: ours {' < '.join(ours)}; thesis {' < '.join(theirs)}")
+                diffs.append(f"{q}: ours {' < '.join(ours)} | thesis {' < '.join(theirs)}")
         if total:
             rows.append(
                 _claim(
@@ -225,19 +225,36 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
                     "same ordering of the maxima, per quantity",
                     f"{same} of {total} quantities",
                     "pass" if same == total else "fail",
-                    "; ".join(diffs),
+                    "; ".join(diffs[:3]) + (f"; … {len(diffs) - 3} more" if len(diffs) > 3 else ""),
                 )
             )
     lim = tables.get("limits", pd.DataFrame())
     if len(lim):
         bad = lim[~lim.limits_ok.astype(bool)]
+        parts = []
+        for flag, key, unit in (
+            ("position_exceeded", "position", "deg"),
+            ("velocity_exceeded", "velocity", "rad/s"),
+            ("torque_saturated", "torque", "N·m"),
+            ("ts_box_left", "premise", ""),
+        ):
+            hit = lim[lim[flag].astype(bool)]
+            if not len(hit):
+                continue
+            excess = (hit[f"worst_{key}_value"].abs() - hit[f"{key}_limit"].abs()).abs()
+            w = hit.loc[excess.idxmax()]
+            parts.append(
+                f"{flag.replace('_', ' ')}: {len(hit)} runs, worst {w.scenario}/{w.controller} "
+                f"{w[f'worst_{key}']} = {w[f'worst_{key}_value']:.4g} {unit} "
+                f"(limit {w[f'{key}_limit']:.4g})".replace(" )", ")")
+            )
         rows.append(
             _claim(
                 "Every run stays inside its operating limits",
                 "position, velocity, torque and TS box",
                 f"{len(lim) - len(bad)} of {len(lim)} runs",
                 "pass" if not len(bad) else "fail",
-                ", ".join(f"{r.scenario}/{r.controller}" for r in bad.itertuples()),
+                "; ".join(parts),
             )
         )
     return pd.DataFrame(rows, columns=["claim", "tolerance", "measured", "status", "detail"])
@@ -248,8 +265,9 @@ def row_explanations(mse: pd.DataFrame, spec) -> list[str]:
 
     The cause is read from the error's decomposition ``e ≈ a·θ̇_des + b·θ̈_des``: a lag-dominated
     error is a type-1 loop; an acceleration-dominated error is a loop whose integral action is
-    still effective at the reference's frequencies, where the thesis's row corresponds to the lag
-    ``sqrt(MSE_thesis / mean θ̇_des²)``.
+    still effective at the reference's frequencies (the error grows with the square of the
+    reference's frequency). The thesis's row is set beside the pure lag that would produce it,
+    ``sqrt(MSE_thesis) / rms(θ̇_des)``.
     """
     out = []
     if not len(mse):
@@ -259,12 +277,15 @@ def row_explanations(mse: pd.DataFrame, spec) -> list[str]:
     for r in like.itertuples():
         if 1 / tol <= r.ratio_to_thesis <= tol:
             continue
+        side = "above" if r.ratio_to_thesis > 1 else "below"
         kind = "acceleration (θ̈_des)" if r.share_accel >= 0.5 else "lag (θ̇_des)"
+        lag_thesis = math.sqrt(r.thesis_mse_deg2) / max(r.ref_rms_velocity_deg_s, 1e-12)
         out.append(
-            f"{r.controller} {r.scenario}/{r.joint}: {r.mse_deg2:.3g} vs {r.thesis_mse_deg2:.3g} "
-            f"deg² ({r.ratio_to_thesis:.2g}×). The error is dominated by the {kind} term: "
-            f"e ≈ {r.lag_s:.3g} s·θ̇_des + {r.accel_s2:.3g} s²·θ̈_des, the acceleration term "
-            f"carrying {100 * r.share_accel:.0f} % of the MSE."
+            f"{r.controller} {r.scenario}/{r.joint}, {side} the thesis: {r.mse_deg2:.3g} vs "
+            f"{r.thesis_mse_deg2:.3g} deg² ({r.ratio_to_thesis:.2g}×). Our error fits "
+            f"e ≈ {r.lag_s:.3g} s·θ̇_des + {r.accel_s2:.3g} s²·θ̈_des (the {kind} term dominates; "
+            f"θ̈_des carries {100 * r.share_accel:.0f} % of the MSE); the thesis's value is a pure "
+            f"lag of {lag_thesis:.3g} s."
         )
     return out
 

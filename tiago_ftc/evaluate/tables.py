@@ -42,8 +42,8 @@ def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
     """MSE per scenario × controller × joint beside the thesis (Tables 7.4–7.6), tidy.
 
     Columns: ``scenario, controller, reference, joint, mse_deg2, thesis_counterpart,
-    thesis_mse_deg2, like_for_like, ratio_to_thesis, thesis_complete_mse_deg2, lag_s, accel_s2,
-    share_accel, limits_ok, diverged``. ``thesis_mse_deg2`` is the thesis's value of the
+    thesis_mse_deg2, like_for_like, ratio_to_thesis, thesis_complete_mse_deg2,
+    ref_rms_velocity_deg_s, lag_s, accel_s2, share_accel, limits_ok, diverged``. ``thesis_mse_deg2`` is the thesis's value of the
     controller's ``thesis_counterpart``; ``like_for_like`` is true when the run also reads the
     reference as the thesis does (``pose``, SPEC §14). ``lag_s``/``accel_s2``/``share_accel`` are
     the :func:`~tiago_ftc.evaluate.metrics.error_decomposition` of the error.
@@ -77,6 +77,9 @@ def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
                     "thesis_complete_mse_deg2": THESIS_MSE.get((sc, "complete", joint), np.nan)
                     if thesis
                     else np.nan,
+                    "ref_rms_velocity_deg_s": float(
+                        np.sqrt(np.mean(np.rad2deg(d[f"dtheta{j}_des"].to_numpy()) ** 2))
+                    ),
                     "lag_s": dec["lag_s"],
                     "accel_s2": dec["accel_s2"],
                     "share_accel": dec["share_accel"],
