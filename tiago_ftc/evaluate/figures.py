@@ -97,5 +97,5 @@ def plot_pole_maps(result: SynthesisResult) -> plt.Figure:
         frameon=False,
     )
     fig.suptitle("Vertex poles of every design and its LMI region (thesis Fig 7.4)", fontsize=10)
-    fig.tight_layout(rect=(0, 0.07, 1, 0.95))
+    fig.tight_layout(rect=(0, 0.07, 1, 0.95), h_pad=2.5)
     return fig

@@ -267,20 +267,31 @@ def fig_errors(runs: dict, title: str) -> plt.Figure:
     return fig
 
 
-def fig_force(run, J: np.ndarray, axis: str, title: str, mask_fraction: float = 0.1) -> plt.Figure:
+def fig_force(
+    run,
+    J: np.ndarray,
+    axis: str,
+    title: str,
+    mask_fraction: float = 0.1,
+    min_gain: float = 0.05,
+) -> plt.Figure:
     """Figs 7.10 / 7.15: true and reconstructed force magnitude and orientation, joint torques.
 
-    The force is recovered from f̂ through the Jacobian; where the joint torques pass through
-    zero that inversion is singular and produces spikes. Samples whose true joint-torque norm is
-    below ``mask_fraction`` of its peak are masked (and the figure says so), and the axes are
-    scaled to the true force, not to the spikes.
+    The force is recovered from f̂ through the 2×2 map from its in-plane components to the joint
+    torques. Where that map is ill-conditioned (|det| below ``min_gain`` of its largest value
+    over the run: the head near upright cannot feel a vertical force) or where the true joint
+    torques pass through zero (norm below ``mask_fraction`` of its peak), the inversion turns
+    small torque errors into spikes: those samples are masked, the figure says how many, and the
+    axes are scaled to the true force, not to the spikes.
     """
     d = run.data
-    mag, phi = reconstruct_force(J, d[["f1_hat", "f2_hat"]].values, axis)
+    mag, phi = reconstruct_force(J, d[["f1_hat", "f2_hat"]].values, axis, min_gain=min_gain)
     on = d.force.values > 1e-9
     fnorm = np.hypot(d.f1.values, d.f2.values)
-    keep = on & (fnorm >= mask_fraction * max(float(fnorm.max()), 1e-12))
-    masked = int(np.sum(on & ~keep))
+    strong = fnorm >= mask_fraction * max(float(fnorm.max()), 1e-12)
+    keep = on & strong & np.isfinite(mag)
+    n_zero = int(np.sum(on & ~strong))
+    n_sing = int(np.sum(on & strong & ~np.isfinite(mag)))
     fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     axes[0].plot(d.t, d.force, "k", label="|F| true")
     axes[0].plot(d.t, np.where(keep, mag, np.nan), "--", color=OKABE_ITO[0], label="|F| from f̂")
@@ -301,13 +312,15 @@ def fig_force(run, J: np.ndarray, axis: str, title: str, mask_fraction: float = 
     for ax in axes:
         _legend(ax)
     axes[-1].set_xlabel("t [s]")
-    note = (
-        f"; {masked} samples near torque zero crossings masked (|f| < {100 * mask_fraction:g} % "
-        "of peak)"
-        if masked
-        else ""
-    )
-    fig.suptitle(f"Force reconstruction — {title}{note}", fontsize=10)
+    note = []
+    if n_zero:
+        note.append(
+            f"{n_zero} samples at torque zero crossings (|f| < {100 * mask_fraction:g} % of peak)"
+        )
+    if n_sing:
+        note.append(f"{n_sing} where the force-to-torque map is near singular")
+    sub = ("masked: " + "; ".join(note)) if note else "no sample masked"
+    fig.suptitle(f"Force reconstruction — {title}\n{sub}", fontsize=9)
     fig.tight_layout()
     return fig
 
@@ -354,7 +367,11 @@ def fig_mse_vs_thesis(mse) -> plt.Figure:
     for ax, (sc, j) in zip(axes, keys, strict=True):
         rows = mse[(mse.scenario == sc) & (mse.joint == j)].set_index("controller")
         vals = [rows.mse_deg2.get(c, np.nan) for c in ctrls]
-        ax.bar(x, vals, color=[color_of(c) for c in ctrls], hatch=None)
+        bars = ax.bar(x, vals, color=[color_of(c) for c in ctrls])
+        for b, c in zip(bars, ctrls, strict=True):
+            if c.endswith("-pose"):  # the thesis's reading: hatched, same colour as ours
+                b.set_hatch("//")
+                b.set_edgecolor("white")
         for k, c in enumerate(ctrls):
             th = rows.thesis_mse_deg2.get(c, np.nan) if c in rows.index else np.nan
             if np.isfinite(th):
@@ -377,7 +394,9 @@ def fig_mse_vs_thesis(mse) -> plt.Figure:
             ax.legend(uniq.values(), uniq.keys(), fontsize=6, loc="upper left")
     axes[-1].set_xticks(x)
     axes[-1].set_xticklabels(ctrls, rotation=30, ha="right", fontsize=7)
-    fig.suptitle("Tracking MSE beside the thesis's Tables 7.4–7.6 (log scale)")
+    fig.suptitle(
+        "Tracking MSE beside the thesis's Tables 7.4–7.6 (log scale; hatched: the thesis's reading)"
+    )
     fig.tight_layout()
     return fig
 
