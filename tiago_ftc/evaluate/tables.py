@@ -165,6 +165,8 @@ def observer_table(runs: dict) -> pd.DataFrame:
         obs = r.controller.observer
         if obs == "none":
             continue
+        if obs == "ruio":  # the synthesis's default direction, named as stored
+            obs = f"ruio-{r.synthesis.ruio.fault_direction}"
         d = r.data
         e = observer_error(d["dtheta1"], d["dtheta1_hat"])
         rows.append(
