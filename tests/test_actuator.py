@@ -204,3 +204,23 @@ def test_pan_bench_with_compensation_tracks_within_band(tmp_path):
     q = df.current_mA.values / 4.5
     np.testing.assert_allclose(q, np.round(q), atol=1e-6)  # set-points are quantised
     assert (tmp_path / "actuator" / "fig8_7_bench_pan.png").is_file()
+
+
+def test_bench_pdc_is_a_synthesis_client():
+    """The bench design is the head's synthesis on a one-rule model: same tuning, strip, ψ, κ."""
+    from tiago_ftc.actuator.bench import bench_model, design_bench_pdc
+    from tiago_ftc.config.models import SynthesisConfig
+    from tiago_ftc.synthesis.pdc import pdc_weights
+
+    syn = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
+    d = design_bench_pdc(inertia=0.01, ts=0.01, synthesis=syn)
+    assert d.verified and d.pdc.info.attempts[-1].endswith("verified")
+    a, b = syn.region.alpha, syn.region.beta
+    assert b < d.poles.real.min() and d.poles.real.max() < a
+    assert d.psi == syn.psi_value and d.pdc.integral_gain == syn.integral_gain
+    # the tilt joint's weights, one joint wide
+    Q, R = pdc_weights("weighted-bryson", syn.weights, True, (1,))
+    np.testing.assert_allclose(d.pdc.Q, Q)
+    np.testing.assert_allclose(d.pdc.R, R)
+    aug = bench_model(0.01, 0.01, d.psi, d.pdc.integral_gain)
+    np.testing.assert_allclose(d.poles, np.linalg.eigvals(aug.A[0] - aug.B @ d.pdc.K[0]))

@@ -108,6 +108,7 @@ def test_shipped_configs_validate():
         "scenario",
         "controller",
         "actuator",
+        "bench",
         "experiment",
         "sweep",
     }

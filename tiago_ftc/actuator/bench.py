@@ -11,35 +11,68 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import cvxpy as cp
 import numpy as np
 import pandas as pd
-from scipy.linalg import solve_discrete_are
 
 from tiago_ftc.actuator.compensation import current_for_torque, linear_current
 from tiago_ftc.actuator.model import cemf_coefficient, torque_from_current
 from tiago_ftc.config.actuator import ActuatorConfig, BenchConfig
-from tiago_ftc.config.models import Region, SolverOptions, Weights
-from tiago_ftc.synthesis.lmi import LMIProblem, verify_lmis
-from tiago_ftc.synthesis.pdc import pdc_lmis
+from tiago_ftc.config.models import SynthesisConfig
+from tiago_ftc.synthesis.pdc import PDCDesign, synthesize_pdc
+from tiago_ftc.takagi_sugeno.augment import AugmentedModel
 from tiago_ftc.takagi_sugeno.model import zoh
 
-__all__ = ["BenchDesign", "bench_geometry", "design_bench_pdc", "simulate_bench", "bench_metrics"]
+__all__ = [
+    "BenchDesign",
+    "bench_geometry",
+    "bench_model",
+    "design_bench_pdc",
+    "simulate_bench",
+    "bench_metrics",
+]
 
 G0 = 9.8
 HEAD_GRAVITY_TORQUE = 0.661 * G0 * 0.098  # m2·g·L of the head, N·m (thesis Table 3.2)
 
+#: The bench stands for the tilt joint: its Bryson weights are the tilt's (index 1).
+BENCH_JOINT = 1
+
 
 @dataclass(frozen=True)
 class BenchDesign:
-    """Gains of the bench PDC on ξ = [x_I, θ̇, θ, τ] and their certificate."""
+    """The bench PDC on ξ = [x_I, θ̇, θ, τ] (a :class:`PDCDesign` of one rule) and its inertia.
 
-    K: np.ndarray
-    poles: np.ndarray
-    min_margin: float
-    verified: bool
+    Attributes
+    ----------
+    pdc : PDCDesign
+        Gains, poles, verification, integral gain, as for the head.
+    inertia : float
+        Joint-side inertia the model was built with, kg·m².
+    psi : float
+        Apkarian filter gain the gains were designed for, 1/s.
+    """
+
+    pdc: PDCDesign
     inertia: float
-    psi: float  # Apkarian filter gain the gains were designed for, 1/s
+    psi: float
+
+    @property
+    def K(self) -> np.ndarray:
+        """(1, 4) gain on ξ = [x_I, θ̇, θ, τ]."""
+        return self.pdc.K[0]
+
+    @property
+    def poles(self) -> np.ndarray:
+        """Closed-loop poles of the one rule."""
+        return self.pdc.poles[0]
+
+    @property
+    def min_margin(self) -> float:
+        return self.pdc.verification.min_margin
+
+    @property
+    def verified(self) -> bool:
+        return self.pdc.verification.verified
 
 
 def bench_geometry(bench: BenchConfig, act: ActuatorConfig) -> tuple[float, float]:
@@ -48,68 +81,66 @@ def bench_geometry(bench: BenchConfig, act: ActuatorConfig) -> tuple[float, floa
     return d, act.rotor_inertia + bench.mass * d * d
 
 
-def design_bench_pdc(
-    J: float,
-    ts: float,
-    weights: Weights,
-    region: Region,
-    solver: SolverOptions,
-    psi: float | None = None,
-) -> BenchDesign:
-    """Weighted-Bryson LQR-LMI with the strip for the 1-DOF bench (integral + Apkarian)."""
-    psi = 1.0 / ts if psi is None else psi
+def bench_model(J: float, ts: float, psi: float, integral_gain: float = 1.0) -> AugmentedModel:
+    """The one-rule augmented model of the bench joint (SPEC §5.1 with one joint).
+
+    ``ξ = [x_I, θ̇, θ, τ]``: integral state, the ZOH double integrator ``J θ̈ = τ`` (gravity is
+    compensated, so the joint is linear and one rule is exact), and the Apkarian filter.
+
+    Parameters
+    ----------
+    J : float
+        Joint-side inertia, kg·m².
+    ts : float
+        Sample time, s.
+    psi : float
+        Apkarian filter gain, 1/s.
+    integral_gain : float
+        κ of ``x_I⁺ = x_I + κ (θ − θ_des)``.
+    """
     Ad, Bd = zoh(np.array([[0.0, 0.0], [1.0, 0.0]]), np.array([[1.0 / J], [0.0]]), ts)
-    A = np.zeros((4, 4))
-    A[0, 0], A[0, 2] = 1.0, 1.0
-    A[1:3, 1:3] = Ad
-    A[1:3, 3:4] = Bd
-    A[3, 3] = 1.0 - psi * ts
+    A = np.zeros((1, 4, 4))
+    A[0, 0, 0], A[0, 0, 2] = 1.0, integral_gain
+    A[0, 1:3, 1:3] = Ad
+    A[0, 1:3, 3:4] = Bd
+    A[0, 3, 3] = 1.0 - psi * ts
     B = np.array([[0.0], [0.0], [0.0], [psi * ts]])
-    e = np.array(
-        [
-            np.deg2rad(weights.e_integral_deg[1]),
-            weights.e_velocity[1],
-            np.deg2rad(weights.e_position_deg[1]),
-            weights.e_torque[1],
-        ]
+    return AugmentedModel(
+        A=A,
+        B=B,
+        state_names=["xI", "dtheta", "theta", "tau"],
+        integral=True,
+        integral_gain=integral_gain,
+        joints=(BENCH_JOINT,),
     )
-    eu = np.array([weights.e_input[1]])
-    k = weights.exponent
-    Q = (
-        np.array(
-            [weights.rho_integral, weights.rho_velocity, weights.rho_position, weights.rho_torque]
-        )
-        / e**k
+
+
+def design_bench_pdc(
+    *, inertia: float, ts: float, synthesis: SynthesisConfig, variant: str = "weighted-bryson"
+) -> BenchDesign:
+    """The bench PDC through :func:`~tiago_ftc.synthesis.pdc.synthesize_pdc` (SPEC §11).
+
+    Same tuning, weights (the tilt joint's), strip, solver, ψ and integral convention as the
+    head's ``variant``; verified like every design.
+
+    Raises
+    ------
+    InfeasibleError, NumericalError
+    """
+    psi = synthesis.psi if synthesis.psi is not None else 1.0 / ts
+    gain = ts if synthesis.integral == "time" else 1.0
+    aug = bench_model(inertia, ts, psi, gain)
+    v = synthesis.variants[variant].model_copy(update={"integral": True})
+    pdc = synthesize_pdc(
+        f"bench:{variant}",
+        aug,
+        v,
+        synthesis.weights,
+        synthesis.region,
+        synthesis.solver,
+        ["bench"],
     )
-    R = np.array([weights.rho_input]) / eu**k
-    A_s = np.diag(1 / e) @ A @ np.diag(e)
-    B_s = np.diag(1 / e) @ B @ np.diag(eu)
-    Q_s, R_s = Q * e**2, R * eu**2
-    c = 1.0 / float(
-        np.linalg.eigvalsh(solve_discrete_are(A_s, B_s, np.diag(Q_s), np.diag(R_s))).max()
-    )
-    Qh, Rinv = np.sqrt(c * Q_s), 1.0 / (c * R_s)
-    lmis = pdc_lmis(A_s[None], B_s, ["bench"], True, region, Qh, Rinv)
-    Y = cp.Variable((4, 4), symmetric=True)
-    variables = {"Y": Y, "W0": cp.Variable((1, 4)), "gamma": cp.Variable()}
-    values, _ = LMIProblem("bench-pdc", variables, lmis, variables["gamma"]).solve(solver)
-    K_s = values["W0"] @ np.linalg.inv(values["Y"])
-    K = np.diag(eu) @ K_s @ np.diag(1 / e)
-    check = {
-        "Y": values["Y"],
-        "W0": (np.diag(1 / eu) @ K @ np.diag(e)) @ values["Y"],
-        "gamma": values["gamma"],
-    }
-    ver = verify_lmis(lmis, check, solver.eps)
-    ver.raise_if_failed("bench-pdc")
-    return BenchDesign(
-        K=K,
-        poles=np.linalg.eigvals(A - B @ K),
-        min_margin=ver.min_margin,
-        verified=ver.verified,
-        inertia=J,
-        psi=psi,
-    )
+    return BenchDesign(pdc=pdc, inertia=inertia, psi=psi)
 
 
 def _stribeck(act: ActuatorConfig, v: float, load: float, joint: str) -> float:
@@ -135,14 +166,16 @@ def simulate_bench(
     mgd = bench.mass * G0 * d
     n = int(round(bench.duration / bench.ts))
     t = np.arange(n) * bench.ts
-    A = np.deg2rad(45.0)
-    phase = 0.2 * t - 6.6e-3 * t**2
-    th_des, dth_des = A * np.sin(phase), A * np.cos(phase) * (0.2 - 2 * 6.6e-3 * t)
+    ref = bench.reference
+    A = np.deg2rad(ref.amplitude_deg)
+    phase = ref.omega * t + ref.chirp * t**2
+    th_des, dth_des = A * np.sin(phase), A * np.cos(phase) * (ref.omega + 2 * ref.chirp * t)
     rng = np.random.default_rng(bench.seed)
     nv = rng.normal(0.0, bench.velocity_noise, n)
     npos = rng.normal(0.0, bench.position_noise, n)
     K = design.K.ravel()
     psi_ts = design.psi * bench.ts  # the filter the gains were designed with
+    kappa = design.pdc.integral_gain  # and the integral convention
     kc = cemf_coefficient(true)
     grav = joint == "tilt"
     h = bench.ts / bench.substeps
@@ -181,7 +214,7 @@ def simulate_bench(
             th += h * v
             fric_out = fr
         rows[k] = (t[k], th, th_des[k], v, v_m, tau_des, i, tau_m, fric_out, u_f)
-        xI += th_m - th_des[k]
+        xI += kappa * (th_m - th_des[k])
         tauf = (1.0 - psi_ts) * tauf + psi_ts * u_f
     return pd.DataFrame(
         rows,

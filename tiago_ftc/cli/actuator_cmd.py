@@ -122,63 +122,30 @@ def bench_cmd(
     true: Path = typer.Option(
         None, "--true", help="Plant actuator YAML (default configs/actuator/mx64_true.yaml)."
     ),
-    duration: float = typer.Option(None, "--duration", help="s (default 60)."),
+    bench: Path = typer.Option(
+        None, "--bench", help="Bench YAML (default configs/bench/pendulum.yaml)."
+    ),
+    duration: float = typer.Option(None, "--duration", help="s (default: the bench's)."),
     out: Path = typer.Option(Path("results"), "--out", help="Output folder."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
-    """One servo with a 0.5 kg pendulum tracking the thesis's θ2 reference under a PDC law."""
-    from tiago_ftc.actuator.bench import (
-        bench_geometry,
-        bench_metrics,
-        design_bench_pdc,
-        simulate_bench,
+    """One servo with a pendulum tracking the bench reference under the head's PDC tuning."""
+    from tiago_ftc.pipeline.actuator import run_bench
+
+    res = run_bench(
+        joint=joint,
+        compensation=compensation,
+        out=out,
+        model=model,
+        true=true,
+        bench=bench,
+        duration=duration,
     )
-    from tiago_ftc.actuator.plots import fig_bench
-    from tiago_ftc.config.actuator import ActuatorConfig, BenchConfig
-    from tiago_ftc.config.models import SynthesisConfig
-    from tiago_ftc.io import atomic_write
-    from tiago_ftc.pipeline.figures import save_figure
-
-    if joint not in ("pan", "tilt"):
-        raise ConfigError(f"expected pan or tilt, got {joint!r}", key_path="--joint")
-    if duration is not None and duration <= 0:
-        raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
-    model_cfg = load_config(model or default_config_path("actuator", "mx64"), ActuatorConfig)
-    true_cfg = load_config(true or default_config_path("actuator", "mx64_true"), ActuatorConfig)
-    syn = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
-    bench = BenchConfig() if duration is None else BenchConfig(duration=duration)
-    _, J_model = bench_geometry(bench, model_cfg)
-    design = design_bench_pdc(J_model, bench.ts, syn.weights, syn.region, syn.solver)
-    df = simulate_bench(true_cfg, model_cfg, bench, design, joint, compensation)
-    m = bench_metrics(df, bench)
-    d = Path(out) / "actuator"
-    tag = f"{joint}_{'comp' if compensation else 'nocomp'}"
-    csv = d / f"bench_{tag}.csv"
-    atomic_write(csv, lambda p: df.to_csv(p, index=False, float_format="%.9g", lineterminator="\n"))
-    runs = {("with" if compensation else "without") + " compensation": df}
-    other = d / f"bench_{joint}_{'nocomp' if compensation else 'comp'}.csv"
-    if other.is_file():
-        import pandas as pd
-
-        runs[("without" if compensation else "with") + " compensation"] = pd.read_csv(other)
-    fig = save_figure(fig_bench(runs, joint, bench.band_deg), d / f"fig8_7_bench_{joint}")[0]
-    res = {
-        "joint": joint,
-        "compensation": compensation,
-        "csv": str(csv),
-        "figure": str(fig),
-        "metrics": m,
-        "pdc": {
-            "K": design.K.ravel().tolist(),
-            "max_pole_modulus": float(np.abs(design.poles).max()),
-            "pole_real_range": [float(design.poles.real.min()), float(design.poles.real.max())],
-            "min_margin": design.min_margin,
-        },
-    }
+    m = res["metrics"]
     console.print(
         f"bench {joint} ({'with' if compensation else 'without'} compensation): "
-        f"max |e| after {bench.settle_time:.0f} s = {m['max_abs_after_settle_deg']:.3f}°, "
-        f"RMS {m['rms_after_settle_deg']:.3f}°, within ±{bench.band_deg}°: {m['within_band']}"
+        f"max |e| after {res['settle_time_s']:.0f} s = {m['max_abs_after_settle_deg']:.3f}°, "
+        f"RMS {m['rms_after_settle_deg']:.3f}°, within ±{res['band_deg']}°: {m['within_band']}"
     )
     if json_out:
         print_json(res)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import functools
 import json
 import os
+import re
 import sys
 import traceback
 from collections.abc import Callable
@@ -13,7 +14,7 @@ from typing import Any
 import typer
 from rich.console import Console
 
-from tiago_ftc.errors import TiagoFtcError
+from tiago_ftc.errors import ConfigError, TiagoFtcError
 from tiago_ftc.io import to_jsonable
 
 __all__ = ["console", "handle_errors", "print_json"]
@@ -28,6 +29,21 @@ def print_json(obj: Any) -> None:
     sys.stdout.flush()
 
 
+_PARAMETER = re.compile(r"^[a-z][a-z_-]*$")
+
+
+def _message(exc: TiagoFtcError) -> str:
+    """The error as the user should read it: a library parameter name becomes its CLI flag.
+
+    The library names the keyword argument that was wrong (``experiment``, ``scheduler`` …);
+    only here is that mapped to the option the user typed (``--experiment``).
+    """
+    if isinstance(exc, ConfigError) and exc.file is None and exc.key_path:
+        if _PARAMETER.match(exc.key_path):
+            return f"--{exc.key_path.replace('_', '-')}: {exc.detail}"
+    return str(exc)
+
+
 def handle_errors(fn: Callable) -> Callable:
     """Turn project errors into one message on stderr and their exit code (SPEC §12.2)."""
 
@@ -38,7 +54,7 @@ def handle_errors(fn: Callable) -> Callable:
         except typer.Exit:
             raise
         except TiagoFtcError as exc:  # DivergenceError included: exit 4, the one mapping
-            console.print(f"[bold red]error:[/] {exc}", markup=True, soft_wrap=True)
+            console.print(f"[bold red]error:[/] {_message(exc)}", markup=True, soft_wrap=True)
             raise typer.Exit(exc.exit_code) from None
         except KeyboardInterrupt:
             console.print("interrupted")

@@ -6,6 +6,7 @@ import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 
 from tiago_ftc.config.models import StrictModel
+from tiago_ftc.config.scenario import SineReference
 
 __all__ = ["FrictionConfig", "ActuatorConfig", "BenchConfig"]
 
@@ -81,4 +82,8 @@ class BenchConfig(StrictModel):
     )
     band_deg: PositiveFloat = Field(
         2.0, description="± tracking band, deg (thesis: ±2° chattering on hardware)"
+    )
+    reference: SineReference = Field(
+        SineReference(amplitude_deg=45.0, omega=0.2, chirp=-6.6e-3),
+        description="the joint's reference; default the thesis's θ2 chirp (SPEC §9)",
     )

@@ -90,7 +90,7 @@ def required_variants(synth: SynthesisConfig, controllers: list[ControllerConfig
                 raise ConfigError(
                     f"controller {c.name!r} needs variant {c.variant!r}, which the synthesis "
                     f"config does not define (defined: {', '.join(synth.variants)})",
-                    key_path="variant",
+                    key_path=f"{c.name}.variant",
                 )
             if c.variant not in need:
                 need.append(c.variant)

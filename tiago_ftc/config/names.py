@@ -33,9 +33,9 @@ def _resolve(kind: str, name: str, option: str) -> Path:
 
 def load_scenario(name: str) -> ScenarioConfig:
     """A shipped scenario by name, or a user's scenario file by path."""
-    return load_config(_resolve("scenarios", name, "--scenario"), ScenarioConfig)
+    return load_config(_resolve("scenarios", name, "scenario"), ScenarioConfig)
 
 
 def load_controller(name: str) -> ControllerConfig:
     """A shipped controller by name, or a controller file by path."""
-    return load_config(_resolve("controllers", name, "--controller"), ControllerConfig)
+    return load_config(_resolve("controllers", name, "controller"), ControllerConfig)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
-from tiago_ftc.config.actuator import ActuatorConfig
+from tiago_ftc.config.actuator import ActuatorConfig, BenchConfig
 from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.experiment import ExperimentConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
@@ -23,6 +23,7 @@ KINDS: dict[str, type[BaseModel]] = {
     "experiment": ExperimentConfig,
     "sweep": SweepConfig,
     "actuator": ActuatorConfig,
+    "bench": BenchConfig,
 }
 
 

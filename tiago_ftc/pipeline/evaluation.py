@@ -52,7 +52,7 @@ def resolve_experiment(out: Path, experiment: str | None) -> str:
             raise ConfigError(
                 f"no experiment {experiment!r} under {out} (stored: {', '.join(names) or 'none'}); "
                 "run 'tiago-ftc run' or 'tiago-ftc simulate' first",
-                key_path="--experiment",
+                key_path="experiment",
             )
         return experiment
     if len(names) == 1:
@@ -60,11 +60,11 @@ def resolve_experiment(out: Path, experiment: str | None) -> str:
     if not names:
         raise ConfigError(
             f"no runs found under {out}; run 'tiago-ftc simulate' or 'tiago-ftc run' first",
-            key_path="--out",
+            key_path="out",
         )
     raise ConfigError(
         f"several experiments under {out} ({', '.join(names)}); choose one with --experiment",
-        key_path="--experiment",
+        key_path="experiment",
     )
 
 
@@ -85,7 +85,7 @@ def evaluate_experiment(*, out: Path, experiment: str, force: bool = False) -> E
     out = Path(out)
     manifest = read_manifest(out, experiment)
     if manifest is None:
-        raise ConfigError(f"no experiment {experiment!r} under {out}", key_path="--experiment")
+        raise ConfigError(f"no experiment {experiment!r} under {out}", key_path="experiment")
     d = experiment_dir(out, experiment)
     runs, missing = {}, []
     for item in manifest["runs"]:

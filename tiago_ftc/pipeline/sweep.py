@@ -140,7 +140,7 @@ def check_scheduler(address: str) -> None:
     ):
         raise ConfigError(
             f"expected 'local' or an address like tcp://host:8786, got {address!r}",
-            key_path="--scheduler",
+            key_path="scheduler",
         )
 
 
@@ -149,7 +149,7 @@ def _dask_client(address: str, jobs: int):
         from dask.distributed import Client, LocalCluster
     except ImportError:
         raise ConfigError(
-            "Dask is not installed: pip install 'tiago-ftc[dask]'", key_path="--scheduler"
+            "Dask is not installed: pip install 'tiago-ftc[dask]'", key_path="scheduler"
         ) from None
     if address == "local":
         cluster = LocalCluster(
@@ -160,7 +160,7 @@ def _dask_client(address: str, jobs: int):
         return Client(address, timeout="3s"), None
     except (OSError, TimeoutError) as exc:
         raise ConfigError(
-            f"scheduler {address} is unreachable: {exc}", key_path="--scheduler"
+            f"scheduler {address} is unreachable: {exc}", key_path="scheduler"
         ) from None
 
 

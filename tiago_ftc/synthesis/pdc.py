@@ -103,33 +103,45 @@ class PDCDesign(DesignPayload):
         return float(np.abs(self.poles).max())
 
 
-def pdc_scaling(weights: Weights, integral: bool) -> tuple[np.ndarray, np.ndarray]:
-    """Diagonal scalings ``S = diag(ē_ξ)`` and ``S_u = diag(ē_u)`` in SI units (rad, rad/s, N·m)."""
+def pdc_scaling(
+    weights: Weights, integral: bool, joints: tuple[int, ...] = (0, 1)
+) -> tuple[np.ndarray, np.ndarray]:
+    """Diagonal scalings ``S = diag(ē_ξ)`` and ``S_u = diag(ē_u)`` in SI units (rad, rad/s, N·m).
+
+    ``joints`` picks the per-joint entries (the head: both; a one-joint bench: the one it is).
+    """
+    j = list(joints)
+
+    def pick(v):
+        return [v[i] for i in j]
+
     e = []
     if integral:
-        e += list(np.deg2rad(weights.e_integral_deg))
-    e += (
-        list(weights.e_velocity) + list(np.deg2rad(weights.e_position_deg)) + list(weights.e_torque)
-    )
-    return np.array(e), np.array(weights.e_input, dtype=float)
+        e += pick(np.deg2rad(weights.e_integral_deg))
+    e += pick(weights.e_velocity) + pick(np.deg2rad(weights.e_position_deg))
+    e += pick(weights.e_torque)
+    return np.array(e, dtype=float), np.array(pick(weights.e_input), dtype=float)
 
 
-def pdc_weights(tuning: str, weights: Weights, integral: bool) -> tuple[np.ndarray, np.ndarray]:
+def pdc_weights(
+    tuning: str, weights: Weights, integral: bool, joints: tuple[int, ...] = (0, 1)
+) -> tuple[np.ndarray, np.ndarray]:
     """Diagonal Q and R of a tuning (SPEC §5.3), physical units.
 
     ``identity``: Q = I, R = I; ``bryson``: Q_ii = 1/ē_i², R likewise; ``weighted-bryson``:
     Q_ii = ρ_i/ē_i^k with k = ``weights.exponent`` (the thesis prints k = 1, SPEC default 2).
     """
-    S, S_u = pdc_scaling(weights, integral)
+    S, S_u = pdc_scaling(weights, integral, joints)
+    n = len(joints)
     if tuning == "identity":
         return np.ones_like(S), np.ones_like(S_u)
     if tuning == "bryson":
         return 1.0 / S**2, 1.0 / S_u**2
     if tuning == "weighted-bryson":
         k = weights.exponent
-        rho = ([weights.rho_integral] * 2 if integral else []) + [weights.rho_velocity] * 2
-        rho += [weights.rho_position] * 2 + [weights.rho_torque] * 2
-        return np.array(rho) / S**k, np.full(2, weights.rho_input) / S_u**k
+        rho = ([weights.rho_integral] * n if integral else []) + [weights.rho_velocity] * n
+        rho += [weights.rho_position] * n + [weights.rho_torque] * n
+        return np.array(rho) / S**k, np.full(n, weights.rho_input) / S_u**k
     raise ValueError(f"tuning {tuning!r} has no LQR weights")
 
 
@@ -362,7 +374,7 @@ def _problem_data(
     ``cost_scale`` is the normalisation c of Q and R in scaled coordinates; None estimates it
     as 1/λmax of one vertex's DARE solution.
     """
-    S, S_u = pdc_scaling(weights, aug.integral)
+    S, S_u = pdc_scaling(weights, aug.integral, aug.joints)
     A_s = np.array([np.diag(1 / S) @ Ai @ np.diag(S) for Ai in aug.A])
     B_s = np.diag(1 / S) @ aug.B @ np.diag(S_u)
     lqr = variant.tuning != "stable"
@@ -381,7 +393,7 @@ def _problem_data(
         "region": region if variant.strip else None,
     }
     if lqr:
-        Q, R = pdc_weights(variant.tuning, weights, aug.integral)
+        Q, R = pdc_weights(variant.tuning, weights, aug.integral, aug.joints)
         Q_s, R_s = Q * S**2, R * S_u**2
         c = cost_scale
         if c is None:

@@ -175,7 +175,7 @@ def resolve_variants(cfg: SynthesisConfig, variant: str) -> list[str]:
     if variant not in cfg.variants:
         raise ConfigError(
             f"unknown variant {variant!r}; valid: all, {', '.join(cfg.variants)}",
-            key_path="--variant",
+            key_path="variant",
         )
     return [variant]
 

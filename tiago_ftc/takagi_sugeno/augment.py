@@ -34,6 +34,9 @@ class AugmentedModel:
         Whether the first two states are the integral states.
     integral_gain : float
         κ of ``x_I(k+1) = x_I(k) + κ (θ − θ_des)``: 1 (per-sample sum) or Ts (time integral).
+    joints : tuple of int
+        Which joints' Bryson weights the states stand for (``(0, 1)`` for the head; a one-joint
+        bench uses the weights of the joint it reproduces).
     """
 
     A: np.ndarray
@@ -41,6 +44,7 @@ class AugmentedModel:
     state_names: list[str]
     integral: bool
     integral_gain: float = 1.0
+    joints: tuple[int, ...] = (0, 1)
 
     @property
     def n_x(self) -> int:
