@@ -145,11 +145,16 @@ def test_evaluate_without_runs_exits_2(tmp_path):
     assert not (tmp_path / "tables").exists()
 
 
-def _experiment(tmp_path: Path, duration: float) -> Path:
+def _experiment(tmp_path: Path, duration: float, controllers: list[str] | None = None) -> Path:
+    """The thesis experiment with absolute config paths (optionally fewer tracking controllers)."""
     d = yaml.safe_load((CONFIG_ROOT.parent / "experiments" / "thesis.yaml").read_text())
     d["robot"] = str(CONFIG_ROOT / "robot" / "tiago_head.yaml")
     d["synthesis"] = str(CONFIG_ROOT / "synthesis" / "thesis.yaml")
     d["duration"] = duration
+    if controllers is not None:
+        for g in d["runs"]:
+            if g["scenario"] != "step":
+                g["controllers"] = list(controllers)
     p = tmp_path / "exp.yaml"
     p.write_text(yaml.safe_dump(d))
     return p
@@ -315,7 +320,7 @@ window.addEventListener('load', () => {
 
 @pytest.mark.slow
 def test_interrupted_batch_resumes_without_truncated_files(tmp_path):
-    exp = _experiment(tmp_path, 3.0)
+    exp = _experiment(tmp_path, 3.0, ["complete", "complete-pio", "no-integral", "pid"])
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "tiago_ftc.cli", "run", str(exp), "--out", str(out), "--jobs", "1"]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
