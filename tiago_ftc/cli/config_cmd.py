@@ -8,7 +8,7 @@ from pathlib import Path
 import typer
 
 from tiago_ftc.cli.common import console, handle_errors, print_json
-from tiago_ftc.config.loader import load_yaml, validate
+from tiago_ftc.config.loader import load_robot, load_yaml, validate
 from tiago_ftc.config.registry import KINDS, detect_kind
 from tiago_ftc.errors import ConfigError
 
@@ -35,11 +35,12 @@ def _kind(path: Path, kind: str | None, data: dict) -> str:
 @config_app.command("validate")
 @handle_errors
 def validate_cmd(path: Path, kind: str = _kind_option()) -> None:
-    """Check a YAML config file; exit 2 with the key path of the first problem."""
-    data = load_yaml(path)
-    k = _kind(path, kind, data)
-    validate(data, KINDS[k], file=str(path))
-    console.print(f"{path}: valid {k} config")
+    """Check a config file (YAML, or a robot URDF); exit 2 with the key path of the first problem."""
+    cfg, k = _load_any(path, kind)
+    extra = ""
+    if k == "robot" and cfg.source:
+        extra = f" (from {cfg.source})"
+    console.print(f"{path}: valid {k} config{extra}")
 
 
 @config_app.command("schema")
@@ -54,8 +55,17 @@ def schema_cmd(kind: str = typer.Argument("robot", help=f"One of: {', '.join(KIN
 @config_app.command("show")
 @handle_errors
 def show_cmd(path: Path, kind: str = _kind_option()) -> None:
-    """Print the resolved config (defaults filled in) as JSON."""
+    """Print the resolved config (defaults filled in; a URDF robot resolved) as JSON."""
+    cfg, _ = _load_any(path, kind)
+    print_json(json.loads(cfg.model_dump_json()))
+
+
+def _load_any(path: Path, kind: str | None):
+    """(validated config, kind); robots go through the robot loader (URDF aware)."""
+    if Path(path).suffix.lower() == ".urdf":
+        return load_robot(path), "robot"
     data = load_yaml(path)
     k = _kind(path, kind, data)
-    cfg = validate(data, KINDS[k], file=str(path))
-    print_json(json.loads(cfg.model_dump_json()))
+    if k == "robot":
+        return load_robot(path), k
+    return validate(data, KINDS[k], file=str(path)), k

@@ -10,7 +10,14 @@ from pydantic import BaseModel, ValidationError
 
 from tiago_ftc.errors import ConfigError
 
-__all__ = ["load_yaml", "load_config", "format_loc", "default_config_path", "CONFIG_ROOT"]
+__all__ = [
+    "load_yaml",
+    "load_config",
+    "load_robot",
+    "format_loc",
+    "default_config_path",
+    "CONFIG_ROOT",
+]
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -74,5 +81,31 @@ def validate(data: dict[str, Any], model: type[M], file: str | None = None) -> M
 
 
 def load_config(path: str | Path, model: type[M]) -> M:
-    """Load and validate a YAML file against a pydantic model."""
+    """Load and validate a YAML file against a pydantic model.
+
+    A robot may also come from a URDF (SPEC §15): a ``.urdf`` file, or a robot YAML with an
+    ``urdf:`` key (path relative to the YAML, head joints, overrides).
+    """
+    from tiago_ftc.config.models import RobotConfig
+
+    if model is RobotConfig:
+        return load_robot(path)  # type: ignore[return-value]
     return validate(load_yaml(path), model, file=str(path))
+
+
+def load_robot(path: str | Path):
+    """A :class:`~tiago_ftc.config.models.RobotConfig` from a robot YAML or a URDF file."""
+    from tiago_ftc.config.models import RobotConfig
+    from tiago_ftc.config.urdf import UrdfRobotFile, load_urdf_robot
+
+    path = Path(path)
+    if path.suffix.lower() == ".urdf":
+        return load_urdf_robot(path)
+    data = load_yaml(path)
+    if "urdf" not in data:
+        return validate(data, RobotConfig, file=str(path))
+    spec = validate(data, UrdfRobotFile, file=str(path))
+    urdf = Path(spec.urdf.path)
+    if not urdf.is_absolute():
+        urdf = path.resolve().parent / urdf
+    return load_urdf_robot(urdf, joints=spec.urdf.joints, overrides=spec, name=spec.name)

@@ -9,11 +9,20 @@ from __future__ import annotations
 from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    NonNegativeFloat,
+    PositiveFloat,
+    field_validator,
+    model_validator,
+)
 
 __all__ = [
     "StrictModel",
     "DHRow",
+    "JointFrame",
     "Inertia",
     "Link",
     "JointLimits",
@@ -48,6 +57,26 @@ class DHRow(StrictModel):
     a: float = Field(description="link length a_{i-1}, m")
     d: float = Field(description="link offset d_i, m")
     theta_offset_deg: float = Field(0.0, description="constant added to the joint angle, deg")
+
+
+class JointFrame(StrictModel):
+    """A URDF joint frame: ``T_parent→child = Trans(xyz)·RPY(rpy)·Rot(axis, q)`` (SPEC §15)."""
+
+    xyz: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="origin, m")
+    rpy: tuple[float, float, float] = Field(
+        (0.0, 0.0, 0.0), description="fixed-axis roll, pitch, yaw of the origin, rad"
+    )
+    axis: tuple[float, float, float] = Field(
+        (0.0, 0.0, 1.0), description="rotation axis in the joint (child) frame, normalised"
+    )
+
+    @field_validator("axis")
+    @classmethod
+    def _unit(cls, v: tuple[float, float, float]) -> tuple[float, float, float]:
+        n = float(np.linalg.norm(v))
+        if n < 1e-12:
+            raise ValueError("the joint axis must not be zero")
+        return tuple(float(c) / n for c in v)  # type: ignore[return-value]
 
 
 class Inertia(StrictModel):
@@ -88,12 +117,26 @@ class Inertia(StrictModel):
 
 
 class Link(StrictModel):
-    """Rigid link carried by a joint."""
+    """Rigid link carried by a joint (a URDF body with its fixed children lumped in)."""
 
     name: str
-    mass: PositiveFloat = Field(description="kg")
-    com: tuple[float, float, float] = Field(description="centre of gravity in the link frame, m")
-    inertia: Inertia
+    mass: NonNegativeFloat = Field(description="kg (0: a massless frame)")
+    com: tuple[float, float, float] = Field(
+        (0.0, 0.0, 0.0), description="centre of gravity in the link frame, m"
+    )
+    inertia: Inertia | None = Field(
+        None, description="about the COG, link frame; required unless the link is massless"
+    )
+
+    @model_validator(mode="after")
+    def _inertia_with_mass(self) -> Link:
+        if self.mass > 0 and self.inertia is None:
+            raise ValueError("a link with mass needs an inertia tensor")
+        return self
+
+    def inertia_matrix(self) -> np.ndarray:
+        """3×3 inertia about the COG (zeros for a massless link)."""
+        return np.zeros((3, 3)) if self.inertia is None else self.inertia.matrix()
 
 
 class JointLimits(StrictModel):
@@ -111,12 +154,19 @@ class JointLimits(StrictModel):
 
 
 class Joint(StrictModel):
-    """A revolute joint: its DH row, the link it carries and its limits."""
+    """A revolute joint: its frame (a DH row or a URDF frame), the link it carries, its limits."""
 
     name: str
-    dh: DHRow
+    dh: DHRow | None = None
+    frame: JointFrame | None = None
     link: Link
     limits: JointLimits
+
+    @model_validator(mode="after")
+    def _one_frame(self) -> Joint:
+        if (self.dh is None) == (self.frame is None):
+            raise ValueError("give exactly one of 'dh' (modified DH row) and 'frame' (URDF frame)")
+        return self
 
 
 class FaultPoint(StrictModel):
@@ -132,11 +182,23 @@ class RobotConfig(StrictModel):
     name: str
     gravity: tuple[float, float, float] = Field(description="gravity in the base frame, m/s²")
     joints: list[Joint] = Field(min_length=1)
-    torque_limit: PositiveFloat = Field(description="actuator torque saturation, N·m")
+    torque_limit: PositiveFloat | tuple[PositiveFloat, PositiveFloat] = Field(
+        description="actuator torque saturation, N·m (one value, or one per joint)"
+    )
     fault_point: FaultPoint = FaultPoint()
     fault_axis: Literal["x", "y"] = Field(
         "x", description="base axis about which the fault orientation phi leans the force"
     )
+
+    source: str | None = Field(
+        None, description="where the robot came from (a URDF path and its head joints)"
+    )
+
+    @property
+    def torque_limits(self) -> np.ndarray:
+        """Per-joint torque limits, N·m (n,)."""
+        t = self.torque_limit
+        return np.full(len(self.joints), float(t)) if isinstance(t, int | float) else np.array(t)
 
     @model_validator(mode="after")
     def _fault_link_exists(self) -> RobotConfig:

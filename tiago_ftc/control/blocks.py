@@ -97,9 +97,10 @@ def blend(h: ca.SX, mats: np.ndarray) -> ca.SX:
     return out
 
 
-def saturate(u: ca.SX, limit: float) -> ca.SX:
-    """Element-wise clip to ``[−limit, limit]``."""
-    return ca.fmin(ca.fmax(u, -limit), limit)
+def saturate(u: ca.SX, limit) -> ca.SX:
+    """Element-wise clip to ``[−limit, limit]`` (a scalar, or one limit per element)."""
+    lim = ca.DM(np.broadcast_to(np.asarray(limit, float), (u.shape[0],)).copy())
+    return ca.fmin(ca.fmax(u, -lim), lim)
 
 
 @dataclass(frozen=True)

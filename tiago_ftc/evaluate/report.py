@@ -397,7 +397,7 @@ def assumptions(runs: list) -> list[str]:
             )
         add("Plant integration", f"RK4, {sc.substeps} sub-steps per {syn.ts * 1e3:g} ms sample")
         add("Measurement noise σ [θ̇2, θ1, θ2]", str(list(sc.noise.sigma)))
-        add("Torque limit", f"±{rob.torque_limit:g} N·m")
+        add("Torque limit", " / ".join(f"±{v:g}" for v in rob.torque_limits) + " N·m")
         add("TS premises", syn.premises)
         add("Apkarian filter gain ψ", f"{syn.psi_value:g} 1/s")
         add("Bryson exponent", f"{syn.weights.exponent:g}")

@@ -183,6 +183,11 @@ class HeadDynamics:
         return cls.from_config(load_config(path, RobotConfig))
 
     @classmethod
+    def from_file(cls, path: str | Path) -> HeadDynamics:
+        """Build from a robot YAML (``.yaml``/``.yml``, DH rows or an ``urdf:`` key) or a ``.urdf``."""
+        return cls.from_config(load_config(path, RobotConfig))
+
+    @classmethod
     def default(cls) -> HeadDynamics:
         """The TIAGo head of thesis Table 3.2 (``configs/robot/tiago_head.yaml``)."""
         return cls.from_yaml(default_config_path("robot", "tiago_head"))

@@ -1,7 +1,9 @@
-"""Recursive Newton–Euler algorithm in CasADi SX over a modified-DH chain (thesis eqs. 3.1a–j).
+"""Recursive Newton–Euler algorithm in CasADi SX over a serial chain (thesis eqs. 3.1a–j).
 
 Craig's convention: quantities of link ``i`` are expressed in frame ``i``; ``R[i]`` rotates
 frame ``i`` into frame ``i-1`` and ``p[i]`` is the origin of frame ``i`` in frame ``i-1``.
+A joint is a modified-DH row (rotation about its z) or a URDF frame
+``Trans(xyz)·RPY(rpy)·Rot(axis, q)`` (rotation about ``axis``, SPEC §15).
 The base does not rotate; gravity enters as an upward acceleration of the base, ``v̇0 = -g``.
 """
 
@@ -18,6 +20,10 @@ def link_transforms(chain: Chain, q: ca.SX) -> tuple[list[ca.SX], list[ca.SX]]:
     """Rotation ``R_{i-1,i}`` (3×3) and translation ``p_{i-1,i}`` (3×1) of every joint."""
     rots, trans = [], []
     for i in range(chain.n):
+        if not chain.is_dh[i]:
+            rots.append(ca.DM(chain.frame_rot[i]) @ _axis_rotation(chain.axis[i], q[i]))
+            trans.append(ca.DM(chain.frame_pos[i].reshape(3, 1)))
+            continue
         al, a, d = float(chain.alpha[i]), float(chain.a[i]), float(chain.d[i])
         th = q[i] + float(chain.offset[i])
         c, s = ca.cos(th), ca.sin(th)
@@ -31,6 +37,15 @@ def link_transforms(chain: Chain, q: ca.SX) -> tuple[list[ca.SX], list[ca.SX]]:
         rots.append(R)
         trans.append(p)
     return rots, trans
+
+
+def _axis_rotation(axis, angle) -> ca.SX:
+    """Rodrigues: rotation by ``angle`` about the unit ``axis``, ``c I + s [a]× + (1 − c) a aᵀ``."""
+    a = [float(v) for v in axis]
+    c, s = ca.cos(angle), ca.sin(angle)
+    K = ca.SX(ca.DM([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]]))
+    aa = ca.DM([[a[i] * a[j] for j in range(3)] for i in range(3)])
+    return c * ca.SX.eye(3) + s * K + (1 - c) * aa
 
 
 def forward_kinematics(chain: Chain, q: ca.SX) -> list[tuple[ca.SX, ca.SX]]:
@@ -101,13 +116,14 @@ def rnea(
     n = chain.n
     mass, com, inertia = link_inertials(chain, mismatch)
     rots, trans = link_transforms(chain, q)
-    z = ca.DM([0.0, 0.0, 1.0])
+    axes = [ca.DM(chain.axis[i].reshape(3, 1)) for i in range(n)]
     w = ca.SX.zeros(3, 1)
     wd = ca.SX.zeros(3, 1)
     vd = ca.SX(-chain.gravity.reshape(3, 1)) if gravity else ca.SX.zeros(3, 1)
     F, N = [], []
     # Outward recursion (3.1a–e): angular velocity/acceleration and linear accelerations.
     for i in range(n):
+        z = axes[i]
         Rt = rots[i].T
         p = trans[i]
         vd = Rt @ (ca.cross(wd, p) + ca.cross(w, ca.cross(w, p)) + vd)
@@ -134,5 +150,5 @@ def rnea(
             n_child = ca.SX.zeros(3, 1)
         f = f_child + F[i]
         nm = N[i] + n_child + ca.cross(pc, F[i])
-        tau[i] = nm[2]
+        tau[i] = nm[2] if chain.is_dh[i] else ca.dot(nm, axes[i])
     return ca.vertcat(*tau)

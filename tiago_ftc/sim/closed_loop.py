@@ -276,7 +276,7 @@ def build_closed_loop(
     # Gravity and fault compensation, saturation; the observer sees the gravity-free input.
     G = model.fn.gravity(theta_meas)
     tau_c = tau + (G if ctrl.compensate_gravity else 0) - (f_hat if ctrl.compensate_fault else 0)
-    tau_app = saturate(tau_c, model.chain.torque_limit)
+    tau_app = saturate(tau_c, model.chain.torque_limits)
     sig.u = tau_app - G  # the known input of the gravity-free TS model (SPEC §7)
 
     q_next, qd_next = _plant_rk4(

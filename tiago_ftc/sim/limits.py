@@ -180,7 +180,7 @@ def run_limits(
     tau = _magnitude(
         t,
         data[["tau1", "tau2"]].to_numpy(),
-        np.full(2, robot.torque_limit),
+        robot.torque_limits,
         ["tau1", "tau2"],
         rtol=TORQUE_SATURATION_RTOL,
     )

@@ -139,7 +139,14 @@ def ruio_fault_directions(
     b11 = model.Bd[:, 0, 0]
     b22 = model.Bd[:, 1, 1]
     stat = {"mean": np.mean, "min": np.min, "max": np.max}[nominal]
-    a = 0.0 if direction == "tilt" else stat(b11)
+    if direction == "tilt":
+        # A tilt torque enters along the second column of B: [B12, B22]. On the thesis head
+        # B12 ≡ 0 and this is [0, B22]; with M12 ≠ 0 (an off-axis COM, products of inertia) the
+        # pan velocity also feels it, in the continuous ratio B12/B22 at the nominal statistic.
+        ratio = stat(model.B[:, 0, 1] / model.B[:, 1, 1])
+        a = float(ratio * stat(b22))
+    else:
+        a = float(stat(b11))
     R_bar = np.array([[a], [stat(b22)], [0.0], [0.0]])
     R_rules = np.zeros((model.n_rules, 4, 1))
     R_rules[:, 0, 0] = b11

@@ -41,6 +41,7 @@ __all__ = [
     "THESIS_TABLE_3_4",
     "OUTPUT_MATRIX",
     "embedding_error",
+    "general_structure",
 ]
 
 #: Thesis Table 3.4: bounds of z1 = M11 and z2 = C21·θ̇1 as printed.
@@ -219,9 +220,10 @@ class TSModel:
         return np.asarray(out[0]), np.asarray(out[1])
 
     def gravity_term(self, x: np.ndarray) -> np.ndarray:
-        """``g_v = [0, -G2/M22, 0, 0]``, rad/s² (4,)."""
-        G = self.dyn.gravity([x[2], x[3]])
-        return np.array([-G[0] / self.dyn.mass_matrix([x[2], x[3]])[0, 0], -G[1] / self.M22, 0, 0])
+        """``g_v = [−M⁻¹ G; 0]`` (the thesis head: ``[0, −G2/M22, 0, 0]``), rad/s² (4,)."""
+        q = [x[2], x[3]]
+        G = self.dyn.gravity(q)
+        return np.concatenate([-np.linalg.solve(self.dyn.mass_matrix(q), G), [0.0, 0.0]])
 
     def vector_field(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         """The nonlinear model ``ẋ`` from forward dynamics, (4,)."""
@@ -255,8 +257,11 @@ def build_ts_model(
     dyn : HeadDynamics
     ts : float
         Sample time for the ZOH vertices, s.
-    premises : {"exact", "thesis"}
-        ``exact``: ζ1 = 1/M11, ζ2 = C21·θ̇1 (default); ``thesis``: z1 = M11, z2 = C21·θ̇1.
+    premises : {"exact", "thesis", "general"}
+        ``exact``: ζ1 = 1/M11, ζ2 = C21·θ̇1 (default) for a head with the thesis's structure
+        (M12 ≡ 0, M22 constant, G1 ≡ 0), otherwise the general construction; ``thesis``:
+        z1 = M11, z2 = C21·θ̇1; ``general``: premises found from the symbolic model for any 2-DOF
+        head (:func:`_build_general`; on the thesis head it finds ζ1 and ζ2 again).
     bounds : ((p,), (p,)) ndarray, optional
         Premise bounds found earlier (a stored model); by default they are found by
         optimisation over the operating box.
@@ -265,9 +270,16 @@ def build_ts_model(
     -------
     TSModel
     """
-    if premises not in ("exact", "thesis"):
+    if premises not in ("exact", "thesis", "general"):
         raise ValueError(f"unknown premises {premises!r}")
-    _check_structure(dyn)
+    if premises == "general":
+        return _build_general(dyn, ts, bounds)
+    try:
+        _check_structure(dyn)
+    except ModelStructureError:
+        if premises == "thesis":
+            raise  # the thesis's z1 = M11 needs the thesis's structure
+        return _build_general(dyn, ts, bounds)  # exact premises for any 2-DOF head (SPEC §15)
     th2, M11e, C21e = _zeta_expressions(dyn)
     M22 = float(dyn.mass_matrix([0.0, 0.0])[1, 1])
     x = ca.SX.sym("x", 4)
@@ -336,6 +348,159 @@ def build_ts_model(
         Bd=np.array(Bds),
         ts=float(ts),
         M22=M22,
+        C=OUTPUT_MATRIX.copy(),
+        names=rule_names(prem),
+        dyn=dyn,
+        _matrices_fn=matrices_fn,
+    )
+
+
+def _box(dyn: HeadDynamics) -> tuple[np.ndarray, np.ndarray]:
+    ch = dyn.chain
+    lo = np.array([-ch.qd_max[0], -ch.qd_max[1], ch.q_min[0], ch.q_min[1]])
+    hi = np.array([ch.qd_max[0], ch.qd_max[1], ch.q_max[0], ch.q_max[1]])
+    return lo, hi
+
+
+def general_structure(dyn: HeadDynamics, n_samples: int = 64, seed: int = 0) -> dict:
+    """Premises of the quasi-LPV form of any 2-DOF head, found from the symbolic model.
+
+    With gravity kept outside (it is compensated), ``q̈ = M⁻¹(q)(τ − h(q, q̇))`` and ``h`` is a
+    quadratic form in q̇. Each monomial ``q̇_j q̇_k`` (j ≤ k) is assigned to column k with the
+    coefficient ``c·q̇_j``, so ``h = H(q, q̇) q̇`` and
+
+        A = [[−M⁻¹ H, 0], [I, 0]],   B = [[M⁻¹], [0]].
+
+    The candidates are the entries of M⁻¹ and of H; constants are dropped and entries that are a
+    constant multiple of an earlier candidate are merged. Every entry of A and B is then a
+    constant, a premise, or a sum of products of two *distinct* premises, so product memberships
+    reproduce A(x), B(x) exactly (multilinear interpolation is exact for multilinear functions).
+    On the thesis head this finds ζ1 = 1/M11 and ζ2 = C21·θ̇1 again.
+
+    Returns
+    -------
+    dict
+        ``x`` (SX 4), ``premises`` (list of (label, SX expression)), ``inv`` and ``H``
+        (2×2 lists of ("const", value) / ("premise", index, factor)).
+    """
+    x = ca.SX.sym("x", 4)
+    qd, q = x[0:2], x[2:4]
+    M = dyn.fn.mass(q)
+    det = M[0, 0] * M[1, 1] - M[0, 1] * M[1, 0]
+    inv = [[M[1, 1] / det, -M[0, 1] / det], [-M[1, 0] / det, M[0, 0] / det]]
+    h = dyn.fn.bias(q, qd)
+    Hess = [ca.hessian(h[i], qd)[0] for i in range(2)]  # 2 c_ijk
+    H = [[ca.SX(0), ca.SX(0)], [ca.SX(0), ca.SX(0)]]
+    for i in range(2):
+        for k in range(2):
+            for j in range(k + 1):
+                coeff = 0.5 * Hess[i][j, k] if j == k else Hess[i][j, k]
+                H[i][k] = H[i][k] + coeff * qd[j]
+    lo, hi = _box(dyn)
+    rng = np.random.default_rng(seed)
+    X = rng.uniform(lo, hi, size=(n_samples, 4)).T
+    premises: list[tuple[str, ca.SX]] = []
+    samples: list[np.ndarray] = []
+
+    def values(expr: ca.SX) -> np.ndarray:
+        return np.asarray(ca.Function("c", [x], [expr]).map(X.shape[1])(X)).reshape(-1)
+
+    # "Constant" is judged against the size of the entries of the same matrix: an analytically
+    # zero entry evaluates to ~1e-34, not to 0, and must not become a premise.
+    ref_inv = max(float(np.abs(values(inv[i][j])).max()) for i in range(2) for j in range(2))
+    ref_H = max(float(np.abs(values(H[i][k])).max()) for i in range(2) for k in range(2))
+
+    def classify(expr: ca.SX, label: str, ref: float):
+        v = values(expr)
+        tol = 1e-12 * max(ref, 1e-300)
+        if np.ptp(v) <= tol:
+            c = float(np.mean(v))
+            return ("const", 0.0 if abs(c) <= tol else c)
+        scale = float(np.abs(v).max())
+        for k, z in enumerate(samples):
+            c = float(v @ z / (z @ z))
+            if np.abs(v - c * z).max() <= 1e-10 * scale:
+                return ("premise", k, c)
+        premises.append((label, expr))
+        samples.append(v)
+        return ("premise", len(premises) - 1, 1.0)
+
+    inv_cls = [[None, None], [None, None]]
+    for i, j in ((0, 0), (0, 1), (1, 1)):
+        inv_cls[i][j] = classify(inv[i][j], f"(M^-1)_{i + 1}{j + 1}(theta2)", ref_inv)
+    inv_cls[1][0] = inv_cls[0][1]  # symmetric
+    H_cls = [[None, None], [None, None]]
+    for k in range(2):
+        for i in range(2):
+            H_cls[i][k] = classify(H[i][k], f"H_{i + 1}{k + 1}(theta2, dtheta)", ref_H)
+    return {"x": x, "premises": premises, "inv": inv_cls, "H": H_cls}
+
+
+def _build_general(
+    dyn: HeadDynamics, ts: float, bounds: tuple[np.ndarray, np.ndarray] | None
+) -> TSModel:
+    """The TS model of :func:`general_structure`, vertices at the premise-box corners."""
+    if dyn.n != 2:
+        raise ModelStructureError(f"the TS model needs a 2-joint head, got {dyn.n} joints")
+    st = general_structure(dyn)
+    x, prem_exprs = st["x"], st["premises"]
+    p = len(prem_exprs)
+    if p == 0:
+        raise ModelStructureError("no premise found: the head's model is linear (use one rule)")
+    zs = ca.SX.sym("z", p)
+
+    def val(c):
+        return ca.SX(c[1]) if c[0] == "const" else c[2] * zs[c[1]]
+
+    inv_s = ca.vertcat(
+        ca.horzcat(val(st["inv"][0][0]), val(st["inv"][0][1])),
+        ca.horzcat(val(st["inv"][1][0]), val(st["inv"][1][1])),
+    )
+    H_s = ca.vertcat(
+        ca.horzcat(val(st["H"][0][0]), val(st["H"][0][1])),
+        ca.horzcat(val(st["H"][1][0]), val(st["H"][1][1])),
+    )
+    Avel = -inv_s @ H_s
+    A_sym = ca.vertcat(
+        ca.horzcat(Avel, ca.SX.zeros(2, 2)), ca.horzcat(ca.SX.eye(2), ca.SX.zeros(2, 2))
+    )
+    B_sym = ca.vertcat(inv_s, ca.SX.zeros(2, 2))
+    AB_of_z = ca.Function("AB_of_z", [zs], [A_sym, B_sym])
+    zx = ca.vertcat(*[e for _, e in prem_exprs])
+    matrices_fn = ca.Function("AB_of_x", [x], list(AB_of_z(zx)))
+    lo_box, hi_box = _box(dyn)
+    prem = []
+    for k, (label, expr) in enumerate(prem_exprs):
+        key = f"z{k + 1}"
+        fn = ca.Function(key, [x], [expr])
+        if bounds is None:
+            lo, hi = bound_over_box(fn, lo_box, hi_box)
+        else:
+            lo, hi = float(bounds[0][k]), float(bounds[1][k])
+        if hi - lo <= 1e-12 * max(abs(lo), abs(hi), 1e-300):
+            hi = lo + max(abs(lo), 1.0) * 1e-9  # a degenerate interval: keep memberships finite
+        prem.append(Premise(f"{key} = {label}", key, fn, lo, hi))
+    lo = np.array([pr.lower for pr in prem])
+    hi = np.array([pr.upper for pr in prem])
+    As, Bs, Ads, Bds = [], [], [], []
+    for row in corner_bits(p):
+        zc = np.where(row == 1, hi, lo)
+        Ai, Bi = (np.asarray(m) for m in AB_of_z(zc))
+        Adi, Bdi = zoh(Ai, Bi, ts)
+        As.append(Ai)
+        Bs.append(Bi)
+        Ads.append(Adi)
+        Bds.append(Bdi)
+    M_ref = dyn.mass_matrix([0.0, 0.0])
+    return TSModel(
+        kind="general",
+        premises=tuple(prem),
+        A=np.array(As),
+        B=np.array(Bs),
+        Ad=np.array(Ads),
+        Bd=np.array(Bds),
+        ts=float(ts),
+        M22=float(M_ref[1, 1]),
         C=OUTPUT_MATRIX.copy(),
         names=rule_names(prem),
         dyn=dyn,
