@@ -13,6 +13,7 @@ from typing import Any
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 
 from tiago_ftc.errors import ConfigError, TiagoFtcError
 from tiago_ftc.io import to_jsonable
@@ -54,7 +55,10 @@ def handle_errors(fn: Callable) -> Callable:
         except typer.Exit:
             raise
         except TiagoFtcError as exc:  # DivergenceError included: exit 4, the one mapping
-            console.print(f"[bold red]error:[/] {_message(exc)}", markup=True, soft_wrap=True)
+            # escape: key paths such as joints[1] or link[head_2_link] are not rich markup
+            console.print(
+                f"[bold red]error:[/] {escape(_message(exc))}", markup=True, soft_wrap=True
+            )
             raise typer.Exit(exc.exit_code) from None
         except KeyboardInterrupt:
             console.print("interrupted")

@@ -16,21 +16,27 @@ from tiago_ftc.takagi_sugeno.summary import model_summary
 @handle_errors
 def model(
     robot: Path = typer.Option(
-        None, "--robot", help="Robot YAML (default configs/robot/tiago_head.yaml)."
+        None,
+        "--robot",
+        help="Robot YAML or URDF (default configs/robot/tiago_head.yaml).",
     ),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Derive the head dynamics (Newton–Euler, CasADi) and summarise the TS premises."""
     path = robot or default_config_path("robot", "tiago_head")
-    dyn = HeadDynamics.from_yaml(path)
+    dyn = HeadDynamics.from_file(path)
     s = model_summary(dyn)
     if json_out:
         print_json(s)
         return
     console.print(f"[bold]{s['robot']}[/] ({path})")
+    c21 = "" if s["C21_amplitude"] is None else f", |C21|max = {s['C21_amplitude']:.6f} kg·m²"
     console.print(
         f"M11 ∈ [{s['M11']['lower']:.6f}, {s['M11']['upper']:.6f}] kg·m², "
-        f"M22 = {s['M22']:.6f} kg·m², |C21|max = {s['C21_amplitude']:.6f} kg·m²"
+        f"M22 = {s['M22']:.6f} kg·m², M12(0) = {s['M12_at_zero']:.3g} kg·m²{c21}"
+    )
+    console.print(
+        f"TS structure: {s['ts_structure']}, {s['n_premises']} premises, {s['n_rules']} rules"
     )
     for k, v in s["gravity_torque_at_limits"].items():
         console.print(f"G2 at {k} ({v['theta2_deg']:.0f}°) = {v['G2']:.4f} N·m")
@@ -41,17 +47,21 @@ def model(
         t = Table(title=title)
         for c in ("premise", "lower", "upper", "thesis lower", "thesis upper"):
             t.add_column(c, justify="right" if c != "premise" else "left")
+        if not s[key]:
+            continue
         for p in s[key]:
             t.add_row(
                 p["name"],
                 f"{p['lower']:.6g}",
                 f"{p['upper']:.6g}",
-                f"{p['thesis_lower']:.6g}",
-                f"{p['thesis_upper']:.6g}",
+                "—" if p["thesis_lower"] is None else f"{p['thesis_lower']:.6g}",
+                "—" if p["thesis_upper"] is None else f"{p['thesis_upper']:.6g}",
             )
         console.print(t)
     e, te = s["exact_embedding_error"], s["thesis_embedding_error"]
     console.print(f"TS embedding error, exact premises: max rel {e['max_rel']:.2e}")
+    if te is None:
+        return
     console.print(
         f"TS embedding error, thesis premises: max rel {te['max_rel']:.3f}, RMS rel {te['rms_rel']:.3f}, "
         f"max abs {te['max_abs']:.3g} rad/s²"

@@ -94,6 +94,18 @@ def _parse(path: Path):
         raise ConfigError(f"yourdfpy is needed to read URDF files: {exc}", file=str(path)) from None
     if not path.is_file():
         raise ConfigError("file not found (expected a URDF file)", file=str(path))
+    # yourdfpy recovers from malformed XML by guessing; a robot model must not be guessed.
+    import xml.etree.ElementTree as ET
+
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise ConfigError(f"URDF does not parse: {exc}", file=str(path)) from None
+    if root.tag != "robot":
+        raise ConfigError(
+            f"URDF does not parse: the root element is <{root.tag}>, expected <robot>",
+            file=str(path),
+        )
     try:
         return yourdfpy.URDF.load(
             str(path),

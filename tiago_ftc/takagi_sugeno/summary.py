@@ -28,7 +28,8 @@ def model_summary(dyn: HeadDynamics, ts: float = 0.01, n_samples: int = 2000) ->
     m11 = ca.Function("m11", [q], [dyn.fn.mass(q)[0, 0]])
     m_lo, m_hi = bound_over_box(m11, ch.q_min, ch.q_max)
     exact = build_ts_model(dyn, ts, "exact")
-    thesis = build_ts_model(dyn, ts, "thesis")
+    # The thesis's premises exist only for a head with the thesis's structure (SPEC §4).
+    thesis = build_ts_model(dyn, ts, "thesis") if exact.kind != "general" else None
 
     def rows(model):
         return [
@@ -49,18 +50,24 @@ def model_summary(dyn: HeadDynamics, ts: float = 0.01, n_samples: int = 2000) ->
             "theta2_deg": float(np.rad2deg(th2)),
             "G2": float(dyn.gravity([0.0, th2])[1]),
         }
+    M0 = dyn.mass_matrix([0.0, 0.0])
     return {
         "robot": dyn.config.name,
-        "M11": {"lower": m_lo, "upper": m_hi, "at_zero": float(dyn.mass_matrix([0, 0])[0, 0])},
-        "M22": float(dyn.mass_matrix([0.0, 0.0])[1, 1]),
-        "C21_amplitude": float(
-            max(abs(exact.premises[1].lower), abs(exact.premises[1].upper)) / ch.qd_max[0]
-        ),
+        "source": dyn.config.source,
+        "ts_structure": exact.kind,  # exact: the thesis's structure; general: any 2-DOF head
+        "n_premises": len(exact.premises),
+        "n_rules": exact.n_rules,
+        "M11": {"lower": m_lo, "upper": m_hi, "at_zero": float(M0[0, 0])},
+        "M22": float(M0[1, 1]),
+        "M12_at_zero": float(M0[0, 1]),
+        "C21_amplitude": None
+        if exact.kind == "general"
+        else float(max(abs(exact.premises[1].lower), abs(exact.premises[1].upper)) / ch.qd_max[0]),
         "gravity_torque_at_limits": g_lim,
         "premises": rows(exact),
-        "thesis_premises": rows(thesis),
+        "thesis_premises": [] if thesis is None else rows(thesis),
         "thesis_table_3_4": {k: list(v) for k, v in THESIS_TABLE_3_4.items()},
         "exact_embedding_error": embedding_error(exact, n_samples),
-        "thesis_embedding_error": embedding_error(thesis, n_samples),
+        "thesis_embedding_error": None if thesis is None else embedding_error(thesis, n_samples),
         "rules": exact.names,
     }

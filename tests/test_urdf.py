@@ -1,0 +1,231 @@
+"""Robots from URDF (SPEC §15): loader, lumping, dynamics against Pinocchio, exact TS, errors."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from typer.testing import CliRunner
+
+from tiago_ftc.cli.app import app
+from tiago_ftc.config.loader import CONFIG_ROOT, load_robot
+from tiago_ftc.errors import ConfigError
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.takagi_sugeno.model import build_ts_model
+
+runner = CliRunner()
+DATA = Path(__file__).parent / "data"
+TIAGO_URDF = CONFIG_ROOT / "robot" / "tiago_head_urdf.urdf"
+TIAGO_YAML = CONFIG_ROOT / "robot" / "tiago_head_urdf.yaml"
+TEST_URDF = DATA / "pantilt_y.urdf"
+TEST_YAML = DATA / "pantilt_y.yaml"
+
+#: (robot source, URDF, head joints, joints Pinocchio must lock)
+HEADS = {
+    "tiago": (TIAGO_YAML, TIAGO_URDF, ("head_1_joint", "head_2_joint"), ()),
+    "pantilt_y": (TEST_YAML, TEST_URDF, ("pan_joint", "tilt_joint"), ("torso_joint",)),
+}
+
+
+@pytest.fixture(scope="module", params=list(HEADS))
+def head(request):
+    src, urdf, names, locked = HEADS[request.param]
+    dyn = HeadDynamics.from_file(src)
+    full = pin.buildModelFromUrdf(str(urdf))
+    ids = [full.getJointId(n) for n in locked]
+    model = pin.buildReducedModel(full, ids, pin.neutral(full)) if ids else full
+    assert [model.names[i] for i in range(1, model.njoints)] == list(names)
+    return request.param, dyn, model
+
+
+def test_inverse_dynamics_mass_and_gravity_match_pinocchio(head):
+    """≥ 200 random states: τ, M(q), G(q) to ≤ 1e-9 (N·m, kg·m²) against a reduced model."""
+    name, dyn, model = head
+    data = model.createData()
+    ch = dyn.chain
+    rng = np.random.default_rng(1)
+    worst = np.zeros(3)
+    for _ in range(250):
+        q = rng.uniform(ch.q_min, ch.q_max)
+        v = rng.uniform(-ch.qd_max, ch.qd_max)
+        a = rng.uniform(-20.0, 20.0, 2)
+        tau = np.asarray(dyn.fn.inverse(q, v, a)).ravel()
+        M = pin.crba(model, data, q)
+        M = np.triu(M) + np.triu(M, 1).T
+        G = pin.computeGeneralizedGravity(model, data, q)
+        worst = np.maximum(
+            worst,
+            [
+                np.abs(tau - pin.rnea(model, data, q, v, a)).max(),
+                np.abs(dyn.mass_matrix(q) - M).max(),
+                np.abs(dyn.gravity(q) - G).max(),
+            ],
+        )
+    assert worst.max() <= 1e-9, (name, worst)
+
+
+def test_tiago_urdf_head_is_the_published_one():
+    """The camera is lumped into the tilt body: 0.881 kg and a 0.71 N·m peak gravity torque."""
+    r = load_robot(TIAGO_URDF)
+    assert [j.name for j in r.joints] == ["head_1_joint", "head_2_joint"]
+    assert r.joints[1].link.mass == pytest.approx(0.66123 + 0.2197)
+    np.testing.assert_allclose(r.torque_limits, [5.197, 2.77])
+    assert r.joints[0].limits.position_deg == pytest.approx((-75.0, 75.0))
+    assert r.joints[1].limits.position_deg == pytest.approx((-60.0, 45.0))
+    dyn = HeadDynamics.from_config(r)
+    q2 = np.linspace(np.deg2rad(-60), np.deg2rad(45), 400)
+    peak = max(abs(dyn.gravity([0.0, v])[1]) for v in q2)
+    assert peak == pytest.approx(0.712, abs=2e-3)
+    assert abs(dyn.mass_matrix([0.0, 0.3])[0, 1]) > 1e-7  # products of inertia couple the joints
+    assert load_robot(TIAGO_YAML) == r.model_copy(update={"name": "tiago_head_urdf"})
+
+
+def test_lumping_matches_the_sum_of_the_parts():
+    """Mass, COM and inertia of a lumped body: parallel axes, rotated frames (test head)."""
+    r = load_robot(TEST_YAML)
+    pan, tilt = r.joints
+    assert pan.link.mass == pytest.approx(0.4)  # pan_link has no inertial: bracket + riser
+    assert tilt.link.mass == pytest.approx(0.9)
+    I = tilt.link.inertia_matrix()
+    assert np.all(np.linalg.eigvalsh(I) > 0)
+    # the tilt body's inertia about the tilt axis (y) from Pinocchio's merged body
+    full = pin.buildModelFromUrdf(str(TEST_URDF))
+    body = full.inertias[full.getJointId("tilt_joint")]
+    assert body.mass == pytest.approx(0.9)
+    np.testing.assert_allclose(body.lever, tilt.link.com, atol=1e-12)
+    np.testing.assert_allclose(body.inertia, I, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", list(HEADS))
+def test_general_ts_model_is_exact(name):
+    """Σ h_i A_i, Σ h_i B_i equal A(x), B(x) anywhere in the box (hypothesis, ≤ 1e-10 rel.)."""
+    dyn = HeadDynamics.from_file(HEADS[name][0])
+    m = build_ts_model(dyn, 0.01, "exact")
+    assert m.kind == "general" and m.n_rules == 2 ** len(m.premises)
+    ch = dyn.chain
+    lo = np.array([-ch.qd_max[0], -ch.qd_max[1], ch.q_min[0], ch.q_min[1]])
+    hi = np.array([ch.qd_max[0], ch.qd_max[1], ch.q_max[0], ch.q_max[1]])
+
+    @settings(max_examples=150, deadline=None, derandomize=True)
+    @given(st.lists(st.floats(0.0, 1.0), min_size=4, max_size=4))
+    def check(u):
+        x = lo + np.array(u) * (hi - lo)
+        A, B = m.matrices(x)
+        Ah, Bh = m.blend(m.memberships(x))
+        scale = max(np.abs(A).max(), np.abs(B).max())
+        assert np.abs(Ah - A).max() <= 1e-10 * scale
+        assert np.abs(Bh - B).max() <= 1e-10 * scale
+        # and A(x) x + B(x) u is the gravity-free vector field
+        uu = np.array([0.3, -0.2])
+        f = m.vector_field(x, uu) - m.gravity_term(x)
+        assert np.abs(A @ x + B @ uu - f).max() <= 1e-10 * max(np.abs(f).max(), 1.0)
+
+    check()
+
+
+def test_general_builder_finds_the_thesis_premises(ts_exact, dyn):
+    """On the thesis head the general construction gives ζ1, ζ2 and the same vertices."""
+    g = build_ts_model(dyn, 0.01, "general")
+    assert g.n_rules == 4
+    np.testing.assert_allclose(g.lower, ts_exact.lower, rtol=1e-12)
+    np.testing.assert_allclose(g.upper, ts_exact.upper, rtol=1e-12)
+    np.testing.assert_allclose(g.Ad, ts_exact.Ad, atol=1e-12)
+    np.testing.assert_allclose(g.Bd, ts_exact.Bd, atol=1e-12)
+
+
+def test_model_cli_reports_premises_and_rules_for_a_urdf():
+    res = runner.invoke(app, ["model", "--robot", str(TIAGO_URDF), "--json"])
+    assert res.exit_code == 0, res.output
+    js = json.loads(res.stdout)
+    text = json.dumps(js)
+    assert "32" in text and "M^-1" in text
+
+
+# --------------------------------------------------------------------------- bad input
+
+
+def _urdf(tmp_path, text: str) -> Path:
+    p = tmp_path / "bad.urdf"
+    p.write_text(text)
+    return p
+
+
+def _expect_exit_2(args, *needles):
+    res = runner.invoke(app, args)
+    assert res.exit_code == 2, res.output
+    assert "Traceback" not in res.output
+    for n in needles:
+        assert n in res.output, (n, res.output)
+
+
+def test_bad_urdf_inputs_exit_2_naming_file_and_element(tmp_path):
+    good = TEST_URDF.read_text()
+    # a URDF that does not parse
+    p = _urdf(tmp_path, good.replace("</robot>", ""))
+    _expect_exit_2(["config", "validate", str(p)], "bad.urdf", "does not parse")
+    # three movable joints and no names: the movable ones are listed
+    _expect_exit_2(["model", "--robot", str(TEST_URDF)], "pan_joint", "tilt_joint", "torso_joint")
+    # a missing joint name
+    y = tmp_path / "r.yaml"
+    y.write_text(f"urdf: {{path: {TEST_URDF}, joints: [pan_joint, nope_joint]}}\n")
+    _expect_exit_2(["model", "--robot", str(y)], "nope_joint")
+    # a joint that is not revolute
+    p = _urdf(
+        tmp_path,
+        good.replace('name="tilt_joint" type="revolute"', 'name="tilt_joint" type="prismatic"'),
+    )
+    y.write_text(f"urdf: {{path: {p}, joints: [pan_joint, tilt_joint]}}\n")
+    _expect_exit_2(["model", "--robot", str(y)], "tilt_joint", "prismatic", "revolute")
+    # an inertia that is not positive definite after lumping
+    p = _urdf(
+        tmp_path,
+        good.replace(
+            'ixx="0.003" iyy="0.0035" izz="0.0025"', 'ixx="-0.01" iyy="0.0035" izz="0.0025"'
+        ),
+    )
+    y.write_text(f"urdf: {{path: {p}, joints: [pan_joint, tilt_joint]}}\n")
+    _expect_exit_2(["model", "--robot", str(y)], "bad.urdf", "tilt_link", "positive definite")
+
+
+def test_loader_errors_are_config_errors(tmp_path):
+    with pytest.raises(ConfigError) as exc:
+        load_robot(tmp_path / "missing.urdf")
+    assert "not found" in str(exc.value)
+
+
+@pytest.mark.slow
+def test_synthesis_and_tracking_on_the_tiago_urdf_head(tmp_path):
+    """Every variant and observer verifies; complete-pio tracks the mass-on-top within 1 deg²."""
+    out = tmp_path / "out"
+    res = runner.invoke(
+        app, ["synthesize", "--robot", str(TIAGO_YAML), "--out", str(out), "--json"]
+    )
+    assert res.exit_code == 0, res.output
+    js = json.loads(res.stdout)
+    assert all(c["verified"] for c in js["controllers"].values())
+    assert len(js["controllers"]) == 5
+    assert {"ruio-tilt", "pio"} <= set(js["observers"])
+    assert all(o["verified"] for o in js["observers"].values())
+    res = runner.invoke(
+        app,
+        [
+            "simulate",
+            "--robot",
+            str(TIAGO_YAML),
+            "--scenario",
+            "mass-on-top",
+            "--controller",
+            "complete-pio",
+            "--out",
+            str(out),
+            "--json",
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    run = json.loads(res.stdout)["runs"][0]
+    assert not run["diverged"] and max(run["mse_deg2"]) <= 1.0
