@@ -16,6 +16,17 @@ runs:                                            # the thesis's reading (-pose) 
     controllers: *tracking
   - scenario: step
     controllers: [tuning-stable, tuning-identity-lqr, tuning-bryson, tuning-weighted-bryson]
+  # Structural mismatch (SPEC §15): designed on the thesis model, run on the published TIAGo head
+  # (URDF: off-axis COM, products of inertia, camera lumped in); runs named <controller>@<plant>.
+  - scenario: no-fault
+    controllers: &mismatch [complete, complete-pio, pid]
+    plant: ../configs/robot/tiago_head_urdf.yaml
+  - scenario: mass-on-top
+    controllers: *mismatch
+    plant: ../configs/robot/tiago_head_urdf.yaml
+  - scenario: time-varying-force
+    controllers: *mismatch
+    plant: ../configs/robot/tiago_head_urdf.yaml
 # What the report shows and against what it is judged (tiago_ftc.config.experiment.ReportSpec).
 report:
   thesis_comparison: true          # these scenarios are the thesis's: its numbers go beside ours
@@ -26,6 +37,7 @@ report:
   baseline_controller: pid-pose    # the robot's stock loop with position set-points
   ratio_tolerance: 2.0             # a like-for-like row reproduces the thesis within 2x ...
   ratio_floor: 3.0                 # ... and does not at all beyond 3x
+  mismatch_tolerance_deg2: 1.0     # runs on the URDF head pass below 1 deg² (stock loop not judged)
   figures:
     - {kind: mse_vs_thesis, stem: fig_mse_vs_thesis,
        caption: "Tracking MSE of every run beside the thesis's Tables 7.4–7.6; filled diamonds where the run reads the reference as the thesis does (pose)."}

@@ -151,10 +151,11 @@ def _experiment(tmp_path: Path, duration: float, controllers: list[str] | None =
     d["robot"] = str(CONFIG_ROOT / "robot" / "tiago_head.yaml")
     d["synthesis"] = str(CONFIG_ROOT / "synthesis" / "thesis.yaml")
     d["duration"] = duration
-    if controllers is not None:
-        for g in d["runs"]:
-            if g["scenario"] != "step":
-                g["controllers"] = list(controllers)
+    for g in d["runs"]:
+        if "plant" in g:
+            g["plant"] = str(CONFIG_ROOT / "robot" / Path(g["plant"]).name)
+        if controllers is not None and g["scenario"] != "step":
+            g["controllers"] = list(controllers)
     p = tmp_path / "exp.yaml"
     p.write_text(yaml.safe_dump(d))
     return p
@@ -405,7 +406,7 @@ def test_adhoc_runs_never_touch_the_experiment(thesis_batch, tmp_path):
     report = (out / "thesis" / "report.md").read_text()
     assert "my-mass" not in report
     mse = pd.read_csv(out / "thesis" / "tables" / "mse.csv")
-    assert len(mse) == 2 * 27 and set(mse.scenario) == {
+    assert len(mse) == 2 * 36 and set(mse.scenario) == {
         "no-fault",
         "mass-on-top",
         "time-varying-force",

@@ -229,3 +229,65 @@ def test_synthesis_and_tracking_on_the_tiago_urdf_head(tmp_path):
     assert res.exit_code == 0, res.output
     run = json.loads(res.stdout)["runs"][0]
     assert not run["diverged"] and max(run["mse_deg2"]) <= 1.0
+
+
+# --------------------------------------------------------------------------- limits, mismatch
+
+
+def _scenario(tmp_path: Path, amp1: float, clip: bool = False) -> Path:
+    p = tmp_path / "far.yaml"
+    clip_line = "  clip_to_limits: true\n" if clip else ""
+    p.write_text(
+        "name: far\nduration: 20\nreference:\n  kind: sine\n"
+        + clip_line
+        + f"  sine:\n    - {{amplitude_deg: {amp1}, omega: 0.1}}\n"
+        "    - {amplitude_deg: 30.0, omega: 0.2}\nfault: {magnitude: {kind: none}}\n"
+    )
+    return p
+
+
+def test_reference_beyond_a_limit_is_refused_unless_clipped(tmp_path):
+    out = tmp_path / "out"
+    args = ["simulate", "--controller", "complete", "--out", str(out)]
+    _expect_exit_2(
+        ["simulate", "--scenario", str(_scenario(tmp_path, 80.0)), *args[1:]],
+        "pan",
+        "75",
+        "t = 12.16 s",
+        "clip_to_limits",
+    )
+    assert not out.exists()  # nothing written, not even the synthesis
+    res = runner.invoke(
+        app, ["simulate", "--scenario", str(_scenario(tmp_path, 80.0, clip=True)), *args[1:]]
+    )
+    assert res.exit_code == 0, res.output
+    import pandas as pd
+
+    d = pd.read_csv(out / "adhoc" / "runs" / "far" / "complete.csv")
+    assert np.rad2deg(d.theta1_des).max() <= 75.0 + 1e-9
+    assert np.rad2deg(d.theta1_des).max() == pytest.approx(75.0)
+
+
+def test_structural_mismatch_runs_on_the_plant(tmp_path):
+    """--plant: designed on the thesis model, simulated on the URDF head; named <ctrl>@<plant>."""
+    out = tmp_path / "out"
+    common = ["--scenario", "mass-on-top", "--controller", "complete-pio", "--duration", "20"]
+    res = runner.invoke(
+        app, ["simulate", *common, "--plant", str(TIAGO_YAML), "--out", str(out), "--json"]
+    )
+    assert res.exit_code == 0, res.output
+    run = json.loads(res.stdout)["runs"][0]
+    assert run["controller"] == "complete-pio@tiago_head_urdf"
+    side = json.loads(Path(run["sidecar"]).read_text())
+    assert side["resolved_config"]["plant"]["name"] == "tiago_head_urdf"
+    assert side["resolved_config"]["robot"]["name"] == "tiago_head"
+    nominal = runner.invoke(app, ["simulate", *common, "--out", str(out), "--json"])
+    nom = json.loads(nominal.stdout)["runs"][0]
+    # a different plant gives different numbers, and the loop still tracks
+    assert run["mse_deg2"] != nom["mse_deg2"] and max(run["mse_deg2"]) < 1.0
+    import pandas as pd
+
+    d = pd.read_csv(run["csv"])
+    plant = HeadDynamics.from_file(TIAGO_YAML)
+    # the plant's torque limits saturate the applied torque (2.77 N·m on the tilt joint)
+    assert np.abs(d.tau2).max() <= plant.chain.torque_limits[1] + 1e-12

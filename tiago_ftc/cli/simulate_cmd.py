@@ -33,7 +33,14 @@ def simulate(
         None, "--config", help="Synthesis YAML (default configs/synthesis/thesis.yaml)."
     ),
     robot: Path = typer.Option(
-        None, "--robot", help="Robot YAML (default configs/robot/tiago_head.yaml)."
+        None,
+        "--robot",
+        help="Robot YAML or URDF the controller is designed on (default configs/robot/tiago_head.yaml).",
+    ),
+    plant: Path = typer.Option(
+        None,
+        "--plant",
+        help="Robot YAML or URDF to simulate instead (structural mismatch; runs named <ctrl>@<plant>).",
     ),
     backend: str = typer.Option(
         "auto", "--backend", help="auto | compiled (generated C) | vm (CasADi VM)."
@@ -58,6 +65,7 @@ def simulate(
     ctrls = [load_controller(n) for n in names]
     syn = load_config(config or default_config_path("synthesis", "thesis"), SynthesisConfig)
     rob = load_config(robot or default_config_path("robot", "tiago_head"), RobotConfig)
+    plant_cfg = None if plant is None else load_config(plant, RobotConfig)
     try:
         res = simulate_runs(
             scenario=scen,
@@ -70,6 +78,7 @@ def simulate(
             duration=duration,
             backend=backend,
             replace=replace,
+            plant=plant_cfg,
         )
         diverged = None
     except DivergenceError as exc:

@@ -23,7 +23,7 @@ def synthesize(
         None, "--config", help="Synthesis YAML (default configs/synthesis/thesis.yaml)."
     ),
     robot: Path = typer.Option(
-        None, "--robot", help="Robot YAML (default configs/robot/tiago_head.yaml)."
+        None, "--robot", help="Robot YAML or URDF (default configs/robot/tiago_head.yaml)."
     ),
     variant: str = typer.Option("all", "--variant", help="PDC variant name or 'all'."),
     out: Path = typer.Option(Path("results"), "--out", help="Output folder."),

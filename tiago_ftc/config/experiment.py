@@ -43,10 +43,26 @@ _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
 
 
 class RunGroup(StrictModel):
-    """One scenario with the controllers to run on it."""
+    """One scenario with the controllers to run on it (optionally on another plant)."""
 
     scenario: str = Field(description="scenario name or path (relative to the experiment file)")
     controllers: list[str] = Field(min_length=1)
+    plant: str | None = Field(
+        None,
+        description="robot YAML or URDF the runs are simulated on, while the controllers are "
+        "designed on the experiment's robot (a structural mismatch); relative to the file",
+    )
+    plant_label: str | None = Field(
+        None,
+        description="suffix of the run names, '<controller>@<label>' (default the plant's name)",
+    )
+
+    @field_validator("plant_label")
+    @classmethod
+    def _safe_label(cls, v: str | None) -> str | None:
+        if v is not None and not _NAME.match(v):
+            raise ValueError("letters, digits, '.', '_' and '-' only")
+        return v
 
 
 class FigureSpec(StrictModel):
@@ -95,6 +111,11 @@ class ReportSpec(StrictModel):
     )
     ratio_floor: float = Field(
         3.0, gt=1.0, description="beyond this factor a row does not reproduce the thesis at all"
+    )
+    mismatch_tolerance_deg2: float = Field(
+        1.0,
+        gt=0,
+        description="runs on another plant (structural mismatch) pass when every MSE is below this",
     )
     figures: list[FigureSpec] = Field(default_factory=list)
 

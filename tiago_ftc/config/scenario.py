@@ -42,6 +42,11 @@ class ReferenceConfig(StrictModel):
     kind: Literal["sine", "step"] = "sine"
     sine: tuple[SineReference, SineReference] | None = None
     step: tuple[StepReference, StepReference] | None = None
+    clip_to_limits: bool = Field(
+        False,
+        description="clip the reference to the robot's position limits (and its velocity to "
+        "zero there) instead of refusing a reference that leaves them (SPEC §15)",
+    )
 
     @model_validator(mode="after")
     def _present(self) -> ReferenceConfig:

@@ -50,10 +50,17 @@ class EvaluatedRun:
     synthesis: SynthesisConfig = field(repr=False)
     scenario: ScenarioConfig = field(repr=False)
     controller: ControllerConfig = field(repr=False)
+    plant: RobotConfig | None = field(default=None, repr=False)
 
     @classmethod
     def from_record(cls, record: RunRecord, data: pd.DataFrame) -> EvaluatedRun:
-        return cls(record, data, *record.configs())
+        plant = record.plant if "plant" in record.resolved_config else None
+        return cls(record, data, *record.configs(), plant=plant)
+
+    @property
+    def plant_robot(self) -> RobotConfig:
+        """The robot that was simulated (the design robot unless a structural mismatch)."""
+        return self.plant if self.plant is not None else self.robot
 
 
 @dataclass
@@ -186,7 +193,7 @@ def _figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, kind: st
     if not chosen:
         return None
     if f.kind == "step_responses":
-        rob = next(iter(chosen.values())).robot
+        rob = next(iter(chosen.values())).plant_robot
         limits = {f"theta{i + 1}": j.limits.position_deg for i, j in enumerate(rob.joints[:2])} | {
             "velocity": min(j.limits.velocity for j in rob.joints)
         }
@@ -219,10 +226,10 @@ def _figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, kind: st
 
 def _jacobians(run: EvaluatedRun) -> tuple[np.ndarray, str]:
     """COG2 Jacobians along a run, from the plant robot of its record (kinematics only)."""
-    dyn = HeadDynamics.from_config(run.robot)
+    dyn = HeadDynamics.from_config(run.plant_robot)
     q = run.data[["theta1", "theta2"]].values
     J = np.asarray(dyn.fn.fault_jacobian.map(len(q))(q.T))  # (3, 2N)
-    return J.reshape(3, len(q), 2).transpose(1, 0, 2), run.robot.fault_axis
+    return J.reshape(3, len(q), 2).transpose(1, 0, 2), run.plant_robot.fault_axis
 
 
 def _gravity(run: EvaluatedRun) -> np.ndarray:

@@ -189,6 +189,37 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
                     "info",
                 )
             )
+    if len(mse) and "plant" in mse and (mse.plant != "").any():
+        mm = mse[mse.plant != ""]
+        tol_mm = spec.mismatch_tolerance_deg2
+        for plant, g in mm.groupby("plant", sort=False):
+            base = spec.baseline_controller or ""
+            judged = (
+                g[~g.controller.str.startswith(base.removesuffix("-pose") + "@")] if base else g
+            )
+            parts = []
+            for c, gc in g.groupby("controller", sort=False):
+                nominal = mse[(mse.controller == c.split("@")[0]) & (mse.plant == "")]
+                w = gc.loc[gc.mse_deg2.idxmax()]
+                nom = nominal[(nominal.scenario == w.scenario) & (nominal.joint == w.joint)]
+                parts.append(
+                    f"{c}: worst {w.scenario}/{w.joint} {w.mse_deg2:.3g} deg²"
+                    + (f" (nominal plant {nom.mse_deg2.iloc[0]:.3g})" if len(nom) else "")
+                )
+            ok = (
+                bool(len(judged))
+                and bool((judged.mse_deg2 <= tol_mm).all())
+                and not bool(judged.diverged.any())
+            )
+            rows.append(
+                _claim(
+                    f"Designed on the experiment's robot, run on {plant}",
+                    f"every MSE ≤ {tol_mm:g} deg², no divergence (the stock loop shown, not judged)",
+                    f"{int((judged.mse_deg2 <= tol_mm).sum())} of {len(judged)} rows",
+                    "pass" if ok else "fail",
+                    "; ".join(parts),
+                )
+            )
     est = tables.get("estimation_error", pd.DataFrame())
     if len(est):
         g = est.dropna(subset=["mean_pct", "thesis_mean_pct"])

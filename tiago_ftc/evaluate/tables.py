@@ -41,7 +41,7 @@ def _limits_ok(r) -> bool | None:
 def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
     """MSE per scenario × controller × joint beside the thesis (Tables 7.4–7.6), tidy.
 
-    Columns: ``scenario, controller, reference, joint, mse_deg2, thesis_counterpart,
+    Columns: ``scenario, controller, reference, plant, joint, mse_deg2, thesis_counterpart,
     thesis_mse_deg2, like_for_like, ratio_to_thesis, thesis_complete_mse_deg2,
     ref_rms_velocity_deg_s, lag_s, accel_s2, share_accel, limits_ok, diverged``. ``thesis_mse_deg2`` is the thesis's value of the
     controller's ``thesis_counterpart``; ``like_for_like`` is true when the run also reads the
@@ -66,6 +66,7 @@ def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
                     "scenario": sc,
                     "controller": ctrl,
                     "reference": r.controller.reference,
+                    "plant": r.plant.name if getattr(r, "plant", None) is not None else "",
                     "joint": joint,
                     "mse_deg2": mse,
                     "thesis_counterpart": counterpart or "",
@@ -101,6 +102,7 @@ def limits_table(runs: dict) -> pd.DataFrame:
             "scenario": sc,
             "controller": ctrl,
             "reference": r.controller.reference,
+            "plant": r.plant.name if getattr(r, "plant", None) is not None else "",
             "limits_ok": lim.ok,
             "position_exceeded": lim.position_exceeded,
             "velocity_exceeded": lim.velocity_exceeded,

@@ -34,7 +34,7 @@ from tiago_ftc.pipeline.run_store import (
 )
 from tiago_ftc.pipeline.synthesis_store import StoredSynthesis, ensure_synthesis
 from tiago_ftc.pipeline.workers import RunTask, run_task
-from tiago_ftc.sim.run import loop_spec, raise_if_diverged
+from tiago_ftc.sim.run import check_reference, loop_spec, raise_if_diverged
 
 __all__ = ["BatchPlan", "plan_batch", "execute_batch", "simulate_runs", "simulate_one"]
 
@@ -48,6 +48,7 @@ class BatchPlan:
     synthesis: SynthesisConfig
     pairs: list[tuple[ScenarioConfig, ControllerConfig]]
     out: Path
+    plants: list[RobotConfig | None] | None = None  # per pair; None = the design robot
 
     @property
     def expected(self) -> list[tuple[str, str]]:
@@ -69,11 +70,20 @@ def plan_batch(path: Path, out: Path) -> BatchPlan:
     base = path.resolve().parent
     robot = load_config(resolve_relative(exp.robot, base), RobotConfig)
     synth = load_config(resolve_relative(exp.synthesis, base), SynthesisConfig)
-    pairs, seen = [], {}
+    pairs, plants, seen = [], [], {}
     for gi, g in enumerate(exp.runs):
         scen = load_scenario(resolve_relative(g.scenario, base))
+        plant = None
+        if g.plant is not None:
+            p = Path(g.plant)
+            plant = load_config(p if p.is_absolute() else base / p, RobotConfig)
         for c in g.controllers:
             ctrl = load_controller(resolve_relative(c, base))
+            if plant is not None:
+                # The run's name says which plant it ran on: complete@tiago_head_urdf.
+                ctrl = ctrl.model_copy(
+                    update={"name": f"{ctrl.name}@{g.plant_label or plant.name}"}
+                )
             name = (scen.name, ctrl.name)
             if name in seen:
                 raise ConfigError(
@@ -84,6 +94,8 @@ def plan_batch(path: Path, out: Path) -> BatchPlan:
                 )
             seen[name] = gi
             pairs.append((scen, ctrl))
+            plants.append(plant)
+        check_reference(scen, plant or robot, synth.ts, exp.duration, file=str(path))
     required_variants(synth, [c for _, c in pairs])
     scen_names = {s.name for s, _ in pairs}
     for i, f in enumerate(exp.report.figures):
@@ -94,12 +106,12 @@ def plan_batch(path: Path, out: Path) -> BatchPlan:
                 file=str(path),
                 key_path=f"report.figures[{i}].scenario",
             )
-    return BatchPlan(exp, robot, synth, pairs, Path(out))
+    return BatchPlan(exp, robot, synth, pairs, Path(out), plants)
 
 
-def _task(plan_out, experiment, robot, synth, stored, scen, ctrl, seed, dur, backend):
-    resolved = resolved_inputs(robot, synth, scen, ctrl, seed, dur, stored.key)
-    spec = loop_spec(robot, synth, scen, ctrl, stored.result)
+def _task(plan_out, experiment, robot, synth, stored, scen, ctrl, seed, dur, backend, plant=None):
+    resolved = resolved_inputs(robot, synth, scen, ctrl, seed, dur, stored.key, plant)
+    spec = loop_spec(robot, synth, scen, ctrl, stored.result, plant)
     return RunTask(spec, scen, seed, dur, plan_out, experiment, resolved, backend)
 
 
@@ -169,8 +181,11 @@ def execute_batch(
     )
     seed = plan.experiment.seed
     tasks, results = [], []
-    for scen, ctrl in plan.pairs:
-        t = _task(out, name, plan.robot, plan.synthesis, stored, scen, ctrl, seed, dur, backend)
+    plants = plan.plants or [None] * len(plan.pairs)
+    for (scen, ctrl), plant in zip(plan.pairs, plants, strict=True):
+        t = _task(
+            out, name, plan.robot, plan.synthesis, stored, scen, ctrl, seed, dur, backend, plant
+        )
         csv, side = run_paths(out, name, scen.name, ctrl.name)
         rec = read_record(side)
         if rec is not None and rec.key == run_key(t.resolved) and csv.is_file():
@@ -222,8 +237,12 @@ def simulate_runs(
     duration: float | None = None,
     backend: str = "auto",
     replace: bool = False,
+    plant: RobotConfig | None = None,
 ) -> dict:
     """Ad-hoc runs of one scenario, stored under ``experiment`` (default ``adhoc``).
+
+    With ``plant`` the runs are simulated on that robot while the controllers are designed on
+    ``robot`` (a structural mismatch); their names get the suffix ``@<plant name>``.
 
     Every conflict is checked before anything is written: a stored run of the same name with
     other inputs is refused unless ``replace``.
@@ -241,9 +260,14 @@ def simulate_runs(
         After storing, if a run diverged.
     """
     variants = required_variants(synthesis, controllers)
+    check_reference(scenario, plant or robot, synthesis.ts, duration)  # before anything is written
     stored = ensure_synthesis(robot=robot, synthesis=synthesis, variants=variants, out=out)
+    if plant is not None:
+        controllers = [c.model_copy(update={"name": f"{c.name}@{plant.name}"}) for c in controllers]
     tasks = [
-        _task(out, experiment, robot, synthesis, stored, scenario, c, seed, duration, backend)
+        _task(
+            out, experiment, robot, synthesis, stored, scenario, c, seed, duration, backend, plant
+        )
         for c in controllers
     ]
     if not replace:

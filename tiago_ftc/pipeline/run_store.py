@@ -63,9 +63,10 @@ def resolved_inputs(
     seed: int,
     duration: float | None,
     synthesis_hash: str,
+    plant: RobotConfig | None = None,
 ) -> dict:
-    """Everything a run's numbers depend on, as plain JSON."""
-    return {
+    """Everything a run's numbers depend on, as plain JSON (``plant``: a structural mismatch)."""
+    out = {
         "robot": robot.model_dump(mode="json"),
         "synthesis": synth.model_dump(mode="json"),
         "synthesis_hash": synthesis_hash,
@@ -74,6 +75,9 @@ def resolved_inputs(
         "seed": seed,
         "duration": scenario.duration if duration is None else duration,
     }
+    if plant is not None:
+        out["plant"] = plant.model_dump(mode="json")
+    return out
 
 
 def run_key(resolved: dict) -> str:

@@ -55,7 +55,7 @@ def run_task(task: RunTask) -> dict:
     res = simulate(
         loop,
         task.scenario,
-        robot=task.spec.robot,
+        robot=task.spec.plant_robot,
         controller=task.spec.controller.name,
         seed=task.seed,
         duration=task.duration,
@@ -110,7 +110,7 @@ def run_shard(task: ShardTask) -> dict:
         for spec in task.specs:
             loop = build_loop(spec)
             t0 = time.perf_counter()
-            res = simulate(loop, scen, robot=spec.robot, controller=spec.controller.name)
+            res = simulate(loop, scen, robot=spec.plant_robot, controller=spec.controller.name)
             rows.append(
                 {
                     "run": r["run"],

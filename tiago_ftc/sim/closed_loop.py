@@ -56,6 +56,9 @@ class LoopSpec:
         Apkarian filter gain, 1/s.
     substeps : int
         RK4 sub-steps per sample.
+    plant : RobotConfig or None
+        A structural mismatch: the plant is this robot while the controller (its designs and
+        its gravity compensation) is the one of ``robot``; None runs on ``robot``.
     """
 
     robot: RobotConfig
@@ -65,6 +68,12 @@ class LoopSpec:
     observer: RUIODesign | PIODesign | None = field(repr=False)
     psi: float
     substeps: int
+    plant: RobotConfig | None = None
+
+    @property
+    def plant_robot(self) -> RobotConfig:
+        """The robot that is simulated."""
+        return self.plant if self.plant is not None else self.robot
 
     @property
     def ts(self) -> float:
@@ -81,6 +90,7 @@ class LoopSpec:
                     "psi": self.psi,
                     "substeps": self.substeps,
                 }
+                | ({} if self.plant is None else {"plant": self.plant.model_dump(mode="json")})
             ).encode()
         )
         for label, d in (("ts", self.ts_model), ("pdc", self.pdc), ("obs", self.observer)):
@@ -226,9 +236,10 @@ def build_closed_loop(
     ClosedLoop
     """
     ctrl = spec.controller
-    model = HeadDynamics.from_config(spec.robot)
-    plant_forward, plant_fault = derive_plant(model.chain)
-    axis = model.chain.fault_axis
+    model = HeadDynamics.from_config(spec.robot)  # what the controller knows
+    plant = model if spec.plant is None else HeadDynamics.from_config(spec.plant)
+    plant_forward, plant_fault = derive_plant(plant.chain)
+    axis = plant.chain.fault_axis
     blocks = controller_blocks(
         ctrl, ts_model=spec.ts_model, pdc=spec.pdc, observer=spec.observer, psi=spec.psi
     )
@@ -276,7 +287,7 @@ def build_closed_loop(
     # Gravity and fault compensation, saturation; the observer sees the gravity-free input.
     G = model.fn.gravity(theta_meas)
     tau_c = tau + (G if ctrl.compensate_gravity else 0) - (f_hat if ctrl.compensate_fault else 0)
-    tau_app = saturate(tau_c, model.chain.torque_limits)
+    tau_app = saturate(tau_c, plant.chain.torque_limits)  # the plant's actuators
     sig.u = tau_app - G  # the known input of the gravity-free TS model (SPEC §7)
 
     q_next, qd_next = _plant_rk4(

@@ -16,7 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
-from tiago_ftc.errors import DivergenceError
+from tiago_ftc.errors import ConfigError, DivergenceError
 from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.limits import RunLimits, run_limits
@@ -25,6 +25,7 @@ from tiago_ftc.sim.scenario import (
     fault_orientation,
     initial_position,
     reference,
+    reference_violation,
     stage_times,
 )
 from tiago_ftc.synthesis.stage import SynthesisResult
@@ -37,6 +38,7 @@ __all__ = [
     "simulate",
     "divergence_index",
     "raise_if_diverged",
+    "check_reference",
 ]
 
 
@@ -130,6 +132,12 @@ class RunRecord(BaseModel):
         )
 
     @property
+    def plant(self) -> RobotConfig:
+        """The robot the run was simulated on (the design robot unless a mismatch was asked)."""
+        r = self.resolved_config
+        return RobotConfig.model_validate(r.get("plant") or r["robot"])
+
+    @property
     def synthesis_hash(self) -> str | None:
         return self.resolved_config.get("synthesis_hash")
 
@@ -159,8 +167,9 @@ def loop_spec(
     scenario: ScenarioConfig,
     controller: ControllerConfig,
     designs: SynthesisResult,
+    plant: RobotConfig | None = None,
 ) -> LoopSpec:
-    """The loop of ``controller`` on ``robot`` with the designs it names from ``designs``.
+    """The loop of ``controller`` designed on ``robot``, run on ``plant`` (default ``robot``).
 
     Raises
     ------
@@ -175,6 +184,7 @@ def loop_spec(
         observer=designs.observer(controller.observer),
         psi=synth.psi_value,
         substeps=scenario.substeps,
+        plant=plant,
     )
 
 
@@ -184,8 +194,12 @@ def scenario_inputs(
     ts: float,
     seed: int,
     duration: float | None = None,
+    robot: RobotConfig | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Per-sample inputs of the loop and the sample times.
+
+    ``robot`` (the simulated one) clips the reference to its limits when the scenario asks
+    for it (``reference.clip_to_limits``).
 
     Returns
     -------
@@ -199,7 +213,7 @@ def scenario_inputs(
     T = scenario.duration if duration is None else duration
     n = int(round(T / ts))
     t = np.arange(n) * ts
-    th, dth = reference(scenario, t)
+    th, dth = reference(scenario, t, robot)
     st = stage_times(t, ts, scenario.substeps)
     rng = np.random.default_rng(seed if scenario.noise.seed is None else scenario.noise.seed)
     mm = scenario.mismatch
@@ -255,7 +269,7 @@ def simulate(
         Override of ``scenario.duration``, s.
     """
     t0 = time.perf_counter()
-    t, inputs = scenario_inputs(scenario, loop.layout, loop.ts, seed, duration)
+    t, inputs = scenario_inputs(scenario, loop.layout, loop.ts, seed, duration, robot)
     loop.horizon(len(t))  # the mapaccum is part of building, not of the simulation
     build = time.perf_counter() - t0
     x0 = loop.x0(initial_position(scenario), scenario.initial_velocity)
@@ -292,6 +306,38 @@ def simulate(
         seed=seed,
         backend=loop.backend,
         limits=limits,
+    )
+
+
+def check_reference(
+    scenario: ScenarioConfig,
+    robot: RobotConfig,
+    ts: float,
+    duration: float | None = None,
+    file: str | None = None,
+) -> None:
+    """Refuse a reference that leaves the robot's limits (SPEC §15), unless it is clipped.
+
+    Raises
+    ------
+    ConfigError
+        Naming the joint, the limit and the first time (exit 2, nothing written).
+    """
+    if scenario.reference.clip_to_limits:
+        return
+    T = scenario.duration if duration is None else duration
+    t = np.arange(int(round(T / ts))) * ts
+    bad = reference_violation(scenario, robot, t)
+    if bad is None:
+        return
+    unit = "deg" if bad["kind"] == "position" else "rad/s"
+    raise ConfigError(
+        f"the reference of scenario {scenario.name!r} leaves the {bad['kind']} limit of joint "
+        f"{bad['joint']!r} of robot {robot.name!r}: {bad['value']:.4g} {unit} beyond "
+        f"{bad['limit']:.4g} {unit} at t = {bad['t_s']:.2f} s; change the reference or set "
+        "reference.clip_to_limits: true",
+        file=file,
+        key_path=f"scenario[{scenario.name}].reference",
     )
 
 

@@ -8,14 +8,25 @@ from __future__ import annotations
 
 import numpy as np
 
+from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.config.scenario import MagnitudeProfile, OrientationProfile, ScenarioConfig
 
-__all__ = ["reference", "fault_magnitude", "fault_orientation", "initial_position", "stage_times"]
+__all__ = [
+    "reference",
+    "reference_violation",
+    "clip_reference",
+    "fault_magnitude",
+    "fault_orientation",
+    "initial_position",
+    "stage_times",
+]
 
 G0 = 9.8  # m/s², as in the robot config; the trapezoid's mass is converted with it
 
 
-def reference(cfg: ScenarioConfig, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def reference(
+    cfg: ScenarioConfig, t: np.ndarray, robot: RobotConfig | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """Desired positions and velocities.
 
     Parameters
@@ -41,7 +52,64 @@ def reference(cfg: ScenarioConfig, t: np.ndarray) -> tuple[np.ndarray, np.ndarra
     else:
         for j, s in enumerate(ref.step):
             th[:, j] = np.deg2rad(s.to_deg)
+    if robot is not None and ref.clip_to_limits:
+        th, dth = clip_reference(th, dth, robot)
     return th, dth
+
+
+#: A reference exactly at a limit is allowed (the thesis's references touch them).
+LIMIT_TOL = 1e-9
+
+
+def clip_reference(
+    theta: np.ndarray, dtheta: np.ndarray, robot: RobotConfig
+) -> tuple[np.ndarray, np.ndarray]:
+    """The reference held inside the position limits, its velocity zero where it is held."""
+    lo = np.deg2rad([j.limits.position_deg[0] for j in robot.joints])
+    hi = np.deg2rad([j.limits.position_deg[1] for j in robot.joints])
+    th = np.clip(theta, lo, hi)
+    held = (theta < lo) | (theta > hi)
+    return th, np.where(held, 0.0, dtheta)
+
+
+def reference_violation(cfg: ScenarioConfig, robot: RobotConfig, t: np.ndarray) -> dict | None:
+    """The first sample where the reference leaves a position or velocity limit, or None.
+
+    Returns
+    -------
+    dict or None
+        ``joint``, ``kind`` (``position`` / ``velocity``), ``value``, ``limit`` (deg or rad/s)
+        and ``t_s``.
+    """
+    th, dth = reference(cfg, t)
+    first = None
+    for j, jt in enumerate(robot.joints[: th.shape[1]]):
+        lo, hi = jt.limits.position_deg
+        q = np.rad2deg(th[:, j])
+        bad = np.flatnonzero((q < lo - LIMIT_TOL) | (q > hi + LIMIT_TOL))
+        if bad.size:
+            k = int(bad[0])
+            cand = {
+                "joint": jt.name,
+                "kind": "position",
+                "value": float(q[k]),
+                "limit": float(lo if q[k] < lo else hi),
+                "t_s": float(t[k]),
+            }
+            first = cand if first is None or cand["t_s"] < first["t_s"] else first
+        v = dth[:, j]
+        bad = np.flatnonzero(np.abs(v) > jt.limits.velocity + LIMIT_TOL)
+        if bad.size:
+            k = int(bad[0])
+            cand = {
+                "joint": jt.name,
+                "kind": "velocity",
+                "value": float(v[k]),
+                "limit": float(jt.limits.velocity),
+                "t_s": float(t[k]),
+            }
+            first = cand if first is None or cand["t_s"] < first["t_s"] else first
+    return first
 
 
 def initial_position(cfg: ScenarioConfig) -> np.ndarray:
