@@ -264,7 +264,7 @@ def test_reference_beyond_a_limit_is_refused_unless_clipped(tmp_path):
     import pandas as pd
 
     d = pd.read_csv(out / "adhoc" / "runs" / "far" / "complete.csv")
-    assert np.rad2deg(d.theta1_des).max() <= 75.0 + 1e-9
+    assert np.rad2deg(d.theta1_des).max() <= 75.0 + 1e-6  # the CSV keeps 9 significant digits
     assert np.rad2deg(d.theta1_des).max() == pytest.approx(75.0)
 
 
