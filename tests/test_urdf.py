@@ -255,6 +255,7 @@ def test_reference_beyond_a_limit_is_refused_unless_clipped(tmp_path):
         "75",
         "t = 12.16 s",
         "clip_to_limits",
+        "far.yaml",
     )
     assert not out.exists()  # nothing written, not even the synthesis
     res = runner.invoke(

@@ -11,9 +11,10 @@ from tiago_ftc.cli.common import console, handle_errors, print_json
 from tiago_ftc.config.experiment import ADHOC_EXPERIMENT
 from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
-from tiago_ftc.config.names import load_controller, load_scenario
+from tiago_ftc.config.names import load_controller, load_scenario, scenario_path
 from tiago_ftc.errors import ConfigError, DivergenceError
 from tiago_ftc.pipeline.batch import simulate_runs
+from tiago_ftc.sim.run import check_reference
 
 __all__ = ["simulate"]
 
@@ -66,6 +67,8 @@ def simulate(
     syn = load_config(config or default_config_path("synthesis", "thesis"), SynthesisConfig)
     rob = load_config(robot or default_config_path("robot", "tiago_head"), RobotConfig)
     plant_cfg = None if plant is None else load_config(plant, RobotConfig)
+    # A reference beyond the simulated robot's limits: exit 2 naming the scenario file.
+    check_reference(scen, plant_cfg or rob, syn.ts, duration, file=str(scenario_path(scenario)))
     try:
         res = simulate_runs(
             scenario=scen,

@@ -9,7 +9,7 @@ from tiago_ftc.config.loader import CONFIG_ROOT, load_config
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import ConfigError
 
-__all__ = ["available", "load_scenario", "load_controller"]
+__all__ = ["scenario_path", "available", "load_scenario", "load_controller"]
 
 
 def available(kind: str) -> list[str]:
@@ -29,6 +29,11 @@ def _resolve(kind: str, name: str, option: str) -> Path:
             key_path=option,
         )
     return f
+
+
+def scenario_path(name: str) -> Path:
+    """The file a scenario name or path refers to (ConfigError for an unknown name)."""
+    return _resolve("scenarios", name, "scenario")
 
 
 def load_scenario(name: str) -> ScenarioConfig:
