@@ -27,7 +27,7 @@ from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
 from tiago_ftc.synthesis.pdc import PDCDesign
 from tiago_ftc.takagi_sugeno.model import TSModel
 
-__all__ = ["LoopSpec", "ClosedLoop", "HorizonRunner", "build_closed_loop"]
+__all__ = ["LoopSpec", "ClosedLoop", "HorizonRunner", "build_closed_loop", "plant_step_function"]
 
 
 class HorizonRunner(Protocol):
@@ -218,6 +218,24 @@ def _plant_rk4(
         q = q + h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q)
         qd = qd + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
     return q, qd
+
+
+def plant_step_function(robot: RobotConfig, ts: float, substeps: int) -> ca.Function:
+    """The plant of the closed loop alone: ``(q, qd, tau, force, phi, mismatch) -> (q⁺, qd⁺)``.
+
+    ``force`` and ``phi`` are the force magnitude and orientation at the ``2·substeps + 1``
+    RK4 stage times of the sample (as the loop's inputs carry them), ``mismatch`` the relative
+    parameter errors. For running an exported controller against the same plant (SPEC §16).
+    """
+    model = HeadDynamics.from_config(robot)
+    forward, fault = derive_plant(model.chain)
+    n_st = 2 * substeps + 1
+    q, qd, tau = ca.SX.sym("q", 2), ca.SX.sym("qd", 2), ca.SX.sym("tau", 2)
+    mags, phis, p = ca.SX.sym("force", n_st), ca.SX.sym("phi", n_st), ca.SX.sym("mismatch", 3)
+    qn, qdn = _plant_rk4(
+        forward, fault, model.chain.fault_axis, q, qd, tau, mags, phis, p, ts, substeps
+    )
+    return ca.Function("plant_step", [q, qd, tau, mags, phis, p], [qn, qdn])
 
 
 def build_closed_loop(

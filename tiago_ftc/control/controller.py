@@ -1,0 +1,200 @@
+"""The controller alone — observer, estimator, PDC, filter, integral, compensation, saturation.
+
+One sample is the CasADi function ``tftc_step(s, y, ref) -> (s⁺, tau, f_hat, dtheta1_hat, h)``
+(SPEC §16): the same blocks, in the same order, as the controller part of the simulated closed
+loop, without the plant. It is what ``tiago-ftc export`` turns into C, and what
+:class:`Controller` runs in Python.
+
+State ``s = [x_I (2), τ_filter (2), observer (n_o), estimator (n_e)]``; zeros at reset (the
+observer at ν = 0 as in SPEC §9).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from tiago_ftc.config.controller import ControllerConfig
+from tiago_ftc.config.models import RobotConfig
+from tiago_ftc.control.blocks import Signals, saturate
+from tiago_ftc.control.factory import controller_blocks
+from tiago_ftc.errors import ConfigError
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
+from tiago_ftc.synthesis.pdc import PDCDesign
+from tiago_ftc.takagi_sugeno.model import TSModel
+
+__all__ = ["ControllerFunction", "controller_function", "Controller", "STEP_NAME"]
+
+#: Name of the generated step function (and its C symbol prefix).
+STEP_NAME = "tftc_generated_step"
+
+
+@dataclass(frozen=True)
+class ControllerFunction:
+    """The controller's step as a CasADi function and its state size.
+
+    Attributes
+    ----------
+    step : casadi.Function
+        ``(s (n_state), y (3), ref (4)) -> (s_next, tau (2), f_hat (2), dtheta1_hat (1), h)``.
+    n_state : int
+    n_rules : int
+    ts : float
+        Sample time, s.
+    """
+
+    step: ca.Function
+    n_state: int
+    n_rules: int
+    ts: float
+
+
+def controller_function(
+    controller: ControllerConfig,
+    *,
+    robot: RobotConfig,
+    ts_model: TSModel,
+    pdc: PDCDesign | None,
+    observer: RUIODesign | PIODesign | None,
+    psi: float,
+) -> ControllerFunction:
+    """Build the step of a controller that runs on measurements only (SPEC §16).
+
+    Raises
+    ------
+    ConfigError
+        The controller needs what a robot does not measure (``observer: none`` reads the true
+        pan velocity, ``estimator: oracle`` the true fault).
+    """
+    if controller.observer == "none":
+        raise ConfigError(
+            "observer 'none' reads the true pan velocity, which the robot does not measure: "
+            "only controllers with an observer can be exported",
+            key_path=f"{controller.name}.observer",
+        )
+    if controller.estimator == "oracle":
+        raise ConfigError(
+            "estimator 'oracle' reads the true fault torque: it cannot be exported",
+            key_path=f"{controller.name}.estimator",
+        )
+    model = HeadDynamics.from_config(robot)
+    blocks = controller_blocks(controller, ts_model=ts_model, pdc=pdc, observer=observer, psi=psi)
+    obs, est = blocks.observer, blocks.estimator
+    n_o, n_e = obs.n_state, est.n_state
+    n = 4 + n_o + n_e
+    s = ca.SX.sym("s", n)
+    y = ca.SX.sym("y", 3)
+    ref = ca.SX.sym("ref", 4)
+    xI, tauf = s[0:2], s[2:4]
+    x_obs, x_est = s[4 : 4 + n_o], s[4 + n_o : n]
+    th_des, dth_des = ref[0:2], ref[2:4]
+
+    # The same composition as the closed loop (sim.closed_loop.build_closed_loop), plant removed.
+    sig = Signals(y=y, qd=ca.SX.zeros(2), f_true=ca.SX.zeros(2))
+    out = obs.estimate(x_obs, sig)
+    sig.x_hat, sig.f_obs = out["x_hat"], out["f_obs"]
+    x_ctrl = ca.vertcat(sig.x_hat[0], y)
+    _, sig.h = blocks.scheduler.memberships(x_ctrl)
+    theta_meas = y[1:3]
+    f_hat = est.estimate(x_est, sig)["f_hat"]
+    if blocks.filter is not None:
+        x_ref = (
+            ca.vertcat(dth_des, th_des)
+            if controller.reference == "trajectory"
+            else ca.vertcat(0, 0, th_des)
+        )
+        parts = ([xI] if blocks.integral else []) + [x_ctrl - x_ref, tauf]
+        u_f = blocks.law(sig.h, ca.vertcat(*parts))
+        tau = tauf
+        tauf_next = blocks.filter.step(tauf, u_f)
+        xI_next = blocks.integral.step(xI, theta_meas, th_des) if blocks.integral else xI
+    else:
+        tau = blocks.law(x_ctrl, th_des, dth_des)
+        tauf_next, xI_next = tauf, xI
+    G = model.fn.gravity(theta_meas)
+    tau_c = (
+        tau
+        + (G if controller.compensate_gravity else 0)
+        - (f_hat if controller.compensate_fault else 0)
+    )
+    tau_app = saturate(tau_c, model.chain.torque_limits)
+    sig.u = tau_app - G
+    s_next = ca.vertcat(xI_next, tauf_next, obs.step(x_obs, sig), est.step(x_est, sig))
+    fn = ca.Function(
+        STEP_NAME,
+        [s, y, ref],
+        [s_next, tau_app, f_hat, sig.x_hat[0], sig.h],
+        ["s", "y", "ref"],
+        ["s_next", "tau", "f_hat", "dtheta1_hat", "h"],
+    )
+    return ControllerFunction(fn, n, ts_model.n_rules, ts_model.ts)
+
+
+class Controller:
+    """The exported controller in Python: ``reset()``, ``step(y, ref) -> (tau, f_hat)``.
+
+    Backed by the CasADi function (:meth:`from_synthesis`) or by the exported C library
+    through ctypes (``tiago_ftc.pipeline.export.load_exported``), with the same interface.
+
+    Parameters
+    ----------
+    fn : ControllerFunction
+    """
+
+    def __init__(self, fn: ControllerFunction):
+        self._fn = fn
+        self.n_state = fn.n_state
+        self.ts = fn.ts
+        self.reset()
+
+    @classmethod
+    def from_synthesis(
+        cls,
+        controller: ControllerConfig,
+        *,
+        robot: RobotConfig,
+        designs,
+        psi: float,
+    ) -> Controller:
+        """The controller of ``controller`` from a :class:`SynthesisResult` (in memory)."""
+        pdc = designs.controllers[controller.variant] if controller.law == "pdc" else None
+        return cls(
+            controller_function(
+                controller,
+                robot=robot,
+                ts_model=designs.ts_model,
+                pdc=pdc,
+                observer=designs.observer(controller.observer),
+                psi=psi,
+            )
+        )
+
+    def reset(self) -> None:
+        """Observer, filter, integral and estimator states to zero."""
+        self._s = np.zeros(self.n_state)
+        self.dtheta1_hat = 0.0
+
+    def step(self, y, ref) -> tuple[np.ndarray, np.ndarray]:
+        """One sample.
+
+        Parameters
+        ----------
+        y : (3,) array
+            Measured ``[θ̇2 (rad/s), θ1 (rad), θ2 (rad)]`` at sample k.
+        ref : (4,) array
+            ``[θ1_des, θ2_des (rad), θ̇1_des, θ̇2_des (rad/s)]``.
+
+        Returns
+        -------
+        tau : (2,) ndarray
+            Torque to apply over [k, k+1), N·m (compensated and saturated).
+        f_hat : (2,) ndarray
+            Fault-torque estimate, N·m.
+        """
+        out = self._fn.step(self._s, np.asarray(y, float), np.asarray(ref, float))
+        self._s = np.asarray(out[0]).ravel()
+        self.dtheta1_hat = float(out[3])
+        return np.asarray(out[1]).ravel(), np.asarray(out[2]).ravel()
