@@ -165,6 +165,9 @@ def test_replay_equals_the_python_controller(exported, tmp_path):
     refs = recr[["theta1_des", "theta2_des", "dtheta1_des", "dtheta2_des"]].to_numpy()
     out = np.array([np.concatenate(py.step(y, rf)) for y, rf in zip(ys, refs, strict=True)])
     assert np.abs(out - c[["tau1", "tau2", "f_hat1", "f_hat2"]].to_numpy()).max() <= 1e-12
+    lib = Controller.from_export(d)  # the same library through ctypes
+    out_c = np.array([np.concatenate(lib.step(y, rf)) for y, rf in zip(ys, refs, strict=True)])
+    assert np.abs(out_c - out).max() <= 1e-12
 
 
 @needs_cc

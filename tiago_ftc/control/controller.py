@@ -11,7 +11,10 @@ observer at ν = 0 as in SPEC §9).
 
 from __future__ import annotations
 
+import ctypes
+import json
 from dataclasses import dataclass
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -26,7 +29,13 @@ from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
 from tiago_ftc.synthesis.pdc import PDCDesign
 from tiago_ftc.takagi_sugeno.model import TSModel
 
-__all__ = ["ControllerFunction", "controller_function", "Controller", "STEP_NAME"]
+__all__ = [
+    "ControllerFunction",
+    "controller_function",
+    "Controller",
+    "ExportedController",
+    "STEP_NAME",
+]
 
 #: Name of the generated step function (and its C symbol prefix).
 STEP_NAME = "tftc_generated_step"
@@ -172,6 +181,20 @@ class Controller:
             )
         )
 
+    @classmethod
+    def from_export(cls, directory) -> ExportedController:
+        """The controller of an export folder (``tiago-ftc export``), run by its built C library.
+
+        Reads ``export.json`` and loads ``build/libtiago_ftc_controller.so`` through ctypes
+        (build it first with ``make -C DIR``).
+
+        Raises
+        ------
+        ConfigError
+            Not an export folder, or the library is not built.
+        """
+        return ExportedController(directory)
+
     def reset(self) -> None:
         """Observer, filter, integral and estimator states to zero."""
         self._s = np.zeros(self.n_state)
@@ -198,3 +221,55 @@ class Controller:
         self._s = np.asarray(out[0]).ravel()
         self.dtheta1_hat = float(out[3])
         return np.asarray(out[1]).ravel(), np.asarray(out[2]).ravel()
+
+
+class ExportedController(Controller):
+    """The exported C library through ctypes, with :class:`Controller`'s interface.
+
+    Parameters
+    ----------
+    directory : path
+        An export folder whose library has been built (``make -C DIR``).
+    """
+
+    def __init__(self, directory: Path):
+        directory = Path(directory)
+        meta_path = directory / "export.json"
+        lib_path = directory / "build" / "libtiago_ftc_controller.so"
+        if not meta_path.is_file():
+            raise ConfigError("not an exported controller (no export.json)", file=str(directory))
+        if not lib_path.is_file():
+            raise ConfigError(
+                f"the library is not built: run 'make -C {directory}'", file=str(lib_path)
+            )
+        self.meta = json.loads(meta_path.read_text())
+        self._lib = ctypes.CDLL(str(lib_path.resolve()))
+        self._lib.tftc_state_size.restype = ctypes.c_size_t
+        self._lib.tftc_dtheta1_hat.restype = ctypes.c_double
+        dp = ctypes.POINTER(ctypes.c_double)
+        self._lib.tftc_step.argtypes = [ctypes.c_void_p, dp, dp, dp, dp]
+        self._buf = ctypes.create_string_buffer(int(self._lib.tftc_state_size()) + 16)
+        self._state = ctypes.cast(self._buf, ctypes.c_void_p)
+        self.n_state = int(self.meta["n_state"])
+        self.ts = float(self.meta["ts"])
+        self.state_bytes = int(self._lib.tftc_state_size())
+        self.reset()
+
+    def reset(self) -> None:
+        self._lib.tftc_init(self._state)
+        self.dtheta1_hat = 0.0
+
+    def step(self, y, ref) -> tuple[np.ndarray, np.ndarray]:
+        y = np.ascontiguousarray(y, dtype=float)
+        ref = np.ascontiguousarray(ref, dtype=float)
+        tau, f = np.zeros(2), np.zeros(2)
+        dp = ctypes.POINTER(ctypes.c_double)
+        self._lib.tftc_step(
+            self._state,
+            y.ctypes.data_as(dp),
+            ref.ctypes.data_as(dp),
+            tau.ctypes.data_as(dp),
+            f.ctypes.data_as(dp),
+        )
+        self.dtheta1_hat = float(self._lib.tftc_dtheta1_hat(self._state))
+        return tau, f

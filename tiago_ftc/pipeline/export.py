@@ -9,8 +9,6 @@ layout, ``design_hash``), ``README.md`` and ``export.json`` (what :func:`load_ex
 
 from __future__ import annotations
 
-import ctypes
-import json
 from pathlib import Path
 
 import casadi as ca
@@ -19,8 +17,13 @@ import yaml
 
 from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
-from tiago_ftc.control.controller import STEP_NAME, Controller, controller_function
-from tiago_ftc.errors import ConfigError, InfeasibleError
+from tiago_ftc.control.controller import (
+    STEP_NAME,
+    Controller,
+    ExportedController,
+    controller_function,
+)
+from tiago_ftc.errors import InfeasibleError
 from tiago_ftc.io import atomic_write_text, write_json
 from tiago_ftc.pipeline.synthesis_store import load_synthesis, synthesis_key
 
@@ -310,55 +313,9 @@ Build: `make` (or CMake). `build/replay IN.csv OUT.csv` runs it over a recorded 
 """
 
 
-class ExportedController(Controller):
-    """The exported C library through ctypes, with :class:`Controller`'s interface."""
-
-    def __init__(self, directory: Path):
-        directory = Path(directory)
-        meta_path = directory / "export.json"
-        lib_path = directory / "build" / "libtiago_ftc_controller.so"
-        if not meta_path.is_file():
-            raise ConfigError("not an exported controller (no export.json)", file=str(directory))
-        if not lib_path.is_file():
-            raise ConfigError(
-                f"the library is not built: run 'make -C {directory}'", file=str(lib_path)
-            )
-        self.meta = json.loads(meta_path.read_text())
-        self._lib = ctypes.CDLL(str(lib_path.resolve()))
-        self._lib.tftc_state_size.restype = ctypes.c_size_t
-        self._lib.tftc_dtheta1_hat.restype = ctypes.c_double
-        dp = ctypes.POINTER(ctypes.c_double)
-        self._lib.tftc_step.argtypes = [ctypes.c_void_p, dp, dp, dp, dp]
-        self._buf = ctypes.create_string_buffer(int(self._lib.tftc_state_size()) + 16)
-        self._state = ctypes.cast(self._buf, ctypes.c_void_p)
-        self.n_state = int(self.meta["n_state"])
-        self.ts = float(self.meta["ts"])
-        self.state_bytes = int(self._lib.tftc_state_size())
-        self.reset()
-
-    def reset(self) -> None:
-        self._lib.tftc_init(self._state)
-        self.dtheta1_hat = 0.0
-
-    def step(self, y, ref) -> tuple[np.ndarray, np.ndarray]:
-        y = np.ascontiguousarray(y, dtype=float)
-        ref = np.ascontiguousarray(ref, dtype=float)
-        tau, f = np.zeros(2), np.zeros(2)
-        dp = ctypes.POINTER(ctypes.c_double)
-        self._lib.tftc_step(
-            self._state,
-            y.ctypes.data_as(dp),
-            ref.ctypes.data_as(dp),
-            tau.ctypes.data_as(dp),
-            f.ctypes.data_as(dp),
-        )
-        self.dtheta1_hat = float(self._lib.tftc_dtheta1_hat(self._state))
-        return tau, f
-
-
 def load_exported(directory: Path) -> ExportedController:
     """The controller of an export folder, backed by its built shared library."""
-    return ExportedController(directory)
+    return Controller.from_export(directory)
 
 
 def export_controller(
