@@ -449,3 +449,67 @@ def test_pd_law_honours_the_reference_reading():
     np.testing.assert_allclose(
         traj, Kp * e + Kd * (np.array([1.0, -2.0]) - [0.2, -0.1]), atol=1e-15
     )
+
+
+# --------------------------------------------------------------------------- fault tables
+
+
+def test_table_fault_reproduces_the_trapezoid(tmp_path):
+    """The mass-on-top trapezoid sampled at the RK4 stage times, read back as a table (≤ 1e-9 N)."""
+    from tiago_ftc.config.loader import load_config
+    from tiago_ftc.sim.scenario import fault_magnitude, stage_times
+
+    scen = load_scenario("mass-on-top")
+    t = np.arange(6000) * 0.01
+    st = stage_times(t, 0.01, scen.substeps)
+    ref = fault_magnitude(scen.fault.magnitude, st)
+    ts = st.ravel()
+    keep = np.concatenate([[True], np.diff(ts) > 1e-12])  # stage times overlap at sample edges
+    csv = tmp_path / "trap.csv"
+    with csv.open("w") as fh:
+        fh.write("t,force\n")
+        for a, b in zip(ts[keep], ref.ravel()[keep], strict=True):
+            fh.write(f"{float(a)!r},{float(b)!r}\n")
+    d = scen.model_dump(mode="json")
+    d["fault"]["magnitude"] = {"kind": "table", "csv": csv.name, "after_end": "hold"}
+    p = tmp_path / "table.yaml"
+    p.write_text(yaml.safe_dump(d))
+    tab = load_config(p, ScenarioConfig)
+    got = fault_magnitude(tab.fault.magnitude, st)
+    assert np.abs(got - ref).max() <= 1e-9
+    assert tab.fault.magnitude.samples is not None  # the data travel with the config (hash)
+
+
+@pytest.mark.parametrize(
+    "rows,where",
+    [
+        ("t,force\n0,0\n1,abc\n", "row 3, column 'force'"),
+        ("t,force\n0,0\n0,1\n", "row 3, column 't'"),
+        ("t,force\n0,0\n1,inf\n", "row 3, column 'force'"),
+        ("time,force\n0,0\n1,1\n", "missing column 't'"),
+    ],
+)
+def test_bad_fault_tables_exit_2_with_row_and_column(tmp_path, rows, where):
+    from typer.testing import CliRunner
+
+    from tiago_ftc.cli.app import app
+
+    (tmp_path / "f.csv").write_text(rows)
+    d = load_scenario("mass-on-top").model_dump(mode="json")
+    d["fault"]["magnitude"] = {"kind": "table", "csv": "f.csv"}
+    p = tmp_path / "s.yaml"
+    p.write_text(yaml.safe_dump(d))
+    res = CliRunner().invoke(app, ["config", "validate", str(p), "--kind", "scenario"])
+    assert res.exit_code == 2 and where in res.output and "f.csv" in res.output, res.output
+
+
+def test_shipped_leaning_profile_runs_with_its_angle():
+    """The recorded-style example: force and lean angle from the table, zero outside it."""
+    from tiago_ftc.sim.scenario import fault_angle, fault_magnitude
+
+    scen = load_scenario("leaning-person")
+    t = np.array([5.0, 20.0, 45.0])
+    f = fault_magnitude(scen.fault.magnitude, t)
+    assert f[0] == 0.0 and 4.0 < f[1] < 8.5 and f[2] == 0.0
+    phi = np.rad2deg(fault_angle(scen.fault, t))
+    assert np.all((phi > 9.0) & (phi < 31.0))

@@ -8,7 +8,7 @@ from pathlib import Path
 import typer
 
 from tiago_ftc.cli.common import console, handle_errors, print_json
-from tiago_ftc.config.loader import load_robot, load_yaml, validate
+from tiago_ftc.config.loader import load_config, load_robot, load_yaml, validate
 from tiago_ftc.config.registry import KINDS, detect_kind
 from tiago_ftc.errors import ConfigError
 
@@ -68,4 +68,6 @@ def _load_any(path: Path, kind: str | None):
     k = _kind(path, kind, data)
     if k == "robot":
         return load_robot(path), k
+    if k == "scenario":  # a fault table is read and checked with its scenario
+        return load_config(path, KINDS[k]), k
     return validate(data, KINDS[k], file=str(path)), k

@@ -87,10 +87,73 @@ def load_config(path: str | Path, model: type[M]) -> M:
     ``urdf:`` key (path relative to the YAML, head joints, overrides).
     """
     from tiago_ftc.config.models import RobotConfig
+    from tiago_ftc.config.scenario import ScenarioConfig
 
     if model is RobotConfig:
         return load_robot(path)  # type: ignore[return-value]
-    return validate(load_yaml(path), model, file=str(path))
+    data = load_yaml(path)
+    if model is ScenarioConfig:
+        data = _inline_fault_table(data, Path(path))
+    return validate(data, model, file=str(path))
+
+
+def _inline_fault_table(data: dict, path: Path) -> dict:
+    """Read a ``fault.magnitude.csv`` table into ``samples`` (errors name row and column)."""
+    import csv as _csv
+    import math
+
+    mag = ((data.get("fault") or {}).get("magnitude")) or {}
+    if not isinstance(mag, dict) or mag.get("kind") != "table" or not mag.get("csv"):
+        return data
+    f = Path(mag["csv"])
+    f = f if f.is_absolute() else path.resolve().parent / f
+    if not f.is_file():
+        raise ConfigError("fault table not found", file=str(path), key_path="fault.magnitude.csv")
+    with f.open(newline="", encoding="utf-8") as fh:
+        rows = list(_csv.reader(fh))
+    if not rows:
+        raise ConfigError("empty fault table (expected a header t, force[, phi_deg])", file=str(f))
+    header = [h.strip() for h in rows[0]]
+    for need in ("t", "force"):
+        if need not in header:
+            raise ConfigError(
+                f"missing column {need!r} (header: {', '.join(header)})",
+                file=str(f),
+                key_path="row 1",
+            )
+    cols = {c: [] for c in ("t", "force", "phi_deg") if c in header}
+    last_t = -math.inf
+    for r, row in enumerate(rows[1:], start=2):
+        if not any(cell.strip() for cell in row):
+            continue
+        for c in cols:
+            i = header.index(c)
+            cell = row[i].strip() if i < len(row) else ""
+            try:
+                v = float(cell)
+            except ValueError:
+                raise ConfigError(
+                    f"not a number: {cell!r}", file=str(f), key_path=f"row {r}, column {c!r}"
+                ) from None
+            if not math.isfinite(v):
+                raise ConfigError(
+                    f"not finite: {cell!r}", file=str(f), key_path=f"row {r}, column {c!r}"
+                )
+            if c == "t":
+                if v <= last_t:
+                    raise ConfigError(
+                        f"t = {v:g} s is not after the previous row's {last_t:g} s",
+                        file=str(f),
+                        key_path=f"row {r}, column 't'",
+                    )
+                last_t = v
+            cols[c].append(v)
+    if len(cols["t"]) < 2:
+        raise ConfigError("a fault table needs at least two rows", file=str(f))
+    out = dict(data)
+    out["fault"] = dict(data["fault"])
+    out["fault"]["magnitude"] = {**mag, "samples": cols}
+    return out
 
 
 def load_robot(path: str | Path):

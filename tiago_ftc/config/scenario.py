@@ -4,12 +4,14 @@ from __future__ import annotations
 
 from typing import Literal
 
+import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt, model_validator
 
 from tiago_ftc.config.models import StrictModel
 
 __all__ = [
     "SineReference",
+    "TableSamples",
     "StepReference",
     "ReferenceConfig",
     "MagnitudeProfile",
@@ -57,15 +59,49 @@ class ReferenceConfig(StrictModel):
         return self
 
 
+class TableSamples(StrictModel):
+    """A recorded force profile: samples ``t`` (s), ``force`` (N) and optionally ``phi_deg``."""
+
+    t: list[float] = Field(min_length=2)
+    force: list[float]
+    phi_deg: list[float] | None = None
+
+    @model_validator(mode="after")
+    def _consistent(self) -> TableSamples:
+        n = len(self.t)
+        for name in ("force", "phi_deg"):
+            v = getattr(self, name)
+            if v is not None and len(v) != n:
+                raise ValueError(f"'{name}' has {len(v)} samples, 't' has {n}")
+        arr = np.asarray(self.t, float)
+        if not np.all(np.isfinite(arr)) or not np.all(np.diff(arr) > 0):
+            k = int(np.flatnonzero(~(np.diff(arr) > 0))[0]) + 1 if np.all(np.isfinite(arr)) else 0
+            raise ValueError(f"'t' must be finite and strictly increasing (sample {k})")
+        for name in ("force", "phi_deg"):
+            v = getattr(self, name)
+            if v is not None and not np.all(np.isfinite(v)):
+                raise ValueError(f"'{name}' has a value that is not finite")
+        return self
+
+
 class MagnitudeProfile(StrictModel):
     """Force magnitude |F|(t), N.
 
     ``none``: 0. ``trapezoid``: ``mass·g`` (or ``magnitude``) switched on at ``t_on`` with a
     raised-cosine rise of ``rise`` s and off at ``t_off`` with a fall of ``fall`` s.
     ``scenario2``: for t ≥ t_on, ``slope·(t − t_on) + amplitude·sin(t − t_on)/(t − t_on)``.
+    ``table``: a recorded profile (``csv:`` path relative to the scenario file, read into
+    ``samples`` when the scenario is loaded, so the data are part of the run's hash), linearly
+    interpolated at the RK4 stage times; zero before its first sample, ``after_end`` after its
+    last.
     """
 
-    kind: Literal["none", "trapezoid", "scenario2"] = "none"
+    kind: Literal["none", "trapezoid", "scenario2", "table"] = "none"
+    csv: str | None = Field(None, description="table: CSV with columns t, force[, phi_deg]")
+    samples: TableSamples | None = Field(None, description="table: the samples (from csv)")
+    after_end: Literal["zero", "hold"] = Field(
+        "zero", description="table: the force after the last sample"
+    )
     mass: NonNegativeFloat | None = Field(None, description="kg; |F| = mass·g")
     magnitude: NonNegativeFloat | None = Field(None, description="N; alternative to mass")
     t_on: NonNegativeFloat = 0.0
@@ -77,6 +113,8 @@ class MagnitudeProfile(StrictModel):
 
     @model_validator(mode="after")
     def _consistent(self) -> MagnitudeProfile:
+        if self.kind == "table" and self.samples is None and self.csv is None:
+            raise ValueError("a table profile needs 'csv' (a file) or 'samples'")
         if self.kind == "trapezoid":
             if (self.mass is None) == (self.magnitude is None):
                 raise ValueError("a trapezoid needs exactly one of 'mass' (kg) or 'magnitude' (N)")

@@ -419,6 +419,14 @@ def assumptions(runs: list) -> list[str]:
                 f"Fault of {sc.name}",
                 f"{amount} on at {m.t_on:g} s{off} ({m.rise:g} s / {m.fall:g} s raised-cosine edges)",
             )
+        elif m.kind == "table":
+            n = len(m.samples.t)
+            add(
+                f"Fault of {sc.name}",
+                f"table of {n} samples over {m.samples.t[0]:g}–{m.samples.t[-1]:g} s"
+                + (f" ({m.csv})" if m.csv else "")
+                + f", linear between samples, {m.after_end} after the last",
+            )
         elif m.kind == "scenario2":
             add(
                 f"Fault of {sc.name}",

@@ -21,8 +21,8 @@ from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.limits import RunLimits, run_limits
 from tiago_ftc.sim.scenario import (
+    fault_angle,
     fault_magnitude,
-    fault_orientation,
     initial_position,
     reference,
     reference_violation,
@@ -221,7 +221,7 @@ def scenario_inputs(
         theta_des=th,
         dtheta_des=dth,
         force=fault_magnitude(scenario.fault.magnitude, st),
-        phi=fault_orientation(scenario.fault.orientation, st),
+        phi=fault_angle(scenario.fault, st),
         noise=rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma),
         mismatch=np.tile([mm.m2, mm.L, mm.inertia], (n, 1)),
     )

@@ -17,6 +17,7 @@ __all__ = [
     "clip_reference",
     "fault_magnitude",
     "fault_orientation",
+    "fault_angle",
     "initial_position",
     "stage_times",
 ]
@@ -131,6 +132,10 @@ def fault_magnitude(p: MagnitudeProfile, t: np.ndarray, g: float = G0) -> np.nda
     t = np.asarray(t, float)
     if p.kind == "none":
         return np.zeros_like(t)
+    if p.kind == "table":
+        ts, f = np.asarray(p.samples.t), np.asarray(p.samples.force)
+        right = float(f[-1]) if p.after_end == "hold" else 0.0
+        return np.interp(t, ts, f, left=0.0, right=right)
     if p.kind == "trapezoid":
         F = p.mass * g if p.mass is not None else p.magnitude
         up = _raised_cosine((t - p.t_on) / p.rise) if p.rise > 0 else (t >= p.t_on).astype(float)
@@ -151,6 +156,14 @@ def fault_orientation(p: OrientationProfile, t: np.ndarray) -> np.ndarray:
     """φ(t), rad."""
     t = np.asarray(t, float)
     return np.deg2rad(p.phi_deg + p.amplitude_deg * np.sin(p.omega * t))
+
+
+def fault_angle(fault, t: np.ndarray) -> np.ndarray:
+    """φ(t), rad, of a fault: a table's ``phi_deg`` column when it has one, else the profile."""
+    m = fault.magnitude
+    if m.kind == "table" and m.samples.phi_deg is not None:
+        return np.deg2rad(np.interp(np.asarray(t, float), m.samples.t, m.samples.phi_deg))
+    return fault_orientation(fault.orientation, t)
 
 
 def stage_times(t_k: np.ndarray, ts: float, substeps: int) -> np.ndarray:
