@@ -3,23 +3,32 @@ PYTHON ?= python3
 VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+DEVSTAMP := $(VENV)/.installed-dev
 OUT    ?= results
 SCENARIO   ?= mass-on-top
 CONTROLLER ?= all
 
-.PHONY: install test run lint model synthesize simulate evaluate actuator sweep bench clean
+.PHONY: install install-dev test run lint model synthesize simulate evaluate actuator sweep bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 
+# `make run` installs the runtime dependencies only; `make test` (and lint, bench) add the dev
+# extras (pytest, hypothesis, Pinocchio, Dask, SCS, ruff, import-linter).
 $(STAMP): pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet -e .
 	touch $(STAMP)
+
+$(DEVSTAMP): pyproject.toml $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	touch $(DEVSTAMP)
 
 install: $(STAMP)
 
-test: $(STAMP)
+install-dev: $(DEVSTAMP)
+
+test: $(DEVSTAMP)
 	$(BIN)/python -m pytest -q
 
 run: $(STAMP)
@@ -46,13 +55,13 @@ actuator: $(STAMP)
 sweep: $(STAMP)
 	$(BIN)/tiago-ftc sweep experiments/robustness.yaml --out $(OUT)
 
-bench: $(STAMP)
+bench: $(DEVSTAMP)
 	$(BIN)/python benchmarks/bench_synthesis.py
 	$(BIN)/python benchmarks/bench_simulation.py
 	$(BIN)/python benchmarks/bench_sweep.py
 	$(BIN)/python benchmarks/bench_export.py
 
-lint: $(STAMP)
+lint: $(DEVSTAMP)
 	$(BIN)/ruff check tiago_ftc tests benchmarks scripts
 	$(BIN)/ruff format --check tiago_ftc tests benchmarks scripts
 	$(BIN)/lint-imports --no-cache

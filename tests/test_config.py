@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -121,3 +122,39 @@ def test_schema_and_show(tmp_path):
     assert res.exit_code == 0 and '"psi"' in res.stdout
     res = runner.invoke(app, ["config", "schema", "nonsense"])
     assert res.exit_code == 2
+
+
+# --------------------------------------------------------------------------- CLI manners
+
+
+def test_version_flag():
+    from tiago_ftc import __version__
+
+    res = runner.invoke(app, ["--version"])
+    assert res.exit_code == 0 and __version__ in res.output
+
+
+def test_json_error_object_on_failure(tmp_path):
+    """--json: a failure prints one JSON error object on stdout (message, exit code, where)."""
+    res = runner.invoke(app, ["synthesize", "--variant", "fancy", "--out", str(tmp_path), "--json"])
+    assert res.exit_code == 2
+    js = json.loads(res.stdout)
+    assert js["exit_code"] == 2 and "fancy" in js["error"] and js["kind"] == "ConfigError"
+
+
+def test_kind_is_detected_from_the_content(tmp_path):
+    """A scenario saved outside configs/ is validated as a scenario, not as a robot."""
+    src = default_config_path("scenarios", "mass-on-top").read_text()
+    p = tmp_path / "anywhere.yaml"
+    p.write_text(src)
+    res = runner.invoke(app, ["config", "validate", str(p), "--json"])
+    assert res.exit_code == 0, res.output
+    assert json.loads(res.stdout)["kind"] == "scenario"
+
+
+def test_unwritable_out_exits_2_before_any_work(tmp_path):
+    f = tmp_path / "a_file"
+    f.write_text("x")
+    res = runner.invoke(app, ["synthesize", "--out", str(f / "sub")])
+    assert res.exit_code == 2 and "--out" in res.output and "Traceback" not in res.output
+    assert not (tmp_path / "synthesis").exists()

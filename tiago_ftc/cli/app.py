@@ -20,6 +20,25 @@ app = typer.Typer(
     add_completion=False,
     pretty_exceptions_enable=False,
 )
+
+
+def _version(value: bool) -> None:
+    if value:
+        from tiago_ftc import __version__
+
+        typer.echo(f"tiago-ftc {__version__}")
+        raise typer.Exit(0)
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(
+        False, "--version", callback=_version, is_eager=True, help="Print the version and exit."
+    ),
+) -> None:
+    """Fault-tolerant control of the TIAGo head: model → synthesize → simulate → evaluate."""
+
+
 app.command("model")(model)
 app.command("synthesize")(synthesize)
 app.command("simulate")(simulate)

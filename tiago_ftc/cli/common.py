@@ -9,6 +9,7 @@ import re
 import sys
 import traceback
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import typer
@@ -18,7 +19,7 @@ from rich.markup import escape
 from tiago_ftc.errors import ConfigError, TiagoFtcError
 from tiago_ftc.io import to_jsonable
 
-__all__ = ["console", "handle_errors", "print_json"]
+__all__ = ["console", "handle_errors", "print_json", "check_writable"]
 
 #: Human-readable output goes to stderr so that ``--json`` stdout stays machine-readable.
 console = Console(stderr=True, highlight=False, width=None if sys.stderr.isatty() else 140)
@@ -45,12 +46,42 @@ def _message(exc: TiagoFtcError) -> str:
     return str(exc)
 
 
+def check_writable(out: Path) -> None:
+    """``--out`` must be a writable folder (or creatable in one) before any work (exit 2)."""
+    p = Path(out)
+    if p.exists() and not p.is_dir():
+        raise ConfigError(f"{p} exists and is not a folder", key_path="out")
+    probe = p
+    while not probe.exists():
+        probe = probe.parent
+    if not probe.is_dir():
+        raise ConfigError(f"{p} cannot be created: {probe} is a file", key_path="out")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise ConfigError(f"{p} is not writable (no write permission on {probe})", key_path="out")
+
+
+def _error_object(exc: TiagoFtcError) -> dict:
+    """The ``--json`` form of an error: what went wrong, the exit code, where."""
+    out = {"error": _message(exc), "exit_code": exc.exit_code, "kind": type(exc).__name__}
+    for k in ("file", "key_path", "group", "problem"):
+        v = getattr(exc, k, None)
+        if v is not None:
+            out[k] = v
+    detail = getattr(exc, "detail", None)
+    if isinstance(detail, dict):  # DivergenceError: the summary of what ran
+        out["detail"] = detail
+    return out
+
+
 def handle_errors(fn: Callable) -> Callable:
     """Turn project errors into one message on stderr and their exit code (SPEC §12.2)."""
 
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
         try:
+            out = kwargs.get("out")
+            if isinstance(out, Path | str):  # before any work (SPEC §18)
+                check_writable(Path(out))
             return fn(*args, **kwargs)
         except typer.Exit:
             raise
@@ -59,6 +90,8 @@ def handle_errors(fn: Callable) -> Callable:
             console.print(
                 f"[bold red]error:[/] {escape(_message(exc))}", markup=True, soft_wrap=True
             )
+            if kwargs.get("json_out") and not getattr(exc, "json_printed", False):
+                print_json(_error_object(exc))
             raise typer.Exit(exc.exit_code) from None
         except KeyboardInterrupt:
             console.print("interrupted")

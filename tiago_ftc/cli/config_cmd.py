@@ -19,7 +19,9 @@ config_app = typer.Typer(
 
 def _kind_option():
     return typer.Option(
-        None, "--kind", help=f"Config kind ({', '.join(KINDS)}); guessed from the path if omitted."
+        None,
+        "--kind",
+        help=f"Config kind ({', '.join(KINDS)}); detected from the keys (else the folder) if omitted.",
     )
 
 
@@ -34,18 +36,27 @@ def _kind(path: Path, kind: str | None, data: dict) -> str:
 
 @config_app.command("validate")
 @handle_errors
-def validate_cmd(path: Path, kind: str = _kind_option()) -> None:
+def validate_cmd(
+    path: Path,
+    kind: str = _kind_option(),
+    json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
+) -> None:
     """Check a config file (YAML, or a robot URDF); exit 2 with the key path of the first problem."""
     cfg, k = _load_any(path, kind)
     extra = ""
     if k == "robot" and cfg.source:
         extra = f" (from {cfg.source})"
     console.print(f"{path}: valid {k} config{extra}")
+    if json_out:
+        print_json({"file": str(path), "kind": k, "valid": True})
 
 
 @config_app.command("schema")
 @handle_errors
-def schema_cmd(kind: str = typer.Argument("robot", help=f"One of: {', '.join(KINDS)}.")) -> None:
+def schema_cmd(
+    kind: str = typer.Argument("robot", help=f"One of: {', '.join(KINDS)}."),
+    json_out: bool = typer.Option(True, "--json", help="JSON on stdout (always)."),
+) -> None:
     """Print the JSON schema of a config kind."""
     if kind not in KINDS:
         raise ConfigError(f"unknown config kind {kind!r}; expected one of {', '.join(KINDS)}")
@@ -54,7 +65,11 @@ def schema_cmd(kind: str = typer.Argument("robot", help=f"One of: {', '.join(KIN
 
 @config_app.command("show")
 @handle_errors
-def show_cmd(path: Path, kind: str = _kind_option()) -> None:
+def show_cmd(
+    path: Path,
+    kind: str = _kind_option(),
+    json_out: bool = typer.Option(True, "--json", help="JSON on stdout (always)."),
+) -> None:
     """Print the resolved config (defaults filled in; a URDF robot resolved) as JSON."""
     cfg, _ = _load_any(path, kind)
     print_json(json.loads(cfg.model_dump_json()))

@@ -89,6 +89,7 @@ def run(
     if json_out:
         print_json(res | {"evaluation": _evaluation_json(ev)})
     if diverged is not None:
+        diverged.json_printed = json_out  # the summary above already says what diverged
         raise diverged
 
 

@@ -112,4 +112,5 @@ def simulate(
     if json_out:
         print_json(res)
     if diverged is not None:
+        diverged.json_printed = json_out  # the summary above already says what diverged
         raise diverged

@@ -57,7 +57,11 @@ def synthesize(
 
 
 def synthesis_table(res: dict) -> Table:
-    """Rich table of a synthesis summary: status, verification, γ, margin, poles, time."""
+    """Rich table of a synthesis summary: status, verification, γ, LMI slack, poles, time.
+
+    "LMI slack" is the smallest eigenvalue over every verified block: the check passes at ε/2,
+    so it reads ≈ ε for an active constraint — a feasibility certificate, not a robustness margin.
+    """
     state = "cached" if res.get("cached") else "solved"
     t = Table(title=f"synthesis {res.get('hash', '')} ({state}, {res['wall_time_s']:.2f} s)")
     for c in (
@@ -65,7 +69,7 @@ def synthesis_table(res: dict) -> Table:
         "status",
         "verified",
         "γ",
-        "min margin",
+        "LMI slack ≥ ε",
         "pole Re range / max |λ−σ|",
         "|λ|max",
         "solve [s]",

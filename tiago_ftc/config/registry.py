@@ -27,12 +27,32 @@ KINDS: dict[str, type[BaseModel]] = {
 }
 
 
+#: Keys that only one kind of file has at its top level (content first, SPEC §18).
+_SIGNATURES: tuple[tuple[str, tuple[str, ...]], ...] = (
+    # Most specific first: controllers and benches also have a 'reference' key.
+    ("sweep", ("dimensions",)),
+    ("experiment", ("runs",)),
+    ("robot", ("joints", "urdf")),
+    ("bench", ("band_deg", "settle_time", "velocity_noise")),
+    ("actuator", ("torque_map", "friction", "current_limit_mA")),
+    ("controller", ("law", "observer", "estimator")),
+    ("synthesis", ("variants", "weights", "premises", "ruio", "pio")),
+    ("scenario", ("reference", "fault")),
+)
+
+
 def detect_kind(path: str | Path, data: dict | None = None) -> str:
-    """Kind of a config file from its folder (``configs/robot/x.yaml`` → ``robot``); in
-    ``experiments/`` a file with ``dimensions`` is a sweep, otherwise a batch experiment."""
+    """Kind of a config file: from its top-level keys (a scenario saved anywhere is still a
+    scenario), else from its folder (``configs/robot/x.yaml`` → ``robot``); a ``.urdf`` is a
+    robot."""
+    if Path(path).suffix.lower() == ".urdf":
+        return "robot"
+    if data:
+        keys = set(data)
+        for kind, sig in _SIGNATURES:
+            if keys & set(sig):
+                return kind
     parent = Path(path).resolve().parent.name
     aliases = {"scenarios": "scenario", "controllers": "controller", "experiments": "experiment"}
     kind = aliases.get(parent, parent)
-    if kind == "experiment" and data is not None and "dimensions" in data:
-        return "sweep"
     return kind if kind in KINDS else "robot"
