@@ -30,6 +30,7 @@ from tiago_ftc.synthesis.pdc import PDCDesign
 from tiago_ftc.takagi_sugeno.model import TSModel
 
 __all__ = [
+    "compose_controller",
     "ControllerFunction",
     "controller_function",
     "Controller",
@@ -59,6 +60,79 @@ class ControllerFunction:
     n_state: int
     n_rules: int
     ts: float
+
+
+def compose_controller(
+    controller: ControllerConfig,
+    blocks,
+    gravity: ca.Function,
+    torque_limits: np.ndarray,
+    x_obs: ca.SX,
+    x_est: ca.SX,
+    xI: ca.SX,
+    tauf: ca.SX,
+    sig: Signals,
+    th_des: ca.SX,
+    dth_des: ca.SX,
+) -> dict[str, ca.SX]:
+    """One sample of the controller on symbols: the single definition of its composition.
+
+    Used by :func:`controller_function` (export, :class:`Controller`) and by the simulated
+    closed loop, so both run the same operations in the same order. ``sig`` carries ``y`` (and,
+    for the blocks that read them, the true ``qd`` and ``f_true``); it is completed in place
+    (``x_hat``, ``f_obs``, ``h``, ``u``).
+
+    Returns
+    -------
+    dict
+        ``tau`` (applied, saturated), ``f_hat``, ``u_f``, ``z``, ``xI_next``, ``tauf_next``,
+        ``obs_next``, ``est_next``, ``G`` (the gravity it compensated), N·m / rad.
+    """
+    obs, est = blocks.observer, blocks.estimator
+    y = sig.y
+    out = obs.estimate(x_obs, sig)
+    sig.x_hat, sig.f_obs = out["x_hat"], out["f_obs"]
+    x_ctrl = ca.vertcat(sig.x_hat[0], y)  # measured channels are used as measured
+    z, sig.h = blocks.scheduler.memberships(x_ctrl)
+    theta_meas = y[1:3]
+    f_hat = est.estimate(x_est, sig)["f_hat"]
+
+    # Control law (PDC with Apkarian filter and integral states, or the stock PD).
+    if blocks.filter is not None:
+        x_ref = (
+            ca.vertcat(dth_des, th_des)
+            if controller.reference == "trajectory"
+            else ca.vertcat(0, 0, th_des)
+        )
+        parts = ([xI] if blocks.integral else []) + [x_ctrl - x_ref, tauf]
+        u_f = blocks.law(sig.h, ca.vertcat(*parts))
+        tau = tauf
+        tauf_next = blocks.filter.step(tauf, u_f)
+        xI_next = blocks.integral.step(xI, theta_meas, th_des) if blocks.integral else xI
+    else:
+        tau = blocks.law(x_ctrl, th_des, dth_des)
+        u_f, tauf_next, xI_next = tau, tauf, xI
+
+    # Gravity and fault compensation, saturation; the observer sees the gravity-free input.
+    G = gravity(theta_meas)
+    tau_c = (
+        tau
+        + (G if controller.compensate_gravity else 0)
+        - (f_hat if controller.compensate_fault else 0)
+    )
+    tau_app = saturate(tau_c, torque_limits)
+    sig.u = tau_app - G  # the known input of the gravity-free TS model (SPEC §7)
+    return {
+        "tau": tau_app,
+        "f_hat": f_hat,
+        "u_f": u_f,
+        "z": z,
+        "xI_next": xI_next,
+        "tauf_next": tauf_next,
+        "obs_next": obs.step(x_obs, sig),
+        "est_next": est.step(x_est, sig),
+        "G": G,
+    }
 
 
 def controller_function(
@@ -91,51 +165,30 @@ def controller_function(
         )
     model = HeadDynamics.from_config(robot)
     blocks = controller_blocks(controller, ts_model=ts_model, pdc=pdc, observer=observer, psi=psi)
-    obs, est = blocks.observer, blocks.estimator
-    n_o, n_e = obs.n_state, est.n_state
+    n_o, n_e = blocks.observer.n_state, blocks.estimator.n_state
     n = 4 + n_o + n_e
     s = ca.SX.sym("s", n)
     y = ca.SX.sym("y", 3)
     ref = ca.SX.sym("ref", 4)
-    xI, tauf = s[0:2], s[2:4]
-    x_obs, x_est = s[4 : 4 + n_o], s[4 + n_o : n]
-    th_des, dth_des = ref[0:2], ref[2:4]
-
-    # The same composition as the closed loop (sim.closed_loop.build_closed_loop), plant removed.
     sig = Signals(y=y, qd=ca.SX.zeros(2), f_true=ca.SX.zeros(2))
-    out = obs.estimate(x_obs, sig)
-    sig.x_hat, sig.f_obs = out["x_hat"], out["f_obs"]
-    x_ctrl = ca.vertcat(sig.x_hat[0], y)
-    _, sig.h = blocks.scheduler.memberships(x_ctrl)
-    theta_meas = y[1:3]
-    f_hat = est.estimate(x_est, sig)["f_hat"]
-    if blocks.filter is not None:
-        x_ref = (
-            ca.vertcat(dth_des, th_des)
-            if controller.reference == "trajectory"
-            else ca.vertcat(0, 0, th_des)
-        )
-        parts = ([xI] if blocks.integral else []) + [x_ctrl - x_ref, tauf]
-        u_f = blocks.law(sig.h, ca.vertcat(*parts))
-        tau = tauf
-        tauf_next = blocks.filter.step(tauf, u_f)
-        xI_next = blocks.integral.step(xI, theta_meas, th_des) if blocks.integral else xI
-    else:
-        tau = blocks.law(x_ctrl, th_des, dth_des)
-        tauf_next, xI_next = tauf, xI
-    G = model.fn.gravity(theta_meas)
-    tau_c = (
-        tau
-        + (G if controller.compensate_gravity else 0)
-        - (f_hat if controller.compensate_fault else 0)
+    c = compose_controller(
+        controller,
+        blocks,
+        model.fn.gravity,
+        model.chain.torque_limits,
+        s[4 : 4 + n_o],
+        s[4 + n_o : n],
+        s[0:2],
+        s[2:4],
+        sig,
+        ref[0:2],
+        ref[2:4],
     )
-    tau_app = saturate(tau_c, model.chain.torque_limits)
-    sig.u = tau_app - G
-    s_next = ca.vertcat(xI_next, tauf_next, obs.step(x_obs, sig), est.step(x_est, sig))
+    s_next = ca.vertcat(c["xI_next"], c["tauf_next"], c["obs_next"], c["est_next"])
     fn = ca.Function(
         STEP_NAME,
         [s, y, ref],
-        [s_next, tau_app, f_hat, sig.x_hat[0], sig.h],
+        [s_next, c["tau"], c["f_hat"], sig.x_hat[0], sig.h],
         ["s", "y", "ref"],
         ["s_next", "tau", "f_hat", "dtheta1_hat", "h"],
     )

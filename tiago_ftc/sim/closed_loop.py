@@ -18,7 +18,8 @@ import numpy as np
 
 from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig
-from tiago_ftc.control.blocks import Signals, saturate
+from tiago_ftc.control.blocks import Signals
+from tiago_ftc.control.controller import compose_controller
 from tiago_ftc.control.factory import ControllerBlocks, controller_blocks
 from tiago_ftc.io import canonical_json
 from tiago_ftc.model.dynamics import HeadDynamics, derive_plant, force_vector
@@ -278,35 +279,20 @@ def build_closed_loop(
     y = ca.vertcat(qd[1], q[0], q[1]) + w["noise"]
     F0 = ca.vertcat(*force_vector(w["force"][0], w["phi"][0], axis))
     sig = Signals(y=y, qd=qd, f_true=plant_fault(q, F0, w["mismatch"]))
-    out = obs.estimate(x["observer"], sig)
-    sig.x_hat, sig.f_obs = out["x_hat"], out["f_obs"]
-    x_ctrl = ca.vertcat(sig.x_hat[0], y)  # measured channels are used as measured
-    z, sig.h = blocks.scheduler.memberships(x_ctrl)
-    theta_meas = y[1:3]
-    f_hat = est.estimate(x["estimator"], sig)["f_hat"]
-
-    # Control law (PDC with Apkarian filter and integral states, or the stock PD).
-    xI, tauf = x["xI"], x["tauf"]
-    if blocks.filter is not None:
-        x_ref = (
-            ca.vertcat(dth_des, th_des)
-            if ctrl.reference == "trajectory"
-            else ca.vertcat(0, 0, th_des)
-        )
-        parts = ([xI] if blocks.integral else []) + [x_ctrl - x_ref, tauf]
-        u_f = blocks.law(sig.h, ca.vertcat(*parts))
-        tau = tauf
-        tauf_next = blocks.filter.step(tauf, u_f)
-        xI_next = blocks.integral.step(xI, theta_meas, th_des) if blocks.integral else xI
-    else:
-        tau = blocks.law(x_ctrl, th_des, dth_des)
-        u_f, tauf_next, xI_next = tau, tauf, xI
-
-    # Gravity and fault compensation, saturation; the observer sees the gravity-free input.
-    G = model.fn.gravity(theta_meas)
-    tau_c = tau + (G if ctrl.compensate_gravity else 0) - (f_hat if ctrl.compensate_fault else 0)
-    tau_app = saturate(tau_c, plant.chain.torque_limits)  # the plant's actuators
-    sig.u = tau_app - G  # the known input of the gravity-free TS model (SPEC §7)
+    c = compose_controller(
+        ctrl,
+        blocks,
+        model.fn.gravity,
+        plant.chain.torque_limits,  # the plant's actuators saturate
+        x["observer"],
+        x["estimator"],
+        x["xI"],
+        x["tauf"],
+        sig,
+        th_des,
+        dth_des,
+    )
+    tau_app, f_hat = c["tau"], c["f_hat"]
 
     q_next, qd_next = _plant_rk4(
         plant_forward,
@@ -325,10 +311,10 @@ def build_closed_loop(
         {
             "q": q_next,
             "qd": qd_next,
-            "xI": xI_next,
-            "tauf": tauf_next,
-            "observer": obs.step(x["observer"], sig),
-            "estimator": est.step(x["estimator"], sig),
+            "xI": c["xI_next"],
+            "tauf": c["tauf_next"],
+            "observer": c["obs_next"],
+            "estimator": c["est_next"],
         }
     )
     log = lay.join_log(
@@ -341,10 +327,10 @@ def build_closed_loop(
             "tau": tau_app,
             "f": sig.f_true,
             "f_hat": f_hat,
-            "xI": xI,
-            "tauf": tauf,
-            "u_f": u_f,
-            "z": z,
+            "xI": x["xI"],
+            "tauf": x["tauf"],
+            "u_f": c["u_f"],
+            "z": c["z"],
             "h": sig.h,
             "x_hat": sig.x_hat,
             "force": w["force"][0],

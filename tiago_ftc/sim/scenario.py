@@ -83,34 +83,31 @@ def reference_violation(cfg: ScenarioConfig, robot: RobotConfig, t: np.ndarray) 
         and ``t_s``.
     """
     th, dth = reference(cfg, t)
-    first = None
+    found = []
     for j, jt in enumerate(robot.joints[: th.shape[1]]):
         lo, hi = jt.limits.position_deg
         q = np.rad2deg(th[:, j])
-        bad = np.flatnonzero((q < lo - LIMIT_TOL) | (q > hi + LIMIT_TOL))
-        if bad.size:
-            k = int(bad[0])
-            cand = {
-                "joint": jt.name,
-                "kind": "position",
-                "value": float(q[k]),
-                "limit": float(lo if q[k] < lo else hi),
-                "t_s": float(t[k]),
-            }
-            first = cand if first is None or cand["t_s"] < first["t_s"] else first
         v = dth[:, j]
-        bad = np.flatnonzero(np.abs(v) > jt.limits.velocity + LIMIT_TOL)
-        if bad.size:
-            k = int(bad[0])
-            cand = {
-                "joint": jt.name,
-                "kind": "velocity",
-                "value": float(v[k]),
-                "limit": float(jt.limits.velocity),
-                "t_s": float(t[k]),
-            }
-            first = cand if first is None or cand["t_s"] < first["t_s"] else first
-    return first
+        vmax = jt.limits.velocity
+        for kind, values, bad in (
+            ("position", q, (q < lo - LIMIT_TOL) | (q > hi + LIMIT_TOL)),
+            ("velocity", v, np.abs(v) > vmax + LIMIT_TOL),
+        ):
+            idx = np.flatnonzero(bad)
+            if idx.size:
+                k = int(idx[0])
+                x = float(values[k])
+                limit = vmax if kind == "velocity" else (lo if x < lo else hi)
+                found.append(
+                    {
+                        "joint": jt.name,
+                        "kind": kind,
+                        "value": x,
+                        "limit": float(limit),
+                        "t_s": float(t[k]),
+                    }
+                )
+    return min(found, key=lambda c: c["t_s"]) if found else None
 
 
 def initial_position(cfg: ScenarioConfig) -> np.ndarray:

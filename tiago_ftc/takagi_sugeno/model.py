@@ -231,6 +231,22 @@ class TSModel:
         return np.concatenate([qdd, x[:2]])
 
 
+def _vertices(AB_of_z: ca.Function, prem, ts: float):
+    """Continuous and ZOH vertices at the premise-box corners, rules ordered by corner."""
+    lo = np.array([pr.lower for pr in prem])
+    hi = np.array([pr.upper for pr in prem])
+    As, Bs, Ads, Bds = [], [], [], []
+    for row in corner_bits(len(prem)):
+        zc = np.where(row == 1, hi, lo)
+        Ai, Bi = (np.asarray(m) for m in AB_of_z(zc))
+        Adi, Bdi = zoh(Ai, Bi, ts)
+        As.append(Ai)
+        Bs.append(Bi)
+        Ads.append(Adi)
+        Bds.append(Bdi)
+    return np.array(As), np.array(Bs), np.array(Ads), np.array(Bds)
+
+
 def _ts_model_from_payload(arrays: dict, meta: dict) -> TSModel:
     return TSModel.from_payload(arrays, meta)
 
@@ -327,25 +343,14 @@ def build_ts_model(
             th = (1.0 / th[1], 1.0 / th[0])  # the thesis bounds M11; ζ1 = 1/M11
         prem.append(Premise(label, key, fn, lo, hi, th[0], th[1]))
 
-    bits = corner_bits(2)
-    lo = np.array([p.lower for p in prem])
-    hi = np.array([p.upper for p in prem])
-    As, Bs, Ads, Bds = [], [], [], []
-    for row in bits:
-        zc = np.where(row == 1, hi, lo)
-        Ai, Bi = (np.asarray(m) for m in AB_of_z(zc))
-        Adi, Bdi = zoh(Ai, Bi, ts)
-        As.append(Ai)
-        Bs.append(Bi)
-        Ads.append(Adi)
-        Bds.append(Bdi)
+    A, B, Ad, Bd = _vertices(AB_of_z, prem, ts)
     return TSModel(
         kind=premises,
         premises=tuple(prem),
-        A=np.array(As),
-        B=np.array(Bs),
-        Ad=np.array(Ads),
-        Bd=np.array(Bds),
+        A=A,
+        B=B,
+        Ad=Ad,
+        Bd=Bd,
         ts=float(ts),
         M22=M22,
         C=OUTPUT_MATRIX.copy(),
@@ -480,25 +485,15 @@ def _build_general(
         if hi - lo <= 1e-12 * max(abs(lo), abs(hi), 1e-300):
             hi = lo + max(abs(lo), 1.0) * 1e-9  # a degenerate interval: keep memberships finite
         prem.append(Premise(f"{key} = {label}", key, fn, lo, hi))
-    lo = np.array([pr.lower for pr in prem])
-    hi = np.array([pr.upper for pr in prem])
-    As, Bs, Ads, Bds = [], [], [], []
-    for row in corner_bits(p):
-        zc = np.where(row == 1, hi, lo)
-        Ai, Bi = (np.asarray(m) for m in AB_of_z(zc))
-        Adi, Bdi = zoh(Ai, Bi, ts)
-        As.append(Ai)
-        Bs.append(Bi)
-        Ads.append(Adi)
-        Bds.append(Bdi)
+    A, B, Ad, Bd = _vertices(AB_of_z, prem, ts)
     M_ref = dyn.mass_matrix([0.0, 0.0])
     return TSModel(
         kind="general",
         premises=tuple(prem),
-        A=np.array(As),
-        B=np.array(Bs),
-        Ad=np.array(Ads),
-        Bd=np.array(Bds),
+        A=A,
+        B=B,
+        Ad=Ad,
+        Bd=Bd,
         ts=float(ts),
         M22=float(M_ref[1, 1]),
         C=OUTPUT_MATRIX.copy(),
