@@ -16,6 +16,19 @@ _RULE_MARKERS = ("x", "+", "1", "4", "3", "2", "^", "v")
 _BLUE, _GREEN = "#0072B2", "#009E73"
 
 
+def _style_panel(ax, title: str, first: bool) -> None:
+    """Title, labels and ticks of one pole-map panel (only the first of a row labels Im z)."""
+    ax.set_title(title, fontsize=8)
+    ax.set_xlabel("Re z", fontsize=8)
+    ax.tick_params(labelsize=7)
+    ax.locator_params(axis="x", nbins=4)
+    ax.grid(True, lw=0.3)
+    if first:
+        ax.set_ylabel("Im z", fontsize=8)
+    else:
+        ax.set_yticklabels([])
+
+
 def plot_pole_maps(result: SynthesisResult) -> plt.Figure:
     """Vertex closed-loop poles of every design with its LMI region (thesis Fig 7.4).
 
@@ -49,15 +62,7 @@ def plot_pole_maps(result: SynthesisResult) -> plt.Figure:
             ax.set_xlim(x_lo, x_hi)
             ax.set_ylim(-y, y)
             reg = "" if d.region is None else f"\n{d.region.beta:g} < Re z < {d.region.alpha:g}"
-            ax.set_title(f"PDC {name}{reg}", fontsize=8)
-            ax.set_xlabel("Re z", fontsize=8)
-            ax.tick_params(labelsize=7)
-            ax.locator_params(axis="x", nbins=4)
-            ax.grid(True, lw=0.3)
-            if k:
-                ax.set_yticklabels([])
-            else:
-                ax.set_ylabel("Im z", fontsize=8)
+            _style_panel(ax, f"PDC {name}{reg}", first=k == 0)
         for ax in axes[row, len(ctrl) :]:
             ax.axis("off")
         row += 1
@@ -77,15 +82,7 @@ def plot_pole_maps(result: SynthesisResult) -> plt.Figure:
             ax.set_xlim(lo - pad, hi + pad)
             ax.set_ylim(-r_max - pad, r_max + pad)
             ax.set_aspect("equal", adjustable="box")
-            ax.set_title(f"{name}\nD({s:.3g}, {r:.3g})", fontsize=8)
-            ax.set_xlabel("Re z", fontsize=8)
-            ax.tick_params(labelsize=7)
-            ax.locator_params(axis="x", nbins=4)
-            ax.grid(True, lw=0.3)
-            if k:
-                ax.set_yticklabels([])
-            else:
-                ax.set_ylabel("Im z", fontsize=8)
+            _style_panel(ax, f"{name}\nD({s:.3g}, {r:.3g})", first=k == 0)
         for ax in axes[row, len(obs) :]:
             ax.axis("off")
     fig.legend(
