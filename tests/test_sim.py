@@ -513,3 +513,59 @@ def test_shipped_leaning_profile_runs_with_its_angle():
     assert f[0] == 0.0 and 4.0 < f[1] < 8.5 and f[2] == 0.0
     phi = np.rad2deg(fault_angle(scen.fault, t))
     assert np.all((phi > 9.0) & (phi < 31.0))
+
+
+# --------------------------------------------------------------------------- hardware chain
+
+
+def _hw_run(designs, robot_cfg, synth_cfg, hardware: dict | None, controller="complete"):
+    d = load_scenario("mass-on-top").model_dump(mode="json")
+    d["duration"] = 12.0
+    d["hardware"] = hardware
+    scen = ScenarioConfig.model_validate(d)
+    return simulate_one(
+        robot=robot_cfg,
+        synthesis=synth_cfg,
+        scenario=scen,
+        controller=load_controller(controller),
+        designs=designs,
+    ).data
+
+
+def test_encoder_and_velocity_register_quantise_exactly(designs, robot_cfg, synth_cfg):
+    """θ measured in 4096 counts per revolution, θ̇2 in 0.229 rpm units: exact values."""
+    d = _hw_run(
+        designs, robot_cfg, synth_cfg, {"encoder_counts_per_rev": 4096, "velocity": "register"}
+    )
+    dq, dv = 2 * np.pi / 4096, 0.229 * 2 * np.pi / 60
+    for j in (1, 2):
+        np.testing.assert_array_equal(d[f"y_theta{j}"], np.floor(d[f"theta{j}"] / dq + 0.5) * dq)
+    np.testing.assert_array_equal(d.y_dtheta2, np.floor(d.dtheta2 / dv + 0.5) * dv)
+    assert len(np.unique(np.round(d.y_theta2 / dq))) < len(d)  # really quantised
+
+
+def test_velocity_by_difference_of_quantised_positions(designs, robot_cfg, synth_cfg):
+    d = _hw_run(
+        designs, robot_cfg, synth_cfg, {"encoder_counts_per_rev": 4096, "velocity": "difference"}
+    )
+    np.testing.assert_allclose(
+        d.y_dtheta2.to_numpy()[1:], np.diff(d.y_theta2.to_numpy()) / 0.01, rtol=0, atol=1e-12
+    )
+
+
+@pytest.mark.parametrize("n", [1, 3])
+def test_latency_shifts_the_applied_torque_by_n_samples(designs, robot_cfg, synth_cfg, n):
+    d = _hw_run(designs, robot_cfg, synth_cfg, {"latency_samples": n})
+    for j in (1, 2):
+        cmd, app_ = d[f"tau{j}_cmd"].to_numpy(), d[f"tau{j}"].to_numpy()
+        np.testing.assert_array_equal(app_[n:], cmd[:-n])
+        assert np.all(app_[:n] == 0.0)
+
+
+def test_ideal_hardware_section_changes_nothing(designs, robot_cfg, synth_cfg):
+    """hardware present but ideal: every column of the ideal loop is the same to the bit."""
+    a = _hw_run(designs, robot_cfg, synth_cfg, None)
+    b = _hw_run(designs, robot_cfg, synth_cfg, {})
+    for c in a.columns:
+        np.testing.assert_array_equal(a[c].to_numpy(), b[c].to_numpy(), err_msg=c)
+    np.testing.assert_array_equal(b.tau1_cmd, b.tau1)

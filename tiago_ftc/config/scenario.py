@@ -20,6 +20,7 @@ __all__ = [
     "NoiseConfig",
     "MismatchConfig",
     "ScenarioConfig",
+    "HardwareConfig",
 ]
 
 
@@ -159,6 +160,44 @@ class MismatchConfig(StrictModel):
     )
 
 
+class HardwareConfig(StrictModel):
+    """The sensor side of the hardware chain (SPEC §17), inside the compiled loop.
+
+    Absent: the ideal loop of chapter 7. Dynamixel MX-64 values: 4096 counts per revolution
+    (0.088°), Present Velocity in 0.229 rpm units (0.0240 rad/s).
+    """
+
+    encoder_counts_per_rev: PositiveInt | None = Field(
+        None, description="position quantisation of θ1, θ2 (None: ideal positions)"
+    )
+    velocity: Literal["ideal", "register", "difference"] = Field(
+        "ideal",
+        description="measured θ̇2: ideal; register (quantised in velocity_unit_rpm); difference "
+        "of quantised positions over one sample",
+    )
+    velocity_unit_rpm: PositiveFloat = Field(0.229, description="register unit, rpm (MX-64)")
+    latency_samples: int = Field(
+        0, ge=0, le=50, description="samples between the measurement and the applied torque"
+    )
+
+    @property
+    def position_quantum(self) -> float | None:
+        """rad per count, or None."""
+        if self.encoder_counts_per_rev is None:
+            return None
+        return 2.0 * np.pi / self.encoder_counts_per_rev
+
+    @property
+    def velocity_quantum(self) -> float:
+        """rad/s per register unit."""
+        return self.velocity_unit_rpm * 2.0 * np.pi / 60.0
+
+    @property
+    def n_state(self) -> int:
+        """Loop state it needs: the previous quantised positions and the torque delay line."""
+        return (2 if self.velocity == "difference" else 0) + 2 * self.latency_samples
+
+
 class ScenarioConfig(StrictModel):
     """One closed-loop experiment (SPEC §9)."""
 
@@ -172,6 +211,9 @@ class ScenarioConfig(StrictModel):
     initial_velocity: tuple[float, float] = Field((0.0, 0.0), description="rad/s")
     initial_position_deg: tuple[float, float] | None = Field(
         None, description="deg; default 0 for trajectories, the step origin for steps"
+    )
+    hardware: HardwareConfig | None = Field(
+        None, description="sensor quantisation, velocity measurement and latency (SPEC §17)"
     )
     substeps: PositiveInt = Field(
         6, description="RK4 sub-steps per 10 ms sample (6: one-step error < 1e-9 rad)"

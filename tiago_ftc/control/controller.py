@@ -74,8 +74,13 @@ def compose_controller(
     sig: Signals,
     th_des: ca.SX,
     dth_des: ca.SX,
+    applied: ca.SX | None = None,
 ) -> dict[str, ca.SX]:
     """One sample of the controller on symbols: the single definition of its composition.
+
+    ``applied`` is the torque that reaches the joints this sample when it is not the one just
+    computed (a latency the controller knows: it is its own command from earlier samples); the
+    observer is then given that torque as its known input.
 
     Used by :func:`controller_function` (export, :class:`Controller`) and by the simulated
     closed loop, so both run the same operations in the same order. ``sig`` carries ``y`` (and,
@@ -121,7 +126,8 @@ def compose_controller(
         - (f_hat if controller.compensate_fault else 0)
     )
     tau_app = saturate(tau_c, torque_limits)
-    sig.u = tau_app - G  # the known input of the gravity-free TS model (SPEC §7)
+    # The known input of the gravity-free TS model (SPEC §7): the torque the joints receive.
+    sig.u = (tau_app if applied is None else applied) - G
     return {
         "tau": tau_app,
         "f_hat": f_hat,

@@ -18,6 +18,7 @@ import numpy as np
 
 from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig
+from tiago_ftc.config.scenario import HardwareConfig
 from tiago_ftc.control.blocks import Signals
 from tiago_ftc.control.controller import compose_controller
 from tiago_ftc.control.factory import ControllerBlocks, controller_blocks
@@ -70,6 +71,7 @@ class LoopSpec:
     psi: float
     substeps: int
     plant: RobotConfig | None = None
+    hardware: HardwareConfig | None = None
 
     @property
     def plant_robot(self) -> RobotConfig:
@@ -92,6 +94,11 @@ class LoopSpec:
                     "substeps": self.substeps,
                 }
                 | ({} if self.plant is None else {"plant": self.plant.model_dump(mode="json")})
+                | (
+                    {}
+                    if self.hardware is None
+                    else {"hardware": self.hardware.model_dump(mode="json")}
+                )
             ).encode()
         )
         for label, d in (("ts", self.ts_model), ("pdc", self.pdc), ("obs", self.observer)):
@@ -129,6 +136,7 @@ class ClosedLoop:
     ts: float
     compiled: HorizonRunner | None
     observer_init: str
+    hardware: HardwareConfig | None = None
     _horizons: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -147,8 +155,17 @@ class ClosedLoop:
         """Initial state: plant at (q0, qd0), controller states zero, observer per ``observer_init``."""
         q0, qd0 = np.asarray(q0, float), np.asarray(qd0, float)
         x_meas = np.array([0.0, qd0[1], q0[0], q0[1]]) if self.observer_init == "measured" else None
+        hw0 = None
+        hw = self.hardware
+        if hw is not None and hw.n_state:
+            # The encoder starts at the start pose; the delay line holds no torque yet.
+            dq = hw.position_quantum
+            prev = q0 if dq is None else np.floor(q0 / dq + 0.5) * dq
+            hw0 = np.concatenate(
+                [prev if hw.velocity == "difference" else [], np.zeros(2 * hw.latency_samples)]
+            )
         return self.layout.initial_state(
-            q0, qd0, self.blocks.observer.initial(x_meas), self.blocks.estimator.initial()
+            q0, qd0, self.blocks.observer.initial(x_meas), self.blocks.estimator.initial(), hw0
         )
 
     @property
@@ -221,6 +238,28 @@ def _plant_rk4(
     return q, qd
 
 
+def _sensors(hw: HardwareConfig, q, qd, state, ts: float):
+    """Measured ``[θ̇2, θ1, θ2]`` through the encoder and the velocity measurement (SPEC §17).
+
+    Returns the measurement and the next "previous quantised positions" state (empty unless
+    the velocity is a difference of positions).
+    """
+    dq = hw.position_quantum
+    qm = q if dq is None else ca.floor(q / dq + 0.5) * dq
+    if hw.velocity == "register":
+        u = hw.velocity_quantum
+        v2 = ca.floor(qd[1] / u + 0.5) * u
+        prev_next = ca.SX.zeros(0)
+    elif hw.velocity == "difference":
+        prev = state[0:2]
+        v2 = (qm[1] - prev[1]) / ts
+        prev_next = qm
+    else:
+        v2 = qd[1]
+        prev_next = ca.SX.zeros(0)
+    return ca.vertcat(v2, qm[0], qm[1]), prev_next
+
+
 def plant_step_function(robot: RobotConfig, ts: float, substeps: int) -> ca.Function:
     """The plant of the closed loop alone: ``(q, qd, tau, force, phi, mismatch) -> (q⁺, qd⁺)``.
 
@@ -263,12 +302,15 @@ def build_closed_loop(
         ctrl, ts_model=spec.ts_model, pdc=spec.pdc, observer=spec.observer, psi=spec.psi
     )
     obs, est = blocks.observer, blocks.estimator
+    hw = spec.hardware
     lay = LoopLayout(
         n_observer=obs.n_state,
         n_estimator=est.n_state,
         n_premises=len(spec.ts_model.premises),
         n_rules=spec.ts_model.n_rules,
         substeps=spec.substeps,
+        n_hardware=0 if hw is None else hw.n_state,
+        with_hardware=hw is not None,
     )
     s = ca.SX.sym("s", lay.n_state)
     u_in = ca.SX.sym("u", lay.n_input)
@@ -276,9 +318,19 @@ def build_closed_loop(
     q, qd, th_des, dth_des = x["q"], x["qd"], w["theta_des"], w["dtheta_des"]
 
     # Measurements, the true fault (for the log and the oracle) and the state estimate.
-    y = ca.vertcat(qd[1], q[0], q[1]) + w["noise"]
+    if hw is None:
+        y = ca.vertcat(qd[1], q[0], q[1]) + w["noise"]
+    else:
+        y, hw_meas_next = _sensors(hw, q, qd, x.get("hardware"), spec.ts)
+        y = y + w["noise"]
     F0 = ca.vertcat(*force_vector(w["force"][0], w["phi"][0], axis))
     sig = Signals(y=y, qd=qd, f_true=plant_fault(q, F0, w["mismatch"]))
+    line, applied = None, None
+    if hw is not None and hw.latency_samples:
+        # The torque reaching the joints is the one commanded latency_samples ago; the
+        # controller knows it (its own earlier command) and gives it to the observer.
+        line = x["hardware"][(2 if hw.velocity == "difference" else 0) :]
+        applied = line[0:2]
     c = compose_controller(
         ctrl,
         blocks,
@@ -291,8 +343,15 @@ def build_closed_loop(
         sig,
         th_des,
         dth_des,
+        applied,
     )
     tau_app, f_hat = c["tau"], c["f_hat"]
+    tau_cmd = tau_app
+    if line is not None:
+        tau_app = applied
+        hw_line_next = ca.vertcat(line[2:], tau_cmd)
+    else:
+        hw_line_next = ca.SX.zeros(0)
 
     q_next, qd_next = _plant_rk4(
         plant_forward,
@@ -316,6 +375,11 @@ def build_closed_loop(
             "observer": c["obs_next"],
             "estimator": c["est_next"],
         }
+        | (
+            {"hardware": ca.vertcat(hw_meas_next, hw_line_next)}
+            if hw is not None and hw.n_state
+            else {}
+        )
     )
     log = lay.join_log(
         {
@@ -336,6 +400,7 @@ def build_closed_loop(
             "force": w["force"][0],
             "phi": w["phi"][0],
         }
+        | ({} if hw is None else {"y_meas": y, "tau_cmd": tau_cmd})
     )
     step = ca.Function("closed_loop_step", [s, u_in], [s_next, log], ["s", "u"], ["s_next", "log"])
     return ClosedLoop(
@@ -345,4 +410,5 @@ def build_closed_loop(
         ts=spec.ts,
         compiled=None if compiler is None else compiler(step),
         observer_init=ctrl.observer_init,
+        hardware=hw,
     )

@@ -40,6 +40,8 @@ class LoopLayout:
     n_premises: int
     n_rules: int
     substeps: int
+    n_hardware: int = 0  # hardware-chain state (previous measurement, torque delay line)
+    with_hardware: bool = False  # log the measured y and the commanded torque too
 
     @property
     def n_stage(self) -> int:
@@ -55,7 +57,7 @@ class LoopLayout:
             ("tauf", 2),
             ("observer", self.n_observer),
             ("estimator", self.n_estimator),
-        )
+        ) + ((("hardware", self.n_hardware),) if self.n_hardware else ())
 
     @cached_property
     def input_blocks(self) -> tuple[tuple[str, int], ...]:
@@ -88,6 +90,13 @@ class LoopLayout:
             ("x_hat", ("xhat1", "xhat2", "xhat3", "xhat4")),
             ("force", ("force",)),
             ("phi", ("phi",)),
+        ) + (
+            (
+                ("y_meas", ("y_dtheta2", "y_theta1", "y_theta2")),
+                ("tau_cmd", ("tau1_cmd", "tau2_cmd")),
+            )
+            if self.with_hardware
+            else ()
         )
 
     @staticmethod
@@ -168,7 +177,13 @@ class LoopLayout:
         return np.hstack(cols)
 
     def initial_state(
-        self, q0: np.ndarray, qd0: np.ndarray, observer0: np.ndarray, estimator0: np.ndarray
+        self,
+        q0: np.ndarray,
+        qd0: np.ndarray,
+        observer0: np.ndarray,
+        estimator0: np.ndarray,
+        hardware0: np.ndarray | None = None,
     ) -> np.ndarray:
         """Initial state: plant at ``(q0, qd0)``, filter and integral states zero."""
-        return np.concatenate([q0, qd0, np.zeros(4), observer0, estimator0])
+        hw = np.zeros(self.n_hardware) if hardware0 is None else np.asarray(hardware0, float)
+        return np.concatenate([q0, qd0, np.zeros(4), observer0, estimator0, hw])

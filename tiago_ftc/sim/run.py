@@ -185,6 +185,7 @@ def loop_spec(
         psi=synth.psi_value,
         substeps=scenario.substeps,
         plant=plant,
+        hardware=scenario.hardware,
     )
 
 

@@ -1,0 +1,21 @@
+# Scenario I with the sensor side of the hardware chain (SPEC §17): MX-64 encoders (4096 counts
+# per revolution), the Present Velocity register (0.229 rpm units) for the measured tilt
+# velocity, and one sample between measurement and applied torque. The servo's torque map and
+# friction are not in the loop yet (docs/simulation.md).
+name: mass-on-top-hw
+description: Mass on top, measured through MX-64 encoders and velocity register, 1-sample latency.
+duration: 60.0
+reference:
+  kind: sine
+  sine:
+    - {amplitude_deg: 75.0, omega: 0.1, chirp: 0.0}
+    - {amplitude_deg: 45.0, omega: 0.2, chirp: -6.6e-3}
+fault:
+  magnitude: {kind: trapezoid, mass: 0.5, t_on: 10.0, t_off: 50.0, rise: 1.0, fall: 1.0}
+hardware:
+  encoder_counts_per_rev: 4096     # MX-64: 0.088° per count
+  velocity: register               # Present Velocity, 0.229 rpm per unit (0.0240 rad/s)
+  velocity_unit_rpm: 0.229
+  latency_samples: 1               # one 10 ms sample between measurement and torque
+substeps: 6
+controllers: [complete, complete-pio, complete-literal, pid]
