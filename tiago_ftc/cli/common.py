@@ -94,7 +94,7 @@ def handle_errors(fn: Callable) -> Callable:
                 print_json(_error_object(exc))
             raise typer.Exit(exc.exit_code) from None
         except KeyboardInterrupt:
-            console.print("interrupted")
+            console.print("stopping… (finished runs and shards are kept; run again to resume)")
             raise typer.Exit(130) from None
         except Exception as exc:  # unexpected: exit 1, traceback only on request
             console.print(

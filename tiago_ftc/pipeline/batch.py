@@ -8,10 +8,8 @@ carries the same input key. Every run is stored under its experiment (see
 
 from __future__ import annotations
 
-import multiprocessing as mp
 import time
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -33,7 +31,7 @@ from tiago_ftc.pipeline.run_store import (
     write_manifest,
 )
 from tiago_ftc.pipeline.synthesis_store import StoredSynthesis, ensure_synthesis
-from tiago_ftc.pipeline.workers import RunTask, run_task
+from tiago_ftc.pipeline.workers import RunTask, pool_map, run_task
 from tiago_ftc.sim.run import check_reference, loop_spec, raise_if_diverged
 
 __all__ = ["BatchPlan", "plan_batch", "execute_batch", "simulate_runs", "simulate_one"]
@@ -123,14 +121,13 @@ def _execute(tasks: list[RunTask], jobs: int, on_done) -> list[dict]:
             if on_done:
                 on_done(rows[-1])
         return rows
-    # spawn: CasADi and BLAS state do not survive fork reliably.
-    with ProcessPoolExecutor(
-        max_workers=min(jobs, len(tasks)), mp_context=mp.get_context("spawn")
-    ) as pool:
-        for f in as_completed([pool.submit(run_task, t) for t in tasks]):
-            rows.append(f.result())
-            if on_done:
-                on_done(rows[-1])
+
+    def done(r):
+        rows.append(r)
+        if on_done:
+            on_done(r)
+
+    pool_map(run_task, tasks, jobs, done)
     return rows
 
 

@@ -10,10 +10,8 @@ from __future__ import annotations
 
 import itertools
 import json
-import multiprocessing as mp
 import time
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -36,7 +34,7 @@ from tiago_ftc.io import (
     write_json,
 )
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
-from tiago_ftc.pipeline.workers import ShardTask, run_shard
+from tiago_ftc.pipeline.workers import ShardTask, pool_map, run_shard
 from tiago_ftc.sim.run import loop_spec
 
 __all__ = [
@@ -280,11 +278,7 @@ def execute_sweep(
         for t in tasks:
             finish(run_shard(t))
     else:
-        with ProcessPoolExecutor(
-            max_workers=min(jobs, len(tasks)), mp_context=mp.get_context("spawn")
-        ) as pool:
-            for f in as_completed([pool.submit(run_shard, t) for t in tasks]):
-                finish(f.result())
+        pool_map(run_shard, tasks, jobs, finish)
     return {
         "directory": str(d),
         "shards": n_shards,

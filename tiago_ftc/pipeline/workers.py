@@ -22,7 +22,7 @@ from tiago_ftc.pipeline.run_store import write_run
 from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec, build_closed_loop
 from tiago_ftc.sim.run import simulate
 
-__all__ = ["RunTask", "ShardTask", "run_task", "run_shard", "build_loop"]
+__all__ = ["pool_map", "RunTask", "ShardTask", "run_task", "run_shard", "build_loop"]
 
 _LOOPS: dict[tuple[str, str], ClosedLoop] = {}
 
@@ -122,3 +122,41 @@ def run_shard(task: ShardTask) -> dict:
                 }
             )
     return {"shard": task.shard, "rows": rows}
+
+
+def _ignore_sigint() -> None:
+    """Pool-worker initializer: Ctrl-C is the parent's to handle (no worker tracebacks)."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
+    """Run ``fn`` over ``tasks`` in a spawn process pool, calling ``on_result`` as each finishes.
+
+    On Ctrl-C the pending tasks are cancelled and the workers terminated at once (finished
+    results were already handed to ``on_result``, i.e. stored), then KeyboardInterrupt is
+    re-raised for the CLI to report.
+    """
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    # spawn: CasADi and BLAS state do not survive fork reliably.
+    pool = ProcessPoolExecutor(
+        max_workers=min(jobs, len(tasks)),
+        mp_context=mp.get_context("spawn"),
+        initializer=_ignore_sigint,
+    )
+    try:
+        for f in as_completed([pool.submit(fn, t) for t in tasks]):
+            on_result(f.result())
+    except KeyboardInterrupt:
+        procs = list(getattr(pool, "_processes", {}).values())
+        pool.shutdown(wait=False, cancel_futures=True)
+        for p in procs:
+            p.terminate()
+        for p in procs:
+            p.join(timeout=1.0)
+        raise
+    else:
+        pool.shutdown(wait=True)
