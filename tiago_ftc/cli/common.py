@@ -22,7 +22,7 @@ from tiago_ftc.io import to_jsonable
 __all__ = ["console", "handle_errors", "print_json", "check_writable"]
 
 #: Human-readable output goes to stderr so that ``--json`` stdout stays machine-readable.
-console = Console(stderr=True, highlight=False, width=None if sys.stderr.isatty() else 140)
+console = Console(stderr=True, highlight=False, width=None if sys.stderr.isatty() else 220)
 
 
 def print_json(obj: Any) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import typer
+from rich.markup import escape
 from rich.table import Table
 
 from tiago_ftc.cli.common import console, handle_errors, print_json
@@ -97,7 +98,7 @@ def simulate(
         "sim wall [ms]",
         "csv",
     ):
-        t.add_column(c)
+        t.add_column(escape(c), no_wrap=True)  # "[s]" is a unit, not rich markup
     for r in runs:
         t.add_row(
             r["controller"],

@@ -6,6 +6,7 @@ import os
 from pathlib import Path
 
 import typer
+from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
@@ -28,7 +29,7 @@ def print_sweep_summary(s: dict) -> None:
         "first failing",
         "≥ 50 % failing from",
     ):
-        t.add_column(c)
+        t.add_column(escape(c), no_wrap=True)  # "[s]" is a unit, not rich markup
     for c, rate in s["failure_rate"].items():
         ff = s["first_failure"].get(c, {})
         sm = ff.get("smallest_failing")

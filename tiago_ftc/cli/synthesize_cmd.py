@@ -6,6 +6,7 @@ import time
 from pathlib import Path
 
 import typer
+from rich.markup import escape
 from rich.table import Table
 
 from tiago_ftc.cli.common import console, handle_errors, print_json
@@ -74,7 +75,7 @@ def synthesis_table(res: dict) -> Table:
         "|λ|max",
         "solve [s]",
     ):
-        t.add_column(c)
+        t.add_column(escape(c), no_wrap=True)  # "[s]" is a unit, not rich markup
     for name, d in res["controllers"].items():
         g = "—" if d["gamma"] is None else f"{d['gamma']:.4g}"
         lo, hi = d["pole_real_range"]
