@@ -16,6 +16,21 @@ runs:                                            # the thesis's reading (-pose) 
     controllers: *tracking
   - scenario: step
     controllers: [tuning-stable, tuning-identity-lqr, tuning-bryson, tuning-weighted-bryson]
+  # The sensor side of the hardware chain (SPEC §17): MX-64 encoders, velocity register, one
+  # sample of latency; then the ablation of complete-pio under the mass, one effect at a time.
+  - scenario: no-fault-hw
+    controllers: &hardware [complete, complete-pio, complete-literal, pid, complete-lowpass,
+                            complete-pio-lowpass]
+  - scenario: mass-on-top-hw
+    controllers: *hardware
+  - scenario: time-varying-force-hw
+    controllers: *hardware
+  - scenario: mass-on-top-hw-encoder
+    controllers: [complete-pio]
+  - scenario: mass-on-top-hw-register
+    controllers: [complete-pio]
+  - scenario: mass-on-top-hw-latency
+    controllers: [complete-pio]
   # Structural mismatch (SPEC §15): designed on the thesis model, run on the published TIAGo head
   # (URDF: off-axis COM, products of inertia, camera lumped in); runs named <controller>@<plant>.
   - scenario: no-fault

@@ -199,9 +199,13 @@ def test_batch_end_to_end_2s(thesis_batch):
         "step_maxima",
         "observer_error",
         "limits",
+        "hardware",
         "premise_bounds",
     ):
         assert (out / "tables" / f"{t}.csv").is_file(), t
+    hw = pd.read_csv(out / "tables" / "hardware.csv")
+    assert {"effects", "chatter1_Nm", "f_mean_pct", "base_scenario"} <= set(hw.columns)
+    assert (hw.effects == "ideal").any() and (hw.effects != "ideal").any()
     assert len(list((out / "figures").glob("*.png"))) >= 16
     assert len(list((out / "figures").glob("*.pdf"))) >= 16
     assert js["evaluation"]["missing"] == []
@@ -406,11 +410,10 @@ def test_adhoc_runs_never_touch_the_experiment(thesis_batch, tmp_path):
     report = (out / "thesis" / "report.md").read_text()
     assert "my-mass" not in report
     mse = pd.read_csv(out / "thesis" / "tables" / "mse.csv")
-    assert len(mse) == 2 * 36 and set(mse.scenario) == {
-        "no-fault",
-        "mass-on-top",
-        "time-varying-force",
-    }
+    listed = yaml.safe_load(exp.read_text())["runs"]
+    tracking = [g for g in listed if g["scenario"] != "step"]
+    assert len(mse) == 2 * sum(len(g["controllers"]) for g in tracking)
+    assert set(mse.scenario) == {g["scenario"] for g in tracking}  # exactly the listed runs
     ev = runner.invoke(app, ["evaluate", "--out", str(out), "--experiment", "adhoc", "--json"])
     assert ev.exit_code == 0, ev.output
     adhoc = pd.read_csv(out / "adhoc" / "tables" / "mse.csv")

@@ -569,3 +569,24 @@ def test_ideal_hardware_section_changes_nothing(designs, robot_cfg, synth_cfg):
     for c in a.columns:
         np.testing.assert_array_equal(a[c].to_numpy(), b[c].to_numpy(), err_msg=c)
     np.testing.assert_array_equal(b.tau1_cmd, b.tau1)
+
+
+def test_lowpass_on_the_fault_estimate_is_a_first_order_filter(designs, robot_cfg, synth_cfg):
+    """estimator_lowpass_s: f(k) = f(k−1) + a (f̂_raw(k) − f(k−1)), a = Ts/(τ + Ts), exactly."""
+    d = load_scenario("mass-on-top").model_dump(mode="json")
+    d["duration"] = 15.0
+    scen = ScenarioConfig.model_validate(d)
+    raw = load_controller("complete-pio").model_copy(update={"compensate_fault": False})
+    lp = raw.model_copy(update={"name": "lp", "estimator_lowpass_s": 0.05})
+    run = lambda c: (
+        simulate_one(  # noqa: E731
+            robot=robot_cfg, synthesis=synth_cfg, scenario=scen, controller=c, designs=designs
+        ).data
+    )
+    a_raw, a_lp = run(raw), run(lp)
+    # without compensation the estimate does not feed back: the filter acts on the same signal
+    a = 0.01 / (0.05 + 0.01)
+    for k in (1, 2):
+        fr, fl = a_raw[f"f{k}_hat"].to_numpy(), a_lp[f"f{k}_hat"].to_numpy()
+        prev = np.concatenate([[0.0], fl[:-1]])
+        np.testing.assert_allclose(fl, prev + a * (fr - prev), rtol=0, atol=1e-12)

@@ -56,6 +56,11 @@ class ControllerConfig(StrictModel):
         "trajectory", description="trajectory: x − [θ̇_des, θ_des]; pose: x − [0, 0, θ_des]"
     )
     pd: PDGains | None = None
+    estimator_lowpass_s: PositiveFloat | None = Field(
+        None,
+        description="time constant of a first-order low-pass on the fault estimate, s (against "
+        "quantisation and velocity-register noise, SPEC §17); None: unfiltered",
+    )
     thesis_counterpart: Literal["complete", "no-integral", "pid"] | None = Field(
         None,
         description="the column of the thesis's Tables 7.4-7.6 this controller is compared with "

@@ -34,6 +34,7 @@ __all__ = [
     "OracleEstimator",
     "ObserverEstimator",
     "NoEstimator",
+    "LowPassEstimator",
     "blend",
     "saturate",
 ]
@@ -268,6 +269,38 @@ class ReferenceEstimator:
 
     def step(self, s: ca.SX, sig: Signals) -> ca.SX:
         return ca.vertcat(sig.x_hat, sig.u, 1.0)
+
+
+@dataclass(frozen=True)
+class LowPassEstimator:
+    """A first-order low-pass on another estimator's f̂: ``f(k) = f(k−1) + a (f̂_inner(k) − f(k−1))``.
+
+    ``a = Ts / (τ + Ts)``; state ``[inner state; f(k−1) (2)]``.
+    """
+
+    inner: object
+    a: float
+
+    @property
+    def n_state(self) -> int:
+        return self.inner.n_state + 2
+
+    def initial(self, x0: np.ndarray | None = None) -> np.ndarray:
+        return np.concatenate([self.inner.initial(x0), np.zeros(2)])
+
+    def _split(self, s):
+        n = self.inner.n_state
+        return s[0:n], s[n : n + 2]
+
+    def estimate(self, s: ca.SX, sig: Signals) -> dict[str, ca.SX]:
+        inner, prev = self._split(s)
+        raw = self.inner.estimate(inner, sig)["f_hat"]
+        return {"f_hat": prev + self.a * (raw - prev)}
+
+    def step(self, s: ca.SX, sig: Signals) -> ca.SX:
+        inner, prev = self._split(s)
+        f = self.estimate(s, sig)["f_hat"]
+        return ca.vertcat(self.inner.step(inner, sig), f)
 
 
 @dataclass(frozen=True)

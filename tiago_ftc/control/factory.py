@@ -17,6 +17,7 @@ from tiago_ftc.control.blocks import (
     Block,
     FullState,
     IntegralStates,
+    LowPassEstimator,
     NoEstimator,
     ObserverEstimator,
     OracleEstimator,
@@ -115,6 +116,9 @@ def controller_blocks(
         est = ObserverEstimator()
     else:
         est = NoEstimator()
+    if controller.estimator_lowpass_s is not None and controller.estimator != "none":
+        ts = ts_model.ts
+        est = LowPassEstimator(inner=est, a=ts / (controller.estimator_lowpass_s + ts))
 
     if controller.law == "pdc":
         if pdc is None:

@@ -26,6 +26,7 @@ from tiago_ftc.evaluate.report import (
 )
 from tiago_ftc.evaluate.tables import (
     estimation_table,
+    hardware_table,
     limits_table,
     mse_table,
     observer_table,
@@ -144,6 +145,9 @@ def evaluate_runs(
         "observer_error": observer_table(runs),
         "limits": limits_table(runs),
     }
+    hw = hardware_table(runs)
+    if len(hw):
+        tables["hardware"] = hw
     kind = next(iter(runs.values())).synthesis.premises if runs else "exact"
     if designs is not None:
         tables["premise_bounds"] = premise_table(designs.ts_model, THESIS_TABLE_3_4, kind)

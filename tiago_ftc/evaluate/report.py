@@ -10,6 +10,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from tiago_ftc.evaluate.thesis import THESIS_MSE
+
 __all__ = [
     "markdown_table",
     "verdicts",
@@ -76,6 +78,11 @@ TABLE_INFO: dict[str, tuple[str, str]] = {
         "Operating limits per run",
         "Position and velocity limits (Table 3.3), torque saturation and the TS model's box "
         "(true premises inside the synthesis bounds); worst value and its time.",
+    ),
+    "hardware": (
+        "Through the hardware chain (sensor side) beside the ideal loop",
+        "Encoder quantisation, velocity register and latency inside the loop; each hardware run "
+        "beside its ideal counterpart; chatter = RMS of the applied torque's change per sample.",
     ),
     "premise_bounds": (
         "Premise bounds beside Table 3.4",
@@ -218,6 +225,45 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
                     f"{int((judged.mse_deg2 <= tol_mm).sum())} of {len(judged)} rows",
                     "pass" if ok else "fail",
                     "; ".join(parts),
+                )
+            )
+    hwt = tables.get("hardware", pd.DataFrame())
+    if len(hwt):
+        full = hwt[hwt.scenario.str.endswith("-hw")]
+        names = [
+            c
+            for c in dict.fromkeys(full.controller)
+            for base in (spec.candidate_controller, spec.trajectory_controller)
+            if base and (c == base or c.startswith(f"{base}-lowpass"))
+        ]
+        for name in names:
+            g = full[full.controller == name]
+            g = g[g.base_scenario.isin(["mass-on-top", "time-varying-force"])]
+            if not name or not len(g):
+                continue
+            th = {
+                b: (
+                    THESIS_MSE.get((b, "complete", "theta1")),
+                    THESIS_MSE.get((b, "complete", "theta2")),
+                )
+                for b in g.base_scenario
+            }
+            ok_mse = all(
+                r.mse_theta1_deg2 <= th[r.base_scenario][0]
+                and r.mse_theta2_deg2 <= th[r.base_scenario][1]
+                for r in g.itertuples()
+            )
+            ok_f = bool((g.f_mean_pct.dropna() <= 10.0).all())
+            rows.append(
+                _claim(
+                    f"{name} through the sensor chain stays at or below the thesis's complete",
+                    "MSE ≤ Tables 7.5/7.6 (complete) and mean f̂ error ≤ 10 %",
+                    "; ".join(
+                        f"{r.base_scenario}: {r.mse_theta1_deg2:.3g}/{r.mse_theta2_deg2:.3g} deg², "
+                        f"f̂ {r.f_mean_pct:.2g} %"
+                        for r in g.itertuples()
+                    ),
+                    "pass" if ok_mse and ok_f else "fail",
                 )
             )
     est = tables.get("estimation_error", pd.DataFrame())

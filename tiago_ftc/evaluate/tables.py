@@ -25,6 +25,7 @@ __all__ = [
     "observer_table",
     "step_maxima_table",
     "limits_table",
+    "hardware_table",
     "premise_table",
 ]
 
@@ -88,6 +89,70 @@ def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
                     "diverged": r.record.diverged,
                 }
             )
+    return pd.DataFrame(rows)
+
+
+def _effects(hw) -> str:
+    """Human list of the hardware effects of a scenario ('ideal' when none)."""
+    if hw is None:
+        return "ideal"
+    parts = []
+    if hw.encoder_counts_per_rev:
+        parts.append(f"encoder {hw.encoder_counts_per_rev}/rev")
+    if hw.velocity != "ideal":
+        parts.append(
+            f"velocity register {hw.velocity_unit_rpm:g} rpm"
+            if hw.velocity == "register"
+            else "velocity by difference"
+        )
+    if hw.latency_samples:
+        parts.append(f"latency {hw.latency_samples} sample(s)")
+    return ", ".join(parts) or "ideal"
+
+
+def hardware_table(runs: dict) -> pd.DataFrame:
+    """Runs through the hardware chain beside their ideal counterparts (SPEC §17).
+
+    A hardware scenario named ``<base>-hw[-…]`` is compared with ``<base>`` run by the same
+    controller. Columns: ``scenario, base_scenario, controller, effects, mse_theta1_deg2,
+    mse_theta2_deg2, dtheta1_rms_rad_s, f_mean_pct`` (mean relative fault-estimation error over
+    the faulted torques), ``chatter1_Nm, chatter2_Nm`` (RMS of the applied torque's change per
+    sample), ``limits_ok``.
+    """
+    hw_runs = [(k, r) for k, r in sorted(runs.items()) if r.scenario.hardware is not None]
+    if not hw_runs:
+        return pd.DataFrame()
+    rows, seen = [], set()
+
+    def row(sc, ctrl, r, base):
+        d = r.data
+        est = [
+            estimation_error(d[f"f{k}"], d[f"f{k}_hat"])["mean_pct"]
+            for k in (1, 2)
+            if r.controller.estimator != "none"
+        ]
+        est = [e for e in est if e is not None]
+        return {
+            "scenario": sc,
+            "base_scenario": base,
+            "controller": ctrl,
+            "effects": _effects(r.scenario.hardware),
+            "mse_theta1_deg2": mse_deg2(d.theta1, d.theta1_des),
+            "mse_theta2_deg2": mse_deg2(d.theta2, d.theta2_des),
+            "dtheta1_rms_rad_s": observer_error(d.dtheta1, d.dtheta1_hat)["rms"],
+            "f_mean_pct": float(np.mean(est)) if est else np.nan,
+            "chatter1_Nm": float(np.sqrt(np.mean(np.diff(d.tau1.to_numpy()) ** 2))),
+            "chatter2_Nm": float(np.sqrt(np.mean(np.diff(d.tau2.to_numpy()) ** 2))),
+            "limits_ok": _limits_ok(r),
+        }
+
+    for (sc, ctrl), r in hw_runs:
+        base = sc.split("-hw")[0]
+        ideal = runs.get((base, ctrl))
+        if ideal is not None and (base, ctrl) not in seen:
+            rows.append(row(base, ctrl, ideal, base))
+            seen.add((base, ctrl))
+        rows.append(row(sc, ctrl, r, base))
     return pd.DataFrame(rows)
 
 
