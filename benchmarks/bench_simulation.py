@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 from scipy.integrate import solve_ivp
 
@@ -84,25 +85,34 @@ def main() -> None:
             robot=robot, synthesis=syn, variants=list(syn.variants), out=Path(tmp)
         ).result
     rows = []
-    for name in ("complete", "complete-pio", "no-integral", "pid"):
+    cases = [
+        (n, b, scen)
+        for n in ("complete", "complete-pio", "no-integral", "pid")
+        for b in ("compiled", "vm")
+    ]
+    # the sensor side of the hardware chain (SPEC §17) beside the ideal loop
+    cases += [
+        (n, "compiled", load_scenario("mass-on-top-hw")) for n in ("complete", "complete-pio")
+    ]
+    for name, backend, sc in cases:
         ctrl = load_controller(name)
-        for backend in ("compiled", "vm"):
-            tb = time.perf_counter()
-            loop = build_closed_loop(
-                loop_spec(robot, syn, scen, ctrl, designs), compiler=select_compiler(backend)
-            )
-            t, inp = scenario_inputs(scen, loop.layout, syn.ts, 0)
-            n = len(t)
-            loop.horizon(n)
-            build = time.perf_counter() - tb
-            x0 = loop.x0(initial_position(scen), (0.0, 0.0))
-            times = []
-            for _ in range(REPEATS):
-                t0 = time.perf_counter()
-                loop.run(x0, inp)
-                times.append(time.perf_counter() - t0)
-            best = min(times)
-            rows.append((name, backend, build, best, best / n * 1e6, 1.0 / best))
+        label = name if sc is scen else f"{name} (hardware chain)"
+        tb = time.perf_counter()
+        loop = build_closed_loop(
+            loop_spec(robot, syn, sc, ctrl, designs), compiler=select_compiler(backend)
+        )
+        t, inp = scenario_inputs(sc, loop.layout, syn.ts, 0)
+        n = len(t)
+        loop.horizon(n)
+        build = time.perf_counter() - tb
+        x0 = loop.x0(initial_position(sc), (0.0, 0.0))
+        times = []
+        for _ in range(REPEATS):
+            t0 = time.perf_counter()
+            loop.run(x0, inp)
+            times.append(time.perf_counter() - t0)
+        best = min(times)
+        rows.append((label, backend, build, best, best / n * 1e6, 1.0 / best))
     dyn = HeadDynamics.default()
     n_ivp = 500
     per_step_ivp = scipy_loop(dyn, scen, n_ivp, syn.ts)
@@ -116,7 +126,7 @@ def main() -> None:
         "runs/s",
         "× solve_ivp",
     ):
-        tab.add_column(c)
+        tab.add_column(escape(c))  # "[s]" is a unit, not rich markup
     for name, backend, build, best, us, rps in rows:
         tab.add_row(
             name,
