@@ -65,7 +65,20 @@ def run(
         console=console,
         transient=False,
     ) as prog:
-        task = prog.add_task(f"{plan.experiment.name}: runs", total=len(plan.pairs))
+        # One bar per phase, so that none reads 0/N (or N/N) while another phase works.
+        synth = prog.add_task("synthesis (cached by input hash)", total=1, start=False)
+        task = prog.add_task(
+            f"{plan.experiment.name}: runs (compile + simulate)", total=len(plan.pairs), start=False
+        )
+        evaluation = prog.add_task("evaluation (tables, figures, report)", total=1, start=False)
+
+        def phase(name):
+            if name == "synthesis":
+                prog.start_task(synth)
+            elif name == "runs":
+                prog.update(synth, completed=1)
+                prog.stop_task(synth)
+                prog.start_task(task)
 
         def done(row):
             tag = "skipped" if row["skipped"] else f"{1e3 * row['wall_time_s']:.0f} ms"
@@ -74,11 +87,23 @@ def run(
             )
 
         try:
-            res = execute_batch(plan, jobs=n_jobs, duration=duration, backend=backend, on_done=done)
+            res = execute_batch(
+                plan,
+                jobs=n_jobs,
+                duration=duration,
+                backend=backend,
+                on_done=done,
+                on_phase=phase,
+            )
             diverged = None
         except DivergenceError as exc:
             res, diverged = exc.detail, exc
-    ev = evaluate_experiment(out=out, experiment=plan.experiment.name)
+        prog.stop_task(task)
+        prog.update(task, description=f"{plan.experiment.name}: runs (compile + simulate)")
+        prog.start_task(evaluation)
+        ev = evaluate_experiment(out=out, experiment=plan.experiment.name)
+        prog.update(evaluation, completed=1)
+        prog.stop_task(evaluation)
     skipped = sum(r["skipped"] for r in res["runs"])
     console.print(
         f"synthesis {res['synthesis']['hash']} ({'cached' if res['synthesis']['cached'] else 'solved'}); "

@@ -151,8 +151,11 @@ def execute_batch(
     duration: float | None = None,
     backend: str = "auto",
     on_done: Callable[[dict], None] | None = None,
+    on_phase: Callable[[str], None] | None = None,
 ) -> dict:
     """Synthesize, then run every pair whose inputs changed; write the experiment's manifest.
+
+    ``on_phase`` is told ``"synthesis"`` and ``"runs"`` as each phase starts (progress).
 
     A listed run whose stored key differs (the experiment's definition changed) is simulated
     again and replaced: the experiment owns its runs.
@@ -173,9 +176,13 @@ def execute_batch(
     remove_partial_files(out / name)
     dur = duration if duration is not None else plan.experiment.duration
     variants = required_variants(plan.synthesis, [c for _, c in plan.pairs])
+    if on_phase:
+        on_phase("synthesis")
     stored = ensure_synthesis(
         robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out
     )
+    if on_phase:
+        on_phase("runs")
     seed = plan.experiment.seed
     tasks, results = [], []
     plants = plan.plants or [None] * len(plan.pairs)
