@@ -578,11 +578,12 @@ def test_lowpass_on_the_fault_estimate_is_a_first_order_filter(designs, robot_cf
     scen = ScenarioConfig.model_validate(d)
     raw = load_controller("complete-pio").model_copy(update={"compensate_fault": False})
     lp = raw.model_copy(update={"name": "lp", "estimator_lowpass_s": 0.05})
-    run = lambda c: (
-        simulate_one(  # noqa: E731
+
+    def run(c):
+        return simulate_one(
             robot=robot_cfg, synthesis=synth_cfg, scenario=scen, controller=c, designs=designs
         ).data
-    )
+
     a_raw, a_lp = run(raw), run(lp)
     # without compensation the estimate does not feed back: the filter acts on the same signal
     a = 0.01 / (0.05 + 0.01)
