@@ -243,3 +243,29 @@ def test_ctrl_c_stops_a_sweep_within_two_seconds(tmp_path):
     assert elapsed <= 2.0, elapsed
     assert "stopping" in err and "Traceback" not in err
     assert list(out.rglob("shards/*.csv"))  # the finished shards are kept
+
+
+def test_hardware_dimensions_rebuild_the_loop_per_value(tmp_path):
+    """hardware.latency_samples as a sweep dimension: each value runs its own loop."""
+    sw = _sweep(
+        tmp_path,
+        name="hw",
+        runs=1,
+        shard=2,
+        duration=4.0,
+        controllers=["complete-pio"],
+        dimensions={
+            "hardware.latency_samples": {"dist": "grid", "values": [0.0, 1.0]},
+            "hardware.encoder_counts_per_rev": {"dist": "grid", "values": [0.0, 4096.0]},
+        },
+        heatmap=["hardware.latency_samples", "hardware.encoder_counts_per_rev"],
+    )
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", str(sw), "--out", str(out), "--jobs", "1", "--no-summarise"])
+    assert res.exit_code == 0, res.output
+    rows = _rows(out)
+    assert len(rows) == 4
+    key = ["hardware.latency_samples", "hardware.encoder_counts_per_rev"]
+    mse = rows.set_index(key).mse_theta1_deg2
+    assert mse.nunique() == 4  # four distinct loops, four distinct results
+    assert np.isfinite(rows.mse_theta2_deg2).all() and not rows.diverged.any()

@@ -29,6 +29,8 @@ DIMENSIONS: dict[str, str] = {
     "initial.theta2_deg": "deg — initial tilt angle",
     "initial.dtheta1": "rad/s — initial pan velocity",
     "initial.dtheta2": "rad/s — initial tilt velocity",
+    "hardware.latency_samples": "samples — latency between measurement and torque (rounded)",
+    "hardware.encoder_counts_per_rev": "counts per revolution of the encoders (rounded; 0 = ideal)",
 }
 
 
@@ -147,6 +149,15 @@ def apply_parameters(
             init_vel[0] = float(v)
         elif key == "initial.dtheta2":
             init_vel[1] = float(v)
+        elif key.startswith("hardware."):
+            # Structural: the loop is rebuilt (and compiled once) per distinct value.
+            hw = dict(s.get("hardware") or {})
+            n = int(round(float(v)))
+            if key == "hardware.encoder_counts_per_rev":
+                hw["encoder_counts_per_rev"] = n if n > 0 else None
+            else:
+                hw["latency_samples"] = max(n, 0)
+            s["hardware"] = hw
         else:  # validated by SweepConfig; kept as a guard for direct callers
             raise ValueError(f"unknown dimension {key!r}")
     if fault_len is not None and mag["kind"] == "trapezoid":

@@ -8,6 +8,7 @@ shared object itself comes from the compile cache.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -108,6 +109,8 @@ def run_shard(task: ShardTask) -> dict:
             apply_parameters(task.base, r["params"], r["noise_seed"], task.duration)
         )
         for spec in task.specs:
+            if scen.hardware != spec.hardware:  # a sampled hardware dimension: another loop
+                spec = dataclasses.replace(spec, hardware=scen.hardware)
             loop = build_loop(spec)
             t0 = time.perf_counter()
             res = simulate(loop, scen, robot=spec.plant_robot, controller=spec.controller.name)
