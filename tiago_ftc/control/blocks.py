@@ -295,11 +295,15 @@ class LowPassEstimator:
     def estimate(self, s: ca.SX, sig: Signals) -> dict[str, ca.SX]:
         inner, prev = self._split(s)
         raw = self.inner.estimate(inner, sig)["f_hat"]
-        return {"f_hat": prev + self.a * (raw - prev)}
+        f = prev + self.a * (raw - prev)
+        sig.extra["lowpass_f_hat"] = f  # the step stores it; building it twice doubles the loop
+        return {"f_hat": f}
 
     def step(self, s: ca.SX, sig: Signals) -> ca.SX:
-        inner, prev = self._split(s)
-        f = self.estimate(s, sig)["f_hat"]
+        inner, _ = self._split(s)
+        f = sig.extra.get("lowpass_f_hat")
+        if f is None:  # step without estimate: the block protocol allows it
+            f = self.estimate(s, sig)["f_hat"]
         return ca.vertcat(self.inner.step(inner, sig), f)
 
 

@@ -228,7 +228,7 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
                 )
             )
     hwt = tables.get("hardware", pd.DataFrame())
-    if len(hwt):
+    if len(hwt) and spec.thesis_comparison:  # judged against the thesis's Tables 7.5/7.6
         full = hwt[hwt.scenario.str.endswith("-hw")]
         names = [
             c
