@@ -7,6 +7,8 @@ DEVSTAMP := $(VENV)/.installed-dev
 OUT    ?= results
 SCENARIO   ?= mass-on-top
 CONTROLLER ?= all
+# the suite runs on every core (one file per worker: module fixtures are computed once)
+TEST_JOBS  ?= auto
 
 .PHONY: install install-dev test run lint model synthesize simulate evaluate actuator sweep bench clean
 
@@ -29,7 +31,7 @@ install: $(STAMP)
 install-dev: $(DEVSTAMP)
 
 test: $(DEVSTAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadfile
 
 run: $(STAMP)
 	$(BIN)/tiago-ftc run experiments/thesis.yaml --out $(OUT)

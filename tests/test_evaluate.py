@@ -7,10 +7,7 @@ import html as html_lib
 import json
 import re
 import shutil
-import signal
 import subprocess
-import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -321,32 +318,6 @@ window.addEventListener('load', () => {
         timeout=120,
     )
     assert shot.is_file() and shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-
-
-@pytest.mark.slow
-def test_interrupted_batch_resumes_without_truncated_files(tmp_path):
-    exp = _experiment(tmp_path, 3.0, ["complete", "complete-pio", "no-integral", "pid"])
-    out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "tiago_ftc.cli", "run", str(exp), "--out", str(out), "--jobs", "1"]
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 120
-    runs_dir = out / "thesis" / "runs"
-    while time.time() < deadline and len(list(runs_dir.glob("*/*.json"))) < 3:
-        time.sleep(0.02)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
-    done_before = {p.stem for p in runs_dir.glob("*/*.json")}
-    assert 3 <= len(done_before) < _n_runs(exp)
-    res = subprocess.run(cmd + ["--json"], capture_output=True, text=True, timeout=300)
-    assert res.returncode == 0, res.stderr
-    js = json.loads(res.stdout)
-    skipped = {r["controller"] for r in js["runs"] if r["skipped"]}
-    assert len(skipped) >= 3
-    assert not list(out.rglob("*.tmp"))
-    for csv in runs_dir.glob("*/*.csv"):
-        d = pd.read_csv(csv)
-        assert len(d) == 300 and d.columns[0] == "t" and "h4" in d.columns and "h5" not in d.columns
-    assert len(list(runs_dir.glob("*/*.csv"))) == _n_runs(exp)
 
 
 def test_bad_experiment_exits_2(tmp_path):

@@ -6,7 +6,6 @@ Outputs under ``<out>/<experiment>/``: ``tables/*.csv``, ``figures/*.png|pdf``, 
 
 from __future__ import annotations
 
-import io as _io
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -16,7 +15,7 @@ from tiago_ftc.errors import ConfigError
 from tiago_ftc.evaluate.evaluation import EvaluatedRun, evaluate_runs
 from tiago_ftc.evaluate.report import render_html, render_markdown
 from tiago_ftc.io import atomic_write, atomic_write_text, config_hash, read_json, write_json
-from tiago_ftc.pipeline.figures import save_figure
+from tiago_ftc.pipeline.figures import png_bytes, save_figure
 from tiago_ftc.pipeline.run_store import (
     experiment_dir,
     list_experiments,
@@ -66,12 +65,6 @@ def resolve_experiment(out: Path, experiment: str | None) -> str:
         f"several experiments under {out} ({', '.join(names)}); choose one with --experiment",
         key_path="experiment",
     )
-
-
-def _png(fig) -> bytes:
-    buf = _io.BytesIO()
-    fig.savefig(buf, format="png", metadata={"Software": "tiago-ftc"}, dpi=120)
-    return buf.getvalue()
 
 
 def evaluate_experiment(*, out: Path, experiment: str, force: bool = False) -> EvaluationOutputs:
@@ -143,8 +136,9 @@ def evaluate_experiment(*, out: Path, experiment: str, force: bool = False) -> E
         table_paths[name] = p
     images, figs, captioned = {}, [], []
     for stem, (fig, caption) in ev.figures.items():
-        images[stem] = (_png(fig), caption)
-        figs.append(save_figure(fig, d / "figures" / stem)[0])
+        png = png_bytes(fig)
+        images[stem] = (png, caption)
+        figs.append(save_figure(fig, d / "figures" / stem, png=png)[0])
         captioned.append((figs[-1], caption))
     if len(ev.summary):
         p = d / "tables" / "summary.csv"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 import matplotlib
@@ -11,18 +12,28 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from tiago_ftc.io import atomic_write  # noqa: E402
 
-__all__ = ["save_figure"]
+__all__ = ["png_bytes", "save_figure"]
 
 _META_PNG = {"Software": "tiago-ftc"}
 _META_PDF = {"Creator": "tiago-ftc", "Producer": "tiago-ftc", "CreationDate": None, "ModDate": None}
 
 
-def save_figure(fig, path_stem: Path) -> list[Path]:
-    """Save ``fig`` as ``<stem>.png`` and ``<stem>.pdf`` and close it; returns both paths."""
-    out = []
-    for ext, meta in (("png", _META_PNG), ("pdf", _META_PDF)):
-        p = Path(f"{path_stem}.{ext}")
-        atomic_write(p, lambda t, e=ext, m=meta: fig.savefig(t, format=e, metadata=m, dpi=120))
-        out.append(p)
+def png_bytes(fig) -> bytes:
+    """The figure as PNG (120 dpi, fixed metadata): drawn once, written and embedded as is."""
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", metadata=_META_PNG, dpi=120)
+    return buf.getvalue()
+
+
+def save_figure(fig, path_stem: Path, *, png: bytes | None = None) -> list[Path]:
+    """Save ``fig`` as ``<stem>.png`` and ``<stem>.pdf`` and close it; returns both paths.
+
+    ``png`` is the figure's already rendered PNG (:func:`png_bytes`), written instead of drawing
+    the figure a second time.
+    """
+    p_png, p_pdf = Path(f"{path_stem}.png"), Path(f"{path_stem}.pdf")
+    data = png if png is not None else png_bytes(fig)
+    atomic_write(p_png, lambda t: t.write_bytes(data))
+    atomic_write(p_pdf, lambda t: fig.savefig(t, format="pdf", metadata=_META_PDF, dpi=120))
     plt.close(fig)
-    return out
+    return [p_png, p_pdf]

@@ -142,6 +142,8 @@ def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
     re-raised for the CLI to report.
     """
     import multiprocessing as mp
+    import signal
+    import threading
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     # spawn: CasADi and BLAS state do not survive fork reliably.
@@ -151,9 +153,22 @@ def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
         initializer=_ignore_sigint,
     )
     try:
-        for f in as_completed([pool.submit(fn, t) for t in tasks]):
+        # The workers are spawned while the tasks are submitted. An ignored SIGINT survives
+        # exec and CPython then installs no KeyboardInterrupt handler, so a Ctrl-C that reaches
+        # a worker still booting (before its initializer ran) cannot print a traceback.
+        main = threading.current_thread() is threading.main_thread()  # signals: main only
+        previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+        try:
+            futures = [pool.submit(fn, t) for t in tasks]
+        finally:
+            if main:
+                signal.signal(signal.SIGINT, previous)
+        for f in as_completed(futures):
             on_result(f.result())
     except KeyboardInterrupt:
+        # Stopping: a second Ctrl-C must not interrupt the shutdown (or the atexit hooks).
+        if threading.current_thread() is threading.main_thread():
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
         procs = list(getattr(pool, "_processes", {}).values())
         pool.shutdown(wait=False, cancel_futures=True)
         for p in procs:

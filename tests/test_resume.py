@@ -1,0 +1,64 @@
+"""A killed batch resumes: finished runs are skipped, no file is ever left truncated."""
+
+from __future__ import annotations
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from tiago_ftc.config.loader import CONFIG_ROOT
+
+CONTROLLERS = ["complete", "complete-pio", "no-integral", "pid"]
+
+
+def _experiment(tmp_path: Path) -> Path:
+    """Two tracking groups of the thesis experiment (3 s runs), four controllers, no figures.
+
+    The figures and the other groups are the end-to-end batch test's business; this one is
+    about the run store surviving SIGKILL.
+    """
+    d = yaml.safe_load((CONFIG_ROOT.parent / "experiments" / "thesis.yaml").read_text())
+    d["robot"] = str(CONFIG_ROOT / "robot" / "tiago_head.yaml")
+    d["synthesis"] = str(CONFIG_ROOT / "synthesis" / "thesis.yaml")
+    d["duration"] = 3.0
+    d["runs"] = [
+        {"scenario": s, "controllers": list(CONTROLLERS)} for s in ("no-fault", "mass-on-top")
+    ]
+    d["report"] = {**d.get("report", {}), "figures": []}
+    p = tmp_path / "exp.yaml"
+    p.write_text(yaml.safe_dump(d))
+    return p
+
+
+@pytest.mark.slow
+def test_interrupted_batch_resumes_without_truncated_files(tmp_path):
+    exp = _experiment(tmp_path)
+    n_runs = 2 * len(CONTROLLERS)
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "tiago_ftc.cli", "run", str(exp), "--out", str(out), "--jobs", "1"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    runs_dir = out / "thesis" / "runs"
+    while time.time() < deadline and len(list(runs_dir.glob("*/*.json"))) < 3:
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    done_before = {str(p.relative_to(runs_dir)) for p in runs_dir.glob("*/*.json")}
+    assert 3 <= len(done_before) < n_runs
+    res = subprocess.run(cmd + ["--json"], capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    js = json.loads(res.stdout)
+    skipped = [(r["scenario"], r["controller"]) for r in js["runs"] if r["skipped"]]
+    assert len(skipped) >= len(done_before)
+    assert not list(out.rglob("*.tmp"))
+    for csv in runs_dir.glob("*/*.csv"):
+        d = pd.read_csv(csv)
+        assert len(d) == 300 and d.columns[0] == "t" and "h4" in d.columns and "h5" not in d.columns
+    assert len(list(runs_dir.glob("*/*.csv"))) == n_runs
