@@ -50,3 +50,16 @@ def box_samples(dyn: HeadDynamics, n: int, seed: int) -> np.ndarray:
     lo = np.array([-ch.qd_max[0], -ch.qd_max[1], ch.q_min[0], ch.q_min[1]])
     hi = np.array([ch.qd_max[0], ch.qd_max[1], ch.q_max[0], ch.q_max[1]])
     return rng.uniform(lo, hi, size=(n, 4))
+
+
+#: Files whose tests take longest, scheduled first so that no worker is left with a long tail
+#: (``make test`` runs one file per xdist worker).
+_LONG_FILES = ("test_evaluate.py", "test_urdf.py", "test_sweep.py", "test_synthesis.py")
+
+
+def pytest_collection_modifyitems(config, items):
+    def rank(item) -> int:
+        name = item.path.name
+        return _LONG_FILES.index(name) if name in _LONG_FILES else len(_LONG_FILES)
+
+    items.sort(key=rank)  # stable: the order within a file is kept
