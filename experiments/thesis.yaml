@@ -16,8 +16,9 @@ runs:                                            # the thesis's reading (-pose) 
     controllers: *tracking
   - scenario: step
     controllers: [tuning-stable, tuning-identity-lqr, tuning-bryson, tuning-weighted-bryson]
-  # The sensor side of the hardware chain (SPEC §17): MX-64 encoders, velocity register, one
-  # sample of latency; then the ablation of complete-pio under the mass, one effect at a time.
+  # The hardware chain (SPEC §17): MX-64 encoders, velocity register, one sample of latency and
+  # the servo (quantised current, torque map, friction); then the ablation under the mass, one
+  # effect at a time (the servo also without friction feed-forward and uncompensated).
   - scenario: no-fault-hw
     controllers: &hardware [complete, complete-pio, complete-literal, pid, complete-lowpass,
                             complete-pio-lowpass]
@@ -31,6 +32,12 @@ runs:                                            # the thesis's reading (-pose) 
     controllers: [complete-pio]
   - scenario: mass-on-top-hw-latency
     controllers: [complete-pio]
+  - scenario: mass-on-top-hw-servo
+    controllers: [complete-pio, complete]
+  - scenario: mass-on-top-hw-servo-noff
+    controllers: [complete-pio, complete]
+  - scenario: mass-on-top-hw-servo-raw
+    controllers: [complete-pio, complete]
   # Structural mismatch (SPEC §15): designed on the thesis model, run on the published TIAGo head
   # (URDF: off-axis COM, products of inertia, camera lumped in); runs named <controller>@<plant>.
   - scenario: no-fault

@@ -1,7 +1,8 @@
 # Scenario I with the sensor side of the hardware chain (SPEC §17): MX-64 encoders (4096 counts
 # per revolution), the Present Velocity register (0.229 rpm units) for the measured tilt
-# velocity, and one sample between measurement and applied torque. The servo's torque map and
-# friction are not in the loop yet (docs/simulation.md).
+# velocity, and one sample between measurement and applied torque. And the MX-64 itself: the
+# law's torque becomes a quantised Goal Current through the identified model, and the plant feels
+# the true servo's torque map, back-EMF and friction (pan and tilt dispositions).
 name: mass-on-top-hw
 description: Mass on top, measured through MX-64 encoders and velocity register, 1-sample latency.
 duration: 60.0
@@ -17,5 +18,10 @@ hardware:
   velocity: register               # Present Velocity, 0.229 rpm per unit (0.0240 rad/s)
   velocity_unit_rpm: 0.229
   latency_samples: 1               # one 10 ms sample between measurement and torque
-substeps: 6
+  actuator: ../actuator/mx64_true.yaml   # the servo in the plant (documented stand-in, docs/actuator.md)
+  identified: ../actuator/mx64.yaml      # the model the controller believes (fitted by 'actuator identify')
+  compensate_actuator: true        # inverse torque map (thesis §8.3) ...
+  friction_feedforward: true       # ... with back-EMF and friction at the estimated velocities
+  friction_smoothing_velocity: 0.02   # rad/s, sign smoothing of the plant's friction (stiffness)
+substeps: 14                       # the servo's friction is stiff (see docs/simulation.md)
 controllers: [complete, complete-pio, complete-literal, pid]

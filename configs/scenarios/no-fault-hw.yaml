@@ -1,5 +1,5 @@
-# 'no-fault' through the sensor side of the hardware chain (SPEC §17): MX-64 encoders, the
-# velocity register and one sample of latency (docs/simulation.md).
+# 'no-fault' through the whole hardware chain (SPEC §17): MX-64 encoders, the
+# velocity register, one sample of latency and the servo itself (docs/simulation.md).
 name: no-fault-hw
 description: Tracking of the thesis trajectories, F = 0.
 duration: 60.0                     # s; the thesis does not state it (SPEC §9)
@@ -15,4 +15,9 @@ hardware:
   encoder_counts_per_rev: 4096     # MX-64: 0.088° per count
   velocity: register               # Present Velocity, 0.229 rpm per unit
   latency_samples: 1               # one 10 ms sample between measurement and torque
-substeps: 6                        # RK4 sub-steps per 10 ms sample (one-step error < 1e-9 rad)
+  actuator: ../actuator/mx64_true.yaml   # the servo in the plant (documented stand-in, docs/actuator.md)
+  identified: ../actuator/mx64.yaml      # the model the controller believes (fitted by 'actuator identify')
+  compensate_actuator: true        # inverse torque map (thesis §8.3) ...
+  friction_feedforward: true       # ... with back-EMF and friction at the estimated velocities
+  friction_smoothing_velocity: 0.02   # rad/s, sign smoothing of the plant's friction (stiffness)
+substeps: 14                       # the servo's friction is stiff (see docs/simulation.md)

@@ -94,7 +94,34 @@ def load_config(path: str | Path, model: type[M]) -> M:
     data = load_yaml(path)
     if model is ScenarioConfig:
         data = _inline_fault_table(data, Path(path))
+        data = _inline_servos(data, Path(path))
     return validate(data, model, file=str(path))
+
+
+def _inline_servos(data: dict, path: Path) -> dict:
+    """Read ``hardware.actuator`` / ``hardware.identified`` actuator YAML paths into the config.
+
+    The resolved scenario then carries the servo's values (so its hash changes with them);
+    a servo given inline as a mapping is kept as it is.
+    """
+    from tiago_ftc.config.servo import ActuatorConfig
+
+    hw = data.get("hardware") if isinstance(data, dict) else None
+    if not isinstance(hw, dict):
+        return data
+    hw = dict(hw)
+    for key in ("actuator", "identified"):
+        ref = hw.get(key)
+        if not isinstance(ref, str):
+            continue
+        f = Path(ref)
+        f = f if f.is_absolute() else path.resolve().parent / f
+        if not f.is_file():
+            raise ConfigError(
+                f"actuator file not found: {f}", file=str(path), key_path=f"hardware.{key}"
+            )
+        hw[key] = validate(load_yaml(f), ActuatorConfig, file=str(f)).model_dump(mode="json")
+    return {**data, "hardware": hw}
 
 
 def _inline_fault_table(data: dict, path: Path) -> dict:

@@ -8,6 +8,7 @@ import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt, model_validator
 
 from tiago_ftc.config.models import StrictModel
+from tiago_ftc.config.servo import ActuatorConfig
 
 __all__ = [
     "SineReference",
@@ -161,10 +162,12 @@ class MismatchConfig(StrictModel):
 
 
 class HardwareConfig(StrictModel):
-    """The sensor side of the hardware chain (SPEC §17), inside the compiled loop.
+    """The hardware chain (SPEC §17), inside the compiled loop: sensors, latency and servo.
 
     Absent: the ideal loop of chapter 7. Dynamixel MX-64 values: 4096 counts per revolution
-    (0.088°), Present Velocity in 0.229 rpm units (0.0240 rad/s).
+    (0.088°), Present Velocity in 0.229 rpm units (0.0240 rad/s), Goal Current in the servo
+    file's resolution. With ``actuator`` the law's joint torque becomes a quantised current
+    command, and the plant feels the true servo's torque map, back-EMF and friction.
     """
 
     encoder_counts_per_rev: PositiveInt | None = Field(
@@ -179,6 +182,37 @@ class HardwareConfig(StrictModel):
     latency_samples: int = Field(
         0, ge=0, le=50, description="samples between the measurement and the applied torque"
     )
+    actuator: ActuatorConfig | None = Field(
+        None,
+        description="the servo in the plant (a path to an actuator YAML, relative to the "
+        "scenario, read in at load): current-command quantisation, torque map, back-EMF and "
+        "Stribeck friction per joint (pan: constant Coulomb level, tilt: load-dependent)",
+    )
+    identified: ActuatorConfig | None = Field(
+        None,
+        description="the servo model the controller believes (path as for actuator); "
+        "None: the controller knows the true servo",
+    )
+    compensate_actuator: bool = Field(
+        True,
+        description="the controller inverts the identified torque map (thesis §8.3); false: "
+        "current = torque × current limit / torque limit (the datasheet's linear constant)",
+    )
+    friction_feedforward: bool = Field(
+        True,
+        description="with compensate_actuator: add the identified back-EMF and friction "
+        "torques at the estimated velocities before inverting the map",
+    )
+    friction_scale: NonNegativeFloat = Field(
+        1.0,
+        description="scale of the plant servo's friction (a loop input: one compiled loop "
+        "serves every value; a sweep dimension)",
+    )
+    friction_smoothing_velocity: PositiveFloat = Field(
+        0.02,
+        description="rad/s, v_ε of the smoothed sign(θ̇) of the plant's friction in the loop; "
+        "the servo file's own v_ε (1 mrad/s) is too stiff for RK4 at 10 ms / substeps",
+    )
 
     @property
     def position_quantum(self) -> float | None:
@@ -191,6 +225,17 @@ class HardwareConfig(StrictModel):
     def velocity_quantum(self) -> float:
         """rad/s per register unit."""
         return self.velocity_unit_rpm * 2.0 * np.pi / 60.0
+
+    @model_validator(mode="after")
+    def _servo_options(self) -> HardwareConfig:
+        if self.actuator is None and self.identified is not None:
+            raise ValueError("'identified' needs 'actuator' (the servo in the plant)")
+        return self
+
+    @property
+    def believed_actuator(self) -> ActuatorConfig | None:
+        """The servo model the controller uses (the identified one, else the true one)."""
+        return self.identified if self.identified is not None else self.actuator
 
     @property
     def n_state(self) -> int:

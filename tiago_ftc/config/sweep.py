@@ -31,6 +31,7 @@ DIMENSIONS: dict[str, str] = {
     "initial.dtheta2": "rad/s — initial tilt velocity",
     "hardware.latency_samples": "samples — latency between measurement and torque (rounded)",
     "hardware.encoder_counts_per_rev": "counts per revolution of the encoders (rounded; 0 = ideal)",
+    "hardware.friction_scale": "scale of the plant servo's friction (needs hardware.actuator)",
 }
 
 
@@ -149,6 +150,13 @@ def apply_parameters(
             init_vel[0] = float(v)
         elif key == "initial.dtheta2":
             init_vel[1] = float(v)
+        elif key == "hardware.friction_scale":
+            # A loop input: the same compiled loop serves every value.
+            hw = dict(s.get("hardware") or {})
+            if hw.get("actuator") is None:
+                raise ValueError("hardware.friction_scale needs a scenario with hardware.actuator")
+            hw["friction_scale"] = max(float(v), 0.0)
+            s["hardware"] = hw
         elif key.startswith("hardware."):
             # Structural: the loop is rebuilt (and compiled once) per distinct value.
             hw = dict(s.get("hardware") or {})

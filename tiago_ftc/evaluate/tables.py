@@ -107,6 +107,14 @@ def _effects(hw) -> str:
         )
     if hw.latency_samples:
         parts.append(f"latency {hw.latency_samples} sample(s)")
+    if hw.actuator is not None:
+        how = (
+            ("inverse map + friction feed-forward" if hw.friction_feedforward else "inverse map")
+            if hw.compensate_actuator
+            else "linear constant"
+        )
+        scale = "" if hw.friction_scale == 1.0 else f", friction ×{hw.friction_scale:g}"
+        parts.append(f"servo {hw.actuator.name} ({how}{scale})")
     return ", ".join(parts) or "ideal"
 
 

@@ -22,8 +22,10 @@ from tiago_ftc.config.scenario import HardwareConfig
 from tiago_ftc.control.blocks import Signals
 from tiago_ftc.control.controller import compose_controller
 from tiago_ftc.control.factory import ControllerBlocks, controller_blocks
+from tiago_ftc.errors import ConfigError
 from tiago_ftc.io import canonical_json
 from tiago_ftc.model.dynamics import HeadDynamics, derive_plant, force_vector
+from tiago_ftc.sim import servo
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
 from tiago_ftc.synthesis.pdc import PDCDesign
@@ -97,7 +99,12 @@ class LoopSpec:
                 | (
                     {}
                     if self.hardware is None
-                    else {"hardware": self.hardware.model_dump(mode="json")}
+                    # the friction scale is a loop input: one loop serves every value
+                    else {
+                        "hardware": self.hardware.model_dump(
+                            mode="json", exclude={"friction_scale"}
+                        )
+                    }
                 )
             ).encode()
         )
@@ -225,7 +232,8 @@ def _plant_rk4(
 
     def f(qq, vv, k):
         F = ca.vertcat(*force_vector(mags[k], phis[k], axis))
-        return vv, forward(qq, vv, tau, fault(qq, F, p), p)
+        tq = tau(qq, vv) if callable(tau) else tau  # a servo: torque depends on the state
+        return vv, forward(qq, vv, tq, fault(qq, F, p), p)
 
     for j in range(n_sub):
         a = 2 * j
@@ -258,6 +266,22 @@ def _sensors(hw: HardwareConfig, q, qd, state, ts: float):
         v2 = qd[1]
         prev_next = ca.SX.zeros(0)
     return ca.vertcat(v2, qm[0], qm[1]), prev_next
+
+
+def _check_servo_stiffness(hw: HardwareConfig, plant: HeadDynamics, ts: float, substeps: int):
+    """Refuse a servo friction too steep for the loop's RK4 sub-steps (it would blow up)."""
+    m = [np.diag(plant.mass_matrix([0.0, q2])) for q2 in np.linspace(-np.pi / 2, np.pi / 2, 7)]
+    need = servo.stiffness_substeps(
+        hw.actuator, hw.friction_smoothing_velocity, float(np.min(m)), ts, hw.friction_scale
+    )
+    if substeps < need:
+        raise ConfigError(
+            f"the servo friction (stiction {hw.actuator.friction.static} N·m smoothed over "
+            f"{hw.friction_smoothing_velocity} rad/s) needs at least {need} RK4 sub-steps per "
+            f"sample, the scenario has {substeps}: raise 'substeps' or "
+            "'hardware.friction_smoothing_velocity'",
+            key_path="hardware.friction_smoothing_velocity",
+        )
 
 
 def plant_step_function(robot: RobotConfig, ts: float, substeps: int) -> ca.Function:
@@ -311,6 +335,7 @@ def build_closed_loop(
         substeps=spec.substeps,
         n_hardware=0 if hw is None else hw.n_state,
         with_hardware=hw is not None,
+        with_actuator=hw is not None and hw.actuator is not None,
     )
     s = ca.SX.sym("s", lay.n_state)
     u_in = ca.SX.sym("u", lay.n_input)
@@ -353,13 +378,38 @@ def build_closed_loop(
     else:
         hw_line_next = ca.SX.zeros(0)
 
+    servo_log = {}
+    tau_plant = tau_app
+    if lay.with_actuator:
+        _check_servo_stiffness(hw, plant, spec.ts, spec.substeps)
+        # Controller side: joint torque → quantised Goal Current through the believed servo,
+        # at the controller's velocity estimates and its own gravity model's load.
+        v_hat = ca.vertcat(sig.x_hat[0], sig.x_hat[1])
+        load_hat = ca.fabs(model.fn.gravity(ca.vertcat(sig.y[1], sig.y[2])))
+        i_cmd = servo.current_command(
+            hw.believed_actuator,
+            tau_app,
+            v_hat,
+            load_hat,
+            compensate=hw.compensate_actuator,
+            feedforward=hw.friction_feedforward,
+        )
+        scale = w["friction_scale"][0]
+        true_servo, v_eps = hw.actuator, hw.friction_smoothing_velocity
+
+        def tau_plant(qq, vv):  # plant side, at every RK4 stage
+            load = ca.fabs(plant.fn.gravity(qq))
+            return servo.net_torque(true_servo, i_cmd, vv, load, scale, v_eps)
+
+        servo_log = {"current": i_cmd, "tau_servo": tau_plant(q, qd)}
+
     q_next, qd_next = _plant_rk4(
         plant_forward,
         plant_fault,
         axis,
         q,
         qd,
-        tau_app,
+        tau_plant,
         w["force"],
         w["phi"],
         w["mismatch"],
@@ -401,6 +451,7 @@ def build_closed_loop(
             "phi": w["phi"][0],
         }
         | ({} if hw is None else {"y_meas": y, "tau_cmd": tau_cmd})
+        | servo_log
     )
     step = ca.Function("closed_loop_step", [s, u_in], [s_next, log], ["s", "u"], ["s_next", "log"])
     return ClosedLoop(

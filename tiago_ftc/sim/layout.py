@@ -42,6 +42,7 @@ class LoopLayout:
     substeps: int
     n_hardware: int = 0  # hardware-chain state (previous measurement, torque delay line)
     with_hardware: bool = False  # log the measured y and the commanded torque too
+    with_actuator: bool = False  # servo in the loop: friction-scale input, current/torque log
 
     @property
     def n_stage(self) -> int:
@@ -68,35 +69,46 @@ class LoopLayout:
             ("phi", self.n_stage),
             ("noise", 3),
             ("mismatch", 3),
-        )
+        ) + ((("friction_scale", 1),) if self.with_actuator else ())
 
     @cached_property
     def log_blocks(self) -> tuple[tuple[str, tuple[str, ...]], ...]:
         """Logged signals and their CSV columns, in column order (SI units)."""
         return (
-            ("q", ("theta1", "theta2")),
-            ("qd", ("dtheta1", "dtheta2")),
-            ("theta_des", ("theta1_des", "theta2_des")),
-            ("dtheta_des", ("dtheta1_des", "dtheta2_des")),
-            ("dtheta1_hat", ("dtheta1_hat",)),
-            ("tau", ("tau1", "tau2")),
-            ("f", ("f1", "f2")),
-            ("f_hat", ("f1_hat", "f2_hat")),
-            ("xI", ("xI1", "xI2")),
-            ("tauf", ("tauf1", "tauf2")),
-            ("u_f", ("uf1", "uf2")),
-            ("z", tuple(f"z{i + 1}" for i in range(self.n_premises))),
-            ("h", tuple(f"h{i + 1}" for i in range(self.n_rules))),
-            ("x_hat", ("xhat1", "xhat2", "xhat3", "xhat4")),
-            ("force", ("force",)),
-            ("phi", ("phi",)),
-        ) + (
             (
-                ("y_meas", ("y_dtheta2", "y_theta1", "y_theta2")),
-                ("tau_cmd", ("tau1_cmd", "tau2_cmd")),
+                ("q", ("theta1", "theta2")),
+                ("qd", ("dtheta1", "dtheta2")),
+                ("theta_des", ("theta1_des", "theta2_des")),
+                ("dtheta_des", ("dtheta1_des", "dtheta2_des")),
+                ("dtheta1_hat", ("dtheta1_hat",)),
+                ("tau", ("tau1", "tau2")),
+                ("f", ("f1", "f2")),
+                ("f_hat", ("f1_hat", "f2_hat")),
+                ("xI", ("xI1", "xI2")),
+                ("tauf", ("tauf1", "tauf2")),
+                ("u_f", ("uf1", "uf2")),
+                ("z", tuple(f"z{i + 1}" for i in range(self.n_premises))),
+                ("h", tuple(f"h{i + 1}" for i in range(self.n_rules))),
+                ("x_hat", ("xhat1", "xhat2", "xhat3", "xhat4")),
+                ("force", ("force",)),
+                ("phi", ("phi",)),
             )
-            if self.with_hardware
-            else ()
+            + (
+                (
+                    ("y_meas", ("y_dtheta2", "y_theta1", "y_theta2")),
+                    ("tau_cmd", ("tau1_cmd", "tau2_cmd")),
+                )
+                if self.with_hardware
+                else ()
+            )
+            + (
+                (
+                    ("current", ("current1_mA", "current2_mA")),
+                    ("tau_servo", ("tau1_servo", "tau2_servo")),
+                )
+                if self.with_actuator
+                else ()
+            )
         )
 
     @staticmethod

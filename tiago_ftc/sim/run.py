@@ -218,6 +218,10 @@ def scenario_inputs(
     st = stage_times(t, ts, scenario.substeps)
     rng = np.random.default_rng(seed if scenario.noise.seed is None else scenario.noise.seed)
     mm = scenario.mismatch
+    extra = {}
+    if "friction_scale" in layout.inputs:
+        hw = scenario.hardware
+        extra["friction_scale"] = np.full((n, 1), 1.0 if hw is None else hw.friction_scale)
     inputs = layout.pack_inputs(
         theta_des=th,
         dtheta_des=dth,
@@ -225,6 +229,7 @@ def scenario_inputs(
         phi=fault_angle(scenario.fault, st),
         noise=rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma),
         mismatch=np.tile([mm.m2, mm.L, mm.inertia], (n, 1)),
+        **extra,
     )
     return t, inputs
 
