@@ -90,7 +90,7 @@ def main() -> None:
         for n in ("complete", "complete-pio", "no-integral", "pid")
         for b in ("compiled", "vm")
     ]
-    # the sensor side of the hardware chain (SPEC §17) beside the ideal loop
+    # the whole hardware chain (SPEC §17: sensors, latency, MX-64 servo) beside the ideal loop
     cases += [
         (n, "compiled", load_scenario("mass-on-top-hw")) for n in ("complete", "complete-pio")
     ]

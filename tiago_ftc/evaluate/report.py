@@ -101,6 +101,23 @@ def _claim(claim: str, tolerance: str, measured: str, status: str, detail: str =
     }
 
 
+def _ablation_cause(hwt: pd.DataFrame, controller: str) -> str:
+    """The measured cause of a hardware-chain miss: each effect alone (the ablation rows)."""
+    abl = hwt[
+        (hwt.controller == controller)
+        & hwt.scenario.str.contains("-hw-")
+        & (hwt.base_scenario == "mass-on-top")
+    ]
+    if not len(abl):
+        return "no single-effect rows for this controller (add mass-on-top-hw-* runs)"
+    parts = [
+        f"{r.effects}: {r.mse_theta1_deg2:.3g}/{r.mse_theta2_deg2:.3g} deg², "
+        f"f̂ {r.f_mean_pct:.2g} %"
+        for r in abl.sort_values("f_mean_pct", ascending=False).itertuples()
+    ]
+    return "each effect alone, mass-on-top (largest f̂ error first) — " + "; ".join(parts)
+
+
 def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
     """The report's headline: each claim, its tolerance, the number and pass/fail.
 
@@ -256,7 +273,7 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
             ok_f = bool((g.f_mean_pct.dropna() <= 10.0).all())
             rows.append(
                 _claim(
-                    f"{name} through the sensor chain stays at or below the thesis's complete",
+                    f"{name} through the hardware chain stays at or below the thesis's complete",
                     "MSE ≤ Tables 7.5/7.6 (complete) and mean f̂ error ≤ 10 %",
                     "; ".join(
                         f"{r.base_scenario}: {r.mse_theta1_deg2:.3g}/{r.mse_theta2_deg2:.3g} deg², "
@@ -264,6 +281,7 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
                         for r in g.itertuples()
                     ),
                     "pass" if ok_mse and ok_f else "fail",
+                    "" if ok_mse and ok_f else _ablation_cause(hwt, name),
                 )
             )
     est = tables.get("estimation_error", pd.DataFrame())
