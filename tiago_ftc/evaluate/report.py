@@ -111,8 +111,7 @@ def _ablation_cause(hwt: pd.DataFrame, controller: str) -> str:
     if not len(abl):
         return "no single-effect rows for this controller (add mass-on-top-hw-* runs)"
     parts = [
-        f"{r.effects}: {r.mse_theta1_deg2:.3g}/{r.mse_theta2_deg2:.3g} deg², "
-        f"f̂ {r.f_mean_pct:.2g} %"
+        f"{r.effects}: {r.mse_theta1_deg2:.3g}/{r.mse_theta2_deg2:.3g} deg², f̂ {r.f_mean_pct:.2g} %"
         for r in abl.sort_values("f_mean_pct", ascending=False).itertuples()
     ]
     return "each effect alone, mass-on-top (largest f̂ error first) — " + "; ".join(parts)
