@@ -54,7 +54,14 @@ def box_samples(dyn: HeadDynamics, n: int, seed: int) -> np.ndarray:
 
 #: Files whose tests take longest, scheduled first so that no worker is left with a long tail
 #: (``make test`` runs one file per xdist worker).
-_LONG_FILES = ("test_evaluate.py", "test_urdf.py", "test_sweep.py", "test_synthesis.py")
+_LONG_FILES = (
+    "test_evaluate.py",
+    "test_urdf.py",
+    "test_sweep.py",
+    "test_sim.py",
+    "test_synthesis.py",
+    "test_servo.py",
+)
 
 
 def pytest_collection_modifyitems(config, items):

@@ -148,6 +148,13 @@ def _experiment(tmp_path: Path, duration: float, controllers: list[str] | None =
     d["robot"] = str(CONFIG_ROOT / "robot" / "tiago_head.yaml")
     d["synthesis"] = str(CONFIG_ROOT / "synthesis" / "thesis.yaml")
     d["duration"] = duration
+    # The servo ablation's other two variants compile two loops each and add nothing to what
+    # this end-to-end test checks (make run has them).
+    d["runs"] = [
+        g
+        for g in d["runs"]
+        if g["scenario"] not in ("mass-on-top-hw-servo-noff", "mass-on-top-hw-servo-raw")
+    ]
     for g in d["runs"]:
         if "plant" in g:
             g["plant"] = str(CONFIG_ROOT / "robot" / Path(g["plant"]).name)

@@ -203,6 +203,12 @@ class HardwareConfig(StrictModel):
         description="with compensate_actuator: add the identified back-EMF and friction "
         "torques at the estimated velocities before inverting the map",
     )
+    feedforward_smoothing_velocity: PositiveFloat | None = Field(
+        0.02,
+        description="rad/s, v_ε of the friction feed-forward's smoothed sign: at velocity "
+        "estimates inside the stiction band a sharp sign flips the feed-forward on noise; "
+        "None: the identified servo's own v_ε",
+    )
     friction_scale: NonNegativeFloat = Field(
         1.0,
         description="scale of the plant servo's friction (a loop input: one compiled loop "

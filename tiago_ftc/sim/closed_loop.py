@@ -393,6 +393,7 @@ def build_closed_loop(
             load_hat,
             compensate=hw.compensate_actuator,
             feedforward=hw.friction_feedforward,
+            smoothing_velocity=hw.feedforward_smoothing_velocity,
         )
         scale = w["friction_scale"][0]
         true_servo, v_eps = hw.actuator, hw.friction_smoothing_velocity

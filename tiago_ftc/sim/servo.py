@@ -114,6 +114,7 @@ def current_command(
     *,
     compensate: bool,
     feedforward: bool,
+    smoothing_velocity: float | None = None,
 ):
     """Goal Current of both joints for the joint torques ``torque`` (2,), mA (quantised).
 
@@ -131,6 +132,8 @@ def current_command(
         Invert the torque map (else: the datasheet's linear constant).
     feedforward : bool
         With ``compensate``: add back-EMF and friction at the estimated velocities.
+    smoothing_velocity : float, optional
+        v_ε of the feed-forward's smoothed sign, rad/s (None: the servo file's own).
     """
     out = []
     for j, joint in enumerate(JOINTS):
@@ -140,7 +143,7 @@ def current_command(
                 need = (
                     need
                     + cemf_coefficient(cfg) * velocity[j]
-                    + friction_torque(cfg, velocity[j], load[j], joint)
+                    + friction_torque(cfg, velocity[j], load[j], joint, smoothing_velocity)
                 )
             i = invert_torque_map(cfg, need)
         else:
