@@ -118,15 +118,21 @@ def test_uncompensated_current_is_the_quantised_linear_constant(designs, robot_c
 
 
 def test_compensated_current_inverts_the_identified_model(designs, robot_cfg, synth_cfg):
-    """Goal Current = quantised K̂⁻¹(τ + τ̂_CEMF(v̂) + τ̂_fric(v̂, |Ĝ(θ_meas)|))."""
-    d = _run(designs, robot_cfg, synth_cfg, _servo_scenario())
+    """Goal Current = quantised K̂⁻¹(τ + τ̂_CEMF(v̂) + τ̂_fric(v̂, |Ĝ(θ_meas)|)), τ̂_fric with the
+    feed-forward's own sign smoothing."""
+    scen = _servo_scenario()
+    d = _run(designs, robot_cfg, synth_cfg, scen)
+    v_eps = scen.hardware.feedforward_smoothing_velocity  # the feed-forward's own sign smoothing
+    believed = FITTED.model_copy(
+        update={"friction": FITTED.friction.model_copy(update={"smoothing_velocity": v_eps})}
+    )
     dyn = HeadDynamics.from_config(robot_cfg)
     G2 = np.array([dyn.gravity([a, b])[1] for a, b in zip(d.y_theta1, d.y_theta2, strict=True)])
     v_hat = [d.xhat1.to_numpy(), d.xhat2.to_numpy()]
     loads = [np.zeros(len(d)), np.abs(G2)]
     for j, joint in enumerate(servo.JOINTS):
         raw = np_comp.current_for_torque(
-            FITTED, d[f"tau{j + 1}"].to_numpy(), v_hat[j], loads[j], joint, quantize=False
+            believed, d[f"tau{j + 1}"].to_numpy(), v_hat[j], loads[j], joint, quantize=False
         )
         got = d[f"current{j + 1}_mA"].to_numpy()
         expect = np_servo.quantize_current(FITTED, raw)
