@@ -208,7 +208,9 @@ def test_batch_end_to_end_2s(thesis_batch):
     ):
         assert (out / "tables" / f"{t}.csv").is_file(), t
     hw = pd.read_csv(out / "tables" / "hardware.csv")
-    assert {"effects", "chatter1_Nm", "f_mean_pct", "base_scenario"} <= set(hw.columns)
+    assert {"effects", "chatter1_Nm", "f_mean_pct", "f_best_pct", "base_scenario"} <= set(
+        hw.columns
+    )
     assert (hw.effects == "ideal").any() and (hw.effects != "ideal").any()
     assert len(list((out / "figures").glob("*.png"))) >= 16
     assert len(list((out / "figures").glob("*.pdf"))) >= 16

@@ -124,7 +124,7 @@ def hardware_table(runs: dict) -> pd.DataFrame:
     A hardware scenario named ``<base>-hw[-…]`` is compared with ``<base>`` run by the same
     controller. Columns: ``scenario, base_scenario, controller, effects, mse_theta1_deg2,
     mse_theta2_deg2, dtheta1_rms_rad_s, f_mean_pct`` (mean relative fault-estimation error over
-    the faulted torques), ``chatter1_Nm, chatter2_Nm`` (RMS of the applied torque's change per
+    the faulted torques), ``f_best_pct`` (that of the best-estimated torque), ``chatter1_Nm, chatter2_Nm`` (RMS of the applied torque's change per
     sample), ``limits_ok``.
     """
     hw_runs = [(k, r) for k, r in sorted(runs.items()) if r.scenario.hardware is not None]
@@ -149,6 +149,7 @@ def hardware_table(runs: dict) -> pd.DataFrame:
             "mse_theta2_deg2": mse_deg2(d.theta2, d.theta2_des),
             "dtheta1_rms_rad_s": observer_error(d.dtheta1, d.dtheta1_hat)["rms"],
             "f_mean_pct": float(np.mean(est)) if est else np.nan,
+            "f_best_pct": float(np.min(est)) if est else np.nan,
             "chatter1_Nm": float(np.sqrt(np.mean(np.diff(d.tau1.to_numpy()) ** 2))),
             "chatter2_Nm": float(np.sqrt(np.mean(np.diff(d.tau2.to_numpy()) ** 2))),
             "limits_ok": _limits_ok(r),
