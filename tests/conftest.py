@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
+
 import numpy as np
 import pytest
 
@@ -70,3 +74,24 @@ def pytest_collection_modifyitems(config, items):
         return _LONG_FILES.index(name) if name in _LONG_FILES else len(_LONG_FILES)
 
     items.sort(key=rank)  # stable: the order within a file is kept
+
+
+def pytest_configure(config):
+    """One synthesis cache for the whole run (xdist workers and CLI subprocesses inherit it).
+
+    Each test still gets its own results folder; the shared cache only spares re-solving the
+    same LMIs in every one of them (``TIAGO_FTC_SYNTHESIS_CACHE``, docs/architecture.md).
+    Tests of solving itself unset it.
+    """
+    if hasattr(config, "workerinput") or os.environ.get("TIAGO_FTC_SYNTHESIS_CACHE"):
+        return  # an xdist worker (the controller set it) or the user's own cache
+    d = tempfile.mkdtemp(prefix="tiago-ftc-synthesis-")
+    os.environ["TIAGO_FTC_SYNTHESIS_CACHE"] = d
+    config._tiago_ftc_synthesis_cache = d
+
+
+def pytest_unconfigure(config):
+    d = getattr(config, "_tiago_ftc_synthesis_cache", None)
+    if d:
+        shutil.rmtree(d, ignore_errors=True)
+        os.environ.pop("TIAGO_FTC_SYNTHESIS_CACHE", None)

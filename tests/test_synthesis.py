@@ -194,7 +194,8 @@ def test_cli_infeasible_exits_3_and_writes_nothing(tmp_path):
     assert not out.exists()
 
 
-def test_cli_synthesize_json_and_cache(tmp_path):
+def test_cli_synthesize_json_and_cache(tmp_path, monkeypatch):
+    monkeypatch.delenv("TIAGO_FTC_SYNTHESIS_CACHE", raising=False)  # this test solves
     runner = CliRunner()
     res = runner.invoke(app, ["synthesize", "--out", str(tmp_path), "--json"])
     assert res.exit_code == 0, res.output
@@ -222,6 +223,30 @@ def test_cli_synthesize_json_and_cache(tmp_path):
         runner.invoke(app, ["synthesize", "--out", str(tmp_path), "--json", "--force"]).stdout
     )
     assert forced["cached"] is False
+
+
+def test_shared_synthesis_cache_seeds_a_new_results_folder(tmp_path, monkeypatch):
+    """TIAGO_FTC_SYNTHESIS_CACHE: solved once, then copied (same bytes) into other folders."""
+    shared = tmp_path / "shared"
+    monkeypatch.setenv("TIAGO_FTC_SYNTHESIS_CACHE", str(shared))
+    runner = CliRunner()
+    args = ["synthesize", "--variant", "stable", "--json", "--out"]
+    first = json.loads(runner.invoke(app, [*args, str(tmp_path / "a")]).stdout)
+    assert first["cached"] is False and (shared / first["hash"] / "summary.json").is_file()
+    second = json.loads(runner.invoke(app, [*args, str(tmp_path / "b")]).stdout)
+    assert second["cached"] is True and second["hash"] == first["hash"]
+    a, b = (tmp_path / x / "synthesis" / first["hash"] for x in ("a", "b"))
+    files = sorted(p.name for p in a.iterdir())
+    assert files == sorted(p.name for p in b.iterdir())
+    for f in files:
+        assert (a / f).read_bytes() == (b / f).read_bytes(), f
+    # a variant the shared copy lacks is solved, and the fuller folder replaces the shared one
+    third = runner.invoke(
+        app, ["synthesize", "--variant", "bryson", "--json", "--out", str(tmp_path / "b")]
+    )
+    assert json.loads(third.stdout)["cached"] is False
+    assert (shared / first["hash"] / "pdc_bryson.npz").is_file()
+    assert not [p for p in shared.iterdir() if p.name.startswith(".")]  # no temporaries left
 
 
 # --------------------------------------------------------------------------- RUIO directions

@@ -3,10 +3,17 @@
 Layout: ``ts_model.npz``, ``pdc_<variant>.npz``, ``ruio.npz``, ``pio.npz``, ``synthesis.npz``
 (each the arrays of a design plus its JSON metadata, no pickle), ``summary.json`` (status,
 certificates, resolved config, versions) and ``pole_map.png`` / ``.pdf``.
+
+With ``$TIAGO_FTC_SYNTHESIS_CACHE`` set, finished synthesis folders are also kept there by hash
+and copied into a new results folder instead of being solved again (each results folder stays
+self-contained); unset, every results folder solves its own.
 """
 
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,7 +31,13 @@ from tiago_ftc.io import (
 from tiago_ftc.pipeline.figures import save_figure
 from tiago_ftc.synthesis.stage import SynthesisResult, design_summary, pdc_stem, synthesize
 
-__all__ = ["StoredSynthesis", "synthesis_key", "ensure_synthesis", "load_synthesis"]
+__all__ = [
+    "StoredSynthesis",
+    "synthesis_key",
+    "ensure_synthesis",
+    "load_synthesis",
+    "shared_cache_dir",
+]
 
 
 @dataclass(frozen=True)
@@ -73,6 +86,47 @@ def load_synthesis(directory: Path, variants: list[str] | None = None) -> Synthe
     return SynthesisResult.from_artifacts(arts)
 
 
+def shared_cache_dir() -> Path | None:
+    """Folder of synthesis results shared between results folders (``$TIAGO_FTC_SYNTHESIS_CACHE``)."""
+    v = os.environ.get("TIAGO_FTC_SYNTHESIS_CACHE")
+    return Path(v) if v else None
+
+
+def _copy_tree_atomically(src: Path, dst: Path) -> bool:
+    """Copy folder ``src`` to ``dst`` through a temporary sibling; False if ``dst`` appeared first."""
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{dst.name}.", dir=dst.parent))
+    try:
+        shutil.copytree(src, tmp, dirs_exist_ok=True)
+        if dst.exists():  # a fuller copy replaces a partial one (more variants)
+            old = Path(tempfile.mkdtemp(prefix=f".{dst.name}.old.", dir=dst.parent))
+            os.replace(dst, old / "x")
+            shutil.rmtree(old, ignore_errors=True)
+        os.replace(tmp, dst)
+        return True
+    except OSError:  # a concurrent writer won the race: its copy is as good as ours
+        return False
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _from_shared(key: str, directory: Path) -> None:
+    """Seed ``directory`` from the shared cache when it has this hash and the folder does not."""
+    shared = shared_cache_dir()
+    if shared is None or (directory / "summary.json").is_file():
+        return
+    src = shared / key
+    if (src / "summary.json").is_file():
+        _copy_tree_atomically(src, directory)
+
+
+def _to_shared(key: str, directory: Path) -> None:
+    shared = shared_cache_dir()
+    if shared is not None:
+        _copy_tree_atomically(directory, shared / key)
+
+
 def ensure_synthesis(
     *,
     robot: RobotConfig,
@@ -88,6 +142,8 @@ def ensure_synthesis(
     """
     key, resolved = synthesis_key(robot, synthesis)
     directory = Path(out) / "synthesis" / key
+    if not force:
+        _from_shared(key, directory)
     old_summary = None if force else read_json(directory / "summary.json")
     old: SynthesisResult | None = None
     if old_summary is not None:
@@ -112,4 +168,5 @@ def ensure_synthesis(
         write_npz_artifact(directory / f"{stem}.npz", arrays, meta)
     save_figure(plot_pole_maps(merged), directory / "pole_map")
     write_json(directory / "summary.json", summary)
+    _to_shared(key, directory)
     return StoredSynthesis(merged, read_json(directory / "summary.json"), directory, False)
