@@ -175,6 +175,12 @@ def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
             p.terminate()
         for p in procs:
             p.join(timeout=1.0)
+        # Let the executor's manager thread notice the dead workers and close its wake-up pipe
+        # now: left running, it races the interpreter's exit hook that writes to that pipe
+        # (an "OSError: Bad file descriptor" traceback at exit).
+        manager = getattr(pool, "_executor_manager_thread", None)
+        if manager is not None:
+            manager.join(timeout=1.0)
         raise
     else:
         pool.shutdown(wait=True)
