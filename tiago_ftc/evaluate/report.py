@@ -80,9 +80,11 @@ TABLE_INFO: dict[str, tuple[str, str]] = {
         "(true premises inside the synthesis bounds); worst value and its time.",
     ),
     "hardware": (
-        "Through the hardware chain (sensor side) beside the ideal loop",
-        "Encoder quantisation, velocity register and latency inside the loop; each hardware run "
-        "beside its ideal counterpart; chatter = RMS of the applied torque's change per sample.",
+        "Through the hardware chain (sensors, latency, servo) beside the ideal loop",
+        "Encoder quantisation, velocity register, latency and the MX-64 servo (quantised current, "
+        "torque map, friction) inside the loop; each hardware run beside its ideal counterpart, "
+        "the single-effect rows are the ablation; f̂ best = the best-estimated torque's mean "
+        "error; chatter = RMS of the law's torque change per sample.",
     ),
     "premise_bounds": (
         "Premise bounds beside Table 3.4",
