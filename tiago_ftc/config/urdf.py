@@ -1,4 +1,4 @@
-"""Robots from URDF (SPEC §15): a 2-DOF head chain read with ``yourdfpy`` into a RobotConfig.
+"""Robots from URDF (SPEC §15): a 2-DOF head chain read from the URDF's XML into a RobotConfig.
 
 What the loader assumes, and does:
 
@@ -18,6 +18,7 @@ What the loader assumes, and does:
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -87,16 +88,99 @@ def _origin(joint) -> np.ndarray:
     return np.eye(4) if T is None else np.asarray(T, float)
 
 
-def _parse(path: Path):
+@dataclass(frozen=True)
+class _Limit:
+    lower: float | None
+    upper: float | None
+    velocity: float | None
+    effort: float | None
+
+
+@dataclass(frozen=True)
+class _Joint:
+    name: str
+    type: str
+    parent: str
+    child: str
+    origin: np.ndarray  # (4, 4) parent link frame → joint frame
+    axis: np.ndarray  # (3,) unit vector in the joint frame
+    limit: _Limit | None
+
+
+@dataclass(frozen=True)
+class _Inertial:
+    mass: float
+    origin: np.ndarray  # (4, 4) link frame → COM frame
+    inertia: np.ndarray  # (3, 3) about the COM, in the COM frame
+
+
+@dataclass(frozen=True)
+class _Link:
+    name: str
+    inertial: _Inertial | None
+
+
+@dataclass(frozen=True)
+class _Model:
+    name: str
+    joints: list[_Joint]
+    links: list[_Link]
+
+
+@dataclass(frozen=True)
+class _Urdf:
+    robot: _Model
+
+
+def _floats(el, attr: str, n: int, default: str, where: str, path: Path) -> np.ndarray:
+    raw = (el.get(attr) if el is not None else None) or default
     try:
-        import yourdfpy
-    except ImportError as exc:  # pragma: no cover - a declared dependency
-        raise ConfigError(f"yourdfpy is needed to read URDF files: {exc}", file=str(path)) from None
-    if not path.is_file():
-        raise ConfigError("file not found (expected a URDF file)", file=str(path))
-    # yourdfpy recovers from malformed XML by guessing; a robot model must not be guessed.
+        v = np.array([float(x) for x in raw.split()], float)
+    except ValueError:
+        raise ConfigError(
+            f"URDF does not parse: {attr}={raw!r} is not {n} numbers",
+            file=str(path),
+            key_path=where,
+        ) from None
+    if v.shape != (n,) or not np.all(np.isfinite(v)):
+        raise ConfigError(
+            f"URDF does not parse: {attr}={raw!r} is not {n} finite numbers",
+            file=str(path),
+            key_path=where,
+        )
+    return v
+
+
+def _pose(el, where: str, path: Path) -> np.ndarray:
+    """``<origin xyz rpy>`` → 4×4 (URDF: translate, then fixed-axis roll-pitch-yaw)."""
+    T = np.eye(4)
+    T[:3, :3] = _rpy(_floats(el, "rpy", 3, "0 0 0", where, path))
+    T[:3, 3] = _floats(el, "xyz", 3, "0 0 0", where, path)
+    return T
+
+
+def _number(el, attr: str, where: str, path: Path, default: float | None = None) -> float | None:
+    raw = el.get(attr) if el is not None else None
+    if raw is None:
+        return default
+    try:
+        return float(raw)
+    except ValueError:
+        raise ConfigError(
+            f"URDF does not parse: {attr}={raw!r} is not a number", file=str(path), key_path=where
+        ) from None
+
+
+def _parse(path: Path) -> _Urdf:
+    """Read the kinematic and inertial parts of a URDF with the standard library's XML parser.
+
+    Strict where a lenient reader would guess: unparsable XML, a joint without a name, type,
+    parent or child, and malformed numbers are errors naming the element.
+    """
     import xml.etree.ElementTree as ET
 
+    if not path.is_file():
+        raise ConfigError("file not found (expected a URDF file)", file=str(path))
     try:
         root = ET.parse(path).getroot()
     except ET.ParseError as exc:
@@ -106,17 +190,83 @@ def _parse(path: Path):
             f"URDF does not parse: the root element is <{root.tag}>, expected <robot>",
             file=str(path),
         )
-    try:
-        return yourdfpy.URDF.load(
-            str(path),
-            build_scene_graph=False,
-            build_collision_scene_graph=False,
-            load_meshes=False,
-            load_collision_meshes=False,
+    links = []
+    for k, el in enumerate(root.findall("link")):
+        name = el.get("name")
+        if not name:
+            raise ConfigError(
+                "URDF does not parse: a <link> without a name",
+                file=str(path),
+                key_path=f"link #{k + 1}",
+            )
+        inertial = None
+        ine = el.find("inertial")
+        if ine is not None:
+            where = f"link[{name}].inertial"
+            mass = _number(ine.find("mass"), "value", f"{where}.mass", path, 0.0)
+            i = ine.find("inertia")
+            c = {
+                a: _number(i, a, f"{where}.inertia", path, 0.0)
+                for a in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
+            }
+            inertia = np.array(
+                [
+                    [c["ixx"], c["ixy"], c["ixz"]],
+                    [c["ixy"], c["iyy"], c["iyz"]],
+                    [c["ixz"], c["iyz"], c["izz"]],
+                ]
+            )
+            inertial = _Inertial(float(mass), _pose(ine.find("origin"), where, path), inertia)
+        links.append(_Link(name, inertial))
+    joints = []
+    for k, el in enumerate(root.findall("joint")):
+        name = el.get("name")
+        where = f"joint[{name}]" if name else f"joint #{k + 1}"
+        parent, child = el.find("parent"), el.find("child")
+        missing = [
+            what
+            for what, ok in (
+                ("name", bool(name)),
+                ("type", bool(el.get("type"))),
+                ("<parent link=…>", parent is not None and parent.get("link")),
+                ("<child link=…>", child is not None and child.get("link")),
+            )
+            if not ok
+        ]
+        if missing:
+            raise ConfigError(
+                f"URDF does not parse: a <joint> without {', '.join(missing)}",
+                file=str(path),
+                key_path=where,
+            )
+        axis = _floats(el.find("axis"), "xyz", 3, "1 0 0", f"{where}.axis", path)
+        n = float(np.linalg.norm(axis))
+        if n == 0.0:
+            raise ConfigError(
+                "URDF does not parse: a zero joint axis", file=str(path), key_path=f"{where}.axis"
+            )
+        lim_el = el.find("limit")
+        limit = None
+        if lim_el is not None:
+            lw = f"{where}.limit"
+            limit = _Limit(
+                _number(lim_el, "lower", lw, path),
+                _number(lim_el, "upper", lw, path),
+                _number(lim_el, "velocity", lw, path),
+                _number(lim_el, "effort", lw, path),
+            )
+        joints.append(
+            _Joint(
+                name,
+                el.get("type"),
+                parent.get("link"),
+                child.get("link"),
+                _pose(el.find("origin"), f"{where}.origin", path),
+                axis / n,
+                limit,
+            )
         )
-    except Exception as exc:  # noqa: BLE001 - any parser failure is the file's fault
-        msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise ConfigError(f"URDF does not parse: {msg}", file=str(path)) from None
+    return _Urdf(_Model(root.get("name") or "", joints, links))
 
 
 def _pick_joints(robot, path: Path, names: tuple[str, str] | None) -> tuple[Any, Any]:
