@@ -234,3 +234,24 @@ def test_friction_scale_sweep_dimension(tmp_path):
     rows = read_shards(d)
     assert sorted(rows["hardware.friction_scale"]) == [0.0, 1.0, 2.0]
     assert rows.mse_theta1_deg2.nunique() == 3 and not rows.diverged.any()
+
+
+def test_friction_scale_on_a_scenario_without_servo_exits_2_before_any_work(tmp_path):
+    sw = {
+        "name": "bad",
+        "scenario": "mass-on-top",
+        "controllers": ["complete-pio"],
+        "robot": str(CONFIG_ROOT / "robot" / "tiago_head.yaml"),
+        "synthesis": str(CONFIG_ROOT / "synthesis" / "thesis.yaml"),
+        "runs": 2,
+        "shard_size": 2,
+        "duration": 2.0,
+        "dimensions": {"hardware.friction_scale": {"dist": "uniform", "low": 0.5, "high": 1.5}},
+    }
+    p = tmp_path / "sweep.yaml"
+    p.write_text(yaml.safe_dump(sw))
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", str(p), "--out", str(out), "--jobs", "1"])
+    assert res.exit_code == 2, res.output
+    assert "dimensions" in res.output and "hardware.actuator" in res.output
+    assert not out.exists()

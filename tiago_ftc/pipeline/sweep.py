@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from pydantic import ValidationError
 
 from tiago_ftc.config.controller import ControllerConfig, required_variants
 from tiago_ftc.config.experiment import resolve_relative
@@ -24,7 +25,7 @@ from tiago_ftc.config.loader import load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.config.scenario import ScenarioConfig
-from tiago_ftc.config.sweep import SweepConfig
+from tiago_ftc.config.sweep import SweepConfig, apply_parameters
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.io import (
     atomic_write,
@@ -108,6 +109,7 @@ def plan_sweep(path: Path, out: Path) -> SweepPlan:
     ctrls = [load_controller(resolve_relative(c, base_dir)) for c in cfg.controllers]
     required_variants(synth, ctrls)
     runs = sample_runs(cfg)
+    _check_first_run(path, cfg, scen, runs)
     resolved = {
         "sweep": json.loads(cfg.model_dump_json()),
         "robot": json.loads(robot.model_dump_json()),
@@ -126,6 +128,30 @@ def plan_sweep(path: Path, out: Path) -> SweepPlan:
         key,
         sweep_dir(out, cfg, key),
     )
+
+
+def _check_first_run(path: Path, cfg: SweepConfig, scen: ScenarioConfig, runs: list[dict]) -> None:
+    """Build the first sampled scenario now: a dimension the base scenario cannot take (say a
+    friction scale without a servo) is a bad input (exit 2), not a worker's crash mid-sweep."""
+    if not runs:
+        return
+    r = runs[0]
+    try:
+        ScenarioConfig.model_validate(
+            apply_parameters(
+                json.loads(scen.model_dump_json()), r["params"], r["noise_seed"], cfg.duration
+            )
+        )
+    except (ValueError, ValidationError) as exc:
+        msg = str(exc).strip().splitlines()[0]
+        if isinstance(exc, ValidationError):
+            err = exc.errors()[0]
+            msg = f"{'.'.join(str(x) for x in err['loc'])}: {err['msg']}"
+        raise ConfigError(
+            f"the base scenario {scen.name!r} cannot take these dimensions: {msg}",
+            file=str(path),
+            key_path="dimensions",
+        ) from None
 
 
 def check_scheduler(address: str) -> None:
