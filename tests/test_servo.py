@@ -201,6 +201,17 @@ def test_too_stiff_friction_exits_2_and_says_what_to_raise(tmp_path):
     assert not list(out.rglob("*.csv"))
 
 
+def test_a_friction_scale_beyond_the_loops_stability_exits_2(tmp_path):
+    """The loop (14 sub-steps) integrates scales up to about 2.1; 3 is refused, not blown up."""
+    p = _write(tmp_path, {"friction_scale": 3.0})
+    out = tmp_path / "out"
+    args = ["simulate", "--scenario", str(p), "--controller", "complete-pio", "--out", str(out)]
+    res = runner.invoke(app, args)
+    assert res.exit_code == 2, res.output
+    assert "hardware.friction_scale" in res.output and "sub-steps" in res.output
+    assert not list(out.rglob("*.csv"))
+
+
 def test_missing_servo_file_exits_2_with_the_key(tmp_path):
     p = _write(tmp_path, {})
     d = yaml.safe_load(p.read_text())

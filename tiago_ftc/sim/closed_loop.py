@@ -144,6 +144,7 @@ class ClosedLoop:
     compiled: HorizonRunner | None
     observer_init: str
     hardware: HardwareConfig | None = None
+    max_friction_scale: float | None = None  # servo in the loop: stable up to this scale
     _horizons: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -268,12 +269,16 @@ def _sensors(hw: HardwareConfig, q, qd, state, ts: float):
     return ca.vertcat(v2, qm[0], qm[1]), prev_next
 
 
-def _check_servo_stiffness(hw: HardwareConfig, plant: HeadDynamics, ts: float, substeps: int):
-    """Refuse a servo friction too steep for the loop's RK4 sub-steps (it would blow up)."""
+def _check_servo_stiffness(
+    hw: HardwareConfig, plant: HeadDynamics, ts: float, substeps: int
+) -> float:
+    """Refuse a servo friction too steep for the loop's RK4 sub-steps (it would blow up).
+
+    Returns the largest friction scale the loop integrates stably (checked per run).
+    """
     m = [np.diag(plant.mass_matrix([0.0, q2])) for q2 in np.linspace(-np.pi / 2, np.pi / 2, 7)]
-    need = servo.stiffness_substeps(
-        hw.actuator, hw.friction_smoothing_velocity, float(np.min(m)), ts, hw.friction_scale
-    )
+    j_min = float(np.min(m))
+    need = servo.stiffness_substeps(hw.actuator, hw.friction_smoothing_velocity, j_min, ts)
     if substeps < need:
         raise ConfigError(
             f"the servo friction (stiction {hw.actuator.friction.static} N·m smoothed over "
@@ -282,6 +287,9 @@ def _check_servo_stiffness(hw: HardwareConfig, plant: HeadDynamics, ts: float, s
             "'hardware.friction_smoothing_velocity'",
             key_path="hardware.friction_smoothing_velocity",
         )
+    return servo.max_stable_friction_scale(
+        hw.actuator, hw.friction_smoothing_velocity, j_min, ts, substeps
+    )
 
 
 def plant_step_function(robot: RobotConfig, ts: float, substeps: int) -> ca.Function:
@@ -380,8 +388,9 @@ def build_closed_loop(
 
     servo_log = {}
     tau_plant = tau_app
+    max_scale = None
     if lay.with_actuator:
-        _check_servo_stiffness(hw, plant, spec.ts, spec.substeps)
+        max_scale = _check_servo_stiffness(hw, plant, spec.ts, spec.substeps)
         # Controller side: joint torque → quantised Goal Current through the believed servo,
         # at the controller's velocity estimates and its own gravity model's load.
         v_hat = ca.vertcat(sig.x_hat[0], sig.x_hat[1])
@@ -463,4 +472,5 @@ def build_closed_loop(
         compiled=None if compiler is None else compiler(step),
         observer_init=ctrl.observer_init,
         hardware=hw,
+        max_friction_scale=max_scale,
     )

@@ -275,6 +275,15 @@ def simulate(
         Override of ``scenario.duration``, s.
     """
     t0 = time.perf_counter()
+    hw = scenario.hardware
+    if loop.max_friction_scale is not None and hw is not None:
+        if hw.friction_scale > loop.max_friction_scale:
+            raise ConfigError(
+                f"friction scale {hw.friction_scale:g} is beyond what {loop.substeps} RK4 "
+                f"sub-steps integrate stably ({loop.max_friction_scale:.3g}): raise 'substeps' "
+                "or 'hardware.friction_smoothing_velocity'",
+                key_path="hardware.friction_scale",
+            )
     t, inputs = scenario_inputs(scenario, loop.layout, loop.ts, seed, duration, robot)
     loop.horizon(len(t))  # the mapaccum is part of building, not of the simulation
     build = time.perf_counter() - t0

@@ -33,6 +33,7 @@ __all__ = [
     "current_command",
     "net_torque",
     "stiffness_substeps",
+    "max_stable_friction_scale",
 ]
 
 #: Disposition of each head joint's servo (joint 0 pans, joint 1 tilts).
@@ -165,15 +166,28 @@ def net_torque(cfg: ActuatorConfig, current_mA, velocity, load, scale, smoothing
     )
 
 
+#: RK4's stability limit on the negative real axis, |h·λ| < 2.785.
+_RK4_REAL_LIMIT = 2.78
+
+
 def stiffness_substeps(
-    cfg: ActuatorConfig, smoothing_velocity: float, inertia_min: float, ts: float, scale: float = 1
+    cfg: ActuatorConfig, smoothing_velocity: float, inertia_min: float, ts: float
 ) -> int:
-    """Fewest RK4 sub-steps per sample that keep the friction's steepest slope stable.
+    """Fewest RK4 sub-steps per sample that keep the nominal friction's steepest slope stable.
 
     Near θ̇ = 0 the smoothed friction acts as a damper of slope τ_S/v_ε (+ back-EMF); RK4 is
-    stable on the real axis for h·slope/J < 2.78. A margin of 2 is kept.
+    stable on the real axis for h·slope/J < 2.78. A margin of 2 is kept, so that friction
+    scales up to about 2 (see :func:`max_stable_friction_scale`) stay integrable.
     """
-    slope = max(scale, 1.0) * cfg.friction.static / smoothing_velocity + cemf_coefficient(cfg)
-    slope += cfg.friction.viscous
-    h_max = 2.78 * inertia_min / slope / 2.0
+    slope = cfg.friction.static / smoothing_velocity + cemf_coefficient(cfg) + cfg.friction.viscous
+    h_max = _RK4_REAL_LIMIT * inertia_min / slope / 2.0
     return int(np.ceil(ts / h_max))
+
+
+def max_stable_friction_scale(
+    cfg: ActuatorConfig, smoothing_velocity: float, inertia_min: float, ts: float, substeps: int
+) -> float:
+    """Largest friction scale a loop with ``substeps`` RK4 sub-steps integrates stably (no margin)."""
+    h = ts / substeps
+    room = _RK4_REAL_LIMIT * inertia_min / h - cemf_coefficient(cfg) - cfg.friction.viscous
+    return max(room, 0.0) / (cfg.friction.static / smoothing_velocity)
