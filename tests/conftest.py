@@ -83,6 +83,9 @@ def pytest_configure(config):
     same LMIs in every one of them (``TIAGO_FTC_SYNTHESIS_CACHE``, docs/architecture.md).
     Tests of solving itself unset it.
     """
+    # The suite checks numbers, not speed (make bench does): loops compile at -O0, which is
+    # twice as fast to build and gives the same bits (test_every_optimisation_level_...).
+    os.environ.setdefault("TIAGO_FTC_OPT_LEVEL", "0")
     if hasattr(config, "workerinput") or os.environ.get("TIAGO_FTC_SYNTHESIS_CACHE"):
         return  # an xdist worker (the controller set it) or the user's own cache
     d = tempfile.mkdtemp(prefix="tiago-ftc-synthesis-")

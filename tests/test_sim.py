@@ -271,6 +271,20 @@ def test_compiled_loop_matches_plain_step_loop(robot_cfg, synth_cfg, designs, ar
     assert np.abs(got - ref).max() <= 1e-9
 
 
+def test_every_optimisation_level_gives_the_same_bits(robot_cfg, synth_cfg, designs, monkeypatch):
+    """No FMA contraction, no fast-math: -O0 and -O2 loops produce identical runs."""
+    from tiago_ftc.pipeline import workers
+
+    scen, ctrl = load_scenario("mass-on-top"), load_controller("complete-pio")
+    runs = []
+    for level in ("0", "2"):
+        monkeypatch.setenv("TIAGO_FTC_OPT_LEVEL", level)
+        workers._LOOPS.clear()  # a fresh build per level (the process keeps built loops)
+        runs.append(simulate(robot_cfg, synth_cfg, scen, ctrl, designs, duration=5.0).data)
+    workers._LOOPS.clear()
+    np.testing.assert_array_equal(runs[0].values, runs[1].values)
+
+
 def test_vm_and_compiled_backends_agree(robot_cfg, synth_cfg, designs):
     scen, ctrl = load_scenario("mass-on-top"), load_controller("complete-pio")
     a = simulate(robot_cfg, synth_cfg, scen, ctrl, designs, duration=12.0, backend="vm")

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from tiago_ftc.sim.codegen import CFLAGS, CompiledLoop, compiler_available, generate_source
+from tiago_ftc.sim.codegen import CompiledLoop, compiler_available, generate_source, loop_cflags
 
 __all__ = ["cache_dir", "compile_loop", "select_compiler"]
 
@@ -38,7 +38,8 @@ def compile_loop(step: ca.Function) -> CompiledLoop:
         raise RuntimeError("no C compiler found (set CC or install gcc)")
     name = step.name()
     code = generate_source(step)
-    key = hashlib.sha256((code + " ".join(CFLAGS) + cc).encode()).hexdigest()[:20]
+    flags = loop_cflags()
+    key = hashlib.sha256((code + " ".join(flags) + cc).encode()).hexdigest()[:20]
     target = cache_dir() / f"{name}_{key}.so"
     if not target.is_file():
         target.parent.mkdir(parents=True, exist_ok=True)
@@ -47,7 +48,7 @@ def compile_loop(step: ca.Function) -> CompiledLoop:
             src.write_text(code)
             out = Path(tmp) / "out.so"
             res = subprocess.run(
-                [cc, *CFLAGS, str(src), "-o", str(out), "-lm"], capture_output=True, text=True
+                [cc, *flags, str(src), "-o", str(out), "-lm"], capture_output=True, text=True
             )
             if res.returncode != 0:
                 raise RuntimeError(f"C compilation failed: {res.stderr[-2000:]}")

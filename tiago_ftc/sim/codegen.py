@@ -18,11 +18,26 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-__all__ = ["compiler_available", "CompiledLoop", "generate_source", "CFLAGS"]
+__all__ = ["compiler_available", "CompiledLoop", "generate_source", "CFLAGS", "loop_cflags"]
 
 #: No -march=native and no FMA contraction: results do not depend on the CPU's extensions.
 #: -O1: the loop runs as fast as at -O2 (1.2–1.6 µs per sample, measured) and compiles 25 % faster.
 CFLAGS = ["-O1", "-ffp-contract=off", "-fPIC", "-shared"]
+
+
+def loop_cflags() -> list[str]:
+    """:data:`CFLAGS` with the optimisation level of ``$TIAGO_FTC_OPT_LEVEL`` (0–3) if set.
+
+    -O0 compiles about twice as fast and runs about five times slower (short runs, tests);
+    without FMA contraction every level gives the same numbers. Part of the compile-cache key.
+    """
+    level = os.environ.get("TIAGO_FTC_OPT_LEVEL")
+    if level is None:
+        return list(CFLAGS)
+    if level not in ("0", "1", "2", "3"):
+        raise ValueError(f"TIAGO_FTC_OPT_LEVEL must be 0, 1, 2 or 3, got {level!r}")
+    return [f"-O{level}", *CFLAGS[1:]]
+
 
 _DRIVER = r"""
 #include <stdlib.h>
