@@ -269,3 +269,36 @@ def test_hardware_dimensions_rebuild_the_loop_per_value(tmp_path):
     mse = rows.set_index(key).mse_theta1_deg2
     assert mse.nunique() == 4  # four distinct loops, four distinct results
     assert np.isfinite(rows.mse_theta2_deg2).all() and not rows.diverged.any()
+
+
+def test_parquet_shards_round_trip_as_one_typed_dataset(tmp_path):
+    """format: parquet — typed columns, the shard folder reads as one dataset, same rows as CSV."""
+    import pyarrow.parquet as pq  # a dev dependency (the 'parquet' extra)
+
+    rows = {}
+    for fmt in ("csv", "parquet"):
+        (tmp_path / fmt).mkdir()
+        sw = _sweep(tmp_path / fmt, name=f"pq-{fmt}", runs=3, shard=2, duration=2.0, format=fmt)
+        out = tmp_path / fmt / "out"
+        summarise = [] if fmt == "parquet" else ["--no-summarise"]
+        res = runner.invoke(app, ["sweep", str(sw), "--out", str(out), "--jobs", "1", *summarise])
+        assert res.exit_code == 0, res.output
+        rows[fmt] = _rows(out)
+    (d,) = list((tmp_path / "parquet" / "out" / "sweeps").iterdir())
+    files = sorted((d / "shards").glob("*.parquet"))
+    assert len(files) == 2 and not list((d / "shards").glob("*.csv"))
+    table = pq.read_table(d / "shards")  # the folder as one dataset
+    assert table.num_rows == 6
+    schema = {f.name: str(f.type) for f in table.schema}
+    assert schema["run"] == "int64" and schema["diverged"] == "bool"
+    assert schema["controller"] in ("string", "large_string")
+    assert schema["mse_theta1_deg2"] == "double"
+    assert all(pq.read_schema(f).equals(pq.read_schema(files[0])) for f in files)
+    a, b = rows["csv"].drop(columns="wall_time_s"), rows["parquet"].drop(columns="wall_time_s")
+    assert list(a.columns) == list(b.columns)
+    for c in a.columns:
+        if a[c].dtype.kind == "f":
+            np.testing.assert_allclose(a[c], b[c], rtol=1e-11, atol=0, err_msg=c)
+        else:
+            assert (a[c].to_numpy() == b[c].to_numpy()).all(), c
+    assert (d / "summary" / "percentiles.parquet").is_file()

@@ -76,6 +76,11 @@ class SweepConfig(StrictModel):
         0, ge=0, description="root of numpy.random.SeedSequence; every run spawns its own stream"
     )
     shard_size: PositiveInt = Field(50, description="runs per shard file")
+    format: Literal["csv", "parquet"] = Field(
+        "csv",
+        description="shard and summary files: csv, or parquet (typed columns, one dataset for "
+        "pandas/DuckDB/Polars; needs the 'parquet' extra, pyarrow)",
+    )
     duration: PositiveFloat | None = Field(None, description="s; overrides the scenario's")
     failure_mse_deg2: PositiveFloat = Field(
         10.0, description="a run fails when a joint's MSE exceeds this"

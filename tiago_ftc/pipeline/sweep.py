@@ -39,6 +39,7 @@ from tiago_ftc.pipeline.workers import ShardTask, pool_map, run_shard
 from tiago_ftc.sim.run import loop_spec
 
 __all__ = [
+    "write_table",
     "SweepPlan",
     "plan_sweep",
     "sample_runs",
@@ -108,6 +109,8 @@ def plan_sweep(path: Path, out: Path) -> SweepPlan:
     scen = load_scenario(resolve_relative(cfg.scenario, base_dir))
     ctrls = [load_controller(resolve_relative(c, base_dir)) for c in cfg.controllers]
     required_variants(synth, ctrls)
+    if cfg.format == "parquet":
+        _require_pyarrow()
     runs = sample_runs(cfg)
     _check_first_run(path, cfg, scen, runs)
     resolved = {
@@ -188,16 +191,55 @@ def _dask_client(address: str, jobs: int):
         ) from None
 
 
-def _shard_path(directory: Path, shard: int) -> Path:
-    return directory / "shards" / f"shard-{shard:05d}.csv"
+def _shard_path(directory: Path, shard: int, fmt: str = "csv") -> Path:
+    return directory / "shards" / f"shard-{shard:05d}.{fmt}"
+
+
+def _require_pyarrow() -> None:
+    try:
+        import pyarrow  # noqa: F401
+    except ImportError:
+        raise ConfigError(
+            "format: parquet needs pyarrow: pip install 'tiago-ftc[parquet]'", key_path="format"
+        ) from None
+
+
+def _typed(df: pd.DataFrame) -> pd.DataFrame:
+    """Fixed column types, the same in every shard (one Parquet schema for the dataset)."""
+    out = df.copy()
+    for c in out.columns:
+        if c in ("run", "noise_seed"):
+            out[c] = out[c].astype("int64")
+        elif c == "diverged":
+            out[c] = out[c].astype(bool)
+        elif c == "controller":
+            out[c] = out[c].astype(str)
+        else:
+            out[c] = out[c].astype("float64")
+    return out
+
+
+def write_table(path: Path, df: pd.DataFrame) -> None:
+    """Write a sweep table atomically as CSV or Parquet (by the path's suffix)."""
+    if path.suffix == ".parquet":
+        atomic_write(path, lambda p: df.to_parquet(p, index=False, engine="pyarrow"))
+    else:
+        atomic_write(
+            path, lambda p: df.to_csv(p, index=False, float_format="%.12g", lineterminator="\n")
+        )
 
 
 def read_shards(directory: Path) -> pd.DataFrame:
-    """All finished shards of a sweep as one table (sorted by run and controller)."""
-    files = sorted((Path(directory) / "shards").glob("shard-*.csv"))
+    """All finished shards of a sweep as one table (sorted by run and controller).
+
+    CSV and Parquet shards are both read (a sweep writes one format; its config says which).
+    """
+    sdir = Path(directory) / "shards"
+    files = sorted(sdir.glob("shard-*.csv")) + sorted(sdir.glob("shard-*.parquet"))
     if not files:
         return pd.DataFrame()
-    df = pd.concat([pd.read_csv(f) for f in files], ignore_index=True)
+    frames = [pd.read_parquet(f) if f.suffix == ".parquet" else pd.read_csv(f) for f in files]
+    df = pd.concat(frames, ignore_index=True)
     return df.sort_values(["run", "controller"], kind="stable").reset_index(drop=True)
 
 
@@ -254,7 +296,7 @@ def execute_sweep(
     n_shards = (len(plan.runs) + cfg.shard_size - 1) // cfg.shard_size
     tasks, skipped = [], 0
     for s in range(n_shards):
-        if _shard_path(d, s).is_file():
+        if _shard_path(d, s, cfg.format).is_file():
             skipped += 1
             continue
         tasks.append(
@@ -270,11 +312,8 @@ def execute_sweep(
 
     def finish(result: dict) -> None:
         nonlocal done
-        df = pd.DataFrame(result["rows"])
-        atomic_write(
-            _shard_path(d, result["shard"]),
-            lambda p: df.to_csv(p, index=False, float_format="%.12g", lineterminator="\n"),
-        )
+        df = _typed(pd.DataFrame(result["rows"]))
+        write_table(_shard_path(d, result["shard"], cfg.format), df)
         done += 1
         if on_shard:
             fails = int(

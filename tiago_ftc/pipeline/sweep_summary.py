@@ -17,7 +17,7 @@ from tiago_ftc.config.sweep import apply_parameters  # noqa: E402
 from tiago_ftc.errors import ConfigError  # noqa: E402
 from tiago_ftc.io import atomic_write, atomic_write_text, to_jsonable  # noqa: E402
 from tiago_ftc.pipeline.figures import save_figure  # noqa: E402
-from tiago_ftc.pipeline.sweep import read_shards  # noqa: E402
+from tiago_ftc.pipeline.sweep import read_shards, write_table  # noqa: E402
 
 __all__ = ["summarise_sweep", "failure_flags", "SUMMARY_METRICS"]
 
@@ -73,6 +73,8 @@ def summarise_sweep(directory: Path) -> dict:
     atomic_write(
         sdir / "percentiles.csv", lambda p: pct.to_csv(p, index=False, float_format="%.6g")
     )
+    if cfg.get("format") == "parquet":  # typed twins for pandas/DuckDB/Polars
+        write_table(sdir / "percentiles.parquet", pct)
     rates = df.groupby("controller", sort=False).agg(
         runs=("run", "size"), failures=("failed", "sum"), diverged=("diverged", "sum")
     )
@@ -130,6 +132,11 @@ def summarise_sweep(directory: Path) -> dict:
         "first_failure": first_fail,
         "worst": worst,
         "percentiles": str(sdir / "percentiles.csv"),
+        **(
+            {"percentiles_parquet": str(sdir / "percentiles.parquet")}
+            if cfg.get("format") == "parquet"
+            else {}
+        ),
         "figures": [str(f) for f in figs],
     }
     atomic_write_text(sdir / "summary.json", json.dumps(to_jsonable(summary), indent=2))
