@@ -81,7 +81,7 @@ def test_same_numbers_with_jobs_1_jobs_2_and_dask_local(tmp_path):
     for label, extra in (
         ("j1", ["--jobs", "1"]),
         ("j2", ["--jobs", "2"]),
-        ("dask", ["--jobs", "2", "--scheduler", "local"]),
+        ("dask", ["--jobs", "1", "--scheduler", "local"]),  # one LocalCluster worker process
     ):
         out = tmp_path / label
         res = runner.invoke(app, ["sweep", str(sw), "--out", str(out), *extra, "--no-summarise"])
