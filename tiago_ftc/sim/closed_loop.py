@@ -189,6 +189,18 @@ class ClosedLoop:
             self._horizons[n] = self.step.mapaccum("loop", n)
         return self._horizons[n]
 
+    def premise_values(self, x: np.ndarray) -> np.ndarray:
+        """Premise variables of states ``x`` (N, 4) ``[θ̇1, θ̇2, θ1, θ2]``, (N, n_premises).
+
+        The mapped CasADi functions are built once per length (building one costs more than
+        evaluating it on a whole run).
+        """
+        n = x.shape[0]
+        key = ("premises", n)
+        if key not in self._horizons:
+            self._horizons[key] = [fn.map(n) for fn in self.blocks.scheduler.premise_fns]
+        return np.column_stack([np.asarray(f(x.T)).reshape(-1) for f in self._horizons[key]])
+
     def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Simulate ``inputs.shape[0]`` samples in one call.
 

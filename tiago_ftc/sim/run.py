@@ -299,9 +299,7 @@ def simulate(
     data.insert(0, "t", t)
     sched = loop.blocks.scheduler
     x_true = data[["dtheta1", "dtheta2", "theta1", "theta2"]].to_numpy()
-    z_true = np.column_stack(
-        [np.asarray(fn.map(len(t))(x_true.T)).reshape(-1) for fn in sched.premise_fns]
-    )
+    z_true = loop.premise_values(x_true)
     limits = run_limits(
         data,
         robot=robot,
