@@ -49,7 +49,7 @@ def _sweep(tmp_path: Path) -> Path:
         "runs": 24,
         "seed": 3,
         "shard_size": 2,
-        "duration": 40.0,
+        "duration": 20.0,
         "dimensions": {"fault.mass": {"dist": "uniform", "low": 0.0, "high": 2.0}},
     }
     p = tmp_path / "cluster.yaml"
@@ -80,7 +80,7 @@ def test_tcp_cluster_same_rows_and_a_killed_worker_is_survived(tmp_path):
         workers = [
             subprocess.Popen(
                 [DASK, "worker", address, "--nworkers", "1", "--nthreads", "1"]
-                + ["--no-dashboard", "--name", f"w{k}"],
+                + ["--no-nanny", "--no-dashboard", "--name", f"w{k}"],
                 start_new_session=True,  # its own group: killing it kills its nanny's child too
                 **quiet,
             )

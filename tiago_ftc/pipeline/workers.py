@@ -169,7 +169,9 @@ def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
         # Stopping: a second Ctrl-C must not interrupt the shutdown (or the atexit hooks).
         if threading.current_thread() is threading.main_thread():
             signal.signal(signal.SIGINT, signal.SIG_IGN)
-        procs = list(getattr(pool, "_processes", {}).values())
+        procs = list((getattr(pool, "_processes", None) or {}).values())
+        # shutdown() drops its reference to the manager thread: keep one to join below
+        manager = getattr(pool, "_executor_manager_thread", None)
         pool.shutdown(wait=False, cancel_futures=True)
         for p in procs:
             p.terminate()
@@ -178,7 +180,6 @@ def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
         # Let the executor's manager thread notice the dead workers and close its wake-up pipe
         # now: left running, it races the interpreter's exit hook that writes to that pipe
         # (an "OSError: Bad file descriptor" traceback at exit).
-        manager = getattr(pool, "_executor_manager_thread", None)
         if manager is not None:
             manager.join(timeout=1.0)
         raise
