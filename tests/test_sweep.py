@@ -75,24 +75,20 @@ def test_sampling_is_per_run_and_reproducible(tmp_path):
 
 
 @pytest.mark.slow
-def test_same_numbers_with_jobs_1_jobs_2_and_dask_local(tmp_path):
+def test_same_numbers_with_jobs_1_and_jobs_2(tmp_path):
+    """The pool gives the in-process rows (a real Dask cluster: tests/test_dask_cluster.py)."""
     sw = _sweep(tmp_path)
     tables = {}
-    for label, extra in (
-        ("j1", ["--jobs", "1"]),
-        ("j2", ["--jobs", "2"]),
-        ("dask", ["--jobs", "1", "--scheduler", "local"]),  # one LocalCluster worker process
-    ):
+    for label, extra in (("j1", ["--jobs", "1"]), ("j2", ["--jobs", "2"])):
         out = tmp_path / label
         res = runner.invoke(app, ["sweep", str(sw), "--out", str(out), *extra, "--no-summarise"])
         assert res.exit_code == 0, res.output
         tables[label] = _rows(out)
     ref = tables["j1"]
     assert len(ref) == 12
-    for label in ("j2", "dask"):
-        pd.testing.assert_frame_equal(
-            ref.drop(columns="wall_time_s"), tables[label].drop(columns="wall_time_s")
-        )
+    pd.testing.assert_frame_equal(
+        ref.drop(columns="wall_time_s"), tables["j2"].drop(columns="wall_time_s")
+    )
 
 
 @pytest.mark.slow
