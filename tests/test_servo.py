@@ -50,7 +50,6 @@ def test_servo_expressions_equal_the_numpy_model(cfg):
         rtol=0,
         atol=TOL_EXACT,
     )
-    assert servo.cemf_coefficient(cfg) == pytest.approx(np_servo.cemf_coefficient(cfg), rel=1e-15)
     for joint in servo.JOINTS:
         f = _fn(lambda a, b, j=joint: servo.friction_torque(cfg, a, b, j), 2)
         np.testing.assert_allclose(
@@ -61,6 +60,14 @@ def test_servo_expressions_equal_the_numpy_model(cfg):
     np.testing.assert_allclose(inv, np_comp.invert_torque_map(cfg, tau), rtol=0, atol=1e-6)
     q = _eval(_fn(lambda x: servo.quantize_current(cfg, x), 1), i)
     np.testing.assert_array_equal(q, np_servo.quantize_current(cfg, i))
+
+
+def test_back_emf_coefficient_of_the_documented_servo():
+    """K_τ = dK/di at 4000 mA = 3.5e-4 + 3·2e-11·4000² + 5·3.125e-19·4000⁴ N·m/mA = 1.71 N·m/A;
+    K_τ²/R with R = 12.4 Ω (mx64_true.yaml, worked by hand)."""
+    k = (3.5e-4 + 3 * 2e-11 * 4000.0**2 + 5 * 3.125e-19 * 4000.0**4) * 1e3
+    assert k == pytest.approx(1.71, rel=1e-12)
+    assert TRUE.cemf_coefficient == pytest.approx(1.71**2 / 12.4, rel=1e-12)
 
 
 def test_pan_friction_acts_on_the_pan_and_the_tilts_on_the_tilt():
@@ -191,24 +198,22 @@ def _write(tmp_path, hw: dict, substeps: int = 14):
     return p
 
 
-def test_too_stiff_friction_exits_2_and_says_what_to_raise(tmp_path):
-    p = _write(tmp_path, {"friction_smoothing_velocity": 0.001}, substeps=6)
+@pytest.mark.parametrize(
+    "hw,substeps,key",
+    [
+        # the nominal friction is too steep for 6 sub-steps
+        ({"friction_smoothing_velocity": 0.001}, 6, "hardware.friction_smoothing_velocity"),
+        # 14 sub-steps integrate scales up to about 2.1: 3 is refused, not blown up
+        ({"friction_scale": 3.0}, 14, "hardware.friction_scale"),
+    ],
+)
+def test_friction_the_loop_cannot_integrate_exits_2(tmp_path, hw, substeps, key):
+    p = _write(tmp_path, hw, substeps=substeps)
     out = tmp_path / "out"
     args = ["simulate", "--scenario", str(p), "--controller", "complete-pio", "--out", str(out)]
     res = runner.invoke(app, args)
     assert res.exit_code == 2, res.output
-    assert "hardware.friction_smoothing_velocity" in res.output and "sub-steps" in res.output
-    assert not list(out.rglob("*.csv"))
-
-
-def test_a_friction_scale_beyond_the_loops_stability_exits_2(tmp_path):
-    """The loop (14 sub-steps) integrates scales up to about 2.1; 3 is refused, not blown up."""
-    p = _write(tmp_path, {"friction_scale": 3.0})
-    out = tmp_path / "out"
-    args = ["simulate", "--scenario", str(p), "--controller", "complete-pio", "--out", str(out)]
-    res = runner.invoke(app, args)
-    assert res.exit_code == 2, res.output
-    assert "hardware.friction_scale" in res.output and "sub-steps" in res.output
+    assert key in res.output and "sub-steps" in res.output
     assert not list(out.rglob("*.csv"))
 
 

@@ -32,14 +32,8 @@ def map_slope(cfg: ActuatorConfig, current_mA) -> np.ndarray:
 
 
 def cemf_coefficient(cfg: ActuatorConfig) -> float:
-    """Back-EMF damping at the output, N·m·s/rad.
-
-    With K_ω* = 1/K_τ* (SI motor constants are equal) the back-EMF voltage K_ω·ω drives a
-    current K_ω·ω/R against the set-point, i.e. a torque K_τ²·ω/R; K_τ is taken as the map's
-    slope at full current (its linear region), in N·m/A.
-    """
-    k = float(map_slope(cfg, cfg.current_limit_mA)) * 1e3
-    return k * k / cfg.resistance
+    """Back-EMF damping at the output, N·m·s/rad (:attr:`ActuatorConfig.cemf_coefficient`)."""
+    return cfg.cemf_coefficient
 
 
 def cemf_torque(cfg: ActuatorConfig, velocity) -> np.ndarray:

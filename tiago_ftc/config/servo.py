@@ -57,6 +57,17 @@ class ActuatorConfig(StrictModel):
     rotor_inertia: PositiveFloat = Field(description="rotor inertia reflected to the output, kg·m²")
     friction: FrictionConfig
 
+    @property
+    def cemf_coefficient(self) -> float:
+        """Back-EMF damping at the output, N·m·s/rad.
+
+        With K_ω* = 1/K_τ* (SI motor constants are equal) the back-EMF voltage K_ω·ω drives a
+        current K_ω·ω/R against the set-point, i.e. a torque K_τ²·ω/R; K_τ is taken as the map's
+        slope at full current (its linear region), in N·m/A.
+        """
+        k = float(np.polyval(np.polyder(self.torque_map), self.current_limit_mA)) * 1e3
+        return k * k / self.resistance
+
     @model_validator(mode="after")
     def _monotonic(self) -> ActuatorConfig:
         i = np.linspace(-self.current_limit_mA, self.current_limit_mA, 2001)

@@ -26,7 +26,6 @@ __all__ = [
     "JOINTS",
     "polyval",
     "torque_from_current",
-    "cemf_coefficient",
     "friction_torque",
     "invert_torque_map",
     "quantize_current",
@@ -57,13 +56,6 @@ def torque_from_current(cfg: ActuatorConfig, current_mA):
     i = ca.fmin(ca.fmax(current_mA, -cfg.current_limit_mA), cfg.current_limit_mA)
     tau = polyval(cfg.torque_map, i)
     return ca.fmin(ca.fmax(tau, -cfg.torque_limit), cfg.torque_limit)
-
-
-def cemf_coefficient(cfg: ActuatorConfig) -> float:
-    """Back-EMF damping at the output, N·m·s/rad (as :func:`tiago_ftc.actuator.model.cemf_coefficient`)."""
-    slope = np.polyval(np.polyder(cfg.torque_map), cfg.current_limit_mA)
-    k = float(slope) * 1e3
-    return k * k / cfg.resistance
 
 
 def friction_torque(
@@ -143,7 +135,7 @@ def current_command(
             if feedforward:
                 need = (
                     need
-                    + cemf_coefficient(cfg) * velocity[j]
+                    + cfg.cemf_coefficient * velocity[j]
                     + friction_torque(cfg, velocity[j], load[j], joint, smoothing_velocity)
                 )
             i = invert_torque_map(cfg, need)
@@ -155,7 +147,7 @@ def current_command(
 
 def net_torque(cfg: ActuatorConfig, current_mA, velocity, load, scale, smoothing_velocity: float):
     """Torque reaching both joints: ``K_τ*(i) − τ_CEMF(θ̇) − scale·τ_fric(θ̇, load)``, N·m."""
-    b = cemf_coefficient(cfg)
+    b = cfg.cemf_coefficient
     return ca.vertcat(
         *[
             torque_from_current(cfg, current_mA[j])
@@ -179,7 +171,7 @@ def stiffness_substeps(
     stable on the real axis for h·slope/J < 2.78. A margin of 2 is kept, so that friction
     scales up to about 2 (see :func:`max_stable_friction_scale`) stay integrable.
     """
-    slope = cfg.friction.static / smoothing_velocity + cemf_coefficient(cfg) + cfg.friction.viscous
+    slope = cfg.friction.static / smoothing_velocity + cfg.cemf_coefficient + cfg.friction.viscous
     h_max = _RK4_REAL_LIMIT * inertia_min / slope / 2.0
     return int(np.ceil(ts / h_max))
 
@@ -189,5 +181,5 @@ def max_stable_friction_scale(
 ) -> float:
     """Largest friction scale a loop with ``substeps`` RK4 sub-steps integrates stably (no margin)."""
     h = ts / substeps
-    room = _RK4_REAL_LIMIT * inertia_min / h - cemf_coefficient(cfg) - cfg.friction.viscous
+    room = _RK4_REAL_LIMIT * inertia_min / h - cfg.cemf_coefficient - cfg.friction.viscous
     return max(room, 0.0) / (cfg.friction.static / smoothing_velocity)
