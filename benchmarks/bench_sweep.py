@@ -1,70 +1,146 @@
-"""Benchmark: 1,000 runs of the 60 s mass-on-top family for complete-pio (mass, onset, φ and
-noise varied), with the default process pool and with a Dask LocalCluster.
+"""Benchmark: sweep throughput against the compute floor, the 10,000-run sweep, and the cold and
+warm thesis pipeline (``make run``), SPEC §18.
 
-Wall time includes start-up, synthesis (cached after the first) and compilation (the compile
-cache is emptied first). Target: ≤ 60 s on a 2-core machine with the default executor.
+- **Floor**: runs × single-run loop time ÷ cores, the single-run loop time measured here, in
+  this process, as the mean of the compiled horizon call over 20 of the sweep's own runs (warm,
+  one run per call, nothing else timed).
+- **Sweep**: ``tiago-ftc sweep`` (default process pool, one worker per core) of the 60 s
+  mass-on-top family for ``complete-pio``; *cold* with empty compile and synthesis caches
+  (start-up, synthesis and compilation included), *warm* with both caches filled. Efficiency =
+  floor ÷ wall time.
+- **Pipeline**: ``tiago-ftc run experiments/thesis.yaml`` cold (empty caches, a new results
+  folder) and warm (the same folder again: every stage reused).
 """
 
 from __future__ import annotations
 
+import json
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
+CORES = os.cpu_count() or 1
 
 
-def main() -> None:
+def _sweep_file(tmp: Path, runs: int) -> Path:
     base = yaml.safe_load((ROOT / "experiments" / "robustness.yaml").read_text())
     base |= {
         "controllers": ["complete-pio"],
-        "runs": 1000,
-        "name": "bench-1000",
+        "runs": runs,
+        "name": f"bench-{runs}",
         "robot": str(ROOT / "configs" / "robot" / "tiago_head.yaml"),
         "synthesis": str(ROOT / "configs" / "synthesis" / "thesis.yaml"),
     }
-    with tempfile.TemporaryDirectory() as tmp:
-        sweep = Path(tmp) / "bench.yaml"
-        sweep.write_text(yaml.safe_dump(base))
-        rows = []
-        for label, extra in (
-            ("process pool (default)", []),
-            ("dask LocalCluster", ["--scheduler", "local"]),
-        ):
-            out = Path(tmp) / label.split()[0]
-            cache = Path(tmp) / f"cache-{label.split()[0]}"
-            env = os.environ | {"TIAGO_FTC_CACHE": str(cache)}
-            t0 = time.perf_counter()
-            subprocess.run(
-                [
-                    sys.executable,
-                    "-m",
-                    "tiago_ftc.cli",
-                    "sweep",
-                    str(sweep),
-                    "--out",
-                    str(out),
-                    "--no-summarise",
-                    *extra,
-                ],
-                check=True,
-                env=env,
-                stderr=subprocess.DEVNULL,
-            )
-            wall = time.perf_counter() - t0
-            rows.append((label, wall, 1000 / wall))
-            shutil.rmtree(out, ignore_errors=True)
-    print(
-        f"{'executor':28s} {'wall [s]':>9s} {'runs/s':>8s}   (1,000 × 60 s complete-pio, cold start)"
+    p = tmp / f"bench-{runs}.yaml"
+    p.write_text(yaml.safe_dump(base))
+    return p
+
+
+def _cli(args: list[str], env: dict) -> tuple[float, dict | None]:
+    t0 = time.perf_counter()
+    res = subprocess.run(
+        [sys.executable, "-m", "tiago_ftc.cli", *args],
+        check=True,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.DEVNULL,
+        text=True,
     )
-    for label, wall, rps in rows:
-        print(f"{label:28s} {wall:9.1f} {rps:8.1f}")
+    wall = time.perf_counter() - t0
+    try:
+        return wall, json.loads(res.stdout)
+    except json.JSONDecodeError:
+        return wall, None
+
+
+def single_run_loop_time(sweep: Path, out: Path, n: int = 20) -> float:
+    """Mean compiled-horizon time of one run over ``n`` of the sweep's runs, s (warm caches)."""
+    from tiago_ftc.config.controller import ControllerConfig, required_variants
+    from tiago_ftc.config.scenario import ScenarioConfig
+    from tiago_ftc.config.sweep import apply_parameters
+    from tiago_ftc.pipeline.sweep import plan_sweep
+    from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+    from tiago_ftc.pipeline.workers import build_loop
+    from tiago_ftc.sim.run import loop_spec, scenario_inputs
+    from tiago_ftc.sim.scenario import initial_position
+
+    plan = plan_sweep(sweep, out)
+    ctrl = ControllerConfig.model_validate(plan.controllers[0])
+    stored = ensure_synthesis(
+        robot=plan.robot,
+        synthesis=plan.synthesis,
+        variants=required_variants(plan.synthesis, [ctrl]),
+        out=out,
+    )
+    base = ScenarioConfig.model_validate(plan.base)
+    loop = build_loop(loop_spec(plan.robot, plan.synthesis, base, ctrl, stored.result))
+    times = []
+    for r in plan.runs[:n]:
+        sc = ScenarioConfig.model_validate(
+            apply_parameters(plan.base, r["params"], r["noise_seed"], plan.config.duration)
+        )
+        _, U = scenario_inputs(sc, loop.layout, loop.ts, 0, plan.config.duration, plan.robot)
+        x0 = loop.x0(initial_position(sc), sc.initial_velocity)
+        loop.run(x0, U)  # the first call of a shape pays for the allocation
+        t0 = time.perf_counter()
+        loop.run(x0, U)
+        times.append(time.perf_counter() - t0)
+    return float(np.mean(times))
+
+
+def main() -> None:
+    with tempfile.TemporaryDirectory() as tmp_:
+        tmp = Path(tmp_)
+        rows = []
+
+        def env_for(label: str) -> dict:
+            return os.environ | {
+                "TIAGO_FTC_CACHE": str(tmp / f"cc-{label}"),
+                "TIAGO_FTC_SYNTHESIS_CACHE": str(tmp / f"sc-{label}"),
+            }
+
+        s1k, s10k = _sweep_file(tmp, 1000), _sweep_file(tmp, 10000)
+        for label, sweep, runs, env_label in (
+            ("1,000 runs, cold", s1k, 1000, "a"),
+            ("1,000 runs, warm caches", s1k, 1000, "a"),
+            ("10,000 runs, cold", s10k, 10000, "b"),
+        ):
+            out = tmp / f"out-{len(rows)}"
+            wall, res = _cli(
+                ["sweep", str(sweep), "--out", str(out), "--no-summarise", "--json"],
+                env_for(env_label),
+            )
+            rows.append((label, runs, wall, res["wall_time_s"] if res else float("nan")))
+        os.environ.update(env_for("a"))
+        t_loop = single_run_loop_time(s1k, tmp / "floor")
+
+        print(f"single-run loop time (60 s complete-pio run, compiled): {1e3 * t_loop:.2f} ms")
+        print(f"floor = runs × {1e3 * t_loop:.2f} ms ÷ {CORES} cores")
+        print(
+            f"{'sweep (process pool)':26s} {'wall [s]':>9s} {'runs/s':>8s} {'floor [s]':>10s}"
+            f" {'floor/wall':>11s} {'execute [s]':>12s} {'floor/execute':>14s}"
+        )
+        for label, runs, wall, inner in rows:
+            floor = runs * t_loop / CORES
+            print(
+                f"{label:26s} {wall:9.1f} {runs / wall:8.1f} {floor:10.1f} {floor / wall:11.2f}"
+                f" {inner:12.1f} {floor / inner:14.2f}"
+            )
+        print("floor/wall: efficiency of the whole command (start-up, synthesis, compilation")
+        print("included); execute: the command's own timing of synthesis + shards (no start-up).")
+
+        out = tmp / "thesis"
+        env = env_for("thesis")
+        cold, _ = _cli(["run", str(ROOT / "experiments" / "thesis.yaml"), "--out", str(out)], env)
+        warm, _ = _cli(["run", str(ROOT / "experiments" / "thesis.yaml"), "--out", str(out)], env)
+        print(f"thesis pipeline (make run): cold {cold:.1f} s, warm {warm:.1f} s")
 
 
 if __name__ == "__main__":

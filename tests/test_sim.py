@@ -605,3 +605,29 @@ def test_lowpass_on_the_fault_estimate_is_a_first_order_filter(designs, robot_cf
         fr, fl = a_raw[f"f{k}_hat"].to_numpy(), a_lp[f"f{k}_hat"].to_numpy()
         prev = np.concatenate([[0.0], fl[:-1]])
         np.testing.assert_allclose(fl, prev + a * (fr - prev), rtol=0, atol=1e-12)
+
+
+def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs):
+    """Without a compiler a batch runs run by run on CasADi's VM: the same kept signals, true
+    premises and divergence index as the generated C batch driver (one call for every run)."""
+    from tiago_ftc.pipeline.compile_cache import compile_loop
+    from tiago_ftc.sim.batch import BATCH_COLUMNS, batch_inputs
+    from tiago_ftc.sim.closed_loop import build_closed_loop
+    from tiago_ftc.sim.run import loop_spec
+
+    scen = load_scenario("mass-on-top").model_copy(update={"duration": 3.0})
+    spec = loop_spec(robot_cfg, synth_cfg, scen, load_controller("complete-pio"), designs)
+    vm = build_closed_loop(spec)
+    cc = build_closed_loop(spec, compiler=compile_loop)
+    t, U = batch_inputs(cc, [scen, scen], robot=robot_cfg, seeds=[1, 2])
+    X0 = np.stack([cc.x0([0.0, 0.0], [0.0, 0.0])] * 2)
+    a = vm.run_batch(X0, U, list(BATCH_COLUMNS))
+    b = cc.run_batch(X0, U, list(BATCH_COLUMNS))
+    assert b[0].shape == (2, len(BATCH_COLUMNS), t.size) and b[1].shape == (2, 2, t.size)
+    for x, y in zip(a, b, strict=True):
+        np.testing.assert_allclose(x, y, rtol=1e-12, atol=1e-14)
+    assert (b[2] == t.size).all()
+    # the kept signals are the single run's log columns, bit for bit
+    _, log = cc.run(X0[1], U[1])
+    cols = [cc.layout.log_columns.index(c) for c in BATCH_COLUMNS]
+    assert np.array_equal(b[0][1], log[:, cols].T)

@@ -298,3 +298,89 @@ def test_parquet_shards_round_trip_as_one_typed_dataset(tmp_path):
         else:
             assert (a[c].to_numpy() == b[c].to_numpy()).all(), c
     assert (d / "summary" / "percentiles.parquet").is_file()
+
+
+def test_batched_metrics_equal_the_per_run_metrics(tmp_path):
+    """A 20-run shard of the robustness campaign (two controllers, one diverging run) through
+    one compiled call per controller and metrics vectorised over the runs: every row equals the
+    per-run path (simulate → table → pandas metrics and limit flags) to 1e-12."""
+    from tiago_ftc.config.controller import ControllerConfig, required_variants
+    from tiago_ftc.config.scenario import ScenarioConfig
+    from tiago_ftc.config.sweep import apply_parameters
+    from tiago_ftc.pipeline.sweep import plan_sweep
+    from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+    from tiago_ftc.pipeline.workers import ShardTask, build_loop, run_metrics, run_shard
+    from tiago_ftc.sim.run import loop_spec, simulate
+
+    root = Path(__file__).resolve().parents[1]
+    d = yaml.safe_load((root / "experiments" / "robustness.yaml").read_text())
+    d |= {
+        "controllers": ["complete-pio", "pid"],
+        "runs": 50,
+        "robot": str(CONFIG_ROOT / "robot" / "tiago_head.yaml"),
+        "synthesis": str(CONFIG_ROOT / "synthesis" / "thesis.yaml"),
+    }
+    sw = tmp_path / "batch.yaml"
+    sw.write_text(yaml.safe_dump(d))
+    plan = plan_sweep(sw, tmp_path / "out")
+    ctrls = [ControllerConfig.model_validate(c) for c in plan.controllers]
+    stored = ensure_synthesis(
+        robot=plan.robot,
+        synthesis=plan.synthesis,
+        variants=required_variants(plan.synthesis, ctrls),
+        out=tmp_path / "out",
+    )
+    base = ScenarioConfig.model_validate(plan.base)
+    specs = [loop_spec(plan.robot, plan.synthesis, base, c, stored.result) for c in ctrls]
+    runs = plan.runs[30:50]  # run 43 (2.9 kg) diverges under complete-pio
+    got = run_shard(ShardTask(shard=0, runs=runs, base=plan.base, specs=specs, duration=None))
+    assert len(got["rows"]) == 40 and [r["run"] for r in got["rows"][:4]] == [30, 30, 31, 31]
+    diverged = 0
+    for row in got["rows"]:
+        spec = specs[[c.name for c in ctrls].index(row["controller"])]
+        r = runs[row["run"] - 30]
+        scen = ScenarioConfig.model_validate(
+            apply_parameters(plan.base, r["params"], r["noise_seed"], None)
+        )
+        res = simulate(build_loop(spec), scen, robot=spec.plant_robot, controller=row["controller"])
+        ref = run_metrics(res)
+        diverged += ref["diverged"]
+        for k, v in ref.items():
+            if isinstance(v, bool):
+                assert row[k] is v, (row["run"], row["controller"], k)
+            elif np.isnan(v):
+                assert np.isnan(row[k]), (row["run"], row["controller"], k)
+            else:
+                assert abs(row[k] - v) <= 1e-12 * max(1.0, abs(v)), (row["run"], k, row[k], v)
+    assert diverged >= 1  # the truncated-run path was exercised
+    assert {r["limits_ok"] for r in got["rows"]} == {False}  # every run touches a limit
+
+
+def test_save_traces_keeps_whole_runs_beside_the_rows(tmp_path):
+    """--save-traces N: the first N runs also keep their trace (a thesis run's columns); its MSE
+    is the row's."""
+    sw = _sweep(tmp_path, name="traces", runs=3, shard=2, duration=2.0)
+    out = tmp_path / "out"
+    res = runner.invoke(
+        app,
+        [
+            "sweep",
+            str(sw),
+            "--out",
+            str(out),
+            "--jobs",
+            "1",
+            "--no-summarise",
+            "--save-traces",
+            "2",
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    (d,) = list((out / "sweeps").iterdir())
+    files = sorted(p.name for p in (d / "traces").iterdir())
+    assert files == [f"run-{i:05d}-{c}.csv" for i in (0, 1) for c in ("complete-pio", "pid")]
+    rows = read_shards(d).set_index(["run", "controller"])
+    tr = pd.read_csv(d / "traces" / "run-00001-pid.csv")
+    assert {"t", "theta1", "f2_hat", "xhat4"} <= set(tr.columns)
+    mse = float(np.mean(np.rad2deg(tr.theta2 - tr.theta2_des) ** 2))
+    assert mse == pytest.approx(rows.loc[(1, "pid"), "mse_theta2_deg2"], rel=1e-6)

@@ -56,6 +56,12 @@ def sweep(
     summarise: bool = typer.Option(
         True, "--summarise/--no-summarise", help="Write the summary afterwards."
     ),
+    save_traces: int = typer.Option(
+        0,
+        "--save-traces",
+        help="Also keep the whole trace of the first N runs (traces/*.csv); the others keep "
+        "only their row.",
+    ),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Run a sweep in shards (finished shards are skipped on rerun), then summarise it."""
@@ -64,6 +70,8 @@ def sweep(
 
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
+    if save_traces < 0:
+        raise ConfigError(f"must be at least 0, got {save_traces}", key_path="--save-traces")
     if scheduler is not None:
         check_scheduler(scheduler)
     plan = plan_sweep(experiment, out)
@@ -89,7 +97,9 @@ def sweep(
             fails += f
             prog.update(task, advance=rows, description=f"{plan.config.name} (failures: {fails})")
 
-        res = execute_sweep(plan, jobs=n_jobs, scheduler=scheduler, on_shard=on_shard)
+        res = execute_sweep(
+            plan, jobs=n_jobs, scheduler=scheduler, on_shard=on_shard, save_traces=save_traces
+        )
         prog.update(task, completed=n_rows)
     console.print(
         f"{res['shards']} shards ({res['skipped']} reused) in {res['wall_time_s']:.1f} s → {res['directory']}"

@@ -25,8 +25,10 @@ def cache_dir() -> Path:
     return Path(os.environ.get("TIAGO_FTC_CACHE", Path.home() / ".cache" / "tiago-ftc"))
 
 
-def compile_loop(step: ca.Function) -> CompiledLoop:
+def compile_loop(step: ca.Function, premises: ca.Function | None = None) -> CompiledLoop:
     """Generate C for ``step`` plus the horizon driver, compile (or reuse), load.
+
+    With ``premises`` (``s -> z``) the library also gets the batch driver of sweeps.
 
     Raises
     ------
@@ -37,7 +39,7 @@ def compile_loop(step: ca.Function) -> CompiledLoop:
     if cc is None:
         raise RuntimeError("no C compiler found (set CC or install gcc)")
     name = step.name()
-    code = generate_source(step)
+    code = generate_source(step, premises)
     flags = loop_cflags()
     key = hashlib.sha256((code + " ".join(flags) + cc).encode()).hexdigest()[:20]
     target = cache_dir() / f"{name}_{key}.so"
@@ -56,7 +58,8 @@ def compile_loop(step: ca.Function) -> CompiledLoop:
             os.close(fd)
             shutil.copyfile(out, part)
             os.replace(part, target)
-    return CompiledLoop(target, step.size1_in(0), step.size1_in(1), step.size1_out(1))
+    n_prem = 0 if premises is None else premises.size1_out(0)
+    return CompiledLoop(target, step.size1_in(0), step.size1_in(1), step.size1_out(1), n_prem)
 
 
 def select_compiler(backend: str):

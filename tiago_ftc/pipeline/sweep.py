@@ -34,12 +34,14 @@ from tiago_ftc.io import (
     remove_partial_files,
     write_json,
 )
+from tiago_ftc.pipeline.run_store import CSV_FLOAT_FORMAT
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.pipeline.workers import ShardTask, pool_map, run_shard
 from tiago_ftc.sim.run import loop_spec
 
 __all__ = [
     "write_table",
+    "write_trace",
     "SweepPlan",
     "plan_sweep",
     "sample_runs",
@@ -204,13 +206,23 @@ def _require_pyarrow() -> None:
         ) from None
 
 
+_FLAGS = {
+    "diverged",
+    "limits_ok",
+    "position_exceeded",
+    "velocity_exceeded",
+    "torque_saturated",
+    "ts_box_left",
+}
+
+
 def _typed(df: pd.DataFrame) -> pd.DataFrame:
     """Fixed column types, the same in every shard (one Parquet schema for the dataset)."""
     out = df.copy()
     for c in out.columns:
         if c in ("run", "noise_seed"):
             out[c] = out[c].astype("int64")
-        elif c == "diverged":
+        elif c in _FLAGS:
             out[c] = out[c].astype(bool)
         elif c == "controller":
             out[c] = out[c].astype(str)
@@ -227,6 +239,15 @@ def write_table(path: Path, df: pd.DataFrame) -> None:
         atomic_write(
             path, lambda p: df.to_csv(p, index=False, float_format="%.12g", lineterminator="\n")
         )
+
+
+def write_trace(path: Path, data: pd.DataFrame) -> None:
+    """One run's whole trace, as a thesis run's CSV (``t`` and the log columns, SI units)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write(
+        path,
+        lambda p: data.to_csv(p, index=False, float_format=CSV_FLOAT_FORMAT, lineterminator="\n"),
+    )
 
 
 def read_shards(directory: Path) -> pd.DataFrame:
@@ -248,6 +269,7 @@ def execute_sweep(
     jobs: int = 1,
     scheduler: str | None = None,
     on_shard: Callable[[int, int, int], None] | None = None,
+    save_traces: int = 0,
 ) -> dict:
     """Run every unfinished shard and write it as it completes.
 
@@ -260,6 +282,9 @@ def execute_sweep(
         ``"local"`` or a Dask scheduler address.
     on_shard : callable, optional
         ``(rows_in_shard, failures_in_shard, shards_done)`` after each shard (progress).
+    save_traces : int
+        The first this many runs also keep their whole trace (``traces/run-<i>-<controller>.csv``,
+        the columns of a thesis run); the others keep only their row.
 
     Returns
     -------
@@ -306,6 +331,7 @@ def execute_sweep(
                 base=plan.base,
                 specs=specs,
                 duration=cfg.duration,
+                traces=save_traces,
             )
         )
     done = skipped
@@ -313,6 +339,9 @@ def execute_sweep(
     def finish(result: dict) -> None:
         nonlocal done
         df = _typed(pd.DataFrame(result["rows"]))
+        # traces first: a shard file marks the shard (and its traces) finished
+        for (run, ctrl), trace in sorted(result.get("traces", {}).items()):
+            write_trace(d / "traces" / f"run-{run:05d}-{ctrl}.csv", trace)
         write_table(_shard_path(d, result["shard"], cfg.format), df)
         done += 1
         if on_shard:

@@ -17,13 +17,23 @@ import numpy as np
 
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import apply_parameters
+from tiago_ftc.evaluate.batch import SWEEP_METRICS, batch_metrics
 from tiago_ftc.evaluate.metrics import estimation_error, mse_deg2, observer_error
 from tiago_ftc.pipeline.compile_cache import select_compiler
 from tiago_ftc.pipeline.run_store import write_run
+from tiago_ftc.sim.batch import batch_inputs, simulate_batch
 from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec, build_closed_loop
-from tiago_ftc.sim.run import simulate
+from tiago_ftc.sim.run import RunResult, simulate
 
-__all__ = ["pool_map", "RunTask", "ShardTask", "run_task", "run_shard", "build_loop"]
+__all__ = [
+    "pool_map",
+    "RunTask",
+    "ShardTask",
+    "run_task",
+    "run_shard",
+    "run_metrics",
+    "build_loop",
+]
 
 _LOOPS: dict[tuple[str, str], ClosedLoop] = {}
 
@@ -74,13 +84,22 @@ class ShardTask:
     base: dict  # scenario as a dict, before the sampled parameters
     specs: list[LoopSpec]  # one per controller; the substeps are the base scenario's
     duration: float | None
+    traces: int = 0  # runs with an index below this also return their whole trace
 
 
-def _metrics(res) -> dict:
+def run_metrics(res: RunResult) -> dict:
+    """The sweep row of one simulated run, from its table (the reference for batches).
+
+    Returns
+    -------
+    dict
+        :data:`~tiago_ftc.evaluate.batch.SWEEP_METRICS`.
+    """
     d = res.data
     e1 = estimation_error(d.f1.values, d.f1_hat.values)
     e2 = estimation_error(d.f2.values, d.f2_hat.values)
     nan = float("nan")
+    lim = res.limits
     return {
         "mse_theta1_deg2": mse_deg2(d.theta1, d.theta1_des),
         "mse_theta2_deg2": mse_deg2(d.theta2, d.theta2_des),
@@ -92,39 +111,108 @@ def _metrics(res) -> dict:
         "f2_peak_pct": nan if e2["peak_normalised_pct"] is None else e2["peak_normalised_pct"],
         "dtheta1_rms": observer_error(d.dtheta1, d.dtheta1_hat)["rms"],
         "diverged": bool(res.diverged),
+        "limits_ok": lim.ok,
+        "position_exceeded": lim.position_exceeded,
+        "velocity_exceeded": lim.velocity_exceeded,
+        "torque_saturated": lim.torque_saturated,
+        "ts_box_left": lim.ts_box_left,
     }
 
 
+def _loop_groups(spec: LoopSpec, scens: list[ScenarioConfig]) -> list[tuple[LoopSpec, list[int]]]:
+    """Runs of a shard grouped by the loop they need (a sampled hardware dimension other than
+    the friction scale, a loop input, needs another loop)."""
+    groups: dict[str | None, tuple[LoopSpec, list[int]]] = {}
+    for i, sc in enumerate(scens):
+        if sc.hardware == spec.hardware:
+            key = None
+        else:
+            key = sc.hardware.model_dump_json(exclude={"friction_scale"})
+        if key not in groups:
+            s = spec if key is None else dataclasses.replace(spec, hardware=sc.hardware)
+            groups[key] = (s, [])
+        groups[key][1].append(i)
+    return list(groups.values())
+
+
 def run_shard(task: ShardTask) -> dict:
-    """Simulate every run of a shard for every controller.
+    """Simulate every run of a shard for every controller, each controller's runs in one
+    compiled call, the metrics vectorised over the runs (no per-run table).
 
     Returns
     -------
     dict
-        ``shard`` and ``rows`` (one dict per run × controller).
+        ``shard``, ``rows`` (one dict per run × controller, ordered by run then controller),
+        ``traces`` (``{(run, controller): DataFrame}`` for runs below ``task.traces``) and
+        ``timing`` (seconds in inputs, compiled calls and metrics).
     """
-    rows = []
-    for r in task.runs:
-        scen = ScenarioConfig.model_validate(
+    scens = [
+        ScenarioConfig.model_validate(
             apply_parameters(task.base, r["params"], r["noise_seed"], task.duration)
         )
-        for spec in task.specs:
-            if scen.hardware != spec.hardware:  # a sampled hardware dimension: another loop
-                spec = dataclasses.replace(spec, hardware=scen.hardware)
+        for r in task.runs
+    ]
+    cells: dict[tuple[int, int], dict] = {}
+    traces = {}
+    timing = {"inputs_s": 0.0, "loop_s": 0.0, "metrics_s": 0.0}
+    shared_inputs: dict = {}  # loops with the same input layout share the runs' inputs
+    for c, spec0 in enumerate(task.specs):
+        for spec, idx in _loop_groups(spec0, scens):
             loop = build_loop(spec)
             t0 = time.perf_counter()
-            res = simulate(loop, scen, robot=spec.plant_robot, controller=spec.controller.name)
+            group = [scens[i] for i in idx]
+            robot = spec.plant_robot
+            key = (loop.layout.input_blocks, loop.ts, tuple(idx), robot.model_dump_json())
+            if key not in shared_inputs:
+                shared_inputs[key] = batch_inputs(loop, group, robot=robot, duration=task.duration)
+                timing["inputs_s"] += time.perf_counter() - t0
+            res = simulate_batch(
+                loop, group, robot=robot, duration=task.duration, inputs=shared_inputs[key]
+            )
+            t1 = time.perf_counter()
+            sched = loop.blocks.scheduler
+            m = batch_metrics(
+                res,
+                robot=spec.plant_robot,
+                premise_lower=np.asarray(sched.lower),
+                premise_upper=np.asarray(sched.upper),
+            )
+            t2 = time.perf_counter()
+            timing["inputs_s"] += res.input_time_s
+            timing["loop_s"] += res.wall_time_s
+            timing["metrics_s"] += t2 - t1
+            per_run = (t2 - t0) / len(idx)
+            for k, i in enumerate(idx):
+                cells[(i, c)] = {key: _scalar(v[k]) for key, v in m.items()} | {
+                    "wall_time_s": per_run
+                }
+            for i in idx:
+                r = task.runs[i]
+                if r["run"] < task.traces:
+                    one = simulate(
+                        loop, scens[i], robot=spec.plant_robot, controller=spec.controller.name
+                    )
+                    traces[(r["run"], spec.controller.name)] = one.data
+    rows = []
+    for i, r in enumerate(task.runs):
+        for c, spec in enumerate(task.specs):
+            cell = cells[(i, c)]
             rows.append(
                 {
                     "run": r["run"],
                     "controller": spec.controller.name,
                     **r["params"],
-                    **_metrics(res),
+                    **{k: cell[k] for k in SWEEP_METRICS},
                     "noise_seed": r["noise_seed"],
-                    "wall_time_s": time.perf_counter() - t0,
+                    "wall_time_s": cell["wall_time_s"],
                 }
             )
-    return {"shard": task.shard, "rows": rows}
+    return {"shard": task.shard, "rows": rows, "traces": traces, "timing": timing}
+
+
+def _scalar(v):
+    """NumPy scalar → Python bool or float (plain data for the parent and Dask)."""
+    return bool(v) if isinstance(v, np.bool_) else float(v)
 
 
 def _ignore_sigint() -> None:

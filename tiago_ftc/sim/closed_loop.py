@@ -26,6 +26,7 @@ from tiago_ftc.errors import ConfigError
 from tiago_ftc.io import canonical_json
 from tiago_ftc.model.dynamics import HeadDynamics, derive_plant, force_vector
 from tiago_ftc.sim import servo
+from tiago_ftc.sim.codegen import PREMISES_NAME
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
 from tiago_ftc.synthesis.pdc import PDCDesign
@@ -35,7 +36,11 @@ __all__ = ["LoopSpec", "ClosedLoop", "HorizonRunner", "build_closed_loop", "plan
 
 
 class HorizonRunner(Protocol):
-    """A compiled horizon: ``run(x0, U) -> (S, Y)`` on NumPy arrays."""
+    """A compiled horizon: ``run(x0, U) -> (S, Y)`` on NumPy arrays.
+
+    A runner with ``batched`` true also has ``run_batch(X0, U, columns) -> (Y, first_bad)``
+    (many runs in one call, see :meth:`ClosedLoop.run_batch`).
+    """
 
     def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
 
@@ -200,6 +205,47 @@ class ClosedLoop:
         if key not in self._horizons:
             self._horizons[key] = [fn.map(n) for fn in self.blocks.scheduler.premise_fns]
         return np.column_stack([np.asarray(f(x.T)).reshape(-1) for f in self._horizons[key]])
+
+    def run_batch(
+        self, x0: np.ndarray, inputs: np.ndarray, columns: list[str]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Simulate R runs of N samples, keeping some log columns and the true premises.
+
+        Generated C runs every run in one call; CasADi's VM runs them one after another.
+        Either way the numbers are those of :meth:`run`, bit for bit.
+
+        Parameters
+        ----------
+        x0 : (R, n_state) ndarray
+        inputs : (R, N, n_input) ndarray
+        columns : list of str
+            Log columns to keep (:attr:`LoopLayout.log_columns`).
+
+        Returns
+        -------
+        log : (R, len(columns), N) ndarray
+            Each kept signal over the samples (contiguous per run and signal).
+        premises : (R, n_premises, N) ndarray
+            Premises of the plant's true state at each sample.
+        first_bad : (R,) int ndarray
+            First sample whose log has a non-finite entry, or N.
+        """
+        idx = np.array([self.layout.log_columns.index(c) for c in columns], dtype=np.int64)
+        m = idx.size
+        if self.compiled is not None and getattr(self.compiled, "batched", False):
+            Y, bad = self.compiled.run_batch(x0, inputs, idx)
+            return Y[:, :m], Y[:, m:], bad
+        R, N = inputs.shape[:2]
+        logs, prems, bad = [], [], np.full(R, N, dtype=np.int64)
+        q, qd = self.layout.log["q"], self.layout.log["qd"]
+        for r in range(R):
+            _, log = self.run(x0[r], inputs[r])
+            nonfinite = np.flatnonzero(~np.all(np.isfinite(log), axis=1))
+            if nonfinite.size:
+                bad[r] = nonfinite[0]
+            logs.append(log[:, idx].T)
+            prems.append(self.premise_values(np.hstack([log[:, qd], log[:, q]])).T)
+        return np.stack(logs), np.stack(prems), bad
 
     def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Simulate ``inputs.shape[0]`` samples in one call.
@@ -476,12 +522,17 @@ def build_closed_loop(
         | servo_log
     )
     step = ca.Function("closed_loop_step", [s, u_in], [s_next, log], ["s", "u"], ["s_next", "log"])
+    # The premises of the plant's *true* state, for the TS-box flag of batched sweeps (the
+    # logged z are the controller's, from its estimates).
+    premises = ca.Function(
+        PREMISES_NAME, [s], [blocks.scheduler.premises(ca.vertcat(qd, q))], ["s"], ["z"]
+    )
     return ClosedLoop(
         step=step,
         layout=lay,
         blocks=blocks,
         ts=spec.ts,
-        compiled=None if compiler is None else compiler(step),
+        compiled=None if compiler is None else compiler(step, premises),
         observer_init=ctrl.observer_init,
         hardware=hw,
         max_friction_scale=max_scale,

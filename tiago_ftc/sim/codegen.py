@@ -20,6 +20,9 @@ import numpy as np
 
 __all__ = ["compiler_available", "CompiledLoop", "generate_source", "CFLAGS", "loop_cflags"]
 
+#: Symbol of the optional premise function compiled beside the step (batched sweeps).
+PREMISES_NAME = "true_premises"
+
 #: No -march=native and no FMA contraction: results do not depend on the CPU's extensions.
 #: -O1: the loop runs as fast as at -O2 (1.2–1.6 µs per sample, measured) and compiles 25 % faster.
 CFLAGS = ["-O1", "-ffp-contract=off", "-fPIC", "-shared"]
@@ -70,6 +73,57 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run(const casadi_real* x0, const casadi_real*
 """
 
 
+_BATCH_DRIVER = r"""
+#include <math.h>
+
+/* Run R runs of N samples (sweeps): run r starts from X0 + r*ns and reads U + r*N*nu. Of each
+   sample's log only the m entries cols[] are kept, followed by the p premises of the plant's
+   true state (function {prem}, evaluated on the state the log describes), one signal after
+   the other: signal j of run r at sample k is Y[(r*(m + p) + j)*N + k], so that every signal
+   of a run is contiguous for the metrics. bad[r] is the first sample whose log has a
+   non-finite entry, or N. The step is the same function as in tiago_ftc_run: the same
+   numbers, bit for bit. */
+CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const casadi_real* U,
+                                             const long long* cols, long long m, casadi_real* Y,
+                                             long long* bad, long long R, long long N) {{
+  const casadi_real* arg[{sz_arg}];
+  casadi_real* res[{sz_res}];
+  casadi_int* iw = (casadi_int*) malloc(sizeof(casadi_int) * ({sz_iw} + 1));
+  casadi_real* w = (casadi_real*) malloc(sizeof(casadi_real) * ({sz_w} + 1));
+  casadi_real s[{ns}], s1[{ns}], y[{ny}], z[{np} + 1];
+  long long r, k, j;
+  int flag = 0;
+  if (!iw || !w) {{ free(iw); free(w); return -1; }}
+  for (r = 0; r < R && !flag; ++r) {{
+    memcpy(s, X0 + r * {ns}, sizeof(casadi_real) * {ns});
+    bad[r] = N;
+    for (k = 0; k < N; ++k) {{
+      casadi_real* out = Y + r * (m + {np}) * N + k;
+      arg[0] = s;
+      res[0] = z;
+      if ({prem}(arg, res, iw, w, 0)) {{ flag = 2; break; }}
+      arg[0] = s;
+      arg[1] = U + (r * N + k) * {nu};
+      res[0] = s1;
+      res[1] = y;
+      if ({name}(arg, res, iw, w, 0)) {{ flag = 1; break; }}
+      for (j = 0; j < m; ++j) out[j * N] = y[cols[j]];
+      for (j = 0; j < {np}; ++j) out[(m + j) * N] = z[j];
+      if (bad[r] == N) {{
+        for (j = 0; j < {ny}; ++j) {{
+          if (!isfinite(y[j])) {{ bad[r] = k; break; }}
+        }}
+      }}
+      memcpy(s, s1, sizeof(casadi_real) * {ns});
+    }}
+  }}
+  free(iw);
+  free(w);
+  return flag;
+}}
+"""
+
+
 def compiler_available() -> str | None:
     """Path of the C compiler (``$CC``, ``cc`` or ``gcc``), or None."""
     for name in (os.environ.get("CC"), "cc", "gcc"):
@@ -88,15 +142,70 @@ class CompiledLoop:
     n_state, n_input, n_output : int
     """
 
-    def __init__(self, library: Path, n_state: int, n_input: int, n_output: int):
+    def __init__(
+        self, library: Path, n_state: int, n_input: int, n_output: int, n_premises: int = 0
+    ):
         self.library = Path(library)
         self.n_state, self.n_input, self.n_output = n_state, n_input, n_output
+        self.n_premises = n_premises
         self._lib = ctypes.CDLL(str(self.library))
         fn = self._lib.tiago_ftc_run
         ptr = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
         fn.argtypes = [ptr, ptr, ptr, ptr, ctypes.c_longlong]
         fn.restype = ctypes.c_int
         self._fn = fn
+        self._batch = None
+        if n_premises and hasattr(self._lib, "tiago_ftc_run_batch"):
+            bfn = self._lib.tiago_ftc_run_batch
+            iptr = np.ctypeslib.ndpointer(dtype=np.int64, flags="C_CONTIGUOUS")
+            ll = ctypes.c_longlong
+            bfn.argtypes = [ptr, ptr, iptr, ll, ptr, iptr, ll, ll]
+            bfn.restype = ctypes.c_int
+            self._batch = bfn
+
+    @property
+    def batched(self) -> bool:
+        """The library has the batch driver of sweeps."""
+        return self._batch is not None
+
+    def run_batch(
+        self, x0: np.ndarray, inputs: np.ndarray, columns: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Simulate R runs in one call, keeping only some log columns and the true premises.
+
+        Parameters
+        ----------
+        x0 : (R, n_state) ndarray
+        inputs : (R, N, n_input) ndarray
+        columns : (m,) int ndarray
+            Indices of the log entries to keep.
+
+        Returns
+        -------
+        Y : (R, m + n_premises, N) ndarray
+            The kept log columns, then the premises of the true state, each over the samples.
+        first_bad : (R,) int64 ndarray
+            First sample of each run whose log is not finite, or N.
+        """
+        if self._batch is None:
+            raise RuntimeError("this library has no batch driver")
+        X0 = np.ascontiguousarray(x0, dtype=np.float64)
+        U = np.ascontiguousarray(inputs, dtype=np.float64)
+        cols = np.ascontiguousarray(columns, dtype=np.int64)
+        if U.ndim != 3 or U.shape[2] != self.n_input or X0.shape != (U.shape[0], self.n_state):
+            raise ValueError(
+                f"expected x0 (R, {self.n_state}) and inputs (R, N, {self.n_input}), "
+                f"got {X0.shape} and {U.shape}"
+            )
+        if cols.size and (cols.min() < 0 or cols.max() >= self.n_output):
+            raise ValueError(f"log columns must lie in [0, {self.n_output})")
+        R, N = U.shape[:2]
+        Y = np.empty((R, cols.size + self.n_premises, N))
+        bad = np.empty(R, dtype=np.int64)
+        flag = self._batch(X0, U, cols, cols.size, Y, bad, R, N)
+        if flag != 0:
+            raise RuntimeError(f"compiled batch failed with flag {flag}")
+        return Y, bad
 
     def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Simulate ``inputs.shape[0]`` samples.
@@ -123,17 +232,21 @@ class CompiledLoop:
         return S, Y
 
     def __getstate__(self):  # ctypes handles do not pickle; reload from the cached file
-        return {"library": str(self.library), "n": (self.n_state, self.n_input, self.n_output)}
+        return {
+            "library": str(self.library),
+            "n": (self.n_state, self.n_input, self.n_output, self.n_premises),
+        }
 
     def __setstate__(self, st):
         self.__init__(Path(st["library"]), *st["n"])
 
 
-def generate_source(step: ca.Function) -> str:
+def generate_source(step: ca.Function, premises: ca.Function | None = None) -> str:
     """C source of ``step(s, u) -> (s⁺, log)`` followed by the horizon driver ``tiago_ftc_run``.
 
-    Deterministic for a given CasADi version and expression graph, so its hash keys the
-    compile cache.
+    With ``premises`` (``s -> z``, named :data:`PREMISES_NAME`), also the batch driver
+    ``tiago_ftc_run_batch`` of sweeps. Deterministic for a given CasADi version and expression
+    graph, so its hash keys the compile cache.
     """
     name = step.name()
     driver = _DRIVER.format(
@@ -148,4 +261,21 @@ def generate_source(step: ca.Function) -> str:
     )
     cg = ca.CodeGenerator(f"{name}.c")
     cg.add(step)
-    return cg.dump() + driver
+    if premises is None:
+        return cg.dump() + driver
+    if premises.name() != PREMISES_NAME:
+        raise ValueError(f"the premise function must be named {PREMISES_NAME!r}")
+    cg.add(premises)
+    batch = _BATCH_DRIVER.format(
+        name=name,
+        prem=PREMISES_NAME,
+        sz_arg=max(step.sz_arg(), premises.sz_arg()),
+        sz_res=max(step.sz_res(), premises.sz_res()),
+        sz_iw=max(step.sz_iw(), premises.sz_iw()),
+        sz_w=max(step.sz_w(), premises.sz_w()),
+        ns=step.size1_in(0),
+        nu=step.size1_in(1),
+        ny=step.size1_out(1),
+        np=premises.size1_out(0),
+    )
+    return cg.dump() + driver + batch

@@ -174,8 +174,12 @@ class LoopLayout:
             parts.append(v)
         return ca.vertcat(*parts)
 
-    def pack_inputs(self, **parts: np.ndarray) -> np.ndarray:
-        """Per-sample input array ``(N, n_input)`` from named ``(N, size)`` arrays."""
+    def pack_inputs(self, out: np.ndarray | None = None, **parts: np.ndarray) -> np.ndarray:
+        """Per-sample input array ``(N, n_input)`` from named ``(N, size)`` arrays.
+
+        ``out`` (N, n_input), if given, is filled and returned (a batch writes every run's
+        inputs straight into its slice of one array).
+        """
         missing = [k for k, _ in self.input_blocks if k not in parts]
         if missing:
             raise ValueError(f"missing loop inputs: {', '.join(missing)}")
@@ -186,7 +190,11 @@ class LoopLayout:
             if a.shape[1] != n:
                 raise ValueError(f"loop input {k!r} has {a.shape[1]} columns, expected {n}")
             cols.append(a)
-        return np.hstack(cols)
+        if out is None:
+            return np.hstack(cols)
+        for (k, _), a in zip(self.input_blocks, cols, strict=True):
+            out[:, self.inputs[k]] = a
+        return out
 
     def initial_state(
         self,

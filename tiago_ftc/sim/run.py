@@ -37,6 +37,8 @@ __all__ = [
     "scenario_inputs",
     "simulate",
     "divergence_index",
+    "divergence_bounds",
+    "check_friction_scale",
     "raise_if_diverged",
     "check_reference",
 ]
@@ -196,11 +198,12 @@ def scenario_inputs(
     seed: int,
     duration: float | None = None,
     robot: RobotConfig | None = None,
+    out: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Per-sample inputs of the loop and the sample times.
 
     ``robot`` (the simulated one) clips the reference to its limits when the scenario asks
-    for it (``reference.clip_to_limits``).
+    for it (``reference.clip_to_limits``). ``out`` (N, n_input), if given, receives the inputs.
 
     Returns
     -------
@@ -223,6 +226,7 @@ def scenario_inputs(
         hw = scenario.hardware
         extra["friction_scale"] = np.full((n, 1), 1.0 if hw is None else hw.friction_scale)
     inputs = layout.pack_inputs(
+        out,
         theta_des=th,
         dtheta_des=dth,
         force=fault_magnitude(scenario.fault.magnitude, st),
@@ -234,17 +238,43 @@ def scenario_inputs(
     return t, inputs
 
 
-def divergence_index(log: np.ndarray, layout: LoopLayout, robot: RobotConfig) -> int | None:
-    """First sample whose plant state is not finite or beyond 10× the operating limits."""
+def check_friction_scale(loop: ClosedLoop, scenario: ScenarioConfig) -> None:
+    """Refuse a servo friction scale the loop's RK4 sub-steps cannot integrate stably.
+
+    Raises
+    ------
+    ConfigError
+        Key path ``hardware.friction_scale`` (exit 2).
+    """
+    hw = scenario.hardware
+    if loop.max_friction_scale is not None and hw is not None:
+        if hw.friction_scale > loop.max_friction_scale:
+            raise ConfigError(
+                f"friction scale {hw.friction_scale:g} is beyond what {loop.substeps} RK4 "
+                f"sub-steps integrate stably ({loop.max_friction_scale:.3g}): raise 'substeps' "
+                "or 'hardware.friction_smoothing_velocity'",
+                key_path="hardware.friction_scale",
+            )
+
+
+def divergence_bounds(robot: RobotConfig) -> tuple[np.ndarray, np.ndarray]:
+    """Position (deg) and velocity (rad/s) magnitudes beyond which a run has diverged: 10× the
+    operating limits."""
     q_lim = np.array(
         [max(abs(j.limits.position_deg[0]), abs(j.limits.position_deg[1])) for j in robot.joints]
     )
     v_lim = np.array([j.limits.velocity for j in robot.joints])
+    return 10 * q_lim, 10 * v_lim
+
+
+def divergence_index(log: np.ndarray, layout: LoopLayout, robot: RobotConfig) -> int | None:
+    """First sample whose plant state is not finite or beyond 10× the operating limits."""
+    q_max, v_max = divergence_bounds(robot)
     q = log[:, layout.log["q"]]
     qd = log[:, layout.log["qd"]]
     bad = ~np.all(np.isfinite(log), axis=1)
-    bad |= np.any(np.abs(np.rad2deg(q)) > 10 * q_lim, axis=1)
-    bad |= np.any(np.abs(qd) > 10 * v_lim, axis=1)
+    bad |= np.any(np.abs(np.rad2deg(q)) > q_max, axis=1)
+    bad |= np.any(np.abs(qd) > v_max, axis=1)
     idx = np.flatnonzero(bad)
     return int(idx[0]) if idx.size else None
 
@@ -275,15 +305,7 @@ def simulate(
         Override of ``scenario.duration``, s.
     """
     t0 = time.perf_counter()
-    hw = scenario.hardware
-    if loop.max_friction_scale is not None and hw is not None:
-        if hw.friction_scale > loop.max_friction_scale:
-            raise ConfigError(
-                f"friction scale {hw.friction_scale:g} is beyond what {loop.substeps} RK4 "
-                f"sub-steps integrate stably ({loop.max_friction_scale:.3g}): raise 'substeps' "
-                "or 'hardware.friction_smoothing_velocity'",
-                key_path="hardware.friction_scale",
-            )
+    check_friction_scale(loop, scenario)
     t, inputs = scenario_inputs(scenario, loop.layout, loop.ts, seed, duration, robot)
     loop.horizon(len(t))  # the mapaccum is part of building, not of the simulation
     build = time.perf_counter() - t0

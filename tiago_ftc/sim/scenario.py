@@ -120,8 +120,14 @@ def initial_position(cfg: ScenarioConfig) -> np.ndarray:
 
 
 def _raised_cosine(x: np.ndarray) -> np.ndarray:
-    x = np.clip(x, 0.0, 1.0)
-    return 0.5 * (1.0 - np.cos(np.pi * x))
+    """0 before the ramp, 1 after it, ½(1 − cos πx) on it; the cosine only where it is needed
+    (a sweep evaluates it at every RK4 stage of every run; the ends are exact: cos 0 = 1 and
+    cos π = −1 in floating point)."""
+    x = np.asarray(x, float)
+    out = (x >= 1.0).astype(float)
+    ramp = (x > 0.0) & (x < 1.0)
+    out[ramp] = 0.5 * (1.0 - np.cos(np.pi * x[ramp]))
+    return out
 
 
 def fault_magnitude(p: MagnitudeProfile, t: np.ndarray, g: float = G0) -> np.ndarray:
@@ -152,6 +158,8 @@ def fault_magnitude(p: MagnitudeProfile, t: np.ndarray, g: float = G0) -> np.nda
 def fault_orientation(p: OrientationProfile, t: np.ndarray) -> np.ndarray:
     """φ(t), rad."""
     t = np.asarray(t, float)
+    if p.amplitude_deg == 0.0:  # a constant lean: no sine to evaluate (same numbers)
+        return np.deg2rad(np.full(t.shape, p.phi_deg + 0.0))
     return np.deg2rad(p.phi_deg + p.amplitude_deg * np.sin(p.omega * t))
 
 

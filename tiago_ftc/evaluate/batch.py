@@ -1,0 +1,171 @@
+"""Per-run metrics of a batch of runs, vectorised over the runs (sweeps, SPEC §18).
+
+The same definitions as the single-run metrics (:mod:`tiago_ftc.evaluate.metrics`) and limit
+flags (:func:`tiago_ftc.sim.limits.run_limits`), computed on ``(R, N)`` arrays at once: a sweep
+never builds a per-run table. A run that diverged is measured on its samples up to the
+divergence, as its single-run table would be.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tiago_ftc.config.models import RobotConfig
+from tiago_ftc.sim.batch import BatchResult
+from tiago_ftc.sim.limits import TORQUE_SATURATION_RTOL
+
+__all__ = ["SWEEP_METRICS", "batch_metrics"]
+
+#: Columns of a sweep row computed from the run (units in the names; flags are bool).
+SWEEP_METRICS = (
+    "mse_theta1_deg2",
+    "mse_theta2_deg2",
+    "max_err_theta1_deg",
+    "max_err_theta2_deg",
+    "f1_mean_pct",
+    "f2_mean_pct",
+    "f1_peak_pct",
+    "f2_peak_pct",
+    "dtheta1_rms",
+    "diverged",
+    "limits_ok",
+    "position_exceeded",
+    "velocity_exceeded",
+    "torque_saturated",
+    "ts_box_left",
+)
+
+
+def _estimation(f: np.ndarray, f_hat: np.ndarray, threshold: float = 0.1, zero_tol: float = 1e-9):
+    """Mean relative and peak-normalised errors, %, per row (NaN where f ≡ 0)."""
+    af = np.abs(f)
+    peak = np.max(af, axis=1)
+    m = af >= threshold * peak[:, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel = np.abs(f_hat - f) / np.where(m, af, 1.0)
+        mean = 100 * (np.where(m, rel, 0.0).sum(axis=1) / m.sum(axis=1))
+        peak_pct = 100 * np.max(np.abs(f_hat - f), axis=1) / peak
+    none = peak <= zero_tol
+    return np.where(none, np.nan, mean), np.where(none, np.nan, peak_pct)
+
+
+def _outside(values: list[np.ndarray], lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """(R,) whether any sample of any (R, n) channel leaves its ``[lower, upper]``.
+
+    The same decision as run_limits' normalised excess ``max(v − hi, lo − v) / span > 0``:
+    for finite bounds that is ``v > hi or v < lo`` (NaN is inside in both).
+    """
+    out = np.zeros(values[0].shape[0], dtype=bool)
+    for v, lo, hi in zip(values, lower, upper, strict=True):
+        out |= np.any((v > hi) | (v < lo), axis=1)
+    return out
+
+
+def _beyond(values: list[np.ndarray], limit: np.ndarray, rtol: float = 0.0) -> np.ndarray:
+    """(R,) whether any ``|v| / limit`` is beyond 1 (``≥ 1 − rtol`` when rtol is given)."""
+    out = np.zeros(values[0].shape[0], dtype=bool)
+    for v, lim in zip(values, limit, strict=True):
+        ratio = np.abs(v) / lim
+        out |= np.any(ratio >= 1.0 - rtol if rtol else ratio > 1.0, axis=1)
+    return out
+
+
+def _block(
+    s: dict[str, np.ndarray],
+    prem: np.ndarray,
+    robot: RobotConfig,
+    premise_lower: np.ndarray,
+    premise_upper: np.ndarray,
+) -> dict[str, np.ndarray]:
+    """Metrics of runs of equal length: ``s`` maps columns to (R, n), ``prem`` is (R, p, n)."""
+    out = {}
+    q = []
+    for j in (1, 2):
+        th = np.rad2deg(s[f"theta{j}"])
+        e = np.rad2deg(s[f"theta{j}"] - s[f"theta{j}_des"])
+        out[f"mse_theta{j}_deg2"] = np.mean(e**2, axis=1)
+        out[f"max_err_theta{j}_deg"] = np.max(np.abs(e), axis=1)
+        q.append(th)
+    for j in (1, 2):
+        out[f"f{j}_mean_pct"], out[f"f{j}_peak_pct"] = _estimation(s[f"f{j}"], s[f"f{j}_hat"])
+    out["dtheta1_rms"] = np.sqrt(np.mean((s["dtheta1_hat"] - s["dtheta1"]) ** 2, axis=1))
+    joints = robot.joints
+    lo = [j.limits.position_deg[0] for j in joints]
+    hi = [j.limits.position_deg[1] for j in joints]
+    flags = {
+        "position_exceeded": _outside(q, lo, hi),
+        "velocity_exceeded": _beyond(
+            [s["dtheta1"], s["dtheta2"]], [j.limits.velocity for j in joints]
+        ),
+        "torque_saturated": _beyond(
+            [s["tau1"], s["tau2"]],
+            np.asarray(robot.torque_limits, float),
+            rtol=TORQUE_SATURATION_RTOL,
+        ),
+        "ts_box_left": _outside(
+            [prem[:, i] for i in range(prem.shape[1])],
+            np.asarray(premise_lower, float),
+            np.asarray(premise_upper, float),
+        ),
+    }
+    out["limits_ok"] = ~(
+        flags["position_exceeded"]
+        | flags["velocity_exceeded"]
+        | flags["torque_saturated"]
+        | flags["ts_box_left"]
+    )
+    return out | flags
+
+
+def batch_metrics(
+    res: BatchResult,
+    *,
+    robot: RobotConfig,
+    premise_lower: np.ndarray,
+    premise_upper: np.ndarray,
+) -> dict[str, np.ndarray]:
+    """Every :data:`SWEEP_METRICS` column for every run of a batch.
+
+    Parameters
+    ----------
+    res : BatchResult
+    robot : RobotConfig
+        The simulated robot (position, velocity and torque limits).
+    premise_lower, premise_upper : (p,) ndarray
+        The synthesis bounds of the premises (the TS box).
+
+    Returns
+    -------
+    dict of str to (R,) ndarray
+        Float columns (NaN where a fault torque is identically zero) and bool flags.
+    """
+    R, N = res.runs, res.t.size
+    out = {k: np.empty(R, dtype=bool if _is_flag(k) else float) for k in SWEEP_METRICS}
+    full = np.flatnonzero(res.n_valid == N)
+    parts = [(full, N)] + [
+        (np.array([r]), int(res.n_valid[r])) for r in np.flatnonzero(res.diverged)
+    ]
+    for rows, n in parts:
+        if rows.size == 0:
+            continue
+        if rows.size == R:  # every run whole: the arrays as they are, no copy
+            s, prem = res.signals, res.premises
+        else:
+            s = {c: a[rows, :n] for c, a in res.signals.items()}
+            prem = res.premises[rows, :, :n]
+        m = _block(s, prem, robot, premise_lower, premise_upper)
+        for k, v in m.items():
+            out[k][rows] = v
+    out["diverged"] = res.diverged.copy()
+    return out
+
+
+def _is_flag(name: str) -> bool:
+    return name in {
+        "diverged",
+        "limits_ok",
+        "position_exceeded",
+        "velocity_exceeded",
+        "torque_saturated",
+        "ts_box_left",
+    }
