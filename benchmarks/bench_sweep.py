@@ -107,6 +107,7 @@ def main() -> None:
             }
 
         s1k, s10k = _sweep_file(tmp, 1000), _sweep_file(tmp, 10000)
+        loop_times = []
         for label, sweep, runs, env_label in (
             ("1,000 runs, cold", s1k, 1000, "a"),
             ("1,000 runs, warm caches", s1k, 1000, "a"),
@@ -118,10 +119,15 @@ def main() -> None:
                 env_for(env_label),
             )
             rows.append((label, runs, wall, res["wall_time_s"] if res else float("nan")))
-        os.environ.update(env_for("a"))
-        t_loop = single_run_loop_time(s1k, tmp / "floor")
-
-        print(f"single-run loop time (60 s complete-pio run, compiled): {1e3 * t_loop:.2f} ms")
+            # the floor's loop time, measured between the sweeps (this machine's speed drifts)
+            os.environ.update(env_for(env_label))
+            loop_times.append(single_run_loop_time(sweep, tmp / f"floor-{len(rows)}"))
+        t_loop = float(np.mean(loop_times))
+        spread = ", ".join(f"{1e3 * x:.2f}" for x in loop_times)
+        print(
+            f"single-run loop time (60 s complete-pio run, compiled): {1e3 * t_loop:.2f} ms"
+            f" (mean of {spread} ms, measured after each sweep)"
+        )
         print(f"floor = runs × {1e3 * t_loop:.2f} ms ÷ {CORES} cores")
         print(
             f"{'sweep (process pool)':26s} {'wall [s]':>9s} {'runs/s':>8s} {'floor [s]':>10s}"

@@ -69,3 +69,24 @@ def test_import_contract_holds():
     res = subprocess.run([exe, "--no-cache"], capture_output=True, text=True, cwd=PKG.parent)
     assert res.returncode == 0, res.stdout[-3000:]
     assert "1 kept, 0 broken" in res.stdout
+
+
+def test_simulating_never_imports_the_solver():
+    """cvxpy is imported on first use: a sweep worker or a simulation that loads stored designs
+    does not pay its half second of import; its status strings are cvxpy's own."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, tiago_ftc.pipeline.workers, tiago_ftc.pipeline.synthesis_store; "
+        "print('cvxpy' in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
+    import cvxpy as cp
+
+    from tiago_ftc.synthesis import lmi
+
+    assert lmi._OK == {cp.OPTIMAL, cp.OPTIMAL_INACCURATE}
+    assert lmi._CERTIFIED_INFEASIBLE == {cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE}
+    assert lmi.cp.Variable is cp.Variable

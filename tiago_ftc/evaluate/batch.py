@@ -139,23 +139,16 @@ def batch_metrics(
     dict of str to (R,) ndarray
         Float columns (NaN where a fault torque is identically zero) and bool flags.
     """
-    R, N = res.runs, res.t.size
-    out = {k: np.empty(R, dtype=bool if _is_flag(k) else float) for k in SWEEP_METRICS}
-    full = np.flatnonzero(res.n_valid == N)
-    parts = [(full, N)] + [
-        (np.array([r]), int(res.n_valid[r])) for r in np.flatnonzero(res.diverged)
-    ]
-    for rows, n in parts:
-        if rows.size == 0:
-            continue
-        if rows.size == R:  # every run whole: the arrays as they are, no copy
-            s, prem = res.signals, res.premises
-        else:
-            s = {c: a[rows, :n] for c, a in res.signals.items()}
-            prem = res.premises[rows, :, :n]
-        m = _block(s, prem, robot, premise_lower, premise_upper)
-        for k, v in m.items():
-            out[k][rows] = v
+    # Every run over the whole horizon at once (no copy of the arrays), then the diverged runs
+    # again over their samples up to the divergence, as a single run's table would hold them.
+    with np.errstate(all="ignore"):  # a diverged run's tail may be inf or NaN
+        out = _block(res.signals, res.premises, robot, premise_lower, premise_upper)
+        for r in np.flatnonzero(res.diverged):
+            n = int(res.n_valid[r])
+            s = {c: a[r : r + 1, :n] for c, a in res.signals.items()}
+            m = _block(s, res.premises[r : r + 1, :, :n], robot, premise_lower, premise_upper)
+            for k, v in m.items():
+                out[k][r] = v[0]
     out["diverged"] = res.diverged.copy()
     return out
 

@@ -36,6 +36,11 @@ __all__ = [
 ]
 
 _LOOPS: dict[tuple[str, str], ClosedLoop] = {}
+_WORKSPACE: dict = {}  # a worker's batch buffers, reused from shard to shard
+
+#: Runs per compiled call: small enough for a chunk's inputs and kept signals to stay in the
+#: cache (≈ 2 MB per 60 s run), large enough that the per-call cost is nothing.
+BATCH_RUNS = 8
 
 
 def build_loop(spec: LoopSpec, backend: str = "auto") -> ClosedLoop:
@@ -135,9 +140,55 @@ def _loop_groups(spec: LoopSpec, scens: list[ScenarioConfig]) -> list[tuple[Loop
     return list(groups.values())
 
 
+def _run_group(task, spec, c, idx, scens, shared_inputs, cells, traces, timing) -> None:
+    """One controller's runs ``idx`` of a chunk: one compiled call, vectorised metrics."""
+    loop = build_loop(spec)
+    t0 = time.perf_counter()
+    group = [scens[i] for i in idx]
+    robot = spec.plant_robot
+    key = (loop.layout.input_blocks, loop.ts, tuple(idx), robot.model_dump_json())
+    if key not in shared_inputs:
+        # each distinct input set has its own buffers: a later one must not overwrite an
+        # earlier one that another controller still reads
+        slot = _WORKSPACE.setdefault(("inputs", len(shared_inputs)), {})
+        shared_inputs[key] = batch_inputs(
+            loop, group, robot=robot, duration=task.duration, workspace=slot
+        )
+        timing["inputs_s"] += time.perf_counter() - t0
+    res = simulate_batch(
+        loop,
+        group,
+        robot=robot,
+        duration=task.duration,
+        inputs=shared_inputs[key],
+        workspace=_WORKSPACE,
+    )
+    t1 = time.perf_counter()
+    sched = loop.blocks.scheduler
+    m = batch_metrics(
+        res,
+        robot=robot,
+        premise_lower=np.asarray(sched.lower),
+        premise_upper=np.asarray(sched.upper),
+    )
+    t2 = time.perf_counter()
+    timing["inputs_s"] += res.input_time_s
+    timing["loop_s"] += res.wall_time_s
+    timing["metrics_s"] += t2 - t1
+    per_run = (t2 - t0) / len(idx)
+    for k, i in enumerate(idx):
+        cells[(i, c)] = {name: _scalar(v[k]) for name, v in m.items()} | {"wall_time_s": per_run}
+    for i in idx:
+        r = task.runs[i]
+        if r["run"] < task.traces:
+            one = simulate(loop, scens[i], robot=robot, controller=spec.controller.name)
+            traces[(r["run"], spec.controller.name)] = one.data
+
+
 def run_shard(task: ShardTask) -> dict:
-    """Simulate every run of a shard for every controller, each controller's runs in one
-    compiled call, the metrics vectorised over the runs (no per-run table).
+    """Simulate every run of a shard for every controller: a controller's runs go through one
+    compiled call per chunk of :data:`BATCH_RUNS`, the metrics vectorised over the runs (no
+    per-run table).
 
     Returns
     -------
@@ -155,44 +206,17 @@ def run_shard(task: ShardTask) -> dict:
     cells: dict[tuple[int, int], dict] = {}
     traces = {}
     timing = {"inputs_s": 0.0, "loop_s": 0.0, "metrics_s": 0.0}
-    shared_inputs: dict = {}  # loops with the same input layout share the runs' inputs
-    for c, spec0 in enumerate(task.specs):
-        for spec, idx in _loop_groups(spec0, scens):
-            loop = build_loop(spec)
-            t0 = time.perf_counter()
-            group = [scens[i] for i in idx]
-            robot = spec.plant_robot
-            key = (loop.layout.input_blocks, loop.ts, tuple(idx), robot.model_dump_json())
-            if key not in shared_inputs:
-                shared_inputs[key] = batch_inputs(loop, group, robot=robot, duration=task.duration)
-                timing["inputs_s"] += time.perf_counter() - t0
-            res = simulate_batch(
-                loop, group, robot=robot, duration=task.duration, inputs=shared_inputs[key]
-            )
-            t1 = time.perf_counter()
-            sched = loop.blocks.scheduler
-            m = batch_metrics(
-                res,
-                robot=spec.plant_robot,
-                premise_lower=np.asarray(sched.lower),
-                premise_upper=np.asarray(sched.upper),
-            )
-            t2 = time.perf_counter()
-            timing["inputs_s"] += res.input_time_s
-            timing["loop_s"] += res.wall_time_s
-            timing["metrics_s"] += t2 - t1
-            per_run = (t2 - t0) / len(idx)
-            for k, i in enumerate(idx):
-                cells[(i, c)] = {key: _scalar(v[k]) for key, v in m.items()} | {
-                    "wall_time_s": per_run
-                }
-            for i in idx:
-                r = task.runs[i]
-                if r["run"] < task.traces:
-                    one = simulate(
-                        loop, scens[i], robot=spec.plant_robot, controller=spec.controller.name
-                    )
-                    traces[(r["run"], spec.controller.name)] = one.data
+    groups = [_loop_groups(spec, scens) for spec in task.specs]
+    # A shard runs in chunks of BATCH_RUNS: each chunk's arrays stay in the cache between
+    # building the inputs, the compiled call and the metrics, and are reused chunk to chunk.
+    for start in range(0, len(scens), BATCH_RUNS):
+        stop = min(start + BATCH_RUNS, len(scens))
+        shared_inputs: dict = {}  # loops with the same input layout share the runs' inputs
+        for c, controller_groups in enumerate(groups):
+            for spec, all_idx in controller_groups:
+                idx = [i for i in all_idx if start <= i < stop]
+                if idx:
+                    _run_group(task, spec, c, idx, scens, shared_inputs, cells, traces, timing)
     rows = []
     for i, r in enumerate(task.runs):
         for c, spec in enumerate(task.specs):

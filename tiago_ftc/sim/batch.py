@@ -86,10 +86,13 @@ def batch_inputs(
     robot: RobotConfig,
     seeds: list[int] | None = None,
     duration: float | None = None,
+    workspace: dict | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Sample times (N,) and per-sample inputs (R, N, n_input) of every run of a batch.
 
     They depend on the loop only through its input layout, so loops that share it share them.
+    With ``workspace`` (a dict the caller keeps) the input array is reused from call to call:
+    it is valid until the next call with the same workspace.
     """
     seeds = [0] * len(scenarios) if seeds is None else list(seeds)
     if len(seeds) != len(scenarios):
@@ -101,11 +104,28 @@ def batch_inputs(
         raise ValueError(
             f"the runs of a batch must have the same length, got {sorted(lengths)} samples"
         )
-    U = np.empty((len(scenarios), lengths.pop(), loop.n_input))
-    t = None
+    shape = (len(scenarios), lengths.pop(), loop.n_input)
+    U = _buffer(workspace, "inputs", shape)
+    t, shared = None, {}
     for r, (sc, seed) in enumerate(zip(scenarios, seeds, strict=True)):
-        t, _ = scenario_inputs(sc, loop.layout, loop.ts, seed, duration, robot, out=U[r])
+        t, _ = scenario_inputs(
+            sc, loop.layout, loop.ts, seed, duration, robot, out=U[r], shared=shared
+        )
     return t, U
+
+
+def _buffer(workspace: dict | None, name: str, shape: tuple[int, ...]) -> np.ndarray:
+    """An uninitialised array, reused from ``workspace`` when one of that shape is there.
+
+    A worker that runs shard after shard keeps its buffers: fresh tens of megabytes per shard
+    cost more in page faults than the metrics do.
+    """
+    if workspace is None:
+        return np.empty(shape)
+    key = (name, shape)
+    if key not in workspace:
+        workspace[key] = np.empty(shape)
+    return workspace[key]
 
 
 def simulate_batch(
@@ -116,6 +136,7 @@ def simulate_batch(
     seeds: list[int] | None = None,
     duration: float | None = None,
     inputs: tuple[np.ndarray, np.ndarray] | None = None,
+    workspace: dict | None = None,
 ) -> BatchResult:
     """Simulate every scenario through ``loop`` in one call.
 
@@ -134,6 +155,9 @@ def simulate_batch(
     inputs : (t, U), optional
         The runs' sample times (N,) and inputs (R, N, n_input) from :func:`batch_inputs`, when
         another loop with the same input layout already built them.
+    workspace : dict, optional
+        Kept by a caller that runs batch after batch: the big arrays are reused, and the
+        result's arrays are valid only until the next call with the same workspace.
 
     Returns
     -------
@@ -143,18 +167,20 @@ def simulate_batch(
     if not scenarios:
         raise ValueError("a batch needs at least one scenario")
     t0 = time.perf_counter()
-    t, U = (
-        batch_inputs(loop, scenarios, robot=robot, seeds=seeds, duration=duration)
-        if inputs is None
-        else inputs
-    )
+    if inputs is None:
+        inputs = batch_inputs(
+            loop, scenarios, robot=robot, seeds=seeds, duration=duration, workspace=workspace
+        )
+    t, U = inputs
     X0 = np.empty((len(scenarios), loop.n_state))
     for r, sc in enumerate(scenarios):
         check_friction_scale(loop, sc)
         X0[r] = loop.x0(initial_position(sc), sc.initial_velocity)
     t_in = time.perf_counter() - t0
     t1 = time.perf_counter()
-    log, prem, first_bad = loop.run_batch(X0, U, list(BATCH_COLUMNS))
+    n_out = len(BATCH_COLUMNS) + loop.layout.n_premises
+    Y = _buffer(workspace, f"log-{n_out}", (len(scenarios), n_out, t.size))
+    log, prem, first_bad = loop.run_batch(X0, U, list(BATCH_COLUMNS), out=Y)
     wall = time.perf_counter() - t1
     signals = {c: log[:, i] for i, c in enumerate(BATCH_COLUMNS)}
     # Divergence exactly as divergence_index does it on a single run's log.

@@ -207,7 +207,11 @@ class ClosedLoop:
         return np.column_stack([np.asarray(f(x.T)).reshape(-1) for f in self._horizons[key]])
 
     def run_batch(
-        self, x0: np.ndarray, inputs: np.ndarray, columns: list[str]
+        self,
+        x0: np.ndarray,
+        inputs: np.ndarray,
+        columns: list[str],
+        out: np.ndarray | None = None,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Simulate R runs of N samples, keeping some log columns and the true premises.
 
@@ -220,6 +224,8 @@ class ClosedLoop:
         inputs : (R, N, n_input) ndarray
         columns : list of str
             Log columns to keep (:attr:`LoopLayout.log_columns`).
+        out : (R, len(columns) + n_premises, N) ndarray, optional
+            Filled instead of a new array (compiled loops); the results are views into it.
 
         Returns
         -------
@@ -233,7 +239,7 @@ class ClosedLoop:
         idx = np.array([self.layout.log_columns.index(c) for c in columns], dtype=np.int64)
         m = idx.size
         if self.compiled is not None and getattr(self.compiled, "batched", False):
-            Y, bad = self.compiled.run_batch(x0, inputs, idx)
+            Y, bad = self.compiled.run_batch(x0, inputs, idx, out=out)
             return Y[:, :m], Y[:, m:], bad
         R, N = inputs.shape[:2]
         logs, prems, bad = [], [], np.full(R, N, dtype=np.int64)

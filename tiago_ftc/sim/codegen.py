@@ -169,7 +169,11 @@ class CompiledLoop:
         return self._batch is not None
 
     def run_batch(
-        self, x0: np.ndarray, inputs: np.ndarray, columns: np.ndarray
+        self,
+        x0: np.ndarray,
+        inputs: np.ndarray,
+        columns: np.ndarray,
+        out: np.ndarray | None = None,
     ) -> tuple[np.ndarray, np.ndarray]:
         """Simulate R runs in one call, keeping only some log columns and the true premises.
 
@@ -179,6 +183,8 @@ class CompiledLoop:
         inputs : (R, N, n_input) ndarray
         columns : (m,) int ndarray
             Indices of the log entries to keep.
+        out : (R, m + n_premises, N) float64 C-contiguous ndarray, optional
+            Filled and returned as ``Y`` instead of a new array.
 
         Returns
         -------
@@ -200,7 +206,13 @@ class CompiledLoop:
         if cols.size and (cols.min() < 0 or cols.max() >= self.n_output):
             raise ValueError(f"log columns must lie in [0, {self.n_output})")
         R, N = U.shape[:2]
-        Y = np.empty((R, cols.size + self.n_premises, N))
+        shape = (R, cols.size + self.n_premises, N)
+        if out is None:
+            Y = np.empty(shape)
+        elif out.shape != shape or out.dtype != np.float64 or not out.flags.c_contiguous:
+            raise ValueError(f"out must be a C-contiguous float64 array of shape {shape}")
+        else:
+            Y = out
         bad = np.empty(R, dtype=np.int64)
         flag = self._batch(X0, U, cols, cols.size, Y, bad, R, N)
         if flag != 0:

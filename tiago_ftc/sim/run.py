@@ -199,11 +199,14 @@ def scenario_inputs(
     duration: float | None = None,
     robot: RobotConfig | None = None,
     out: np.ndarray | None = None,
+    shared: dict | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Per-sample inputs of the loop and the sample times.
 
     ``robot`` (the simulated one) clips the reference to its limits when the scenario asks
     for it (``reference.clip_to_limits``). ``out`` (N, n_input), if given, receives the inputs.
+    ``shared``, a dict kept by a caller that builds many runs' inputs, holds what runs with the
+    same reference and length have in common (the sample and stage times, the reference).
 
     Returns
     -------
@@ -216,9 +219,21 @@ def scenario_inputs(
         )
     T = scenario.duration if duration is None else duration
     n = int(round(T / ts))
-    t = np.arange(n) * ts
-    th, dth = reference(scenario, t, robot)
-    st = stage_times(t, ts, scenario.substeps)
+    shared = {} if shared is None else shared
+    times = ("times", n, ts, scenario.substeps)
+    if times not in shared:
+        t = np.arange(n) * ts
+        shared[times] = (t, stage_times(t, ts, scenario.substeps))
+    t, st = shared[times]
+    ref = (
+        "reference",
+        times,
+        scenario.reference.model_dump_json(),
+        None if robot is None else robot.model_dump_json(),
+    )
+    if ref not in shared:
+        shared[ref] = reference(scenario, t, robot)
+    th, dth = shared[ref]
     rng = np.random.default_rng(seed if scenario.noise.seed is None else scenario.noise.seed)
     mm = scenario.mismatch
     extra = {}

@@ -8,13 +8,13 @@ the solver and checks its smallest eigenvalue (SPEC §5.4: never trust a status 
 
 from __future__ import annotations
 
+import importlib
 import time
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-import cvxpy as cp
 import numpy as np
 
 from tiago_ftc.config.models import SolverOptions
@@ -32,12 +32,33 @@ __all__ = [
 
 Builder = Callable[[dict[str, Any], Callable], Any]
 
-_OK = {cp.OPTIMAL, cp.OPTIMAL_INACCURATE}
+
+class _LazyModule:
+    """A module imported on first attribute access.
+
+    cvxpy (with SciPy's statistics) takes half a second to import; loading stored designs,
+    simulating and every sweep worker never solve anything and should not pay for it.
+    """
+
+    def __init__(self, name: str):
+        self._name = name
+        self._module = None
+
+    def __getattr__(self, attr: str):
+        if self._module is None:
+            self._module = importlib.import_module(self._name)
+        return getattr(self._module, attr)
+
+
+cp = _LazyModule("cvxpy")
+
+# cvxpy's status strings (cvxpy.settings), spelled out so that checking one imports nothing
+_OK = {"optimal", "optimal_inaccurate"}
 #: Statuses that carry a certificate of (primal) infeasibility — Clarabel's "almost infeasible"
 #: (cvxpy's infeasible_inaccurate) is a certificate met at its reduced tolerances and is named as
 #: such in the message; anything else that is not optimal is a numerical failure and is never
 #: reported as infeasibility.
-_CERTIFIED_INFEASIBLE = {cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE}
+_CERTIFIED_INFEASIBLE = {"infeasible", "infeasible_inaccurate"}
 
 
 def sym(X):

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import cvxpy as cp
 import numpy as np
 
 from tiago_ftc.config.models import DiskRegion, SolverOptions
@@ -22,6 +21,7 @@ from tiago_ftc.synthesis.lmi import (
     LMIProblem,
     SolveInfo,
     Verification,
+    cp,
     verify_lmis,
 )
 

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import cvxpy as cp
 import numpy as np
 from scipy.linalg import solve_discrete_are
 
@@ -28,6 +27,7 @@ from tiago_ftc.synthesis.lmi import (
     LMIProblem,
     SolveInfo,
     Verification,
+    cp,
     verify_lmis,
 )
 from tiago_ftc.takagi_sugeno.augment import AugmentedModel
