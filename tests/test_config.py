@@ -158,3 +158,10 @@ def test_unwritable_out_exits_2_before_any_work(tmp_path):
     res = runner.invoke(app, ["synthesize", "--out", str(f / "sub")])
     assert res.exit_code == 2 and "--out" in res.output and "Traceback" not in res.output
     assert not (tmp_path / "synthesis").exists()
+    # Permission bits pass (the suite may run as root) but no file can be made: /proc.
+    res = runner.invoke(
+        app, ["run", "experiments/thesis.yaml", "--out", "/proc/tiago-ftc-out", "--json"]
+    )
+    assert res.exit_code == 2, res.output
+    err = json.loads(res.stdout)
+    assert err["exit_code"] == 2 and err["key_path"] == "out" and "not writable" in err["error"]

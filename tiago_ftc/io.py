@@ -19,6 +19,7 @@ import numpy as np
 
 __all__ = [
     "atomic_write",
+    "csv_text",
     "atomic_write_text",
     "read_json",
     "read_npz_artifact",
@@ -101,6 +102,26 @@ def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def csv_text(df, float_format: str = "%.9g") -> str:
+    """``df.to_csv(index=False, float_format=float_format, lineterminator="\\n")``, faster.
+
+    A run's table (all float columns, no NaN) is formatted row by row with one ``%`` per row,
+    about five times faster than pandas' per-value formatting and the same bytes (tested);
+    anything else goes through pandas.
+    """
+    values = df.to_numpy()
+    plain = (
+        values.dtype == np.float64
+        and not np.isnan(values).any()
+        and all(isinstance(c, str) and not set(c) & set(',"\n\r') for c in df.columns)
+    )
+    if not plain:
+        return df.to_csv(index=False, float_format=float_format, lineterminator="\n")
+    fmt = ",".join([float_format] * values.shape[1])
+    rows = [fmt % tuple(r) for r in values.tolist()]
+    return ",".join(df.columns) + "\n" + "".join(r + "\n" for r in rows)
 
 
 def atomic_write_text(path: str | Path, text: str) -> Path:

@@ -7,6 +7,7 @@ import json
 import os
 import re
 import sys
+import tempfile
 import traceback
 from collections.abc import Callable
 from pathlib import Path
@@ -58,6 +59,16 @@ def check_writable(out: Path) -> None:
         raise ConfigError(f"{p} cannot be created: {probe} is a file", key_path="out")
     if not os.access(probe, os.W_OK | os.X_OK):
         raise ConfigError(f"{p} is not writable (no write permission on {probe})", key_path="out")
+    # Permission bits are not the whole story (root, read-only or virtual file systems such as
+    # /proc): create and remove a file where the folder would be made.
+    try:
+        with tempfile.TemporaryFile(dir=probe):
+            pass
+    except OSError as exc:
+        raise ConfigError(
+            f"{p} is not writable: cannot create a file in {probe} ({exc.strerror or exc})",
+            key_path="out",
+        ) from None
 
 
 def _error_object(exc: TiagoFtcError) -> dict:
@@ -100,6 +111,14 @@ def handle_errors(fn: Callable) -> Callable:
             console.print(
                 f"[bold red]internal error:[/] {type(exc).__name__}: {exc}", soft_wrap=True
             )
+            if kwargs.get("json_out"):
+                print_json(
+                    {
+                        "error": f"internal error: {type(exc).__name__}: {exc}",
+                        "exit_code": 1,
+                        "kind": type(exc).__name__,
+                    }
+                )
             if os.environ.get("TIAGO_FTC_DEBUG"):
                 traceback.print_exc()
             else:

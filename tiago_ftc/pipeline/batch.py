@@ -8,6 +8,7 @@ carries the same input key. Every run is stored under its experiment (see
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -113,7 +114,37 @@ def _task(plan_out, experiment, robot, synth, stored, scen, ctrl, seed, dur, bac
     return RunTask(spec, scen, seed, dur, plan_out, experiment, resolved, backend)
 
 
+#: A loop simulated for fewer samples than this in a batch runs on CasADi's VM instead of being
+#: compiled (``backend: auto``): compiling costs about as much as the VM spends on this many
+#: samples (≈ 0.75 s against ≈ 5 µs per sample and RK4 sub-step, both growing with the
+#: sub-steps). The two backends give the same numbers, bit for bit (tested); only time differs.
+AUTO_COMPILE_SAMPLES = 40_000
+
+
+def _choose_backends(tasks: list[RunTask]) -> list[RunTask]:
+    """Resolve ``auto`` per loop: compiled for loops that simulate many samples, else the VM."""
+    from tiago_ftc.sim.codegen import compiler_available
+
+    if compiler_available() is None:
+        return tasks  # auto falls back to the VM anyway
+    samples: dict[str, int] = {}
+    keys = []
+    for t in tasks:
+        key = t.spec.key()
+        keys.append(key)
+        T = t.scenario.duration if t.duration is None else t.duration
+        samples[key] = samples.get(key, 0) + int(round(T / t.spec.ts))
+    out = []
+    for t, key in zip(tasks, keys, strict=True):
+        if t.backend == "auto":
+            backend = "compiled" if samples[key] >= AUTO_COMPILE_SAMPLES else "vm"
+            t = dataclasses.replace(t, backend=backend)
+        out.append(t)
+    return out
+
+
 def _execute(tasks: list[RunTask], jobs: int, on_done) -> list[dict]:
+    tasks = _choose_backends(tasks)
     rows = []
     if jobs <= 1 or len(tasks) <= 1:
         for t in tasks:

@@ -22,7 +22,14 @@ from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import RunConflictError
-from tiago_ftc.io import atomic_write, config_hash, package_versions, read_json, write_json
+from tiago_ftc.io import (
+    atomic_write_text,
+    config_hash,
+    csv_text,
+    package_versions,
+    read_json,
+    write_json,
+)
 from tiago_ftc.sim.run import RunRecord, RunResult
 
 __all__ = [
@@ -120,12 +127,7 @@ def write_run(
 ) -> tuple[RunRecord, Path, Path]:
     """Write the CSV and its sidecar atomically; returns the record and both paths."""
     csv, side = run_paths(out, experiment, result.scenario, result.controller)
-    atomic_write(
-        csv,
-        lambda p: result.data.to_csv(
-            p, index=False, float_format=CSV_FLOAT_FORMAT, lineterminator="\n"
-        ),
-    )
+    atomic_write_text(csv, csv_text(result.data, CSV_FLOAT_FORMAT))
     rec = RunRecord(
         experiment=experiment,
         scenario=result.scenario,

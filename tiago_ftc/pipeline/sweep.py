@@ -29,7 +29,9 @@ from tiago_ftc.config.sweep import SweepConfig, apply_parameters
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.io import (
     atomic_write,
+    atomic_write_text,
     config_hash,
+    csv_text,
     package_versions,
     remove_partial_files,
     write_json,
@@ -244,10 +246,7 @@ def write_table(path: Path, df: pd.DataFrame) -> None:
 def write_trace(path: Path, data: pd.DataFrame) -> None:
     """One run's whole trace, as a thesis run's CSV (``t`` and the log columns, SI units)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write(
-        path,
-        lambda p: data.to_csv(p, index=False, float_format=CSV_FLOAT_FORMAT, lineterminator="\n"),
-    )
+    atomic_write_text(path, csv_text(data, CSV_FLOAT_FORMAT))
 
 
 def read_shards(directory: Path) -> pd.DataFrame:
