@@ -70,7 +70,9 @@ def run(
         task = prog.add_task(
             f"{plan.experiment.name}: runs (compile + simulate)", total=len(plan.pairs), start=False
         )
-        evaluation = prog.add_task("evaluation (tables, figures, report)", total=1, start=False)
+        evaluation = prog.add_task("evaluation (tables, report)", total=1, start=False)
+        n_fig = len(plan.experiment.report.figures)
+        figures = prog.add_task("figures (PNG + PDF)", total=n_fig, start=False)
 
         def phase(name):
             if name == "synthesis":
@@ -101,9 +103,18 @@ def run(
         prog.stop_task(task)
         prog.update(task, description=f"{plan.experiment.name}: runs (compile + simulate)")
         prog.start_task(evaluation)
-        ev = evaluate_experiment(out=out, experiment=plan.experiment.name)
+
+        def figure_done(stem):
+            prog.start_task(figures)
+            prog.update(figures, advance=1, description=f"figures (PNG + PDF): {stem}")
+
+        ev = evaluate_experiment(
+            out=out, experiment=plan.experiment.name, jobs=n_jobs, on_figure=figure_done
+        )
         prog.update(evaluation, completed=1)
         prog.stop_task(evaluation)
+        prog.update(figures, completed=n_fig, description="figures (PNG + PDF)")
+        prog.stop_task(figures)
     skipped = sum(r["skipped"] for r in res["runs"])
     console.print(
         f"synthesis {res['synthesis']['hash']} ({'cached' if res['synthesis']['cached'] else 'solved'}); "

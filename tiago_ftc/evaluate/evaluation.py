@@ -38,7 +38,7 @@ from tiago_ftc.sim.run import RunRecord
 from tiago_ftc.synthesis.stage import SynthesisResult
 from tiago_ftc.takagi_sugeno.model import THESIS_TABLE_3_4
 
-__all__ = ["EvaluatedRun", "Evaluation", "evaluate_runs"]
+__all__ = ["EvaluatedRun", "Evaluation", "evaluate_runs", "build_figure", "figure_inputs"]
 
 
 @dataclass(frozen=True)
@@ -123,6 +123,7 @@ def evaluate_runs(
     spec: ReportSpec,
     designs: SynthesisResult | None,
     missing: list[str] | None = None,
+    with_figures: bool = True,
 ) -> Evaluation:
     """Tables, figures and verdicts of exactly ``runs``.
 
@@ -136,6 +137,9 @@ def evaluate_runs(
         The synthesis the runs used (pole maps, premise bounds).
     missing : list of str, optional
         Listed runs that are not stored (reported).
+    with_figures : bool
+        False leaves ``figures`` empty: the caller draws them (:func:`build_figure`), e.g. in
+        parallel.
     """
     thesis = spec.thesis_comparison
     tables = {
@@ -148,12 +152,12 @@ def evaluate_runs(
     hw = hardware_table(runs)
     if len(hw):
         tables["hardware"] = hw
-    kind = next(iter(runs.values())).synthesis.premises if runs else "exact"
+    kind = _premise_kind(runs)
     if designs is not None:
         tables["premise_bounds"] = premise_table(designs.ts_model, THESIS_TABLE_3_4, kind)
     figures = {}
-    for f in spec.figures:
-        fig = _figure(f, runs, designs, kind, tables)
+    for f in spec.figures if with_figures else []:
+        fig = build_figure(f, runs, designs, tables)
         if fig is not None:
             figures[f.stem] = (fig, f.caption)
     details = {
@@ -173,12 +177,37 @@ def evaluate_runs(
     )
 
 
+def _premise_kind(runs: dict) -> str:
+    """The premises of the synthesis the runs used (``exact`` or ``thesis``)."""
+    return next(iter(runs.values())).synthesis.premises if runs else "exact"
+
+
 def _pick(f: FigureSpec, runs: dict) -> dict[str, EvaluatedRun]:
     return {c: runs[(f.scenario, c)] for c in f.controllers if (f.scenario, c) in runs}
 
 
-def _figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, kind: str, tables: dict):
-    """One figure of the spec, or None when none of its runs (or designs) exist."""
+def figure_inputs(f: FigureSpec, keys: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """The ``(scenario, controller)`` runs among ``keys`` that figure ``f`` is drawn from."""
+    if f.kind in ("mse_vs_thesis", "step_maxima", "pole_maps"):
+        return []  # tables or designs only
+    if f.kind == "observer_error":
+        return list(keys)
+    return [(f.scenario, c) for c in f.controllers if (f.scenario, c) in keys]
+
+
+def build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, tables: dict):
+    """One figure of the spec, or None when none of its runs (or designs) exist.
+
+    Parameters
+    ----------
+    f : FigureSpec
+    runs : dict
+        ``(scenario, controller) -> EvaluatedRun``; at least :func:`figure_inputs` of ``f``.
+    designs : SynthesisResult or None
+    tables : dict of str to DataFrame
+        The evaluation's tables (some figures plot them).
+    """
+    kind = _premise_kind(runs)
     if f.kind == "mse_vs_thesis":
         mse = tables["mse"]
         if f.controllers:

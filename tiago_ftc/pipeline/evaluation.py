@@ -6,13 +6,19 @@ Outputs under ``<out>/<experiment>/``: ``tables/*.csv``, ``figures/*.png|pdf``, 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 from tiago_ftc import __version__
-from tiago_ftc.config.experiment import ReportSpec
+from tiago_ftc.config.experiment import FigureSpec, ReportSpec
 from tiago_ftc.errors import ConfigError
-from tiago_ftc.evaluate.evaluation import EvaluatedRun, evaluate_runs
+from tiago_ftc.evaluate.evaluation import (
+    EvaluatedRun,
+    build_figure,
+    evaluate_runs,
+    figure_inputs,
+)
 from tiago_ftc.evaluate.report import render_html, render_markdown
 from tiago_ftc.io import atomic_write, atomic_write_text, config_hash, read_json, write_json
 from tiago_ftc.pipeline.figures import png_bytes, save_figure
@@ -23,8 +29,15 @@ from tiago_ftc.pipeline.run_store import (
     read_run,
 )
 from tiago_ftc.pipeline.synthesis_store import load_synthesis
+from tiago_ftc.pipeline.workers import pool_map
 
-__all__ = ["EvaluationOutputs", "evaluate_experiment", "resolve_experiment"]
+__all__ = [
+    "EvaluationOutputs",
+    "FigureTask",
+    "draw_figures",
+    "evaluate_experiment",
+    "resolve_experiment",
+]
 
 
 @dataclass(frozen=True)
@@ -67,8 +80,101 @@ def resolve_experiment(out: Path, experiment: str | None) -> str:
     )
 
 
-def evaluate_experiment(*, out: Path, experiment: str, force: bool = False) -> EvaluationOutputs:
+@dataclass(frozen=True)
+class FigureTask:
+    """Figures of one evaluation for one worker: it reads their runs itself (plain data)."""
+
+    out: Path
+    experiment: str
+    figures: list[dict]  # FigureSpec dumps
+    runs: list[tuple[str, str]]  # (scenario, controller) the figures are drawn from
+    tables: dict  # name -> DataFrame
+    synthesis_dir: Path | None
+
+
+def draw_figures(task: FigureTask) -> dict[str, bytes]:
+    """Draw, save (PNG and PDF) and return the PNG of each figure of ``task`` (worker side)."""
+    d = experiment_dir(task.out, task.experiment)
+    runs = {}
+    for sc, c in task.runs:
+        got = read_run(task.out, task.experiment, sc, c)
+        if got is not None:
+            runs[(sc, c)] = EvaluatedRun.from_record(*got)
+    sdir = task.synthesis_dir
+    designs = load_synthesis(sdir) if sdir is not None else None
+    images = {}
+    for fd in task.figures:
+        f = FigureSpec.model_validate(fd)
+        fig = build_figure(f, runs, designs, task.tables)
+        if fig is None:
+            continue
+        png = png_bytes(fig)
+        save_figure(fig, d / "figures" / f.stem, png=png)
+        images[f.stem] = png
+    return images
+
+
+def _draw_all(
+    out: Path,
+    experiment: str,
+    spec: ReportSpec,
+    runs: dict,
+    designs,
+    sdir: Path | None,
+    tables: dict,
+    jobs: int,
+    on_figure: Callable[[str], None] | None,
+) -> dict[str, bytes]:
+    """Every figure of ``spec``: in this process, or one task per figure over ``jobs`` worker
+    processes (each reads the runs its figure needs from disk). The same files either way."""
+    d = experiment_dir(out, experiment)
+    images: dict[str, bytes] = {}
+    if jobs <= 1 or len(spec.figures) <= 1:
+        for f in spec.figures:
+            fig = build_figure(f, runs, designs, tables)
+            if fig is not None:
+                images[f.stem] = png_bytes(fig)
+                save_figure(fig, d / "figures" / f.stem, png=images[f.stem])
+            if on_figure:
+                on_figure(f.stem)
+        return images
+    keys = list(runs)
+    # the figures drawn from the most runs first, so that no long one starts last
+    order = sorted(spec.figures, key=lambda f: -len(figure_inputs(f, keys)))
+    tasks = [
+        FigureTask(
+            out,
+            experiment,
+            [f.model_dump(mode="json")],
+            figure_inputs(f, keys),
+            tables,
+            sdir if designs is not None else None,
+        )
+        for f in order
+    ]
+
+    def done(result: dict[str, bytes]) -> None:
+        images.update(result)
+        if on_figure:
+            for stem in result:
+                on_figure(stem)
+
+    pool_map(draw_figures, tasks, jobs, done)
+    return images
+
+
+def evaluate_experiment(
+    *,
+    out: Path,
+    experiment: str,
+    force: bool = False,
+    jobs: int = 1,
+    on_figure: Callable[[str], None] | None = None,
+) -> EvaluationOutputs:
     """Evaluate exactly the runs the experiment's manifest lists, and save the outputs.
+
+    ``jobs`` > 1 draws the figures in that many worker processes; ``on_figure(stem)`` is
+    called as each figure is saved (progress).
 
     Raises
     ------
@@ -121,12 +227,8 @@ def evaluate_experiment(*, out: Path, experiment: str, force: bool = False) -> E
         )
     designs = load_synthesis(sdir) if (sdir / "ts_model.npz").is_file() else None
     spec = ReportSpec.model_validate(manifest.get("report") or {})
-    ev = evaluate_runs(
-        {k: EvaluatedRun.from_record(*r) for k, r in runs.items()},
-        spec=spec,
-        designs=designs,
-        missing=missing,
-    )
+    evruns = {k: EvaluatedRun.from_record(*r) for k, r in runs.items()}
+    ev = evaluate_runs(evruns, spec=spec, designs=designs, missing=missing, with_figures=False)
     table_paths = {}
     for name, df in ev.tables.items():
         p = d / "tables" / f"{name}.csv"
@@ -134,12 +236,14 @@ def evaluate_experiment(*, out: Path, experiment: str, force: bool = False) -> E
             p, lambda t, df=df: df.to_csv(t, index=False, float_format="%.6g", lineterminator="\n")
         )
         table_paths[name] = p
+    drawn = _draw_all(out, experiment, spec, evruns, designs, sdir, ev.tables, jobs, on_figure)
     images, figs, captioned = {}, [], []
-    for stem, (fig, caption) in ev.figures.items():
-        png = png_bytes(fig)
-        images[stem] = (png, caption)
-        figs.append(save_figure(fig, d / "figures" / stem, png=png)[0])
-        captioned.append((figs[-1], caption))
+    for f in spec.figures:  # the report's order, whoever drew them
+        if f.stem not in drawn:
+            continue
+        images[f.stem] = (drawn[f.stem], f.caption)
+        figs.append(d / "figures" / f"{f.stem}.png")
+        captioned.append((figs[-1], f.caption))
     if len(ev.summary):
         p = d / "tables" / "summary.csv"
         atomic_write(p, lambda t: ev.summary.to_csv(t, index=False, lineterminator="\n"))
