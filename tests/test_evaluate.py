@@ -236,6 +236,24 @@ def test_batch_end_to_end_2s(thesis_batch):
     assert again["evaluation"]["cached"]
 
 
+@pytest.mark.slow
+def test_figures_drawn_by_workers_equal_figures_drawn_in_process(thesis_batch):
+    """The batch drew its figures in two worker processes (one task per figure): drawing them
+    again in this process gives the same PNG and PDF bytes."""
+    from tiago_ftc.pipeline.evaluation import evaluate_experiment
+
+    _, out, _ = thesis_batch
+    figs = out / "thesis" / "figures"
+    before = {p.name: p.read_bytes() for p in sorted(figs.iterdir())}
+    seen = []
+    ev = evaluate_experiment(
+        out=out, experiment="thesis", force=True, jobs=1, on_figure=seen.append
+    )
+    after = {p.name: p.read_bytes() for p in sorted(figs.iterdir())}
+    assert len(before) >= 32 and before == after
+    assert sorted(seen) == sorted(f.stem for f in ev.figures)
+
+
 def _independent_flags(d: pd.DataFrame, robot: RobotConfig, lower, upper, z) -> dict:
     """The four limit flags recomputed from a run's own samples, without the library."""
     q = np.rad2deg(d[["theta1", "theta2"]].to_numpy())

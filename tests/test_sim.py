@@ -7,6 +7,8 @@ import json
 import numpy as np
 import pytest
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 from typer.testing import CliRunner
 
@@ -631,3 +633,35 @@ def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs
     _, log = cc.run(X0[1], U[1])
     cols = [cc.layout.log_columns.index(c) for c in BATCH_COLUMNS]
     assert np.array_equal(b[0][1], log[:, cols].T)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    t_on=st.floats(0.0, 40.0),
+    rise=st.sampled_from([0.0, 0.004, 1.0, 2.7]),
+    length=st.one_of(st.none(), st.sampled_from([0.0, 0.003]), st.floats(0.0, 20.0)),
+    fall=st.sampled_from([0.0, 0.004, 1.0, 1.9]),
+    magnitude=st.floats(0.0, 5.0),
+    substeps=st.integers(1, 14),
+)
+def test_trapezoid_by_rows_is_the_trapezoid_bit_for_bit(
+    t_on, rise, length, fall, magnitude, substeps
+):
+    """The sweep's row-wise trapezoid (full evaluation only on rows touching a ramp) gives the
+    whole-array formula's bits, signed zeros included."""
+    from tiago_ftc.config.scenario import MagnitudeProfile
+    from tiago_ftc.sim.scenario import _trapezoid, _trapezoid_rows, stage_times
+
+    p = MagnitudeProfile.model_validate(
+        {
+            "kind": "trapezoid",
+            "magnitude": magnitude,
+            "t_on": t_on,
+            "rise": rise,
+            "t_off": None if length is None else t_on + rise + length,
+            "fall": fall,
+        }
+    )
+    ts = stage_times(np.arange(4000) * 0.01, 0.01, substeps)
+    a, b = _trapezoid(p, ts, 9.8), _trapezoid_rows(p, ts, 9.8)
+    assert np.array_equal(a.view(np.int64), b.view(np.int64))

@@ -91,7 +91,17 @@ class LoopSpec:
         return self.ts_model.ts
 
     def key(self) -> str:
-        """Hash of the spec: configs, scalars and every design array (dtype, shape, bytes)."""
+        """Hash of the spec: configs, scalars and every design array (dtype, shape, bytes).
+
+        Computed once per object (it costs about a millisecond; a sweep asks for it per chunk).
+        """
+        memo = self.__dict__.get("_key")
+        if memo is None:
+            memo = self._compute_key()
+            object.__setattr__(self, "_key", memo)  # frozen: a memo, not a field
+        return memo
+
+    def _compute_key(self) -> str:
         hsh = hashlib.sha256(
             canonical_json(
                 {

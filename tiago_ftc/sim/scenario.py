@@ -140,26 +140,49 @@ def fault_magnitude(p: MagnitudeProfile, t: np.ndarray, g: float = G0) -> np.nda
         right = float(f[-1]) if p.after_end == "hold" else 0.0
         return np.interp(t, ts, f, left=0.0, right=right)
     if p.kind == "trapezoid":
-        F = p.mass * g if p.mass is not None else p.magnitude
-        up = _raised_cosine((t - p.t_on) / p.rise) if p.rise > 0 else (t >= p.t_on).astype(float)
-        if p.t_off is None:
-            down = np.ones_like(t)
-        elif p.fall > 0:
-            down = 1.0 - _raised_cosine((t - p.t_off) / p.fall)
-        else:
-            down = (t < p.t_off).astype(float)
-        return F * up * down
+        if t.ndim == 2 and t.shape[0] > 2:
+            return _trapezoid_rows(p, t, g)
+        return _trapezoid(p, t, g)
     # scenario2: slope·τ + amplitude·sinc(τ), τ = t − t_on ≥ 0 (sin(τ)/τ → 1 at τ = 0)
     tau = t - p.t_on
     mag = p.slope * tau + p.amplitude * np.sinc(tau / np.pi)
     return np.where(tau >= 0, mag, 0.0)
 
 
+def _trapezoid(p: MagnitudeProfile, t: np.ndarray, g: float) -> np.ndarray:
+    F = p.mass * g if p.mass is not None else p.magnitude
+    up = _raised_cosine((t - p.t_on) / p.rise) if p.rise > 0 else (t >= p.t_on).astype(float)
+    if p.t_off is None:
+        down = np.ones_like(t)
+    elif p.fall > 0:
+        down = 1.0 - _raised_cosine((t - p.t_off) / p.fall)
+    else:
+        down = (t < p.t_off).astype(float)
+    return F * up * down
+
+
+def _trapezoid_rows(p: MagnitudeProfile, t: np.ndarray, g: float) -> np.ndarray:
+    """The trapezoid at the RK4 stage times (N, S), row by row where it matters.
+
+    A row (one sample's stage times) that overlaps neither ramp has the value of its first
+    stage at every stage, so only the rows that touch a ramp are evaluated in full: the same
+    numbers as :func:`_trapezoid` on the whole array (a sweep builds this for every run).
+    """
+    first, last = t[:, 0], t[:, -1]
+    touch = (last >= p.t_on) & (first <= p.t_on + p.rise)
+    if p.t_off is not None:
+        touch |= (last >= p.t_off) & (first <= p.t_off + p.fall)
+    out = np.repeat(_trapezoid(p, first, g)[:, None], t.shape[1], axis=1)
+    rows = np.flatnonzero(touch)
+    out[rows] = _trapezoid(p, t[rows], g)
+    return out
+
+
 def fault_orientation(p: OrientationProfile, t: np.ndarray) -> np.ndarray:
     """φ(t), rad."""
     t = np.asarray(t, float)
     if p.amplitude_deg == 0.0:  # a constant lean: no sine to evaluate (same numbers)
-        return np.deg2rad(np.full(t.shape, p.phi_deg + 0.0))
+        return np.full(t.shape, np.deg2rad(p.phi_deg + 0.0))
     return np.deg2rad(p.phi_deg + p.amplitude_deg * np.sin(p.omega * t))
 
 
