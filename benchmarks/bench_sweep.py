@@ -118,7 +118,9 @@ def main() -> None:
                 ["sweep", str(sweep), "--out", str(out), "--no-summarise", "--json"],
                 env_for(env_label),
             )
-            rows.append((label, runs, wall, res["wall_time_s"] if res else float("nan")))
+            inner = res["wall_time_s"] if res else float("nan")
+            loop_in = res["worker_time_s"]["loop_s"] if res else float("nan")
+            rows.append((label, runs, wall, inner, loop_in))
             # the floor's loop time, measured between the sweeps (this machine's speed drifts)
             os.environ.update(env_for(env_label))
             loop_times.append(single_run_loop_time(sweep, tmp / f"floor-{len(rows)}"))
@@ -131,16 +133,22 @@ def main() -> None:
         print(f"floor = runs × {1e3 * t_loop:.2f} ms ÷ {CORES} cores")
         print(
             f"{'sweep (process pool)':26s} {'wall [s]':>9s} {'runs/s':>8s} {'floor [s]':>10s}"
-            f" {'floor/wall':>11s} {'execute [s]':>12s} {'floor/execute':>14s}"
+            f" {'floor/wall':>11s} {'execute [s]':>12s} {'floor/exec':>11s}"
+            f" {'in-sweep floor [s]':>19s} {'its ratio':>10s}"
         )
-        for label, runs, wall, inner in rows:
+        for label, runs, wall, inner, loop_in in rows:
             floor = runs * t_loop / CORES
+            floor_in = loop_in / CORES
             print(
                 f"{label:26s} {wall:9.1f} {runs / wall:8.1f} {floor:10.1f} {floor / wall:11.2f}"
-                f" {inner:12.1f} {floor / inner:14.2f}"
+                f" {inner:12.1f} {floor / inner:11.2f} {floor_in:19.1f} {floor_in / inner:10.2f}"
             )
-        print("floor/wall: efficiency of the whole command (start-up, synthesis, compilation")
-        print("included); execute: the command's own timing of synthesis + shards (no start-up).")
+        print("floor: runs × the idle single-run loop time ÷ cores; floor/wall: efficiency of the")
+        print("whole command (start-up, synthesis, compilation included); execute: the command's")
+        print(
+            "own timing (synthesis + shards); in-sweep floor: the compiled calls' own time inside"
+        )
+        print("the workers ÷ cores (the loop's speed with every core busy), its ratio: ÷ execute.")
 
         out = tmp / "thesis"
         env = env_for("thesis")

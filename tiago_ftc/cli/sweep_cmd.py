@@ -101,8 +101,11 @@ def sweep(
             plan, jobs=n_jobs, scheduler=scheduler, on_shard=on_shard, save_traces=save_traces
         )
         prog.update(task, completed=n_rows)
+    wt = res["worker_time_s"]
     console.print(
-        f"{res['shards']} shards ({res['skipped']} reused) in {res['wall_time_s']:.1f} s → {res['directory']}"
+        f"{res['shards']} shards ({res['skipped']} reused) in {res['wall_time_s']:.1f} s "
+        f"(workers: compiled loop {wt['loop_s']:.1f} s, inputs {wt['inputs_s']:.1f} s, "
+        f"metrics {wt['metrics_s']:.1f} s) → {res['directory']}"
     )
     summary = None
     if summarise:

@@ -288,7 +288,8 @@ def execute_sweep(
     Returns
     -------
     dict
-        ``directory``, ``shards`` (total), ``skipped`` (already finished), ``wall_time_s``.
+        ``directory``, ``shards`` (total), ``skipped`` (already finished), ``wall_time_s``,
+        ``worker_time_s`` (seconds the workers spent in compiled calls, inputs and metrics).
     """
     t0 = time.perf_counter()
     cfg = plan.config
@@ -334,9 +335,12 @@ def execute_sweep(
             )
         )
     done = skipped
+    timing = {"inputs_s": 0.0, "loop_s": 0.0, "metrics_s": 0.0}
 
     def finish(result: dict) -> None:
         nonlocal done
+        for k, v in result.get("timing", {}).items():
+            timing[k] = timing.get(k, 0.0) + v
         df = _typed(pd.DataFrame(result["rows"]))
         # traces first: a shard file marks the shard (and its traces) finished
         for (run, ctrl), trace in sorted(result.get("traces", {}).items()):
@@ -377,4 +381,7 @@ def execute_sweep(
         "shards": n_shards,
         "skipped": skipped,
         "wall_time_s": time.perf_counter() - t0,
+        # summed over the workers: the compiled calls, building inputs, metrics (this call's
+        # shards only)
+        "worker_time_s": timing,
     }
