@@ -665,3 +665,52 @@ def test_trapezoid_by_rows_is_the_trapezoid_bit_for_bit(
     ts = stage_times(np.arange(4000) * 0.01, 0.01, substeps)
     a, b = _trapezoid(p, ts, 9.8), _trapezoid_rows(p, ts, 9.8)
     assert np.array_equal(a.view(np.int64), b.view(np.int64))
+
+
+@pytest.mark.parametrize("scenario", ["mass-on-top", "time-varying-force-hw"])
+def test_vm_and_generated_c_give_the_same_bits(robot_cfg, synth_cfg, designs, scenario):
+    """A batch may run a loop on CasADi's VM instead of compiling it (backend auto): the two
+    give the same log bit for bit, the servo chain (quantiser, clipping, friction) included."""
+    from tiago_ftc.pipeline.compile_cache import compile_loop
+    from tiago_ftc.sim.closed_loop import build_closed_loop
+    from tiago_ftc.sim.run import loop_spec
+
+    scen = load_scenario(scenario).model_copy(update={"duration": 2.0})
+    spec = loop_spec(robot_cfg, synth_cfg, scen, load_controller("complete-pio"), designs)
+    vm = build_closed_loop(spec)
+    cc = build_closed_loop(spec, compiler=compile_loop)
+    _, U = scenario_inputs(scen, vm.layout, vm.ts, 3, None, robot_cfg)
+    x0 = vm.x0([0.0, 0.0], [0.0, 0.0])
+    a, b = vm.run(x0, U), cc.run(x0, U)
+    assert vm.backend == "vm" and cc.backend == "compiled"
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+
+
+def test_auto_backend_compiles_only_loops_that_simulate_long_enough():
+    """backend auto in a batch: a loop simulated for fewer than AUTO_COMPILE_SAMPLES samples in
+    total runs on the VM; one simulated longer (its runs summed) is compiled; an explicit
+    backend is kept."""
+    import dataclasses
+    from types import SimpleNamespace
+
+    from tiago_ftc.pipeline.batch import AUTO_COMPILE_SAMPLES, _choose_backends
+
+    @dataclasses.dataclass(frozen=True)
+    class Task:
+        spec: object
+        scenario: object
+        duration: float | None
+        backend: str
+
+    def spec(key):
+        return SimpleNamespace(key=lambda: key, ts=0.01)
+
+    long_s = AUTO_COMPILE_SAMPLES * 0.01 / 2 + 1.0  # two of these pass the threshold
+    tasks = [
+        Task(spec("a"), SimpleNamespace(duration=60.0), None, "auto"),
+        Task(spec("b"), SimpleNamespace(duration=60.0), long_s, "auto"),
+        Task(spec("b"), SimpleNamespace(duration=60.0), long_s, "auto"),
+        Task(spec("c"), SimpleNamespace(duration=60.0), None, "compiled"),
+    ]
+    got = [t.backend for t in _choose_backends(tasks)]
+    assert got == ["vm", "compiled", "compiled", "compiled"]

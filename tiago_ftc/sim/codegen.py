@@ -24,8 +24,10 @@ __all__ = ["compiler_available", "CompiledLoop", "generate_source", "CFLAGS", "l
 PREMISES_NAME = "true_premises"
 
 #: No -march=native and no FMA contraction: results do not depend on the CPU's extensions.
-#: -O1: the loop runs as fast as at -O2 (1.2–1.6 µs per sample, measured) and compiles 25 % faster.
-CFLAGS = ["-O1", "-ffp-contract=off", "-fPIC", "-shared"]
+#: -O2: measured on the sweep's complete-pio loop (25 interleaved rounds), 7.8 ms per 60 s run
+#: against 8.5 ms at -O1 and 7.8 ms at -O3, compiling in 0.37 s against 0.26 s. A batch that
+#: would spend longer compiling than simulating runs on CasADi's VM instead (pipeline.batch).
+CFLAGS = ["-O2", "-ffp-contract=off", "-fPIC", "-shared"]
 
 
 def loop_cflags() -> list[str]:
