@@ -62,3 +62,45 @@ def test_interrupted_batch_resumes_without_truncated_files(tmp_path):
         d = pd.read_csv(csv)
         assert len(d) == 300 and d.columns[0] == "t" and "h4" in d.columns and "h5" not in d.columns
     assert len(list(runs_dir.glob("*/*.csv"))) == n_runs
+
+
+@pytest.mark.slow
+def test_ctrl_c_stops_a_run_within_two_seconds(tmp_path):
+    """SIGINT to the process group of `run` (pool workers included): exit 130 within 2 s,
+    'stopping…', no traceback from any process, finished runs kept whole, nothing partial."""
+    import os
+
+    d = yaml.safe_load(_experiment(tmp_path).read_text())
+    d["duration"] = 30.0
+    d["runs"] = [
+        {"scenario": s, "controllers": list(CONTROLLERS)}
+        for s in ("no-fault", "mass-on-top", "time-varying-force")
+    ]
+    exp = tmp_path / "long.yaml"
+    exp.write_text(yaml.safe_dump(d))
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "tiago_ftc.cli", "run", str(exp), "--out", str(out)]
+    p = subprocess.Popen(
+        cmd + ["--jobs", "2", "--backend", "vm"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+    runs_dir = out / "thesis" / "runs"
+    deadline = time.time() + 120
+    while time.time() < deadline and not list(runs_dir.glob("*/*.json")):
+        time.sleep(0.05)
+    assert list(runs_dir.glob("*/*.json")), "no run finished in time"
+    t0 = time.time()
+    os.killpg(p.pid, signal.SIGINT)
+    _, err = p.communicate(timeout=30)
+    elapsed = time.time() - t0
+    assert p.returncode == 130, err
+    assert elapsed <= 2.0, elapsed
+    assert "stopping" in err and "Traceback" not in err
+    done = list(runs_dir.glob("*/*.json"))
+    assert done and len(done) < 12
+    for side in done:  # every kept run is whole: its CSV has every sample
+        assert len(pd.read_csv(side.with_suffix(".csv"))) == 3000
+    assert not list(out.rglob("*.tmp")) and not list(out.rglob("*.part"))

@@ -136,6 +136,9 @@ def evaluate_cmd(
         None, "--experiment", help="Experiment to evaluate (default: the only one stored)."
     ),
     force: bool = typer.Option(False, "--force", help="Recompute even if nothing changed."),
+    jobs: int = typer.Option(
+        None, "--jobs", help="Worker processes drawing the figures (default: all cores)."
+    ),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Tables, figures and the report from whatever runs exist in DIR; says what is missing.
@@ -153,7 +156,14 @@ def evaluate_cmd(
         if json_out:
             print_json(s)
         return
-    ev = evaluate_experiment(out=out, experiment=resolve_experiment(out, experiment), force=force)
+    if jobs is not None and jobs < 1:
+        raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
+    ev = evaluate_experiment(
+        out=out,
+        experiment=resolve_experiment(out, experiment),
+        force=force,
+        jobs=jobs or os.cpu_count() or 1,
+    )
     if ev.missing:
         console.print("[yellow]missing runs:[/] " + ", ".join(ev.missing))
     t = Table(

@@ -229,7 +229,12 @@ def execute_batch(
                 on_done(results[-1])
             continue
         tasks.append(t)
-    results += _execute(tasks, jobs, on_done)
+    try:
+        results += _execute(tasks, jobs, on_done)
+    except KeyboardInterrupt:
+        # a worker terminated mid-write leaves its temporary file: nothing partial stays
+        remove_partial_files(out / name)
+        raise
     order = {p: i for i, p in enumerate(plan.expected)}
     results.sort(key=lambda r: order[(r["scenario"], r["controller"])])
     write_manifest(

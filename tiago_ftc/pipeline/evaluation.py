@@ -20,7 +20,14 @@ from tiago_ftc.evaluate.evaluation import (
     figure_inputs,
 )
 from tiago_ftc.evaluate.report import render_html, render_markdown
-from tiago_ftc.io import atomic_write, atomic_write_text, config_hash, read_json, write_json
+from tiago_ftc.io import (
+    atomic_write,
+    atomic_write_text,
+    config_hash,
+    read_json,
+    remove_partial_files,
+    write_json,
+)
 from tiago_ftc.pipeline.figures import png_bytes, save_figure
 from tiago_ftc.pipeline.run_store import (
     experiment_dir,
@@ -159,7 +166,11 @@ def _draw_all(
             for stem in result:
                 on_figure(stem)
 
-    pool_map(draw_figures, tasks, jobs, done)
+    try:
+        pool_map(draw_figures, tasks, jobs, done)
+    except KeyboardInterrupt:
+        remove_partial_files(d / "figures")  # a terminated worker's temporary file
+        raise
     return images
 
 

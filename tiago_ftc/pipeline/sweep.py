@@ -359,6 +359,24 @@ def execute_sweep(
             )
             on_shard(len(df), fails, done)
 
+    try:
+        _run_shards(tasks, jobs, scheduler, finish)
+    except KeyboardInterrupt:
+        remove_partial_files(d)  # a terminated worker's or writer's temporary file
+        raise
+    return {
+        "directory": str(d),
+        "shards": n_shards,
+        "skipped": skipped,
+        "wall_time_s": time.perf_counter() - t0,
+        # summed over the workers: the compiled calls, building inputs, metrics (this call's
+        # shards only)
+        "worker_time_s": timing,
+    }
+
+
+def _run_shards(tasks: list[ShardTask], jobs: int, scheduler: str | None, finish) -> None:
+    """Every shard task on the chosen executor, ``finish`` called as each one completes."""
     if scheduler is not None:
         client, cluster = _dask_client(scheduler, jobs)
         try:
@@ -376,12 +394,3 @@ def execute_sweep(
             finish(run_shard(t))
     else:
         pool_map(run_shard, tasks, jobs, finish)
-    return {
-        "directory": str(d),
-        "shards": n_shards,
-        "skipped": skipped,
-        "wall_time_s": time.perf_counter() - t0,
-        # summed over the workers: the compiled calls, building inputs, metrics (this call's
-        # shards only)
-        "worker_time_s": timing,
-    }
