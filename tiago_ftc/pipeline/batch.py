@@ -143,8 +143,17 @@ def _choose_backends(tasks: list[RunTask]) -> list[RunTask]:
     return out
 
 
+def _cost(t: RunTask) -> float:
+    """Relative cost of a run: samples × RK4 sub-steps, ×10 on CasADi's VM."""
+    T = t.scenario.duration if t.duration is None else t.duration
+    return T / t.spec.ts * t.spec.substeps * (10.0 if t.backend == "vm" else 1.0)
+
+
 def _execute(tasks: list[RunTask], jobs: int, on_done) -> list[dict]:
     tasks = _choose_backends(tasks)
+    # the longest runs first, so that no long one starts when the others are done (the rows
+    # are put back in the experiment's order by the caller)
+    tasks = sorted(tasks, key=_cost, reverse=True)
     rows = []
     if jobs <= 1 or len(tasks) <= 1:
         for t in tasks:

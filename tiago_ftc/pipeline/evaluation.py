@@ -33,7 +33,9 @@ from tiago_ftc.pipeline.run_store import (
     experiment_dir,
     list_experiments,
     read_manifest,
+    read_record,
     read_run,
+    run_paths,
 )
 from tiago_ftc.pipeline.synthesis_store import load_synthesis
 from tiago_ftc.pipeline.workers import pool_map
@@ -99,14 +101,32 @@ class FigureTask:
     synthesis_dir: Path | None
 
 
+_RUN_CACHE: dict = {}  # a figure worker's parsed runs, by file and input key
+
+
+def _cached_run(out: Path, experiment: str, scenario: str, controller: str):
+    """A stored run read once per worker process (several figures plot the same runs)."""
+    csv, side = run_paths(out, experiment, scenario, controller)
+    rec = read_record(side)
+    if rec is None:
+        return None
+    key = (str(csv), rec.key)
+    if key not in _RUN_CACHE:
+        got = read_run(out, experiment, scenario, controller)
+        if got is None:
+            return None
+        _RUN_CACHE[key] = EvaluatedRun.from_record(*got)
+    return _RUN_CACHE[key]
+
+
 def draw_figures(task: FigureTask) -> dict[str, bytes]:
     """Draw, save (PNG and PDF) and return the PNG of each figure of ``task`` (worker side)."""
     d = experiment_dir(task.out, task.experiment)
     runs = {}
     for sc, c in task.runs:
-        got = read_run(task.out, task.experiment, sc, c)
+        got = _cached_run(task.out, task.experiment, sc, c)
         if got is not None:
-            runs[(sc, c)] = EvaluatedRun.from_record(*got)
+            runs[(sc, c)] = got
     sdir = task.synthesis_dir
     designs = load_synthesis(sdir) if sdir is not None else None
     images = {}
