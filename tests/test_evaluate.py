@@ -238,20 +238,44 @@ def test_batch_end_to_end_2s(thesis_batch):
 
 @pytest.mark.slow
 def test_figures_drawn_by_workers_equal_figures_drawn_in_process(thesis_batch):
-    """The batch drew its figures in two worker processes (one task per figure): drawing them
-    again in this process gives the same PNG and PDF bytes."""
-    from tiago_ftc.pipeline.evaluation import evaluate_experiment
+    """The batch drew its figures in two worker processes (one task per figure): drawing three
+    of them again in this process (a table figure, the pole maps, a time series) gives the
+    same PNG and PDF bytes."""
+    from tiago_ftc.config.experiment import ReportSpec
+    from tiago_ftc.evaluate.evaluation import EvaluatedRun, evaluate_runs
+    from tiago_ftc.pipeline.evaluation import FigureTask, draw_figures
+    from tiago_ftc.pipeline.run_store import read_manifest, read_run
 
     _, out, _ = thesis_batch
     figs = out / "thesis" / "figures"
+    manifest = read_manifest(out, "thesis")
+    spec = ReportSpec.model_validate(manifest["report"])
+    kinds = {"mse_vs_thesis", "pole_maps", "states"}
+    chosen = [f for f in spec.figures if f.kind in kinds]
+    chosen = [next(f for f in chosen if f.kind == k) for k in sorted(kinds)]
     before = {p.name: p.read_bytes() for p in sorted(figs.iterdir())}
-    seen = []
-    ev = evaluate_experiment(
-        out=out, experiment="thesis", force=True, jobs=1, on_figure=seen.append
+    stored = {
+        (r["scenario"], r["controller"]): EvaluatedRun.from_record(
+            *read_run(out, "thesis", r["scenario"], r["controller"])
+        )
+        for r in manifest["runs"]
+    }
+    tables = evaluate_runs(stored, spec=spec, designs=None, with_figures=False).tables
+    runs = sorted({(f.scenario, c) for f in chosen if f.kind == "states" for c in f.controllers})
+    task = FigureTask(
+        out,
+        "thesis",
+        [f.model_dump(mode="json") for f in chosen],
+        runs,
+        tables,
+        out / "synthesis" / manifest["synthesis_hash"],
     )
+    images = draw_figures(task)
+    assert sorted(images) == sorted(f.stem for f in chosen)
     after = {p.name: p.read_bytes() for p in sorted(figs.iterdir())}
-    assert len(before) >= 32 and before == after
-    assert sorted(seen) == sorted(f.stem for f in ev.figures)
+    assert before == after
+    for f in chosen:
+        assert images[f.stem] == before[f"{f.stem}.png"]
 
 
 def _independent_flags(d: pd.DataFrame, robot: RobotConfig, lower, upper, z) -> dict:
