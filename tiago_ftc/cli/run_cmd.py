@@ -67,20 +67,29 @@ def run(
     ) as prog:
         # One bar per phase, so that none reads 0/N (or N/N) while another phase works.
         synth = prog.add_task("synthesis (cached by input hash)", total=1, start=False)
+        comp = prog.add_task("compile (generated C loops)", total=None, start=False)
         task = prog.add_task(
-            f"{plan.experiment.name}: runs (compile + simulate)", total=len(plan.pairs), start=False
+            f"{plan.experiment.name}: runs (simulate)", total=len(plan.pairs), start=False
         )
         evaluation = prog.add_task("evaluation (tables, report)", total=1, start=False)
         n_fig = len(plan.experiment.report.figures)
         figures = prog.add_task("figures (PNG + PDF)", total=n_fig, start=False)
 
-        def phase(name):
+        def phase(name, total):
             if name == "synthesis":
                 prog.start_task(synth)
-            elif name == "runs":
+            elif name == "compile":
                 prog.update(synth, completed=1)
                 prog.stop_task(synth)
+                prog.update(comp, total=total)
+                prog.start_task(comp)
+            elif name == "runs":
+                prog.update(comp, completed=prog.tasks[comp].total)
+                prog.stop_task(comp)
                 prog.start_task(task)
+
+        def compiled(_key):
+            prog.update(comp, advance=1)
 
         def done(row):
             tag = "skipped" if row["skipped"] else f"{1e3 * row['wall_time_s']:.0f} ms"
@@ -96,12 +105,13 @@ def run(
                 backend=backend,
                 on_done=done,
                 on_phase=phase,
+                on_compiled=compiled,
             )
             diverged = None
         except DivergenceError as exc:
             res, diverged = exc.detail, exc
         prog.stop_task(task)
-        prog.update(task, description=f"{plan.experiment.name}: runs (compile + simulate)")
+        prog.update(task, description=f"{plan.experiment.name}: runs (simulate)")
         prog.start_task(evaluation)
 
         def figure_done(stem):

@@ -90,15 +90,38 @@ def sweep(
         TimeElapsedColumn(),
         console=console,
     ) as prog:
-        task = prog.add_task(f"{plan.config.name}", total=n_rows)
+        synth = prog.add_task("synthesis (cached by input hash)", total=1, start=False)
+        comp = prog.add_task("compile (generated C loops)", total=None, start=False)
+        task = prog.add_task(f"{plan.config.name}: runs", total=n_rows, start=False)
+
+        def on_phase(name, total):
+            if name == "synthesis":
+                prog.start_task(synth)
+            elif name == "compile":
+                prog.update(synth, completed=1)
+                prog.stop_task(synth)
+                prog.update(comp, total=total)
+                prog.start_task(comp)
+            else:
+                prog.update(comp, completed=prog.tasks[comp].total)
+                prog.stop_task(comp)
+                prog.start_task(task)
 
         def on_shard(rows, f, _done):
             nonlocal fails
             fails += f
-            prog.update(task, advance=rows, description=f"{plan.config.name} (failures: {fails})")
+            prog.update(
+                task, advance=rows, description=f"{plan.config.name}: runs (failures: {fails})"
+            )
 
         res = execute_sweep(
-            plan, jobs=n_jobs, scheduler=scheduler, on_shard=on_shard, save_traces=save_traces
+            plan,
+            jobs=n_jobs,
+            scheduler=scheduler,
+            on_shard=on_shard,
+            save_traces=save_traces,
+            on_phase=on_phase,
+            on_compiled=lambda _key: prog.update(comp, advance=1),
         )
         prog.update(task, completed=n_rows)
     wt = res["worker_time_s"]

@@ -32,7 +32,7 @@ from tiago_ftc.pipeline.run_store import (
     write_manifest,
 )
 from tiago_ftc.pipeline.synthesis_store import StoredSynthesis, ensure_synthesis
-from tiago_ftc.pipeline.workers import RunTask, pool_map, run_task
+from tiago_ftc.pipeline.workers import RunTask, pool_map, precompile, run_task
 from tiago_ftc.sim.run import check_reference, loop_spec, raise_if_diverged
 
 __all__ = ["BatchPlan", "plan_batch", "execute_batch", "simulate_runs", "simulate_one"]
@@ -149,8 +149,17 @@ def _cost(t: RunTask) -> float:
     return T / t.spec.ts * t.spec.substeps * (10.0 if t.backend == "vm" else 1.0)
 
 
-def _execute(tasks: list[RunTask], jobs: int, on_done) -> list[dict]:
+def _execute(
+    tasks: list[RunTask], jobs: int, on_done, on_phase=None, on_compiled=None
+) -> list[dict]:
     tasks = _choose_backends(tasks)
+    compiled = [t.spec for t in tasks if t.backend == "compiled"]
+    if on_phase:
+        on_phase("compile", len({s.key() for s in compiled}))
+    if compiled:
+        precompile(compiled, jobs, on_compiled)
+    if on_phase:
+        on_phase("runs", len(tasks))
     # the longest runs first, so that no long one starts when the others are done (the rows
     # are put back in the experiment's order by the caller)
     tasks = sorted(tasks, key=_cost, reverse=True)
@@ -191,11 +200,14 @@ def execute_batch(
     duration: float | None = None,
     backend: str = "auto",
     on_done: Callable[[dict], None] | None = None,
-    on_phase: Callable[[str], None] | None = None,
+    on_phase: Callable[[str, int], None] | None = None,
+    on_compiled: Callable[[str], None] | None = None,
 ) -> dict:
     """Synthesize, then run every pair whose inputs changed; write the experiment's manifest.
 
-    ``on_phase`` is told ``"synthesis"`` and ``"runs"`` as each phase starts (progress).
+    ``on_phase(name, total)`` is told ``"synthesis"``, ``"compile"`` (the number of loops to
+    compile) and ``"runs"`` (the number of runs to simulate) as each phase starts;
+    ``on_compiled(key)`` as each loop is compiled (progress).
 
     A listed run whose stored key differs (the experiment's definition changed) is simulated
     again and replaced: the experiment owns its runs.
@@ -217,12 +229,10 @@ def execute_batch(
     dur = duration if duration is not None else plan.experiment.duration
     variants = required_variants(plan.synthesis, [c for _, c in plan.pairs])
     if on_phase:
-        on_phase("synthesis")
+        on_phase("synthesis", 1)
     stored = ensure_synthesis(
         robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out
     )
-    if on_phase:
-        on_phase("runs")
     seed = plan.experiment.seed
     tasks, results = [], []
     plants = plan.plants or [None] * len(plan.pairs)
@@ -239,7 +249,7 @@ def execute_batch(
             continue
         tasks.append(t)
     try:
-        results += _execute(tasks, jobs, on_done)
+        results += _execute(tasks, jobs, on_done, on_phase, on_compiled)
     except KeyboardInterrupt:
         # a worker terminated mid-write leaves its temporary file: nothing partial stays
         remove_partial_files(out / name)

@@ -38,7 +38,7 @@ from tiago_ftc.io import (
 )
 from tiago_ftc.pipeline.run_store import CSV_FLOAT_FORMAT
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
-from tiago_ftc.pipeline.workers import ShardTask, pool_map, run_shard
+from tiago_ftc.pipeline.workers import ShardTask, pool_map, precompile, run_shard
 from tiago_ftc.sim.run import loop_spec
 
 __all__ = [
@@ -269,6 +269,8 @@ def execute_sweep(
     scheduler: str | None = None,
     on_shard: Callable[[int, int, int], None] | None = None,
     save_traces: int = 0,
+    on_phase: Callable[[str, int], None] | None = None,
+    on_compiled: Callable[[str], None] | None = None,
 ) -> dict:
     """Run every unfinished shard and write it as it completes.
 
@@ -284,6 +286,10 @@ def execute_sweep(
     save_traces : int
         The first this many runs also keep their whole trace (``traces/run-<i>-<controller>.csv``,
         the columns of a thesis run); the others keep only their row.
+    on_phase : callable, optional
+        ``(name, total)`` as ``"synthesis"``, ``"compile"`` (loops) and ``"shards"`` start.
+    on_compiled : callable, optional
+        ``(loop key)`` as each loop is compiled.
 
     Returns
     -------
@@ -299,11 +305,19 @@ def execute_sweep(
     remove_partial_files(d)
     ctrls = [ControllerConfig.model_validate(c) for c in plan.controllers]
     variants = required_variants(plan.synthesis, ctrls)
+    if on_phase:
+        on_phase("synthesis", 1)
     stored = ensure_synthesis(
         robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out_root
     )
     base = ScenarioConfig.model_validate(plan.base)
     specs = [loop_spec(plan.robot, plan.synthesis, base, c, stored.result) for c in ctrls]
+    if on_phase:
+        on_phase("compile", len(specs) if scheduler is None else 0)
+    if scheduler is None:
+        # once, before the workers start: otherwise each worker compiles every loop itself
+        # (a cluster's workers have their own caches and compile there)
+        precompile(specs, jobs, on_compiled)
     write_json(
         d / "sweep.json",
         {
@@ -359,6 +373,8 @@ def execute_sweep(
             )
             on_shard(len(df), fails, done)
 
+    if on_phase:
+        on_phase("shards", len(tasks))
     try:
         _run_shards(tasks, jobs, scheduler, finish)
     except KeyboardInterrupt:

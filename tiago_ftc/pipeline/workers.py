@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -33,6 +34,7 @@ __all__ = [
     "run_shard",
     "run_metrics",
     "build_loop",
+    "precompile",
 ]
 
 _LOOPS: dict[tuple[str, str], ClosedLoop] = {}
@@ -237,6 +239,40 @@ def run_shard(task: ShardTask) -> dict:
 def _scalar(v):
     """NumPy scalar → Python bool or float (plain data for the parent and Dask)."""
     return bool(v) if isinstance(v, np.bool_) else float(v)
+
+
+def _compile_one(spec: LoopSpec) -> str:
+    """Build and compile one loop into the on-disk cache (a worker task); returns its key."""
+    build_loop(spec, "compiled")
+    return spec.key()
+
+
+def precompile(
+    specs: list[LoopSpec], jobs: int, on_done: Callable[[str], None] | None = None
+) -> int:
+    """Compile every distinct loop of ``specs`` into the compile cache before any run.
+
+    Workers that run them then only load the shared object; without this, every worker would
+    compile each loop it meets, at the same time as the others. Many loops compile in a worker
+    pool; a few (starting a pool costs about as much as three compilations) in this process.
+    Returns the number of distinct loops.
+    """
+    from tiago_ftc.sim.codegen import compiler_available
+
+    if compiler_available() is None:
+        return 0
+    distinct = list({s.key(): s for s in specs}.values())
+
+    def done(key):
+        if on_done:
+            on_done(key)
+
+    if jobs <= 1 or len(distinct) <= 3 * jobs:
+        for s in distinct:
+            done(_compile_one(s))
+    else:
+        pool_map(_compile_one, distinct, jobs, done)
+    return len(distinct)
 
 
 def _ignore_sigint() -> None:
