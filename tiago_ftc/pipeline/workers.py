@@ -142,8 +142,22 @@ def _loop_groups(spec: LoopSpec, scens: list[ScenarioConfig]) -> list[tuple[Loop
     return list(groups.values())
 
 
-def _run_group(task, spec, c, idx, scens, shared_inputs, cells, traces, timing) -> None:
-    """One controller's runs ``idx`` of a chunk: one compiled call, vectorised metrics."""
+def _run_group(
+    task: ShardTask,
+    spec: LoopSpec,
+    c: int,
+    idx: list[int],
+    scens: list[ScenarioConfig],
+    shared_inputs: dict,
+    cells: dict[tuple[int, int], dict],
+    traces: dict,
+    timing: dict[str, float],
+) -> None:
+    """Controller ``c``'s runs ``idx`` of a chunk: one compiled call, vectorised metrics.
+
+    Fills ``cells[(run index, c)]`` with the rows' metrics and ``traces`` with the whole runs
+    asked for; adds to ``timing``. ``shared_inputs`` holds the chunk's inputs by layout.
+    """
     loop = build_loop(spec)
     t0 = time.perf_counter()
     group = [scens[i] for i in idx]
