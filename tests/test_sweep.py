@@ -145,6 +145,18 @@ def test_worst_case_scenario_reproduces_its_row(tmp_path):
     assert res.exit_code == 0, res.output
     summary = json.loads(res.stdout)["summary"]
     assert set(summary["failure_rate"]) == {"complete-pio", "pid"}
+    rows = _rows(out)
+    for c, shares in summary["limits"].items():  # the share of runs with each limit flag
+        mine = rows[rows.controller == c]
+        assert set(shares) == {
+            "limits_ok",
+            "position_exceeded",
+            "velocity_exceeded",
+            "torque_saturated",
+            "ts_box_left",
+        }
+        for flag, share in shares.items():
+            assert share == pytest.approx(mine[flag].astype(bool).mean())
     for f in summary["figures"]:
         assert Path(f).is_file()
     w = summary["worst"]["pid"][0]

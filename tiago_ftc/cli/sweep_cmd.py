@@ -16,6 +16,14 @@ from tiago_ftc.errors import ConfigError
 __all__ = ["sweep", "print_sweep_summary"]
 
 
+def _unit(dimension: str | None) -> str:
+    """`` kg``, `` s`` … of a sweep dimension (its description starts with the unit)."""
+    from tiago_ftc.config.sweep import DIMENSIONS
+
+    text = DIMENSIONS.get(dimension or "", "")
+    return f" {text.split(' — ')[0]}" if " — " in text else ""
+
+
 def print_sweep_summary(s: dict) -> None:
     """Rich table of a sweep summary on stderr."""
     t = Table(
@@ -28,19 +36,24 @@ def print_sweep_summary(s: dict) -> None:
         "diverged",
         "first failing",
         "≥ 50 % failing from",
+        "velocity > limit / saturated / TS box left",
     ):
         t.add_column(escape(c), no_wrap=True)  # "[s]" is a unit, not rich markup
     for c, rate in s["failure_rate"].items():
         ff = s["first_failure"].get(c, {})
         sm = ff.get("smallest_failing")
         hf = ff.get("half_failing_from")
+        lim = s.get("limits", {}).get(c, {})
+        shares = [lim.get(k) for k in ("velocity_exceeded", "torque_saturated", "ts_box_left")]
+        unit = _unit(ff.get("dimension"))
         t.add_row(
             c,
             str(s["failures"][c]),
             f"{100 * rate:.1f} %",
             str(s["diverged"][c]),
-            "—" if sm is None else f"{ff['dimension']} = {sm:.3g}",
-            "—" if hf is None else f"{hf:.3g}",
+            "—" if sm is None else f"{ff['dimension']} = {sm:.3g}{unit}",
+            "—" if hf is None else f"{hf:.3g}{unit}",
+            "—" if None in shares else " / ".join(f"{100 * x:.1f} %" for x in shares),
         )
     console.print(t)
 

@@ -79,6 +79,11 @@ def summarise_sweep(directory: Path) -> dict:
         runs=("run", "size"), failures=("failed", "sum"), diverged=("diverged", "sum")
     )
     rates["failure_rate"] = rates.failures / rates.runs
+    flags = [c for c in _LIMIT_FLAGS if c in df]  # shards written before the flags lack them
+    limits = {
+        str(c): {f: float(g[f].astype(bool).mean()) for f in flags}
+        for c, g in df.groupby("controller", sort=False)
+    }
     worst = {}
     for ctrl, g in df.groupby("controller", sort=False):
         g = g.assign(score=g[["mse_theta1_deg2", "mse_theta2_deg2"]].max(axis=1)).sort_values(
@@ -129,6 +134,8 @@ def summarise_sweep(directory: Path) -> dict:
         "failure_rate": {c: float(r.failure_rate) for c, r in rates.iterrows()},
         "failures": {c: int(r.failures) for c, r in rates.iterrows()},
         "diverged": {c: int(r.diverged) for c, r in rates.iterrows()},
+        # share of runs with each limit flag (SPEC §14): limits_ok, position_exceeded, …
+        "limits": limits,
         "first_failure": first_fail,
         "worst": worst,
         "percentiles": str(sdir / "percentiles.csv"),
@@ -141,6 +148,15 @@ def summarise_sweep(directory: Path) -> dict:
     }
     atomic_write_text(sdir / "summary.json", json.dumps(to_jsonable(summary), indent=2))
     return summary
+
+
+_LIMIT_FLAGS = (
+    "limits_ok",
+    "position_exceeded",
+    "velocity_exceeded",
+    "torque_saturated",
+    "ts_box_left",
+)
 
 
 def _first_failing(df: pd.DataFrame, dim: str | None) -> dict:
