@@ -14,6 +14,34 @@ from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.takagi_sugeno.model import build_ts_model
 
+
+def interrupt_when(cmd: list[str], ready, timeout: float = 120.0) -> tuple[int, float, str]:
+    """Start ``cmd`` in its own process group, wait until ``ready()`` is true (some work is
+    finished), send SIGINT to the whole group as a terminal's Ctrl-C would, and wait.
+
+    Returns
+    -------
+    returncode, seconds from the signal to the exit, stderr
+    """
+    import signal
+    import subprocess
+    import time
+
+    p = subprocess.Popen(
+        cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
+    deadline = time.time() + timeout
+    while time.time() < deadline and not ready():
+        time.sleep(0.05)
+    if not ready():
+        p.kill()
+        raise AssertionError("no work finished in time")
+    t0 = time.time()
+    os.killpg(p.pid, signal.SIGINT)
+    _, err = p.communicate(timeout=30)
+    return p.returncode, time.time() - t0, err
+
+
 #: Exact algebra (symbolic identities evaluated in floating point).
 TOL_EXACT = 1e-10
 #: One integration step against a tight reference, rad.

@@ -13,6 +13,7 @@ import pandas as pd
 import pytest
 import yaml
 
+from tests.conftest import interrupt_when
 from tiago_ftc.config.loader import CONFIG_ROOT
 
 CONTROLLERS = ["complete", "complete-pio", "no-integral", "pid"]
@@ -68,8 +69,6 @@ def test_interrupted_batch_resumes_without_truncated_files(tmp_path):
 def test_ctrl_c_stops_a_run_within_two_seconds(tmp_path):
     """SIGINT to the process group of `run` (pool workers included): exit 130 within 2 s,
     'stopping…', no traceback from any process, finished runs kept whole, nothing partial."""
-    import os
-
     d = yaml.safe_load(_experiment(tmp_path).read_text())
     d["duration"] = 30.0
     d["runs"] = [
@@ -79,24 +78,12 @@ def test_ctrl_c_stops_a_run_within_two_seconds(tmp_path):
     exp = tmp_path / "long.yaml"
     exp.write_text(yaml.safe_dump(d))
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "tiago_ftc.cli", "run", str(exp), "--out", str(out)]
-    p = subprocess.Popen(
-        cmd + ["--jobs", "2", "--backend", "vm"],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-        start_new_session=True,
-    )
     runs_dir = out / "thesis" / "runs"
-    deadline = time.time() + 120
-    while time.time() < deadline and not list(runs_dir.glob("*/*.json")):
-        time.sleep(0.05)
-    assert list(runs_dir.glob("*/*.json")), "no run finished in time"
-    t0 = time.time()
-    os.killpg(p.pid, signal.SIGINT)
-    _, err = p.communicate(timeout=30)
-    elapsed = time.time() - t0
-    assert p.returncode == 130, err
+    cmd = [sys.executable, "-m", "tiago_ftc.cli", "run", str(exp), "--out", str(out)]
+    code, elapsed, err = interrupt_when(
+        cmd + ["--jobs", "2", "--backend", "vm"], lambda: bool(list(runs_dir.glob("*/*.json")))
+    )
+    assert code == 130, err
     assert elapsed <= 2.0, elapsed
     assert "stopping" in err and "Traceback" not in err
     done = list(runs_dir.glob("*/*.json"))

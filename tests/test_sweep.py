@@ -223,31 +223,15 @@ def test_unreachable_or_malformed_scheduler_exits_2(tmp_path, address):
 @pytest.mark.slow
 def test_ctrl_c_stops_a_sweep_within_two_seconds(tmp_path):
     """SIGINT to the process group: exit 130 within 2 s, 'stopping…', no traceback, shards kept."""
-    import os
-    import signal
-    import subprocess
-    import sys
-    import time
+    from tests.conftest import interrupt_when
 
     exp = _sweep(tmp_path, name="long", runs=400, shard=10, duration=20.0)
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "tiago_ftc.cli", "sweep", str(exp), "--out", str(out)]
-    p = subprocess.Popen(
-        cmd + ["--jobs", "2"],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-        start_new_session=True,
+    code, elapsed, err = interrupt_when(
+        cmd + ["--jobs", "2"], lambda: bool(list(out.rglob("shards/*.csv")))
     )
-    deadline = time.time() + 120
-    while time.time() < deadline and not list(out.rglob("shards/*.csv")):
-        time.sleep(0.05)
-    assert list(out.rglob("shards/*.csv")), "no shard finished in time"
-    t0 = time.time()
-    os.killpg(p.pid, signal.SIGINT)
-    _, err = p.communicate(timeout=30)
-    elapsed = time.time() - t0
-    assert p.returncode == 130, err
+    assert code == 130, err
     assert elapsed <= 2.0, elapsed
     assert "stopping" in err and "Traceback" not in err
     assert list(out.rglob("shards/*.csv"))  # the finished shards are kept

@@ -20,7 +20,7 @@ from rich.markup import escape
 from tiago_ftc.errors import ConfigError, TiagoFtcError
 from tiago_ftc.io import to_jsonable
 
-__all__ = ["console", "handle_errors", "print_json", "check_writable"]
+__all__ = ["console", "handle_errors", "print_json", "check_writable", "phase_bars"]
 
 #: Human-readable output goes to stderr so that ``--json`` stdout stays machine-readable.
 console = Console(stderr=True, highlight=False, width=None if sys.stderr.isatty() else 220)
@@ -126,3 +126,30 @@ def handle_errors(fn: Callable) -> Callable:
             raise typer.Exit(1) from None
 
     return wrapper
+
+
+def phase_bars(prog, synthesis, compile_, work) -> tuple[Callable, Callable]:
+    """Progress callbacks of the synthesis → compile → runs phases of ``run`` and ``sweep``.
+
+    Returns ``(on_phase, on_compiled)``: ``on_phase(name, total)`` finishes the previous bar and
+    starts the next (``"synthesis"``, ``"compile"`` with the number of loops, then the runs or
+    shards); ``on_compiled(key)`` advances the compile bar.
+    """
+
+    def on_phase(name: str, total: int) -> None:
+        if name == "synthesis":
+            prog.start_task(synthesis)
+        elif name == "compile":
+            prog.update(synthesis, completed=1)
+            prog.stop_task(synthesis)
+            prog.update(compile_, total=total)
+            prog.start_task(compile_)
+        else:
+            prog.update(compile_, completed=prog.tasks[compile_].total)
+            prog.stop_task(compile_)
+            prog.start_task(work)
+
+    def on_compiled(_key: str) -> None:
+        prog.update(compile_, advance=1)
+
+    return on_phase, on_compiled

@@ -9,7 +9,7 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from tiago_ftc.cli.common import console, handle_errors, print_json
+from tiago_ftc.cli.common import console, handle_errors, phase_bars, print_json
 from tiago_ftc.config.loader import CONFIG_ROOT
 from tiago_ftc.errors import ConfigError, DivergenceError
 
@@ -75,21 +75,7 @@ def run(
         n_fig = len(plan.experiment.report.figures)
         figures = prog.add_task("figures (PNG + PDF)", total=n_fig, start=False)
 
-        def phase(name, total):
-            if name == "synthesis":
-                prog.start_task(synth)
-            elif name == "compile":
-                prog.update(synth, completed=1)
-                prog.stop_task(synth)
-                prog.update(comp, total=total)
-                prog.start_task(comp)
-            elif name == "runs":
-                prog.update(comp, completed=prog.tasks[comp].total)
-                prog.stop_task(comp)
-                prog.start_task(task)
-
-        def compiled(_key):
-            prog.update(comp, advance=1)
+        phase, compiled = phase_bars(prog, synth, comp, task)
 
         def done(row):
             tag = "skipped" if row["skipped"] else f"{1e3 * row['wall_time_s']:.0f} ms"

@@ -10,7 +10,7 @@ from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from tiago_ftc.cli.common import console, handle_errors, print_json
+from tiago_ftc.cli.common import console, handle_errors, phase_bars, print_json
 from tiago_ftc.errors import ConfigError
 
 __all__ = ["sweep", "print_sweep_summary"]
@@ -107,18 +107,7 @@ def sweep(
         comp = prog.add_task("compile (generated C loops)", total=None, start=False)
         task = prog.add_task(f"{plan.config.name}: runs", total=n_rows, start=False)
 
-        def on_phase(name, total):
-            if name == "synthesis":
-                prog.start_task(synth)
-            elif name == "compile":
-                prog.update(synth, completed=1)
-                prog.stop_task(synth)
-                prog.update(comp, total=total)
-                prog.start_task(comp)
-            else:
-                prog.update(comp, completed=prog.tasks[comp].total)
-                prog.stop_task(comp)
-                prog.start_task(task)
+        on_phase, on_compiled = phase_bars(prog, synth, comp, task)
 
         def on_shard(rows, f, _done):
             nonlocal fails
@@ -134,7 +123,7 @@ def sweep(
             on_shard=on_shard,
             save_traces=save_traces,
             on_phase=on_phase,
-            on_compiled=lambda _key: prog.update(comp, advance=1),
+            on_compiled=on_compiled,
         )
         prog.update(task, completed=n_rows)
     wt = res["worker_time_s"]

@@ -14,9 +14,15 @@ from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.sim.batch import BatchResult
 from tiago_ftc.sim.limits import TORQUE_SATURATION_RTOL
 
-__all__ = ["SWEEP_METRICS", "batch_metrics"]
+__all__ = ["LIMIT_FLAGS", "SWEEP_FLAGS", "SWEEP_METRICS", "batch_metrics"]
 
-#: Columns of a sweep row computed from the run (units in the names; flags are bool).
+#: The limit flags of a run (SPEC §14), named as in its sidecar's ``limits``.
+LIMIT_FLAGS = ("position_exceeded", "velocity_exceeded", "torque_saturated", "ts_box_left")
+
+#: The bool columns of a sweep row.
+SWEEP_FLAGS = ("diverged", "limits_ok", *LIMIT_FLAGS)
+
+#: Columns of a sweep row computed from the run (units in the names; the flags are bool).
 SWEEP_METRICS = (
     "mse_theta1_deg2",
     "mse_theta2_deg2",
@@ -27,12 +33,7 @@ SWEEP_METRICS = (
     "f1_peak_pct",
     "f2_peak_pct",
     "dtheta1_rms",
-    "diverged",
-    "limits_ok",
-    "position_exceeded",
-    "velocity_exceeded",
-    "torque_saturated",
-    "ts_box_left",
+    *SWEEP_FLAGS,
 )
 
 
@@ -108,12 +109,7 @@ def _block(
             np.asarray(premise_upper, float),
         ),
     }
-    out["limits_ok"] = ~(
-        flags["position_exceeded"]
-        | flags["velocity_exceeded"]
-        | flags["torque_saturated"]
-        | flags["ts_box_left"]
-    )
+    out["limits_ok"] = ~np.any([flags[f] for f in LIMIT_FLAGS], axis=0)
     return out | flags
 
 
@@ -151,14 +147,3 @@ def batch_metrics(
                 out[k][r] = v[0]
     out["diverged"] = res.diverged.copy()
     return out
-
-
-def _is_flag(name: str) -> bool:
-    return name in {
-        "diverged",
-        "limits_ok",
-        "position_exceeded",
-        "velocity_exceeded",
-        "torque_saturated",
-        "ts_box_left",
-    }

@@ -33,7 +33,6 @@ from tiago_ftc.pipeline.run_store import (
     experiment_dir,
     list_experiments,
     read_manifest,
-    read_record,
     read_run,
     run_paths,
 )
@@ -101,21 +100,20 @@ class FigureTask:
     synthesis_dir: Path | None
 
 
-_RUN_CACHE: dict = {}  # a figure worker's parsed runs, by file and input key
+_RUN_CACHE: dict = {}  # a figure worker's parsed runs, by file and its modification time
 
 
 def _cached_run(out: Path, experiment: str, scenario: str, controller: str):
-    """A stored run read once per worker process (several figures plot the same runs)."""
-    csv, side = run_paths(out, experiment, scenario, controller)
-    rec = read_record(side)
-    if rec is None:
+    """A stored run read once per worker process (several figures plot the same runs); a
+    rewritten run (another modification time of its sidecar) is read again."""
+    _, side = run_paths(out, experiment, scenario, controller)
+    try:
+        key = (str(side), side.stat().st_mtime_ns)
+    except FileNotFoundError:
         return None
-    key = (str(csv), rec.key)
     if key not in _RUN_CACHE:
         got = read_run(out, experiment, scenario, controller)
-        if got is None:
-            return None
-        _RUN_CACHE[key] = EvaluatedRun.from_record(*got)
+        _RUN_CACHE[key] = None if got is None else EvaluatedRun.from_record(*got)
     return _RUN_CACHE[key]
 
 

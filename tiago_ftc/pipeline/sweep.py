@@ -27,6 +27,7 @@ from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import SweepConfig, apply_parameters
 from tiago_ftc.errors import ConfigError
+from tiago_ftc.evaluate.batch import SWEEP_FLAGS
 from tiago_ftc.io import (
     atomic_write,
     atomic_write_text,
@@ -208,23 +209,13 @@ def _require_pyarrow() -> None:
         ) from None
 
 
-_FLAGS = {
-    "diverged",
-    "limits_ok",
-    "position_exceeded",
-    "velocity_exceeded",
-    "torque_saturated",
-    "ts_box_left",
-}
-
-
 def _typed(df: pd.DataFrame) -> pd.DataFrame:
     """Fixed column types, the same in every shard (one Parquet schema for the dataset)."""
     out = df.copy()
     for c in out.columns:
         if c in ("run", "noise_seed"):
             out[c] = out[c].astype("int64")
-        elif c in _FLAGS:
+        elif c in SWEEP_FLAGS:
             out[c] = out[c].astype(bool)
         elif c == "controller":
             out[c] = out[c].astype(str)

@@ -15,6 +15,7 @@ import yaml  # noqa: E402
 
 from tiago_ftc.config.sweep import apply_parameters  # noqa: E402
 from tiago_ftc.errors import ConfigError  # noqa: E402
+from tiago_ftc.evaluate.batch import LIMIT_FLAGS  # noqa: E402
 from tiago_ftc.io import atomic_write, atomic_write_text, to_jsonable  # noqa: E402
 from tiago_ftc.pipeline.figures import save_figure  # noqa: E402
 from tiago_ftc.pipeline.sweep import read_shards, write_table  # noqa: E402
@@ -79,7 +80,8 @@ def summarise_sweep(directory: Path) -> dict:
         runs=("run", "size"), failures=("failed", "sum"), diverged=("diverged", "sum")
     )
     rates["failure_rate"] = rates.failures / rates.runs
-    flags = [c for c in _LIMIT_FLAGS if c in df]  # shards written before the flags lack them
+    # shards written before the limit flags existed lack them
+    flags = [c for c in ("limits_ok", *LIMIT_FLAGS) if c in df]
     limits = {
         str(c): {f: float(g[f].astype(bool).mean()) for f in flags}
         for c, g in df.groupby("controller", sort=False)
@@ -148,15 +150,6 @@ def summarise_sweep(directory: Path) -> dict:
     }
     atomic_write_text(sdir / "summary.json", json.dumps(to_jsonable(summary), indent=2))
     return summary
-
-
-_LIMIT_FLAGS = (
-    "limits_ok",
-    "position_exceeded",
-    "velocity_exceeded",
-    "torque_saturated",
-    "ts_box_left",
-)
 
 
 def _first_failing(df: pd.DataFrame, dim: str | None) -> dict:

@@ -18,7 +18,7 @@ import numpy as np
 
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import apply_parameters
-from tiago_ftc.evaluate.batch import SWEEP_METRICS, batch_metrics
+from tiago_ftc.evaluate.batch import LIMIT_FLAGS, SWEEP_METRICS, batch_metrics
 from tiago_ftc.evaluate.metrics import estimation_error, mse_deg2, observer_error
 from tiago_ftc.pipeline.compile_cache import select_compiler
 from tiago_ftc.pipeline.run_store import write_run
@@ -119,10 +119,7 @@ def run_metrics(res: RunResult) -> dict:
         "dtheta1_rms": observer_error(d.dtheta1, d.dtheta1_hat)["rms"],
         "diverged": bool(res.diverged),
         "limits_ok": lim.ok,
-        "position_exceeded": lim.position_exceeded,
-        "velocity_exceeded": lim.velocity_exceeded,
-        "torque_saturated": lim.torque_saturated,
-        "ts_box_left": lim.ts_box_left,
+        **{f: getattr(lim, f) for f in LIMIT_FLAGS},
     }
 
 
