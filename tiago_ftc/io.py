@@ -6,6 +6,7 @@ touches the disk (an import-linter contract and a test keep it so).
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -61,14 +62,22 @@ def config_hash(obj: Any, length: int = 16) -> str:
 
 
 def package_versions() -> dict[str, str]:
-    """Installed versions of the packages whose numbers a result depends on."""
-    out = {}
+    """Installed versions of the packages whose numbers a result depends on.
+
+    Read once per process (each lookup parses a METADATA file: ≈ 10 ms a run otherwise).
+    """
+    return dict(_package_versions())
+
+
+@functools.cache
+def _package_versions() -> tuple[tuple[str, str], ...]:
+    out = []
     for name in _PACKAGES:
         try:
-            out[name] = metadata.version(name)
+            out.append((name, metadata.version(name)))
         except metadata.PackageNotFoundError:
-            out[name] = "not installed"
-    return out
+            out.append((name, "not installed"))
+    return tuple(out)
 
 
 def atomic_write(path: str | Path, writer: Callable[[Path], None]) -> Path:
