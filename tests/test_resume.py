@@ -91,3 +91,29 @@ def test_ctrl_c_stops_a_run_within_two_seconds(tmp_path):
     for side in done:  # every kept run is whole: its CSV has every sample
         assert len(pd.read_csv(side.with_suffix(".csv"))) == 3000
     assert not list(out.rglob("*.tmp")) and not list(out.rglob("*.part"))
+
+
+def _pid(_task) -> int:
+    import os
+
+    return os.getpid()
+
+
+def test_shared_pool_keeps_its_workers_from_phase_to_phase():
+    """`run` starts its workers once: every pool_map inside shared_pool uses the same two."""
+    import os
+
+    from tiago_ftc.pipeline.workers import _SHARED, pool_map, shared_pool
+
+    first, second = [], []
+    with shared_pool(2):
+        pool_map(_pid, list(range(6)), 2, first.append)
+        pool_map(_pid, list(range(6)), 2, second.append)
+        assert _SHARED
+    assert not _SHARED  # closed with the block
+    workers = set(first) | set(second)
+    assert len(workers) <= 2 and os.getpid() not in workers
+    # without it, each call starts (and stops) its own workers
+    third = []
+    pool_map(_pid, list(range(6)), 2, third.append)
+    assert not set(third) & workers

@@ -46,6 +46,7 @@ def run(
     """Synthesize (cached) → simulate (unchanged runs skipped) → evaluate; resumable."""
     from tiago_ftc.pipeline.batch import execute_batch, plan_batch
     from tiago_ftc.pipeline.evaluation import evaluate_experiment
+    from tiago_ftc.pipeline.workers import shared_pool
 
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
@@ -57,14 +58,19 @@ def run(
         )
     plan = plan_batch(experiment or DEFAULT_EXPERIMENT, out)
     n_jobs = jobs or os.cpu_count() or 1
-    with Progress(
-        TextColumn("{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TimeElapsedColumn(),
-        console=console,
-        transient=False,
-    ) as prog:
+    # one pool of warm workers for the compile, runs and figures phases, started now so that
+    # the workers import while this process synthesizes
+    with (
+        shared_pool(n_jobs),
+        Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TimeElapsedColumn(),
+            console=console,
+            transient=False,
+        ) as prog,
+    ):
         # One bar per phase, so that none reads 0/N (or N/N) while another phase works.
         synth = prog.add_task("synthesis (cached by input hash)", total=1, start=False)
         comp = prog.add_task("compile (generated C loops)", total=None, start=False)

@@ -8,6 +8,7 @@ shared object itself comes from the compile cache.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import time
 from collections.abc import Callable
@@ -28,6 +29,7 @@ from tiago_ftc.sim.run import RunResult, simulate
 
 __all__ = [
     "pool_map",
+    "shared_pool",
     "RunTask",
     "ShardTask",
     "run_task",
@@ -293,54 +295,125 @@ def _ignore_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
+def _warm_up(modules: tuple[str, ...]) -> None:
+    """A worker's first task: import what the coming phases need while the parent works."""
+    import importlib
+
+    for m in modules:
+        importlib.import_module(m)
+
+
+#: The pool of :func:`shared_pool`, while one is open (this process only).
+_SHARED: dict = {}
+
+
+def _spawn_pool(workers: int, submit: Callable | None = None):
+    """A spawn process pool whose workers ignore SIGINT from birth; ``submit(pool)`` (the first
+    tasks, which spawn the workers) runs with SIGINT ignored in this process too.
+
+    An ignored SIGINT survives exec and CPython then installs no KeyboardInterrupt handler, so
+    a Ctrl-C that reaches a worker still booting (before its initializer ran) cannot print a
+    traceback.
+    """
+    import multiprocessing as mp
+    import signal
+    import threading
+    from concurrent.futures import ProcessPoolExecutor
+
+    # spawn: CasADi and BLAS state do not survive fork reliably.
+    pool = ProcessPoolExecutor(
+        max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_ignore_sigint
+    )
+    main = threading.current_thread() is threading.main_thread()  # signals: main only
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    try:
+        result = submit(pool) if submit is not None else None
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, previous)
+    return pool, result
+
+
+def _terminate(pool) -> None:
+    """Stop a pool now: pending tasks cancelled, workers terminated (Ctrl-C)."""
+    import signal
+    import threading
+
+    # Stopping: a second Ctrl-C must not interrupt the shutdown (or the atexit hooks).
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+    procs = list((getattr(pool, "_processes", None) or {}).values())
+    # shutdown() drops its reference to the manager thread: keep one to join below
+    manager = getattr(pool, "_executor_manager_thread", None)
+    pool.shutdown(wait=False, cancel_futures=True)
+    for p in procs:
+        p.terminate()
+    for p in procs:
+        p.join(timeout=1.0)
+    # Let the executor's manager thread notice the dead workers and close its wake-up pipe
+    # now: left running, it races the interpreter's exit hook that writes to that pipe
+    # (an "OSError: Bad file descriptor" traceback at exit).
+    if manager is not None:
+        manager.join(timeout=1.0)
+
+
+#: What a shared pool's workers import as soon as they start (the phases of ``tiago-ftc run``).
+WARM_MODULES = ("tiago_ftc.pipeline.workers", "tiago_ftc.pipeline.evaluation")
+
+
+@contextlib.contextmanager
+def shared_pool(jobs: int, warm: tuple[str, ...] = WARM_MODULES):
+    """Inside the block, every :func:`pool_map` uses one pool of ``jobs`` warm workers.
+
+    Starting a spawn worker costs about 1.5 s (interpreter and imports). A command with several
+    parallel phases (compile, runs, figures) pays it once, and the workers import ``warm``
+    while this process plans and synthesizes. Workers also keep what they built (loops) from one
+    phase to the next. With ``jobs`` ≤ 1 nothing is started.
+    """
+    if jobs <= 1 or _SHARED:
+        yield
+        return
+    pool, _ = _spawn_pool(jobs, lambda p: [p.submit(_warm_up, warm) for _ in range(jobs)])
+    _SHARED["pool"], _SHARED["jobs"] = pool, jobs
+    try:
+        yield
+    except BaseException:
+        _SHARED.clear()
+        _terminate(pool)
+        raise
+    else:
+        _SHARED.clear()
+        pool.shutdown(wait=True)
+
+
 def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
     """Run ``fn`` over ``tasks`` in a spawn process pool, calling ``on_result`` as each finishes.
+
+    The pool of an open :func:`shared_pool` is used when there is one; else a pool of
+    ``min(jobs, len(tasks))`` workers is started for this call.
 
     On Ctrl-C the pending tasks are cancelled and the workers terminated at once (finished
     results were already handed to ``on_result``, i.e. stored), then KeyboardInterrupt is
     re-raised for the CLI to report.
     """
-    import multiprocessing as mp
-    import signal
-    import threading
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures import as_completed
 
-    # spawn: CasADi and BLAS state do not survive fork reliably.
-    pool = ProcessPoolExecutor(
-        max_workers=min(jobs, len(tasks)),
-        mp_context=mp.get_context("spawn"),
-        initializer=_ignore_sigint,
-    )
+    shared = pool = _SHARED.get("pool")
     try:
-        # The workers are spawned while the tasks are submitted. An ignored SIGINT survives
-        # exec and CPython then installs no KeyboardInterrupt handler, so a Ctrl-C that reaches
-        # a worker still booting (before its initializer ran) cannot print a traceback.
-        main = threading.current_thread() is threading.main_thread()  # signals: main only
-        previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
-        try:
-            futures = [pool.submit(fn, t) for t in tasks]
-        finally:
-            if main:
-                signal.signal(signal.SIGINT, previous)
+        if shared is not None:
+            futures = [shared.submit(fn, t) for t in tasks]
+        else:
+            pool, futures = _spawn_pool(
+                min(jobs, len(tasks)), lambda p: [p.submit(fn, t) for t in tasks]
+            )
         for f in as_completed(futures):
             on_result(f.result())
     except KeyboardInterrupt:
-        # Stopping: a second Ctrl-C must not interrupt the shutdown (or the atexit hooks).
-        if threading.current_thread() is threading.main_thread():
-            signal.signal(signal.SIGINT, signal.SIG_IGN)
-        procs = list((getattr(pool, "_processes", None) or {}).values())
-        # shutdown() drops its reference to the manager thread: keep one to join below
-        manager = getattr(pool, "_executor_manager_thread", None)
-        pool.shutdown(wait=False, cancel_futures=True)
-        for p in procs:
-            p.terminate()
-        for p in procs:
-            p.join(timeout=1.0)
-        # Let the executor's manager thread notice the dead workers and close its wake-up pipe
-        # now: left running, it races the interpreter's exit hook that writes to that pipe
-        # (an "OSError: Bad file descriptor" traceback at exit).
-        if manager is not None:
-            manager.join(timeout=1.0)
+        if shared is not None:
+            _SHARED.clear()
+        if pool is not None:  # None: interrupted before the pool existed
+            _terminate(pool)
         raise
     else:
-        pool.shutdown(wait=True)
+        if shared is None:
+            pool.shutdown(wait=True)
