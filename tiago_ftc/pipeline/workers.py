@@ -295,14 +295,6 @@ def _ignore_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
-def _warm_up(modules: tuple[str, ...]) -> None:
-    """A worker's first task: import what the coming phases need while the parent works."""
-    import importlib
-
-    for m in modules:
-        importlib.import_module(m)
-
-
 #: The pool of :func:`shared_pool`, while one is open (this process only).
 _SHARED: dict = {}
 
@@ -357,33 +349,33 @@ def _terminate(pool) -> None:
         manager.join(timeout=1.0)
 
 
-#: What a shared pool's workers import as soon as they start (the phases of ``tiago-ftc run``).
-WARM_MODULES = ("tiago_ftc.pipeline.workers", "tiago_ftc.pipeline.evaluation")
-
-
 @contextlib.contextmanager
-def shared_pool(jobs: int, warm: tuple[str, ...] = WARM_MODULES):
-    """Inside the block, every :func:`pool_map` uses one pool of ``jobs`` warm workers.
+def shared_pool(jobs: int):
+    """Inside the block, every :func:`pool_map` uses one pool of ``jobs`` workers.
 
-    Starting a spawn worker costs about 1.5 s (interpreter and imports). A command with several
-    parallel phases (compile, runs, figures) pays it once, and the workers import ``warm``
-    while this process plans and synthesizes. Workers also keep what they built (loops) from one
-    phase to the next. With ``jobs`` ≤ 1 nothing is started.
+    Starting a spawn worker costs about 1.5 s of CPU (interpreter and imports). A command with
+    several parallel phases (compile, runs, figures) pays it once, and the workers keep what
+    they built (loops) from one phase to the next. The pool starts with the first
+    :func:`pool_map` that needs it, so a block with nothing to do in parallel (every run
+    cached) starts none. With ``jobs`` ≤ 1 nothing changes.
     """
-    if jobs <= 1 or _SHARED:
+    if jobs <= 1 or "jobs" in _SHARED:
         yield
         return
-    pool, _ = _spawn_pool(jobs, lambda p: [p.submit(_warm_up, warm) for _ in range(jobs)])
-    _SHARED["pool"], _SHARED["jobs"] = pool, jobs
+    _SHARED["jobs"] = jobs
     try:
         yield
     except BaseException:
+        pool = _SHARED.get("pool")
         _SHARED.clear()
-        _terminate(pool)
+        if pool is not None:
+            _terminate(pool)
         raise
     else:
+        pool = _SHARED.get("pool")
         _SHARED.clear()
-        pool.shutdown(wait=True)
+        if pool is not None:
+            pool.shutdown(wait=True)
 
 
 def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
@@ -402,6 +394,9 @@ def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
     try:
         if shared is not None:
             futures = [shared.submit(fn, t) for t in tasks]
+        elif "jobs" in _SHARED:  # the first parallel phase of a shared_pool block
+            pool, futures = _spawn_pool(_SHARED["jobs"], lambda p: [p.submit(fn, t) for t in tasks])
+            shared = _SHARED["pool"] = pool
         else:
             pool, futures = _spawn_pool(
                 min(jobs, len(tasks)), lambda p: [p.submit(fn, t) for t in tasks]
