@@ -152,9 +152,16 @@ def main() -> None:
 
         out = tmp / "thesis"
         env = env_for("thesis")
-        cold, _ = _cli(["run", str(ROOT / "experiments" / "thesis.yaml"), "--out", str(out)], env)
-        warm, _ = _cli(["run", str(ROOT / "experiments" / "thesis.yaml"), "--out", str(out)], env)
+        args = ["run", str(ROOT / "experiments" / "thesis.yaml"), "--out", str(out), "--json"]
+        cold, res = _cli(args, env)
+        warm, _ = _cli(args, env)
         print(f"thesis pipeline (make run): cold {cold:.1f} s, warm {warm:.1f} s")
+        if res is not None:  # where the cold run's time went
+            phases = res["phases_s"] | res["evaluation"]["phases_s"]
+            start = cold - res["wall_time_s"] - sum(res["evaluation"]["phases_s"].values())
+            parts = [f"start-up and imports {start:.1f}"]
+            parts += [f"{k} {v:.1f}" for k, v in phases.items() if k != "setup"]
+            print("  cold run, s: " + ", ".join(parts))
 
 
 if __name__ == "__main__":

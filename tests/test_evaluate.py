@@ -215,6 +215,12 @@ def test_batch_end_to_end_2s(thesis_batch):
     assert len(list((out / "figures").glob("*.png"))) >= 16
     assert len(list((out / "figures").glob("*.pdf"))) >= 16
     assert js["evaluation"]["missing"] == []
+    # the phases' wall times add up to the command's own (setup is what precedes synthesis)
+    phases = js["phases_s"]
+    assert set(phases) == {"setup", "synthesis", "compile", "runs"}
+    assert all(v >= 0 for v in phases.values())
+    assert sum(phases.values()) == pytest.approx(js["wall_time_s"], abs=0.05)
+    assert set(js["evaluation"]["phases_s"]) == {"load", "tables", "figures", "report"}
     assert _check_html_images(out / "report.html") >= 16
     md = (out / "report.md").read_text()
     for f in (out / "figures").glob("*.png"):

@@ -27,6 +27,7 @@ def _evaluation_json(ev) -> dict:
         "missing": ev.missing,
         "cached": ev.cached,
         "runs": ev.n_runs,
+        "phases_s": ev.phases_s,
     }
 
 

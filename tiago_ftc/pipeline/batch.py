@@ -180,6 +180,16 @@ def _execute(
     return rows
 
 
+def _phase_times(marks: dict[str, float], t0: float) -> dict[str, float]:
+    """Wall time of each phase, s: from its start to the next one's (the last: to now)."""
+    end = time.perf_counter()
+    names = sorted(marks, key=marks.get)
+    starts = [marks[n] for n in names] + [end]
+    out = {"setup": (starts[0] if names else end) - t0}
+    out |= {n: starts[i + 1] - starts[i] for i, n in enumerate(names)}
+    return out
+
+
 def _manifest(name, title, report, runs: list[dict], synthesis: StoredSynthesis) -> dict:
     return {
         "name": name,
@@ -216,7 +226,8 @@ def execute_batch(
     -------
     dict
         ``experiment``, ``synthesis`` (hash, cached, dir), ``runs`` (summaries, skipped ones
-        flagged), ``wall_time_s``.
+        flagged), ``wall_time_s``, ``phases_s`` (wall time of ``setup``, ``synthesis``,
+        ``compile`` and ``runs``, s).
 
     Raises
     ------
@@ -224,12 +235,18 @@ def execute_batch(
         After every run was stored, if any diverged (``detail`` is the returned dict).
     """
     t0 = time.perf_counter()
+    marks: dict[str, float] = {}
+
+    def phase(which: str, total: int) -> None:
+        marks[which] = time.perf_counter()
+        if on_phase:
+            on_phase(which, total)
+
     out, name = plan.out, plan.experiment.name
     remove_partial_files(out / name)
     dur = duration if duration is not None else plan.experiment.duration
     variants = required_variants(plan.synthesis, [c for _, c in plan.pairs])
-    if on_phase:
-        on_phase("synthesis", 1)
+    phase("synthesis", 1)
     stored = ensure_synthesis(
         robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out
     )
@@ -249,7 +266,7 @@ def execute_batch(
             continue
         tasks.append(t)
     try:
-        results += _execute(tasks, jobs, on_done, on_phase, on_compiled)
+        results += _execute(tasks, jobs, on_done, phase, on_compiled)
     except KeyboardInterrupt:
         # a worker terminated mid-write leaves its temporary file: nothing partial stays
         remove_partial_files(out / name)
@@ -272,6 +289,7 @@ def execute_batch(
         "synthesis": {"hash": stored.key, "cached": stored.cached, "dir": str(stored.directory)},
         "runs": results,
         "wall_time_s": time.perf_counter() - t0,
+        "phases_s": _phase_times(marks, t0),
     }
     raise_if_diverged(
         [

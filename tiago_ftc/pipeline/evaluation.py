@@ -6,6 +6,8 @@ Outputs under ``<out>/<experiment>/``: ``tables/*.csv``, ``figures/*.png|pdf``, 
 
 from __future__ import annotations
 
+import dataclasses
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -62,6 +64,9 @@ class EvaluationOutputs:
     cached: bool
     n_runs: int
     headline: dict
+    #: wall time of ``load`` (runs read), ``tables``, ``figures`` and ``report``, s (empty
+    #: when nothing changed)
+    phases_s: dict = dataclasses.field(default_factory=dict)
 
 
 def resolve_experiment(out: Path, experiment: str | None) -> str:
@@ -210,6 +215,7 @@ def evaluate_experiment(
     ConfigError
         The experiment has no manifest or none of its runs is stored.
     """
+    t0 = time.perf_counter()
     out = Path(out)
     manifest = read_manifest(out, experiment)
     if manifest is None:
@@ -254,6 +260,7 @@ def evaluate_experiment(
             len(runs),
             old.get("headline", {}),
         )
+    t_load = time.perf_counter()
     designs = load_synthesis(sdir) if (sdir / "ts_model.npz").is_file() else None
     spec = ReportSpec.model_validate(manifest.get("report") or {})
     evruns = {k: EvaluatedRun.from_record(*r) for k, r in runs.items()}
@@ -265,7 +272,9 @@ def evaluate_experiment(
             p, lambda t, df=df: df.to_csv(t, index=False, float_format="%.6g", lineterminator="\n")
         )
         table_paths[name] = p
+    t_tables = time.perf_counter()
     drawn = _draw_all(out, experiment, spec, evruns, designs, sdir, ev.tables, jobs, on_figure)
+    t_figures = time.perf_counter()
     images, figs, captioned = {}, [], []
     for f in spec.figures:  # the report's order, whoever drew them
         if f.stem not in drawn:
@@ -312,4 +321,10 @@ def evaluate_experiment(
         False,
         len(runs),
         headline,
+        {
+            "load": t_load - t0,
+            "tables": t_tables - t_load,
+            "figures": t_figures - t_tables,
+            "report": time.perf_counter() - t_figures,
+        },
     )
