@@ -282,6 +282,15 @@ def test_figures_drawn_by_workers_equal_figures_drawn_in_process(thesis_batch):
     assert before == after
     for f in chosen:
         assert images[f.stem] == before[f"{f.stem}.png"]
+    # The pole maps are copied from the synthesis folder, not drawn again: drawing them from
+    # the stored designs gives those very bytes.
+    from tiago_ftc.evaluate.evaluation import build_figure
+    from tiago_ftc.pipeline.figures import png_bytes
+    from tiago_ftc.pipeline.synthesis_store import load_synthesis
+
+    pole = next(f for f in chosen if f.kind == "pole_maps")
+    drawn = png_bytes(build_figure(pole, {}, load_synthesis(task.synthesis_dir), tables))
+    assert drawn == before[f"{pole.stem}.png"]
 
 
 def _independent_flags(d: pd.DataFrame, robot: RobotConfig, lower, upper, z) -> dict:

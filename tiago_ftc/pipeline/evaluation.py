@@ -122,6 +122,20 @@ def _cached_run(out: Path, experiment: str, scenario: str, controller: str):
     return _RUN_CACHE[key]
 
 
+def _stored_pole_map(f: FigureSpec, sdir: Path | None, stem: Path) -> bytes | None:
+    """A pole-map figure is the synthesis folder's own ``pole_map`` (the same function of the
+    same designs, saved the same way): copied, not drawn again. None if it is not stored."""
+    if f.kind != "pole_maps" or sdir is None:
+        return None
+    src_png, src_pdf = sdir / "pole_map.png", sdir / "pole_map.pdf"
+    if not (src_png.is_file() and src_pdf.is_file()):
+        return None
+    png, pdf = src_png.read_bytes(), src_pdf.read_bytes()
+    atomic_write(Path(f"{stem}.png"), lambda t: t.write_bytes(png))
+    atomic_write(Path(f"{stem}.pdf"), lambda t: t.write_bytes(pdf))
+    return png
+
+
 def draw_figures(task: FigureTask) -> dict[str, bytes]:
     """Draw, save (PNG and PDF) and return the PNG of each figure of ``task`` (worker side)."""
     d = experiment_dir(task.out, task.experiment)
@@ -135,6 +149,10 @@ def draw_figures(task: FigureTask) -> dict[str, bytes]:
     images = {}
     for fd in task.figures:
         f = FigureSpec.model_validate(fd)
+        stored = _stored_pole_map(f, sdir, d / "figures" / f.stem)
+        if stored is not None:
+            images[f.stem] = stored
+            continue
         fig = build_figure(f, runs, designs, task.tables)
         if fig is None:
             continue
@@ -161,8 +179,13 @@ def _draw_all(
     images: dict[str, bytes] = {}
     if jobs <= 1 or len(spec.figures) <= 1:
         for f in spec.figures:
-            fig = build_figure(f, runs, designs, tables)
-            if fig is not None:
+            stored = _stored_pole_map(
+                f, sdir if designs is not None else None, d / "figures" / f.stem
+            )
+            fig = None if stored is not None else build_figure(f, runs, designs, tables)
+            if stored is not None:
+                images[f.stem] = stored
+            elif fig is not None:
                 images[f.stem] = png_bytes(fig)
                 save_figure(fig, d / "figures" / f.stem, png=images[f.stem])
             if on_figure:
