@@ -455,3 +455,23 @@ def test_adhoc_runs_never_touch_the_experiment(thesis_batch, tmp_path):
     assert ev.exit_code == 0, ev.output
     adhoc = pd.read_csv(out / "adhoc" / "tables" / "mse.csv")
     assert set(adhoc.scenario) == {"my-mass", "mass-on-top"} and adhoc.thesis_mse_deg2.isna().all()
+
+
+@pytest.mark.slow
+def test_step_limits_experiment_the_bounded_design_keeps_its_limits(tmp_path):
+    """experiments/step-limits.yaml: weighted Bryson exceeds the 3 rad/s velocity limit in its
+    own step test; with |u_f| bounded over the step's invariant ellipsoid it does not."""
+    exp = CONFIG_ROOT.parent / "experiments" / "step-limits.yaml"
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["run", str(exp), "--out", str(out), "--jobs", "1", "--json"])
+    assert res.exit_code == 0, res.output
+    tables = out / "step-limits" / "tables"
+    lim = pd.read_csv(tables / "limits.csv").set_index("controller")
+    assert lim.loc["tuning-weighted-bryson", "velocity_exceeded"]
+    assert not lim.loc["tuning-weighted-bryson", "limits_ok"]
+    assert lim.loc["tuning-weighted-bryson-bounded", "limits_ok"]
+    step = pd.read_csv(tables / "step_maxima.csv")
+    bounded = step[step.variant == "weighted-bryson-bounded"].set_index("quantity")
+    assert bounded.loc["u_f", "max"] <= 0.4
+    assert bounded.loc["dtheta", "max"] < 3.0
+    assert "over the ellipsoid" in bounded.loc["u_f", "constraints"]

@@ -397,3 +397,78 @@ def test_variant_all_reports_every_failure(monkeypatch, robot_cfg, synth_cfg):
         synthesize(robot_cfg, synth_cfg, ["stable", "identity-lqr", "bryson"], observers=False)
     assert [f.problem for f in exc.value.failures] == ["pdc:stable", "pdc:bryson"]
     assert exc.value.exit_code == 3 and "2 design(s) failed" in str(exc.value)
+
+
+# --- operating limits over an invariant ellipsoid (Envelope) ------------------------------------
+
+
+@pytest.fixture(scope="module")
+def bounded(ts_exact, synth_cfg):
+    """The weighted-Bryson design with |u_f| ≤ 0.4 N·m over the ellipsoid of the 75/52.5° step."""
+    from tiago_ftc.config.models import Envelope, PDCVariant
+
+    variant = PDCVariant(
+        tuning="weighted-bryson", envelope=Envelope(step_deg=(75.0, 52.5), input_Nm=0.4)
+    )
+    aug = augment_pdc(ts_exact, synth_cfg.psi_value, True, synth_cfg.integral_gain)
+    design = synthesize_pdc(
+        "bounded",
+        aug,
+        variant,
+        synth_cfg.weights,
+        synth_cfg.region,
+        synth_cfg.solver,
+        ts_exact.names,
+    )
+    return aug, variant, design
+
+
+def test_envelope_bounds_hold_along_every_blended_trajectory(bounded):
+    """Physical property: from the step's initial error, the TS closed loop under *any*
+    memberships (random convex h per sample) never leaves the ellipsoid {ξᵀY⁻¹ξ ≤ 1} and its
+    filter input never exceeds the bound."""
+    aug, _, d = bounded
+    assert d.verification.verified
+    groups = {name.split("[")[0] for name in d.verification.margins}
+    assert {"contains-step", "input-bound", "lqr", "strip-upper", "strip-lower"} <= groups
+    S = d.S
+    P = np.linalg.inv(d.Y)  # Lyapunov matrix of the scaled state ξ / S
+    xi0 = np.zeros(len(S))
+    xi0[4:6] = np.deg2rad([75.0, 52.5])  # ξ = [x_I; θ̇; θ; τ]: the position error
+    rng = np.random.default_rng(7)
+    worst_v, worst_u = 0.0, 0.0
+    for _ in range(20):
+        xi = xi0.copy()
+        for _k in range(400):
+            h = rng.dirichlet(np.full(len(d.K), 0.3))
+            K = np.tensordot(h, d.K, axes=1)
+            A = np.tensordot(h, aug.A, axes=1)
+            u = -K @ xi
+            worst_u = max(worst_u, float(np.abs(u).max()))
+            worst_v = max(worst_v, float((xi / S) @ P @ (xi / S)))
+            xi = (A - aug.B @ K) @ xi
+    assert worst_v <= 1.0 + 1e-9
+    assert worst_u <= 0.4 + 1e-9
+    assert worst_u > 0.01  # the bound is exercised, not vacuous
+
+
+def test_envelope_violations_are_refused_by_the_numpy_check(bounded, synth_cfg, ts_exact):
+    aug, variant, d = bounded
+    eps = synth_cfg.solver.eps
+    args = (variant, synth_cfg.weights, synth_cfg.region, eps, ts_exact.names, d.cost_scale)
+    ok = verify_pdc_gains(aug, d.K, d.Y, d.gamma, *args)
+    assert ok.verified
+    # a larger Y no longer fits under the input bound; a smaller one no longer holds the step
+    assert "input-bound" in verify_pdc_gains(aug, d.K, 4.0 * d.Y, d.gamma, *args).failing_groups
+    assert "envelope" in verify_pdc_gains(aug, d.K, 0.25 * d.Y, d.gamma, *args).failing_groups
+
+
+def test_envelope_config_errors_name_the_key(tmp_path):
+    d = yaml.safe_load(default_config_path("synthesis", "step-limits").read_text())
+    d["variants"]["weighted-bryson-bounded"]["envelope"]["step_deg"] = [0.0, 0.0]
+    p = tmp_path / "synthesis.yaml"
+    p.write_text(yaml.safe_dump(d))
+    res = CliRunner().invoke(app, ["config", "validate", str(p), "--kind", "synthesis"])
+    assert res.exit_code == 2, res.output
+    assert "envelope" in res.output and "step_deg" in res.output
+    assert "Traceback" not in res.output

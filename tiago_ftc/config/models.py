@@ -263,12 +263,40 @@ class SolverOptions(StrictModel):
     options: dict[str, float | int | bool] = Field(default_factory=dict)
 
 
+class Envelope(StrictModel):
+    """Operating limits imposed by the synthesis over an invariant ellipsoid (docs/synthesis.md).
+
+    The ellipsoid ``{ξ : ξᵀ Y⁻¹ ξ ≤ 1}`` of the design's own Lyapunov matrix must contain the
+    initial error of a position step (``step_deg``, per joint); since it is invariant, every
+    later state of the TS closed loop stays inside it, and the velocity and input bounds are
+    imposed on the whole ellipsoid (Boyd et al. 1994, §7.2.3; Kothare et al. 1996). With an
+    LQR tuning the cost becomes the bound γ on the cost of that step.
+    """
+
+    step_deg: tuple[float, float] = Field(
+        description="position error at the start of the step, per joint, deg"
+    )
+    velocity_rad_s: PositiveFloat | None = Field(
+        None, description="bound on |θ̇j| over the ellipsoid, rad/s"
+    )
+    input_Nm: PositiveFloat | None = Field(
+        None, description="bound on |u_f,j| (hence on |τj|) over the ellipsoid, N·m"
+    )
+
+    @model_validator(mode="after")
+    def _a_step(self) -> Envelope:
+        if not any(self.step_deg):
+            raise ValueError("step_deg must not be zero on both joints")
+        return self
+
+
 class PDCVariant(StrictModel):
-    """One PDC tuning (SPEC §5.3)."""
+    """One PDC tuning (SPEC §5.3), optionally with operating limits (:class:`Envelope`)."""
 
     tuning: Literal["stable", "identity", "bryson", "weighted-bryson"]
     integral: bool = True
     strip: bool = True
+    envelope: Envelope | None = None
 
 
 #: RUIO fault directions (SPEC §6, §14): ``tilt`` R = [0, B22, 0, 0]ᵀ rejects every tilt load

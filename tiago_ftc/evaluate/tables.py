@@ -291,6 +291,14 @@ def step_maxima_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
             parts = ["Lyapunov" if v.tuning == "stable" else f"LQR ({v.tuning})"]
             if v.strip:
                 parts.append(f"strip {syn.region.beta:g} < Re z < {syn.region.alpha:g}")
+            env = v.envelope
+            if env is not None:
+                bounds = [f"|θ̇| ≤ {env.velocity_rad_s:g} rad/s"] if env.velocity_rad_s else []
+                bounds += [f"|u_f| ≤ {env.input_Nm:g} N·m"] if env.input_Nm else []
+                step = "/".join(f"{s:g}" for s in env.step_deg)
+                parts.append(
+                    f"{', '.join(bounds) or 'no bound'} over the ellipsoid of a {step}° step"
+                )
             constraints = " + ".join(parts)
         xi_unit = "deg·s" if syn.integral == "time" else "deg"
         lim = r.record.limits

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import solve_discrete_are
 
-from tiago_ftc.config.models import PDCVariant, Region, SolverOptions, Weights
+from tiago_ftc.config.models import Envelope, PDCVariant, Region, SolverOptions, Weights
 from tiago_ftc.errors import InfeasibleError
 from tiago_ftc.synthesis.lmi import (
     LMI,
@@ -38,6 +38,7 @@ __all__ = [
     "pdc_weights",
     "pdc_scaling",
     "pdc_lmis",
+    "envelope_data",
     "verify_pdc_gains",
     "COST_LADDER",
 ]
@@ -145,6 +146,30 @@ def pdc_weights(
     raise ValueError(f"tuning {tuning!r} has no LQR weights")
 
 
+def envelope_data(
+    envelope: Envelope,
+    S: np.ndarray,
+    S_u: np.ndarray,
+    integral: bool,
+    joints: tuple[int, ...] = (0, 1),
+) -> dict:
+    """An :class:`Envelope` in the scaled coordinates ``ξ_s = ξ / S`` of the problem.
+
+    Returns ``xi0`` (n, 1): the step's initial error; ``velocity``: ``[(index, bound)]`` of the
+    velocity entries; ``input``: per input, the bound on ``(W Y⁻¹ ξ_s)_j``.
+    """
+    n_j = len(S_u)
+    off = n_j if integral else 0  # ξ = [x_I; θ̇; θ; τ] (x_I only with integral states)
+    xi0 = np.zeros(len(S))
+    xi0[off + n_j : off + 2 * n_j] = np.deg2rad([envelope.step_deg[j] for j in joints])
+    out = {"xi0": (xi0 / S).reshape(-1, 1), "velocity": [], "input": []}
+    if envelope.velocity_rad_s is not None:
+        out["velocity"] = [(off + j, envelope.velocity_rad_s / S[off + j]) for j in range(n_j)]
+    if envelope.input_Nm is not None:
+        out["input"] = [envelope.input_Nm / S_u[j] for j in range(n_j)]
+    return out
+
+
 def pdc_lmis(
     A: np.ndarray,
     B: np.ndarray,
@@ -153,15 +178,58 @@ def pdc_lmis(
     region: Region | None,
     Qh: np.ndarray | None = None,
     Rinv: np.ndarray | None = None,
+    envelope: dict | None = None,
 ) -> list[LMI]:
-    """The LMI list of SPEC §5.2 in (scaled) coordinates.
+    """The LMI list of SPEC §5.2 in (scaled) coordinates, with an optional envelope.
 
     Variables in ``values``: ``Y`` (n×n), ``W{i}`` (m×n) and, with ``lqr``, ``gamma``.
+
+    ``envelope`` (:func:`envelope_data`) replaces the bound for every initial state by the
+    containment of one, ``[[1, ξ0ᵀ], [ξ0, Y]] ⪰ 0``, and the LQR blocks become those of the
+    initial-state bound (``γI`` and ``γR⁻¹`` in place of ``I`` and ``R⁻¹``: J(ξ0) ≤ γ, and Y, W
+    do not depend on a scaling of Q and R). Since ``Y⁻¹`` is a Lyapunov matrix of every vertex
+    closed loop, the ellipsoid is invariant; ``[[v², e_kᵀY], [Y e_k, Y]] ⪰ 0`` bounds state k
+    and ``[[u², W_i[j]], [W_i[j]ᵀ, Y]] ⪰ 0`` input j of rule i on all of it (and, the law being
+    a convex blend of the rules, of the PDC law).
     """
     n, m = B.shape
     I_n = np.eye(n)
     lmis: list[LMI] = []
-    if lqr:
+    if envelope is not None:
+        xi0 = envelope["xi0"]
+        lmis.append(
+            LMI(
+                "envelope",
+                "contains-step",
+                lambda v, bm: bm([[np.ones((1, 1)), xi0.T], [xi0, v["Y"]]]),
+            )
+        )
+        for k, bound in envelope["velocity"]:
+            e = I_n[k : k + 1]
+            lmis.append(
+                LMI(
+                    "velocity-bound",
+                    f"velocity-bound[{k}]",
+                    lambda v, bm, e=e, b=bound: bm(
+                        [[np.full((1, 1), b * b), e @ v["Y"]], [v["Y"] @ e.T, v["Y"]]]
+                    ),
+                )
+            )
+        for j, bound in enumerate(envelope["input"]):
+            for i, rn in enumerate(names):
+                lmis.append(
+                    LMI(
+                        "input-bound",
+                        f"input-bound[{rn}][u{j + 1}]",
+                        lambda v, bm, i=i, j=j, b=bound: bm(
+                            [
+                                [np.full((1, 1), b * b), v[f"W{i}"][j : j + 1, :]],
+                                [v[f"W{i}"][j : j + 1, :].T, v["Y"]],
+                            ]
+                        ),
+                    )
+                )
+    elif lqr:
         lmis.append(
             LMI("gamma", "gamma", lambda v, bm: bm([[v["gamma"] * I_n, I_n], [I_n, v["Y"]]]))
         )
@@ -177,12 +245,14 @@ def pdc_lmis(
             def lqr_block(v, bm, i=i):
                 Mi, Y, W = M(v, i), v["Y"], v[f"W{i}"]
                 Z = np.zeros
+                # the initial-state bound (envelope): γ scales the cost blocks
+                g = v["gamma"] if envelope is not None else 1.0
                 return bm(
                     [
                         [Y, Mi.T, Y @ np.diag(Qh), W.T],
                         [Mi, Y, Z((n, n)), Z((n, m))],
-                        [np.diag(Qh) @ Y, Z((n, n)), np.eye(n), Z((n, m))],
-                        [W, Z((m, n)), Z((m, n)), np.diag(Rinv)],
+                        [np.diag(Qh) @ Y, Z((n, n)), g * np.eye(n), Z((n, m))],
+                        [W, Z((m, n)), Z((m, n)), g * np.diag(Rinv)],
                     ]
                 )
 
@@ -346,7 +416,14 @@ def _problem(data: dict, rule_names: list[str]) -> tuple[LMIProblem, dict]:
     if data["lqr"]:
         variables["gamma"] = cp.Variable()
     lmis = pdc_lmis(
-        data["A_s"], data["B_s"], rule_names, data["lqr"], data["region"], data["Qh"], data["Rinv"]
+        data["A_s"],
+        data["B_s"],
+        rule_names,
+        data["lqr"],
+        data["region"],
+        data["Qh"],
+        data["Rinv"],
+        data["envelope"],
     )
     objective = variables["gamma"] if data["lqr"] else cp.trace(Y) / n
     return LMIProblem(f"pdc:{data['name']}", variables, lmis, objective), variables
@@ -391,6 +468,9 @@ def _problem_data(
         "Q": None,
         "R": None,
         "region": region if variant.strip else None,
+        "envelope": None
+        if variant.envelope is None
+        else envelope_data(variant.envelope, S, S_u, aug.integral, aug.joints),
     }
     if lqr:
         Q, R = pdc_weights(variant.tuning, weights, aug.integral, aug.joints)
@@ -439,7 +519,14 @@ def verify_pdc_gains(
     data = _problem_data(aug, variant, weights, region, cost_scale)
     S, S_u = data["S"], data["S_u"]
     lmis = pdc_lmis(
-        data["A_s"], data["B_s"], rule_names, data["lqr"], data["region"], data["Qh"], data["Rinv"]
+        data["A_s"],
+        data["B_s"],
+        rule_names,
+        data["lqr"],
+        data["region"],
+        data["Qh"],
+        data["Rinv"],
+        data["envelope"],
     )
     values = {"Y": Y} | {f"W{i}": (np.diag(1 / S_u) @ K[i] @ np.diag(S)) @ Y for i in range(len(K))}
     if data["lqr"]:
