@@ -565,6 +565,8 @@ def render_markdown(
     if flags:
         out += ["### Limit violations", ""] + [f"- {f}" for f in flags] + [""]
     for name, df in tables.items():
+        if not len(df):  # e.g. no tracking runs in a step-test experiment
+            continue
         t, expl = _title(name)
         out += [f"## {t}", "", expl, "", verdict.get(name, ""), "", markdown_table(df), ""]
     out += (
@@ -634,6 +636,8 @@ def render_html(
             parts.append("</ul>")
         parts.append("</section>")
     for name, df in tables.items():
+        if not len(df):
+            continue
         t, expl = _title(name)
         parts.append(f"<h2 id='{esc(name)}'>{esc(t)}</h2><p class='expl'>{esc(expl)}</p>")
         parts.append(f"<p>{esc(verdict.get(name, ''))}</p><div class='wide'>")
