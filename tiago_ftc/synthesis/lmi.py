@@ -291,10 +291,13 @@ class LMIProblem:
                 group=group,
                 problem=self.name,
             )
+        bounded = any(c.group in ("envelope", "input-bound", "velocity-bound") for c in self.lmis)
         raise NumericalError(
             f"{len(infos)} attempt(s) returned {said} without a certificate of infeasibility",
             problem=self.name,
-            suggestion="try solver.eps 1e-7, a wider region, or solver.options such as "
+            suggestion="try "
+            + ("looser envelope bounds, " if bounded else "")
+            + "solver.eps 1e-7, a wider region, or solver.options such as "
             "{max_iter: 500}; the problem has not been shown infeasible",
         )
 
