@@ -125,6 +125,14 @@ def run(
         f"{'reused' if ev.cached else 'written'}: {len(ev.tables)} tables, {len(ev.figures)} figures, "
         f"{ev.report_html}"
     )
+    ph = res.get("phases_s", {})
+    ev_ph = ev.phases_s
+    if ph and not (res["synthesis"]["cached"] and skipped == len(res["runs"]) and ev.cached):
+        parts = [f"{k} {ph[k]:.1f} s" for k in ("synthesis", "compile", "runs") if k in ph]
+        if ev_ph:
+            rest = ev_ph.get("load", 0) + ev_ph.get("tables", 0) + ev_ph.get("report", 0)
+            parts += [f"evaluation {rest:.1f} s", f"figures {ev_ph.get('figures', 0):.1f} s"]
+        console.print("wall time: " + ", ".join(parts))
     if json_out:
         print_json(res | {"evaluation": _evaluation_json(ev)})
     if diverged is not None:
