@@ -408,6 +408,13 @@ def synthesize_pdc(
     raise AssertionError("unreachable")  # raise_failure always raises
 
 
+def _data_lmis(data: dict, rule_names: list[str]) -> list[LMI]:
+    """The LMIs of one set of problem data: the same list is solved and verified."""
+    keys = ("A_s", "B_s")
+    rest = ("lqr", "region", "Qh", "Rinv", "envelope")
+    return pdc_lmis(*(data[k] for k in keys), rule_names, *(data[k] for k in rest))
+
+
 def _problem(data: dict, rule_names: list[str]) -> tuple[LMIProblem, dict]:
     """The cvxpy problem of one set of problem data (scaled coordinates)."""
     n, m = data["B_s"].shape
@@ -415,16 +422,7 @@ def _problem(data: dict, rule_names: list[str]) -> tuple[LMIProblem, dict]:
     variables = {"Y": Y} | {f"W{i}": cp.Variable((m, n)) for i in range(len(data["A_s"]))}
     if data["lqr"]:
         variables["gamma"] = cp.Variable()
-    lmis = pdc_lmis(
-        data["A_s"],
-        data["B_s"],
-        rule_names,
-        data["lqr"],
-        data["region"],
-        data["Qh"],
-        data["Rinv"],
-        data["envelope"],
-    )
+    lmis = _data_lmis(data, rule_names)
     objective = variables["gamma"] if data["lqr"] else cp.trace(Y) / n
     return LMIProblem(f"pdc:{data['name']}", variables, lmis, objective), variables
 
@@ -518,16 +516,7 @@ def verify_pdc_gains(
     """
     data = _problem_data(aug, variant, weights, region, cost_scale)
     S, S_u = data["S"], data["S_u"]
-    lmis = pdc_lmis(
-        data["A_s"],
-        data["B_s"],
-        rule_names,
-        data["lqr"],
-        data["region"],
-        data["Qh"],
-        data["Rinv"],
-        data["envelope"],
-    )
+    lmis = _data_lmis(data, rule_names)
     values = {"Y": Y} | {f"W{i}": (np.diag(1 / S_u) @ K[i] @ np.diag(S)) @ Y for i in range(len(K))}
     if data["lqr"]:
         values["gamma"] = gamma
