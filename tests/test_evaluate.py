@@ -475,3 +475,8 @@ def test_step_limits_experiment_the_bounded_design_keeps_its_limits(tmp_path):
     assert bounded.loc["u_f", "max"] <= 0.4
     assert bounded.loc["dtheta", "max"] < 3.0
     assert "over the ellipsoid" in bounded.loc["u_f", "constraints"]
+    # its report: both figures embedded, no empty tracking tables
+    report = out / "step-limits" / "report.md"
+    assert _check_html_images(report.with_suffix(".html")) == 2
+    text = report.read_text()
+    assert "Step tests" in text and "Tracking error (MSE)" not in text
