@@ -115,10 +115,11 @@ def _task(plan_out, experiment, robot, synth, stored, scen, ctrl, seed, dur, bac
 
 
 #: A loop simulated for fewer samples than this in a batch runs on CasADi's VM instead of being
-#: compiled (``backend: auto``): compiling costs about as much as the VM spends on this many
-#: samples (≈ 0.75 s against ≈ 5 µs per sample and RK4 sub-step, both growing with the
-#: sub-steps). The two backends give the same numbers, bit for bit (tested); only time differs.
-AUTO_COMPILE_SAMPLES = 40_000
+#: compiled (``backend: auto``). Measured: compiling costs 0.5–0.8 s (more with the hardware
+#: chain's sub-steps), and the VM, evaluated straight on NumPy buffers, spends ≈ 10 µs per
+#: 10 ms sample against ≈ 1.2 µs compiled, so compiling pays from about 70,000 samples (twelve
+#: 60 s runs). The two backends give the same numbers, bit for bit (tested); only time differs.
+AUTO_COMPILE_SAMPLES = 70_000
 
 
 def _choose_backends(tasks: list[RunTask]) -> list[RunTask]:

@@ -280,9 +280,27 @@ class ClosedLoop:
         """
         if self.compiled is not None:
             return self.compiled.run(x0, inputs)
-        F = self.horizon(inputs.shape[0])
-        S, Y = F(x0, inputs.T)
-        return S.full().T, Y.full().T
+        n = inputs.shape[0]
+        F = self.horizon(n)
+        key = ("buffer", n)
+        if key not in self._horizons:
+            self._horizons[key] = F.buffer()
+        buf, evaluate = self._horizons[key]
+        # CasADi's buffer evaluation reads and writes NumPy memory directly: converting to
+        # and from DM costs as much as the VM's simulation. The horizon's (n_input, N) input
+        # and (n_state, N) outputs are column-major, i.e. the row-major (N, ·) arrays here.
+        x = np.ascontiguousarray(x0, dtype=float)
+        U = np.ascontiguousarray(inputs, dtype=float)
+        S = np.empty((n, F.size1_out(0)))
+        Y = np.empty((n, F.size1_out(1)))
+        buf.set_arg(0, memoryview(x))
+        buf.set_arg(1, memoryview(U))
+        buf.set_res(0, memoryview(S))
+        buf.set_res(1, memoryview(Y))
+        evaluate()
+        if buf.ret() != 0:
+            raise RuntimeError(f"CasADi's VM failed on the closed loop (return code {buf.ret()})")
+        return S, Y
 
 
 def _plant_rk4(
