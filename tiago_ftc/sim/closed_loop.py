@@ -499,9 +499,21 @@ def build_closed_loop(
         scale = w["friction_scale"][0]
         true_servo, v_eps = hw.actuator, hw.friction_smoothing_velocity
 
+        # The plant-side torque as one function, called at every RK4 stage: building the
+        # servo's expression once and calling it is the same graph (same operations, same
+        # bits) at a tenth of the construction time of 4 × sub-steps Python-built copies.
+        i_s, v_s, l_s, k_s = (
+            ca.SX.sym(n, d) for n, d in (("i", 2), ("v", 2), ("load", 2), ("k", 1))
+        )
+        servo_torque = ca.Function(
+            "servo_torque",
+            [i_s, v_s, l_s, k_s],
+            [servo.net_torque(true_servo, i_s, v_s, l_s, k_s, v_eps)],
+        )
+
         def tau_plant(qq, vv):  # plant side, at every RK4 stage
             load = ca.fabs(plant.fn.gravity(qq))
-            return servo.net_torque(true_servo, i_cmd, vv, load, scale, v_eps)
+            return servo_torque(i_cmd, vv, load, scale)
 
         servo_log = {"current": i_cmd, "tau_servo": tau_plant(q, qd)}
 
