@@ -308,22 +308,28 @@ def _spawn_pool(workers: int, submit: Callable | None = None):
     traceback.
     """
     import multiprocessing as mp
-    import signal
-    import threading
     from concurrent.futures import ProcessPoolExecutor
 
     # spawn: CasADi and BLAS state do not survive fork reliably.
     pool = ProcessPoolExecutor(
         max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_ignore_sigint
     )
+    return pool, (None if submit is None else _quietly(lambda: submit(pool)))
+
+
+def _quietly(submit: Callable):
+    """``submit()`` with SIGINT ignored in this process: the workers a submit spawns (up to the
+    pool's size, on demand) inherit it (see :func:`_spawn_pool`)."""
+    import signal
+    import threading
+
     main = threading.current_thread() is threading.main_thread()  # signals: main only
     previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
     try:
-        result = submit(pool) if submit is not None else None
+        return submit()
     finally:
         if main:
             signal.signal(signal.SIGINT, previous)
-    return pool, result
 
 
 def _terminate(pool) -> None:
@@ -392,8 +398,8 @@ def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
 
     shared = pool = _SHARED.get("pool")
     try:
-        if shared is not None:
-            futures = [shared.submit(fn, t) for t in tasks]
+        if shared is not None:  # a later phase may still spawn workers: submit quietly too
+            futures = _quietly(lambda: [shared.submit(fn, t) for t in tasks])
         elif "jobs" in _SHARED:  # the first parallel phase of a shared_pool block
             pool, futures = _spawn_pool(_SHARED["jobs"], lambda p: [p.submit(fn, t) for t in tasks])
             shared = _SHARED["pool"] = pool
