@@ -635,6 +635,29 @@ def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs
     assert np.array_equal(b[0][1], log[:, cols].T)
 
 
+def test_vm_buffers_equal_casadi_dm_evaluation(robot_cfg, synth_cfg, designs):
+    """The VM run reads and writes NumPy memory through CasADi's function buffer: the same
+    bits as calling the horizon on DM arguments, and a wrongly sized x0 or input is refused."""
+    from tiago_ftc.sim.closed_loop import build_closed_loop
+    from tiago_ftc.sim.run import loop_spec
+
+    scen = load_scenario("mass-on-top-hw").model_copy(update={"duration": 1.0})
+    loop = build_closed_loop(
+        loop_spec(robot_cfg, synth_cfg, scen, load_controller("complete"), designs)
+    )
+    _, U = scenario_inputs(scen, loop.layout, loop.ts, 3)
+    x0 = loop.x0([0.1, -0.2], [0.0, 0.0])
+    S, Y = loop.run(x0, U)
+    S_dm, Y_dm = loop.horizon(len(U))(x0, U.T)
+    assert np.array_equal(S, S_dm.full().T) and np.array_equal(Y, Y_dm.full().T)
+    S2, _ = loop.run(x0, U)  # the cached buffer, evaluated again
+    assert np.array_equal(S, S2)
+    with pytest.raises(ValueError, match="x0 has"):
+        loop.run(np.append(x0, 0.0), U)
+    with pytest.raises(ValueError, match="inputs shape"):
+        loop.run(x0, U[:, :-1])
+
+
 @settings(max_examples=60, deadline=None)
 @given(
     t_on=st.floats(0.0, 40.0),

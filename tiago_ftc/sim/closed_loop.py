@@ -291,6 +291,11 @@ class ClosedLoop:
         # and (n_state, N) outputs are column-major, i.e. the row-major (N, ·) arrays here.
         x = np.ascontiguousarray(x0, dtype=float)
         U = np.ascontiguousarray(inputs, dtype=float)
+        if x.size != F.nnz_in(0) or U.shape != (n, F.size1_in(1)):  # the buffer checks only ≥
+            raise ValueError(
+                f"x0 has {x.size} entries and inputs shape {U.shape}; the loop needs "
+                f"{F.nnz_in(0)} and ({n}, {F.size1_in(1)})"
+            )
         S = np.empty((n, F.size1_out(0)))
         Y = np.empty((n, F.size1_out(1)))
         buf.set_arg(0, memoryview(x))
