@@ -103,7 +103,7 @@ def main() -> None:
         )
         t, inp = scenario_inputs(sc, loop.layout, syn.ts, 0)
         n = len(t)
-        loop.horizon(n)
+        loop.prepare(n)
         build = time.perf_counter() - tb
         x0 = loop.x0(initial_position(sc), (0.0, 0.0))
         times = []

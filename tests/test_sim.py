@@ -636,16 +636,18 @@ def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs
 
 
 def test_vm_buffers_equal_casadi_dm_evaluation(robot_cfg, synth_cfg, designs):
-    """The VM run reads and writes NumPy memory through CasADi's function buffer: the same
-    bits as calling the horizon on DM arguments, and a wrongly sized x0 or input is refused."""
-    from tiago_ftc.sim.closed_loop import build_closed_loop
+    """The VM run reads and writes NumPy memory through CasADi's function buffer, a chunk of
+    VM_CHUNK samples per call: the same bits as calling one whole-horizon mapaccum on DM
+    arguments, and a wrongly sized x0 or input is refused."""
+    from tiago_ftc.sim.closed_loop import VM_CHUNK, build_closed_loop
     from tiago_ftc.sim.run import loop_spec
 
-    scen = load_scenario("mass-on-top-hw").model_copy(update={"duration": 1.0})
+    scen = load_scenario("mass-on-top-hw").model_copy(update={"duration": 6.0})
     loop = build_closed_loop(
         loop_spec(robot_cfg, synth_cfg, scen, load_controller("complete"), designs)
     )
     _, U = scenario_inputs(scen, loop.layout, loop.ts, 3)
+    assert len(U) > 2 * VM_CHUNK and len(U) % VM_CHUNK  # whole chunks and a partial one
     x0 = loop.x0([0.1, -0.2], [0.0, 0.0])
     S, Y = loop.run(x0, U)
     S_dm, Y_dm = loop.horizon(len(U))(x0, U.T)

@@ -204,6 +204,20 @@ class ClosedLoop:
             self._horizons[n] = self.step.mapaccum("loop", n)
         return self._horizons[n]
 
+    def prepare(self, n: int) -> None:
+        """Build what :meth:`run` needs for an ``n``-sample horizon now (the VM's chunk
+        functions), so that timing ``run`` measures the simulation alone."""
+        if self.compiled is None:
+            for c in {min(VM_CHUNK, n), n % VM_CHUNK} - {0}:
+                self._buffer(c)
+
+    def _buffer(self, n: int):
+        """CasADi buffer of the ``n``-sample horizon, built once."""
+        key = ("buffer", n)
+        if key not in self._horizons:
+            self._horizons[key] = self.horizon(n).buffer()
+        return self._horizons[key]
+
     def premise_values(self, x: np.ndarray) -> np.ndarray:
         """Premise variables of states ``x`` (N, 4) ``[θ̇1, θ̇2, θ1, θ2]``, (N, n_premises).
 
@@ -281,31 +295,40 @@ class ClosedLoop:
         if self.compiled is not None:
             return self.compiled.run(x0, inputs)
         n = inputs.shape[0]
-        F = self.horizon(n)
-        key = ("buffer", n)
-        if key not in self._horizons:
-            self._horizons[key] = F.buffer()
-        buf, evaluate = self._horizons[key]
-        # CasADi's buffer evaluation reads and writes NumPy memory directly: converting to
-        # and from DM costs as much as the VM's simulation. The horizon's (n_input, N) input
-        # and (n_state, N) outputs are column-major, i.e. the row-major (N, ·) arrays here.
         x = np.ascontiguousarray(x0, dtype=float)
         U = np.ascontiguousarray(inputs, dtype=float)
-        if x.size != F.nnz_in(0) or U.shape != (n, F.size1_in(1)):  # the buffer checks only ≥
+        n_s, n_in = self.step.nnz_in(0), self.step.size1_in(1)
+        if x.size != n_s or U.shape != (n, n_in):  # CasADi's buffers only check "large enough"
             raise ValueError(
                 f"x0 has {x.size} entries and inputs shape {U.shape}; the loop needs "
-                f"{F.nnz_in(0)} and ({n}, {F.size1_in(1)})"
+                f"{n_s} and ({n}, {n_in})"
             )
-        S = np.empty((n, F.size1_out(0)))
-        Y = np.empty((n, F.size1_out(1)))
-        buf.set_arg(0, memoryview(x))
-        buf.set_arg(1, memoryview(U))
-        buf.set_res(0, memoryview(S))
-        buf.set_res(1, memoryview(Y))
-        evaluate()
-        if buf.ret() != 0:
-            raise RuntimeError(f"CasADi's VM failed on the closed loop (return code {buf.ret()})")
+        S = np.empty((n, self.step.size1_out(0)))
+        Y = np.empty((n, self.step.size1_out(1)))
+        # The VM runs the horizon VM_CHUNK samples per call, the state carried from call to
+        # call (the same arithmetic, so the same bits): building a mapaccum costs time in
+        # proportion to its length (86 ms for 6,000 samples of the hardware loop, 3 ms for
+        # 100), and a short one's work vectors stay in cache. CasADi's buffer evaluation
+        # reads and writes NumPy memory directly: converting to and from DM would cost as much
+        # as the simulation. A horizon's (n_input, c) input and (n_state, c) outputs are
+        # column-major, i.e. row-major (c, ·) slices of the arrays here.
+        for k in range(0, n, VM_CHUNK):
+            c = min(VM_CHUNK, n - k)
+            buf, evaluate = self._buffer(c)
+            u = U[k : k + c]
+            buf.set_arg(0, memoryview(x))
+            buf.set_arg(1, memoryview(u))
+            buf.set_res(0, memoryview(S[k : k + c]))
+            buf.set_res(1, memoryview(Y[k : k + c]))
+            evaluate()
+            if buf.ret() != 0:
+                raise RuntimeError(f"CasADi's VM failed on the closed loop (code {buf.ret()})")
+            x = S[k + c - 1].copy()
         return S, Y
+
+
+#: Samples per VM call in :meth:`ClosedLoop.run` (see there).
+VM_CHUNK = 250
 
 
 def _plant_rk4(

@@ -322,7 +322,7 @@ def simulate(
     t0 = time.perf_counter()
     check_friction_scale(loop, scenario)
     t, inputs = scenario_inputs(scenario, loop.layout, loop.ts, seed, duration, robot)
-    loop.horizon(len(t))  # the mapaccum is part of building, not of the simulation
+    loop.prepare(len(t))  # building the VM's functions is not part of the simulation
     build = time.perf_counter() - t0
     x0 = loop.x0(initial_position(scenario), scenario.initial_velocity)
     t1 = time.perf_counter()
