@@ -480,3 +480,34 @@ def test_step_limits_experiment_the_bounded_design_keeps_its_limits(tmp_path):
     assert _check_html_images(report.with_suffix(".html")) == 2
     text = report.read_text()
     assert "Step tests" in text and "Tracking error (MSE)" not in text
+
+
+def test_frozen_best_legends_draw_the_same_png():
+    """freeze_best_legends gives each loc="best" legend the named place "best" picks at the
+    PNG's resolution: the PNG is the same bytes, and no later draw searches again."""
+    import matplotlib.pyplot as plt
+
+    from tiago_ftc.evaluate import plots
+    from tiago_ftc.pipeline.figures import png_bytes
+
+    def figure():
+        fig, axes = plt.subplots(2, 1, figsize=(6, 5))
+        t = np.linspace(0, 10, 4000)
+        axes[0].plot(t, np.where(t > 5, 1.0, 0.0) + 0.01 * np.sin(40 * t), label="step late")
+        axes[1].plot(t, np.exp(-t), label="decay")
+        axes[1].plot(t, 0.5 * np.exp(-t), label="half")
+        for ax in axes:
+            plots._legend(ax)
+        fig.tight_layout()
+        return fig
+
+    ref = figure()
+    expected = png_bytes(ref)
+    plt.close(ref)
+    fig = figure()
+    plots.freeze_best_legends(fig)
+    locs = [ax.get_legend()._loc for ax in fig.axes]
+    assert all(isinstance(c, int) and c != 0 for c in locs)  # a named place, not "best" (0)
+    assert len(set(locs)) == 2  # the data put the two legends in different corners
+    assert png_bytes(fig) == expected
+    plt.close(fig)

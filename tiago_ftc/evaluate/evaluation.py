@@ -198,6 +198,8 @@ def figure_inputs(f: FigureSpec, keys: list[tuple[str, str]]) -> list[tuple[str,
 def build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, tables: dict):
     """One figure of the spec, or None when none of its runs (or designs) exist.
 
+    Its legends are fixed where they are (:func:`~tiago_ftc.evaluate.plots.freeze_best_legends`).
+
     Parameters
     ----------
     f : FigureSpec
@@ -207,6 +209,13 @@ def build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, tab
     tables : dict of str to DataFrame
         The evaluation's tables (some figures plot them).
     """
+    fig = _build_figure(f, runs, designs, tables)
+    if fig is not None:
+        plots.freeze_best_legends(fig)
+    return fig
+
+
+def _build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, tables: dict):
     kind = _premise_kind(runs)
     if f.kind == "mse_vs_thesis":
         mse = tables["mse"]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import weakref
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -70,9 +72,55 @@ def style_of(name: str) -> str:
 COLORS = _BASE_COLORS
 
 
+#: Resolution the figures are rendered at (PNG, and the PDF's raster parts), dpi.
+FIGURE_DPI = 120
+
+#: Legends placed with ``loc="best"`` by this module (see :func:`freeze_best_legends`).
+_BEST: weakref.WeakSet = weakref.WeakSet()
+
+
+def _best_legend(ax, **kw):
+    leg = ax.legend(loc="best", **kw)
+    _BEST.add(leg)
+    return leg
+
+
 def _legend(ax):
-    ax.legend(fontsize=7, loc="best")
+    _best_legend(ax, fontsize=7)
     ax.grid(True, lw=0.3)
+
+
+def freeze_best_legends(fig: plt.Figure) -> None:
+    """Fix each ``loc="best"`` legend of ``fig`` where "best" places it in the final layout.
+
+    Matplotlib searches the best place again on every draw, counting the vertices of every
+    line in nine candidate boxes: with 6,000-sample traces that is a quarter of a figure's
+    drawing time, and a figure is drawn for its layout, its PNG and its PDF. The search is
+    done once here, with the layout final: the legend gets the named location ("upper
+    right", …) that "best" chooses at :data:`FIGURE_DPI` (near ties can go either way at
+    another resolution), so the PNG is what "best" draws and the PDF agrees with it.
+    """
+    dpi = fig.dpi
+    fig.set_dpi(FIGURE_DPI)
+    try:
+        _freeze_best_legends(fig, fig.canvas.get_renderer())
+    finally:
+        fig.set_dpi(dpi)
+
+
+def _freeze_best_legends(fig: plt.Figure, renderer) -> None:
+    for ax in fig.axes:
+        leg = ax.get_legend()
+        if leg is None or leg not in _BEST:
+            continue
+        best = leg.get_window_extent(renderer)
+
+        def distance(name: str, leg=leg, best=best) -> float:
+            leg.set_loc(name)
+            box = leg.get_window_extent(renderer)
+            return abs(box.x0 - best.x0) + abs(box.y0 - best.y0)
+
+        leg.set_loc(min((n for n in leg.codes if n != "best"), key=distance))
 
 
 def fig_step_responses(runs: dict, limits: dict | None = None) -> plt.Figure:
@@ -101,7 +149,7 @@ def fig_step_responses(runs: dict, limits: dict | None = None) -> plt.Figure:
         for v in (-limits["velocity"], limits["velocity"]):
             axes[2].axhline(v, color="0.3", ls=":", lw=1.0)
     axes[2].set_ylabel("θ̇ [rad/s]")
-    axes[2].legend(fontsize=6, ncol=2, loc="best")
+    _best_legend(axes[2], fontsize=6, ncol=2)
     axes[2].grid(True, lw=0.3)
     axes[-1].set_xlabel("t [s]")
     fig.suptitle("Step responses of the PDC tunings (thesis Fig 7.1); dotted: operating limits")
@@ -420,7 +468,7 @@ def fig_step_maxima(step) -> plt.Figure:
         ax.set_xticks(x)
         ax.set_xticklabels(variants, rotation=45, ha="right", fontsize=6)
         ax.grid(True, axis="y", lw=0.3)
-    axes[0].legend(fontsize=6)
+    _best_legend(axes[0], fontsize=6)
     fig.suptitle("Step-test maxima beside the thesis's Table 7.2 (diamonds)")
     fig.tight_layout()
     return fig

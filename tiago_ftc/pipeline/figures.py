@@ -10,6 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from tiago_ftc.evaluate.plots import FIGURE_DPI  # noqa: E402
 from tiago_ftc.io import atomic_write  # noqa: E402
 
 __all__ = ["png_bytes", "save_figure"]
@@ -19,9 +20,10 @@ _META_PDF = {"Creator": "tiago-ftc", "Producer": "tiago-ftc", "CreationDate": No
 
 
 def png_bytes(fig) -> bytes:
-    """The figure as PNG (120 dpi, fixed metadata): drawn once, written and embedded as is."""
+    """The figure as PNG (:data:`FIGURE_DPI`, fixed metadata): drawn once, written and embedded
+    as is."""
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", metadata=_META_PNG, dpi=120)
+    fig.savefig(buf, format="png", metadata=_META_PNG, dpi=FIGURE_DPI)
     return buf.getvalue()
 
 
@@ -34,6 +36,6 @@ def save_figure(fig, path_stem: Path, *, png: bytes | None = None) -> list[Path]
     p_png, p_pdf = Path(f"{path_stem}.png"), Path(f"{path_stem}.pdf")
     data = png if png is not None else png_bytes(fig)
     atomic_write(p_png, lambda t: t.write_bytes(data))
-    atomic_write(p_pdf, lambda t: fig.savefig(t, format="pdf", metadata=_META_PDF, dpi=120))
+    atomic_write(p_pdf, lambda t: fig.savefig(t, format="pdf", metadata=_META_PDF, dpi=FIGURE_DPI))
     plt.close(fig)
     return [p_png, p_pdf]
