@@ -472,3 +472,25 @@ def test_envelope_config_errors_name_the_key(tmp_path):
     assert res.exit_code == 2, res.output
     assert "envelope" in res.output and "step_deg" in res.output
     assert "Traceback" not in res.output
+
+
+def test_an_unreachable_envelope_is_reported_numerical_with_its_own_lever(ts_exact, synth_cfg):
+    """|θ̇| ≤ 3 rad/s over the ellipsoid of the 75/52.5° step: Clarabel stops without a
+    certificate, so the failure is numerical (never claimed infeasible) and says what to try."""
+    from tiago_ftc.config.models import Envelope, PDCVariant
+    from tiago_ftc.errors import NumericalError
+
+    variant = PDCVariant(
+        tuning="weighted-bryson", envelope=Envelope(step_deg=(75.0, 52.5), velocity_rad_s=3.0)
+    )
+    aug = augment_pdc(ts_exact, synth_cfg.psi_value, True, synth_cfg.integral_gain)
+    with pytest.raises(NumericalError, match="looser envelope bounds"):
+        synthesize_pdc(
+            "too-tight",
+            aug,
+            variant,
+            synth_cfg.weights,
+            synth_cfg.region,
+            synth_cfg.solver,
+            ts_exact.names,
+        )

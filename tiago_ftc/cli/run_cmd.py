@@ -59,8 +59,7 @@ def run(
         )
     plan = plan_batch(experiment or DEFAULT_EXPERIMENT, out)
     n_jobs = jobs or os.cpu_count() or 1
-    # one pool of warm workers for the compile, runs and figures phases, started now so that
-    # the workers import while this process synthesizes
+    # one pool of workers for the compile, runs and figures phases (started by the first)
     with (
         shared_pool(n_jobs),
         Progress(

@@ -136,6 +136,19 @@ def _stored_pole_map(f: FigureSpec, sdir: Path | None, stem: Path) -> bytes | No
     return png
 
 
+def _draw_one(f: FigureSpec, runs: dict, designs, tables: dict, sdir: Path | None, stem: Path):
+    """Draw and save (PNG and PDF) one figure; its PNG, or None when it has nothing to show."""
+    stored = _stored_pole_map(f, sdir, stem)
+    if stored is not None:
+        return stored
+    fig = build_figure(f, runs, designs, tables)
+    if fig is None:
+        return None
+    png = png_bytes(fig)
+    save_figure(fig, stem, png=png)
+    return png
+
+
 def draw_figures(task: FigureTask) -> dict[str, bytes]:
     """Draw, save (PNG and PDF) and return the PNG of each figure of ``task`` (worker side)."""
     d = experiment_dir(task.out, task.experiment)
@@ -149,16 +162,9 @@ def draw_figures(task: FigureTask) -> dict[str, bytes]:
     images = {}
     for fd in task.figures:
         f = FigureSpec.model_validate(fd)
-        stored = _stored_pole_map(f, sdir, d / "figures" / f.stem)
-        if stored is not None:
-            images[f.stem] = stored
-            continue
-        fig = build_figure(f, runs, designs, task.tables)
-        if fig is None:
-            continue
-        png = png_bytes(fig)
-        save_figure(fig, d / "figures" / f.stem, png=png)
-        images[f.stem] = png
+        png = _draw_one(f, runs, designs, task.tables, sdir, d / "figures" / f.stem)
+        if png is not None:
+            images[f.stem] = png
     return images
 
 
@@ -179,15 +185,16 @@ def _draw_all(
     images: dict[str, bytes] = {}
     if jobs <= 1 or len(spec.figures) <= 1:
         for f in spec.figures:
-            stored = _stored_pole_map(
-                f, sdir if designs is not None else None, d / "figures" / f.stem
+            png = _draw_one(
+                f,
+                runs,
+                designs,
+                tables,
+                sdir if designs is not None else None,
+                d / "figures" / f.stem,
             )
-            fig = None if stored is not None else build_figure(f, runs, designs, tables)
-            if stored is not None:
-                images[f.stem] = stored
-            elif fig is not None:
-                images[f.stem] = png_bytes(fig)
-                save_figure(fig, d / "figures" / f.stem, png=images[f.stem])
+            if png is not None:
+                images[f.stem] = png
             if on_figure:
                 on_figure(f.stem)
         return images

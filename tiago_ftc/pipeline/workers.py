@@ -299,7 +299,7 @@ def _ignore_sigint() -> None:
 _SHARED: dict = {}
 
 
-def _spawn_pool(workers: int, submit: Callable | None = None):
+def _spawn_pool(workers: int, submit: Callable):
     """A spawn process pool whose workers ignore SIGINT from birth; ``submit(pool)`` (the first
     tasks, which spawn the workers) runs with SIGINT ignored in this process too.
 
@@ -314,7 +314,7 @@ def _spawn_pool(workers: int, submit: Callable | None = None):
     pool = ProcessPoolExecutor(
         max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_ignore_sigint
     )
-    return pool, (None if submit is None else _quietly(lambda: submit(pool)))
+    return pool, _quietly(lambda: submit(pool))
 
 
 def _quietly(submit: Callable):

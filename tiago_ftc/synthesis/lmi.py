@@ -200,6 +200,9 @@ class LMIProblem:
     objective : cvxpy expression
         Minimised.
     equalities : list of (group, cvxpy constraint)
+    hint : str
+        What to try first when the solver fails without a certificate (the problem's own
+        levers), put before the generic suggestion.
     """
 
     name: str
@@ -207,6 +210,7 @@ class LMIProblem:
     lmis: list[LMI]
     objective: Any
     equalities: list[tuple[str, Any]] = field(default_factory=list)
+    hint: str = ""
 
     def _constraints(self, eps: float, groups: set[str] | None = None) -> list:
         cons = []
@@ -291,14 +295,12 @@ class LMIProblem:
                 group=group,
                 problem=self.name,
             )
-        bounded = any(c.group in ("envelope", "input-bound", "velocity-bound") for c in self.lmis)
         raise NumericalError(
             f"{len(infos)} attempt(s) returned {said} without a certificate of infeasibility",
             problem=self.name,
-            suggestion="try "
-            + ("looser envelope bounds, " if bounded else "")
-            + "solver.eps 1e-7, a wider region, or solver.options such as "
-            "{max_iter: 500}; the problem has not been shown infeasible",
+            suggestion=f"try {self.hint + ', ' if self.hint else ''}solver.eps 1e-7, a wider "
+            "region, or solver.options such as {max_iter: 500}; the problem has not been shown "
+            "infeasible",
         )
 
     def solve(self, opts: SolverOptions) -> tuple[dict[str, np.ndarray], SolveInfo]:

@@ -410,9 +410,16 @@ def synthesize_pdc(
 
 def _data_lmis(data: dict, rule_names: list[str]) -> list[LMI]:
     """The LMIs of one set of problem data: the same list is solved and verified."""
-    keys = ("A_s", "B_s")
-    rest = ("lqr", "region", "Qh", "Rinv", "envelope")
-    return pdc_lmis(*(data[k] for k in keys), rule_names, *(data[k] for k in rest))
+    return pdc_lmis(
+        data["A_s"],
+        data["B_s"],
+        rule_names,
+        data["lqr"],
+        data["region"],
+        data["Qh"],
+        data["Rinv"],
+        envelope=data["envelope"],
+    )
 
 
 def _problem(data: dict, rule_names: list[str]) -> tuple[LMIProblem, dict]:
@@ -424,7 +431,9 @@ def _problem(data: dict, rule_names: list[str]) -> tuple[LMIProblem, dict]:
         variables["gamma"] = cp.Variable()
     lmis = _data_lmis(data, rule_names)
     objective = variables["gamma"] if data["lqr"] else cp.trace(Y) / n
-    return LMIProblem(f"pdc:{data['name']}", variables, lmis, objective), variables
+    hint = "looser envelope bounds" if data["envelope"] is not None else ""
+    problem = LMIProblem(f"pdc:{data['name']}", variables, lmis, objective, hint=hint)
+    return problem, variables
 
 
 def _gains(values: dict, data: dict, n_rules: int) -> tuple[np.ndarray, np.ndarray, float | None]:
