@@ -402,25 +402,26 @@ def test_variant_all_reports_every_failure(monkeypatch, robot_cfg, synth_cfg):
 # --- operating limits over an invariant ellipsoid (Envelope) ------------------------------------
 
 
-@pytest.fixture(scope="module")
-def bounded(ts_exact, synth_cfg):
-    """The weighted-Bryson design with |u_f| ≤ 0.4 N·m over the ellipsoid of the 75/52.5° step."""
+def _weighted_bryson_with(ts_exact, synth_cfg, **bounds):
+    """(augmented model, variant, design) of weighted Bryson with an envelope on the
+    75/52.5° step; ``bounds``: ``input_Nm`` and/or ``velocity_rad_s``."""
     from tiago_ftc.config.models import Envelope, PDCVariant
 
     variant = PDCVariant(
-        tuning="weighted-bryson", envelope=Envelope(step_deg=(75.0, 52.5), input_Nm=0.4)
+        tuning="weighted-bryson", envelope=Envelope(step_deg=(75.0, 52.5), **bounds)
     )
     aug = augment_pdc(ts_exact, synth_cfg.psi_value, True, synth_cfg.integral_gain)
+    cfg = synth_cfg
     design = synthesize_pdc(
-        "bounded",
-        aug,
-        variant,
-        synth_cfg.weights,
-        synth_cfg.region,
-        synth_cfg.solver,
-        ts_exact.names,
+        "bounded", aug, variant, cfg.weights, cfg.region, cfg.solver, ts_exact.names
     )
     return aug, variant, design
+
+
+@pytest.fixture(scope="module")
+def bounded(ts_exact, synth_cfg):
+    """The weighted-Bryson design with |u_f| ≤ 0.4 N·m over the ellipsoid of the 75/52.5° step."""
+    return _weighted_bryson_with(ts_exact, synth_cfg, input_Nm=0.4)
 
 
 def test_envelope_bounds_hold_along_every_blended_trajectory(bounded):
@@ -477,20 +478,7 @@ def test_envelope_config_errors_name_the_key(tmp_path):
 def test_an_unreachable_envelope_is_reported_numerical_with_its_own_lever(ts_exact, synth_cfg):
     """|θ̇| ≤ 3 rad/s over the ellipsoid of the 75/52.5° step: Clarabel stops without a
     certificate, so the failure is numerical (never claimed infeasible) and says what to try."""
-    from tiago_ftc.config.models import Envelope, PDCVariant
     from tiago_ftc.errors import NumericalError
 
-    variant = PDCVariant(
-        tuning="weighted-bryson", envelope=Envelope(step_deg=(75.0, 52.5), velocity_rad_s=3.0)
-    )
-    aug = augment_pdc(ts_exact, synth_cfg.psi_value, True, synth_cfg.integral_gain)
     with pytest.raises(NumericalError, match="looser envelope bounds"):
-        synthesize_pdc(
-            "too-tight",
-            aug,
-            variant,
-            synth_cfg.weights,
-            synth_cfg.region,
-            synth_cfg.solver,
-            ts_exact.names,
-        )
+        _weighted_bryson_with(ts_exact, synth_cfg, velocity_rad_s=3.0)
