@@ -511,3 +511,53 @@ def test_frozen_best_legends_draw_the_same_png():
     assert len(set(locs)) == 2  # the data put the two legends in different corners
     assert png_bytes(fig) == expected
     plt.close(fig)
+
+
+def test_summary_claims_judge_only_what_has_a_reference():
+    """Outside the thesis's scenarios no claim is judged against a missing thesis value, and the
+    limits claim names the run furthest beyond its limit by the signed margin, whichever bound
+    (a premise box need not contain 0: |value| − |limit| would pick the wrong run)."""
+    from tiago_ftc.config.experiment import ReportSpec
+    from tiago_ftc.evaluate.report import summary_claims
+
+    mse = pd.DataFrame(
+        {
+            "scenario": ["mass-on-top"] * 2,
+            "controller": ["complete", "complete-literal"],
+            "joint": ["theta1"] * 2,
+            "mse_deg2": [0.01, 3.0],
+            "thesis_mse_deg2": [np.nan] * 2,
+            "thesis_complete_mse_deg2": [np.nan] * 2,
+            "like_for_like": [False] * 2,
+            "ratio_to_thesis": [np.nan] * 2,
+            "plant": [""] * 2,
+            "diverged": [False] * 2,
+        }
+    )
+    base = {"position_exceeded": False, "velocity_exceeded": False, "torque_saturated": False}
+    lim = pd.DataFrame(
+        [
+            base
+            | {"scenario": "push", "controller": c, "limits_ok": False, "ts_box_left": True}
+            | {"worst_premise": "z2", "worst_premise_value": v, "premise_limit": 1.669}
+            | {"premise_margin": m}
+            for c, v, m in (("a", 1.2, -0.469), ("b", -0.76, -2.43))
+        ]
+        + [
+            base
+            | {"scenario": "push", "controller": "c", "limits_ok": True, "ts_box_left": False}
+            | {"worst_premise": "z1", "worst_premise_value": 2.0, "premise_limit": 3.0}
+            | {"premise_margin": 1.0}
+        ]
+    )
+    for k in ("position", "velocity", "torque"):
+        lim[[f"worst_{k}", f"worst_{k}_value", f"{k}_limit", f"{k}_margin"]] = ["x", 0.0, 1.0, 1.0]
+    claims = summary_claims({"mse": mse, "limits": lim}, ReportSpec(thesis_comparison=False))
+    assert not claims.claim.str.contains("at or below the thesis").any()
+    (row,) = claims[claims.claim.str.startswith("Every run stays")].itertuples()
+    assert row.status == "fail" and row.measured == "1 of 3 runs"
+    assert "ts box left: 2 runs, worst push/b z2 = -0.76 (limit 1.669, beyond it by 2.43)" in (
+        row.detail
+    )
+    one = summary_claims({"limits": lim.iloc[[0, 2]]}, ReportSpec(thesis_comparison=False))
+    assert "ts box left: 1 run, worst push/a" in one.detail.iloc[0]

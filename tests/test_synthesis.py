@@ -169,7 +169,10 @@ def test_narrow_strip_is_infeasible(ts_exact, synth_cfg):
             synth_cfg.solver,
             ts_exact.names,
         )
-    assert exc.value.group in {"strip-lower", "strip-upper", "lqr"}
+    assert exc.value.group in {"strip-lower", "strip-upper"}
+    # the message names the config value that relaxes the group it localised
+    key = {"strip-lower": "region.beta (now 0.9)", "strip-upper": "region.alpha (now 0.901)"}
+    assert key[exc.value.group] in exc.value.suggestion and exc.value.suggestion in str(exc.value)
 
 
 def test_too_small_observer_disk_is_infeasible(ts_exact, synth_cfg):
@@ -179,18 +182,27 @@ def test_too_small_observer_disk_is_infeasible(ts_exact, synth_cfg):
             A_a, B_a, C_a, DiskRegion(sigma=0.05, r=0.02), synth_cfg.solver, ts_exact.names
         )
     assert exc.value.group == "disk"
+    assert "widen pio.region (now sigma 0.05, r 0.02" in str(exc.value)
 
 
 def test_cli_infeasible_exits_3_and_writes_nothing(tmp_path):
     d = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
     d["region"] = {"alpha": 0.901, "beta": 0.9}
     d["variants"] = {"weighted-bryson": {"tuning": "weighted-bryson"}}
+    d["pio"]["region"] = {"sigma": 0.05, "r": 0.02}
     cfg = tmp_path / "narrow.yaml"
     cfg.write_text(yaml.safe_dump(d))
     out = tmp_path / "out"
     res = CliRunner().invoke(app, ["synthesize", "--config", str(cfg), "--out", str(out), "--json"])
     assert res.exit_code == 3, res.output
-    assert "strip" in res.output
+    err = json.loads(res.stdout)
+    assert err["exit_code"] == 3 and err["kind"] == "SynthesisFailures"
+    # every failure, machine-readable: where it is and which config value relaxes it
+    strip, disk = err["failures"]
+    assert strip["problem"] == "pdc:weighted-bryson" and strip["group"].startswith("strip-")
+    assert "region." in strip["suggestion"]
+    assert (disk["problem"], disk["group"]) == ("pio", "disk")
+    assert disk["suggestion"].startswith("widen pio.region")
     assert not out.exists()
 
 

@@ -60,14 +60,18 @@ class InfeasibleError(TiagoFtcError):
         Name of the failing constraint group (e.g. ``strip-lower``, ``disk``).
     problem : str
         Which synthesis problem failed (``pdc:weighted-bryson``, ``ruio`` ...).
+    suggestion : str
+        The config value that relaxes that group, if there is one.
     """
 
     exit_code = 3
 
-    def __init__(self, message: str, group: str, problem: str):
+    def __init__(self, message: str, group: str, problem: str, suggestion: str = ""):
         self.group = group
         self.problem = problem
-        super().__init__(f"{problem}: constraint group '{group}': {message}")
+        self.suggestion = suggestion
+        tail = f" — {suggestion}" if suggestion else ""
+        super().__init__(f"{problem}: constraint group '{group}': {message}{tail}")
 
 
 class NumericalError(TiagoFtcError):

@@ -71,13 +71,25 @@ def check_writable(out: Path) -> None:
         ) from None
 
 
+def _error_fields(exc: TiagoFtcError) -> dict:
+    """Where an error is (file, key path, problem, constraint group) and what relaxes it."""
+    out = {}
+    for k in ("file", "key_path", "group", "problem", "suggestion"):
+        v = getattr(exc, k, None)
+        if v:
+            out[k] = v
+    return out
+
+
 def _error_object(exc: TiagoFtcError) -> dict:
     """The ``--json`` form of an error: what went wrong, the exit code, where."""
     out = {"error": _message(exc), "exit_code": exc.exit_code, "kind": type(exc).__name__}
-    for k in ("file", "key_path", "group", "problem"):
-        v = getattr(exc, k, None)
-        if v is not None:
-            out[k] = v
+    out |= _error_fields(exc)
+    failures = getattr(exc, "failures", None)
+    if failures:  # SynthesisFailures: each design's problem, group and remedy, machine-readable
+        out["failures"] = [
+            {"error": str(f), "kind": type(f).__name__} | _error_fields(f) for f in failures
+        ]
     detail = getattr(exc, "detail", None)
     if isinstance(detail, dict):  # DivergenceError: the summary of what ran
         out["detail"] = detail

@@ -172,17 +172,20 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
             r = mse[
                 (mse.controller == name) & (mse.scenario == "mass-on-top") & (mse.joint == "theta1")
             ]
-            if name and len(r):
+            if name and len(r) and not np.isnan(r.iloc[0].thesis_complete_mse_deg2):
                 r = r.iloc[0]
                 th = r.thesis_complete_mse_deg2
                 ok = r.mse_deg2 <= th
+                literal = name == spec.literal_controller
                 rows.append(
                     _claim(
                         f"{name} ({label}): θ1 under the mass at or below the thesis",
                         f"≤ {th:.4g} deg² (thesis complete)",
                         f"{r.mse_deg2:.4g} deg²",
-                        "pass" if ok else ("info" if name == spec.literal_controller else "fail"),
-                        "" if ok else "the tilt load is not along R̄: it perturbs θ̂̇1",
+                        "pass" if ok else ("info" if literal else "fail"),
+                        ""
+                        if ok or not literal
+                        else "the tilt load is not along the literal R̄: it perturbs θ̂̇1",
                     )
                 )
         cand = spec.candidate_controller
@@ -338,12 +341,14 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
             hit = lim[lim[flag].astype(bool)]
             if not len(hit):
                 continue
-            excess = (hit[f"worst_{key}_value"].abs() - hit[f"{key}_limit"].abs()).abs()
-            w = hit.loc[excess.idxmax()]
+            # the margin is signed (negative beyond the limit) and knows which bound was hit
+            w = hit.loc[hit[f"{key}_margin"].idxmin()]
+            runs = "run" if len(hit) == 1 else "runs"
+            u = f" {unit}" if unit else ""
             parts.append(
-                f"{flag.replace('_', ' ')}: {len(hit)} runs, worst {w.scenario}/{w.controller} "
-                f"{w[f'worst_{key}']} = {w[f'worst_{key}_value']:.4g} {unit} "
-                f"(limit {w[f'{key}_limit']:.4g})".replace(" )", ")")
+                f"{flag.replace('_', ' ')}: {len(hit)} {runs}, worst {w.scenario}/{w.controller} "
+                f"{w[f'worst_{key}']} = {w[f'worst_{key}_value']:.4g}{u} "
+                f"(limit {w[f'{key}_limit']:.4g}{u}, beyond it by {-w[f'{key}_margin']:.3g}{u})"
             )
         rows.append(
             _claim(

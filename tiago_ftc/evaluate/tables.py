@@ -193,6 +193,7 @@ def limits_table(runs: dict) -> pd.DataFrame:
                 f"worst_{key}": e.channel,
                 f"worst_{key}_value": e.value,
                 f"{key}_limit": e.limit,
+                f"{key}_margin": e.margin,
                 f"worst_{key}_t_s": e.t_s,
             }
         rows.append(row)

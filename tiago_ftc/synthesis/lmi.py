@@ -203,6 +203,9 @@ class LMIProblem:
     hint : str
         What to try first when the solver fails without a certificate (the problem's own
         levers), put before the generic suggestion.
+    remedies : dict[str, str]
+        Per constraint group, the config value that relaxes it; said with a certificate of
+        infeasibility localised to that group.
     """
 
     name: str
@@ -211,6 +214,11 @@ class LMIProblem:
     objective: Any
     equalities: list[tuple[str, Any]] = field(default_factory=list)
     hint: str = ""
+    remedies: dict[str, str] = field(default_factory=dict)
+
+    def remedy(self, group: str) -> str:
+        """What relaxes ``group`` (empty when the problem names nothing for it)."""
+        return self.remedies.get(group, "")
 
     def _constraints(self, eps: float, groups: set[str] | None = None) -> list:
         cons = []
@@ -294,6 +302,7 @@ class LMIProblem:
                 f"certified infeasible by {opts.name} (statuses {said})",
                 group=group,
                 problem=self.name,
+                suggestion=self.remedy(group),
             )
         raise NumericalError(
             f"{len(infos)} attempt(s) returned {said} without a certificate of infeasibility",

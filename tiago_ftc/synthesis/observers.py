@@ -39,6 +39,15 @@ __all__ = [
 DECOUPLING_TOL = 1e-9
 
 
+def disk_remedy(key: str, region: DiskRegion) -> str:
+    """What relaxes an observer's disk constraint, naming the config key ``<key>.region``."""
+    return (
+        f"widen {key}.region (now sigma {region.sigma:g}, r {region.r:g}: poles in "
+        f"[{region.sigma - region.r:.3g}, {region.sigma + region.r:.3g}]), a larger r with "
+        "sigma + r < 1"
+    )
+
+
 def _disk_block(P, PN, region: DiskRegion, bm):
     r, s = region.r, region.sigma
     X = PN - s * P
@@ -234,7 +243,10 @@ def synthesize_ruio(
         equalities.append(("decoupling", P @ R_bar + U @ C @ R_bar == 0))
     else:
         objective = sum(cp.norm(P @ Ri + U @ C @ Ri) for Ri in R_rules) + 1e-6 * objective
-    problem = LMIProblem(f"ruio-{fault_direction}", variables, lmis, objective, equalities)
+    remedies = {"disk": disk_remedy("ruio", region)}
+    problem = LMIProblem(
+        f"ruio-{fault_direction}", variables, lmis, objective, equalities, remedies=remedies
+    )
     values, info = problem.solve(solver)
 
     Pv = values["P"]
@@ -299,7 +311,9 @@ def synthesize_pio(
                 ),
             )
         )
-    problem = LMIProblem("pio", variables, lmis, cp.trace(P) / n)
+    problem = LMIProblem(
+        "pio", variables, lmis, cp.trace(P) / n, remedies={"disk": disk_remedy("pio", region)}
+    )
     values, info = problem.solve(solver)
     Pv = values["P"]
     L = np.array([np.linalg.solve(Pv, values[f"Y{i}"]) for i in range(n_r)])

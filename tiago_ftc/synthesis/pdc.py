@@ -399,6 +399,7 @@ def synthesize_pdc(
                 "vertex in the region, whatever the cost",
                 group=group,
                 problem=label,
+                suggestion=fproblem.remedy(group),
             )
     if last_ver is not None and not any(problem.certified_infeasible(i) for i in infos):
         # A solution came back but none passes the independent check: refuse it.
@@ -432,8 +433,29 @@ def _problem(data: dict, rule_names: list[str]) -> tuple[LMIProblem, dict]:
     lmis = _data_lmis(data, rule_names)
     objective = variables["gamma"] if data["lqr"] else cp.trace(Y) / n
     hint = "looser envelope bounds" if data["envelope"] is not None else ""
-    problem = LMIProblem(f"pdc:{data['name']}", variables, lmis, objective, hint=hint)
+    problem = LMIProblem(
+        f"pdc:{data['name']}", variables, lmis, objective, hint=hint, remedies=_remedies(data)
+    )
     return problem, variables
+
+
+def _remedies(data: dict) -> dict[str, str]:
+    """Per constraint group, the config value that relaxes it (said with a certificate)."""
+    out = {}
+    region = data["region"]
+    if region is not None:
+        out["strip-lower"] = (
+            f"lower region.beta (now {region.beta:g}): no pole may be faster than Re z = beta"
+        )
+        out["strip-upper"] = (
+            f"raise region.alpha (now {region.alpha:g}) towards 1: every pole must have "
+            "Re z below it, i.e. be at least that fast"
+        )
+    if data["envelope"] is not None:
+        bounds = "a smaller step_deg, larger velocity_rad_s / input_Nm"
+        for g in ("envelope", "velocity-bound", "input-bound"):
+            out[g] = f"loosen variants.{data['name']}.envelope ({bounds})"
+    return out
 
 
 def _gains(values: dict, data: dict, n_rules: int) -> tuple[np.ndarray, np.ndarray, float | None]:
