@@ -561,3 +561,33 @@ def test_summary_claims_judge_only_what_has_a_reference():
     )
     one = summary_claims({"limits": lim.iloc[[0, 2]]}, ReportSpec(thesis_comparison=False))
     assert "ts box left: 1 run, worst push/a" in one.detail.iloc[0]
+
+
+def test_premise_table_of_a_head_without_the_thesis_structure():
+    """A general-structure head lists its own premises, never under the thesis's labels, and
+    the report's titles drop "beside Table …" when the thesis is not compared."""
+    from tiago_ftc.evaluate.report import _title
+    from tiago_ftc.evaluate.tables import premise_table
+    from tiago_ftc.takagi_sugeno.model import THESIS_TABLE_3_4, build_ts_model
+
+    d = yaml.safe_load(default_config_path("robot", "tiago_head").read_text())
+    d["joints"][1]["link"]["com"] = [0.098, 0.0, 0.01]  # off the tilt axis's plane: M12 ≠ 0
+    robot = RobotConfig.model_validate(d)
+    model = build_ts_model(HeadDynamics.from_config(robot), 0.01, "exact")
+    assert model.kind == "general"
+    t = premise_table(model, THESIS_TABLE_3_4, "exact")
+    assert list(t.premise) == [p.name for p in model.premises]
+    assert np.allclose(t.lower, model.lower) and t.thesis_lower.isna().all()
+    # the thesis's structure, another robot: our bounds, no thesis columns
+    nominal = build_ts_model(
+        HeadDynamics.from_config(
+            load_config(default_config_path("robot", "tiago_head"), RobotConfig)
+        ),
+        0.01,
+        "exact",
+    )
+    t2 = premise_table(nominal, THESIS_TABLE_3_4, "exact", thesis=False)
+    assert t2.thesis_lower.isna().all() and "z2 = C21*dtheta1" in set(t2.premise)
+    assert _title("mse", thesis=False)[0] == "Tracking error (MSE)"
+    assert _title("premise_bounds", thesis=False)[0] == "Premise bounds"
+    assert _title("mse")[0] == "Tracking error (MSE) beside Tables 7.4–7.6"

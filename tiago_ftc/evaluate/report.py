@@ -5,6 +5,7 @@ from __future__ import annotations
 import base64
 import html
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -452,7 +453,8 @@ def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
                 f"{r.premise}: ours [{r.lower:.4g}, {r.upper:.4g}] vs thesis "
                 f"[{r.thesis_lower:.4g}, {r.thesis_upper:.4g}]"
             )
-        v["premise_bounds"] = "; ".join(parts) + "."
+        if parts:
+            v["premise_bounds"] = "; ".join(parts) + "."
     return v
 
 
@@ -534,8 +536,13 @@ def assumptions(runs: list) -> list[str]:
     return [f"{k}: {', '.join(sorted(v))}." for k, v in sorted(lines.items())]
 
 
-def _title(name: str) -> tuple[str, str]:
-    return TABLE_INFO.get(name, (name.replace("_", " ").capitalize(), ""))
+def _title(name: str, thesis: bool = True) -> tuple[str, str]:
+    """A table's title and explanation; without the thesis comparison, no "beside Table …"."""
+    title, expl = TABLE_INFO.get(name, (name.replace("_", " ").capitalize(), ""))
+    if not thesis:
+        title = "Summary: the claims, measured" if name == "summary" else title
+        title = re.sub(r" beside Tables? [\d.–, ]+$", "", title)
+    return title, expl
 
 
 def _status_md(v: str) -> str:
@@ -552,6 +559,7 @@ def render_markdown(
     summary: pd.DataFrame | None = None,
     explanations: list[str] | None = None,
     flags: list[str] | None = None,
+    thesis: bool = True,
 ) -> str:
     """The Markdown report; figure links are relative to the report's folder.
 
@@ -561,7 +569,7 @@ def render_markdown(
     if missing:
         out += ["**Missing runs:** " + ", ".join(missing), ""]
     if summary is not None and len(summary):
-        t, expl = _title("summary")
+        t, expl = _title("summary", thesis)
         df = summary.assign(status=summary.status.map(_status_md))
         out += [f"## {t}", "", expl, "", markdown_table(df), ""]
     if explanations:
@@ -572,8 +580,9 @@ def render_markdown(
     for name, df in tables.items():
         if not len(df):  # e.g. no tracking runs in a step-test experiment
             continue
-        t, expl = _title(name)
-        out += [f"## {t}", "", expl, "", verdict.get(name, ""), "", markdown_table(df), ""]
+        t, expl = _title(name, thesis)
+        said = [verdict[name], ""] if verdict.get(name) else []
+        out += [f"## {t}", "", expl, "", *said, markdown_table(df), ""]
     out += (
         ["## Assumptions where the thesis is silent", ""]
         + [f"- {a}" for a in assumption_lines]
@@ -595,6 +604,7 @@ def render_html(
     summary: pd.DataFrame | None = None,
     explanations: list[str] | None = None,
     flags: list[str] | None = None,
+    thesis: bool = True,
 ) -> str:
     """Self-contained HTML: summary first, tables inline, figures embedded as base64 PNG.
 
@@ -620,7 +630,7 @@ def render_html(
     if missing:
         parts.append("<p><b>Missing runs:</b> " + esc(", ".join(missing)) + "</p>")
     if summary is not None and len(summary):
-        t, expl = _title("summary")
+        t, expl = _title("summary", thesis)
         parts.append(f"<section id='summary'><h2>{esc(t)}</h2><p class='expl'>{esc(expl)}</p>")
         parts.append("<table><tr>" + "".join(f"<th>{c}</th>" for c in summary.columns) + "</tr>")
         for r in summary.itertuples(index=False):
@@ -643,7 +653,7 @@ def render_html(
     for name, df in tables.items():
         if not len(df):
             continue
-        t, expl = _title(name)
+        t, expl = _title(name, thesis)
         parts.append(f"<h2 id='{esc(name)}'>{esc(t)}</h2><p class='expl'>{esc(expl)}</p>")
         parts.append(f"<p>{esc(verdict.get(name, ''))}</p><div class='wide'>")
         parts.append(df.to_html(index=False, na_rep="—", float_format=lambda x: _fmt(float(x))))

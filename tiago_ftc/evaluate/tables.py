@@ -320,7 +320,7 @@ def step_maxima_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
 
 
 def premise_table(
-    ts_model, thesis_bounds: dict[str, tuple[float, float]], kind: str
+    ts_model, thesis_bounds: dict[str, tuple[float, float]], kind: str, thesis: bool = True
 ) -> pd.DataFrame:
     """Premise bounds beside the thesis's Table 3.4 (both premise conventions).
 
@@ -332,8 +332,19 @@ def premise_table(
         Table 3.4: ``{"z1": (lo, hi), "z2": (lo, hi)}`` for z1 = M11, z2 = C21·θ̇1.
     kind : {"exact", "thesis"}
         Premises the synthesis used.
+    thesis : bool
+        Put Table 3.4 beside ours; False leaves the thesis columns empty (another robot).
+
+    A head without the thesis's structure has a model of its own premises
+    (``ts_model.kind == "general"``): they are listed as they are, with nothing to compare.
     """
     lo, hi = np.asarray(ts_model.lower), np.asarray(ts_model.upper)
+    cols = ["premise", "unit", "lower", "upper", "thesis_lower", "thesis_upper"]
+    if ts_model.kind == "general":
+        rows = [(p.name, "", p.lower, p.upper, np.nan, np.nan) for p in ts_model.premises]
+        return pd.DataFrame(rows, columns=cols)
+    if not thesis:
+        thesis_bounds = {k: (np.nan, np.nan) for k in thesis_bounds}
     if kind == "exact":
         m11 = (1.0 / hi[0], 1.0 / lo[0])
         zeta1_thesis = (1.0 / thesis_bounds["z1"][1], 1.0 / thesis_bounds["z1"][0])
@@ -343,6 +354,4 @@ def premise_table(
         rows = []
     rows.insert(0, ("z1 = M11", "kg·m²", m11[0], m11[1], *thesis_bounds["z1"]))
     rows.append(("z2 = C21*dtheta1", "kg·m²/s", lo[1], hi[1], *thesis_bounds["z2"]))
-    return pd.DataFrame(
-        rows, columns=["premise", "unit", "lower", "upper", "thesis_lower", "thesis_upper"]
-    )
+    return pd.DataFrame(rows, columns=cols)

@@ -318,6 +318,7 @@ def evaluate_experiment(
         table_paths["summary"] = p
     title = manifest.get("title") or f"tiago-ftc: {experiment}"
     extra = {"summary": ev.summary, "explanations": ev.explanations, "flags": ev.flags}
+    extra["thesis"] = spec.thesis_comparison
     atomic_write_text(
         d / "report.md",
         render_markdown(ev.tables, ev.verdicts, captioned, missing, title, ev.assumptions, **extra),
