@@ -154,9 +154,7 @@ def evaluate_runs(
         tables["hardware"] = hw
     kind = _premise_kind(runs)
     if designs is not None:
-        tables["premise_bounds"] = premise_table(
-            designs.ts_model, THESIS_TABLE_3_4, kind, thesis
-        )
+        tables["premise_bounds"] = premise_table(designs.ts_model, THESIS_TABLE_3_4, kind, thesis)
     figures = {}
     for f in spec.figures if with_figures else []:
         fig = build_figure(f, runs, designs, tables)
