@@ -97,8 +97,8 @@ def _closed_loop_with(ctrl, scenario_name: str):
             q,
             qd,
             tau,
-            inp[k, lay.inputs["force"]],
-            inp[k, lay.inputs["phi"]],
+            inp[k, lay.inputs["force_lateral"]],
+            inp[k, lay.inputs["force_vertical"]],
             inp[k, lay.inputs["mismatch"]],
         )
         q, qd = np.asarray(qn).ravel(), np.asarray(qdn).ravel()

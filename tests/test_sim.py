@@ -23,7 +23,7 @@ from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.sim.closed_loop import LoopSpec, _plant_rk4
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.run import scenario_inputs
-from tiago_ftc.sim.scenario import fault_magnitude, reference
+from tiago_ftc.sim.scenario import fault_angle, fault_magnitude, reference, stage_times
 from tiago_ftc.takagi_sugeno.model import build_ts_model
 
 runner = CliRunner()
@@ -64,10 +64,10 @@ def test_plant_rk4_one_step_against_tight_solve_ivp(dyn):
 
     q, qd, tau = ca.SX.sym("q", 2), ca.SX.sym("qd", 2), ca.SX.sym("tau", 2)
     ns = ScenarioConfig.model_fields["substeps"].default
-    mags, phis = ca.SX.sym("m", 2 * ns + 1), ca.SX.sym("p", 2 * ns + 1)
+    lat, vert = ca.SX.sym("fl", 2 * ns + 1), ca.SX.sym("fv", 2 * ns + 1)
     fw, ft = derive_plant(dyn.chain)
-    qn, qdn = _plant_rk4(fw, ft, "x", q, qd, tau, mags, phis, ca.DM.zeros(3), 0.01, ns)
-    step = ca.Function("s", [q, qd, tau, mags, phis], [qn, qdn])
+    qn, qdn = _plant_rk4(fw, ft, "x", q, qd, tau, lat, vert, ca.DM.zeros(3), 0.01, ns)
+    step = ca.Function("s", [q, qd, tau, lat, vert], [qn, qdn])
     rng = np.random.default_rng(0)
     worst = 0.0
     for _ in range(20):
@@ -75,7 +75,13 @@ def test_plant_rk4_one_step_against_tight_solve_ivp(dyn):
         F, phi = rng.uniform(0, 6), rng.uniform(-1, 1)
         qn_v, qdn_v = (
             np.asarray(a).ravel()
-            for a in step(q0, v0, u, np.full(2 * ns + 1, F), np.full(2 * ns + 1, phi))
+            for a in step(
+                q0,
+                v0,
+                u,
+                np.full(2 * ns + 1, F * np.sin(phi)),
+                np.full(2 * ns + 1, -F * np.cos(phi)),
+            )
         )
 
         def rhs(_t, s, u=u, F=F, phi=phi):
@@ -183,6 +189,7 @@ def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
     K = arrays[f"pdc_{ctrl.variant}"]["K"]
     lay = LoopLayout(n_observer=4, n_estimator=0, n_premises=2, n_rules=4, substeps=ns)
     t, inp = scenario_inputs(scen, lay, ts, 0)
+    st_t = stage_times(t, ts, ns)
     q, qd = np.zeros(2), np.zeros(2)
     xI, tauf = np.zeros(2), np.zeros(2)
     ru, pio = arrays["ruio-tilt" if ctrl.observer == "ruio-tilt" else "ruio-literal"], arrays["pio"]
@@ -192,7 +199,11 @@ def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
     rows = []
     for k in range(n):
         th_d, dth_d = inp[k, lay.inputs["theta_des"]], inp[k, lay.inputs["dtheta_des"]]
-        mags, phis = inp[k, lay.inputs["force"]], inp[k, lay.inputs["phi"]]
+        # the force from the scenario itself, not from the loop's precomputed components
+        mags, phis = (
+            fault_magnitude(scen.fault.magnitude, st_t[k]),
+            fault_angle(scen.fault, st_t[k]),
+        )
         y = np.array([qd[1], q[0], q[1]])
         if ctrl.observer.startswith("ruio"):
             x_hat = nu - ru["E"] @ y
@@ -739,3 +750,35 @@ def test_auto_backend_compiles_only_loops_that_simulate_long_enough():
     ]
     got = [t.backend for t in _choose_backends(tasks)]
     assert got == ["vm", "compiled", "compiled", "compiled"]
+
+
+@pytest.mark.parametrize("axis", ["x", "y"])
+@pytest.mark.parametrize("name", ["mass-on-top", "time-varying-force"])
+def test_force_inputs_equal_the_in_loop_force_bit_for_bit(name, axis):
+    """The loop takes the force's base-frame components at the RK4 stage times as inputs
+    (the orientation's sine and cosine once per run, not 2s+1 times per sample): they equal, bit
+    for bit, what CasADi's force_vector computes from magnitude and orientation inside a loop,
+    constant (Scenario I) or time-varying (Scenario II) orientation alike."""
+    import casadi as ca
+
+    from tiago_ftc.model.dynamics import force_components, force_from_components
+
+    scen = load_scenario(name)
+    lay = LoopLayout(
+        n_observer=4, n_estimator=0, n_premises=2, n_rules=4, substeps=6, fault_axis=axis
+    )
+    t, inp = scenario_inputs(scen, lay, 0.01, 0)
+    st_t = stage_times(t, 0.01, 6)
+    mags, phis = fault_magnitude(scen.fault.magnitude, st_t), fault_angle(scen.fault, st_t)
+    m, p = ca.SX.sym("m"), ca.SX.sym("p")
+    in_loop = ca.Function("F", [m, p], [ca.vertcat(*force_vector(m, p, axis))]).map(mags.size)
+    F_ref = np.asarray(in_loop(mags.ravel(), phis.ravel())).T.reshape(*mags.shape, 3)
+    lat, vert = inp[:, lay.inputs["force_lateral"]], inp[:, lay.inputs["force_vertical"]]
+    F = np.stack(np.broadcast_arrays(*force_from_components(lat, vert, axis)), axis=-1)
+    assert np.array_equal(F, F_ref)  # exact, signs of zero included
+    assert np.array_equal(np.signbit(F), np.signbit(F_ref))
+    assert np.array_equal(inp[:, lay.inputs["force"]][:, 0], mags[:, 0])
+    assert np.array_equal(inp[:, lay.inputs["phi"]][:, 0], phis[:, 0])
+    assert np.ptp(phis) > 0 if name == "time-varying-force" else np.ptp(phis) == 0
+    with pytest.raises(ValueError, match="fault axis"):
+        force_components(mags, phis, "z")

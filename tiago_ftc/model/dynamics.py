@@ -17,7 +17,14 @@ from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.model.chain import Chain
 from tiago_ftc.model.rnea import forward_kinematics, rnea
 
-__all__ = ["HeadDynamics", "derive_dynamics", "DynamicsFunctions", "force_vector"]
+__all__ = [
+    "HeadDynamics",
+    "derive_dynamics",
+    "DynamicsFunctions",
+    "force_vector",
+    "force_components",
+    "force_from_components",
+]
 
 
 @dataclass(frozen=True)
@@ -146,6 +153,36 @@ def force_vector(magnitude, phi, axis: str = "x"):
         return [0.0 * magnitude, magnitude * sin(phi), -magnitude * cos(phi)]
     if axis == "y":
         return [-magnitude * sin(phi), 0.0 * magnitude, -magnitude * cos(phi)]
+    raise ValueError(f"unknown fault axis {axis!r}; expected 'x' or 'y'")
+
+
+def force_components(magnitude, phi, axis: str = "x") -> tuple[np.ndarray, np.ndarray]:
+    """The two non-zero base-frame components of :func:`force_vector`, in NumPy.
+
+    Returns ``(lateral, vertical)``: ``F_y`` (axis ``x``) or ``F_x`` (axis ``y``), and ``F_z``.
+    The same operations as :func:`force_vector` (so the same bits); an orientation that is
+    constant over the array costs one sine and one cosine.
+    """
+    magnitude, phi = np.asarray(magnitude, float), np.asarray(phi, float)
+    if phi.size and np.all(phi == phi.flat[0]):
+        phi = phi.flat[0]  # one libm call instead of one per sample and stage, same values
+    if axis == "x":
+        return magnitude * np.sin(phi), -magnitude * np.cos(phi)
+    if axis == "y":
+        return -magnitude * np.sin(phi), -magnitude * np.cos(phi)
+    raise ValueError(f"unknown fault axis {axis!r}; expected 'x' or 'y'")
+
+
+def force_from_components(lateral, vertical, axis: str = "x"):
+    """The base-frame force ``(3,)`` of :func:`force_components` (CasADi or NumPy entries).
+
+    The third axis' component is a structural zero, as :func:`force_vector`'s ``0·|F|`` is
+    once CasADi has simplified it.
+    """
+    if axis == "x":
+        return [0.0, lateral, vertical]
+    if axis == "y":
+        return [lateral, 0.0, vertical]
     raise ValueError(f"unknown fault axis {axis!r}; expected 'x' or 'y'")
 
 

@@ -24,7 +24,7 @@ from tiago_ftc.control.controller import compose_controller
 from tiago_ftc.control.factory import ControllerBlocks, controller_blocks
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.io import canonical_json
-from tiago_ftc.model.dynamics import HeadDynamics, derive_plant, force_vector
+from tiago_ftc.model.dynamics import HeadDynamics, derive_plant, force_from_components
 from tiago_ftc.sim import servo
 from tiago_ftc.sim.codegen import PREMISES_NAME
 from tiago_ftc.sim.layout import LoopLayout
@@ -338,8 +338,8 @@ def _plant_rk4(
     q,
     qd,
     tau,
-    mags,
-    phis,
+    lateral,
+    vertical,
     p,
     ts: float,
     n_sub: int,
@@ -347,12 +347,14 @@ def _plant_rk4(
     """Fixed-step RK4 of the continuous plant with the torque held and the force at stage times.
 
     ``forward(q, qd, tau, f, p)`` and ``fault(q, F, p)`` come from
-    :func:`~tiago_ftc.model.dynamics.derive_plant`; ``p`` holds the plant/model mismatch.
+    :func:`~tiago_ftc.model.dynamics.derive_plant`; ``p`` holds the plant/model mismatch;
+    ``lateral``, ``vertical`` (2·n_sub + 1) are the force's base-frame components at the stage
+    times (:func:`~tiago_ftc.model.dynamics.force_components`).
     """
     h = ts / n_sub
 
     def f(qq, vv, k):
-        F = ca.vertcat(*force_vector(mags[k], phis[k], axis))
+        F = ca.vertcat(*force_from_components(lateral[k], vertical[k], axis))
         tq = tau(qq, vv) if callable(tau) else tau  # a servo: torque depends on the state
         return vv, forward(qq, vv, tq, fault(qq, F, p), p)
 
@@ -413,21 +415,24 @@ def _check_servo_stiffness(
 
 
 def plant_step_function(robot: RobotConfig, ts: float, substeps: int) -> ca.Function:
-    """The plant of the closed loop alone: ``(q, qd, tau, force, phi, mismatch) -> (q⁺, qd⁺)``.
+    """The plant of the closed loop alone:
+    ``(q, qd, tau, force_lateral, force_vertical, mismatch) -> (q⁺, qd⁺)``.
 
-    ``force`` and ``phi`` are the force magnitude and orientation at the ``2·substeps + 1``
-    RK4 stage times of the sample (as the loop's inputs carry them), ``mismatch`` the relative
-    parameter errors. For running an exported controller against the same plant (SPEC §16).
+    ``force_lateral`` and ``force_vertical`` are the force's base-frame components at the
+    ``2·substeps + 1`` RK4 stage times of the sample (as the loop's inputs carry them),
+    ``mismatch`` the relative parameter errors. For running an exported controller against the
+    same plant (SPEC §16).
     """
     model = HeadDynamics.from_config(robot)
     forward, fault = derive_plant(model.chain)
     n_st = 2 * substeps + 1
     q, qd, tau = ca.SX.sym("q", 2), ca.SX.sym("qd", 2), ca.SX.sym("tau", 2)
-    mags, phis, p = ca.SX.sym("force", n_st), ca.SX.sym("phi", n_st), ca.SX.sym("mismatch", 3)
+    lat, vert = ca.SX.sym("force_lateral", n_st), ca.SX.sym("force_vertical", n_st)
+    p = ca.SX.sym("mismatch", 3)
     qn, qdn = _plant_rk4(
-        forward, fault, model.chain.fault_axis, q, qd, tau, mags, phis, p, ts, substeps
+        forward, fault, model.chain.fault_axis, q, qd, tau, lat, vert, p, ts, substeps
     )
-    return ca.Function("plant_step", [q, qd, tau, mags, phis, p], [qn, qdn])
+    return ca.Function("plant_step", [q, qd, tau, lat, vert, p], [qn, qdn])
 
 
 def build_closed_loop(
@@ -464,6 +469,7 @@ def build_closed_loop(
         n_hardware=0 if hw is None else hw.n_state,
         with_hardware=hw is not None,
         with_actuator=hw is not None and hw.actuator is not None,
+        fault_axis=axis,
     )
     s = ca.SX.sym("s", lay.n_state)
     u_in = ca.SX.sym("u", lay.n_input)
@@ -476,7 +482,7 @@ def build_closed_loop(
     else:
         y, hw_meas_next = _sensors(hw, q, qd, x.get("hardware"), spec.ts)
         y = y + w["noise"]
-    F0 = ca.vertcat(*force_vector(w["force"][0], w["phi"][0], axis))
+    F0 = ca.vertcat(*force_from_components(w["force_lateral"][0], w["force_vertical"][0], axis))
     sig = Signals(y=y, qd=qd, f_true=plant_fault(q, F0, w["mismatch"]))
     line, applied = None, None
     if hw is not None and hw.latency_samples:
@@ -552,8 +558,8 @@ def build_closed_loop(
         q,
         qd,
         tau_plant,
-        w["force"],
-        w["phi"],
+        w["force_lateral"],
+        w["force_vertical"],
         w["mismatch"],
         spec.ts,
         spec.substeps,

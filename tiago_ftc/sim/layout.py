@@ -21,9 +21,13 @@ class LoopLayout:
     """Slices of the loop vectors.
 
     State ``s``: ``q (2), qd (2), xI (2), tauf (2), observer (n_observer), estimator
-    (n_estimator)``. Input ``u`` per sample: ``theta_des (2), dtheta_des (2), force (2s+1),
-    phi (2s+1), noise (3), mismatch (3)`` (force magnitude and orientation at the RK4 stage
-    times; measurement noise on ``[θ̇2, θ1, θ2]``; relative plant errors ``[m2, L, I]``).
+    (n_estimator)``. Input ``u`` per sample: ``theta_des (2), dtheta_des (2), force (1),
+    phi (1), force_lateral (2s+1), force_vertical (2s+1), noise (3), mismatch (3)``: the force's
+    magnitude and orientation at the sample (for the log), its two non-zero base-frame
+    components at the RK4 stage times (:func:`~tiago_ftc.model.dynamics.force_components`:
+    the orientation's sine and cosine are taken once per run outside the loop, not 2s+1 times
+    per sample inside it), measurement noise on ``[θ̇2, θ1, θ2]``, relative plant errors
+    ``[m2, L, I]``.
 
     Parameters
     ----------
@@ -33,6 +37,8 @@ class LoopLayout:
         Of the TS model (sizes of the logged ``z`` and ``h``).
     substeps : int
         RK4 sub-steps per sample.
+    fault_axis : {"x", "y"}
+        The simulated robot's fault axis: which base-frame components the force inputs are.
     """
 
     n_observer: int
@@ -43,6 +49,7 @@ class LoopLayout:
     n_hardware: int = 0  # hardware-chain state (previous measurement, torque delay line)
     with_hardware: bool = False  # log the measured y and the commanded torque too
     with_actuator: bool = False  # servo in the loop: friction-scale input, current/torque log
+    fault_axis: str = "x"
 
     @property
     def n_stage(self) -> int:
@@ -65,8 +72,10 @@ class LoopLayout:
         return (
             ("theta_des", 2),
             ("dtheta_des", 2),
-            ("force", self.n_stage),
-            ("phi", self.n_stage),
+            ("force", 1),
+            ("phi", 1),
+            ("force_lateral", self.n_stage),
+            ("force_vertical", self.n_stage),
             ("noise", 3),
             ("mismatch", 3),
         ) + ((("friction_scale", 1),) if self.with_actuator else ())

@@ -17,6 +17,7 @@ from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import ConfigError, DivergenceError
+from tiago_ftc.model.dynamics import force_components
 from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.limits import RunLimits, run_limits
@@ -240,12 +241,16 @@ def scenario_inputs(
     if "friction_scale" in layout.inputs:
         hw = scenario.hardware
         extra["friction_scale"] = np.full((n, 1), 1.0 if hw is None else hw.friction_scale)
+    mags, phis = fault_magnitude(scenario.fault.magnitude, st), fault_angle(scenario.fault, st)
+    lateral, vertical = force_components(mags, phis, layout.fault_axis)
     inputs = layout.pack_inputs(
         out,
         theta_des=th,
         dtheta_des=dth,
-        force=fault_magnitude(scenario.fault.magnitude, st),
-        phi=fault_angle(scenario.fault, st),
+        force=mags[:, 0],
+        phi=phis[:, 0],
+        force_lateral=lateral,
+        force_vertical=vertical,
         noise=rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma),
         mismatch=np.tile([mm.m2, mm.L, mm.inertia], (n, 1)),
         **extra,
