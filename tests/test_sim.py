@@ -753,7 +753,7 @@ def test_auto_backend_compiles_only_loops_that_simulate_long_enough():
 
 
 @pytest.mark.parametrize("axis", ["x", "y"])
-@pytest.mark.parametrize("name", ["mass-on-top", "time-varying-force"])
+@pytest.mark.parametrize("name", ["mass-on-top", "time-varying-force", "leaning-person"])
 def test_force_inputs_equal_the_in_loop_force_bit_for_bit(name, axis):
     """The loop takes the force's base-frame components at the RK4 stage times as inputs
     (the orientation's sine and cosine once per run, not 2s+1 times per sample): they equal, bit
@@ -779,6 +779,7 @@ def test_force_inputs_equal_the_in_loop_force_bit_for_bit(name, axis):
     assert np.array_equal(np.signbit(F), np.signbit(F_ref))
     assert np.array_equal(inp[:, lay.inputs["force"]][:, 0], mags[:, 0])
     assert np.array_equal(inp[:, lay.inputs["phi"]][:, 0], phis[:, 0])
-    assert np.ptp(phis) > 0 if name == "time-varying-force" else np.ptp(phis) == 0
+    # the orientation is constant under the mass, a profile in II, a table column for the lean
+    assert (np.ptp(phis) == 0) == (name == "mass-on-top")
     with pytest.raises(ValueError, match="fault axis"):
         force_components(mags, phis, "z")

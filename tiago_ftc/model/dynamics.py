@@ -160,17 +160,18 @@ def force_components(magnitude, phi, axis: str = "x") -> tuple[np.ndarray, np.nd
     """The two non-zero base-frame components of :func:`force_vector`, in NumPy.
 
     Returns ``(lateral, vertical)``: ``F_y`` (axis ``x``) or ``F_x`` (axis ``y``), and ``F_z``.
-    The same operations as :func:`force_vector` (so the same bits); an orientation that is
-    constant over the array costs one sine and one cosine.
+    The same values as :func:`force_vector` bit for bit (``−(m·c)`` is ``(−m)·c``: rounding is
+    symmetric); a scalar ``phi`` (a constant orientation) costs one sine and one cosine.
     """
     magnitude, phi = np.asarray(magnitude, float), np.asarray(phi, float)
-    if phi.size and np.all(phi == phi.flat[0]):
-        phi = phi.flat[0]  # one libm call instead of one per sample and stage, same values
-    if axis == "x":
-        return magnitude * np.sin(phi), -magnitude * np.cos(phi)
+    if axis not in ("x", "y"):
+        raise ValueError(f"unknown fault axis {axis!r}; expected 'x' or 'y'")
+    lateral = magnitude * np.sin(phi)
+    vertical = magnitude * np.cos(phi)
+    np.negative(vertical, out=vertical)
     if axis == "y":
-        return -magnitude * np.sin(phi), -magnitude * np.cos(phi)
-    raise ValueError(f"unknown fault axis {axis!r}; expected 'x' or 'y'")
+        np.negative(lateral, out=lateral)
+    return lateral, vertical
 
 
 def force_from_components(lateral, vertical, axis: str = "x"):

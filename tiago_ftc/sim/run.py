@@ -22,6 +22,7 @@ from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.limits import RunLimits, run_limits
 from tiago_ftc.sim.scenario import (
+    constant_fault_angle,
     fault_angle,
     fault_magnitude,
     initial_position,
@@ -241,14 +242,16 @@ def scenario_inputs(
     if "friction_scale" in layout.inputs:
         hw = scenario.hardware
         extra["friction_scale"] = np.full((n, 1), 1.0 if hw is None else hw.friction_scale)
-    mags, phis = fault_magnitude(scenario.fault.magnitude, st), fault_angle(scenario.fault, st)
+    mags = fault_magnitude(scenario.fault.magnitude, st)
+    phi0 = constant_fault_angle(scenario.fault)  # most faults lean one way: one sin, one cos
+    phis = fault_angle(scenario.fault, st) if phi0 is None else phi0
     lateral, vertical = force_components(mags, phis, layout.fault_axis)
     inputs = layout.pack_inputs(
         out,
         theta_des=th,
         dtheta_des=dth,
         force=mags[:, 0],
-        phi=phis[:, 0],
+        phi=np.full(n, phi0) if phi0 is not None else phis[:, 0],
         force_lateral=lateral,
         force_vertical=vertical,
         noise=rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma),

@@ -186,6 +186,16 @@ def fault_orientation(p: OrientationProfile, t: np.ndarray) -> np.ndarray:
     return np.deg2rad(p.phi_deg + p.amplitude_deg * np.sin(p.omega * t))
 
 
+def constant_fault_angle(fault) -> float | None:
+    """φ, rad, of a fault whose orientation does not vary in time; None if it does."""
+    m = fault.magnitude
+    if m.kind == "table" and m.samples.phi_deg is not None:
+        return None
+    if fault.orientation.amplitude_deg != 0.0:
+        return None
+    return float(fault_orientation(fault.orientation, np.zeros(1))[0])
+
+
 def fault_angle(fault, t: np.ndarray) -> np.ndarray:
     """φ(t), rad, of a fault: a table's ``phi_deg`` column when it has one, else the profile."""
     m = fault.magnitude
