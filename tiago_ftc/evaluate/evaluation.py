@@ -172,9 +172,41 @@ def evaluate_runs(
         assumptions=assumptions(list(runs.values())),
         missing=list(missing or []),
         summary=summary_claims(tables, spec),
-        explanations=row_explanations(tables["mse"], spec),
+        explanations=row_explanations(tables["mse"], spec, _design_notes(runs, designs)),
         flags=limit_flags(tables["limits"], details),
     )
+
+
+def _design_notes(runs: dict, designs) -> dict[str, str]:
+    """Per PDC controller, what its design says about its speed: the slowest closed-loop pole
+    against the strip's upper bound α, and whether that bound is the active constraint."""
+    if designs is None:
+        return {}
+    out = {}
+    for r in runs.values():
+        ctrl = r.controller
+        d = designs.controllers.get(ctrl.variant) if ctrl.law == "pdc" else None
+        if d is None or ctrl.name in out or d.region is None:
+            continue
+        slowest = float(d.poles.real.max())
+        margin = d.verification.group_margins.get("strip-upper")
+        eps = r.synthesis.solver.eps
+        active = margin is not None and margin <= 10 * eps
+        # Ts/(1 − z) ≈ −Ts/ln z for a real pole near 1: the loop's slowest time constant
+        speed = f" (time constant {r.synthesis.ts / (1 - slowest):.2g} s)" if slowest < 1 else ""
+        out[ctrl.name] = (
+            f"Its design ({ctrl.variant}): slowest closed-loop pole at Re z = {slowest:.4f}"
+            f"{speed}, α = {d.region.alpha:g}"
+            + (
+                f"; the strip's upper bound is the active constraint (LMI slack {margin:.1e}):"
+                " the optimum lies on α, which places the slowest pole (docs/fidelity.md"
+                " measures α against the weights)"
+                if active
+                else ""
+            )
+            + "."
+        )
+    return out
 
 
 def _premise_kind(runs: dict) -> str:

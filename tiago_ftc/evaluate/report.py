@@ -363,15 +363,19 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["claim", "tolerance", "measured", "status", "detail"])
 
 
-def row_explanations(mse: pd.DataFrame, spec) -> list[str]:
+def row_explanations(
+    mse: pd.DataFrame, spec, design_notes: dict[str, str] | None = None
+) -> list[str]:
     """A measured cause for every like-for-like row beyond the tolerance.
 
     The cause is read from the error's decomposition ``e ≈ a·θ̇_des + b·θ̈_des``: a lag-dominated
     error is a type-1 loop; an acceleration-dominated error is a loop whose integral action is
     still effective at the reference's frequencies (the error grows with the square of the
     reference's frequency). The thesis's row is set beside the pure lag that would produce it,
-    ``sqrt(MSE_thesis) / rms(θ̇_des)``.
+    ``sqrt(MSE_thesis) / rms(θ̇_des)``. ``design_notes`` (controller → sentence) adds what the
+    controller's design says (its slowest pole, the active constraint).
     """
+    design_notes = design_notes or {}
     out = []
     if not len(mse):
         return out
@@ -389,6 +393,7 @@ def row_explanations(mse: pd.DataFrame, spec) -> list[str]:
             f"e ≈ {r.lag_s:.3g} s·θ̇_des + {r.accel_s2:.3g} s²·θ̈_des (the {kind} term dominates; "
             f"θ̈_des carries {100 * r.share_accel:.0f} % of the MSE); the thesis's value is a pure "
             f"lag of {lag_thesis:.3g} s."
+            + (f" {design_notes[r.controller]}" if r.controller in design_notes else "")
         )
     return out
 
