@@ -62,7 +62,7 @@ report:
   mismatch_tolerance_deg2: 1.0     # runs on the URDF head pass below 1 deg² (stock loop not judged)
   figures:
     - {kind: mse_vs_thesis, stem: fig_mse_vs_thesis,
-       caption: "Tracking MSE of every run beside the thesis's Tables 7.4–7.6; filled diamonds where the run reads the reference as the thesis does (pose)."}
+       caption: "Tracking MSE of every controller in the thesis's three scenarios beside its Tables 7.4–7.6; filled diamonds where the run reads the reference as the thesis does (pose)."}
     - {kind: step_maxima, stem: fig_step_maxima,
        caption: "Step-test maxima of the four tunings beside the thesis's Table 7.2 (diamonds)."}
     - {kind: step_responses, stem: fig7_01_step_responses, scenario: step,

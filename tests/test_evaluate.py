@@ -602,3 +602,71 @@ def test_premise_table_of_a_head_without_the_thesis_structure():
     assert _title("mse", thesis=False)[0] == "Tracking error (MSE)"
     assert _title("premise_bounds", thesis=False)[0] == "Premise bounds"
     assert _title("mse")[0] == "Tracking error (MSE) beside Tables 7.4–7.6"
+
+
+def test_released_layout_engine_draws_the_same_files():
+    """After tight_layout, dropping the placeholder layout engine spares every savefig a whole
+    extra draw: the PNG and the PDF are the same bytes."""
+    import io
+
+    import matplotlib.pyplot as plt
+
+    from tiago_ftc.evaluate import plots
+    from tiago_ftc.pipeline.figures import _META_PDF, png_bytes
+
+    def figure():
+        fig, axes = plt.subplots(2, 1, figsize=(6, 5))
+        t = np.linspace(0, 10, 3000)
+        axes[0].plot(t, np.sin(t), label="sin")
+        axes[1].semilogy(t, np.exp(-t) + 1e-6)
+        axes[0].legend(loc="upper right")
+        fig.suptitle("a title")
+        fig.tight_layout()
+        return fig
+
+    def files(fig):
+        pdf = io.BytesIO()
+        fig.savefig(pdf, format="pdf", metadata=_META_PDF)
+        return png_bytes(fig), pdf.getvalue()
+
+    ref = figure()
+    expected = files(ref)
+    plt.close(ref)
+    fig = figure()
+    assert fig.get_layout_engine() is not None  # what tight_layout leaves behind
+    plots.release_layout_engine(fig)
+    assert fig.get_layout_engine() is None
+    assert files(fig) == expected
+    plt.close(fig)
+
+
+def test_mse_overview_keeps_the_thesis_scenarios_and_readable_ticks():
+    """The MSE overview has one panel per joint of the scenarios the thesis tabulates; a log
+    axis over many decades is labelled 10⁻² … in plain text, a narrow one keeps matplotlib's."""
+    import matplotlib.pyplot as plt
+    import matplotlib.ticker
+
+    from tiago_ftc.evaluate import plots
+
+    rows = []
+    for sc, th in (("no-fault", 0.27), ("mass-on-top", 0.27), ("mass-on-top-hw", np.nan)):
+        for j in ("theta1", "theta2"):
+            for c, v in (("complete", 1e-4), ("pid-pose", 50.0)):
+                rows.append(
+                    {"scenario": sc, "joint": j, "controller": c, "mse_deg2": v}
+                    | {"thesis_mse_deg2": th, "like_for_like": c == "pid-pose"}
+                )
+    fig = plots.fig_mse_vs_thesis(pd.DataFrame(rows))
+    labels = [ax.get_ylabel().split("\n")[0] for ax in fig.axes]
+    assert labels == ["no-fault", "no-fault", "mass-on-top", "mass-on-top"]
+    fig.canvas.draw()
+    ticks = {t.get_text() for t in fig.axes[0].get_yticklabels()} - {""}
+    assert "10⁻²" in ticks and not any("$" in t for t in ticks)
+    plt.close(fig)
+    assert plots._decade_label(1e-3) == "10⁻³" and plots._decade_label(3e-3) == ""
+    fig, ax = plt.subplots()
+    ax.bar([0, 1], [2.0e-3, 2.2e-3])
+    ax.set_yscale("log")
+    plots._decade_ticks(ax)  # less than two decades: matplotlib's own ticks stay
+    assert isinstance(ax.yaxis.get_minor_locator(), matplotlib.ticker.LogLocator)
+    plt.close(fig)

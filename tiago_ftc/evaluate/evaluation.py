@@ -244,6 +244,7 @@ def build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, tab
     fig = _build_figure(f, runs, designs, tables)
     if fig is not None:
         plots.freeze_best_legends(fig)
+        plots.release_layout_engine(fig)
     return fig
 
 

@@ -7,7 +7,9 @@ import weakref
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.layout_engine  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 from tiago_ftc.evaluate.metrics import cumulative_abs_error, reconstruct_force  # noqa: E402
@@ -404,9 +406,12 @@ def fig_observer_error(runs: dict) -> plt.Figure:
 def fig_mse_vs_thesis(mse) -> plt.Figure:
     """Our MSE per scenario and joint beside the thesis's Tables 7.4–7.6 (log scale).
 
-    ``mse``: the tidy ``mse`` table. Bars: every controller; black markers: the thesis's value
-    of each bar's ``thesis_counterpart`` (hollow where the reading is not the thesis's).
+    ``mse``: the tidy ``mse`` table. Panels: the scenarios the thesis tabulates (all of them
+    when it tabulates none); bars: every controller; black markers: the thesis's value of each
+    bar's ``thesis_counterpart`` (hollow where the reading is not the thesis's).
     """
+    if mse.thesis_mse_deg2.notna().any():  # the thesis's scenarios only: Tables 7.4–7.6
+        mse = mse[mse.scenario.isin(mse.scenario[mse.thesis_mse_deg2.notna()])]
     keys = [(sc, j) for sc in dict.fromkeys(mse.scenario) for j in ("theta1", "theta2")]
     ctrls = list(dict.fromkeys(mse.controller))
     fig, axes = plt.subplots(len(keys), 1, figsize=(9, 2.0 * len(keys)), sharex=True)
@@ -434,6 +439,7 @@ def fig_mse_vs_thesis(mse) -> plt.Figure:
                     label="thesis (same reading)" if like else "thesis (other reading)",
                 )
         ax.set_yscale("log")
+        _decade_ticks(ax)
         ax.set_ylabel(f"{sc}\n{j} [deg²]", fontsize=7)
         ax.grid(True, axis="y", lw=0.3)
         h, lab = ax.get_legend_handles_labels()
@@ -445,8 +451,48 @@ def fig_mse_vs_thesis(mse) -> plt.Figure:
     fig.suptitle(
         "Tracking MSE beside the thesis's Tables 7.4–7.6 (log scale; hatched: the thesis's reading)"
     )
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.35 / fig.get_figheight()))  # room for the title
     return fig
+
+
+def release_layout_engine(fig: plt.Figure) -> None:
+    """Drop the placeholder layout engine ``tight_layout`` leaves behind, once laid out.
+
+    With any engine set, every ``savefig`` first draws the whole figure (rendering disabled)
+    to run the layout: a third of a PNG's and a PDF's time for nothing, the layout being done
+    and the placeholder doing nothing. The files are the same bytes (tested).
+    """
+    if isinstance(fig.get_layout_engine(), matplotlib.layout_engine.PlaceHolderLayoutEngine):
+        fig.set_layout_engine(None)
+
+
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def _decade_label(value: float, _pos=None) -> str:
+    """``10⁻²`` for a power of ten, nothing between decades (a log axis' major ticks)."""
+    if not value > 0:
+        return ""
+    k = np.log10(value)
+    if abs(k - round(k)) > 1e-9:
+        return ""
+    return "10" + str(int(round(k))).translate(_SUPERSCRIPT)
+
+
+def _decade_ticks(ax) -> None:
+    """Label a log y-axis' decades in plain Unicode (10⁻²) instead of matplotlib's mathtext,
+    without minor ticks, when it spans two decades or more (else it keeps matplotlib's ticks,
+    whose minor labels are then the only ones).
+
+    Same labels; mathtext parses every distinct label once per backend and resolution (about
+    20 ms each), and the minor ticks of MSEs spanning nine decades are 70 tick objects a panel,
+    built again at every layout and draw.
+    """
+    lo, hi = ax.get_ylim()
+    if not (lo > 0 and hi / lo >= 100.0):
+        return
+    ax.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(_decade_label))
+    ax.yaxis.set_minor_locator(matplotlib.ticker.NullLocator())
 
 
 def fig_step_maxima(step) -> plt.Figure:

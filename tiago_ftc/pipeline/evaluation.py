@@ -168,6 +168,22 @@ def draw_figures(task: FigureTask) -> dict[str, bytes]:
     return images
 
 
+#: Seconds to build, draw and save one figure of a kind (PNG + PDF, thesis batch, this 2-core
+#: machine), for ordering the figure tasks; kinds not listed take about 0.35 s. Reading a run
+#: from disk in the worker adds about 0.02 s.
+FIGURE_COST_S = {
+    "mse_vs_thesis": 1.0,
+    "observer_error": 1.1,
+    "pole_maps": 0.9,
+    "step_maxima": 0.7,
+    "errors": 0.8,
+}
+
+
+def _figure_cost(f: FigureSpec, n_runs: int) -> float:
+    return FIGURE_COST_S.get(f.kind, 0.35) + 0.02 * n_runs
+
+
 def _draw_all(
     out: Path,
     experiment: str,
@@ -199,8 +215,8 @@ def _draw_all(
                 on_figure(f.stem)
         return images
     keys = list(runs)
-    # the figures drawn from the most runs first, so that no long one starts last
-    order = sorted(spec.figures, key=lambda f: -len(figure_inputs(f, keys)))
+    # the longest first, so that no long one starts last (longest processing time first)
+    order = sorted(spec.figures, key=lambda f: -_figure_cost(f, len(figure_inputs(f, keys))))
     tasks = [
         FigureTask(
             out,
