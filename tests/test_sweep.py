@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import signal
 import subprocess
 import sys
@@ -17,6 +18,7 @@ from typer.testing import CliRunner
 
 from tiago_ftc.cli.app import app
 from tiago_ftc.config.loader import CONFIG_ROOT
+from tiago_ftc.config.names import load_scenario
 from tiago_ftc.config.sweep import SweepConfig
 from tiago_ftc.pipeline.sweep import read_shards, sample_runs
 
@@ -380,3 +382,48 @@ def test_save_traces_keeps_whole_runs_beside_the_rows(tmp_path):
     assert {"t", "theta1", "f2_hat", "xhat4"} <= set(tr.columns)
     mse = float(np.mean(np.rad2deg(tr.theta2 - tr.theta2_des) ** 2))
     assert mse == pytest.approx(rows.loc[(1, "pid"), "mse_theta2_deg2"], rel=1e-6)
+
+
+@pytest.mark.parametrize(
+    "scenario, dims, expected",
+    [
+        ("leaning-person", ["fault.phi_deg"], "its phi_deg column"),
+        ("leaning-person", ["fault.t_on"], "no effect on a 'table' force profile"),
+        ("leaning-person", ["fault.mass"], "would replace the base scenario's 'table'"),
+        ("time-varying-force", ["fault.magnitude"], "'scenario2' force profile by a trapezoid"),
+        ("time-varying-force", ["fault.duration"], "the base profile is 'scenario2'"),
+        ("no-fault", ["fault.t_on"], "sweep fault.mass or fault.magnitude too"),
+    ],
+)
+def test_a_fault_dimension_the_base_cannot_take_is_refused(scenario, dims, expected):
+    """A dimension that would do nothing to the base's force profile (a table's onset, its own
+    orientation column) or silently replace it is a bad input, not a sweep of nothing."""
+    from tiago_ftc.config.sweep import apply_parameters
+
+    base = json.loads(load_scenario(scenario).model_dump_json())
+    with pytest.raises(ValueError, match=re.escape(expected)):
+        apply_parameters(base, {d: 1.0 for d in dims}, 0, None)
+
+
+def test_fault_dimensions_the_base_takes_are_applied():
+    from tiago_ftc.config.sweep import apply_parameters
+
+    nf = json.loads(load_scenario("no-fault").model_dump_json())
+    s = apply_parameters(nf, {"fault.mass": 0.3, "fault.t_on": 4.0}, 0, None)
+    mag = s["fault"]["magnitude"]
+    assert (mag["kind"], mag["mass"], mag["t_on"]) == ("trapezoid", 0.3, 4.0)
+    tvf = json.loads(load_scenario("time-varying-force").model_dump_json())
+    assert apply_parameters(tvf, {"fault.t_on": 25.0}, 0, None)["fault"]["magnitude"]["t_on"] == 25
+    lean = json.loads(load_scenario("leaning-person").model_dump_json())
+    assert apply_parameters(lean, {"mismatch.m2": 0.1}, 0, None)["mismatch"]["m2"] == 0.1
+
+
+def test_cli_refuses_a_dimension_the_base_scenario_cannot_take(tmp_path):
+    dims = {"fault.t_on": {"dist": "uniform", "low": 1.0, "high": 2.0}}
+    sw = _sweep(tmp_path, scenario="leaning-person", dimensions=dims, heatmap=None)
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", str(sw), "--out", str(out), "--json"])
+    assert res.exit_code == 2, res.output
+    err = json.loads(res.stdout)
+    assert err["key_path"] == "dimensions" and "no effect on a 'table'" in err["error"]
+    assert not out.exists()

@@ -110,12 +110,41 @@ class SweepConfig(StrictModel):
         return self
 
 
+def _check_fault_dimensions(mag: dict, params: dict[str, float]) -> None:
+    """Refuse a fault dimension that would do nothing to the base scenario's force profile, or
+    silently replace it: a sweep over it would report the effect of a parameter that never
+    changed (a table's onset, a table's own orientation column) or of another scenario."""
+    base = mag["kind"]
+    sized = "fault.mass" in params or "fault.magnitude" in params
+    kind = "trapezoid" if sized else base
+    for key in params:
+        if key in ("fault.mass", "fault.magnitude") and base not in ("none", "trapezoid"):
+            raise ValueError(
+                f"{key} would replace the base scenario's {base!r} force profile by a "
+                "trapezoid; sweep a scenario whose fault is a trapezoid (or none)"
+            )
+        if key == "fault.t_on" and kind not in ("trapezoid", "scenario2"):
+            raise ValueError(
+                f"fault.t_on has no effect on a {kind!r} force profile (a trapezoid's or "
+                "Scenario II's onset); "
+                + ("sweep fault.mass or fault.magnitude too" if kind == "none" else "use one")
+            )
+        if key == "fault.duration" and kind != "trapezoid":
+            raise ValueError(f"fault.duration is a trapezoid's; the base profile is {kind!r}")
+        if key == "fault.phi_deg" and kind == "table" and (mag.get("samples") or {}).get("phi_deg"):
+            raise ValueError(
+                "fault.phi_deg has no effect: the base scenario's table gives the orientation "
+                "(its phi_deg column)"
+            )
+
+
 def apply_parameters(
     base: dict, params: dict[str, float], noise_seed: int, duration: float | None
 ) -> dict:
     """A scenario dict with one run's sampled parameters applied (see ``DIMENSIONS``)."""
     s = copy.deepcopy(base)
     mag = s["fault"]["magnitude"]
+    _check_fault_dimensions(mag, params)
     fault_len = (mag["t_off"] - mag["t_on"]) if mag.get("t_off") is not None else None
     sigma = list(s["noise"]["sigma"])
     init_pos = list(
