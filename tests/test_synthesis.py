@@ -171,8 +171,9 @@ def test_narrow_strip_is_infeasible(ts_exact, synth_cfg):
         )
     assert exc.value.group in {"strip-lower", "strip-upper"}
     # the message names the config value that relaxes the group it localised
-    key = {"strip-lower": "region.beta (now 0.9)", "strip-upper": "region.alpha (now 0.901)"}
-    assert key[exc.value.group] in exc.value.suggestion and exc.value.suggestion in str(exc.value)
+    first = {"strip-lower": "lower region.beta (now 0.9", "strip-upper": "raise region.alpha"}
+    assert exc.value.suggestion.startswith(f"widen the strip: {first[exc.value.group]}")
+    assert "(now 0.901)" in exc.value.suggestion and exc.value.suggestion in str(exc.value)
 
 
 def test_too_small_observer_disk_is_infeasible(ts_exact, synth_cfg):

@@ -444,12 +444,16 @@ def _remedies(data: dict) -> dict[str, str]:
     out = {}
     region = data["region"]
     if region is not None:
+        # The certificate is for the strip as a whole with the rest; which bound the
+        # localisation names depends on the order the groups are added, so both are said.
+        a, b = region.alpha, region.beta
         out["strip-lower"] = (
-            f"lower region.beta (now {region.beta:g}): no pole may be faster than Re z = beta"
+            f"widen the strip: lower region.beta (now {b:g}; no pole may be faster than "
+            f"Re z = beta) or raise region.alpha (now {a:g})"
         )
         out["strip-upper"] = (
-            f"raise region.alpha (now {region.alpha:g}) towards 1: every pole must have "
-            "Re z below it, i.e. be at least that fast"
+            f"widen the strip: raise region.alpha (now {a:g}) towards 1 (every pole must lie "
+            f"left of it, i.e. be at least that fast) or lower region.beta (now {b:g})"
         )
     if data["envelope"] is not None:
         bounds = "a smaller step_deg, larger velocity_rad_s / input_Nm"
