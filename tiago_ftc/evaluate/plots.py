@@ -439,6 +439,9 @@ def fig_mse_vs_thesis(mse) -> plt.Figure:
                     label="thesis (same reading)" if like else "thesis (other reading)",
                 )
         ax.set_yscale("log")
+        shown = [v for v in vals + list(rows.thesis_mse_deg2) if np.isfinite(v) and v > 0]
+        if shown:  # bars and diamonds inside the panel, with room above for the markers
+            ax.set_ylim(min(shown) / 3.0, max(shown) * 6.0)
         _decade_ticks(ax)
         ax.set_ylabel(f"{sc}\n{j} [deg²]", fontsize=7)
         ax.grid(True, axis="y", lw=0.3)
