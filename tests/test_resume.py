@@ -117,3 +117,29 @@ def test_shared_pool_keeps_its_workers_from_phase_to_phase():
     third = []
     pool_map(_pid, list(range(6)), 2, third.append)
     assert not set(third) & workers
+
+
+def test_runs_of_one_loop_travel_together_in_chunks_longest_first():
+    """A worker task is the runs of one loop (one build per loop, not one per worker), cut so
+    that no task exceeds a third of a worker's share, the most expensive first; every run
+    appears exactly once."""
+    from types import SimpleNamespace
+
+    from tiago_ftc.pipeline.batch import _loop_groups
+
+    def task(key, substeps, backend="vm"):
+        spec = SimpleNamespace(key=lambda: key, ts=0.01, substeps=substeps)
+        scen = SimpleNamespace(duration=60.0)
+        return SimpleNamespace(spec=spec, backend=backend, duration=None, scenario=scen)
+
+    # the thesis batch's shape: many loops of three runs (one loop with 14 sub-steps)
+    tasks = [task(f"loop{k}", 14 if k == 5 else 6) for k in range(20) for _ in range(3)]
+    groups = _loop_groups(tasks, jobs=2)
+    assert [len(g) for g in groups] == [3] * 20
+    assert all(len({t.spec.key() for t in g}) == 1 for g in groups)
+    assert groups[0][0].spec.key() == "loop5"  # 14 sub-steps: the longest first
+    # one loop, 40 runs: cut into six tasks, not sent as one
+    many = [task("same", 6) for _ in range(40)]
+    chunks = _loop_groups(many, jobs=2)
+    assert [len(c) for c in chunks] == [7, 7, 7, 7, 7, 5]
+    assert sorted(map(id, sum(chunks, []))) == sorted(map(id, many))

@@ -9,6 +9,7 @@ carries the same input key. Every run is stored under its experiment (see
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -32,7 +33,7 @@ from tiago_ftc.pipeline.run_store import (
     write_manifest,
 )
 from tiago_ftc.pipeline.synthesis_store import StoredSynthesis, ensure_synthesis
-from tiago_ftc.pipeline.workers import RunTask, pool_map, precompile, run_task
+from tiago_ftc.pipeline.workers import RunTask, pool_map, precompile, run_task, run_tasks
 from tiago_ftc.sim.run import check_reference, loop_spec, raise_if_diverged
 
 __all__ = ["BatchPlan", "plan_batch", "execute_batch", "simulate_runs", "simulate_one"]
@@ -172,13 +173,30 @@ def _execute(
                 on_done(rows[-1])
         return rows
 
-    def done(r):
-        rows.append(r)
-        if on_done:
-            on_done(r)
+    def done(group_rows):
+        for r in group_rows:
+            rows.append(r)
+            if on_done:
+                on_done(r)
 
-    pool_map(run_task, tasks, jobs, done)
+    pool_map(run_tasks, _loop_groups(tasks, jobs), jobs, done)
     return rows
+
+
+def _loop_groups(tasks: list[RunTask], jobs: int) -> list[list[RunTask]]:
+    """The runs as worker tasks: the runs of one loop together, so that one worker builds it
+    (building costs 0.03–0.17 s a loop, and a loop's runs sent one by one land on every worker),
+    in chunks small enough to keep every worker busy; the longest first."""
+    by_loop: dict[tuple, list[RunTask]] = {}
+    for t in tasks:
+        by_loop.setdefault((t.spec.key(), t.backend), []).append(t)
+    # no task above a third of a worker's share: the last ones to finish are short
+    target = sum(map(_cost, tasks)) / (3 * jobs)
+    groups = []
+    for g in by_loop.values():
+        size = math.ceil(len(g) / max(1, math.ceil(sum(map(_cost, g)) / target)))
+        groups += [g[i : i + size] for i in range(0, len(g), size)]
+    return sorted(groups, key=lambda g: sum(map(_cost, g)), reverse=True)
 
 
 def _phase_times(marks: dict[str, float], t0: float) -> dict[str, float]:

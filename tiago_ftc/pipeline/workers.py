@@ -33,6 +33,7 @@ __all__ = [
     "RunTask",
     "ShardTask",
     "run_task",
+    "run_tasks",
     "run_shard",
     "run_metrics",
     "build_loop",
@@ -82,6 +83,12 @@ def run_task(task: RunTask) -> dict:
     )
     rec, csv, side = write_run(task.out, task.experiment, res, task.resolved)
     return rec.summary(str(csv), str(side), skipped=False)
+
+
+def run_tasks(tasks: list[RunTask]) -> list[dict]:
+    """Simulate and store runs in order, each stored as it finishes; those that share a loop
+    build it once (a worker keeps its loops)."""
+    return [run_task(t) for t in tasks]
 
 
 @dataclass(frozen=True)
