@@ -495,3 +495,32 @@ def test_an_unreachable_envelope_is_reported_numerical_with_its_own_lever(ts_exa
 
     with pytest.raises(NumericalError, match="looser envelope bounds"):
         _weighted_bryson_with(ts_exact, synth_cfg, velocity_rad_s=3.0)
+
+
+def test_a_solution_failing_the_check_is_retried_stricter_then_called_numerical(synth_cfg):
+    """A returned solution a hair below ε/2 is the solver's accuracy, not infeasibility: the
+    problem is solved again with a larger imposed margin; if no solution passes, the failure
+    is numerical (exit 3, the failing group named), never "infeasible"."""
+    import cvxpy as cp
+
+    from tiago_ftc.errors import NumericalError
+    from tiago_ftc.synthesis.lmi import LMI, LMIProblem, verify_lmis
+
+    eps = synth_cfg.solver.eps
+    X = cp.Variable((1, 1), symmetric=True)
+    lmis = [LMI("g", "X>=0", lambda v, bm: v["X"])]
+    problem = LMIProblem("toy", {"X": X}, lmis, cp.trace(X))
+
+    def short_by(amount):  # the check sees the solution minus `amount`, as a solver's error would
+        return lambda values: (values["X"], verify_lmis(lmis, {"X": values["X"] - amount}, eps))
+
+    x, info, ver = problem.solve_checked(synth_cfg.solver, short_by(0.9 * eps))
+    assert ver.verified and float(x[0, 0]) == pytest.approx(10 * eps, rel=1e-3)
+    assert info.attempts[0].startswith("margin 1ε") and "check fails in g" in info.attempts[0]
+    assert info.attempts[-1] == "margin 10ε: optimal, verified"
+    with pytest.raises(NumericalError) as exc:
+        problem.solve_checked(synth_cfg.solver, short_by(1e3 * eps))
+    err = exc.value
+    assert err.failing_group == "g" and err.exit_code == 3 and err.problem == "toy"
+    assert str(err).startswith("numerical: toy: solver reported 'optimal'")
+    assert "3 solutions refused" in str(err) and "not been shown infeasible" in str(err)

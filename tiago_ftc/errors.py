@@ -85,14 +85,19 @@ class NumericalError(TiagoFtcError):
         Which synthesis problem failed.
     suggestion : str
         What the user can change.
+    failing_group : str, optional
+        The constraint group a returned solution failed in the independent check, if any.
     """
 
     exit_code = 3
 
-    def __init__(self, message: str, problem: str, suggestion: str = ""):
+    def __init__(
+        self, message: str, problem: str, suggestion: str = "", failing_group: str | None = None
+    ):
         self.problem = problem
         self.group = "numerical"
         self.suggestion = suggestion
+        self.failing_group = failing_group
         tail = f" — {suggestion}" if suggestion else ""
         super().__init__(f"numerical: {problem}: {message}{tail}")
 

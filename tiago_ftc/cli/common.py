@@ -74,7 +74,7 @@ def check_writable(out: Path) -> None:
 def _error_fields(exc: TiagoFtcError) -> dict:
     """Where an error is (file, key path, problem, constraint group) and what relaxes it."""
     out = {}
-    for k in ("file", "key_path", "group", "problem", "suggestion"):
+    for k in ("file", "key_path", "group", "failing_group", "problem", "suggestion"):
         v = getattr(exc, k, None)
         if v:
             out[k] = v

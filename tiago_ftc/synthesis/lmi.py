@@ -8,6 +8,7 @@ the solver and checks its smallest eigenvalue (SPEC §5.4: never trust a status 
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import time
 import warnings
@@ -110,8 +111,14 @@ class Verification:
     verified: bool
     failing_groups: list[str]
 
-    def raise_if_failed(self, problem: str, status: str | None = None) -> None:
-        """Raise :class:`InfeasibleError` naming the first failing group, if any.
+    def raise_if_failed(
+        self, problem: str, status: str | None = None, attempts: int = 1, hint: str = ""
+    ) -> None:
+        """Refuse a solution that fails the check: :class:`NumericalError` naming the first
+        failing group, if any.
+
+        A returned solution is never a certificate of infeasibility: the problem may well be
+        feasible, the solver's answer is not accurate enough to trust.
 
         Parameters
         ----------
@@ -119,16 +126,24 @@ class Verification:
             Problem label (``pdc:weighted-bryson``, ``ruio`` ...).
         status : str, optional
             What the solver reported, quoted in the message.
+        attempts : int
+            How many solutions were refused.
+        hint : str
+            The problem's own first lever, put before the generic suggestion.
         """
         if self.verified:
             return
         g = self.failing_groups[0]
         said = f"solver reported '{status}' but " if status else ""
-        raise InfeasibleError(
-            f"{said}the NumPy check fails: smallest eigenvalue "
-            f"{self.group_margins[g]:.3g} < {self.threshold:.3g}",
-            group=g,
+        tries = f" ({attempts} solutions refused)" if attempts > 1 else ""
+        raise NumericalError(
+            f"{said}the NumPy check fails in group '{g}': smallest eigenvalue "
+            f"{self.group_margins[g]:.3g} < {self.threshold:.3g}{tries}",
             problem=problem,
+            suggestion=f"try {hint + ', ' if hint else ''}solver.eps 1e-5 (more room for the "
+            "solver's accuracy), another solver (SCS), or a wider region; the problem has not "
+            "been shown infeasible",
+            failing_group=g,
         )
 
 
@@ -173,6 +188,11 @@ def verify_lmis(
         verified=not failing,
         failing_groups=failing,
     )
+
+
+#: Margins the strict LMIs are imposed with, in multiples of ε, tried in turn while a returned
+#: solution fails the independent check at ε/2 (:meth:`LMIProblem.solve_checked`).
+STRICTNESS = (1.0, 10.0, 100.0)
 
 
 @dataclass(frozen=True)
@@ -276,13 +296,15 @@ class LMIProblem:
                 return g
         return groups[-1]
 
-    def attempt(self, opts: SolverOptions) -> tuple[dict[str, np.ndarray] | None, SolveInfo]:
+    def attempt(
+        self, opts: SolverOptions, strictness: float = 1.0
+    ) -> tuple[dict[str, np.ndarray] | None, SolveInfo]:
         """One solve that never raises: ``(values or None, info)``.
 
         ``values`` is None unless the solver returned a (possibly inaccurate) optimum; the caller
-        verifies it in NumPy either way.
+        verifies it in NumPy either way. The strict LMIs are imposed as ``⪰ strictness·ε·I``.
         """
-        status, dt, val = self._run(self._constraints(opts.eps), opts)
+        status, dt, val = self._run(self._constraints(opts.eps * strictness), opts)
         info = SolveInfo(solver=opts.name, status=status, solve_time_s=dt, objective=val)
         if status not in _OK:
             return None, info
@@ -311,6 +333,49 @@ class LMIProblem:
             "region, or solver.options such as {max_iter: 500}; the problem has not been shown "
             "infeasible",
         )
+
+    def solve_checked(self, opts: SolverOptions, check: Callable[[dict], tuple[Any, Verification]]):
+        """Solve and check in NumPy; while the check fails, solve again with a stricter margin.
+
+        ``check(values) -> (result, Verification)`` recovers what the caller uses (gains) and
+        verifies the LMIs on it, always at ε/2 (:func:`verify_lmis`). Each retry imposes the
+        strict LMIs with a larger margin (:data:`STRICTNESS`): a solution a hair below ε/2 is
+        the solver's accuracy, not infeasibility, and room above ε lets it pass.
+
+        Returns
+        -------
+        result, SolveInfo, Verification
+            Of the first solution that passes; ``info.attempts`` lists every attempt.
+
+        Raises
+        ------
+        InfeasibleError
+            A certificate of infeasibility (localised to a group).
+        NumericalError
+            No certificate, and no solution passed the check (or none came back).
+        """
+        infos, notes, refused = [], [], None
+        for k in STRICTNESS:
+            values, info = self.attempt(opts, strictness=k)
+            infos.append(info)
+            if values is None:
+                notes.append(f"margin {k:g}ε: {info.status}")
+                if self.certified_infeasible(info):
+                    break
+                continue
+            result, ver = check(values)
+            if ver.verified:
+                notes.append(f"margin {k:g}ε: {info.status}, verified")
+                total = sum(i.solve_time_s for i in infos)
+                info = dataclasses.replace(info, solve_time_s=total, attempts=notes)
+                return result, info, ver
+            notes.append(f"margin {k:g}ε: {info.status}, check fails in {ver.failing_groups[0]}")
+            refused = (ver, info, len([n for n in notes if "check fails" in n]))
+        if refused is not None and not any(self.certified_infeasible(i) for i in infos):
+            ver, info, n = refused
+            ver.raise_if_failed(self.name, info.status, attempts=n, hint=self.hint)
+        self.raise_failure(opts, infos)
+        raise AssertionError("unreachable")  # raise_failure always raises
 
     def solve(self, opts: SolverOptions) -> tuple[dict[str, np.ndarray], SolveInfo]:
         """Solve once; on failure raise :class:`InfeasibleError` (certificate) or

@@ -247,25 +247,27 @@ def synthesize_ruio(
     problem = LMIProblem(
         f"ruio-{fault_direction}", variables, lmis, objective, equalities, remedies=remedies
     )
-    values, info = problem.solve(solver)
+    Rs = [R_bar] if exact else list(R_rules)
 
-    Pv = values["P"]
-    Pinv = np.linalg.inv(Pv)
-    E = Pinv @ values["U"]
-    if exact:
-        E = project_decoupling(E, C, R_bar)
-    K = np.array([Pinv @ values[f"Y{i}"] for i in range(n_r)])
-    T = np.eye(n) + E @ C
+    def recover(values):
+        """The observer's matrices from a solution, and the LMIs verified on them."""
+        Pv = values["P"]
+        Pinv = np.linalg.inv(Pv)
+        E = Pinv @ values["U"]
+        if exact:
+            E = project_decoupling(E, C, R_bar)
+        K = np.array([Pinv @ values[f"Y{i}"] for i in range(n_r)])
+        T = np.eye(n) + E @ C
+        residual = max(float(np.linalg.norm(T @ Ri)) for Ri in Rs)
+        used = {"P": Pv, "U": Pv @ E} | {f"Y{i}": Pv @ K[i] for i in range(n_r)}
+        extra = {"decoupling": DECOUPLING_TOL - residual} if exact else None
+        return (Pv, E, K, T, residual), verify_lmis(lmis, used, solver.eps, extra)
+
+    (Pv, E, K, T, residual), info, ver = problem.solve_checked(solver, recover)
     N = np.array([T @ Ad[i] - K[i] @ C for i in range(n_r)])
     G = np.array([T @ Bd[i] for i in range(n_r)])
     L = np.array([K[i] - N[i] @ E for i in range(n_r)])
-    Rs = [R_bar] if exact else list(R_rules)
-    residual = max(float(np.linalg.norm(T @ Ri)) for Ri in Rs)
-    check = {"P": Pv, "U": Pv @ E} | {f"Y{i}": Pv @ K[i] for i in range(n_r)}
-    extra = {"decoupling": DECOUPLING_TOL - residual} if exact else None
-    ver = verify_lmis(lmis, check, solver.eps, extra)
     poles = np.array([np.linalg.eigvals(Ni) for Ni in N])
-    ver.raise_if_failed(f"ruio-{fault_direction}", info.status)
     return RUIODesign(
         E=E,
         T=T,
@@ -314,12 +316,16 @@ def synthesize_pio(
     problem = LMIProblem(
         "pio", variables, lmis, cp.trace(P) / n, remedies={"disk": disk_remedy("pio", region)}
     )
-    values, info = problem.solve(solver)
-    Pv = values["P"]
-    L = np.array([np.linalg.solve(Pv, values[f"Y{i}"]) for i in range(n_r)])
-    ver = verify_lmis(lmis, {"P": Pv} | {f"Y{i}": Pv @ L[i] for i in range(n_r)}, solver.eps)
+
+    def recover(values):
+        """The observer gains L_i = P⁻¹Y_i, and the LMIs verified on them."""
+        Pv = values["P"]
+        L = np.array([np.linalg.solve(Pv, values[f"Y{i}"]) for i in range(n_r)])
+        used = {"P": Pv} | {f"Y{i}": Pv @ L[i] for i in range(n_r)}
+        return (Pv, L), verify_lmis(lmis, used, solver.eps)
+
+    (Pv, L), info, ver = problem.solve_checked(solver, recover)
     poles = np.array([np.linalg.eigvals(A_a[i] - L[i] @ C_a) for i in range(n_r)])
-    ver.raise_if_failed("pio", info.status)
     return PIODesign(
         L=L,
         P=Pv,
