@@ -11,7 +11,7 @@ from scipy.linalg import solve_discrete_are
 from typer.testing import CliRunner
 
 from tiago_ftc.cli.app import app
-from tiago_ftc.config.loader import default_config_path
+from tiago_ftc.config.loader import CONFIG_ROOT, default_config_path
 from tiago_ftc.config.models import DiskRegion, Region, SolverOptions
 from tiago_ftc.errors import InfeasibleError
 from tiago_ftc.synthesis.observers import ruio_existence, synthesize_pio
@@ -524,3 +524,31 @@ def test_a_solution_failing_the_check_is_retried_stricter_then_called_numerical(
     assert err.failing_group == "g" and err.exit_code == 3 and err.problem == "toy"
     assert str(err).startswith("numerical: toy: solver reported 'optimal'")
     assert "3 solutions refused" in str(err) and "not been shown infeasible" in str(err)
+
+
+def test_pi_observer_of_a_turned_tilt_frame_verifies(tmp_path, synth_cfg):
+    """The published head with its tilt frame turned about y (a general five-premise model):
+    its PI observer's first solution missed ε/2 by ~2e-6 in 'disk' (Clarabel 0.11) and was
+    refused as infeasible; retried with a stricter imposed margin, it verifies."""
+    from tiago_ftc.config.loader import load_robot
+    from tiago_ftc.model.dynamics import HeadDynamics
+    from tiago_ftc.takagi_sugeno.augment import pi_observer_model
+    from tiago_ftc.takagi_sugeno.model import build_ts_model
+
+    src = (CONFIG_ROOT / "robot" / "tiago_head_urdf.urdf").read_text()
+    tilt = '<origin xyz="0.005 0.0 0.098" rpy="1.5707963267948966 0 0"/>'
+    assert tilt in src
+    urdf = tmp_path / "turned.urdf"
+    urdf.write_text(
+        src.replace(
+            tilt, tilt.replace('rpy="1.5707963267948966 0 0"', 'rpy="0 1.5707963267948966 0"')
+        )
+    )
+    model = build_ts_model(HeadDynamics.from_config(load_robot(urdf)), synth_cfg.ts, "exact")
+    assert model.kind == "general"
+    A_a, B_a, C_a = pi_observer_model(model)
+    d = synthesize_pio(A_a, B_a, C_a, synth_cfg.pio.region, synth_cfg.solver, model.names)
+    assert d.verification.verified and d.verification.min_margin >= synth_cfg.solver.eps / 2
+    assert d.info.attempts[-1].endswith("verified")
+    assert all("check fails in disk" in a for a in d.info.attempts[:-1])
+    assert np.abs(d.poles - synth_cfg.pio.region.sigma).max() < synth_cfg.pio.region.r

@@ -28,6 +28,8 @@ __all__ = [
     "SolveInfo",
     "Verification",
     "verify_lmis",
+    "first_verified",
+    "AttemptLog",
     "sym",
 ]
 
@@ -188,6 +190,74 @@ def verify_lmis(
         verified=not failing,
         failing_groups=failing,
     )
+
+
+@dataclass
+class AttemptLog:
+    """What a sequence of solve-and-check attempts gave (:func:`first_verified`).
+
+    Attributes
+    ----------
+    infos : list of SolveInfo
+        Every solve, in order.
+    notes : list of str
+        One line per attempt (label, status, verdict), for ``SolveInfo.attempts``.
+    refused : tuple of (Verification, SolveInfo), optional
+        The last solution the check refused.
+    n_refused : int
+    certified : bool
+        A solve returned a certificate of infeasibility (the attempts stopped there).
+    """
+
+    infos: list[SolveInfo] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    refused: tuple[Verification, SolveInfo] | None = None
+    n_refused: int = 0
+    certified: bool = False
+
+    def raise_if_refused(self, problem: str, hint: str = "") -> None:
+        """No certificate but a solution was refused: :class:`NumericalError` (its group)."""
+        if self.refused is not None and not self.certified:
+            ver, info = self.refused
+            ver.raise_if_failed(problem, info.status, attempts=self.n_refused, hint=hint)
+
+
+def first_verified(attempts, check):
+    """Try ``attempts`` in turn until a solution passes the independent check.
+
+    Parameters
+    ----------
+    attempts : iterable of (label, context, solve)
+        ``solve() -> (values or None, SolveInfo)``; evaluated lazily, one after the other.
+    check : callable
+        ``check(values, context) -> (result, Verification)``: recovers what the caller uses
+        and verifies the LMIs on it.
+
+    Returns
+    -------
+    result, info, ver, log
+        ``ver`` is None when no solution passed (``result`` and ``info`` too); ``info`` carries
+        the total solve time and every attempt's note; ``log`` is the :class:`AttemptLog`.
+    """
+    log = AttemptLog()
+    for label, context, solve in attempts:
+        values, info = solve()
+        log.infos.append(info)
+        if values is None:
+            log.notes.append(f"{label}: {info.status}")
+            if info.status in _CERTIFIED_INFEASIBLE:
+                log.certified = True
+                break
+            continue
+        result, ver = check(values, context)
+        if ver.verified:
+            log.notes.append(f"{label}: {info.status}, verified")
+            total = sum(i.solve_time_s for i in log.infos)
+            info = dataclasses.replace(info, solve_time_s=total, attempts=log.notes)
+            return result, info, ver, log
+        log.notes.append(f"{label}: {info.status}, check fails in {', '.join(ver.failing_groups)}")
+        log.refused, log.n_refused = (ver, info), log.n_refused + 1
+    return None, None, None, log
 
 
 #: Margins the strict LMIs are imposed with, in multiples of ε, tried in turn while a returned
@@ -354,27 +424,15 @@ class LMIProblem:
         NumericalError
             No certificate, and no solution passed the check (or none came back).
         """
-        infos, notes, refused = [], [], None
-        for k in STRICTNESS:
-            values, info = self.attempt(opts, strictness=k)
-            infos.append(info)
-            if values is None:
-                notes.append(f"margin {k:g}ε: {info.status}")
-                if self.certified_infeasible(info):
-                    break
-                continue
-            result, ver = check(values)
-            if ver.verified:
-                notes.append(f"margin {k:g}ε: {info.status}, verified")
-                total = sum(i.solve_time_s for i in infos)
-                info = dataclasses.replace(info, solve_time_s=total, attempts=notes)
-                return result, info, ver
-            notes.append(f"margin {k:g}ε: {info.status}, check fails in {ver.failing_groups[0]}")
-            refused = (ver, info, len([n for n in notes if "check fails" in n]))
-        if refused is not None and not any(self.certified_infeasible(i) for i in infos):
-            ver, info, n = refused
-            ver.raise_if_failed(self.name, info.status, attempts=n, hint=self.hint)
-        self.raise_failure(opts, infos)
+        attempts = (
+            (f"margin {k:g}ε", None, lambda k=k: self.attempt(opts, strictness=k))
+            for k in STRICTNESS
+        )
+        result, info, ver, log = first_verified(attempts, lambda values, _: check(values))
+        if ver is not None:
+            return result, info, ver
+        log.raise_if_refused(self.name, hint=self.hint)
+        self.raise_failure(opts, log.infos)
         raise AssertionError("unreachable")  # raise_failure always raises
 
     def solve(self, opts: SolverOptions) -> tuple[dict[str, np.ndarray], SolveInfo]:

@@ -28,6 +28,7 @@ from tiago_ftc.synthesis.lmi import (
     SolveInfo,
     Verification,
     cp,
+    first_verified,
     verify_lmis,
 )
 from tiago_ftc.takagi_sugeno.augment import AugmentedModel
@@ -325,45 +326,34 @@ def synthesize_pdc(
     Raises
     ------
     InfeasibleError
-        The solver certified infeasibility (names the constraint group), or no attempt's
-        solution passed the verification.
+        The solver certified infeasibility (names the constraint group).
     NumericalError
-        Every attempt failed numerically, without a certificate.
+        No certificate, and no attempt's solution passed the verification (the failing
+        group named) or none came back.
     """
     label = f"pdc:{name}"
     base = _problem_data(aug, variant, weights, region)
     ladder = COST_LADDER if base["lqr"] else (1.0,)
-    infos, notes, last_ver = [], [], None
-    for mult in ladder:
-        data = _problem_data(aug, variant, weights, region, cost_scale=base["c"] * mult)
-        data["name"] = name
-        problem, variables = _problem(data, rule_names)
-        values, info = problem.attempt(solver)
-        infos.append(info)
-        if values is None:
-            notes.append(f"c×{mult:g}: {info.status}")
-            if problem.certified_infeasible(info):
-                break
-            continue
+    problems: list[LMIProblem] = []
+
+    def attempts():
+        for mult in ladder:
+            data = _problem_data(aug, variant, weights, region, cost_scale=base["c"] * mult)
+            data["name"] = name
+            problem, _ = _problem(data, rule_names)
+            problems.append(problem)
+            yield f"c×{mult:g}", data, lambda problem=problem: problem.attempt(solver)
+
+    def check(values, data):
         K, Yv, gamma = _gains(values, data, len(aug.A))
         ver = verify_pdc_gains(
             aug, K, Yv, gamma, variant, weights, region, solver.eps, rule_names, data["c"]
         )
-        if not ver.verified:
-            last_ver = (ver, info)
-            notes.append(
-                f"c×{mult:g}: {info.status}, check fails in {', '.join(ver.failing_groups)}"
-            )
-            continue
-        notes.append(f"c×{mult:g}: {info.status}, verified")
-        info = SolveInfo(
-            solver=info.solver,
-            status=info.status,
-            solve_time_s=sum(i.solve_time_s for i in infos),
-            objective=info.objective,
-            iterations=info.iterations,
-            attempts=notes,
-        )
+        return (K, Yv, gamma, data), ver
+
+    result, info, ver, log = first_verified(attempts(), check)
+    if ver is not None:
+        K, Yv, gamma, data = result
         poles = np.array([np.linalg.eigvals(aug.A[i] - aug.B @ K[i]) for i in range(len(K))])
         n, m = data["B_s"].shape
         Q, R = (data["Q"], data["R"]) if data["lqr"] else (np.zeros(n), np.zeros(m))
@@ -384,7 +374,7 @@ def synthesize_pdc(
             region=data["region"],
             integral_gain=aug.integral_gain,
         )
-    if not any(problem.certified_infeasible(i) for i in infos) and base["lqr"]:
+    if not log.certified and base["lqr"]:
         # No certificate from the LQR problem. Its stability and region LMIs alone are a
         # necessary condition (homogeneous in (Y, W), so Y ⪰ I loses nothing), and that smaller
         # problem is well conditioned: a certificate there is a certificate for the variant.
@@ -401,11 +391,9 @@ def synthesize_pdc(
                 problem=label,
                 suggestion=fproblem.remedy(group),
             )
-    if last_ver is not None and not any(problem.certified_infeasible(i) for i in infos):
-        # A solution came back but none passes the independent check: refuse it.
-        ver, info = last_ver
-        ver.raise_if_failed(label, info.status)
-    problem.raise_failure(solver, infos)
+    # A solution came back but none passes the independent check: refuse it (numerical).
+    log.raise_if_refused(label, hint=problems[-1].hint)
+    problems[-1].raise_failure(solver, log.infos)
     raise AssertionError("unreachable")  # raise_failure always raises
 
 

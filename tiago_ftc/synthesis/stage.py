@@ -290,6 +290,7 @@ def design_summary(res: SynthesisResult) -> dict:
             "integral": d.integral,
             "n_states": int(d.K.shape[2]),
             "solver": d.info.solver,
+            "attempts": list(d.info.attempts),
         }
     obs = {}
     for name, d in res.observers.items():
@@ -320,4 +321,5 @@ def _observer_summary(d: RUIODesign | PIODesign) -> dict:
         "max_distance_from_centre": float(np.abs(d.poles - d.region.sigma).max()),
         "region": {"sigma": d.region.sigma, "r": d.region.r},
         "solver": d.info.solver,
+        "attempts": list(d.info.attempts),
     }
