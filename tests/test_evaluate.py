@@ -670,3 +670,69 @@ def test_mse_overview_keeps_the_thesis_scenarios_and_readable_ticks():
     plots._decade_ticks(ax)  # less than two decades: matplotlib's own ticks stay
     assert isinstance(ax.yaxis.get_minor_locator(), matplotlib.ticker.LogLocator)
     plt.close(fig)
+
+
+def test_step_maxima_of_several_controllers_per_tuning():
+    """Step runs are told apart by controller: the thesis's four tunings keep their variant
+    labels, controllers sharing a tuning (or a PD law, no variant) get their own bar, and
+    several step scenarios are prefixed; the ordering claim takes one row per tuning."""
+    import matplotlib.pyplot as plt
+
+    from tiago_ftc.config.experiment import ReportSpec
+    from tiago_ftc.evaluate import plots
+    from tiago_ftc.evaluate.report import summary_claims
+
+    def rows(scenario, pairs):
+        return [
+            {
+                "scenario": scenario,
+                "controller": c,
+                "variant": v,
+                "constraints": "",
+                "quantity": q,
+                "unit": "deg",
+                "max": m + k,
+                "thesis_max": th,
+                "limits_ok": True,
+            }
+            for k, q in enumerate(("theta1", "theta2"))
+            for c, v, m, th in pairs
+        ]
+
+    thesis = pd.DataFrame(
+        rows("step", [("tuning-stable", "stable", 2.0, 3.0), ("tuning-bryson", "bryson", 1.0, 2.0)])
+    )
+    assert list(plots._step_labels(thesis).unique()) == ["stable", "bryson"]
+    shared = pd.DataFrame(
+        rows(
+            "stepx",
+            [
+                ("complete", "weighted-bryson", 1.0, np.nan),
+                ("complete-pio", "weighted-bryson", 2.0, np.nan),
+                ("pid", "", 5.0, np.nan),
+            ],
+        )
+    )
+    assert list(plots._step_labels(shared).unique()) == ["complete", "complete-pio", "pid"]
+    two = pd.concat([shared, shared.assign(scenario="stepy")])
+    assert "stepy/pid" in set(plots._step_labels(two))
+    fig = plots.fig_step_maxima(shared)
+    assert [t.get_text() for t in fig.axes[0].get_xticklabels()] == [
+        "complete",
+        "complete-pio",
+        "pid",
+    ]
+    plt.close(fig)
+    # two controllers of one tuning beside another tuning: the ordering is per tuning
+    dup = pd.DataFrame(
+        rows(
+            "step",
+            [
+                ("tuning-stable", "stable", 2.0, 3.0),
+                ("complete", "stable", 2.5, 3.0),
+                ("tuning-bryson", "bryson", 1.0, 2.0),
+            ],
+        )
+    )
+    (claim,) = summary_claims({"step_maxima": dup}, ReportSpec()).itertuples()
+    assert claim.measured == "2 of 2 quantities" and claim.status == "pass"

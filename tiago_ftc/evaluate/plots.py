@@ -498,24 +498,34 @@ def _decade_ticks(ax) -> None:
     ax.yaxis.set_minor_locator(matplotlib.ticker.NullLocator())
 
 
+def _step_labels(step):
+    """One bar label per step run: its tuning when every run has its own (the thesis's four),
+    else the controller, prefixed by the scenario when there are several."""
+    runs = step.drop_duplicates(["scenario", "controller"])
+    if runs.variant.ne("").all() and runs.variant.is_unique:
+        return step.variant
+    if step.scenario.nunique() > 1:
+        return step.scenario + "/" + step.controller
+    return step.controller
+
+
 def fig_step_maxima(step) -> plt.Figure:
     """Our step-test maxima per tuning beside the thesis's Table 7.2 (diamonds)."""
     quantities = list(dict.fromkeys(step.quantity))
-    variants = list(dict.fromkeys(step.variant))
+    step = step.assign(label=_step_labels(step))
+    labels = list(dict.fromkeys(step.label))
     fig, axes = plt.subplots(1, len(quantities), figsize=(2.0 * len(quantities), 3.6))
     axes = np.atleast_1d(axes)
-    x = np.arange(len(variants))
+    x = np.arange(len(labels))
     for ax, q in zip(axes, quantities, strict=True):
-        rows = step[step.quantity == q].set_index("variant")
-        ax.bar(
-            x, [rows["max"].get(v, np.nan) for v in variants], color=[color_of(v) for v in variants]
-        )
-        th = [rows["thesis_max"].get(v, np.nan) for v in variants]
+        rows = step[step.quantity == q].set_index("label")
+        ax.bar(x, [rows["max"].get(v, np.nan) for v in labels], color=[color_of(v) for v in labels])
+        th = [rows["thesis_max"].get(v, np.nan) for v in labels]
         ax.plot(x, th, "D", ms=6, mfc="k", mec="k", ls="none", label="thesis")
         unit = rows["unit"].iloc[0] if len(rows) else ""
         ax.set_title(f"{q} [{unit}]", fontsize=8)
         ax.set_xticks(x)
-        ax.set_xticklabels(variants, rotation=45, ha="right", fontsize=6)
+        ax.set_xticklabels(labels, rotation=45, ha="right", fontsize=6)
         ax.grid(True, axis="y", lw=0.3)
     _best_legend(axes[0], fontsize=6)
     fig.suptitle("Step-test maxima beside the thesis's Table 7.2 (diamonds)")

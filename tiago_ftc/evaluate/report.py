@@ -68,8 +68,9 @@ TABLE_INFO: dict[str, tuple[str, str]] = {
     ),
     "step_maxima": (
         "Step tests: maxima of every state and input beside Table 7.2",
-        "Steps from half the lower to half the upper limit, no fault, full state; x_I in the "
-        "unit of the synthesis's integral convention.",
+        "Maxima of every run of a step scenario (Table 7.2's: steps from half the lower to half "
+        "the upper limit, no fault, full state); x_I in the unit of the synthesis's integral "
+        "convention. Step runs are judged here, not in the tracking MSE table.",
     ),
     "observer_error": (
         "Error of the unmeasured pan velocity estimate",
@@ -309,7 +310,8 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
     if len(step) and step.thesis_max.notna().any():
         same, total, diffs = 0, 0, []
         for q, g in step.groupby("quantity", sort=False):
-            g = g.dropna(subset=["thesis_max"])
+            # one row per tuning: Table 7.2 is per variant, whichever controllers ran it
+            g = g.dropna(subset=["thesis_max"]).drop_duplicates("variant")
             if len(g) < 2:
                 continue
             total += 1
@@ -426,10 +428,10 @@ def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
         v["estimation_error"] = ("; ".join(parts) if parts else "No faulted torque") + "."
     step = tables.get("step_maxima")
     if step is not None and len(step):
-        cons = step.drop_duplicates("variant")[["variant", "constraints"]]
+        cons = step.drop_duplicates(["variant", "constraints"])
         v["step_maxima"] = (
             "Constraints per tuning: "
-            + "; ".join(f"{r.variant}: {r.constraints}" for r in cons.itertuples())
+            + "; ".join(f"{r.variant or r.controller}: {r.constraints}" for r in cons.itertuples())
             + "."
         )
     obs = tables.get("observer_error")

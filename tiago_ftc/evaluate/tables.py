@@ -270,7 +270,7 @@ def step_maxima_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
     for (sc, ctrl), r in sorted(runs.items()):
         if r.scenario.reference.kind != "step":
             continue
-        variant = r.controller.variant or ctrl
+        variant = r.controller.variant if r.controller.law == "pdc" else ""
         d = r.data
         m = state_maxima(
             {
@@ -286,7 +286,9 @@ def step_maxima_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
         thesis_row = THESIS_STEP_MAXIMA.get(variant) if thesis else None
         syn = r.synthesis
         v = syn.variants.get(variant)
-        if v is None:
+        if r.controller.law != "pdc":
+            constraints = f"{r.controller.law.upper()} law (no synthesis)"
+        elif v is None:
             constraints = ""
         else:
             parts = ["Lyapunov" if v.tuning == "stable" else f"LQR ({v.tuning})"]
@@ -307,6 +309,7 @@ def step_maxima_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
             rows.append(
                 {
                     "scenario": sc,
+                    "controller": ctrl,
                     "variant": variant,
                     "constraints": constraints,
                     "quantity": q,
