@@ -736,3 +736,32 @@ def test_step_maxima_of_several_controllers_per_tuning():
     )
     (claim,) = summary_claims({"step_maxima": dup}, ReportSpec()).itertuples()
     assert claim.measured == "2 of 2 quantities" and claim.status == "pass"
+
+
+def test_report_says_what_it_could_not_judge_or_draw():
+    """A mismatch claim with only the stock loop on the other plant is information, not a
+    failure of 0 of 0 rows; a listed figure with nothing to show is named in both reports."""
+    from tiago_ftc.config.experiment import ReportSpec
+    from tiago_ftc.evaluate.report import render_html, render_markdown, summary_claims
+
+    mse = pd.DataFrame(
+        {
+            "scenario": ["no-fault"] * 2,
+            "controller": ["pid", "pid@other_head"],
+            "joint": ["theta2"] * 2,
+            "mse_deg2": [0.5, 1500.0],
+            "thesis_mse_deg2": [np.nan] * 2,
+            "thesis_complete_mse_deg2": [np.nan] * 2,
+            "like_for_like": [False] * 2,
+            "ratio_to_thesis": [np.nan] * 2,
+            "plant": ["", "other_head"],
+            "diverged": [False] * 2,
+        }
+    )
+    claims = summary_claims({"mse": mse}, ReportSpec(thesis_comparison=False))
+    (row,) = claims[claims.claim.str.contains("run on other_head")].itertuples()
+    assert row.status == "info" and row.measured.startswith("no controller to judge")
+    md = render_markdown({}, {}, [], [], "t", [], undrawn=["steps (step_maxima)"])
+    html = render_html({}, {}, {}, [], "t", [], undrawn=["steps (step_maxima)"])
+    for text in (md, html):
+        assert "Not drawn, nothing to show" in text and "steps (step_maxima)" in text

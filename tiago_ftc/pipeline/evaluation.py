@@ -335,6 +335,7 @@ def evaluate_experiment(
     title = manifest.get("title") or f"tiago-ftc: {experiment}"
     extra = {"summary": ev.summary, "explanations": ev.explanations, "flags": ev.flags}
     extra["thesis"] = spec.thesis_comparison
+    extra["undrawn"] = [f"{f.stem} ({f.kind})" for f in spec.figures if f.stem not in drawn]
     atomic_write_text(
         d / "report.md",
         render_markdown(ev.tables, ev.verdicts, captioned, missing, title, ev.assumptions, **extra),
