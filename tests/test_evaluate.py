@@ -524,6 +524,25 @@ def test_frozen_best_legends_draw_the_same_png():
     plt.close(fig)
 
 
+def _mse_without_thesis(scenario, joint, controllers, values, plants=None) -> pd.DataFrame:
+    """An ``mse`` table of one scenario and joint outside the thesis (no thesis values)."""
+    n = len(controllers)
+    return pd.DataFrame(
+        {
+            "scenario": [scenario] * n,
+            "controller": controllers,
+            "joint": [joint] * n,
+            "mse_deg2": values,
+            "thesis_mse_deg2": [np.nan] * n,
+            "thesis_complete_mse_deg2": [np.nan] * n,
+            "like_for_like": [False] * n,
+            "ratio_to_thesis": [np.nan] * n,
+            "plant": plants or [""] * n,
+            "diverged": [False] * n,
+        }
+    )
+
+
 def test_summary_claims_judge_only_what_has_a_reference():
     """Outside the thesis's scenarios no claim is judged against a missing thesis value, and the
     limits claim names the run furthest beyond its limit by the signed margin, whichever bound
@@ -531,19 +550,8 @@ def test_summary_claims_judge_only_what_has_a_reference():
     from tiago_ftc.config.experiment import ReportSpec
     from tiago_ftc.evaluate.report import summary_claims
 
-    mse = pd.DataFrame(
-        {
-            "scenario": ["mass-on-top"] * 2,
-            "controller": ["complete", "complete-literal"],
-            "joint": ["theta1"] * 2,
-            "mse_deg2": [0.01, 3.0],
-            "thesis_mse_deg2": [np.nan] * 2,
-            "thesis_complete_mse_deg2": [np.nan] * 2,
-            "like_for_like": [False] * 2,
-            "ratio_to_thesis": [np.nan] * 2,
-            "plant": [""] * 2,
-            "diverged": [False] * 2,
-        }
+    mse = _mse_without_thesis(
+        "mass-on-top", "theta1", ["complete", "complete-literal"], [0.01, 3.0]
     )
     base = {"position_exceeded": False, "velocity_exceeded": False, "torque_saturated": False}
     lim = pd.DataFrame(
@@ -744,19 +752,8 @@ def test_report_says_what_it_could_not_judge_or_draw():
     from tiago_ftc.config.experiment import ReportSpec
     from tiago_ftc.evaluate.report import render_html, render_markdown, summary_claims
 
-    mse = pd.DataFrame(
-        {
-            "scenario": ["no-fault"] * 2,
-            "controller": ["pid", "pid@other_head"],
-            "joint": ["theta2"] * 2,
-            "mse_deg2": [0.5, 1500.0],
-            "thesis_mse_deg2": [np.nan] * 2,
-            "thesis_complete_mse_deg2": [np.nan] * 2,
-            "like_for_like": [False] * 2,
-            "ratio_to_thesis": [np.nan] * 2,
-            "plant": ["", "other_head"],
-            "diverged": [False] * 2,
-        }
+    mse = _mse_without_thesis(
+        "no-fault", "theta2", ["pid", "pid@other_head"], [0.5, 1500.0], plants=["", "other_head"]
     )
     claims = summary_claims({"mse": mse}, ReportSpec(thesis_comparison=False))
     (row,) = claims[claims.claim.str.contains("run on other_head")].itertuples()
