@@ -412,6 +412,18 @@ def test_bad_experiment_exits_2(tmp_path):
     res = runner.invoke(app, ["run", str(p), "--out", str(tmp_path / "o")])
     assert res.exit_code == 2 and "complete-pio" in res.output
     assert not (tmp_path / "o").exists()
+    # a controller of the user's own whose tuning the synthesis config lacks: the experiment
+    # file and the key path are named
+    ctrl = tmp_path / "mine.yaml"
+    ctrl.write_text(yaml.safe_dump({"name": "mine", "variant": "nonexistent"}))
+    d = yaml.safe_load(p.read_text())
+    d["runs"][0]["controllers"] = [str(ctrl)]
+    p.write_text(yaml.safe_dump(d))
+    res = runner.invoke(app, ["run", str(p), "--out", str(tmp_path / "o"), "--json"])
+    err = json.loads(res.stdout)
+    assert res.exit_code == 2 and err["file"] == str(p) and err["key_path"] == "mine.variant"
+    assert "needs variant 'nonexistent'" in err["error"]
+    assert not (tmp_path / "o").exists()
 
 
 def _files(root: Path) -> dict[str, bytes]:

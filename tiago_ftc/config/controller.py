@@ -86,8 +86,13 @@ class ControllerConfig(StrictModel):
         return self
 
 
-def required_variants(synth: SynthesisConfig, controllers: list[ControllerConfig]) -> list[str]:
-    """PDC variants the controllers need, in order; a ConfigError if one is not configured."""
+def required_variants(
+    synth: SynthesisConfig, controllers: list[ControllerConfig], file: str | None = None
+) -> list[str]:
+    """PDC variants the controllers need, in order; a ConfigError if one is not configured.
+
+    ``file``: the experiment or sweep that names the controllers, for the message.
+    """
     need = []
     for c in controllers:
         if c.law == "pdc":
@@ -95,6 +100,7 @@ def required_variants(synth: SynthesisConfig, controllers: list[ControllerConfig
                 raise ConfigError(
                     f"controller {c.name!r} needs variant {c.variant!r}, which the synthesis "
                     f"config does not define (defined: {', '.join(synth.variants)})",
+                    file=file,
                     key_path=f"{c.name}.variant",
                 )
             if c.variant not in need:

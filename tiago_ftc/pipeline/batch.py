@@ -96,7 +96,7 @@ def plan_batch(path: Path, out: Path) -> BatchPlan:
             pairs.append((scen, ctrl))
             plants.append(plant)
         check_reference(scen, plant or robot, synth.ts, exp.duration, file=str(path))
-    required_variants(synth, [c for _, c in pairs])
+    required_variants(synth, [c for _, c in pairs], file=str(path))
     scen_names = {s.name for s, _ in pairs}
     for i, f in enumerate(exp.report.figures):
         if f.scenario is not None and f.scenario not in scen_names:

@@ -113,7 +113,7 @@ def plan_sweep(path: Path, out: Path) -> SweepPlan:
     synth = load_config(resolve_relative(cfg.synthesis, base_dir), SynthesisConfig)
     scen = load_scenario(resolve_relative(cfg.scenario, base_dir))
     ctrls = [load_controller(resolve_relative(c, base_dir)) for c in cfg.controllers]
-    required_variants(synth, ctrls)
+    required_variants(synth, ctrls, file=str(path))
     if cfg.format == "parquet":
         _require_pyarrow()
     runs = sample_runs(cfg)
