@@ -201,10 +201,9 @@ class LoopLayout:
             cols.append(a)
         if out is None:
             return np.hstack(cols)
-        # one concatenation, then one contiguous copy: block-by-block writes into the strided
-        # columns of ``out`` cost ten times more
-        out[...] = np.hstack(cols)
-        return out
+        # one concatenation straight into ``out`` (no temporary to copy): block-by-block writes
+        # into its strided columns cost ten times more
+        return np.concatenate(cols, axis=1, out=out)
 
     def initial_state(
         self,
