@@ -181,26 +181,32 @@ def _trapezoid_rows(p: MagnitudeProfile, t: np.ndarray, g: float) -> np.ndarray:
 def fault_orientation(p: OrientationProfile, t: np.ndarray) -> np.ndarray:
     """φ(t), rad."""
     t = np.asarray(t, float)
-    if p.amplitude_deg == 0.0:  # a constant lean: no sine to evaluate (same numbers)
-        return np.full(t.shape, np.deg2rad(p.phi_deg + 0.0))
     return np.deg2rad(p.phi_deg + p.amplitude_deg * np.sin(p.omega * t))
+
+
+def _table_angles(fault):
+    """A table profile's own orientation samples (``phi_deg``), or None."""
+    m = fault.magnitude
+    return m.samples.phi_deg if m.kind == "table" and m.samples.phi_deg is not None else None
 
 
 def constant_fault_angle(fault) -> float | None:
     """φ, rad, of a fault whose orientation does not vary in time; None if it does."""
-    m = fault.magnitude
-    if m.kind == "table" and m.samples.phi_deg is not None:
+    if _table_angles(fault) is not None or fault.orientation.amplitude_deg != 0.0:
         return None
-    if fault.orientation.amplitude_deg != 0.0:
-        return None
-    return float(fault_orientation(fault.orientation, np.zeros(1))[0])
+    return float(np.deg2rad(fault.orientation.phi_deg + 0.0))
 
 
 def fault_angle(fault, t: np.ndarray) -> np.ndarray:
-    """φ(t), rad, of a fault: a table's ``phi_deg`` column when it has one, else the profile."""
-    m = fault.magnitude
-    if m.kind == "table" and m.samples.phi_deg is not None:
-        return np.deg2rad(np.interp(np.asarray(t, float), m.samples.t, m.samples.phi_deg))
+    """φ(t), rad, of a fault: a table's ``phi_deg`` column when it has one, else the profile
+    (a constant lean without evaluating its sine)."""
+    t = np.asarray(t, float)
+    phi0 = constant_fault_angle(fault)
+    if phi0 is not None:
+        return np.full(t.shape, phi0)
+    table = _table_angles(fault)
+    if table is not None:
+        return np.deg2rad(np.interp(t, fault.magnitude.samples.t, table))
     return fault_orientation(fault.orientation, t)
 
 
