@@ -462,8 +462,9 @@ def release_layout_engine(fig: plt.Figure) -> None:
     """Drop the placeholder layout engine ``tight_layout`` leaves behind, once laid out.
 
     With any engine set, every ``savefig`` first draws the whole figure (rendering disabled)
-    to run the layout: a third of a PNG's and a PDF's time for nothing, the layout being done
-    and the placeholder doing nothing. The files are the same bytes (tested).
+    to run the layout, for nothing: the layout is done and the placeholder does nothing.
+    Measured over the thesis's 17 figures: 4 % of their time. The files are the same bytes
+    (tested).
     """
     if isinstance(fig.get_layout_engine(), matplotlib.layout_engine.PlaceHolderLayoutEngine):
         fig.set_layout_engine(None)
