@@ -236,15 +236,18 @@ def test_batch_end_to_end_2s(thesis_batch):
         "pid-pose",
     }
     # every row beyond the tolerance gives its measured cause; a PDC row also what its design
-    # says: the slowest pole (the synthesis summary's own number) against the active α
+    # says: the slowest pole (the synthesis summary's own number) against α, and that the
+    # thesis's printed eq. 4.6 makes it the analytic centre (no active constraint)
     (summary,) = (out.parent / "synthesis").glob("*/summary.json")
-    slowest = json.loads(summary.read_text())["controllers"]["weighted-bryson"]["pole_real_range"]
+    designs = json.loads(summary.read_text())["controllers"]
+    slowest = designs["weighted-bryson-printed"]["pole_real_range"]
     rows = [ln for ln in md.splitlines() if ln.startswith("- complete-pose ")]
     assert rows, "no complete-pose row beyond the tolerance in a 2 s run"
     for ln in rows:
         assert "Our error fits e ≈" in ln
         assert f"slowest closed-loop pole at Re z = {slowest[1]:.4f}" in ln
-        assert "α = 0.993; the strip's upper bound is the active constraint" in ln
+        assert "α = 0.993; the analytic centre of its LMIs" in ln
+        assert "active constraint (LMI slack" not in ln
     assert not any("Its design" in ln for ln in md.splitlines() if ln.startswith("- pid-pose "))
     again = json.loads(
         runner.invoke(app, ["run", str(exp), "--out", str(out.parent), "--json"]).stdout

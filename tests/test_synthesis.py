@@ -67,6 +67,8 @@ def test_every_design_verified_with_poles_in_regions(result, synth_cfg):
         "bryson",
         "weighted-bryson",
         "no-integral",
+        "weighted-bryson-printed",
+        "no-integral-printed",
     }
     for name, d in result.controllers.items():
         assert d.verification.verified, name
@@ -552,3 +554,91 @@ def test_pi_observer_of_a_turned_tilt_frame_verifies(tmp_path, synth_cfg):
     assert d.info.attempts[-1].endswith("verified")
     assert all("check fails in disk" in a for a in d.info.attempts[:-1])
     assert np.abs(d.poles - synth_cfg.pio.region.sigma).max() < synth_cfg.pio.region.r
+
+
+def _barrier(lmis, values):
+    """−Σ log det of the blocks, by slogdet (independent of the Cholesky in the solver)."""
+    total = 0.0
+    for c in lmis:
+        M = np.asarray(c.build(values, np.block), dtype=float)
+        sign, logdet = np.linalg.slogdet(0.5 * (M + M.T))
+        assert sign > 0, c.name
+        total -= logdet
+    return total
+
+
+def test_analytic_centre_closed_forms():
+    """Intervals, a simplex and a matrix interval have centres known in closed form."""
+    from tiago_ftc.synthesis.lmi import LMI, analytic_centre
+
+    one = np.ones((1, 1))
+    simplex = [
+        LMI("x", "x", lambda v, bm: v["x"][0:1, 0:1]),
+        LMI("y", "y", lambda v, bm: v["x"][1:2, 0:1]),
+        LMI("s", "1-x-y", lambda v, bm: one - v["x"][0:1, 0:1] - v["x"][1:2, 0:1]),
+    ]
+    vals, info = analytic_centre(simplex, {"x": np.array([[0.01], [0.9]])})
+    assert info.converged
+    np.testing.assert_allclose(vals["x"].ravel(), [1 / 3, 1 / 3], atol=1e-10)
+    # {0 ≺ Y ≺ I} (3×3 symmetric): the centre is I/2, whatever the start
+    box = [LMI("lo", "Y", lambda v, bm: v["Y"]), LMI("hi", "I-Y", lambda v, bm: np.eye(3) - v["Y"])]
+    start = np.diag([0.1, 0.5, 0.98]) + 0.01 * (np.ones((3, 3)) - np.eye(3))
+    vals, info = analytic_centre(box, {"Y": start}, symmetric={"Y"})
+    assert info.converged
+    np.testing.assert_allclose(vals["Y"], np.eye(3) / 2, atol=1e-10)
+    with pytest.raises(ValueError, match="strictly feasible"):
+        analytic_centre(box, {"Y": 2 * np.eye(3)}, symmetric={"Y"})
+
+
+def test_printed_lqr_design_is_the_analytic_centre(result, synth_cfg, ts_exact):
+    """eq. 4.6 as printed (objective: centre): the barrier of its LMIs is stationary at the
+    design (finite differences along random feasible directions), no LMI is active, and every
+    pole lies inside the strip, not on it."""
+    from tiago_ftc.synthesis.lmi import LMI
+    from tiago_ftc.synthesis.pdc import _data_lmis, _problem_data
+
+    for name in ("weighted-bryson-printed", "no-integral-printed"):
+        d = result.controllers[name]
+        v = synth_cfg.variants[name]
+        aug = augment_pdc(ts_exact, synth_cfg.psi_value, v.integral, synth_cfg.integral_gain)
+        data = _problem_data(aug, v, synth_cfg.weights, synth_cfg.region, d.cost_scale)
+        lmis = [c for c in _data_lmis(data, ts_exact.names) if c.group != "gamma"]
+        lmis.append(LMI("gamma", "Y", lambda v, bm: v["Y"]))
+        S, S_u = data["S"], data["S_u"]
+        x = {"Y": d.Y} | {
+            f"W{i}": np.diag(1 / S_u) @ d.K[i] @ np.diag(S) @ d.Y for i in range(len(d.K))
+        }
+        phi0 = _barrier(lmis, x)
+        rng = np.random.default_rng(1)
+        for _ in range(5):
+            # small steps: the feasible set is thin (1e-3 relative leaves it), so the cubic
+            # term would swamp a first-order test at larger ones
+            D = {k: rng.standard_normal(np.shape(a)) * 1e-6 * np.abs(a).max() for k, a in x.items()}
+            D["Y"] = 0.5 * (D["Y"] + D["Y"].T)
+            plus = _barrier(lmis, {k: x[k] + D[k] for k in x})
+            minus = _barrier(lmis, {k: x[k] - D[k] for k in x})
+            slope = (plus - minus) / 2
+            curvature = plus + minus - 2 * phi0
+            assert curvature > 0
+            assert abs(slope) <= 1e-2 * curvature  # stationary: first order ≪ second order
+        # the γ optimum of the same tuning lies on the boundary: a far larger barrier
+        twin = result.controllers[name.removesuffix("-printed")]
+        xt = {"Y": twin.Y} | {
+            f"W{i}": np.diag(1 / S_u) @ twin.K[i] @ np.diag(S) @ twin.Y for i in range(len(d.K))
+        }
+        assert _barrier(lmis, xt) > phi0 + 10
+        assert d.verification.group_margins["strip-upper"] > 10 * synth_cfg.solver.eps
+        a, b = synth_cfg.region.alpha, synth_cfg.region.beta
+        assert b + 1e-3 < d.poles.real.min() and d.poles.real.max() < a - 1e-3, name
+        assert any("analytic centre" in note for note in d.info.attempts)
+        # the γ reported is the bound the centre achieves, above the optimum of its twin
+        assert d.gamma > twin.gamma
+
+
+def test_centre_objective_refuses_the_stability_cone():
+    from pydantic import ValidationError
+
+    from tiago_ftc.config.models import PDCVariant
+
+    with pytest.raises(ValidationError, match="centre"):
+        PDCVariant(tuning="stable", objective="centre")

@@ -208,7 +208,7 @@ def test_synthesis_and_tracking_on_the_tiago_urdf_head(tmp_path):
     assert res.exit_code == 0, res.output
     js = json.loads(res.stdout)
     assert all(c["verified"] for c in js["controllers"].values())
-    assert len(js["controllers"]) == 5
+    assert len(js["controllers"]) == 7
     assert {"ruio-tilt", "pio"} <= set(js["observers"])
     assert all(o["verified"] for o in js["observers"].values())
     res = runner.invoke(

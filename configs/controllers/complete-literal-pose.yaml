@@ -4,7 +4,7 @@
 # (SPEC §14); kept to show what the direction costs.
 name: complete-literal-pose
 law: pdc
-variant: weighted-bryson
+variant: weighted-bryson-printed      # eq. 4.6 as printed: the analytic centre of the LMIs (docs/fidelity.md)
 observer: ruio-literal
 estimator: reference
 compensate_gravity: true

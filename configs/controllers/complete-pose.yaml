@@ -3,7 +3,7 @@
 # active compensation of gravity and fault.
 name: complete-pose
 law: pdc
-variant: weighted-bryson
+variant: weighted-bryson-printed      # eq. 4.6 as printed: the analytic centre of the LMIs (docs/fidelity.md)
 observer: ruio-tilt                 # R = [0, B22, 0, 0]ᵀ: rejects every tilt load exactly (SPEC §14)
 estimator: reference
 compensate_gravity: true

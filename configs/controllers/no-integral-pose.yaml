@@ -2,7 +2,7 @@
 # The thesis's scheme without integral states (6-state weighted-Bryson PDC).
 name: no-integral-pose
 law: pdc
-variant: no-integral
+variant: no-integral-printed      # eq. 4.6 as printed: the analytic centre of the LMIs (docs/fidelity.md)
 observer: ruio-tilt                 # R = [0, B22, 0, 0]ᵀ: rejects every tilt load exactly (SPEC §14)
 estimator: reference
 compensate_gravity: true

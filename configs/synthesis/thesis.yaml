@@ -28,6 +28,11 @@ variants:                # PDC tunings (thesis Tables 7.1, 7.2)
   bryson: {tuning: bryson}
   weighted-bryson: {tuning: weighted-bryson}
   no-integral: {tuning: weighted-bryson, integral: false}
+  # The thesis's own reading of eq. 4.6 (its pose-reading controllers): the printed bound
+  # [[γI, 0], [0, Y]] > 0 ("assuming zero initial state") leaves γ free, so the LQR problem is
+  # one of feasibility and the design is the analytic centre of its LMIs (docs/fidelity.md).
+  weighted-bryson-printed: {tuning: weighted-bryson, objective: centre}
+  no-integral-printed: {tuning: weighted-bryson, integral: false, objective: centre}
 ruio:
   region: {sigma: 0.2391, r: 0.2391}   # disk D(sigma, r), thesis eq. 7.4
   fault_direction: tilt                # observer "ruio": tilt R = [0, B22, 0, 0]ᵀ (default), literal (eq. 5.10 at nominal B11) or rule-dependent (least squares); all three are synthesised

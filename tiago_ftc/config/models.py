@@ -297,6 +297,24 @@ class PDCVariant(StrictModel):
     integral: bool = True
     strip: bool = True
     envelope: Envelope | None = None
+    objective: Literal["gamma", "centre"] = Field(
+        "gamma",
+        description=(
+            "gamma: minimise the LQR bound γ with [[γI, I], [I, Y]] ⪰ 0 (SPEC §5.2); centre: "
+            "eq. 4.6 as printed, [[γI, 0], [0, Y]] ≻ 0 with a zero initial state, which leaves γ "
+            "free: a feasibility problem, solved as an interior-point solver ends it, at the "
+            "analytic centre of the LMIs (docs/fidelity.md)"
+        ),
+    )
+
+    @model_validator(mode="after")
+    def _centre_needs_lqr(self) -> PDCVariant:
+        if self.objective == "centre" and (self.tuning == "stable" or self.envelope is not None):
+            raise ValueError(
+                "objective 'centre' takes an LQR tuning (identity, bryson, weighted-bryson) "
+                "without an envelope: the stability LMIs alone are a cone, with no centre"
+            )
+        return self
 
 
 #: RUIO fault directions (SPEC §6, §14): ``tilt`` R = [0, B22, 0, 0]ᵀ rejects every tilt load
@@ -350,6 +368,10 @@ class SynthesisConfig(StrictModel):
             "bryson": PDCVariant(tuning="bryson"),
             "weighted-bryson": PDCVariant(tuning="weighted-bryson"),
             "no-integral": PDCVariant(tuning="weighted-bryson", integral=False),
+            "weighted-bryson-printed": PDCVariant(tuning="weighted-bryson", objective="centre"),
+            "no-integral-printed": PDCVariant(
+                tuning="weighted-bryson", integral=False, objective="centre"
+            ),
         }
     )
     ruio: RUIOConfig = RUIOConfig()

@@ -191,7 +191,9 @@ def _design_notes(runs: dict, designs) -> dict[str, str]:
         slowest = float(d.poles.real.max())
         margin = d.verification.group_margins.get("strip-upper")
         eps = r.synthesis.solver.eps
-        active = margin is not None and margin <= 10 * eps
+        variant = r.synthesis.variants.get(ctrl.variant)
+        centre = variant is not None and variant.objective == "centre"
+        active = margin is not None and margin <= 10 * eps and not centre
         # Ts/(1 − z) ≈ −Ts/ln z for a real pole near 1: the loop's slowest time constant
         speed = f" (time constant {r.synthesis.ts / (1 - slowest):.2g} s)" if slowest < 1 else ""
         out[ctrl.name] = (
@@ -202,6 +204,9 @@ def _design_notes(runs: dict, designs) -> dict[str, str]:
                 " the optimum lies on α, which places the slowest pole (docs/fidelity.md"
                 " measures α against the weights)"
                 if active
+                else "; the analytic centre of its LMIs (eq. 4.6 as printed leaves γ free): no"
+                " constraint is active, the weights and the strip shape the design together"
+                if centre
                 else ""
             )
             + "."

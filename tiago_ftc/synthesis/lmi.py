@@ -31,6 +31,8 @@ __all__ = [
     "first_verified",
     "AttemptLog",
     "sym",
+    "analytic_centre",
+    "CentreInfo",
 ]
 
 Builder = Callable[[dict[str, Any], Callable], Any]
@@ -496,6 +498,157 @@ class DesignPayload:
             elif f.name in cls._MODELS:
                 v = meta.get(f.name)
                 kwargs[f.name] = None if v is None else cls._MODELS[f.name].model_validate(v)
-            else:
+            elif f.name in meta or f.default is dataclasses.MISSING:
                 kwargs[f.name] = meta[f.name]
+            # else: a field added later, absent from older artifacts: its default
         return cls(**kwargs)
+
+
+@dataclass(frozen=True)
+class CentreInfo:
+    """How :func:`analytic_centre` converged.
+
+    Attributes
+    ----------
+    iterations : int
+        Newton steps taken.
+    decrement : float
+        Newton decrement ``λ = sqrt(gᵀ H⁻¹ g)`` of the barrier at the returned point: the
+        certificate of centrality (the barrier exceeds its minimum by at most about ``λ²/2``).
+    barrier : float
+        ``−Σ log det F_j`` at the returned point.
+    converged : bool
+        ``decrement ≤ tol``.
+    """
+
+    iterations: int
+    decrement: float
+    barrier: float
+    converged: bool
+
+
+def analytic_centre(
+    lmis: list[LMI],
+    start: dict[str, np.ndarray],
+    symmetric: set[str] = frozenset(),
+    tol: float = 1e-5,
+    max_iter: int = 200,
+) -> tuple[dict[str, np.ndarray], CentreInfo]:
+    """The analytic centre of ``{x : F_j(x) ≻ 0 for every LMI j}``, by damped Newton.
+
+    The centre minimises the log-det barrier ``φ(x) = −Σ_j log det F_j(x)``; it is the point an
+    interior-point method returns for a feasibility problem (its central path converges to the
+    analytic centre of the optimal face, here the whole feasible set). Every block must be affine
+    in the variables; its coefficient matrices are read off the builders by evaluating them on a
+    basis, so the LMIs are the ones the verifier checks.
+
+    Parameters
+    ----------
+    lmis : list of LMI
+        Blocks ``F_j`` (their NumPy builders are used with ``np.block``).
+    start : dict[str, ndarray]
+        A strictly feasible point: every block positive definite.
+    symmetric : set of str
+        Variables that are symmetric matrices (one coordinate per upper-triangle entry).
+    tol : float
+        Converged when the Newton decrement is at most this: the barrier is then within about
+        ``tol²/2`` of its minimum. Newton goes on to ``tol/1000`` or until no step lowers the
+        barrier in double precision.
+    max_iter : int
+
+    Returns
+    -------
+    values : dict[str, ndarray]
+        The centre (same names and shapes as ``start``).
+    CentreInfo
+
+    Raises
+    ------
+    ValueError
+        ``start`` is not strictly feasible.
+    """
+    names = list(start)
+    shapes = {k: np.shape(start[k]) for k in names}
+    coords: list[tuple[str, tuple[int, ...]]] = []
+    for k in names:
+        shp = shapes[k]
+        if k in symmetric:
+            coords += [(k, (a, b)) for a in range(shp[0]) for b in range(a, shp[1])]
+        else:
+            coords += [(k, idx) for idx in np.ndindex(*shp)]
+
+    def unpack(x: np.ndarray) -> dict[str, np.ndarray]:
+        out = {k: np.zeros(shapes[k]) for k in names}
+        for xi, (k, idx) in zip(x, coords, strict=True):
+            out[k][idx] = xi
+            if k in symmetric:
+                out[k][idx[::-1]] = xi
+        return out
+
+    def pack(values: dict[str, np.ndarray]) -> np.ndarray:
+        return np.array([np.asarray(values[k], dtype=float)[idx] for k, idx in coords])
+
+    def block(c: LMI, values: dict) -> np.ndarray:
+        M = np.asarray(c.build(values, np.block), dtype=float)
+        return 0.5 * (M + M.T)
+
+    zero = unpack(np.zeros(len(coords)))
+    F0 = [block(c, zero) for c in lmis]
+    basis = np.eye(len(coords))
+    # (p, d, d) coefficient matrices per block: F_j(x) = F0_j + Σ_k x_k Fk_j[k]
+    Fk = [np.empty((len(coords), *f.shape)) for f in F0]
+    for k in range(len(coords)):
+        vals = unpack(basis[k])
+        for j, c in enumerate(lmis):
+            Fk[j][k] = block(c, vals) - F0[j]
+
+    def barrier(x: np.ndarray) -> float:
+        total = 0.0
+        for f0, fk in zip(F0, Fk, strict=True):
+            F = f0 + np.tensordot(x, fk, axes=1)
+            try:
+                L = np.linalg.cholesky(F)
+            except np.linalg.LinAlgError:
+                return np.inf
+            total -= 2.0 * float(np.log(np.diag(L)).sum())
+        return total
+
+    x = pack(start)
+    phi = barrier(x)
+    if not np.isfinite(phi):
+        raise ValueError("analytic_centre: the starting point is not strictly feasible")
+    dec = np.inf
+    steps = 0
+    while steps < max_iter:
+        steps += 1
+        g = np.zeros(len(coords))
+        H = np.zeros((len(coords), len(coords)))
+        for f0, fk in zip(F0, Fk, strict=True):
+            F = f0 + np.tensordot(x, fk, axes=1)
+            # With F = L Lᵀ and B_k = L⁻¹ F_k L⁻ᵀ: ∂φ/∂x_k = −tr B_k and
+            # ∂²φ/∂x_k∂x_l = tr(B_k B_l) = ⟨B_k, B_l⟩ (B symmetric): one matrix product.
+            Linv = np.linalg.inv(np.linalg.cholesky(F))
+            B = (Linv @ fk @ Linv.T).reshape(len(coords), -1)  # (p, d²)
+            g -= B[:, :: F.shape[0] + 1].sum(axis=1)
+            H += B @ B.T
+        dx = -np.linalg.solve(H, g)
+        dec = float(np.sqrt(max(-g @ dx, 0.0)))
+        if dec <= 1e-3 * tol:
+            break
+        # Damped Newton (1/(1+λ) keeps a self-concordant barrier's iterate strictly feasible),
+        # then a longer step while it lowers the barrier more.
+        t = 1.0 if dec < 0.25 else 1.0 / (1.0 + dec)
+        best_t, best_phi = 0.0, phi
+        while True:
+            trial = barrier(x + t * dx)
+            if trial < best_phi:
+                best_t, best_phi = t, trial
+            if t >= 1.0 or trial > best_phi:
+                break
+            t = min(1.0, 2.0 * t)
+        if best_t == 0.0:
+            break  # no decrease at machine precision: as central as this arithmetic allows
+        x, phi = x + best_t * dx, best_phi
+    return unpack(x), CentreInfo(
+        iterations=steps, decrement=dec, barrier=float(phi), converged=dec <= tol
+    )

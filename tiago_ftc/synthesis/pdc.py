@@ -7,6 +7,9 @@ Decision variables ``Y = Yᵀ ≻ 0`` and ``W_i`` (``K_i = W_i Y⁻¹``), ``M_i 
   ``[[Y, M_iᵀ, Y Q½, W_iᵀ], [M_i, Y, 0, 0], [Q½ Y, 0, I, 0], [W_i, 0, 0, R⁻¹]] ⪰ 0``
 * strip β < Re(λ) < α (thesis §4.3):  ``2αY − M_i − M_iᵀ ≻ 0`` and ``M_i + M_iᵀ − 2βY ≻ 0``
 
+``objective: centre`` reads eq. 4.6 as printed instead: ``[[γI, 0], [0, Y]] ≻ 0`` leaves γ
+free, and the design is the analytic centre of the LQR and strip LMIs (``_centre_design``).
+
 The problem is posed in scaled coordinates ``ξ = S ξ_s``, ``u = S_u u_s`` (S = diag ē) with the
 cost normalised by an estimate of 1/γ from the DARE of one vertex, which makes every variant
 well conditioned (SPEC §5.4). Gains are returned in physical units.
@@ -14,19 +17,22 @@ well conditioned (SPEC §5.4). Gains are returned in physical units.
 
 from __future__ import annotations
 
+import dataclasses
+import time
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import solve_discrete_are
 
 from tiago_ftc.config.models import Envelope, PDCVariant, Region, SolverOptions, Weights
-from tiago_ftc.errors import InfeasibleError
+from tiago_ftc.errors import InfeasibleError, NumericalError
 from tiago_ftc.synthesis.lmi import (
     LMI,
     DesignPayload,
     LMIProblem,
     SolveInfo,
     Verification,
+    analytic_centre,
     cp,
     first_verified,
     verify_lmis,
@@ -64,7 +70,8 @@ class PDCDesign(DesignPayload):
     cost_scale : float
         Normalisation c applied to Q and R in scaled coordinates.
     gamma : float or None
-        Optimal γ (scaled, normalised cost); None for ``stable``.
+        LQR bound γ (scaled, normalised cost): the optimum with ``objective: gamma``, the bound
+        the analytic centre achieves with ``objective: centre``; None for ``stable``.
     poles : (n_rules, n_x) complex ndarray
         Vertex closed-loop poles of ``Ã_i − B̃ K_i``.
     info : SolveInfo
@@ -74,6 +81,8 @@ class PDCDesign(DesignPayload):
         The strip the design was verified in (None without one).
     integral_gain : float
         κ of the integral states, ``x_I⁺ = x_I + κ (θ − θ_des)``: 1 or Ts (s).
+    objective : str
+        ``gamma`` (the γ optimum) or ``centre`` (the analytic centre: eq. 4.6 as printed).
     """
 
     name: str
@@ -91,6 +100,7 @@ class PDCDesign(DesignPayload):
     integral: bool
     region: Region | None
     integral_gain: float = 1.0
+    objective: str = "gamma"
 
     _MODELS = {"region": Region}
 
@@ -354,6 +364,10 @@ def synthesize_pdc(
     result, info, ver, log = first_verified(attempts(), check)
     if ver is not None:
         K, Yv, gamma, data = result
+        if variant.objective == "centre":
+            K, Yv, gamma, info, ver = _centre_design(
+                label, aug, variant, weights, region, solver, rule_names, data, K, Yv, info
+            )
         poles = np.array([np.linalg.eigvals(aug.A[i] - aug.B @ K[i]) for i in range(len(K))])
         n, m = data["B_s"].shape
         Q, R = (data["Q"], data["R"]) if data["lqr"] else (np.zeros(n), np.zeros(m))
@@ -373,6 +387,7 @@ def synthesize_pdc(
             integral=aug.integral,
             region=data["region"],
             integral_gain=aug.integral_gain,
+            objective=variant.objective,
         )
     if not log.certified and base["lqr"]:
         # No certificate from the LQR problem. Its stability and region LMIs alone are a
@@ -395,6 +410,66 @@ def synthesize_pdc(
     log.raise_if_refused(label, hint=problems[-1].hint)
     problems[-1].raise_failure(solver, log.infos)
     raise AssertionError("unreachable")  # raise_failure always raises
+
+
+def _centre_design(
+    label: str,
+    aug: AugmentedModel,
+    variant: PDCVariant,
+    weights: Weights,
+    region: Region,
+    solver: SolverOptions,
+    rule_names: list[str],
+    data: dict,
+    K: np.ndarray,
+    Yv: np.ndarray,
+    info: SolveInfo,
+) -> tuple[np.ndarray, np.ndarray, float, SolveInfo, Verification]:
+    """Eq. 4.6 as printed: the analytic centre of the LQR and region LMIs and of ``Y ≻ 0``.
+
+    The printed bound ``[[γI, 0], [0, Y]] ≻ 0`` ("assuming zero initial state") does not couple
+    γ to Y, so minimising γ constrains nothing and an interior-point solver ends at the analytic
+    centre of the remaining LMIs. It is computed by Newton's method on their log-det barrier,
+    started from the verified γ solution (strictly feasible, if barely); γ is then reported as
+    the bound this design achieves, the smallest with ``[[γI, I], [I, Y]] ⪰ 2εI``.
+    """
+    S, S_u = data["S"], data["S_u"]
+    lmis = [c for c in _data_lmis(data, rule_names) if c.group != "gamma"]
+    lmis.append(LMI("gamma", "Y (printed [[γI, 0], [0, Y]])", lambda v, bm: v["Y"]))
+    start = {"Y": Yv} | {
+        f"W{i}": (np.diag(1 / S_u) @ K[i] @ np.diag(S)) @ Yv for i in range(len(K))
+    }
+    t0 = time.perf_counter()
+    values, centre = analytic_centre(lmis, start, symmetric={"Y"})
+    dt = time.perf_counter() - t0
+    if not centre.converged:
+        raise NumericalError(
+            f"the analytic centre did not converge: Newton decrement {centre.decrement:.2g} "
+            f"after {centre.iterations} steps",
+            problem=label,
+            suggestion="use objective: gamma for this variant, or a wider region",
+        )
+    values["gamma"] = np.asarray(_gamma_bound(values["Y"], solver.eps))
+    K, Yv, gamma = _gains(values, data, len(aug.A))
+    ver = verify_pdc_gains(
+        aug, K, Yv, gamma, variant, weights, region, solver.eps, rule_names, data["c"]
+    )
+    ver.raise_if_failed(label, "analytic centre")
+    note = (
+        f"analytic centre: {centre.iterations} Newton steps, decrement {centre.decrement:.1e}, "
+        f"{dt:.2f} s"
+    )
+    info = dataclasses.replace(
+        info, solve_time_s=info.solve_time_s + dt, attempts=[*info.attempts, note]
+    )
+    return K, Yv, gamma, info, ver
+
+
+def _gamma_bound(Y: np.ndarray, eps: float) -> float:
+    """Smallest γ with ``[[γI, I], [I, Y]] ⪰ 2εI``: ``(γ − 2ε)(λ − 2ε) ≥ 1`` for every
+    eigenvalue λ of Y, i.e. ``γ = 2ε + 1/(λ_min(Y) − 2ε)``."""
+    lam = float(np.linalg.eigvalsh(Y).min())
+    return 2 * eps + 1.0 / (lam - 2 * eps)
 
 
 def _data_lmis(data: dict, rule_names: list[str]) -> list[LMI]:

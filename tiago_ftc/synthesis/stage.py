@@ -281,6 +281,7 @@ def design_summary(res: SynthesisResult) -> dict:
             "solve_time_s": d.info.solve_time_s,
             "objective": d.info.objective,
             "gamma": d.gamma,
+            "design": "analytic centre" if d.objective == "centre" else "gamma optimum",
             "cost_scale": d.cost_scale,
             "pole_real_range": list(d.pole_real_range),
             "max_pole_modulus": d.max_pole_modulus,
