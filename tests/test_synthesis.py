@@ -642,3 +642,13 @@ def test_centre_objective_refuses_the_stability_cone():
 
     with pytest.raises(ValidationError, match="centre"):
         PDCVariant(tuning="stable", objective="centre")
+
+
+def test_centre_variant_alone_equals_the_one_started_from_its_twin(result, robot_cfg, synth_cfg):
+    """Started from the γ twin's solution or solving it itself: the same problem, the same bits."""
+    alone = synthesize(robot_cfg, synth_cfg, variants=["no-integral-printed"], observers=False)
+    d, ref = alone.controllers["no-integral-printed"], result.controllers["no-integral-printed"]
+    assert any("γ solution of no-integral" in n for n in ref.info.attempts)
+    assert not any("γ solution of" in n for n in d.info.attempts)
+    np.testing.assert_array_equal(d.K, ref.K)
+    np.testing.assert_array_equal(d.Y, ref.Y)

@@ -310,11 +310,15 @@ def synthesize_pdc(
     region: Region,
     solver: SolverOptions,
     rule_names: list[str],
+    start: PDCDesign | None = None,
 ) -> PDCDesign:
     """Synthesise and verify one PDC variant.
 
     Tries the cost normalisations of :data:`COST_LADDER` in turn and accepts the first solution
     that passes the NumPy verification; every attempt is recorded in ``info.attempts``.
+    ``objective: centre`` then moves to the analytic centre; ``start``, the verified γ design of
+    the same variant with ``objective: gamma`` (the same problem, so the same solution), saves
+    solving it again.
 
     Parameters
     ----------
@@ -342,6 +346,14 @@ def synthesize_pdc(
         group named) or none came back.
     """
     label = f"pdc:{name}"
+    if variant.objective == "centre" and start is not None and start.objective == "gamma":
+        data = _problem_data(aug, variant, weights, region, cost_scale=start.cost_scale)
+        note = f"γ solution of {start.name} (the same problem)"
+        info = dataclasses.replace(start.info, solve_time_s=0.0, attempts=[note])
+        K, Yv, gamma, info, ver = _centre_design(
+            label, aug, variant, weights, region, solver, rule_names, data, start.K, start.Y, info
+        )
+        return _design(name, aug, variant, data, K, Yv, gamma, info, ver)
     base = _problem_data(aug, variant, weights, region)
     ladder = COST_LADDER if base["lqr"] else (1.0,)
     problems: list[LMIProblem] = []
@@ -368,27 +380,7 @@ def synthesize_pdc(
             K, Yv, gamma, info, ver = _centre_design(
                 label, aug, variant, weights, region, solver, rule_names, data, K, Yv, info
             )
-        poles = np.array([np.linalg.eigvals(aug.A[i] - aug.B @ K[i]) for i in range(len(K))])
-        n, m = data["B_s"].shape
-        Q, R = (data["Q"], data["R"]) if data["lqr"] else (np.zeros(n), np.zeros(m))
-        return PDCDesign(
-            name=name,
-            K=K,
-            Y=Yv,
-            S=data["S"],
-            S_u=data["S_u"],
-            Q=Q,
-            R=R,
-            cost_scale=data["c"],
-            gamma=gamma,
-            poles=poles,
-            info=info,
-            verification=ver,
-            integral=aug.integral,
-            region=data["region"],
-            integral_gain=aug.integral_gain,
-            objective=variant.objective,
-        )
+        return _design(name, aug, variant, data, K, Yv, gamma, info, ver)
     if not log.certified and base["lqr"]:
         # No certificate from the LQR problem. Its stability and region LMIs alone are a
         # necessary condition (homogeneous in (Y, W), so Y ⪰ I loses nothing), and that smaller
@@ -410,6 +402,41 @@ def synthesize_pdc(
     log.raise_if_refused(label, hint=problems[-1].hint)
     problems[-1].raise_failure(solver, log.infos)
     raise AssertionError("unreachable")  # raise_failure always raises
+
+
+def _design(
+    name: str,
+    aug: AugmentedModel,
+    variant: PDCVariant,
+    data: dict,
+    K: np.ndarray,
+    Yv: np.ndarray,
+    gamma: float | None,
+    info: SolveInfo,
+    ver: Verification,
+) -> PDCDesign:
+    """The :class:`PDCDesign` of verified gains."""
+    poles = np.array([np.linalg.eigvals(aug.A[i] - aug.B @ K[i]) for i in range(len(K))])
+    n, m = data["B_s"].shape
+    Q, R = (data["Q"], data["R"]) if data["lqr"] else (np.zeros(n), np.zeros(m))
+    return PDCDesign(
+        name=name,
+        K=K,
+        Y=Yv,
+        S=data["S"],
+        S_u=data["S_u"],
+        Q=Q,
+        R=R,
+        cost_scale=data["c"],
+        gamma=gamma,
+        poles=poles,
+        info=info,
+        verification=ver,
+        integral=aug.integral,
+        region=data["region"],
+        integral_gain=aug.integral_gain,
+        objective=variant.objective,
+    )
 
 
 def _centre_design(

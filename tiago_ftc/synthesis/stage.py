@@ -216,9 +216,18 @@ def synthesize(
         v = cfg.variants[name]
         t = time.perf_counter()
         aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.integral_gain)
+        # a centre variant starts from its γ twin's solution when that is already solved
+        twin = next(
+            (
+                controllers[t]
+                for t, tv in cfg.variants.items()
+                if t in controllers and tv == v.model_copy(update={"objective": "gamma"})
+            ),
+            None,
+        )
         try:
             controllers[name] = synthesize_pdc(
-                name, aug, v, cfg.weights, cfg.region, cfg.solver, model.names
+                name, aug, v, cfg.weights, cfg.region, cfg.solver, model.names, start=twin
             )
         except (InfeasibleError, NumericalError) as exc:
             failures.append(exc)
