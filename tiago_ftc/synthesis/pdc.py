@@ -346,13 +346,12 @@ def synthesize_pdc(
         group named) or none came back.
     """
     label = f"pdc:{name}"
+    setting = _Setting(aug, variant, weights, region, solver, rule_names)
     if variant.objective == "centre" and start is not None and start.objective == "gamma":
         data = _problem_data(aug, variant, weights, region, cost_scale=start.cost_scale)
         note = f"γ solution of {start.name} (the same problem)"
         info = dataclasses.replace(start.info, solve_time_s=0.0, attempts=[note])
-        K, Yv, gamma, info, ver = _centre_design(
-            label, aug, variant, weights, region, solver, rule_names, data, start.K, start.Y, info
-        )
+        K, Yv, gamma, info, ver = _centre_design(label, setting, data, start.K, start.Y, info)
         return _design(name, aug, variant, data, K, Yv, gamma, info, ver)
     base = _problem_data(aug, variant, weights, region)
     ladder = COST_LADDER if base["lqr"] else (1.0,)
@@ -377,9 +376,7 @@ def synthesize_pdc(
     if ver is not None:
         K, Yv, gamma, data = result
         if variant.objective == "centre":
-            K, Yv, gamma, info, ver = _centre_design(
-                label, aug, variant, weights, region, solver, rule_names, data, K, Yv, info
-            )
+            K, Yv, gamma, info, ver = _centre_design(label, setting, data, K, Yv, info)
         return _design(name, aug, variant, data, K, Yv, gamma, info, ver)
     if not log.certified and base["lqr"]:
         # No certificate from the LQR problem. Its stability and region LMIs alone are a
@@ -439,18 +436,20 @@ def _design(
     )
 
 
+@dataclass(frozen=True)
+class _Setting:
+    """What one variant's synthesis is posed on (the arguments of :func:`synthesize_pdc`)."""
+
+    aug: AugmentedModel
+    variant: PDCVariant
+    weights: Weights
+    region: Region
+    solver: SolverOptions
+    rule_names: list[str]
+
+
 def _centre_design(
-    label: str,
-    aug: AugmentedModel,
-    variant: PDCVariant,
-    weights: Weights,
-    region: Region,
-    solver: SolverOptions,
-    rule_names: list[str],
-    data: dict,
-    K: np.ndarray,
-    Yv: np.ndarray,
-    info: SolveInfo,
+    label: str, st: _Setting, data: dict, K: np.ndarray, Yv: np.ndarray, info: SolveInfo
 ) -> tuple[np.ndarray, np.ndarray, float, SolveInfo, Verification]:
     """Eq. 4.6 as printed: the analytic centre of the LQR and region LMIs and of ``Y ≻ 0``.
 
@@ -460,8 +459,9 @@ def _centre_design(
     started from the verified γ solution (strictly feasible, if barely); γ is then reported as
     the bound this design achieves, the smallest with ``[[γI, I], [I, Y]] ⪰ 2εI``.
     """
+    aug, solver = st.aug, st.solver
     S, S_u = data["S"], data["S_u"]
-    lmis = [c for c in _data_lmis(data, rule_names) if c.group != "gamma"]
+    lmis = [c for c in _data_lmis(data, st.rule_names) if c.group != "gamma"]
     lmis.append(LMI("gamma", "Y (printed [[γI, 0], [0, Y]])", lambda v, bm: v["Y"]))
     start = {"Y": Yv} | {
         f"W{i}": (np.diag(1 / S_u) @ K[i] @ np.diag(S)) @ Yv for i in range(len(K))
@@ -479,7 +479,7 @@ def _centre_design(
     values["gamma"] = np.asarray(_gamma_bound(values["Y"], solver.eps))
     K, Yv, gamma = _gains(values, data, len(aug.A))
     ver = verify_pdc_gains(
-        aug, K, Yv, gamma, variant, weights, region, solver.eps, rule_names, data["c"]
+        aug, K, Yv, gamma, st.variant, st.weights, st.region, solver.eps, st.rule_names, data["c"]
     )
     ver.raise_if_failed(label, "analytic centre")
     note = (
