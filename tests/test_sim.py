@@ -783,3 +783,23 @@ def test_force_inputs_equal_the_in_loop_force_bit_for_bit(name, axis):
     assert (np.ptp(phis) == 0) == (name == "mass-on-top")
     with pytest.raises(ValueError, match="fault axis"):
         force_components(mags, phis, "z")
+
+
+@pytest.mark.slow
+def test_literal_ruio_reproduces_the_per_sample_integral_number(tmp_path):
+    """With eq. 4.10's per-sample integral (the convention the issue measured it in), the literal
+    eq. 5.10 direction leaks the tilt load into θ1 exactly as before: 3.49 deg² under the mass
+    (docs/simulation.md); the shipped Σ e·Ts integral changes the design, not the leak's cause."""
+    from tiago_ftc.config.loader import default_config_path
+
+    cfg = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
+    cfg["integral"] = "sample"
+    p = tmp_path / "synthesis.yaml"
+    p.write_text(yaml.safe_dump(cfg))
+    args = ["simulate", "--config", str(p), "--scenario", "mass-on-top"]
+    res = runner.invoke(
+        app, [*args, "--controller", "complete-literal", "--out", str(tmp_path), "--json"]
+    )
+    assert res.exit_code == 0, res.output
+    (run,) = json.loads(res.stdout)["runs"]
+    assert run["mse_deg2"][0] == pytest.approx(3.49, rel=0.01)
