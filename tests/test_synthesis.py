@@ -652,3 +652,29 @@ def test_centre_variant_alone_equals_the_one_started_from_its_twin(result, robot
     assert not any("γ solution of" in n for n in d.info.attempts)
     np.testing.assert_array_equal(d.K, ref.K)
     np.testing.assert_array_equal(d.Y, ref.Y)
+
+
+def test_centre_does_not_depend_on_the_cost_normalisation(result, synth_cfg, ts_exact):
+    """(Y, W) ↦ (Y, W)/k maps the LMIs of cost scale c onto those of k·c by congruence, so the
+    analytic centre, hence the gains, are the same (docs/fidelity.md)."""
+    from tiago_ftc.synthesis.lmi import LMI, analytic_centre
+    from tiago_ftc.synthesis.pdc import _data_lmis, _problem_data
+
+    d = result.controllers["no-integral-printed"]
+    v = synth_cfg.variants["no-integral-printed"]
+    aug = augment_pdc(ts_exact, synth_cfg.psi_value, v.integral, synth_cfg.integral_gain)
+    gains = []
+    for k in (1.0, 10.0):
+        data = _problem_data(aug, v, synth_cfg.weights, synth_cfg.region, d.cost_scale * k)
+        lmis = [c for c in _data_lmis(data, ts_exact.names) if c.group != "gamma"]
+        lmis.append(LMI("gamma", "Y", lambda v, bm: v["Y"]))
+        S, S_u = data["S"], data["S_u"]
+        start = {"Y": d.Y / k} | {
+            f"W{i}": np.diag(1 / S_u) @ d.K[i] @ np.diag(S) @ d.Y / k for i in range(len(d.K))
+        }
+        vals, info = analytic_centre(lmis, start, symmetric={"Y"})
+        assert info.converged
+        Yi = np.linalg.inv(vals["Y"])
+        gains.append([np.diag(S_u) @ vals[f"W{i}"] @ Yi @ np.diag(1 / S) for i in range(len(d.K))])
+    np.testing.assert_allclose(gains[1], gains[0], rtol=1e-6, atol=1e-9 * np.abs(d.K).max())
+    np.testing.assert_allclose(gains[0], d.K, rtol=1e-6, atol=1e-9 * np.abs(d.K).max())
