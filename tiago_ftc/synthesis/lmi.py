@@ -565,7 +565,8 @@ def analytic_centre(
     Raises
     ------
     ValueError
-        ``start`` is not strictly feasible.
+        ``start`` is not strictly feasible, or the barrier is not strictly convex in some
+        coordinate (its centre is not unique).
     """
     names = list(start)
     shapes = {k: np.shape(start[k]) for k in names}
@@ -601,11 +602,14 @@ def analytic_centre(
         vals = unpack(basis[k])
         for j, c in enumerate(lmis):
             Fk[j][k] = block(c, vals) - F0[j]
+    # Each block depends on few coordinates (a rule's LMI on Y and its own W_i): keep those.
+    active = [np.flatnonzero(np.any(fk != 0, axis=(1, 2))) for fk in Fk]
+    Fk = [fk[a] for fk, a in zip(Fk, active, strict=True)]
 
     def barrier(x: np.ndarray) -> float:
         total = 0.0
-        for f0, fk in zip(F0, Fk, strict=True):
-            F = f0 + np.tensordot(x, fk, axes=1)
+        for f0, fk, a in zip(F0, Fk, active, strict=True):
+            F = f0 + np.tensordot(x[a], fk, axes=1)
             try:
                 L = np.linalg.cholesky(F)
             except np.linalg.LinAlgError:
@@ -623,15 +627,21 @@ def analytic_centre(
         steps += 1
         g = np.zeros(len(coords))
         H = np.zeros((len(coords), len(coords)))
-        for f0, fk in zip(F0, Fk, strict=True):
-            F = f0 + np.tensordot(x, fk, axes=1)
+        for f0, fk, a in zip(F0, Fk, active, strict=True):
+            F = f0 + np.tensordot(x[a], fk, axes=1)
             # With F = L Lᵀ and B_k = L⁻¹ F_k L⁻ᵀ: ∂φ/∂x_k = −tr B_k and
             # ∂²φ/∂x_k∂x_l = tr(B_k B_l) = ⟨B_k, B_l⟩ (B symmetric): one matrix product.
             Linv = np.linalg.inv(np.linalg.cholesky(F))
-            B = (Linv @ fk @ Linv.T).reshape(len(coords), -1)  # (p, d²)
-            g -= B[:, :: F.shape[0] + 1].sum(axis=1)
-            H += B @ B.T
-        dx = -np.linalg.solve(H, g)
+            B = (Linv @ fk @ Linv.T).reshape(len(a), -1)  # (p_j, d²)
+            g[a] -= B[:, :: F.shape[0] + 1].sum(axis=1)
+            H[np.ix_(a, a)] += B @ B.T
+        try:
+            dx = -np.linalg.solve(H, g)
+        except np.linalg.LinAlgError as exc:
+            raise ValueError(
+                "analytic_centre: the barrier's Hessian is singular (a coordinate enters no "
+                "block, or the feasible set is flat in it)"
+            ) from exc
         dec = float(np.sqrt(max(-g @ dx, 0.0)))
         if dec <= 1e-3 * tol:
             break

@@ -467,7 +467,12 @@ def _centre_design(
         f"W{i}": (np.diag(1 / S_u) @ K[i] @ np.diag(S)) @ Yv for i in range(len(K))
     }
     t0 = time.perf_counter()
-    values, centre = analytic_centre(lmis, start, symmetric={"Y"})
+    try:
+        values, centre = analytic_centre(lmis, start, symmetric={"Y"})
+    except ValueError as exc:
+        raise NumericalError(
+            str(exc), problem=label, suggestion="use objective: gamma for this variant"
+        ) from exc
     dt = time.perf_counter() - t0
     if not centre.converged:
         raise NumericalError(
