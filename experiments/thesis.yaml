@@ -53,7 +53,7 @@ runs:                                            # the thesis's reading (-pose) 
 report:
   thesis_comparison: true          # these scenarios are the thesis's: its numbers go beside ours
   thesis_controller: complete-pose # our run of the thesis's scheme, in the thesis's reading
-  trajectory_controller: complete  # the same scheme with velocity feed-forward (ours)
+  trajectory_controller: complete  # our reading: velocity feed-forward, the γ-optimal design of SPEC §5.2
   literal_controller: complete-literal   # the literal eq. 5.10 RUIO direction
   candidate_controller: complete-pio
   baseline_controller: pid-pose    # the robot's stock loop with position set-points
