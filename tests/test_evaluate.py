@@ -243,8 +243,18 @@ def test_batch_end_to_end_2s(thesis_batch):
     slowest = designs["weighted-bryson-printed"]["pole_real_range"]
     rows = [ln for ln in md.splitlines() if ln.startswith("- complete-pose ")]
     assert rows, "no complete-pose row beyond the tolerance in a 2 s run"
+    # the first half's MSE, recomputed from the stored trace
+    tr = pd.read_csv(out / "runs" / "no-fault" / "complete-pose.csv")
+    half = len(tr) // 2
+    row = mse[(mse.scenario == "no-fault") & (mse.controller == "complete-pose")]
+    for j in (1, 2):
+        e = np.rad2deg(tr[f"theta{j}"][:half] - tr[f"theta{j}_des"][:half])
+        got = row[row.joint == f"theta{j}"].mse_first_half_deg2.item()
+        assert got == pytest.approx(float(np.mean(e**2)), rel=1e-6)
+    assert row.first_half_s.iloc[0] == pytest.approx(tr.t[half])
     for ln in rows:
         assert "Our error fits e ≈" in ln
+        assert "Over the first 1 s of the run the MSE is" in ln
         assert f"slowest closed-loop pole at Re z = {slowest[1]:.4f}" in ln
         assert "α = 0.993; the analytic centre of its LMIs" in ln
         assert "active constraint (LMI slack" not in ln

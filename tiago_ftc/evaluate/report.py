@@ -59,7 +59,8 @@ TABLE_INFO: dict[str, tuple[str, str]] = {
     "mse": (
         "Tracking error (MSE) beside Tables 7.4–7.6",
         "Mean squared error of each joint over the run, deg². 'like_for_like' rows read the "
-        "reference as the thesis does (pose); lag_s / accel_s2 fit e ≈ a·θ̇_des + b·θ̈_des.",
+        "reference as the thesis does (pose); lag_s / accel_s2 fit e ≈ a·θ̇_des + b·θ̈_des; "
+        "mse_first_half_deg2 is the MSE before first_half_s (half the run).",
     ),
     "estimation_error": (
         "Fault-torque estimation error beside Table 7.7",
@@ -393,9 +394,22 @@ def row_explanations(
             f"e ≈ {r.lag_s:.3g} s·θ̇_des + {r.accel_s2:.3g} s²·θ̈_des (the {kind} term dominates; "
             f"θ̈_des carries {100 * r.share_accel:.0f} % of the MSE); the thesis's value is a pure "
             f"lag of {lag_thesis:.3g} s."
+            + _first_half(r)
             + (f" {design_notes[r.controller]}" if r.controller in design_notes else "")
         )
     return out
+
+
+def _first_half(r) -> str:
+    """The row's MSE over the first half of its run (a run of half the duration, the thesis
+    not stating its own), when the table has it."""
+    h = getattr(r, "mse_first_half_deg2", None)
+    if h is None or not np.isfinite(h) or not r.first_half_s:
+        return ""
+    return (
+        f" Over the first {r.first_half_s:g} s of the run the MSE is {h:.3g} deg² "
+        f"({h / r.thesis_mse_deg2:.2g}× the thesis's value)."
+    )
 
 
 def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:

@@ -44,10 +44,13 @@ def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
 
     Columns: ``scenario, controller, reference, plant, joint, mse_deg2, thesis_counterpart,
     thesis_mse_deg2, like_for_like, ratio_to_thesis, thesis_complete_mse_deg2,
-    ref_rms_velocity_deg_s, lag_s, accel_s2, share_accel, limits_ok, diverged``. ``thesis_mse_deg2`` is the thesis's value of the
+    ref_rms_velocity_deg_s, lag_s, accel_s2, share_accel, mse_first_half_deg2, first_half_s,
+    limits_ok, diverged``. ``thesis_mse_deg2`` is the thesis's value of the
     controller's ``thesis_counterpart``; ``like_for_like`` is true when the run also reads the
     reference as the thesis does (``pose``, SPEC §14). ``lag_s``/``accel_s2``/``share_accel`` are
-    the :func:`~tiago_ftc.evaluate.metrics.error_decomposition` of the error.
+    the :func:`~tiago_ftc.evaluate.metrics.error_decomposition` of the error;
+    ``mse_first_half_deg2`` is the MSE over the samples before ``first_half_s`` (half the run):
+    the runs are causal, so it is the MSE a run of half the duration would have had.
     """
     rows = []
     for (sc, ctrl), r in sorted(runs.items()):
@@ -55,6 +58,7 @@ def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
             continue
         d = r.data
         counterpart = r.controller.thesis_counterpart
+        half = len(d) // 2
         for j in (1, 2):
             joint = f"theta{j}"
             mse = mse_deg2(d[joint], d[f"{joint}_des"])
@@ -85,6 +89,12 @@ def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
                     "lag_s": dec["lag_s"],
                     "accel_s2": dec["accel_s2"],
                     "share_accel": dec["share_accel"],
+                    "mse_first_half_deg2": mse_deg2(
+                        d[joint].iloc[:half], d[f"{joint}_des"].iloc[:half]
+                    )
+                    if half
+                    else np.nan,
+                    "first_half_s": float(d["t"].iloc[half]) if half else 0.0,
                     "limits_ok": _limits_ok(r),
                     "diverged": r.record.diverged,
                 }
