@@ -7,6 +7,8 @@ import json
 import numpy as np
 import pytest
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.linalg import solve_discrete_are
 from typer.testing import CliRunner
 
@@ -678,3 +680,41 @@ def test_centre_does_not_depend_on_the_cost_normalisation(result, synth_cfg, ts_
         gains.append([np.diag(S_u) @ vals[f"W{i}"] @ Yi @ np.diag(1 / S) for i in range(len(d.K))])
     np.testing.assert_allclose(gains[1], gains[0], rtol=1e-6, atol=1e-9 * np.abs(d.K).max())
     np.testing.assert_allclose(gains[0], d.K, rtol=1e-6, atol=1e-9 * np.abs(d.K).max())
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(min_value=0, max_value=2**31 - 1))
+def test_analytic_centre_is_stationary_on_random_lmis(seed):
+    """Random bounded LMI sets: the returned point is strictly feasible and the barrier's
+    gradient −Σ tr(F_j⁻¹ A_jk), computed here with a plain inverse, vanishes there."""
+    from tiago_ftc.synthesis.lmi import LMI, analytic_centre
+
+    rng = np.random.default_rng(seed)
+    p, d = 3, 4
+    A = []
+    for _ in range(3):
+        M = rng.standard_normal((p + 1, d, d))
+        M = 0.5 * (M + M.transpose(0, 2, 1))
+        M[0] = np.eye(d) * (1 + np.abs(np.linalg.eigvalsh(M[0])).max())  # x = 0 inside
+        A.append(M)
+
+    def block(M):
+        return lambda v, bm: M[0] + np.tensordot(v["x"].ravel(), M[1:], axes=1)
+
+    lmis = [LMI("rand", f"F{j}", block(M)) for j, M in enumerate(A)]
+    for k in range(p):  # |x_k| < 1 keeps the set bounded
+        e = np.eye(p)[k]
+        lmis.append(LMI("box", f"hi{k}", lambda v, bm, e=e: np.atleast_2d(1 - e @ v["x"].ravel())))
+        lmis.append(LMI("box", f"lo{k}", lambda v, bm, e=e: np.atleast_2d(1 + e @ v["x"].ravel())))
+    vals, info = analytic_centre(lmis, {"x": np.zeros((p, 1))})
+    assert info.converged
+    x = vals["x"].ravel()
+    grad = np.zeros(p)
+    for M in A:
+        F = M[0] + np.tensordot(x, M[1:], axes=1)
+        assert np.linalg.eigvalsh(F).min() > 0
+        Finv = np.linalg.inv(F)
+        grad -= np.array([np.trace(Finv @ M[k + 1]) for k in range(p)])
+    grad += 1 / (1 - x) - 1 / (1 + x)  # the box's barrier −log(1 − x) − log(1 + x)
+    assert np.abs(x).max() < 1
+    assert np.abs(grad).max() <= 1e-6
