@@ -718,3 +718,13 @@ def test_analytic_centre_is_stationary_on_random_lmis(seed):
     grad += 1 / (1 - x) - 1 / (1 + x)  # the box's barrier −log(1 − x) − log(1 + x)
     assert np.abs(x).max() < 1
     assert np.abs(grad).max() <= 1e-6
+
+
+def test_centre_variant_reuses_its_twin_whatever_the_requested_order(robot_cfg, synth_cfg):
+    """The variants are solved in the config's order, so a run that lists the centre variant's
+    controller first still starts it from its γ twin (no second γ solve)."""
+    res = synthesize(
+        robot_cfg, synth_cfg, variants=["no-integral-printed", "no-integral"], observers=False
+    )
+    notes = res.controllers["no-integral-printed"].info.attempts
+    assert notes[0] == "γ solution of no-integral (the same problem)"

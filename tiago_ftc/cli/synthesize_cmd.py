@@ -62,6 +62,7 @@ def synthesis_table(res: dict) -> Table:
 
     "LMI slack" is the smallest eigenvalue over every verified block: the check passes at ε/2,
     so it reads ≈ ε for an active constraint — a feasibility certificate, not a robustness margin.
+    A design with ``objective: centre`` shows "(centre)" beside γ: the bound it achieves.
     """
     state = "cached" if res.get("cached") else "solved"
     t = Table(title=f"synthesis {res.get('hash', '')} ({state}, {res['wall_time_s']:.2f} s)")
@@ -78,6 +79,8 @@ def synthesis_table(res: dict) -> Table:
         t.add_column(escape(c), no_wrap=True)  # "[s]" is a unit, not rich markup
     for name, d in res["controllers"].items():
         g = "—" if d["gamma"] is None else f"{d['gamma']:.4g}"
+        if d.get("design") == "analytic centre":
+            g += " (centre)"  # the bound the centre achieves, not an optimum
         lo, hi = d["pole_real_range"]
         t.add_row(
             name,

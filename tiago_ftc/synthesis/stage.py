@@ -212,7 +212,10 @@ def synthesize(
     timings = {"model": time.perf_counter() - t0}
     failures: list[TiagoFtcError] = []
     controllers = {}
-    for name in variants if variants is not None else list(cfg.variants):
+    # in the config's order, so that a γ twin is solved before the centre variant it starts
+    requested = list(cfg.variants) if variants is None else list(dict.fromkeys(variants))
+    order = [n for n in cfg.variants if n in requested]
+    for name in order + [n for n in requested if n not in cfg.variants]:
         v = cfg.variants[name]
         t = time.perf_counter()
         aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.integral_gain)
