@@ -191,8 +191,7 @@ def _design_notes(runs: dict, designs) -> dict[str, str]:
         slowest = float(d.poles.real.max())
         margin = d.verification.group_margins.get("strip-upper")
         eps = r.synthesis.solver.eps
-        variant = r.synthesis.variants.get(ctrl.variant)
-        centre = variant is not None and variant.objective == "centre"
+        centre = d.objective == "centre"
         active = margin is not None and margin <= 10 * eps and not centre
         # Ts/(1 − z) ≈ −Ts/ln z for a real pole near 1: the loop's slowest time constant
         speed = f" (time constant {r.synthesis.ts / (1 - slowest):.2g} s)" if slowest < 1 else ""

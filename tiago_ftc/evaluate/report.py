@@ -402,9 +402,9 @@ def row_explanations(
 
 def _first_half(r) -> str:
     """The row's MSE over the first half of its run (a run of half the duration, the thesis
-    not stating its own), when the table has it."""
-    h = getattr(r, "mse_first_half_deg2", None)
-    if h is None or not np.isfinite(h) or not r.first_half_s:
+    not stating its own); nothing for a run too short to have one."""
+    h = r.mse_first_half_deg2
+    if not np.isfinite(h):
         return ""
     return (
         f" Over the first {r.first_half_s:g} s of the run the MSE is {h:.3g} deg² "

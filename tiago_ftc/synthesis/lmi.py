@@ -606,10 +606,14 @@ def analytic_centre(
     active = [np.flatnonzero(np.any(fk != 0, axis=(1, 2))) for fk in Fk]
     Fk = [fk[a] for fk, a in zip(Fk, active, strict=True)]
 
+    def blocks_at(x: np.ndarray):
+        """``(F_j(x), coefficient matrices, active coordinates)`` of every block."""
+        for f0, fk, a in zip(F0, Fk, active, strict=True):
+            yield f0 + np.tensordot(x[a], fk, axes=1), fk, a
+
     def barrier(x: np.ndarray) -> float:
         total = 0.0
-        for f0, fk, a in zip(F0, Fk, active, strict=True):
-            F = f0 + np.tensordot(x[a], fk, axes=1)
+        for F, _, _ in blocks_at(x):
             try:
                 L = np.linalg.cholesky(F)
             except np.linalg.LinAlgError:
@@ -627,8 +631,7 @@ def analytic_centre(
         steps += 1
         g = np.zeros(len(coords))
         H = np.zeros((len(coords), len(coords)))
-        for f0, fk, a in zip(F0, Fk, active, strict=True):
-            F = f0 + np.tensordot(x[a], fk, axes=1)
+        for F, fk, a in blocks_at(x):
             # With F = L Lᵀ and B_k = L⁻¹ F_k L⁻ᵀ: ∂φ/∂x_k = −tr B_k and
             # ∂²φ/∂x_k∂x_l = tr(B_k B_l) = ⟨B_k, B_l⟩ (B symmetric): one matrix product.
             Linv = np.linalg.inv(np.linalg.cholesky(F))

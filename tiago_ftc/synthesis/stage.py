@@ -220,14 +220,17 @@ def synthesize(
         t = time.perf_counter()
         aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.integral_gain)
         # a centre variant starts from its γ twin's solution when that is already solved
-        twin = next(
-            (
-                controllers[t]
-                for t, tv in cfg.variants.items()
-                if t in controllers and tv == v.model_copy(update={"objective": "gamma"})
-            ),
-            None,
-        )
+        twin = None
+        if v.objective == "centre":
+            gamma_twin = v.model_copy(update={"objective": "gamma"})
+            twin = next(
+                (
+                    controllers[o]
+                    for o, ov in cfg.variants.items()
+                    if o in controllers and ov == gamma_twin
+                ),
+                None,
+            )
         try:
             controllers[name] = synthesize_pdc(
                 name, aug, v, cfg.weights, cfg.region, cfg.solver, model.names, start=twin
