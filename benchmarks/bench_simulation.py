@@ -21,7 +21,7 @@ from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.model.dynamics import HeadDynamics
-from tiago_ftc.pipeline.compile_cache import select_compiler
+from tiago_ftc.pipeline.compile_cache import loop_compilers
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.sim.closed_loop import build_closed_loop
 from tiago_ftc.sim.layout import LoopLayout
@@ -99,7 +99,7 @@ def main() -> None:
         label = name if sc is scen else f"{name} (hardware chain)"
         tb = time.perf_counter()
         loop = build_closed_loop(
-            loop_spec(robot, syn, sc, ctrl, designs), compiler=select_compiler(backend)
+            loop_spec(robot, syn, sc, ctrl, designs), **loop_compilers(backend)
         )
         t, inp = scenario_inputs(sc, loop.layout, syn.ts, 0)
         n = len(t)

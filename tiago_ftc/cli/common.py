@@ -71,6 +71,20 @@ def check_writable(out: Path) -> None:
         ) from None
 
 
+#: ``--backend`` values (tiago_ftc.pipeline.compile_cache.BACKENDS, without importing CasADi).
+BACKEND_HELP = "auto | compiled (generated C) | hybrid (VM + C plant) | vm (CasADi VM)."
+
+
+def check_backend(backend: str) -> None:
+    """Refuse an unknown ``--backend`` (exit 2)."""
+    from tiago_ftc.pipeline.compile_cache import BACKENDS
+
+    if backend not in BACKENDS:
+        raise ConfigError(
+            f"unknown backend {backend!r}; valid: {', '.join(BACKENDS)}", key_path="--backend"
+        )
+
+
 def _error_fields(exc: TiagoFtcError) -> dict:
     """Where an error is (file, key path, problem, constraint group) and what relaxes it."""
     out = {}

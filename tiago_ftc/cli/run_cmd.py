@@ -9,7 +9,14 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from tiago_ftc.cli.common import console, handle_errors, phase_bars, print_json
+from tiago_ftc.cli.common import (
+    BACKEND_HELP,
+    check_backend,
+    console,
+    handle_errors,
+    phase_bars,
+    print_json,
+)
 from tiago_ftc.config.loader import CONFIG_ROOT
 from tiago_ftc.errors import ConfigError, DivergenceError
 
@@ -41,7 +48,7 @@ def run(
     duration: float = typer.Option(
         None, "--duration", help="Override every scenario's duration, s."
     ),
-    backend: str = typer.Option("auto", "--backend", help="auto | compiled | vm."),
+    backend: str = typer.Option("auto", "--backend", help=BACKEND_HELP),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Synthesize (cached) → simulate (unchanged runs skipped) → evaluate; resumable."""
@@ -53,10 +60,7 @@ def run(
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
     if duration is not None and duration <= 0:
         raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
-    if backend not in ("auto", "compiled", "vm"):
-        raise ConfigError(
-            f"unknown backend {backend!r}; valid: auto, compiled, vm", key_path="--backend"
-        )
+    check_backend(backend)
     plan = plan_batch(experiment or DEFAULT_EXPERIMENT, out)
     n_jobs = jobs or os.cpu_count() or 1
     # one pool of workers for the compile, runs and figures phases (started by the first)

@@ -8,7 +8,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from tiago_ftc.cli.common import console, handle_errors, print_json
+from tiago_ftc.cli.common import BACKEND_HELP, check_backend, console, handle_errors, print_json
 from tiago_ftc.config.experiment import ADHOC_EXPERIMENT
 from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
@@ -44,9 +44,7 @@ def simulate(
         "--plant",
         help="Robot YAML or URDF to simulate instead (structural mismatch; runs named <ctrl>@<plant>).",
     ),
-    backend: str = typer.Option(
-        "auto", "--backend", help="auto | compiled (generated C) | vm (CasADi VM)."
-    ),
+    backend: str = typer.Option("auto", "--backend", help=BACKEND_HELP),
     experiment: str = typer.Option(
         ADHOC_EXPERIMENT, "--experiment", help="Experiment the runs are stored under."
     ),
@@ -58,10 +56,7 @@ def simulate(
     """Simulate the closed loop; writes DIR/<experiment>/runs/<scenario>/<controller>.csv + .json."""
     if duration is not None and duration <= 0:
         raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
-    if backend not in ("auto", "compiled", "vm"):
-        raise ConfigError(
-            f"unknown backend {backend!r}; valid: auto, compiled, vm", key_path="--backend"
-        )
+    check_backend(backend)
     scen = load_scenario(scenario)
     names = scen.controllers if controller == "all" else [controller]
     ctrls = [load_controller(n) for n in names]

@@ -33,7 +33,15 @@ from tiago_ftc.pipeline.run_store import (
     write_manifest,
 )
 from tiago_ftc.pipeline.synthesis_store import StoredSynthesis, ensure_synthesis
-from tiago_ftc.pipeline.workers import RunTask, pool_map, precompile, run_task, run_tasks
+from tiago_ftc.pipeline.workers import (
+    RunTask,
+    pool_map,
+    precompile,
+    precompile_plants,
+    run_task,
+    run_tasks,
+    start_plant_builds,
+)
 from tiago_ftc.sim.run import check_reference, loop_spec, raise_if_diverged
 
 __all__ = ["BatchPlan", "plan_batch", "execute_batch", "simulate_runs", "simulate_one"]
@@ -115,16 +123,19 @@ def _task(plan_out, experiment, robot, synth, stored, scen, ctrl, seed, dur, bac
     return RunTask(spec, scen, seed, dur, plan_out, experiment, resolved, backend)
 
 
-#: A loop simulated for fewer samples than this in a batch runs on CasADi's VM instead of being
-#: compiled (``backend: auto``). Measured: compiling costs 0.5–0.8 s (more with the hardware
-#: chain's sub-steps), and the VM, evaluated straight on NumPy buffers, spends ≈ 10 µs per
-#: 10 ms sample against ≈ 1.2 µs compiled, so compiling pays from about 70,000 samples (twelve
-#: 60 s runs). The two backends give the same numbers, bit for bit (tested); only time differs.
-AUTO_COMPILE_SAMPLES = 70_000
+#: A loop simulated for fewer samples than this in a batch runs on the ``hybrid`` backend
+#: instead of being compiled whole (``backend: auto``). Measured on the thesis batch: compiling
+#: one loop costs 0.5–0.8 s (more with the hardware chain's sub-steps); the hybrid step (the
+#: controller on CasADi's VM, the plant's RK4 as generated C compiled once for every loop of
+#: that plant) spends ≈ 5.5 µs per 10 ms sample against ≈ 1.2 µs compiled and ≈ 13 µs on the
+#: VM alone, so compiling pays from about 140,000 samples (twenty-three 60 s runs). Every
+#: backend gives the same numbers, bit for bit (tested); only time differs.
+AUTO_COMPILE_SAMPLES = 140_000
 
 
 def _choose_backends(tasks: list[RunTask]) -> list[RunTask]:
-    """Resolve ``auto`` per loop: compiled for loops that simulate many samples, else the VM."""
+    """Resolve ``auto`` per loop: compiled for loops that simulate many samples, else hybrid
+    (without a C compiler, auto is the VM anyway)."""
     from tiago_ftc.sim.codegen import compiler_available
 
     if compiler_available() is None:
@@ -139,16 +150,19 @@ def _choose_backends(tasks: list[RunTask]) -> list[RunTask]:
     out = []
     for t, key in zip(tasks, keys, strict=True):
         if t.backend == "auto":
-            backend = "compiled" if samples[key] >= AUTO_COMPILE_SAMPLES else "vm"
+            backend = "compiled" if samples[key] >= AUTO_COMPILE_SAMPLES else "hybrid"
             t = dataclasses.replace(t, backend=backend)
         out.append(t)
     return out
 
 
 def _cost(t: RunTask) -> float:
-    """Relative cost of a run: samples × RK4 sub-steps, ×10 on CasADi's VM."""
+    """Relative cost of a run: samples × RK4 sub-steps, ×10 on CasADi's VM, ×4 hybrid (×10
+    with the servo chain, whose plant stays on the VM)."""
     T = t.scenario.duration if t.duration is None else t.duration
-    return T / t.spec.ts * t.spec.substeps * (10.0 if t.backend == "vm" else 1.0)
+    servo = t.spec.hardware is not None and t.spec.hardware.actuator is not None
+    factor = {"vm": 10.0, "hybrid": 10.0 if servo else 4.0}.get(t.backend, 1.0)
+    return T / t.spec.ts * t.spec.substeps * factor
 
 
 def _execute(
@@ -160,6 +174,7 @@ def _execute(
         on_phase("compile", len({s.key() for s in compiled}))
     if compiled:
         precompile(compiled, jobs, on_compiled)
+    precompile_plants([t.spec for t in tasks if t.backend == "hybrid"])
     if on_phase:
         on_phase("runs", len(tasks))
     # the longest runs first, so that no long one starts when the others are done (the rows
@@ -265,6 +280,16 @@ def execute_batch(
     remove_partial_files(out / name)
     dur = duration if duration is not None else plan.experiment.duration
     variants = required_variants(plan.synthesis, [c for _, c in plan.pairs])
+    if backend in ("auto", "hybrid"):
+        # the plants of the hybrid loops compile in the background during the synthesis
+        # (which keeps one core busy); the loops of a plant share its library
+        plants = plan.plants or [None] * len(plan.pairs)
+        start_plant_builds(
+            [
+                (plant or plan.robot, plan.synthesis.ts, scen.substeps, scen.hardware)
+                for (scen, _), plant in zip(plan.pairs, plants, strict=True)
+            ]
+        )
     phase("synthesis", 1)
     stored = ensure_synthesis(
         robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out

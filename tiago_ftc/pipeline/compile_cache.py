@@ -17,12 +17,115 @@ import casadi as ca
 
 from tiago_ftc.sim.codegen import CompiledLoop, compiler_available, generate_source, loop_cflags
 
-__all__ = ["cache_dir", "compile_loop", "select_compiler"]
+__all__ = [
+    "BACKENDS",
+    "cache_dir",
+    "compile_loop",
+    "compile_plant",
+    "loop_compilers",
+    "start_plant_build",
+]
+
+#: Simulation backends: ``compiled`` (the whole step as generated C), ``hybrid`` (the
+#: controller on CasADi's VM, the plant as generated C shared by every loop of that plant),
+#: ``vm`` (CasADi's VM only) and ``auto`` (compiled, or the VM without a C compiler). The same
+#: numbers, bit for bit, from each (tested); only time differs.
+BACKENDS = ("auto", "compiled", "hybrid", "vm")
 
 
 def cache_dir() -> Path:
     """Folder of compiled loops."""
     return Path(os.environ.get("TIAGO_FTC_CACHE", Path.home() / ".cache" / "tiago-ftc"))
+
+
+class _Build:
+    """A compilation running in the background (:func:`start_plant_build`)."""
+
+    def __init__(self, cc: str, flags: list[str], code: str, name: str, target: Path):
+        self.target = target
+        self._tmp = tempfile.TemporaryDirectory()
+        src = Path(self._tmp.name) / f"{name}.c"
+        src.write_text(code)
+        self._out = Path(self._tmp.name) / "out.so"
+        self._proc = subprocess.Popen(
+            [cc, *flags, str(src), "-o", str(self._out), "-lm"],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+
+    def finish(self) -> Path:
+        """Wait, then move the library into the cache."""
+        try:
+            _, err = self._proc.communicate()
+            if self._proc.returncode != 0:
+                raise RuntimeError(f"C compilation failed: {err[-2000:]}")
+            _install(self._out, self.target)
+        finally:
+            self._tmp.cleanup()
+        return self.target
+
+
+#: Background builds of this process, by target library.
+_PENDING: dict[Path, _Build] = {}
+
+
+def _install(built: Path, target: Path) -> None:
+    """Copy a built library into the cache atomically (concurrent workers may share it)."""
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, part = tempfile.mkstemp(dir=target.parent, suffix=".so.part")
+    os.close(fd)
+    shutil.copyfile(built, part)
+    os.replace(part, target)
+
+
+def _target(name: str, code: str) -> tuple[str, list[str], Path]:
+    """Compiler, flags and cached library path of C source ``code``."""
+    cc = compiler_available()
+    if cc is None:
+        raise RuntimeError("no C compiler found (set CC or install gcc)")
+    flags = loop_cflags()
+    key = hashlib.sha256((code + " ".join(flags) + cc).encode()).hexdigest()[:20]
+    return cc, flags, cache_dir() / f"{name}_{key}.so"
+
+
+def _build_library(name: str, code: str) -> Path:
+    """The shared object of C source ``code``: from the cache, from a background build of
+    this process, or compiled into the cache now."""
+    cc, flags, target = _target(name, code)
+    pending = _PENDING.pop(target, None)
+    if pending is not None:
+        return pending.finish()
+    if not target.is_file():
+        with tempfile.TemporaryDirectory() as tmp:
+            src = Path(tmp) / f"{name}.c"
+            src.write_text(code)
+            out = Path(tmp) / "out.so"
+            res = subprocess.run(
+                [cc, *flags, str(src), "-o", str(out), "-lm"], capture_output=True, text=True
+            )
+            if res.returncode != 0:
+                raise RuntimeError(f"C compilation failed: {res.stderr[-2000:]}")
+            _install(out, target)
+    return target
+
+
+def _plant_source(plant: ca.Function) -> str:
+    cg = ca.CodeGenerator(f"{plant.name()}.c")
+    cg.add(plant)
+    return cg.dump()
+
+
+def start_plant_build(plant: ca.Function) -> bool:
+    """Start compiling ``plant`` (as :func:`compile_plant` would) in the background, unless it
+    is cached or already building; :func:`compile_plant` later waits for it. Returns whether a
+    build was started."""
+    code = _plant_source(plant)
+    cc, flags, target = _target(plant.name(), code)
+    if target.is_file() or target in _PENDING:
+        return False
+    _PENDING[target] = _Build(cc, flags, code, plant.name(), target)
+    return True
 
 
 def compile_loop(step: ca.Function, premises: ca.Function | None = None) -> CompiledLoop:
@@ -35,41 +138,35 @@ def compile_loop(step: ca.Function, premises: ca.Function | None = None) -> Comp
     RuntimeError
         No C compiler, or compilation failed.
     """
-    cc = compiler_available()
-    if cc is None:
-        raise RuntimeError("no C compiler found (set CC or install gcc)")
-    name = step.name()
-    code = generate_source(step, premises)
-    flags = loop_cflags()
-    key = hashlib.sha256((code + " ".join(flags) + cc).encode()).hexdigest()[:20]
-    target = cache_dir() / f"{name}_{key}.so"
-    if not target.is_file():
-        target.parent.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryDirectory() as tmp:
-            src = Path(tmp) / f"{name}.c"
-            src.write_text(code)
-            out = Path(tmp) / "out.so"
-            res = subprocess.run(
-                [cc, *flags, str(src), "-o", str(out), "-lm"], capture_output=True, text=True
-            )
-            if res.returncode != 0:
-                raise RuntimeError(f"C compilation failed: {res.stderr[-2000:]}")
-            fd, part = tempfile.mkstemp(dir=target.parent, suffix=".so.part")
-            os.close(fd)
-            shutil.copyfile(out, part)
-            os.replace(part, target)
+    target = _build_library(step.name(), generate_source(step, premises))
     n_prem = 0 if premises is None else premises.size1_out(0)
     return CompiledLoop(target, step.size1_in(0), step.size1_in(1), step.size1_out(1), n_prem)
 
 
-def select_compiler(backend: str):
-    """The ``compiler`` argument of ``build_closed_loop`` for a backend name.
+def compile_plant(plant: ca.Function) -> ca.Function:
+    """``plant`` (an SX function) as generated C, compiled (or reused) and loaded as a CasADi
+    ``external``: the same function, evaluated natively inside a VM-run step.
 
-    ``compiled``: generated C (cached); ``vm``: None (CasADi's virtual machine); ``auto``:
-    compiled when a C compiler is available, else the VM.
+    Raises
+    ------
+    RuntimeError
+        No C compiler, or compilation failed.
     """
-    if backend not in ("auto", "compiled", "vm"):
-        raise ValueError(f"unknown backend {backend!r}; expected auto, compiled or vm")
-    if backend == "vm" or (backend == "auto" and compiler_available() is None):
-        return None
-    return compile_loop
+    return ca.external(plant.name(), str(_build_library(plant.name(), _plant_source(plant))))
+
+
+def loop_compilers(backend: str) -> dict:
+    """The ``compiler`` and ``plant_compiler`` arguments of ``build_closed_loop`` for a backend.
+
+    ``compiled``: the whole step as generated C (cached); ``hybrid``: the plant alone (falls
+    back to the VM without a compiler); ``vm``: neither; ``auto``: compiled when a C compiler
+    is available, else the VM.
+    """
+    if backend not in BACKENDS:
+        raise ValueError(f"unknown backend {backend!r}; expected {', '.join(BACKENDS)}")
+    have_cc = compiler_available() is not None
+    if backend == "compiled" or (backend == "auto" and have_cc):
+        return {"compiler": compile_loop, "plant_compiler": None}
+    if backend == "hybrid" and have_cc:
+        return {"compiler": None, "plant_compiler": compile_plant}
+    return {"compiler": None, "plant_compiler": None}

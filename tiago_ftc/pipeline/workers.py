@@ -21,7 +21,8 @@ from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import apply_parameters
 from tiago_ftc.evaluate.batch import LIMIT_FLAGS, SWEEP_METRICS, batch_metrics
 from tiago_ftc.evaluate.metrics import estimation_error, mse_deg2, observer_error
-from tiago_ftc.pipeline.compile_cache import select_compiler
+from tiago_ftc.io import canonical_json
+from tiago_ftc.pipeline.compile_cache import loop_compilers
 from tiago_ftc.pipeline.run_store import write_run
 from tiago_ftc.sim.batch import batch_inputs, simulate_batch
 from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec, build_closed_loop
@@ -38,6 +39,8 @@ __all__ = [
     "run_metrics",
     "build_loop",
     "precompile",
+    "precompile_plants",
+    "start_plant_builds",
 ]
 
 _LOOPS: dict[tuple[str, str], ClosedLoop] = {}
@@ -52,7 +55,7 @@ def build_loop(spec: LoopSpec, backend: str = "auto") -> ClosedLoop:
     """The loop of ``spec``, built once per process and backend."""
     key = (spec.key(), backend)
     if key not in _LOOPS:
-        _LOOPS[key] = build_closed_loop(spec, compiler=select_compiler(backend))
+        _LOOPS[key] = build_closed_loop(spec, **loop_compilers(backend))
     return _LOOPS[key]
 
 
@@ -293,6 +296,56 @@ def precompile(
     else:
         pool_map(_compile_one, distinct, jobs, done)
     return len(distinct)
+
+
+def _distinct_plants(items) -> list[tuple]:
+    """Distinct ``(plant robot, ts, substeps, servo hardware or None)`` of ``items`` (tuples
+    of a robot, the sample time, the sub-steps and the scenario's hardware)."""
+    distinct = {}
+    for robot, ts, substeps, hardware in items:
+        hw = hardware if hardware is not None and hardware.actuator is not None else None
+        key = canonical_json(
+            {
+                "plant": robot.model_dump(mode="json"),
+                "ts": ts,
+                "substeps": substeps,
+                "servo": None if hw is None else hw.model_dump(mode="json"),
+            }
+        )
+        distinct.setdefault(key, (robot, ts, substeps, hw))
+    return list(distinct.values())
+
+
+def start_plant_builds(items) -> int:
+    """Start compiling, in the background, the plants the ``hybrid`` backend will need (the
+    batch calls this before its synthesis, which leaves a core idle); :func:`precompile_plants`
+    then waits for them. ``items``: ``(plant robot, ts, substeps, hardware)`` tuples. Returns
+    how many compilations were started (0 without a C compiler or when all are cached)."""
+    from tiago_ftc.pipeline.compile_cache import start_plant_build
+    from tiago_ftc.sim.closed_loop import plant_step_function
+    from tiago_ftc.sim.codegen import compiler_available
+
+    if compiler_available() is None:
+        return 0
+    return sum(start_plant_build(plant_step_function(*item)) for item in _distinct_plants(items))
+
+
+def precompile_plants(specs: list[LoopSpec]) -> int:
+    """Compile the plant of every distinct (plant, sample time, sub-steps, servo) of ``specs``
+    into the compile cache (the ``hybrid`` backend), in this process, or wait for their
+    background builds: one library serves every loop of that plant, so there are few, and
+    workers then only load them. Returns how many were needed (0 without a C compiler; the
+    hybrid loops then run on the VM)."""
+    from tiago_ftc.pipeline.compile_cache import compile_plant
+    from tiago_ftc.sim.closed_loop import plant_step_function
+    from tiago_ftc.sim.codegen import compiler_available
+
+    if compiler_available() is None:
+        return 0
+    items = _distinct_plants([(s.plant_robot, s.ts, s.substeps, s.hardware) for s in specs])
+    for item in items:
+        compile_plant(plant_step_function(*item))
+    return len(items)
 
 
 def _ignore_sigint() -> None:

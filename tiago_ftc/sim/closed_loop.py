@@ -150,6 +150,8 @@ class ClosedLoop:
     compiled : HorizonRunner or None
         Generated-C horizon; None runs CasADi's VM.
     observer_init : {"zero", "measured"}
+    native_plant : bool
+        On the VM, the step calls the plant as generated C (the ``hybrid`` backend).
     """
 
     step: ca.Function
@@ -160,6 +162,7 @@ class ClosedLoop:
     observer_init: str
     hardware: HardwareConfig | None = None
     max_friction_scale: float | None = None  # servo in the loop: stable up to this scale
+    native_plant: bool = False
     _horizons: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -193,8 +196,11 @@ class ClosedLoop:
 
     @property
     def backend(self) -> str:
-        """``compiled`` (generated C) or ``vm`` (CasADi's virtual machine)."""
-        return "compiled" if self.compiled is not None else "vm"
+        """``compiled`` (generated C), ``hybrid`` (the VM calling the plant as generated C) or
+        ``vm`` (CasADi's virtual machine)."""
+        if self.compiled is not None:
+            return "compiled"
+        return "hybrid" if self.native_plant else "vm"
 
     def horizon(self, n: int) -> ca.Function | None:
         """``mapaccum`` of the step over ``n`` samples for the VM (None when compiled)."""
@@ -414,29 +420,79 @@ def _check_servo_stiffness(
     )
 
 
-def plant_step_function(robot: RobotConfig, ts: float, substeps: int) -> ca.Function:
-    """The plant of the closed loop alone:
-    ``(q, qd, tau, force_lateral, force_vertical, mismatch) -> (q⁺, qd⁺)``.
+def _hybrid_step(s, u_in, s_next, log, plant_args, plant: ca.Function) -> ca.Function:
+    """The step as an MX graph: the controller's SX part on the VM, the plant ``plant``
+    (compiled) called once per sample. ``s_next``'s first four entries are the placeholders
+    of the plant's output (the layout puts q, q̇ first)."""
+    rest = s_next[4:]
+    ctrl = ca.Function("closed_loop_controller", [s, u_in], [*plant_args, rest, log], {"cse": True})
+    S, U = ca.MX.sym("s", s.shape[0]), ca.MX.sym("u", u_in.shape[0])
+    out = ctrl(S, U)
+    qn, qdn = plant(*out[: len(plant_args)])
+    return ca.Function(
+        "closed_loop_step",
+        [S, U],
+        [ca.vertcat(qn, qdn, out[-2]), out[-1]],
+        ["s", "u"],
+        ["s_next", "log"],
+    )
 
+
+def _servo_torque_function(hw: HardwareConfig) -> ca.Function:
+    """The plant-side servo torque ``(i, v, load, k) -> τ`` (SPEC §17), one function called at
+    every RK4 stage: building the servo's expression once and calling it is the same graph
+    (same operations, same bits) at a tenth of the construction time of 4 × sub-steps
+    Python-built copies."""
+    i_s, v_s, l_s, k_s = (ca.SX.sym(n, d) for n, d in (("i", 2), ("v", 2), ("load", 2), ("k", 1)))
+    return ca.Function(
+        "servo_torque",
+        [i_s, v_s, l_s, k_s],
+        [servo.net_torque(hw.actuator, i_s, v_s, l_s, k_s, hw.friction_smoothing_velocity)],
+    )
+
+
+def plant_step_function(
+    robot: RobotConfig, ts: float, substeps: int, hardware: HardwareConfig | None = None
+) -> ca.Function:
+    """The plant of the closed loop alone:
+    ``(q, qd, drive, force_lateral, force_vertical, mismatch) -> (q⁺, qd⁺)``.
+
+    ``drive`` is the joint torque held over the sample (2), N·m; with a servo in the loop
+    (``hardware.actuator``) it is ``[Goal Current (2), friction scale]`` instead, the torque
+    then following the stage states through the servo model.
     ``force_lateral`` and ``force_vertical`` are the force's base-frame components at the
     ``2·substeps + 1`` RK4 stage times of the sample (as the loop's inputs carry them),
     ``mismatch`` the relative parameter errors. For running an exported controller against the
-    same plant (SPEC §16).
+    same plant (SPEC §16), and as the compiled plant of the ``hybrid`` backend: the same graph
+    as inside :func:`build_closed_loop`'s step.
     """
     model = HeadDynamics.from_config(robot)
     forward, fault = derive_plant(model.chain)
     n_st = 2 * substeps + 1
-    q, qd, tau = ca.SX.sym("q", 2), ca.SX.sym("qd", 2), ca.SX.sym("tau", 2)
+    q, qd = ca.SX.sym("q", 2), ca.SX.sym("qd", 2)
+    if hardware is None or hardware.actuator is None:
+        drive = ca.SX.sym("tau", 2)
+        tau = drive
+    else:
+        drive = ca.SX.sym("drive", 3)
+        servo_torque = _servo_torque_function(hardware)
+
+        def tau(qq, vv):
+            return servo_torque(drive[0:2], vv, ca.fabs(model.fn.gravity(qq)), drive[2])
+
     lat, vert = ca.SX.sym("force_lateral", n_st), ca.SX.sym("force_vertical", n_st)
     p = ca.SX.sym("mismatch", 3)
     qn, qdn = _plant_rk4(
         forward, fault, model.chain.fault_axis, q, qd, tau, lat, vert, p, ts, substeps
     )
-    return ca.Function("plant_step", [q, qd, tau, lat, vert, p], [qn, qdn])
+    return ca.Function("plant_step", [q, qd, drive, lat, vert, p], [qn, qdn])
 
 
 def build_closed_loop(
-    spec: LoopSpec, *, compiler: Callable[[ca.Function], HorizonRunner] | None = None
+    spec: LoopSpec,
+    *,
+    compiler: Callable[[ca.Function], HorizonRunner] | None = None,
+    plant_compiler: Callable[[ca.Function], ca.Function] | None = None,
 ) -> ClosedLoop:
     """Compose plant, observer, estimator, law and compensation into one CasADi step.
 
@@ -445,6 +501,10 @@ def build_closed_loop(
     spec : LoopSpec
     compiler : callable, optional
         ``step -> HorizonRunner`` (the pipeline's compile cache); None runs CasADi's VM.
+    plant_compiler : callable, optional
+        ``plant SX function -> equivalent compiled Function``; with no ``compiler``, the VM's
+        step calls the plant through it (the servo chain's plant, whose torque depends on the
+        RK4 stage state, stays in the step).
 
     Returns
     -------
@@ -531,19 +591,8 @@ def build_closed_loop(
             smoothing_velocity=hw.feedforward_smoothing_velocity,
         )
         scale = w["friction_scale"][0]
-        true_servo, v_eps = hw.actuator, hw.friction_smoothing_velocity
-
-        # The plant-side torque as one function, called at every RK4 stage: building the
-        # servo's expression once and calling it is the same graph (same operations, same
-        # bits) at a tenth of the construction time of 4 × sub-steps Python-built copies.
-        i_s, v_s, l_s, k_s = (
-            ca.SX.sym(n, d) for n, d in (("i", 2), ("v", 2), ("load", 2), ("k", 1))
-        )
-        servo_torque = ca.Function(
-            "servo_torque",
-            [i_s, v_s, l_s, k_s],
-            [servo.net_torque(true_servo, i_s, v_s, l_s, k_s, v_eps)],
-        )
+        servo_torque = _servo_torque_function(hw)
+        drive = ca.vertcat(i_cmd, scale)
 
         def tau_plant(qq, vv):  # plant side, at every RK4 stage
             load = ca.fabs(plant.fn.gravity(qq))
@@ -551,19 +600,34 @@ def build_closed_loop(
 
         servo_log = {"current": i_cmd, "tau_servo": tau_plant(q, qd)}
 
-    q_next, qd_next = _plant_rk4(
-        plant_forward,
-        plant_fault,
-        axis,
-        q,
-        qd,
-        tau_plant,
-        w["force_lateral"],
-        w["force_vertical"],
-        w["mismatch"],
-        spec.ts,
-        spec.substeps,
-    )
+    hybrid = compiler is None and plant_compiler is not None
+    if hybrid:
+        # the plant's step as its own function, run as generated C shared by every loop of
+        # this plant; the rest of the step stays on the VM
+        plant_fn = plant_step_function(spec.plant_robot, spec.ts, spec.substeps, hw)
+        q_next, qd_next = ca.SX.sym("q_next", 2), ca.SX.sym("qd_next", 2)
+        plant_args = [
+            q,
+            qd,
+            drive if lay.with_actuator else tau_plant,
+            w["force_lateral"],
+            w["force_vertical"],
+            w["mismatch"],
+        ]
+    else:
+        q_next, qd_next = _plant_rk4(
+            plant_forward,
+            plant_fault,
+            axis,
+            q,
+            qd,
+            tau_plant,
+            w["force_lateral"],
+            w["force_vertical"],
+            w["mismatch"],
+            spec.ts,
+            spec.substeps,
+        )
     s_next = lay.join_state(
         {
             "q": q_next,
@@ -604,14 +668,17 @@ def build_closed_loop(
     # cse: the RK4 stages and the rules repeat subexpressions; merging them takes 20–27 % of
     # the VM's instructions (and time) off the hardware loops. Equal expressions evaluate to
     # equal bits, so no result changes (gcc -O2 did this already for the compiled loops).
-    step = ca.Function(
-        "closed_loop_step",
-        [s, u_in],
-        [s_next, log],
-        ["s", "u"],
-        ["s_next", "log"],
-        {"cse": True},
-    )
+    if hybrid:
+        step = _hybrid_step(s, u_in, s_next, log, plant_args, plant_compiler(plant_fn))
+    else:
+        step = ca.Function(
+            "closed_loop_step",
+            [s, u_in],
+            [s_next, log],
+            ["s", "u"],
+            ["s_next", "log"],
+            {"cse": True},
+        )
     # The premises of the plant's *true* state, for the TS-box flag of batched sweeps (the
     # logged z are the controller's, from its estimates).
     premises = ca.Function(
@@ -626,4 +693,5 @@ def build_closed_loop(
         observer_init=ctrl.observer_init,
         hardware=hw,
         max_friction_scale=max_scale,
+        native_plant=hybrid,
     )
