@@ -128,7 +128,7 @@ def test_runs_of_one_loop_travel_together_in_chunks_longest_first():
     from tiago_ftc.pipeline.batch import _loop_groups
 
     def task(key, substeps, backend="vm"):
-        spec = SimpleNamespace(key=lambda: key, ts=0.01, substeps=substeps)
+        spec = SimpleNamespace(key=lambda: key, ts=0.01, substeps=substeps, hardware=None)
         scen = SimpleNamespace(duration=60.0)
         return SimpleNamespace(spec=spec, backend=backend, duration=None, scenario=scen)
 

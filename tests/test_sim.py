@@ -706,8 +706,9 @@ def test_trapezoid_by_rows_is_the_trapezoid_bit_for_bit(
 @pytest.mark.parametrize("scenario", ["mass-on-top", "time-varying-force-hw"])
 def test_vm_and_generated_c_give_the_same_bits(robot_cfg, synth_cfg, designs, scenario):
     """A batch may run a loop on CasADi's VM instead of compiling it (backend auto): the two
-    give the same log bit for bit, the servo chain (quantiser, clipping, friction) included."""
-    from tiago_ftc.pipeline.compile_cache import compile_loop
+    give the same log bit for bit, the servo chain (quantiser, clipping, friction) included; so
+    does the hybrid backend (the VM calling the plant as generated C)."""
+    from tiago_ftc.pipeline.compile_cache import compile_loop, spec_plant
     from tiago_ftc.sim.closed_loop import build_closed_loop
     from tiago_ftc.sim.run import loop_spec
 
@@ -715,16 +716,21 @@ def test_vm_and_generated_c_give_the_same_bits(robot_cfg, synth_cfg, designs, sc
     spec = loop_spec(robot_cfg, synth_cfg, scen, load_controller("complete-pio"), designs)
     vm = build_closed_loop(spec)
     cc = build_closed_loop(spec, compiler=compile_loop)
+    hy = build_closed_loop(spec, plant_compiler=spec_plant)
     _, U = scenario_inputs(scen, vm.layout, vm.ts, 3, None, robot_cfg)
     x0 = vm.x0([0.0, 0.0], [0.0, 0.0])
-    a, b = vm.run(x0, U), cc.run(x0, U)
-    assert vm.backend == "vm" and cc.backend == "compiled"
+    a, b, c = vm.run(x0, U), cc.run(x0, U), hy.run(x0, U)
+    assert (vm.backend, cc.backend, hy.backend) == ("vm", "compiled", "hybrid")
     assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    assert np.array_equal(a[0], c[0]) and np.array_equal(a[1], c[1])
+    # the hybrid step calls the compiled plant: its VM runs only the controller's part
+    ops = [str(hy.step.instruction_MX(k)) for k in range(hy.step.n_instructions())]
+    assert len(ops) < 20 and any("plant_step(" in op for op in ops)
 
 
 def test_auto_backend_compiles_only_loops_that_simulate_long_enough():
     """backend auto in a batch: a loop simulated for fewer than AUTO_COMPILE_SAMPLES samples in
-    total runs on the VM; one simulated longer (its runs summed) is compiled; an explicit
+    total runs hybrid (the VM calling the compiled plant); one simulated longer (its runs summed) is compiled; an explicit
     backend is kept."""
     import dataclasses
     from types import SimpleNamespace
@@ -749,7 +755,7 @@ def test_auto_backend_compiles_only_loops_that_simulate_long_enough():
         Task(spec("c"), SimpleNamespace(duration=60.0), None, "compiled"),
     ]
     got = [t.backend for t in _choose_backends(tasks)]
-    assert got == ["vm", "compiled", "compiled", "compiled"]
+    assert got == ["hybrid", "compiled", "compiled", "compiled"]
 
 
 @pytest.mark.parametrize("axis", ["x", "y"])
@@ -803,3 +809,36 @@ def test_literal_ruio_reproduces_the_per_sample_integral_number(tmp_path):
     assert res.exit_code == 0, res.output
     (run,) = json.loads(res.stdout)["runs"]
     assert run["mse_deg2"][0] == pytest.approx(3.49, rel=0.01)
+
+
+def test_hybrid_plants_are_shared_only_when_the_plant_is_the_same(robot_cfg, tmp_path, monkeypatch):
+    """The hybrid backend's compiled plant is shared by loops whose plant is the same: the
+    sensors and latency of the hardware chain are not the plant's, the true servo and the
+    sub-steps are. A background build (started before the synthesis) is what a later
+    compile_plant loads, and it evaluates like the symbolic plant, bit for bit."""
+    from tiago_ftc.pipeline import compile_cache as cc
+    from tiago_ftc.sim.closed_loop import plant_step_function
+
+    monkeypatch.setenv("TIAGO_FTC_CACHE", str(tmp_path))
+    hw = load_scenario("mass-on-top-hw").hardware
+    other_sensors = hw.model_copy(update={"latency_samples": 0, "velocity": "ideal"})
+    other_servo = hw.model_copy(update={"friction_smoothing_velocity": 0.05})
+    key = cc.plant_key(robot_cfg, 0.01, 14, hw)
+    assert cc.plant_key(robot_cfg, 0.01, 14, other_sensors) == key
+    assert cc.plant_key(robot_cfg, 0.01, 14, other_servo) != key
+    assert cc.plant_key(robot_cfg, 0.01, 12, hw) != key
+    assert cc.plant_key(robot_cfg, 0.01, 14, None) != key
+    # a chain without a servo model has the plain plant
+    no_servo = hw.model_copy(update={"actuator": None})
+    assert cc.plant_key(robot_cfg, 0.01, 14, no_servo) == cc.plant_key(robot_cfg, 0.01, 14, None)
+
+    fn = plant_step_function(robot_cfg, 0.01, 6)
+    assert cc.start_plant_build(fn) is True
+    assert cc.start_plant_build(fn) is False  # already building
+    ext = cc.compile_plant(fn)  # waits for the background build
+    assert len(list(tmp_path.glob("plant_step_*.so"))) == 1 and not cc._PENDING
+    assert cc.start_plant_build(fn) is False  # cached
+    rng = np.random.default_rng(4)
+    args = [rng.normal(size=(fn.size1_in(i), 1)) for i in range(fn.n_in())]
+    for a, b in zip(fn(*args), ext(*args), strict=True):
+        assert np.array_equal(np.asarray(a), np.asarray(b))

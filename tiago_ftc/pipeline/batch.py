@@ -41,6 +41,7 @@ from tiago_ftc.pipeline.workers import (
     run_task,
     run_tasks,
     start_plant_builds,
+    warm_shared_pool,
 )
 from tiago_ftc.sim.run import check_reference, loop_spec, raise_if_diverged
 
@@ -280,6 +281,10 @@ def execute_batch(
     remove_partial_files(out / name)
     dur = duration if duration is not None else plan.experiment.duration
     variants = required_variants(plan.synthesis, [c for _, c in plan.pairs])
+    if any(
+        not all(p.is_file() for p in run_paths(out, name, sc.name, c.name)) for sc, c in plan.pairs
+    ):
+        warm_shared_pool()  # runs to simulate: the workers start up during the synthesis
     if backend in ("auto", "hybrid"):
         # the plants of the hybrid loops compile in the background during the synthesis
         # (which keeps one core busy); the loops of a plant share its library

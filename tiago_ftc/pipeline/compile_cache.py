@@ -15,6 +15,7 @@ from pathlib import Path
 
 import casadi as ca
 
+from tiago_ftc.io import canonical_json
 from tiago_ftc.sim.codegen import CompiledLoop, compiler_available, generate_source, loop_cflags
 
 __all__ = [
@@ -23,6 +24,8 @@ __all__ = [
     "compile_loop",
     "compile_plant",
     "loop_compilers",
+    "plant_key",
+    "spec_plant",
     "start_plant_build",
 ]
 
@@ -155,6 +158,40 @@ def compile_plant(plant: ca.Function) -> ca.Function:
     return ca.external(plant.name(), str(_build_library(plant.name(), _plant_source(plant))))
 
 
+_PLANTS: dict[str, ca.Function] = {}  # this process's loaded plants, by plant key
+
+
+def plant_key(robot, ts: float, substeps: int, hardware) -> str:
+    """What a loop's plant depends on: the simulated robot, sample time, sub-steps and, with a
+    servo in the loop, the true actuator and its friction smoothing (canonical JSON; the
+    sensors, latency and controller side are not the plant's)."""
+    hw = hardware if hardware is not None and hardware.actuator is not None else None
+    return canonical_json(
+        {
+            "plant": robot.model_dump(mode="json"),
+            "ts": ts,
+            "substeps": substeps,
+            # the plant side of the servo: the true actuator and its friction smoothing
+            "servo": None
+            if hw is None
+            else [hw.actuator.model_dump(mode="json"), hw.friction_smoothing_velocity],
+        }
+    )
+
+
+def spec_plant(spec) -> ca.Function:
+    """The compiled plant of a loop spec, loaded once per process (every loop of that plant
+    shares it; the ``hybrid`` backend's ``plant_compiler``)."""
+    from tiago_ftc.sim.closed_loop import plant_step_function
+
+    key = plant_key(spec.plant_robot, spec.ts, spec.substeps, spec.hardware)
+    if key not in _PLANTS:
+        _PLANTS[key] = compile_plant(
+            plant_step_function(spec.plant_robot, spec.ts, spec.substeps, spec.hardware)
+        )
+    return _PLANTS[key]
+
+
 def loop_compilers(backend: str) -> dict:
     """The ``compiler`` and ``plant_compiler`` arguments of ``build_closed_loop`` for a backend.
 
@@ -168,5 +205,5 @@ def loop_compilers(backend: str) -> dict:
     if backend == "compiled" or (backend == "auto" and have_cc):
         return {"compiler": compile_loop, "plant_compiler": None}
     if backend == "hybrid" and have_cc:
-        return {"compiler": None, "plant_compiler": compile_plant}
+        return {"compiler": None, "plant_compiler": spec_plant}
     return {"compiler": None, "plant_compiler": None}

@@ -21,7 +21,6 @@ from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import apply_parameters
 from tiago_ftc.evaluate.batch import LIMIT_FLAGS, SWEEP_METRICS, batch_metrics
 from tiago_ftc.evaluate.metrics import estimation_error, mse_deg2, observer_error
-from tiago_ftc.io import canonical_json
 from tiago_ftc.pipeline.compile_cache import loop_compilers
 from tiago_ftc.pipeline.run_store import write_run
 from tiago_ftc.sim.batch import batch_inputs, simulate_batch
@@ -41,6 +40,7 @@ __all__ = [
     "precompile",
     "precompile_plants",
     "start_plant_builds",
+    "warm_shared_pool",
 ]
 
 _LOOPS: dict[tuple[str, str], ClosedLoop] = {}
@@ -301,18 +301,11 @@ def precompile(
 def _distinct_plants(items) -> list[tuple]:
     """Distinct ``(plant robot, ts, substeps, servo hardware or None)`` of ``items`` (tuples
     of a robot, the sample time, the sub-steps and the scenario's hardware)."""
+    from tiago_ftc.pipeline.compile_cache import plant_key
+
     distinct = {}
-    for robot, ts, substeps, hardware in items:
-        hw = hardware if hardware is not None and hardware.actuator is not None else None
-        key = canonical_json(
-            {
-                "plant": robot.model_dump(mode="json"),
-                "ts": ts,
-                "substeps": substeps,
-                "servo": None if hw is None else hw.model_dump(mode="json"),
-            }
-        )
-        distinct.setdefault(key, (robot, ts, substeps, hw))
+    for item in items:
+        distinct.setdefault(plant_key(*item), item)
     return list(distinct.values())
 
 
@@ -442,6 +435,22 @@ def shared_pool(jobs: int):
         _SHARED.clear()
         if pool is not None:
             pool.shutdown(wait=True)
+
+
+def _warm() -> None:
+    """A worker's first task: it has imported this module (and CasADi, NumPy) to run it."""
+
+
+def warm_shared_pool() -> bool:
+    """Start the open :func:`shared_pool`'s workers now, in the background (a batch that will
+    simulate calls this before its synthesis: the workers' 1.5 s of start-up then overlaps the
+    solve instead of preceding the runs). Returns whether workers were started."""
+    if "jobs" not in _SHARED or "pool" in _SHARED:
+        return False
+    jobs = _SHARED["jobs"]
+    pool, _ = _spawn_pool(jobs, lambda p: [p.submit(_warm) for _ in range(jobs)])
+    _SHARED["pool"] = pool
+    return True
 
 
 def pool_map(fn, tasks: list, jobs: int, on_result) -> None:

@@ -502,9 +502,9 @@ def build_closed_loop(
     compiler : callable, optional
         ``step -> HorizonRunner`` (the pipeline's compile cache); None runs CasADi's VM.
     plant_compiler : callable, optional
-        ``plant SX function -> equivalent compiled Function``; with no ``compiler``, the VM's
-        step calls the plant through it (the servo chain's plant, whose torque depends on the
-        RK4 stage state, stays in the step).
+        ``spec -> Function``: :func:`plant_step_function` of the spec's plant (its
+        ``plant_robot``, sample time, sub-steps and hardware), compiled; with no ``compiler``,
+        the VM's step calls the plant through it.
 
     Returns
     -------
@@ -604,7 +604,6 @@ def build_closed_loop(
     if hybrid:
         # the plant's step as its own function, run as generated C shared by every loop of
         # this plant; the rest of the step stays on the VM
-        plant_fn = plant_step_function(spec.plant_robot, spec.ts, spec.substeps, hw)
         q_next, qd_next = ca.SX.sym("q_next", 2), ca.SX.sym("qd_next", 2)
         plant_args = [
             q,
@@ -669,7 +668,7 @@ def build_closed_loop(
     # the VM's instructions (and time) off the hardware loops. Equal expressions evaluate to
     # equal bits, so no result changes (gcc -O2 did this already for the compiled loops).
     if hybrid:
-        step = _hybrid_step(s, u_in, s_next, log, plant_args, plant_compiler(plant_fn))
+        step = _hybrid_step(s, u_in, s_next, log, plant_args, plant_compiler(spec))
     else:
         step = ca.Function(
             "closed_loop_step",
