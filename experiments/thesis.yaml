@@ -54,7 +54,7 @@ report:
   thesis_comparison: true          # these scenarios are the thesis's: its numbers go beside ours
   thesis_controller: complete-pose # our run of the thesis's scheme, in the thesis's reading
   trajectory_controller: complete  # our reading: velocity feed-forward, the γ-optimal design of SPEC §5.2
-  literal_controller: complete-literal   # the literal eq. 5.10 RUIO direction
+  literal_controller: complete-literal   # eqs. 4.10 and 5.10 as printed (per-sample integral, literal RUIO direction)
   candidate_controller: complete-pio
   baseline_controller: pid-pose    # the robot's stock loop with position set-points
   ratio_tolerance: 2.0             # a like-for-like row reproduces the thesis within 2x ...

@@ -792,23 +792,20 @@ def test_force_inputs_equal_the_in_loop_force_bit_for_bit(name, axis):
 
 
 @pytest.mark.slow
-def test_literal_ruio_reproduces_the_per_sample_integral_number(tmp_path):
-    """With eq. 4.10's per-sample integral (the convention the issue measured it in), the literal
-    eq. 5.10 direction leaks the tilt load into θ1 exactly as before: 3.49 deg² under the mass
-    (docs/simulation.md); the shipped Σ e·Ts integral changes the design, not the leak's cause."""
-    from tiago_ftc.config.loader import default_config_path
-
-    cfg = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
-    cfg["integral"] = "sample"
-    p = tmp_path / "synthesis.yaml"
-    p.write_text(yaml.safe_dump(cfg))
-    args = ["simulate", "--config", str(p), "--scenario", "mass-on-top"]
-    res = runner.invoke(
-        app, [*args, "--controller", "complete-literal", "--out", str(tmp_path), "--json"]
-    )
-    assert res.exit_code == 0, res.output
-    (run,) = json.loads(res.stdout)["runs"]
-    assert run["mse_deg2"][0] == pytest.approx(3.49, rel=0.01)
+def test_literal_controller_reproduces_the_issue_number(tmp_path):
+    """complete-literal is eqs. 4.10 (per-sample integral) and 5.10 (R̄ = [B11, B22, 0, 0]ᵀ) as
+    printed: the tilt load leaks into θ1 exactly as the project measured before the tilt
+    direction, 3.49 deg² under the mass (docs/fidelity.md), where complete keeps θ1 at the
+    thesis's level or below."""
+    args = ["simulate", "--scenario", "mass-on-top", "--out", str(tmp_path), "--json"]
+    got = {}
+    for ctrl in ("complete-literal", "complete"):
+        res = runner.invoke(app, [*args, "--controller", ctrl])
+        assert res.exit_code == 0, res.output
+        (run,) = json.loads(res.stdout)["runs"]
+        got[ctrl] = run["mse_deg2"][0]
+    assert got["complete-literal"] == pytest.approx(3.49, rel=0.01)
+    assert got["complete"] <= 0.2672
 
 
 def test_hybrid_plants_are_shared_only_when_the_plant_is_the_same(robot_cfg, tmp_path, monkeypatch):

@@ -71,7 +71,11 @@ def test_every_design_verified_with_poles_in_regions(result, synth_cfg):
         "no-integral",
         "weighted-bryson-printed",
         "no-integral-printed",
+        "weighted-bryson-sample",
     }
+    # each variant's integral convention is in its design (the loop's κ comes from there)
+    assert result.controllers["weighted-bryson-sample"].integral_gain == 1.0
+    assert result.controllers["weighted-bryson"].integral_gain == synth_cfg.ts
     for name, d in result.controllers.items():
         assert d.verification.verified, name
         assert d.verification.min_margin >= synth_cfg.solver.eps / 2

@@ -33,6 +33,9 @@ variants:                # PDC tunings (thesis Tables 7.1, 7.2)
   # one of feasibility and the design is the analytic centre of its LMIs (docs/fidelity.md).
   weighted-bryson-printed: {tuning: weighted-bryson, objective: centre}
   no-integral-printed: {tuning: weighted-bryson, integral: false, objective: centre}
+  # eq. 4.10 as printed (x_I⁺ = x_I + θ − θ_des, per sample): the literal controller's tuning,
+  # complete-literal = eqs. 4.10 and 5.10 as printed (docs/fidelity.md)
+  weighted-bryson-sample: {tuning: weighted-bryson, integral_convention: sample}
 ruio:
   region: {sigma: 0.2391, r: 0.2391}   # disk D(sigma, r), thesis eq. 7.4
   fault_direction: tilt                # observer "ruio": tilt R = [0, B22, 0, 0]ᵀ (default), literal (eq. 5.10 at nominal B11) or rule-dependent (least squares); all three are synthesised

@@ -100,7 +100,8 @@ class ReportSpec(StrictModel):
         "complete", description="the same scheme in our reading (velocity feed-forward)"
     )
     literal_controller: str | None = Field(
-        "complete-literal", description="the scheme with the literal eq. 5.10 RUIO direction"
+        "complete-literal",
+        description="the scheme as printed: eq. 5.10 RUIO direction, eq. 4.10 integral",
     )
     candidate_controller: str | None = Field(
         "complete-pio", description="the controller we claim improves on the thesis's numbers"

@@ -295,6 +295,11 @@ class PDCVariant(StrictModel):
 
     tuning: Literal["stable", "identity", "bryson", "weighted-bryson"]
     integral: bool = True
+    integral_convention: Literal["sample", "time"] | None = Field(
+        None,
+        description="this variant's integral state: sample (eq. 4.10 as printed, κ = 1) or time "
+        "(κ = ts); None = the synthesis's 'integral'",
+    )
     strip: bool = True
     envelope: Envelope | None = None
     objective: Literal["gamma", "centre"] = Field(
@@ -372,6 +377,9 @@ class SynthesisConfig(StrictModel):
             "no-integral-printed": PDCVariant(
                 tuning="weighted-bryson", integral=False, objective="centre"
             ),
+            "weighted-bryson-sample": PDCVariant(
+                tuning="weighted-bryson", integral_convention="sample"
+            ),
         }
     )
     ruio: RUIOConfig = RUIOConfig()
@@ -387,6 +395,15 @@ class SynthesisConfig(StrictModel):
     def integral_gain(self) -> float:
         """κ of the integral states: 1 (per-sample sum) or ts (time integral), s or 1."""
         return self.ts if self.integral == "time" else 1.0
+
+    def variant_integral(self, name: str) -> Literal["sample", "time"]:
+        """The integral convention of variant ``name``: its own, else the synthesis's."""
+        own = self.variants[name].integral_convention
+        return own if own is not None else self.integral
+
+    def variant_integral_gain(self, name: str) -> float:
+        """κ of variant ``name``'s integral states (see :attr:`integral_gain`)."""
+        return self.ts if self.variant_integral(name) == "time" else 1.0
 
     @property
     def psi_value(self) -> float:

@@ -170,7 +170,7 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
                 )
         for name, label in (
             (spec.trajectory_controller, "our reading"),
-            (spec.literal_controller, "literal eq. 5.10 RUIO direction"),
+            (spec.literal_controller, "eqs. 4.10 and 5.10 as printed"),
         ):
             r = mse[
                 (mse.controller == name) & (mse.scenario == "mass-on-top") & (mse.joint == "theta1")

@@ -218,7 +218,7 @@ def synthesize(
     for name in order + [n for n in requested if n not in cfg.variants]:
         v = cfg.variants[name]
         t = time.perf_counter()
-        aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.integral_gain)
+        aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.variant_integral_gain(name))
         # a centre variant starts from its γ twin's solution when that is already solved
         twin = None
         if v.objective == "centre":
