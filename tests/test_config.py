@@ -134,6 +134,21 @@ def test_version_flag():
     assert res.exit_code == 0 and __version__ in res.output
 
 
+def test_the_cli_answers_without_loading_the_numerics():
+    """--version, --help and config commands answer at once: building the CLI imports neither
+    CasADi, cvxpy, pandas nor matplotlib (each command imports what it needs when it runs)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, tiago_ftc.cli.app; "
+        "print(sorted(m for m in ('casadi', 'cvxpy', 'pandas', 'matplotlib', 'scipy') "
+        "if m in sys.modules))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+
+
 def test_json_error_object_on_failure(tmp_path):
     """--json: a failure prints one JSON error object on stdout (message, exit code, where)."""
     res = runner.invoke(app, ["synthesize", "--variant", "fancy", "--out", str(tmp_path), "--json"])

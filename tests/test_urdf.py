@@ -13,7 +13,8 @@ from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 from tiago_ftc.cli.app import app
-from tiago_ftc.config.loader import CONFIG_ROOT, load_robot
+from tiago_ftc.config.loader import CONFIG_ROOT, default_config_path, load_config, load_robot
+from tiago_ftc.config.models import SynthesisConfig
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.takagi_sugeno.model import build_ts_model
@@ -208,7 +209,8 @@ def test_synthesis_and_tracking_on_the_tiago_urdf_head(tmp_path):
     assert res.exit_code == 0, res.output
     js = json.loads(res.stdout)
     assert all(c["verified"] for c in js["controllers"].values())
-    assert len(js["controllers"]) == 7
+    thesis = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
+    assert set(js["controllers"]) == set(thesis.variants)  # every variant of the config
     assert {"ruio-tilt", "pio"} <= set(js["observers"])
     assert all(o["verified"] for o in js["observers"].values())
     res = runner.invoke(

@@ -9,8 +9,6 @@ from rich.table import Table
 
 from tiago_ftc.cli.common import console, handle_errors, print_json
 from tiago_ftc.config.loader import default_config_path
-from tiago_ftc.model.dynamics import HeadDynamics
-from tiago_ftc.takagi_sugeno.summary import model_summary
 
 
 @handle_errors
@@ -23,6 +21,9 @@ def model(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Derive the head dynamics (Newton–Euler, CasADi) and summarise the TS premises."""
+    from tiago_ftc.model.dynamics import HeadDynamics
+    from tiago_ftc.takagi_sugeno.summary import model_summary
+
     path = robot or default_config_path("robot", "tiago_head")
     dyn = HeadDynamics.from_file(path)
     s = model_summary(dyn)

@@ -14,8 +14,6 @@ from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario, scenario_path
 from tiago_ftc.errors import ConfigError, DivergenceError
-from tiago_ftc.pipeline.batch import simulate_runs
-from tiago_ftc.sim.run import check_reference
 
 __all__ = ["simulate"]
 
@@ -54,6 +52,9 @@ def simulate(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Simulate the closed loop; writes DIR/<experiment>/runs/<scenario>/<controller>.csv + .json."""
+    from tiago_ftc.pipeline.batch import simulate_runs
+    from tiago_ftc.sim.run import check_reference
+
     if duration is not None and duration <= 0:
         raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
     check_backend(backend)

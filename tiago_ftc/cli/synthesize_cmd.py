@@ -12,8 +12,6 @@ from rich.table import Table
 from tiago_ftc.cli.common import console, handle_errors, print_json
 from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
-from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
-from tiago_ftc.synthesis.stage import resolve_variants
 
 __all__ = ["synthesize", "synthesis_table"]
 
@@ -32,6 +30,9 @@ def synthesize(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Solve the LMIs, verify every block in NumPy, store gains and certificates."""
+    from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+    from tiago_ftc.synthesis.stage import resolve_variants
+
     cfg_path = config or default_config_path("synthesis", "thesis")
     rob_path = robot or default_config_path("robot", "tiago_head")
     cfg = load_config(cfg_path, SynthesisConfig)
