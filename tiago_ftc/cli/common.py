@@ -158,7 +158,7 @@ def phase_bars(prog, synthesis, compile_, work) -> tuple[Callable, Callable]:
     """Progress callbacks of the synthesis → compile → runs phases of ``run`` and ``sweep``.
 
     Returns ``(on_phase, on_compiled)``: ``on_phase(name, total)`` finishes the previous bar and
-    starts the next (``"synthesis"``, ``"compile"`` with the number of loops, then the runs or
+    starts the next (``"synthesis"``, ``"compile"`` with the number of libraries, then the runs or
     shards); ``on_compiled(key)`` advances the compile bar.
     """
 

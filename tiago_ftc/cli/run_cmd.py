@@ -77,7 +77,7 @@ def run(
     ):
         # One bar per phase, so that none reads 0/N (or N/N) while another phase works.
         synth = prog.add_task("synthesis (cached by input hash)", total=1, start=False)
-        comp = prog.add_task("compile (generated C loops)", total=None, start=False)
+        comp = prog.add_task("compile (generated C: loops, plants)", total=None, start=False)
         task = prog.add_task(
             f"{plan.experiment.name}: runs (simulate)", total=len(plan.pairs), start=False
         )

@@ -35,6 +35,7 @@ from tiago_ftc.pipeline.run_store import (
 from tiago_ftc.pipeline.synthesis_store import StoredSynthesis, ensure_synthesis
 from tiago_ftc.pipeline.workers import (
     RunTask,
+    count_plants,
     pool_map,
     precompile,
     precompile_plants,
@@ -171,11 +172,12 @@ def _execute(
 ) -> list[dict]:
     tasks = _choose_backends(tasks)
     compiled = [t.spec for t in tasks if t.backend == "compiled"]
-    if on_phase:
-        on_phase("compile", len({s.key() for s in compiled}))
+    hybrid = [t.spec for t in tasks if t.backend == "hybrid"]
+    if on_phase:  # whole loops to compile, and the hybrid loops' plants (built or waited for)
+        on_phase("compile", len({s.key() for s in compiled}) + count_plants(hybrid))
     if compiled:
         precompile(compiled, jobs, on_compiled)
-    precompile_plants([t.spec for t in tasks if t.backend == "hybrid"])
+    precompile_plants(hybrid, on_compiled)
     if on_phase:
         on_phase("runs", len(tasks))
     # the longest runs first, so that no long one starts when the others are done (the rows

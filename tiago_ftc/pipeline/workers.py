@@ -37,6 +37,7 @@ __all__ = [
     "run_shard",
     "run_metrics",
     "build_loop",
+    "count_plants",
     "precompile",
     "precompile_plants",
     "start_plant_builds",
@@ -323,21 +324,35 @@ def start_plant_builds(items) -> int:
     return sum(start_plant_build(plant_step_function(*item)) for item in _distinct_plants(items))
 
 
-def precompile_plants(specs: list[LoopSpec]) -> int:
+def _spec_plants(specs: list[LoopSpec]) -> list[tuple]:
+    """The distinct plants of the hybrid loops ``specs``."""
+    return _distinct_plants([(s.plant_robot, s.ts, s.substeps, s.hardware) for s in specs])
+
+
+def count_plants(specs: list[LoopSpec]) -> int:
+    """How many plant libraries the hybrid loops ``specs`` need (0 without a C compiler)."""
+    from tiago_ftc.sim.codegen import compiler_available
+
+    return 0 if compiler_available() is None else len(_spec_plants(specs))
+
+
+def precompile_plants(specs: list[LoopSpec], on_done: Callable[[str], None] | None = None) -> int:
     """Compile the plant of every distinct (plant, sample time, sub-steps, servo) of ``specs``
     into the compile cache (the ``hybrid`` backend), in this process, or wait for their
     background builds: one library serves every loop of that plant, so there are few, and
     workers then only load them. Returns how many were needed (0 without a C compiler; the
     hybrid loops then run on the VM)."""
-    from tiago_ftc.pipeline.compile_cache import compile_plant
+    from tiago_ftc.pipeline.compile_cache import compile_plant, plant_key
     from tiago_ftc.sim.closed_loop import plant_step_function
     from tiago_ftc.sim.codegen import compiler_available
 
     if compiler_available() is None:
         return 0
-    items = _distinct_plants([(s.plant_robot, s.ts, s.substeps, s.hardware) for s in specs])
+    items = _spec_plants(specs)
     for item in items:
         compile_plant(plant_step_function(*item))
+        if on_done:
+            on_done(plant_key(*item))
     return len(items)
 
 
