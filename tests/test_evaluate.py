@@ -135,6 +135,37 @@ def test_evaluate_on_small_synthetic_runs(tmp_path):
     assert (tmp_path / "report.md").is_file() and (tmp_path / "report.html").is_file()
 
 
+def test_an_up_to_date_evaluation_reads_no_trace(tmp_path, monkeypatch):
+    """Whether the stored evaluation is current is decided from the runs' sidecars alone: a
+    second evaluate parses no CSV; a changed experiment makes it read the traces and evaluate
+    anew."""
+    from tiago_ftc.pipeline import evaluation
+
+    runs = [_synthetic_run(tmp_path, "mass-on-top", "complete-pio", 0.4, 0.5)]
+    manifest = {"name": "synthetic", "title": "t", "report": {}, "runs": runs}
+    write_manifest(tmp_path, "synthetic", manifest)
+    args = ["evaluate", "--out", str(tmp_path), "--json"]
+    assert runner.invoke(app, args).exit_code == 0
+    real_read_csv = evaluation.pd.read_csv
+
+    def no_csv(*a, **k):
+        raise AssertionError("a trace was parsed")
+
+    monkeypatch.setattr(evaluation.pd, "read_csv", no_csv)
+    res = runner.invoke(app, args)
+    assert res.exit_code == 0, res.output
+    assert json.loads(res.stdout)["cached"] is True
+    # the experiment changed (its title is part of the evaluation's key): the evaluation is
+    # stale and reads the traces again
+    write_manifest(tmp_path, "synthetic", manifest | {"title": "another title"})
+    with pytest.raises(AssertionError, match="a trace was parsed"):
+        evaluation.evaluate_experiment(out=tmp_path, experiment="synthetic")
+    monkeypatch.setattr(evaluation.pd, "read_csv", real_read_csv)
+    res = runner.invoke(app, args)
+    assert res.exit_code == 0, res.output
+    assert json.loads(res.stdout)["cached"] is False
+
+
 def test_evaluate_without_runs_exits_2(tmp_path):
     res = runner.invoke(app, ["evaluate", "--out", str(tmp_path)])
     assert res.exit_code == 2

@@ -839,3 +839,17 @@ def test_hybrid_plants_are_shared_only_when_the_plant_is_the_same(robot_cfg, tmp
     args = [rng.normal(size=(fn.size1_in(i), 1)) for i in range(fn.n_in())]
     for a, b in zip(fn(*args), ext(*args), strict=True):
         assert np.array_equal(np.asarray(a), np.asarray(b))
+
+
+def test_background_plant_builds_are_cancelled_cleanly(robot_cfg, tmp_path, monkeypatch):
+    """A batch that fails (or is interrupted) before it needs its background plant builds stops
+    them: no compiler left running, no library half-installed in the cache."""
+    from tiago_ftc.pipeline import compile_cache as cc
+    from tiago_ftc.sim.closed_loop import plant_step_function
+
+    monkeypatch.setenv("TIAGO_FTC_CACHE", str(tmp_path))
+    assert cc.start_plant_build(plant_step_function(robot_cfg, 0.01, 5))
+    procs = [b._proc for b in cc._PENDING.values()]
+    assert cc.cancel_plant_builds() == 1 and not cc._PENDING
+    assert all(p.poll() is not None for p in procs)
+    assert not list(tmp_path.glob("*.so*"))

@@ -23,6 +23,7 @@ from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.io import remove_partial_files
+from tiago_ftc.pipeline.compile_cache import cancel_plant_builds
 from tiago_ftc.pipeline.run_store import (
     check_conflict,
     read_manifest,
@@ -283,27 +284,30 @@ def execute_batch(
     remove_partial_files(out / name)
     dur = duration if duration is not None else plan.experiment.duration
     variants = required_variants(plan.synthesis, [c for _, c in plan.pairs])
+    plants = plan.plants or [None] * len(plan.pairs)
     if any(
         not all(p.is_file() for p in run_paths(out, name, sc.name, c.name)) for sc, c in plan.pairs
     ):
-        warm_shared_pool()  # runs to simulate: the workers start up during the synthesis
-    if backend in ("auto", "hybrid"):
-        # the plants of the hybrid loops compile in the background during the synthesis
-        # (which keeps one core busy); the loops of a plant share its library
-        plants = plan.plants or [None] * len(plan.pairs)
-        start_plant_builds(
-            [
-                (plant or plan.robot, plan.synthesis.ts, scen.substeps, scen.hardware)
-                for (scen, _), plant in zip(plan.pairs, plants, strict=True)
-            ]
-        )
+        # runs to simulate: the workers start up, and the plants of the hybrid loops compile
+        # in the background, while the synthesis runs (the loops of a plant share its library)
+        warm_shared_pool()
+        if backend in ("auto", "hybrid"):
+            start_plant_builds(
+                [
+                    (plant or plan.robot, plan.synthesis.ts, scen.substeps, scen.hardware)
+                    for (scen, _), plant in zip(plan.pairs, plants, strict=True)
+                ]
+            )
     phase("synthesis", 1)
-    stored = ensure_synthesis(
-        robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out
-    )
+    try:
+        stored = ensure_synthesis(
+            robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out
+        )
+    except BaseException:
+        cancel_plant_builds()  # an infeasible synthesis or Ctrl-C: no compiler left running
+        raise
     seed = plan.experiment.seed
     tasks, results = [], []
-    plants = plan.plants or [None] * len(plan.pairs)
     for (scen, ctrl), plant in zip(plan.pairs, plants, strict=True):
         t = _task(
             out, name, plan.robot, plan.synthesis, stored, scen, ctrl, seed, dur, backend, plant
@@ -319,6 +323,7 @@ def execute_batch(
     try:
         results += _execute(tasks, jobs, on_done, phase, on_compiled)
     except KeyboardInterrupt:
+        cancel_plant_builds()
         # a worker terminated mid-write leaves its temporary file: nothing partial stays
         remove_partial_files(out / name)
         raise

@@ -21,6 +21,7 @@ from tiago_ftc.sim.codegen import CompiledLoop, compiler_available, generate_sou
 __all__ = [
     "BACKENDS",
     "cache_dir",
+    "cancel_plant_builds",
     "compile_loop",
     "compile_plant",
     "loop_compilers",
@@ -56,6 +57,15 @@ class _Build:
             stderr=subprocess.PIPE,
             text=True,
         )
+
+    def cancel(self) -> None:
+        """Stop the compiler and drop its output."""
+        try:
+            if self._proc.poll() is None:
+                self._proc.kill()
+            self._proc.communicate()
+        finally:
+            self._tmp.cleanup()
 
     def finish(self) -> Path:
         """Wait, then move the library into the cache."""
@@ -117,6 +127,16 @@ def _plant_source(plant: ca.Function) -> str:
     cg = ca.CodeGenerator(f"{plant.name()}.c")
     cg.add(plant)
     return cg.dump()
+
+
+def cancel_plant_builds() -> int:
+    """Stop this process's background builds (the batch failed or was interrupted before it
+    needed them); returns how many were running or unclaimed."""
+    pending = list(_PENDING.values())
+    _PENDING.clear()
+    for b in pending:
+        b.cancel()
+    return len(pending)
 
 
 def start_plant_build(plant: ca.Function) -> bool:

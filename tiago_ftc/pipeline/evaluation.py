@@ -12,6 +12,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+import pandas as pd
+
 from tiago_ftc import __version__
 from tiago_ftc.config.experiment import FigureSpec, ReportSpec
 from tiago_ftc.errors import ConfigError
@@ -35,6 +37,7 @@ from tiago_ftc.pipeline.run_store import (
     experiment_dir,
     list_experiments,
     read_manifest,
+    read_record,
     read_run,
     run_paths,
 )
@@ -267,15 +270,17 @@ def evaluate_experiment(
     if manifest is None:
         raise ConfigError(f"no experiment {experiment!r} under {out}", key_path="experiment")
     d = experiment_dir(out, experiment)
-    runs, missing = {}, []
+    # the sidecars alone decide whether the stored evaluation is current; the traces are read
+    # only when it is not (parsing 67 CSVs costs more than the rest of a warm run)
+    records, missing = {}, []
     for item in manifest["runs"]:
-        got = read_run(out, experiment, item["scenario"], item["controller"])
-        name = f"{item['scenario']}/{item['controller']}"
-        if got is None or got[0].key != item["key"]:
-            missing.append(name)
+        csv, side = run_paths(out, experiment, item["scenario"], item["controller"])
+        rec = read_record(side)
+        if rec is None or not csv.is_file() or rec.key != item["key"]:
+            missing.append(f"{item['scenario']}/{item['controller']}")
             continue
-        runs[(item["scenario"], item["controller"])] = got
-    if not runs:
+        records[(item["scenario"], item["controller"])] = (rec, csv)
+    if not records:
         raise ConfigError(
             f"none of the runs of experiment {experiment!r} is stored; run it first",
             file=str(d),
@@ -283,7 +288,7 @@ def evaluate_experiment(
     sdir = out / "synthesis" / str(manifest.get("synthesis_hash"))
     key = config_hash(
         {
-            "runs": {f"{s}/{c}": r[0].key for (s, c), r in sorted(runs.items())},
+            "runs": {f"{s}/{c}": r[0].key for (s, c), r in sorted(records.items())},
             "missing": missing,
             "report": manifest.get("report", {}),
             "title": manifest.get("title"),
@@ -303,9 +308,10 @@ def evaluate_experiment(
             d / "report.html",
             old["missing"],
             True,
-            len(runs),
+            len(records),
             old.get("headline", {}),
         )
+    runs = {k: (rec, pd.read_csv(csv)) for k, (rec, csv) in records.items()}
     t_load = time.perf_counter()
     designs = load_synthesis(sdir) if (sdir / "ts_model.npz").is_file() else None
     spec = ReportSpec.model_validate(manifest.get("report") or {})
