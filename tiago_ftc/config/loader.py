@@ -41,13 +41,18 @@ def format_loc(loc: tuple[Any, ...]) -> str:
     return out or "(top level)"
 
 
+#: PyYAML's safe loader, in C (libyaml) when PyYAML was built with it: the same documents, about
+#: ten times faster (an experiment reads a hundred config files before it starts).
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def load_yaml(path: str | Path) -> dict[str, Any]:
     """Parse a YAML mapping, raising :class:`ConfigError` for every failure mode."""
     path = Path(path)
     if not path.is_file():
         raise ConfigError("file not found (expected a YAML file)", file=str(path))
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = yaml.load(path.read_text(encoding="utf-8"), Loader=_SAFE_LOADER)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
