@@ -136,7 +136,8 @@ def test_version_flag():
 
 def test_the_cli_answers_without_loading_the_numerics():
     """--version, --help and config commands answer at once: building the CLI imports neither
-    CasADi, cvxpy, pandas nor matplotlib (each command imports what it needs when it runs)."""
+    CasADi, cvxpy, pandas nor matplotlib (each command imports what it needs when it runs), and
+    the pipeline imports matplotlib only when it draws."""
     import subprocess
     import sys
 
@@ -147,6 +148,14 @@ def test_the_cli_answers_without_loading_the_numerics():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+    # a warm `run` (everything cached) draws nothing: the pipeline loads matplotlib only to draw
+    code = (
+        "import sys, tiago_ftc.pipeline.batch, tiago_ftc.pipeline.evaluation, "
+        "tiago_ftc.pipeline.synthesis_store, tiago_ftc.pipeline.workers; "
+        "print('matplotlib' in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
 
 
 def test_json_error_object_on_failure(tmp_path):

@@ -15,8 +15,6 @@ from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.experiment import FigureSpec, ReportSpec
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
-from tiago_ftc.evaluate import plots
-from tiago_ftc.evaluate.figures import plot_pole_maps
 from tiago_ftc.evaluate.report import (
     assumptions,
     limit_flags,
@@ -245,6 +243,8 @@ def build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, tab
     tables : dict of str to DataFrame
         The evaluation's tables (some figures plot them).
     """
+    from tiago_ftc.evaluate import plots  # matplotlib only when a figure is drawn
+
     fig = _build_figure(f, runs, designs, tables)
     if fig is not None:
         plots.freeze_best_legends(fig)
@@ -253,6 +253,9 @@ def build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, tab
 
 
 def _build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, tables: dict):
+    from tiago_ftc.evaluate import plots
+    from tiago_ftc.evaluate.figures import plot_pole_maps
+
     kind = _premise_kind(runs)
     if f.kind == "mse_vs_thesis":
         mse = tables["mse"]

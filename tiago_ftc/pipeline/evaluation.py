@@ -32,7 +32,6 @@ from tiago_ftc.io import (
     remove_partial_files,
     write_json,
 )
-from tiago_ftc.pipeline.figures import png_bytes, save_figure
 from tiago_ftc.pipeline.run_store import (
     experiment_dir,
     list_experiments,
@@ -147,6 +146,8 @@ def _draw_one(f: FigureSpec, runs: dict, designs, tables: dict, sdir: Path | Non
     fig = build_figure(f, runs, designs, tables)
     if fig is None:
         return None
+    from tiago_ftc.pipeline.figures import png_bytes, save_figure  # matplotlib: drawing only
+
     png = png_bytes(fig)
     save_figure(fig, stem, png=png)
     return png

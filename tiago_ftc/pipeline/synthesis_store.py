@@ -19,7 +19,6 @@ from pathlib import Path
 
 from tiago_ftc import __version__
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
-from tiago_ftc.evaluate.figures import plot_pole_maps
 from tiago_ftc.io import (
     config_hash,
     package_versions,
@@ -28,7 +27,6 @@ from tiago_ftc.io import (
     write_json,
     write_npz_artifact,
 )
-from tiago_ftc.pipeline.figures import save_figure
 from tiago_ftc.synthesis.stage import SynthesisResult, design_summary, pdc_stem, synthesize
 
 __all__ = [
@@ -166,6 +164,9 @@ def ensure_synthesis(
     directory.mkdir(parents=True, exist_ok=True)
     for stem, (arrays, meta) in merged.artifacts().items():
         write_npz_artifact(directory / f"{stem}.npz", arrays, meta)
+    from tiago_ftc.evaluate.figures import plot_pole_maps  # matplotlib: only when solved
+    from tiago_ftc.pipeline.figures import save_figure
+
     save_figure(plot_pole_maps(merged), directory / "pole_map")
     write_json(directory / "summary.json", summary)
     _to_shared(key, directory)
