@@ -732,3 +732,29 @@ def test_centre_variant_reuses_its_twin_whatever_the_requested_order(robot_cfg, 
     )
     notes = res.controllers["no-integral-printed"].info.attempts
     assert notes[0] == "γ solution of no-integral (the same problem)"
+
+
+def test_a_batch_leaves_the_pole_map_to_its_figure_workers(
+    robot_cfg, synth_cfg, tmp_path, monkeypatch
+):
+    """A batch's synthesis skips the pole map (the one solving process would spend 1.5–2 s on
+    it); a later call that wants it draws it into the folder, the same bytes wherever drawn."""
+    from tiago_ftc.pipeline.synthesis_store import (
+        draw_pole_map,
+        ensure_synthesis,
+        has_pole_map,
+        load_synthesis,
+        pole_map_files,
+    )
+
+    monkeypatch.delenv("TIAGO_FTC_SYNTHESIS_CACHE", raising=False)  # solved here, not shared
+    args = dict(robot=robot_cfg, synthesis=synth_cfg, variants=["stable"], out=tmp_path / "a")
+    first = ensure_synthesis(**args, pole_map=False)
+    assert not first.cached and not has_pole_map(first.directory)
+    again = ensure_synthesis(**args)  # cached, and now drawn
+    assert again.cached and has_pole_map(again.directory)
+    other = tmp_path / "b"
+    other.mkdir()
+    draw_pole_map(load_synthesis(again.directory), other)
+    for a, b in zip(pole_map_files(again.directory), pole_map_files(other), strict=True):
+        assert a.read_bytes() == b.read_bytes()

@@ -301,7 +301,11 @@ def execute_batch(
     phase("synthesis", 1)
     try:
         stored = ensure_synthesis(
-            robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out
+            robot=plan.robot,
+            synthesis=plan.synthesis,
+            variants=variants,
+            out=out,
+            pole_map=False,  # drawn by the figure workers (evaluation)
         )
     except BaseException:
         cancel_plant_builds()  # an infeasible synthesis or Ctrl-C: no compiler left running

@@ -40,7 +40,12 @@ from tiago_ftc.pipeline.run_store import (
     read_run,
     run_paths,
 )
-from tiago_ftc.pipeline.synthesis_store import load_synthesis
+from tiago_ftc.pipeline.synthesis_store import (
+    draw_pole_map,
+    has_pole_map,
+    load_synthesis,
+    pole_map_files,
+)
 from tiago_ftc.pipeline.workers import pool_map
 
 __all__ = [
@@ -124,14 +129,17 @@ def _cached_run(out: Path, experiment: str, scenario: str, controller: str):
     return _RUN_CACHE[key]
 
 
-def _stored_pole_map(f: FigureSpec, sdir: Path | None, stem: Path) -> bytes | None:
+def _stored_pole_map(f: FigureSpec, sdir: Path | None, designs, stem: Path) -> bytes | None:
     """A pole-map figure is the synthesis folder's own ``pole_map`` (the same function of the
-    same designs, saved the same way): copied, not drawn again. None if it is not stored."""
+    same designs, saved the same way): copied, not drawn again; drawn into that folder first
+    when a batch left it to the figure workers. None if there is no synthesis folder."""
     if f.kind != "pole_maps" or sdir is None:
         return None
-    src_png, src_pdf = sdir / "pole_map.png", sdir / "pole_map.pdf"
-    if not (src_png.is_file() and src_pdf.is_file()):
-        return None
+    if not has_pole_map(sdir):
+        if designs is None:
+            return None
+        draw_pole_map(designs, sdir)
+    src_png, src_pdf = pole_map_files(sdir)
     png, pdf = src_png.read_bytes(), src_pdf.read_bytes()
     atomic_write(Path(f"{stem}.png"), lambda t: t.write_bytes(png))
     atomic_write(Path(f"{stem}.pdf"), lambda t: t.write_bytes(pdf))
@@ -140,7 +148,7 @@ def _stored_pole_map(f: FigureSpec, sdir: Path | None, stem: Path) -> bytes | No
 
 def _draw_one(f: FigureSpec, runs: dict, designs, tables: dict, sdir: Path | None, stem: Path):
     """Draw and save (PNG and PDF) one figure; its PNG, or None when it has nothing to show."""
-    stored = _stored_pole_map(f, sdir, stem)
+    stored = _stored_pole_map(f, sdir, designs, stem)
     if stored is not None:
         return stored
     fig = build_figure(f, runs, designs, tables)

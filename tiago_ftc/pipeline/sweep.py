@@ -298,8 +298,9 @@ def execute_sweep(
     variants = required_variants(plan.synthesis, ctrls)
     if on_phase:
         on_phase("synthesis", 1)
+    # no pole map: a sweep's synthesis folder is its designs (`synthesize` draws the map)
     stored = ensure_synthesis(
-        robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out_root
+        robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out_root, pole_map=False
     )
     base = ScenarioConfig.model_validate(plan.base)
     specs = [loop_spec(plan.robot, plan.synthesis, base, c, stored.result) for c in ctrls]

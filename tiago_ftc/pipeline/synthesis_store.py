@@ -33,6 +33,9 @@ __all__ = [
     "StoredSynthesis",
     "synthesis_key",
     "ensure_synthesis",
+    "draw_pole_map",
+    "has_pole_map",
+    "pole_map_files",
     "load_synthesis",
     "shared_cache_dir",
 ]
@@ -125,6 +128,25 @@ def _to_shared(key: str, directory: Path) -> None:
         _copy_tree_atomically(directory, shared / key)
 
 
+def pole_map_files(directory: Path) -> tuple[Path, Path]:
+    """``pole_map.png`` and ``pole_map.pdf`` of a synthesis folder."""
+    return Path(directory) / "pole_map.png", Path(directory) / "pole_map.pdf"
+
+
+def has_pole_map(directory: Path) -> bool:
+    """Both pole-map files are in the synthesis folder."""
+    return all(p.is_file() for p in pole_map_files(directory))
+
+
+def draw_pole_map(result: SynthesisResult, directory: Path) -> None:
+    """Draw the pole map of ``result`` into its synthesis folder (atomically, fixed metadata:
+    the same designs give the same files, wherever they are drawn)."""
+    from tiago_ftc.evaluate.figures import plot_pole_maps  # matplotlib only when drawing
+    from tiago_ftc.pipeline.figures import save_figure
+
+    save_figure(plot_pole_maps(result), Path(directory) / "pole_map")
+
+
 def ensure_synthesis(
     *,
     robot: RobotConfig,
@@ -132,11 +154,16 @@ def ensure_synthesis(
     variants: list[str],
     out: Path,
     force: bool = False,
+    pole_map: bool = True,
 ) -> StoredSynthesis:
     """Make sure ``variants`` and both observers exist under ``out/synthesis/<hash>``.
 
     Everything is solved and verified before the first byte is written, so an infeasible or
     unverified design leaves the folder as it was.
+
+    ``pole_map`` draws the folder's ``pole_map.png``/``.pdf`` now (also for a stored synthesis
+    that lacks it). A batch passes False: drawing costs 1.5–2 s of the one process that solves,
+    so its figure workers draw it later (:func:`draw_pole_map`, the same files).
     """
     key, resolved = synthesis_key(robot, synthesis)
     directory = Path(out) / "synthesis" / key
@@ -153,6 +180,8 @@ def ensure_synthesis(
     have_obs = old is not None and old.has_all_observers()
     missing = [v for v in variants if v not in have]
     if old is not None and not missing and have_obs:
+        if pole_map and not has_pole_map(directory):
+            draw_pole_map(old, directory)
         return StoredSynthesis(old, old_summary, directory, True)
     new = synthesize(robot, synthesis, missing, observers=not have_obs)
     merged = old.merged_with(new) if old is not None else new
@@ -164,10 +193,11 @@ def ensure_synthesis(
     directory.mkdir(parents=True, exist_ok=True)
     for stem, (arrays, meta) in merged.artifacts().items():
         write_npz_artifact(directory / f"{stem}.npz", arrays, meta)
-    from tiago_ftc.evaluate.figures import plot_pole_maps  # matplotlib: only when solved
-    from tiago_ftc.pipeline.figures import save_figure
-
-    save_figure(plot_pole_maps(merged), directory / "pole_map")
+    if pole_map:
+        draw_pole_map(merged, directory)
+    else:  # a stale one would show other designs
+        for p in pole_map_files(directory):
+            p.unlink(missing_ok=True)
     write_json(directory / "summary.json", summary)
     _to_shared(key, directory)
     return StoredSynthesis(merged, read_json(directory / "summary.json"), directory, False)
