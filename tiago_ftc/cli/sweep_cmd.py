@@ -80,6 +80,7 @@ def sweep(
     """Run a sweep in shards (finished shards are skipped on rerun), then summarise it."""
     from tiago_ftc.pipeline.sweep import check_scheduler, execute_sweep, plan_sweep
     from tiago_ftc.pipeline.sweep_summary import summarise_sweep
+    from tiago_ftc.pipeline.workers import shared_pool
 
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
@@ -96,13 +97,17 @@ def sweep(
         client.close()
     n_rows = len(plan.runs) * len(plan.controllers)
     fails = 0
-    with Progress(
-        TextColumn("{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TimeElapsedColumn(),
-        console=console,
-    ) as prog:
+    # one pool for the shards, started (by execute_sweep) before the synthesis and compilation
+    with (
+        shared_pool(n_jobs if scheduler is None else 1),
+        Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TimeElapsedColumn(),
+            console=console,
+        ) as prog,
+    ):
         synth = prog.add_task("synthesis (cached by input hash)", total=1, start=False)
         comp = prog.add_task("compile (generated C loops)", total=None, start=False)
         task = prog.add_task(f"{plan.config.name}: runs", total=n_rows, start=False)

@@ -39,7 +39,13 @@ from tiago_ftc.io import (
 )
 from tiago_ftc.pipeline.run_store import CSV_FLOAT_FORMAT
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
-from tiago_ftc.pipeline.workers import ShardTask, pool_map, precompile, run_shard
+from tiago_ftc.pipeline.workers import (
+    ShardTask,
+    pool_map,
+    precompile,
+    run_shard,
+    warm_shared_pool,
+)
 from tiago_ftc.sim.run import loop_spec
 
 __all__ = [
@@ -296,6 +302,11 @@ def execute_sweep(
     remove_partial_files(d)
     ctrls = [ControllerConfig.model_validate(c) for c in plan.controllers]
     variants = required_variants(plan.synthesis, ctrls)
+    n_shards = (len(plan.runs) + cfg.shard_size - 1) // cfg.shard_size
+    if scheduler is None and any(
+        not _shard_path(d, s, cfg.format).is_file() for s in range(n_shards)
+    ):
+        warm_shared_pool()  # shards to run: the workers start up during synthesis and compile
     if on_phase:
         on_phase("synthesis", 1)
     # no pole map: a sweep's synthesis folder is its designs (`synthesize` draws the map)
@@ -324,7 +335,6 @@ def execute_sweep(
             "runs": len(plan.runs),
         },
     )
-    n_shards = (len(plan.runs) + cfg.shard_size - 1) // cfg.shard_size
     tasks, skipped = [], 0
     for s in range(n_shards):
         if _shard_path(d, s, cfg.format).is_file():
