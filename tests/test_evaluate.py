@@ -282,6 +282,11 @@ def test_batch_end_to_end_2s(thesis_batch):
         e = np.rad2deg(tr[f"theta{j}"][:half] - tr[f"theta{j}_des"][:half])
         got = row[row.joint == f"theta{j}"].mse_first_half_deg2.item()
         assert got == pytest.approx(float(np.mean(e**2)), rel=1e-6)
+        # the joint's reached speed, whole run and first half (what the thesis reports)
+        v = np.abs(tr[f"dtheta{j}"].to_numpy())
+        r = row[row.joint == f"theta{j}"]
+        assert r.peak_velocity_rad_s.item() == pytest.approx(v.max(), rel=1e-5)  # %.6g table
+        assert r.peak_velocity_first_half_rad_s.item() == pytest.approx(v[:half].max(), rel=1e-5)
     assert row.first_half_s.iloc[0] == pytest.approx(tr.t[half])
     for ln in rows:
         assert "Our error fits e ≈" in ln

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from tiago_ftc.evaluate.thesis import THESIS_MSE
+from tiago_ftc.evaluate.thesis import THESIS_MSE, THESIS_REACHED_SPEED_RAD_S
 
 __all__ = [
     "markdown_table",
@@ -406,10 +406,20 @@ def _first_half(r) -> str:
     h = r.mse_first_half_deg2
     if not np.isfinite(h):
         return ""
-    return (
+    text = (
         f" Over the first {r.first_half_s:g} s of the run the MSE is {h:.3g} deg² "
         f"({h / r.thesis_mse_deg2:.2g}× the thesis's value)."
     )
+    peak, peak_half = r.peak_velocity_rad_s, r.peak_velocity_first_half_rad_s
+    if np.isfinite(peak) and peak > THESIS_REACHED_SPEED_RAD_S:
+        text += (
+            f" The joint reaches |θ̇| = {peak:.2g} rad/s over the run ({peak_half:.2g} within "
+            f"the first half), where the thesis reports its runs reached ±"
+            f"{THESIS_REACHED_SPEED_RAD_S:g} rad/s (§8): consistent with runs shorter than the "
+            f"{2 * r.first_half_s:.0f} s simulated here (SPEC §9 fixes the duration; the thesis "
+            "does not state it)."
+        )
+    return text
 
 
 def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:

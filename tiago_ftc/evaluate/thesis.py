@@ -2,7 +2,18 @@
 
 from __future__ import annotations
 
-__all__ = ["THESIS_MSE", "THESIS_ESTIMATION", "THESIS_STEP_MAXIMA", "STEP_QUANTITIES"]
+__all__ = [
+    "THESIS_MSE",
+    "THESIS_ESTIMATION",
+    "THESIS_STEP_MAXIMA",
+    "STEP_QUANTITIES",
+    "THESIS_REACHED_SPEED_RAD_S",
+]
+
+#: The joint speeds the thesis reports its tracking runs reached, rad/s (§8: "the range of
+#: reached maximum angular speeds has been observed to be relatively low (∈ ±0.1 [rad/s]) for
+#: given reference trajectories"): a hint at how long its runs were, which it does not state.
+THESIS_REACHED_SPEED_RAD_S = 0.1
 
 #: MSE in deg², Tables 7.4–7.6: (scenario, controller, joint) -> value.
 THESIS_MSE: dict[tuple[str, str, str], float] = {}
