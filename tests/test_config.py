@@ -134,28 +134,28 @@ def test_version_flag():
     assert res.exit_code == 0 and __version__ in res.output
 
 
+def _loaded_after(imports: str, modules: tuple[str, ...]) -> list[str]:
+    """Which of ``modules`` a fresh interpreter has loaded after ``import <imports>``."""
+    import subprocess
+    import sys
+
+    code = f"import sys, {imports}; print(','.join(m for m in {modules!r} if m in sys.modules))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return [m for m in out.stdout.strip().split(",") if m]
+
+
 def test_the_cli_answers_without_loading_the_numerics():
     """--version, --help and config commands answer at once: building the CLI imports neither
     CasADi, cvxpy, pandas nor matplotlib (each command imports what it needs when it runs), and
     the pipeline imports matplotlib only when it draws."""
-    import subprocess
-    import sys
-
-    code = (
-        "import sys, tiago_ftc.cli.app; "
-        "print(sorted(m for m in ('casadi', 'cvxpy', 'pandas', 'matplotlib', 'scipy') "
-        "if m in sys.modules))"
-    )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
+    heavy = ("casadi", "cvxpy", "pandas", "matplotlib", "scipy")
+    assert _loaded_after("tiago_ftc.cli.app", heavy) == []
     # a warm `run` (everything cached) draws nothing: the pipeline loads matplotlib only to draw
-    code = (
-        "import sys, tiago_ftc.pipeline.batch, tiago_ftc.pipeline.evaluation, "
-        "tiago_ftc.pipeline.synthesis_store, tiago_ftc.pipeline.workers; "
-        "print('matplotlib' in sys.modules)"
+    pipeline = (
+        "tiago_ftc.pipeline.batch, tiago_ftc.pipeline.evaluation, "
+        "tiago_ftc.pipeline.synthesis_store, tiago_ftc.pipeline.workers"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "False"
+    assert _loaded_after(pipeline, ("matplotlib",)) == []
 
 
 def test_json_error_object_on_failure(tmp_path):

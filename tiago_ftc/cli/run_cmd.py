@@ -6,7 +6,6 @@ import os
 from pathlib import Path
 
 import typer
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
 from tiago_ftc.cli.common import (
@@ -16,6 +15,7 @@ from tiago_ftc.cli.common import (
     handle_errors,
     phase_bars,
     print_json,
+    progress,
 )
 from tiago_ftc.config.loader import CONFIG_ROOT
 from tiago_ftc.errors import ConfigError, DivergenceError
@@ -64,17 +64,7 @@ def run(
     plan = plan_batch(experiment or DEFAULT_EXPERIMENT, out)
     n_jobs = jobs or os.cpu_count() or 1
     # one pool of workers for the compile, runs and figures phases (started by the first)
-    with (
-        shared_pool(n_jobs),
-        Progress(
-            TextColumn("{task.description}"),
-            BarColumn(),
-            MofNCompleteColumn(),
-            TimeElapsedColumn(),
-            console=console,
-            transient=False,
-        ) as prog,
-    ):
+    with shared_pool(n_jobs), progress() as prog:
         # One bar per phase, so that none reads 0/N (or N/N) while another phase works.
         synth = prog.add_task("synthesis (cached by input hash)", total=1, start=False)
         comp = prog.add_task("compile (generated C: loops, plants)", total=None, start=False)

@@ -7,10 +7,9 @@ from pathlib import Path
 
 import typer
 from rich.markup import escape
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from tiago_ftc.cli.common import console, handle_errors, phase_bars, print_json
+from tiago_ftc.cli.common import console, handle_errors, phase_bars, print_json, progress
 from tiago_ftc.errors import ConfigError
 
 __all__ = ["sweep", "print_sweep_summary"]
@@ -98,16 +97,7 @@ def sweep(
     n_rows = len(plan.runs) * len(plan.controllers)
     fails = 0
     # one pool for the shards, started (by execute_sweep) before the synthesis and compilation
-    with (
-        shared_pool(n_jobs if scheduler is None else 1),
-        Progress(
-            TextColumn("{task.description}"),
-            BarColumn(),
-            MofNCompleteColumn(),
-            TimeElapsedColumn(),
-            console=console,
-        ) as prog,
-    ):
+    with shared_pool(n_jobs if scheduler is None else 1), progress() as prog:
         synth = prog.add_task("synthesis (cached by input hash)", total=1, start=False)
         comp = prog.add_task("compile (generated C loops)", total=None, start=False)
         task = prog.add_task(f"{plan.config.name}: runs", total=n_rows, start=False)
