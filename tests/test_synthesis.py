@@ -758,3 +758,40 @@ def test_a_batch_leaves_the_pole_map_to_its_figure_workers(
     draw_pole_map(load_synthesis(again.directory), other)
     for a, b in zip(pole_map_files(again.directory), pole_map_files(other), strict=True):
         assert a.read_bytes() == b.read_bytes()
+
+
+def test_the_same_synthesis_gives_the_same_artifacts_byte_for_byte(
+    robot_cfg, synth_cfg, tmp_path, monkeypatch
+):
+    """Same config → identical design files: the solve's wall time is not stored with the
+    designs (summary.json keeps it), so two syntheses from scratch write the same NPZ bytes."""
+    from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+
+    monkeypatch.delenv("TIAGO_FTC_SYNTHESIS_CACHE", raising=False)
+    dirs = []
+    for label in ("a", "b"):
+        st = ensure_synthesis(
+            robot=robot_cfg,
+            synthesis=synth_cfg,
+            variants=["stable", "weighted-bryson-printed"],
+            out=tmp_path / label,
+            pole_map=False,
+        )
+        assert not st.cached
+        dirs.append(st.directory)
+    files = sorted(p.name for p in dirs[0].glob("*.npz"))
+    assert "pdc_weighted-bryson-printed.npz" in files
+    assert files == sorted(p.name for p in dirs[1].glob("*.npz"))
+    for name in files:
+        assert (dirs[0] / name).read_bytes() == (dirs[1] / name).read_bytes(), name
+    # the wall times are in the summary, and a later variant added to the folder keeps them
+    summary = json.loads((dirs[0] / "summary.json").read_text())
+    assert summary["controllers"]["stable"]["solve_time_s"] > 0
+    more = ensure_synthesis(
+        robot=robot_cfg, synthesis=synth_cfg, variants=["bryson"], out=tmp_path / "a"
+    )
+    assert set(more.summary["controllers"]) == {"stable", "weighted-bryson-printed", "bryson"}
+    for name in ("stable", "weighted-bryson-printed"):
+        before = summary["controllers"][name]["solve_time_s"]
+        assert more.summary["controllers"][name]["solve_time_s"] == before
+    assert more.summary["timings_s"]["pdc:stable"] == summary["timings_s"]["pdc:stable"]

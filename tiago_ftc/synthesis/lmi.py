@@ -453,6 +453,10 @@ class LMIProblem:
         return values, info
 
 
+#: :class:`SolveInfo`'s wall-clock field, left out of a design's stored form (0 when loaded).
+_WALL = "solve_time_s"
+
+
 class DesignPayload:
     """Mixin: a frozen design dataclass ⇄ (arrays, JSON metadata), its one serialised form.
 
@@ -474,7 +478,11 @@ class DesignPayload:
             v = getattr(self, f.name)
             if isinstance(v, np.ndarray):
                 arrays[f.name] = v
-            elif isinstance(v, SolveInfo | Verification):
+            elif isinstance(v, SolveInfo):
+                # the solve's wall time is not part of the design (summary.json keeps it): the
+                # same problem gives the same artifact, byte for byte
+                meta[f.name] = {k: x for k, x in dataclasses.asdict(v).items() if k != _WALL}
+            elif isinstance(v, Verification):
                 meta[f.name] = dataclasses.asdict(v)
             elif hasattr(v, "model_dump"):
                 meta[f.name] = v.model_dump(mode="json")
@@ -492,7 +500,7 @@ class DesignPayload:
             if f.name in arrays:
                 kwargs[f.name] = np.asarray(arrays[f.name])
             elif f.name == "info":
-                kwargs[f.name] = SolveInfo(**meta[f.name])
+                kwargs[f.name] = SolveInfo(**({_WALL: 0.0} | meta[f.name]))
             elif f.name == "verification":
                 kwargs[f.name] = Verification(**meta[f.name])
             elif f.name in cls._MODELS:

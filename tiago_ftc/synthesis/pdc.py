@@ -487,10 +487,7 @@ def _centre_design(
         aug, K, Yv, gamma, st.variant, st.weights, st.region, solver.eps, st.rule_names, data["c"]
     )
     ver.raise_if_failed(label, "analytic centre")
-    note = (
-        f"analytic centre: {centre.iterations} Newton steps, decrement {centre.decrement:.1e}, "
-        f"{dt:.2f} s"
-    )
+    note = f"analytic centre: {centre.iterations} Newton steps, decrement {centre.decrement:.1e}"
     info = dataclasses.replace(
         info, solve_time_s=info.solve_time_s + dt, attempts=[*info.attempts, note]
     )

@@ -122,7 +122,6 @@ class SynthesisResult:
             {},
             {
                 "ruio_existence": self.ruio_existence,
-                "timings": self.timings,
                 "controllers": list(self.controllers),
                 "observers": list(self.observers),
                 "default_ruio": self.default_ruio,
