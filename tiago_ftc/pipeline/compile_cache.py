@@ -32,8 +32,9 @@ __all__ = [
 
 #: Simulation backends: ``compiled`` (the whole step as generated C), ``hybrid`` (the
 #: controller on CasADi's VM, the plant as generated C shared by every loop of that plant),
-#: ``vm`` (CasADi's VM only) and ``auto`` (compiled, or the VM without a C compiler). The same
-#: numbers, bit for bit, from each (tested); only time differs.
+#: ``vm`` (CasADi's VM only) and ``auto`` (a batch picks compiled or hybrid by how many samples
+#: a loop simulates, a single loop is compiled; the VM without a C compiler). The same numbers,
+#: bit for bit, from each (tested); only time differs.
 BACKENDS = ("auto", "compiled", "hybrid", "vm")
 
 

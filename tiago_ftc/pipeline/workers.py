@@ -21,10 +21,16 @@ from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import apply_parameters
 from tiago_ftc.evaluate.batch import LIMIT_FLAGS, SWEEP_METRICS, batch_metrics
 from tiago_ftc.evaluate.metrics import estimation_error, mse_deg2, observer_error
-from tiago_ftc.pipeline.compile_cache import loop_compilers
+from tiago_ftc.pipeline.compile_cache import (
+    compile_plant,
+    loop_compilers,
+    plant_key,
+    start_plant_build,
+)
 from tiago_ftc.pipeline.run_store import write_run
 from tiago_ftc.sim.batch import batch_inputs, simulate_batch
-from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec, build_closed_loop
+from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec, build_closed_loop, plant_step_function
+from tiago_ftc.sim.codegen import compiler_available
 from tiago_ftc.sim.run import RunResult, simulate
 
 __all__ = [
@@ -281,8 +287,6 @@ def precompile(
     pool; a few (starting a pool costs about as much as three compilations) in this process.
     Returns the number of distinct loops.
     """
-    from tiago_ftc.sim.codegen import compiler_available
-
     if compiler_available() is None:
         return 0
     distinct = list({s.key(): s for s in specs}.values())
@@ -300,10 +304,8 @@ def precompile(
 
 
 def _distinct_plants(items) -> list[tuple]:
-    """Distinct ``(plant robot, ts, substeps, servo hardware or None)`` of ``items`` (tuples
-    of a robot, the sample time, the sub-steps and the scenario's hardware)."""
-    from tiago_ftc.pipeline.compile_cache import plant_key
-
+    """The ``(plant robot, ts, substeps, hardware)`` tuples of ``items`` with distinct plants
+    (:func:`~tiago_ftc.pipeline.compile_cache.plant_key`), the first of each."""
     distinct = {}
     for item in items:
         distinct.setdefault(plant_key(*item), item)
@@ -315,10 +317,6 @@ def start_plant_builds(items) -> int:
     batch calls this before its synthesis, which leaves a core idle); :func:`precompile_plants`
     then waits for them. ``items``: ``(plant robot, ts, substeps, hardware)`` tuples. Returns
     how many compilations were started (0 without a C compiler or when all are cached)."""
-    from tiago_ftc.pipeline.compile_cache import start_plant_build
-    from tiago_ftc.sim.closed_loop import plant_step_function
-    from tiago_ftc.sim.codegen import compiler_available
-
     if compiler_available() is None:
         return 0
     return sum(start_plant_build(plant_step_function(*item)) for item in _distinct_plants(items))
@@ -331,8 +329,6 @@ def _spec_plants(specs: list[LoopSpec]) -> list[tuple]:
 
 def count_plants(specs: list[LoopSpec]) -> int:
     """How many plant libraries the hybrid loops ``specs`` need (0 without a C compiler)."""
-    from tiago_ftc.sim.codegen import compiler_available
-
     return 0 if compiler_available() is None else len(_spec_plants(specs))
 
 
@@ -342,10 +338,6 @@ def precompile_plants(specs: list[LoopSpec], on_done: Callable[[str], None] | No
     background builds: one library serves every loop of that plant, so there are few, and
     workers then only load them. Returns how many were needed (0 without a C compiler; the
     hybrid loops then run on the VM)."""
-    from tiago_ftc.pipeline.compile_cache import compile_plant, plant_key
-    from tiago_ftc.sim.closed_loop import plant_step_function
-    from tiago_ftc.sim.codegen import compiler_available
-
     if compiler_available() is None:
         return 0
     items = _spec_plants(specs)

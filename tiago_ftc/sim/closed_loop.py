@@ -492,7 +492,7 @@ def build_closed_loop(
     spec: LoopSpec,
     *,
     compiler: Callable[[ca.Function], HorizonRunner] | None = None,
-    plant_compiler: Callable[[ca.Function], ca.Function] | None = None,
+    plant_compiler: Callable[[LoopSpec], ca.Function] | None = None,
 ) -> ClosedLoop:
     """Compose plant, observer, estimator, law and compensation into one CasADi step.
 
