@@ -349,8 +349,23 @@ def test_figures_drawn_by_workers_equal_figures_drawn_in_process(thesis_batch):
     from tiago_ftc.pipeline.synthesis_store import load_synthesis
 
     pole = next(f for f in chosen if f.kind == "pole_maps")
-    drawn = png_bytes(build_figure(pole, {}, load_synthesis(task.synthesis_dir), tables))
+    designs = load_synthesis(task.synthesis_dir)
+    drawn = png_bytes(build_figure(pole, {}, designs, tables))
     assert drawn == before[f"{pole.stem}.png"]
+    # The workers start on the figures that plot no table before the tables exist: every such
+    # figure of the report builds without them, and gives the batch's bytes.
+    import matplotlib.pyplot as plt
+
+    from tiago_ftc.evaluate.evaluation import TABLE_FIGURE_KINDS
+
+    for f in spec.figures:
+        if f.kind in TABLE_FIGURE_KINDS:
+            continue
+        fig = build_figure(f, stored, designs, {})
+        if f.kind == "states":
+            assert png_bytes(fig) == before[f"{f.stem}.png"]
+        if fig is not None:
+            plt.close(fig)
 
 
 def _independent_flags(d: pd.DataFrame, robot: RobotConfig, lower, upper, z) -> dict:

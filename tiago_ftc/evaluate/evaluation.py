@@ -36,7 +36,14 @@ from tiago_ftc.sim.run import RunRecord
 from tiago_ftc.synthesis.stage import SynthesisResult
 from tiago_ftc.takagi_sugeno.model import THESIS_TABLE_3_4
 
-__all__ = ["EvaluatedRun", "Evaluation", "evaluate_runs", "build_figure", "figure_inputs"]
+__all__ = [
+    "EvaluatedRun",
+    "Evaluation",
+    "evaluate_runs",
+    "build_figure",
+    "figure_inputs",
+    "TABLE_FIGURE_KINDS",
+]
 
 
 @dataclass(frozen=True)
@@ -229,6 +236,11 @@ def figure_inputs(f: FigureSpec, keys: list[tuple[str, str]]) -> list[tuple[str,
     return [(f.scenario, c) for c in f.controllers if (f.scenario, c) in keys]
 
 
+#: Figure kinds that plot the evaluation's tables; every other kind needs only its runs (and the
+#: designs), so it can be drawn before the tables exist.
+TABLE_FIGURE_KINDS = frozenset({"mse_vs_thesis", "step_maxima"})
+
+
 def build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, tables: dict):
     """One figure of the spec, or None when none of its runs (or designs) exist.
 
@@ -257,6 +269,7 @@ def _build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, ta
     from tiago_ftc.evaluate.figures import plot_pole_maps
 
     kind = _premise_kind(runs)
+    # only the TABLE_FIGURE_KINDS read ``tables``
     if f.kind == "mse_vs_thesis":
         mse = tables["mse"]
         if f.controllers:

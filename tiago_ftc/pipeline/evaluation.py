@@ -18,6 +18,7 @@ from tiago_ftc import __version__
 from tiago_ftc.config.experiment import FigureSpec, ReportSpec
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.evaluate.evaluation import (
+    TABLE_FIGURE_KINDS,
     EvaluatedRun,
     build_figure,
     evaluate_runs,
@@ -200,18 +201,25 @@ def _draw_all(
     out: Path,
     experiment: str,
     spec: ReportSpec,
-    runs: dict,
+    keys: list[tuple[str, str]],
     designs,
     sdir: Path | None,
-    tables: dict,
+    tables_now: Callable[[], tuple[dict, dict]],
     jobs: int,
     on_figure: Callable[[str], None] | None,
 ) -> dict[str, bytes]:
     """Every figure of ``spec``: in this process, or one task per figure over ``jobs`` worker
-    processes (each reads the runs its figure needs from disk). The same files either way."""
+    processes (each reads the runs its figure needs from disk). The same files either way.
+
+    ``tables_now()`` reads the runs and computes and writes the tables, returning
+    ``(tables, runs)``. In parallel the figures that plot no table
+    (:data:`~tiago_ftc.evaluate.evaluation.TABLE_FIGURE_KINDS`) start first, so that the
+    workers draw while this process computes the tables.
+    """
     d = experiment_dir(out, experiment)
     images: dict[str, bytes] = {}
     if jobs <= 1 or len(spec.figures) <= 1:
+        tables, runs = tables_now()
         for f in spec.figures:
             png = _draw_one(
                 f,
@@ -226,20 +234,16 @@ def _draw_all(
             if on_figure:
                 on_figure(f.stem)
         return images
-    keys = list(runs)
     # the longest first, so that no long one starts last (longest processing time first)
     order = sorted(spec.figures, key=lambda f: -_figure_cost(f, len(figure_inputs(f, keys))))
-    tasks = [
-        FigureTask(
-            out,
-            experiment,
-            [f.model_dump(mode="json")],
-            figure_inputs(f, keys),
-            tables,
-            sdir if designs is not None else None,
+    early = [f for f in order if f.kind not in TABLE_FIGURE_KINDS]
+    late = [f for f in order if f.kind in TABLE_FIGURE_KINDS]
+
+    def task(f: FigureSpec, tables: dict) -> FigureTask:
+        sd = sdir if designs is not None else None
+        return FigureTask(
+            out, experiment, [f.model_dump(mode="json")], figure_inputs(f, keys), tables, sd
         )
-        for f in order
-    ]
 
     def done(result: dict[str, bytes]) -> None:
         images.update(result)
@@ -247,8 +251,15 @@ def _draw_all(
             for stem in result:
                 on_figure(stem)
 
+    def the_rest() -> list[FigureTask]:
+        tables, _ = tables_now()
+        return [task(f, tables) for f in late]
+
     try:
-        pool_map(draw_figures, tasks, jobs, done)
+        if early:
+            pool_map(draw_figures, [task(f, {}) for f in early], jobs, done, meanwhile=the_rest)
+        else:
+            pool_map(draw_figures, the_rest(), jobs, done)
     except KeyboardInterrupt:
         remove_partial_files(d / "figures")  # a terminated worker's temporary file
         raise
@@ -273,7 +284,6 @@ def evaluate_experiment(
     ConfigError
         The experiment has no manifest or none of its runs is stored.
     """
-    t0 = time.perf_counter()
     out = Path(out)
     manifest = read_manifest(out, experiment)
     if manifest is None:
@@ -320,22 +330,37 @@ def evaluate_experiment(
             len(records),
             old.get("headline", {}),
         )
-    runs = {k: (rec, pd.read_csv(csv)) for k, (rec, csv) in records.items()}
-    t_load = time.perf_counter()
     designs = load_synthesis(sdir) if (sdir / "ts_model.npz").is_file() else None
     spec = ReportSpec.model_validate(manifest.get("report") or {})
-    evruns = {k: EvaluatedRun.from_record(*r) for k, r in runs.items()}
-    ev = evaluate_runs(evruns, spec=spec, designs=designs, missing=missing, with_figures=False)
-    table_paths = {}
-    for name, df in ev.tables.items():
-        p = d / "tables" / f"{name}.csv"
-        atomic_write(
-            p, lambda t, df=df: df.to_csv(t, index=False, float_format="%.6g", lineterminator="\n")
-        )
-        table_paths[name] = p
-    t_tables = time.perf_counter()
-    drawn = _draw_all(out, experiment, spec, evruns, designs, sdir, ev.tables, jobs, on_figure)
+    table_paths, state = {}, {}
+
+    def tables_now() -> tuple[dict, dict]:
+        """Read the traces, compute and write the tables (while workers draw, if any)."""
+        t = time.perf_counter()
+        evruns = {
+            k: EvaluatedRun.from_record(rec, pd.read_csv(csv)) for k, (rec, csv) in records.items()
+        }
+        state["load"] = time.perf_counter() - t
+        ev = evaluate_runs(evruns, spec=spec, designs=designs, missing=missing, with_figures=False)
+        for name, df in ev.tables.items():
+            p = d / "tables" / f"{name}.csv"
+            atomic_write(
+                p,
+                lambda t, df=df: df.to_csv(
+                    t, index=False, float_format="%.6g", lineterminator="\n"
+                ),
+            )
+            table_paths[name] = p
+        state["tables"] = time.perf_counter() - t - state["load"]
+        state["ev"] = ev
+        return ev.tables, evruns
+
+    t_draw = time.perf_counter()
+    drawn = _draw_all(
+        out, experiment, spec, list(records), designs, sdir, tables_now, jobs, on_figure
+    )
     t_figures = time.perf_counter()
+    ev = state["ev"]
     images, figs, captioned = {}, [], []
     for f in spec.figures:  # the report's order, whoever drew them
         if f.stem not in drawn:
@@ -382,12 +407,13 @@ def evaluate_experiment(
         d / "report.html",
         missing,
         False,
-        len(runs),
+        len(records),
         headline,
         {
-            "load": t_load - t0,
-            "tables": t_tables - t_load,
-            "figures": t_figures - t_tables,
+            "load": state["load"],
+            "tables": state["tables"],
+            # the figures overlap the load and tables where workers draw them
+            "figures": t_figures - t_draw - state["load"] - state["tables"],
             "report": time.perf_counter() - t_figures,
         },
     )

@@ -460,11 +460,13 @@ def warm_shared_pool() -> bool:
     return True
 
 
-def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
+def pool_map(fn, tasks: list, jobs: int, on_result, meanwhile: Callable | None = None) -> None:
     """Run ``fn`` over ``tasks`` in a spawn process pool, calling ``on_result`` as each finishes.
 
     The pool of an open :func:`shared_pool` is used when there is one; else a pool of
-    ``min(jobs, len(tasks))`` workers is started for this call.
+    ``min(jobs, len(tasks))`` workers is started for this call. ``meanwhile()``, if given, runs
+    in this process once ``tasks`` are submitted and returns more tasks for ``fn`` (work that
+    needs something this process computes while the workers start on the first ones).
 
     On Ctrl-C the pending tasks are cancelled and the workers terminated at once (finished
     results were already handed to ``on_result``, i.e. stored), then KeyboardInterrupt is
@@ -483,6 +485,10 @@ def pool_map(fn, tasks: list, jobs: int, on_result) -> None:
             pool, futures = _spawn_pool(
                 min(jobs, len(tasks)), lambda p: [p.submit(fn, t) for t in tasks]
             )
+        if meanwhile is not None:
+            more = meanwhile()
+            target = shared if shared is not None else pool
+            futures += _quietly(lambda: [target.submit(fn, t) for t in more])
         for f in as_completed(futures):
             on_result(f.result())
     except KeyboardInterrupt:
