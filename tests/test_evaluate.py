@@ -146,12 +146,12 @@ def test_an_up_to_date_evaluation_reads_no_trace(tmp_path, monkeypatch):
     write_manifest(tmp_path, "synthetic", manifest)
     args = ["evaluate", "--out", str(tmp_path), "--json"]
     assert runner.invoke(app, args).exit_code == 0
-    real_read_csv = evaluation.pd.read_csv
+    real_read_trace = evaluation.read_trace
 
     def no_csv(*a, **k):
         raise AssertionError("a trace was parsed")
 
-    monkeypatch.setattr(evaluation.pd, "read_csv", no_csv)
+    monkeypatch.setattr(evaluation, "read_trace", no_csv)
     res = runner.invoke(app, args)
     assert res.exit_code == 0, res.output
     assert json.loads(res.stdout)["cached"] is True
@@ -160,7 +160,7 @@ def test_an_up_to_date_evaluation_reads_no_trace(tmp_path, monkeypatch):
     write_manifest(tmp_path, "synthetic", manifest | {"title": "another title"})
     with pytest.raises(AssertionError, match="a trace was parsed"):
         evaluation.evaluate_experiment(out=tmp_path, experiment="synthetic")
-    monkeypatch.setattr(evaluation.pd, "read_csv", real_read_csv)
+    monkeypatch.setattr(evaluation, "read_trace", real_read_trace)
     res = runner.invoke(app, args)
     assert res.exit_code == 0, res.output
     assert json.loads(res.stdout)["cached"] is False

@@ -45,8 +45,8 @@ def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
     Columns: ``scenario, controller, reference, plant, joint, mse_deg2, thesis_counterpart,
     thesis_mse_deg2, like_for_like, ratio_to_thesis, thesis_complete_mse_deg2,
     ref_rms_velocity_deg_s, lag_s, accel_s2, share_accel, mse_first_half_deg2, first_half_s,
-    peak_velocity_rad_s, peak_velocity_first_half_rad_s, limits_ok, diverged``. ``thesis_mse_deg2`` is the thesis's value of the
-    controller's ``thesis_counterpart``; ``like_for_like`` is true when the run also reads the
+    peak_velocity_rad_s, peak_velocity_first_half_rad_s, limits_ok, diverged``.
+    ``thesis_mse_deg2`` is the thesis's value of the controller's ``thesis_counterpart``; ``like_for_like`` is true when the run also reads the
     reference as the thesis does (``pose``, SPEC §14). ``lag_s``/``accel_s2``/``share_accel`` are
     the :func:`~tiago_ftc.evaluate.metrics.error_decomposition` of the error;
     ``mse_first_half_deg2`` is the MSE over the samples before ``first_half_s`` (half the run):
@@ -68,6 +68,7 @@ def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
             dec = error_decomposition(
                 d["t"].to_numpy(), d[joint], d[f"{joint}_des"], d[f"dtheta{j}_des"]
             )
+            speed = np.abs(d[f"dtheta{j}"].to_numpy())
             rows.append(
                 {
                     "scenario": sc,
@@ -97,12 +98,8 @@ def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
                     if half
                     else np.nan,
                     "first_half_s": float(d["t"].iloc[half]) if half else 0.0,
-                    "peak_velocity_rad_s": float(np.abs(d[f"dtheta{j}"].to_numpy()).max()),
-                    "peak_velocity_first_half_rad_s": float(
-                        np.abs(d[f"dtheta{j}"].to_numpy()[:half]).max()
-                    )
-                    if half
-                    else np.nan,
+                    "peak_velocity_rad_s": float(speed.max()),
+                    "peak_velocity_first_half_rad_s": float(speed[:half].max()) if half else np.nan,
                     "limits_ok": _limits_ok(r),
                     "diverged": r.record.diverged,
                 }

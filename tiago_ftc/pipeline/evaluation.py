@@ -12,8 +12,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-import pandas as pd
-
 from tiago_ftc import __version__
 from tiago_ftc.config.experiment import FigureSpec, ReportSpec
 from tiago_ftc.errors import ConfigError
@@ -39,6 +37,7 @@ from tiago_ftc.pipeline.run_store import (
     read_manifest,
     read_record,
     read_run,
+    read_trace,
     run_paths,
 )
 from tiago_ftc.pipeline.synthesis_store import (
@@ -133,7 +132,8 @@ def _cached_run(out: Path, experiment: str, scenario: str, controller: str):
 def _stored_pole_map(f: FigureSpec, sdir: Path | None, designs, stem: Path) -> bytes | None:
     """A pole-map figure is the synthesis folder's own ``pole_map`` (the same function of the
     same designs, saved the same way): copied, not drawn again; drawn into that folder first
-    when a batch left it to the figure workers. None if there is no synthesis folder."""
+    when a batch left it to the figure workers. None without a synthesis folder, or without
+    designs to draw a missing map from."""
     if f.kind != "pole_maps" or sdir is None:
         return None
     if not has_pole_map(sdir):
@@ -338,7 +338,7 @@ def evaluate_experiment(
         """Read the traces, compute and write the tables (while workers draw, if any)."""
         t = time.perf_counter()
         evruns = {
-            k: EvaluatedRun.from_record(rec, pd.read_csv(csv)) for k, (rec, csv) in records.items()
+            k: EvaluatedRun.from_record(rec, read_trace(csv)) for k, (rec, csv) in records.items()
         }
         state["load"] = time.perf_counter() - t
         ev = evaluate_runs(evruns, spec=spec, designs=designs, missing=missing, with_figures=False)

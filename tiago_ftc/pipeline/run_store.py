@@ -149,13 +149,18 @@ def write_run(
     return rec, csv, side
 
 
+def read_trace(csv: Path) -> pd.DataFrame:
+    """A stored run's trace (its CSV: ``t`` and the log columns, SI units)."""
+    return pd.read_csv(csv)
+
+
 def read_run(out: Path, experiment: str, scenario: str, controller: str):
     """(RunRecord, DataFrame) of a stored run, or None when it is missing or incomplete."""
     csv, side = run_paths(out, experiment, scenario, controller)
     rec = read_record(side)
     if rec is None or not csv.is_file():
         return None
-    return rec, pd.read_csv(csv)
+    return rec, read_trace(csv)
 
 
 def read_manifest(out: Path, experiment: str) -> dict | None:

@@ -147,11 +147,6 @@ def draw_pole_map(result: SynthesisResult, directory: Path) -> None:
     save_figure(plot_pole_maps(result), Path(directory) / "pole_map")
 
 
-def _solved(result: SynthesisResult, group: str) -> set[str]:
-    """Names of the controllers or observers ``result`` solved."""
-    return set(result.controllers if group == "controllers" else result.observers)
-
-
 def ensure_synthesis(
     *,
     robot: RobotConfig,
@@ -197,9 +192,9 @@ def ensure_synthesis(
     }
     if old_summary is not None:  # the stored designs' wall times live only in the summary
         summary["timings_s"] = old_summary.get("timings_s", {}) | summary["timings_s"]
-        for group in ("controllers", "observers"):
+        for group, solved in (("controllers", new.controllers), ("observers", new.observers)):
             for name, d in old_summary.get(group, {}).items():
-                if name in summary[group] and name not in _solved(new, group):
+                if name in summary[group] and name not in solved:
                     summary[group][name]["solve_time_s"] = d.get("solve_time_s", 0.0)
     directory.mkdir(parents=True, exist_ok=True)
     for stem, (arrays, meta) in merged.artifacts().items():

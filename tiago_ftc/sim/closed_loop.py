@@ -602,6 +602,9 @@ def build_closed_loop(
 
     hybrid = compiler is None and plant_compiler is not None
     if hybrid:
+        # the hybrid step puts the plant's output first in the next state (_hybrid_step)
+        if (lay.state["q"], lay.state["qd"]) != (slice(0, 2), slice(2, 4)):
+            raise ValueError("the loop layout must start its state with q, q̇")
         # the plant's step as its own function, run as generated C shared by every loop of
         # this plant; the rest of the step stays on the VM
         q_next, qd_next = ca.SX.sym("q_next", 2), ca.SX.sym("qd_next", 2)
