@@ -102,5 +102,9 @@ report:
     - {kind: force, stem: fig7_15_force_time-varying-force, scenario: time-varying-force,
        controllers: [complete-pio, complete],
        caption: "Force magnitude and orientation reconstructed from the PI observer's fault estimate, time-varying force (Fig 7.15)."}
-    - {kind: observer_error, stem: fig_observer_error,
-       caption: "Error of the estimated pan velocity θ̂̇1 − θ̇1 of every observer run; dashed: the thesis's reading."}
+    - {kind: observer_error, stem: fig_observer_error, scenarios: [no-fault, mass-on-top, time-varying-force],
+       controllers: [complete-pose, complete-literal-pose, pid-pose, complete, complete-literal, complete-pio],
+       caption: "Error of the estimated pan velocity θ̂̇1 − θ̇1 in the thesis's three scenarios: the tilt and literal RUIO directions and the PI observer; dashed: the thesis's reading."}
+    - {kind: observer_error, stem: fig_observer_error_hw, scenarios: [mass-on-top-hw],
+       controllers: [complete, complete-literal, complete-pio, complete-lowpass, complete-pio-lowpass],
+       caption: "The same error through the hardware chain (encoders, velocity register, latency, servo), mass on top: the literal direction's leak and the low-pass variants."}

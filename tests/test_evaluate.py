@@ -838,3 +838,33 @@ def test_report_says_what_it_could_not_judge_or_draw():
     html = render_html({}, {}, {}, [], "t", [], undrawn=["steps (step_maxima)"])
     for text in (md, html):
         assert "Not drawn, nothing to show" in text and "steps (step_maxima)" in text
+
+
+def test_observer_figure_shows_only_the_scenarios_and_controllers_it_lists():
+    """An ``observer_error`` figure with ``scenarios`` and ``controllers`` reads and plots
+    exactly those runs, one panel per listed scenario in the listed order."""
+    import matplotlib.pyplot as plt
+
+    from tiago_ftc.config.experiment import FigureSpec
+    from tiago_ftc.evaluate.evaluation import figure_inputs
+    from tiago_ftc.evaluate.plots import fig_observer_error
+
+    keys = [(sc, c) for sc in ("no-fault", "mass-on-top", "step") for c in ("a", "b", "c")]
+    f = FigureSpec(
+        kind="observer_error", stem="x", scenarios=["mass-on-top", "no-fault"], controllers=["b"]
+    )
+    assert figure_inputs(f, keys) == [("no-fault", "b"), ("mass-on-top", "b")]
+    every = FigureSpec(kind="observer_error", stem="y")
+    assert figure_inputs(every, keys) == keys
+
+    class _Run:  # what the plot reads of a run
+        def __init__(self, k):
+            t = np.linspace(0.0, 1.0, 11)
+            self.data = pd.DataFrame({"t": t, "dtheta1": 0 * t, "dtheta1_hat": k * t})
+
+    runs = {("no-fault", "b"): _Run(1.0), ("mass-on-top", "b"): _Run(2.0)}
+    fig = fig_observer_error(runs, ["mass-on-top", "no-fault"])
+    titles = [ax.get_title() for ax in fig.axes]
+    assert titles == ["mass-on-top", "no-fault"]
+    assert np.allclose(fig.axes[0].lines[0].get_ydata(), 2.0 * np.linspace(0, 1, 11))
+    plt.close(fig)

@@ -71,6 +71,11 @@ class FigureSpec(StrictModel):
     kind: Literal[FIGURE_KINDS]  # type: ignore[valid-type]
     stem: str = Field(description="file name without extension, under figures/")
     scenario: str | None = Field(None, description="scenario name (not for pole_maps)")
+    scenarios: list[str] = Field(
+        default_factory=list,
+        description="observer_error: the scenarios shown, one panel each (default: every "
+        "tracking scenario of the experiment)",
+    )
     controllers: list[str] = Field(
         default_factory=list,
         description="controllers shown (the first available one for single-run kinds)",

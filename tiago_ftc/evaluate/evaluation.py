@@ -223,6 +223,14 @@ def _premise_kind(runs: dict) -> str:
     return next(iter(runs.values())).synthesis.premises if runs else "exact"
 
 
+def _shown(f: FigureSpec, scenario: str, controller: str) -> bool:
+    """Whether a multi-scenario figure (``observer_error``) shows this run: its scenario among
+    ``f.scenarios`` and its controller among ``f.controllers`` (empty lists: every one)."""
+    return (not f.scenarios or scenario in f.scenarios) and (
+        not f.controllers or controller in f.controllers
+    )
+
+
 def _pick(f: FigureSpec, runs: dict) -> dict[str, EvaluatedRun]:
     return {c: runs[(f.scenario, c)] for c in f.controllers if (f.scenario, c) in runs}
 
@@ -232,7 +240,7 @@ def figure_inputs(f: FigureSpec, keys: list[tuple[str, str]]) -> list[tuple[str,
     if f.kind in ("mse_vs_thesis", "step_maxima", "pole_maps"):
         return []  # tables or designs only
     if f.kind == "observer_error":
-        return list(keys)
+        return [(sc, c) for sc, c in keys if _shown(f, sc, c)]
     return [(f.scenario, c) for c in f.controllers if (f.scenario, c) in keys]
 
 
@@ -281,9 +289,11 @@ def _build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, ta
     if f.kind == "pole_maps":
         return plot_pole_maps(designs) if designs is not None else None
     if f.kind == "observer_error":
-        obs = {k: r for k, r in runs.items() if r.scenario.reference.kind != "step"}
+        obs = {
+            k: r for k, r in runs.items() if _shown(f, *k) and r.scenario.reference.kind != "step"
+        }
         obs = {k: r for k, r in obs.items() if r.controller.observer != "none"}
-        return plots.fig_observer_error(obs) if obs else None
+        return plots.fig_observer_error(obs, f.scenarios) if obs else None
     chosen = _pick(f, runs)
     if not chosen:
         return None

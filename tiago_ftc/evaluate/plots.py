@@ -375,9 +375,12 @@ def fig_force(
     return fig
 
 
-def fig_observer_error(runs: dict) -> plt.Figure:
-    """θ̂̇1 − θ̇1 of every observer in every tracking scenario."""
-    scenarios = sorted({sc for sc, _ in runs})
+def fig_observer_error(runs: dict, order: list[str] | None = None) -> plt.Figure:
+    """θ̂̇1 − θ̇1 of every run in ``runs`` (``(scenario, controller) -> run``), one panel per
+    scenario: in ``order`` where it lists them, the rest alphabetically."""
+    present = {sc for sc, _ in runs}
+    first = [sc for sc in (order or []) if sc in present]
+    scenarios = first + sorted(present - set(first))
     fig, axes = plt.subplots(
         len(scenarios), 1, figsize=(8, 2.6 * len(scenarios)), sharex=True, squeeze=False
     )
