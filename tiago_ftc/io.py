@@ -10,6 +10,7 @@ import functools
 import hashlib
 import json
 import os
+import re
 import tempfile
 from collections.abc import Callable
 from importlib import metadata
@@ -113,12 +114,19 @@ def _umask() -> int:
     return mask
 
 
-def csv_text(df, float_format: str = "%.9g") -> str:
+def csv_text(
+    df,
+    float_format: str = "%.9g",
+    fast_rows: Callable[[np.ndarray, int], str | None] | None = None,
+) -> str:
     """``df.to_csv(index=False, float_format=float_format, lineterminator="\\n")``, faster.
 
     A run's table (all float columns, no NaN) is formatted row by row with one ``%`` per row,
     about five times faster than pandas' per-value formatting and the same bytes (tested);
-    anything else goes through pandas.
+    anything else goes through pandas. ``fast_rows(values, precision)``, if given, formats such
+    a table's rows for a ``%.<precision>g`` format instead (the compiled formatter of the
+    pipeline: the same bytes again, three times faster); when it returns None the rows are
+    formatted here.
     """
     values = df.to_numpy()
     plain = (
@@ -128,9 +136,15 @@ def csv_text(df, float_format: str = "%.9g") -> str:
     )
     if not plain:
         return df.to_csv(index=False, float_format=float_format, lineterminator="\n")
+    header = ",".join(df.columns) + "\n"
+    digits = re.fullmatch(r"%\.(\d{1,2})g", float_format)
+    if fast_rows is not None and digits and 1 <= int(digits.group(1)) <= 17:
+        body = fast_rows(values, int(digits.group(1)))
+        if body is not None:
+            return header + body
     fmt = ",".join([float_format] * values.shape[1])
     rows = [fmt % tuple(r) for r in values.tolist()]
-    return ",".join(df.columns) + "\n" + "".join(r + "\n" for r in rows)
+    return header + "".join(r + "\n" for r in rows)
 
 
 def atomic_write_text(path: str | Path, text: str) -> Path:

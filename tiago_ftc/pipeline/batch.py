@@ -23,6 +23,7 @@ from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.io import remove_partial_files
+from tiago_ftc.pipeline import csv_format
 from tiago_ftc.pipeline.compile_cache import cancel_plant_builds
 from tiago_ftc.pipeline.run_store import (
     check_conflict,
@@ -179,6 +180,8 @@ def _execute(
     if compiled:
         precompile(compiled, jobs, on_compiled)
     precompile_plants(hybrid, on_compiled)
+    if tasks:
+        csv_format.available()  # built and installed before the workers write their CSVs
     if on_phase:
         on_phase("runs", len(tasks))
     # the longest runs first, so that no long one starts when the others are done (the rows
@@ -291,6 +294,7 @@ def execute_batch(
         # runs to simulate: the workers start up, and the plants of the hybrid loops compile
         # in the background, while the synthesis runs (the loops of a plant share its library)
         warm_shared_pool()
+        csv_format.start_build()
         if backend in ("auto", "hybrid"):
             start_plant_builds(
                 [

@@ -20,6 +20,7 @@ from tiago_ftc.sim.codegen import CompiledLoop, compiler_available, generate_sou
 
 __all__ = [
     "BACKENDS",
+    "build_library",
     "cache_dir",
     "cancel_plant_builds",
     "compile_loop",
@@ -27,6 +28,7 @@ __all__ = [
     "loop_compilers",
     "plant_key",
     "spec_plant",
+    "start_library_build",
     "start_plant_build",
 ]
 
@@ -103,9 +105,15 @@ def _target(name: str, code: str) -> tuple[str, list[str], Path]:
     return cc, flags, cache_dir() / f"{name}_{key}.so"
 
 
-def _build_library(name: str, code: str) -> Path:
+def build_library(name: str, code: str) -> Path:
     """The shared object of C source ``code``: from the cache, from a background build of
-    this process, or compiled into the cache now."""
+    this process, or compiled into the cache now.
+
+    Raises
+    ------
+    RuntimeError
+        No C compiler, or the compilation failed.
+    """
     cc, flags, target = _target(name, code)
     pending = _PENDING.pop(target, None)
     if pending is not None:
@@ -144,11 +152,19 @@ def start_plant_build(plant: ca.Function) -> bool:
     """Start compiling ``plant`` (as :func:`compile_plant` would) in the background, unless it
     is cached or already building; :func:`compile_plant` later waits for it. Returns whether a
     build was started."""
-    code = _plant_source(plant)
-    cc, flags, target = _target(plant.name(), code)
+    return start_library_build(plant.name(), _plant_source(plant))
+
+
+def start_library_build(name: str, code: str) -> bool:
+    """Start compiling C source ``code`` in the background, unless its library is cached or
+    already building; :func:`build_library` later waits for it and installs it. Returns
+    whether a build was started (False without a C compiler too)."""
+    if compiler_available() is None:
+        return False
+    cc, flags, target = _target(name, code)
     if target.is_file() or target in _PENDING:
         return False
-    _PENDING[target] = _Build(cc, flags, code, plant.name(), target)
+    _PENDING[target] = _Build(cc, flags, code, name, target)
     return True
 
 
@@ -162,7 +178,7 @@ def compile_loop(step: ca.Function, premises: ca.Function | None = None) -> Comp
     RuntimeError
         No C compiler, or compilation failed.
     """
-    target = _build_library(step.name(), generate_source(step, premises))
+    target = build_library(step.name(), generate_source(step, premises))
     n_prem = 0 if premises is None else premises.size1_out(0)
     return CompiledLoop(target, step.size1_in(0), step.size1_in(1), step.size1_out(1), n_prem)
 
@@ -176,7 +192,7 @@ def compile_plant(plant: ca.Function) -> ca.Function:
     RuntimeError
         No C compiler, or compilation failed.
     """
-    return ca.external(plant.name(), str(_build_library(plant.name(), _plant_source(plant))))
+    return ca.external(plant.name(), str(build_library(plant.name(), _plant_source(plant))))
 
 
 _PLANTS: dict[str, ca.Function] = {}  # this process's loaded plants, by plant key

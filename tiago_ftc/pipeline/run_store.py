@@ -30,6 +30,7 @@ from tiago_ftc.io import (
     read_json,
     write_json,
 )
+from tiago_ftc.pipeline.csv_format import format_rows
 from tiago_ftc.sim.run import RunRecord, RunResult
 
 __all__ = [
@@ -127,7 +128,7 @@ def write_run(
 ) -> tuple[RunRecord, Path, Path]:
     """Write the CSV and its sidecar atomically; returns the record and both paths."""
     csv, side = run_paths(out, experiment, result.scenario, result.controller)
-    atomic_write_text(csv, csv_text(result.data, CSV_FLOAT_FORMAT))
+    atomic_write_text(csv, csv_text(result.data, CSV_FLOAT_FORMAT, format_rows))
     rec = RunRecord(
         experiment=experiment,
         scenario=result.scenario,

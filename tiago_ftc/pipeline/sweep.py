@@ -37,6 +37,7 @@ from tiago_ftc.io import (
     remove_partial_files,
     write_json,
 )
+from tiago_ftc.pipeline.csv_format import format_rows
 from tiago_ftc.pipeline.run_store import CSV_FLOAT_FORMAT
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.pipeline.workers import (
@@ -243,7 +244,7 @@ def write_table(path: Path, df: pd.DataFrame) -> None:
 def write_trace(path: Path, data: pd.DataFrame) -> None:
     """One run's whole trace, as a thesis run's CSV (``t`` and the log columns, SI units)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(path, csv_text(data, CSV_FLOAT_FORMAT))
+    atomic_write_text(path, csv_text(data, CSV_FLOAT_FORMAT, format_rows))
 
 
 def read_shards(directory: Path) -> pd.DataFrame:
