@@ -868,3 +868,38 @@ def test_observer_figure_shows_only_the_scenarios_and_controllers_it_lists():
     assert titles == ["mass-on-top", "no-fault"]
     assert np.allclose(fig.axes[0].lines[0].get_ydata(), 2.0 * np.linspace(0, 1, 11))
     plt.close(fig)
+
+
+def test_a_row_beyond_the_tolerance_is_set_beside_the_other_runs_of_its_reading():
+    """The explanation of a like-for-like row beyond the tolerance quotes the same scenario and
+    joint of the other like-for-like controllers, whole run and first half, as ratios."""
+    from tiago_ftc.config.experiment import ReportSpec
+    from tiago_ftc.evaluate.report import row_explanations
+
+    def row(controller, mse, half, thesis):
+        return {
+            "scenario": "no-fault",
+            "controller": controller,
+            "joint": "theta2",
+            "mse_deg2": mse,
+            "thesis_mse_deg2": thesis,
+            "like_for_like": True,
+            "ratio_to_thesis": mse / thesis,
+            "share_accel": 0.6,
+            "lag_s": 0.1,
+            "accel_s2": 0.4,
+            "ref_rms_velocity_deg_s": 10.0,
+            "mse_first_half_deg2": half,
+            "first_half_s": 30.0,
+            "peak_velocity_rad_s": 0.05,
+            "peak_velocity_first_half_rad_s": 0.05,
+        }
+
+    mse = pd.DataFrame(
+        [row("complete-pose", 8.0, 0.5, 1.0), row("pid-pose", 4.0, 0.9, 1.0)]
+        + [row("complete", 0.01, 0.01, 1.0) | {"like_for_like": False}]
+    )
+    text = row_explanations(mse, ReportSpec())
+    first = next(t for t in text if t.startswith("complete-pose"))
+    assert "pid-pose 4× → 0.9×" in first and "complete " not in first.split("against")[-1]
+    assert next(t for t in text if t.startswith("pid-pose")).count("complete-pose 8× → 0.5×")

@@ -395,9 +395,36 @@ def row_explanations(
             f"θ̈_des carries {100 * r.share_accel:.0f} % of the MSE); the thesis's value is a pure "
             f"lag of {lag_thesis:.3g} s."
             + _first_half(r)
+            + _same_row_elsewhere(like, r)
             + (f" {design_notes[r.controller]}" if r.controller in design_notes else "")
         )
     return out
+
+
+def _same_row_elsewhere(like: pd.DataFrame, r) -> str:
+    """The same scenario and joint of the other like-for-like controllers, whole run against
+    first half, each as a ratio to the thesis's value: whether the duration moves them all
+    alike (a controller with fixed gains, the PID, cannot be tuned towards the thesis)."""
+    if not np.isfinite(r.mse_first_half_deg2):
+        return ""
+    other = like[
+        (like.scenario == r.scenario)
+        & (like.joint == r.joint)
+        & (like.controller != r.controller)
+        & like.thesis_mse_deg2.notna()
+        & np.isfinite(like.mse_first_half_deg2)
+    ]
+    if not len(other):
+        return ""
+    parts = [
+        f"{o.controller} {o.mse_deg2 / o.thesis_mse_deg2:.2g}× → "
+        f"{o.mse_first_half_deg2 / o.thesis_mse_deg2:.2g}×"
+        for o in other.itertuples()
+    ]
+    return (
+        " The other runs in the thesis's reading, same scenario and joint, whole run → first "
+        "half, against the thesis: " + "; ".join(parts) + "."
+    )
 
 
 def _first_half(r) -> str:
