@@ -903,3 +903,43 @@ def test_a_row_beyond_the_tolerance_is_set_beside_the_other_runs_of_its_reading(
     first = next(t for t in text if t.startswith("complete-pose"))
     assert "pid-pose 4× → 0.9×" in first and "complete " not in first.split("against")[-1]
     assert next(t for t in text if t.startswith("pid-pose")).count("complete-pose 8× → 0.5×")
+
+
+def test_the_horizon_is_offered_as_a_cause_only_where_a_shorter_run_comes_closer():
+    from tiago_ftc.config.experiment import ReportSpec
+    from tiago_ftc.evaluate.report import row_explanations
+
+    base = {
+        "scenario": "no-fault",
+        "joint": "theta1",
+        "thesis_mse_deg2": 1.0,
+        "like_for_like": True,
+        "share_accel": 0.1,
+        "lag_s": 0.5,
+        "accel_s2": 0.0,
+        "ref_rms_velocity_deg_s": 5.0,
+        "first_half_s": 30.0,
+        "peak_velocity_rad_s": 0.5,
+        "peak_velocity_first_half_rad_s": 0.2,
+    }
+    mse = pd.DataFrame(
+        [
+            base
+            | {
+                "controller": "a",
+                "mse_deg2": 9.0,
+                "ratio_to_thesis": 9.0,
+                "mse_first_half_deg2": 1.2,
+            },
+            base
+            | {
+                "controller": "b",
+                "mse_deg2": 9.0,
+                "ratio_to_thesis": 9.0,
+                "mse_first_half_deg2": 9.5,
+            },
+        ]
+    )
+    a, b = row_explanations(mse, ReportSpec())
+    assert "shorter than" in a and "does not explain" not in a
+    assert "does not explain this row" in b and "shorter than" not in b

@@ -437,6 +437,12 @@ def _first_half(r) -> str:
         f" Over the first {r.first_half_s:g} s of the run the MSE is {h:.3g} deg² "
         f"({h / r.thesis_mse_deg2:.2g}× the thesis's value)."
     )
+    if h > 0 and abs(math.log(h / r.thesis_mse_deg2)) >= abs(math.log(r.ratio_to_thesis)):
+        # only where a shorter run would come closer is the horizon a candidate cause
+        return (
+            text
+            + " The first half is no closer to the thesis: the duration does not explain this row."
+        )
     peak, peak_half = r.peak_velocity_rad_s, r.peak_velocity_first_half_rad_s
     if np.isfinite(peak) and peak > THESIS_REACHED_SPEED_RAD_S:
         text += (
