@@ -119,6 +119,37 @@ def test_shared_pool_keeps_its_workers_from_phase_to_phase():
     assert not set(third) & workers
 
 
+def _worker_view(name: str) -> tuple[int, str | None, bool]:
+    import os
+    import sys
+
+    return os.getppid(), os.environ.get(name), "tiago_ftc.evaluate.plots" in sys.modules
+
+
+def test_workers_are_forks_of_the_preloaded_server_with_the_current_environment(monkeypatch):
+    """Workers come from the fork server, which has imported the numerics and the plotting (a
+    worker finds them loaded though nothing it runs here imports them), not from this process;
+    and they see this
+    process's environment as it was when their pool started, not the server's (a setting
+    changed after the server started still reaches them)."""
+    import multiprocessing as mp
+    import os
+    import time
+
+    from tiago_ftc.pipeline.workers import pool_map, start_fork_server
+
+    assert "forkserver" in mp.get_all_start_methods()  # Linux and macOS
+    t0 = time.perf_counter()
+    assert start_fork_server()
+    assert time.perf_counter() - t0 < 0.5  # it imports in the background
+    monkeypatch.setenv("TIAGO_FTC_PROBE", "after the server started")
+    seen = []
+    pool_map(_worker_view, ["TIAGO_FTC_PROBE"] * 4, 2, seen.append)
+    assert {ppid for ppid, _, _ in seen} != {os.getpid()}
+    assert all(v == "after the server started" for _, v, _ in seen)
+    assert all(preloaded for _, _, preloaded in seen)
+
+
 def test_runs_of_one_loop_travel_together_in_chunks_longest_first():
     """A worker task is the runs of one loop (one build per loop, not one per worker), cut so
     that no task exceeds a third of a worker's share, the most expensive first; every run

@@ -46,6 +46,7 @@ __all__ = [
     "count_plants",
     "precompile",
     "precompile_plants",
+    "start_fork_server",
     "start_plant_builds",
     "warm_shared_pool",
 ]
@@ -348,11 +349,69 @@ def precompile_plants(specs: list[LoopSpec], on_done: Callable[[str], None] | No
     return len(items)
 
 
-def _ignore_sigint() -> None:
-    """Pool-worker initializer: Ctrl-C is the parent's to handle (no worker tracebacks)."""
+def _ignore_sigint(env: dict[str, str] | None = None) -> None:
+    """Pool-worker initializer: Ctrl-C is the parent's to handle (no worker tracebacks), and
+    the parent's environment as it was when the pool started (a forked worker inherits the
+    fork server's, which may be older: a cache folder or compiler set since)."""
+    import os
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if env is not None:
+        os.environ.clear()
+        os.environ.update(env)
+
+
+#: Modules a forked worker finds imported (the fork server imports them once).
+_PRELOAD = [
+    "tiago_ftc.pipeline.workers",
+    "tiago_ftc.pipeline.evaluation",
+    "tiago_ftc.pipeline.figures",
+    "tiago_ftc.evaluate.plots",
+]
+
+
+def _context():
+    """The pool's start method: a fork server that has imported :data:`_PRELOAD` (a worker
+    then starts in milliseconds instead of 1.2 s of imports), spawn where there is none."""
+    import multiprocessing as mp
+
+    if "forkserver" not in mp.get_all_start_methods():
+        return mp.get_context("spawn")
+    ctx = mp.get_context("forkserver")
+    ctx.set_forkserver_preload(_PRELOAD)
+    return ctx
+
+
+def _worker_env() -> dict[str, str]:
+    import os
+
+    return dict(os.environ)
+
+
+def start_fork_server() -> bool:
+    """Start the fork server now, in the background (its imports overlap the synthesis);
+    False where the pool spawns instead. SIGINT is ignored while it starts, so that it (and
+    the resource tracker) inherit that and a Ctrl-C during its imports prints nothing."""
+    import multiprocessing as mp
+    import os
+
+    if "forkserver" not in mp.get_all_start_methods():
+        return False
+    from multiprocessing import forkserver
+
+    _context()
+    # single-threaded BLAS in the server: a process forked from it has no BLAS threads to lose
+    previous = os.environ.get("OPENBLAS_NUM_THREADS")
+    os.environ["OPENBLAS_NUM_THREADS"] = "1"
+    try:
+        _quietly(forkserver.ensure_running)
+    finally:
+        if previous is None:
+            os.environ.pop("OPENBLAS_NUM_THREADS", None)
+        else:
+            os.environ["OPENBLAS_NUM_THREADS"] = previous
+    return True
 
 
 #: The pool of :func:`shared_pool`, while one is open (this process only).
@@ -360,19 +419,29 @@ _SHARED: dict = {}
 
 
 def _spawn_pool(workers: int, submit: Callable):
-    """A spawn process pool whose workers ignore SIGINT from birth; ``submit(pool)`` (the first
-    tasks, which spawn the workers) runs with SIGINT ignored in this process too.
+    """A process pool whose workers ignore SIGINT from birth; ``submit(pool)`` (the first
+    tasks, which start the workers) runs with SIGINT ignored in this process too.
 
-    An ignored SIGINT survives exec and CPython then installs no KeyboardInterrupt handler, so
-    a Ctrl-C that reaches a worker still booting (before its initializer ran) cannot print a
+    The workers are forks of the fork server (:func:`start_fork_server`), which has imported
+    the numerics once: a worker costs milliseconds instead of 1.2 s of imports (cold thesis
+    batch: 27.4 → 23.6 s of CPU, 15.2 → 13.5 s wall, two interleaved rounds), and it is given
+    this process's environment as it is now. Where there is no fork server, they are spawned.
+
+    An ignored SIGINT survives exec and fork (the fork server starts with it ignored, see
+    :func:`start_fork_server`), and CPython then installs no KeyboardInterrupt handler, so a
+    Ctrl-C that reaches a worker still booting (before its initializer ran) cannot print a
     traceback.
     """
-    import multiprocessing as mp
     from concurrent.futures import ProcessPoolExecutor
 
-    # spawn: CasADi and BLAS state do not survive fork reliably.
+    # never a fork of this process (CasADi and BLAS state do not survive it reliably): forks
+    # of a server that has only imported, or spawned interpreters
+    start_fork_server()
     pool = ProcessPoolExecutor(
-        max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_ignore_sigint
+        max_workers=workers,
+        mp_context=_context(),
+        initializer=_ignore_sigint,
+        initargs=(_worker_env(),),
     )
     return pool, _quietly(lambda: submit(pool))
 
@@ -419,9 +488,10 @@ def _terminate(pool) -> None:
 def shared_pool(jobs: int):
     """Inside the block, every :func:`pool_map` uses one pool of ``jobs`` workers.
 
-    Starting a spawn worker costs about 1.5 s of CPU (interpreter and imports). A command with
-    several parallel phases (compile, runs, figures) pays it once, and the workers keep what
-    they built (loops) from one phase to the next. The pool starts with the first
+    A worker costs a fork (a spawned one, where there is no fork server, about 1.5 s of CPU of
+    interpreter and imports). A command with several parallel phases (compile, runs, figures)
+    starts its workers once, and they keep what they built (loops) from one phase to the
+    next. The pool starts with the first
     :func:`pool_map` that needs it, so a block with nothing to do in parallel (every run
     cached) starts none. With ``jobs`` ≤ 1 nothing changes.
     """
@@ -449,11 +519,14 @@ def _warm() -> None:
 
 
 def warm_shared_pool() -> bool:
-    """Start the open :func:`shared_pool`'s workers now, in the background (a batch that will
-    simulate calls this before its synthesis: the workers' 1.5 s of start-up then overlaps the
-    solve instead of preceding the runs). Returns whether workers were started."""
+    """Prepare the open :func:`shared_pool`'s workers now, in the background (a batch that
+    will simulate calls this before its synthesis): the fork server starts and imports while
+    the synthesis solves (its workers are forked when the first phase needs them); without a
+    fork server the workers themselves are spawned now. Returns whether anything started."""
     if "jobs" not in _SHARED or "pool" in _SHARED:
         return False
+    if start_fork_server():  # workers fork from it in milliseconds once it has imported
+        return True
     jobs = _SHARED["jobs"]
     pool, _ = _spawn_pool(jobs, lambda p: [p.submit(_warm) for _ in range(jobs)])
     _SHARED["pool"] = pool
@@ -461,7 +534,7 @@ def warm_shared_pool() -> bool:
 
 
 def pool_map(fn, tasks: list, jobs: int, on_result, meanwhile: Callable | None = None) -> None:
-    """Run ``fn`` over ``tasks`` in a spawn process pool, calling ``on_result`` as each finishes.
+    """Run ``fn`` over ``tasks`` in a process pool, calling ``on_result`` as each finishes.
 
     The pool of an open :func:`shared_pool` is used when there is one; else a pool of
     ``min(jobs, len(tasks))`` workers is started for this call. ``meanwhile()``, if given, runs
