@@ -26,6 +26,7 @@ __all__ = [
     "compile_loop",
     "compile_plant",
     "loop_compilers",
+    "plant_cflags",
     "plant_key",
     "spec_plant",
     "start_library_build",
@@ -95,17 +96,27 @@ def _install(built: Path, target: Path) -> None:
     os.replace(part, target)
 
 
-def _target(name: str, code: str) -> tuple[str, list[str], Path]:
-    """Compiler, flags and cached library path of C source ``code``."""
+def plant_cflags() -> list[str]:
+    """Flags of the hybrid backend's plant libraries: -O1 unless ``$TIAGO_FTC_OPT_LEVEL`` sets a
+    level. A plant's RK4 is a small share of a hybrid step (the controller runs on the VM), so
+    -O2's extra 0.2 s of gcc per plant bought nothing: measured on the thesis batch (below, in
+    docs/architecture.md), the same bits either way (no FMA contraction)."""
+    flags = loop_cflags()
+    return flags if "TIAGO_FTC_OPT_LEVEL" in os.environ else ["-O1", *flags[1:]]
+
+
+def _target(name: str, code: str, flags: list[str] | None = None) -> tuple[str, list[str], Path]:
+    """Compiler, flags (default :func:`~tiago_ftc.sim.codegen.loop_cflags`) and cached library
+    path of C source ``code``."""
     cc = compiler_available()
     if cc is None:
         raise RuntimeError("no C compiler found (set CC or install gcc)")
-    flags = loop_cflags()
+    flags = loop_cflags() if flags is None else list(flags)
     key = hashlib.sha256((code + " ".join(flags) + cc).encode()).hexdigest()[:20]
     return cc, flags, cache_dir() / f"{name}_{key}.so"
 
 
-def build_library(name: str, code: str) -> Path:
+def build_library(name: str, code: str, flags: list[str] | None = None) -> Path:
     """The shared object of C source ``code``: from the cache, from a background build of
     this process, or compiled into the cache now.
 
@@ -114,7 +125,7 @@ def build_library(name: str, code: str) -> Path:
     RuntimeError
         No C compiler, or the compilation failed.
     """
-    cc, flags, target = _target(name, code)
+    cc, flags, target = _target(name, code, flags)
     pending = _PENDING.pop(target, None)
     if pending is not None:
         return pending.finish()
@@ -152,16 +163,16 @@ def start_plant_build(plant: ca.Function) -> bool:
     """Start compiling ``plant`` (as :func:`compile_plant` would) in the background, unless it
     is cached or already building; :func:`compile_plant` later waits for it. Returns whether a
     build was started."""
-    return start_library_build(plant.name(), _plant_source(plant))
+    return start_library_build(plant.name(), _plant_source(plant), plant_cflags())
 
 
-def start_library_build(name: str, code: str) -> bool:
+def start_library_build(name: str, code: str, flags: list[str] | None = None) -> bool:
     """Start compiling C source ``code`` in the background, unless its library is cached or
     already building; :func:`build_library` later waits for it and installs it. Returns
     whether a build was started (False without a C compiler too)."""
     if compiler_available() is None:
         return False
-    cc, flags, target = _target(name, code)
+    cc, flags, target = _target(name, code, flags)
     if target.is_file() or target in _PENDING:
         return False
     _PENDING[target] = _Build(cc, flags, code, name, target)
@@ -192,7 +203,8 @@ def compile_plant(plant: ca.Function) -> ca.Function:
     RuntimeError
         No C compiler, or compilation failed.
     """
-    return ca.external(plant.name(), str(build_library(plant.name(), _plant_source(plant))))
+    lib = build_library(plant.name(), _plant_source(plant), plant_cflags())
+    return ca.external(plant.name(), str(lib))
 
 
 _PLANTS: dict[str, ca.Function] = {}  # this process's loaded plants, by plant key
