@@ -298,6 +298,33 @@ def test_every_optimisation_level_gives_the_same_bits(robot_cfg, synth_cfg, desi
     np.testing.assert_array_equal(runs[0].values, runs[1].values)
 
 
+def test_hybrid_plants_build_at_o1_unless_a_level_is_set_and_give_the_same_bits(
+    robot_cfg, synth_cfg, designs, monkeypatch
+):
+    """The hybrid backend's plant libraries build at -O1 by default (``plant_cflags``), at
+    ``$TIAGO_FTC_OPT_LEVEL`` when it is set; either way a run has the same bits."""
+    from tiago_ftc.pipeline import compile_cache, workers
+    from tiago_ftc.sim.codegen import CFLAGS
+
+    scen, ctrl = load_scenario("mass-on-top"), load_controller("complete")
+    runs = []
+    for level in (None, "0"):
+        if level is None:
+            monkeypatch.delenv("TIAGO_FTC_OPT_LEVEL", raising=False)
+            assert compile_cache.plant_cflags() == ["-O1", *CFLAGS[1:]]
+        else:
+            monkeypatch.setenv("TIAGO_FTC_OPT_LEVEL", level)
+            assert compile_cache.plant_cflags() == ["-O0", *CFLAGS[1:]]
+        workers._LOOPS.clear()
+        compile_cache._PLANTS.clear()
+        runs.append(
+            simulate(robot_cfg, synth_cfg, scen, ctrl, designs, duration=5.0, backend="hybrid").data
+        )
+    workers._LOOPS.clear()
+    compile_cache._PLANTS.clear()
+    np.testing.assert_array_equal(runs[0].values, runs[1].values)
+
+
 def test_vm_and_compiled_backends_agree(robot_cfg, synth_cfg, designs):
     scen, ctrl = load_scenario("mass-on-top"), load_controller("complete-pio")
     a = simulate(robot_cfg, synth_cfg, scen, ctrl, designs, duration=12.0, backend="vm")
