@@ -905,7 +905,7 @@ def test_a_row_beyond_the_tolerance_is_set_beside_the_other_runs_of_its_reading(
     assert next(t for t in text if t.startswith("pid-pose")).count("complete-pose 8× → 0.5×")
 
 
-def test_the_horizon_is_offered_as_a_cause_only_where_a_shorter_run_comes_closer():
+def test_the_horizon_is_offered_as_a_cause_only_where_the_first_half_is_within_tolerance():
     from tiago_ftc.config.experiment import ReportSpec
     from tiago_ftc.evaluate.report import row_explanations
 
@@ -943,3 +943,6 @@ def test_the_horizon_is_offered_as_a_cause_only_where_a_shorter_run_comes_closer
     a, b = row_explanations(mse, ReportSpec())
     assert "shorter than" in a and "does not explain" not in a
     assert "does not explain this row" in b and "shorter than" not in b
+    # closer, but still far from the thesis: not offered as the cause either
+    mse.loc[1, "mse_first_half_deg2"] = 5.0
+    assert "does not explain this row" in row_explanations(mse, ReportSpec())[1]

@@ -394,7 +394,7 @@ def row_explanations(
             f"e ≈ {r.lag_s:.3g} s·θ̇_des + {r.accel_s2:.3g} s²·θ̈_des (the {kind} term dominates; "
             f"θ̈_des carries {100 * r.share_accel:.0f} % of the MSE); the thesis's value is a pure "
             f"lag of {lag_thesis:.3g} s."
-            + _first_half(r)
+            + _first_half(r, tol)
             + _same_row_elsewhere(like, r)
             + (f" {design_notes[r.controller]}" if r.controller in design_notes else "")
         )
@@ -427,21 +427,22 @@ def _same_row_elsewhere(like: pd.DataFrame, r) -> str:
     )
 
 
-def _first_half(r) -> str:
+def _first_half(r, tol: float) -> str:
     """The row's MSE over the first half of its run (a run of half the duration, the thesis
-    not stating its own); nothing for a run too short to have one."""
+    not stating its own); nothing for a run too short to have one. The horizon is offered as
+    a cause only where the first half comes within ``tol`` of the thesis's value."""
     h = r.mse_first_half_deg2
     if not np.isfinite(h):
         return ""
+    ratio = h / r.thesis_mse_deg2
     text = (
         f" Over the first {r.first_half_s:g} s of the run the MSE is {h:.3g} deg² "
-        f"({h / r.thesis_mse_deg2:.2g}× the thesis's value)."
+        f"({ratio:.2g}× the thesis's value)."
     )
-    if h > 0 and abs(math.log(h / r.thesis_mse_deg2)) >= abs(math.log(r.ratio_to_thesis)):
-        # only where a shorter run would come closer is the horizon a candidate cause
-        return (
-            text
-            + " The first half is no closer to the thesis: the duration does not explain this row."
+    if not 1 / tol <= ratio <= tol:
+        return text + (
+            f" That is not within {tol:g}× of the thesis either: the duration does not explain "
+            "this row."
         )
     peak, peak_half = r.peak_velocity_rad_s, r.peak_velocity_first_half_rad_s
     if np.isfinite(peak) and peak > THESIS_REACHED_SPEED_RAD_S:
