@@ -241,7 +241,7 @@ def scenario_inputs(
     extra = {}
     if "friction_scale" in layout.inputs:
         hw = scenario.hardware
-        extra["friction_scale"] = np.full((n, 1), 1.0 if hw is None else hw.friction_scale)
+        extra["friction_scale"] = np.broadcast_to(1.0 if hw is None else hw.friction_scale, (n, 1))
     mags = fault_magnitude(scenario.fault.magnitude, st)
     phi0 = constant_fault_angle(scenario.fault)  # most faults lean one way: one sin, one cos
     phis = fault_angle(scenario.fault, st) if phi0 is None else phi0
@@ -251,11 +251,12 @@ def scenario_inputs(
         theta_des=th,
         dtheta_des=dth,
         force=mags[:, 0],
-        phi=np.full(n, phi0) if phi0 is not None else phis[:, 0],
+        phi=np.broadcast_to(phi0, (n,)) if phi0 is not None else phis[:, 0],
         force_lateral=lateral,
         force_vertical=vertical,
         noise=rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma),
-        mismatch=np.tile([mm.m2, mm.L, mm.inertia], (n, 1)),
+        # constant blocks as read-only broadcast views: packing copies them once, into place
+        mismatch=np.broadcast_to([mm.m2, mm.L, mm.inertia], (n, 3)),
         **extra,
     )
     return t, inputs
