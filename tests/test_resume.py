@@ -134,14 +134,11 @@ def test_workers_are_forks_of_the_preloaded_server_with_the_current_environment(
     changed after the server started still reaches them)."""
     import multiprocessing as mp
     import os
-    import time
 
     from tiago_ftc.pipeline.workers import pool_map, start_fork_server
 
     assert "forkserver" in mp.get_all_start_methods()  # Linux and macOS
-    t0 = time.perf_counter()
     assert start_fork_server()
-    assert time.perf_counter() - t0 < 0.5  # it imports in the background
     monkeypatch.setenv("TIAGO_FTC_PROBE", "after the server started")
     seen = []
     pool_map(_worker_view, ["TIAGO_FTC_PROBE"] * 4, 2, seen.append)

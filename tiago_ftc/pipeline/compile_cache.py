@@ -98,9 +98,9 @@ def _install(built: Path, target: Path) -> None:
 
 def plant_cflags() -> list[str]:
     """Flags of the hybrid backend's plant libraries: -O1 unless ``$TIAGO_FTC_OPT_LEVEL`` sets a
-    level. A plant's RK4 is a small share of a hybrid step (the controller runs on the VM), so
-    -O2's extra 0.2 s of gcc per plant bought nothing: measured on the thesis batch (below, in
-    docs/architecture.md), the same bits either way (no FMA contraction)."""
+    level. A hybrid step's time is the controller's on CasADi's VM, so -O2's extra 0.2 s of gcc
+    per plant bought no measurable run time (the thesis batch, docs/architecture.md); the
+    same bits either way (no FMA contraction)."""
     flags = loop_cflags()
     return flags if "TIAGO_FTC_OPT_LEVEL" in os.environ else ["-O1", *flags[1:]]
 

@@ -35,7 +35,9 @@ MAX_FAST_PRECISION = 13
 #: Bytes a formatted value can take: sign, digits, point, exponent, separator.
 _VALUE_BYTES = 32
 
-_SOURCE = r"""
+_SOURCE = (
+    f"#define MAX_FAST {MAX_FAST_PRECISION}\n#define VALUE_BYTES {_VALUE_BYTES}\n"
+    + r"""
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -45,7 +47,7 @@ static const double P10[23] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9,
                                1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
 static int slow(double x, int prec, char *out) {
-    return snprintf(out, 32, "%.*g", prec, x);
+    return snprintf(out, VALUE_BYTES, "%.*g", prec, x);
 }
 
 /* |a|·10^k with exactly representable powers (at most three roundings) */
@@ -61,7 +63,7 @@ static double scale(double a, int k) {
 
 static int one(double x, int prec, char *out) {
     if (isnan(x)) { memcpy(out, "nan", 3); return 3; } /* glibc would write "-nan" for some */
-    if (prec < 1 || prec > 13 || !isfinite(x)) return slow(x, prec, out);
+    if (prec < 1 || prec > MAX_FAST || !isfinite(x)) return slow(x, prec, out);
     if (x == 0.0) {
         if (signbit(x)) { out[0] = '-'; out[1] = '0'; return 2; }
         out[0] = '0';
@@ -124,6 +126,7 @@ long tiago_format_rows(const double *x, long rows, long cols, int prec, char *ou
     return p;
 }
 """
+)
 
 
 def start_build() -> bool:

@@ -349,7 +349,7 @@ def precompile_plants(specs: list[LoopSpec], on_done: Callable[[str], None] | No
     return len(items)
 
 
-def _ignore_sigint(env: dict[str, str] | None = None) -> None:
+def _init_worker(env: dict[str, str] | None = None) -> None:
     """Pool-worker initializer: Ctrl-C is the parent's to handle (no worker tracebacks), and
     the parent's environment as it was when the pool started (a forked worker inherits the
     fork server's, which may be older: a cache folder or compiler set since)."""
@@ -383,12 +383,6 @@ def _context():
     return ctx
 
 
-def _worker_env() -> dict[str, str]:
-    import os
-
-    return dict(os.environ)
-
-
 def start_fork_server() -> bool:
     """Start the fork server now, in the background (its imports overlap the synthesis);
     False where the pool spawns instead. SIGINT is ignored while it starts, so that it (and
@@ -400,7 +394,7 @@ def start_fork_server() -> bool:
         return False
     from multiprocessing import forkserver
 
-    _context()
+    _context()  # sets the preload list, which the server reads when it starts
     # single-threaded BLAS in the server: a process forked from it has no BLAS threads to lose
     previous = os.environ.get("OPENBLAS_NUM_THREADS")
     os.environ["OPENBLAS_NUM_THREADS"] = "1"
@@ -432,6 +426,7 @@ def _spawn_pool(workers: int, submit: Callable):
     Ctrl-C that reaches a worker still booting (before its initializer ran) cannot print a
     traceback.
     """
+    import os
     from concurrent.futures import ProcessPoolExecutor
 
     # never a fork of this process (CasADi and BLAS state do not survive it reliably): forks
@@ -440,8 +435,8 @@ def _spawn_pool(workers: int, submit: Callable):
     pool = ProcessPoolExecutor(
         max_workers=workers,
         mp_context=_context(),
-        initializer=_ignore_sigint,
-        initargs=(_worker_env(),),
+        initializer=_init_worker,
+        initargs=(dict(os.environ),),
     )
     return pool, _quietly(lambda: submit(pool))
 
@@ -491,9 +486,9 @@ def shared_pool(jobs: int):
     A worker costs a fork (a spawned one, where there is no fork server, about 1.5 s of CPU of
     interpreter and imports). A command with several parallel phases (compile, runs, figures)
     starts its workers once, and they keep what they built (loops) from one phase to the
-    next. The pool starts with the first
-    :func:`pool_map` that needs it, so a block with nothing to do in parallel (every run
-    cached) starts none. With ``jobs`` ≤ 1 nothing changes.
+    next. The pool starts with the first :func:`pool_map` that needs it, so a block with
+    nothing to do in parallel (every run cached) starts none. With ``jobs`` ≤ 1 nothing
+    changes.
     """
     if jobs <= 1 or "jobs" in _SHARED:
         yield
