@@ -659,10 +659,14 @@ def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs
     spec = loop_spec(robot_cfg, synth_cfg, scen, load_controller("complete-pio"), designs)
     vm = build_closed_loop(spec)
     cc = build_closed_loop(spec, compiler=compile_loop)
-    t, U = batch_inputs(cc, [scen, scen], robot=robot_cfg, seeds=[1, 2])
+    inputs = batch_inputs(cc, [scen, scen], robot=robot_cfg, seeds=[1, 2])
+    t, U = inputs.t, inputs.expand()
     X0 = np.stack([cc.x0([0.0, 0.0], [0.0, 0.0])] * 2)
-    a = vm.run_batch(X0, U, list(BATCH_COLUMNS))
-    b = cc.run_batch(X0, U, list(BATCH_COLUMNS))
+    a = vm.run_batch(X0, inputs, list(BATCH_COLUMNS))
+    b = cc.run_batch(X0, inputs, list(BATCH_COLUMNS))
+    # whole input arrays give the same numbers as the parts the driver assembles
+    whole = cc.run_batch(X0, U, list(BATCH_COLUMNS))
+    assert all(np.array_equal(x, y) for x, y in zip(b, whole, strict=True))
     assert b[0].shape == (2, len(BATCH_COLUMNS), t.size) and b[1].shape == (2, 2, t.size)
     for x, y in zip(a, b, strict=True):
         np.testing.assert_allclose(x, y, rtol=1e-12, atol=1e-14)
@@ -671,6 +675,36 @@ def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs
     _, log = cc.run(X0[1], U[1])
     cols = [cc.layout.log_columns.index(c) for c in BATCH_COLUMNS]
     assert np.array_equal(b[0][1], log[:, cols].T)
+
+
+def test_compiled_batch_of_mixed_runs_equals_each_single_run(robot_cfg, synth_cfg, designs):
+    """Runs with their own references and a varying lean (no shared block, per-sample force
+    components) through the generated batch driver: each run's kept signals are its single
+    run's log, bit for bit."""
+    from tiago_ftc.pipeline.compile_cache import compile_loop
+    from tiago_ftc.sim.batch import BATCH_COLUMNS, batch_inputs
+    from tiago_ftc.sim.closed_loop import build_closed_loop
+    from tiago_ftc.sim.recipe import CONSTANT, PER_SAMPLE, SHARED
+    from tiago_ftc.sim.run import loop_spec
+
+    runs = [
+        _variant("time-varying-force", duration=2.0),
+        _variant("step", duration=2.0, **{"noise.sigma": [1e-2, 1e-3, 1e-3]}),
+        _variant("mass-on-top", duration=2.0, substeps=6, **{"fault.magnitude.t_on": 0.5}),
+    ]
+    spec = loop_spec(robot_cfg, synth_cfg, runs[0], load_controller("complete"), designs)
+    cc = build_closed_loop(spec, compiler=compile_loop)
+    inputs = batch_inputs(cc, runs, robot=robot_cfg, seeds=[4, 5, 6])
+    kinds = set(inputs.recipe[:, 0].tolist())
+    assert SHARED not in kinds and {PER_SAMPLE, CONSTANT} <= kinds
+    X0 = np.stack([cc.x0(np.deg2rad([10.0, -5.0]), [0.0, 0.0])] * 3)
+    log_b, _, bad = cc.run_batch(X0, inputs, list(BATCH_COLUMNS))
+    cols = [cc.layout.log_columns.index(c) for c in BATCH_COLUMNS]
+    for r, (sc, seed) in enumerate(zip(runs, [4, 5, 6], strict=True)):
+        _, U = scenario_inputs(sc, cc.layout, cc.ts, seed, robot=robot_cfg)
+        _, log = cc.run(X0[r], U)
+        assert np.array_equal(log_b[r], log[:, cols].T), sc.name
+    assert (bad == inputs.t.size).all()
 
 
 def test_vm_buffers_equal_casadi_dm_evaluation(robot_cfg, synth_cfg, designs):
@@ -880,3 +914,81 @@ def test_background_plant_builds_are_cancelled_cleanly(robot_cfg, tmp_path, monk
     assert cc.cancel_plant_builds() == 1 and not cc._PENDING
     assert all(p.poll() is not None for p in procs)
     assert not list(tmp_path.glob("*.so*"))
+
+
+def _variant(name: str, **changes) -> ScenarioConfig:
+    data = load_scenario(name).model_dump()
+    for path, value in changes.items():
+        node = data
+        *head, last = path.split(".")
+        for k in head:
+            node = node[k]
+        node[last] = value
+    return ScenarioConfig.model_validate(data)
+
+
+@pytest.mark.parametrize("axis", ["x", "y"])
+@pytest.mark.parametrize("actuator", [False, True])
+@pytest.mark.parametrize("mix", ["one-lean", "mixed"])
+def test_batch_inputs_by_parts_expand_to_each_runs_inputs(axis, actuator, mix):
+    """A batch passes its inputs by parts (shared reference, per-run signals, constants and a
+    recipe): expanded they are scenario_inputs of each run, bit for bit, whether the runs
+    share a reference and a constant lean (the sweep's case) or not."""
+    from types import SimpleNamespace
+
+    from tiago_ftc.sim.batch import batch_inputs
+    from tiago_ftc.sim.recipe import SHARED
+
+    s = 6
+    runs = [
+        _variant(
+            "time-varying-force",
+            **{
+                "duration": 4.0,
+                "fault.orientation.amplitude_deg": 0.0,
+                "fault.orientation.phi_deg": 30.0,
+                "noise.sigma": [1e-2, 1e-3, 2e-3],
+            },
+        ),
+        _variant(
+            "mass-on-top",
+            **{
+                "duration": 4.0,
+                "substeps": s,
+                "fault.magnitude.t_on": 1.5,
+                "fault.magnitude.rise": 0.5,
+                "fault.orientation.phi_deg": -50.0,
+                "mismatch.m2": 0.1,
+                "noise.sigma": [0.0, 5e-4, 0.0],
+            },
+        ),
+        _variant("no-fault", **{"duration": 4.0, "substeps": s, "noise.seed": 7}),
+    ]
+    if mix == "mixed":  # a varying lean and another reference
+        runs += [
+            _variant("time-varying-force", duration=4.0),
+            _variant("step", duration=4.0),
+        ]
+    layout = LoopLayout(
+        n_observer=4,
+        n_estimator=2,
+        n_premises=2,
+        n_rules=4,
+        substeps=s,
+        with_actuator=actuator,
+        fault_axis=axis,
+    )
+    loop = SimpleNamespace(layout=layout, ts=0.01)
+    seeds = list(range(3, 3 + len(runs)))
+    parts = batch_inputs(loop, runs, robot=None, seeds=seeds)
+    U = parts.expand()
+    for r, (sc, seed) in enumerate(zip(runs, seeds, strict=True)):
+        t, expected = scenario_inputs(sc, layout, 0.01, seed, robot=None)
+        assert np.array_equal(parts.t, t)
+        assert np.array_equal(U[r], expected, equal_nan=True), sc.name
+        assert np.array_equal(np.signbit(U[r]), np.signbit(expected))  # −0.0 too
+    shared = parts.recipe[:, 0] == SHARED
+    if mix == "one-lean":  # the reference once, 2s+1 magnitudes and 3 draws per run and sample
+        assert shared.sum() == 4 and parts.per_sample.shape[2] == 2 * s + 1 + 3
+    else:
+        assert not shared.any()

@@ -1,7 +1,7 @@
 """Many runs of one loop in one compiled call: the engine of sweeps (SPEC §13, §18).
 
 A sweep needs a handful of numbers per run, not its trace. :func:`simulate_batch` builds the
-per-sample inputs of every run, simulates them all through the loop's batch driver (one C call
+per-sample inputs of every run (by parts: the loop's driver assembles them), simulates them all through the loop's batch driver (one C call
 for the whole batch) and returns only the signals the metrics need, as ``(R, N)`` arrays, with
 the premises of the plant's true state and where each run diverged. No DataFrame is built.
 Pure: nothing here reads or writes files.
@@ -16,11 +16,20 @@ import numpy as np
 
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.config.scenario import ScenarioConfig
+from tiago_ftc.model.dynamics import force_components
 from tiago_ftc.sim.closed_loop import ClosedLoop
-from tiago_ftc.sim.run import check_friction_scale, divergence_bounds, scenario_inputs
+from tiago_ftc.sim.recipe import (
+    CONSTANT,
+    NEGATED_PRODUCT,
+    PER_SAMPLE,
+    PRODUCT,
+    SHARED,
+    BatchInputs,
+)
+from tiago_ftc.sim.run import check_friction_scale, divergence_bounds, input_parts
 from tiago_ftc.sim.scenario import initial_position
 
-__all__ = ["BATCH_COLUMNS", "BatchResult", "batch_inputs", "simulate_batch"]
+__all__ = ["BATCH_COLUMNS", "BatchInputs", "BatchResult", "batch_inputs", "simulate_batch"]
 
 #: Log columns a batch keeps: what the sweep metrics and limit flags are computed from.
 BATCH_COLUMNS = (
@@ -87,16 +96,22 @@ def batch_inputs(
     seeds: list[int] | None = None,
     duration: float | None = None,
     workspace: dict | None = None,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Sample times (N,) and per-sample inputs (R, N, n_input) of every run of a batch.
+) -> BatchInputs:
+    """The per-sample inputs of every run of a batch, by parts (:mod:`tiago_ftc.sim.recipe`).
 
-    They depend on the loop only through its input layout, so loops that share it share them.
-    With ``workspace`` (a dict the caller keeps) the input array is reused from call to call:
-    it is valid until the next call with the same workspace.
+    Each run's own signals are its fault magnitude at the RK4 stage times and its noise draws
+    (with its reference when the runs' references differ, and the force components when its
+    orientation varies); the reference shared by every run is stored once, and the
+    orientation's sine and cosine, the noise levels, the mismatch and the friction scale are
+    per-run constants. Expanded, they are :func:`~tiago_ftc.sim.run.scenario_inputs` of each
+    run, bit for bit. They depend on the loop only through its input layout, so loops that
+    share it share them. With ``workspace`` (a dict the caller keeps) the per-sample array is
+    reused from call to call: it is valid until the next call with the same workspace.
     """
     seeds = [0] * len(scenarios) if seeds is None else list(seeds)
     if len(seeds) != len(scenarios):
         raise ValueError(f"{len(seeds)} seeds for {len(scenarios)} scenarios")
+    layout = loop.layout
     lengths = {
         int(round((sc.duration if duration is None else duration) / loop.ts)) for sc in scenarios
     }
@@ -104,14 +119,105 @@ def batch_inputs(
         raise ValueError(
             f"the runs of a batch must have the same length, got {sorted(lengths)} samples"
         )
-    shape = (len(scenarios), lengths.pop(), loop.n_input)
-    U = _buffer(workspace, "inputs", shape)
-    t, shared = None, {}
-    for r, (sc, seed) in enumerate(zip(scenarios, seeds, strict=True)):
-        t, _ = scenario_inputs(
-            sc, loop.layout, loop.ts, seed, duration, robot, out=U[r], shared=shared
-        )
-    return t, U
+    shared: dict = {}
+    parts = [
+        input_parts(sc, layout, loop.ts, seed, duration, robot, shared)
+        for sc, seed in zip(scenarios, seeds, strict=True)
+    ]
+    first = parts[0]
+    same_reference = all(p.reference_key == first.reference_key for p in parts)
+    constant_phi = all(p.phi is not None for p in parts)
+    S = layout.n_stage
+    # each run's own per-sample signals, then its constants: name → columns
+    own = _Columns()
+    if not same_reference:
+        own.add("theta_des", 2).add("dtheta_des", 2)
+    own.add("magnitude", S)
+    if not constant_phi:
+        own.add("phi", 1).add("force_lateral", S).add("force_vertical", S)
+    own.add("normals", 3)
+    const = _Columns()
+    if constant_phi:
+        const.add("phi", 1).add("sin", 1).add("cos", 1)
+    const.add("sigma", 3).add("mismatch", 3)
+    if "friction_scale" in layout.inputs:
+        const.add("friction_scale", 1)
+    R, N = len(parts), first.t.size
+    P = _buffer(workspace, "per-sample", (R, N, own.width))
+    C = np.empty((R, const.width))
+    for r, p in enumerate(parts):
+        Pr, Cr = P[r], C[r]
+        if not same_reference:
+            Pr[:, own["theta_des"]] = p.theta_des
+            Pr[:, own["dtheta_des"]] = p.dtheta_des
+        Pr[:, own["magnitude"]] = p.magnitude
+        Pr[:, own["normals"]] = p.normals
+        if constant_phi:
+            # the one sine and cosine force_components takes of a constant orientation
+            phi = np.asarray(p.phi, float)
+            Cr[const["phi"]] = phi
+            Cr[const["sin"]] = np.sin(phi)
+            Cr[const["cos"]] = np.cos(phi)
+        else:
+            phis = p.phi if p.phis is None else p.phis
+            lateral, vertical = force_components(p.magnitude, phis, layout.fault_axis)
+            Pr[:, own["phi"].start] = p.phi if p.phis is None else p.phis[:, 0]
+            Pr[:, own["force_lateral"]] = lateral
+            Pr[:, own["force_vertical"]] = vertical
+        Cr[const["sigma"]] = p.sigma
+        Cr[const["mismatch"]] = p.mismatch
+        if "friction_scale" in const:
+            Cr[const["friction_scale"]] = p.friction_scale
+    if same_reference:
+        common = _Columns().add("theta_des", 2).add("dtheta_des", 2)
+        G = np.ascontiguousarray(np.hstack([first.theta_des, first.dtheta_des]))
+    else:
+        common, G = _Columns(), np.empty((N, 0))
+    recipe = _recipe(layout, common, own, const)
+    return BatchInputs(t=first.t, recipe=recipe, shared=G, per_sample=P, per_run=C)
+
+
+class _Columns:
+    """Consecutive named column ranges of one array."""
+
+    def __init__(self) -> None:
+        self._slices: dict[str, slice] = {}
+        self.width = 0
+
+    def add(self, name: str, width: int) -> _Columns:
+        self._slices[name] = slice(self.width, self.width + width)
+        self.width += width
+        return self
+
+    def __contains__(self, name: str) -> bool:
+        return name in self._slices
+
+    def __getitem__(self, name: str) -> slice:
+        return self._slices[name]
+
+
+def _recipe(layout, common: _Columns, own: _Columns, const: _Columns) -> np.ndarray:
+    """``(kind, a, b)`` of every loop input entry (:mod:`tiago_ftc.sim.recipe`): each is what
+    :func:`~tiago_ftc.sim.run.scenario_inputs` packs there, with the same operations."""
+    rows: list[tuple[int, int, int]] = []
+    for name, width in layout.input_blocks:
+        for i in range(width):
+            if name in common:
+                rows.append((SHARED, common[name].start + i, 0))
+            elif name in own:
+                rows.append((PER_SAMPLE, own[name].start + i, 0))
+            elif name == "force":  # |F| at the sample: the first stage time's
+                rows.append((PER_SAMPLE, own["magnitude"].start, 0))
+            elif name == "force_lateral":  # |F|·sin φ, negated on the y fault axis
+                kind = PRODUCT if layout.fault_axis == "x" else NEGATED_PRODUCT
+                rows.append((kind, own["magnitude"].start + i, const["sin"].start))
+            elif name == "force_vertical":  # −(|F|·cos φ)
+                rows.append((NEGATED_PRODUCT, own["magnitude"].start + i, const["cos"].start))
+            elif name == "noise":
+                rows.append((PRODUCT, own["normals"].start + i, const["sigma"].start + i))
+            else:  # phi, mismatch, friction_scale: the run's constants
+                rows.append((CONSTANT, const[name].start + i, 0))
+    return np.array(rows, dtype=np.int64)
 
 
 def _buffer(workspace: dict | None, name: str, shape: tuple[int, ...]) -> np.ndarray:
@@ -135,7 +241,7 @@ def simulate_batch(
     robot: RobotConfig,
     seeds: list[int] | None = None,
     duration: float | None = None,
-    inputs: tuple[np.ndarray, np.ndarray] | None = None,
+    inputs: BatchInputs | None = None,
     workspace: dict | None = None,
 ) -> BatchResult:
     """Simulate every scenario through ``loop`` in one call.
@@ -152,9 +258,9 @@ def simulate_batch(
         Noise seed of each run (the scenario's own seed wins, as in a single run); default 0.
     duration : float, optional
         Override of every scenario's duration, s.
-    inputs : (t, U), optional
-        The runs' sample times (N,) and inputs (R, N, n_input) from :func:`batch_inputs`, when
-        another loop with the same input layout already built them.
+    inputs : BatchInputs, optional
+        The runs' inputs from :func:`batch_inputs`, when another loop with the same input
+        layout already built them.
     workspace : dict, optional
         Kept by a caller that runs batch after batch: the big arrays are reused, and the
         result's arrays are valid only until the next call with the same workspace.
@@ -171,7 +277,7 @@ def simulate_batch(
         inputs = batch_inputs(
             loop, scenarios, robot=robot, seeds=seeds, duration=duration, workspace=workspace
         )
-    t, U = inputs
+    t = inputs.t
     X0 = np.empty((len(scenarios), loop.n_state))
     for r, sc in enumerate(scenarios):
         check_friction_scale(loop, sc)
@@ -180,7 +286,7 @@ def simulate_batch(
     t1 = time.perf_counter()
     n_out = len(BATCH_COLUMNS) + loop.layout.n_premises
     Y = _buffer(workspace, f"log-{n_out}", (len(scenarios), n_out, t.size))
-    log, prem, first_bad = loop.run_batch(X0, U, list(BATCH_COLUMNS), out=Y)
+    log, prem, first_bad = loop.run_batch(X0, inputs, list(BATCH_COLUMNS), out=Y)
     wall = time.perf_counter() - t1
     signals = {c: log[:, i] for i, c in enumerate(BATCH_COLUMNS)}
     # Divergence exactly as divergence_index does it on a single run's log.

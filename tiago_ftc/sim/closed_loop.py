@@ -28,6 +28,7 @@ from tiago_ftc.model.dynamics import HeadDynamics, derive_plant, force_from_comp
 from tiago_ftc.sim import servo
 from tiago_ftc.sim.codegen import PREMISES_NAME
 from tiago_ftc.sim.layout import LoopLayout
+from tiago_ftc.sim.recipe import BatchInputs
 from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
 from tiago_ftc.synthesis.pdc import PDCDesign
 from tiago_ftc.takagi_sugeno.model import TSModel
@@ -38,7 +39,7 @@ __all__ = ["LoopSpec", "ClosedLoop", "HorizonRunner", "build_closed_loop", "plan
 class HorizonRunner(Protocol):
     """A compiled horizon: ``run(x0, U) -> (S, Y)`` on NumPy arrays.
 
-    A runner with ``batched`` true also has ``run_batch(X0, U, columns) -> (Y, first_bad)``
+    A runner with ``batched`` true also has ``run_batch(X0, inputs, columns) -> (Y, first_bad)``
     (many runs in one call, see :meth:`ClosedLoop.run_batch`).
     """
 
@@ -239,19 +240,21 @@ class ClosedLoop:
     def run_batch(
         self,
         x0: np.ndarray,
-        inputs: np.ndarray,
+        inputs: BatchInputs | np.ndarray,
         columns: list[str],
         out: np.ndarray | None = None,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Simulate R runs of N samples, keeping some log columns and the true premises.
 
-        Generated C runs every run in one call; CasADi's VM runs them one after another.
-        Either way the numbers are those of :meth:`run`, bit for bit.
+        Generated C runs every run in one call, assembling each sample's inputs from their
+        parts; CasADi's VM runs them one after another on the expanded inputs. Either way the
+        numbers are those of :meth:`run`, bit for bit.
 
         Parameters
         ----------
         x0 : (R, n_state) ndarray
-        inputs : (R, N, n_input) ndarray
+        inputs : BatchInputs or (R, N, n_input) ndarray
+            The runs' inputs, by parts (:func:`~tiago_ftc.sim.batch.batch_inputs`) or whole.
         columns : list of str
             Log columns to keep (:attr:`LoopLayout.log_columns`).
         out : (R, len(columns) + n_premises, N) ndarray, optional
@@ -266,16 +269,19 @@ class ClosedLoop:
         first_bad : (R,) int ndarray
             First sample whose log has a non-finite entry, or N.
         """
+        if not isinstance(inputs, BatchInputs):
+            U = np.asarray(inputs, dtype=np.float64)
+            inputs = BatchInputs.from_array(np.arange(U.shape[1]) * self.ts, U)
         idx = np.array([self.layout.log_columns.index(c) for c in columns], dtype=np.int64)
         m = idx.size
         if self.compiled is not None and getattr(self.compiled, "batched", False):
             Y, bad = self.compiled.run_batch(x0, inputs, idx, out=out)
             return Y[:, :m], Y[:, m:], bad
-        R, N = inputs.shape[:2]
+        R, N = inputs.runs, inputs.t.size
         logs, prems, bad = [], [], np.full(R, N, dtype=np.int64)
         q, qd = self.layout.log["q"], self.layout.log["qd"]
         for r in range(R):
-            _, log = self.run(x0[r], inputs[r])
+            _, log = self.run(x0[r], inputs.expand_run(r))
             nonfinite = np.flatnonzero(~np.all(np.isfinite(log), axis=1))
             if nonfinite.size:
                 bad[r] = nonfinite[0]

@@ -18,6 +18,8 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
+from tiago_ftc.sim.recipe import BatchInputs
+
 __all__ = ["compiler_available", "CompiledLoop", "generate_source", "CFLAGS", "loop_cflags"]
 
 #: Symbol of the optional premise function compiled beside the step (batched sweeps).
@@ -78,34 +80,90 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run(const casadi_real* x0, const casadi_real*
 _BATCH_DRIVER = r"""
 #include <math.h>
 
-/* Run R runs of N samples (sweeps): run r starts from X0 + r*ns and reads U + r*N*nu. Of each
+/* Run R runs of N samples (sweeps): run r starts from X0 + r*ns. Its inputs come in parts
+   (tiago_ftc.sim.recipe): entry j of sample k's input vector is, for recipe row (kind, a, b),
+     0: G[k*g + a]                         shared by every run (the reference),
+     1: P[(r*N + k)*p + a]                 the run's own per-sample values,
+     2: C[r*c + a]                         the run's constants,
+     3: P[(r*N + k)*p + a] * C[r*c + b]    (the force components, the scaled noise),
+     4: -(P[(r*N + k)*p + a] * C[r*c + b]),
+   the products NumPy forms when it builds a single run's inputs: the same bits. Of each
    sample's log only the m entries cols[] are kept, followed by the p premises of the plant's
    true state (function {prem}, evaluated on the state the log describes), one signal after
-   the other: signal j of run r at sample k is Y[(r*(m + p) + j)*N + k], so that every signal
+   the other: signal j of run r at sample k is Y[(r*(m + np) + j)*N + k], so that every signal
    of a run is contiguous for the metrics. bad[r] is the first sample whose log has a
    non-finite entry, or N. The step is the same function as in tiago_ftc_run: the same
    numbers, bit for bit. */
-CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const casadi_real* U,
+CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long long* recipe,
+                                             const casadi_real* G, long long g,
+                                             const casadi_real* P, long long p,
+                                             const casadi_real* C, long long c,
                                              const long long* cols, long long m, casadi_real* Y,
                                              long long* bad, long long R, long long N) {{
   const casadi_real* arg[{sz_arg}];
   casadi_real* res[{sz_res}];
   casadi_int* iw = (casadi_int*) malloc(sizeof(casadi_int) * ({sz_iw} + 1));
   casadi_real* w = (casadi_real*) malloc(sizeof(casadi_real) * ({sz_w} + 1));
-  casadi_real s[{ns}], s1[{ns}], y[{ny}], z[{np} + 1];
-  long long r, k, j;
-  int flag = 0;
+  casadi_real s[{ns}], s1[{ns}], y[{ny}], z[{np} + 1], u[{nu}], cx[{nu}];
+  /* the recipe as blocks of consecutive entries (j0, a0, b0, db, len) by kind, read once:
+     per sample only contiguous copies and products remain */
+  long long blk[5][{nu}][5], nb[5] = {{0, 0, 0, 0, 0}};
+  long long r, k, j, i, q;
+  int flag = 0, whole = (p == {nu});
+  for (j = 0; j < {nu}; ++j) {{
+    const long long kind = recipe[3 * j], a = recipe[3 * j + 1], b = recipe[3 * j + 2];
+    long long* last;
+    if (kind < 0 || kind > 4) {{ free(iw); free(w); return -2; }}
+    whole = whole && kind == 1 && a == j;
+    last = nb[kind] ? blk[kind][nb[kind] - 1] : 0;
+    if (last && last[0] + last[4] == j && last[1] + last[4] == a
+        && (last[4] == 1 ? (b - last[2] == 0 || b - last[2] == 1)
+                         : b == last[2] + last[3] * last[4])) {{
+      if (last[4] == 1) last[3] = b - last[2];
+      ++last[4];
+    }} else {{
+      long long* n = blk[kind][nb[kind]++];
+      n[0] = j; n[1] = a; n[2] = b; n[3] = 0; n[4] = 1;
+    }}
+  }}
   if (!iw || !w) {{ free(iw); free(w); return -1; }}
   for (r = 0; r < R && !flag; ++r) {{
+    const casadi_real* cr = C + r * c;
     memcpy(s, X0 + r * {ns}, sizeof(casadi_real) * {ns});
+    for (q = 0; q < nb[2]; ++q)
+      for (i = 0; i < blk[2][q][4]; ++i) u[blk[2][q][0] + i] = cr[blk[2][q][1] + i];
+    for (j = 3; j <= 4; ++j)
+      for (q = 0; q < nb[j]; ++q)
+        for (i = 0; i < blk[j][q][4]; ++i)
+          cx[blk[j][q][0] + i] = cr[blk[j][q][2] + blk[j][q][3] * i];
     bad[r] = N;
     for (k = 0; k < N; ++k) {{
       casadi_real* out = Y + r * (m + {np}) * N + k;
+      const casadi_real* gk = G + k * g;
+      const casadi_real* pk = P + (r * N + k) * p;
+      if (!whole) {{  /* whole inputs (every entry the run's own, in order) are read in place */
+        for (q = 0; q < nb[0]; ++q) {{
+          const long long* e = blk[0][q];
+          for (i = 0; i < e[4]; ++i) u[e[0] + i] = gk[e[1] + i];
+        }}
+        for (q = 0; q < nb[1]; ++q) {{
+          const long long* e = blk[1][q];
+          for (i = 0; i < e[4]; ++i) u[e[0] + i] = pk[e[1] + i];
+        }}
+        for (q = 0; q < nb[3]; ++q) {{
+          const long long* e = blk[3][q];
+          for (i = 0; i < e[4]; ++i) u[e[0] + i] = pk[e[1] + i] * cx[e[0] + i];
+        }}
+        for (q = 0; q < nb[4]; ++q) {{
+          const long long* e = blk[4][q];
+          for (i = 0; i < e[4]; ++i) u[e[0] + i] = -(pk[e[1] + i] * cx[e[0] + i]);
+        }}
+      }}
       arg[0] = s;
       res[0] = z;
       if ({prem}(arg, res, iw, w, 0)) {{ flag = 2; break; }}
       arg[0] = s;
-      arg[1] = U + (r * N + k) * {nu};
+      arg[1] = whole ? pk : u;
       res[0] = s1;
       res[1] = y;
       if ({name}(arg, res, iw, w, 0)) {{ flag = 1; break; }}
@@ -161,7 +219,7 @@ class CompiledLoop:
             bfn = self._lib.tiago_ftc_run_batch
             iptr = np.ctypeslib.ndpointer(dtype=np.int64, flags="C_CONTIGUOUS")
             ll = ctypes.c_longlong
-            bfn.argtypes = [ptr, ptr, iptr, ll, ptr, iptr, ll, ll]
+            bfn.argtypes = [ptr, iptr, ptr, ll, ptr, ll, ptr, ll, iptr, ll, ptr, iptr, ll, ll]
             bfn.restype = ctypes.c_int
             self._batch = bfn
 
@@ -173,7 +231,7 @@ class CompiledLoop:
     def run_batch(
         self,
         x0: np.ndarray,
-        inputs: np.ndarray,
+        inputs: BatchInputs,
         columns: np.ndarray,
         out: np.ndarray | None = None,
     ) -> tuple[np.ndarray, np.ndarray]:
@@ -182,7 +240,8 @@ class CompiledLoop:
         Parameters
         ----------
         x0 : (R, n_state) ndarray
-        inputs : (R, N, n_input) ndarray
+        inputs : BatchInputs
+            The R runs' inputs by parts; the driver assembles each sample's vector.
         columns : (m,) int ndarray
             Indices of the log entries to keep.
         out : (R, m + n_premises, N) float64 C-contiguous ndarray, optional
@@ -198,16 +257,15 @@ class CompiledLoop:
         if self._batch is None:
             raise RuntimeError("this library has no batch driver")
         X0 = np.ascontiguousarray(x0, dtype=np.float64)
-        U = np.ascontiguousarray(inputs, dtype=np.float64)
-        cols = np.ascontiguousarray(columns, dtype=np.int64)
-        if U.ndim != 3 or U.shape[2] != self.n_input or X0.shape != (U.shape[0], self.n_state):
+        if inputs.n_input != self.n_input or X0.shape != (inputs.runs, self.n_state):
             raise ValueError(
-                f"expected x0 (R, {self.n_state}) and inputs (R, N, {self.n_input}), "
-                f"got {X0.shape} and {U.shape}"
+                f"expected x0 (R, {self.n_state}) and {self.n_input} inputs per sample, "
+                f"got {X0.shape} and {inputs.n_input}"
             )
+        cols = np.ascontiguousarray(columns, dtype=np.int64)
         if cols.size and (cols.min() < 0 or cols.max() >= self.n_output):
             raise ValueError(f"log columns must lie in [0, {self.n_output})")
-        R, N = U.shape[:2]
+        R, N = inputs.runs, inputs.t.size
         shape = (R, cols.size + self.n_premises, N)
         if out is None:
             Y = np.empty(shape)
@@ -215,8 +273,14 @@ class CompiledLoop:
             raise ValueError(f"out must be a C-contiguous float64 array of shape {shape}")
         else:
             Y = out
+        G = np.ascontiguousarray(inputs.shared, dtype=np.float64)
+        P = np.ascontiguousarray(inputs.per_sample, dtype=np.float64)
+        C = np.ascontiguousarray(inputs.per_run, dtype=np.float64)
+        recipe = np.ascontiguousarray(inputs.recipe, dtype=np.int64)
         bad = np.empty(R, dtype=np.int64)
-        flag = self._batch(X0, U, cols, cols.size, Y, bad, R, N)
+        flag = self._batch(
+            X0, recipe, G, G.shape[1], P, P.shape[2], C, C.shape[1], cols, cols.size, Y, bad, R, N
+        )
         if flag != 0:
             raise RuntimeError(f"compiled batch failed with flag {flag}")
         return Y, bad

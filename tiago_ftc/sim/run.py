@@ -37,6 +37,8 @@ __all__ = [
     "RunRecord",
     "loop_spec",
     "scenario_inputs",
+    "InputParts",
+    "input_parts",
     "simulate",
     "divergence_index",
     "divergence_bounds",
@@ -193,28 +195,57 @@ def loop_spec(
     )
 
 
-def scenario_inputs(
+@dataclass(frozen=True)
+class InputParts:
+    """A run's loop inputs before they are packed (:func:`input_parts`).
+
+    Attributes
+    ----------
+    t : (N,) ndarray
+        Sample times, s.
+    reference_key : tuple
+        Equal for runs whose reference signals are the same arrays.
+    theta_des, dtheta_des : (N, 2) ndarray
+        Reference, rad and rad/s.
+    magnitude : (N, 2s+1) ndarray
+        |F| at the RK4 stage times, N.
+    phi : float or None
+        The fault's constant orientation, rad; None when it varies.
+    phis : (N, 2s+1) ndarray or None
+        The orientation at the stage times when it varies, rad.
+    normals : (N, 3) ndarray
+        The run's standard-normal draws; the noise is ``normals · sigma``.
+    sigma : (3,) ndarray
+        Noise standard deviations on ``[θ̇2, θ1, θ2]``.
+    mismatch : (3,) ndarray
+        Relative plant errors ``[m2, L, I]``.
+    friction_scale : float or None
+        The servo's friction scale, when the loop takes it as an input.
+    """
+
+    t: np.ndarray
+    reference_key: tuple
+    theta_des: np.ndarray
+    dtheta_des: np.ndarray
+    magnitude: np.ndarray
+    phi: float | None
+    phis: np.ndarray | None
+    normals: np.ndarray
+    sigma: np.ndarray
+    mismatch: np.ndarray
+    friction_scale: float | None
+
+
+def input_parts(
     scenario: ScenarioConfig,
     layout: LoopLayout,
     ts: float,
     seed: int,
     duration: float | None = None,
     robot: RobotConfig | None = None,
-    out: np.ndarray | None = None,
     shared: dict | None = None,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Per-sample inputs of the loop and the sample times.
-
-    ``robot`` (the simulated one) clips the reference to its limits when the scenario asks
-    for it (``reference.clip_to_limits``). ``out`` (N, n_input), if given, receives the inputs.
-    ``shared``, a dict kept by a caller that builds many runs' inputs, holds what runs with the
-    same reference and length have in common (the sample and stage times, the reference).
-
-    Returns
-    -------
-    t : (N,) ndarray, s
-    inputs : (N, layout.n_input) ndarray
-    """
+) -> InputParts:
+    """The signals a run's loop inputs are made of (see :func:`scenario_inputs`)."""
     if scenario.substeps != layout.substeps:
         raise ValueError(
             f"scenario has {scenario.substeps} RK4 sub-steps, the loop {layout.substeps}"
@@ -238,28 +269,69 @@ def scenario_inputs(
     th, dth = shared[ref]
     rng = np.random.default_rng(seed if scenario.noise.seed is None else scenario.noise.seed)
     mm = scenario.mismatch
-    extra = {}
+    friction = None
     if "friction_scale" in layout.inputs:
         hw = scenario.hardware
-        extra["friction_scale"] = np.broadcast_to(1.0 if hw is None else hw.friction_scale, (n, 1))
-    mags = fault_magnitude(scenario.fault.magnitude, st)
+        friction = 1.0 if hw is None else float(hw.friction_scale)
     phi0 = constant_fault_angle(scenario.fault)  # most faults lean one way: one sin, one cos
-    phis = fault_angle(scenario.fault, st) if phi0 is None else phi0
-    lateral, vertical = force_components(mags, phis, layout.fault_axis)
-    inputs = layout.pack_inputs(
-        out,
+    return InputParts(
+        t=t,
+        reference_key=ref,
         theta_des=th,
         dtheta_des=dth,
-        force=mags[:, 0],
-        phi=np.broadcast_to(phi0, (n,)) if phi0 is not None else phis[:, 0],
+        magnitude=fault_magnitude(scenario.fault.magnitude, st),
+        phi=phi0,
+        phis=fault_angle(scenario.fault, st) if phi0 is None else None,
+        normals=rng.standard_normal((n, 3)),
+        sigma=np.asarray(scenario.noise.sigma, dtype=float),
+        mismatch=np.array([mm.m2, mm.L, mm.inertia], dtype=float),
+        friction_scale=friction,
+    )
+
+
+def scenario_inputs(
+    scenario: ScenarioConfig,
+    layout: LoopLayout,
+    ts: float,
+    seed: int,
+    duration: float | None = None,
+    robot: RobotConfig | None = None,
+    out: np.ndarray | None = None,
+    shared: dict | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Per-sample inputs of the loop and the sample times.
+
+    ``robot`` (the simulated one) clips the reference to its limits when the scenario asks
+    for it (``reference.clip_to_limits``). ``out`` (N, n_input), if given, receives the inputs.
+    ``shared``, a dict kept by a caller that builds many runs' inputs, holds what runs with the
+    same reference and length have in common (the sample and stage times, the reference).
+
+    Returns
+    -------
+    t : (N,) ndarray, s
+    inputs : (N, layout.n_input) ndarray
+    """
+    p = input_parts(scenario, layout, ts, seed, duration, robot, shared)
+    n = p.t.size
+    extra = {}
+    if p.friction_scale is not None:
+        extra["friction_scale"] = np.broadcast_to(p.friction_scale, (n, 1))
+    phis = p.phi if p.phis is None else p.phis
+    lateral, vertical = force_components(p.magnitude, phis, layout.fault_axis)
+    inputs = layout.pack_inputs(
+        out,
+        theta_des=p.theta_des,
+        dtheta_des=p.dtheta_des,
+        force=p.magnitude[:, 0],
+        phi=np.broadcast_to(p.phi, (n,)) if p.phis is None else p.phis[:, 0],
         force_lateral=lateral,
         force_vertical=vertical,
-        noise=rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma),
+        noise=p.normals * p.sigma,
         # constant blocks as read-only broadcast views: packing copies them once, into place
-        mismatch=np.broadcast_to([mm.m2, mm.L, mm.inertia], (n, 3)),
+        mismatch=np.broadcast_to(p.mismatch, (n, 3)),
         **extra,
     )
-    return t, inputs
+    return p.t, inputs
 
 
 def check_friction_scale(loop: ClosedLoop, scenario: ScenarioConfig) -> None:
