@@ -456,6 +456,17 @@ def test_loop_spec_is_plain_data(robot_cfg, synth_cfg, designs):
     )
     again = pickle.loads(pickle.dumps(spec))
     assert isinstance(again, LoopSpec) and again.key() == spec.key()
+    # a worker receives the same TS model with every task: rebuilt once, then reused
+    assert pickle.loads(pickle.dumps(spec)).ts_model is again.ts_model
+    arrays, meta = spec.ts_model.to_payload()
+    for k in ("A", "B", "Ad", "Bd", "C"):
+        assert np.array_equal(getattr(again.ts_model, k), arrays[k])
+    # another payload is rebuilt, not served from the cache: a wider premise box whose stored
+    # vertices were not recomputed is refused
+    from tiago_ftc.takagi_sugeno.model import _ts_model_from_payload
+
+    with pytest.raises(ValueError, match="does not match"):
+        _ts_model_from_payload(dict(arrays, upper=arrays["upper"] * 1.5), meta)
 
 
 def test_symbolic_mismatch_equals_a_modified_robot(robot_cfg, dyn):

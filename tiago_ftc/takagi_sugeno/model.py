@@ -15,6 +15,7 @@ A(x), B(x) exactly. The thesis schedules on z1 = M11 instead, whose vertex blend
 
 from __future__ import annotations
 
+import hashlib
 import json
 from dataclasses import dataclass, field
 from typing import Literal
@@ -247,8 +248,28 @@ def _vertices(AB_of_z: ca.Function, prem, ts: float):
     return np.array(As), np.array(Bs), np.array(Ads), np.array(Bds)
 
 
+#: Models this process has unpickled, by payload digest (a few designs per process at most).
+_UNPICKLED: dict[str, TSModel] = {}
+
+
 def _ts_model_from_payload(arrays: dict, meta: dict) -> TSModel:
-    return TSModel.from_payload(arrays, meta)
+    """Unpickle: the model rebuilt from its payload once per process and payload.
+
+    Rebuilding derives the dynamics and the premise functions again (≈ 8 ms); a sweep worker
+    receives the same model with every shard it is sent, so the rebuilt (immutable) model is
+    reused for an identical payload.
+    """
+    h = hashlib.sha256(json.dumps(meta, sort_keys=True, default=str).encode())
+    for k in sorted(arrays):
+        a = np.ascontiguousarray(arrays[k])
+        h.update(f"{k}:{a.dtype.str}:{a.shape}".encode())
+        h.update(a.tobytes())
+    key = h.hexdigest()
+    if key not in _UNPICKLED:
+        if len(_UNPICKLED) >= 16:
+            _UNPICKLED.pop(next(iter(_UNPICKLED)))
+        _UNPICKLED[key] = TSModel.from_payload(arrays, meta)
+    return _UNPICKLED[key]
 
 
 def _zeta_expressions(dyn: HeadDynamics):
