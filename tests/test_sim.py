@@ -979,6 +979,7 @@ def test_batch_inputs_by_parts_expand_to_each_runs_inputs(axis, actuator, mix):
         runs += [
             _variant("time-varying-force", duration=4.0),
             _variant("step", duration=4.0),
+            _variant("leaning-person", duration=4.0),  # a table, its own lean column
         ]
     layout = LoopLayout(
         n_observer=4,

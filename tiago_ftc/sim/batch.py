@@ -27,7 +27,7 @@ from tiago_ftc.sim.recipe import (
     BatchInputs,
 )
 from tiago_ftc.sim.run import check_friction_scale, divergence_bounds, input_parts
-from tiago_ftc.sim.scenario import initial_position
+from tiago_ftc.sim.scenario import constant_fault_angle, initial_position
 
 __all__ = ["BATCH_COLUMNS", "BatchInputs", "BatchResult", "batch_inputs", "simulate_batch"]
 
@@ -119,14 +119,10 @@ def batch_inputs(
         raise ValueError(
             f"the runs of a batch must have the same length, got {sorted(lengths)} samples"
         )
-    shared: dict = {}
-    parts = [
-        input_parts(sc, layout, loop.ts, seed, duration, robot, shared)
-        for sc, seed in zip(scenarios, seeds, strict=True)
-    ]
-    first = parts[0]
-    same_reference = all(p.reference_key == first.reference_key for p in parts)
-    constant_phi = all(p.phi is not None for p in parts)
+    # The columns follow from the scenarios alone (the runs' length, sub-steps and robot are
+    # common), so each run's magnitudes can be written straight into their place.
+    same_reference = len({sc.reference.model_dump_json() for sc in scenarios}) == 1
+    constant_phi = all(constant_fault_angle(sc.fault) is not None for sc in scenarios)
     S = layout.n_stage
     # each run's own per-sample signals, then its constants: name → columns
     own = _Columns()
@@ -142,15 +138,27 @@ def batch_inputs(
     const.add("sigma", 3).add("mismatch", 3)
     if "friction_scale" in layout.inputs:
         const.add("friction_scale", 1)
-    R, N = len(parts), first.t.size
+    R, N = len(scenarios), lengths.pop()
     P = _buffer(workspace, "per-sample", (R, N, own.width))
     C = np.empty((R, const.width))
-    for r, p in enumerate(parts):
+    shared: dict = {}
+    first = None
+    for r, (sc, seed) in enumerate(zip(scenarios, seeds, strict=True)):
         Pr, Cr = P[r], C[r]
+        p = input_parts(
+            sc,
+            layout,
+            loop.ts,
+            seed,
+            duration,
+            robot,
+            shared,
+            magnitude_out=Pr[:, own["magnitude"]],
+        )
+        first = p if first is None else first
         if not same_reference:
             Pr[:, own["theta_des"]] = p.theta_des
             Pr[:, own["dtheta_des"]] = p.dtheta_des
-        Pr[:, own["magnitude"]] = p.magnitude
         Pr[:, own["normals"]] = p.normals
         if constant_phi:
             # the one sine and cosine force_components takes of a constant orientation

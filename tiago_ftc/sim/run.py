@@ -244,8 +244,13 @@ def input_parts(
     duration: float | None = None,
     robot: RobotConfig | None = None,
     shared: dict | None = None,
+    magnitude_out: np.ndarray | None = None,
 ) -> InputParts:
-    """The signals a run's loop inputs are made of (see :func:`scenario_inputs`)."""
+    """The signals a run's loop inputs are made of (see :func:`scenario_inputs`).
+
+    ``magnitude_out`` (N, 2s+1), if given, receives the fault magnitudes (and is the
+    returned parts' ``magnitude``): a batch writes them straight into its input array.
+    """
     if scenario.substeps != layout.substeps:
         raise ValueError(
             f"scenario has {scenario.substeps} RK4 sub-steps, the loop {layout.substeps}"
@@ -279,7 +284,7 @@ def input_parts(
         reference_key=ref,
         theta_des=th,
         dtheta_des=dth,
-        magnitude=fault_magnitude(scenario.fault.magnitude, st),
+        magnitude=fault_magnitude(scenario.fault.magnitude, st, out=magnitude_out),
         phi=phi0,
         phis=fault_angle(scenario.fault, st) if phi0 is None else None,
         normals=rng.standard_normal((n, 3)),

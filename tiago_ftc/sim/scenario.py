@@ -130,23 +130,34 @@ def _raised_cosine(x: np.ndarray) -> np.ndarray:
     return out
 
 
-def fault_magnitude(p: MagnitudeProfile, t: np.ndarray, g: float = G0) -> np.ndarray:
-    """|F|(t), N (see :class:`MagnitudeProfile`)."""
+def fault_magnitude(
+    p: MagnitudeProfile, t: np.ndarray, g: float = G0, out: np.ndarray | None = None
+) -> np.ndarray:
+    """|F|(t), N (see :class:`MagnitudeProfile`).
+
+    ``out`` (the shape of ``t``, possibly a strided view) receives the values and is returned:
+    a sweep writes each run's magnitudes straight into its batch's input array.
+    """
     t = np.asarray(t, float)
+    if p.kind == "trapezoid" and t.ndim == 2 and t.shape[0] > 2:
+        return _trapezoid_rows(p, t, g, out)
     if p.kind == "none":
-        return np.zeros_like(t)
-    if p.kind == "table":
+        mag = np.zeros_like(t)
+    elif p.kind == "table":
         ts, f = np.asarray(p.samples.t), np.asarray(p.samples.force)
         right = float(f[-1]) if p.after_end == "hold" else 0.0
-        return np.interp(t, ts, f, left=0.0, right=right)
-    if p.kind == "trapezoid":
-        if t.ndim == 2 and t.shape[0] > 2:
-            return _trapezoid_rows(p, t, g)
-        return _trapezoid(p, t, g)
-    # scenario2: slope·τ + amplitude·sinc(τ), τ = t − t_on ≥ 0 (sin(τ)/τ → 1 at τ = 0)
-    tau = t - p.t_on
-    mag = p.slope * tau + p.amplitude * np.sinc(tau / np.pi)
-    return np.where(tau >= 0, mag, 0.0)
+        mag = np.interp(t, ts, f, left=0.0, right=right)
+    elif p.kind == "trapezoid":
+        mag = _trapezoid(p, t, g)
+    else:
+        # scenario2: slope·τ + amplitude·sinc(τ), τ = t − t_on ≥ 0 (sin(τ)/τ → 1 at τ = 0)
+        tau = t - p.t_on
+        mag = p.slope * tau + p.amplitude * np.sinc(tau / np.pi)
+        mag = np.where(tau >= 0, mag, 0.0)
+    if out is None:
+        return mag
+    out[...] = mag
+    return out
 
 
 def _trapezoid(p: MagnitudeProfile, t: np.ndarray, g: float) -> np.ndarray:
@@ -161,7 +172,9 @@ def _trapezoid(p: MagnitudeProfile, t: np.ndarray, g: float) -> np.ndarray:
     return F * up * down
 
 
-def _trapezoid_rows(p: MagnitudeProfile, t: np.ndarray, g: float) -> np.ndarray:
+def _trapezoid_rows(
+    p: MagnitudeProfile, t: np.ndarray, g: float, out: np.ndarray | None = None
+) -> np.ndarray:
     """The trapezoid at the RK4 stage times (N, S), row by row where it matters.
 
     A row (one sample's stage times) that overlaps neither ramp has the value of its first
@@ -172,7 +185,8 @@ def _trapezoid_rows(p: MagnitudeProfile, t: np.ndarray, g: float) -> np.ndarray:
     touch = (last >= p.t_on) & (first <= p.t_on + p.rise)
     if p.t_off is not None:
         touch |= (last >= p.t_off) & (first <= p.t_off + p.fall)
-    out = np.repeat(_trapezoid(p, first, g)[:, None], t.shape[1], axis=1)
+    out = np.empty(t.shape) if out is None else out
+    out[...] = _trapezoid(p, first, g)[:, None]
     rows = np.flatnonzero(touch)
     out[rows] = _trapezoid(p, t[rows], g)
     return out
