@@ -658,34 +658,69 @@ def test_lowpass_on_the_fault_estimate_is_a_first_order_filter(designs, robot_cf
         np.testing.assert_allclose(fl, prev + a * (fr - prev), rtol=0, atol=1e-12)
 
 
+def _batch_reductions(loop, robot):
+    """The sweep's reductions and one of every kind on other signals (premises included)."""
+    from tiago_ftc.evaluate.batch import sweep_reductions
+    from tiago_ftc.sim import reductions as rd
+
+    sched = loop.blocks.scheduler
+    return sweep_reductions(robot, np.asarray(sched.lower), np.asarray(sched.upper)) + (
+        rd.Reduction("z1_sq", rd.SUM_SQUARES, "true_z1", None, 3.0),
+        rd.Reduction("tau_gap", rd.MAX_ABS, "tau1", "tau2", 2.0),
+        rd.Reduction("z2_max", rd.MAX_ABS, "true_z2"),
+        rd.Reduction("xhat_box", rd.OUTSIDE, "xhat1", None, 1.0, -0.05, 0.05),
+        rd.Reduction("f_ratio", rd.ABS_RATIO_AT_LEAST, "f2", None, 1.0, 2.0, 0.5),
+    )
+
+
 def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs):
-    """Without a compiler a batch runs run by run on CasADi's VM: the same kept signals, true
-    premises and divergence index as the generated C batch driver (one call for every run)."""
+    """Without a compiler a batch runs run by run on CasADi's VM and folds its reductions in
+    NumPy: the compiled batch driver (every run in one call, folding as it goes, a diverged
+    run stopped at its divergence) gives the same kept signals bit for bit, the same flags and
+    valid lengths, and sums equal to rounding; both equal NumPy on each single run's log."""
     from tiago_ftc.pipeline.compile_cache import compile_loop
-    from tiago_ftc.sim.batch import BATCH_COLUMNS, batch_inputs
+    from tiago_ftc.sim.batch import BATCH_COLUMNS, batch_inputs, divergence_rules
     from tiago_ftc.sim.closed_loop import build_closed_loop
+    from tiago_ftc.sim.reductions import MAX_ABS, SUM_SQUARES, reduce_samples
     from tiago_ftc.sim.run import loop_spec
 
     scen = load_scenario("mass-on-top").model_copy(update={"duration": 3.0})
     spec = loop_spec(robot_cfg, synth_cfg, scen, load_controller("complete-pio"), designs)
     vm = build_closed_loop(spec)
     cc = build_closed_loop(spec, compiler=compile_loop)
-    inputs = batch_inputs(cc, [scen, scen], robot=robot_cfg, seeds=[1, 2])
+    inputs = batch_inputs(cc, [scen] * 3, robot=robot_cfg, seeds=[1, 2, 3])
     t, U = inputs.t, inputs.expand()
-    X0 = np.stack([cc.x0([0.0, 0.0], [0.0, 0.0])] * 2)
-    a = vm.run_batch(X0, inputs, list(BATCH_COLUMNS))
-    b = cc.run_batch(X0, inputs, list(BATCH_COLUMNS))
+    X0 = np.stack([cc.x0([0.0, 0.0], [0.0, 0.0])] * 3)
+    X0[2, 2] = 35.0  # θ̇1 beyond 10× its 3 rad/s limit: the run diverges at its first sample
+    reds, div = _batch_reductions(cc, robot_cfg), divergence_rules(robot_cfg)
+    cols = list(BATCH_COLUMNS) + ["theta1", "tau2"]
+    sig_vm, val_vm, n_vm = vm.run_batch(X0, inputs, cols, reds, div)
+    sig_cc, val_cc, n_cc = cc.run_batch(X0, inputs, cols, reds, div)
+    assert n_cc.tolist() == n_vm.tolist() == [t.size, t.size, 1]
+    assert np.array_equal(sig_cc, sig_vm, equal_nan=True)
+    assert np.isnan(sig_cc[2, :, 1:]).all()
+    sums = [j for j, r in enumerate(reds) if r.kind == SUM_SQUARES]
+    exact = [j for j, r in enumerate(reds) if r.kind != SUM_SQUARES]
+    np.testing.assert_allclose(val_cc[:, sums], val_vm[:, sums], rtol=1e-13, atol=0)
+    assert np.array_equal(val_cc[:, exact], val_vm[:, exact])
+    assert {val_cc[0, j] for j, r in enumerate(reds) if r.kind not in (SUM_SQUARES, MAX_ABS)} == {
+        0.0,
+        1.0,
+    }  # some flags raised, some not
     # whole input arrays give the same numbers as the parts the driver assembles
-    whole = cc.run_batch(X0, U, list(BATCH_COLUMNS))
-    assert all(np.array_equal(x, y) for x, y in zip(b, whole, strict=True))
-    assert b[0].shape == (2, len(BATCH_COLUMNS), t.size) and b[1].shape == (2, 2, t.size)
-    for x, y in zip(a, b, strict=True):
-        np.testing.assert_allclose(x, y, rtol=1e-12, atol=1e-14)
-    assert (b[2] == t.size).all()
-    # the kept signals are the single run's log columns, bit for bit
-    _, log = cc.run(X0[1], U[1])
-    cols = [cc.layout.log_columns.index(c) for c in BATCH_COLUMNS]
-    assert np.array_equal(b[0][1], log[:, cols].T)
+    whole = cc.run_batch(X0, U, cols, reds, div)
+    for x, y in zip(whole, (sig_cc, val_cc, n_cc), strict=True):
+        assert np.array_equal(x, y, equal_nan=True)
+    # each run's numbers are NumPy's on its single run's log
+    for r in range(3):
+        _, log = cc.run(X0[r], U[r])
+        q, qd = cc.layout.log["q"], cc.layout.log["qd"]
+        prem = cc.premise_values(np.hstack([log[:, qd], log[:, q]]))
+        ref, n = reduce_samples(np.hstack([log, prem]), reds, div, cc.layout.log_columns, 2, t.size)
+        assert n == n_cc[r]
+        np.testing.assert_allclose(val_cc[r], ref, rtol=1e-13, atol=0)
+        idx = [cc.layout.log_columns.index(c) for c in cols]
+        assert np.array_equal(sig_cc[r][:, :n], log[:n, idx].T)
 
 
 def test_compiled_batch_of_mixed_runs_equals_each_single_run(robot_cfg, synth_cfg, designs):
@@ -693,7 +728,7 @@ def test_compiled_batch_of_mixed_runs_equals_each_single_run(robot_cfg, synth_cf
     components) through the generated batch driver: each run's kept signals are its single
     run's log, bit for bit."""
     from tiago_ftc.pipeline.compile_cache import compile_loop
-    from tiago_ftc.sim.batch import BATCH_COLUMNS, batch_inputs
+    from tiago_ftc.sim.batch import batch_inputs, divergence_rules
     from tiago_ftc.sim.closed_loop import build_closed_loop
     from tiago_ftc.sim.recipe import CONSTANT, PER_SAMPLE, SHARED
     from tiago_ftc.sim.run import loop_spec
@@ -709,13 +744,13 @@ def test_compiled_batch_of_mixed_runs_equals_each_single_run(robot_cfg, synth_cf
     kinds = set(inputs.recipe[:, 0].tolist())
     assert SHARED not in kinds and {PER_SAMPLE, CONSTANT} <= kinds
     X0 = np.stack([cc.x0(np.deg2rad([10.0, -5.0]), [0.0, 0.0])] * 3)
-    log_b, _, bad = cc.run_batch(X0, inputs, list(BATCH_COLUMNS))
-    cols = [cc.layout.log_columns.index(c) for c in BATCH_COLUMNS]
+    cols = cc.layout.log_columns
+    log_b, _, n_valid = cc.run_batch(X0, inputs, cols, (), divergence_rules(robot_cfg))
     for r, (sc, seed) in enumerate(zip(runs, [4, 5, 6], strict=True)):
         _, U = scenario_inputs(sc, cc.layout, cc.ts, seed, robot=robot_cfg)
         _, log = cc.run(X0[r], U)
-        assert np.array_equal(log_b[r], log[:, cols].T), sc.name
-    assert (bad == inputs.t.size).all()
+        assert np.array_equal(log_b[r], log.T), sc.name
+    assert (n_valid == inputs.t.size).all()
 
 
 def test_vm_buffers_equal_casadi_dm_evaluation(robot_cfg, synth_cfg, designs):

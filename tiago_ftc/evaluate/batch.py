@@ -1,8 +1,11 @@
 """Per-run metrics of a batch of runs, vectorised over the runs (sweeps, SPEC §18).
 
 The same definitions as the single-run metrics (:mod:`tiago_ftc.evaluate.metrics`) and limit
-flags (:func:`tiago_ftc.sim.limits.run_limits`), computed on ``(R, N)`` arrays at once: a sweep
-never builds a per-run table. A run that diverged is measured on its samples up to the
+flags (:func:`tiago_ftc.sim.limits.run_limits`), folded by the compiled batch driver while it
+runs (:func:`sweep_reductions` says what it folds), so a sweep never builds a per-run table
+nor keeps a run's tracking errors, velocities, torques or premises. Only the fault estimation
+errors, which need a run's peak before its samples can be weighed, are computed here from the
+four signals the batch keeps. A run that diverged is measured on its samples up to the
 divergence, as its single-run table would be.
 """
 
@@ -13,8 +16,16 @@ import numpy as np
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.sim.batch import BatchResult
 from tiago_ftc.sim.limits import TORQUE_SATURATION_RTOL
+from tiago_ftc.sim.reductions import (
+    ABS_RATIO_ABOVE,
+    ABS_RATIO_AT_LEAST,
+    MAX_ABS,
+    OUTSIDE,
+    SUM_SQUARES,
+    Reduction,
+)
 
-__all__ = ["LIMIT_FLAGS", "SWEEP_FLAGS", "SWEEP_METRICS", "batch_metrics"]
+__all__ = ["LIMIT_FLAGS", "SWEEP_FLAGS", "SWEEP_METRICS", "batch_metrics", "sweep_reductions"]
 
 #: The limit flags of a run (SPEC §14), named as in its sidecar's ``limits``.
 LIMIT_FLAGS = ("position_exceeded", "velocity_exceeded", "torque_saturated", "ts_box_left")
@@ -50,67 +61,53 @@ def _estimation(f: np.ndarray, f_hat: np.ndarray, threshold: float = 0.1, zero_t
     return np.where(none, np.nan, mean), np.where(none, np.nan, peak_pct)
 
 
-def _outside(values: list[np.ndarray], lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
-    """(R,) whether any sample of any (R, n) channel leaves its ``[lower, upper]``.
+#: NumPy's rad2deg factor (the single-run metrics convert with np.rad2deg).
+_RAD2DEG = 180.0 / np.pi
 
-    The same decision as run_limits' normalised excess ``max(v − hi, lo − v) / span > 0``:
-    for finite bounds that is ``v > hi or v < lo`` (NaN is inside in both).
+
+def sweep_reductions(
+    robot: RobotConfig, premise_lower: np.ndarray, premise_upper: np.ndarray
+) -> tuple[Reduction, ...]:
+    """What the batch driver folds for a sweep row: the tracking errors' sums of squares and
+    maxima (deg), the θ̇1 estimate's sum of squares, and the limit flags of SPEC §14 (each
+    the single-run definition of :func:`~tiago_ftc.sim.limits.run_limits`, sample by sample).
+
+    Parameters
+    ----------
+    robot : RobotConfig
+        The simulated robot (position, velocity and torque limits).
+    premise_lower, premise_upper : (p,) ndarray
+        The synthesis bounds of the premises (the TS box).
     """
-    out = np.zeros(values[0].shape[0], dtype=bool)
-    for v, lo, hi in zip(values, lower, upper, strict=True):
-        out |= np.any((v > hi) | (v < lo), axis=1)
-    return out
-
-
-def _beyond(values: list[np.ndarray], limit: np.ndarray, rtol: float = 0.0) -> np.ndarray:
-    """(R,) whether any ``|v| / limit`` is beyond 1 (``≥ 1 − rtol`` when rtol is given)."""
-    out = np.zeros(values[0].shape[0], dtype=bool)
-    for v, lim in zip(values, limit, strict=True):
-        ratio = np.abs(v) / lim
-        out |= np.any(ratio >= 1.0 - rtol if rtol else ratio > 1.0, axis=1)
-    return out
-
-
-def _block(
-    s: dict[str, np.ndarray],
-    prem: np.ndarray,
-    robot: RobotConfig,
-    premise_lower: np.ndarray,
-    premise_upper: np.ndarray,
-) -> dict[str, np.ndarray]:
-    """Metrics of runs of equal length: ``s`` maps columns to (R, n), ``prem`` is (R, p, n)."""
-    out = {}
-    q = []
-    for j in (1, 2):
-        th = np.rad2deg(s[f"theta{j}"])
-        e = np.rad2deg(s[f"theta{j}"] - s[f"theta{j}_des"])
-        out[f"mse_theta{j}_deg2"] = np.mean(e**2, axis=1)
-        out[f"max_err_theta{j}_deg"] = np.max(np.abs(e), axis=1)
-        q.append(th)
-    for j in (1, 2):
-        out[f"f{j}_mean_pct"], out[f"f{j}_peak_pct"] = _estimation(s[f"f{j}"], s[f"f{j}_hat"])
-    out["dtheta1_rms"] = np.sqrt(np.mean((s["dtheta1_hat"] - s["dtheta1"]) ** 2, axis=1))
-    joints = robot.joints
-    lo = [j.limits.position_deg[0] for j in joints]
-    hi = [j.limits.position_deg[1] for j in joints]
-    flags = {
-        "position_exceeded": _outside(q, lo, hi),
-        "velocity_exceeded": _beyond(
-            [s["dtheta1"], s["dtheta2"]], [j.limits.velocity for j in joints]
-        ),
-        "torque_saturated": _beyond(
-            [s["tau1"], s["tau2"]],
-            np.asarray(robot.torque_limits, float),
-            rtol=TORQUE_SATURATION_RTOL,
-        ),
-        "ts_box_left": _outside(
-            [prem[:, i] for i in range(prem.shape[1])],
-            np.asarray(premise_lower, float),
-            np.asarray(premise_upper, float),
-        ),
-    }
-    out["limits_ok"] = ~np.any([flags[f] for f in LIMIT_FLAGS], axis=0)
-    return out | flags
+    reds = []
+    for j, jt in enumerate(robot.joints, start=1):
+        q, qd = f"theta{j}", f"theta{j}_des"
+        reds += [
+            Reduction(f"sse_theta{j}", SUM_SQUARES, q, qd, _RAD2DEG),
+            Reduction(f"max_err_theta{j}_deg", MAX_ABS, q, qd, _RAD2DEG),
+            Reduction(f"position{j}", OUTSIDE, q, None, _RAD2DEG, *jt.limits.position_deg),
+            Reduction(
+                f"velocity{j}", ABS_RATIO_ABOVE, f"dtheta{j}", None, 1.0, jt.limits.velocity, 1.0
+            ),
+        ]
+    for j, lim in enumerate(np.asarray(robot.torque_limits, float), start=1):
+        reds.append(
+            Reduction(
+                f"torque{j}",
+                ABS_RATIO_AT_LEAST,
+                f"tau{j}",
+                None,
+                1.0,
+                float(lim),
+                1.0 - TORQUE_SATURATION_RTOL,
+            )
+        )
+    reds.append(Reduction("sse_dtheta1_hat", SUM_SQUARES, "dtheta1_hat", "dtheta1"))
+    for i, (lo, hi) in enumerate(zip(premise_lower, premise_upper, strict=True), start=1):
+        reds.append(
+            Reduction(f"premise{i}", OUTSIDE, f"true_z{i}", None, 1.0, float(lo), float(hi))
+        )
+    return tuple(reds)
 
 
 def batch_metrics(
@@ -120,13 +117,15 @@ def batch_metrics(
     premise_lower: np.ndarray,
     premise_upper: np.ndarray,
 ) -> dict[str, np.ndarray]:
-    """Every :data:`SWEEP_METRICS` column for every run of a batch.
+    """Every :data:`SWEEP_METRICS` column for every run of a batch simulated with
+    :func:`sweep_reductions`.
 
     Parameters
     ----------
     res : BatchResult
+        With the reductions of :func:`sweep_reductions` and the :data:`BATCH_COLUMNS`.
     robot : RobotConfig
-        The simulated robot (position, velocity and torque limits).
+        The simulated robot.
     premise_lower, premise_upper : (p,) ndarray
         The synthesis bounds of the premises (the TS box).
 
@@ -135,15 +134,33 @@ def batch_metrics(
     dict of str to (R,) ndarray
         Float columns (NaN where a fault torque is identically zero) and bool flags.
     """
-    # Every run over the whole horizon at once (no copy of the arrays), then the diverged runs
-    # again over their samples up to the divergence, as a single run's table would hold them.
-    with np.errstate(all="ignore"):  # a diverged run's tail may be inf or NaN
-        out = _block(res.signals, res.premises, robot, premise_lower, premise_upper)
-        for r in np.flatnonzero(res.diverged):
-            n = int(res.n_valid[r])
-            s = {c: a[r : r + 1, :n] for c, a in res.signals.items()}
-            m = _block(s, res.premises[r : r + 1, :, :n], robot, premise_lower, premise_upper)
-            for k, v in m.items():
-                out[k][r] = v[0]
+    v, n = res.values, res.n_valid.astype(float)
+    out: dict[str, np.ndarray] = {}
+    with np.errstate(all="ignore"):  # a diverged run's last sample may be inf or NaN
+        for j in (1, 2):
+            out[f"mse_theta{j}_deg2"] = v[f"sse_theta{j}"] / n
+            out[f"max_err_theta{j}_deg"] = v[f"max_err_theta{j}_deg"].copy()
+        # the estimation errors need each run's peak first: folded here, over the valid
+        # samples (every run at once, then each diverged run over its own samples)
+        N = res.t.size
+        for j in (1, 2):
+            f, f_hat = res.signals[f"f{j}"], res.signals[f"f{j}_hat"]
+            mean, peak = _estimation(f, f_hat)
+            for r in np.flatnonzero(res.n_valid < N):
+                k = int(res.n_valid[r])
+                m1, p1 = _estimation(f[r : r + 1, :k], f_hat[r : r + 1, :k])
+                mean[r], peak[r] = m1[0], p1[0]
+            out[f"f{j}_mean_pct"], out[f"f{j}_peak_pct"] = mean, peak
+        out["dtheta1_rms"] = np.sqrt(v["sse_dtheta1_hat"] / n)
+    n_prem = len(premise_lower)
+    flags = {
+        "position_exceeded": (v["position1"] > 0) | (v["position2"] > 0),
+        "velocity_exceeded": (v["velocity1"] > 0) | (v["velocity2"] > 0),
+        "torque_saturated": (v["torque1"] > 0) | (v["torque2"] > 0),
+        "ts_box_left": np.any([v[f"premise{i}"] > 0 for i in range(1, n_prem + 1)], axis=0)
+        if n_prem
+        else np.zeros(res.runs, dtype=bool),
+    }
+    out["limits_ok"] = ~np.any([flags[f] for f in LIMIT_FLAGS], axis=0)
     out["diverged"] = res.diverged.copy()
-    return out
+    return out | flags

@@ -19,7 +19,7 @@ import numpy as np
 
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import apply_parameters
-from tiago_ftc.evaluate.batch import LIMIT_FLAGS, SWEEP_METRICS, batch_metrics
+from tiago_ftc.evaluate.batch import LIMIT_FLAGS, SWEEP_METRICS, batch_metrics, sweep_reductions
 from tiago_ftc.evaluate.metrics import estimation_error, mse_deg2, observer_error
 from tiago_ftc.pipeline.compile_cache import (
     compile_plant,
@@ -188,22 +188,19 @@ def _run_group(
             loop, group, robot=robot, duration=task.duration, workspace=slot
         )
         timing["inputs_s"] += time.perf_counter() - t0
+    sched = loop.blocks.scheduler
+    lower, upper = np.asarray(sched.lower), np.asarray(sched.upper)
     res = simulate_batch(
         loop,
         group,
         robot=robot,
         duration=task.duration,
+        reductions=sweep_reductions(robot, lower, upper),
         inputs=shared_inputs[key],
         workspace=_WORKSPACE,
     )
     t1 = time.perf_counter()
-    sched = loop.blocks.scheduler
-    m = batch_metrics(
-        res,
-        robot=robot,
-        premise_lower=np.asarray(sched.lower),
-        premise_upper=np.asarray(sched.upper),
-    )
+    m = batch_metrics(res, robot=robot, premise_lower=lower, premise_upper=upper)
     t2 = time.perf_counter()
     timing["inputs_s"] += res.input_time_s
     timing["loop_s"] += res.wall_time_s

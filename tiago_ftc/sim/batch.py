@@ -1,10 +1,11 @@
 """Many runs of one loop in one compiled call: the engine of sweeps (SPEC §13, §18).
 
 A sweep needs a handful of numbers per run, not its trace. :func:`simulate_batch` builds the
-per-sample inputs of every run (by parts: the loop's driver assembles them), simulates them all through the loop's batch driver (one C call
-for the whole batch) and returns only the signals the metrics need, as ``(R, N)`` arrays, with
-the premises of the plant's true state and where each run diverged. No DataFrame is built.
-Pure: nothing here reads or writes files.
+per-sample inputs of every run (by parts: the loop's driver assembles them), simulates them
+all through the loop's batch driver (one C call for the whole batch), which folds each run's
+samples into the caller's reductions (:mod:`tiago_ftc.sim.reductions`) and stops a run where
+it diverges, and returns those numbers with the few signals the caller keeps, as ``(R, N)``
+arrays. No DataFrame is built. Pure: nothing here reads or writes files.
 """
 
 from __future__ import annotations
@@ -26,27 +27,22 @@ from tiago_ftc.sim.recipe import (
     SHARED,
     BatchInputs,
 )
+from tiago_ftc.sim.reductions import DivergenceRule, Reduction
 from tiago_ftc.sim.run import check_friction_scale, divergence_bounds, input_parts
 from tiago_ftc.sim.scenario import constant_fault_angle, initial_position
 
-__all__ = ["BATCH_COLUMNS", "BatchInputs", "BatchResult", "batch_inputs", "simulate_batch"]
+__all__ = [
+    "BATCH_COLUMNS",
+    "BatchInputs",
+    "BatchResult",
+    "batch_inputs",
+    "divergence_rules",
+    "simulate_batch",
+]
 
-#: Log columns a batch keeps: what the sweep metrics and limit flags are computed from.
-BATCH_COLUMNS = (
-    "theta1",
-    "theta2",
-    "theta1_des",
-    "theta2_des",
-    "dtheta1",
-    "dtheta2",
-    "dtheta1_hat",
-    "tau1",
-    "tau2",
-    "f1",
-    "f2",
-    "f1_hat",
-    "f2_hat",
-)
+#: Log columns a batch keeps unless told otherwise: the fault and its estimate (the
+#: estimation errors need the peak of the whole run before they can be folded).
+BATCH_COLUMNS = ("f1", "f2", "f1_hat", "f2_hat")
 
 
 @dataclass(frozen=True)
@@ -58,10 +54,9 @@ class BatchResult:
     t : (N,) ndarray
         Sample times, s.
     signals : dict of str to (R, N) ndarray
-        The :data:`BATCH_COLUMNS` (SI units: rad, rad/s, N·m), every sample of every run;
-        samples after a run's divergence are kept but are not part of its metrics.
-    premises : (R, p, N) ndarray
-        Premises of the plant's true state.
+        The kept log columns (SI units) up to each run's last valid sample, NaN after it.
+    values : dict of str to (R,) ndarray
+        The reductions, by name, over each run's valid samples.
     n_valid : (R,) int ndarray
         Samples of each run up to and including its divergence (N when it did not diverge):
         the part a single run's table would hold.
@@ -73,7 +68,7 @@ class BatchResult:
 
     t: np.ndarray
     signals: dict[str, np.ndarray]
-    premises: np.ndarray
+    values: dict[str, np.ndarray]
     n_valid: np.ndarray
     wall_time_s: float
     input_time_s: float
@@ -249,10 +244,12 @@ def simulate_batch(
     robot: RobotConfig,
     seeds: list[int] | None = None,
     duration: float | None = None,
+    reductions: tuple[Reduction, ...] = (),
+    columns: tuple[str, ...] = BATCH_COLUMNS,
     inputs: BatchInputs | None = None,
     workspace: dict | None = None,
 ) -> BatchResult:
-    """Simulate every scenario through ``loop`` in one call.
+    """Simulate every scenario through ``loop`` in one call, folding each run's samples.
 
     Parameters
     ----------
@@ -266,6 +263,10 @@ def simulate_batch(
         Noise seed of each run (the scenario's own seed wins, as in a single run); default 0.
     duration : float, optional
         Override of every scenario's duration, s.
+    reductions : tuple of Reduction
+        Folded over each run's valid samples (up to and including its divergence).
+    columns : tuple of str
+        Log columns kept as signals.
     inputs : BatchInputs, optional
         The runs' inputs from :func:`batch_inputs`, when another loop with the same input
         layout already built them.
@@ -276,7 +277,8 @@ def simulate_batch(
     Returns
     -------
     BatchResult
-        Numbers equal to those of :func:`~tiago_ftc.sim.run.simulate` run by run.
+        Samples equal to those of :func:`~tiago_ftc.sim.run.simulate` run by run; a run
+        diverges where :func:`~tiago_ftc.sim.run.divergence_index` says its table ends.
     """
     if not scenarios:
         raise ValueError("a batch needs at least one scenario")
@@ -292,27 +294,30 @@ def simulate_batch(
         X0[r] = loop.x0(initial_position(sc), sc.initial_velocity)
     t_in = time.perf_counter() - t0
     t1 = time.perf_counter()
-    n_out = len(BATCH_COLUMNS) + loop.layout.n_premises
-    Y = _buffer(workspace, f"log-{n_out}", (len(scenarios), n_out, t.size))
-    log, prem, first_bad = loop.run_batch(X0, inputs, list(BATCH_COLUMNS), out=Y)
+    Y = _buffer(workspace, f"signals-{len(columns)}", (len(scenarios), len(columns), t.size))
+    signals, values, n_valid = loop.run_batch(
+        X0, inputs, list(columns), reductions, divergence_rules(robot), out=Y
+    )
     wall = time.perf_counter() - t1
-    signals = {c: log[:, i] for i, c in enumerate(BATCH_COLUMNS)}
-    # Divergence exactly as divergence_index does it on a single run's log.
-    q_max, v_max = divergence_bounds(robot)
-    out = np.zeros(log.shape[::2], dtype=bool)  # (R, N)
-    for j, name in enumerate(("theta1", "theta2")):
-        out |= np.abs(np.rad2deg(signals[name])) > q_max[j]
-    for j, name in enumerate(("dtheta1", "dtheta2")):
-        out |= np.abs(signals[name]) > v_max[j]
-    N = t.size
-    first_out = np.where(out.any(axis=1), np.argmax(out, axis=1), N)
-    k = np.minimum(first_bad, first_out)
-    n_valid = np.where(k < N, k + 1, N)
     return BatchResult(
         t=t,
-        signals=signals,
-        premises=prem,
-        n_valid=n_valid.astype(np.int64),
+        signals={c: signals[:, i] for i, c in enumerate(columns)},
+        values={r.name: values[:, j] for j, r in enumerate(reductions)},
+        n_valid=n_valid,
         wall_time_s=wall,
         input_time_s=t_in,
     )
+
+
+def divergence_rules(robot: RobotConfig) -> tuple[DivergenceRule, ...]:
+    """Where a run of ``robot`` diverges, as :func:`~tiago_ftc.sim.run.divergence_index` sees
+    it on a single run's log: beyond 10× the operating limits (rad2deg as NumPy forms it)."""
+    q_max, v_max = divergence_bounds(robot)
+    return tuple(
+        [DivergenceRule(f"theta{j + 1}", _RAD2DEG, float(q_max[j])) for j in range(2)]
+        + [DivergenceRule(f"dtheta{j + 1}", 1.0, float(v_max[j])) for j in range(2)]
+    )
+
+
+#: NumPy's rad2deg multiplies by 180/π (numpy/_core/src/umath/funcs.inc.src).
+_RAD2DEG = 180.0 / np.pi

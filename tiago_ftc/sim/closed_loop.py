@@ -29,6 +29,7 @@ from tiago_ftc.sim import servo
 from tiago_ftc.sim.codegen import PREMISES_NAME
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.recipe import BatchInputs
+from tiago_ftc.sim.reductions import DivergenceRule, Reduction, encode, reduce_samples
 from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
 from tiago_ftc.synthesis.pdc import PDCDesign
 from tiago_ftc.takagi_sugeno.model import TSModel
@@ -242,13 +243,17 @@ class ClosedLoop:
         x0: np.ndarray,
         inputs: BatchInputs | np.ndarray,
         columns: list[str],
+        reductions: tuple[Reduction, ...] = (),
+        divergence: tuple[DivergenceRule, ...] = (),
         out: np.ndarray | None = None,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Simulate R runs of N samples, keeping some log columns and the true premises.
+        """Simulate R runs of N samples, folding each run's samples into a few numbers.
 
         Generated C runs every run in one call, assembling each sample's inputs from their
-        parts; CasADi's VM runs them one after another on the expanded inputs. Either way the
-        numbers are those of :meth:`run`, bit for bit.
+        parts and folding the reductions as it goes (a diverged run stops at its divergence);
+        CasADi's VM runs them one after another on the expanded inputs and folds them in
+        NumPy (:func:`~tiago_ftc.sim.reductions.reduce_samples`). The samples are those of
+        :meth:`run`, bit for bit; the sums differ from NumPy's by rounding only.
 
         Parameters
         ----------
@@ -256,38 +261,52 @@ class ClosedLoop:
         inputs : BatchInputs or (R, N, n_input) ndarray
             The runs' inputs, by parts (:func:`~tiago_ftc.sim.batch.batch_inputs`) or whole.
         columns : list of str
-            Log columns to keep (:attr:`LoopLayout.log_columns`).
-        out : (R, len(columns) + n_premises, N) ndarray, optional
-            Filled instead of a new array (compiled loops); the results are views into it.
+            Log columns kept as signals (:attr:`LoopLayout.log_columns`).
+        reductions : tuple of Reduction
+            Folded over each run's valid samples.
+        divergence : tuple of DivergenceRule
+            When a run diverges (besides a non-finite log).
+        out : (R, len(columns), N) ndarray, optional
+            Filled instead of a new array (compiled loops).
 
         Returns
         -------
-        log : (R, len(columns), N) ndarray
-            Each kept signal over the samples (contiguous per run and signal).
-        premises : (R, n_premises, N) ndarray
-            Premises of the plant's true state at each sample.
-        first_bad : (R,) int ndarray
-            First sample whose log has a non-finite entry, or N.
+        signals : (R, len(columns), N) ndarray
+            The kept signals (contiguous per run and signal), NaN after each run's last valid
+            sample.
+        values : (R, len(reductions)) ndarray
+        n_valid : (R,) int64 ndarray
+            Samples up to and including each run's divergence, N without one.
         """
         if not isinstance(inputs, BatchInputs):
             U = np.asarray(inputs, dtype=np.float64)
             inputs = BatchInputs.from_array(np.arange(U.shape[1]) * self.ts, U)
-        idx = np.array([self.layout.log_columns.index(c) for c in columns], dtype=np.int64)
-        m = idx.size
+        names = self.layout.log_columns
+        idx = np.array([names.index(c) for c in columns], dtype=np.int64)
+        n_prem = self.layout.n_premises
         if self.compiled is not None and getattr(self.compiled, "batched", False):
-            Y, bad = self.compiled.run_batch(x0, inputs, idx, out=out)
-            return Y[:, :m], Y[:, m:], bad
+            ri, rf, di, df = encode(reductions, divergence, names, n_prem)
+            return self.compiled.run_batch(x0, inputs, idx, (ri, rf), (di, df), out=out)
         R, N = inputs.runs, inputs.t.size
-        logs, prems, bad = [], [], np.full(R, N, dtype=np.int64)
+        signals = np.full((R, idx.size, N), np.nan)
+        values = np.empty((R, len(reductions)))
+        n_valid = np.empty(R, dtype=np.int64)
         q, qd = self.layout.log["q"], self.layout.log["qd"]
         for r in range(R):
             _, log = self.run(x0[r], inputs.expand_run(r))
             nonfinite = np.flatnonzero(~np.all(np.isfinite(log), axis=1))
-            if nonfinite.size:
-                bad[r] = nonfinite[0]
-            logs.append(log[:, idx].T)
-            prems.append(self.premise_values(np.hstack([log[:, qd], log[:, q]])).T)
-        return np.stack(logs), np.stack(prems), bad
+            prem = self.premise_values(np.hstack([log[:, qd], log[:, q]]))
+            values[r], n = reduce_samples(
+                np.hstack([log, prem]),
+                reductions,
+                divergence,
+                names,
+                n_prem,
+                int(nonfinite[0]) if nonfinite.size else N,
+            )
+            n_valid[r] = n
+            signals[r, :, :n] = log[:n, idx].T
+        return signals, values, n_valid
 
     def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Simulate ``inputs.shape[0]`` samples in one call.

@@ -87,33 +87,49 @@ _BATCH_DRIVER = r"""
      2: C[r*c + a]                         the run's constants,
      3: P[(r*N + k)*p + a] * C[r*c + b]    (the force components, the scaled noise),
      4: -(P[(r*N + k)*p + a] * C[r*c + b]),
-   the products NumPy forms when it builds a single run's inputs: the same bits. Of each
-   sample's log only the m entries cols[] are kept, followed by the p premises of the plant's
-   true state (function {prem}, evaluated on the state the log describes), one signal after
-   the other: signal j of run r at sample k is Y[(r*(m + np) + j)*N + k], so that every signal
-   of a run is contiguous for the metrics. bad[r] is the first sample whose log has a
-   non-finite entry, or N. The step is the same function as in tiago_ftc_run: the same
-   numbers, bit for bit. */
+   the products NumPy forms when it builds a single run's inputs: the same bits.
+   Each sample's signals are x = [log (ny), premises of the plant's true state (np), evaluated
+   by {prem} on the state the log describes]. The run diverges at the first sample whose log
+   is not finite or where |x[dcol[d]]*dpar[2d]| > dpar[2d+1] for a rule d; that sample is its
+   last: nvalid[r] = k + 1 (N without divergence), and the loop moves on to the next run.
+   Over the valid samples it folds the nr reductions (tiago_ftc.sim.reductions; row j:
+   kind, a, b and scale, lo, hi) into acc[r*nr + j], and keeps the m log entries cols[] as
+   signals (signal j of run r at sample k is Y[(r*m + j)*N + k], NaN after the last valid
+   sample). The step is the same function as in tiago_ftc_run: the same numbers, bit for bit. */
 CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long long* recipe,
                                              const casadi_real* G, long long g,
                                              const casadi_real* P, long long p,
                                              const casadi_real* C, long long c,
                                              const long long* cols, long long m, casadi_real* Y,
-                                             long long* bad, long long R, long long N) {{
+                                             const long long* red, const casadi_real* redp,
+                                             long long nr, casadi_real* acc,
+                                             const long long* dcol, const casadi_real* dpar,
+                                             long long nd, long long* nvalid,
+                                             long long R, long long N) {{
   const casadi_real* arg[{sz_arg}];
   casadi_real* res[{sz_res}];
   casadi_int* iw = (casadi_int*) malloc(sizeof(casadi_int) * ({sz_iw} + 1));
   casadi_real* w = (casadi_real*) malloc(sizeof(casadi_real) * ({sz_w} + 1));
-  casadi_real s[{ns}], s1[{ns}], y[{ny}], z[{np} + 1], u[{nu}], cx[{nu}];
+  /* per reduction: running value and Neumaier compensation (sums), NaN seen (maxima) */
+  casadi_real* sum = (casadi_real*) malloc(sizeof(casadi_real) * (2 * nr + 1));
+  casadi_real* cmp = sum + nr;
+  long long* rk[5];
+  long long nk[5] = {{0, 0, 0, 0, 0}};
+  long long* rkbuf = (long long*) malloc(sizeof(long long) * (5 * nr + 1));
+  casadi_real s[{ns}], s1[{ns}], x[{ny} + {np} + 1], u[{nu}], cx[{nu}];
+  casadi_real* const y = x;
+  casadi_real* const z = x + {ny};
   /* the recipe as blocks of consecutive entries (j0, a0, b0, db, len) by kind, read once:
      per sample only contiguous copies and products remain */
   long long blk[5][{nu}][5], nb[5] = {{0, 0, 0, 0, 0}};
   long long r, k, j, i, q;
   int flag = 0, whole = (p == {nu});
+  if (!iw || !w || !sum || !rkbuf) {{ free(iw); free(w); free(sum); free(rkbuf); return -1; }}
+  for (j = 0; j < 5; ++j) rk[j] = rkbuf + j * nr;
   for (j = 0; j < {nu}; ++j) {{
     const long long kind = recipe[3 * j], a = recipe[3 * j + 1], b = recipe[3 * j + 2];
     long long* last;
-    if (kind < 0 || kind > 4) {{ free(iw); free(w); return -2; }}
+    if (kind < 0 || kind > 4) {{ free(iw); free(w); free(sum); free(rkbuf); return -2; }}
     whole = whole && kind == 1 && a == j;
     last = nb[kind] ? blk[kind][nb[kind] - 1] : 0;
     if (last && last[0] + last[4] == j && last[1] + last[4] == a
@@ -126,37 +142,48 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
       n[0] = j; n[1] = a; n[2] = b; n[3] = 0; n[4] = 1;
     }}
   }}
-  if (!iw || !w) {{ free(iw); free(w); return -1; }}
+  for (j = 0; j < nr; ++j) {{
+    if (red[3 * j] < 0 || red[3 * j] > 4 || red[3 * j + 1] < 0
+        || red[3 * j + 1] >= {ny} + {np} || red[3 * j + 2] >= {ny} + {np}) {{
+      free(iw); free(w); free(sum); free(rkbuf); return -3;
+    }}
+  }}
+  for (j = 0; j < nd; ++j) {{
+    if (dcol[j] < 0 || dcol[j] >= {ny} + {np}) {{ free(iw); free(w); free(sum); free(rkbuf); return -3; }}
+  }}
+  for (j = 0; j < nr; ++j) rk[red[3 * j]][nk[red[3 * j]]++] = j;
   for (r = 0; r < R && !flag; ++r) {{
     const casadi_real* cr = C + r * c;
+    int finite = 1;
     memcpy(s, X0 + r * {ns}, sizeof(casadi_real) * {ns});
-    for (q = 0; q < nb[2]; ++q)
-      for (i = 0; i < blk[2][q][4]; ++i) u[blk[2][q][0] + i] = cr[blk[2][q][1] + i];
+    for (i = 0; i < nb[2]; ++i)
+      for (q = 0; q < blk[2][i][4]; ++q) u[blk[2][i][0] + q] = cr[blk[2][i][1] + q];
     for (j = 3; j <= 4; ++j)
-      for (q = 0; q < nb[j]; ++q)
-        for (i = 0; i < blk[j][q][4]; ++i)
-          cx[blk[j][q][0] + i] = cr[blk[j][q][2] + blk[j][q][3] * i];
-    bad[r] = N;
+      for (i = 0; i < nb[j]; ++i)
+        for (q = 0; q < blk[j][i][4]; ++q)
+          cx[blk[j][i][0] + q] = cr[blk[j][i][2] + blk[j][i][3] * q];
+    for (j = 0; j < nr; ++j) {{ sum[j] = 0.0; cmp[j] = 0.0; }}
+    nvalid[r] = N;
     for (k = 0; k < N; ++k) {{
-      casadi_real* out = Y + r * (m + {np}) * N + k;
       const casadi_real* gk = G + k * g;
       const casadi_real* pk = P + (r * N + k) * p;
+      int stop = 0;
       if (!whole) {{  /* whole inputs (every entry the run's own, in order) are read in place */
-        for (q = 0; q < nb[0]; ++q) {{
-          const long long* e = blk[0][q];
-          for (i = 0; i < e[4]; ++i) u[e[0] + i] = gk[e[1] + i];
+        for (i = 0; i < nb[0]; ++i) {{
+          const long long* e = blk[0][i];
+          for (q = 0; q < e[4]; ++q) u[e[0] + q] = gk[e[1] + q];
         }}
-        for (q = 0; q < nb[1]; ++q) {{
-          const long long* e = blk[1][q];
-          for (i = 0; i < e[4]; ++i) u[e[0] + i] = pk[e[1] + i];
+        for (i = 0; i < nb[1]; ++i) {{
+          const long long* e = blk[1][i];
+          for (q = 0; q < e[4]; ++q) u[e[0] + q] = pk[e[1] + q];
         }}
-        for (q = 0; q < nb[3]; ++q) {{
-          const long long* e = blk[3][q];
-          for (i = 0; i < e[4]; ++i) u[e[0] + i] = pk[e[1] + i] * cx[e[0] + i];
+        for (i = 0; i < nb[3]; ++i) {{
+          const long long* e = blk[3][i];
+          for (q = 0; q < e[4]; ++q) u[e[0] + q] = pk[e[1] + q] * cx[e[0] + q];
         }}
-        for (q = 0; q < nb[4]; ++q) {{
-          const long long* e = blk[4][q];
-          for (i = 0; i < e[4]; ++i) u[e[0] + i] = -(pk[e[1] + i] * cx[e[0] + i]);
+        for (i = 0; i < nb[4]; ++i) {{
+          const long long* e = blk[4][i];
+          for (q = 0; q < e[4]; ++q) u[e[0] + q] = -(pk[e[1] + q] * cx[e[0] + q]);
         }}
       }}
       arg[0] = s;
@@ -167,18 +194,55 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
       res[0] = s1;
       res[1] = y;
       if ({name}(arg, res, iw, w, 0)) {{ flag = 1; break; }}
-      for (j = 0; j < m; ++j) out[j * N] = y[cols[j]];
-      for (j = 0; j < {np}; ++j) out[(m + j) * N] = z[j];
-      if (bad[r] == N) {{
-        for (j = 0; j < {ny}; ++j) {{
-          if (!isfinite(y[j])) {{ bad[r] = k; break; }}
-        }}
+      for (j = 0; j < m; ++j) Y[(r * m + j) * N + k] = y[cols[j]];
+      for (j = 0; j < {ny} && finite; ++j) finite = isfinite(y[j]);
+      stop = !finite;
+      for (j = 0; j < nd; ++j) stop |= fabs(x[dcol[j]] * dpar[2 * j]) > dpar[2 * j + 1];
+      /* the reductions, grouped by kind (rk[kind][0..nk[kind]) index the rows) */
+      for (i = 0; i < nk[0]; ++i) {{
+        const long long j2 = rk[0][i], b = red[3 * j2 + 2];
+        const casadi_real va = x[red[3 * j2 + 1]];
+        const casadi_real e = (b >= 0 ? va - x[b] : va) * redp[3 * j2];
+        const casadi_real sq = e * e, t = sum[j2] + sq;
+        if (isfinite(t))
+          cmp[j2] += fabs(sum[j2]) >= sq ? (sum[j2] - t) + sq : (sq - t) + sum[j2];
+        sum[j2] = t;
+      }}
+      for (i = 0; i < nk[1]; ++i) {{
+        const long long j2 = rk[1][i], b = red[3 * j2 + 2];
+        const casadi_real va = x[red[3 * j2 + 1]];
+        const casadi_real e = fabs((b >= 0 ? va - x[b] : va) * redp[3 * j2]);
+        if (isnan(e)) sum[j2] = NAN;
+        else if (e > sum[j2]) sum[j2] = e;  /* false once sum is NaN: NaN stays */
+      }}
+      for (i = 0; i < nk[2]; ++i) {{
+        const long long j2 = rk[2][i];
+        const casadi_real v = x[red[3 * j2 + 1]] * redp[3 * j2];
+        if (v > redp[3 * j2 + 2] || v < redp[3 * j2 + 1]) sum[j2] = 1.0;
+      }}
+      for (i = 0; i < nk[3]; ++i) {{
+        const long long j2 = rk[3][i];
+        if (fabs(x[red[3 * j2 + 1]]) / redp[3 * j2 + 1] > redp[3 * j2 + 2]) sum[j2] = 1.0;
+      }}
+      for (i = 0; i < nk[4]; ++i) {{
+        const long long j2 = rk[4][i];
+        if (fabs(x[red[3 * j2 + 1]]) / redp[3 * j2 + 1] >= redp[3 * j2 + 2]) sum[j2] = 1.0;
       }}
       memcpy(s, s1, sizeof(casadi_real) * {ns});
+      if (stop) {{
+        nvalid[r] = k + 1;
+        for (j = 0; j < m; ++j)
+          for (q = k + 1; q < N; ++q) Y[(r * m + j) * N + q] = NAN;
+        break;
+      }}
     }}
+    for (j = 0; j < nr; ++j)
+      acc[r * nr + j] = red[3 * j] == 0 && isfinite(sum[j]) ? sum[j] + cmp[j] : sum[j];
   }}
   free(iw);
   free(w);
+  free(sum);
+  free(rkbuf);
   return flag;
 }}
 """
@@ -219,7 +283,13 @@ class CompiledLoop:
             bfn = self._lib.tiago_ftc_run_batch
             iptr = np.ctypeslib.ndpointer(dtype=np.int64, flags="C_CONTIGUOUS")
             ll = ctypes.c_longlong
-            bfn.argtypes = [ptr, iptr, ptr, ll, ptr, ll, ptr, ll, iptr, ll, ptr, iptr, ll, ll]
+            bfn.argtypes = [
+                *(ptr, iptr, ptr, ll, ptr, ll, ptr, ll),  # state, recipe, the inputs' parts
+                *(iptr, ll, ptr),  # kept log entries and their signals
+                *(iptr, ptr, ll, ptr),  # reductions and their values
+                *(iptr, ptr, ll, iptr),  # divergence rules, valid samples
+                *(ll, ll),  # runs, samples
+            ]
             bfn.restype = ctypes.c_int
             self._batch = bfn
 
@@ -233,9 +303,11 @@ class CompiledLoop:
         x0: np.ndarray,
         inputs: BatchInputs,
         columns: np.ndarray,
+        reductions: tuple[np.ndarray, np.ndarray],
+        divergence: tuple[np.ndarray, np.ndarray],
         out: np.ndarray | None = None,
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """Simulate R runs in one call, keeping only some log columns and the true premises.
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Simulate R runs in one call, folding each run's samples into a few numbers.
 
         Parameters
         ----------
@@ -243,16 +315,22 @@ class CompiledLoop:
         inputs : BatchInputs
             The R runs' inputs by parts; the driver assembles each sample's vector.
         columns : (m,) int ndarray
-            Indices of the log entries to keep.
-        out : (R, m + n_premises, N) float64 C-contiguous ndarray, optional
-            Filled and returned as ``Y`` instead of a new array.
+            Indices of the log entries kept as signals.
+        reductions : ((n, 3) int64, (n, 3) float) ndarrays
+            :func:`~tiago_ftc.sim.reductions.encode`'s reductions.
+        divergence : ((d,) int64, (d, 2) float) ndarrays
+            Its divergence rules.
+        out : (R, m, N) float64 C-contiguous ndarray, optional
+            Filled and returned as the signals instead of a new array.
 
         Returns
         -------
-        Y : (R, m + n_premises, N) ndarray
-            The kept log columns, then the premises of the true state, each over the samples.
-        first_bad : (R,) int64 ndarray
-            First sample of each run whose log is not finite, or N.
+        signals : (R, m, N) ndarray
+            The kept log entries over the samples, NaN after each run's last valid one.
+        values : (R, n) ndarray
+            The reductions over each run's valid samples.
+        n_valid : (R,) int64 ndarray
+            Samples up to and including each run's divergence (N without one).
         """
         if self._batch is None:
             raise RuntimeError("this library has no batch driver")
@@ -265,8 +343,10 @@ class CompiledLoop:
         cols = np.ascontiguousarray(columns, dtype=np.int64)
         if cols.size and (cols.min() < 0 or cols.max() >= self.n_output):
             raise ValueError(f"log columns must lie in [0, {self.n_output})")
+        ri, rf = (np.ascontiguousarray(a) for a in reductions)
+        di, df = (np.ascontiguousarray(a) for a in divergence)
         R, N = inputs.runs, inputs.t.size
-        shape = (R, cols.size + self.n_premises, N)
+        shape = (R, cols.size, N)
         if out is None:
             Y = np.empty(shape)
         elif out.shape != shape or out.dtype != np.float64 or not out.flags.c_contiguous:
@@ -277,13 +357,18 @@ class CompiledLoop:
         P = np.ascontiguousarray(inputs.per_sample, dtype=np.float64)
         C = np.ascontiguousarray(inputs.per_run, dtype=np.float64)
         recipe = np.ascontiguousarray(inputs.recipe, dtype=np.int64)
-        bad = np.empty(R, dtype=np.int64)
+        values = np.empty((R, ri.shape[0]))
+        n_valid = np.empty(R, dtype=np.int64)
         flag = self._batch(
-            X0, recipe, G, G.shape[1], P, P.shape[2], C, C.shape[1], cols, cols.size, Y, bad, R, N
+            *(X0, recipe, G, G.shape[1], P, P.shape[2], C, C.shape[1]),
+            *(cols, cols.size, Y),
+            *(ri.astype(np.int64), rf.astype(np.float64), ri.shape[0], values),
+            *(di.astype(np.int64), df.astype(np.float64), di.shape[0], n_valid),
+            *(R, N),
         )
         if flag != 0:
             raise RuntimeError(f"compiled batch failed with flag {flag}")
-        return Y, bad
+        return Y, values, n_valid
 
     def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Simulate ``inputs.shape[0]`` samples.
