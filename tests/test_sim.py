@@ -670,6 +670,8 @@ def _batch_reductions(loop, robot):
         rd.Reduction("z2_max", rd.MAX_ABS, "true_z2"),
         rd.Reduction("xhat_box", rd.OUTSIDE, "xhat1", None, 1.0, -0.05, 0.05),
         rd.Reduction("f_ratio", rd.ABS_RATIO_AT_LEAST, "f2", None, 1.0, 2.0, 0.5),
+        rd.Reduction("dtheta2_sq", rd.SUM_SQUARES, "dtheta2"),
+        rd.Reduction("dtheta2_max", rd.MAX_ABS, "dtheta2"),
     )
 
 
@@ -688,21 +690,23 @@ def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs
     spec = loop_spec(robot_cfg, synth_cfg, scen, load_controller("complete-pio"), designs)
     vm = build_closed_loop(spec)
     cc = build_closed_loop(spec, compiler=compile_loop)
-    inputs = batch_inputs(cc, [scen] * 3, robot=robot_cfg, seeds=[1, 2, 3])
+    inputs = batch_inputs(cc, [scen] * 4, robot=robot_cfg, seeds=[1, 2, 3, 4])
     t, U = inputs.t, inputs.expand()
-    X0 = np.stack([cc.x0([0.0, 0.0], [0.0, 0.0])] * 3)
+    X0 = np.stack([cc.x0([0.0, 0.0], [0.0, 0.0])] * 4)
     X0[2, 2] = 35.0  # θ̇1 beyond 10× its 3 rad/s limit: the run diverges at its first sample
+    X0[3, 3] = np.nan  # a non-finite log from the first sample: NaN sums and maxima
     reds, div = _batch_reductions(cc, robot_cfg), divergence_rules(robot_cfg)
     cols = list(BATCH_COLUMNS) + ["theta1", "tau2"]
     sig_vm, val_vm, n_vm = vm.run_batch(X0, inputs, cols, reds, div)
     sig_cc, val_cc, n_cc = cc.run_batch(X0, inputs, cols, reds, div)
-    assert n_cc.tolist() == n_vm.tolist() == [t.size, t.size, 1]
+    assert n_cc.tolist() == n_vm.tolist() == [t.size, t.size, 1, 1]
     assert np.array_equal(sig_cc, sig_vm, equal_nan=True)
-    assert np.isnan(sig_cc[2, :, 1:]).all()
+    assert np.isnan(sig_cc[2:, :, 1:]).all()
+    assert np.isnan(val_cc[3, -2:]).all() and np.isfinite(val_cc[:2, -2:]).all()
     sums = [j for j, r in enumerate(reds) if r.kind == SUM_SQUARES]
     exact = [j for j, r in enumerate(reds) if r.kind != SUM_SQUARES]
     np.testing.assert_allclose(val_cc[:, sums], val_vm[:, sums], rtol=1e-13, atol=0)
-    assert np.array_equal(val_cc[:, exact], val_vm[:, exact])
+    assert np.array_equal(val_cc[:, exact], val_vm[:, exact], equal_nan=True)
     assert {val_cc[0, j] for j, r in enumerate(reds) if r.kind not in (SUM_SQUARES, MAX_ABS)} == {
         0.0,
         1.0,
@@ -712,11 +716,15 @@ def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs
     for x, y in zip(whole, (sig_cc, val_cc, n_cc), strict=True):
         assert np.array_equal(x, y, equal_nan=True)
     # each run's numbers are NumPy's on its single run's log
-    for r in range(3):
+    for r in range(4):
         _, log = cc.run(X0[r], U[r])
         q, qd = cc.layout.log["q"], cc.layout.log["qd"]
         prem = cc.premise_values(np.hstack([log[:, qd], log[:, q]]))
-        ref, n = reduce_samples(np.hstack([log, prem]), reds, div, cc.layout.log_columns, 2, t.size)
+        bad = np.flatnonzero(~np.all(np.isfinite(log), axis=1))
+        first_bad = int(bad[0]) if bad.size else t.size
+        ref, n = reduce_samples(
+            np.hstack([log, prem]), reds, div, cc.layout.log_columns, 2, first_bad
+        )
         assert n == n_cc[r]
         np.testing.assert_allclose(val_cc[r], ref, rtol=1e-13, atol=0)
         idx = [cc.layout.log_columns.index(c) for c in cols]
