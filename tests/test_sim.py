@@ -681,12 +681,15 @@ def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs
     run stopped at its divergence) gives the same kept signals bit for bit, the same flags and
     valid lengths, and sums equal to rounding; both equal NumPy on each single run's log."""
     from tiago_ftc.pipeline.compile_cache import compile_loop
-    from tiago_ftc.sim.batch import BATCH_COLUMNS, batch_inputs, divergence_rules
+    from tiago_ftc.sim import reductions as rd
+    from tiago_ftc.sim.batch import batch_inputs, divergence_rules
     from tiago_ftc.sim.closed_loop import build_closed_loop
-    from tiago_ftc.sim.reductions import MAX_ABS, SUM_SQUARES, reduce_samples
+    from tiago_ftc.sim.reductions import ESTIMATION_MEAN_PCT, SUM_SQUARES, reduce_samples
     from tiago_ftc.sim.run import loop_spec
 
-    scen = load_scenario("mass-on-top").model_copy(update={"duration": 3.0})
+    scen = _variant(  # the mass put on within the window: both estimation errors exist
+        "mass-on-top", duration=3.0, **{"fault.magnitude.t_on": 0.5, "fault.magnitude.t_off": 2.5}
+    )
     spec = loop_spec(robot_cfg, synth_cfg, scen, load_controller("complete-pio"), designs)
     vm = build_closed_loop(spec)
     cc = build_closed_loop(spec, compiler=compile_loop)
@@ -696,21 +699,22 @@ def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs
     X0[2, 2] = 35.0  # θ̇1 beyond 10× its 3 rad/s limit: the run diverges at its first sample
     X0[3, 3] = np.nan  # a non-finite log from the first sample: NaN sums and maxima
     reds, div = _batch_reductions(cc, robot_cfg), divergence_rules(robot_cfg)
-    cols = list(BATCH_COLUMNS) + ["theta1", "tau2"]
+    cols = ["f1", "f2_hat", "theta1", "tau2"]
     sig_vm, val_vm, n_vm = vm.run_batch(X0, inputs, cols, reds, div)
     sig_cc, val_cc, n_cc = cc.run_batch(X0, inputs, cols, reds, div)
     assert n_cc.tolist() == n_vm.tolist() == [t.size, t.size, 1, 1]
     assert np.array_equal(sig_cc, sig_vm, equal_nan=True)
     assert np.isnan(sig_cc[2:, :, 1:]).all()
     assert np.isnan(val_cc[3, -2:]).all() and np.isfinite(val_cc[:2, -2:]).all()
-    sums = [j for j, r in enumerate(reds) if r.kind == SUM_SQUARES]
-    exact = [j for j, r in enumerate(reds) if r.kind != SUM_SQUARES]
+    summed = (SUM_SQUARES, ESTIMATION_MEAN_PCT)  # NumPy sums pairwise, the driver in order
+    sums = [j for j, r in enumerate(reds) if r.kind in summed]
+    exact = [j for j, r in enumerate(reds) if r.kind not in summed]
     np.testing.assert_allclose(val_cc[:, sums], val_vm[:, sums], rtol=1e-13, atol=0)
     assert np.array_equal(val_cc[:, exact], val_vm[:, exact], equal_nan=True)
-    assert {val_cc[0, j] for j, r in enumerate(reds) if r.kind not in (SUM_SQUARES, MAX_ABS)} == {
-        0.0,
-        1.0,
-    }  # some flags raised, some not
+    flags = (rd.OUTSIDE, rd.ABS_RATIO_ABOVE, rd.ABS_RATIO_AT_LEAST)
+    assert {val_cc[0, j] for j, r in enumerate(reds) if r.kind in flags} == {0.0, 1.0}
+    est = [j for j, r in enumerate(reds) if r.name.startswith("f2_")]
+    assert np.isfinite(val_cc[0, est]).all()  # the tilt carries the load: its errors exist
     # whole input arrays give the same numbers as the parts the driver assembles
     whole = cc.run_batch(X0, U, cols, reds, div)
     for x, y in zip(whole, (sig_cc, val_cc, n_cc), strict=True):

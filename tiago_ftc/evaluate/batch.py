@@ -3,10 +3,9 @@
 The same definitions as the single-run metrics (:mod:`tiago_ftc.evaluate.metrics`) and limit
 flags (:func:`tiago_ftc.sim.limits.run_limits`), folded by the compiled batch driver while it
 runs (:func:`sweep_reductions` says what it folds), so a sweep never builds a per-run table
-nor keeps a run's tracking errors, velocities, torques or premises. Only the fault estimation
-errors, which need a run's peak before its samples can be weighed, are computed here from the
-four signals the batch keeps. A run that diverged is measured on its samples up to the
-divergence, as its single-run table would be.
+nor keeps a run's samples: the fault estimation errors, which need a run's peak before its
+samples can be weighed, are folded in a second pass over the run inside the driver. A run that
+diverged is measured on its samples up to the divergence, as its single-run table would be.
 """
 
 from __future__ import annotations
@@ -14,11 +13,14 @@ from __future__ import annotations
 import numpy as np
 
 from tiago_ftc.config.models import RobotConfig
+from tiago_ftc.evaluate.metrics import ESTIMATION_MASK, NO_FAULT_TOL
 from tiago_ftc.sim.batch import BatchResult
 from tiago_ftc.sim.limits import TORQUE_SATURATION_RTOL
 from tiago_ftc.sim.reductions import (
     ABS_RATIO_ABOVE,
     ABS_RATIO_AT_LEAST,
+    ESTIMATION_MEAN_PCT,
+    ESTIMATION_PEAK_PCT,
     MAX_ABS,
     OUTSIDE,
     SUM_SQUARES,
@@ -46,19 +48,6 @@ SWEEP_METRICS = (
     "dtheta1_rms",
     *SWEEP_FLAGS,
 )
-
-
-def _estimation(f: np.ndarray, f_hat: np.ndarray, threshold: float = 0.1, zero_tol: float = 1e-9):
-    """Mean relative and peak-normalised errors, %, per row (NaN where f ≡ 0)."""
-    af = np.abs(f)
-    peak = np.max(af, axis=1)
-    m = af >= threshold * peak[:, None]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        rel = np.abs(f_hat - f) / np.where(m, af, 1.0)
-        mean = 100 * (np.where(m, rel, 0.0).sum(axis=1) / m.sum(axis=1))
-        peak_pct = 100 * np.max(np.abs(f_hat - f), axis=1) / peak
-    none = peak <= zero_tol
-    return np.where(none, np.nan, mean), np.where(none, np.nan, peak_pct)
 
 
 #: NumPy's rad2deg factor (the single-run metrics convert with np.rad2deg).
@@ -103,6 +92,14 @@ def sweep_reductions(
             )
         )
     reds.append(Reduction("sse_dtheta1_hat", SUM_SQUARES, "dtheta1_hat", "dtheta1"))
+    # the single-run definition's mask and "no fault" tolerance
+    mask, none = ESTIMATION_MASK, NO_FAULT_TOL
+    for j in (1, 2):
+        f, f_hat = f"f{j}", f"f{j}_hat"
+        reds += [
+            Reduction(f"f{j}_mean_pct", ESTIMATION_MEAN_PCT, f, f_hat, 1.0, mask, none),
+            Reduction(f"f{j}_peak_pct", ESTIMATION_PEAK_PCT, f, f_hat, 1.0, mask, none),
+        ]
     for i, (lo, hi) in enumerate(zip(premise_lower, premise_upper, strict=True), start=1):
         reds.append(
             Reduction(f"premise{i}", OUTSIDE, f"true_z{i}", None, 1.0, float(lo), float(hi))
@@ -123,7 +120,7 @@ def batch_metrics(
     Parameters
     ----------
     res : BatchResult
-        With the reductions of :func:`sweep_reductions` and the :data:`BATCH_COLUMNS`.
+        With the reductions of :func:`sweep_reductions`.
     robot : RobotConfig
         The simulated robot.
     premise_lower, premise_upper : (p,) ndarray
@@ -140,17 +137,9 @@ def batch_metrics(
         for j in (1, 2):
             out[f"mse_theta{j}_deg2"] = v[f"sse_theta{j}"] / n
             out[f"max_err_theta{j}_deg"] = v[f"max_err_theta{j}_deg"].copy()
-        # the estimation errors need each run's peak first: folded here, over the valid
-        # samples (every run at once, then each diverged run over its own samples)
-        N = res.t.size
         for j in (1, 2):
-            f, f_hat = res.signals[f"f{j}"], res.signals[f"f{j}_hat"]
-            mean, peak = _estimation(f, f_hat)
-            for r in np.flatnonzero(res.n_valid < N):
-                k = int(res.n_valid[r])
-                m1, p1 = _estimation(f[r : r + 1, :k], f_hat[r : r + 1, :k])
-                mean[r], peak[r] = m1[0], p1[0]
-            out[f"f{j}_mean_pct"], out[f"f{j}_peak_pct"] = mean, peak
+            out[f"f{j}_mean_pct"] = v[f"f{j}_mean_pct"].copy()
+            out[f"f{j}_peak_pct"] = v[f"f{j}_peak_pct"].copy()
         out["dtheta1_rms"] = np.sqrt(v["sse_dtheta1_hat"] / n)
     n_prem = len(premise_lower)
     flags = {

@@ -40,8 +40,17 @@ def cumulative_abs_error(theta: np.ndarray, theta_des: np.ndarray) -> tuple[np.n
     return a, np.cumsum(a) / a.size
 
 
+#: Fraction of a run's peak fault torque below which samples leave the relative errors.
+ESTIMATION_MASK = 0.1
+#: Peak fault torque (N·m) below which a joint has no fault to estimate.
+NO_FAULT_TOL = 1e-9
+
+
 def estimation_error(
-    f: np.ndarray, f_hat: np.ndarray, threshold: float = 0.1, zero_tol: float = 1e-9
+    f: np.ndarray,
+    f_hat: np.ndarray,
+    threshold: float = ESTIMATION_MASK,
+    zero_tol: float = NO_FAULT_TOL,
 ) -> dict[str, float | None]:
     """Fault-torque estimation errors in % (SPEC §10, thesis Table 7.7).
 

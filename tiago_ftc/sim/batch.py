@@ -4,8 +4,8 @@ A sweep needs a handful of numbers per run, not its trace. :func:`simulate_batch
 per-sample inputs of every run (by parts: the loop's driver assembles them), simulates them
 all through the loop's batch driver (one C call for the whole batch), which folds each run's
 samples into the caller's reductions (:mod:`tiago_ftc.sim.reductions`) and stops a run where
-it diverges, and returns those numbers with the few signals the caller keeps, as ``(R, N)``
-arrays. No DataFrame is built. Pure: nothing here reads or writes files.
+it diverges, and returns those numbers (with any signals the caller keeps, as ``(R, N)``
+arrays). No DataFrame is built. Pure: nothing here reads or writes files.
 """
 
 from __future__ import annotations
@@ -32,17 +32,12 @@ from tiago_ftc.sim.run import check_friction_scale, divergence_bounds, input_par
 from tiago_ftc.sim.scenario import constant_fault_angle, initial_position
 
 __all__ = [
-    "BATCH_COLUMNS",
     "BatchInputs",
     "BatchResult",
     "batch_inputs",
     "divergence_rules",
     "simulate_batch",
 ]
-
-#: Log columns a batch keeps unless told otherwise: the fault and its estimate (the
-#: estimation errors need the peak of the whole run before they can be folded).
-BATCH_COLUMNS = ("f1", "f2", "f1_hat", "f2_hat")
 
 
 @dataclass(frozen=True)
@@ -245,7 +240,7 @@ def simulate_batch(
     seeds: list[int] | None = None,
     duration: float | None = None,
     reductions: tuple[Reduction, ...] = (),
-    columns: tuple[str, ...] = BATCH_COLUMNS,
+    columns: tuple[str, ...] = (),
     inputs: BatchInputs | None = None,
     workspace: dict | None = None,
 ) -> BatchResult:
@@ -266,7 +261,7 @@ def simulate_batch(
     reductions : tuple of Reduction
         Folded over each run's valid samples (up to and including its divergence).
     columns : tuple of str
-        Log columns kept as signals.
+        Log columns kept as signals (none by default: a sweep keeps no samples).
     inputs : BatchInputs, optional
         The runs' inputs from :func:`batch_inputs`, when another loop with the same input
         layout already built them.

@@ -93,7 +93,8 @@ _BATCH_DRIVER = r"""
    is not finite or where |x[dcol[d]]*dpar[2d]| > dpar[2d+1] for a rule d; that sample is its
    last: nvalid[r] = k + 1 (N without divergence), and the loop moves on to the next run.
    Over the valid samples it folds the nr reductions (tiago_ftc.sim.reductions; row j:
-   kind, a, b and scale, lo, hi) into acc[r*nr + j], and keeps the m log entries cols[] as
+   kind, a, b and scale, lo, hi) into acc[r*nr + j] (the estimation errors, kinds 5 and 6,
+   in a second pass over the run once its peak is known), and keeps the m log entries cols[] as
    signals (signal j of run r at sample k is Y[(r*m + j)*N + k], NaN after the last valid
    sample). The step is the same function as in tiago_ftc_run: the same numbers, bit for bit. */
 CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long long* recipe,
@@ -113,9 +114,12 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
   /* per reduction: running value and Neumaier compensation (sums), NaN seen (maxima) */
   casadi_real* sum = (casadi_real*) malloc(sizeof(casadi_real) * (2 * nr + 1));
   casadi_real* cmp = sum + nr;
-  long long* rk[5];
-  long long nk[5] = {{0, 0, 0, 0, 0}};
-  long long* rkbuf = (long long*) malloc(sizeof(long long) * (5 * nr + 1));
+  long long* rk[7];
+  long long nk[7] = {{0, 0, 0, 0, 0, 0, 0}};
+  long long* rkbuf = (long long*) malloc(sizeof(long long) * (7 * nr + 1));
+  /* the estimation errors' |x_a| and |x_b - x_a| at every sample: their mask needs the peak */
+  casadi_real* est = 0;
+  long long ne = 0;
   casadi_real s[{ns}], s1[{ns}], x[{ny} + {np} + 1], u[{nu}], cx[{nu}];
   casadi_real* const y = x;
   casadi_real* const z = x + {ny};
@@ -125,7 +129,7 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
   long long r, k, j, i, q;
   int flag = 0, whole = (p == {nu});
   if (!iw || !w || !sum || !rkbuf) {{ free(iw); free(w); free(sum); free(rkbuf); return -1; }}
-  for (j = 0; j < 5; ++j) rk[j] = rkbuf + j * nr;
+  for (j = 0; j < 7; ++j) rk[j] = rkbuf + j * nr;
   for (j = 0; j < {nu}; ++j) {{
     const long long kind = recipe[3 * j], a = recipe[3 * j + 1], b = recipe[3 * j + 2];
     long long* last;
@@ -143,7 +147,8 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
     }}
   }}
   for (j = 0; j < nr; ++j) {{
-    if (red[3 * j] < 0 || red[3 * j] > 4 || red[3 * j + 1] < 0
+    if (red[3 * j] < 0 || red[3 * j] > 6 || red[3 * j + 1] < 0
+        || (red[3 * j] >= 5 && red[3 * j + 2] < 0)
         || red[3 * j + 1] >= {ny} + {np} || red[3 * j + 2] >= {ny} + {np}) {{
       free(iw); free(w); free(sum); free(rkbuf); return -3;
     }}
@@ -152,6 +157,9 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
     if (dcol[j] < 0 || dcol[j] >= {ny} + {np}) {{ free(iw); free(w); free(sum); free(rkbuf); return -3; }}
   }}
   for (j = 0; j < nr; ++j) rk[red[3 * j]][nk[red[3 * j]]++] = j;
+  ne = nk[5] + nk[6];
+  est = (casadi_real*) malloc(sizeof(casadi_real) * (2 * ne * N + 1));
+  if (!est) {{ free(iw); free(w); free(sum); free(rkbuf); return -1; }}
   for (r = 0; r < R && !flag; ++r) {{
     const casadi_real* cr = C + r * c;
     int finite = 1;
@@ -228,6 +236,12 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
         const long long j2 = rk[4][i];
         if (fabs(x[red[3 * j2 + 1]]) / redp[3 * j2 + 1] >= redp[3 * j2 + 2]) sum[j2] = 1.0;
       }}
+      for (i = 0; i < ne; ++i) {{
+        const long long j2 = i < nk[5] ? rk[5][i] : rk[6][i - nk[5]];
+        const casadi_real va = x[red[3 * j2 + 1]];
+        est[2 * i * N + k] = fabs(va);
+        est[(2 * i + 1) * N + k] = fabs(x[red[3 * j2 + 2]] - va);
+      }}
       memcpy(s, s1, sizeof(casadi_real) * {ns});
       if (stop) {{
         nvalid[r] = k + 1;
@@ -236,6 +250,33 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
         break;
       }}
     }}
+    for (i = 0; i < ne; ++i) {{  /* the estimation errors over the valid samples */
+      const long long j2 = i < nk[5] ? rk[5][i] : rk[6][i - nk[5]], n = nvalid[r];
+      const casadi_real* af = est + 2 * i * N;
+      const casadi_real* d = af + N;
+      casadi_real peak = af[0], dmax = d[0], value;
+      for (k = 1; k < n; ++k) {{  /* maxima as NumPy's: NaN wins */
+        if (!isnan(peak) && (isnan(af[k]) || af[k] > peak)) peak = af[k];
+        if (!isnan(dmax) && (isnan(d[k]) || d[k] > dmax)) dmax = d[k];
+      }}
+      if (red[3 * j2] == 6) {{
+        value = 100.0 * dmax / peak;
+      }} else {{
+        const casadi_real thr = redp[3 * j2 + 1] * peak;
+        casadi_real total = 0.0, comp = 0.0;
+        long long count = 0;
+        for (k = 0; k < n; ++k) {{
+          if (af[k] >= thr) {{
+            const casadi_real q = d[k] / af[k], t = total + q;
+            if (isfinite(t)) comp += fabs(total) >= fabs(q) ? (total - t) + q : (q - t) + total;
+            total = t;
+            ++count;
+          }}
+        }}
+        value = 100.0 * ((isfinite(total) ? total + comp : total) / (casadi_real) count);
+      }}
+      sum[j2] = peak <= redp[3 * j2 + 2] ? NAN : value;
+    }}
     for (j = 0; j < nr; ++j)
       acc[r * nr + j] = red[3 * j] == 0 && isfinite(sum[j]) ? sum[j] + cmp[j] : sum[j];
   }}
@@ -243,6 +284,7 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
   free(w);
   free(sum);
   free(rkbuf);
+  free(est);
   return flag;
 }}
 """

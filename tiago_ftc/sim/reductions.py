@@ -21,6 +21,8 @@ __all__ = [
     "OUTSIDE",
     "ABS_RATIO_ABOVE",
     "ABS_RATIO_AT_LEAST",
+    "ESTIMATION_MEAN_PCT",
+    "ESTIMATION_PEAK_PCT",
     "Reduction",
     "DivergenceRule",
     "encode",
@@ -32,6 +34,14 @@ MAX_ABS = 1  #: max |(x_a − x_b)·scale| (NaN if any sample is NaN)
 OUTSIDE = 2  #: 1 if any x_a·scale > hi or x_a·scale < lo, else 0
 ABS_RATIO_ABOVE = 3  #: 1 if any |x_a| / lo > hi, else 0
 ABS_RATIO_AT_LEAST = 4  #: 1 if any |x_a| / lo ≥ hi, else 0
+#: Relative estimation error of x_b for x_a, % (SPEC §10): the mean of |x_b − x_a| / |x_a| over
+#: the samples where |x_a| ≥ lo·max|x_a|, NaN when max|x_a| ≤ hi (nothing to estimate). Two
+#: passes: the run's peak first.
+ESTIMATION_MEAN_PCT = 5
+#: Peak-normalised estimation error, %: max|x_b − x_a| / max|x_a| (NaN when max|x_a| ≤ hi).
+ESTIMATION_PEAK_PCT = 6
+_KINDS = range(7)
+_TWO_SIGNALS = (SUM_SQUARES, MAX_ABS, ESTIMATION_MEAN_PCT, ESTIMATION_PEAK_PCT)
 
 
 @dataclass(frozen=True)
@@ -45,8 +55,8 @@ class Reduction:
         One of the kinds above.
     a, b : str
         Signal names: a log column (:attr:`LoopLayout.log_columns`) or ``true_z<i>``, the
-        i-th premise (1-based) of the plant's true state; ``b`` only for the first two kinds
-        (None: ``x_b = 0``).
+        i-th premise (1-based) of the plant's true state; ``b`` only for the differences and
+        the estimation errors (None: ``x_b = 0``; the estimation errors need it).
     scale, lo, hi : float
         As the kinds use them (``lo`` is the limit of the ratio kinds, ``hi`` its threshold).
     """
@@ -94,10 +104,12 @@ def encode(
     ri = np.zeros((len(reductions), 3), dtype=np.int64)
     rf = np.zeros((len(reductions), 3))
     for j, r in enumerate(reductions):
-        if r.kind not in (SUM_SQUARES, MAX_ABS, OUTSIDE, ABS_RATIO_ABOVE, ABS_RATIO_AT_LEAST):
+        if r.kind not in _KINDS:
             raise ValueError(f"reduction {r.name!r}: unknown kind {r.kind}")
-        if r.b is not None and r.kind not in (SUM_SQUARES, MAX_ABS):
+        if r.b is not None and r.kind not in _TWO_SIGNALS:
             raise ValueError(f"reduction {r.name!r}: only differences of two signals take b")
+        if r.b is None and r.kind in (ESTIMATION_MEAN_PCT, ESTIMATION_PEAK_PCT):
+            raise ValueError(f"reduction {r.name!r}: an estimation error needs its estimate b")
         ri[j] = (
             r.kind,
             _index(r.a, columns, n_premises),
@@ -152,6 +164,15 @@ def reduce_samples(
                 values[j] = float(np.any((va * scale > hi) | (va * scale < lo)))
             elif kind == ABS_RATIO_ABOVE:
                 values[j] = float(np.any(np.abs(va) / lo > hi))
-            else:
+            elif kind == ABS_RATIO_AT_LEAST:
                 values[j] = float(np.any(np.abs(va) / lo >= hi))
+            else:
+                af, d = np.abs(va), np.abs(xv[:, b] - va)
+                peak = np.max(af)
+                if kind == ESTIMATION_PEAK_PCT:
+                    value = 100 * np.max(d) / peak
+                else:
+                    m = af >= lo * peak
+                    value = 100 * (np.sum(d[m] / af[m]) / np.count_nonzero(m))
+                values[j] = np.nan if peak <= hi else value
     return values, n
