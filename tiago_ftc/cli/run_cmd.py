@@ -52,17 +52,23 @@ def run(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Synthesize (cached) → simulate (unchanged runs skipped) → evaluate; resumable."""
+    if jobs is not None and jobs < 1:
+        raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
+    n_jobs = jobs or os.cpu_count() or 1
+    if n_jobs > 1:
+        # first thing: the workers' fork server imports on the second core while this process
+        # imports and plans (≈ 1.4 s); a batch with nothing to do leaves it idle
+        from tiago_ftc.pipeline.forkserver import start_fork_server
+
+        start_fork_server()
     from tiago_ftc.pipeline.batch import execute_batch, plan_batch
     from tiago_ftc.pipeline.evaluation import evaluate_experiment
     from tiago_ftc.pipeline.workers import shared_pool
 
-    if jobs is not None and jobs < 1:
-        raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
     if duration is not None and duration <= 0:
         raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
     check_backend(backend)
     plan = plan_batch(experiment or DEFAULT_EXPERIMENT, out)
-    n_jobs = jobs or os.cpu_count() or 1
     # one pool of workers for the compile, runs and figures phases (started by the first)
     with shared_pool(n_jobs), progress() as prog:
         # One bar per phase, so that none reads 0/N (or N/N) while another phase works.

@@ -77,18 +77,23 @@ def sweep(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Run a sweep in shards (finished shards are skipped on rerun), then summarise it."""
+    if jobs is not None and jobs < 1:
+        raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
+    n_jobs = jobs or os.cpu_count() or 1
+    if scheduler is None and n_jobs > 1:
+        # first thing: the workers' fork server imports while this process imports and plans
+        from tiago_ftc.pipeline.forkserver import start_fork_server
+
+        start_fork_server()
     from tiago_ftc.pipeline.sweep import check_scheduler, execute_sweep, plan_sweep
     from tiago_ftc.pipeline.sweep_summary import summarise_sweep
     from tiago_ftc.pipeline.workers import shared_pool
 
-    if jobs is not None and jobs < 1:
-        raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
     if save_traces < 0:
         raise ConfigError(f"must be at least 0, got {save_traces}", key_path="--save-traces")
     if scheduler is not None:
         check_scheduler(scheduler)
     plan = plan_sweep(experiment, out)
-    n_jobs = jobs or os.cpu_count() or 1
     if scheduler not in (None, "local"):
         from tiago_ftc.pipeline.sweep import _dask_client
 

@@ -27,6 +27,9 @@ from tiago_ftc.pipeline.compile_cache import (
     plant_key,
     start_plant_build,
 )
+from tiago_ftc.pipeline.forkserver import context as _context
+from tiago_ftc.pipeline.forkserver import quietly as _quietly
+from tiago_ftc.pipeline.forkserver import start_fork_server
 from tiago_ftc.pipeline.run_store import write_run
 from tiago_ftc.sim.batch import batch_inputs, simulate_batch
 from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec, build_closed_loop, plant_step_function
@@ -359,52 +362,6 @@ def _init_worker(env: dict[str, str] | None = None) -> None:
         os.environ.update(env)
 
 
-#: Modules a forked worker finds imported (the fork server imports them once).
-_PRELOAD = [
-    "tiago_ftc.pipeline.workers",
-    "tiago_ftc.pipeline.evaluation",
-    "tiago_ftc.pipeline.figures",
-    "tiago_ftc.evaluate.plots",
-]
-
-
-def _context():
-    """The pool's start method: a fork server that has imported :data:`_PRELOAD` (a worker
-    then starts in milliseconds instead of 1.2 s of imports), spawn where there is none."""
-    import multiprocessing as mp
-
-    if "forkserver" not in mp.get_all_start_methods():
-        return mp.get_context("spawn")
-    ctx = mp.get_context("forkserver")
-    ctx.set_forkserver_preload(_PRELOAD)
-    return ctx
-
-
-def start_fork_server() -> bool:
-    """Start the fork server now, in the background (its imports overlap the synthesis);
-    False where the pool spawns instead. SIGINT is ignored while it starts, so that it (and
-    the resource tracker) inherit that and a Ctrl-C during its imports prints nothing."""
-    import multiprocessing as mp
-    import os
-
-    if "forkserver" not in mp.get_all_start_methods():
-        return False
-    from multiprocessing import forkserver
-
-    _context()  # sets the preload list, which the server reads when it starts
-    # single-threaded BLAS in the server: a process forked from it has no BLAS threads to lose
-    previous = os.environ.get("OPENBLAS_NUM_THREADS")
-    os.environ["OPENBLAS_NUM_THREADS"] = "1"
-    try:
-        _quietly(forkserver.ensure_running)
-    finally:
-        if previous is None:
-            os.environ.pop("OPENBLAS_NUM_THREADS", None)
-        else:
-            os.environ["OPENBLAS_NUM_THREADS"] = previous
-    return True
-
-
 #: The pool of :func:`shared_pool`, while one is open (this process only).
 _SHARED: dict = {}
 
@@ -436,21 +393,6 @@ def _spawn_pool(workers: int, submit: Callable):
         initargs=(dict(os.environ),),
     )
     return pool, _quietly(lambda: submit(pool))
-
-
-def _quietly(submit: Callable):
-    """``submit()`` with SIGINT ignored in this process: the workers a submit spawns (up to the
-    pool's size, on demand) inherit it (see :func:`_spawn_pool`)."""
-    import signal
-    import threading
-
-    main = threading.current_thread() is threading.main_thread()  # signals: main only
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
-    try:
-        return submit()
-    finally:
-        if main:
-            signal.signal(signal.SIGINT, previous)
 
 
 def _terminate(pool) -> None:

@@ -1,0 +1,75 @@
+"""The fork server the worker pools fork their workers from, startable before any heavy import.
+
+A worker forked from a server that has already imported the numerics and the plotting starts
+in milliseconds instead of 1.2 s of imports. This module imports nothing but the standard
+library, so that ``run`` and ``sweep`` can start the server first thing: its imports then run
+on the second core while the command itself imports, loads its configs and plans (≈ 1.4 s
+with that core otherwise idle), instead of competing with the synthesis and the plant builds
+for it afterwards.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import signal
+import threading
+from collections.abc import Callable
+
+__all__ = ["PRELOAD", "context", "quietly", "start_fork_server"]
+
+#: Modules a forked worker finds imported (the fork server imports them once).
+PRELOAD = [
+    "tiago_ftc.pipeline.workers",
+    "tiago_ftc.pipeline.evaluation",
+    "tiago_ftc.pipeline.figures",
+    "tiago_ftc.evaluate.plots",
+]
+
+
+def context():
+    """The pools' start method: a fork server that has imported :data:`PRELOAD`, spawn where
+    there is none."""
+    if "forkserver" not in mp.get_all_start_methods():
+        return mp.get_context("spawn")
+    ctx = mp.get_context("forkserver")
+    ctx.set_forkserver_preload(PRELOAD)
+    return ctx
+
+
+def quietly(submit: Callable):
+    """``submit()`` with SIGINT ignored in this process: the processes it starts (workers, the
+    fork server) inherit that, and a Ctrl-C while they boot prints no traceback from them."""
+    main = threading.current_thread() is threading.main_thread()  # signals: main only
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    try:
+        return submit()
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, previous)
+
+
+def start_fork_server() -> bool:
+    """Start the fork server now, in the background; False where the pools spawn instead.
+
+    Idempotent (one server per process). SIGINT is ignored while it starts, so that it (and
+    the resource tracker) inherit that and a Ctrl-C during its imports prints nothing. A
+    server whose parent exits while it is still importing leaves as soon as its imports are
+    done (it reads its parent's end of a pipe first thing).
+    """
+    if "forkserver" not in mp.get_all_start_methods():
+        return False
+    from multiprocessing import forkserver
+
+    context()  # sets the preload list, which the server reads when it starts
+    # single-threaded BLAS in the server: a process forked from it has no BLAS threads to lose
+    previous = os.environ.get("OPENBLAS_NUM_THREADS")
+    os.environ["OPENBLAS_NUM_THREADS"] = "1"
+    try:
+        quietly(forkserver.ensure_running)
+    finally:
+        if previous is None:
+            os.environ.pop("OPENBLAS_NUM_THREADS", None)
+        else:
+            os.environ["OPENBLAS_NUM_THREADS"] = previous
+    return True
