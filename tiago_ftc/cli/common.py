@@ -76,6 +76,36 @@ def check_writable(out: Path) -> None:
 BACKEND_HELP = "auto | compiled (generated C) | hybrid (VM + C plant) | vm (CasADi VM)."
 
 
+def start_workers_early(out: Path, experiment: Path, *, sweep: bool = False) -> None:
+    """Start the workers' fork server now if ``out`` holds nothing of this experiment (or
+    sweep) yet, judged by its ``name`` alone, before anything heavy is imported.
+
+    A first run simulates, so the server's imports are best spent on the second core while
+    this process imports and plans; a folder that already holds results is usually a warm
+    rerun with nothing to simulate, and the server is left to start later, only if needed
+    (unconditionally it cost a warm `make run` 1.1 → 1.4 s). An unreadable file starts
+    nothing: the plan reports it.
+    """
+    import glob
+
+    import yaml
+
+    try:
+        name = yaml.safe_load(Path(experiment).read_text(encoding="utf-8")).get("name")
+    except Exception:  # noqa: BLE001 — the plan reports a bad file with its key path
+        return
+    if not isinstance(name, str) or not name:
+        return
+    if sweep:
+        started = any((Path(out) / "sweeps").glob(f"{glob.escape(name)}-*"))
+    else:
+        started = (Path(out) / name).exists()
+    if not started:
+        from tiago_ftc.pipeline.forkserver import start_fork_server
+
+        start_fork_server()
+
+
 def check_backend(backend: str) -> None:
     """Refuse an unknown ``--backend`` (exit 2)."""
     from tiago_ftc.pipeline.compile_cache import BACKENDS

@@ -16,6 +16,7 @@ from tiago_ftc.cli.common import (
     phase_bars,
     print_json,
     progress,
+    start_workers_early,
 )
 from tiago_ftc.config.loader import CONFIG_ROOT
 from tiago_ftc.errors import ConfigError, DivergenceError
@@ -55,12 +56,8 @@ def run(
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
     n_jobs = jobs or os.cpu_count() or 1
-    if n_jobs > 1:
-        # first thing: the workers' fork server imports on the second core while this process
-        # imports and plans (≈ 1.4 s); a batch with nothing to do leaves it idle
-        from tiago_ftc.pipeline.forkserver import start_fork_server
-
-        start_fork_server()
+    if n_jobs > 1:  # a first run: the workers' imports overlap this process's (≈ 1.4 s)
+        start_workers_early(out, experiment or DEFAULT_EXPERIMENT)
     from tiago_ftc.pipeline.batch import execute_batch, plan_batch
     from tiago_ftc.pipeline.evaluation import evaluate_experiment
     from tiago_ftc.pipeline.workers import shared_pool

@@ -9,7 +9,14 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from tiago_ftc.cli.common import console, handle_errors, phase_bars, print_json, progress
+from tiago_ftc.cli.common import (
+    console,
+    handle_errors,
+    phase_bars,
+    print_json,
+    progress,
+    start_workers_early,
+)
 from tiago_ftc.errors import ConfigError
 
 __all__ = ["sweep", "print_sweep_summary"]
@@ -80,11 +87,8 @@ def sweep(
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
     n_jobs = jobs or os.cpu_count() or 1
-    if scheduler is None and n_jobs > 1:
-        # first thing: the workers' fork server imports while this process imports and plans
-        from tiago_ftc.pipeline.forkserver import start_fork_server
-
-        start_fork_server()
+    if scheduler is None and n_jobs > 1:  # a first run: the workers import meanwhile
+        start_workers_early(out, experiment, sweep=True)
     from tiago_ftc.pipeline.sweep import check_scheduler, execute_sweep, plan_sweep
     from tiago_ftc.pipeline.sweep_summary import summarise_sweep
     from tiago_ftc.pipeline.workers import shared_pool
