@@ -171,3 +171,27 @@ def test_runs_of_one_loop_travel_together_in_chunks_longest_first():
     chunks = _loop_groups(many, jobs=2)
     assert [len(c) for c in chunks] == [7, 7, 7, 7, 7, 5]
     assert sorted(map(id, sum(chunks, []))) == sorted(map(id, many))
+
+
+def test_the_fork_server_starts_first_thing_only_for_a_first_run(tmp_path):
+    """`run` and `sweep` start the workers' fork server before their heavy imports only when
+    the results folder holds nothing of that experiment or sweep yet (a warm rerun usually
+    has nothing to simulate); a file that cannot be read starts nothing."""
+    from tiago_ftc.cli.common import first_run
+
+    exp = tmp_path / "e.yaml"
+    exp.write_text("name: my-exp\nruns: []\n")
+    out = tmp_path / "results"
+    assert first_run(out, exp) and first_run(out, exp, sweep=True)
+    (out / "my-exp").mkdir(parents=True)
+    assert not first_run(out, exp)
+    assert first_run(out, exp, sweep=True)
+    (out / "sweeps" / "my-exp-0123abcd").mkdir(parents=True)
+    assert not first_run(out, exp, sweep=True)
+    exp.write_text("name: my[exp]\nruns: []\n")
+    (out / "sweeps" / "mye-0123abcd").mkdir()  # the name is matched literally, not as a glob
+    assert first_run(out, exp, sweep=True)
+    for bad in ("name: [1, 2]\n", ": : :\n", "- a list\n"):
+        exp.write_text(bad)
+        assert not first_run(tmp_path / "fresh", exp)
+    assert not first_run(tmp_path / "fresh", tmp_path / "missing.yaml")

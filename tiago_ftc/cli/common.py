@@ -76,16 +76,10 @@ def check_writable(out: Path) -> None:
 BACKEND_HELP = "auto | compiled (generated C) | hybrid (VM + C plant) | vm (CasADi VM)."
 
 
-def start_workers_early(out: Path, experiment: Path, *, sweep: bool = False) -> None:
-    """Start the workers' fork server now if ``out`` holds nothing of this experiment (or
-    sweep) yet, judged by its ``name`` alone, before anything heavy is imported.
-
-    A first run simulates, so the server's imports are best spent on the second core while
-    this process imports and plans; a folder that already holds results is usually a warm
-    rerun with nothing to simulate, and the server is left to start later, only if needed
-    (unconditionally it cost a warm `make run` 1.1 → 1.4 s). An unreadable file starts
-    nothing: the plan reports it.
-    """
+def first_run(out: Path, experiment: Path, *, sweep: bool = False) -> bool:
+    """Whether ``out`` holds nothing of this experiment (or sweep) yet, judged by its ``name``
+    alone, before anything heavy is imported; False for a file that cannot be read (the plan
+    reports it)."""
     import glob
 
     import yaml
@@ -93,14 +87,23 @@ def start_workers_early(out: Path, experiment: Path, *, sweep: bool = False) -> 
     try:
         name = yaml.safe_load(Path(experiment).read_text(encoding="utf-8")).get("name")
     except Exception:  # noqa: BLE001 — the plan reports a bad file with its key path
-        return
+        return False
     if not isinstance(name, str) or not name:
-        return
+        return False
     if sweep:
-        started = any((Path(out) / "sweeps").glob(f"{glob.escape(name)}-*"))
-    else:
-        started = (Path(out) / name).exists()
-    if not started:
+        return not any((Path(out) / "sweeps").glob(f"{glob.escape(name)}-*"))
+    return not (Path(out) / name).exists()
+
+
+def start_workers_early(out: Path, experiment: Path, *, sweep: bool = False) -> None:
+    """Start the workers' fork server now for a :func:`first_run`.
+
+    A first run simulates, so the server's imports are best spent on the second core while
+    this process imports and plans; a folder that already holds results is usually a warm
+    rerun with nothing to simulate, and the server is left to start later, only if needed
+    (unconditionally it cost a warm `make run` 1.1 → 1.4 s).
+    """
+    if first_run(out, experiment, sweep=sweep):
         from tiago_ftc.pipeline.forkserver import start_fork_server
 
         start_fork_server()
