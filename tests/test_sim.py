@@ -1046,6 +1046,8 @@ def test_batch_inputs_by_parts_expand_to_each_runs_inputs(axis, actuator, mix):
         assert np.array_equal(parts.t, t)
         assert np.array_equal(U[r], expected, equal_nan=True), sc.name
         assert np.array_equal(np.signbit(U[r]), np.signbit(expected))  # −0.0 too
+    with pytest.raises(ValueError, match="shorter than one sample"):
+        batch_inputs(loop, [_variant("no-fault", duration=0.004, substeps=s)], robot=None)
     shared = parts.recipe[:, 0] == SHARED
     if mix == "one-lean":  # the reference once, 2s+1 magnitudes and 3 draws per run and sample
         assert shared.sum() == 4 and parts.per_sample.shape[2] == 2 * s + 1 + 3

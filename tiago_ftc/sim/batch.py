@@ -109,6 +109,8 @@ def batch_inputs(
         raise ValueError(
             f"the runs of a batch must have the same length, got {sorted(lengths)} samples"
         )
+    if 0 in lengths:
+        raise ValueError("the runs of a batch are shorter than one sample")
     # The columns follow from the scenarios alone (the runs' length, sub-steps and robot are
     # common), so each run's magnitudes can be written straight into their place.
     same_reference = len({sc.reference.model_dump_json() for sc in scenarios}) == 1

@@ -254,7 +254,7 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
       const long long j2 = i < nk[5] ? rk[5][i] : rk[6][i - nk[5]], n = nvalid[r];
       const casadi_real* af = est + 2 * i * N;
       const casadi_real* d = af + N;
-      casadi_real peak = af[0], dmax = d[0], value;
+      casadi_real peak = n ? af[0] : NAN, dmax = n ? d[0] : NAN, value;
       for (k = 1; k < n; ++k) {{  /* maxima as NumPy's: NaN wins */
         if (!isnan(peak) && (isnan(af[k]) || af[k] > peak)) peak = af[k];
         if (!isnan(dmax) && (isnan(d[k]) || d[k] > dmax)) dmax = d[k];
