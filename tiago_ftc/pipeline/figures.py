@@ -16,6 +16,10 @@ from tiago_ftc.io import atomic_write  # noqa: E402
 __all__ = ["png_bytes", "save_figure"]
 
 _META_PNG = {"Software": "tiago-ftc"}
+#: zlib level of the PNGs: the same pixels; level 3 instead of PIL's 6 writes the thesis
+#: batch's 17 drawn figures in 1.66 instead of 1.81–2.13 s (its 0.48 s of deflate was a
+#: quarter of the PNG time) for 8 % more bytes (2.07 against 1.91 MiB).
+PNG_COMPRESS_LEVEL = 3
 _META_PDF = {"Creator": "tiago-ftc", "Producer": "tiago-ftc", "CreationDate": None, "ModDate": None}
 
 
@@ -23,7 +27,13 @@ def png_bytes(fig) -> bytes:
     """The figure as PNG (:data:`FIGURE_DPI`, fixed metadata): drawn once, written and embedded
     as is."""
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", metadata=_META_PNG, dpi=FIGURE_DPI)
+    fig.savefig(
+        buf,
+        format="png",
+        metadata=_META_PNG,
+        dpi=FIGURE_DPI,
+        pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL},
+    )
     return buf.getvalue()
 
 
