@@ -3,7 +3,8 @@ warm thesis pipeline (``make run``), SPEC §18.
 
 - **Floor**: runs × single-run loop time ÷ cores, the single-run loop time measured here, in
   this process, as the mean of the compiled horizon call over 20 of the sweep's own runs (warm,
-  one run per call, nothing else timed).
+  one run per call, nothing else timed). The batch driver's own per-run time (the same step
+  plus what a sweep needs beside it) is printed beside it.
 - **Sweep**: ``tiago-ftc sweep`` (default process pool, one worker per core) of the 60 s
   mass-on-top family for ``complete-pio``; *cold* with empty compile and synthesis caches
   (start-up, synthesis and compilation included), *warm* with both caches filled. Efficiency =
@@ -95,6 +96,50 @@ def single_run_loop_time(sweep: Path, out: Path, n: int = 20) -> float:
     return float(np.mean(times))
 
 
+def batch_loop_time(sweep: Path, out: Path, n: int = 8) -> float:
+    """Per-run time of the sweep's batch driver on ``n`` of its runs in one call, s: the
+    step, the true premises, assembling the inputs from their parts and folding the sweep's
+    metrics (inputs built beforehand; warm)."""
+    from tiago_ftc.config.controller import ControllerConfig, required_variants
+    from tiago_ftc.config.scenario import ScenarioConfig
+    from tiago_ftc.config.sweep import apply_parameters
+    from tiago_ftc.evaluate.batch import sweep_reductions
+    from tiago_ftc.pipeline.sweep import plan_sweep
+    from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+    from tiago_ftc.pipeline.workers import build_loop
+    from tiago_ftc.sim.batch import batch_inputs, divergence_rules
+    from tiago_ftc.sim.run import loop_spec
+    from tiago_ftc.sim.scenario import initial_position
+
+    plan = plan_sweep(sweep, out)
+    ctrl = ControllerConfig.model_validate(plan.controllers[0])
+    stored = ensure_synthesis(
+        robot=plan.robot,
+        synthesis=plan.synthesis,
+        variants=required_variants(plan.synthesis, [ctrl]),
+        out=out,
+    )
+    base = ScenarioConfig.model_validate(plan.base)
+    loop = build_loop(loop_spec(plan.robot, plan.synthesis, base, ctrl, stored.result))
+    scens = [
+        ScenarioConfig.model_validate(
+            apply_parameters(plan.base, r["params"], r["noise_seed"], plan.config.duration)
+        )
+        for r in plan.runs[:n]
+    ]
+    inputs = batch_inputs(loop, scens, robot=plan.robot, duration=plan.config.duration)
+    X0 = np.stack([loop.x0(initial_position(sc), sc.initial_velocity) for sc in scens])
+    sched = loop.blocks.scheduler
+    reds = sweep_reductions(plan.robot, np.asarray(sched.lower), np.asarray(sched.upper))
+    div = divergence_rules(plan.robot)
+    times = []
+    for _ in range(4):
+        t0 = time.perf_counter()
+        loop.run_batch(X0, inputs, [], reds, div)
+        times.append((time.perf_counter() - t0) / n)
+    return float(np.min(times[1:]))
+
+
 def main() -> None:
     with tempfile.TemporaryDirectory() as tmp_:
         tmp = Path(tmp_)
@@ -129,6 +174,11 @@ def main() -> None:
         print(
             f"single-run loop time (60 s complete-pio run, compiled): {1e3 * t_loop:.2f} ms"
             f" (mean of {spread} ms, measured after each sweep)"
+        )
+        t_batch = batch_loop_time(s1k, tmp / "floor-batch")
+        print(
+            f"batch driver, per run (8 runs per call: the step, the true premises, inputs"
+            f" assembled from their parts, metrics folded): {1e3 * t_batch:.2f} ms"
         )
         print(f"floor = runs × {1e3 * t_loop:.2f} ms ÷ {CORES} cores")
         print(
