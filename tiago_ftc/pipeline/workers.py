@@ -57,8 +57,9 @@ __all__ = [
 _LOOPS: dict[tuple[str, str], ClosedLoop] = {}
 _WORKSPACE: dict = {}  # a worker's batch buffers, reused from shard to shard
 
-#: Runs per compiled call: small enough for a chunk's inputs and kept signals to stay in the
-#: cache (≈ 2 MB per 60 s run), large enough that the per-call cost is nothing.
+#: Runs per compiled call: a chunk's inputs (≈ 0.8 MB per 60 s run, by parts) stay in the cache
+#: between NumPy writing them and the driver reading them, and the per-call cost is nothing
+#: (1, 2, 8, 16 and 50 measured: 1 and 2 are 4–10 % slower per run, 8 to 50 alike).
 BATCH_RUNS = 8
 
 
@@ -173,7 +174,7 @@ def _run_group(
     traces: dict,
     timing: dict[str, float],
 ) -> None:
-    """Controller ``c``'s runs ``idx`` of a chunk: one compiled call, vectorised metrics.
+    """Controller ``c``'s runs ``idx`` of a chunk: one compiled call that folds their metrics.
 
     Fills ``cells[(run index, c)]`` with the rows' metrics and ``traces`` with the whole runs
     asked for; adds to ``timing``. ``shared_inputs`` holds the chunk's inputs by layout.
@@ -220,7 +221,7 @@ def _run_group(
 
 def run_shard(task: ShardTask) -> dict:
     """Simulate every run of a shard for every controller: a controller's runs go through one
-    compiled call per chunk of :data:`BATCH_RUNS`, the metrics vectorised over the runs (no
+    compiled call per chunk of :data:`BATCH_RUNS`, the metrics folded inside it (no
     per-run table).
 
     Returns
