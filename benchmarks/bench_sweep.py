@@ -61,55 +61,15 @@ def _cli(args: list[str], env: dict) -> tuple[float, dict | None]:
         return wall, None
 
 
-def single_run_loop_time(sweep: Path, out: Path, n: int = 20) -> float:
-    """Mean compiled-horizon time of one run over ``n`` of the sweep's runs, s (warm caches)."""
+def _sweep_runs(sweep: Path, out: Path, n: int):
+    """The sweep's plan, its first controller's compiled loop and its first ``n`` scenarios."""
     from tiago_ftc.config.controller import ControllerConfig, required_variants
     from tiago_ftc.config.scenario import ScenarioConfig
     from tiago_ftc.config.sweep import apply_parameters
     from tiago_ftc.pipeline.sweep import plan_sweep
     from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
     from tiago_ftc.pipeline.workers import build_loop
-    from tiago_ftc.sim.run import loop_spec, scenario_inputs
-    from tiago_ftc.sim.scenario import initial_position
-
-    plan = plan_sweep(sweep, out)
-    ctrl = ControllerConfig.model_validate(plan.controllers[0])
-    stored = ensure_synthesis(
-        robot=plan.robot,
-        synthesis=plan.synthesis,
-        variants=required_variants(plan.synthesis, [ctrl]),
-        out=out,
-    )
-    base = ScenarioConfig.model_validate(plan.base)
-    loop = build_loop(loop_spec(plan.robot, plan.synthesis, base, ctrl, stored.result))
-    times = []
-    for r in plan.runs[:n]:
-        sc = ScenarioConfig.model_validate(
-            apply_parameters(plan.base, r["params"], r["noise_seed"], plan.config.duration)
-        )
-        _, U = scenario_inputs(sc, loop.layout, loop.ts, 0, plan.config.duration, plan.robot)
-        x0 = loop.x0(initial_position(sc), sc.initial_velocity)
-        loop.run(x0, U)  # the first call of a shape pays for the allocation
-        t0 = time.perf_counter()
-        loop.run(x0, U)
-        times.append(time.perf_counter() - t0)
-    return float(np.mean(times))
-
-
-def batch_loop_time(sweep: Path, out: Path, n: int = 8) -> float:
-    """Per-run time of the sweep's batch driver on ``n`` of its runs in one call, s: the
-    step, the true premises, assembling the inputs from their parts and folding the sweep's
-    metrics (inputs built beforehand; warm)."""
-    from tiago_ftc.config.controller import ControllerConfig, required_variants
-    from tiago_ftc.config.scenario import ScenarioConfig
-    from tiago_ftc.config.sweep import apply_parameters
-    from tiago_ftc.evaluate.batch import sweep_reductions
-    from tiago_ftc.pipeline.sweep import plan_sweep
-    from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
-    from tiago_ftc.pipeline.workers import build_loop
-    from tiago_ftc.sim.batch import batch_inputs, divergence_rules
     from tiago_ftc.sim.run import loop_spec
-    from tiago_ftc.sim.scenario import initial_position
 
     plan = plan_sweep(sweep, out)
     ctrl = ControllerConfig.model_validate(plan.controllers[0])
@@ -127,6 +87,35 @@ def batch_loop_time(sweep: Path, out: Path, n: int = 8) -> float:
         )
         for r in plan.runs[:n]
     ]
+    return plan, loop, scens
+
+
+def single_run_loop_time(sweep: Path, out: Path, n: int = 20) -> float:
+    """Mean compiled-horizon time of one run over ``n`` of the sweep's runs, s (warm caches)."""
+    from tiago_ftc.sim.run import scenario_inputs
+    from tiago_ftc.sim.scenario import initial_position
+
+    plan, loop, scens = _sweep_runs(sweep, out, n)
+    times = []
+    for sc in scens:
+        _, U = scenario_inputs(sc, loop.layout, loop.ts, 0, plan.config.duration, plan.robot)
+        x0 = loop.x0(initial_position(sc), sc.initial_velocity)
+        loop.run(x0, U)  # the first call of a shape pays for the allocation
+        t0 = time.perf_counter()
+        loop.run(x0, U)
+        times.append(time.perf_counter() - t0)
+    return float(np.mean(times))
+
+
+def batch_loop_time(sweep: Path, out: Path, n: int = 8) -> float:
+    """Per-run time of the sweep's batch driver on ``n`` of its runs in one call, s: the
+    step, the true premises, assembling the inputs from their parts and folding the sweep's
+    metrics (inputs built beforehand; warm)."""
+    from tiago_ftc.evaluate.batch import sweep_reductions
+    from tiago_ftc.sim.batch import batch_inputs, divergence_rules
+    from tiago_ftc.sim.scenario import initial_position
+
+    plan, loop, scens = _sweep_runs(sweep, out, n)
     inputs = batch_inputs(loop, scens, robot=plan.robot, duration=plan.config.duration)
     X0 = np.stack([loop.x0(initial_position(sc), sc.initial_velocity) for sc in scens])
     sched = loop.blocks.scheduler
