@@ -250,6 +250,7 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
         break;
       }}
     }}
+    if (flag) break;  /* a failed evaluation: no numbers for this batch */
     for (i = 0; i < ne; ++i) {{  /* the estimation errors over the valid samples */
       const long long j2 = i < nk[5] ? rk[5][i] : rk[6][i - nk[5]], n = nvalid[r];
       const casadi_real* af = est + 2 * i * N;
