@@ -80,7 +80,9 @@ def _sweep_runs(sweep: Path, out: Path, n: int):
         out=out,
     )
     base = ScenarioConfig.model_validate(plan.base)
-    loop = build_loop(loop_spec(plan.robot, plan.synthesis, base, ctrl, stored.result))
+    loop = build_loop(
+        loop_spec(plan.robot, plan.synthesis, base, ctrl, stored.result), batched=True
+    )
     scens = [
         ScenarioConfig.model_validate(
             apply_parameters(plan.base, r["params"], r["noise_seed"], plan.config.duration)

@@ -330,7 +330,7 @@ def execute_sweep(
     if scheduler is None:
         # once, before the workers start: otherwise each worker compiles every loop itself
         # (a cluster's workers have their own caches and compile there)
-        precompile(specs, jobs, on_compiled)
+        precompile(specs, jobs, on_compiled, batched=True)
     write_json(
         d / "sweep.json",
         {

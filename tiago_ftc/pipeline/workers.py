@@ -63,11 +63,13 @@ _WORKSPACE: dict = {}  # a worker's batch buffers, reused from shard to shard
 BATCH_RUNS = 8
 
 
-def build_loop(spec: LoopSpec, backend: str = "auto") -> ClosedLoop:
-    """The loop of ``spec``, built once per process and backend."""
-    key = (spec.key(), backend)
+def build_loop(spec: LoopSpec, backend: str = "auto", *, batched: bool = False) -> ClosedLoop:
+    """The loop of ``spec``, built once per process and backend; ``batched``: a sweep's, whose
+    compiled batch driver steps several runs per call
+    (:func:`~tiago_ftc.pipeline.compile_cache.compile_loop`)."""
+    key = (spec.key(), backend, batched)
     if key not in _LOOPS:
-        _LOOPS[key] = build_closed_loop(spec, **loop_compilers(backend))
+        _LOOPS[key] = build_closed_loop(spec, **loop_compilers(backend, batched=batched))
     return _LOOPS[key]
 
 
@@ -179,7 +181,7 @@ def _run_group(
     Fills ``cells[(run index, c)]`` with the rows' metrics and ``traces`` with the whole runs
     asked for; adds to ``timing``. ``shared_inputs`` holds the chunk's inputs by layout.
     """
-    loop = build_loop(spec)
+    loop = build_loop(spec, batched=True)
     t0 = time.perf_counter()
     group = [scens[i] for i in idx]
     robot = spec.plant_robot
@@ -273,16 +275,25 @@ def _scalar(v):
     return bool(v) if isinstance(v, np.bool_) else float(v)
 
 
-def _compile_one(spec: LoopSpec) -> str:
+def _compile_one(spec: LoopSpec, batched: bool = False) -> str:
     """Build and compile one loop into the on-disk cache (a worker task); returns its key."""
-    build_loop(spec, "compiled")
+    build_loop(spec, "compiled", batched=batched)
     return spec.key()
 
 
+def _compile_batched(spec: LoopSpec) -> str:
+    return _compile_one(spec, batched=True)
+
+
 def precompile(
-    specs: list[LoopSpec], jobs: int, on_done: Callable[[str], None] | None = None
+    specs: list[LoopSpec],
+    jobs: int,
+    on_done: Callable[[str], None] | None = None,
+    *,
+    batched: bool = False,
 ) -> int:
-    """Compile every distinct loop of ``specs`` into the compile cache before any run.
+    """Compile every distinct loop of ``specs`` into the compile cache before any run
+    (``batched``: as a sweep's, :func:`build_loop`).
 
     Workers that run them then only load the shared object; without this, every worker would
     compile each loop it meets, at the same time as the others. Many loops compile in a worker
@@ -297,11 +308,12 @@ def precompile(
         if on_done:
             on_done(key)
 
+    one = _compile_batched if batched else _compile_one
     if jobs <= 1 or len(distinct) <= 3 * jobs:
         for s in distinct:
-            done(_compile_one(s))
+            done(one(s))
     else:
-        pool_map(_compile_one, distinct, jobs, done)
+        pool_map(one, distinct, jobs, done)
     return len(distinct)
 
 

@@ -18,6 +18,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
+from tiago_ftc.sim.lanes import lanes_source
 from tiago_ftc.sim.recipe import BatchInputs
 
 __all__ = ["compiler_available", "CompiledLoop", "generate_source", "CFLAGS", "loop_cflags"]
@@ -80,6 +81,12 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run(const casadi_real* x0, const casadi_real*
 _BATCH_DRIVER = r"""
 #include <math.h>
 
+#define TFTC_L {lanes}
+#define TFTC_NS {ns}
+#define TFTC_NU {nu}
+#define TFTC_NY {ny}
+#define TFTC_NX ({ny} + {np} + 1)
+
 /* Run R runs of N samples (sweeps): run r starts from X0 + r*ns. Its inputs come in parts
    (tiago_ftc.sim.recipe): entry j of sample k's input vector is, for recipe row (kind, a, b),
      0: G[k*g + a]                         shared by every run (the reference),
@@ -91,12 +98,16 @@ _BATCH_DRIVER = r"""
    Each sample's signals are x = [log (ny), premises of the plant's true state (np), evaluated
    by {prem} on the state the log describes]. The run diverges at the first sample whose log
    is not finite or where |x[dcol[d]]*dpar[2d]| > dpar[2d+1] for a rule d; that sample is its
-   last: nvalid[r] = k + 1 (N without divergence), and the loop moves on to the next run.
+   last: nvalid[r] = k + 1 (N without divergence), and the run stops there.
    Over the valid samples it folds the nr reductions (tiago_ftc.sim.reductions; row j:
    kind, a, b and scale, lo, hi) into acc[r*nr + j] (the estimation errors, kinds 5 and 6,
    in a second pass over the run once its peak is known), and keeps the m log entries cols[] as
    signals (signal j of run r at sample k is Y[(r*m + j)*N + k], NaN after the last valid
-   sample). The step is the same function as in tiago_ftc_run: the same numbers, bit for bit. */
+   sample).
+   The runs go TFTC_L at a time, one per lane of the vector step tiago_ftc_lanes (tiago_ftc.sim
+   .lanes); a group with few runs still running (the last group, or after divergences) steps
+   them one by one on {name}, the same function as in tiago_ftc_run. Every lane does the scalar
+   step's operations: the same numbers, bit for bit, either way. */
 CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long long* recipe,
                                              const casadi_real* G, long long g,
                                              const casadi_real* P, long long p,
@@ -111,26 +122,32 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
   casadi_real* res[{sz_res}];
   casadi_int* iw = (casadi_int*) malloc(sizeof(casadi_int) * ({sz_iw} + 1));
   casadi_real* w = (casadi_real*) malloc(sizeof(casadi_real) * ({sz_w} + 1));
-  /* per reduction: running value and Neumaier compensation (sums), NaN seen (maxima) */
-  casadi_real* sum = (casadi_real*) malloc(sizeof(casadi_real) * (2 * nr + 1));
-  casadi_real* cmp = sum + nr;
+  /* per lane and reduction: running value and Neumaier compensation (sums), NaN seen (maxima) */
+  casadi_real* sum = (casadi_real*) malloc(sizeof(casadi_real) * (2 * TFTC_L * nr + 1));
+  casadi_real* cmp = sum + TFTC_L * nr;
   long long* rk[7];
   long long nk[7] = {{0, 0, 0, 0, 0, 0, 0}};
   long long* rkbuf = (long long*) malloc(sizeof(long long) * (7 * nr + 1));
-  /* the estimation errors' |x_a| and |x_b - x_a| at every sample: their mask needs the peak */
+  /* per lane, the estimation errors' |x_a| and |x_b - x_a| at every sample: their mask needs
+     the peak */
   casadi_real* est = 0;
   long long ne = 0;
-  casadi_real s[{ns}], s1[{ns}], x[{ny} + {np} + 1], u[{nu}], cx[{nu}];
-  casadi_real* const y = x;
-  casadi_real* const z = x + {ny};
+  /* per lane: state, next state, signals, input, the constants of the product entries */
+  casadi_real s[TFTC_L][TFTC_NS], s1[TFTC_L][TFTC_NS], x[TFTC_L][TFTC_NX];
+  casadi_real u[TFTC_L][TFTC_NU], cx[TFTC_L][TFTC_NU];
+  const casadi_real* uk[TFTC_L];
+#if TFTC_L > 1
+  tiago_ftc_vd sv[TFTC_NS], uv[TFTC_NU], s1v[TFTC_NS], yv[TFTC_NY];
+#endif
+  int live[TFTC_L];
   /* the recipe as blocks of consecutive entries (j0, a0, b0, db, len) by kind, read once:
      per sample only contiguous copies and products remain */
-  long long blk[5][{nu}][5], nb[5] = {{0, 0, 0, 0, 0}};
-  long long r, k, j, i, q;
-  int flag = 0, whole = (p == {nu});
+  long long blk[5][TFTC_NU][5], nb[5] = {{0, 0, 0, 0, 0}};
+  long long r0, k, j, i, q;
+  int flag = 0, whole = (p == TFTC_NU), l;
   if (!iw || !w || !sum || !rkbuf) {{ free(iw); free(w); free(sum); free(rkbuf); return -1; }}
   for (j = 0; j < 7; ++j) rk[j] = rkbuf + j * nr;
-  for (j = 0; j < {nu}; ++j) {{
+  for (j = 0; j < TFTC_NU; ++j) {{
     const long long kind = recipe[3 * j], a = recipe[3 * j + 1], b = recipe[3 * j + 2];
     long long* last;
     if (kind < 0 || kind > 4) {{ free(iw); free(w); free(sum); free(rkbuf); return -2; }}
@@ -158,128 +175,183 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
   }}
   for (j = 0; j < nr; ++j) rk[red[3 * j]][nk[red[3 * j]]++] = j;
   ne = nk[5] + nk[6];
-  est = (casadi_real*) malloc(sizeof(casadi_real) * (2 * ne * N + 1));
+  est = (casadi_real*) malloc(sizeof(casadi_real) * (TFTC_L * 2 * ne * N + 1));
   if (!est) {{ free(iw); free(w); free(sum); free(rkbuf); return -1; }}
-  for (r = 0; r < R && !flag; ++r) {{
-    const casadi_real* cr = C + r * c;
-    int finite = 1;
-    memcpy(s, X0 + r * {ns}, sizeof(casadi_real) * {ns});
-    for (i = 0; i < nb[2]; ++i)
-      for (q = 0; q < blk[2][i][4]; ++q) u[blk[2][i][0] + q] = cr[blk[2][i][1] + q];
-    for (j = 3; j <= 4; ++j)
-      for (i = 0; i < nb[j]; ++i)
-        for (q = 0; q < blk[j][i][4]; ++q)
-          cx[blk[j][i][0] + q] = cr[blk[j][i][2] + blk[j][i][3] * q];
-    for (j = 0; j < nr; ++j) {{ sum[j] = 0.0; cmp[j] = 0.0; }}
-    nvalid[r] = N;
-    for (k = 0; k < N; ++k) {{
+  for (r0 = 0; r0 < R && !flag; r0 += TFTC_L) {{
+    const int nl = R - r0 < TFTC_L ? (int) (R - r0) : TFTC_L;  /* lanes of this group */
+    int running = nl;
+    for (l = 0; l < nl; ++l) {{
+      const long long r = r0 + l;
+      const casadi_real* cr = C + r * c;
+      memcpy(s[l], X0 + r * TFTC_NS, sizeof(casadi_real) * TFTC_NS);
+      for (i = 0; i < nb[2]; ++i)
+        for (q = 0; q < blk[2][i][4]; ++q) u[l][blk[2][i][0] + q] = cr[blk[2][i][1] + q];
+      for (j = 3; j <= 4; ++j)
+        for (i = 0; i < nb[j]; ++i)
+          for (q = 0; q < blk[j][i][4]; ++q)
+            cx[l][blk[j][i][0] + q] = cr[blk[j][i][2] + blk[j][i][3] * q];
+      for (j = 0; j < nr; ++j) {{ sum[l * nr + j] = 0.0; cmp[l * nr + j] = 0.0; }}
+      nvalid[r] = N;
+      live[l] = 1;
+    }}
+    for (k = 0; k < N && running; ++k) {{
       const casadi_real* gk = G + k * g;
-      const casadi_real* pk = P + (r * N + k) * p;
-      int stop = 0;
-      if (!whole) {{  /* whole inputs (every entry the run's own, in order) are read in place */
+      for (l = 0; l < nl; ++l) {{
+        const casadi_real* pk = P + ((r0 + l) * N + k) * p;
+        casadi_real* ul = u[l];
+        const casadi_real* cl = cx[l];
+        if (!live[l]) continue;
+        uk[l] = whole ? pk : ul;
+        if (whole) continue;  /* whole inputs (every entry the run's own, in order) are read in place */
         for (i = 0; i < nb[0]; ++i) {{
           const long long* e = blk[0][i];
-          for (q = 0; q < e[4]; ++q) u[e[0] + q] = gk[e[1] + q];
+          for (q = 0; q < e[4]; ++q) ul[e[0] + q] = gk[e[1] + q];
         }}
         for (i = 0; i < nb[1]; ++i) {{
           const long long* e = blk[1][i];
-          for (q = 0; q < e[4]; ++q) u[e[0] + q] = pk[e[1] + q];
+          for (q = 0; q < e[4]; ++q) ul[e[0] + q] = pk[e[1] + q];
         }}
         for (i = 0; i < nb[3]; ++i) {{
           const long long* e = blk[3][i];
-          for (q = 0; q < e[4]; ++q) u[e[0] + q] = pk[e[1] + q] * cx[e[0] + q];
+          for (q = 0; q < e[4]; ++q) ul[e[0] + q] = pk[e[1] + q] * cl[e[0] + q];
         }}
         for (i = 0; i < nb[4]; ++i) {{
           const long long* e = blk[4][i];
-          for (q = 0; q < e[4]; ++q) u[e[0] + q] = -(pk[e[1] + q] * cx[e[0] + q]);
+          for (q = 0; q < e[4]; ++q) ul[e[0] + q] = -(pk[e[1] + q] * cl[e[0] + q]);
         }}
       }}
-      arg[0] = s;
-      res[0] = z;
-      if ({prem}(arg, res, iw, w, 0)) {{ flag = 2; break; }}
-      arg[0] = s;
-      arg[1] = whole ? pk : u;
-      res[0] = s1;
-      res[1] = y;
-      if ({name}(arg, res, iw, w, 0)) {{ flag = 1; break; }}
-      for (j = 0; j < m; ++j) Y[(r * m + j) * N + k] = y[cols[j]];
-      for (j = 0; j < {ny} && finite; ++j) finite = isfinite(y[j]);
-      stop = !finite;
-      for (j = 0; j < nd; ++j) stop |= fabs(x[dcol[j]] * dpar[2 * j]) > dpar[2 * j + 1];
-      /* the reductions, grouped by kind (rk[kind][0..nk[kind]) index the rows) */
-      for (i = 0; i < nk[0]; ++i) {{
-        const long long j2 = rk[0][i], b = red[3 * j2 + 2];
-        const casadi_real va = x[red[3 * j2 + 1]];
-        const casadi_real e = (b >= 0 ? va - x[b] : va) * redp[3 * j2];
-        const casadi_real sq = e * e, t = sum[j2] + sq;
-        if (isfinite(t))
-          cmp[j2] += fabs(sum[j2]) >= sq ? (sum[j2] - t) + sq : (sq - t) + sum[j2];
-        sum[j2] = t;
+      for (l = 0; l < nl; ++l) {{
+        if (!live[l]) continue;
+        arg[0] = s[l];
+        res[0] = x[l] + TFTC_NY;
+        if ({prem}(arg, res, iw, w, 0)) {{ flag = 2; break; }}
       }}
-      for (i = 0; i < nk[1]; ++i) {{
-        const long long j2 = rk[1][i], b = red[3 * j2 + 2];
-        const casadi_real va = x[red[3 * j2 + 1]];
-        const casadi_real e = fabs((b >= 0 ? va - x[b] : va) * redp[3 * j2]);
-        if (isnan(e)) sum[j2] = NAN;
-        else if (e > sum[j2]) sum[j2] = e;  /* false once sum is NaN: NaN stays */
+      if (flag) break;
+#if TFTC_L > 1
+      /* one vector step while it costs less than stepping the running lanes one by one
+         (8 lanes cost about five scalar steps, 2 about one and a half); an idle lane steps
+         a running lane's sample, its result dropped */
+      if (3 * running > 2 * TFTC_L) {{
+        int src[TFTC_L], p0 = 0;
+        while (!live[p0]) ++p0;
+        for (l = 0; l < TFTC_L; ++l) src[l] = l < nl && live[l] ? l : p0;
+        for (j = 0; j < TFTC_NS; ++j)
+          for (l = 0; l < TFTC_L; ++l) sv[j][l] = s[src[l]][j];
+        for (j = 0; j < TFTC_NU; ++j)
+          for (l = 0; l < TFTC_L; ++l) uv[j][l] = uk[src[l]][j];
+        tiago_ftc_lanes(sv, uv, s1v, yv);
+        for (l = 0; l < nl; ++l) {{
+          if (!live[l]) continue;
+          for (j = 0; j < TFTC_NS; ++j) s1[l][j] = s1v[j][l];
+          for (j = 0; j < TFTC_NY; ++j) x[l][j] = yv[j][l];
+        }}
+      }} else
+#endif
+      {{
+        for (l = 0; l < nl; ++l) {{
+          if (!live[l]) continue;
+          arg[0] = s[l];
+          arg[1] = uk[l];
+          res[0] = s1[l];
+          res[1] = x[l];
+          if ({name}(arg, res, iw, w, 0)) {{ flag = 1; break; }}
+        }}
+        if (flag) break;
       }}
-      for (i = 0; i < nk[2]; ++i) {{
-        const long long j2 = rk[2][i];
-        const casadi_real v = x[red[3 * j2 + 1]] * redp[3 * j2];
-        if (v > redp[3 * j2 + 2] || v < redp[3 * j2 + 1]) sum[j2] = 1.0;
-      }}
-      for (i = 0; i < nk[3]; ++i) {{
-        const long long j2 = rk[3][i];
-        if (fabs(x[red[3 * j2 + 1]]) / redp[3 * j2 + 1] > redp[3 * j2 + 2]) sum[j2] = 1.0;
-      }}
-      for (i = 0; i < nk[4]; ++i) {{
-        const long long j2 = rk[4][i];
-        if (fabs(x[red[3 * j2 + 1]]) / redp[3 * j2 + 1] >= redp[3 * j2 + 2]) sum[j2] = 1.0;
-      }}
-      for (i = 0; i < ne; ++i) {{
-        const long long j2 = i < nk[5] ? rk[5][i] : rk[6][i - nk[5]];
-        const casadi_real va = x[red[3 * j2 + 1]];
-        est[2 * i * N + k] = fabs(va);
-        est[(2 * i + 1) * N + k] = fabs(x[red[3 * j2 + 2]] - va);
-      }}
-      memcpy(s, s1, sizeof(casadi_real) * {ns});
-      if (stop) {{
-        nvalid[r] = k + 1;
-        for (j = 0; j < m; ++j)
-          for (q = k + 1; q < N; ++q) Y[(r * m + j) * N + q] = NAN;
-        break;
+      for (l = 0; l < nl; ++l) {{
+        const long long r = r0 + l;
+        const casadi_real* xl = x[l];
+        casadi_real* sl = sum + l * nr;
+        casadi_real* ml = cmp + l * nr;
+        casadi_real* el = est + l * 2 * ne * N;
+        int finite = 1, stop = 0;
+        if (!live[l]) continue;
+        for (j = 0; j < m; ++j) Y[(r * m + j) * N + k] = xl[cols[j]];
+        for (j = 0; j < TFTC_NY && finite; ++j) finite = isfinite(xl[j]);
+        stop = !finite;
+        for (j = 0; j < nd; ++j) stop |= fabs(xl[dcol[j]] * dpar[2 * j]) > dpar[2 * j + 1];
+        /* the reductions, grouped by kind (rk[kind][0..nk[kind]) index the rows) */
+        for (i = 0; i < nk[0]; ++i) {{
+          const long long j2 = rk[0][i], b = red[3 * j2 + 2];
+          const casadi_real va = xl[red[3 * j2 + 1]];
+          const casadi_real e = (b >= 0 ? va - xl[b] : va) * redp[3 * j2];
+          const casadi_real sq = e * e, t = sl[j2] + sq;
+          if (isfinite(t))
+            ml[j2] += fabs(sl[j2]) >= sq ? (sl[j2] - t) + sq : (sq - t) + sl[j2];
+          sl[j2] = t;
+        }}
+        for (i = 0; i < nk[1]; ++i) {{
+          const long long j2 = rk[1][i], b = red[3 * j2 + 2];
+          const casadi_real va = xl[red[3 * j2 + 1]];
+          const casadi_real e = fabs((b >= 0 ? va - xl[b] : va) * redp[3 * j2]);
+          if (isnan(e)) sl[j2] = NAN;
+          else if (e > sl[j2]) sl[j2] = e;  /* false once the value is NaN: NaN stays */
+        }}
+        for (i = 0; i < nk[2]; ++i) {{
+          const long long j2 = rk[2][i];
+          const casadi_real v = xl[red[3 * j2 + 1]] * redp[3 * j2];
+          if (v > redp[3 * j2 + 2] || v < redp[3 * j2 + 1]) sl[j2] = 1.0;
+        }}
+        for (i = 0; i < nk[3]; ++i) {{
+          const long long j2 = rk[3][i];
+          if (fabs(xl[red[3 * j2 + 1]]) / redp[3 * j2 + 1] > redp[3 * j2 + 2]) sl[j2] = 1.0;
+        }}
+        for (i = 0; i < nk[4]; ++i) {{
+          const long long j2 = rk[4][i];
+          if (fabs(xl[red[3 * j2 + 1]]) / redp[3 * j2 + 1] >= redp[3 * j2 + 2]) sl[j2] = 1.0;
+        }}
+        for (i = 0; i < ne; ++i) {{
+          const long long j2 = i < nk[5] ? rk[5][i] : rk[6][i - nk[5]];
+          const casadi_real va = xl[red[3 * j2 + 1]];
+          el[2 * i * N + k] = fabs(va);
+          el[(2 * i + 1) * N + k] = fabs(xl[red[3 * j2 + 2]] - va);
+        }}
+        memcpy(s[l], s1[l], sizeof(casadi_real) * TFTC_NS);
+        if (stop) {{  /* its last sample: the lane is idle from here */
+          nvalid[r] = k + 1;
+          for (j = 0; j < m; ++j)
+            for (q = k + 1; q < N; ++q) Y[(r * m + j) * N + q] = NAN;
+          live[l] = 0;
+          --running;
+        }}
       }}
     }}
     if (flag) break;  /* a failed evaluation: no numbers for this batch */
-    for (i = 0; i < ne; ++i) {{  /* the estimation errors over the valid samples */
-      const long long j2 = i < nk[5] ? rk[5][i] : rk[6][i - nk[5]], n = nvalid[r];
-      const casadi_real* af = est + 2 * i * N;
-      const casadi_real* d = af + N;
-      casadi_real peak = n ? af[0] : NAN, dmax = n ? d[0] : NAN, value;
-      for (k = 1; k < n; ++k) {{  /* maxima as NumPy's: NaN wins */
-        if (!isnan(peak) && (isnan(af[k]) || af[k] > peak)) peak = af[k];
-        if (!isnan(dmax) && (isnan(d[k]) || d[k] > dmax)) dmax = d[k];
-      }}
-      if (red[3 * j2] == 6) {{
-        value = 100.0 * dmax / peak;
-      }} else {{
-        const casadi_real thr = redp[3 * j2 + 1] * peak;
-        casadi_real total = 0.0, comp = 0.0;
-        long long count = 0;
-        for (k = 0; k < n; ++k) {{
-          if (af[k] >= thr) {{
-            const casadi_real q = d[k] / af[k], t = total + q;
-            if (isfinite(t)) comp += fabs(total) >= fabs(q) ? (total - t) + q : (q - t) + total;
-            total = t;
-            ++count;
-          }}
+    for (l = 0; l < nl; ++l) {{
+      const long long r = r0 + l;
+      casadi_real* sl = sum + l * nr;
+      const casadi_real* ml = cmp + l * nr;
+      const casadi_real* el = est + l * 2 * ne * N;
+      for (i = 0; i < ne; ++i) {{  /* the estimation errors over the valid samples */
+        const long long j2 = i < nk[5] ? rk[5][i] : rk[6][i - nk[5]], n = nvalid[r];
+        const casadi_real* af = el + 2 * i * N;
+        const casadi_real* d = af + N;
+        casadi_real peak = n ? af[0] : NAN, dmax = n ? d[0] : NAN, value;
+        for (k = 1; k < n; ++k) {{  /* maxima as NumPy's: NaN wins */
+          if (!isnan(peak) && (isnan(af[k]) || af[k] > peak)) peak = af[k];
+          if (!isnan(dmax) && (isnan(d[k]) || d[k] > dmax)) dmax = d[k];
         }}
-        value = 100.0 * ((isfinite(total) ? total + comp : total) / (casadi_real) count);
+        if (red[3 * j2] == 6) {{
+          value = 100.0 * dmax / peak;
+        }} else {{
+          const casadi_real thr = redp[3 * j2 + 1] * peak;
+          casadi_real total = 0.0, comp = 0.0;
+          long long count = 0;
+          for (k = 0; k < n; ++k) {{
+            if (af[k] >= thr) {{
+              const casadi_real qq = d[k] / af[k], t = total + qq;
+              if (isfinite(t)) comp += fabs(total) >= fabs(qq) ? (total - t) + qq : (qq - t) + total;
+              total = t;
+              ++count;
+            }}
+          }}
+          value = 100.0 * ((isfinite(total) ? total + comp : total) / (casadi_real) count);
+        }}
+        sl[j2] = peak <= redp[3 * j2 + 2] ? NAN : value;
       }}
-      sum[j2] = peak <= redp[3 * j2 + 2] ? NAN : value;
+      for (j = 0; j < nr; ++j)
+        acc[r * nr + j] = red[3 * j] == 0 && isfinite(sl[j]) ? sl[j] + ml[j] : sl[j];
     }}
-    for (j = 0; j < nr; ++j)
-      acc[r * nr + j] = red[3 * j] == 0 && isfinite(sum[j]) ? sum[j] + cmp[j] : sum[j];
   }}
   free(iw);
   free(w);
@@ -447,12 +519,19 @@ class CompiledLoop:
         self.__init__(Path(st["library"]), *st["n"])
 
 
-def generate_source(step: ca.Function, premises: ca.Function | None = None) -> str:
+def generate_source(
+    step: ca.Function,
+    premises: ca.Function | None = None,
+    lanes: int = 1,
+    target: str | None = None,
+) -> str:
     """C source of ``step(s, u) -> (s⁺, log)`` followed by the horizon driver ``tiago_ftc_run``.
 
     With ``premises`` (``s -> z``, named :data:`PREMISES_NAME`), also the batch driver
-    ``tiago_ftc_run_batch`` of sweeps. Deterministic for a given CasADi version and expression
-    graph, so its hash keys the compile cache.
+    ``tiago_ftc_run_batch`` of sweeps, stepping ``lanes`` runs per call where the step
+    translates to lanes (:func:`~tiago_ftc.sim.lanes.lanes_source`, with GCC ``target`` for
+    that function), else one. Deterministic for a given CasADi version, expression graph and
+    lanes, so its hash keys the compile cache.
     """
     name = step.name()
     driver = _DRIVER.format(
@@ -472,9 +551,11 @@ def generate_source(step: ca.Function, premises: ca.Function | None = None) -> s
     if premises.name() != PREMISES_NAME:
         raise ValueError(f"the premise function must be named {PREMISES_NAME!r}")
     cg.add(premises)
+    vector = lanes_source(step, "tiago_ftc_lanes", lanes, target) if lanes > 1 else None
     batch = _BATCH_DRIVER.format(
         name=name,
         prem=PREMISES_NAME,
+        lanes=1 if vector is None else lanes,
         sz_arg=max(step.sz_arg(), premises.sz_arg()),
         sz_res=max(step.sz_res(), premises.sz_res()),
         sz_iw=max(step.sz_iw(), premises.sz_iw()),
@@ -484,4 +565,4 @@ def generate_source(step: ca.Function, premises: ca.Function | None = None) -> s
         ny=step.size1_out(1),
         np=premises.size1_out(0),
     )
-    return cg.dump() + driver + batch
+    return cg.dump() + driver + (vector or "") + batch

@@ -1,0 +1,155 @@
+"""The batch driver's vector step (tiago_ftc.sim.lanes): every lane is the scalar step, bit for bit.
+
+Two references: the same driver built with one lane (the scalar step, run by run), and the
+single-run horizon ``tiago_ftc_run``. Lane widths 2 and 8 without a target attribute run on
+any x86-64 or ARM CPU (GCC lowers the vectors to what the CPU has); the plan of this machine
+(:func:`~tiago_ftc.pipeline.compile_cache.lane_plan`, AVX2 where present) is tested as well.
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from tests.test_sim import _batch_reductions, _variant
+from tiago_ftc.config.names import load_controller
+from tiago_ftc.pipeline.compile_cache import build_library, lane_plan
+from tiago_ftc.sim.codegen import PREMISES_NAME, CompiledLoop, generate_source
+from tiago_ftc.sim.lanes import lanes_source
+from tiago_ftc.sim.recipe import BatchInputs
+from tiago_ftc.sim.reductions import DivergenceRule, encode
+
+PLANS = [(2, None), (8, None), lane_plan()]
+
+
+@pytest.fixture(scope="module")
+def designs(robot_cfg, synth_cfg, tmp_path_factory):
+    """The designs of ``complete-pio`` (its variants only)."""
+    from tiago_ftc.config.controller import required_variants
+    from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+
+    variants = required_variants(synth_cfg, [load_controller("complete-pio")])
+    out = tmp_path_factory.mktemp("synth")
+    return ensure_synthesis(
+        robot=robot_cfg, synthesis=synth_cfg, variants=variants, out=out, pole_map=False
+    ).result
+
+
+def _library(step: ca.Function, premises: ca.Function, lanes: int, target) -> CompiledLoop:
+    src = generate_source(step, premises, lanes, target)
+    lib = build_library(step.name(), src)
+    return CompiledLoop(
+        lib, step.size1_in(0), step.size1_in(1), step.size1_out(1), premises.size1_out(0)
+    )
+
+
+def _toy():
+    """A step of every kind of statement: arithmetic, constants (−0 and a negative one),
+    sin/cos of one value (paired), a sine whose argument is overwritten before its cosine
+    (not paired), fmin/fmax, floor, sqrt, fabs, tanh, atan2, pow, comparisons and
+    if_else."""
+    s = ca.SX.sym("s", 3)
+    u = ca.SX.sym("u", 2)
+    a = s[0] + 0.01 * u[0]
+    b = ca.sin(a) * ca.cos(a) + ca.fmin(ca.fmax(s[1], -2.0), 2.0)
+    c = ca.sin(s[2]) + ca.floor(10 * s[1]) / 10 - (-0.0) * s[0]
+    c = ca.cos(c) + ca.sqrt(ca.fabs(c) + 1) + ca.tanh(u[1]) + ca.atan2(s[1], 1 + s[0] ** 2)
+    d = ca.if_else(s[0] > 0.3, s[1] ** 3, ca.power(ca.fabs(s[2]) + 0.5, 1.7))
+    # contracting, so that the runs stay finite (a non-finite log would end them)
+    nxt = ca.vertcat(
+        0.99 * s[0] + 0.05 * ca.tanh(b),
+        0.98 * s[1] + 0.05 * ca.tanh(c),
+        0.97 * s[2] + 0.05 * ca.tanh(d),
+    )
+    log = ca.vertcat(b, c, d, ca.sin(s[2]) * ca.cos(s[2]) / (1 + s[0] ** 2))
+    step = ca.Function("toy_step", [s, u], [nxt, log], ["s", "u"], ["s_next", "log"], {"cse": True})
+    prem = ca.Function(PREMISES_NAME, [s], [ca.vertcat(ca.cos(s[2]), s[1])], ["s"], ["z"])
+    return step, prem
+
+
+@pytest.mark.parametrize(("lanes", "target"), PLANS)
+def test_translated_toy_step_equals_the_scalar_step_in_every_lane(lanes, target):
+    step, prem = _toy()
+    assert lanes_source(step, "tiago_ftc_lanes", lanes, target) is not None
+    lane_lib = _library(step, prem, lanes, target)
+    scalar_lib = _library(step, prem, 1, None)
+    rng = np.random.default_rng(7)
+    R, N = 2 * lanes + 3, 400  # whole groups, and a last group with idle lanes
+    X0 = rng.uniform(-1, 1, (R, 3))
+    U = rng.normal(size=(R, N, 2))
+    inputs = BatchInputs.from_array(np.arange(N) * 0.01, U)
+    cols = np.arange(4)
+    ri, rf, di, df = encode((), (), ["b", "c", "d", "e"], 2)
+    got = lane_lib.run_batch(X0, inputs, cols, (ri, rf), (di, df))
+    ref = scalar_lib.run_batch(X0, inputs, cols, (ri, rf), (di, df))
+    for x, y in zip(got, ref, strict=True):
+        assert np.array_equal(x, y, equal_nan=True)
+    assert (got[2] == N).all()
+    for r in range(R):
+        _, log = scalar_lib.run(X0[r], U[r])
+        assert np.array_equal(got[0][r], log.T)
+    assert np.isfinite(got[0]).all() and got[0].std() > 0.1  # a real trajectory
+
+
+def test_a_step_that_is_not_straight_line_code_is_not_translated():
+    x = ca.MX.sym("x", 2)
+    u = ca.MX.sym("u", 1)
+    inner = ca.Function("inner", [x], [ca.sin(x)])
+    step = ca.Function("mx_step", [x, u], [inner(x) + u, x])
+    assert lanes_source(step, "tiago_ftc_lanes", 8) is None
+    sx_step, _ = _toy()
+    assert lanes_source(sx_step, "tiago_ftc_lanes", 3) is None  # not a vector width
+
+
+@pytest.mark.parametrize(("lanes", "target"), PLANS)
+def test_lanes_batch_of_the_closed_loop_equals_the_scalar_batch(
+    robot_cfg, synth_cfg, designs, lanes, target
+):
+    """The sweep's ``complete-pio`` loop, fourteen runs whose load comes on at different
+    times, twelve diverging at different samples (so lanes go idle mid-group and the
+    driver switches from the vector step to run-by-run stepping): kept signals, every
+    reduction and the valid lengths equal the one-lane driver's, bit for bit."""
+    from tiago_ftc.sim.batch import batch_inputs, divergence_rules
+    from tiago_ftc.sim.closed_loop import build_closed_loop
+    from tiago_ftc.sim.run import loop_spec
+
+    t_on = [0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 2.5, 0.3, 0.5, 0.7, 0.9, 1.1, 3.0]  # s
+    runs = [
+        _variant(
+            "mass-on-top", duration=2.0, **{"fault.magnitude.t_on": t, "fault.magnitude.rise": 0.1}
+        )
+        for t in t_on
+    ]
+    spec = loop_spec(robot_cfg, synth_cfg, runs[0], load_controller("complete-pio"), designs)
+    vm = build_closed_loop(spec)  # for its step and premises, and the layout
+    step = vm.step
+    layout = vm.layout
+    s = ca.SX.sym("s", layout.n_state)
+    prem_fn = ca.Function(
+        PREMISES_NAME,
+        [s],
+        [vm.blocks.scheduler.premises(ca.vertcat(s[2:4], s[0:2]))],
+        ["s"],
+        ["z"],
+    )
+    lane_lib = _library(step, prem_fn, lanes, target)
+    scalar_lib = _library(step, prem_fn, 1, None)
+    inputs = batch_inputs(vm, runs, robot=robot_cfg, seeds=list(range(len(runs))))
+    X0 = np.stack([vm.x0([0.0, 0.0], [0.0, 0.0])] * len(runs))
+    X0[3, 2] = 35.0  # diverges at its first sample
+    reds = _batch_reductions(vm, robot_cfg)
+    # a load above 2.5 N (of its 4.9) ends a run: each run stops soon after its load comes
+    # on, two never (their load comes after the 2 s)
+    div = divergence_rules(robot_cfg) + (DivergenceRule("force", 1.0, 2.5),)
+    names = layout.log_columns
+    enc = encode(reds, div, names, layout.n_premises)
+    cols = np.arange(len(names))
+    got = lane_lib.run_batch(X0, inputs, cols, enc[:2], enc[2:])
+    ref = scalar_lib.run_batch(X0, inputs, cols, enc[:2], enc[2:])
+    for x, y in zip(got, ref, strict=True):
+        assert np.array_equal(x, y, equal_nan=True)
+    n_valid = got[2]
+    N = inputs.t.size
+    assert n_valid[3] == 1 and (n_valid < N).sum() == 12 and len(set(n_valid.tolist())) == 13
+    assert n_valid[7] == n_valid[13] == N

@@ -1,0 +1,159 @@
+"""The closed-loop step over several runs at once: CasADi's generated C, one SIMD lane per run.
+
+A sweep's runs share one loop and differ only in their inputs, so its batch driver can step
+``L`` runs per call: every work variable of the generated step becomes a vector of ``L``
+doubles (GCC's vector extensions), each arithmetic statement one vector instruction. Each
+lane does exactly the scalar code's operations in the scalar code's order, so every lane's
+numbers are the scalar step's, bit for bit: ``+ − × ÷`` and negation are correctly rounded
+per lane, the flags keep FMA contraction off, and every other statement (``sin``, ``cos``,
+``fmin`` …) runs per lane on CasADi's own expression, with each ``sin``/``cos`` pair of the
+same argument as one ``sincos`` call (what gcc already does for the scalar code).
+
+Measured on the sweep's ``complete-pio`` loop (6 RK4 sub-steps, 3,287 instructions per
+sample): 7.5 ms per 60 s run scalar; 5.6 ms with 2 lanes (SSE2), 4.8 ms with 8 lanes
+(AVX2). About 3.9 ms of the scalar run are its 49 ``sincos`` calls per sample, which stay
+scalar (a vector ``sin`` is not glibc's to the bit).
+"""
+
+from __future__ import annotations
+
+import re
+
+import casadi as ca
+
+__all__ = ["lanes_source", "LANE_TYPE"]
+
+#: C type of one work variable: ``L`` doubles (the source defines it for its own ``L``).
+LANE_TYPE = "tiago_ftc_vd"
+
+_VAR = re.compile(r"\ba(\d+)\b")
+_DECL = re.compile(r"^casadi_real (a\d+(?:, a\d+)*);$")
+_INPUT = re.compile(r"^(a\d+)=arg\[(\d+)\]\? arg\[\2\]\[(\d+)\] : 0;$")
+_OUTPUT = re.compile(r"^if \(res\[(\d+)\]!=0\) res\[\1\]\[(\d+)\]=(a\d+);$")
+_ASSIGN = re.compile(r"^(a\d+)=(.+);$")
+_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+_CONST = re.compile(rf"^{_NUMBER}$")
+# arithmetic only: variables, numbers, + - * / and parentheses (no call, no comparison)
+_ARITH = re.compile(rf"^(?:\s|a\d+|{_NUMBER}|[-+*/()])+$")
+_TRIG = re.compile(r"^(sin|cos)\((a\d+)\)$")
+
+
+def _body(step: ca.Function) -> list[str] | None:
+    """The statements of ``step``'s generated C (CasADi's own code for it), or None."""
+    cg = ca.CodeGenerator("lanes.c")
+    cg.add(step)
+    src = cg.dump()
+    head = "static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {\n"
+    if src.count(head) != 1 or "casadi_f1(" in src:
+        return None  # a step that calls other functions: not straight-line code
+    body = src[src.index(head) + len(head) :]
+    body = body[: body.index("\n}\n")]
+    lines = [ln.strip() for ln in body.splitlines() if ln.strip()]
+    if not lines or lines[-1] != "return 0;":
+        return None
+    return lines[:-1]
+
+
+def lanes_source(step: ca.Function, name: str, lanes: int, target: str | None = None) -> str | None:
+    """C function ``void name(const vd* s, const vd* u, vd* s_next, vd* log)`` evaluating
+    ``step(s, u) -> (s_next, log)`` in each of ``lanes`` lanes.
+
+    Parameters
+    ----------
+    step : casadi.Function
+        An SX function of two inputs and two outputs (the closed-loop step).
+    name : str
+        Name of the generated (static) C function.
+    lanes : int
+        Lanes per vector (2, 4 or 8).
+    target : str, optional
+        GCC ``target`` attribute of the function (e.g. ``"avx2"``); the rest of the library
+        keeps the baseline instruction set.
+
+    Returns
+    -------
+    str or None
+        The C source (a type definition, a broadcast helper and the function; to be placed
+        after CasADi's generated code, whose helpers it calls), or None where the step's code
+        has a statement this translation does not know (the caller then steps run by run).
+    """
+    if lanes not in (2, 4, 8) or not step.is_a("SXFunction"):
+        return None
+    if step.n_in() != 2 or step.n_out() != 2:
+        return None
+    lines = _body(step)
+    if lines is None:
+        return None
+    # sin and cos of the same variable, with no write to it (nor to the first result) between:
+    # one sincos at the first, its other value kept in a temporary until the second
+    pending: dict[str, tuple[int, str]] = {}
+    partner: dict[int, int] = {}
+    for k, ln in enumerate(lines):
+        m = _ASSIGN.match(ln)
+        if not m:
+            continue
+        dst, rhs = m.groups()
+        t = _TRIG.match(rhs)
+        if t:
+            fn, arg = t.groups()
+            if arg in pending and pending[arg][1] != fn:
+                partner[pending[arg][0]] = k
+                del pending[arg]
+            else:
+                pending[arg] = (k, fn)
+        # a write ends every pending pair on that variable
+        pending = {a: v for a, v in pending.items() if a != dst}
+    second = {v: k for k, v in partner.items()}
+    vd = LANE_TYPE
+    out = [
+        f"typedef double {vd} __attribute__((vector_size({8 * lanes})));",
+        f"static inline {vd} {name}_bc(casadi_real c) {{",
+        f"  {vd} v;",
+        "  int l;",
+        f"  for (l = 0; l < {lanes}; ++l) v[l] = c;",
+        "  return v;",
+        "}",
+        (f'__attribute__((target("{target}"))) ' if target else "")
+        + f"static void {name}(const {vd}* arg0, const {vd}* arg1, {vd}* res0, {vd}* res1) {{",
+        "  int l;",
+    ]
+    if partner:
+        out.append(f"  {vd} " + ", ".join(f"t{k}" for k in partner) + ";")
+    for k, ln in enumerate(lines):
+        if m := _DECL.match(ln):
+            out.append(f"  {vd} {m.group(1)};")
+        elif m := _INPUT.match(ln):
+            dst, i, j = m.groups()
+            if i not in ("0", "1"):
+                return None
+            out.append(f"  {dst}=arg{i}[{j}];")
+        elif m := _OUTPUT.match(ln):
+            i, j, src = m.groups()
+            if i not in ("0", "1"):
+                return None
+            out.append(f"  res{i}[{j}]={src};")
+        elif m := _ASSIGN.match(ln):
+            dst, rhs = m.groups()
+            if _CONST.match(rhs):
+                out.append(f"  {dst}={name}_bc({rhs});")
+            elif k in partner:
+                fn, arg = _TRIG.match(rhs).groups()
+                s, c = (dst, f"t{k}") if fn == "sin" else (f"t{k}", dst)
+                # gcc makes the two calls on one value a single sincos, as in the scalar code
+                out.append(
+                    f"  for (l = 0; l < {lanes}; ++l) {{ const casadi_real x = {arg}[l]; "
+                    f"{s}[l] = sin(x); {c}[l] = cos(x); }}"
+                )
+            elif k in second:
+                out.append(f"  {dst}=t{second[k]};")
+            elif _ARITH.match(rhs) and _VAR.search(rhs):
+                out.append(f"  {dst}={rhs};")  # one vector operation (numbers broadcast)
+            elif re.search(r"\b(arg|res|w|iw)\b", rhs):
+                return None  # reads the work arrays: not a statement of values
+            else:
+                per_lane = _VAR.sub(r"a\1[l]", rhs)
+                out.append(f"  for (l = 0; l < {lanes}; ++l) {dst}[l]={per_lane};")
+        else:
+            return None
+    out.append("}")
+    return "\n".join(out) + "\n"
