@@ -153,3 +153,41 @@ def test_lanes_batch_of_the_closed_loop_equals_the_scalar_batch(
     N = inputs.t.size
     assert n_valid[3] == 1 and (n_valid < N).sum() == 12 and len(set(n_valid.tolist())) == 13
     assert n_valid[7] == n_valid[13] == N
+
+
+def test_lanes_batch_through_the_hardware_chain_equals_the_scalar_batch(
+    robot_cfg, synth_cfg, designs
+):
+    """The whole hardware chain (encoder quantisation — a floor —, the velocity register,
+    a sample of latency, the servo's current quantisation, torque map, back-EMF and smoothed
+    friction, 14 sub-steps) in this machine's lanes: the same bits as the one-lane driver."""
+    from tiago_ftc.sim.batch import batch_inputs, divergence_rules
+    from tiago_ftc.sim.closed_loop import build_closed_loop
+    from tiago_ftc.sim.run import loop_spec
+
+    lanes, target = lane_plan()
+    runs = [
+        _variant("mass-on-top-hw", duration=0.6, **{"fault.magnitude.t_on": t})
+        for t in (0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55)
+    ]
+    spec = loop_spec(robot_cfg, synth_cfg, runs[0], load_controller("complete-pio"), designs)
+    vm = build_closed_loop(spec)
+    assert lanes_source(vm.step, "tiago_ftc_lanes", lanes, target) is not None
+    s = ca.SX.sym("s", vm.layout.n_state)
+    prem_fn = ca.Function(
+        PREMISES_NAME, [s], [vm.blocks.scheduler.premises(ca.vertcat(s[2:4], s[0:2]))]
+    )
+    lane_lib = _library(vm.step, prem_fn, lanes, target)
+    scalar_lib = _library(vm.step, prem_fn, 1, None)
+    inputs = batch_inputs(vm, runs, robot=robot_cfg, seeds=list(range(len(runs))))
+    X0 = np.stack([vm.x0(np.deg2rad([5.0, -3.0]), [0.0, 0.0])] * len(runs))
+    names = vm.layout.log_columns
+    enc = encode(_batch_reductions(vm, robot_cfg), divergence_rules(robot_cfg), names, 2)
+    cols = np.arange(len(names))
+    got = lane_lib.run_batch(X0, inputs, cols, enc[:2], enc[2:])
+    ref = scalar_lib.run_batch(X0, inputs, cols, enc[:2], enc[2:])
+    for x, y in zip(got, ref, strict=True):
+        assert np.array_equal(x, y, equal_nan=True)
+    assert (got[2] == inputs.t.size).all()
+    current = got[0][:, names.index("current2_mA")]
+    assert np.unique(current).size > 10  # the servo's current moved through its quanta
