@@ -166,12 +166,24 @@ def main() -> None:
             f"single-run loop time (60 s complete-pio run, compiled): {1e3 * t_loop:.2f} ms"
             f" (mean of {spread} ms, measured after each sweep)"
         )
+        from tiago_ftc.pipeline.compile_cache import lane_plan
+
         t_batch = batch_loop_time(s1k, tmp / "floor-batch")
+        lanes, target = lane_plan()
         print(
-            f"batch driver, per run (8 runs per call: the step, the true premises, inputs"
-            f" assembled from their parts, metrics folded): {1e3 * t_batch:.2f} ms"
+            f"batch driver, per run (8 runs per call, stepped {lanes} at a time"
+            f" ({target or 'baseline'} lanes): the step, the true premises, inputs assembled"
+            f" from their parts, metrics folded): {1e3 * t_batch:.2f} ms"
         )
         print(f"floor = runs × {1e3 * t_loop:.2f} ms ÷ {CORES} cores")
+        batch_floor = 10_000 * t_batch / CORES
+        ten_k = next((r for r in rows if r[1] == 10_000), None)
+        if ten_k is not None:
+            print(
+                f"against the batch driver's own time (10,000 × {1e3 * t_batch:.2f} ms ÷"
+                f" {CORES} = {batch_floor:.1f} s), the 10,000-run sweep is at"
+                f" {batch_floor / ten_k[2]:.2f}"
+            )
         print(
             f"{'sweep (process pool)':26s} {'wall [s]':>9s} {'runs/s':>8s} {'floor [s]':>10s}"
             f" {'floor/wall':>11s} {'execute [s]':>12s} {'floor/exec':>11s}"
