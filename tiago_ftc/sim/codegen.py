@@ -85,7 +85,7 @@ _BATCH_DRIVER = r"""
 #define TFTC_NS {ns}
 #define TFTC_NU {nu}
 #define TFTC_NY {ny}
-#define TFTC_NX ({ny} + {np} + 1)
+#define TFTC_NP {np}
 
 /* Run R runs of N samples (sweeps): run r starts from X0 + r*ns. Its inputs come in parts
    (tiago_ftc.sim.recipe): entry j of sample k's input vector is, for recipe row (kind, a, b),
@@ -132,13 +132,12 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
      the peak */
   casadi_real* est = 0;
   long long ne = 0;
-  /* per lane: state, next state, signals, input, the constants of the product entries */
-  casadi_real s[TFTC_L][TFTC_NS], s1[TFTC_L][TFTC_NS], x[TFTC_L][TFTC_NX];
-  casadi_real u[TFTC_L][TFTC_NU], cx[TFTC_L][TFTC_NU];
-  const casadi_real* uk[TFTC_L];
-#if TFTC_L > 1
-  tiago_ftc_vd sv[TFTC_NS], uv[TFTC_NU], s1v[TFTC_NS], yv[TFTC_NY];
-#endif
+  /* lane l of every vector is run r0 + l: state, next state, input, and the signals x =
+     [log, premises] (the vector step's own layout; one-lane drivers use one-element arrays) */
+  tiago_ftc_vd sv[TFTC_NS], s1v[TFTC_NS], uv[TFTC_NU], xv[TFTC_NY + TFTC_NP];
+  /* one lane stepped alone: its state, input, next state, log and premises */
+  casadi_real s0[TFTC_NS], u0[TFTC_NU], s10[TFTC_NS], y0[TFTC_NY], z0[TFTC_NP];
+  casadi_real cx[TFTC_L][TFTC_NU];  /* per lane: the constants of the product entries */
   int live[TFTC_L];
   /* the recipe as blocks of consecutive entries (j0, a0, b0, db, len) by kind, read once:
      per sample only contiguous copies and products remain */
@@ -177,15 +176,16 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
   ne = nk[5] + nk[6];
   est = (casadi_real*) malloc(sizeof(casadi_real) * (TFTC_L * 2 * ne * N + 1));
   if (!est) {{ free(iw); free(w); free(sum); free(rkbuf); return -1; }}
+#define TFTC_X(i) xv[(i)][l]  /* entry i of lane l's signals */
   for (r0 = 0; r0 < R && !flag; r0 += TFTC_L) {{
     const int nl = R - r0 < TFTC_L ? (int) (R - r0) : TFTC_L;  /* lanes of this group */
     int running = nl;
     for (l = 0; l < nl; ++l) {{
       const long long r = r0 + l;
       const casadi_real* cr = C + r * c;
-      memcpy(s[l], X0 + r * TFTC_NS, sizeof(casadi_real) * TFTC_NS);
+      for (j = 0; j < TFTC_NS; ++j) sv[j][l] = X0[r * TFTC_NS + j];
       for (i = 0; i < nb[2]; ++i)
-        for (q = 0; q < blk[2][i][4]; ++q) u[l][blk[2][i][0] + q] = cr[blk[2][i][1] + q];
+        for (q = 0; q < blk[2][i][4]; ++q) uv[blk[2][i][0] + q][l] = cr[blk[2][i][1] + q];
       for (j = 3; j <= 4; ++j)
         for (i = 0; i < nb[j]; ++i)
           for (q = 0; q < blk[j][i][4]; ++q)
@@ -196,85 +196,82 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
     }}
     for (k = 0; k < N && running; ++k) {{
       const casadi_real* gk = G + k * g;
-      for (l = 0; l < nl; ++l) {{
+      /* one vector step while it costs less than stepping the running lanes one by one
+         (8 lanes cost about five scalar steps, 2 about one and a half) */
+      const int vec = TFTC_L > 1 && 3 * running > 2 * TFTC_L;
+      for (l = 0; l < nl; ++l) {{  /* the sample's inputs, in place in the lanes */
         const casadi_real* pk = P + ((r0 + l) * N + k) * p;
-        casadi_real* ul = u[l];
         const casadi_real* cl = cx[l];
         if (!live[l]) continue;
-        uk[l] = whole ? pk : ul;
-        if (whole) continue;  /* whole inputs (every entry the run's own, in order) are read in place */
+        if (whole) {{  /* whole inputs (every entry the run's own, in order) */
+          if (vec) for (j = 0; j < TFTC_NU; ++j) uv[j][l] = pk[j];
+          continue;
+        }}
         for (i = 0; i < nb[0]; ++i) {{
           const long long* e = blk[0][i];
-          for (q = 0; q < e[4]; ++q) ul[e[0] + q] = gk[e[1] + q];
+          for (q = 0; q < e[4]; ++q) uv[e[0] + q][l] = gk[e[1] + q];
         }}
         for (i = 0; i < nb[1]; ++i) {{
           const long long* e = blk[1][i];
-          for (q = 0; q < e[4]; ++q) ul[e[0] + q] = pk[e[1] + q];
+          for (q = 0; q < e[4]; ++q) uv[e[0] + q][l] = pk[e[1] + q];
         }}
         for (i = 0; i < nb[3]; ++i) {{
           const long long* e = blk[3][i];
-          for (q = 0; q < e[4]; ++q) ul[e[0] + q] = pk[e[1] + q] * cl[e[0] + q];
+          for (q = 0; q < e[4]; ++q) uv[e[0] + q][l] = pk[e[1] + q] * cl[e[0] + q];
         }}
         for (i = 0; i < nb[4]; ++i) {{
           const long long* e = blk[4][i];
-          for (q = 0; q < e[4]; ++q) ul[e[0] + q] = -(pk[e[1] + q] * cl[e[0] + q]);
+          for (q = 0; q < e[4]; ++q) uv[e[0] + q][l] = -(pk[e[1] + q] * cl[e[0] + q]);
         }}
       }}
-      for (l = 0; l < nl; ++l) {{
-        if (!live[l]) continue;
-        arg[0] = s[l];
-        res[0] = x[l] + TFTC_NY;
-        if ({prem}(arg, res, iw, w, 0)) {{ flag = 2; break; }}
-      }}
-      if (flag) break;
 #if TFTC_L > 1
-      /* one vector step while it costs less than stepping the running lanes one by one
-         (8 lanes cost about five scalar steps, 2 about one and a half); an idle lane steps
-         a running lane's sample, its result dropped */
-      if (3 * running > 2 * TFTC_L) {{
-        int src[TFTC_L], p0 = 0;
+      if (vec) {{
+        /* an idle lane steps a running lane's sample (finite, and its result dropped) */
+        int p0 = 0;
         while (!live[p0]) ++p0;
-        for (l = 0; l < TFTC_L; ++l) src[l] = l < nl && live[l] ? l : p0;
-        for (j = 0; j < TFTC_NS; ++j)
-          for (l = 0; l < TFTC_L; ++l) sv[j][l] = s[src[l]][j];
-        for (j = 0; j < TFTC_NU; ++j)
-          for (l = 0; l < TFTC_L; ++l) uv[j][l] = uk[src[l]][j];
-        tiago_ftc_lanes(sv, uv, s1v, yv);
-        for (l = 0; l < nl; ++l) {{
-          if (!live[l]) continue;
-          for (j = 0; j < TFTC_NS; ++j) s1[l][j] = s1v[j][l];
-          for (j = 0; j < TFTC_NY; ++j) x[l][j] = yv[j][l];
+        for (l = 0; l < TFTC_L; ++l) {{
+          if (l < nl && live[l]) continue;
+          for (j = 0; j < TFTC_NS; ++j) sv[j][l] = sv[j][p0];
+          for (j = 0; j < TFTC_NU; ++j) uv[j][l] = uv[j][p0];
         }}
+        tiago_ftc_lanes(sv, uv, s1v, xv, xv + TFTC_NY);
       }} else
 #endif
       {{
         for (l = 0; l < nl; ++l) {{
           if (!live[l]) continue;
-          arg[0] = s[l];
-          arg[1] = uk[l];
-          res[0] = s1[l];
-          res[1] = x[l];
+          for (j = 0; j < TFTC_NS; ++j) s0[j] = sv[j][l];
+          if (!whole) for (j = 0; j < TFTC_NU; ++j) u0[j] = uv[j][l];
+          arg[0] = s0;
+          res[0] = z0;
+          if ({prem}(arg, res, iw, w, 0)) {{ flag = 2; break; }}
+          arg[0] = s0;
+          arg[1] = whole ? P + ((r0 + l) * N + k) * p : u0;
+          res[0] = s10;
+          res[1] = y0;
           if ({name}(arg, res, iw, w, 0)) {{ flag = 1; break; }}
+          for (j = 0; j < TFTC_NS; ++j) s1v[j][l] = s10[j];
+          for (j = 0; j < TFTC_NY; ++j) xv[j][l] = y0[j];
+          for (j = 0; j < TFTC_NP; ++j) xv[TFTC_NY + j][l] = z0[j];
         }}
         if (flag) break;
       }}
       for (l = 0; l < nl; ++l) {{
         const long long r = r0 + l;
-        const casadi_real* xl = x[l];
         casadi_real* sl = sum + l * nr;
         casadi_real* ml = cmp + l * nr;
         casadi_real* el = est + l * 2 * ne * N;
         int finite = 1, stop = 0;
         if (!live[l]) continue;
-        for (j = 0; j < m; ++j) Y[(r * m + j) * N + k] = xl[cols[j]];
-        for (j = 0; j < TFTC_NY && finite; ++j) finite = isfinite(xl[j]);
+        for (j = 0; j < m; ++j) Y[(r * m + j) * N + k] = TFTC_X(cols[j]);
+        for (j = 0; j < TFTC_NY && finite; ++j) finite = isfinite(xv[j][l]);
         stop = !finite;
-        for (j = 0; j < nd; ++j) stop |= fabs(xl[dcol[j]] * dpar[2 * j]) > dpar[2 * j + 1];
+        for (j = 0; j < nd; ++j) stop |= fabs(TFTC_X(dcol[j]) * dpar[2 * j]) > dpar[2 * j + 1];
         /* the reductions, grouped by kind (rk[kind][0..nk[kind]) index the rows) */
         for (i = 0; i < nk[0]; ++i) {{
           const long long j2 = rk[0][i], b = red[3 * j2 + 2];
-          const casadi_real va = xl[red[3 * j2 + 1]];
-          const casadi_real e = (b >= 0 ? va - xl[b] : va) * redp[3 * j2];
+          const casadi_real va = TFTC_X(red[3 * j2 + 1]);
+          const casadi_real e = (b >= 0 ? va - TFTC_X(b) : va) * redp[3 * j2];
           const casadi_real sq = e * e, t = sl[j2] + sq;
           if (isfinite(t))
             ml[j2] += fabs(sl[j2]) >= sq ? (sl[j2] - t) + sq : (sq - t) + sl[j2];
@@ -282,31 +279,30 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
         }}
         for (i = 0; i < nk[1]; ++i) {{
           const long long j2 = rk[1][i], b = red[3 * j2 + 2];
-          const casadi_real va = xl[red[3 * j2 + 1]];
-          const casadi_real e = fabs((b >= 0 ? va - xl[b] : va) * redp[3 * j2]);
+          const casadi_real va = TFTC_X(red[3 * j2 + 1]);
+          const casadi_real e = fabs((b >= 0 ? va - TFTC_X(b) : va) * redp[3 * j2]);
           if (isnan(e)) sl[j2] = NAN;
           else if (e > sl[j2]) sl[j2] = e;  /* false once the value is NaN: NaN stays */
         }}
         for (i = 0; i < nk[2]; ++i) {{
           const long long j2 = rk[2][i];
-          const casadi_real v = xl[red[3 * j2 + 1]] * redp[3 * j2];
+          const casadi_real v = TFTC_X(red[3 * j2 + 1]) * redp[3 * j2];
           if (v > redp[3 * j2 + 2] || v < redp[3 * j2 + 1]) sl[j2] = 1.0;
         }}
         for (i = 0; i < nk[3]; ++i) {{
           const long long j2 = rk[3][i];
-          if (fabs(xl[red[3 * j2 + 1]]) / redp[3 * j2 + 1] > redp[3 * j2 + 2]) sl[j2] = 1.0;
+          if (fabs(TFTC_X(red[3 * j2 + 1])) / redp[3 * j2 + 1] > redp[3 * j2 + 2]) sl[j2] = 1.0;
         }}
         for (i = 0; i < nk[4]; ++i) {{
           const long long j2 = rk[4][i];
-          if (fabs(xl[red[3 * j2 + 1]]) / redp[3 * j2 + 1] >= redp[3 * j2 + 2]) sl[j2] = 1.0;
+          if (fabs(TFTC_X(red[3 * j2 + 1])) / redp[3 * j2 + 1] >= redp[3 * j2 + 2]) sl[j2] = 1.0;
         }}
         for (i = 0; i < ne; ++i) {{
           const long long j2 = i < nk[5] ? rk[5][i] : rk[6][i - nk[5]];
-          const casadi_real va = xl[red[3 * j2 + 1]];
+          const casadi_real va = TFTC_X(red[3 * j2 + 1]);
           el[2 * i * N + k] = fabs(va);
-          el[(2 * i + 1) * N + k] = fabs(xl[red[3 * j2 + 2]] - va);
+          el[(2 * i + 1) * N + k] = fabs(TFTC_X(red[3 * j2 + 2]) - va);
         }}
-        memcpy(s[l], s1[l], sizeof(casadi_real) * TFTC_NS);
         if (stop) {{  /* its last sample: the lane is idle from here */
           nvalid[r] = k + 1;
           for (j = 0; j < m; ++j)
@@ -315,6 +311,7 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
           --running;
         }}
       }}
+      memcpy(sv, s1v, sizeof(sv));
     }}
     if (flag) break;  /* a failed evaluation: no numbers for this batch */
     for (l = 0; l < nl; ++l) {{
@@ -551,11 +548,21 @@ def generate_source(
     if premises.name() != PREMISES_NAME:
         raise ValueError(f"the premise function must be named {PREMISES_NAME!r}")
     cg.add(premises)
-    vector = lanes_source(step, "tiago_ftc_lanes", lanes, target) if lanes > 1 else None
+    vector = None
+    if lanes > 1 and step.is_a("SXFunction") and premises.is_a("SXFunction"):
+        # the step and the true premises in one function: one call per sample for all lanes
+        s = ca.SX.sym("s", step.size1_in(0))
+        u = ca.SX.sym("u", step.size1_in(1))
+        s_next, log = step(s, u)
+        fused = ca.Function("lanes_step", [s, u], [s_next, log, premises(s)], {"cse": True})
+        vector = lanes_source(fused, "tiago_ftc_lanes", lanes, target)
+    used = 1 if vector is None else lanes
+    if vector is None:  # one lane: the driver's lane arrays hold one number each
+        vector = "typedef casadi_real tiago_ftc_vd[1];\n"
     batch = _BATCH_DRIVER.format(
         name=name,
         prem=PREMISES_NAME,
-        lanes=1 if vector is None else lanes,
+        lanes=used,
         sz_arg=max(step.sz_arg(), premises.sz_arg()),
         sz_res=max(step.sz_res(), premises.sz_res()),
         sz_iw=max(step.sz_iw(), premises.sz_iw()),
@@ -565,4 +572,4 @@ def generate_source(
         ny=step.size1_out(1),
         np=premises.size1_out(0),
     )
-    return cg.dump() + driver + (vector or "") + batch
+    return cg.dump() + driver + vector + batch

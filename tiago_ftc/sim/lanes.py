@@ -55,13 +55,14 @@ def _body(step: ca.Function) -> list[str] | None:
 
 
 def lanes_source(step: ca.Function, name: str, lanes: int, target: str | None = None) -> str | None:
-    """C function ``void name(const vd* s, const vd* u, vd* s_next, vd* log)`` evaluating
-    ``step(s, u) -> (s_next, log)`` in each of ``lanes`` lanes.
+    """C function ``void name(const vd* arg0, …, vd* res0, …)`` evaluating ``step`` in each of
+    ``lanes`` lanes: input ``i`` entry ``j`` of lane ``l`` is ``arg{i}[j][l]``.
 
     Parameters
     ----------
     step : casadi.Function
-        An SX function of two inputs and two outputs (the closed-loop step).
+        An SX function (the closed-loop step with the true premises: ``(s, u) -> (s_next,
+        log, z)``).
     name : str
         Name of the generated (static) C function.
     lanes : int
@@ -78,8 +79,6 @@ def lanes_source(step: ca.Function, name: str, lanes: int, target: str | None = 
         has a statement this translation does not know (the caller then steps run by run).
     """
     if lanes not in (2, 4, 8) or not step.is_a("SXFunction"):
-        return None
-    if step.n_in() != 2 or step.n_out() != 2:
         return None
     lines = _body(step)
     if lines is None:
@@ -114,7 +113,12 @@ def lanes_source(step: ca.Function, name: str, lanes: int, target: str | None = 
         "  return v;",
         "}",
         (f'__attribute__((target("{target}"))) ' if target else "")
-        + f"static void {name}(const {vd}* arg0, const {vd}* arg1, {vd}* res0, {vd}* res1) {{",
+        + f"static void {name}("
+        + ", ".join(
+            [f"const {vd}* arg{i}" for i in range(step.n_in())]
+            + [f"{vd}* res{i}" for i in range(step.n_out())]
+        )
+        + ") {",
         "  int l;",
     ]
     if partner:
@@ -124,13 +128,9 @@ def lanes_source(step: ca.Function, name: str, lanes: int, target: str | None = 
             out.append(f"  {vd} {m.group(1)};")
         elif m := _INPUT.match(ln):
             dst, i, j = m.groups()
-            if i not in ("0", "1"):
-                return None
             out.append(f"  {dst}=arg{i}[{j}];")
         elif m := _OUTPUT.match(ln):
             i, j, src = m.groups()
-            if i not in ("0", "1"):
-                return None
             out.append(f"  res{i}[{j}]={src};")
         elif m := _ASSIGN.match(ln):
             dst, rhs = m.groups()
