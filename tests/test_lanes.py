@@ -107,7 +107,7 @@ def test_lanes_batch_of_the_closed_loop_equals_the_scalar_batch(
     robot_cfg, synth_cfg, designs, lanes, target
 ):
     """The sweep's ``complete-pio`` loop, fourteen runs whose load comes on at different
-    times, twelve diverging at different samples (so lanes go idle mid-group and the
+    times, twelve diverging (two at their first sample, one with a NaN log) (so lanes go idle mid-group and the
     driver switches from the vector step to run-by-run stepping): kept signals, every
     reduction and the valid lengths equal the one-lane driver's, bit for bit."""
     from tiago_ftc.sim.batch import batch_inputs, divergence_rules
@@ -138,6 +138,7 @@ def test_lanes_batch_of_the_closed_loop_equals_the_scalar_batch(
     inputs = batch_inputs(vm, runs, robot=robot_cfg, seeds=list(range(len(runs))))
     X0 = np.stack([vm.x0([0.0, 0.0], [0.0, 0.0])] * len(runs))
     X0[3, 2] = 35.0  # diverges at its first sample
+    X0[5, 3] = np.nan  # a non-finite log from the first sample
     reds = _batch_reductions(vm, robot_cfg)
     # a load above 2.5 N (of its 4.9) ends a run: each run stops soon after its load comes
     # on, two never (their load comes after the 2 s)
@@ -151,7 +152,9 @@ def test_lanes_batch_of_the_closed_loop_equals_the_scalar_batch(
         assert np.array_equal(x, y, equal_nan=True)
     n_valid = got[2]
     N = inputs.t.size
-    assert n_valid[3] == 1 and (n_valid < N).sum() == 12 and len(set(n_valid.tolist())) == 13
+    assert n_valid[3] == n_valid[5] == 1
+    assert (n_valid < N).sum() == 12 and len(set(n_valid.tolist())) == 12
+    assert np.isnan(got[1][5]).any()  # its sums and maxima are NaN
     assert n_valid[7] == n_valid[13] == N
 
 

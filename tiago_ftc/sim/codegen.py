@@ -138,7 +138,7 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
   /* one lane stepped alone: its state, input, next state, log and premises */
   casadi_real s0[TFTC_NS], u0[TFTC_NU], s10[TFTC_NS], y0[TFTC_NY], z0[TFTC_NP];
   casadi_real cx[TFTC_L][TFTC_NU];  /* per lane: the constants of the product entries */
-  int live[TFTC_L];
+  int live[TFTC_L], fin[TFTC_L];
   /* the recipe as blocks of consecutive entries (j0, a0, b0, db, len) by kind, read once:
      per sample only contiguous copies and products remain */
   long long blk[5][TFTC_NU][5], nb[5] = {{0, 0, 0, 0, 0}};
@@ -256,16 +256,25 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
         }}
         if (flag) break;
       }}
+#if TFTC_L > 1
+      {{  /* x − x is 0 where x is finite, NaN where not: their sum tests every lane's log */
+        tiago_ftc_vd bad = xv[0] - xv[0];
+        for (j = 1; j < TFTC_NY; ++j) bad += xv[j] - xv[j];
+        for (l = 0; l < TFTC_L; ++l) fin[l] = bad[l] == 0.0;
+      }}
+#else
+      for (l = 0; l < nl; ++l)
+        for (fin[l] = 1, j = 0; j < TFTC_NY && fin[l]; ++j) fin[l] = isfinite(xv[j][l]);
+#endif
       for (l = 0; l < nl; ++l) {{
         const long long r = r0 + l;
         casadi_real* sl = sum + l * nr;
         casadi_real* ml = cmp + l * nr;
         casadi_real* el = est + l * 2 * ne * N;
-        int finite = 1, stop = 0;
+        int stop = 0;
         if (!live[l]) continue;
         for (j = 0; j < m; ++j) Y[(r * m + j) * N + k] = TFTC_X(cols[j]);
-        for (j = 0; j < TFTC_NY && finite; ++j) finite = isfinite(xv[j][l]);
-        stop = !finite;
+        stop = !fin[l];
         for (j = 0; j < nd; ++j) stop |= fabs(TFTC_X(dcol[j]) * dpar[2 * j]) > dpar[2 * j + 1];
         /* the reductions, grouped by kind (rk[kind][0..nk[kind]) index the rows) */
         for (i = 0; i < nk[0]; ++i) {{
