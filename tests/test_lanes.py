@@ -194,3 +194,33 @@ def test_lanes_batch_through_the_hardware_chain_equals_the_scalar_batch(
     assert (got[2] == inputs.t.size).all()
     current = got[0][:, names.index("current2_mA")]
     assert np.unique(current).size > 10  # the servo's current moved through its quanta
+
+
+def test_a_compiler_that_cannot_build_the_lanes_falls_back_to_one_lane(
+    robot_cfg, synth_cfg, designs, monkeypatch, tmp_path
+):
+    """Where the vector step does not compile (a compiler without GCC's vector extensions),
+    a sweep's loop is built with the one-lane driver: still batched, the same numbers."""
+    from tiago_ftc.pipeline import compile_cache
+    from tiago_ftc.sim import codegen
+    from tiago_ftc.sim.batch import batch_inputs, divergence_rules
+    from tiago_ftc.sim.closed_loop import build_closed_loop
+    from tiago_ftc.sim.run import loop_spec
+
+    monkeypatch.setenv("TIAGO_FTC_CACHE", str(tmp_path))
+    scen = _variant("mass-on-top", duration=0.5)
+    spec = loop_spec(robot_cfg, synth_cfg, scen, load_controller("complete"), designs)
+    good = build_closed_loop(spec, compiler=compile_cache.compile_loop)
+    monkeypatch.setattr(codegen, "lanes_source", lambda *a, **k: "this is not C;\n")
+    lanes = build_closed_loop(
+        spec, compiler=lambda st, pr: compile_cache.compile_loop(st, pr, batched=True)
+    )
+    assert lanes.compiled.batched
+    assert sorted(p.suffix for p in tmp_path.iterdir()) == [".so"]  # no lanes library
+    inputs = batch_inputs(good, [scen] * 3, robot=robot_cfg, seeds=[1, 2, 3])
+    X0 = np.stack([good.x0([0.0, 0.0], [0.0, 0.0])] * 3)
+    cols = ["theta1", "theta2"]
+    a = good.run_batch(X0, inputs, cols, (), divergence_rules(robot_cfg))
+    b = lanes.run_batch(X0, inputs, cols, (), divergence_rules(robot_cfg))
+    for x, y in zip(a, b, strict=True):
+        assert np.array_equal(x, y, equal_nan=True)

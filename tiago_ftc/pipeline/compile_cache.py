@@ -211,8 +211,17 @@ def compile_loop(
     RuntimeError
         No C compiler, or compilation failed.
     """
-    lanes, target = lane_plan() if batched and premises is not None else (1, None)
-    target = build_library(step.name(), generate_source(step, premises, lanes, target))
+    lanes, cpu = lane_plan() if batched and premises is not None else (1, None)
+    target = None
+    if lanes > 1:
+        try:
+            target = build_library(step.name(), generate_source(step, premises, lanes, cpu))
+        except RuntimeError:
+            # a compiler without GCC's vector extensions or target attributes: one lane,
+            # the same numbers
+            target = None
+    if target is None:
+        target = build_library(step.name(), generate_source(step, premises))
     n_prem = 0 if premises is None else premises.size1_out(0)
     return CompiledLoop(target, step.size1_in(0), step.size1_in(1), step.size1_out(1), n_prem)
 
