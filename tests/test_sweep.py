@@ -93,6 +93,29 @@ def test_same_numbers_with_jobs_1_and_jobs_2(tmp_path):
     )
 
 
+def test_large_sweeps_step_their_runs_in_lanes_with_the_same_rows(tmp_path, monkeypatch):
+    """Below LANES_MIN_RUNS a sweep's loops keep the one-lane driver; at or above it they
+    step several runs per call: the same rows, and the cache holds the lanes library."""
+    from tiago_ftc.pipeline import sweep as sweep_mod
+    from tiago_ftc.pipeline import workers
+
+    sw = _sweep(tmp_path, runs=9, shard=9, duration=1.0, controllers=["complete-pio"])
+    tables = {}
+    for label, threshold in (("one", 10), ("lanes", 9)):
+        monkeypatch.setattr(sweep_mod, "LANES_MIN_RUNS", threshold)
+        monkeypatch.setattr(workers, "_LOOPS", {})  # this process's loops, built afresh
+        monkeypatch.setenv("TIAGO_FTC_CACHE", str(tmp_path / f"cc-{label}"))
+        out = tmp_path / label
+        res = runner.invoke(app, ["sweep", str(sw), "--out", str(out), "--jobs", "1"])
+        assert res.exit_code == 0, res.output
+        tables[label] = _rows(out).drop(columns="wall_time_s")
+        libs = [p.read_bytes() for p in (tmp_path / f"cc-{label}").glob("closed_loop*.so")]
+        assert len(libs) == 1
+        assert (b"tiago_ftc_lanes" in libs[0]) == (label == "lanes")
+    assert len(tables["one"]) == 9
+    pd.testing.assert_frame_equal(tables["one"], tables["lanes"])
+
+
 @pytest.mark.slow
 def test_killed_sweep_resumes_without_redoing_shards(tmp_path):
     sw = _sweep(tmp_path, name="resume", runs=24, shard=1, duration=20.0)

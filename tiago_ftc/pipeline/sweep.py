@@ -61,6 +61,13 @@ __all__ = [
     "check_scheduler",
 ]
 
+#: Fewest runs to simulate for which a sweep builds its loops with the vector step
+#: (``build_loop(batched=True)``, docs/sweeps.md). It costs ≈ 0.9–1 s more gcc, once, while
+#: the workers wait, and saves ≈ 2.9 ms of CPU per run (8.7 → 5.8 ms per 60 s run on this
+#: 2-core machine): it pays from about 700 runs (1,000-run cold sweeps measured alike with and
+#: without it, interleaved).
+LANES_MIN_RUNS = 800
+
 
 @dataclass
 class SweepPlan:
@@ -327,10 +334,13 @@ def execute_sweep(
     specs = [loop_spec(plan.robot, plan.synthesis, base, c, stored.result) for c in ctrls]
     if on_phase:
         on_phase("compile", len(specs) if scheduler is None else 0)
+    todo = [s for s in range(n_shards) if not _shard_path(d, s, cfg.format).is_file()]
+    n_todo = sum(len(plan.runs[s * cfg.shard_size : (s + 1) * cfg.shard_size]) for s in todo)
+    lanes = n_todo >= LANES_MIN_RUNS
     if scheduler is None:
         # once, before the workers start: otherwise each worker compiles every loop itself
         # (a cluster's workers have their own caches and compile there)
-        precompile(specs, jobs, on_compiled, batched=True)
+        precompile(specs, jobs, on_compiled, batched=lanes)
     write_json(
         d / "sweep.json",
         {
@@ -358,6 +368,7 @@ def execute_sweep(
                 specs=specs,
                 duration=cfg.duration,
                 traces=save_traces,
+                lanes=lanes,
             )
         )
     done = skipped

@@ -118,6 +118,7 @@ class ShardTask:
     specs: list[LoopSpec]  # one per controller; the substeps are the base scenario's
     duration: float | None
     traces: int = 0  # runs with an index below this also return their whole trace
+    lanes: bool = True  # the loops' batch driver steps several runs per call (build_loop)
 
 
 def run_metrics(res: RunResult) -> dict:
@@ -181,7 +182,7 @@ def _run_group(
     Fills ``cells[(run index, c)]`` with the rows' metrics and ``traces`` with the whole runs
     asked for; adds to ``timing``. ``shared_inputs`` holds the chunk's inputs by layout.
     """
-    loop = build_loop(spec, batched=True)
+    loop = build_loop(spec, batched=task.lanes)
     t0 = time.perf_counter()
     group = [scens[i] for i in idx]
     robot = spec.plant_robot
