@@ -656,6 +656,20 @@ def test_summary_claims_judge_only_what_has_a_reference():
     )
     one = summary_claims({"limits": lim.iloc[[0, 2]]}, ReportSpec(thesis_comparison=False))
     assert "ts box left: 1 run, worst push/a" in one.detail.iloc[0]
+    # positions: runs that only graze a limit (a reference running to it) are counted apart
+    pos = lim.copy()
+    pos["position_exceeded"] = [True, True, False]
+    pos["limits_ok"] = False
+    pos[["worst_position", "worst_position_value", "position_limit", "position_margin"]] = [
+        ["theta2", 45.3, 45.0, -0.3],
+        ["theta1", -81.0, -75.0, -6.0],
+        ["theta1", 10.0, 75.0, 65.0],
+    ]
+    detail = summary_claims({"limits": pos}, ReportSpec(thesis_comparison=False)).detail.iloc[0]
+    assert (
+        "position exceeded: 2 runs (1 of them by under 1 deg: within tracking error of it), "
+        "worst push/b theta1 = -81 deg (limit -75 deg, beyond it by 6 deg)"
+    ) in detail
 
 
 def test_premise_table_of_a_head_without_the_thesis_structure():

@@ -26,6 +26,11 @@ __all__ = [
 ]
 
 
+#: A run past a position limit by less than this (deg) grazes it: the summary counts those
+#: apart, since a reference that runs to the limit is passed by any tracking overshoot.
+GRAZE_DEG = 1.0
+
+
 def _fmt(v) -> str:
     if isinstance(v, float | np.floating):
         if math.isnan(v):
@@ -347,9 +352,18 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
             w = hit.loc[hit[f"{key}_margin"].idxmin()]
             runs = "run" if len(hit) == 1 else "runs"
             u = f" {unit}" if unit else ""
+            near = ""
+            if key == "position":
+                # a reference that runs to a limit (the thesis's both do) is passed by any
+                # overshoot: say how many runs only graze it
+                n = int((hit["position_margin"] >= -GRAZE_DEG).sum())
+                if n:
+                    near = (
+                        f" ({n} of them by under {GRAZE_DEG:g} {unit}: within tracking error of it)"
+                    )
             parts.append(
-                f"{flag.replace('_', ' ')}: {len(hit)} {runs}, worst {w.scenario}/{w.controller} "
-                f"{w[f'worst_{key}']} = {w[f'worst_{key}_value']:.4g}{u} "
+                f"{flag.replace('_', ' ')}: {len(hit)} {runs}{near}, worst {w.scenario}/"
+                f"{w.controller} {w[f'worst_{key}']} = {w[f'worst_{key}_value']:.4g}{u} "
                 f"(limit {w[f'{key}_limit']:.4g}{u}, beyond it by {-w[f'{key}_margin']:.3g}{u})"
             )
         rows.append(
