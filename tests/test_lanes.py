@@ -15,7 +15,7 @@ import pytest
 from tests.test_sim import _batch_reductions, _variant
 from tiago_ftc.config.names import load_controller
 from tiago_ftc.pipeline.compile_cache import build_library, lane_plan
-from tiago_ftc.sim.codegen import PREMISES_NAME, CompiledLoop, generate_source
+from tiago_ftc.sim.codegen import PREMISES_NAME, CompiledLoop, generate_source, generate_sources
 from tiago_ftc.sim.lanes import lanes_source
 from tiago_ftc.sim.recipe import BatchInputs
 from tiago_ftc.sim.reductions import DivergenceRule, encode
@@ -36,9 +36,14 @@ def designs(robot_cfg, synth_cfg, tmp_path_factory):
     ).result
 
 
-def _library(step: ca.Function, premises: ca.Function, lanes: int, target) -> CompiledLoop:
-    src = generate_source(step, premises, lanes, target)
-    lib = build_library(step.name(), src)
+def _library(
+    step: ca.Function, premises: ca.Function, lanes: int, target, split: bool = True
+) -> CompiledLoop:
+    """The library as sweeps build it (the vector step in a file of its own), or in one file."""
+    src = generate_sources(step, premises, lanes, target) if split and lanes > 1 else None
+    if split and lanes > 1:
+        assert src is not None  # the two-file build is the one exercised
+    lib = build_library(step.name(), src or generate_source(step, premises, lanes, target))
     return CompiledLoop(
         lib, step.size1_in(0), step.size1_in(1), step.size1_out(1), premises.size1_out(0)
     )
@@ -73,6 +78,7 @@ def test_translated_toy_step_equals_the_scalar_step_in_every_lane(lanes, target)
     step, prem = _toy()
     assert lanes_source(step, "tiago_ftc_lanes", lanes, target) is not None
     lane_lib = _library(step, prem, lanes, target)
+    one_file = _library(step, prem, lanes, target, split=False)
     scalar_lib = _library(step, prem, 1, None)
     rng = np.random.default_rng(7)
     R, N = 2 * lanes + 3, 400  # whole groups, and a last group with idle lanes
@@ -83,8 +89,9 @@ def test_translated_toy_step_equals_the_scalar_step_in_every_lane(lanes, target)
     ri, rf, di, df = encode((), (), ["b", "c", "d", "e"], 2)
     got = lane_lib.run_batch(X0, inputs, cols, (ri, rf), (di, df))
     ref = scalar_lib.run_batch(X0, inputs, cols, (ri, rf), (di, df))
-    for x, y in zip(got, ref, strict=True):
-        assert np.array_equal(x, y, equal_nan=True)
+    alone = one_file.run_batch(X0, inputs, cols, (ri, rf), (di, df))
+    for x, y, z in zip(got, ref, alone, strict=True):
+        assert np.array_equal(x, y, equal_nan=True) and np.array_equal(z, y, equal_nan=True)
     assert (got[2] == N).all()
     for r in range(R):
         _, log = scalar_lib.run(X0[r], U[r])
@@ -203,6 +210,7 @@ def test_a_compiler_that_cannot_build_the_lanes_falls_back_to_one_lane(
     a sweep's loop is built with the one-lane driver: still batched, the same numbers."""
     from tiago_ftc.pipeline import compile_cache
     from tiago_ftc.sim import codegen
+    from tiago_ftc.sim import lanes as lanes_mod
     from tiago_ftc.sim.batch import batch_inputs, divergence_rules
     from tiago_ftc.sim.closed_loop import build_closed_loop
     from tiago_ftc.sim.run import loop_spec
@@ -211,7 +219,8 @@ def test_a_compiler_that_cannot_build_the_lanes_falls_back_to_one_lane(
     scen = _variant("mass-on-top", duration=0.5)
     spec = loop_spec(robot_cfg, synth_cfg, scen, load_controller("complete"), designs)
     good = build_closed_loop(spec, compiler=compile_cache.compile_loop)
-    monkeypatch.setattr(codegen, "lanes_source", lambda *a, **k: "this is not C;\n")
+    for mod in (codegen, lanes_mod):  # the one-file and the two-file builds
+        monkeypatch.setattr(mod, "lanes_source", lambda *a, **k: "this is not C;\n")
     lanes = build_closed_loop(
         spec, compiler=lambda st, pr: compile_cache.compile_loop(st, pr, batched=True)
     )

@@ -17,7 +17,13 @@ from pathlib import Path
 import casadi as ca
 
 from tiago_ftc.io import canonical_json
-from tiago_ftc.sim.codegen import CompiledLoop, compiler_available, generate_source, loop_cflags
+from tiago_ftc.sim.codegen import (
+    CompiledLoop,
+    compiler_available,
+    generate_source,
+    generate_sources,
+    loop_cflags,
+)
 
 __all__ = [
     "BACKENDS",
@@ -107,20 +113,54 @@ def plant_cflags() -> list[str]:
     return flags if "TIAGO_FTC_OPT_LEVEL" in os.environ else ["-O1", *flags[1:]]
 
 
-def _target(name: str, code: str, flags: list[str] | None = None) -> tuple[str, list[str], Path]:
+def _target(
+    name: str, code: str | list[str], flags: list[str] | None = None
+) -> tuple[str, list[str], Path]:
     """Compiler, flags (default :func:`~tiago_ftc.sim.codegen.loop_cflags`) and cached library
-    path of C source ``code``."""
+    path of C source ``code`` (one file, or several linked into one library)."""
     cc = compiler_available()
     if cc is None:
         raise RuntimeError("no C compiler found (set CC or install gcc)")
     flags = loop_cflags() if flags is None else list(flags)
-    key = hashlib.sha256((code + " ".join(flags) + cc).encode()).hexdigest()[:20]
+    text = code if isinstance(code, str) else "\n/* next file */\n".join(code)
+    key = hashlib.sha256((text + " ".join(flags) + cc).encode()).hexdigest()[:20]
     return cc, flags, cache_dir() / f"{name}_{key}.so"
 
 
-def build_library(name: str, code: str, flags: list[str] | None = None) -> Path:
+def _compile_files(cc: str, flags: list[str], sources: list[str], tmp: Path) -> Path:
+    """Compile ``sources`` at once, one gcc per file (each on its own core), then link them
+    into one shared library; returns its path in ``tmp``."""
+    objs, procs = [], []
+    compile_flags = [f for f in flags if f != "-shared"]
+    for i, code in enumerate(sources):
+        src = tmp / f"part{i}.c"
+        src.write_text(code)
+        objs.append(tmp / f"part{i}.o")
+        procs.append(
+            subprocess.Popen(
+                [cc, *compile_flags, "-c", str(src), "-o", str(objs[-1])],
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.PIPE,
+                text=True,
+            )
+        )
+    errors = [p.communicate()[1] for p in procs]
+    for p, err in zip(procs, errors, strict=True):
+        if p.returncode != 0:
+            raise RuntimeError(f"C compilation failed: {err[-2000:]}")
+    out = tmp / "out.so"
+    res = subprocess.run(
+        [cc, *flags, *map(str, objs), "-o", str(out), "-lm"], capture_output=True, text=True
+    )
+    if res.returncode != 0:
+        raise RuntimeError(f"linking failed: {res.stderr[-2000:]}")
+    return out
+
+
+def build_library(name: str, code: str | list[str], flags: list[str] | None = None) -> Path:
     """The shared object of C source ``code``: from the cache, from a background build of
-    this process, or compiled into the cache now.
+    this process, or compiled into the cache now. Several sources (a list) are compiled in
+    parallel and linked into one library.
 
     Raises
     ------
@@ -131,6 +171,9 @@ def build_library(name: str, code: str, flags: list[str] | None = None) -> Path:
     pending = _PENDING.pop(target, None)
     if pending is not None:
         return pending.finish()
+    if not target.is_file() and not isinstance(code, str):
+        with tempfile.TemporaryDirectory() as tmp:
+            _install(_compile_files(cc, flags, list(code), Path(tmp)), target)
     if not target.is_file():
         with tempfile.TemporaryDirectory() as tmp:
             src = Path(tmp) / f"{name}.c"
@@ -214,12 +257,17 @@ def compile_loop(
     lanes, cpu = lane_plan() if batched and premises is not None else (1, None)
     target = None
     if lanes > 1:
-        try:
-            target = build_library(step.name(), generate_source(step, premises, lanes, cpu))
-        except RuntimeError:
-            # a compiler without GCC's vector extensions or target attributes: one lane,
-            # the same numbers
-            target = None
+        # the vector step in a file of its own, compiled beside the rest (≈ 1 s less wall
+        # than one file); else in the one file
+        split = generate_sources(step, premises, lanes, cpu)
+        for code in ([split] if split else []) + [generate_source(step, premises, lanes, cpu)]:
+            try:
+                target = build_library(step.name(), code)
+                break
+            except RuntimeError:
+                # a compiler without GCC's vector extensions or target attributes: at
+                # last one lane, the same numbers
+                target = None
     if target is None:
         target = build_library(step.name(), generate_source(step, premises))
     n_prem = 0 if premises is None else premises.size1_out(0)

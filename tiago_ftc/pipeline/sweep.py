@@ -62,11 +62,11 @@ __all__ = [
 ]
 
 #: Fewest runs to simulate for which a sweep builds its loops with the vector step
-#: (``build_loop(batched=True)``, docs/sweeps.md). It costs ≈ 0.9–1 s more gcc, once, while
-#: the workers wait, and saves ≈ 2.9 ms of CPU per run (8.7 → 5.8 ms per 60 s run on this
-#: 2-core machine): it pays from about 700 runs (1,000-run cold sweeps measured alike with and
-#: without it, interleaved).
-LANES_MIN_RUNS = 800
+#: (``build_loop(batched=True)``, docs/sweeps.md). It costs ≈ 0.6 s more compilation, once,
+#: while the workers wait (1.3–1.4 s for the two files compiled side by side against 0.7–0.8 s
+#: for the one-lane library), and saves ≈ 2.9 ms of CPU per run (8.7 → 5.8 ms per 60 s run on
+#: this 2-core machine, ≈ 1.45 ms of wall time): it pays from about 420 runs.
+LANES_MIN_RUNS = 500
 
 
 @dataclass

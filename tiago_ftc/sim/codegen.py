@@ -18,10 +18,17 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from tiago_ftc.sim.lanes import lanes_source
+from tiago_ftc.sim.lanes import lanes_declaration, lanes_source, lanes_unit
 from tiago_ftc.sim.recipe import BatchInputs
 
-__all__ = ["compiler_available", "CompiledLoop", "generate_source", "CFLAGS", "loop_cflags"]
+__all__ = [
+    "compiler_available",
+    "CompiledLoop",
+    "generate_source",
+    "generate_sources",
+    "CFLAGS",
+    "loop_cflags",
+]
 
 #: Symbol of the optional premise function compiled beside the step (batched sweeps).
 PREMISES_NAME = "true_premises"
@@ -557,21 +564,70 @@ def generate_source(
     if premises.name() != PREMISES_NAME:
         raise ValueError(f"the premise function must be named {PREMISES_NAME!r}")
     cg.add(premises)
-    vector = None
-    if lanes > 1 and step.is_a("SXFunction") and premises.is_a("SXFunction"):
-        # the step and the true premises in one function: one call per sample for all lanes
-        s = ca.SX.sym("s", step.size1_in(0))
-        u = ca.SX.sym("u", step.size1_in(1))
-        s_next, log = step(s, u)
-        fused = ca.Function("lanes_step", [s, u], [s_next, log, premises(s)], {"cse": True})
-        vector = lanes_source(fused, "tiago_ftc_lanes", lanes, target)
+    fused = _fused(step, premises) if lanes > 1 else None
+    vector = None if fused is None else lanes_source(fused, LANES_NAME, lanes, target)
     used = 1 if vector is None else lanes
     if vector is None:  # one lane: the driver's lane arrays hold one number each
         vector = "typedef casadi_real tiago_ftc_vd[1];\n"
-    batch = _BATCH_DRIVER.format(
+    return cg.dump() + driver + vector + _batch_driver(step, premises, used)
+
+
+def generate_sources(
+    step: ca.Function, premises: ca.Function, lanes: int, target: str | None = None
+) -> list[str] | None:
+    """The library of :func:`generate_source` with ``lanes`` lanes as two C files compiled in
+    parallel: the step, its drivers and the premises; and the vector step on its own
+    (:func:`~tiago_ftc.sim.lanes.lanes_unit`), the larger compilation. None where the step
+    does not translate (:func:`generate_source` then gives one lane)."""
+    if premises.name() != PREMISES_NAME:
+        raise ValueError(f"the premise function must be named {PREMISES_NAME!r}")
+    fused = _fused(step, premises) if lanes > 1 else None
+    unit = None if fused is None else lanes_unit(fused, LANES_NAME, lanes, target)
+    if unit is None:
+        return None
+    name = step.name()
+    cg = ca.CodeGenerator(f"{name}.c")
+    cg.add(step)
+    cg.add(premises)
+    driver = _DRIVER.format(
         name=name,
+        sz_arg=step.sz_arg(),
+        sz_res=step.sz_res(),
+        sz_iw=step.sz_iw(),
+        sz_w=step.sz_w(),
+        ns=step.size1_in(0),
+        nu=step.size1_in(1),
+        ny=step.size1_out(1),
+    )
+    main = (
+        cg.dump()
+        + driver
+        + lanes_declaration(fused, LANES_NAME, lanes)
+        + _batch_driver(step, premises, lanes)
+    )
+    return [main, unit]
+
+
+#: Name of the vector step in the batch driver's library.
+LANES_NAME = "tiago_ftc_lanes"
+
+
+def _fused(step: ca.Function, premises: ca.Function) -> ca.Function | None:
+    """The step and the true premises as one SX function ``(s, u) -> (s_next, log, z)``: one
+    vector call per sample for all lanes (the same expressions, so the same numbers)."""
+    if not (step.is_a("SXFunction") and premises.is_a("SXFunction")):
+        return None
+    s = ca.SX.sym("s", step.size1_in(0))
+    u = ca.SX.sym("u", step.size1_in(1))
+    s_next, log = step(s, u)
+    return ca.Function("lanes_step", [s, u], [s_next, log, premises(s)], {"cse": True})
+
+
+def _batch_driver(step: ca.Function, premises: ca.Function, lanes: int) -> str:
+    return _BATCH_DRIVER.format(
+        name=step.name(),
         prem=PREMISES_NAME,
-        lanes=used,
+        lanes=lanes,
         sz_arg=max(step.sz_arg(), premises.sz_arg()),
         sz_res=max(step.sz_res(), premises.sz_res()),
         sz_iw=max(step.sz_iw(), premises.sz_iw()),
@@ -581,4 +637,3 @@ def generate_source(
         ny=step.size1_out(1),
         np=premises.size1_out(0),
     )
-    return cg.dump() + driver + vector + batch

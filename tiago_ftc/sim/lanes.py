@@ -21,7 +21,7 @@ import re
 
 import casadi as ca
 
-__all__ = ["lanes_source", "LANE_TYPE"]
+__all__ = ["lanes_source", "lanes_unit", "lanes_declaration", "LANE_TYPE"]
 
 #: C type of one work variable: ``L`` doubles (the source defines it for its own ``L``).
 LANE_TYPE = "tiago_ftc_vd"
@@ -54,7 +54,9 @@ def _body(step: ca.Function) -> list[str] | None:
     return lines[:-1]
 
 
-def lanes_source(step: ca.Function, name: str, lanes: int, target: str | None = None) -> str | None:
+def lanes_source(
+    step: ca.Function, name: str, lanes: int, target: str | None = None, *, static: bool = True
+) -> str | None:
     """C function ``void name(const vd* arg0, …, vd* res0, …)`` evaluating ``step`` in each of
     ``lanes`` lanes: input ``i`` entry ``j`` of lane ``l`` is ``arg{i}[j][l]``.
 
@@ -70,6 +72,9 @@ def lanes_source(step: ca.Function, name: str, lanes: int, target: str | None = 
     target : str, optional
         GCC ``target`` attribute of the function (e.g. ``"avx2"``); the rest of the library
         keeps the baseline instruction set.
+    static : bool
+        A static function (placed after CasADi's code for the same function, whose helpers
+        it calls); else one with hidden linkage (:func:`lanes_unit`).
 
     Returns
     -------
@@ -113,7 +118,8 @@ def lanes_source(step: ca.Function, name: str, lanes: int, target: str | None = 
         "  return v;",
         "}",
         (f'__attribute__((target("{target}"))) ' if target else "")
-        + f"static void {name}("
+        + ("static " if static else '__attribute__((visibility("hidden"))) ')
+        + f"void {name}("
         + ", ".join(
             [f"const {vd}* arg{i}" for i in range(step.n_in())]
             + [f"{vd}* res{i}" for i in range(step.n_out())]
@@ -157,3 +163,35 @@ def lanes_source(step: ca.Function, name: str, lanes: int, target: str | None = 
             return None
     out.append("}")
     return "\n".join(out) + "\n"
+
+
+#: Where CasADi's generated file leaves its helper functions for its own functions.
+_PREAMBLE_END = "/* Configuration this file was compiled with */"
+
+
+def lanes_declaration(step: ca.Function, name: str, lanes: int) -> str:
+    """The lane type and the prototype of :func:`lanes_unit`'s function, for the file that
+    calls it."""
+    vd = LANE_TYPE
+    params = [f"const {vd}*"] * step.n_in() + [f"{vd}*"] * step.n_out()
+    return (
+        f"typedef double {vd} __attribute__((vector_size({8 * lanes})));\n"
+        f"void {name}({', '.join(params)});\n"
+    )
+
+
+def lanes_unit(step: ca.Function, name: str, lanes: int, target: str | None = None) -> str | None:
+    """A C file of its own with :func:`lanes_source`'s function (hidden linkage), compiled
+    beside the rest of the library, in parallel (its ≈ 1.7 s of gcc against ≈ 1 s for the
+    rest): CasADi's preamble for ``step`` (types, prefixed helpers such as ``fmin``; the
+    prefix is ``name``'s, so nothing clashes with the other file's) and the function. None
+    where the step does not translate or the preamble is not where it is expected."""
+    body = lanes_source(step, name, lanes, target, static=False)
+    if body is None:
+        return None
+    cg = ca.CodeGenerator(f"{name}.c")
+    cg.add(step)
+    src = cg.dump()
+    if src.count(_PREAMBLE_END) != 1:
+        return None
+    return src[: src.index(_PREAMBLE_END)] + body
