@@ -546,30 +546,16 @@ def generate_source(
     that function), else one. Deterministic for a given CasADi version, expression graph and
     lanes, so its hash keys the compile cache.
     """
-    name = step.name()
-    driver = _DRIVER.format(
-        name=name,
-        sz_arg=step.sz_arg(),
-        sz_res=step.sz_res(),
-        sz_iw=step.sz_iw(),
-        sz_w=step.sz_w(),
-        ns=step.size1_in(0),
-        nu=step.size1_in(1),
-        ny=step.size1_out(1),
-    )
-    cg = ca.CodeGenerator(f"{name}.c")
-    cg.add(step)
     if premises is None:
-        return cg.dump() + driver
+        return _head(step, None)
     if premises.name() != PREMISES_NAME:
         raise ValueError(f"the premise function must be named {PREMISES_NAME!r}")
-    cg.add(premises)
     fused = _fused(step, premises) if lanes > 1 else None
     vector = None if fused is None else lanes_source(fused, LANES_NAME, lanes, target)
     used = 1 if vector is None else lanes
     if vector is None:  # one lane: the driver's lane arrays hold one number each
         vector = "typedef casadi_real tiago_ftc_vd[1];\n"
-    return cg.dump() + driver + vector + _batch_driver(step, premises, used)
+    return _head(step, premises) + vector + _batch_driver(step, premises, used)
 
 
 def generate_sources(
@@ -585,23 +571,8 @@ def generate_sources(
     unit = None if fused is None else lanes_unit(fused, LANES_NAME, lanes, target)
     if unit is None:
         return None
-    name = step.name()
-    cg = ca.CodeGenerator(f"{name}.c")
-    cg.add(step)
-    cg.add(premises)
-    driver = _DRIVER.format(
-        name=name,
-        sz_arg=step.sz_arg(),
-        sz_res=step.sz_res(),
-        sz_iw=step.sz_iw(),
-        sz_w=step.sz_w(),
-        ns=step.size1_in(0),
-        nu=step.size1_in(1),
-        ny=step.size1_out(1),
-    )
     main = (
-        cg.dump()
-        + driver
+        _head(step, premises)
         + lanes_declaration(fused, LANES_NAME, lanes)
         + _batch_driver(step, premises, lanes)
     )
@@ -610,6 +581,24 @@ def generate_sources(
 
 #: Name of the vector step in the batch driver's library.
 LANES_NAME = "tiago_ftc_lanes"
+
+
+def _head(step: ca.Function, premises: ca.Function | None) -> str:
+    """CasADi's C for the step (and the premises) and the horizon driver ``tiago_ftc_run``."""
+    cg = ca.CodeGenerator(f"{step.name()}.c")
+    cg.add(step)
+    if premises is not None:
+        cg.add(premises)
+    return cg.dump() + _DRIVER.format(
+        name=step.name(),
+        sz_arg=step.sz_arg(),
+        sz_res=step.sz_res(),
+        sz_iw=step.sz_iw(),
+        sz_w=step.sz_w(),
+        ns=step.size1_in(0),
+        nu=step.size1_in(1),
+        ny=step.size1_out(1),
+    )
 
 
 def _fused(step: ca.Function, premises: ca.Function) -> ca.Function | None:
