@@ -18,7 +18,7 @@ from tiago_ftc.pipeline.compile_cache import build_library, lane_plan
 from tiago_ftc.sim.codegen import PREMISES_NAME, CompiledLoop, generate_source, generate_sources
 from tiago_ftc.sim.lanes import lanes_source
 from tiago_ftc.sim.recipe import BatchInputs
-from tiago_ftc.sim.reductions import DivergenceRule, encode
+from tiago_ftc.sim.reductions import MAX_ABS, SUM_SQUARES, DivergenceRule, Reduction, encode
 
 PLANS = [(2, None), (8, None), lane_plan()]
 
@@ -51,9 +51,8 @@ def _library(
 
 def _toy():
     """A step of every kind of statement: arithmetic, constants (−0 and a negative one),
-    sin/cos of one value (paired), a sine whose argument is overwritten before its cosine
-    (not paired), fmin/fmax, floor, sqrt, fabs, tanh, atan2, pow, comparisons and
-    if_else."""
+    sin/cos of one value (paired), sines and cosines of different values, fmin/fmax, floor,
+    sqrt, fabs, tanh, atan2, pow, comparisons and if_else."""
     s = ca.SX.sym("s", 3)
     u = ca.SX.sym("u", 2)
     a = s[0] + 0.01 * u[0]
@@ -86,7 +85,9 @@ def test_translated_toy_step_equals_the_scalar_step_in_every_lane(lanes, target)
     U = rng.normal(size=(R, N, 2))
     inputs = BatchInputs.from_array(np.arange(N) * 0.01, U)
     cols = np.arange(4)
-    ri, rf, di, df = encode((), (), ["b", "c", "d", "e"], 2)
+    # the true premises (the vector step computes them with the step) folded as maxima
+    reds = (Reduction("z1", MAX_ABS, "true_z1"), Reduction("z2", SUM_SQUARES, "true_z2"))
+    ri, rf, di, df = encode(reds, (), ["b", "c", "d", "e"], 2)
     got = lane_lib.run_batch(X0, inputs, cols, (ri, rf), (di, df))
     ref = scalar_lib.run_batch(X0, inputs, cols, (ri, rf), (di, df))
     alone = one_file.run_batch(X0, inputs, cols, (ri, rf), (di, df))
@@ -97,6 +98,32 @@ def test_translated_toy_step_equals_the_scalar_step_in_every_lane(lanes, target)
         _, log = scalar_lib.run(X0[r], U[r])
         assert np.array_equal(got[0][r], log.T)
     assert np.isfinite(got[0]).all() and got[0].std() > 0.1  # a real trajectory
+    assert np.isfinite(got[1]).all() and (got[1] > 0).all()
+
+
+def test_sin_and_cos_pair_only_while_their_argument_is_unchanged():
+    """A sine and a cosine of one variable become one sincos loop, unless the variable is
+    written between them (CasADi reuses its work variables): then each stays its own."""
+    x = ca.SX.sym("x")
+    step = ca.Function("f", [x], [x])  # one input, one output: the shape of the text below
+    head = (
+        "static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, "
+        "casadi_real* w, int mem) {\n"
+    )
+
+    def translate(*statements):
+        body = "\n".join(f"  {st}" for st in statements)
+        src = f"{head}  casadi_real a0, a1, a2;\n  a0=arg[0]? arg[0][0] : 0;\n{body}\n"
+        src += "  if (res[0]!=0) res[0][0]=a2;\n  return 0;\n}\n"
+        return lanes_source(step, "g", 2, generated=src)
+
+    paired = translate("a1=sin(a0);", "a2=(a0*a1);", "a2=cos(a0);")
+    assert "a1[l] = sin(x); t" in paired and "a2=t" in paired
+    apart = translate("a1=sin(a0);", "a0=(a0+a1);", "a2=cos(a0);")
+    assert "a1[l]=sin(a0[l]);" in apart and "a2[l]=cos(a0[l]);" in apart
+    assert "sin(x)" not in apart
+    self_arg = translate("a0=sin(a0);", "a2=cos(a0);")  # the sine overwrote its argument
+    assert "a0[l]=sin(a0[l]);" in self_arg and "a2[l]=cos(a0[l]);" in self_arg
 
 
 def test_a_step_that_is_not_straight_line_code_is_not_translated():

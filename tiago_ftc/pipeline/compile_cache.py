@@ -224,6 +224,7 @@ def start_library_build(name: str, code: str, flags: list[str] | None = None) ->
     return True
 
 
+@functools.cache
 def lane_plan() -> tuple[int, str | None]:
     """Runs per vector step of a sweep's batch driver, and the GCC target of that step.
 
@@ -247,7 +248,7 @@ def compile_loop(
 
     With ``premises`` (``s -> z``) the library also gets the batch driver of sweeps; with
     ``batched``, one that steps several runs per call (:func:`lane_plan`; its vector step
-    doubles the compile time, ≈ 0.9 s more, so only the sweeps' loops get it).
+    costs ≈ 0.6 s more compilation, so only large sweeps ask for it).
 
     Raises
     ------

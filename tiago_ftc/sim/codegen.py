@@ -103,7 +103,7 @@ _BATCH_DRIVER = r"""
      4: -(P[(r*N + k)*p + a] * C[r*c + b]),
    the products NumPy forms when it builds a single run's inputs: the same bits.
    Each sample's signals are x = [log (ny), premises of the plant's true state (np), evaluated
-   by {prem} on the state the log describes]. The run diverges at the first sample whose log
+   on the state the log describes: by {prem}, or within the vector step]. The run diverges at the first sample whose log
    is not finite or where |x[dcol[d]]*dpar[2d]| > dpar[2d+1] for a rule d; that sample is its
    last: nvalid[r] = k + 1 (N without divergence), and the run stops there.
    Over the valid samples it folds the nr reductions (tiago_ftc.sim.reductions; row j:

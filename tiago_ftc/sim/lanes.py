@@ -38,11 +38,15 @@ _ARITH = re.compile(rf"^(?:\s|a\d+|{_NUMBER}|[-+*/()])+$")
 _TRIG = re.compile(r"^(sin|cos)\((a\d+)\)$")
 
 
-def _body(step: ca.Function) -> list[str] | None:
-    """The statements of ``step``'s generated C (CasADi's own code for it), or None."""
-    cg = ca.CodeGenerator("lanes.c")
+def _dump(step: ca.Function, name: str) -> str:
+    """CasADi's C file ``name.c`` for ``step`` alone (its helpers prefixed ``name_``)."""
+    cg = ca.CodeGenerator(f"{name}.c")
     cg.add(step)
-    src = cg.dump()
+    return cg.dump()
+
+
+def _body(src: str) -> list[str] | None:
+    """The statements of the one function of CasADi's generated file ``src``, or None."""
     head = "static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {\n"
     if src.count(head) != 1 or "casadi_f1(" in src:
         return None  # a step that calls other functions: not straight-line code
@@ -55,7 +59,13 @@ def _body(step: ca.Function) -> list[str] | None:
 
 
 def lanes_source(
-    step: ca.Function, name: str, lanes: int, target: str | None = None, *, static: bool = True
+    step: ca.Function,
+    name: str,
+    lanes: int,
+    target: str | None = None,
+    *,
+    static: bool = True,
+    generated: str | None = None,
 ) -> str | None:
     """C function ``void name(const vd* arg0, …, vd* res0, …)`` evaluating ``step`` in each of
     ``lanes`` lanes: input ``i`` entry ``j`` of lane ``l`` is ``arg{i}[j][l]``.
@@ -66,7 +76,7 @@ def lanes_source(
         An SX function (the closed-loop step with the true premises: ``(s, u) -> (s_next,
         log, z)``).
     name : str
-        Name of the generated (static) C function.
+        Name of the generated C function.
     lanes : int
         Lanes per vector (2, 4 or 8).
     target : str, optional
@@ -75,6 +85,8 @@ def lanes_source(
     static : bool
         A static function (placed after CasADi's code for the same function, whose helpers
         it calls); else one with hidden linkage (:func:`lanes_unit`).
+    generated : str, optional
+        CasADi's generated file for ``step`` alone, if the caller has it (else made here).
 
     Returns
     -------
@@ -85,7 +97,7 @@ def lanes_source(
     """
     if lanes not in (2, 4, 8) or not step.is_a("SXFunction"):
         return None
-    lines = _body(step)
+    lines = _body(_dump(step, name) if generated is None else generated)
     if lines is None:
         return None
     # sin and cos of the same variable, with no write to it (nor to the first result) between:
@@ -186,12 +198,10 @@ def lanes_unit(step: ca.Function, name: str, lanes: int, target: str | None = No
     rest): CasADi's preamble for ``step`` (types, prefixed helpers such as ``fmin``; the
     prefix is ``name``'s, so nothing clashes with the other file's) and the function. None
     where the step does not translate or the preamble is not where it is expected."""
-    body = lanes_source(step, name, lanes, target, static=False)
-    if body is None:
+    if not step.is_a("SXFunction"):
         return None
-    cg = ca.CodeGenerator(f"{name}.c")
-    cg.add(step)
-    src = cg.dump()
+    src = _dump(step, name)
     if src.count(_PREAMBLE_END) != 1:
         return None
-    return src[: src.index(_PREAMBLE_END)] + body
+    body = lanes_source(step, name, lanes, target, static=False, generated=src)
+    return None if body is None else src[: src.index(_PREAMBLE_END)] + body
