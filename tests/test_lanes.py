@@ -260,3 +260,63 @@ def test_a_compiler_that_cannot_build_the_lanes_falls_back_to_one_lane(
     b = lanes.run_batch(X0, inputs, cols, (), divergence_rules(robot_cfg))
     for x, y in zip(a, b, strict=True):
         assert np.array_equal(x, y, equal_nan=True)
+
+
+@pytest.mark.skipif(lane_plan()[1] != "avx2", reason="AVX2's round instruction: this CPU lacks it")
+def test_floor_and_squares_are_vector_operations_with_the_scalar_bits():
+    """With AVX2, ``floor`` is the round-toward-−∞ instruction and ``casadi_sq`` a product,
+    four lanes an instruction (the plant's arithmetic sine needs three floors a value): the
+    same bits as the scalar step on halves, ±0, huge, tiny and non-finite values."""
+    s = ca.SX.sym("s", 1)
+    u = ca.SX.sym("u", 1)
+    x = u[0] + 0.0 * s[0]
+    y = ca.floor(x)
+    step = ca.Function(
+        "floor_step",
+        [s, u],
+        [0.5 * s, ca.vertcat(y, x * x, ca.floor(-x) * y)],
+        ["s", "u"],
+        ["s_next", "log"],
+    )
+    src = lanes_source(step, "tiago_ftc_lanes", 8, "avx2")
+    assert "=floor(" not in src and "casadi_sq" not in src
+    assert "__builtin_ia32_roundpd256" in src
+    prem = ca.Function(PREMISES_NAME, [s], [s], ["s"], ["z"])
+    lane_lib = _library(step, prem, 8, "avx2")
+    scalar_lib = _library(step, prem, 1, None)
+    special = [
+        -0.0,
+        0.0,
+        0.5,
+        -0.5,
+        1.5,
+        -1.5,
+        2.0**52 + 1,
+        -(2.0**52) - 1,
+        2.0**53,
+        1e300,
+        -1e300,
+        1e-300,
+        -1e-300,
+        5e-324,
+        -5e-324,
+        0.49999999999999994,
+        -2.5,
+        7.0,
+    ]
+    nonfinite = [np.inf, -np.inf, np.nan]
+    vals = np.array(special + nonfinite + special[:3])  # 24 runs: three whole groups
+    R, N = vals.size, 3
+    inputs = BatchInputs.from_array(np.arange(N) * 0.01, np.repeat(vals[:, None, None], N, 1))
+    reds = (Reduction("z1", MAX_ABS, "true_z1"),)
+    ri, rf, di, df = encode(reds, (), ["y", "sq", "m"], 1)
+    X0 = np.ones((R, 1))
+    got = lane_lib.run_batch(X0, inputs, np.arange(3), (ri, rf), (di, df))
+    ref = scalar_lib.run_batch(X0, inputs, np.arange(3), (ri, rf), (di, df))
+    for a, b in zip(got, ref, strict=True):
+        assert np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True)
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        finite = np.isfinite(b)
+        assert np.array_equal(a[finite].view(np.uint64), b[finite].view(np.uint64))  # ±0 too
+    floors = got[0][: len(special), 0, 0]
+    assert np.array_equal(floors, np.floor(np.array(special)))

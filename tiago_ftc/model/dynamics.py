@@ -301,7 +301,9 @@ class HeadDynamics:
 
 
 def derive_plant(chain: Chain) -> tuple[ca.Function, ca.Function]:
-    """Forward dynamics and fault torques with symbolic plant/model mismatch (SPEC §9).
+    """Forward dynamics and fault torques with symbolic plant/model mismatch (SPEC §9): the
+    simulated plant. Its joint-angle trigonometry is :func:`tiago_ftc.model.trig.sincos`
+    (arithmetic, within 1 ulp of the C library's), so that a batched step vectorises it.
 
     Returns
     -------
@@ -310,30 +312,40 @@ def derive_plant(chain: Chain) -> tuple[ca.Function, ca.Function]:
     fault_torques : Function
         ``(q, F, p) -> Jᵀ F`` at the (possibly displaced) COG2.
     """
-    from tiago_ftc.model.rnea import link_inertials
+    from tiago_ftc.model.rnea import joint_angles, link_inertials
+    from tiago_ftc.model.trig import sincos
 
     n = chain.n
     q, qd, qdd = ca.SX.sym("q", n), ca.SX.sym("qd", n), ca.SX.sym("qdd", n)
     p = ca.SX.sym("p", 3)
-    tau_full = rnea(chain, q, qd, qdd, mismatch=p)
+    # The kinematics in symbols S_i = sin θ_i, C_i = cos θ_i, replaced at the end by the
+    # arithmetic pair of tiago_ftc.model.trig: the RK4 stages hold 48 of the 49 sin/cos pairs of
+    # a sweep's step, and as arithmetic they vectorise across the batch's SIMD lanes (the C
+    # library's calls do not), the same bits on every backend. Derivatives in q go through
+    # the chain rule (dS/dθ = C, dC/dθ = −S), so that no derivative of the polynomials is built.
+    S, C = ca.SX.sym("S", n), ca.SX.sym("C", n)
+    trig = [(S[i], C[i]) for i in range(n)]
+    tau_full = rnea(chain, q, qd, qdd, mismatch=p, trig=trig)
     M = ca.jacobian(tau_full, qdd)
     b = ca.substitute(tau_full, qdd, ca.SX.zeros(n))  # h + G
     tau, fext = ca.SX.sym("tau", n), ca.SX.sym("f", n)
-    forward = ca.Function(
-        "plant_forward",
-        [q, qd, tau, fext, p],
-        [ca.solve(M, tau + fext - b)],
-        ["q", "qd", "tau", "f", "p"],
-        ["qdd"],
-    )
     _, com, _ = link_inertials(chain, p)
-    R_f, p_f = forward_kinematics(chain, q)[chain.fault_link]
+    R_f, p_f = forward_kinematics(chain, q, trig=trig)[chain.fault_link]
     point = np.asarray(chain.fault_point, float).reshape(3)
     if chain.fault_link == n - 1 and np.allclose(point, chain.com[-1]):
         pt = com[-1]  # the force acts at the (displaced) COG2
     else:
         pt = ca.DM(point)
-    J = ca.jacobian(p_f + R_f @ pt, q)
+    x = p_f + R_f @ pt
+    J = ca.jacobian(x, q) + ca.jacobian(x, S) @ ca.diag(C) - ca.jacobian(x, C) @ ca.diag(S)
     force = ca.SX.sym("F", 3)
-    fault = ca.Function("plant_fault_torques", [q, force, p], [J.T @ force], ["q", "F", "p"], ["f"])
+    pairs = [sincos(th) for th in joint_angles(chain, q)]
+    arith = ca.vertcat(*[s for s, _ in pairs], *[c for _, c in pairs])
+    qdd_sol, f_sol = ca.substitute(
+        [ca.solve(M, tau + fext - b), J.T @ force], [ca.vertcat(S, C)], [arith]
+    )
+    forward = ca.Function(
+        "plant_forward", [q, qd, tau, fext, p], [qdd_sol], ["q", "qd", "tau", "f", "p"], ["qdd"]
+    )
+    fault = ca.Function("plant_fault_torques", [q, force, p], [f_sol], ["q", "F", "p"], ["f"])
     return forward, fault

@@ -9,24 +9,43 @@ The base does not rotate; gravity enters as an upward acceleration of the base, 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import casadi as ca
 
 from tiago_ftc.model.chain import Chain
 
-__all__ = ["link_transforms", "link_inertials", "rnea", "forward_kinematics"]
+__all__ = ["joint_angles", "link_transforms", "link_inertials", "rnea", "forward_kinematics"]
 
 
-def link_transforms(chain: Chain, q: ca.SX) -> tuple[list[ca.SX], list[ca.SX]]:
-    """Rotation ``R_{i-1,i}`` (3×3) and translation ``p_{i-1,i}`` (3×1) of every joint."""
+#: ``(sin θ_i, cos θ_i)`` of each joint's rotation angle, in place of CasADi's ``sin``/``cos``.
+Trig = Sequence[tuple[ca.SX, ca.SX]]
+
+
+def joint_angles(chain: Chain, q: ca.SX) -> list[ca.SX]:
+    """Each joint's rotation angle: ``q_i`` plus the DH offset (URDF joints: ``q_i``)."""
+    return [q[i] + float(chain.offset[i]) if chain.is_dh[i] else q[i] for i in range(chain.n)]
+
+
+def link_transforms(
+    chain: Chain, q: ca.SX, *, trig: Trig | None = None
+) -> tuple[list[ca.SX], list[ca.SX]]:
+    """Rotation ``R_{i-1,i}`` (3×3) and translation ``p_{i-1,i}`` (3×1) of every joint.
+
+    ``trig`` gives the sine and cosine of every :func:`joint_angles` entry (symbols, or the
+    simulated plant's arithmetic ones); by default CasADi's ``sin`` and ``cos``.
+    """
+    angles = joint_angles(chain, q)
+    if trig is None:
+        trig = [(ca.sin(th), ca.cos(th)) for th in angles]
     rots, trans = [], []
     for i in range(chain.n):
+        s, c = trig[i]
         if not chain.is_dh[i]:
-            rots.append(ca.DM(chain.frame_rot[i]) @ _axis_rotation(chain.axis[i], q[i]))
+            rots.append(ca.DM(chain.frame_rot[i]) @ _axis_rotation(chain.axis[i], s, c))
             trans.append(ca.DM(chain.frame_pos[i].reshape(3, 1)))
             continue
         al, a, d = float(chain.alpha[i]), float(chain.a[i]), float(chain.d[i])
-        th = q[i] + float(chain.offset[i])
-        c, s = ca.cos(th), ca.sin(th)
         cal, sal = ca.cos(al), ca.sin(al)
         R = ca.vertcat(
             ca.horzcat(c, -s, 0),
@@ -39,18 +58,21 @@ def link_transforms(chain: Chain, q: ca.SX) -> tuple[list[ca.SX], list[ca.SX]]:
     return rots, trans
 
 
-def _axis_rotation(axis, angle) -> ca.SX:
-    """Rodrigues: rotation by ``angle`` about the unit ``axis``, ``c I + s [a]× + (1 − c) a aᵀ``."""
+def _axis_rotation(axis, s, c) -> ca.SX:
+    """Rodrigues: rotation about the unit ``axis`` by the angle of sine ``s`` and cosine ``c``,
+    ``c I + s [a]× + (1 − c) a aᵀ``."""
     a = [float(v) for v in axis]
-    c, s = ca.cos(angle), ca.sin(angle)
     K = ca.SX(ca.DM([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]]))
     aa = ca.DM([[a[i] * a[j] for j in range(3)] for i in range(3)])
     return c * ca.SX.eye(3) + s * K + (1 - c) * aa
 
 
-def forward_kinematics(chain: Chain, q: ca.SX) -> list[tuple[ca.SX, ca.SX]]:
-    """Pose (R_0i, p_0i) of every link frame in the base frame."""
-    rots, trans = link_transforms(chain, q)
+def forward_kinematics(
+    chain: Chain, q: ca.SX, *, trig: Trig | None = None
+) -> list[tuple[ca.SX, ca.SX]]:
+    """Pose (R_0i, p_0i) of every link frame in the base frame (``trig``: see
+    :func:`link_transforms`)."""
+    rots, trans = link_transforms(chain, q, trig=trig)
     R0 = ca.SX.eye(3)
     p0 = ca.SX.zeros(3, 1)
     out = []
@@ -94,6 +116,8 @@ def rnea(
     qdd: ca.SX,
     gravity: bool = True,
     mismatch: ca.SX | None = None,
+    *,
+    trig: Trig | None = None,
 ) -> ca.SX:
     """Joint torques ``tau = M(q) qdd + h(q, qd) + G(q)`` by recursive Newton–Euler.
 
@@ -107,6 +131,8 @@ def rnea(
         Include gravity (``False`` gives ``M qdd + h``).
     mismatch : (3, 1) SX, optional
         Symbolic relative parameter errors, see :func:`link_inertials`.
+    trig : sequence of (SX, SX), optional
+        Sine and cosine of every joint angle, see :func:`link_transforms`.
 
     Returns
     -------
@@ -115,7 +141,7 @@ def rnea(
     """
     n = chain.n
     mass, com, inertia = link_inertials(chain, mismatch)
-    rots, trans = link_transforms(chain, q)
+    rots, trans = link_transforms(chain, q, trig=trig)
     axes = [ca.DM(chain.axis[i].reshape(3, 1)) for i in range(n)]
     w = ca.SX.zeros(3, 1)
     wd = ca.SX.zeros(3, 1)

@@ -36,6 +36,8 @@ _CONST = re.compile(rf"^{_NUMBER}$")
 # arithmetic only: variables, numbers, + - * / and parentheses (no call, no comparison)
 _ARITH = re.compile(rf"^(?:\s|a\d+|{_NUMBER}|[-+*/()])+$")
 _TRIG = re.compile(r"^(sin|cos)\((a\d+)\)$")
+_SQ = re.compile(r"^casadi_sq\((a\d+)\)$")
+_FLOOR = re.compile(r"^floor\((a\d+)\)$")
 
 
 def _dump(step: ca.Function, name: str) -> str:
@@ -129,6 +131,19 @@ def lanes_source(
         f"  for (l = 0; l < {lanes}; ++l) v[l] = c;",
         "  return v;",
         "}",
+    ]
+    vfloor = target == "avx2" and lanes in (4, 8)
+    if vfloor:
+        # floor as AVX's round-toward-minus-infinity, four lanes an instruction: exact, as floor
+        out += [
+            f"typedef double {name}_v4 __attribute__((vector_size(32)));",
+            f'static inline __attribute__((target("{target}"))) {vd} {name}_floor({vd} x) {{',
+            f"  union {{ {vd} v; {name}_v4 h[{lanes // 4}]; }} u;",
+            "  u.v = x;",
+        ]
+        out += [f"  u.h[{i}] = __builtin_ia32_roundpd256(u.h[{i}], 9);" for i in range(lanes // 4)]
+        out += ["  return u.v;", "}"]
+    out += [
         (f'__attribute__((target("{target}"))) ' if target else "")
         + ("static " if static else '__attribute__((visibility("hidden"))) ')
         + f"void {name}("
@@ -166,6 +181,10 @@ def lanes_source(
                 out.append(f"  {dst}=t{second[k]};")
             elif _ARITH.match(rhs) and _VAR.search(rhs):
                 out.append(f"  {dst}={rhs};")  # one vector operation (numbers broadcast)
+            elif m2 := _SQ.match(rhs):
+                out.append(f"  {dst}=({m2.group(1)}*{m2.group(1)});")  # casadi_sq(x) is x*x
+            elif (m2 := _FLOOR.match(rhs)) and vfloor:
+                out.append(f"  {dst}={name}_floor({m2.group(1)});")
             elif re.search(r"\b(arg|res|w|iw)\b", rhs):
                 return None  # reads the work arrays: not a statement of values
             else:
