@@ -62,11 +62,12 @@ __all__ = [
 ]
 
 #: Fewest runs to simulate for which a sweep builds its loops with the vector step
-#: (``build_loop(batched=True)``, docs/sweeps.md). It costs ≈ 0.6 s more compilation, once,
-#: while the workers wait (1.3–1.4 s for the two files compiled side by side against 0.7–0.8 s
-#: for the one-lane library), and saves ≈ 2.9 ms of CPU per run (8.7 → 5.8 ms per 60 s run on
-#: this 2-core machine, ≈ 1.45 ms of wall time): it pays from about 420 runs.
-LANES_MIN_RUNS = 500
+#: (``build_loop(batched=True)``, docs/sweeps.md). It costs ≈ 0.9 s more compilation, once,
+#: while the workers wait (2.1 s for the two files compiled side by side against 1.1 s for the
+#: one-lane library), and saves ≈ 8.9 ms of CPU per run (11.4 → 2.5 ms per 60 s
+#: ``complete-pio`` run on this 2-core machine, ≈ 4.5 ms of wall time): it pays from about
+#: 200 runs.
+LANES_MIN_RUNS = 200
 
 
 @dataclass

@@ -5,14 +5,16 @@ A sweep's runs share one loop and differ only in their inputs, so its batch driv
 doubles (GCC's vector extensions), each arithmetic statement one vector instruction. Each
 lane does exactly the scalar code's operations in the scalar code's order, so every lane's
 numbers are the scalar step's, bit for bit: ``+ − × ÷`` and negation are correctly rounded
-per lane, the flags keep FMA contraction off, and every other statement (``sin``, ``cos``,
-``fmin`` …) runs per lane on CasADi's own expression, with each ``sin``/``cos`` pair of the
-same argument as one ``sincos`` call (what gcc already does for the scalar code).
+per lane, the flags keep FMA contraction off, ``casadi_sq`` is a product and, for AVX2,
+``floor`` the round-toward-−∞ instruction (exact, four lanes at a time); every other
+statement (``sin``, ``cos``, ``fmin`` …) runs per lane on CasADi's own expression, with each
+``sin``/``cos`` pair of the same argument as one ``sincos`` call (what gcc already does for
+the scalar code).
 
-Measured on the sweep's ``complete-pio`` loop (6 RK4 sub-steps, 3,287 instructions per
-sample): 7.5 ms per 60 s run scalar; 5.6 ms with 2 lanes (SSE2), 4.8 ms with 8 lanes
-(AVX2). About 3.9 ms of the scalar run are its 49 ``sincos`` calls per sample, which stay
-scalar (a vector ``sin`` is not glibc's to the bit).
+Measured on the sweep's ``complete-pio`` loop (6 RK4 sub-steps, 6,284 instructions per
+sample, the plant's trigonometry as arithmetic: :mod:`tiago_ftc.model.trig`): the batch call
+2.4–2.5 ms per 60 s run with 8 AVX2 lanes against 11.4 ms one lane at a time. With glibc's
+``sincos`` in the plant (49 calls a sample, per lane) it was 5.7–6.2 ms against 8.0–8.7.
 """
 
 from __future__ import annotations
