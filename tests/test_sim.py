@@ -483,18 +483,25 @@ def test_symbolic_mismatch_equals_a_modified_robot(robot_cfg, dyn):
         for k in ("ixx", "iyy", "izz"):
             j["link"]["inertia"][k] *= 1 + dI
     other = HeadDynamics.from_config(RobotConfig.model_validate(data))
-    fw, ft = derive_plant(dyn.chain)
-    rng = np.random.default_rng(9)
-    for _ in range(20):
-        q, qd, tau = rng.uniform(-1, 1, 2), rng.uniform(-3, 3, 2), rng.uniform(-3, 3, 2)
+    assert_plant_is_model(dyn.chain, other, [dm, dL, dI], q_range=1.0, f_atol=1e-12, tol=1e-10)
+
+
+def assert_plant_is_model(chain, model, mismatch, *, q_range, f_atol, tol, runs=20, seed=9):
+    """``derive_plant(chain)`` with relative errors ``mismatch`` against ``model``'s fault
+    torques and forward dynamics at random states (|q| ≤ q_range rad)."""
+    fw, ft = derive_plant(chain)
+    rng = np.random.default_rng(seed)
+    for _ in range(runs):
+        q = rng.uniform(-q_range, q_range, 2)
+        qd, tau = rng.uniform(-3, 3, 2), rng.uniform(-3, 3, 2)
         F = rng.uniform(-5, 5, 3)
-        f_ref = other.fault_torques(q, F)
-        np.testing.assert_allclose(np.asarray(ft(q, F, [dm, dL, dI])).ravel(), f_ref, atol=1e-12)
+        f_ref = model.fault_torques(q, F)
+        np.testing.assert_allclose(np.asarray(ft(q, F, mismatch)).ravel(), f_ref, atol=f_atol)
         np.testing.assert_allclose(
-            np.asarray(fw(q, qd, tau, f_ref, [dm, dL, dI])).ravel(),
-            other.forward_dynamics(q, qd, tau, f_ref),
-            rtol=1e-10,
-            atol=1e-10,
+            np.asarray(fw(q, qd, tau, f_ref, mismatch)).ravel(),
+            model.forward_dynamics(q, qd, tau, f_ref),
+            rtol=tol,
+            atol=tol,
         )
 
 

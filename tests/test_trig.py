@@ -16,6 +16,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.test_sim import assert_plant_is_model
 from tiago_ftc.model.trig import sincos
 
 
@@ -98,21 +99,9 @@ def test_the_plant_on_arithmetic_trigonometry_is_the_model(robot):
     model (CasADi's sin/cos, its Jacobian by CasADi): DH rows and URDF joint axes."""
     from tiago_ftc.config.loader import CONFIG_ROOT, load_config
     from tiago_ftc.config.models import RobotConfig
-    from tiago_ftc.model.dynamics import HeadDynamics, derive_plant
+    from tiago_ftc.model.dynamics import HeadDynamics
 
     dyn = HeadDynamics.from_config(
         load_config(CONFIG_ROOT / "robot" / f"{robot}.yaml", RobotConfig)
     )
-    fw, ft = derive_plant(dyn.chain)
-    rng = np.random.default_rng(11)
-    for _ in range(50):
-        q, qd, tau = rng.uniform(-2, 2, 2), rng.uniform(-3, 3, 2), rng.uniform(-3, 3, 2)
-        F = rng.uniform(-5, 5, 3)
-        f_ref = dyn.fault_torques(q, F)
-        np.testing.assert_allclose(np.asarray(ft(q, F, [0, 0, 0])).ravel(), f_ref, atol=1e-14)
-        np.testing.assert_allclose(
-            np.asarray(fw(q, qd, tau, f_ref, [0, 0, 0])).ravel(),
-            dyn.forward_dynamics(q, qd, tau, f_ref),
-            rtol=1e-12,
-            atol=1e-12,
-        )
+    assert_plant_is_model(dyn.chain, dyn, [0, 0, 0], q_range=2.0, f_atol=1e-14, tol=1e-12, runs=50)
