@@ -105,3 +105,27 @@ def test_the_plant_on_arithmetic_trigonometry_is_the_model(robot):
         load_config(CONFIG_ROOT / "robot" / f"{robot}.yaml", RobotConfig)
     )
     assert_plant_is_model(dyn.chain, dyn, [0, 0, 0], q_range=2.0, f_atol=1e-14, tol=1e-12, runs=50)
+
+
+def test_sse41_where_the_cpu_has_it_and_a_cache_key_of_its_own(monkeypatch, pair):
+    """``-msse4.1`` (floor as one instruction) only on an x86-64 CPU with SSE4.1; a library
+    built without it has another cache key, and both give the VM's bits."""
+    import platform
+
+    from tiago_ftc.pipeline import compile_cache as cc
+
+    cg = ca.CodeGenerator("sincos_isa.c")
+    cg.add(pair)
+    code = cg.dump()
+    has = platform.machine().lower() in ("x86_64", "amd64") and "sse4_1" in cc._cpu_flags()
+    assert cc.isa_cflags() == (["-msse4.1"] if has else [])
+    here = cc._target("sincos_isa", code)[2]
+    monkeypatch.setattr(cc, "_cpu_flags", lambda: frozenset())
+    assert cc.isa_cflags() == []
+    baseline = cc._target("sincos_isa", code)[2]
+    assert (here != baseline) == has
+    xs = np.random.default_rng(2).uniform(-100, 100, 3000)
+    vm = [np.asarray(v).ravel() for v in pair.map(xs.size)(xs)]
+    lib = ca.external("sincos", str(cc.build_library("sincos_isa", code)))
+    for a, b in zip(vm, (np.asarray(v).ravel() for v in lib.map(xs.size)(xs)), strict=True):
+        assert np.array_equal(a.view(np.uint64), b.view(np.uint64))

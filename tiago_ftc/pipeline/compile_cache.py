@@ -9,6 +9,7 @@ from __future__ import annotations
 import functools
 import hashlib
 import os
+import platform
 import shutil
 import subprocess
 import tempfile
@@ -121,7 +122,7 @@ def _target(
     cc = compiler_available()
     if cc is None:
         raise RuntimeError("no C compiler found (set CC or install gcc)")
-    flags = loop_cflags() if flags is None else list(flags)
+    flags = (loop_cflags() if flags is None else list(flags)) + isa_cflags()
     text = code if isinstance(code, str) else "\n/* next file */\n".join(code)
     key = hashlib.sha256((text + " ".join(flags) + cc).encode()).hexdigest()[:20]
     return cc, flags, cache_dir() / f"{name}_{key}.so"
@@ -228,17 +229,34 @@ def start_library_build(name: str, code: str, flags: list[str] | None = None) ->
 def lane_plan() -> tuple[int, str | None]:
     """Runs per vector step of a sweep's batch driver, and the GCC target of that step.
 
-    Eight lanes with AVX2 where this CPU has it (4.8 ms per 60 s ``complete-pio`` run against
-    7.5 ms scalar), else two (SSE2, baseline x86-64 and NEON: 5.6 ms). Read from
+    Eight lanes with AVX2 where this CPU has it (the batch call 2.4–2.5 ms per 60 s
+    ``complete-pio`` run against 11.4 ms one lane at a time; AVX2's round instruction makes
+    the plant's ``floor`` a vector operation too), else two (SSE2, baseline x86-64 and NEON;
+    ``floor`` per lane). Read from
     ``/proc/cpuinfo``: the library is built for the machine that runs it, and its cache key
     (the source) differs where the plan does.
     """
+    return (8, "avx2") if "avx2" in _cpu_flags() else (2, None)
+
+
+@functools.cache
+def _cpu_flags() -> frozenset[str]:
+    """This CPU's feature flags (``/proc/cpuinfo``; none where it cannot be read)."""
     try:
         info = Path("/proc/cpuinfo").read_text()
     except OSError:
-        return 2, None
-    flags = next((ln for ln in info.splitlines() if ln.startswith("flags")), "").split()
-    return (8, "avx2") if "avx2" in flags else (2, None)
+        return frozenset()
+    return frozenset(next((ln for ln in info.splitlines() if ln.startswith("flags")), "").split())
+
+
+def isa_cflags() -> list[str]:
+    """``-msse4.1`` on an x86-64 CPU that has it, else nothing: ``floor`` (three of them in
+    each of the plant's arithmetic sines, :mod:`tiago_ftc.model.trig`) becomes one ``roundsd``
+    instead of baseline x86-64's branchy sequence (a 60 s ``complete-pio`` run 10.5 → 9.8 ms
+    scalar). ``floor`` is exact either way, so the numbers do not change; the flag is part of
+    the compile-cache key, so a CPU without SSE4.1 sharing the cache builds its own library."""
+    is_x86 = platform.machine().lower() in ("x86_64", "amd64")
+    return ["-msse4.1"] if is_x86 and "sse4_1" in _cpu_flags() else []
 
 
 def compile_loop(
