@@ -313,10 +313,10 @@ def test_floor_and_squares_are_vector_operations_with_the_scalar_bits():
     X0 = np.ones((R, 1))
     got = lane_lib.run_batch(X0, inputs, np.arange(3), (ri, rf), (di, df))
     ref = scalar_lib.run_batch(X0, inputs, np.arange(3), (ri, rf), (di, df))
-    for a, b in zip(got, ref, strict=True):
-        assert np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True)
-        a, b = np.asarray(a, float), np.asarray(b, float)
-        finite = np.isfinite(b)
-        assert np.array_equal(a[finite].view(np.uint64), b[finite].view(np.uint64))  # ±0 too
+    for x, y in zip(got, ref, strict=True):
+        x, y = np.asarray(x, float), np.asarray(y, float)
+        assert np.array_equal(x, y, equal_nan=True)
+        finite = np.isfinite(y)
+        assert np.array_equal(x[finite].view(np.uint64), y[finite].view(np.uint64))  # ±0 too
     floors = got[0][: len(special), 0, 0]
     assert np.array_equal(floors, np.floor(np.array(special)))

@@ -28,8 +28,6 @@ rounding (tested), as Jacobians of the kinematics need.
 
 from __future__ import annotations
 
-import math
-
 import casadi as ca
 
 __all__ = ["sincos"]
@@ -56,12 +54,11 @@ _C6 = -1.13596475577881948265e-11
 
 
 def sincos(x):
-    """``(sin x, cos x)`` of a CasADi expression as arithmetic (see the module docstring); of a
-    number, ``math.sin`` and ``math.cos`` (constants such as a DH twist stay exact).
+    """``(sin x, cos x)`` of a CasADi expression as arithmetic (see the module docstring).
 
     Parameters
     ----------
-    x : casadi.SX, casadi.MX or float
+    x : casadi.SX or casadi.MX
         Angle, rad (any shape; elementwise).
 
     Returns
@@ -69,8 +66,6 @@ def sincos(x):
     (sin x, cos x)
         Of the same kind and shape as ``x``.
     """
-    if isinstance(x, (int, float)):
-        return math.sin(x), math.cos(x)
     n = ca.floor(x * _INV_PIO2 + 0.5)
     r = ((x - n * _PIO2_1) - n * _PIO2_2) - n * _PIO2_3
     z = r * r

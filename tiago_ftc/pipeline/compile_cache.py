@@ -232,9 +232,8 @@ def lane_plan() -> tuple[int, str | None]:
     Eight lanes with AVX2 where this CPU has it (the batch call 2.4–2.5 ms per 60 s
     ``complete-pio`` run against 11.4 ms one lane at a time; AVX2's round instruction makes
     the plant's ``floor`` a vector operation too), else two (SSE2, baseline x86-64 and NEON;
-    ``floor`` per lane). Read from
-    ``/proc/cpuinfo``: the library is built for the machine that runs it, and its cache key
-    (the source) differs where the plan does.
+    ``floor`` per lane). Read from ``/proc/cpuinfo``: the library is built for the machine
+    that runs it, and its cache key (the source) differs where the plan does.
     """
     return (8, "avx2") if "avx2" in _cpu_flags() else (2, None)
 
@@ -252,7 +251,7 @@ def _cpu_flags() -> frozenset[str]:
 def isa_cflags() -> list[str]:
     """``-msse4.1`` on an x86-64 CPU that has it, else nothing: ``floor`` (three of them in
     each of the plant's arithmetic sines, :mod:`tiago_ftc.model.trig`) becomes one ``roundsd``
-    instead of baseline x86-64's branchy sequence (a 60 s ``complete-pio`` run 10.5 → 9.8 ms
+    instead of baseline x86-64's branchy sequence (a 60 s ``complete-pio`` run 10.5 → 9.3 ms
     scalar). ``floor`` is exact either way, so the numbers do not change; the flag is part of
     the compile-cache key, so a CPU without SSE4.1 sharing the cache builds its own library."""
     is_x86 = platform.machine().lower() in ("x86_64", "amd64")
@@ -266,7 +265,7 @@ def compile_loop(
 
     With ``premises`` (``s -> z``) the library also gets the batch driver of sweeps; with
     ``batched``, one that steps several runs per call (:func:`lane_plan`; its vector step
-    costs ≈ 0.6 s more compilation, so only large sweeps ask for it).
+    costs ≈ 0.9 s more compilation, so only large sweeps ask for it).
 
     Raises
     ------

@@ -321,9 +321,9 @@ def execute_sweep(
     ctrls = [ControllerConfig.model_validate(c) for c in plan.controllers]
     variants = required_variants(plan.synthesis, ctrls)
     n_shards = (len(plan.runs) + cfg.shard_size - 1) // cfg.shard_size
-    if scheduler is None and any(
-        not _shard_path(d, s, cfg.format).is_file() for s in range(n_shards)
-    ):
+    # the shards still to run (finished ones are skipped: resume)
+    todo = [s for s in range(n_shards) if not _shard_path(d, s, cfg.format).is_file()]
+    if scheduler is None and todo:
         warm_shared_pool()  # shards to run: the workers start up during synthesis and compile
     if on_phase:
         on_phase("synthesis", 1)
@@ -335,7 +335,6 @@ def execute_sweep(
     specs = [loop_spec(plan.robot, plan.synthesis, base, c, stored.result) for c in ctrls]
     if on_phase:
         on_phase("compile", len(specs) if scheduler is None else 0)
-    todo = [s for s in range(n_shards) if not _shard_path(d, s, cfg.format).is_file()]
     n_todo = sum(len(plan.runs[s * cfg.shard_size : (s + 1) * cfg.shard_size]) for s in todo)
     lanes = n_todo >= LANES_MIN_RUNS
     if scheduler is None:
@@ -356,22 +355,19 @@ def execute_sweep(
             "runs": len(plan.runs),
         },
     )
-    tasks, skipped = [], 0
-    for s in range(n_shards):
-        if _shard_path(d, s, cfg.format).is_file():
-            skipped += 1
-            continue
-        tasks.append(
-            ShardTask(
-                shard=s,
-                runs=plan.runs[s * cfg.shard_size : (s + 1) * cfg.shard_size],
-                base=plan.base,
-                specs=specs,
-                duration=cfg.duration,
-                traces=save_traces,
-                lanes=lanes,
-            )
+    skipped = n_shards - len(todo)
+    tasks = [
+        ShardTask(
+            shard=s,
+            runs=plan.runs[s * cfg.shard_size : (s + 1) * cfg.shard_size],
+            base=plan.base,
+            specs=specs,
+            duration=cfg.duration,
+            traces=save_traces,
+            lanes=lanes,
         )
+        for s in todo
+    ]
     done = skipped
     timing = {"inputs_s": 0.0, "loop_s": 0.0, "metrics_s": 0.0}
 

@@ -215,9 +215,10 @@ def lanes_declaration(step: ca.Function, name: str, lanes: int) -> str:
 
 def lanes_unit(step: ca.Function, name: str, lanes: int, target: str | None = None) -> str | None:
     """A C file of its own with :func:`lanes_source`'s function (hidden linkage), compiled
-    beside the rest of the library, in parallel (its ≈ 1.7 s of gcc against ≈ 1 s for the
-    rest): CasADi's preamble for ``step`` (types, prefixed helpers such as ``fmin``; the
-    prefix is ``name``'s, so nothing clashes with the other file's) and the function. None
+    beside the rest of the library, in parallel (1.3–1.4 s of wall time against 2.3–2.8 s as
+    one file, measured on the step with glibc's trigonometry): CasADi's preamble for ``step``
+    (types, prefixed helpers such as ``fmin``; the prefix is ``name``'s, so nothing clashes
+    with the other file's) and the function. None
     where the step does not translate or the preamble is not where it is expected."""
     if not step.is_a("SXFunction"):
         return None
