@@ -189,3 +189,32 @@ def test_unwritable_out_exits_2_before_any_work(tmp_path):
     assert res.exit_code == 2, res.output
     err = json.loads(res.stdout)
     assert err["exit_code"] == 2 and err["key_path"] == "out" and "not writable" in err["error"]
+
+
+def test_experiment_paths_are_read_from_its_folder(tmp_path):
+    """A robot given as a bare relative ``.urdf`` (or any relative path) is read from the
+    experiment's folder, like its YAML references; a missing one names the key."""
+    from tiago_ftc.config.loader import CONFIG_ROOT
+    from tiago_ftc.pipeline.batch import plan_batch
+
+    sub = tmp_path / "robots"
+    sub.mkdir()
+    urdf = CONFIG_ROOT / "robot" / "tiago_head_urdf.urdf"
+    (sub / "head.urdf").write_text(urdf.read_text())
+    exp = {
+        "name": "rel",
+        "robot": "robots/head.urdf",
+        "synthesis": str(CONFIG_ROOT / "synthesis" / "thesis.yaml"),
+        "runs": [{"scenario": "step", "controllers": ["tuning-weighted-bryson"]}],
+    }
+    path = _write(tmp_path, exp, "exp.yaml")
+    plan = plan_batch(path, tmp_path / "out")
+    assert plan.robot.name == "tiago_head_urdf"
+    assert [j.name for j in plan.robot.joints] == ["head_1_joint", "head_2_joint"]
+
+    exp["robot"] = "robots/missing.urdf"
+    path = _write(tmp_path, exp, "exp.yaml")
+    r = runner.invoke(app, ["run", str(path), "--out", str(tmp_path / "out")])
+    assert r.exit_code == 2
+    assert "robot" in r.output and "missing.urdf" in r.output and "not found" in r.output
+    assert not (tmp_path / "out").exists()

@@ -32,9 +32,9 @@ def model(
         return
     console.print(f"[bold]{s['robot']}[/] ({path})")
     c21 = "" if s["C21_amplitude"] is None else f", |C21|max = {s['C21_amplitude']:.6f} kg·m²"
-    console.print(
+    console.print(  # + 0.0: a symbolic zero may come out as -0.0
         f"M11 ∈ [{s['M11']['lower']:.6f}, {s['M11']['upper']:.6f}] kg·m², "
-        f"M22 = {s['M22']:.6f} kg·m², M12(0) = {s['M12_at_zero']:.3g} kg·m²{c21}"
+        f"M22 = {s['M22']:.6f} kg·m², M12(0) = {s['M12_at_zero'] + 0.0:.3g} kg·m²{c21}"
     )
     console.print(
         f"TS structure: {s['ts_structure']}, {s['n_premises']} premises, {s['n_rules']} rules"

@@ -9,6 +9,7 @@ from typing import Literal
 from pydantic import Field, PositiveFloat, field_validator
 
 from tiago_ftc.config.models import StrictModel
+from tiago_ftc.errors import ConfigError
 
 __all__ = [
     "RunGroup",
@@ -16,6 +17,8 @@ __all__ = [
     "ReportSpec",
     "ExperimentConfig",
     "resolve_relative",
+    "referenced_file",
+    "CONFIG_SUFFIXES",
     "ADHOC_EXPERIMENT",
     "FIGURE_KINDS",
 ]
@@ -151,9 +154,35 @@ class ExperimentConfig(StrictModel):
         return v
 
 
+#: Suffixes that make a reference in an experiment or sweep file a path (else a shipped name).
+CONFIG_SUFFIXES = (".yaml", ".yml", ".urdf")
+
+
 def resolve_relative(value: str, base: Path) -> str:
-    """A path given relative to the experiment file, or a shipped config name unchanged."""
+    """A path given relative to the experiment file (a config or URDF file, or any value with a
+    folder in it), or a shipped config name unchanged."""
     p = Path(value)
-    if p.suffix in (".yaml", ".yml") and not p.is_absolute():
+    is_path = p.suffix.lower() in CONFIG_SUFFIXES or len(p.parts) > 1
+    if is_path and not p.is_absolute():
         return str((base / p).resolve())
     return value
+
+
+def referenced_file(value: str, base: Path, *, file: str, key_path: str) -> Path:
+    """The file a robot, synthesis or plant reference of ``file`` names, resolved against
+    ``base`` (the folder of ``file``).
+
+    Raises
+    ------
+    ConfigError
+        The file does not exist: names ``file``, ``key_path`` and the resolved path.
+    """
+    p = Path(resolve_relative(value, base))
+    if not p.is_file():
+        raise ConfigError(
+            f"{value!r} not found (resolved to {p}); expected a YAML or URDF file, "
+            "relative paths are read from this file's folder",
+            file=file,
+            key_path=key_path,
+        )
+    return p

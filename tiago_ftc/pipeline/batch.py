@@ -16,7 +16,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tiago_ftc.config.controller import ControllerConfig, required_variants
-from tiago_ftc.config.experiment import ADHOC_EXPERIMENT, ExperimentConfig, resolve_relative
+from tiago_ftc.config.experiment import (
+    ADHOC_EXPERIMENT,
+    ExperimentConfig,
+    referenced_file,
+    resolve_relative,
+)
 from tiago_ftc.config.loader import load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario
@@ -80,15 +85,20 @@ def plan_batch(path: Path, out: Path) -> BatchPlan:
     path = Path(path)
     exp = load_config(path, ExperimentConfig)
     base = path.resolve().parent
-    robot = load_config(resolve_relative(exp.robot, base), RobotConfig)
-    synth = load_config(resolve_relative(exp.synthesis, base), SynthesisConfig)
+    here = str(path)
+    robot = load_config(referenced_file(exp.robot, base, file=here, key_path="robot"), RobotConfig)
+    synth = load_config(
+        referenced_file(exp.synthesis, base, file=here, key_path="synthesis"), SynthesisConfig
+    )
     pairs, plants, seen = [], [], {}
     for gi, g in enumerate(exp.runs):
         scen = load_scenario(resolve_relative(g.scenario, base))
         plant = None
         if g.plant is not None:
-            p = Path(g.plant)
-            plant = load_config(p if p.is_absolute() else base / p, RobotConfig)
+            where = f"runs[{gi}].plant"
+            plant = load_config(
+                referenced_file(g.plant, base, file=here, key_path=where), RobotConfig
+            )
         for c in g.controllers:
             ctrl = load_controller(resolve_relative(c, base))
             if plant is not None:

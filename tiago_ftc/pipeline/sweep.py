@@ -20,7 +20,7 @@ import pandas as pd
 from pydantic import ValidationError
 
 from tiago_ftc.config.controller import ControllerConfig, required_variants
-from tiago_ftc.config.experiment import resolve_relative
+from tiago_ftc.config.experiment import referenced_file, resolve_relative
 from tiago_ftc.config.loader import load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario
@@ -124,8 +124,14 @@ def plan_sweep(path: Path, out: Path) -> SweepPlan:
     path = Path(path)
     cfg = load_config(path, SweepConfig)
     base_dir = path.resolve().parent
-    robot = load_config(resolve_relative(cfg.robot, base_dir), RobotConfig)
-    synth = load_config(resolve_relative(cfg.synthesis, base_dir), SynthesisConfig)
+    here = str(path)
+    robot = load_config(
+        referenced_file(cfg.robot, base_dir, file=here, key_path="robot"), RobotConfig
+    )
+    synth = load_config(
+        referenced_file(cfg.synthesis, base_dir, file=here, key_path="synthesis"),
+        SynthesisConfig,
+    )
     scen = load_scenario(resolve_relative(cfg.scenario, base_dir))
     ctrls = [load_controller(resolve_relative(c, base_dir)) for c in cfg.controllers]
     required_variants(synth, ctrls, file=str(path))
