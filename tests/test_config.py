@@ -218,3 +218,30 @@ def test_experiment_paths_are_read_from_its_folder(tmp_path):
     assert r.exit_code == 2
     assert "robot" in r.output and "missing.urdf" in r.output and "not found" in r.output
     assert not (tmp_path / "out").exists()
+
+
+def test_a_servo_too_stiff_for_the_robot_is_refused_before_any_work(tmp_path):
+    """The servo's smoothed friction on a light head needs more RK4 sub-steps than the shipped
+    hardware scenario has: exit 2 at planning time, naming the file, the scenario and the
+    sub-steps needed, and nothing written (not a failure after the synthesis)."""
+    from tiago_ftc.config.loader import CONFIG_ROOT
+
+    robot = _robot()
+    robot["name"] = "light_head"
+    for j in robot["joints"]:
+        j["link"]["mass"] /= 4.0
+        j["link"]["inertia"] = {k: v / 4.0 for k, v in j["link"]["inertia"].items()}
+    rpath = _write(tmp_path, robot, "light.yaml")
+    exp = {
+        "name": "light",
+        "robot": str(rpath),
+        "synthesis": str(CONFIG_ROOT / "synthesis" / "thesis.yaml"),
+        "runs": [{"scenario": "mass-on-top-hw", "controllers": ["complete-pio"]}],
+    }
+    path = _write(tmp_path, exp, "exp.yaml")
+    r = runner.invoke(app, ["run", str(path), "--out", str(tmp_path / "out")])
+    assert r.exit_code == 2, r.output
+    flat = " ".join(r.output.split())
+    assert "exp.yaml" in flat and "scenario[mass-on-top-hw].substeps" in flat
+    assert "light_head" in flat and "sub-steps per sample" in flat
+    assert not (tmp_path / "out").exists()

@@ -51,7 +51,7 @@ from tiago_ftc.pipeline.workers import (
     start_plant_builds,
     warm_shared_pool,
 )
-from tiago_ftc.sim.run import check_reference, loop_spec, raise_if_diverged
+from tiago_ftc.sim.run import check_reference, check_servo_substeps, loop_spec, raise_if_diverged
 
 __all__ = ["BatchPlan", "plan_batch", "execute_batch", "simulate_runs", "simulate_one"]
 
@@ -118,6 +118,7 @@ def plan_batch(path: Path, out: Path) -> BatchPlan:
             pairs.append((scen, ctrl))
             plants.append(plant)
         check_reference(scen, plant or robot, synth.ts, exp.duration, file=str(path))
+        check_servo_substeps(scen, plant or robot, synth.ts, file=str(path))
     required_variants(synth, [c for _, c in pairs], file=str(path))
     scen_names = {s.name for s, _ in pairs}
     for i, f in enumerate(exp.report.figures):

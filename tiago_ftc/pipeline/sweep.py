@@ -47,7 +47,7 @@ from tiago_ftc.pipeline.workers import (
     run_shard,
     warm_shared_pool,
 )
-from tiago_ftc.sim.run import loop_spec
+from tiago_ftc.sim.run import check_servo_substeps, loop_spec
 
 __all__ = [
     "write_table",
@@ -139,6 +139,7 @@ def plan_sweep(path: Path, out: Path) -> SweepPlan:
         _require_pyarrow()
     runs = sample_runs(cfg)
     _check_first_run(path, cfg, scen, runs)
+    check_servo_substeps(scen, robot, synth.ts, file=str(path))
     resolved = {
         "sweep": json.loads(cfg.model_dump_json()),
         "robot": json.loads(robot.model_dump_json()),

@@ -34,7 +34,14 @@ from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
 from tiago_ftc.synthesis.pdc import PDCDesign
 from tiago_ftc.takagi_sugeno.model import TSModel
 
-__all__ = ["LoopSpec", "ClosedLoop", "HorizonRunner", "build_closed_loop", "plant_step_function"]
+__all__ = [
+    "LoopSpec",
+    "ClosedLoop",
+    "HorizonRunner",
+    "build_closed_loop",
+    "plant_step_function",
+    "check_servo_stiffness",
+]
 
 
 class HorizonRunner(Protocol):
@@ -422,7 +429,7 @@ def _sensors(hw: HardwareConfig, q, qd, state, ts: float):
     return ca.vertcat(v2, qm[0], qm[1]), prev_next
 
 
-def _check_servo_stiffness(
+def check_servo_stiffness(
     hw: HardwareConfig, plant: HeadDynamics, ts: float, substeps: int
 ) -> float:
     """Refuse a servo friction too steep for the loop's RK4 sub-steps (it would blow up).
@@ -601,7 +608,7 @@ def build_closed_loop(
     tau_plant = tau_app
     max_scale = None
     if lay.with_actuator:
-        max_scale = _check_servo_stiffness(hw, plant, spec.ts, spec.substeps)
+        max_scale = check_servo_stiffness(hw, plant, spec.ts, spec.substeps)
         # Controller side: joint torque → quantised Goal Current through the believed servo,
         # at the controller's velocity estimates and its own gravity model's load.
         v_hat = ca.vertcat(sig.x_hat[0], sig.x_hat[1])

@@ -17,8 +17,8 @@ from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import ConfigError, DivergenceError
-from tiago_ftc.model.dynamics import force_components
-from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec
+from tiago_ftc.model.dynamics import HeadDynamics, force_components
+from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec, check_servo_stiffness
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.limits import RunLimits, run_limits
 from tiago_ftc.sim.scenario import (
@@ -36,6 +36,7 @@ __all__ = [
     "RunResult",
     "RunRecord",
     "loop_spec",
+    "check_servo_substeps",
     "scenario_inputs",
     "InputParts",
     "input_parts",
@@ -475,6 +476,30 @@ def check_reference(
         file=file,
         key_path=f"scenario[{scenario.name}].reference",
     )
+
+
+def check_servo_substeps(
+    scenario: ScenarioConfig, robot: RobotConfig, ts: float, file: str | None = None
+) -> None:
+    """Refuse, before any work, a servo friction too stiff for the scenario's RK4 sub-steps on
+    this robot (the loop builder would refuse it later, after the synthesis).
+
+    Raises
+    ------
+    ConfigError
+        Naming the scenario, the sub-steps it has and the ones it needs (exit 2).
+    """
+    hw = scenario.hardware
+    if hw is None or hw.actuator is None:
+        return
+    try:
+        check_servo_stiffness(hw, HeadDynamics.from_config(robot), ts, scenario.substeps)
+    except ConfigError as exc:
+        raise ConfigError(
+            f"scenario {scenario.name!r} on robot {robot.name!r}: {exc.detail}",
+            file=file,
+            key_path=f"scenario[{scenario.name}].substeps",
+        ) from None
 
 
 def raise_if_diverged(names_and_times: list[tuple[str, float | None]], detail: object = None):
