@@ -184,6 +184,53 @@ def test_narrow_strip_is_infeasible(ts_exact, synth_cfg):
     assert "(now 0.901)" in exc.value.suggestion and exc.value.suggestion in str(exc.value)
 
 
+def test_an_infeasible_strip_is_refused_after_one_cost_and_shared(ts_exact, synth_cfg, monkeypatch):
+    """After the first cost normalisation fails, the stability-and-region problem is asked
+    before the rest of the ladder; its certificate, shared through ``region_verdicts``, refuses
+    every later variant on the same closed-loop model without solving anything."""
+    from tiago_ftc.synthesis import lmi
+
+    calls = []
+    real = lmi.LMIProblem._run
+
+    def counting(self, *a, **k):
+        calls.append(self.name)
+        return real(self, *a, **k)
+
+    monkeypatch.setattr(lmi.LMIProblem, "_run", counting)
+    aug = augment_pdc(ts_exact, synth_cfg.psi_value, True)
+    verdicts: dict = {}
+    errors = []
+    for name in ("weighted-bryson", "bryson", "identity-lqr", "stable"):
+        with pytest.raises(InfeasibleError) as exc:
+            synthesize_pdc(
+                name,
+                aug,
+                synth_cfg.variants[name],
+                synth_cfg.weights,
+                Region(alpha=0.901, beta=0.9),
+                synth_cfg.solver,
+                ts_exact.names,
+                region_verdicts=verdicts,
+            )
+        errors.append(exc.value)
+        if name == "weighted-bryson":
+            first = len(calls)
+    assert len(verdicts) == 1
+    # one LQR attempt (not the ladder of five), then the feasibility problem and its localisation
+    assert calls[:first].count("pdc:weighted-bryson") == 1, calls
+    assert set(calls[1:first]) == {"pdc:weighted-bryson (stability and region only)"}
+    assert len(calls) == first  # the other variants solved nothing
+    assert {e.group for e in errors} == {errors[0].group}
+    assert [e.problem for e in errors] == [
+        "pdc:weighted-bryson",
+        "pdc:bryson",
+        "pdc:identity-lqr",
+        "pdc:stable",
+    ]
+    assert all("certified infeasible" in str(e) for e in errors)
+
+
 def test_too_small_observer_disk_is_infeasible(ts_exact, synth_cfg):
     A_a, B_a, C_a = pi_observer_model(ts_exact)
     with pytest.raises(InfeasibleError) as exc:

@@ -311,6 +311,7 @@ def synthesize_pdc(
     solver: SolverOptions,
     rule_names: list[str],
     start: PDCDesign | None = None,
+    region_verdicts: dict | None = None,
 ) -> PDCDesign:
     """Synthesise and verify one PDC variant.
 
@@ -332,6 +333,12 @@ def synthesize_pdc(
         Strip; used when ``variant.strip``.
     solver : SolverOptions
     rule_names : list of str
+    start : PDCDesign, optional
+        The verified γ design of the same variant (for ``objective: centre``).
+    region_verdicts : dict, optional
+        Shared by the variants of one synthesis: the verdict of the stability-and-region
+        feasibility problem per closed-loop model and region, so that it is solved once (an
+        infeasible strip is then refused at once for every variant on the same model).
 
     Returns
     -------
@@ -356,9 +363,55 @@ def synthesize_pdc(
     base = _problem_data(aug, variant, weights, region)
     ladder = COST_LADDER if base["lqr"] else (1.0,)
     problems: list[LMIProblem] = []
+    region_checked = False
+    verdicts = {} if region_verdicts is None else region_verdicts
+    key = (  # the stability-and-region problem this variant implies
+        np.asarray(aug.A).tobytes(),
+        np.asarray(aug.B).tobytes(),
+        variant.strip,
+        region.alpha,
+        region.beta,
+        solver.name,
+        solver.eps,
+    )
+
+    def raise_if_region_infeasible() -> None:
+        # The LQR problem's stability and region LMIs alone are a necessary condition
+        # (homogeneous in (Y, W), so Y ⪰ I loses nothing), and that smaller problem is well
+        # conditioned: a certificate there is a certificate for the variant.
+        nonlocal region_checked
+        region_checked = True
+        if key not in verdicts:
+            feas = _problem_data(
+                aug, PDCVariant(tuning="stable", strip=variant.strip), weights, region
+            )
+            feas["name"] = f"{name} (stability and region only)"
+            fproblem, _ = _problem(feas, rule_names)
+            _, finfo = fproblem.attempt(solver)
+            verdicts[key] = None
+            if fproblem.certified_infeasible(finfo):
+                group = fproblem.diagnose(solver, solver.eps)
+                verdicts[key] = (group, fproblem.remedy(group))
+        if verdicts[key] is not None:
+            group, remedy = verdicts[key]
+            raise InfeasibleError(
+                f"certified infeasible by {solver.name}: no common Lyapunov matrix places every "
+                "vertex in the region, whatever the cost",
+                group=group,
+                problem=label,
+                suggestion=remedy,
+            )
+
+    if verdicts.get(key) is not None:
+        raise_if_region_infeasible()  # another variant's certificate covers this one
 
     def attempts():
-        for mult in ladder:
+        for k, mult in enumerate(ladder):
+            if k == 1 and base["lqr"]:
+                # The first normalisation failed: before the others (each as costly, and an
+                # infeasible strip makes every one of them run to the iteration limit), ask the
+                # cheap necessary condition whether any cost can succeed.
+                raise_if_region_infeasible()
             data = _problem_data(aug, variant, weights, region, cost_scale=base["c"] * mult)
             data["name"] = name
             problem, _ = _problem(data, rule_names)
@@ -378,26 +431,16 @@ def synthesize_pdc(
         if variant.objective == "centre":
             K, Yv, gamma, info, ver = _centre_design(label, setting, data, K, Yv, info)
         return _design(name, aug, variant, data, K, Yv, gamma, info, ver)
-    if not log.certified and base["lqr"]:
-        # No certificate from the LQR problem. Its stability and region LMIs alone are a
-        # necessary condition (homogeneous in (Y, W), so Y ⪰ I loses nothing), and that smaller
-        # problem is well conditioned: a certificate there is a certificate for the variant.
-        feas = _problem_data(aug, PDCVariant(tuning="stable", strip=variant.strip), weights, region)
-        feas["name"] = f"{name} (stability and region only)"
-        fproblem, _ = _problem(feas, rule_names)
-        _, finfo = fproblem.attempt(solver)
-        if fproblem.certified_infeasible(finfo):
-            group = fproblem.diagnose(solver, solver.eps)
-            raise InfeasibleError(
-                f"certified infeasible by {solver.name}: no common Lyapunov matrix places every "
-                "vertex in the region, whatever the cost",
-                group=group,
-                problem=label,
-                suggestion=fproblem.remedy(group),
-            )
+    if not log.certified and base["lqr"] and not region_checked:
+        raise_if_region_infeasible()  # no certificate from the LQR problem: try the smaller one
     # A solution came back but none passes the independent check: refuse it (numerical).
     log.raise_if_refused(label, hint=problems[-1].hint)
-    problems[-1].raise_failure(solver, log.infos)
+    try:
+        problems[-1].raise_failure(solver, log.infos)
+    except InfeasibleError as exc:
+        if not base["lqr"]:  # this variant's problem is the stability-and-region one
+            verdicts[key] = (exc.group, exc.suggestion)
+        raise
     raise AssertionError("unreachable")  # raise_failure always raises
 
 

@@ -214,6 +214,7 @@ def synthesize(
     # in the config's order, so that a γ twin is solved before the centre variant it starts
     requested = list(cfg.variants) if variants is None else list(dict.fromkeys(variants))
     order = [n for n in cfg.variants if n in requested]
+    region_verdicts: dict = {}  # one feasibility verdict per closed-loop model and region
     for name in order + [n for n in requested if n not in cfg.variants]:
         v = cfg.variants[name]
         t = time.perf_counter()
@@ -232,7 +233,15 @@ def synthesize(
             )
         try:
             controllers[name] = synthesize_pdc(
-                name, aug, v, cfg.weights, cfg.region, cfg.solver, model.names, start=twin
+                name,
+                aug,
+                v,
+                cfg.weights,
+                cfg.region,
+                cfg.solver,
+                model.names,
+                start=twin,
+                region_verdicts=region_verdicts,
             )
         except (InfeasibleError, NumericalError) as exc:
             failures.append(exc)
