@@ -960,3 +960,98 @@ def test_the_horizon_is_offered_as_a_cause_only_where_the_first_half_is_within_t
     # closer, but still far from the thesis: not offered as the cause either
     mse.loc[1, "mse_first_half_deg2"] = 5.0
     assert "does not explain this row" in row_explanations(mse, ReportSpec())[1]
+
+
+def test_default_figures_follow_the_runs():
+    """A report that names no figures gets them from its runs: per tracking scenario the
+    errors of every controller, states and torques of the first, the fault estimate and the
+    force only where a force acts and only from controllers that estimate it; step responses
+    and maxima for step scenarios; pole maps, and the thesis's MSE figure only on request."""
+    from tiago_ftc.config.experiment import default_figures
+
+    mass, free, step = (load_scenario(s) for s in ("mass-on-top", "no-fault", "step"))
+    pid, comp, wb = (load_controller(c) for c in ("pid", "complete", "tuning-weighted-bryson"))
+    odd = free.model_copy(update={"name": "my run/2 (odd)"})
+    pairs = [(mass, pid), (mass, comp), (free, comp), (odd, pid), (step, wb)]
+    figs = default_figures(pairs)
+    by = {(f.kind, f.scenario): f for f in figs}
+    assert [f.kind for f in figs].count("pole_maps") == 1
+    assert "mse_vs_thesis" not in {f.kind for f in figs}
+    assert by[("errors", "mass-on-top")].controllers == ["pid", "complete"]
+    assert by[("states", "mass-on-top")].controllers == ["pid"]
+    # pid estimates no fault: the estimate and the force come from complete
+    assert by[("compensation", "mass-on-top")].controllers == ["complete"]
+    assert by[("force", "mass-on-top")].controllers == ["complete"]
+    assert ("compensation", "no-fault") not in by and ("force", "no-fault") not in by
+    assert by[("step_responses", "step")].controllers == ["tuning-weighted-bryson"]
+    assert {"step_maxima", "observer_error"} <= {f.kind for f in figs}
+    assert by[("errors", "my run/2 (odd)")].stem == "fig_errors_my-run-2-odd"
+    assert len({f.stem for f in figs}) == len(figs)
+    assert default_figures(pairs, thesis_comparison=True)[0].kind == "mse_vs_thesis"
+    # a force, but no controller that estimates it: nothing to show of the estimate
+    assert {f.kind for f in default_figures([(mass, pid)])} == {
+        "pole_maps",
+        "errors",
+        "states",
+        "torques",
+        "observer_error",
+    }
+
+
+@pytest.mark.slow
+def test_runs_of_an_experiment_without_figures_get_the_default_ones(thesis_batch, tmp_path):
+    """Ad-hoc ``simulate`` runs (whose experiment names no figures) are evaluated with the
+    default figures, drawn and in the report; an experiment file that names none records
+    the default set in its manifest."""
+    from tiago_ftc.pipeline.batch import plan_batch
+
+    _, out, _ = thesis_batch
+    for ctrl in ("complete", "pid"):
+        r = runner.invoke(
+            app,
+            [
+                "simulate",
+                "--scenario",
+                "mass-on-top",
+                "--controller",
+                ctrl,
+                "--duration",
+                "2",
+                "--out",
+                str(out),
+                "--experiment",
+                "mine",
+            ],
+        )
+        assert r.exit_code == 0, r.output
+    r = runner.invoke(app, ["evaluate", "--out", str(out), "--experiment", "mine", "--json"])
+    assert r.exit_code == 0, r.output
+    figs = out / "mine" / "figures"
+    stems = sorted(p.stem for p in figs.glob("*.png"))
+    assert stems == sorted(
+        [f"fig_{k}_mass-on-top" for k in ("errors", "states", "torques", "compensation", "force")]
+        + ["fig_observer_error", "fig_pole_maps"]
+    )
+    assert sorted(p.stem for p in figs.glob("*.pdf")) == stems
+    md = (out / "mine" / "report.md").read_text()
+    assert all(f"figures/{s}.png" in md for s in stems)
+    assert _check_html_images(out / "mine" / "report.html") == len(stems)
+
+    d = {
+        "name": "plain",
+        "robot": str(CONFIG_ROOT / "robot" / "tiago_head.yaml"),
+        "synthesis": str(CONFIG_ROOT / "synthesis" / "thesis.yaml"),
+        "runs": [{"scenario": "no-fault", "controllers": ["complete-pio"]}],
+    }
+    (tmp_path / "plain.yaml").write_text(yaml.safe_dump(d))
+    plan = plan_batch(tmp_path / "plain.yaml", tmp_path / "out")
+    assert [f.kind for f in plan.experiment.report.figures] == [
+        "pole_maps",
+        "errors",
+        "states",
+        "torques",
+        "observer_error",
+    ]
+    d["report"] = {"figures": []}  # an explicit empty list: no figures
+    (tmp_path / "plain.yaml").write_text(yaml.safe_dump(d))
+    assert plan_batch(tmp_path / "plain.yaml", tmp_path / "out").experiment.report.figures == []

@@ -8,7 +8,9 @@ from typing import Literal
 
 from pydantic import Field, PositiveFloat, field_validator
 
+from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import StrictModel
+from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import ConfigError
 
 __all__ = [
@@ -21,6 +23,7 @@ __all__ = [
     "CONFIG_SUFFIXES",
     "ADHOC_EXPERIMENT",
     "FIGURE_KINDS",
+    "default_figures",
 ]
 
 #: Experiment that ad-hoc ``tiago-ftc simulate`` runs are stored under by default.
@@ -126,7 +129,137 @@ class ReportSpec(StrictModel):
         gt=0,
         description="runs on another plant (structural mismatch) pass when every MSE is below this",
     )
-    figures: list[FigureSpec] = Field(default_factory=list)
+    figures: list[FigureSpec] | None = Field(
+        None,
+        description="the report's figures; omitted: a default set drawn from the experiment's "
+        "runs (default_figures, docs/evaluate.md); [] for none",
+    )
+
+
+def _stem(name: str) -> str:
+    """A scenario name as a file-name part (letters, digits, '.', '_' and '-')."""
+    out = re.sub(r"[^A-Za-z0-9._-]+", "-", name).strip("-.")
+    return out or "scenario"
+
+
+def default_figures(
+    pairs: list[tuple[ScenarioConfig, ControllerConfig]], *, thesis_comparison: bool = False
+) -> list[FigureSpec]:
+    """The figures of a report that names none, from the runs it covers.
+
+    Per tracking scenario (in the order of ``pairs``): the tracking errors of every controller,
+    the states and the torque split of its first controller and, when a force acts, the true and
+    estimated fault torques and the reconstructed force of the first controller that estimates
+    it. Per step scenario: the step responses. Once: the pole maps of the designs, the step
+    maxima (if any step scenario), the θ̂̇1 error of every observer (if any tracking scenario)
+    and, with ``thesis_comparison``, the MSE beside the thesis's tables.
+
+    Parameters
+    ----------
+    pairs : list of (ScenarioConfig, ControllerConfig)
+        The runs, as the experiment lists them (controller names as the runs are named).
+    thesis_comparison : bool
+        The scenarios are the thesis's.
+    """
+    by_scenario: dict[str, tuple[ScenarioConfig, list[ControllerConfig]]] = {}
+    for scen, ctrl in pairs:
+        by_scenario.setdefault(scen.name, (scen, []))[1].append(ctrl)
+    figs = [
+        FigureSpec(
+            kind="mse_vs_thesis",
+            stem="fig_mse_vs_thesis",
+            caption="Tracking MSE of every run beside the thesis's Tables 7.4–7.6.",
+        )
+    ]
+    figs = figs if thesis_comparison else []
+    figs.append(
+        FigureSpec(
+            kind="pole_maps",
+            stem="fig_pole_maps",
+            caption="Vertex closed-loop poles of every design inside its LMI region.",
+        )
+    )
+    steps = tracking = False
+    stems: set[str] = set()
+    for name, (scen, ctrls) in by_scenario.items():
+        part = _stem(name)
+        while part in stems:  # two names that differ only in characters a file name drops
+            part += "_"
+        stems.add(part)
+        names = [c.name for c in ctrls]
+        if scen.reference.kind == "step":
+            steps = True
+            figs.append(
+                FigureSpec(
+                    kind="step_responses",
+                    stem=f"fig_steps_{part}",
+                    scenario=name,
+                    controllers=names,
+                    caption=f"Step responses, {name}, with the limits dotted.",
+                )
+            )
+            continue
+        tracking = True
+        first = names[:1]
+        figs += [
+            FigureSpec(
+                kind="errors",
+                stem=f"fig_errors_{part}",
+                scenario=name,
+                controllers=names,
+                caption=f"Tracking errors of every controller, {name}.",
+            ),
+            FigureSpec(
+                kind="states",
+                stem=f"fig_states_{part}",
+                scenario=name,
+                controllers=first,
+                caption=f"States and references of {first[0]}, {name}.",
+            ),
+            FigureSpec(
+                kind="torques",
+                stem=f"fig_torques_{part}",
+                scenario=name,
+                controllers=first,
+                caption=f"Torque split of {first[0]}, {name}.",
+            ),
+        ]
+        estimating = [c.name for c in ctrls if c.estimator != "none"]
+        if scen.fault.magnitude.kind != "none" and estimating:
+            e = estimating[:1]
+            figs += [
+                FigureSpec(
+                    kind="compensation",
+                    stem=f"fig_compensation_{part}",
+                    scenario=name,
+                    controllers=estimating,
+                    caption=f"True and estimated fault torques, {name}.",
+                ),
+                FigureSpec(
+                    kind="force",
+                    stem=f"fig_force_{part}",
+                    scenario=name,
+                    controllers=e,
+                    caption=f"Force reconstructed from the estimate of {e[0]}, {name}.",
+                ),
+            ]
+    if steps:
+        figs.append(
+            FigureSpec(
+                kind="step_maxima",
+                stem="fig_step_maxima",
+                caption="Maxima of every step run (beside Table 7.2 for the thesis's tunings).",
+            )
+        )
+    if tracking:
+        figs.append(
+            FigureSpec(
+                kind="observer_error",
+                stem="fig_observer_error",
+                caption="Error of the estimated pan velocity of every observer run.",
+            )
+        )
+    return figs
 
 
 class ExperimentConfig(StrictModel):

@@ -29,6 +29,21 @@ def _style_panel(ax, title: str, first: bool) -> None:
         ax.set_yticklabels([])
 
 
+def _plot_vertex_poles(ax, poles: np.ndarray, handles: dict) -> None:
+    """The poles of every vertex (``poles``: (rules, n)): one marker per rule, named in the
+    legend, up to :data:`_RULE_MARKERS`'s eight; beyond that (a general TS model has 2^p
+    rules) one marker for all, as distinct markers would repeat and the legend would cover
+    the panels."""
+    if len(poles) > len(_RULE_MARKERS):
+        flat = np.ravel(poles)
+        h = ax.plot(flat.real, flat.imag, "x", color="k", ms=4, ls="none")[0]
+        handles.setdefault(f"vertex poles ({len(poles)} rules)", h)
+        return
+    for i, p in enumerate(poles):
+        h = ax.plot(p.real, p.imag, _RULE_MARKERS[i], color="k", ms=5, ls="none")[0]
+        handles.setdefault(f"rule {i + 1}", h)
+
+
 def plot_pole_maps(result: SynthesisResult) -> plt.Figure:
     """Vertex closed-loop poles of every design with its LMI region (thesis Fig 7.4).
 
@@ -56,9 +71,7 @@ def plot_pole_maps(result: SynthesisResult) -> plt.Figure:
                 handles.setdefault("strip β < Re z < α", h)
             h = ax.plot(np.cos(t), np.sin(t), color="0.5", lw=0.8)[0]
             handles.setdefault("unit circle", h)
-            for i, p in enumerate(d.poles):
-                h = ax.plot(p.real, p.imag, _RULE_MARKERS[i % 8], color="k", ms=5, ls="none")[0]
-                handles.setdefault(f"rule {i + 1}", h)
+            _plot_vertex_poles(ax, d.poles, handles)
             ax.set_xlim(x_lo, x_hi)
             ax.set_ylim(-y, y)
             reg = "" if d.region is None else f"\n{d.region.beta:g} < Re z < {d.region.alpha:g}"
@@ -77,8 +90,7 @@ def plot_pole_maps(result: SynthesisResult) -> plt.Figure:
             h = ax.fill(s + r * np.cos(t), r * np.sin(t), color=_GREEN, alpha=0.15)[0]
             handles.setdefault("disk D(σ, r)", h)
             ax.plot(np.cos(t), np.sin(t), color="0.5", lw=0.8)
-            for i, p in enumerate(d.poles):
-                ax.plot(p.real, p.imag, _RULE_MARKERS[i % 8], color="k", ms=5, ls="none")
+            _plot_vertex_poles(ax, d.poles, handles)
             ax.set_xlim(lo - pad, hi + pad)
             ax.set_ylim(-r_max - pad, r_max + pad)
             ax.set_aspect("equal", adjustable="box")

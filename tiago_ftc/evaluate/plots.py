@@ -271,7 +271,8 @@ def fig_compensation(runs: dict, title: str) -> plt.Figure:
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     first = next(iter(runs.values())).data
     for j, ax in enumerate(axes, start=1):
-        ax.plot(first.t, first[f"f{j}"], "k", lw=1.4, label=f"f{j} true")
+        # on top (zorder), so that noisy estimates do not hide the truth they are judged by
+        ax.plot(first.t, first[f"f{j}"], "k", lw=1.4, label=f"f{j} true", zorder=5)
         for name, r in runs.items():
             ax.plot(
                 r.data.t,
@@ -343,17 +344,17 @@ def fig_force(
     n_zero = int(np.sum(on & ~strong))
     n_sing = int(np.sum(on & strong & ~np.isfinite(mag)))
     fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
-    axes[0].plot(d.t, d.force, "k", label="|F| true")
+    axes[0].plot(d.t, d.force, "k", label="|F| true", zorder=5)
     axes[0].plot(d.t, np.where(keep, mag, np.nan), "--", color=OKABE_ITO[0], label="|F| from f̂")
     fmax = float(d.force.max()) if len(d) else 1.0
     axes[0].set_ylim(0.0, 1.5 * fmax if fmax > 0 else 1.0)
     axes[0].set_ylabel("|F| [N]")
-    axes[1].plot(d.t, np.where(on, d.phi * DEG, np.nan), "k", label="φ true")
+    axes[1].plot(d.t, np.where(on, d.phi * DEG, np.nan), "k", label="φ true", zorder=5)
     axes[1].plot(d.t, np.where(keep, phi * DEG, np.nan), "--", color=OKABE_ITO[0], label="φ from f̂")
     axes[1].set_ylabel("φ [deg]")
     axes[1].set_ylim(-100, 100)
     for j, c in ((1, OKABE_ITO[0]), (2, OKABE_ITO[1])):
-        axes[2].plot(d.t, d[f"f{j}"], color=c, label=f"f{j} true")
+        axes[2].plot(d.t, d[f"f{j}"], color=c, label=f"f{j} true", zorder=5)
         axes[2].plot(d.t, d[f"f{j}_hat"], "--", color=c, label=f"f̂{j}")
     ft = np.abs(d[["f1", "f2"]].values)
     lim = 1.3 * float(ft.max()) if ft.size and ft.max() > 0 else 1.0

@@ -19,6 +19,7 @@ from tiago_ftc.config.controller import ControllerConfig, required_variants
 from tiago_ftc.config.experiment import (
     ADHOC_EXPERIMENT,
     ExperimentConfig,
+    default_figures,
     referenced_file,
     resolve_relative,
 )
@@ -121,6 +122,9 @@ def plan_batch(path: Path, out: Path) -> BatchPlan:
         check_servo_substeps(scen, plant or robot, synth.ts, file=str(path))
     required_variants(synth, [c for _, c in pairs], file=str(path))
     scen_names = {s.name for s, _ in pairs}
+    if exp.report.figures is None:  # none named: the default set for these runs, in the manifest
+        figs = default_figures(pairs, thesis_comparison=exp.report.thesis_comparison)
+        exp = exp.model_copy(update={"report": exp.report.model_copy(update={"figures": figs})})
     for i, f in enumerate(exp.report.figures):
         if f.scenario is not None and f.scenario not in scen_names:
             raise ConfigError(

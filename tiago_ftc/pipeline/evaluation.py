@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tiago_ftc import __version__
-from tiago_ftc.config.experiment import FigureSpec, ReportSpec
+from tiago_ftc.config.experiment import FigureSpec, ReportSpec, default_figures
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.evaluate.evaluation import (
     TABLE_FIGURE_KINDS,
@@ -332,6 +332,13 @@ def evaluate_experiment(
         )
     designs = load_synthesis(sdir) if (sdir / "ts_model.npz").is_file() else None
     spec = ReportSpec.model_validate(manifest.get("report") or {})
+    if spec.figures is None:  # ad-hoc runs: the default figures of the runs that are stored
+        pairs = []
+        for (_, c), (rec, _) in records.items():
+            _, _, scen, ctrl = rec.configs()
+            pairs.append((scen, ctrl.model_copy(update={"name": c})))
+        figs = default_figures(pairs, thesis_comparison=spec.thesis_comparison)
+        spec = spec.model_copy(update={"figures": figs})
     table_paths, state = {}, {}
 
     def tables_now() -> tuple[dict, dict]:
