@@ -245,3 +245,35 @@ def test_a_servo_too_stiff_for_the_robot_is_refused_before_any_work(tmp_path):
     assert "exp.yaml" in flat and "scenario[mass-on-top-hw].substeps" in flat
     assert "light_head" in flat and "sub-steps per sample" in flat
     assert not (tmp_path / "out").exists()
+
+
+def test_validate_checks_an_experiment_as_run_would_plan_it(tmp_path):
+    """``config validate`` on an experiment follows every file it names and checks what ``run``
+    checks before any work (here: a missing robot and a reference beyond a joint limit)."""
+    from tiago_ftc.config.loader import CONFIG_ROOT
+
+    exp = {
+        "name": "v",
+        "robot": str(CONFIG_ROOT / "robot" / "tiago_head.yaml"),
+        "synthesis": str(CONFIG_ROOT / "synthesis" / "thesis.yaml"),
+        "runs": [
+            {"scenario": "no-fault", "controllers": ["complete", "pid"]},
+            {"scenario": "step", "controllers": ["tuning-bryson"]},
+        ],
+    }
+    path = _write(tmp_path, exp, "exp.yaml")
+    res = runner.invoke(app, ["config", "validate", str(path), "--json"])
+    assert res.exit_code == 0, res.output
+    js = json.loads(res.stdout)
+    assert (js["kind"], js["runs"], js["scenarios"]) == ("experiment", 3, 2)
+
+    exp["robot"] = "nowhere/robot.yaml"
+    res = runner.invoke(app, ["config", "validate", str(_write(tmp_path, exp, "exp.yaml"))])
+    assert res.exit_code == 2 and "robot" in res.output and "not found" in res.output
+
+    scen = yaml.safe_load(default_config_path("scenarios", "no-fault").read_text())
+    scen["reference"]["sine"][1]["amplitude_deg"] = 80.0  # tilt limit is 45°
+    exp["robot"] = str(CONFIG_ROOT / "robot" / "tiago_head.yaml")
+    exp["runs"] = [{"scenario": str(_write(tmp_path, scen, "far.yaml")), "controllers": ["pid"]}]
+    res = runner.invoke(app, ["config", "validate", str(_write(tmp_path, exp, "exp.yaml"))])
+    assert res.exit_code == 2 and "leaves the position limit" in " ".join(res.output.split())

@@ -41,14 +41,34 @@ def validate_cmd(
     kind: str = _kind_option(),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
-    """Check a config file (YAML, or a robot URDF); exit 2 with the key path of the first problem."""
+    """Check a config file (YAML, or a robot URDF); exit 2 with the key path of the first problem.
+
+    An experiment or sweep is checked as ``run`` / ``sweep`` would plan it, writing nothing:
+    every file it names, each reference against the robot's limits, the servo's sub-steps.
+    """
     cfg, k = _load_any(path, kind)
-    extra = ""
+    extra, info = "", {}
     if k == "robot" and cfg.source:
         extra = f" (from {cfg.source})"
+    if k == "experiment":
+        from tiago_ftc.pipeline.batch import plan_batch  # the numerics, only for this kind
+
+        plan = plan_batch(path, Path("results"))
+        n_scen = len({s.name for s, _ in plan.pairs})
+        info = {"runs": len(plan.pairs), "scenarios": n_scen}
+        extra = f" ({len(plan.pairs)} runs over {n_scen} scenarios, every file it names checked)"
+    if k == "sweep":
+        from tiago_ftc.pipeline.sweep import plan_sweep
+
+        plan = plan_sweep(path, Path("results"))
+        info = {"runs": len(plan.runs), "controllers": len(plan.controllers)}
+        extra = (
+            f" ({len(plan.runs)} draws × {len(plan.controllers)} controllers, every file it "
+            "names checked)"
+        )
     console.print(f"{path}: valid {k} config{extra}")
     if json_out:
-        print_json({"file": str(path), "kind": k, "valid": True})
+        print_json({"file": str(path), "kind": k, "valid": True, **info})
 
 
 @config_app.command("schema")
