@@ -142,6 +142,26 @@ def _stem(name: str) -> str:
     return out or "scenario"
 
 
+#: The default figures of one scenario: (kind, stem prefix, which controllers, caption); the
+#: controllers are ``all`` of the scenario's, its ``first`` or the ones that estimate the fault
+#: (``estimating``, only where a force acts), ``{c}`` the first of them in the caption.
+_SCENARIO_FIGURES = {
+    "step": [("step_responses", "steps", "all", "Step responses, {s}, with the limits dotted.")],
+    "tracking": [
+        ("errors", "errors", "all", "Tracking errors of every controller, {s}."),
+        ("states", "states", "first", "States and references of {c}, {s}."),
+        ("torques", "torques", "first", "Torque split of {c}, {s}."),
+        ("compensation", "compensation", "estimating", "True and estimated fault torques, {s}."),
+        (
+            "force",
+            "force",
+            "first estimating",
+            "Force reconstructed from the estimate of {c}, {s}.",
+        ),
+    ],
+}
+
+
 def default_figures(
     pairs: list[tuple[ScenarioConfig, ControllerConfig]], *, thesis_comparison: bool = False
 ) -> list[FigureSpec]:
@@ -164,101 +184,44 @@ def default_figures(
     by_scenario: dict[str, tuple[ScenarioConfig, list[ControllerConfig]]] = {}
     for scen, ctrl in pairs:
         by_scenario.setdefault(scen.name, (scen, []))[1].append(ctrl)
-    figs = [
-        FigureSpec(
-            kind="mse_vs_thesis",
-            stem="fig_mse_vs_thesis",
-            caption="Tracking MSE of every run beside the thesis's Tables 7.4–7.6.",
-        )
-    ]
-    figs = figs if thesis_comparison else []
-    figs.append(
-        FigureSpec(
-            kind="pole_maps",
-            stem="fig_pole_maps",
-            caption="Vertex closed-loop poles of every design inside its LMI region.",
-        )
-    )
-    steps = tracking = False
+    once = [("pole_maps", "Vertex closed-loop poles of every design inside its LMI region.")]
+    if thesis_comparison:
+        once.insert(0, ("mse_vs_thesis", "Tracking MSE of every run beside Tables 7.4–7.6."))
+    figs = [FigureSpec(kind=k, stem=f"fig_{k}", caption=c) for k, c in once]
+    kinds: set[str] = set()
     stems: set[str] = set()
     for name, (scen, ctrls) in by_scenario.items():
         part = _stem(name)
         while part in stems:  # two names that differ only in characters a file name drops
             part += "_"
         stems.add(part)
-        names = [c.name for c in ctrls]
-        if scen.reference.kind == "step":
-            steps = True
-            figs.append(
-                FigureSpec(
-                    kind="step_responses",
-                    stem=f"fig_steps_{part}",
-                    scenario=name,
-                    controllers=names,
-                    caption=f"Step responses, {name}, with the limits dotted.",
+        kind = "step" if scen.reference.kind == "step" else "tracking"
+        kinds.add(kind)
+        forced = scen.fault.magnitude.kind != "none"
+        chosen = {
+            "all": [c.name for c in ctrls],
+            "first": [ctrls[0].name],
+            "estimating": [c.name for c in ctrls if c.estimator != "none"] if forced else [],
+        }
+        chosen["first estimating"] = chosen["estimating"][:1]
+        for fig_kind, prefix, which, caption in _SCENARIO_FIGURES[kind]:
+            names = chosen[which]
+            if names:
+                figs.append(
+                    FigureSpec(
+                        kind=fig_kind,
+                        stem=f"fig_{prefix}_{part}",
+                        scenario=name,
+                        controllers=names,
+                        caption=caption.format(s=name, c=names[0]),
+                    )
                 )
-            )
-            continue
-        tracking = True
-        first = names[:1]
-        figs += [
-            FigureSpec(
-                kind="errors",
-                stem=f"fig_errors_{part}",
-                scenario=name,
-                controllers=names,
-                caption=f"Tracking errors of every controller, {name}.",
-            ),
-            FigureSpec(
-                kind="states",
-                stem=f"fig_states_{part}",
-                scenario=name,
-                controllers=first,
-                caption=f"States and references of {first[0]}, {name}.",
-            ),
-            FigureSpec(
-                kind="torques",
-                stem=f"fig_torques_{part}",
-                scenario=name,
-                controllers=first,
-                caption=f"Torque split of {first[0]}, {name}.",
-            ),
-        ]
-        estimating = [c.name for c in ctrls if c.estimator != "none"]
-        if scen.fault.magnitude.kind != "none" and estimating:
-            e = estimating[:1]
-            figs += [
-                FigureSpec(
-                    kind="compensation",
-                    stem=f"fig_compensation_{part}",
-                    scenario=name,
-                    controllers=estimating,
-                    caption=f"True and estimated fault torques, {name}.",
-                ),
-                FigureSpec(
-                    kind="force",
-                    stem=f"fig_force_{part}",
-                    scenario=name,
-                    controllers=e,
-                    caption=f"Force reconstructed from the estimate of {e[0]}, {name}.",
-                ),
-            ]
-    if steps:
-        figs.append(
-            FigureSpec(
-                kind="step_maxima",
-                stem="fig_step_maxima",
-                caption="Maxima of every step run (beside Table 7.2 for the thesis's tunings).",
-            )
-        )
-    if tracking:
-        figs.append(
-            FigureSpec(
-                kind="observer_error",
-                stem="fig_observer_error",
-                caption="Error of the estimated pan velocity of every observer run.",
-            )
-        )
+    if "step" in kinds:
+        caption = "Maxima of every step run (beside Table 7.2 for the thesis's tunings)."
+        figs.append(FigureSpec(kind="step_maxima", stem="fig_step_maxima", caption=caption))
+    if "tracking" in kinds:
+        caption = "Error of the estimated pan velocity of every observer run."
+        figs.append(FigureSpec(kind="observer_error", stem="fig_observer_error", caption=caption))
     return figs
 
 
