@@ -854,6 +854,26 @@ def test_report_says_what_it_could_not_judge_or_draw():
         assert "Not drawn, nothing to show" in text and "steps (step_maxima)" in text
 
 
+def test_a_report_without_the_thesis_shows_no_thesis_columns():
+    """Outside the thesis's scenarios the report's tables leave out the columns that compare
+    with it (all empty there), and the MSE paragraph does not count like-for-like rows; with the
+    comparison both are shown. The tables themselves keep one schema."""
+    from tiago_ftc.config.experiment import ReportSpec
+    from tiago_ftc.evaluate.report import render_html, render_markdown, verdicts
+
+    mse = _mse_without_thesis("push", "theta1", ["complete", "pid"], [0.1, 20.0])
+    for thesis in (False, True):
+        said = verdicts({"mse": mse}, ReportSpec(thesis_comparison=thesis))
+        md = render_markdown({"mse": mse}, said, [], [], "t", [], thesis=thesis)
+        html = render_html({"mse": mse}, said, {}, [], "t", [], thesis=thesis)
+        for text in (md, html):
+            assert ("thesis_mse_deg2" in text) is thesis
+            assert ("ratio_to_thesis" in text) is thesis and ("like_for_like" in text) is thesis
+            assert ("like for like with the thesis" in text) is thesis
+            assert "mse_deg2" in text and "complete" in text
+    assert "thesis_mse_deg2" in mse.columns
+
+
 def test_observer_figure_shows_only_the_scenarios_and_controllers_it_lists():
     """An ``observer_error`` figure with ``scenarios`` and ``controllers`` reads and plots
     exactly those runs, one panel per listed scenario in the listed order."""

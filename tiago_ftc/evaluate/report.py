@@ -477,7 +477,8 @@ def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
     if mse is not None and len(mse):
         n_like = int(mse.like_for_like.sum())
         div = mse[mse.diverged]
-        v["mse"] = f"{len(mse)} rows, {n_like} like for like with the thesis." + (
+        like = f", {n_like} like for like with the thesis" if spec.thesis_comparison else ""
+        v["mse"] = f"{len(mse)} rows{like}." + (
             " Diverged: "
             + _fmt_list(sorted({f"{r.scenario}/{r.controller}" for r in div.itertuples()}))
             + "."
@@ -619,7 +620,22 @@ def _title(name: str, thesis: bool = True) -> tuple[str, str]:
     if not thesis:
         title = "Summary: the claims, measured" if name == "summary" else title
         title = re.sub(r" beside Tables? [\d.–, ]+$", "", title)
+        # the sentences about the thesis's columns, which such a report does not show
+        expl = re.sub(r" ?'like_for_like' rows [^;.]*[;.]", "", expl).strip()
     return title, expl
+
+
+#: Columns that compare a row with the thesis's numbers: shown only in a report that makes that
+#: comparison (the CSV tables keep them, so that every experiment's tables share one schema).
+_THESIS_COLUMNS = ("like_for_like", "ratio_to_thesis")
+
+
+def _shown(df: pd.DataFrame, thesis: bool) -> pd.DataFrame:
+    """``df`` as a report shows it: without the thesis columns unless the thesis is compared."""
+    if thesis:
+        return df
+    drop = [c for c in df.columns if c.startswith("thesis_") or c in _THESIS_COLUMNS]
+    return df.drop(columns=drop)
 
 
 def _status_md(v: str) -> str:
@@ -660,7 +676,7 @@ def render_markdown(
             continue
         t, expl = _title(name, thesis)
         said = [verdict[name], ""] if verdict.get(name) else []
-        out += [f"## {t}", "", expl, "", *said, markdown_table(df), ""]
+        out += [f"## {t}", "", expl, "", *said, markdown_table(_shown(df, thesis)), ""]
     out += (
         ["## Assumptions where the thesis is silent", ""]
         + [f"- {a}" for a in assumption_lines]
@@ -745,7 +761,11 @@ def render_html(
         t, expl = _title(name, thesis)
         parts.append(f"<h2 id='{esc(name)}'>{esc(t)}</h2><p class='expl'>{esc(expl)}</p>")
         parts.append(f"<p>{esc(verdict.get(name, ''))}</p><div class='wide'>")
-        parts.append(df.to_html(index=False, na_rep="—", float_format=lambda x: _fmt(float(x))))
+        parts.append(
+            _shown(df, thesis).to_html(
+                index=False, na_rep="—", float_format=lambda x: _fmt(float(x))
+            )
+        )
         parts.append("</div>")
     parts.append("<h2>Assumptions where the thesis is silent</h2><ul>")
     parts += [f"<li>{esc(a)}</li>" for a in assumption_lines]
