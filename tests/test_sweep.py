@@ -263,7 +263,8 @@ def test_ctrl_c_stops_a_sweep_within_two_seconds(tmp_path):
 
 
 def test_hardware_dimensions_rebuild_the_loop_per_value(tmp_path):
-    """hardware.latency_samples as a sweep dimension: each value runs its own loop."""
+    """hardware.latency_samples as a sweep dimension: each value runs its own loop, compiled
+    with the others before the shards start (not by each worker as its shards meet it)."""
     sw = _sweep(
         tmp_path,
         name="hw",
@@ -278,8 +279,14 @@ def test_hardware_dimensions_rebuild_the_loop_per_value(tmp_path):
         heatmap=["hardware.latency_samples", "hardware.encoder_counts_per_rev"],
     )
     out = tmp_path / "out"
-    res = runner.invoke(app, ["sweep", str(sw), "--out", str(out), "--jobs", "1", "--no-summarise"])
-    assert res.exit_code == 0, res.output
+    from tiago_ftc.pipeline.sweep import execute_sweep, plan_sweep
+
+    # every loop the sampled hardware needs is compiled before the first shard, once
+    phases, compiled = {}, []
+    execute_sweep(
+        plan_sweep(sw, out), jobs=1, on_phase=phases.__setitem__, on_compiled=compiled.append
+    )
+    assert phases["compile"] == 4 and len(set(compiled)) == 4
     rows = _rows(out)
     assert len(rows) == 4
     key = ["hardware.latency_samples", "hardware.encoder_counts_per_rev"]

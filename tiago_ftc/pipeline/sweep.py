@@ -42,6 +42,7 @@ from tiago_ftc.pipeline.run_store import CSV_FLOAT_FORMAT
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.pipeline.workers import (
     ShardTask,
+    loop_groups,
     pool_map,
     precompile,
     run_shard,
@@ -53,6 +54,7 @@ __all__ = [
     "write_table",
     "write_trace",
     "SweepPlan",
+    "sweep_loops",
     "plan_sweep",
     "sample_runs",
     "execute_sweep",
@@ -112,6 +114,26 @@ def sample_runs(cfg: SweepConfig) -> list[dict]:
         noise_seed = int(children[i].generate_state(1, dtype=np.uint32)[0])
         runs.append({"run": i, "params": params, "noise_seed": noise_seed})
     return runs
+
+
+def sweep_loops(plan: SweepPlan, runs: list[dict], specs: list) -> list:
+    """The loops ``runs`` need: ``specs`` (the base scenario's, one per controller), or, when a
+    hardware dimension that changes the loop is sampled (a latency, an encoder resolution, a
+    velocity source; the friction scale is an input), one per controller and variant met."""
+    structural = [
+        k
+        for k in plan.config.dimensions
+        if k.startswith("hardware.") and k != "hardware.friction_scale"
+    ]
+    if not structural or not runs:
+        return list(specs)
+    scens = [
+        ScenarioConfig.model_validate(
+            apply_parameters(plan.base, r["params"], r["noise_seed"], plan.config.duration)
+        )
+        for r in runs
+    ]
+    return [s for spec in specs for s, _ in loop_groups(spec, scens)]
 
 
 def sweep_dir(out: Path, cfg: SweepConfig, key: str) -> Path:
@@ -340,14 +362,18 @@ def execute_sweep(
     )
     base = ScenarioConfig.model_validate(plan.base)
     specs = [loop_spec(plan.robot, plan.synthesis, base, c, stored.result) for c in ctrls]
-    if on_phase:
-        on_phase("compile", len(specs) if scheduler is None else 0)
-    n_todo = sum(len(plan.runs[s * cfg.shard_size : (s + 1) * cfg.shard_size]) for s in todo)
-    lanes = n_todo >= LANES_MIN_RUNS
+    todo_runs = [r for s in todo for r in plan.runs[s * cfg.shard_size : (s + 1) * cfg.shard_size]]
+    lanes = len(todo_runs) >= LANES_MIN_RUNS
     if scheduler is None:
         # once, before the workers start: otherwise each worker compiles every loop itself
-        # (a cluster's workers have their own caches and compile there)
-        precompile(specs, jobs, on_compiled, batched=lanes)
+        # (a cluster's workers have their own caches and compile there); every sampled
+        # hardware variant's too, which the shards would otherwise meet one by one
+        loops = sweep_loops(plan, todo_runs, specs)
+        if on_phase:
+            on_phase("compile", len({s.key() for s in loops}))
+        precompile(loops, jobs, on_compiled, batched=lanes)
+    elif on_phase:
+        on_phase("compile", 0)
     write_json(
         d / "sweep.json",
         {

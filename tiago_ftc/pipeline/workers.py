@@ -44,6 +44,7 @@ __all__ = [
     "run_task",
     "run_tasks",
     "run_shard",
+    "loop_groups",
     "run_metrics",
     "build_loop",
     "count_plants",
@@ -150,7 +151,7 @@ def run_metrics(res: RunResult) -> dict:
     }
 
 
-def _loop_groups(spec: LoopSpec, scens: list[ScenarioConfig]) -> list[tuple[LoopSpec, list[int]]]:
+def loop_groups(spec: LoopSpec, scens: list[ScenarioConfig]) -> list[tuple[LoopSpec, list[int]]]:
     """Runs of a shard grouped by the loop they need (a sampled hardware dimension other than
     the friction scale, a loop input, needs another loop)."""
     groups: dict[str | None, tuple[LoopSpec, list[int]]] = {}
@@ -243,7 +244,7 @@ def run_shard(task: ShardTask) -> dict:
     cells: dict[tuple[int, int], dict] = {}
     traces = {}
     timing = {"inputs_s": 0.0, "loop_s": 0.0, "metrics_s": 0.0}
-    groups = [_loop_groups(spec, scens) for spec in task.specs]
+    groups = [loop_groups(spec, scens) for spec in task.specs]
     # A shard runs in chunks of BATCH_RUNS: each chunk's arrays stay in the cache between
     # building the inputs, the compiled call and the metrics, and are reused chunk to chunk.
     for start in range(0, len(scens), BATCH_RUNS):
