@@ -842,3 +842,35 @@ def test_the_same_synthesis_gives_the_same_artifacts_byte_for_byte(
         before = summary["controllers"][name]["solve_time_s"]
         assert more.summary["controllers"][name]["solve_time_s"] == before
     assert more.summary["timings_s"]["pdc:stable"] == summary["timings_s"]["pdc:stable"]
+
+
+def test_clarabel_runs_single_threaded_unless_the_config_says_otherwise(synth_cfg, monkeypatch):
+    """The problems are far too small for Clarabel's threads (half the CPU time on 2 cores):
+    one thread by default, and ``solver.options`` still wins; the answer does not change."""
+    import cvxpy as cp
+
+    from tiago_ftc.synthesis.lmi import LMI, LMIProblem, verify_lmis
+
+    seen: list[dict] = []
+    solve = cp.Problem.solve
+
+    def spy(self, *args, **kwargs):
+        seen.append(dict(kwargs))
+        return solve(self, *args, **kwargs)
+
+    monkeypatch.setattr(cp.Problem, "solve", spy)
+    X = cp.Variable((2, 2), symmetric=True)
+    target = np.array([[2.0, 0.5], [0.5, 1.0]])
+    lmis = [LMI("g", "X>=A", lambda v, bm: v["X"] - target)]
+    problem = LMIProblem("toy", {"X": X}, lmis, cp.trace(X))
+
+    def check(values):
+        return values["X"], verify_lmis(lmis, values, synth_cfg.solver.eps)
+
+    x1, _, _ = problem.solve_checked(synth_cfg.solver, check)
+    assert seen[-1]["max_threads"] == 1
+    two = synth_cfg.solver.model_copy(update={"options": {"max_threads": 2}})
+    x2, _, _ = problem.solve_checked(two, check)
+    assert seen[-1]["max_threads"] == 2
+    np.testing.assert_allclose(x1, x2, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(x1, target + synth_cfg.solver.eps * np.eye(2), atol=1e-6)

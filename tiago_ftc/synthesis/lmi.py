@@ -33,6 +33,7 @@ __all__ = [
     "sym",
     "analytic_centre",
     "CentreInfo",
+    "SOLVER_DEFAULTS",
 ]
 
 Builder = Callable[[dict[str, Any], Callable], Any]
@@ -59,6 +60,13 @@ cp = _LazyModule("cvxpy")
 
 # cvxpy's status strings (cvxpy.settings), spelled out so that checking one imports nothing
 _OK = {"optimal", "optimal_inaccurate"}
+
+#: Solver settings used unless ``solver.options`` says otherwise. Clarabel's PSD-cone work is
+#: threaded by default; these problems (≈130 variables, 26×26 blocks) are far too small for
+#: it: on 2 cores one thread solves the weighted-Bryson design in 0.44 s of CPU against 0.73 s
+#: (wall 0.45 against 0.95 s), to the same bits, and leaves the other core to the builds that
+#: run beside the synthesis.
+SOLVER_DEFAULTS: dict[str, dict[str, float | int | bool]] = {"CLARABEL": {"max_threads": 1}}
 #: Statuses that carry a certificate of (primal) infeasibility — Clarabel's "almost infeasible"
 #: (cvxpy's infeasible_inaccurate) is a certificate met at its reduced tolerances and is named as
 #: such in the message; anything else that is not optimal is a numerical failure and is never
@@ -333,7 +341,8 @@ class LMIProblem:
             with warnings.catch_warnings():
                 # "Solution may be inaccurate" is not a verdict: the NumPy verifier decides.
                 warnings.simplefilter("ignore", UserWarning)
-                prob.solve(solver=getattr(cp, opts.name), **opts.options)
+                options = SOLVER_DEFAULTS.get(opts.name, {}) | opts.options
+                prob.solve(solver=getattr(cp, opts.name), **options)
             status = prob.status
         except cp.SolverError:
             # Clarabel reports some infeasible problems as a numerical error (SPEC §5.4).
