@@ -146,7 +146,7 @@ def main() -> None:
         f"{1 / (per_step_ivp * n):.2f}",
         "1",
     )
-    Console(width=150).print(tab)
+    Console(width=220).print(tab)
 
 
 if __name__ == "__main__":

@@ -23,7 +23,7 @@ def main() -> dict:
     res = synthesize(robot, cfg)
     total = time.perf_counter() - t0
     s = design_summary(res)
-    Console(width=150).print(synthesis_table(s | {"wall_time_s": total, "hash": "from scratch"}))
+    Console(width=220).print(synthesis_table(s | {"wall_time_s": total, "hash": "from scratch"}))
     return {"total_s": total, **s}
 
 

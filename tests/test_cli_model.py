@@ -33,3 +33,46 @@ def test_model_human_output():
     res = CliRunner().invoke(app, ["model"])
     assert res.exit_code == 0
     assert "M11" in res.output and "thesis" in res.output
+
+
+def test_a_table_wider_than_the_terminal_is_listed_row_by_row_never_cut():
+    """rich shortens cells with "…" and drops columns that do not fit; a terminal narrower
+    than the table's longest words gets each row as a block of ``column: value`` lines."""
+    import io
+
+    from rich.console import Console
+    from rich.table import Table
+
+    from tiago_ftc.cli.common import print_table
+    from tiago_ftc.cli.synthesize_cmd import synthesis_table
+
+    design = {
+        "gamma": 43.03,
+        "status": "optimal_inaccurate",
+        "verified": True,
+        "min_margin": 9.1e-7,
+        "pole_real_range": [0.9075, 0.9913],
+        "max_pole_modulus": 0.9913,
+        "solve_time_s": 0.5,
+    }
+    summary = {
+        "hash": "0123456789abcdef",
+        "wall_time_s": 1.0,
+        "controllers": {"weighted-bryson-printed-with-a-long-name": design},
+        "observers": {},
+    }
+    for width, listed in ((60, True), (300, False)):
+        buf = io.StringIO()
+        print_table(synthesis_table(summary), Console(file=buf, width=width, color_system=None))
+        text = buf.getvalue()
+        assert "…" not in text
+        assert all(len(line) <= width for line in text.splitlines() if not listed)
+        for value in ("weighted-bryson-printed-with-a-long-name", "optimal_inaccurate", "43.03"):
+            assert value in text
+        assert ("solve [s]: 0.500" in text) == listed  # the unit kept, escaped markup resolved
+        assert ("┃" in text) != listed
+    small = Table("a", "b")
+    small.add_row("1", "2")
+    buf = io.StringIO()
+    print_table(small, Console(file=buf, width=60, color_system=None))
+    assert "┃" in buf.getvalue()  # a table that fits stays a table

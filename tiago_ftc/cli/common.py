@@ -16,15 +16,56 @@ from typing import Any
 import typer
 from rich.console import Console
 from rich.markup import escape
+from rich.measure import Measurement
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+from rich.text import Text
 
 from tiago_ftc.errors import ConfigError, TiagoFtcError
 from tiago_ftc.io import to_jsonable
 
-__all__ = ["console", "handle_errors", "print_json", "check_writable", "phase_bars"]
+__all__ = [
+    "console",
+    "handle_errors",
+    "print_json",
+    "print_table",
+    "check_writable",
+    "phase_bars",
+]
 
 #: Human-readable output goes to stderr so that ``--json`` stdout stays machine-readable.
 console = Console(stderr=True, highlight=False, width=None if sys.stderr.isatty() else 220)
+
+
+def print_table(table: Table, out: Console | None = None) -> None:
+    """Print ``table`` on ``out`` (default: the CLI's console), never cutting a value.
+
+    Where the terminal is narrower than the table's longest words need, rich would shorten
+    names with "…" and drop whole columns; each row is then printed as a block instead, its
+    first cell as a heading and every other one as ``column: value`` on a line of its own.
+    """
+    out = console if out is None else out
+    # measured without the terminal's bound (Measurement.get clamps to it)
+    if Measurement.get(out, out.options.update_width(10**6), table).minimum <= out.width:
+        out.print(table)
+        return
+    if table.title:
+        out.print(Text.from_markup(str(table.title), style="bold"))
+    columns = [(_plain(c.header), [_plain(v) for v in c.cells]) for c in table.columns]
+    for r in range(table.row_count):
+        (name, first), rest = columns[0], columns[1:]
+        out.print(Text(f"{name}: {first[r]}", style="bold"), soft_wrap=True)
+        for header, cells in rest:
+            out.print(Text(f"  {header}: {cells[r]}"), soft_wrap=True)
+
+
+def _plain(value: Any) -> str:
+    """A table cell or header as plain text (markup resolved; escaped brackets kept)."""
+    if isinstance(value, Text):
+        return value.plain
+    if isinstance(value, str):
+        return Text.from_markup(value).plain
+    return str(value)
 
 
 def print_json(obj: Any) -> None:

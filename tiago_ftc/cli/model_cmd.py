@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 from rich.table import Table
 
-from tiago_ftc.cli.common import console, handle_errors, print_json
+from tiago_ftc.cli.common import console, handle_errors, print_json, print_table
 from tiago_ftc.config.loader import default_config_path
 
 
@@ -58,7 +58,7 @@ def model(
                 "—" if p["thesis_lower"] is None else f"{p['thesis_lower']:.6g}",
                 "—" if p["thesis_upper"] is None else f"{p['thesis_upper']:.6g}",
             )
-        console.print(t)
+        print_table(t)
     e, te = s["exact_embedding_error"], s["thesis_embedding_error"]
     console.print(f"TS embedding error, exact premises: max rel {e['max_rel']:.2e}")
     if te is None:

@@ -15,6 +15,7 @@ from tiago_ftc.cli.common import (
     handle_errors,
     phase_bars,
     print_json,
+    print_table,
     progress,
     start_workers_early,
 )
@@ -182,6 +183,6 @@ def evaluate_cmd(
         t.add_row(f"table {k}", str(v))
     t.add_row("figures", f"{len(ev.figures)} in {ev.directory / 'figures'}")
     t.add_row("report", f"{ev.report_md}, {ev.report_html}")
-    console.print(t)
+    print_table(t)
     if json_out:
         print_json(_evaluation_json(ev))

@@ -8,7 +8,13 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from tiago_ftc.cli.common import BACKEND_HELP, check_backend, console, handle_errors, print_json
+from tiago_ftc.cli.common import (
+    BACKEND_HELP,
+    check_backend,
+    handle_errors,
+    print_json,
+    print_table,
+)
 from tiago_ftc.config.experiment import ADHOC_EXPERIMENT
 from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
@@ -105,7 +111,7 @@ def simulate(
             f"{1e3 * r['wall_time_s']:.1f}",
             r["csv"],
         )
-    console.print(t)
+    print_table(t)
     if json_out:
         print_json(res)
     if diverged is not None:

@@ -14,6 +14,7 @@ from tiago_ftc.cli.common import (
     handle_errors,
     phase_bars,
     print_json,
+    print_table,
     progress,
     start_workers_early,
 )
@@ -61,7 +62,7 @@ def print_sweep_summary(s: dict) -> None:
             "—" if hf is None else f"{hf:.3g}{unit}",
             "—" if None in shares else " / ".join(f"{100 * x:.1f} %" for x in shares),
         )
-    console.print(t)
+    print_table(t)
 
 
 @handle_errors

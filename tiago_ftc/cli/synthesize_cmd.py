@@ -9,7 +9,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from tiago_ftc.cli.common import console, handle_errors, print_json
+from tiago_ftc.cli.common import console, handle_errors, print_json, print_table
 from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 
@@ -52,7 +52,7 @@ def synthesize(
         "observers": summary["observers"],
         "timings_s": summary.get("timings_s", {}),
     }
-    console.print(synthesis_table(result))
+    print_table(synthesis_table(result))
     console.print(f"artifacts: {result['dir']}")
     if json_out:
         print_json(result)
