@@ -206,7 +206,10 @@ def handle_errors(fn: Callable) -> Callable:
                 print_json(_error_object(exc))
             raise typer.Exit(exc.exit_code) from None
         except KeyboardInterrupt:
+            from tiago_ftc.pipeline.forkserver import stop_fork_server
+
             console.print("stopping… (finished runs and shards are kept; run again to resume)")
+            stop_fork_server()  # now, not after this process's teardown (it holds stderr too)
             raise typer.Exit(130) from None
         except Exception as exc:  # unexpected: exit 1, traceback only on request
             console.print(

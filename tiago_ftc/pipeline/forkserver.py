@@ -16,10 +16,12 @@ import signal
 import threading
 from collections.abc import Callable
 
-__all__ = ["PRELOAD", "context", "quietly", "start_fork_server"]
+__all__ = ["PRELOAD", "context", "quietly", "start_fork_server", "stop_fork_server"]
 
-#: Modules a forked worker finds imported (the fork server imports them once).
+#: Modules a forked worker finds imported (the fork server imports them once); the first one
+#: makes the server itself leave without the interpreter's teardown.
 PRELOAD = [
+    "tiago_ftc.pipeline.server_exit",
     "tiago_ftc.pipeline.workers",
     "tiago_ftc.pipeline.evaluation",
     "tiago_ftc.pipeline.figures",
@@ -73,3 +75,32 @@ def start_fork_server() -> bool:
         else:
             os.environ["OPENBLAS_NUM_THREADS"] = previous
     return True
+
+
+def stop_fork_server() -> None:
+    """Stop this process's fork server now, if it runs (Ctrl-C: the command is leaving).
+
+    SIGTERM ends it at once, even while it is still importing (it ignores only SIGINT), and
+    the server is reaped here; a later pool would start a new one. Uses the stdlib server's
+    private state, so it does nothing where that differs (Python versions without it).
+    """
+    from multiprocessing import forkserver
+
+    server = getattr(forkserver, "_forkserver", None)
+    pid = getattr(server, "_forkserver_pid", None)
+    alive = getattr(server, "_forkserver_alive_fd", None)
+    if server is None or pid is None:
+        return
+    with server._lock:
+        try:
+            os.kill(pid, signal.SIGTERM)
+            os.waitpid(pid, 0)
+        except (ProcessLookupError, ChildProcessError):
+            pass
+        if alive is not None:
+            try:
+                os.close(alive)
+            except OSError:
+                pass
+        server._forkserver_pid = None
+        server._forkserver_alive_fd = None
