@@ -587,6 +587,124 @@ def test_shipped_leaning_profile_runs_with_its_angle():
     assert np.all((phi > 9.0) & (phi < 31.0))
 
 
+def _write_table(path, t, q1, q2, v1=None, v2=None):
+    cols = ["t", "theta1_deg", "theta2_deg"] + (
+        [] if v1 is None else ["dtheta1_deg_s", "dtheta2_deg_s"]
+    )
+    rows = [t, q1, q2] + ([] if v1 is None else [v1, v2])
+    with path.open("w") as fh:
+        fh.write(",".join(cols) + "\n")
+        for r in zip(*rows, strict=True):
+            fh.write(",".join(f"{x:.12g}" for x in r) + "\n")
+
+
+def _table_scenario(tmp_path, csv_name, duration=60.0):
+    f = tmp_path / f"{csv_name}.yaml"
+    f.write_text(
+        yaml.safe_dump(
+            {
+                "name": f"table-{csv_name}",
+                "duration": duration,
+                "reference": {"kind": "table", "table": {"csv": f"{csv_name}.csv"}},
+            }
+        )
+    )
+    from tiago_ftc.config.loader import load_config
+
+    return load_config(f, ScenarioConfig)
+
+
+def test_a_recorded_reference_reproduces_the_analytic_one(tmp_path, designs, robot_cfg, synth_cfg):
+    """The thesis's sine references tabulated every 50 ms: the Hermite interpolant (velocities
+    given) and PCHIP (positions only) give the references and the closed loop of the analytic
+    scenario; the table is read relative to the scenario file and hashed with it."""
+    from tiago_ftc.sim.scenario import initial_position, reference
+
+    sine = load_scenario("no-fault")
+    t = np.round(np.arange(0.0, 60.0 + 1e-9, 0.05), 6)
+    th, dth = reference(sine, t)
+    q, v = np.rad2deg(th), np.rad2deg(dth)
+    _write_table(tmp_path / "hermite.csv", t, q[:, 0], q[:, 1], v[:, 0], v[:, 1])
+    _write_table(tmp_path / "pchip.csv", t, q[:, 0], q[:, 1])
+    tk = np.arange(6000) * 0.01
+    th_k, dth_k = reference(sine, tk)
+
+    def mse_of(scen):
+        d = simulate_one(
+            robot=robot_cfg,
+            synthesis=synth_cfg,
+            scenario=scen,
+            controller=load_controller("complete"),
+            designs=designs,
+        ).data
+        return [np.mean(np.rad2deg(d[f"theta{j}"] - d[f"theta{j}_des"]) ** 2) for j in (1, 2)]
+
+    mse = {}
+    # PCHIP flattens each extremum between samples (its slope there is zero): 1e-4 rad and
+    # 5e-3 rad/s near the chirp's peaks
+    for name, tol_q, tol_v in (("hermite", 1e-7, 1e-5), ("pchip", 1e-4, 5e-3)):
+        scen = _table_scenario(tmp_path, name)
+        assert len(scen.reference.table.samples.t) == t.size  # inlined: part of the run's hash
+        th_t, dth_t = reference(scen, tk)
+        np.testing.assert_allclose(th_t, th_k, atol=tol_q)  # rad
+        np.testing.assert_allclose(dth_t, dth_k, atol=tol_v)  # rad/s
+        np.testing.assert_array_equal(initial_position(scen), [0.0, 0.0])
+        mse[name] = mse_of(scen)
+    mse_sine = mse_of(sine)
+    np.testing.assert_allclose(mse["hermite"], mse_sine, rtol=1e-5)
+    np.testing.assert_allclose(mse["pchip"], mse_sine, rtol=1e-2)
+
+
+def test_a_recorded_reference_holds_its_ends_and_starts_the_plant_on_it(tmp_path):
+    """Waypoints of a gaze planner: PCHIP does not overshoot between them; before the first
+    and after the last sample the pose is held at zero velocity; the plant starts at the
+    first sample's pose."""
+    from tiago_ftc.sim.scenario import initial_position, reference
+
+    _write_table(tmp_path / "gaze.csv", [1.0, 3.0, 5.0, 8.0], [10, 40, 40, -20], [-5, 20, 0, 0])
+    scen = _table_scenario(tmp_path, "gaze", duration=10.0)
+    t = np.linspace(0.0, 10.0, 1001)
+    th, dth = reference(scen, t)
+    q = np.rad2deg(th)
+    np.testing.assert_allclose(initial_position(scen), np.deg2rad([10.0, -5.0]))
+    before, after = t < 1.0, t > 8.0
+    np.testing.assert_allclose(q[before], [[10.0, -5.0]] * before.sum())
+    np.testing.assert_allclose(q[after], [[-20.0, 0.0]] * after.sum(), atol=1e-12)
+    assert np.all(dth[before | after] == 0.0)
+    assert q[:, 0].max() <= 40.0 + 1e-12 and q[:, 0].min() >= -20.0 - 1e-12  # no overshoot
+    flat = (t >= 3.0) & (t <= 5.0)
+    np.testing.assert_allclose(q[flat, 0], 40.0, atol=1e-12)  # held between equal waypoints
+    # the velocity is the position's derivative (central differences, inside the table and
+    # away from the waypoints, where the cubic's second derivative jumps)
+    knots = np.array([1.0, 3.0, 5.0, 8.0])
+    inner = (t > 1.0) & (t < 8.0) & (np.abs(t[:, None] - knots).min(axis=1) > 0.015)
+    np.testing.assert_allclose(
+        np.gradient(th[:, 1], t)[inner], dth[inner, 1], atol=2e-3 * np.abs(dth[:, 1]).max()
+    )
+
+
+@pytest.mark.parametrize(
+    ("content", "match"),
+    [
+        ("t,theta1_deg\n0,0\n1,2\n", "row 1: missing column 'theta2_deg'"),
+        ("t,theta1_deg,theta2_deg\n0,0,0\n1,1,x\n", "row 3, column 'theta2_deg': not a number"),
+        ("t,theta1_deg,theta2_deg\n0,0,0\n0,1,1\n", "row 3, column 't': t = 0 s is not after"),
+        ("t,theta1_deg,theta2_deg\n0,0,0\n", "needs at least two rows"),
+        (None, "reference.table.csv: reference table not found"),
+    ],
+)
+def test_a_bad_reference_table_is_refused_naming_file_row_and_column(tmp_path, content, match):
+    if content is not None:
+        (tmp_path / "bad.csv").write_text(content)
+    (tmp_path / "bad.yaml").write_text(
+        "name: bad\nreference: {kind: table, table: {csv: bad.csv}}\n"
+    )
+    res = CliRunner().invoke(app, ["config", "validate", str(tmp_path / "bad.yaml")])
+    assert res.exit_code == 2
+    assert match in " ".join(res.output.split())
+    assert "Traceback" not in res.output
+
+
 # --------------------------------------------------------------------------- hardware chain
 
 

@@ -328,10 +328,10 @@ def test_parquet_shards_round_trip_as_one_typed_dataset(tmp_path):
     assert (d / "summary" / "percentiles.parquet").is_file()
 
 
-def test_batched_metrics_equal_the_per_run_metrics(tmp_path):
-    """A 20-run shard of the robustness campaign (two controllers, one diverging run) through
-    one compiled call per controller and metrics vectorised over the runs: every row equals the
-    per-run path (simulate → table → pandas metrics and limit flags) to 1e-12."""
+def _shard_against_single_runs(tmp_path: Path, sw: Path, first: int, last: int):
+    """Run the sweep file ``sw``'s runs ``first:last`` as one shard and, one by one, through the per-run
+    path (simulate → table → pandas metrics and limit flags); every row must equal its run's
+    metrics to 1e-12. Returns the shard's rows and how many runs diverged."""
     from tiago_ftc.config.controller import ControllerConfig, required_variants
     from tiago_ftc.config.scenario import ScenarioConfig
     from tiago_ftc.config.sweep import apply_parameters
@@ -340,16 +340,6 @@ def test_batched_metrics_equal_the_per_run_metrics(tmp_path):
     from tiago_ftc.pipeline.workers import ShardTask, build_loop, run_metrics, run_shard
     from tiago_ftc.sim.run import loop_spec, simulate
 
-    root = Path(__file__).resolve().parents[1]
-    d = yaml.safe_load((root / "experiments" / "robustness.yaml").read_text())
-    d |= {
-        "controllers": ["complete-pio", "pid"],
-        "runs": 50,
-        "robot": str(CONFIG_ROOT / "robot" / "tiago_head.yaml"),
-        "synthesis": str(CONFIG_ROOT / "synthesis" / "thesis.yaml"),
-    }
-    sw = tmp_path / "batch.yaml"
-    sw.write_text(yaml.safe_dump(d))
     plan = plan_sweep(sw, tmp_path / "out")
     ctrls = [ControllerConfig.model_validate(c) for c in plan.controllers]
     stored = ensure_synthesis(
@@ -360,15 +350,17 @@ def test_batched_metrics_equal_the_per_run_metrics(tmp_path):
     )
     base = ScenarioConfig.model_validate(plan.base)
     specs = [loop_spec(plan.robot, plan.synthesis, base, c, stored.result) for c in ctrls]
-    runs = plan.runs[30:50]  # run 43 (2.9 kg) diverges under complete-pio
-    got = run_shard(ShardTask(shard=0, runs=runs, base=plan.base, specs=specs, duration=None))
-    assert len(got["rows"]) == 40 and [r["run"] for r in got["rows"][:4]] == [30, 30, 31, 31]
+    runs = plan.runs[first:last]
+    got = run_shard(
+        ShardTask(shard=0, runs=runs, base=plan.base, specs=specs, duration=plan.config.duration)
+    )
+    assert len(got["rows"]) == len(runs) * len(ctrls)
     diverged = 0
     for row in got["rows"]:
         spec = specs[[c.name for c in ctrls].index(row["controller"])]
-        r = runs[row["run"] - 30]
+        r = runs[row["run"] - first]
         scen = ScenarioConfig.model_validate(
-            apply_parameters(plan.base, r["params"], r["noise_seed"], None)
+            apply_parameters(plan.base, r["params"], r["noise_seed"], plan.config.duration)
         )
         res = simulate(build_loop(spec), scen, robot=spec.plant_robot, controller=row["controller"])
         ref = run_metrics(res)
@@ -380,8 +372,49 @@ def test_batched_metrics_equal_the_per_run_metrics(tmp_path):
                 assert np.isnan(row[k]), (row["run"], row["controller"], k)
             else:
                 assert abs(row[k] - v) <= 1e-12 * max(1.0, abs(v)), (row["run"], k, row[k], v)
+    return got["rows"], diverged
+
+
+def test_batched_metrics_equal_the_per_run_metrics(tmp_path):
+    """A 20-run shard of the robustness campaign (two controllers, one diverging run) through
+    one compiled call per controller and metrics vectorised over the runs: every row equals the
+    per-run path (simulate → table → pandas metrics and limit flags) to 1e-12."""
+    root = Path(__file__).resolve().parents[1]
+    d = yaml.safe_load((root / "experiments" / "robustness.yaml").read_text())
+    d |= {
+        "controllers": ["complete-pio", "pid"],
+        "runs": 50,
+        "robot": str(CONFIG_ROOT / "robot" / "tiago_head.yaml"),
+        "synthesis": str(CONFIG_ROOT / "synthesis" / "thesis.yaml"),
+    }
+    sw = tmp_path / "batch.yaml"
+    sw.write_text(yaml.safe_dump(d))
+    rows, diverged = _shard_against_single_runs(tmp_path, sw, 30, 50)  # run 43 (2.9 kg) diverges
+    assert [r["run"] for r in rows[:4]] == [30, 30, 31, 31]
     assert diverged >= 1  # the truncated-run path was exercised
-    assert {r["limits_ok"] for r in got["rows"]} == {False}  # every run touches a limit
+    assert {r["limits_ok"] for r in rows} == {False}  # every run touches a limit
+
+
+def test_a_recorded_reference_sweeps_like_a_single_run(tmp_path):
+    """The planner trajectory of look-around (a table reference, the plant starting on it),
+    masses and orientations varied: the shard's rows equal the single runs' metrics."""
+    sw = _sweep(
+        tmp_path,
+        name="look-around",
+        scenario=str(CONFIG_ROOT / "scenarios" / "look-around.yaml"),
+        controllers=["complete-pio"],
+        runs=4,
+        seed=3,
+        duration=16.0,
+        dimensions={
+            "fault.mass": {"dist": "uniform", "low": 0.0, "high": 1.5},
+            "fault.phi_deg": {"dist": "uniform", "low": -40.0, "high": 40.0},
+            "initial.theta2_deg": {"dist": "uniform", "low": -5.0, "high": 5.0},
+        },
+        heatmap=None,
+    )
+    rows, diverged = _shard_against_single_runs(tmp_path, sw, 0, 4)
+    assert diverged == 0 and len({r["mse_theta2_deg2"] for r in rows}) == 4
 
 
 def test_save_traces_keeps_whole_runs_beside_the_rows(tmp_path):

@@ -99,6 +99,7 @@ def load_config(path: str | Path, model: type[M]) -> M:
     data = load_yaml(path)
     if model is ScenarioConfig:
         data = _inline_fault_table(data, Path(path))
+        data = _inline_reference_table(data, Path(path))
         data = _inline_servos(data, Path(path))
     return validate(data, model, file=str(path))
 
@@ -131,29 +132,66 @@ def _inline_servos(data: dict, path: Path) -> dict:
 
 def _inline_fault_table(data: dict, path: Path) -> dict:
     """Read a ``fault.magnitude.csv`` table into ``samples`` (errors name row and column)."""
-    import csv as _csv
-    import math
-
     mag = ((data.get("fault") or {}).get("magnitude")) or {}
     if not isinstance(mag, dict) or mag.get("kind") != "table" or not mag.get("csv"):
         return data
-    f = Path(mag["csv"])
+    f = _table_path(mag["csv"], path, "fault table", "fault.magnitude.csv")
+    cols = _read_table(f, "fault table", ("t", "force"), ("phi_deg",))
+    out = dict(data)
+    out["fault"] = dict(data["fault"])
+    out["fault"]["magnitude"] = {**mag, "samples": cols}
+    return out
+
+
+def _inline_reference_table(data: dict, path: Path) -> dict:
+    """Read a ``reference.table.csv`` trajectory into ``samples`` (errors name row and column)."""
+    ref = data.get("reference") if isinstance(data, dict) else None
+    table = ref.get("table") if isinstance(ref, dict) and ref.get("kind") == "table" else None
+    if not isinstance(table, dict) or not table.get("csv"):
+        return data
+    f = _table_path(table["csv"], path, "reference table", "reference.table.csv")
+    cols = _read_table(
+        f,
+        "reference table",
+        ("t", "theta1_deg", "theta2_deg"),
+        ("dtheta1_deg_s", "dtheta2_deg_s"),
+    )
+    return {**data, "reference": {**ref, "table": {**table, "samples": cols}}}
+
+
+def _table_path(value: str, path: Path, what: str, key_path: str) -> Path:
+    """``value`` relative to the scenario file ``path``; missing: exit 2 naming the key."""
+    f = Path(value)
     f = f if f.is_absolute() else path.resolve().parent / f
     if not f.is_file():
-        raise ConfigError("fault table not found", file=str(path), key_path="fault.magnitude.csv")
+        raise ConfigError(f"{what} not found: {f}", file=str(path), key_path=key_path)
+    return f
+
+
+def _read_table(
+    f: Path, what: str, required: tuple[str, ...], optional: tuple[str, ...]
+) -> dict[str, list[float]]:
+    """The named columns of a CSV table with a header row; ``t`` strictly increasing.
+
+    Every error names the file, the row (1 = the header) and the column.
+    """
+    import csv as _csv
+    import math
+
     with f.open(newline="", encoding="utf-8") as fh:
         rows = list(_csv.reader(fh))
+    expected = ", ".join(required) + "".join(f"[, {c}]" for c in optional)
     if not rows:
-        raise ConfigError("empty fault table (expected a header t, force[, phi_deg])", file=str(f))
+        raise ConfigError(f"empty {what} (expected a header {expected})", file=str(f))
     header = [h.strip() for h in rows[0]]
-    for need in ("t", "force"):
+    for need in required:
         if need not in header:
             raise ConfigError(
-                f"missing column {need!r} (header: {', '.join(header)})",
+                f"missing column {need!r} (header: {', '.join(header)}; expected {expected})",
                 file=str(f),
                 key_path="row 1",
             )
-    cols = {c: [] for c in ("t", "force", "phi_deg") if c in header}
+    cols = {c: [] for c in required + optional if c in header}
     last_t = -math.inf
     for r, row in enumerate(rows[1:], start=2):
         if not any(cell.strip() for cell in row):
@@ -181,11 +219,8 @@ def _inline_fault_table(data: dict, path: Path) -> dict:
                 last_t = v
             cols[c].append(v)
     if len(cols["t"]) < 2:
-        raise ConfigError("a fault table needs at least two rows", file=str(f))
-    out = dict(data)
-    out["fault"] = dict(data["fault"])
-    out["fault"]["magnitude"] = {**mag, "samples": cols}
-    return out
+        raise ConfigError(f"a {what} needs at least two rows", file=str(f))
+    return cols
 
 
 def load_robot(path: str | Path):

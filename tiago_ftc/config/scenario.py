@@ -14,7 +14,10 @@ __all__ = [
     "SineReference",
     "TableSamples",
     "StepReference",
+    "ReferenceSamples",
+    "TableReference",
     "ReferenceConfig",
+    "start_pose_deg",
     "MagnitudeProfile",
     "OrientationProfile",
     "FaultConfig",
@@ -40,12 +43,55 @@ class StepReference(StrictModel):
     to_deg: float
 
 
+class ReferenceSamples(StrictModel):
+    """A recorded trajectory of both joints: samples ``t`` (s), positions (deg) and optionally
+    velocities (deg/s) — what a trajectory planner hands the head."""
+
+    t: list[float] = Field(min_length=2)
+    theta1_deg: list[float]
+    theta2_deg: list[float]
+    dtheta1_deg_s: list[float] | None = None
+    dtheta2_deg_s: list[float] | None = None
+
+    @model_validator(mode="after")
+    def _consistent(self) -> ReferenceSamples:
+        if (self.dtheta1_deg_s is None) != (self.dtheta2_deg_s is None):
+            raise ValueError("give the velocities of both joints (dtheta1_deg_s, dtheta2_deg_s)")
+        _check_samples(self, ("theta1_deg", "theta2_deg", "dtheta1_deg_s", "dtheta2_deg_s"))
+        return self
+
+
+class TableReference(StrictModel):
+    """A reference from a table (``csv:`` path relative to the scenario file, read into
+    ``samples`` when the scenario is loaded, so the data are part of the run's hash).
+
+    Between samples the positions follow a C¹ cubic: Hermite through the given velocities
+    when the table has them, else shape-preserving (PCHIP: no overshoot between waypoints),
+    whose derivative is the velocity reference. Before the first sample and after the last
+    the reference holds that sample's pose at zero velocity. The plant starts at the first
+    sample's pose unless ``initial_position_deg`` says otherwise.
+    """
+
+    csv: str | None = Field(
+        None,
+        description="CSV with columns t, theta1_deg, theta2_deg[, dtheta1_deg_s, dtheta2_deg_s]",
+    )
+    samples: ReferenceSamples | None = Field(None, description="the samples (from csv)")
+
+    @model_validator(mode="after")
+    def _given(self) -> TableReference:
+        if self.samples is None and self.csv is None:
+            raise ValueError("a table reference needs 'csv' (a file) or 'samples'")
+        return self
+
+
 class ReferenceConfig(StrictModel):
     """Reference trajectories of both joints."""
 
-    kind: Literal["sine", "step"] = "sine"
+    kind: Literal["sine", "step", "table"] = "sine"
     sine: tuple[SineReference, SineReference] | None = None
     step: tuple[StepReference, StepReference] | None = None
+    table: TableReference | None = None
     clip_to_limits: bool = Field(
         False,
         description="clip the reference to the robot's position limits (and its velocity to "
@@ -55,10 +101,36 @@ class ReferenceConfig(StrictModel):
     @model_validator(mode="after")
     def _present(self) -> ReferenceConfig:
         if getattr(self, self.kind) is None:
-            raise ValueError(
-                f"reference kind '{self.kind}' needs the '{self.kind}' entry (two joints)"
-            )
+            what = "csv: a file, or samples" if self.kind == "table" else "two joints"
+            raise ValueError(f"reference kind '{self.kind}' needs the '{self.kind}' entry ({what})")
         return self
+
+
+def start_pose_deg(reference: ReferenceConfig | dict) -> list[float]:
+    """Where the plant starts unless ``initial_position_deg`` says otherwise, deg: at rest at 0
+    under sine references (SPEC §9), at the step's origin, at a recorded trajectory's first
+    pose. ``reference`` is the model or its dict (a sweep's runs are dicts until validated).
+    """
+    if isinstance(reference, ReferenceConfig):
+        reference = {
+            "kind": reference.kind,
+            "step": None if reference.step is None else [s.model_dump() for s in reference.step],
+            "table": None
+            if reference.table is None
+            else {"samples": None if reference.table.samples is None else reference.table.samples},
+        }
+    kind = reference.get("kind", "sine")
+    if kind == "step":
+        return [float(s["from_deg"]) for s in reference["step"]]
+    if kind == "table":
+        samples = (reference.get("table") or {}).get("samples")
+        if samples is None:
+            raise ValueError(
+                "the reference table's samples were not loaded (load the scenario file)"
+            )
+        get = samples.get if isinstance(samples, dict) else lambda k: getattr(samples, k)
+        return [float(get("theta1_deg")[0]), float(get("theta2_deg")[0])]
+    return [0.0, 0.0]
 
 
 class TableSamples(StrictModel):
@@ -70,20 +142,25 @@ class TableSamples(StrictModel):
 
     @model_validator(mode="after")
     def _consistent(self) -> TableSamples:
-        n = len(self.t)
-        for name in ("force", "phi_deg"):
-            v = getattr(self, name)
-            if v is not None and len(v) != n:
-                raise ValueError(f"'{name}' has {len(v)} samples, 't' has {n}")
-        arr = np.asarray(self.t, float)
-        if not np.all(np.isfinite(arr)) or not np.all(np.diff(arr) > 0):
-            k = int(np.flatnonzero(~(np.diff(arr) > 0))[0]) + 1 if np.all(np.isfinite(arr)) else 0
-            raise ValueError(f"'t' must be finite and strictly increasing (sample {k})")
-        for name in ("force", "phi_deg"):
-            v = getattr(self, name)
-            if v is not None and not np.all(np.isfinite(v)):
-                raise ValueError(f"'{name}' has a value that is not finite")
+        _check_samples(self, ("force", "phi_deg"))
         return self
+
+
+def _check_samples(table: StrictModel, columns: tuple[str, ...]) -> None:
+    """``t`` finite and strictly increasing; every given column as long as ``t`` and finite."""
+    n = len(table.t)
+    for name in columns:
+        v = getattr(table, name)
+        if v is not None and len(v) != n:
+            raise ValueError(f"'{name}' has {len(v)} samples, 't' has {n}")
+    arr = np.asarray(table.t, float)
+    if not np.all(np.isfinite(arr)) or not np.all(np.diff(arr) > 0):
+        k = int(np.flatnonzero(~(np.diff(arr) > 0))[0]) + 1 if np.all(np.isfinite(arr)) else 0
+        raise ValueError(f"'t' must be finite and strictly increasing (sample {k})")
+    for name in columns:
+        v = getattr(table, name)
+        if v is not None and not np.all(np.isfinite(v)):
+            raise ValueError(f"'{name}' has a value that is not finite")
 
 
 class MagnitudeProfile(StrictModel):

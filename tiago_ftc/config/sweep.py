@@ -8,6 +8,7 @@ from typing import Literal
 from pydantic import Field, PositiveFloat, PositiveInt, field_validator, model_validator
 
 from tiago_ftc.config.models import StrictModel
+from tiago_ftc.config.scenario import start_pose_deg
 
 __all__ = ["Distribution", "SweepConfig", "DIMENSIONS", "apply_parameters"]
 
@@ -147,14 +148,7 @@ def apply_parameters(
     _check_fault_dimensions(mag, params)
     fault_len = (mag["t_off"] - mag["t_on"]) if mag.get("t_off") is not None else None
     sigma = list(s["noise"]["sigma"])
-    init_pos = list(
-        s.get("initial_position_deg")
-        or (
-            [0.0, 0.0]
-            if s["reference"]["kind"] == "sine"
-            else [st["from_deg"] for st in s["reference"]["step"]]
-        )
-    )
+    init_pos = list(s.get("initial_position_deg") or start_pose_deg(s["reference"]))
     init_vel = list(s["initial_velocity"])
     for key, v in params.items():
         if key in ("fault.mass", "fault.magnitude"):

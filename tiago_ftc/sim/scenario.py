@@ -9,7 +9,12 @@ from __future__ import annotations
 import numpy as np
 
 from tiago_ftc.config.models import RobotConfig
-from tiago_ftc.config.scenario import MagnitudeProfile, OrientationProfile, ScenarioConfig
+from tiago_ftc.config.scenario import (
+    MagnitudeProfile,
+    OrientationProfile,
+    ScenarioConfig,
+    start_pose_deg,
+)
 
 __all__ = [
     "reference",
@@ -50,11 +55,36 @@ def reference(
             phase = s.omega * t + s.chirp * t**2
             th[:, j] = A * np.sin(phase)
             dth[:, j] = A * np.cos(phase) * (s.omega + 2 * s.chirp * t)
+    elif ref.kind == "table":
+        th, dth = _table_reference(ref.table.samples, t)
     else:
         for j, s in enumerate(ref.step):
             th[:, j] = np.deg2rad(s.to_deg)
     if robot is not None and ref.clip_to_limits:
         th, dth = clip_reference(th, dth, robot)
+    return th, dth
+
+
+def _table_reference(samples, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A recorded trajectory at ``t``: a C¹ cubic through the samples (Hermite through their
+    velocities when given, else PCHIP), its derivative as the velocity; the first and last
+    poses held, at zero velocity, outside the table's time span."""
+    from scipy.interpolate import CubicHermiteSpline, PchipInterpolator
+
+    if samples is None:  # a csv: entry is read by tiago_ftc.config.loader.load_config
+        raise ValueError("the reference table's samples were not loaded (load the scenario file)")
+    ts = np.asarray(samples.t, float)
+    q = np.deg2rad(np.column_stack([samples.theta1_deg, samples.theta2_deg]))
+    if samples.dtheta1_deg_s is not None:
+        v = np.deg2rad(np.column_stack([samples.dtheta1_deg_s, samples.dtheta2_deg_s]))
+        spline = CubicHermiteSpline(ts, q, v, axis=0, extrapolate=False)
+    else:
+        spline = PchipInterpolator(ts, q, axis=0, extrapolate=False)
+    inside = (t >= ts[0]) & (t <= ts[-1])
+    th = np.where(t[:, None] < ts[0], q[0], q[-1])
+    dth = np.zeros((t.size, 2))
+    th[inside] = spline(t[inside])
+    dth[inside] = spline.derivative()(t[inside])
     return th, dth
 
 
@@ -111,12 +141,11 @@ def reference_violation(cfg: ScenarioConfig, robot: RobotConfig, t: np.ndarray) 
 
 
 def initial_position(cfg: ScenarioConfig) -> np.ndarray:
-    """Plant start pose, rad: as configured, else 0 for trajectories and the step's origin for steps."""
+    """Plant start pose, rad: as configured, else 0 for sine trajectories, the step's origin for
+    steps and the first sample's pose for a recorded trajectory."""
     if cfg.initial_position_deg is not None:
         return np.deg2rad(cfg.initial_position_deg)
-    if cfg.reference.kind == "step":
-        return np.deg2rad([s.from_deg for s in cfg.reference.step])
-    return np.zeros(2)
+    return np.deg2rad(start_pose_deg(cfg.reference))
 
 
 def _raised_cosine(x: np.ndarray) -> np.ndarray:
