@@ -683,6 +683,32 @@ def test_a_recorded_reference_holds_its_ends_and_starts_the_plant_on_it(tmp_path
     )
 
 
+def test_a_time_scaled_reference_is_the_same_trajectory_on_a_faster_clock(tmp_path):
+    """θ_ref(s·t) with velocity s·θ̇_ref(s·t): the thesis's chirp at s = 2 is the sine with
+    ω and the chirp term scaled by 2 and 4 (closed form); a table scales the same way."""
+    from tiago_ftc.sim.scenario import reference
+
+    sine = load_scenario("no-fault")
+    d = sine.model_dump(mode="json")
+    d["reference"]["time_scale"] = 2.0
+    fast = ScenarioConfig.model_validate(d)
+    for s in d["reference"]["sine"]:
+        s["omega"], s["chirp"] = 2 * s["omega"], 4 * s["chirp"]
+    d["reference"]["time_scale"] = 1.0
+    closed = ScenarioConfig.model_validate(d)
+    t = np.arange(6000) * 0.01
+    for a, b in zip(reference(fast, t), reference(closed, t), strict=True):
+        np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12)
+    _write_table(
+        tmp_path / "ramp.csv", [0.0, 10.0], [0.0, 20.0], [0.0, -10.0], [2.0, 2.0], [-1, -1]
+    )
+    ramp = _table_scenario(tmp_path, "ramp", duration=10.0).model_dump(mode="json")
+    ramp["reference"]["time_scale"] = 0.5
+    th, dth = reference(ScenarioConfig.model_validate(ramp), np.array([4.0, 30.0]))
+    np.testing.assert_allclose(np.rad2deg(th), [[4.0, -2.0], [20.0, -10.0]], atol=1e-12)
+    np.testing.assert_allclose(np.rad2deg(dth), [[1.0, -0.5], [0.0, 0.0]], atol=1e-12)
+
+
 @pytest.mark.parametrize(
     ("content", "match"),
     [

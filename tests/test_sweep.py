@@ -397,7 +397,8 @@ def test_batched_metrics_equal_the_per_run_metrics(tmp_path):
 
 def test_a_recorded_reference_sweeps_like_a_single_run(tmp_path):
     """The planner trajectory of look-around (a table reference, the plant starting on it),
-    masses and orientations varied: the shard's rows equal the single runs' metrics."""
+    masses, orientations and the trajectory's speed varied (so every run has a reference of
+    its own in the batch): the shard's rows equal the single runs' metrics."""
     sw = _sweep(
         tmp_path,
         name="look-around",
@@ -410,6 +411,7 @@ def test_a_recorded_reference_sweeps_like_a_single_run(tmp_path):
             "fault.mass": {"dist": "uniform", "low": 0.0, "high": 1.5},
             "fault.phi_deg": {"dist": "uniform", "low": -40.0, "high": 40.0},
             "initial.theta2_deg": {"dist": "uniform", "low": -5.0, "high": 5.0},
+            "reference.time_scale": {"dist": "uniform", "low": 0.8, "high": 1.3},
         },
         heatmap=None,
     )
@@ -489,4 +491,27 @@ def test_cli_refuses_a_dimension_the_base_scenario_cannot_take(tmp_path):
     assert res.exit_code == 2, res.output
     err = json.loads(res.stdout)
     assert err["key_path"] == "dimensions" and "no effect on a 'table'" in err["error"]
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("scenario", "scale", "match"),
+    [
+        ("no-fault", 30.0, "reference.time_scale up to 30: the reference of scenario"),
+        ("step", 1.5, "reference.time_scale has no effect on a step reference"),
+    ],
+)
+def test_a_time_scale_the_reference_cannot_take_is_refused(tmp_path, scenario, scale, match):
+    """30× the thesis's pan sine leaves the 3 rad/s limit (exit 2 before any work, naming the
+    dimension); a step has no clock to scale."""
+    sw = _sweep(
+        tmp_path,
+        scenario=scenario,
+        dimensions={"reference.time_scale": {"dist": "grid", "values": [1.0, scale]}},
+        heatmap=None,
+    )
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", str(sw), "--out", str(out)])
+    assert res.exit_code == 2, res.output
+    assert match in " ".join(res.output.split())
     assert not out.exists()

@@ -92,6 +92,11 @@ class ReferenceConfig(StrictModel):
     sine: tuple[SineReference, SineReference] | None = None
     step: tuple[StepReference, StepReference] | None = None
     table: TableReference | None = None
+    time_scale: PositiveFloat = Field(
+        1.0,
+        description="plays the trajectory faster (> 1) or slower (< 1): θ_des(t) = θ_ref(s·t), "
+        "θ̇_des(t) = s·θ̇_ref(s·t) (a sweep's reference.time_scale: how fast can it track?)",
+    )
     clip_to_limits: bool = Field(
         False,
         description="clip the reference to the robot's position limits (and its velocity to "

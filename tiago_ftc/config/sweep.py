@@ -33,6 +33,7 @@ DIMENSIONS: dict[str, str] = {
     "hardware.latency_samples": "samples — latency between measurement and torque (rounded)",
     "hardware.encoder_counts_per_rev": "counts per revolution of the encoders (rounded; 0 = ideal)",
     "hardware.friction_scale": "scale of the plant servo's friction (needs hardware.actuator)",
+    "reference.time_scale": "× — plays the reference faster (> 1) or slower (< 1)",
 }
 
 
@@ -178,6 +179,12 @@ def apply_parameters(
             init_vel[0] = float(v)
         elif key == "initial.dtheta2":
             init_vel[1] = float(v)
+        elif key == "reference.time_scale":
+            if s["reference"]["kind"] == "step":
+                raise ValueError("reference.time_scale has no effect on a step reference")
+            if not float(v) > 0.0:
+                raise ValueError(f"reference.time_scale must be positive, got {float(v):g}")
+            s["reference"]["time_scale"] = float(v)
         elif key == "hardware.friction_scale":
             # A loop input: the same compiled loop serves every value.
             hw = dict(s.get("hardware") or {})

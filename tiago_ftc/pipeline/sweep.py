@@ -48,7 +48,7 @@ from tiago_ftc.pipeline.workers import (
     run_shard,
     warm_shared_pool,
 )
-from tiago_ftc.sim.run import check_servo_substeps, loop_spec
+from tiago_ftc.sim.run import check_reference, check_servo_substeps, loop_spec
 
 __all__ = [
     "write_table",
@@ -162,6 +162,7 @@ def plan_sweep(path: Path, out: Path) -> SweepPlan:
     runs = sample_runs(cfg)
     _check_first_run(path, cfg, scen, runs)
     check_servo_substeps(scen, robot, synth.ts, file=str(path))
+    _check_references(path, cfg, scen, robot, synth.ts, runs)
     resolved = {
         "sweep": json.loads(cfg.model_dump_json()),
         "robot": json.loads(robot.model_dump_json()),
@@ -180,6 +181,32 @@ def plan_sweep(path: Path, out: Path) -> SweepPlan:
         key,
         sweep_dir(out, cfg, key),
     )
+
+
+def _check_references(
+    path: Path, cfg: SweepConfig, scen: ScenarioConfig, robot, ts: float, runs: list[dict]
+) -> None:
+    """The base scenario's reference, and the fastest sampled ``reference.time_scale``'s,
+    within the robot's limits (SPEC §15), before any work. The fastest covers every other
+    run: over the same horizon it plays a superset of the trajectory, its velocity scaled most.
+    """
+    check_reference(scen, robot, ts, cfg.duration, file=str(path))
+    scales = [
+        r["params"]["reference.time_scale"] for r in runs if "reference.time_scale" in r["params"]
+    ]
+    if not scales or max(scales) <= 1.0:
+        return
+    fastest = scen.model_copy(
+        update={"reference": scen.reference.model_copy(update={"time_scale": max(scales)})}
+    )
+    try:
+        check_reference(fastest, robot, ts, cfg.duration, file=str(path))
+    except ConfigError as exc:
+        raise ConfigError(
+            f"reference.time_scale up to {max(scales):.4g}: {exc.detail}",
+            file=str(path),
+            key_path="dimensions.reference.time_scale",
+        ) from None
 
 
 def _check_first_run(path: Path, cfg: SweepConfig, scen: ScenarioConfig, runs: list[dict]) -> None:

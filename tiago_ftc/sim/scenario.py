@@ -33,7 +33,7 @@ G0 = 9.8  # m/s², as in the robot config; the trapezoid's mass is converted wit
 def reference(
     cfg: ScenarioConfig, t: np.ndarray, robot: RobotConfig | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Desired positions and velocities.
+    """Desired positions and velocities, on the trajectory's clock ``reference.time_scale``·t.
 
     Parameters
     ----------
@@ -45,10 +45,11 @@ def reference(
     theta_des : (N, 2) ndarray, rad
     dtheta_des : (N, 2) ndarray, rad/s
     """
-    t = np.asarray(t, float)
+    ref = cfg.reference
+    # the trajectory's own clock; ×1.0 is exact, so the default changes no bit
+    t = np.asarray(t, float) * ref.time_scale
     th = np.zeros((t.size, 2))
     dth = np.zeros((t.size, 2))
-    ref = cfg.reference
     if ref.kind == "sine":
         for j, s in enumerate(ref.sine):
             A = np.deg2rad(s.amplitude_deg)
@@ -60,6 +61,8 @@ def reference(
     else:
         for j, s in enumerate(ref.step):
             th[:, j] = np.deg2rad(s.to_deg)
+    if ref.time_scale != 1.0:
+        dth = dth * ref.time_scale
     if robot is not None and ref.clip_to_limits:
         th, dth = clip_reference(th, dth, robot)
     return th, dth
