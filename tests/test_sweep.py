@@ -483,6 +483,33 @@ def test_fault_dimensions_the_base_takes_are_applied():
     assert apply_parameters(lean, {"mismatch.m2": 0.1}, 0, None)["mismatch"]["m2"] == 0.1
 
 
+def test_applying_a_run_leaves_the_base_scenario_as_it_was():
+    """apply_parameters copies only what a parameter may change (a recorded reference's
+    samples are shared, not copied per run): every dimension, applied to each base that takes
+    it, leaves the base equal to its snapshot and gives a scenario that validates."""
+    import copy
+
+    from tiago_ftc.config.scenario import ScenarioConfig
+    from tiago_ftc.config.sweep import DIMENSIONS, apply_parameters
+
+    value = {"hardware.encoder_counts_per_rev": 4096.0, "hardware.latency_samples": 1.0}
+    for name in ("look-around", "leaning-person", "mass-on-top-hw-servo"):
+        base = json.loads(load_scenario(name).model_dump_json())
+        snapshot = copy.deepcopy(base)
+        for key in DIMENSIONS:
+            params = {key: value.get(key, 1.25)}
+            try:
+                s = apply_parameters(base, params, 3, 8.0)
+            except ValueError:  # a dimension this base cannot take (refused at plan time)
+                continue
+            ScenarioConfig.model_validate(s)
+            s["name"] = "changed"  # what the worst-case writer does to its copy
+            assert base == snapshot, (name, key)
+        t = apply_parameters(base, {"reference.time_scale": 2.0, "mismatch.L": 0.1}, 1, None)
+        assert t["reference"]["time_scale"] == 2.0 and t["mismatch"]["L"] == 0.1
+        assert base["reference"]["time_scale"] == 1.0 and base == snapshot
+
+
 def test_cli_refuses_a_dimension_the_base_scenario_cannot_take(tmp_path):
     dims = {"fault.t_on": {"dist": "uniform", "low": 1.0, "high": 2.0}}
     sw = _sweep(tmp_path, scenario="leaning-person", dimensions=dims, heatmap=None)

@@ -143,8 +143,18 @@ def _check_fault_dimensions(mag: dict, params: dict[str, float]) -> None:
 def apply_parameters(
     base: dict, params: dict[str, float], noise_seed: int, duration: float | None
 ) -> dict:
-    """A scenario dict with one run's sampled parameters applied (see ``DIMENSIONS``)."""
-    s = copy.deepcopy(base)
+    """A scenario dict with one run's sampled parameters applied (see ``DIMENSIONS``).
+
+    ``base`` is left as it is. Only the parts a parameter may change are copied; the rest (a
+    recorded reference's or force's samples: thousands of values) is shared with ``base``, so
+    the result must not be modified below its top level.
+    """
+    s = dict(base)
+    s["fault"] = copy.deepcopy({k: v for k, v in base["fault"].items() if k != "magnitude"})
+    s["fault"]["magnitude"] = {k: v for k, v in base["fault"]["magnitude"].items()}
+    s["reference"] = dict(base["reference"])
+    for key in ("noise", "mismatch"):
+        s[key] = copy.deepcopy(base[key])
     mag = s["fault"]["magnitude"]
     _check_fault_dimensions(mag, params)
     fault_len = (mag["t_off"] - mag["t_on"]) if mag.get("t_off") is not None else None

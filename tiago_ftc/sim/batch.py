@@ -28,7 +28,12 @@ from tiago_ftc.sim.recipe import (
     BatchInputs,
 )
 from tiago_ftc.sim.reductions import DivergenceRule, Reduction
-from tiago_ftc.sim.run import check_friction_scale, divergence_bounds, input_parts
+from tiago_ftc.sim.run import (
+    check_friction_scale,
+    divergence_bounds,
+    input_parts,
+    reference_identity,
+)
 from tiago_ftc.sim.scenario import constant_fault_angle, initial_position
 
 __all__ = [
@@ -113,7 +118,10 @@ def batch_inputs(
         raise ValueError("the runs of a batch are shorter than one sample")
     # The columns follow from the scenarios alone (the runs' length, sub-steps and robot are
     # common), so each run's magnitudes can be written straight into their place.
-    same_reference = len({sc.reference.model_dump_json() for sc in scenarios}) == 1
+    # equal models compare field by field (a recorded reference's lists in C), cheaper than
+    # their JSON; the shared key is then formed once for the batch
+    same_reference = all(sc.reference == scenarios[0].reference for sc in scenarios[1:])
+    reference_key = reference_identity(scenarios[0], robot) if same_reference else None
     constant_phi = all(constant_fault_angle(sc.fault) is not None for sc in scenarios)
     S = layout.n_stage
     # each run's own per-sample signals, then its constants: name → columns
@@ -146,6 +154,7 @@ def batch_inputs(
             robot,
             shared,
             magnitude_out=Pr[:, own["magnitude"]],
+            reference_key=reference_key,
         )
         first = p if first is None else first
         if not same_reference:

@@ -40,6 +40,7 @@ __all__ = [
     "scenario_inputs",
     "InputParts",
     "input_parts",
+    "reference_identity",
     "simulate",
     "divergence_index",
     "divergence_bounds",
@@ -237,6 +238,14 @@ class InputParts:
     friction_scale: float | None
 
 
+def reference_identity(scenario: ScenarioConfig, robot: RobotConfig | None) -> str:
+    """What a run's reference depends on, as one string: the reference and the robot (its
+    limits clip it)."""
+    return scenario.reference.model_dump_json() + (
+        "" if robot is None else "\n" + robot.model_dump_json()
+    )
+
+
 def input_parts(
     scenario: ScenarioConfig,
     layout: LoopLayout,
@@ -246,11 +255,15 @@ def input_parts(
     robot: RobotConfig | None = None,
     shared: dict | None = None,
     magnitude_out: np.ndarray | None = None,
+    reference_key: str | None = None,
 ) -> InputParts:
     """The signals a run's loop inputs are made of (see :func:`scenario_inputs`).
 
     ``magnitude_out`` (N, 2s+1), if given, receives the fault magnitudes (and is the
     returned parts' ``magnitude``): a batch writes them straight into its input array.
+    ``reference_key`` identifies the reference and robot in ``shared`` (default: their JSON),
+    for a batch that has established once that its runs share them (a recorded reference's
+    JSON is ≈ 0.5 ms per run).
     """
     if scenario.substeps != layout.substeps:
         raise ValueError(
@@ -264,12 +277,9 @@ def input_parts(
         t = np.arange(n) * ts
         shared[times] = (t, stage_times(t, ts, scenario.substeps))
     t, st = shared[times]
-    ref = (
-        "reference",
-        times,
-        scenario.reference.model_dump_json(),
-        None if robot is None else robot.model_dump_json(),
-    )
+    if reference_key is None:
+        reference_key = reference_identity(scenario, robot)
+    ref = ("reference", times, reference_key)
     if ref not in shared:
         shared[ref] = reference(scenario, t, robot)
     th, dth = shared[ref]
