@@ -190,7 +190,63 @@ def test_bad_urdf_inputs_exit_2_naming_file_and_element(tmp_path):
         ),
     )
     y.write_text(f"urdf: {{path: {p}, joints: [pan_joint, tilt_joint]}}\n")
-    _expect_exit_2(["model", "--robot", str(y)], "bad.urdf", "tilt_link", "positive definite")
+    _expect_exit_2(["model", "--robot", str(y)], "bad.urdf", "tilt_link", "positive semi-definite")
+    # a head joint without an axis (a fixed joint's zero axis is ignored, as URDF says)
+    p = _urdf(tmp_path, good.replace('<axis xyz="0 0 1"/>', '<axis xyz="0 0 0"/>', 1))
+    y.write_text(f"urdf: {{path: {p}, joints: [pan_joint, tilt_joint]}}\n")
+    _expect_exit_2(["model", "--robot", str(y)], "joint[pan_joint].axis", "zero axis")
+
+
+def _two_link_urdf(tilt_inertial: str) -> str:
+    """A bare pan–tilt: the pan link a box, the tilt link as given; generated-file habits
+    included (a fixed joint with a zero axis)."""
+    return f"""<?xml version="1.0"?>
+<robot name="bare">
+  <link name="base"/>
+  <joint name="pan" type="revolute">
+    <parent link="base"/><child link="pan_link"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="3" velocity="3"/>
+  </joint>
+  <link name="pan_link">
+    <inertial><mass value="0.5"/>
+      <inertia ixx="0.001" iyy="0.001" izz="0.002" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <joint name="tilt" type="revolute">
+    <parent link="pan_link"/><child link="tilt_link"/>
+    <origin xyz="0 0 0.05"/>
+    <axis xyz="0 1 0"/><limit lower="-0.8" upper="0.8" effort="3" velocity="3"/>
+  </joint>
+  <link name="tilt_link">{tilt_inertial}</link>
+  <joint name="camera_joint" type="fixed">
+    <parent link="tilt_link"/><child link="camera"/>
+    <origin xyz="0.05 0 0"/><axis xyz="0 0 0"/>
+  </joint>
+  <link name="camera"/>
+</robot>
+"""
+
+
+def test_point_masses_are_bodies_but_a_joint_must_move_some_inertia(tmp_path):
+    """Simplified models give point masses (a zero tensor about the COM): a tilt body that is
+    a point mass off the axis has M22 = m·d²; one on the axis moves nothing, and the model is
+    refused naming the pose (exit 2), not divided by zero later."""
+    point = '<inertial><origin xyz="0.1 0 0"/><mass value="0.4"/><inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial>'
+    off = _urdf(tmp_path, _two_link_urdf(point))
+    dyn = HeadDynamics.from_file(off)
+    assert dyn.mass_matrix([0.0, 0.3])[1, 1] == pytest.approx(0.4 * 0.1**2, rel=1e-12)
+    on = tmp_path / "on.urdf"
+    on.write_text(_two_link_urdf(point.replace('xyz="0.1 0 0"', 'xyz="0 0 0"')))
+    _expect_exit_2(["model", "--robot", str(on)], "on.urdf", "mass matrix is singular", "tilt = ")
+
+
+def test_the_summary_says_when_gravity_loads_the_first_joint():
+    """The made-up head's mount is tilted: gravity loads its pan joint; not the thesis's."""
+    from tiago_ftc.takagi_sugeno.summary import model_summary
+
+    assert model_summary(HeadDynamics.from_file(TEST_YAML))["G1_max"] > 1e-3
+    assert model_summary(HeadDynamics.default())["G1_max"] < 1e-12
+    res = runner.invoke(app, ["model", "--robot", str(TEST_YAML)])
+    assert res.exit_code == 0 and "gravity also loads the first joint" in res.output
 
 
 def test_loader_errors_are_config_errors(tmp_path):

@@ -40,7 +40,13 @@ def model(
         f"TS structure: {s['ts_structure']}, {s['n_premises']} premises, {s['n_rules']} rules"
     )
     for k, v in s["gravity_torque_at_limits"].items():
-        console.print(f"G2 at {k} ({v['theta2_deg']:.0f}°) = {v['G2']:.4f} N·m")
+        console.print(f"G2 at {k} ({v['theta2_deg']:.0f}°) = {v['G2'] + 0.0:.4f} N·m")
+    if s["G1_max"] > 1e-6:
+        console.print(
+            f"gravity also loads the first joint (|G1| up to {s['G1_max']:.4f} N·m): its axis is "
+            "not vertical, so this is not a pan–tilt head as the thesis's is (G is compensated "
+            "either way; the TS model is exact for any 2-DOF chain)"
+        )
     for title, key in (
         ("exact premises (default)", "premises"),
         ("thesis premises", "thesis_premises"),

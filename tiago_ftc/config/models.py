@@ -90,15 +90,17 @@ class Inertia(StrictModel):
     iyz: float = 0.0
 
     @model_validator(mode="after")
-    def _positive_definite(self) -> Inertia:
+    def _physical(self) -> Inertia:
+        # Positive semi-definite: a point mass (zero tensor about its COM, as simplified URDFs
+        # give) is a body; whether the joints then move any inertia is checked on M(q).
         eig = np.linalg.eigvalsh(self.matrix())
-        if eig.min() <= 0.0:
+        if eig.min() < -1e-12 * max(1.0, float(np.abs(eig).max())):
             raise ValueError(
-                f"inertia tensor must be positive definite (smallest eigenvalue {eig.min():.3g})"
+                f"inertia tensor must be positive semi-definite (smallest eigenvalue {eig.min():.3g})"
             )
         # A physical body also satisfies the triangle inequality of its principal moments.
         e = np.sort(eig)
-        if e[0] + e[1] < e[2] * (1 - 1e-9):
+        if e[0] + e[1] < e[2] * (1 - 1e-9) - 1e-12:  # 1e-12 kg·m²: rounding of a zero tensor
             raise ValueError(
                 "principal moments violate the triangle inequality I1 + I2 >= I3 "
                 f"({e[0]:.3g} + {e[1]:.3g} < {e[2]:.3g})"

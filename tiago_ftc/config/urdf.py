@@ -103,7 +103,7 @@ class _Joint:
     parent: str
     child: str
     origin: np.ndarray  # (4, 4) parent link frame → joint frame
-    axis: np.ndarray  # (3,) unit vector in the joint frame
+    axis: np.ndarray  # (3,) unit vector in the joint frame (zero: none given, a locked joint)
     limit: _Limit | None
 
 
@@ -242,9 +242,10 @@ def _parse(path: Path) -> _Urdf:
         axis = _floats(el.find("axis"), "xyz", 3, "1 0 0", f"{where}.axis", path)
         n = float(np.linalg.norm(axis))
         if n == 0.0:
-            raise ConfigError(
-                "URDF does not parse: a zero joint axis", file=str(path), key_path=f"{where}.axis"
-            )
+            # URDF ignores the axis of a fixed joint, and generated files often write
+            # xyz="0 0 0" there; every other joint but the head's is locked at zero, where its
+            # axis does not matter either. A head joint's is checked where it is picked.
+            axis, n = np.zeros(3), 1.0
         lim_el = el.find("limit")
         limit = None
         if lim_el is not None:
@@ -297,6 +298,12 @@ def _pick_joints(robot, path: Path, names: tuple[str, str] | None) -> tuple[Any,
                 f"joint {n!r} is {joints[n].type}, expected revolute",
                 file=str(path),
                 key_path=f"joint[{n}]",
+            )
+        if not np.any(joints[n].axis):
+            raise ConfigError(
+                f"URDF does not parse: head joint {n!r} has a zero axis",
+                file=str(path),
+                key_path=f"joint[{n}].axis",
             )
         out.append(joints[n])
     return out[0], out[1]

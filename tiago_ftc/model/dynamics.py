@@ -14,6 +14,7 @@ import numpy as np
 
 from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig
+from tiago_ftc.errors import ConfigError
 from tiago_ftc.model.chain import Chain
 from tiago_ftc.model.rnea import forward_kinematics, rnea
 
@@ -213,7 +214,35 @@ class HeadDynamics:
     def from_config(cls, cfg: RobotConfig) -> HeadDynamics:
         """Build from a validated :class:`RobotConfig`."""
         chain = Chain.from_config(cfg)
-        return cls(config=cfg, chain=chain, fn=derive_dynamics(chain))
+        dyn = cls(config=cfg, chain=chain, fn=derive_dynamics(chain))
+        dyn._check_mass_matrix()
+        return dyn
+
+    def _check_mass_matrix(self) -> None:
+        """M(q) positive definite over the joints' position limits (it depends on the joints
+        after the first only): a joint that moves no inertia (a point-mass body on its axis)
+        has no dynamics to control — refused with the pose where it happens (exit 2)."""
+        grids = [
+            np.deg2rad(np.linspace(*j.limits.position_deg, 61)) for j in self.config.joints[1:]
+        ]
+        poses = np.array(np.meshgrid(*grids, indexing="ij")).reshape(len(grids), -1)
+        Q = np.vstack([np.zeros(poses.shape[1]), poses])
+        M = np.asarray(self.fn.mass.map(Q.shape[1])(Q)).reshape(self.n, Q.shape[1], self.n)
+        M = np.moveaxis(M, 1, 0)
+        eig = np.linalg.eigvalsh(M)
+        k = int(np.argmin(eig[:, 0]))
+        if eig[k, 0] <= 1e-9 * float(np.abs(eig).max()):
+            pose = ", ".join(
+                f"{j.name} = {d:.1f}°"
+                for j, d in zip(self.config.joints[1:], np.rad2deg(Q[1:, k]), strict=True)
+            )
+            raise ConfigError(
+                f"robot {self.config.name!r}: the mass matrix is singular at {pose} (smallest "
+                f"eigenvalue {eig[k, 0]:.3g} kg·m²): a joint moves no inertia there, so it has "
+                "no dynamics to control; give its bodies their inertia",
+                file=self.config.source,
+                key_path=f"robot[{self.config.name}].joints",
+            )
 
     @classmethod
     def from_yaml(cls, path: str | Path) -> HeadDynamics:
@@ -223,7 +252,11 @@ class HeadDynamics:
     @classmethod
     def from_file(cls, path: str | Path) -> HeadDynamics:
         """Build from a robot YAML (``.yaml``/``.yml``, DH rows or an ``urdf:`` key) or a ``.urdf``."""
-        return cls.from_config(load_config(path, RobotConfig))
+        cfg = load_config(path, RobotConfig)
+        try:
+            return cls.from_config(cfg)
+        except ConfigError as exc:  # the mass-matrix check: name the file the user gave
+            raise ConfigError(exc.detail, file=str(path), key_path=exc.key_path) from None
 
     @classmethod
     def default(cls) -> HeadDynamics:

@@ -50,8 +50,13 @@ def model_summary(dyn: HeadDynamics, ts: float = 0.01, n_samples: int = 2000) ->
             "theta2_deg": float(np.rad2deg(th2)),
             "G2": float(dyn.gravity([0.0, th2])[1]),
         }
+    # A pan joint's axis is vertical: gravity loads the tilt joint alone. Where it does not
+    # (a tilt–pan neck, a tilted mount), say so: G is compensated either way.
+    grid = [np.linspace(ch.q_min[j], ch.q_max[j], 13) for j in range(2)]
+    g1 = max(abs(float(dyn.gravity([a, b])[0])) for a in grid[0] for b in grid[1])
     M0 = dyn.mass_matrix([0.0, 0.0])
     return {
+        "G1_max": g1,
         "robot": dyn.config.name,
         "source": dyn.config.source,
         "ts_structure": exact.kind,  # exact: the thesis's structure; general: any 2-DOF head
