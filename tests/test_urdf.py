@@ -350,3 +350,29 @@ def test_structural_mismatch_runs_on_the_plant(tmp_path):
     plant = HeadDynamics.from_file(TIAGO_YAML)
     # the plant's torque limits saturate the applied torque (2.77 N·m on the tilt joint)
     assert np.abs(d.tau2).max() <= plant.chain.torque_limits[1] + 1e-12
+
+
+def test_vertices_that_are_no_mechanical_plant_are_found_and_named(tmp_path):
+    """A pitch–yaw neck (iCub-like: the yaw body a point mass 11 cm off its axis) couples the
+    joints strongly; its independent premise ranges combine into vertices whose inverse mass
+    matrix is indefinite. `model` lists them; the thesis head has none."""
+    from tiago_ftc.takagi_sugeno.model import build_ts_model, nonphysical_input_block
+
+    assert nonphysical_input_block(np.array([[1.0, 2.0], [2.0, 1.0]]))
+    assert not nonphysical_input_block(np.array([[2.0, 1.0], [1.0, 2.0]]))
+    assert build_ts_model(HeadDynamics.default(), 0.01, "exact").nonphysical_rules == []
+    point = (
+        '<inertial><origin xyz="0.02 -0.11 0"/><mass value="1.3"/>'
+        '<inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial>'
+    )
+    text = (
+        _two_link_urdf(point)
+        .replace('<axis xyz="0 0 1"/><limit lower="-1"', '<axis xyz="0 1 0"/><limit lower="-1"')
+        .replace('<axis xyz="0 1 0"/><limit lower="-0.8"', '<axis xyz="0 0 1"/><limit lower="-0.8"')
+    )
+    wide = tmp_path / "neck.urdf"
+    wide.write_text(text)
+    bad = build_ts_model(HeadDynamics.from_file(wide), 0.01, "exact").nonphysical_rules
+    assert 0 < len(bad) < 32
+    res = runner.invoke(app, ["model", "--robot", str(wide)])
+    assert res.exit_code == 0 and f"{len(bad)} of 32 vertices are no mechanical plant" in res.output

@@ -41,6 +41,15 @@ def model(
     )
     for k, v in s["gravity_torque_at_limits"].items():
         console.print(f"G2 at {k} ({v['theta2_deg']:.0f}°) = {v['G2'] + 0.0:.4f} N·m")
+    bad = s["nonphysical_rules"]
+    if bad:
+        console.print(
+            f"{len(bad)} of {s['n_rules']} vertices are no mechanical plant (an indefinite "
+            "inverse mass matrix where independent premise ranges combine): a common Lyapunov "
+            f"design may be infeasible; narrower position limits may help ({', '.join(bad[:4])}"
+            + (", …)" if len(bad) > 4 else ")"),
+            soft_wrap=True,
+        )
     if s["G1_max"] > 1e-6:
         console.print(
             f"gravity also loads the first joint (|G1| up to {s['G1_max']:.4f} N·m): its axis is "

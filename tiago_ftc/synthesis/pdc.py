@@ -38,6 +38,7 @@ from tiago_ftc.synthesis.lmi import (
     verify_lmis,
 )
 from tiago_ftc.takagi_sugeno.augment import AugmentedModel
+from tiago_ftc.takagi_sugeno.model import nonphysical_input_block
 
 __all__ = [
     "PDCDesign",
@@ -577,6 +578,14 @@ def _problem(data: dict, rule_names: list[str]) -> tuple[LMIProblem, dict]:
 def _remedies(data: dict) -> dict[str, str]:
     """Per constraint group, the config value that relaxes it (said with a certificate)."""
     out = {}
+    if data.get("nonphysical"):
+        out["stability"] = (
+            f"{data['nonphysical']} of the TS model's {data['n_rules']} vertices are no "
+            "mechanical plant (their inverse mass matrix, combined from independent premise "
+            "ranges, is indefinite) and share no Lyapunov matrix with the others: narrower "
+            "position limits shrink the premises' ranges and may make them physical (iCub's "
+            "neck: tilt ±10° instead of ±55°); `tiago-ftc model` lists them"
+        )
     region = data["region"]
     if region is not None:
         # The certificate is for the strip as a whole with the rest; which bound the
@@ -623,8 +632,14 @@ def _problem_data(
     A_s = np.array([np.diag(1 / S) @ Ai @ np.diag(S) for Ai in aug.A])
     B_s = np.diag(1 / S) @ aug.B @ np.diag(S_u)
     lqr = variant.tuning != "stable"
+    rows = [aug.state_names.index(n) for n in ("dtheta1", "dtheta2")]
+    cols = [aug.state_names.index(n) for n in ("tau1", "tau2")]
     out = {
         "name": "",
+        # vertices whose input block (Ts·M⁻¹ where the premises' corners combine) is no
+        # mechanical plant: said with an infeasibility certificate (docs/robots.md)
+        "nonphysical": sum(nonphysical_input_block(Ai[np.ix_(rows, cols)]) for Ai in aug.A),
+        "n_rules": len(aug.A),
         "S": S,
         "S_u": S_u,
         "A_s": A_s,

@@ -43,6 +43,7 @@ __all__ = [
     "OUTPUT_MATRIX",
     "embedding_error",
     "general_structure",
+    "nonphysical_input_block",
 ]
 
 #: Thesis Table 3.4: bounds of z1 = M11 and z2 = C21·θ̇1 as printed.
@@ -95,6 +96,12 @@ def _check_structure(dyn: HeadDynamics) -> None:
             raise ModelStructureError("M11 depends on the pan angle")
         if abs(dyn.gravity(q)[0]) > 1e-9:
             raise ModelStructureError("gravity loads the pan joint: its axis is not vertical")
+
+
+def nonphysical_input_block(b: np.ndarray) -> bool:
+    """Whether a vertex's velocity-row input block (2, 2) — an inverse mass matrix, times Ts
+    once discretised — is not positive definite."""
+    return bool(np.linalg.eigvalsh(0.5 * (b + b.T))[0] <= 0.0)
 
 
 @dataclass(frozen=True)
@@ -189,6 +196,16 @@ class TSModel:
     def n_rules(self) -> int:
         """Number of rules, 2^p."""
         return self.A.shape[0]
+
+    @property
+    def nonphysical_rules(self) -> list[str]:
+        """Rules whose vertex is no mechanical plant: its input block (the inverse mass matrix
+        the premises' corners combine) is not positive definite. Independent premise ranges
+        can combine that way for a strongly coupled head; such vertices share no Lyapunov
+        matrix with the physical ones, and a common design may then be infeasible."""
+        return [
+            self.names[i] for i in range(self.n_rules) if nonphysical_input_block(self.B[i][:2, :])
+        ]
 
     @property
     def lower(self) -> np.ndarray:

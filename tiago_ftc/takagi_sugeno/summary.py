@@ -57,6 +57,7 @@ def model_summary(dyn: HeadDynamics, ts: float = 0.01, n_samples: int = 2000) ->
     M0 = dyn.mass_matrix([0.0, 0.0])
     return {
         "G1_max": g1,
+        "nonphysical_rules": exact.nonphysical_rules,
         "robot": dyn.config.name,
         "source": dyn.config.source,
         "ts_structure": exact.kind,  # exact: the thesis's structure; general: any 2-DOF head
