@@ -632,13 +632,16 @@ def _problem_data(
     A_s = np.array([np.diag(1 / S) @ Ai @ np.diag(S) for Ai in aug.A])
     B_s = np.diag(1 / S) @ aug.B @ np.diag(S_u)
     lqr = variant.tuning != "stable"
-    rows = [aug.state_names.index(n) for n in ("dtheta1", "dtheta2")]
-    cols = [aug.state_names.index(n) for n in ("tau1", "tau2")]
+    # velocity rows and filter-torque columns (two joints, or a one-joint bench)
+    rows = [i for i, n in enumerate(aug.state_names) if n.startswith("dtheta")]
+    cols = [i for i, n in enumerate(aug.state_names) if n.startswith("tau")]
     out = {
         "name": "",
         # vertices whose input block (Ts·M⁻¹ where the premises' corners combine) is no
         # mechanical plant: said with an infeasibility certificate (docs/robots.md)
-        "nonphysical": sum(nonphysical_input_block(Ai[np.ix_(rows, cols)]) for Ai in aug.A),
+        "nonphysical": sum(nonphysical_input_block(Ai[np.ix_(rows, cols)]) for Ai in aug.A)
+        if rows and len(rows) == len(cols)
+        else 0,
         "n_rules": len(aug.A),
         "S": S,
         "S_u": S_u,
