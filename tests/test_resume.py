@@ -209,3 +209,62 @@ def test_the_fork_servers_fast_exit_is_installed_in_the_server_alone():
     importlib.reload(server_exit)  # runs the module's body again, here
     assert not server_exit.in_fork_server()
     assert atexit._ncallbacks() == before
+
+
+def test_a_ctrl_c_while_workers_start_is_not_lost():
+    """Starting the fork server (or spawned workers) ignores SIGINT in this process, so that
+    they inherit it; a Ctrl-C in that window is kept pending (blocked) and raised once the
+    handler is back, instead of being lost while the command runs on. (In a fresh
+    interpreter: a test runner's workers handle SIGINT their own way.)"""
+    code = (
+        "import os, signal, time\n"
+        "from tiago_ftc.pipeline.forkserver import quietly\n"
+        "try:\n"
+        "    quietly(lambda: os.kill(os.getpid(), signal.SIGINT))\n"
+        "    time.sleep(0.5)\n"
+        "    print('lost')\n"
+        "except KeyboardInterrupt:\n"
+        "    handler = signal.getsignal(signal.SIGINT) is signal.default_int_handler\n"
+        "    blocked = signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, set())\n"
+        "    print('raised', handler, blocked)\n"
+    )
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert res.stdout.strip() == "raised True False", res.stdout + res.stderr
+
+
+def test_a_compiler_killed_by_ctrl_c_is_the_ctrl_c():
+    """A background compiler shares the terminal's process group: killed by the Ctrl-C, it
+    makes the command stop as for one (KeyboardInterrupt), not fail as an internal error."""
+    import signal
+
+    from tiago_ftc.pipeline.compile_cache import _check_compiler
+
+    with pytest.raises(KeyboardInterrupt):
+        _check_compiler(-signal.SIGINT, "")
+    with pytest.raises(RuntimeError, match="C compilation failed: boom"):
+        _check_compiler(1, "boom")
+    _check_compiler(0, "")
+
+
+def test_ctrl_c_during_the_clis_own_imports_says_stopping(tmp_path):
+    """The entry point imports the CLI under a Ctrl-C guard: exit 130 and the one line,
+    whether the interrupt comes bare or wrapped by the import machinery."""
+    from tiago_ftc.cli.entry import _interrupted
+
+    wrapped = RuntimeError("Error calling __set_name__")
+    wrapped.__cause__ = KeyboardInterrupt()
+    assert _interrupted(KeyboardInterrupt()) and _interrupted(wrapped)
+    assert not _interrupted(RuntimeError("other"))
+    code = (
+        "import builtins, sys\n"
+        "real = builtins.__import__\n"
+        "def imp(name, *a, **k):\n"
+        "    if name == 'tiago_ftc.cli.app': raise KeyboardInterrupt\n"
+        "    return real(name, *a, **k)\n"
+        "builtins.__import__ = imp\n"
+        "from tiago_ftc.cli.entry import main\n"
+        "main()\n"
+    )
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert res.returncode == 130 and res.stderr.startswith("stopping…")
+    assert "Traceback" not in res.stderr

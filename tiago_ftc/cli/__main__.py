@@ -1,5 +1,5 @@
 """``python -m tiago_ftc.cli``."""
 
-from tiago_ftc.cli.app import main
+from tiago_ftc.cli.entry import main
 
 main()

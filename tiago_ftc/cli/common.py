@@ -21,6 +21,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 from rich.text import Text
 
+from tiago_ftc.cli.entry import STOPPING
 from tiago_ftc.errors import ConfigError, TiagoFtcError
 from tiago_ftc.io import to_jsonable
 
@@ -208,7 +209,7 @@ def handle_errors(fn: Callable) -> Callable:
         except KeyboardInterrupt:
             from tiago_ftc.pipeline.forkserver import stop_fork_server
 
-            console.print("stopping… (finished runs and shards are kept; run again to resume)")
+            console.print(STOPPING)
             stop_fork_server()  # now, not after this process's teardown (it holds stderr too)
             raise typer.Exit(130) from None
         except Exception as exc:  # unexpected: exit 1, traceback only on request

@@ -11,6 +11,7 @@ import hashlib
 import os
 import platform
 import shutil
+import signal
 import subprocess
 import tempfile
 from pathlib import Path
@@ -84,12 +85,20 @@ class _Build:
         """Wait, then move the library into the cache."""
         try:
             _, err = self._proc.communicate()
-            if self._proc.returncode != 0:
-                raise RuntimeError(f"C compilation failed: {err[-2000:]}")
+            _check_compiler(self._proc.returncode, err)
             _install(self._out, self.target)
         finally:
             self._tmp.cleanup()
         return self.target
+
+
+def _check_compiler(returncode: int, err: str) -> None:
+    """A compiler that failed: RuntimeError; one killed by a Ctrl-C (it shares the terminal's
+    process group): the Ctrl-C, so that the command stops as it does for one (exit 130)."""
+    if returncode == -signal.SIGINT:
+        raise KeyboardInterrupt
+    if returncode != 0:
+        raise RuntimeError(f"C compilation failed: {err[-2000:]}")
 
 
 #: Background builds of this process, by target library.
@@ -147,8 +156,7 @@ def _compile_files(cc: str, flags: list[str], sources: list[str], tmp: Path) -> 
         )
     errors = [p.communicate()[1] for p in procs]
     for p, err in zip(procs, errors, strict=True):
-        if p.returncode != 0:
-            raise RuntimeError(f"C compilation failed: {err[-2000:]}")
+        _check_compiler(p.returncode, err)
     out = tmp / "out.so"
     res = subprocess.run(
         [cc, *flags, *map(str, objs), "-o", str(out), "-lm"], capture_output=True, text=True
@@ -183,8 +191,7 @@ def build_library(name: str, code: str | list[str], flags: list[str] | None = No
             res = subprocess.run(
                 [cc, *flags, str(src), "-o", str(out), "-lm"], capture_output=True, text=True
             )
-            if res.returncode != 0:
-                raise RuntimeError(f"C compilation failed: {res.stderr[-2000:]}")
+            _check_compiler(res.returncode, res.stderr)
             _install(out, target)
     return target
 

@@ -16,7 +16,14 @@ import signal
 import threading
 from collections.abc import Callable
 
-__all__ = ["PRELOAD", "context", "quietly", "start_fork_server", "stop_fork_server"]
+__all__ = [
+    "PRELOAD",
+    "context",
+    "quietly",
+    "quietly_starting_workers",
+    "start_fork_server",
+    "stop_fork_server",
+]
 
 #: Modules a forked worker finds imported (the fork server imports them once); the first one
 #: makes the server itself leave without the interpreter's teardown.
@@ -41,14 +48,35 @@ def context():
 
 def quietly(submit: Callable):
     """``submit()`` with SIGINT ignored in this process: the processes it starts (workers, the
-    fork server) inherit that, and a Ctrl-C while they boot prints no traceback from them."""
+    fork server) inherit that, and a Ctrl-C while they boot prints no traceback from them.
+
+    SIGINT is blocked meanwhile too, so that a Ctrl-C in that window is not lost to this
+    process: Linux keeps a blocked signal pending even while it is ignored, and it raises
+    KeyboardInterrupt here once the handler is back and the signal unblocked. (Lost, the
+    command ran to its end, or a compiler it had started, killed by that Ctrl-C, failed
+    seconds later.) ``submit`` must not unblock SIGINT itself: the resource tracker, which
+    does around its own start, is started before (:func:`start_fork_server`).
+    """
     main = threading.current_thread() is threading.main_thread()  # signals: main only
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    if not main:
+        return submit()
+    mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         return submit()
     finally:
-        if main:
-            signal.signal(signal.SIGINT, previous)
+        signal.signal(signal.SIGINT, previous)
+        signal.pthread_sigmask(signal.SIG_SETMASK, mask)
+
+
+def quietly_starting_workers(submit: Callable):
+    """``submit()``, which may start pool workers: with SIGINT ignored here only where the
+    workers are spawned (they inherit the ignored signal through exec). Forks of the fork
+    server inherit the server's own ignored SIGINT, so this process keeps its Ctrl-C while
+    the first submit waits for the server to finish its imports."""
+    if context().get_start_method() == "forkserver":
+        return submit()
+    return quietly(submit)
 
 
 def start_fork_server() -> bool:
@@ -61,8 +89,11 @@ def start_fork_server() -> bool:
     """
     if "forkserver" not in mp.get_all_start_methods():
         return False
-    from multiprocessing import forkserver
+    from multiprocessing import forkserver, resource_tracker
 
+    # started outside quietly(): it unblocks SIGINT around its own start, which would drop a
+    # Ctrl-C pending in quietly()'s window (its own start ignores SIGINT the same way)
+    resource_tracker.ensure_running()
     context()  # sets the preload list, which the server reads when it starts
     # single-threaded BLAS in the server: a process forked from it has no BLAS threads to lose
     previous = os.environ.get("OPENBLAS_NUM_THREADS")

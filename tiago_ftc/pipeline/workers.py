@@ -28,7 +28,7 @@ from tiago_ftc.pipeline.compile_cache import (
     start_plant_build,
 )
 from tiago_ftc.pipeline.forkserver import context as _context
-from tiago_ftc.pipeline.forkserver import quietly as _quietly
+from tiago_ftc.pipeline.forkserver import quietly_starting_workers as _quietly
 from tiago_ftc.pipeline.forkserver import start_fork_server
 from tiago_ftc.pipeline.run_store import write_run
 from tiago_ftc.sim.batch import batch_inputs, simulate_batch
@@ -383,7 +383,8 @@ _SHARED: dict = {}
 
 def _spawn_pool(workers: int, submit: Callable):
     """A process pool whose workers ignore SIGINT from birth; ``submit(pool)`` (the first
-    tasks, which start the workers) runs with SIGINT ignored in this process too.
+    tasks, which start the workers) runs with SIGINT ignored in this process too where the
+    workers are spawned (:func:`~tiago_ftc.pipeline.forkserver.quietly_starting_workers`).
 
     The workers are forks of the fork server (:func:`start_fork_server`), which has imported
     the numerics once: a worker costs milliseconds instead of 1.2 s of imports (cold thesis
