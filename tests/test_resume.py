@@ -268,3 +268,31 @@ def test_ctrl_c_during_the_clis_own_imports_says_stopping(tmp_path):
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert res.returncode == 130 and res.stderr.startswith("stopping…")
     assert "Traceback" not in res.stderr
+
+
+def test_a_handled_ctrl_c_exits_130_even_after_an_interrupted_exec(tmp_path):
+    """Run as ``python -m`` (as the tests run the CLI), CPython ends a process by SIGINT when a
+    KeyboardInterrupt ended an ``exec`` of a string (dataclasses and pydantic run generated
+    source while modules load), even if caught later; the CLI's stop still exits 130."""
+    code = (
+        "import os, signal\n"
+        "from tiago_ftc.cli.entry import stop_with_130\n"
+        "try:\n"
+        "    exec('import os, signal, time\\nos.kill(os.getpid(), signal.SIGINT)\\ntime.sleep(1)')\n"
+        "except KeyboardInterrupt:\n"
+        "    stop_with_130()\n"
+    )
+    (tmp_path / "fixed.py").write_text(code)
+    (tmp_path / "plain.py").write_text(
+        code.replace("    stop_with_130()\n", "    raise SystemExit(130)\n")
+    )
+
+    def run(module):
+        return subprocess.run(
+            [sys.executable, "-m", module], cwd=tmp_path, capture_output=True, text=True
+        )
+
+    res = run("fixed")
+    assert res.returncode == 130, res.stderr
+    if sys.version_info < (3, 12):  # what the fix clears: plain SystemExit meets it
+        assert run("plain").returncode == -signal.SIGINT

@@ -21,7 +21,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 from rich.text import Text
 
-from tiago_ftc.cli.entry import STOPPING
+from tiago_ftc.cli.entry import STOPPING, stop_with_130
 from tiago_ftc.errors import ConfigError, TiagoFtcError
 from tiago_ftc.io import to_jsonable
 
@@ -211,7 +211,7 @@ def handle_errors(fn: Callable) -> Callable:
 
             console.print(STOPPING)
             stop_fork_server()  # now, not after this process's teardown (it holds stderr too)
-            raise typer.Exit(130) from None
+            stop_with_130()
         except Exception as exc:  # unexpected: exit 1, traceback only on request
             console.print(
                 f"[bold red]internal error:[/] {type(exc).__name__}: {exc}", soft_wrap=True

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sys
 
-__all__ = ["main"]
+__all__ = ["main", "stop_with_130", "STOPPING"]
 
 STOPPING = "stopping… (finished runs and shards are kept; run again to resume)"
 
@@ -22,8 +22,26 @@ def main() -> None:
         if not _interrupted(exc):
             raise
         sys.stderr.write(STOPPING + "\n")
-        raise SystemExit(130) from None
+        stop_with_130()
     run_cli()
+
+
+def stop_with_130() -> None:
+    """Leave with exit status 130 after a Ctrl-C this process has handled.
+
+    CPython ends a process by SIGINT (status −2 to a parent) when a KeyboardInterrupt ended
+    code run from a string — the ``exec`` of generated source that dataclasses, namedtuples
+    and pydantic do while modules load — even if that interrupt was caught afterwards, as
+    the CLI's was. Its flag for that is cleared first where it is reachable (CPython ≤ 3.11
+    exports it; elsewhere the process ends by SIGINT, which a shell reports as 130 too).
+    """
+    try:
+        import ctypes
+
+        ctypes.c_int.in_dll(ctypes.pythonapi, "_Py_UnhandledKeyboardInterrupt").value = 0
+    except (ValueError, AttributeError, OSError):
+        pass
+    raise SystemExit(130) from None
 
 
 def _interrupted(exc: BaseException | None) -> bool:
