@@ -197,20 +197,6 @@ def test_the_fork_server_starts_first_thing_only_for_a_first_run(tmp_path):
     assert not first_run(tmp_path / "fresh", tmp_path / "missing.yaml")
 
 
-def test_the_fork_servers_fast_exit_is_installed_in_the_server_alone():
-    """The hook that skips the interpreter's teardown (os._exit at exit) is installed only by
-    the fork server's preloading, never by an ordinary import (the CLI would exit 0 always)."""
-    import atexit
-    import importlib
-
-    from tiago_ftc.pipeline import server_exit
-
-    before = atexit._ncallbacks()
-    importlib.reload(server_exit)  # runs the module's body again, here
-    assert not server_exit.in_fork_server()
-    assert atexit._ncallbacks() == before
-
-
 def test_a_ctrl_c_while_workers_start_is_not_lost():
     """Starting the fork server (or spawned workers) ignores SIGINT in this process, so that
     they inherit it; a Ctrl-C in that window is kept pending (blocked) and raised once the

@@ -151,7 +151,7 @@ def apply_parameters(
     """
     s = dict(base)
     s["fault"] = copy.deepcopy({k: v for k, v in base["fault"].items() if k != "magnitude"})
-    s["fault"]["magnitude"] = {k: v for k, v in base["fault"]["magnitude"].items()}
+    s["fault"]["magnitude"] = dict(base["fault"]["magnitude"])
     s["reference"] = dict(base["reference"])
     for key in ("noise", "mismatch"):
         s[key] = copy.deepcopy(base[key])

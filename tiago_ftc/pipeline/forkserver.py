@@ -25,10 +25,8 @@ __all__ = [
     "stop_fork_server",
 ]
 
-#: Modules a forked worker finds imported (the fork server imports them once); the first one
-#: makes the server itself leave without the interpreter's teardown.
+#: Modules a forked worker finds imported (the fork server imports them once).
 PRELOAD = [
-    "tiago_ftc.pipeline.server_exit",
     "tiago_ftc.pipeline.workers",
     "tiago_ftc.pipeline.evaluation",
     "tiago_ftc.pipeline.figures",
