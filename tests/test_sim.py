@@ -1111,6 +1111,52 @@ def test_hybrid_plants_are_shared_only_when_the_plant_is_the_same(robot_cfg, tmp
         assert np.array_equal(np.asarray(a), np.asarray(b))
 
 
+@pytest.mark.parametrize("servo", [False, True])
+def test_plant_library_is_one_substep_long_and_gives_the_unrolled_bits(robot_cfg, servo):
+    """The hybrid backend's plant calls one RK4 sub-step ``substeps`` times: the same bits as
+    the unrolled RK4 inside the VM and compiled loops (random states, drives, forces and
+    mismatches), with C of one sub-step (gcc's time on the servo plant was 2 s of a cold run)."""
+    import casadi as ca
+
+    from tiago_ftc.model.dynamics import HeadDynamics
+    from tiago_ftc.pipeline.compile_cache import _plant_source
+    from tiago_ftc.sim.closed_loop import _servo_torque_function, plant_step_function
+
+    hw = load_scenario("mass-on-top-hw").hardware if servo else None
+    ns = 14 if servo else 6
+    model = HeadDynamics.from_config(robot_cfg)
+    fw, ft = derive_plant(model.chain)
+    q, qd = ca.SX.sym("q", 2), ca.SX.sym("qd", 2)
+    drive = ca.SX.sym("drive", 3 if servo else 2)
+    if servo:
+        torque = _servo_torque_function(hw)
+
+        def tau(qq, vv):
+            return torque(drive[0:2], vv, ca.fabs(model.fn.gravity(qq)), drive[2])
+    else:
+        tau = drive
+    lat, vert = ca.SX.sym("fl", 2 * ns + 1), ca.SX.sym("fv", 2 * ns + 1)
+    p = ca.SX.sym("p", 3)
+    qn, qdn = _plant_rk4(fw, ft, model.chain.fault_axis, q, qd, tau, lat, vert, p, 0.01, ns)
+    unrolled = ca.Function("u", [q, qd, drive, lat, vert, p], [qn, qdn])
+    folded = plant_step_function(robot_cfg, 0.01, ns, hw)
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        args = [
+            rng.uniform(-1, 1, 2),
+            rng.uniform(-3, 3, 2),
+            np.r_[rng.uniform(-2, 2, 2), rng.uniform(0.5, 1.5)] if servo else rng.uniform(-3, 3, 2),
+            rng.uniform(-6, 6, 2 * ns + 1),
+            rng.uniform(-6, 6, 2 * ns + 1),
+            rng.uniform(-0.2, 0.2, 3),
+        ]
+        for a, b in zip(unrolled(*args), folded(*args), strict=True):
+            assert np.array_equal(np.asarray(a), np.asarray(b))
+    one = plant_step_function(robot_cfg, 0.01, 1, hw)
+    lines = len(_plant_source(folded).splitlines())
+    assert lines < 1.2 * len(_plant_source(one).splitlines())
+
+
 def test_background_plant_builds_are_cancelled_cleanly(robot_cfg, tmp_path, monkeypatch):
     """A batch that fails (or is interrupted) before it needs its background plant builds stops
     them: no compiler left running, no library half-installed in the cache."""

@@ -512,12 +512,24 @@ def plant_step_function(
         def tau(qq, vv):
             return servo_torque(drive[0:2], vv, ca.fabs(model.fn.gravity(qq)), drive[2])
 
-    lat, vert = ca.SX.sym("force_lateral", n_st), ca.SX.sym("force_vertical", n_st)
+    # One sub-step as its own function, called ``substeps`` times: the same operations as the
+    # unrolled RK4 (h = (ts/substeps)/1 is the same double as ts/substeps), so the same bits,
+    # but its C is one sub-step long. Unrolled, gcc spent 0.9–3.5 s of a cold run on each
+    # plant library (the servo plant's 14 sub-steps were 21,000 lines of straight code).
+    lat3, vert3 = ca.SX.sym("force_lateral", 3), ca.SX.sym("force_vertical", 3)
     p = ca.SX.sym("mismatch", 3)
     qn, qdn = _plant_rk4(
-        forward, fault, model.chain.fault_axis, q, qd, tau, lat, vert, p, ts, substeps
+        forward, fault, model.chain.fault_axis, q, qd, tau, lat3, vert3, p, ts / substeps, 1
     )
-    return ca.Function("plant_step", [q, qd, drive, lat, vert, p], [qn, qdn])
+    substep = ca.Function("plant_substep", [q, qd, drive, lat3, vert3, p], [qn, qdn])
+    Q, QD = ca.MX.sym("q", 2), ca.MX.sym("qd", 2)
+    D = ca.MX.sym("tau" if drive.numel() == 2 else "drive", drive.numel())
+    LAT, VERT = ca.MX.sym("force_lateral", n_st), ca.MX.sym("force_vertical", n_st)
+    P = ca.MX.sym("mismatch", 3)
+    qn, qdn = Q, QD
+    for j in range(substeps):
+        qn, qdn = substep(qn, qdn, D, LAT[2 * j : 2 * j + 3], VERT[2 * j : 2 * j + 3], P)
+    return ca.Function("plant_step", [Q, QD, D, LAT, VERT, P], [qn, qdn])
 
 
 def build_closed_loop(
