@@ -15,6 +15,7 @@ import yaml
 
 from tests.conftest import interrupt_when
 from tiago_ftc.config.loader import CONFIG_ROOT
+from tiago_ftc.pipeline.forkserver import GC_THRESHOLDS
 
 CONTROLLERS = ["complete", "complete-pio", "no-integral", "pid"]
 
@@ -119,11 +120,13 @@ def test_shared_pool_keeps_its_workers_from_phase_to_phase():
     assert not set(third) & workers
 
 
-def _worker_view(name: str) -> tuple[int, str | None, bool]:
+def _worker_view(name: str) -> tuple[int, str | None, bool, tuple, int]:
+    import gc
     import os
     import sys
 
-    return os.getppid(), os.environ.get(name), "tiago_ftc.evaluate.plots" in sys.modules
+    preloaded = "tiago_ftc.evaluate.plots" in sys.modules
+    return os.getppid(), os.environ.get(name), preloaded, gc.get_threshold(), gc.get_freeze_count()
 
 
 def test_workers_are_forks_of_the_preloaded_server_with_the_current_environment(monkeypatch):
@@ -142,9 +145,31 @@ def test_workers_are_forks_of_the_preloaded_server_with_the_current_environment(
     monkeypatch.setenv("TIAGO_FTC_PROBE", "after the server started")
     seen = []
     pool_map(_worker_view, ["TIAGO_FTC_PROBE"] * 4, 2, seen.append)
-    assert {ppid for ppid, _, _ in seen} != {os.getpid()}
-    assert all(v == "after the server started" for _, v, _ in seen)
-    assert all(preloaded for _, _, preloaded in seen)
+    assert {ppid for ppid, *_ in seen} != {os.getpid()}
+    assert all(v == "after the server started" for _, v, *_ in seen)
+    assert all(preloaded for _, _, preloaded, *_ in seen)
+    # the server tuned its collector and froze what it imported, for every fork
+    assert all(thresholds == GC_THRESHOLDS for *_, thresholds, _ in seen)
+    assert all(frozen > 100_000 for *_, frozen in seen)
+
+
+def test_the_cli_tunes_its_garbage_collector_before_its_imports():
+    """`tiago-ftc` sets the collector's thresholds before it imports the CLI (whose imports
+    it speeds up too); the library itself leaves the interpreter's as they are."""
+    import subprocess
+    import sys
+
+    code = (
+        "import gc, sys\n"
+        "import tiago_ftc.cli.app as app\n"
+        "print(gc.get_threshold())\n"
+        "app.main = lambda: print(gc.get_threshold())\n"
+        "from tiago_ftc.cli.entry import main\n"
+        "main()\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    library, cli = out.stdout.split("\n")[:2]
+    assert library != str(GC_THRESHOLDS) and cli == str(GC_THRESHOLDS)
 
 
 def test_runs_of_one_loop_travel_together_in_chunks_longest_first():

@@ -17,6 +17,9 @@ STOPPING = "stopping… (finished runs and shards are kept; run again to resume)
 def main() -> None:
     """Import the CLI, then run it."""
     try:
+        from tiago_ftc.pipeline.forkserver import tune_gc  # the standard library only
+
+        tune_gc()  # before the imports, which it speeds up too
         from tiago_ftc.cli.app import main as run_cli
     except BaseException as exc:
         if not _interrupted(exc):

@@ -10,6 +10,7 @@ for it afterwards.
 
 from __future__ import annotations
 
+import gc
 import multiprocessing as mp
 import os
 import signal
@@ -17,7 +18,9 @@ import threading
 from collections.abc import Callable
 
 __all__ = [
+    "GC_THRESHOLDS",
     "PRELOAD",
+    "tune_gc",
     "context",
     "quietly",
     "quietly_starting_workers",
@@ -25,13 +28,32 @@ __all__ = [
     "stop_fork_server",
 ]
 
-#: Modules a forked worker finds imported (the fork server imports them once).
+#: Modules a forked worker finds imported (the fork server imports them once); the last one
+#: tunes the server's garbage collector (:func:`tune_gc`), which its forks inherit.
 PRELOAD = [
     "tiago_ftc.pipeline.workers",
     "tiago_ftc.pipeline.evaluation",
     "tiago_ftc.pipeline.figures",
     "tiago_ftc.evaluate.plots",
+    "tiago_ftc.pipeline.forkserver_gc",
 ]
+
+#: Collection thresholds (generations 0, 1, 2) of the project's own processes: the CLI, the
+#: fork server and its workers (CPython's default is 700, 10, 10). Matplotlib's artists, cvxpy's
+#: expression trees and the imports allocate millions of container objects, and with the
+#: default a generation-0 pass ran every 700 of them: 0.85 s of the thesis batch's 8 s of
+#: evaluation in one process, 0.3 s of its synthesis and imports (0.24 s and 0.05 s with
+#: these). Garbage in cycles is still collected, in fewer, larger passes.
+GC_THRESHOLDS = (20_000, 20, 20)
+
+
+def tune_gc(*, freeze: bool = False) -> None:
+    """Set :data:`GC_THRESHOLDS`; ``freeze`` also moves every object alive now out of the
+    collector's reach (``gc.freeze``: the fork server after its imports, so that its workers'
+    collections never walk — nor copy, page by page — the modules they inherited)."""
+    gc.set_threshold(*GC_THRESHOLDS)
+    if freeze:
+        gc.freeze()
 
 
 def context():
