@@ -8,6 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from tiago_ftc.evaluate import plots  # noqa: E402, F401  (its palette and figure resolution)
 from tiago_ftc.synthesis.stage import SynthesisResult  # noqa: E402
 
 __all__ = ["plot_pole_maps"]
