@@ -874,3 +874,32 @@ def test_clarabel_runs_single_threaded_unless_the_config_says_otherwise(synth_cf
     assert seen[-1]["max_threads"] == 2
     np.testing.assert_allclose(x1, x2, rtol=1e-9, atol=1e-12)
     np.testing.assert_allclose(x1, target + synth_cfg.solver.eps * np.eye(2), atol=1e-6)
+
+
+def test_designs_solved_in_the_workers_are_the_bits_solved_here(robot_cfg, synth_cfg):
+    """`run` spreads the designs over its workers (forks of a server with single-threaded
+    BLAS), a centre variant in the unit of its γ twin; every array of every design is the
+    same bits as when this process solves them one after the other (with BLAS threads of its
+    own: the synthesis runs BLAS on one thread wherever it is)."""
+    from threadpoolctl import threadpool_limits
+
+    from tiago_ftc.pipeline.workers import parallel_units, shared_pool, start_fork_server
+    from tiago_ftc.synthesis.stage import design_units
+
+    names = ["weighted-bryson", "weighted-bryson-printed", "no-integral"]
+    units = design_units(synth_cfg, names)
+    assert units[0].variants == ("weighted-bryson", "weighted-bryson-printed")
+    with threadpool_limits(limits=2, user_api="blas"):
+        here = synthesize(robot_cfg, synth_cfg, names)
+    assert start_fork_server(synthesis=True)
+    with shared_pool(2):
+        there = synthesize(
+            robot_cfg, synth_cfg, names, map_units=parallel_units(robot_cfg, synth_cfg, 2)
+        )
+    # the config's order, whoever solved them
+    assert list(there.controllers) == [n for n in synth_cfg.variants if n in names]
+    a, b = here.artifacts(), there.artifacts()
+    assert a.keys() == b.keys()
+    for stem, (arrays, _) in a.items():
+        for key, value in arrays.items():
+            assert np.asarray(value).tobytes() == np.asarray(b[stem][0][key]).tobytes(), (stem, key)

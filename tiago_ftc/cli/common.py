@@ -148,7 +148,8 @@ def start_workers_early(out: Path, experiment: Path, *, sweep: bool = False) -> 
     if first_run(out, experiment, sweep=sweep):
         from tiago_ftc.pipeline.forkserver import start_fork_server
 
-        start_fork_server()
+        # a first `run` solves its designs in the workers (a sweep's are usually stored)
+        start_fork_server(synthesis=not sweep)
 
 
 def check_backend(backend: str) -> None:

@@ -44,6 +44,7 @@ from tiago_ftc.pipeline.synthesis_store import StoredSynthesis, ensure_synthesis
 from tiago_ftc.pipeline.workers import (
     RunTask,
     count_plants,
+    parallel_units,
     pool_map,
     precompile,
     precompile_plants,
@@ -303,9 +304,10 @@ def execute_batch(
     dur = duration if duration is not None else plan.experiment.duration
     variants = required_variants(plan.synthesis, [c for _, c in plan.pairs])
     plants = plan.plants or [None] * len(plan.pairs)
-    if any(
+    tasks_ahead = any(
         not all(p.is_file() for p in run_paths(out, name, sc.name, c.name)) for sc, c in plan.pairs
-    ):
+    )
+    if tasks_ahead:
         # runs to simulate: the workers start up, and the plants of the hybrid loops compile
         # in the background, while the synthesis runs (the loops of a plant share its library)
         warm_shared_pool()
@@ -325,6 +327,8 @@ def execute_batch(
             variants=variants,
             out=out,
             pole_map=False,  # drawn by the figure workers (evaluation)
+            # with runs to simulate the pool is warm: it solves part of the designs
+            map_units=parallel_units(plan.robot, plan.synthesis, jobs) if tasks_ahead else None,
         )
     except BaseException:
         cancel_plant_builds()  # an infeasible synthesis or Ctrl-C: no compiler left running

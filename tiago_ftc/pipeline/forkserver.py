@@ -20,6 +20,7 @@ from collections.abc import Callable
 __all__ = [
     "GC_THRESHOLDS",
     "PRELOAD",
+    "SYNTHESIS_PRELOAD",
     "tune_gc",
     "context",
     "quietly",
@@ -56,13 +57,20 @@ def tune_gc(*, freeze: bool = False) -> None:
         gc.freeze()
 
 
-def context():
-    """The pools' start method: a fork server that has imported :data:`PRELOAD`, spawn where
+#: What a server started for a synthesis imports too (before :data:`PRELOAD`'s last module):
+#: the LMI modelling layer and its solver, 0.9 s of imports a worker then need not pay.
+SYNTHESIS_PRELOAD = ["cvxpy", "clarabel"]
+
+
+def context(*, synthesis: bool = False):
+    """The pools' start method: a fork server that has imported :data:`PRELOAD` (and
+    :data:`SYNTHESIS_PRELOAD` with ``synthesis``, if it is started by this call), spawn where
     there is none."""
     if "forkserver" not in mp.get_all_start_methods():
         return mp.get_context("spawn")
     ctx = mp.get_context("forkserver")
-    ctx.set_forkserver_preload(PRELOAD)
+    extra = SYNTHESIS_PRELOAD if synthesis else []
+    ctx.set_forkserver_preload(PRELOAD[:-1] + extra + PRELOAD[-1:])
     return ctx
 
 
@@ -99,8 +107,12 @@ def quietly_starting_workers(submit: Callable):
     return quietly(submit)
 
 
-def start_fork_server() -> bool:
+def start_fork_server(*, synthesis: bool = False) -> bool:
     """Start the fork server now, in the background; False where the pools spawn instead.
+
+    ``synthesis``: the command will solve LMIs in the workers, so the server imports cvxpy
+    too (:data:`SYNTHESIS_PRELOAD`; a sweep, whose synthesis is usually stored, does not wait
+    for those imports before its first fork).
 
     Idempotent (one server per process). SIGINT is ignored while it starts, so that it (and
     the resource tracker) inherit that and a Ctrl-C during its imports prints nothing. A
@@ -114,7 +126,7 @@ def start_fork_server() -> bool:
     # started outside quietly(): it unblocks SIGINT around its own start, which would drop a
     # Ctrl-C pending in quietly()'s window (its own start ignores SIGINT the same way)
     resource_tracker.ensure_running()
-    context()  # sets the preload list, which the server reads when it starts
+    context(synthesis=synthesis)  # sets the preload list, which the server reads as it starts
     # single-threaded BLAS in the server: a process forked from it has no BLAS threads to lose
     previous = os.environ.get("OPENBLAS_NUM_THREADS")
     os.environ["OPENBLAS_NUM_THREADS"] = "1"

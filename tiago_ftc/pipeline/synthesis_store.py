@@ -27,7 +27,13 @@ from tiago_ftc.io import (
     write_json,
     write_npz_artifact,
 )
-from tiago_ftc.synthesis.stage import SynthesisResult, design_summary, pdc_stem, synthesize
+from tiago_ftc.synthesis.stage import (
+    SynthesisResult,
+    UnitMapper,
+    design_summary,
+    pdc_stem,
+    synthesize,
+)
 
 __all__ = [
     "StoredSynthesis",
@@ -155,6 +161,7 @@ def ensure_synthesis(
     out: Path,
     force: bool = False,
     pole_map: bool = True,
+    map_units: UnitMapper | None = None,
 ) -> StoredSynthesis:
     """Make sure ``variants`` and both observers exist under ``out/synthesis/<hash>``.
 
@@ -164,6 +171,8 @@ def ensure_synthesis(
     ``pole_map`` draws the folder's ``pole_map.png``/``.pdf`` now (also for a stored synthesis
     that lacks it). A batch passes False: drawing costs 1.5–2 s of the one process that solves,
     so its figure workers draw it later (:func:`draw_pole_map`, the same files).
+    ``map_units`` spreads the designs to solve over processes
+    (:func:`~tiago_ftc.pipeline.workers.parallel_units`; default: this process).
     """
     key, resolved = synthesis_key(robot, synthesis)
     directory = Path(out) / "synthesis" / key
@@ -183,7 +192,7 @@ def ensure_synthesis(
         if pole_map and not has_pole_map(directory):
             draw_pole_map(old, directory)
         return StoredSynthesis(old, old_summary, directory, True)
-    new = synthesize(robot, synthesis, missing, observers=not have_obs)
+    new = synthesize(robot, synthesis, missing, observers=not have_obs, map_units=map_units)
     merged = old.merged_with(new) if old is not None else new
     summary = design_summary(merged) | {
         "hash": key,

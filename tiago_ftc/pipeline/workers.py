@@ -35,9 +35,11 @@ from tiago_ftc.sim.batch import batch_inputs, simulate_batch
 from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec, build_closed_loop, plant_step_function
 from tiago_ftc.sim.codegen import compiler_available
 from tiago_ftc.sim.run import RunResult, simulate
+from tiago_ftc.synthesis.stage import DesignUnit, UnitMapper, UnitResult, solve_unit
 
 __all__ = [
     "pool_map",
+    "parallel_units",
     "shared_pool",
     "RunTask",
     "ShardTask",
@@ -523,3 +525,34 @@ def pool_map(fn, tasks: list, jobs: int, on_result, meanwhile: Callable | None =
     else:
         if shared is None:
             pool.shutdown(wait=True)
+
+
+def _solve_unit_task(task: tuple) -> tuple[int, UnitResult]:
+    """Worker side of :func:`parallel_units`: ``(index, robot, cfg, unit)`` → ``(index, result)``."""
+    i, robot, cfg, unit = task
+    return i, solve_unit(robot, cfg, unit)
+
+
+def parallel_units(robot, cfg, jobs: int) -> UnitMapper | None:
+    """A ``map_units`` for :func:`~tiago_ftc.synthesis.stage.synthesize` that solves the
+    units in the pool's workers, each taking the next one as it is free (None with one job:
+    then everything is solved here, as without it). Each unit is solved by the same code
+    wherever it runs, so the designs are the same bits.
+
+    This process does not solve any itself: it would first have to import cvxpy (0.9 s),
+    which a fork server started for a first run has imported already
+    (:func:`~tiago_ftc.pipeline.forkserver.start_fork_server`)."""
+    if jobs <= 1:
+        return None
+
+    def map_units(units: list[DesignUnit]) -> list[UnitResult]:
+        results: list[UnitResult | None] = [None] * len(units)
+
+        def got(item: tuple[int, UnitResult]) -> None:
+            results[item[0]] = item[1]
+
+        order = sorted(range(len(units)), key=lambda i: -units[i].cost)  # longest first
+        pool_map(_solve_unit_task, [(i, robot, cfg, units[i]) for i in order], jobs, got)
+        return results
+
+    return map_units

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from tiago_ftc.config.models import RUIO_DIRECTIONS, RobotConfig, SynthesisConfig
 from tiago_ftc.errors import (
@@ -28,7 +30,12 @@ from tiago_ftc.takagi_sugeno.augment import augment_pdc, pi_observer_model, ruio
 from tiago_ftc.takagi_sugeno.model import TSModel, build_ts_model
 
 __all__ = [
+    "DesignUnit",
     "SynthesisResult",
+    "UnitMapper",
+    "UnitResult",
+    "design_units",
+    "solve_unit",
     "synthesize",
     "resolve_variants",
     "design_summary",
@@ -179,60 +186,117 @@ def resolve_variants(cfg: SynthesisConfig, variant: str) -> list[str]:
     return [variant]
 
 
-def synthesize(
-    robot: RobotConfig,
-    cfg: SynthesisConfig,
-    variants: list[str] | None = None,
-    observers: bool = True,
-) -> SynthesisResult:
-    """Build the TS model and synthesise the requested PDC variants and the observers.
+@dataclass(frozen=True)
+class DesignUnit:
+    """Designs solved together, in order, by one process: a γ variant and the centre variants
+    that start from its solution (``variants``), or one observer (``observer``: a RUIO name or
+    :data:`PIO_STEM`). ``cost`` is a rough solve time, s, for spreading units over processes."""
 
-    Every requested design is attempted; failures are collected and raised together.
+    variants: tuple[str, ...] = ()
+    observer: str | None = None
+    cost: float = 0.0
 
-    Parameters
-    ----------
-    robot : RobotConfig
-    cfg : SynthesisConfig
-    variants : list of str, optional
-        Subset of ``cfg.variants`` (default all).
-    observers : bool
-        Also synthesise the RUIO-TS (every fault direction of SPEC §14) and the TS PI observer.
 
-    Raises
-    ------
-    InfeasibleError or NumericalError
-        The one design that failed.
-    SynthesisFailures
-        Several designs failed; each is listed.
-    """
-    t0 = time.perf_counter()
-    dyn = HeadDynamics.from_config(robot)
-    model = build_ts_model(dyn, cfg.ts, cfg.premises)
-    timings = {"model": time.perf_counter() - t0}
-    failures: list[TiagoFtcError] = []
-    controllers = {}
-    # in the config's order, so that a γ twin is solved before the centre variant it starts
+@dataclass
+class UnitResult:
+    """What one :class:`DesignUnit` gave: its verified designs, its failures (design name,
+    error) and wall times."""
+
+    controllers: dict[str, PDCDesign] = field(default_factory=dict)
+    observers: dict[str, RUIODesign | PIODesign] = field(default_factory=dict)
+    failures: list[tuple[str, TiagoFtcError]] = field(default_factory=list)
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+#: Rough solve times, s, of one design (this 2-core machine, thesis config), for balancing.
+_UNIT_COST = {"integral": 0.45, "no-integral": 0.15, "centre": 0.1, "observer": 0.05}
+
+
+def design_units(
+    cfg: SynthesisConfig, variants: list[str] | None = None, observers: bool = True
+) -> list[DesignUnit]:
+    """The independent units of a synthesis, in the config's order (variants, then the RUIO
+    directions, then the PI observer); a centre variant joins the unit of its requested γ twin
+    (the same problem, solved once)."""
     requested = list(cfg.variants) if variants is None else list(dict.fromkeys(variants))
     order = [n for n in cfg.variants if n in requested]
-    region_verdicts: dict = {}  # one feasibility verdict per closed-loop model and region
-    for name in order + [n for n in requested if n not in cfg.variants]:
+    chains: dict[str, list[str]] = {}
+    for name in order:
         v = cfg.variants[name]
-        t = time.perf_counter()
-        aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.variant_integral_gain(name))
-        # a centre variant starts from its γ twin's solution when that is already solved
         twin = None
         if v.objective == "centre":
             gamma_twin = v.model_copy(update={"objective": "gamma"})
-            twin = next(
-                (
-                    controllers[o]
-                    for o, ov in cfg.variants.items()
-                    if o in controllers and ov == gamma_twin
-                ),
-                None,
-            )
+            twin = next((o for o in chains if cfg.variants[o] == gamma_twin), None)
+        chains.setdefault(twin or name, []).append(name)
+    units = []
+    for names in chains.values():
+        cost = 0.0
+        for n in names:
+            v = cfg.variants[n]
+            if v.objective == "centre" and n != names[0]:
+                cost += _UNIT_COST["centre"]
+            else:
+                cost += _UNIT_COST["integral" if v.integral else "no-integral"]
+        units.append(DesignUnit(variants=tuple(names), cost=cost))
+    # unknown names are the unit solver's to report (as synthesize_pdc would)
+    units += [DesignUnit(variants=(n,)) for n in requested if n not in cfg.variants]
+    if observers:
+        units += [
+            DesignUnit(observer=ruio_name(d), cost=_UNIT_COST["observer"]) for d in RUIO_DIRECTIONS
+        ]
+        units.append(DesignUnit(observer=PIO_STEM, cost=_UNIT_COST["observer"]))
+    return units
+
+
+#: TS models built by this process, by robot and model settings (a worker solving several
+#: units builds its model once).
+_MODELS: dict[str, TSModel] = {}
+
+
+def _ts_model(robot: RobotConfig, cfg: SynthesisConfig) -> TSModel:
+    key = repr((robot.model_dump(mode="json"), cfg.ts, cfg.premises))
+    if key not in _MODELS:
+        _MODELS.clear()  # one robot at a time: a sweep over robots must not hoard models
+        _MODELS[key] = build_ts_model(HeadDynamics.from_config(robot), cfg.ts, cfg.premises)
+    return _MODELS[key]
+
+
+def solve_unit(
+    robot: RobotConfig,
+    cfg: SynthesisConfig,
+    unit: DesignUnit,
+    *,
+    model: TSModel | None = None,
+    region_verdicts: dict | None = None,
+) -> UnitResult:
+    """Solve and verify the designs of one unit (any process: plain data in and out).
+
+    ``model`` is the TS model of ``robot`` and ``cfg`` (built here when not given);
+    ``region_verdicts`` is shared by the units one process solves (see
+    :func:`~tiago_ftc.synthesis.pdc.synthesize_pdc`).
+    """
+    # BLAS on one thread: with OpenBLAS's default (a thread per core) the analytic centre's
+    # Newton steps (130×130 systems) came out with other last bits on another number of
+    # cores, and in the fork server's single-threaded workers than in the CLI process
+    with threadpool_limits(limits=1, user_api="blas"):
+        return _solve_unit(robot, cfg, unit, model, region_verdicts)
+
+
+def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
+    model = _ts_model(robot, cfg) if model is None else model
+    verdicts = {} if region_verdicts is None else region_verdicts
+    res = UnitResult()
+    for name in unit.variants:
+        v = cfg.variants[name]
+        t = time.perf_counter()
+        aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.variant_integral_gain(name))
+        twin = None  # a centre variant starts from its γ twin's solution (earlier in the unit)
+        if v.objective == "centre" and res.controllers:
+            first = unit.variants[0]
+            if cfg.variants[first] == v.model_copy(update={"objective": "gamma"}):
+                twin = res.controllers.get(first)
         try:
-            controllers[name] = synthesize_pdc(
+            res.controllers[name] = synthesize_pdc(
                 name,
                 aug,
                 v,
@@ -241,24 +305,24 @@ def synthesize(
                 cfg.solver,
                 model.names,
                 start=twin,
-                region_verdicts=region_verdicts,
+                region_verdicts=verdicts,
             )
         except (InfeasibleError, NumericalError) as exc:
-            failures.append(exc)
-        timings[f"pdc:{name}"] = time.perf_counter() - t
-    designs: dict[str, RUIODesign | PIODesign] = {}
-    exist = {}
-    for direction in RUIO_DIRECTIONS:
-        R_bar, R_rules = ruio_fault_directions(model, cfg.ruio.nominal, direction)
-        name = ruio_name(direction)
-        exist[name] = ruio_existence(
-            model.Ad, model.C, np.hstack(list(R_rules)) if direction == "rule-dependent" else R_bar
-        )
-        if not observers:
-            continue
-        t = time.perf_counter()
-        try:
-            designs[name] = synthesize_ruio(
+            res.failures.append((name, exc))
+        res.timings[f"pdc:{name}"] = time.perf_counter() - t
+    if unit.observer is None:
+        return res
+    t = time.perf_counter()
+    try:
+        if unit.observer == PIO_STEM:
+            A_a, B_a, C_a = pi_observer_model(model)
+            res.observers[PIO_STEM] = synthesize_pio(
+                A_a, B_a, C_a, cfg.pio.region, cfg.solver, model.names
+            )
+        else:
+            direction = unit.observer.removeprefix(_RUIO_PREFIX)
+            R_bar, R_rules = ruio_fault_directions(model, cfg.ruio.nominal, direction)
+            res.observers[unit.observer] = synthesize_ruio(
                 model.Ad,
                 model.Bd,
                 model.C,
@@ -269,19 +333,80 @@ def synthesize(
                 model.names,
                 direction,
             )
-        except (InfeasibleError, NumericalError) as exc:
-            failures.append(exc)
-        timings[name] = time.perf_counter() - t
-    if observers:
-        t = time.perf_counter()
-        A_a, B_a, C_a = pi_observer_model(model)
-        try:
-            designs[PIO_STEM] = synthesize_pio(
-                A_a, B_a, C_a, cfg.pio.region, cfg.solver, model.names
-            )
-        except (InfeasibleError, NumericalError) as exc:
-            failures.append(exc)
-        timings[PIO_STEM] = time.perf_counter() - t
+    except (InfeasibleError, NumericalError) as exc:
+        res.failures.append((unit.observer, exc))
+    res.timings[unit.observer] = time.perf_counter() - t
+    return res
+
+
+#: ``map_units(units) -> results``: solves :class:`DesignUnit` s (in this process, or spread
+#: over several) and returns their :class:`UnitResult` s in the same order.
+UnitMapper = Callable[[list[DesignUnit]], list[UnitResult]]
+
+
+def synthesize(
+    robot: RobotConfig,
+    cfg: SynthesisConfig,
+    variants: list[str] | None = None,
+    observers: bool = True,
+    *,
+    map_units: UnitMapper | None = None,
+) -> SynthesisResult:
+    """Build the TS model and synthesise the requested PDC variants and the observers.
+
+    Every requested design is attempted; failures are collected and raised together. The
+    designs come in independent units (:func:`design_units`), solved here one after the
+    other, or by ``map_units`` (the pipeline spreads them over its worker processes: the
+    same designs, bit for bit, since every unit is solved by the same deterministic code).
+
+    Parameters
+    ----------
+    robot : RobotConfig
+    cfg : SynthesisConfig
+    variants : list of str, optional
+        Subset of ``cfg.variants`` (default all).
+    observers : bool
+        Also synthesise the RUIO-TS (every fault direction of SPEC §14) and the TS PI observer.
+    map_units : callable, optional
+        ``units -> results`` in the same order, each unit solved by :func:`solve_unit` with
+        this ``robot`` and ``cfg``; default: in this process.
+
+    Raises
+    ------
+    InfeasibleError or NumericalError
+        The one design that failed.
+    SynthesisFailures
+        Several designs failed; each is listed.
+    """
+    t0 = time.perf_counter()
+    model = _ts_model(robot, cfg)
+    timings = {"model": time.perf_counter() - t0}
+    units = design_units(cfg, variants, observers)
+    if map_units is None:
+        verdicts: dict = {}  # one feasibility verdict per closed-loop model and region
+        results = [solve_unit(robot, cfg, u, model=model, region_verdicts=verdicts) for u in units]
+    else:
+        results = map_units(units)
+    controllers: dict[str, PDCDesign] = {}
+    designs: dict[str, RUIODesign | PIODesign] = {}
+    failed: list[tuple[str, TiagoFtcError]] = []
+    for r in results:
+        controllers |= r.controllers
+        designs |= r.observers
+        failed += r.failures
+        timings |= r.timings
+    # the config's order, whatever the units' (a centre variant's unit is its γ twin's), then
+    # the observers'
+    rank = {n: i for i, n in enumerate(cfg.variants)}
+    rank |= {u.observer: len(rank) + i for i, u in enumerate(units) if u.observer is not None}
+    controllers = dict(sorted(controllers.items(), key=lambda kv: rank.get(kv[0], len(rank))))
+    failures = [exc for _, exc in sorted(failed, key=lambda f: rank.get(f[0], len(rank)))]
+    exist = {}
+    for direction in RUIO_DIRECTIONS:
+        R_bar, R_rules = ruio_fault_directions(model, cfg.ruio.nominal, direction)
+        exist[ruio_name(direction)] = ruio_existence(
+            model.Ad, model.C, np.hstack(list(R_rules)) if direction == "rule-dependent" else R_bar
+        )
     if len(failures) == 1:
         raise failures[0]
     if failures:
