@@ -100,3 +100,67 @@ def test_bad_arguments_are_refused(fast):
     with pytest.raises(ValueError):
         fast(np.zeros((2, 2), dtype=np.float32), 9)
     assert fast(np.zeros((0, 3)), 9) == ""
+
+
+@pytest.mark.parametrize("precision", [6, 9, 17])
+def test_the_parser_reads_what_python_float_reads(fast, precision):
+    """Every value the formatter writes (hard values: random bit patterns, subnormals, powers
+    of ten and their neighbours, ties) is read back as Python's correctly rounded ``float``
+    reads the text, bit for bit; integer-only columns are told apart."""
+    rng = np.random.default_rng(100 + precision)
+    vals = _hard_values(rng, precision)
+    vals = vals[: vals.size // 4 * 4].reshape(-1, 4)
+    text = fast(vals, precision)
+    got, integers = csv_format.parse_rows(text.encode(), 4)
+    want = np.array([[float(f) for f in line.split(",")] for line in text.splitlines()])
+    assert got.shape == want.shape
+    assert got.tobytes() == want.tobytes()  # NaN's bits included: the parser writes NAN
+    assert not integers.any()
+    ints = np.array([[0.0, -3.0], [12.0, 0.0], [-0.0, 7.0]])
+    assert csv_format.parse_rows(fast(ints, 9).encode(), 2)[1].tolist() == [True, True]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.floats(allow_nan=False, allow_infinity=True), min_size=1, max_size=40))
+def test_the_parser_reads_any_decimal_spelling(values):
+    """Fields spelled otherwise than the formatter does (up to 17 digits, leading zeros,
+    exponents with a sign or padding, a '+' sign) are read as ``float`` reads them."""
+    spellings = [repr, lambda v: f"{v:.17e}", lambda v: f"{v:+.3E}", lambda v: f"{v:.20f}"]
+    fields = [spellings[i % 4](v) for i, v in enumerate(values)]
+    text = "\n".join(fields) + "\n"
+    got = csv_format.parse_rows(text.encode(), 1)
+    assert got is not None
+    assert got[0][:, 0].tobytes() == np.array([float(f) for f in fields]).tobytes()
+
+
+def test_a_stored_trace_reads_as_pandas_reads_it(fast, tmp_path):
+    """``read_trace`` gives ``pandas.read_csv``'s frame: the same columns, dtypes (integer-only
+    columns as int64) and bits; a file that is not one of ours goes to pandas."""
+    from tiago_ftc.io import csv_text
+    from tiago_ftc.pipeline.run_store import read_trace
+
+    rng = np.random.default_rng(3)
+    df = pd.DataFrame(
+        rng.standard_normal((400, 6)) * 10.0 ** rng.integers(-20, 9, (400, 6)),
+        columns=["t", "theta1", "force", "f1", "f1_hat", "mode"],
+    )
+    df["force"] = 0.0
+    df.loc[::9, "force"] = -0.0
+    df["mode"] = rng.integers(0, 3, 400).astype(float)
+    df.loc[5, "f1"] = np.nan
+    df.loc[6, "f1_hat"] = np.inf
+    path = tmp_path / "run.csv"
+    path.write_text(csv_text(df, "%.9g", fast))
+    got, want = read_trace(path), pd.read_csv(path)
+    assert list(got.columns) == list(want.columns)
+    assert [got[c].dtype for c in got] == [want[c].dtype for c in want]
+    assert want["force"].dtype == np.int64  # the case the parser must tell apart
+    for c in want:
+        assert got[c].to_numpy().tobytes() == want[c].to_numpy().tobytes(), c
+    pd.testing.assert_frame_equal(got, want, check_exact=True)
+    quoted = tmp_path / "quoted.csv"
+    quoted.write_text('"a,b",c\n1,2\n')
+    pd.testing.assert_frame_equal(read_trace(quoted), pd.read_csv(quoted))
+    ragged = tmp_path / "ragged.csv"
+    ragged.write_text("a,b\n1,2\n3\n")
+    pd.testing.assert_frame_equal(read_trace(ragged), pd.read_csv(ragged))

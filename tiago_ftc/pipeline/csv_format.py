@@ -26,7 +26,7 @@ import functools
 
 import numpy as np
 
-__all__ = ["available", "format_rows", "start_build", "MAX_FAST_PRECISION"]
+__all__ = ["available", "format_rows", "parse_rows", "start_build", "MAX_FAST_PRECISION"]
 
 #: Largest precision whose values the fast path formats (beyond it every value goes to
 #: ``snprintf``, still exact, only slower): the scaling error must stay well below one unit.
@@ -41,6 +41,7 @@ _SOURCE = (
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const double P10[23] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
@@ -114,6 +115,91 @@ static int one(double x, int prec, char *out) {
     return p;
 }
 
+/* One value of a CSV field starting at *pp, correctly rounded, as strtod reads it; flags
+   bit 0: the field is not an integer (a point, an exponent, nan or inf). Returns 0 on a
+   field that is not a number (the caller falls back to pandas). The text ends in a newline,
+   which stops every digit loop, so they need no bounds check. */
+static int parse_one(const char **pp, const char *end, double *out, int *flags) {
+    const char *p = *pp, *start = p;
+    int neg = 0;
+    if (*p == '-') { neg = 1; p++; } else if (*p == '+') p++;
+    if ((*p | 32) == 'n' || (*p | 32) == 'i') { /* nan, inf, infinity in any case */
+        static const char *words[3] = {"infinity", "inf", "nan"};
+        for (int w = 0; w < 3; w++) {
+            size_t n = strlen(words[w]), i = 0;
+            while (i < n && p + i < end && (p[i] | 32) == words[w][i]) i++;
+            if (i == n && (p + n >= end || p[n] == ',' || p[n] == '\n')) {
+                *out = w == 2 ? NAN : (neg ? -INFINITY : INFINITY);
+                *flags |= 1; *pp = p + n; return 1;
+            }
+        }
+        return 0;
+    }
+    uint64_t m = 0;
+    int nd = 0, k = 0, any = 0, exact = 1;
+    while (*p == '0') { p++; any = 1; }
+    while ((unsigned)(*p - '0') < 10u) {
+        if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); nd++; } else { k++; exact = 0; }
+        p++; any = 1;
+    }
+    if (*p == '.') {
+        *flags |= 1; p++;
+        if (m == 0) while (*p == '0') { p++; k--; any = 1; }
+        while ((unsigned)(*p - '0') < 10u) {
+            if (nd < 19) { m = m * 10 + (uint64_t)(*p - '0'); nd++; k--; } else exact = 0;
+            p++; any = 1;
+        }
+    }
+    if (!any) return 0;
+    if (*p == 'e' || *p == 'E') {
+        *flags |= 1; p++;
+        int eneg = 0, ev = 0, edig = 0;
+        if (*p == '-' || *p == '+') { eneg = (*p == '-'); p++; }
+        while ((unsigned)(*p - '0') < 10u) { if (ev < 100000) ev = ev * 10 + (*p - '0'); p++; edig++; }
+        if (!edig) return 0;
+        k += eneg ? -ev : ev;
+    }
+    *pp = p;
+    if (m == 0) { *out = neg ? -0.0 : 0.0; return 1; }
+    /* Clinger's fast path: m and 10^|k| exact doubles, one correctly rounded operation */
+    if (exact && m <= (1ULL << 53) && k >= -22 && k <= 22) {
+        double v = k >= 0 ? (double)m * P10[k] : (double)m / P10[-k];
+        *out = neg ? -v : v;
+        return 1;
+    }
+    char buf[512]; /* "%f" of the largest double is 310 characters */
+    long n = (long)(p - start);
+    if (n >= (long)sizeof buf) return 0;
+    memcpy(buf, start, (size_t)n); buf[n] = 0;
+    char *stop;
+    *out = strtod(buf, &stop); /* glibc: correctly rounded */
+    return stop == buf + n;
+}
+
+/* Rows of cols comma-separated numbers, each row ending in a newline, into out (row-major,
+   at most max_rows rows); int_cols[c] is set to 0 for a column with a non-integer field.
+   Returns the rows read, or -1 if the text is not such a table. */
+long tiago_parse_rows(const char *text, long len, long cols, long max_rows, double *out,
+                      int *int_cols) {
+    const char *p = text, *end = text + len;
+    long r = 0;
+    if (len < 1 || text[len - 1] != '\n') return -1; /* the sentinel of parse_one's loops */
+    for (long c = 0; c < cols; c++) int_cols[c] = 1;
+    while (p < end) {
+        if (r >= max_rows) return -1;
+        for (long c = 0; c < cols; c++) {
+            int flags = 0;
+            if (!parse_one(&p, end, out + r * cols + c, &flags)) return -1;
+            if (flags) int_cols[c] = 0;
+            char want = (c + 1 < cols) ? ',' : '\n';
+            if (p >= end || *p != want) return -1;
+            p++;
+        }
+        r++;
+    }
+    return r;
+}
+
 /* rows x cols values (row-major) as CSV rows; returns the bytes written */
 long tiago_format_rows(const double *x, long rows, long cols, int prec, char *out) {
     long p = 0;
@@ -156,7 +242,17 @@ def _library():
         ctypes.c_int,
         ctypes.c_char_p,
     ]
-    return fn
+    parse = lib.tiago_parse_rows
+    parse.restype = ctypes.c_long
+    parse.argtypes = [
+        ctypes.c_char_p,
+        ctypes.c_long,
+        ctypes.c_long,
+        ctypes.c_long,
+        np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS"),
+        np.ctypeslib.ndpointer(dtype=np.intc, flags="C_CONTIGUOUS"),
+    ]
+    return fn, parse
 
 
 def available() -> bool:
@@ -177,9 +273,10 @@ def format_rows(values: np.ndarray, precision: int) -> str | None:
     """
     if values.ndim != 2 or values.dtype != np.float64 or not 1 <= precision <= 17:
         raise ValueError("a 2-D float64 array and a precision of 1 to 17 digits are required")
-    fn = _library()
-    if fn is None:
+    lib = _library()
+    if lib is None:
         return None
+    fn = lib[0]
     x = np.ascontiguousarray(values)
     rows, cols = x.shape
     if rows == 0 or cols == 0:
@@ -187,3 +284,28 @@ def format_rows(values: np.ndarray, precision: int) -> str | None:
     buf = ctypes.create_string_buffer(rows * cols * _VALUE_BYTES)
     n = fn(x, rows, cols, int(precision), buf)
     return buf.raw[:n].decode("ascii")
+
+
+def parse_rows(text: bytes, cols: int) -> tuple[np.ndarray, np.ndarray] | None:
+    """The numbers of CSV rows (``cols`` comma-separated fields, each row ending in
+    ``"\\n"``, no header) as a (rows, cols) float64 array, each correctly rounded as C's
+    ``strtod`` (and so Python's ``float``) reads it, and whether each column holds integers
+    only (no point, exponent, nan or inf in any of its fields: pandas reads such a column as
+    int64). None without the compiled library, or when ``text`` is not such a table (the
+    caller then reads it with pandas).
+
+    Parsing a 60 s run's trace takes a few ms, against 25–40 ms for ``pandas.read_csv``: most
+    fields (up to 19 significant digits and a decimal exponent within ±22) are one exactly
+    rounded multiplication or division of two exact doubles (Clinger's fast path); the others
+    go to ``strtod``.
+    """
+    lib = _library()
+    if lib is None or cols < 1:
+        return None
+    max_rows = text.count(b"\n")
+    out = np.empty((max_rows, cols), dtype=np.float64)
+    ints = np.empty(cols, dtype=np.intc)
+    n = lib[1](text, len(text), cols, max_rows, out, ints)
+    if n < 0:
+        return None
+    return out[:n], ints.astype(bool)

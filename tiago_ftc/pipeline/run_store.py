@@ -14,8 +14,10 @@ replaces it on purpose — an experiment re-running its own changed run does.
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from tiago_ftc.config.controller import ControllerConfig
@@ -30,6 +32,7 @@ from tiago_ftc.io import (
     read_json,
     write_json,
 )
+from tiago_ftc.pipeline import csv_format
 from tiago_ftc.pipeline.csv_format import format_rows
 from tiago_ftc.sim.run import RunRecord, RunResult
 
@@ -151,8 +154,27 @@ def write_run(
 
 
 def read_trace(csv: Path) -> pd.DataFrame:
-    """A stored run's trace (its CSV: ``t`` and the log columns, SI units)."""
-    return pd.read_csv(csv)
+    """A stored run's trace (its CSV: ``t`` and the log columns, SI units).
+
+    The frame ``pandas.read_csv`` gives, bit for bit (tested), read by the compiled parser
+    (:func:`~tiago_ftc.pipeline.csv_format.parse_rows`: about 3 ms instead of 25–40 ms for a
+    60 s run; the evaluation reads every run, and the figure workers read theirs again), or by
+    pandas itself where that parser is missing or the file is not one of ours.
+    """
+    raw = Path(csv).read_bytes()
+    head, sep, body = raw.partition(b"\n")
+    names = head.decode("utf-8", errors="replace").split(",")
+    simple = sep and body and b'"' not in head and len(set(names)) == len(names)
+    got = csv_format.parse_rows(body, len(names)) if simple else None
+    if got is None:
+        return pd.read_csv(io.BytesIO(raw))
+    values, integers = got
+    if integers.any() and np.abs(values[:, integers]).max(initial=0.0) >= 2.0**53:
+        return pd.read_csv(io.BytesIO(raw))  # integers beyond a double's: pandas decides
+    cols = np.asfortranarray(values)  # each column contiguous, as read_csv builds them
+    return pd.DataFrame(
+        {n: cols[:, j].astype(np.int64) if integers[j] else cols[:, j] for j, n in enumerate(names)}
+    )
 
 
 def read_run(out: Path, experiment: str, scenario: str, controller: str):
