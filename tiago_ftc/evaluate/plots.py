@@ -318,6 +318,8 @@ def fig_errors(runs: dict, title: str) -> plt.Figure:
         axes[1, j - 1].set_xlabel("t [s]")
         _legend(axes[0, j - 1])
         _legend(axes[1, j - 1])
+    for ax in axes.flat:
+        _decade_ticks(ax)
     fig.suptitle(f"Absolute and cumulative errors — {title}")
     fig.tight_layout()
     return fig

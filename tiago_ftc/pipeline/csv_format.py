@@ -240,7 +240,7 @@ def _library():
         ctypes.c_long,
         ctypes.c_long,
         ctypes.c_int,
-        ctypes.c_char_p,
+        np.ctypeslib.ndpointer(dtype=np.uint8, flags="C_CONTIGUOUS"),
     ]
     parse = lib.tiago_parse_rows
     parse.restype = ctypes.c_long
@@ -281,9 +281,9 @@ def format_rows(values: np.ndarray, precision: int) -> str | None:
     rows, cols = x.shape
     if rows == 0 or cols == 0:
         return ""
-    buf = ctypes.create_string_buffer(rows * cols * _VALUE_BYTES)
+    buf = np.empty(rows * cols * _VALUE_BYTES, dtype=np.uint8)  # not zeroed, copied once
     n = fn(x, rows, cols, int(precision), buf)
-    return buf.raw[:n].decode("ascii")
+    return buf[:n].tobytes().decode("ascii")
 
 
 def parse_rows(text: bytes, cols: int) -> tuple[np.ndarray, np.ndarray] | None:
