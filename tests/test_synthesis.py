@@ -903,3 +903,23 @@ def test_designs_solved_in_the_workers_are_the_bits_solved_here(robot_cfg, synth
     for stem, (arrays, _) in a.items():
         for key, value in arrays.items():
             assert np.asarray(value).tobytes() == np.asarray(b[stem][0][key]).tobytes(), (stem, key)
+
+
+def test_the_pole_map_is_drawn_once_per_file(result, tmp_path, monkeypatch):
+    """The pole map (twelve panels, the evaluation's most expensive figure) is laid out once
+    and drawn once for its PNG and once for its PDF, not laid out again by each save."""
+    import matplotlib.figure
+
+    from tiago_ftc.pipeline.synthesis_store import draw_pole_map, has_pole_map
+
+    draws = []
+    draw = matplotlib.figure.Figure.draw
+
+    def counted(self, renderer):
+        draws.append(type(renderer).__name__)
+        return draw(self, renderer)
+
+    monkeypatch.setattr(matplotlib.figure.Figure, "draw", counted)
+    draw_pole_map(result, tmp_path)
+    assert has_pole_map(tmp_path)
+    assert len(draws) == 2, draws

@@ -187,7 +187,7 @@ def draw_figures(task: FigureTask) -> dict[str, bytes]:
 FIGURE_COST_S = {
     "mse_vs_thesis": 1.0,
     "observer_error": 1.1,
-    "pole_maps": 0.9,
+    "pole_maps": 1.2,
     "step_maxima": 0.7,
     "errors": 0.8,
 }

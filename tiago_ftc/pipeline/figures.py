@@ -10,7 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from tiago_ftc.evaluate.plots import FIGURE_DPI  # noqa: E402
+from tiago_ftc.evaluate.plots import FIGURE_DPI, release_layout_engine  # noqa: E402
 from tiago_ftc.io import atomic_write  # noqa: E402
 
 __all__ = ["png_bytes", "save_figure"]
@@ -26,6 +26,7 @@ _META_PDF = {"Creator": "tiago-ftc", "Producer": "tiago-ftc", "CreationDate": No
 def png_bytes(fig) -> bytes:
     """The figure as PNG (:data:`FIGURE_DPI`, fixed metadata): drawn once, written and embedded
     as is."""
+    release_layout_engine(fig)  # laid out already: not again by each savefig
     buf = io.BytesIO()
     fig.savefig(
         buf,
@@ -43,6 +44,7 @@ def save_figure(fig, path_stem: Path, *, png: bytes | None = None) -> list[Path]
     ``png`` is the figure's already rendered PNG (:func:`png_bytes`), written instead of drawing
     the figure a second time.
     """
+    release_layout_engine(fig)
     p_png, p_pdf = Path(f"{path_stem}.png"), Path(f"{path_stem}.pdf")
     data = png if png is not None else png_bytes(fig)
     atomic_write(p_png, lambda t: t.write_bytes(data))

@@ -147,10 +147,16 @@ def has_pole_map(directory: Path) -> bool:
 def draw_pole_map(result: SynthesisResult, directory: Path) -> None:
     """Draw the pole map of ``result`` into its synthesis folder (atomically, fixed metadata:
     the same designs give the same files, wherever they are drawn)."""
+    from tiago_ftc.evaluate import plots
     from tiago_ftc.evaluate.figures import plot_pole_maps  # matplotlib only when drawing
     from tiago_ftc.pipeline.figures import save_figure
 
-    save_figure(plot_pole_maps(result), Path(directory) / "pole_map")
+    fig = plot_pole_maps(result)
+    # as every figure of an evaluation (evaluate.evaluation.build_figure): laid out once, not
+    # again by each savefig (the PNG and the PDF each drew the 12 panels twice: 0.9 of 1.9 s)
+    plots.freeze_best_legends(fig)
+    plots.release_layout_engine(fig)
+    save_figure(fig, Path(directory) / "pole_map")
 
 
 def ensure_synthesis(
