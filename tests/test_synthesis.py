@@ -923,3 +923,33 @@ def test_the_pole_map_is_drawn_once_per_file(result, tmp_path, monkeypatch):
     draw_pole_map(result, tmp_path)
     assert has_pole_map(tmp_path)
     assert len(draws) == 2, draws
+
+
+def test_failures_in_the_workers_reach_the_cli_whole(robot_cfg, tmp_path):
+    """An infeasible strip and a too small observer disk solved in `run`'s workers fail as
+    when solved here: the same errors, in the same order, with their constraint groups and
+    remedies (the project's errors pickle with their attributes)."""
+    import pickle
+
+    from tiago_ftc.config.models import SynthesisConfig
+    from tiago_ftc.errors import ConfigError, NumericalError, SynthesisFailures
+    from tiago_ftc.pipeline.workers import parallel_units, shared_pool, start_fork_server
+
+    for err in (NumericalError("m", "pdc:x", "s", "g"), ConfigError("bad", "f.yaml", "a.b")):
+        back = pickle.loads(pickle.dumps(err))
+        assert (type(back), str(back), back.__dict__) == (type(err), str(err), err.__dict__)
+    d = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
+    d["region"] = {"alpha": 0.901, "beta": 0.9}
+    d["variants"] = {"weighted-bryson": {"tuning": "weighted-bryson"}}
+    d["pio"]["region"] = {"sigma": 0.05, "r": 0.02}
+    cfg = SynthesisConfig.model_validate(d)
+    with pytest.raises(SynthesisFailures) as here:
+        synthesize(robot_cfg, cfg)
+    assert start_fork_server(synthesis=True)
+    with shared_pool(2), pytest.raises(SynthesisFailures) as there:
+        synthesize(robot_cfg, cfg, map_units=parallel_units(robot_cfg, cfg, 2))
+    fields = [
+        [(type(f).__name__, f.problem, f.group, f.suggestion, str(f)) for f in e.value.failures]
+        for e in (here, there)
+    ]
+    assert fields[0] == fields[1] and len(fields[0]) == 2

@@ -15,9 +15,24 @@ __all__ = [
 
 
 class TiagoFtcError(Exception):
-    """Base class of every error the project raises on purpose."""
+    """Base class of every error the project raises on purpose.
+
+    Picklable with its attributes (a worker process's failure reaches the CLI whole): it is
+    rebuilt from its message and state, not by calling ``__init__`` again, whose signature
+    differs from class to class.
+    """
 
     exit_code = 1
+
+    def __reduce__(self):
+        return (_rebuild, (type(self), self.args, dict(self.__dict__)))
+
+
+def _rebuild(cls: type, args: tuple, state: dict) -> TiagoFtcError:
+    err = cls.__new__(cls)
+    Exception.__init__(err, *args)
+    err.__dict__.update(state)
+    return err
 
 
 class ConfigError(TiagoFtcError):
