@@ -600,6 +600,45 @@ def test_frozen_best_legends_draw_the_same_png():
     plt.close(fig)
 
 
+@pytest.mark.parametrize("seed", range(6))
+def test_frozen_legends_sit_where_laying_them_out_puts_them(seed):
+    """The named place is found from matplotlib's own candidate positions (arithmetic on the
+    legend box's size); it is the one that laying the legend out at every named place and
+    measuring it finds (the slow way, 2 ms a place), whatever the data and the legend size."""
+    import matplotlib.pyplot as plt
+
+    from tiago_ftc.evaluate import plots
+
+    rng = np.random.default_rng(seed)
+    fig, axes = plt.subplots(2, 2, figsize=(8, 6))
+    t = np.linspace(0, 10, 2000)
+    for ax in axes.flat:
+        for k in range(int(rng.integers(1, 6))):
+            level = rng.uniform(-1, 1)
+            ax.plot(t, level + rng.uniform(0, 2) * (t > rng.uniform(0, 10)), label=f"line {k}")
+        plots._legend(ax)
+    fig.tight_layout()
+    fig.set_dpi(plots.FIGURE_DPI)
+    renderer = fig.canvas.get_renderer()
+    measured = []
+    for ax in fig.axes:
+        leg = ax.get_legend()
+        best = leg.get_window_extent(renderer)
+
+        def distance(name, leg=leg, best=best):
+            leg.set_loc(name)
+            b = leg.get_window_extent(renderer)
+            return abs(b.x0 - best.x0) + abs(b.y0 - best.y0)
+
+        measured.append(min((n for n in leg.codes if n != "best"), key=distance))
+        leg.set_loc("best")
+    plots.freeze_best_legends(fig)
+    assert [ax.get_legend()._loc for ax in fig.axes] == [
+        ax.get_legend().codes[n] for ax, n in zip(fig.axes, measured, strict=True)
+    ]
+    plt.close(fig)
+
+
 def _mse_without_thesis(scenario, joint, controllers, values, plants=None) -> pd.DataFrame:
     """An ``mse`` table of one scenario and joint outside the thesis (no thesis values)."""
     n = len(controllers)

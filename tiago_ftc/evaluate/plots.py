@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import weakref
+from collections.abc import Callable
 
 import matplotlib
 
@@ -11,6 +12,7 @@ import matplotlib.layout_engine  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.transforms import Bbox  # noqa: E402
 
 from tiago_ftc.evaluate.metrics import cumulative_abs_error, reconstruct_force  # noqa: E402
 
@@ -121,13 +123,33 @@ def _freeze_best_legends(fig: plt.Figure, renderer) -> None:
         if leg is None or leg not in _BEST:
             continue
         best = leg.get_window_extent(renderer)
+        names = [n for n in leg.codes if n != "best"]
+        leg.set_loc(min(names, key=_distance_to(leg, best, renderer)))
 
-        def distance(name: str, leg=leg, best=best) -> float:
-            leg.set_loc(name)
-            box = leg.get_window_extent(renderer)
-            return abs(box.x0 - best.x0) + abs(box.y0 - best.y0)
 
-        leg.set_loc(min((n for n in leg.codes if n != "best"), key=distance))
+def _distance_to(leg, best, renderer) -> Callable[[str], float]:
+    """How far the legend would sit from ``best`` (its box where "best" put it), px, at a
+    named location: where matplotlib's own search placed its candidates
+    (``Legend._get_anchored_bbox``, arithmetic on the box's size), or, where that method is
+    missing, by laying the legend out at each location (2 ms each: the legend box's text
+    layout; 1 s over the thesis's figures)."""
+    anchored = getattr(leg, "_get_anchored_bbox", None)
+    if anchored is not None:
+        box = Bbox.from_bounds(0, 0, best.width, best.height)
+        parent = leg.get_bbox_to_anchor()
+
+        def distance(name: str) -> float:
+            x, y = anchored(leg.codes[name], box, parent, renderer)
+            return abs(x - best.x0) + abs(y - best.y0)
+
+        return distance
+
+    def measured(name: str) -> float:
+        leg.set_loc(name)
+        b = leg.get_window_extent(renderer)
+        return abs(b.x0 - best.x0) + abs(b.y0 - best.y0)
+
+    return measured
 
 
 def fig_step_responses(runs: dict, limits: dict | None = None) -> plt.Figure:
