@@ -222,6 +222,51 @@ def test_the_fork_server_starts_first_thing_only_for_a_first_run(tmp_path):
     assert not first_run(tmp_path / "fresh", tmp_path / "missing.yaml")
 
 
+def test_the_console_script_reads_a_first_run_off_the_command_line(tmp_path, monkeypatch):
+    """Before it imports the CLI, `tiago-ftc` starts the fork server (with cvxpy) for a `run`
+    that is a first run with more than one job, reading the experiment, `--out` and `--jobs`
+    as `run` does; anything else starts nothing."""
+    from tiago_ftc.cli import early
+    from tiago_ftc.pipeline import forkserver
+
+    started = []
+    monkeypatch.setattr(forkserver, "start_fork_server", lambda **kw: started.append(kw) or True)
+    monkeypatch.setattr(early.os, "cpu_count", lambda: 2)
+    monkeypatch.chdir(tmp_path)
+    exp = tmp_path / "e.yaml"
+    exp.write_text("name: my-exp\nruns: []\n")
+    (tmp_path / "warm" / "my-exp").mkdir(parents=True)
+    first = [
+        ["run", str(exp)],
+        ["run", str(exp), "--out", "cold", "--json"],
+        ["run", "--out=cold", "--backend", "vm", str(exp)],
+        ["run", "--jobs", "2", str(exp), "--duration", "5"],
+        ["run"],  # the default experiment, default results folder: nothing there yet
+    ]
+    not_first = [
+        ["run", str(exp), "--out", "warm"],  # already holds the experiment
+        ["run", str(exp), "--jobs", "1"],
+        ["run", str(exp), "--jobs=1"],
+        ["run", str(exp), "--jobs", "x"],  # run refuses it
+        ["run", str(exp), "--help"],
+        ["run", str(tmp_path / "missing.yaml")],
+        ["sweep", str(exp)],
+        ["synthesize"],
+        [],
+    ]
+    for args in first:
+        started.clear()
+        assert early.start_for_a_first_run(args), args
+        assert started == [{"synthesis": True}]
+    for args in not_first:
+        started.clear()
+        assert not early.start_for_a_first_run(args), args
+        assert not started
+    from tiago_ftc.cli.run_cmd import DEFAULT_EXPERIMENT
+
+    assert early.DEFAULT_EXPERIMENT == DEFAULT_EXPERIMENT and DEFAULT_EXPERIMENT.is_file()
+
+
 def test_a_ctrl_c_while_workers_start_is_not_lost():
     """Starting the fork server (or spawned workers) ignores SIGINT in this process, so that
     they inherit it; a Ctrl-C in that window is kept pending (blocked) and raised once the

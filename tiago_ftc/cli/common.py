@@ -21,6 +21,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 from rich.text import Text
 
+from tiago_ftc.cli.early import first_run
 from tiago_ftc.cli.entry import STOPPING, stop_with_130
 from tiago_ftc.errors import ConfigError, TiagoFtcError
 from tiago_ftc.io import to_jsonable
@@ -116,25 +117,6 @@ def check_writable(out: Path) -> None:
 
 #: ``--backend`` values (tiago_ftc.pipeline.compile_cache.BACKENDS, without importing CasADi).
 BACKEND_HELP = "auto | compiled (generated C) | hybrid (VM + C plant) | vm (CasADi VM)."
-
-
-def first_run(out: Path, experiment: Path, *, sweep: bool = False) -> bool:
-    """Whether ``out`` holds nothing of this experiment (or sweep) yet, judged by its ``name``
-    alone, before anything heavy is imported; False for a file that cannot be read (the plan
-    reports it)."""
-    import glob
-
-    import yaml
-
-    try:
-        name = yaml.safe_load(Path(experiment).read_text(encoding="utf-8")).get("name")
-    except Exception:  # noqa: BLE001 — the plan reports a bad file with its key path
-        return False
-    if not isinstance(name, str) or not name:
-        return False
-    if sweep:
-        return not any((Path(out) / "sweeps").glob(f"{glob.escape(name)}-*"))
-    return not (Path(out) / name).exists()
 
 
 def start_workers_early(out: Path, experiment: Path, *, sweep: bool = False) -> None:

@@ -17,14 +17,21 @@ STOPPING = "stopping… (finished runs and shards are kept; run again to resume)
 def main() -> None:
     """Import the CLI, then run it."""
     try:
-        from tiago_ftc.pipeline.forkserver import tune_gc  # the standard library only
+        from tiago_ftc.pipeline.forkserver import stop_fork_server, tune_gc  # stdlib only
 
         tune_gc()  # before the imports, which it speeds up too
+        from tiago_ftc.cli.early import start_for_a_first_run
+
+        # a first `run`: the workers' server imports on the second core from now on, while
+        # this process imports the CLI (0.4 s earlier than `run` itself could start it)
+        start_for_a_first_run(sys.argv[1:])
         from tiago_ftc.cli.app import main as run_cli
     except BaseException as exc:
         if not _interrupted(exc):
             raise
         sys.stderr.write(STOPPING + "\n")
+        if "stop_fork_server" in locals():
+            stop_fork_server()  # it holds this command's stdout and stderr too
         stop_with_130()
     run_cli()
 
