@@ -202,7 +202,7 @@ def test_the_fork_server_starts_first_thing_only_for_a_first_run(tmp_path):
     """`run` and `sweep` start the workers' fork server before their heavy imports only when
     the results folder holds nothing of that experiment or sweep yet (a warm rerun usually
     has nothing to simulate); a file that cannot be read starts nothing."""
-    from tiago_ftc.cli.common import first_run
+    from tiago_ftc.cli.early import first_run
 
     exp = tmp_path / "e.yaml"
     exp.write_text("name: my-exp\nruns: []\n")

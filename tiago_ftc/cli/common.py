@@ -21,7 +21,6 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 from rich.text import Text
 
-from tiago_ftc.cli.early import first_run
 from tiago_ftc.cli.entry import STOPPING, stop_with_130
 from tiago_ftc.errors import ConfigError, TiagoFtcError
 from tiago_ftc.io import to_jsonable
@@ -117,21 +116,6 @@ def check_writable(out: Path) -> None:
 
 #: ``--backend`` values (tiago_ftc.pipeline.compile_cache.BACKENDS, without importing CasADi).
 BACKEND_HELP = "auto | compiled (generated C) | hybrid (VM + C plant) | vm (CasADi VM)."
-
-
-def start_workers_early(out: Path, experiment: Path, *, sweep: bool = False) -> None:
-    """Start the workers' fork server now for a :func:`first_run`.
-
-    A first run simulates, so the server's imports are best spent on the second core while
-    this process imports and plans; a folder that already holds results is usually a warm
-    rerun with nothing to simulate, and the server is left to start later, only if needed
-    (unconditionally it cost a warm `make run` 1.1 → 1.4 s).
-    """
-    if first_run(out, experiment, sweep=sweep):
-        from tiago_ftc.pipeline.forkserver import start_fork_server
-
-        # a first `run` solves its designs in the workers (a sweep's are usually stored)
-        start_fork_server(synthesis=not sweep)
 
 
 def check_backend(backend: str) -> None:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["first_run", "start_for_a_first_run"]
+__all__ = ["first_run", "start_workers_early", "start_for_a_first_run"]
 
 #: ``tiago-ftc run``'s default experiment (``cli.run_cmd.DEFAULT_EXPERIMENT``), without
 #: importing the config layer.
@@ -38,6 +38,23 @@ def first_run(out: Path, experiment: Path, *, sweep: bool = False) -> bool:
     return not (Path(out) / name).exists()
 
 
+def start_workers_early(out: Path, experiment: Path, *, sweep: bool = False) -> bool:
+    """Start the workers' fork server now for a :func:`first_run`; returns whether it did.
+
+    A first run simulates, so the server's imports are best spent on the second core while
+    this process imports and plans; a folder that already holds results is usually a warm
+    rerun with nothing to simulate, and the server is left to start later, only if needed
+    (unconditionally it cost a warm `make run` 1.1 → 1.4 s). A first `run` also solves its
+    designs in the workers, so its server imports cvxpy (a sweep's designs are usually
+    stored).
+    """
+    if not first_run(out, experiment, sweep=sweep):
+        return False
+    from tiago_ftc.pipeline.forkserver import start_fork_server
+
+    return start_fork_server(synthesis=not sweep)
+
+
 def start_for_a_first_run(args: list[str]) -> bool:
     """Start the fork server now (with cvxpy, for the synthesis) when ``args`` (the command
     line after the program name) is a ``run`` that will simulate: a first run of its
@@ -45,8 +62,8 @@ def start_for_a_first_run(args: list[str]) -> bool:
 
     This reads the command line as ``run`` does (experiment, ``--out``, ``--jobs``) without
     its parser, 0.4 s of imports earlier than ``run`` itself can. A misreading costs nothing
-    but that head start: ``run`` decides again (:func:`~tiago_ftc.cli.common.start_workers_early`,
-    idempotent), and a server nobody uses leaves with the command.
+    but that head start: ``run`` decides again (:func:`start_workers_early`, idempotent), and
+    a server nobody uses leaves with the command.
     """
     if not args or args[0] != "run" or "--help" in args:
         return False
@@ -71,8 +88,4 @@ def start_for_a_first_run(args: list[str]) -> bool:
         n_jobs = int(jobs) if jobs is not None else (os.cpu_count() or 1)
     except ValueError:
         return False  # run refuses it
-    if n_jobs <= 1 or not first_run(out, experiment or DEFAULT_EXPERIMENT):
-        return False
-    from tiago_ftc.pipeline.forkserver import start_fork_server
-
-    return start_fork_server(synthesis=True)
+    return n_jobs > 1 and start_workers_early(out, experiment or DEFAULT_EXPERIMENT)

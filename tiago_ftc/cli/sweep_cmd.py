@@ -16,8 +16,8 @@ from tiago_ftc.cli.common import (
     print_json,
     print_table,
     progress,
-    start_workers_early,
 )
+from tiago_ftc.cli.early import start_workers_early
 from tiago_ftc.errors import ConfigError
 
 __all__ = ["sweep", "print_sweep_summary"]

@@ -116,25 +116,21 @@ def start_pose_deg(reference: ReferenceConfig | dict) -> list[float]:
     under sine references (SPEC §9), at the step's origin, at a recorded trajectory's first
     pose. ``reference`` is the model or its dict (a sweep's runs are dicts until validated).
     """
-    if isinstance(reference, ReferenceConfig):
-        reference = {
-            "kind": reference.kind,
-            "step": None if reference.step is None else [s.model_dump() for s in reference.step],
-            "table": None
-            if reference.table is None
-            else {"samples": None if reference.table.samples is None else reference.table.samples},
-        }
-    kind = reference.get("kind", "sine")
+
+    def get(obj, key):
+        return obj.get(key) if isinstance(obj, dict) else getattr(obj, key)
+
+    kind = get(reference, "kind") or "sine"
     if kind == "step":
-        return [float(s["from_deg"]) for s in reference["step"]]
+        return [float(get(s, "from_deg")) for s in get(reference, "step")]
     if kind == "table":
-        samples = (reference.get("table") or {}).get("samples")
+        table = get(reference, "table")
+        samples = None if table is None else get(table, "samples")
         if samples is None:
             raise ValueError(
                 "the reference table's samples were not loaded (load the scenario file)"
             )
-        get = samples.get if isinstance(samples, dict) else lambda k: getattr(samples, k)
-        return [float(get("theta1_deg")[0]), float(get("theta2_deg")[0])]
+        return [float(get(samples, "theta1_deg")[0]), float(get(samples, "theta2_deg")[0])]
     return [0.0, 0.0]
 
 

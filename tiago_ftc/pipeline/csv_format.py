@@ -294,7 +294,7 @@ def parse_rows(text: bytes, cols: int) -> tuple[np.ndarray, np.ndarray] | None:
     int64). None without the compiled library, or when ``text`` is not such a table (the
     caller then reads it with pandas).
 
-    Parsing a 60 s run's trace takes a few ms, against 25–40 ms for ``pandas.read_csv``: most
+    Parsing a 60 s run's trace takes about 6 ms, against 20 ms for ``pandas.read_csv``: most
     fields (up to 19 significant digits and a decimal exponent within ±22) are one exactly
     rounded multiplication or division of two exact doubles (Clinger's fast path); the others
     go to ``strtod``.

@@ -56,9 +56,8 @@ def tune_gc() -> None:
     gc.set_threshold(*GC_THRESHOLDS)
 
 
-#: What a server started for a synthesis imports too (before :data:`PRELOAD`'s last module,
-#: the freeze):
-#: the LMI modelling layer and its solver, 0.9 s of imports a worker then need not pay.
+#: What a server started for a synthesis imports too, before :data:`PRELOAD`'s last module
+#: (the freeze): the LMI modelling layer and its solver, 0.9 s a worker then need not pay.
 SYNTHESIS_PRELOAD = ["cvxpy", "clarabel"]
 
 

@@ -157,8 +157,8 @@ def read_trace(csv: Path) -> pd.DataFrame:
     """A stored run's trace (its CSV: ``t`` and the log columns, SI units).
 
     The frame ``pandas.read_csv`` gives, bit for bit (tested), read by the compiled parser
-    (:func:`~tiago_ftc.pipeline.csv_format.parse_rows`: about 3 ms instead of 25–40 ms for a
-    60 s run; the evaluation reads every run, and the figure workers read theirs again), or by
+    (:func:`~tiago_ftc.pipeline.csv_format.parse_rows`: 9.5 instead of 20.5 ms for a 60 s
+    run; the evaluation reads every run, and the figure workers read theirs again), or by
     pandas itself where that parser is missing or the file is not one of ours.
     """
     raw = Path(csv).read_bytes()

@@ -152,11 +152,8 @@ def draw_pole_map(result: SynthesisResult, directory: Path) -> None:
     from tiago_ftc.pipeline.figures import save_figure
 
     fig = plot_pole_maps(result)
-    # as every figure of an evaluation (evaluate.evaluation.build_figure): laid out once, not
-    # again by each savefig (the PNG and the PDF each drew the 12 panels twice: 0.9 of 1.9 s)
-    plots.freeze_best_legends(fig)
-    plots.release_layout_engine(fig)
-    save_figure(fig, Path(directory) / "pole_map")
+    plots.freeze_best_legends(fig)  # as every figure of an evaluation (build_figure)
+    save_figure(fig, Path(directory) / "pole_map")  # laid out once, not again per file
 
 
 def ensure_synthesis(

@@ -523,7 +523,7 @@ def plant_step_function(
     )
     substep = ca.Function("plant_substep", [q, qd, drive, lat3, vert3, p], [qn, qdn])
     Q, QD = ca.MX.sym("q", 2), ca.MX.sym("qd", 2)
-    D = ca.MX.sym("tau" if drive.numel() == 2 else "drive", drive.numel())
+    D = ca.MX.sym("drive", drive.numel())
     LAT, VERT = ca.MX.sym("force_lateral", n_st), ca.MX.sym("force_vertical", n_st)
     P = ca.MX.sym("mismatch", 3)
     qn, qdn = Q, QD

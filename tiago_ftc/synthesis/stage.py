@@ -188,8 +188,8 @@ def resolve_variants(cfg: SynthesisConfig, variant: str) -> list[str]:
 
 @dataclass(frozen=True)
 class DesignUnit:
-    """Designs solved together, in order, by one process: a γ variant and the centre variants
-    that start from its solution (``variants``), or one observer (``observer``: a RUIO name or
+    """Designs solved together, in order, by one process: a variant and the centre variants
+    that start from its solution (``variants``: any after the first are those), or one observer (``observer``: a RUIO name or
     :data:`PIO_STEM`). ``cost`` is a rough solve time, s, for spreading units over processes."""
 
     variants: tuple[str, ...] = ()
@@ -230,13 +230,9 @@ def design_units(
         chains.setdefault(twin or name, []).append(name)
     units = []
     for names in chains.values():
-        cost = 0.0
-        for n in names:
-            v = cfg.variants[n]
-            if v.objective == "centre" and n != names[0]:
-                cost += _UNIT_COST["centre"]
-            else:
-                cost += _UNIT_COST["integral" if v.integral else "no-integral"]
+        first = cfg.variants[names[0]]
+        cost = _UNIT_COST["integral" if first.integral else "no-integral"]
+        cost += _UNIT_COST["centre"] * (len(names) - 1)
         units.append(DesignUnit(variants=tuple(names), cost=cost))
     # unknown names are the unit solver's to report (as synthesize_pdc would)
     units += [DesignUnit(variants=(n,)) for n in requested if n not in cfg.variants]
@@ -290,11 +286,8 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
         v = cfg.variants[name]
         t = time.perf_counter()
         aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.variant_integral_gain(name))
-        twin = None  # a centre variant starts from its γ twin's solution (earlier in the unit)
-        if v.objective == "centre" and res.controllers:
-            first = unit.variants[0]
-            if cfg.variants[first] == v.model_copy(update={"objective": "gamma"}):
-                twin = res.controllers.get(first)
+        # a unit's later variants are centres started from its first one's solution
+        twin = res.controllers.get(unit.variants[0]) if name != unit.variants[0] else None
         try:
             res.controllers[name] = synthesize_pdc(
                 name,
