@@ -741,6 +741,44 @@ def test_premise_table_of_a_head_without_the_thesis_structure():
     assert _title("mse")[0] == "Tracking error (MSE) beside Tables 7.4–7.6"
 
 
+@pytest.mark.parametrize("size_in", [(6.4, 4.8), (7.0, 6.6), (14.0, 3.61)])
+def test_png_is_the_pdf_rasterised_at_the_figure_size(size_in):
+    """A figure is drawn once, as PDF; its PNG is that page rasterised: the figure's pixel
+    size (PDFium's rounding of 6.6 in × 120 dpi = 792.0000001 px corrected), opaque, with
+    fixed metadata, and the same picture as matplotlib's own raster of the figure."""
+    import io
+
+    import matplotlib.pyplot as plt
+    from PIL import Image
+
+    from tiago_ftc.evaluate.plots import FIGURE_DPI
+    from tiago_ftc.pipeline.figures import figure_files, rasterize
+
+    fig, ax = plt.subplots(figsize=size_in)
+    t = np.linspace(0, 10, 2000)
+    ax.plot(t, np.sin(t), lw=2, color="tab:blue", label="sin")
+    ax.fill_between(t, -1, np.cos(t), color="tab:orange", alpha=0.5)
+    ax.set_title("a title")
+    ax.legend(loc="upper right")
+    fig.tight_layout()
+    agg = io.BytesIO()
+    fig.savefig(agg, format="png", dpi=FIGURE_DPI)
+    png, pdf = figure_files(fig)
+    plt.close(fig)
+    assert pdf.startswith(b"%PDF") and rasterize(pdf) == png  # deterministic
+    ours = Image.open(io.BytesIO(png))
+    ref = Image.open(io.BytesIO(agg.getvalue())).convert("RGB")
+    w, h = (round(v * FIGURE_DPI) for v in size_in)
+    assert ours.size == ref.size == (w, h)
+    assert ours.mode == "RGB" and ours.info.get("Software") == "tiago-ftc"
+    a = np.asarray(ours, dtype=float)
+    b = np.asarray(ref, dtype=float)
+    # the same picture: anti-aliasing differs at edges, nothing else (a shifted or missing
+    # line, a swapped colour channel would each cost far more than this)
+    assert np.mean(np.abs(a - b)) < 3.0
+    assert np.mean(np.abs(a - b[:, :, ::-1])) > 2 * np.mean(np.abs(a - b))
+
+
 def test_released_layout_engine_draws_the_same_files():
     """After tight_layout, dropping the placeholder layout engine spares every savefig a whole
     extra draw: the PNG and the PDF are the same bytes."""

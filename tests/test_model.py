@@ -167,3 +167,22 @@ def test_another_pan_tilt_unit_is_a_yaml_change(robot_cfg):
     data["joints"][1]["link"]["com"] = (0.05, 0.0, 0.0)
     other = HeadDynamics.from_config(type(robot_cfg).model_validate(data))
     assert other.mass_matrix([0, 0])[1, 1] == pytest.approx(I2[2, 2] + 1.0 * 0.05**2, abs=TOL_EXACT)
+
+
+def test_a_robots_dynamics_are_derived_once_per_content(robot_cfg):
+    """`HeadDynamics.from_config` derives a robot once per process: an equal config (another
+    object) gets the same model and plant functions, a changed one its own (configs are
+    frozen: one cannot change under its model)."""
+    from tiago_ftc.model.dynamics import HeadDynamics
+
+    a = HeadDynamics.from_config(robot_cfg)
+    same = HeadDynamics.from_config(type(robot_cfg).model_validate(robot_cfg.model_dump()))
+    assert same is a and same.plant is a.plant
+    data = robot_cfg.model_dump()
+    data["joints"][1]["link"]["mass"] *= 1.5
+    changed = type(robot_cfg).model_validate(data)
+    other = HeadDynamics.from_config(changed)
+    assert other is not a
+    assert other.mass_matrix([0, 0])[1, 1] > a.mass_matrix([0, 0])[1, 1]
+    with pytest.raises(ValueError, match="frozen"):
+        changed.joints[1].link.mass = 2.0

@@ -302,6 +302,32 @@ def test_a_compiler_killed_by_ctrl_c_is_the_ctrl_c():
     _check_compiler(0, "")
 
 
+@pytest.mark.parametrize(
+    ("code", "status", "err"), [("3", 3, ""), ("None", 0, ""), ("'bad input'", 1, "bad input\n")]
+)
+def test_the_cli_leaves_as_sys_exit_would_without_the_teardown(tmp_path, code, status, err):
+    """`leave` skips the interpreter's teardown, not what a normal exit does: the exit status
+    and message of ``sys.exit``, the exit handlers run, a running non-daemon thread finished,
+    buffered output flushed."""
+    marker = tmp_path / "atexit.txt"
+    src = (
+        "import atexit, sys, threading, time\n"
+        f"atexit.register(lambda: open({str(marker)!r}, 'w').write('ran'))\n"
+        "def late():\n"
+        "    time.sleep(0.3)\n"
+        "    sys.stdout.write('thread done ')\n"
+        "threading.Thread(target=late).start()\n"
+        "sys.stdout.write('buffered')\n"
+        "from tiago_ftc.cli.entry import leave\n"
+        f"leave({code})\n"
+        "print('not reached')\n"
+    )
+    res = subprocess.run([sys.executable, "-c", src], capture_output=True, text=True)
+    assert res.returncode == status
+    assert res.stdout == "bufferedthread done " and res.stderr == err
+    assert marker.read_text() == "ran"
+
+
 def test_ctrl_c_during_the_clis_own_imports_says_stopping(tmp_path):
     """The entry point imports the CLI under a Ctrl-C guard: exit 130 and the one line,
     whether the interrupt comes bare or wrapped by the import machinery."""

@@ -905,9 +905,10 @@ def test_designs_solved_in_the_workers_are_the_bits_solved_here(robot_cfg, synth
             assert np.asarray(value).tobytes() == np.asarray(b[stem][0][key]).tobytes(), (stem, key)
 
 
-def test_the_pole_map_is_drawn_once_per_file(result, tmp_path, monkeypatch):
+def test_the_pole_map_is_drawn_once(result, tmp_path, monkeypatch):
     """The pole map (twelve panels, the evaluation's most expensive figure) is laid out once
-    and drawn once for its PNG and once for its PDF, not laid out again by each save."""
+    and drawn once, as its PDF (the PNG is that PDF rasterised), not laid out again by a
+    save."""
     import matplotlib.figure
 
     from tiago_ftc.pipeline.synthesis_store import draw_pole_map, has_pole_map
@@ -922,7 +923,7 @@ def test_the_pole_map_is_drawn_once_per_file(result, tmp_path, monkeypatch):
     monkeypatch.setattr(matplotlib.figure.Figure, "draw", counted)
     draw_pole_map(result, tmp_path)
     assert has_pole_map(tmp_path)
-    assert len(draws) == 2, draws
+    assert draws == ["MixedModeRenderer"], draws  # the PDF backend's
 
 
 def test_failures_in_the_workers_reach_the_cli_whole(robot_cfg, tmp_path):

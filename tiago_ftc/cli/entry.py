@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sys
 
-__all__ = ["main", "stop_with_130", "STOPPING"]
+__all__ = ["main", "leave", "stop_with_130", "STOPPING"]
 
 STOPPING = "stopping… (finished runs and shards are kept; run again to resume)"
 
@@ -33,7 +33,43 @@ def main() -> None:
         if "stop_fork_server" in locals():
             stop_fork_server()  # it holds this command's stdout and stderr too
         stop_with_130()
-    run_cli()
+    try:
+        run_cli()
+    except SystemExit as exc:
+        leave(exc.code)
+    leave(0)
+
+
+def leave(code: object) -> None:
+    """End the process as ``sys.exit(code)`` would, without the interpreter's teardown.
+
+    A command's work is done and its files are written: what remains of a normal exit is
+    freeing every object of the heap (CasADi functions, pandas frames, matplotlib's caches),
+    0.3–0.5 s after a cold `run` (measured; the command's own last line is printed before).
+    The exit handlers still run (logging, multiprocessing's), non-daemon threads are waited
+    for as at a normal exit, and the standard streams are flushed; then ``os._exit``.
+    """
+    import atexit
+    import os
+    import threading
+
+    if code is None:
+        status = 0
+    elif isinstance(code, int):
+        status = code
+    else:  # sys.exit("message") prints the message and exits 1
+        sys.stderr.write(f"{code}\n")
+        status = 1
+    for t in threading.enumerate():
+        if t is not threading.current_thread() and not t.daemon:
+            t.join()
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a reader that left (`| head`), a closed stream
+            pass
+    os._exit(status)
 
 
 def stop_with_130() -> None:

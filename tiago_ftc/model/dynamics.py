@@ -6,6 +6,7 @@ algorithm; the later stages (TS model, compiled simulation) reuse them directly.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -195,6 +196,9 @@ def _vec(x, n: int, name: str) -> np.ndarray:
     return arr
 
 
+_MODELS: dict[str, HeadDynamics] = {}  # HeadDynamics.from_config's, by robot config
+
+
 @dataclass(frozen=True)
 class HeadDynamics:
     """NumPy facade over the CasADi dynamics of a pan–tilt head (SPEC §12.4).
@@ -212,11 +216,25 @@ class HeadDynamics:
 
     @classmethod
     def from_config(cls, cfg: RobotConfig) -> HeadDynamics:
-        """Build from a validated :class:`RobotConfig`."""
-        chain = Chain.from_config(cfg)
-        dyn = cls(config=cfg, chain=chain, fn=derive_dynamics(chain))
-        dyn._check_mass_matrix()
+        """Build from a validated :class:`RobotConfig`.
+
+        Built once per process and robot (by content): the symbolic derivation costs about
+        10 ms, and a batch builds a loop per run from a handful of robots. The result is
+        immutable (CasADi functions), so sharing it changes nothing.
+        """
+        key = cfg.model_dump_json()
+        dyn = _MODELS.get(key)
+        if dyn is None:
+            chain = Chain.from_config(cfg)
+            dyn = cls(config=cfg, chain=chain, fn=derive_dynamics(chain))
+            dyn._check_mass_matrix()
+            _MODELS[key] = dyn
         return dyn
+
+    @functools.cached_property
+    def plant(self) -> tuple[ca.Function, ca.Function]:
+        """:func:`derive_plant` of this head, derived once: ``(forward, fault_torques)``."""
+        return derive_plant(self.chain)
 
     def _check_mass_matrix(self) -> None:
         """M(q) positive definite over the joints' position limits (it depends on the joints

@@ -155,11 +155,11 @@ def _draw_one(f: FigureSpec, runs: dict, designs, tables: dict, sdir: Path | Non
     fig = build_figure(f, runs, designs, tables)
     if fig is None:
         return None
-    from tiago_ftc.pipeline.figures import png_bytes, save_figure  # matplotlib: drawing only
+    from tiago_ftc.pipeline.figures import figure_files, save_figure  # matplotlib: drawing only
 
-    png = png_bytes(fig)
-    save_figure(fig, stem, png=png)
-    return png
+    files = figure_files(fig)
+    save_figure(fig, stem, files=files)
+    return files[0]
 
 
 def draw_figures(task: FigureTask) -> dict[str, bytes]:

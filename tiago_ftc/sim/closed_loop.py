@@ -24,7 +24,7 @@ from tiago_ftc.control.controller import compose_controller
 from tiago_ftc.control.factory import ControllerBlocks, controller_blocks
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.io import canonical_json
-from tiago_ftc.model.dynamics import HeadDynamics, derive_plant, force_from_components
+from tiago_ftc.model.dynamics import HeadDynamics, force_from_components
 from tiago_ftc.sim import servo
 from tiago_ftc.sim.codegen import PREMISES_NAME
 from tiago_ftc.sim.layout import LoopLayout
@@ -499,7 +499,7 @@ def plant_step_function(
     as inside :func:`build_closed_loop`'s step.
     """
     model = HeadDynamics.from_config(robot)
-    forward, fault = derive_plant(model.chain)
+    forward, fault = model.plant
     n_st = 2 * substeps + 1
     q, qd = ca.SX.sym("q", 2), ca.SX.sym("qd", 2)
     if hardware is None or hardware.actuator is None:
@@ -557,7 +557,7 @@ def build_closed_loop(
     ctrl = spec.controller
     model = HeadDynamics.from_config(spec.robot)  # what the controller knows
     plant = model if spec.plant is None else HeadDynamics.from_config(spec.plant)
-    plant_forward, plant_fault = derive_plant(plant.chain)
+    plant_forward, plant_fault = plant.plant
     axis = plant.chain.fault_axis
     blocks = controller_blocks(
         ctrl, ts_model=spec.ts_model, pdc=spec.pdc, observer=spec.observer, psi=spec.psi
