@@ -524,9 +524,7 @@ def plant_step_function(
     # cse: common subexpressions computed once (the servo's gravity load repeats the dynamics'
     # kinematics): a quarter fewer operations, 10 % less time with the servo (4 % without),
     # each merged node the very same operation on the same operands, so the same bits.
-    substep = ca.Function(
-        "plant_substep", [q, qd, drive, lat3, vert3, p], [qn, qdn], {"cse": True}
-    )
+    substep = ca.Function("plant_substep", [q, qd, drive, lat3, vert3, p], [qn, qdn], {"cse": True})
     Q, QD = ca.MX.sym("q", 2), ca.MX.sym("qd", 2)
     D = ca.MX.sym("drive", drive.numel())
     LAT, VERT = ca.MX.sym("force_lateral", n_st), ca.MX.sym("force_vertical", n_st)
