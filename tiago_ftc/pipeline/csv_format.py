@@ -47,6 +47,11 @@ _SOURCE = (
 static const double P10[23] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
                                1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
+static const char DIGITS2[201] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
 static int slow(double x, int prec, char *out) {
     return snprintf(out, VALUE_BYTES, "%.*g", prec, x);
 }
@@ -72,7 +77,11 @@ static int one(double x, int prec, char *out) {
     }
     double a = fabs(x);
     if (a < 1e-250 || a > 1e250) return slow(x, prec, out);
-    int e = (int)floor(log10(a));
+    /* decimal exponent from the binary one: floor(log10 a) or one below it (the loop below
+       corrects it), without log10's cost */
+    int e2;
+    frexp(a, &e2); /* a = f·2^e2, f in [0.5, 1): log10 a in [(e2-1)·log10 2, e2·log10 2) */
+    int e = (int)floor((double)(e2 - 1) * 0.30102999566398120);
     const double lo = P10[prec - 1], hi = P10[prec];
     double s = 0.0;
     int ok = 0;
@@ -89,7 +98,14 @@ static int one(double x, int prec, char *out) {
     uint64_t n = (uint64_t)fl + (fr > 0.5 ? 1u : 0u);
     if ((double)n >= hi) { n /= 10; e++; }
     char d[16];
-    for (int i = prec - 1; i >= 0; i--) { d[i] = (char)('0' + n % 10); n /= 10; }
+    int i = prec - 1;
+    for (; i >= 1; i -= 2) { /* two digits per division */
+        unsigned two = (unsigned)(n % 100);
+        n /= 100;
+        d[i] = DIGITS2[2 * two + 1];
+        d[i - 1] = DIGITS2[2 * two];
+    }
+    if (i == 0) d[0] = (char)('0' + n % 10);
     int sig = prec; /* significant digits kept: trailing zeros dropped (not the first) */
     while (sig > 1 && d[sig - 1] == '0') sig--;
     int p = 0;
