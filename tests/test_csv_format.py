@@ -8,7 +8,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from tiago_ftc.io import csv_text
+from tiago_ftc.io import csv_bytes, csv_text
 from tiago_ftc.pipeline import csv_format
 
 
@@ -90,6 +90,15 @@ def test_a_run_table_has_the_same_bytes_either_way(fast):
     assert csv_text(df, "%.4f", fast) == df.to_csv(
         index=False, float_format="%.4f", lineterminator="\n"
     )
+    # the bytes a run's file gets: the formatter's own buffer, the same content
+    assert csv_bytes(df, "%.9g", csv_format.format_rows_bytes) == fast_text.encode()
+    assert csv_bytes(df, "%.9g") == fast_text.encode()
+    with_nan = df.copy()
+    with_nan.iloc[3, 2] = np.nan  # not a plain table: pandas writes it
+    assert (
+        csv_bytes(with_nan, "%.9g", csv_format.format_rows_bytes)
+        == with_nan.to_csv(index=False, float_format="%.9g", lineterminator="\n").encode()
+    )
 
 
 def test_bad_arguments_are_refused(fast):
@@ -136,7 +145,7 @@ def test_the_parser_reads_any_decimal_spelling(values):
 def test_a_stored_trace_reads_as_pandas_reads_it(fast, tmp_path):
     """``read_trace`` gives ``pandas.read_csv``'s frame: the same columns, dtypes (integer-only
     columns as int64) and bits; a file that is not one of ours goes to pandas."""
-    from tiago_ftc.io import csv_text
+    from tiago_ftc.io import csv_bytes, csv_text
     from tiago_ftc.pipeline.run_store import read_trace
 
     rng = np.random.default_rng(3)

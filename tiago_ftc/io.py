@@ -21,6 +21,7 @@ import numpy as np
 
 __all__ = [
     "atomic_write",
+    "csv_bytes",
     "csv_text",
     "atomic_write_text",
     "read_json",
@@ -128,6 +129,27 @@ def csv_text(
     pipeline: the same bytes again, three times faster); when it returns None the rows are
     formatted here.
     """
+    return csv_bytes(df, float_format, None if fast_rows is None else _text_rows(fast_rows)).decode(
+        "utf-8"
+    )
+
+
+def _text_rows(fast_rows):
+    def rows(values, precision):
+        body = fast_rows(values, precision)
+        return None if body is None else body.encode("ascii")
+
+    return rows
+
+
+def csv_bytes(
+    df,
+    float_format: str = "%.9g",
+    fast_rows: Callable[[np.ndarray, int], bytes | memoryview | None] | None = None,
+) -> bytes:
+    """:func:`csv_text` as UTF-8 bytes, ``fast_rows`` returning bytes (the compiled
+    formatter's :func:`~tiago_ftc.pipeline.csv_format.format_rows_bytes`): a file's content
+    without a decode and an encode of the whole table."""
     values = df.to_numpy()
     plain = (
         values.dtype == np.float64
@@ -135,16 +157,16 @@ def csv_text(
         and all(isinstance(c, str) and not set(c) & set(',"\n\r') for c in df.columns)
     )
     if not plain:
-        return df.to_csv(index=False, float_format=float_format, lineterminator="\n")
-    header = ",".join(df.columns) + "\n"
+        return df.to_csv(index=False, float_format=float_format, lineterminator="\n").encode()
+    header = (",".join(df.columns) + "\n").encode()
     digits = re.fullmatch(r"%\.(\d{1,2})g", float_format)
     if fast_rows is not None and digits and 1 <= int(digits.group(1)) <= 17:
         body = fast_rows(values, int(digits.group(1)))
         if body is not None:
-            return header + body
+            return b"".join([header, body])
     fmt = ",".join([float_format] * values.shape[1])
     rows = [fmt % tuple(r) for r in values.tolist()]
-    return header + "".join(r + "\n" for r in rows)
+    return header + "".join(r + "\n" for r in rows).encode()
 
 
 def atomic_write_text(path: str | Path, text: str) -> Path:

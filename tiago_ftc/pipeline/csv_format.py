@@ -26,7 +26,14 @@ import functools
 
 import numpy as np
 
-__all__ = ["available", "format_rows", "parse_rows", "start_build", "MAX_FAST_PRECISION"]
+__all__ = [
+    "available",
+    "format_rows",
+    "format_rows_bytes",
+    "parse_rows",
+    "start_build",
+    "MAX_FAST_PRECISION",
+]
 
 #: Largest precision whose values the fast path formats (beyond it every value goes to
 #: ``snprintf``, still exact, only slower): the scaling error must stay well below one unit.
@@ -287,6 +294,13 @@ def format_rows(values: np.ndarray, precision: int) -> str | None:
     precision : int
         Significant digits, 1–17 (a double has no more).
     """
+    body = format_rows_bytes(values, precision)
+    return None if body is None else bytes(body).decode("ascii")
+
+
+def format_rows_bytes(values: np.ndarray, precision: int) -> memoryview | None:
+    """:func:`format_rows` as the formatter wrote it (ASCII bytes, no copy): what a file
+    takes as is (a run's trace is 2.8 MB; decoding it and encoding it again cost 5 ms)."""
     if values.ndim != 2 or values.dtype != np.float64 or not 1 <= precision <= 17:
         raise ValueError("a 2-D float64 array and a precision of 1 to 17 digits are required")
     lib = _library()
@@ -296,10 +310,10 @@ def format_rows(values: np.ndarray, precision: int) -> str | None:
     x = np.ascontiguousarray(values)
     rows, cols = x.shape
     if rows == 0 or cols == 0:
-        return ""
-    buf = np.empty(rows * cols * _VALUE_BYTES, dtype=np.uint8)  # not zeroed, copied once
+        return memoryview(b"")
+    buf = np.empty(rows * cols * _VALUE_BYTES, dtype=np.uint8)  # not zeroed
     n = fn(x, rows, cols, int(precision), buf)
-    return buf[:n].tobytes().decode("ascii")
+    return memoryview(buf)[:n]
 
 
 def parse_rows(text: bytes, cols: int) -> tuple[np.ndarray, np.ndarray] | None:

@@ -25,15 +25,15 @@ from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import RunConflictError
 from tiago_ftc.io import (
-    atomic_write_text,
+    atomic_write,
     config_hash,
-    csv_text,
+    csv_bytes,
     package_versions,
     read_json,
     write_json,
 )
 from tiago_ftc.pipeline import csv_format
-from tiago_ftc.pipeline.csv_format import format_rows
+from tiago_ftc.pipeline.csv_format import format_rows_bytes
 from tiago_ftc.sim.run import RunRecord, RunResult
 
 __all__ = [
@@ -131,7 +131,8 @@ def write_run(
 ) -> tuple[RunRecord, Path, Path]:
     """Write the CSV and its sidecar atomically; returns the record and both paths."""
     csv, side = run_paths(out, experiment, result.scenario, result.controller)
-    atomic_write_text(csv, csv_text(result.data, CSV_FLOAT_FORMAT, format_rows))
+    body = csv_bytes(result.data, CSV_FLOAT_FORMAT, format_rows_bytes)
+    atomic_write(csv, lambda p: p.write_bytes(body))
     rec = RunRecord(
         experiment=experiment,
         scenario=result.scenario,

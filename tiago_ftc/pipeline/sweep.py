@@ -30,14 +30,13 @@ from tiago_ftc.errors import ConfigError
 from tiago_ftc.evaluate.batch import SWEEP_FLAGS
 from tiago_ftc.io import (
     atomic_write,
-    atomic_write_text,
     config_hash,
-    csv_text,
+    csv_bytes,
     package_versions,
     remove_partial_files,
     write_json,
 )
-from tiago_ftc.pipeline.csv_format import format_rows
+from tiago_ftc.pipeline.csv_format import format_rows_bytes
 from tiago_ftc.pipeline.run_store import CSV_FLOAT_FORMAT
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.pipeline.workers import (
@@ -317,7 +316,8 @@ def write_table(path: Path, df: pd.DataFrame) -> None:
 def write_trace(path: Path, data: pd.DataFrame) -> None:
     """One run's whole trace, as a thesis run's CSV (``t`` and the log columns, SI units)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(path, csv_text(data, CSV_FLOAT_FORMAT, format_rows))
+    body = csv_bytes(data, CSV_FLOAT_FORMAT, format_rows_bytes)
+    atomic_write(path, lambda p: p.write_bytes(body))
 
 
 def read_shards(directory: Path) -> pd.DataFrame:
