@@ -145,7 +145,7 @@ def test_the_parser_reads_any_decimal_spelling(values):
 def test_a_stored_trace_reads_as_pandas_reads_it(fast, tmp_path):
     """``read_trace`` gives ``pandas.read_csv``'s frame: the same columns, dtypes (integer-only
     columns as int64) and bits; a file that is not one of ours goes to pandas."""
-    from tiago_ftc.io import csv_bytes, csv_text
+    from tiago_ftc.io import csv_text
     from tiago_ftc.pipeline.run_store import read_trace
 
     rng = np.random.default_rng(3)
