@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
 
-from tiago_ftc.config.sweep import apply_parameters  # noqa: E402
+from tiago_ftc.config.sweep import DIMENSIONS, apply_parameters  # noqa: E402
 from tiago_ftc.errors import ConfigError  # noqa: E402
 from tiago_ftc.evaluate.batch import LIMIT_FLAGS  # noqa: E402
 from tiago_ftc.io import atomic_write, atomic_write_text, to_jsonable  # noqa: E402
@@ -176,6 +176,13 @@ def _first_failing(df: pd.DataFrame, dim: str | None) -> dict:
     return out
 
 
+def _axis_label(dim: str) -> str:
+    """``fault.mass [kg]``: a swept dimension with its unit (:data:`DIMENSIONS`), if it has one."""
+    meaning = DIMENSIONS.get(dim, "")
+    unit = meaning.split(" — ")[0] if " — " in meaning else ""
+    return f"{dim} [{unit}]" if unit and unit != "×" else dim
+
+
 def _figures(df: pd.DataFrame, cfg: dict, sdir: Path, thr: float) -> list[Path]:
     figs = []
     ctrls = list(dict.fromkeys(df.controller))
@@ -192,7 +199,7 @@ def _figures(df: pd.DataFrame, cfg: dict, sdir: Path, thr: float) -> list[Path]:
                 ax.semilogy(g[mdim], np.maximum(g[m], 1e-8), ".", ms=3, label=c)
         for ax, j in zip(axes, (1, 2), strict=True):
             ax.axhline(thr, color="k", lw=0.8, ls="--", label="failure threshold")
-            ax.set_xlabel(mdim + (" [kg]" if mdim == "fault.mass" else " [N]"))
+            ax.set_xlabel(_axis_label(mdim))
             ax.set_ylabel(f"θ{j} MSE [deg²]")
             ax.grid(True, lw=0.3)
             ax.legend(fontsize=7)
@@ -201,7 +208,17 @@ def _figures(df: pd.DataFrame, cfg: dict, sdir: Path, thr: float) -> list[Path]:
         figs.append(save_figure(fig, sdir / "mse_vs_fault")[0])
     if cfg.get("heatmap"):
         dx, dy = cfg["heatmap"]
-        fig, axes = plt.subplots(1, len(ctrls), figsize=(4.2 * len(ctrls), 3.8), squeeze=False)
+        # constrained layout: the colour bar shares the row, and no axis label runs into the
+        # next panel; the panels share their axes, so only the first carries the y label
+        fig, axes = plt.subplots(
+            1,
+            len(ctrls),
+            figsize=(4.2 * len(ctrls), 3.8),
+            squeeze=False,
+            sharex=True,
+            sharey=True,
+            layout="constrained",
+        )
         ex = np.linspace(df[dx].min(), df[dx].max(), 9)
         ey = np.linspace(df[dy].min(), df[dy].max(), 9)
         for ax, c in zip(axes[0], ctrls, strict=True):
@@ -212,10 +229,10 @@ def _figures(df: pd.DataFrame, cfg: dict, sdir: Path, thr: float) -> list[Path]:
                 rate = np.where(tot > 0, bad / tot, np.nan)
             im = ax.pcolormesh(ex, ey, rate.T, vmin=0, vmax=1, cmap="cividis")
             ax.set_title(c, fontsize=9)
-            ax.set_xlabel(dx)
-            ax.set_ylabel(dy)
+            ax.set_xlabel(_axis_label(dx))
+        axes[0][0].set_ylabel(_axis_label(dy))
         fig.colorbar(im, ax=axes[0].tolist(), label="failure rate")
-        fig.suptitle("Failure rate over two swept dimensions")
+        fig.suptitle("Failure rate over two swept dimensions (white: no run in the cell)")
         figs.append(save_figure(fig, sdir / "heatmap")[0])
     fig, ax = plt.subplots(figsize=(7, 4))
     for c in ctrls:
