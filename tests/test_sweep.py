@@ -542,3 +542,20 @@ def test_a_time_scale_the_reference_cannot_take_is_refused(tmp_path, scenario, s
     assert res.exit_code == 2, res.output
     assert match in " ".join(res.output.split())
     assert not out.exists()
+
+
+def test_swept_dimensions_are_labelled_with_their_units():
+    """A figure axis of a swept dimension carries the unit its definition gives
+    (config.sweep.DIMENSIONS); a relative or unknown dimension carries none."""
+    from tiago_ftc.config.sweep import DIMENSIONS
+    from tiago_ftc.pipeline.sweep_summary import _axis_label
+
+    assert _axis_label("fault.mass") == "fault.mass [kg]"
+    assert _axis_label("fault.phi_deg") == "fault.phi_deg [deg]"
+    assert _axis_label("initial.dtheta1") == "initial.dtheta1 [rad/s]"
+    assert _axis_label("mismatch.L") == "mismatch.L"  # a relative error
+    assert _axis_label("reference.time_scale") == "reference.time_scale"  # a factor (×)
+    assert _axis_label("not.a.dimension") == "not.a.dimension"
+    for dim, meaning in DIMENSIONS.items():
+        if " — " in meaning and not meaning.startswith("×"):
+            assert _axis_label(dim).endswith(f"[{meaning.split(' — ')[0]}]")
