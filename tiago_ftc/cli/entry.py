@@ -8,6 +8,7 @@ later does — "stopping…", exit 130 — instead of printing the import machin
 from __future__ import annotations
 
 import sys
+from typing import NoReturn
 
 __all__ = ["main", "leave", "stop_with_130", "STOPPING"]
 
@@ -40,7 +41,7 @@ def main() -> None:
     leave(0)
 
 
-def leave(code: object) -> None:
+def leave(code: object) -> NoReturn:
     """End the process as ``sys.exit(code)`` would, without the interpreter's teardown.
 
     A command's work is done and its files are written: what remains of a normal exit is
