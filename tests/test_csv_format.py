@@ -83,11 +83,11 @@ def test_a_run_table_has_the_same_bytes_either_way(fast):
     )
     df.iloc[::7, 3] = 0.0
     df.iloc[::11, 4] = -0.0
-    fast_text = csv_text(df, "%.9g", fast)
+    fast_text = csv_text(df, "%.9g", csv_format.format_rows_bytes)
     assert fast_text == csv_text(df, "%.9g")
     assert fast_text == df.to_csv(index=False, float_format="%.9g", lineterminator="\n")
     # not a %.Pg format: the formatter is not used, and the result is still pandas'
-    assert csv_text(df, "%.4f", fast) == df.to_csv(
+    assert csv_text(df, "%.4f", csv_format.format_rows_bytes) == df.to_csv(
         index=False, float_format="%.4f", lineterminator="\n"
     )
     # the bytes a run's file gets: the formatter's own buffer, the same content
@@ -159,7 +159,7 @@ def test_a_stored_trace_reads_as_pandas_reads_it(fast, tmp_path):
     df.loc[5, "f1"] = np.nan
     df.loc[6, "f1_hat"] = np.inf
     path = tmp_path / "run.csv"
-    path.write_text(csv_text(df, "%.9g", fast))
+    path.write_text(csv_text(df, "%.9g", csv_format.format_rows_bytes))
     got, want = read_trace(path), pd.read_csv(path)
     assert list(got.columns) == list(want.columns)
     assert [got[c].dtype for c in got] == [want[c].dtype for c in want]

@@ -186,3 +186,16 @@ def test_a_robots_dynamics_are_derived_once_per_content(robot_cfg):
     assert other.mass_matrix([0, 0])[1, 1] > a.mass_matrix([0, 0])[1, 1]
     with pytest.raises(ValueError, match="frozen"):
         changed.joints[1].link.mass = 2.0
+
+
+def test_the_per_process_models_are_bounded(robot_cfg):
+    """A sweep over many robots keeps only the latest models (the oldest one leaves first)."""
+    from tiago_ftc.model import dynamics
+
+    first = dynamics.HeadDynamics.from_config(robot_cfg)
+    for k in range(dynamics._MAX_MODELS + 2):
+        data = robot_cfg.model_dump()
+        data["joints"][1]["link"]["mass"] *= 1.0 + 0.01 * (k + 1)
+        dynamics.HeadDynamics.from_config(type(robot_cfg).model_validate(data))
+    assert len(dynamics._MODELS) == dynamics._MAX_MODELS
+    assert dynamics.HeadDynamics.from_config(robot_cfg) is not first  # derived again

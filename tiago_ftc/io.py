@@ -118,28 +118,18 @@ def _umask() -> int:
 def csv_text(
     df,
     float_format: str = "%.9g",
-    fast_rows: Callable[[np.ndarray, int], str | None] | None = None,
+    fast_rows: Callable[[np.ndarray, int], bytes | memoryview | None] | None = None,
 ) -> str:
     """``df.to_csv(index=False, float_format=float_format, lineterminator="\\n")``, faster.
 
     A run's table (all float columns, no NaN) is formatted row by row with one ``%`` per row,
     about five times faster than pandas' per-value formatting and the same bytes (tested);
     anything else goes through pandas. ``fast_rows(values, precision)``, if given, formats such
-    a table's rows for a ``%.<precision>g`` format instead (the compiled formatter of the
-    pipeline: the same bytes again, three times faster); when it returns None the rows are
-    formatted here.
+    a table's rows for a ``%.<precision>g`` format instead, as ASCII bytes (the compiled
+    formatter of the pipeline, :func:`~tiago_ftc.pipeline.csv_format.format_rows_bytes`: the
+    same bytes again, three times faster); when it returns None the rows are formatted here.
     """
-    return csv_bytes(df, float_format, None if fast_rows is None else _text_rows(fast_rows)).decode(
-        "utf-8"
-    )
-
-
-def _text_rows(fast_rows):
-    def rows(values, precision):
-        body = fast_rows(values, precision)
-        return None if body is None else body.encode("ascii")
-
-    return rows
+    return csv_bytes(df, float_format, fast_rows).decode("utf-8")
 
 
 def csv_bytes(
@@ -147,9 +137,8 @@ def csv_bytes(
     float_format: str = "%.9g",
     fast_rows: Callable[[np.ndarray, int], bytes | memoryview | None] | None = None,
 ) -> bytes:
-    """:func:`csv_text` as UTF-8 bytes, ``fast_rows`` returning bytes (the compiled
-    formatter's :func:`~tiago_ftc.pipeline.csv_format.format_rows_bytes`): a file's content
-    without a decode and an encode of the whole table."""
+    """:func:`csv_text` as UTF-8 bytes: a file's content as the formatter wrote it, without a
+    decode and an encode of the whole table (2.8 MB for a 60 s run)."""
     values = df.to_numpy()
     plain = (
         values.dtype == np.float64

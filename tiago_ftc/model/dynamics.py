@@ -197,6 +197,7 @@ def _vec(x, n: int, name: str) -> np.ndarray:
 
 
 _MODELS: dict[str, HeadDynamics] = {}  # HeadDynamics.from_config's, by robot config
+_MAX_MODELS = 16
 
 
 @dataclass(frozen=True)
@@ -228,6 +229,8 @@ class HeadDynamics:
             chain = Chain.from_config(cfg)
             dyn = cls(config=cfg, chain=chain, fn=derive_dynamics(chain))
             dyn._check_mass_matrix()
+            if len(_MODELS) >= _MAX_MODELS:  # a sweep over robots keeps the latest ones only
+                del _MODELS[next(iter(_MODELS))]
             _MODELS[key] = dyn
         return dyn
 

@@ -48,7 +48,7 @@ def rasterize(pdf: bytes, dpi: float = FIGURE_DPI) -> bytes:
     dpi : float
         Pixels per inch: a figure of w × h inches becomes w·dpi × h·dpi pixels.
     """
-    import pypdfium2  # the raster only: drawing workers import it, the CLI never does
+    import pypdfium2  # the raster only: imported where figures are drawn (the workers)
     from PIL import PngImagePlugin
 
     info = PngImagePlugin.PngInfo()

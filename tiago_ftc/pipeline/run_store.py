@@ -45,6 +45,7 @@ __all__ = [
     "read_record",
     "check_conflict",
     "write_run",
+    "write_trace_csv",
     "read_run",
     "read_manifest",
     "write_manifest",
@@ -126,13 +127,19 @@ def check_conflict(out: Path, experiment: str, scenario: str, controller: str, k
         )
 
 
+def write_trace_csv(path: Path, data: pd.DataFrame) -> Path:
+    """A run's trace as CSV (:data:`CSV_FLOAT_FORMAT`), written atomically from the compiled
+    formatter's bytes (Python's formatting where there is no compiler: the same bytes)."""
+    body = csv_bytes(data, CSV_FLOAT_FORMAT, format_rows_bytes)
+    return atomic_write(path, lambda p: p.write_bytes(body))
+
+
 def write_run(
     out: Path, experiment: str, result: RunResult, resolved: dict
 ) -> tuple[RunRecord, Path, Path]:
     """Write the CSV and its sidecar atomically; returns the record and both paths."""
     csv, side = run_paths(out, experiment, result.scenario, result.controller)
-    body = csv_bytes(result.data, CSV_FLOAT_FORMAT, format_rows_bytes)
-    atomic_write(csv, lambda p: p.write_bytes(body))
+    write_trace_csv(csv, result.data)
     rec = RunRecord(
         experiment=experiment,
         scenario=result.scenario,

@@ -31,13 +31,11 @@ from tiago_ftc.evaluate.batch import SWEEP_FLAGS
 from tiago_ftc.io import (
     atomic_write,
     config_hash,
-    csv_bytes,
     package_versions,
     remove_partial_files,
     write_json,
 )
-from tiago_ftc.pipeline.csv_format import format_rows_bytes
-from tiago_ftc.pipeline.run_store import CSV_FLOAT_FORMAT
+from tiago_ftc.pipeline.run_store import write_trace_csv
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.pipeline.workers import (
     ShardTask,
@@ -315,9 +313,7 @@ def write_table(path: Path, df: pd.DataFrame) -> None:
 
 def write_trace(path: Path, data: pd.DataFrame) -> None:
     """One run's whole trace, as a thesis run's CSV (``t`` and the log columns, SI units)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    body = csv_bytes(data, CSV_FLOAT_FORMAT, format_rows_bytes)
-    atomic_write(path, lambda p: p.write_bytes(body))
+    write_trace_csv(path, data)
 
 
 def read_shards(directory: Path) -> pd.DataFrame:
