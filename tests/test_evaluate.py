@@ -5,6 +5,7 @@ from __future__ import annotations
 import base64
 import html as html_lib
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -420,7 +421,13 @@ def test_every_runs_limit_flags_agree_with_its_samples(thesis_batch):
 def test_report_renders_in_headless_chromium(thesis_batch, tmp_path):
     """Every image of report.html decodes and is visible in a real browser; the summary is there."""
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    assert chromium, "chromium is installed by .ci/run (Debian package 'chromium')"
+    if not chromium:
+        # .ci/run installs Debian's chromium and sets TIAGO_FTC_REQUIRE_BROWSER=1: there the
+        # test can never be skipped; a user's machine without a browser skips it, saying why
+        assert not os.environ.get("TIAGO_FTC_REQUIRE_BROWSER"), (
+            "TIAGO_FTC_REQUIRE_BROWSER is set but no chromium is on PATH"
+        )
+        pytest.skip("no chromium on PATH (apt-get install chromium); .ci/run requires it")
     _, out, _ = thesis_batch
     page = (out / "thesis" / "report.html").read_text()
     probe = """<script>
@@ -567,76 +574,6 @@ def test_step_limits_experiment_the_bounded_design_keeps_its_limits(tmp_path):
     assert _check_html_images(report.with_suffix(".html")) == 2
     text = report.read_text()
     assert "Step tests" in text and "Tracking error (MSE)" not in text
-
-
-def test_frozen_best_legends_draw_the_same_png():
-    """freeze_best_legends gives each loc="best" legend the named place "best" picks at the
-    PNG's resolution: the PNG is the same bytes, and no later draw searches again."""
-    import matplotlib.pyplot as plt
-
-    from tiago_ftc.evaluate import plots
-    from tiago_ftc.pipeline.figures import png_bytes
-
-    def figure():
-        fig, axes = plt.subplots(2, 1, figsize=(6, 5))
-        t = np.linspace(0, 10, 4000)
-        axes[0].plot(t, np.where(t > 5, 1.0, 0.0) + 0.01 * np.sin(40 * t), label="step late")
-        axes[1].plot(t, np.exp(-t), label="decay")
-        axes[1].plot(t, 0.5 * np.exp(-t), label="half")
-        for ax in axes:
-            plots._legend(ax)
-        fig.tight_layout()
-        return fig
-
-    ref = figure()
-    expected = png_bytes(ref)
-    plt.close(ref)
-    fig = figure()
-    plots.freeze_best_legends(fig)
-    locs = [ax.get_legend()._loc for ax in fig.axes]
-    assert all(isinstance(c, int) and c != 0 for c in locs)  # a named place, not "best" (0)
-    assert len(set(locs)) == 2  # the data put the two legends in different corners
-    assert png_bytes(fig) == expected
-    plt.close(fig)
-
-
-@pytest.mark.parametrize("seed", range(6))
-def test_frozen_legends_sit_where_laying_them_out_puts_them(seed):
-    """The named place is found from matplotlib's own candidate positions (arithmetic on the
-    legend box's size); it is the one that laying the legend out at every named place and
-    measuring it finds (the slow way, 2 ms a place), whatever the data and the legend size."""
-    import matplotlib.pyplot as plt
-
-    from tiago_ftc.evaluate import plots
-
-    rng = np.random.default_rng(seed)
-    fig, axes = plt.subplots(2, 2, figsize=(8, 6))
-    t = np.linspace(0, 10, 2000)
-    for ax in axes.flat:
-        for k in range(int(rng.integers(1, 6))):
-            level = rng.uniform(-1, 1)
-            ax.plot(t, level + rng.uniform(0, 2) * (t > rng.uniform(0, 10)), label=f"line {k}")
-        plots._legend(ax)
-    fig.tight_layout()
-    fig.set_dpi(plots.FIGURE_DPI)
-    renderer = fig.canvas.get_renderer()
-    measured = []
-    for ax in fig.axes:
-        leg = ax.get_legend()
-        best = leg.get_window_extent(renderer)
-
-        def distance(name, leg=leg, best=best):
-            leg.set_loc(name)
-            b = leg.get_window_extent(renderer)
-            return abs(b.x0 - best.x0) + abs(b.y0 - best.y0)
-
-        measured.append(min((n for n in leg.codes if n != "best"), key=distance))
-        leg.set_loc("best")
-    plots.freeze_best_legends(fig)
-    assert [ax.get_legend()._loc for ax in fig.axes] == [
-        ax.get_legend().codes[n] for ax, n in zip(fig.axes, measured, strict=True)
-    ]
-    plt.close(fig)
 
 
 def _mse_without_thesis(scenario, joint, controllers, values, plants=None) -> pd.DataFrame:

@@ -883,7 +883,8 @@ def test_designs_solved_in_the_workers_are_the_bits_solved_here(robot_cfg, synth
     own: the synthesis runs BLAS on one thread wherever it is)."""
     from threadpoolctl import threadpool_limits
 
-    from tiago_ftc.pipeline.workers import parallel_units, shared_pool, start_fork_server
+    from tiago_ftc.pipeline.runtime import shared_pool, start_fork_server
+    from tiago_ftc.pipeline.workers import parallel_units
     from tiago_ftc.synthesis.stage import design_units
 
     names = ["weighted-bryson", "weighted-bryson-printed", "no-integral"]
@@ -934,7 +935,8 @@ def test_failures_in_the_workers_reach_the_cli_whole(robot_cfg, tmp_path):
 
     from tiago_ftc.config.models import SynthesisConfig
     from tiago_ftc.errors import ConfigError, NumericalError, SynthesisFailures
-    from tiago_ftc.pipeline.workers import parallel_units, shared_pool, start_fork_server
+    from tiago_ftc.pipeline.runtime import shared_pool, start_fork_server
+    from tiago_ftc.pipeline.workers import parallel_units
 
     for err in (NumericalError("m", "pdc:x", "s", "g"), ConfigError("bad", "f.yaml", "a.b")):
         back = pickle.loads(pickle.dumps(err))

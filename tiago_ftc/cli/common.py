@@ -174,10 +174,7 @@ def handle_errors(fn: Callable) -> Callable:
                 print_json(_error_object(exc))
             raise typer.Exit(exc.exit_code) from None
         except KeyboardInterrupt:
-            from tiago_ftc.pipeline.forkserver import stop_fork_server
-
             console.print(STOPPING)
-            stop_fork_server()  # now, not after this process's teardown (it holds stderr too)
             stop_with_130()
         except Exception as exc:  # unexpected: exit 1, traceback only on request
             console.print(

@@ -18,7 +18,6 @@ from tiago_ftc.cli.common import (
     print_table,
     progress,
 )
-from tiago_ftc.cli.early import start_workers_early
 from tiago_ftc.config.loader import CONFIG_ROOT
 from tiago_ftc.errors import ConfigError, DivergenceError
 
@@ -57,11 +56,9 @@ def run(
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
     n_jobs = jobs or os.cpu_count() or 1
-    if n_jobs > 1:  # a first run: the workers' imports overlap this process's (≈ 1.4 s)
-        start_workers_early(out, experiment or DEFAULT_EXPERIMENT)
     from tiago_ftc.pipeline.batch import execute_batch, plan_batch
     from tiago_ftc.pipeline.evaluation import evaluate_experiment
-    from tiago_ftc.pipeline.workers import shared_pool
+    from tiago_ftc.pipeline.runtime import shared_pool
 
     if duration is not None and duration <= 0:
         raise ConfigError(f"must be positive, got {duration}", key_path="--duration")

@@ -17,7 +17,6 @@ from tiago_ftc.cli.common import (
     print_table,
     progress,
 )
-from tiago_ftc.cli.early import start_workers_early
 from tiago_ftc.errors import ConfigError
 
 __all__ = ["sweep", "print_sweep_summary"]
@@ -88,11 +87,9 @@ def sweep(
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
     n_jobs = jobs or os.cpu_count() or 1
-    if scheduler is None and n_jobs > 1:  # a first run: the workers import meanwhile
-        start_workers_early(out, experiment, sweep=True)
+    from tiago_ftc.pipeline.runtime import shared_pool
     from tiago_ftc.pipeline.sweep import check_scheduler, execute_sweep, plan_sweep
     from tiago_ftc.pipeline.sweep_summary import summarise_sweep
-    from tiago_ftc.pipeline.workers import shared_pool
 
     if save_traces < 0:
         raise ConfigError(f"must be at least 0, got {save_traces}", key_path="--save-traces")

@@ -252,8 +252,6 @@ TABLE_FIGURE_KINDS = frozenset({"mse_vs_thesis", "step_maxima"})
 def build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, tables: dict):
     """One figure of the spec, or None when none of its runs (or designs) exist.
 
-    Its legends are fixed where they are (:func:`~tiago_ftc.evaluate.plots.freeze_best_legends`).
-
     Parameters
     ----------
     f : FigureSpec
@@ -267,7 +265,6 @@ def build_figure(f: FigureSpec, runs: dict, designs: SynthesisResult | None, tab
 
     fig = _build_figure(f, runs, designs, tables)
     if fig is not None:
-        plots.freeze_best_legends(fig)
         plots.release_layout_engine(fig)
     return fig
 

@@ -2,9 +2,6 @@
 
 from __future__ import annotations
 
-import weakref
-from collections.abc import Callable
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -12,7 +9,6 @@ import matplotlib.layout_engine  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.transforms import Bbox  # noqa: E402
 
 from tiago_ftc.evaluate.metrics import cumulative_abs_error, reconstruct_force  # noqa: E402
 
@@ -84,72 +80,15 @@ FIGURE_DPI = 120
 # of the thesis's figures: 6 % less CPU).
 plt.rcParams["figure.dpi"] = FIGURE_DPI
 
-#: Legends placed with ``loc="best"`` by this module (see :func:`freeze_best_legends`).
-_BEST: weakref.WeakSet = weakref.WeakSet()
+
+def _best_legend(ax, loc: str = "upper right", **kw):
+    """A legend at a fixed place (``loc``): the same on every draw, PNG and PDF alike."""
+    return ax.legend(loc=loc, **kw)
 
 
-def _best_legend(ax, **kw):
-    leg = ax.legend(loc="best", **kw)
-    _BEST.add(leg)
-    return leg
-
-
-def _legend(ax):
-    _best_legend(ax, fontsize=7)
+def _legend(ax, loc: str = "upper right"):
+    _best_legend(ax, loc, fontsize=7)
     ax.grid(True, lw=0.3)
-
-
-def freeze_best_legends(fig: plt.Figure) -> None:
-    """Fix each ``loc="best"`` legend of ``fig`` where "best" places it in the final layout.
-
-    Matplotlib searches the best place again on every draw, counting the vertices of every
-    line in nine candidate boxes: with 6,000-sample traces that is a quarter of a figure's
-    drawing time, and a figure is drawn for its layout, its PNG and its PDF. The search is
-    done once here, with the layout final: the legend gets the named location ("upper
-    right", …) that "best" chooses at :data:`FIGURE_DPI` (near ties can go either way at
-    another resolution), so the PNG is what "best" draws and the PDF agrees with it.
-    """
-    dpi = fig.dpi
-    fig.set_dpi(FIGURE_DPI)
-    try:
-        _freeze_best_legends(fig, fig.canvas.get_renderer())
-    finally:
-        fig.set_dpi(dpi)
-
-
-def _freeze_best_legends(fig: plt.Figure, renderer) -> None:
-    for ax in fig.axes:
-        leg = ax.get_legend()
-        if leg is None or leg not in _BEST:
-            continue
-        best = leg.get_window_extent(renderer)
-        names = [n for n in leg.codes if n != "best"]
-        leg.set_loc(min(names, key=_distance_to(leg, best, renderer)))
-
-
-def _distance_to(leg, best, renderer) -> Callable[[str], float]:
-    """How far the legend would sit from ``best`` (its box where "best" put it), px, at a
-    named location: where matplotlib's own search placed its candidates
-    (``Legend._get_anchored_bbox``, arithmetic on the box's size), or, where that method is
-    missing, by laying the legend out at each location (2 ms each: the legend box's text
-    layout; 1 s over the thesis's figures)."""
-    anchored = getattr(leg, "_get_anchored_bbox", None)
-    if anchored is not None:
-        box = Bbox.from_bounds(0, 0, best.width, best.height)
-        parent = leg.get_bbox_to_anchor()
-
-        def distance(name: str) -> float:
-            x, y = anchored(leg.codes[name], box, parent, renderer)
-            return abs(x - best.x0) + abs(y - best.y0)
-
-        return distance
-
-    def measured(name: str) -> float:
-        leg.set_loc(name)
-        b = leg.get_window_extent(renderer)
-        return abs(b.x0 - best.x0) + abs(b.y0 - best.y0)
-
-    return measured
 
 
 def fig_step_responses(runs: dict, limits: dict | None = None) -> plt.Figure:

@@ -40,18 +40,17 @@ from tiago_ftc.pipeline.run_store import (
     run_paths,
     write_manifest,
 )
+from tiago_ftc.pipeline.runtime import pool_map, warm_shared_pool
 from tiago_ftc.pipeline.synthesis_store import StoredSynthesis, ensure_synthesis
 from tiago_ftc.pipeline.workers import (
     RunTask,
     count_plants,
     parallel_units,
-    pool_map,
     precompile,
     precompile_plants,
     run_task,
     run_tasks,
     start_plant_builds,
-    warm_shared_pool,
 )
 from tiago_ftc.sim.run import check_reference, check_servo_substeps, loop_spec, raise_if_diverged
 
@@ -310,7 +309,7 @@ def execute_batch(
     if tasks_ahead:
         # runs to simulate: the workers start up, and the plants of the hybrid loops compile
         # in the background, while the synthesis runs (the loops of a plant share its library)
-        warm_shared_pool()
+        warm_shared_pool(synthesis=True)
         csv_format.start_build()
         if backend in ("auto", "hybrid"):
             start_plant_builds(

@@ -40,13 +40,13 @@ from tiago_ftc.pipeline.run_store import (
     read_trace,
     run_paths,
 )
+from tiago_ftc.pipeline.runtime import pool_map
 from tiago_ftc.pipeline.synthesis_store import (
     draw_pole_map,
     has_pole_map,
     load_synthesis,
     pole_map_files,
 )
-from tiago_ftc.pipeline.workers import pool_map
 
 __all__ = [
     "EvaluationOutputs",

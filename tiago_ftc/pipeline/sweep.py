@@ -36,14 +36,13 @@ from tiago_ftc.io import (
     write_json,
 )
 from tiago_ftc.pipeline.run_store import write_trace_csv
+from tiago_ftc.pipeline.runtime import pool_map, warm_shared_pool
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.pipeline.workers import (
     ShardTask,
     loop_groups,
-    pool_map,
     precompile,
     run_shard,
-    warm_shared_pool,
 )
 from tiago_ftc.sim.run import check_reference, check_servo_substeps, loop_spec
 

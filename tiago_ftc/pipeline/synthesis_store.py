@@ -147,12 +147,10 @@ def has_pole_map(directory: Path) -> bool:
 def draw_pole_map(result: SynthesisResult, directory: Path) -> None:
     """Draw the pole map of ``result`` into its synthesis folder (atomically, fixed metadata:
     the same designs give the same files, wherever they are drawn)."""
-    from tiago_ftc.evaluate import plots
     from tiago_ftc.evaluate.figures import plot_pole_maps  # matplotlib only when drawing
     from tiago_ftc.pipeline.figures import save_figure
 
     fig = plot_pole_maps(result)
-    plots.freeze_best_legends(fig)  # as every figure of an evaluation (build_figure)
     save_figure(fig, Path(directory) / "pole_map")  # laid out once, not again per file
 
 

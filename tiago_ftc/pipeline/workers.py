@@ -8,7 +8,6 @@ shared object itself comes from the compile cache.
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import time
 from collections.abc import Callable
@@ -27,10 +26,8 @@ from tiago_ftc.pipeline.compile_cache import (
     plant_key,
     start_plant_build,
 )
-from tiago_ftc.pipeline.forkserver import context as _context
-from tiago_ftc.pipeline.forkserver import quietly_starting_workers as _quietly
-from tiago_ftc.pipeline.forkserver import start_fork_server
 from tiago_ftc.pipeline.run_store import write_run
+from tiago_ftc.pipeline.runtime import pool_map
 from tiago_ftc.sim.batch import batch_inputs, simulate_batch
 from tiago_ftc.sim.closed_loop import ClosedLoop, LoopSpec, build_closed_loop, plant_step_function
 from tiago_ftc.sim.codegen import compiler_available
@@ -38,9 +35,7 @@ from tiago_ftc.sim.run import RunResult, simulate
 from tiago_ftc.synthesis.stage import DesignUnit, UnitMapper, UnitResult, solve_unit
 
 __all__ = [
-    "pool_map",
     "parallel_units",
-    "shared_pool",
     "RunTask",
     "ShardTask",
     "run_task",
@@ -52,9 +47,7 @@ __all__ = [
     "count_plants",
     "precompile",
     "precompile_plants",
-    "start_fork_server",
     "start_plant_builds",
-    "warm_shared_pool",
 ]
 
 _LOOPS: dict[tuple[str, str], ClosedLoop] = {}
@@ -366,167 +359,6 @@ def precompile_plants(specs: list[LoopSpec], on_done: Callable[[str], None] | No
     return len(items)
 
 
-def _init_worker(env: dict[str, str] | None = None) -> None:
-    """Pool-worker initializer: Ctrl-C is the parent's to handle (no worker tracebacks), and
-    the parent's environment as it was when the pool started (a forked worker inherits the
-    fork server's, which may be older: a cache folder or compiler set since)."""
-    import os
-    import signal
-
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    if env is not None:
-        os.environ.clear()
-        os.environ.update(env)
-
-
-#: The pool of :func:`shared_pool`, while one is open (this process only).
-_SHARED: dict = {}
-
-
-def _spawn_pool(workers: int, submit: Callable):
-    """A process pool whose workers ignore SIGINT from birth; ``submit(pool)`` (the first
-    tasks, which start the workers) runs with SIGINT ignored in this process too where the
-    workers are spawned (:func:`~tiago_ftc.pipeline.forkserver.quietly_starting_workers`).
-
-    The workers are forks of the fork server (:func:`start_fork_server`), which has imported
-    the numerics once: a worker costs milliseconds instead of 1.2 s of imports (cold thesis
-    batch: 27.4 → 23.6 s of CPU, 15.2 → 13.5 s wall, two interleaved rounds), and it is given
-    this process's environment as it is now. Where there is no fork server, they are spawned.
-
-    An ignored SIGINT survives exec and fork (the fork server starts with it ignored, see
-    :func:`start_fork_server`), and CPython then installs no KeyboardInterrupt handler, so a
-    Ctrl-C that reaches a worker still booting (before its initializer ran) cannot print a
-    traceback.
-    """
-    import os
-    from concurrent.futures import ProcessPoolExecutor
-
-    # never a fork of this process (CasADi and BLAS state do not survive it reliably): forks
-    # of a server that has only imported, or spawned interpreters
-    start_fork_server()
-    pool = ProcessPoolExecutor(
-        max_workers=workers,
-        mp_context=_context(),
-        initializer=_init_worker,
-        initargs=(dict(os.environ),),
-    )
-    return pool, _quietly(lambda: submit(pool))
-
-
-def _terminate(pool) -> None:
-    """Stop a pool now: pending tasks cancelled, workers terminated (Ctrl-C)."""
-    import signal
-    import threading
-
-    # Stopping: a second Ctrl-C must not interrupt the shutdown (or the atexit hooks).
-    if threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
-    procs = list((getattr(pool, "_processes", None) or {}).values())
-    # shutdown() drops its reference to the manager thread: keep one to join below
-    manager = getattr(pool, "_executor_manager_thread", None)
-    pool.shutdown(wait=False, cancel_futures=True)
-    for p in procs:
-        p.terminate()
-    for p in procs:
-        p.join(timeout=1.0)
-    # Let the executor's manager thread notice the dead workers and close its wake-up pipe
-    # now: left running, it races the interpreter's exit hook that writes to that pipe
-    # (an "OSError: Bad file descriptor" traceback at exit).
-    if manager is not None:
-        manager.join(timeout=1.0)
-
-
-@contextlib.contextmanager
-def shared_pool(jobs: int):
-    """Inside the block, every :func:`pool_map` uses one pool of ``jobs`` workers.
-
-    A worker costs a fork (a spawned one, where there is no fork server, about 1.5 s of CPU of
-    interpreter and imports). A command with several parallel phases (compile, runs, figures)
-    starts its workers once, and they keep what they built (loops) from one phase to the
-    next. The pool starts with the first :func:`pool_map` that needs it, so a block with
-    nothing to do in parallel (every run cached) starts none. With ``jobs`` ≤ 1 nothing
-    changes.
-    """
-    if jobs <= 1 or "jobs" in _SHARED:
-        yield
-        return
-    _SHARED["jobs"] = jobs
-    try:
-        yield
-    except BaseException:
-        pool = _SHARED.get("pool")
-        _SHARED.clear()
-        if pool is not None:
-            _terminate(pool)
-        raise
-    else:
-        pool = _SHARED.get("pool")
-        _SHARED.clear()
-        if pool is not None:
-            pool.shutdown(wait=True)
-
-
-def _warm() -> None:
-    """A worker's first task: it has imported this module (and CasADi, NumPy) to run it."""
-
-
-def warm_shared_pool() -> bool:
-    """Prepare the open :func:`shared_pool`'s workers now, in the background (a batch that
-    will simulate calls this before its synthesis): the fork server starts and imports while
-    the synthesis solves (its workers are forked when the first phase needs them); without a
-    fork server the workers themselves are spawned now. Returns whether anything started."""
-    if "jobs" not in _SHARED or "pool" in _SHARED:
-        return False
-    if start_fork_server():  # workers fork from it in milliseconds once it has imported
-        return True
-    jobs = _SHARED["jobs"]
-    pool, _ = _spawn_pool(jobs, lambda p: [p.submit(_warm) for _ in range(jobs)])
-    _SHARED["pool"] = pool
-    return True
-
-
-def pool_map(fn, tasks: list, jobs: int, on_result, meanwhile: Callable | None = None) -> None:
-    """Run ``fn`` over ``tasks`` in a process pool, calling ``on_result`` as each finishes.
-
-    The pool of an open :func:`shared_pool` is used when there is one; else a pool of
-    ``min(jobs, len(tasks))`` workers is started for this call. ``meanwhile()``, if given, runs
-    in this process once ``tasks`` are submitted and returns more tasks for ``fn`` (work that
-    needs something this process computes while the workers start on the first ones).
-
-    On Ctrl-C the pending tasks are cancelled and the workers terminated at once (finished
-    results were already handed to ``on_result``, i.e. stored), then KeyboardInterrupt is
-    re-raised for the CLI to report.
-    """
-    from concurrent.futures import as_completed
-
-    shared = pool = _SHARED.get("pool")
-    try:
-        if shared is not None:  # a later phase may still spawn workers: submit quietly too
-            futures = _quietly(lambda: [shared.submit(fn, t) for t in tasks])
-        elif "jobs" in _SHARED:  # the first parallel phase of a shared_pool block
-            pool, futures = _spawn_pool(_SHARED["jobs"], lambda p: [p.submit(fn, t) for t in tasks])
-            shared = _SHARED["pool"] = pool
-        else:
-            pool, futures = _spawn_pool(
-                min(jobs, len(tasks)), lambda p: [p.submit(fn, t) for t in tasks]
-            )
-        if meanwhile is not None:
-            more = meanwhile()
-            target = shared if shared is not None else pool
-            futures += _quietly(lambda: [target.submit(fn, t) for t in more])
-        for f in as_completed(futures):
-            on_result(f.result())
-    except KeyboardInterrupt:
-        if shared is not None:
-            _SHARED.clear()
-        if pool is not None:  # None: interrupted before the pool existed
-            _terminate(pool)
-        raise
-    else:
-        if shared is None:
-            pool.shutdown(wait=True)
-
-
 def _solve_unit_task(task: tuple) -> tuple[int, UnitResult]:
     """Worker side of :func:`parallel_units`: ``(index, robot, cfg, unit)`` → ``(index, result)``."""
     i, robot, cfg, unit = task
@@ -539,9 +371,8 @@ def parallel_units(robot, cfg, jobs: int) -> UnitMapper | None:
     then everything is solved here, as without it). Each unit is solved by the same code
     wherever it runs, so the designs are the same bits.
 
-    This process does not solve any itself: it would first have to import cvxpy (0.9 s),
-    which a fork server started for a first run has imported already
-    (:func:`~tiago_ftc.pipeline.forkserver.start_fork_server`)."""
+    This process does not solve any itself: the workers' fork server has imported cvxpy
+    (:func:`~tiago_ftc.pipeline.runtime.warm_shared_pool` with ``synthesis``)."""
     if jobs <= 1:
         return None
 
