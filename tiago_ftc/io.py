@@ -10,7 +10,6 @@ import functools
 import hashlib
 import json
 import os
-import re
 import tempfile
 from collections.abc import Callable
 from importlib import metadata
@@ -21,8 +20,6 @@ import numpy as np
 
 __all__ = [
     "atomic_write",
-    "csv_bytes",
-    "csv_text",
     "atomic_write_text",
     "read_json",
     "read_npz_artifact",
@@ -113,49 +110,6 @@ def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
-
-
-def csv_text(
-    df,
-    float_format: str = "%.9g",
-    fast_rows: Callable[[np.ndarray, int], bytes | memoryview | None] | None = None,
-) -> str:
-    """``df.to_csv(index=False, float_format=float_format, lineterminator="\\n")``, faster.
-
-    A run's table (all float columns, no NaN) is formatted row by row with one ``%`` per row,
-    about five times faster than pandas' per-value formatting and the same bytes (tested);
-    anything else goes through pandas. ``fast_rows(values, precision)``, if given, formats such
-    a table's rows for a ``%.<precision>g`` format instead, as ASCII bytes (the compiled
-    formatter of the pipeline, :func:`~tiago_ftc.pipeline.csv_format.format_rows_bytes`: the
-    same bytes again, three times faster); when it returns None the rows are formatted here.
-    """
-    return csv_bytes(df, float_format, fast_rows).decode("utf-8")
-
-
-def csv_bytes(
-    df,
-    float_format: str = "%.9g",
-    fast_rows: Callable[[np.ndarray, int], bytes | memoryview | None] | None = None,
-) -> bytes:
-    """:func:`csv_text` as UTF-8 bytes: a file's content as the formatter wrote it, without a
-    decode and an encode of the whole table (2.8 MB for a 60 s run)."""
-    values = df.to_numpy()
-    plain = (
-        values.dtype == np.float64
-        and not np.isnan(values).any()
-        and all(isinstance(c, str) and not set(c) & set(',"\n\r') for c in df.columns)
-    )
-    if not plain:
-        return df.to_csv(index=False, float_format=float_format, lineterminator="\n").encode()
-    header = (",".join(df.columns) + "\n").encode()
-    digits = re.fullmatch(r"%\.(\d{1,2})g", float_format)
-    if fast_rows is not None and digits and 1 <= int(digits.group(1)) <= 17:
-        body = fast_rows(values, int(digits.group(1)))
-        if body is not None:
-            return b"".join([header, body])
-    fmt = ",".join([float_format] * values.shape[1])
-    rows = [fmt % tuple(r) for r in values.tolist()]
-    return header + "".join(r + "\n" for r in rows).encode()
 
 
 def atomic_write_text(path: str | Path, text: str) -> Path:

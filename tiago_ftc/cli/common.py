@@ -115,6 +115,7 @@ def check_writable(out: Path) -> None:
 
 
 #: ``--backend`` values (tiago_ftc.pipeline.compile_cache.BACKENDS, without importing CasADi).
+TRACE_FORMAT_HELP = "parquet (the default: full precision, units in the schema) | csv (%.9g)."
 BACKEND_HELP = "auto | compiled (generated C) | hybrid (VM + C plant) | vm (CasADi VM)."
 
 
@@ -126,6 +127,13 @@ def check_backend(backend: str) -> None:
         raise ConfigError(
             f"unknown backend {backend!r}; valid: {', '.join(BACKENDS)}", key_path="--backend"
         )
+
+
+def check_trace_format(fmt: str) -> None:
+    """Refuse an unknown ``--trace-format`` (exit 2)."""
+    from tiago_ftc.pipeline.run_store import check_trace_format as check
+
+    check(fmt)
 
 
 def _error_fields(exc: TiagoFtcError) -> dict:

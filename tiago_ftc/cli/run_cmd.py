@@ -10,7 +10,9 @@ from rich.table import Table
 
 from tiago_ftc.cli.common import (
     BACKEND_HELP,
+    TRACE_FORMAT_HELP,
     check_backend,
+    check_trace_format,
     console,
     handle_errors,
     phase_bars,
@@ -50,6 +52,9 @@ def run(
         None, "--duration", help="Override every scenario's duration, s."
     ),
     backend: str = typer.Option("auto", "--backend", help=BACKEND_HELP),
+    trace_format: str = typer.Option(
+        "parquet", "--trace-format", help=TRACE_FORMAT_HELP, show_default=False
+    ),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Synthesize (cached) → simulate (unchanged runs skipped) → evaluate; resumable."""
@@ -63,6 +68,7 @@ def run(
     if duration is not None and duration <= 0:
         raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
     check_backend(backend)
+    check_trace_format(trace_format)
     plan = plan_batch(experiment or DEFAULT_EXPERIMENT, out)
     # one pool of workers for the compile, runs and figures phases (started by the first)
     with shared_pool(n_jobs), progress() as prog:
@@ -90,6 +96,7 @@ def run(
                 jobs=n_jobs,
                 duration=duration,
                 backend=backend,
+                trace_format=trace_format,
                 on_done=done,
                 on_phase=phase,
                 on_compiled=compiled,

@@ -10,7 +10,9 @@ from rich.table import Table
 
 from tiago_ftc.cli.common import (
     BACKEND_HELP,
+    TRACE_FORMAT_HELP,
     check_backend,
+    check_trace_format,
     handle_errors,
     print_json,
     print_table,
@@ -49,6 +51,9 @@ def simulate(
         help="Robot YAML or URDF to simulate instead (structural mismatch; runs named <ctrl>@<plant>).",
     ),
     backend: str = typer.Option("auto", "--backend", help=BACKEND_HELP),
+    trace_format: str = typer.Option(
+        "parquet", "--trace-format", help=TRACE_FORMAT_HELP, show_default=False
+    ),
     experiment: str = typer.Option(
         ADHOC_EXPERIMENT, "--experiment", help="Experiment the runs are stored under."
     ),
@@ -64,6 +69,7 @@ def simulate(
     if duration is not None and duration <= 0:
         raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
     check_backend(backend)
+    check_trace_format(trace_format)
     scen = load_scenario(scenario)
     names = scen.controllers if controller == "all" else [controller]
     ctrls = [load_controller(n) for n in names]
@@ -83,6 +89,7 @@ def simulate(
             seed=seed,
             duration=duration,
             backend=backend,
+            trace_format=trace_format,
             replace=replace,
             plant=plant_cfg,
         )

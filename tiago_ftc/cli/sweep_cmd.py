@@ -78,7 +78,7 @@ def sweep(
     save_traces: int = typer.Option(
         0,
         "--save-traces",
-        help="Also keep the whole trace of the first N runs (traces/*.csv); the others keep "
+        help="Also keep the whole trace of the first N runs (traces/*, in the sweep's format); the others keep "
         "only their row.",
     ),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),

@@ -80,8 +80,8 @@ class SweepConfig(StrictModel):
     shard_size: PositiveInt = Field(50, description="runs per shard file")
     format: Literal["csv", "parquet"] = Field(
         "csv",
-        description="shard and summary files: csv, or parquet (typed columns, one dataset for "
-        "pandas/DuckDB/Polars; needs the 'parquet' extra, pyarrow)",
+        description="shard, summary and saved-trace files: csv, or parquet (typed columns, one "
+        "dataset for pandas/DuckDB/Polars)",
     )
     duration: PositiveFloat | None = Field(None, description="s; overrides the scenario's")
     failure_mse_deg2: PositiveFloat = Field(

@@ -29,7 +29,6 @@ from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.io import remove_partial_files
-from tiago_ftc.pipeline import csv_format
 from tiago_ftc.pipeline.compile_cache import cancel_plant_builds
 from tiago_ftc.pipeline.run_store import (
     check_conflict,
@@ -136,10 +135,10 @@ def plan_batch(path: Path, out: Path) -> BatchPlan:
     return BatchPlan(exp, robot, synth, pairs, Path(out), plants)
 
 
-def _task(plan_out, experiment, robot, synth, stored, scen, ctrl, seed, dur, backend, plant=None):
+def _task(plan_out, experiment, robot, synth, stored, scen, ctrl, seed, dur, backend, plant, fmt):
     resolved = resolved_inputs(robot, synth, scen, ctrl, seed, dur, stored.key, plant)
     spec = loop_spec(robot, synth, scen, ctrl, stored.result, plant)
-    return RunTask(spec, scen, seed, dur, plan_out, experiment, resolved, backend)
+    return RunTask(spec, scen, seed, dur, plan_out, experiment, resolved, backend, fmt)
 
 
 #: A loop simulated for fewer samples than this in a batch runs on the ``hybrid`` backend
@@ -195,8 +194,6 @@ def _execute(
     if compiled:
         precompile(compiled, jobs, on_compiled)
     precompile_plants(hybrid, on_compiled)
-    if tasks:
-        csv_format.available()  # built and installed before the workers write their CSVs
     if on_phase:
         on_phase("runs", len(tasks))
     # the longest runs first, so that no long one starts when the others are done (the rows
@@ -265,11 +262,15 @@ def execute_batch(
     jobs: int = 1,
     duration: float | None = None,
     backend: str = "auto",
+    trace_format: str = "parquet",
     on_done: Callable[[dict], None] | None = None,
     on_phase: Callable[[str, int], None] | None = None,
     on_compiled: Callable[[str], None] | None = None,
 ) -> dict:
     """Synthesize, then run every pair whose inputs changed; write the experiment's manifest.
+
+    Traces are stored as ``trace_format`` (:data:`~tiago_ftc.pipeline.run_store.TRACE_FORMATS`);
+    a stored run in the other format is simulated again.
 
     ``on_phase(name, total)`` is told ``"synthesis"``, ``"compile"`` (the number of loops to
     compile) and ``"runs"`` (the number of runs to simulate) as each phase starts;
@@ -304,13 +305,13 @@ def execute_batch(
     variants = required_variants(plan.synthesis, [c for _, c in plan.pairs])
     plants = plan.plants or [None] * len(plan.pairs)
     tasks_ahead = any(
-        not all(p.is_file() for p in run_paths(out, name, sc.name, c.name)) for sc, c in plan.pairs
+        not all(p.is_file() for p in run_paths(out, name, sc.name, c.name, trace_format))
+        for sc, c in plan.pairs
     )
     if tasks_ahead:
         # runs to simulate: the workers start up, and the plants of the hybrid loops compile
         # in the background, while the synthesis runs (the loops of a plant share its library)
         warm_shared_pool(synthesis=True)
-        csv_format.start_build()
         if backend in ("auto", "hybrid"):
             start_plant_builds(
                 [
@@ -336,9 +337,20 @@ def execute_batch(
     tasks, results = [], []
     for (scen, ctrl), plant in zip(plan.pairs, plants, strict=True):
         t = _task(
-            out, name, plan.robot, plan.synthesis, stored, scen, ctrl, seed, dur, backend, plant
+            out,
+            name,
+            plan.robot,
+            plan.synthesis,
+            stored,
+            scen,
+            ctrl,
+            seed,
+            dur,
+            backend,
+            plant,
+            trace_format,
         )
-        csv, side = run_paths(out, name, scen.name, ctrl.name)
+        csv, side = run_paths(out, name, scen.name, ctrl.name, trace_format)
         rec = read_record(side)
         if rec is not None and rec.key == run_key(t.resolved) and csv.is_file():
             results.append(rec.summary(str(csv), str(side), skipped=True))
@@ -397,8 +409,10 @@ def simulate_runs(
     backend: str = "auto",
     replace: bool = False,
     plant: RobotConfig | None = None,
+    trace_format: str = "parquet",
 ) -> dict:
-    """Ad-hoc runs of one scenario, stored under ``experiment`` (default ``adhoc``).
+    """Ad-hoc runs of one scenario, stored under ``experiment`` (default ``adhoc``), their
+    traces as ``trace_format``.
 
     With ``plant`` the runs are simulated on that robot while the controllers are designed on
     ``robot`` (a structural mismatch); their names get the suffix ``@<plant name>``.
@@ -425,7 +439,18 @@ def simulate_runs(
         controllers = [c.model_copy(update={"name": f"{c.name}@{plant.name}"}) for c in controllers]
     tasks = [
         _task(
-            out, experiment, robot, synthesis, stored, scenario, c, seed, duration, backend, plant
+            out,
+            experiment,
+            robot,
+            synthesis,
+            stored,
+            scenario,
+            c,
+            seed,
+            duration,
+            backend,
+            plant,
+            trace_format,
         )
         for c in controllers
     ]

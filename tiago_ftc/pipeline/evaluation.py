@@ -33,6 +33,7 @@ from tiago_ftc.io import (
 )
 from tiago_ftc.pipeline.run_store import (
     experiment_dir,
+    find_trace,
     list_experiments,
     read_manifest,
     read_record,
@@ -293,9 +294,10 @@ def evaluate_experiment(
     # only when it is not (parsing 67 CSVs costs more than the rest of a warm run)
     records, missing = {}, []
     for item in manifest["runs"]:
-        csv, side = run_paths(out, experiment, item["scenario"], item["controller"])
+        _, side = run_paths(out, experiment, item["scenario"], item["controller"])
         rec = read_record(side)
-        if rec is None or not csv.is_file() or rec.key != item["key"]:
+        csv = find_trace(out, experiment, item["scenario"], item["controller"])
+        if rec is None or csv is None or rec.key != item["key"]:
             missing.append(f"{item['scenario']}/{item['controller']}")
             continue
         records[(item["scenario"], item["controller"])] = (rec, csv)

@@ -3,7 +3,8 @@
 Layout under the results folder ``out``::
 
     <out>/<experiment>/experiment.json              manifest: the runs it lists, their keys
-    <out>/<experiment>/runs/<scenario>/<controller>.csv   one row per sample, SI units
+    <out>/<experiment>/runs/<scenario>/<controller>.parquet   one row per sample, SI units
+                                                    (or .csv: ``trace_format="csv"``)
     <out>/<experiment>/runs/<scenario>/<controller>.json  RunRecord sidecar
 
 A run is identified by experiment, scenario and controller names *and* the hash of its resolved
@@ -14,38 +15,35 @@ replaces it on purpose — an experiment re-running its own changed run does.
 
 from __future__ import annotations
 
-import io
+import json
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
-from tiago_ftc.errors import RunConflictError
-from tiago_ftc.io import (
-    atomic_write,
-    config_hash,
-    csv_bytes,
-    package_versions,
-    read_json,
-    write_json,
-)
-from tiago_ftc.pipeline import csv_format
-from tiago_ftc.pipeline.csv_format import format_rows_bytes
+from tiago_ftc.errors import ConfigError, RunConflictError
+from tiago_ftc.io import atomic_write, config_hash, package_versions, read_json, write_json
+from tiago_ftc.sim.layout import column_unit
 from tiago_ftc.sim.run import RunRecord, RunResult
 
 __all__ = [
     "CSV_FLOAT_FORMAT",
+    "TRACE_FORMATS",
+    "UNITS_KEY",
+    "check_trace_format",
     "experiment_dir",
     "run_paths",
+    "find_trace",
     "resolved_inputs",
     "run_key",
     "read_record",
     "check_conflict",
     "write_run",
-    "write_trace_csv",
+    "write_trace",
+    "read_trace",
+    "trace_units",
     "read_run",
     "read_manifest",
     "write_manifest",
@@ -54,6 +52,19 @@ __all__ = [
 #: Nine significant digits: sub-µrad resolution at a third of the file size of full precision.
 CSV_FLOAT_FORMAT = "%.9g"
 MANIFEST = "experiment.json"
+#: Formats a run's trace is stored in, the default first (the file's suffix names it).
+TRACE_FORMATS = ("parquet", "csv")
+#: Key of the Parquet schema metadata that holds the columns' units (JSON: column → unit).
+UNITS_KEY = b"tiago_ftc.units"
+
+
+def check_trace_format(fmt: str, key_path: str = "--trace-format") -> str:
+    """``fmt`` if it is one of :data:`TRACE_FORMATS`, else a :class:`ConfigError` (exit 2)."""
+    if fmt not in TRACE_FORMATS:
+        raise ConfigError(
+            f"expected one of {', '.join(TRACE_FORMATS)}, got {fmt!r}", key_path=key_path
+        )
+    return fmt
 
 
 def experiment_dir(out: Path, experiment: str) -> Path:
@@ -61,10 +72,21 @@ def experiment_dir(out: Path, experiment: str) -> Path:
     return Path(out) / experiment
 
 
-def run_paths(out: Path, experiment: str, scenario: str, controller: str) -> tuple[Path, Path]:
-    """(csv, sidecar) paths of a run."""
+def run_paths(
+    out: Path, experiment: str, scenario: str, controller: str, trace_format: str = "parquet"
+) -> tuple[Path, Path]:
+    """(trace, sidecar) paths of a run whose trace is stored as ``trace_format``."""
     d = experiment_dir(out, experiment) / "runs" / scenario
-    return d / f"{controller}.csv", d / f"{controller}.json"
+    return d / f"{controller}.{trace_format}", d / f"{controller}.json"
+
+
+def find_trace(out: Path, experiment: str, scenario: str, controller: str) -> Path | None:
+    """The stored trace of a run, whichever of :data:`TRACE_FORMATS` it is in, or None."""
+    for fmt in TRACE_FORMATS:
+        path = run_paths(out, experiment, scenario, controller, fmt)[0]
+        if path.is_file():
+            return path
+    return None
 
 
 def resolved_inputs(
@@ -127,19 +149,64 @@ def check_conflict(out: Path, experiment: str, scenario: str, controller: str, k
         )
 
 
-def write_trace_csv(path: Path, data: pd.DataFrame) -> Path:
-    """A run's trace as CSV (:data:`CSV_FLOAT_FORMAT`), written atomically from the compiled
-    formatter's bytes (Python's formatting where there is no compiler: the same bytes)."""
-    body = csv_bytes(data, CSV_FLOAT_FORMAT, format_rows_bytes)
-    return atomic_write(path, lambda p: p.write_bytes(body))
+def write_trace(path: Path, data: pd.DataFrame) -> Path:
+    """A run's trace, atomically, in the format its suffix names.
+
+    Parquet (pyarrow): every value as computed (float64), the columns' units in the schema
+    metadata (:data:`UNITS_KEY`). CSV: :data:`CSV_FLOAT_FORMAT`, a header row, no index.
+    """
+    path = Path(path)
+    if path.suffix == ".parquet":
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        table = pa.Table.from_pandas(data, preserve_index=False)
+        units = {c: column_unit(c) for c in data.columns}
+        meta = dict(table.schema.metadata or {}) | {UNITS_KEY: json.dumps(units).encode()}
+        table = table.replace_schema_metadata(meta)
+        return atomic_write(path, lambda p: pq.write_table(table, p, compression="zstd"))
+    if path.suffix == ".csv":
+        return atomic_write(
+            path,
+            lambda p: data.to_csv(
+                p, index=False, float_format=CSV_FLOAT_FORMAT, lineterminator="\n"
+            ),
+        )
+    raise ValueError(f"no trace format for {path.name!r} (expected {TRACE_FORMATS})")
+
+
+def read_trace(path: Path) -> pd.DataFrame:
+    """A stored trace (``t`` and the log columns, SI units), Parquet or CSV by its suffix."""
+    path = Path(path)
+    if path.suffix == ".parquet":
+        return pd.read_parquet(path, engine="pyarrow")
+    return pd.read_csv(path)
+
+
+def trace_units(path: Path) -> dict[str, str]:
+    """The units stored with a Parquet trace (column → unit); empty for a CSV."""
+    if Path(path).suffix != ".parquet":
+        return {}
+    import pyarrow.parquet as pq
+
+    meta = pq.read_schema(path).metadata or {}
+    return json.loads(meta.get(UNITS_KEY, b"{}"))
 
 
 def write_run(
-    out: Path, experiment: str, result: RunResult, resolved: dict
+    out: Path, experiment: str, result: RunResult, resolved: dict, trace_format: str = "parquet"
 ) -> tuple[RunRecord, Path, Path]:
-    """Write the CSV and its sidecar atomically; returns the record and both paths."""
-    csv, side = run_paths(out, experiment, result.scenario, result.controller)
-    write_trace_csv(csv, result.data)
+    """Write the trace and its sidecar atomically; returns the record and both paths.
+
+    A trace of the run in the other format is removed: one run, one trace.
+    """
+    trace, side = run_paths(out, experiment, result.scenario, result.controller, trace_format)
+    write_trace(trace, result.data)
+    for fmt in TRACE_FORMATS:
+        if fmt != trace_format:
+            run_paths(out, experiment, result.scenario, result.controller, fmt)[0].unlink(
+                missing_ok=True
+            )
     rec = RunRecord(
         experiment=experiment,
         scenario=result.scenario,
@@ -158,40 +225,17 @@ def write_run(
         resolved_config=resolved,
     )
     write_json(side, rec.model_dump(mode="json"))
-    return rec, csv, side
-
-
-def read_trace(csv: Path) -> pd.DataFrame:
-    """A stored run's trace (its CSV: ``t`` and the log columns, SI units).
-
-    The frame ``pandas.read_csv`` gives, bit for bit (tested), read by the compiled parser
-    (:func:`~tiago_ftc.pipeline.csv_format.parse_rows`: 9.5 instead of 20.5 ms for a 60 s
-    run; the evaluation reads every run, and the figure workers read theirs again), or by
-    pandas itself where that parser is missing or the file is not one of ours.
-    """
-    raw = Path(csv).read_bytes()
-    head, sep, body = raw.partition(b"\n")
-    names = head.decode("utf-8", errors="replace").split(",")
-    simple = sep and body and b'"' not in head and len(set(names)) == len(names)
-    got = csv_format.parse_rows(body, len(names)) if simple else None
-    if got is None:
-        return pd.read_csv(io.BytesIO(raw))
-    values, integers = got
-    if integers.any() and np.abs(values[:, integers]).max(initial=0.0) >= 2.0**53:
-        return pd.read_csv(io.BytesIO(raw))  # integers beyond a double's: pandas decides
-    cols = np.asfortranarray(values)  # each column contiguous, as read_csv builds them
-    return pd.DataFrame(
-        {n: cols[:, j].astype(np.int64) if integers[j] else cols[:, j] for j, n in enumerate(names)}
-    )
+    return rec, trace, side
 
 
 def read_run(out: Path, experiment: str, scenario: str, controller: str):
     """(RunRecord, DataFrame) of a stored run, or None when it is missing or incomplete."""
-    csv, side = run_paths(out, experiment, scenario, controller)
+    _, side = run_paths(out, experiment, scenario, controller)
     rec = read_record(side)
-    if rec is None or not csv.is_file():
+    trace = find_trace(out, experiment, scenario, controller)
+    if rec is None or trace is None:
         return None
-    return rec, read_trace(csv)
+    return rec, read_trace(trace)
 
 
 def read_manifest(out: Path, experiment: str) -> dict | None:

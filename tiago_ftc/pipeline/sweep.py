@@ -35,7 +35,7 @@ from tiago_ftc.io import (
     remove_partial_files,
     write_json,
 )
-from tiago_ftc.pipeline.run_store import write_trace_csv
+from tiago_ftc.pipeline.run_store import write_trace
 from tiago_ftc.pipeline.runtime import pool_map, warm_shared_pool
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.pipeline.workers import (
@@ -48,7 +48,6 @@ from tiago_ftc.sim.run import check_reference, check_servo_substeps, loop_spec
 
 __all__ = [
     "write_table",
-    "write_trace",
     "SweepPlan",
     "sweep_loops",
     "plan_sweep",
@@ -153,8 +152,6 @@ def plan_sweep(path: Path, out: Path) -> SweepPlan:
     scen = load_scenario(resolve_relative(cfg.scenario, base_dir))
     ctrls = [load_controller(resolve_relative(c, base_dir)) for c in cfg.controllers]
     required_variants(synth, ctrls, file=str(path))
-    if cfg.format == "parquet":
-        _require_pyarrow()
     runs = sample_runs(cfg)
     _check_first_run(path, cfg, scen, runs)
     check_servo_substeps(scen, robot, synth.ts, file=str(path))
@@ -267,15 +264,6 @@ def _shard_path(directory: Path, shard: int, fmt: str = "csv") -> Path:
     return directory / "shards" / f"shard-{shard:05d}.{fmt}"
 
 
-def _require_pyarrow() -> None:
-    try:
-        import pyarrow  # noqa: F401
-    except ImportError:
-        raise ConfigError(
-            "format: parquet needs pyarrow: pip install 'tiago-ftc[parquet]'", key_path="format"
-        ) from None
-
-
 def _column_type(name: str):
     """The type of a sweep table column, the same in every shard (one Parquet schema)."""
     if name in ("run", "noise_seed"):
@@ -308,11 +296,6 @@ def write_table(path: Path, df: pd.DataFrame) -> None:
         atomic_write(
             path, lambda p: df.to_csv(p, index=False, float_format="%.12g", lineterminator="\n")
         )
-
-
-def write_trace(path: Path, data: pd.DataFrame) -> None:
-    """One run's whole trace, as a thesis run's CSV (``t`` and the log columns, SI units)."""
-    write_trace_csv(path, data)
 
 
 def read_shards(directory: Path) -> pd.DataFrame:
@@ -350,7 +333,7 @@ def execute_sweep(
     on_shard : callable, optional
         ``(rows_in_shard, failures_in_shard, shards_done)`` after each shard (progress).
     save_traces : int
-        The first this many runs also keep their whole trace (``traces/run-<i>-<controller>.csv``,
+        The first this many runs also keep their whole trace (``traces/run-<i>-<controller>.<format>``,
         the columns of a thesis run); the others keep only their row.
     on_phase : callable, optional
         ``(name, total)`` as ``"synthesis"``, ``"compile"`` (loops) and ``"shards"`` start.
@@ -433,7 +416,7 @@ def execute_sweep(
         df = _typed_frame(result["rows"])
         # traces first: a shard file marks the shard (and its traces) finished
         for (run, ctrl), trace in sorted(result.get("traces", {}).items()):
-            write_trace(d / "traces" / f"run-{run:05d}-{ctrl}.csv", trace)
+            write_trace(d / "traces" / f"run-{run:05d}-{ctrl}.{cfg.format}", trace)
         write_table(_shard_path(d, result["shard"], cfg.format), df)
         done += 1
         if on_shard:

@@ -81,6 +81,7 @@ class RunTask:
     experiment: str
     resolved: dict
     backend: str
+    trace_format: str = "parquet"
 
 
 def run_task(task: RunTask) -> dict:
@@ -94,8 +95,8 @@ def run_task(task: RunTask) -> dict:
         seed=task.seed,
         duration=task.duration,
     )
-    rec, csv, side = write_run(task.out, task.experiment, res, task.resolved)
-    return rec.summary(str(csv), str(side), skipped=False)
+    rec, trace, side = write_run(task.out, task.experiment, res, task.resolved, task.trace_format)
+    return rec.summary(str(trace), str(side), skipped=False)
 
 
 def run_tasks(tasks: list[RunTask]) -> list[dict]:

@@ -13,7 +13,46 @@ from functools import cached_property
 import casadi as ca
 import numpy as np
 
-__all__ = ["LoopLayout"]
+__all__ = ["LoopLayout", "column_unit"]
+
+#: Units of the logged signals (SI), by log block; see :func:`column_unit`.
+LOG_UNITS = {
+    "t": "s",
+    "q": "rad",
+    "qd": "rad/s",
+    "theta_des": "rad",
+    "dtheta_des": "rad/s",
+    "dtheta1_hat": "rad/s",
+    "tau": "N·m",
+    "f": "N·m",
+    "f_hat": "N·m",
+    "xI": "rad",  # the summed position error, times the integral gain κ (1 or Ts s)
+    "tauf": "N·m",
+    "u_f": "N·m",
+    "z": "premise (see `tiago-ftc model`)",
+    "h": "1",
+    "x_hat": ("rad/s", "rad/s", "rad", "rad"),
+    "force": "N",
+    "phi": "rad",
+    "y_meas": ("rad/s", "rad", "rad"),
+    "tau_cmd": "N·m",
+    "current": "mA",
+    "tau_servo": "N·m",
+}
+
+
+def column_unit(column: str) -> str:
+    """The unit of a trace column (``""`` for a column that is no logged signal)."""
+    if column == "t":
+        return LOG_UNITS["t"]
+    # every layout names its columns the same way; the largest one names them all
+    for block, names in LoopLayout(
+        6, 9, 5, 32, 1, with_hardware=True, with_actuator=True
+    ).log_blocks:
+        if column in names:
+            unit = LOG_UNITS[block]
+            return unit if isinstance(unit, str) else unit[names.index(column)]
+    return ""
 
 
 @dataclass(frozen=True)
