@@ -30,7 +30,7 @@ from tiago_ftc.evaluate.metrics import (
     state_maxima,
 )
 from tiago_ftc.model.dynamics import HeadDynamics, force_vector
-from tiago_ftc.pipeline.run_store import resolved_inputs, write_manifest, write_run
+from tiago_ftc.pipeline.run_store import read_trace, resolved_inputs, write_manifest, write_run
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.run import RunResult
 
@@ -276,7 +276,7 @@ def test_batch_end_to_end_2s(thesis_batch):
     rows = [ln for ln in md.splitlines() if ln.startswith("- complete-pose ")]
     assert rows, "no complete-pose row beyond the tolerance in a 2 s run"
     # the first half's MSE, recomputed from the stored trace
-    tr = pd.read_csv(out / "runs" / "no-fault" / "complete-pose.csv")
+    tr = read_trace(out / "runs" / "no-fault" / "complete-pose.parquet")
     half = len(tr) // 2
     row = mse[(mse.scenario == "no-fault") & (mse.controller == "complete-pose")]
     for j in (1, 2):
@@ -398,7 +398,7 @@ def test_every_runs_limit_flags_agree_with_its_samples(thesis_batch):
     n_flagged = 0
     for side in sorted((out / "thesis" / "runs").glob("*/*.json")):
         rec = json.loads(side.read_text())
-        d = pd.read_csv(side.with_suffix(".csv"))
+        d = read_trace(side.with_suffix(".parquet"))
         robot = RobotConfig.model_validate(rec["resolved_config"]["robot"])
         x = d[["dtheta1", "dtheta2", "theta1", "theta2"]].to_numpy()
         z = np.column_stack([p(x) for p in prem])
@@ -522,8 +522,8 @@ def test_adhoc_runs_never_touch_the_experiment(thesis_batch, tmp_path):
     r1 = runner.invoke(app, ["simulate", "--scenario", str(new_name), *common])
     r2 = runner.invoke(app, ["simulate", "--scenario", str(same_name), *common])
     assert r1.exit_code == 0 and r2.exit_code == 0, r1.output + r2.output
-    assert (out / "adhoc" / "runs" / "my-mass" / "complete.csv").is_file()
-    assert (out / "adhoc" / "runs" / "mass-on-top" / "complete.csv").is_file()
+    assert (out / "adhoc" / "runs" / "my-mass" / "complete.parquet").is_file()
+    assert (out / "adhoc" / "runs" / "mass-on-top" / "complete.parquet").is_file()
     # the same name with other inputs into the thesis experiment is refused, nothing written
     r3 = runner.invoke(
         app, ["simulate", "--scenario", str(same_name), *common, "--experiment", "thesis"]

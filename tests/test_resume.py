@@ -9,12 +9,12 @@ import sys
 import time
 from pathlib import Path
 
-import pandas as pd
 import pytest
 import yaml
 
 from tests.conftest import interrupt_when
 from tiago_ftc.config.loader import CONFIG_ROOT
+from tiago_ftc.pipeline.run_store import read_trace
 from tiago_ftc.pipeline.runtime import GC_THRESHOLDS
 
 CONTROLLERS = ["complete", "complete-pio", "no-integral", "pid"]
@@ -60,10 +60,10 @@ def test_interrupted_batch_resumes_without_truncated_files(tmp_path):
     skipped = [(r["scenario"], r["controller"]) for r in js["runs"] if r["skipped"]]
     assert len(skipped) >= len(done_before)
     assert not list(out.rglob("*.tmp"))
-    for csv in runs_dir.glob("*/*.csv"):
-        d = pd.read_csv(csv)
+    for trace in runs_dir.glob("*/*.parquet"):
+        d = read_trace(trace)
         assert len(d) == 300 and d.columns[0] == "t" and "h4" in d.columns and "h5" not in d.columns
-    assert len(list(runs_dir.glob("*/*.csv"))) == n_runs
+    assert len(list(runs_dir.glob("*/*.parquet"))) == n_runs
 
 
 @pytest.mark.slow
@@ -92,7 +92,7 @@ def test_ctrl_c_stops_a_run_within_two_seconds(tmp_path):
     done = list(runs_dir.glob("*/*.json"))
     assert done and len(done) < 12
     for side in done:  # every kept run is whole: its CSV has every sample
-        assert len(pd.read_csv(side.with_suffix(".csv"))) == 3000
+        assert len(read_trace(side.with_suffix(".parquet"))) == 3000
     assert not list(out.rglob("*.tmp")) and not list(out.rglob("*.part"))
 
 

@@ -19,6 +19,7 @@ from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.model.dynamics import derive_plant, force_vector
 from tiago_ftc.pipeline.batch import simulate_one
+from tiago_ftc.pipeline.run_store import read_trace, trace_units
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.sim.closed_loop import LoopSpec, _plant_rk4
 from tiago_ftc.sim.layout import LoopLayout
@@ -343,7 +344,7 @@ def _noisy_scenario(tmp_path):
     return p
 
 
-def test_same_seed_gives_byte_identical_csv(tmp_path):
+def test_same_seed_gives_byte_identical_traces(tmp_path):
     scen = _noisy_scenario(tmp_path)
 
     def csv_bytes(out, seed):
@@ -362,7 +363,7 @@ def test_same_seed_gives_byte_identical_csv(tmp_path):
         ]
         res = runner.invoke(app, args)
         assert res.exit_code == 0, res.output
-        return (out / "adhoc" / "runs" / "noisy" / "complete-pio.csv").read_bytes()
+        return (out / "adhoc" / "runs" / "noisy" / "complete-pio.parquet").read_bytes()
 
     first, second = csv_bytes(tmp_path / "out0", 7), csv_bytes(tmp_path / "out1", 7)
     assert first == second
@@ -395,8 +396,9 @@ def test_cli_simulate_json_files_and_sidecar(tmp_path):
     ]
     for r in js["runs"]:
         assert r["steps"] == 200 and not r["diverged"] and len(r["mse_deg2"]) == 2
-        header = open(r["csv"]).readline().strip().split(",")
-        assert header == ["t", *LOG_COLUMNS]
+        assert r["trace"] == r["csv"] and r["trace"].endswith(".parquet")
+        assert list(read_trace(r["trace"]).columns) == ["t", *LOG_COLUMNS]
+        assert set(trace_units(r["trace"])) == {"t", *LOG_COLUMNS}
         side = json.loads(open(r["sidecar"]).read())
         assert {"key", "seed", "versions", "resolved_config", "diverged", "wall_time_s"} <= set(
             side

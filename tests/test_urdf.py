@@ -17,6 +17,7 @@ from tiago_ftc.config.loader import CONFIG_ROOT, default_config_path, load_confi
 from tiago_ftc.config.models import SynthesisConfig
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.pipeline.run_store import read_trace
 from tiago_ftc.takagi_sugeno.model import build_ts_model
 
 runner = CliRunner()
@@ -320,9 +321,8 @@ def test_reference_beyond_a_limit_is_refused_unless_clipped(tmp_path):
         app, ["simulate", "--scenario", str(_scenario(tmp_path, 80.0, clip=True)), *args[1:]]
     )
     assert res.exit_code == 0, res.output
-    import pandas as pd
 
-    d = pd.read_csv(out / "adhoc" / "runs" / "far" / "complete.csv")
+    d = read_trace(out / "adhoc" / "runs" / "far" / "complete.parquet")
     assert np.rad2deg(d.theta1_des).max() <= 75.0 + 1e-6  # the CSV keeps 9 significant digits
     assert np.rad2deg(d.theta1_des).max() == pytest.approx(75.0)
 
@@ -344,9 +344,8 @@ def test_structural_mismatch_runs_on_the_plant(tmp_path):
     nom = json.loads(nominal.stdout)["runs"][0]
     # a different plant gives different numbers, and the loop still tracks
     assert run["mse_deg2"] != nom["mse_deg2"] and max(run["mse_deg2"]) < 1.0
-    import pandas as pd
 
-    d = pd.read_csv(run["csv"])
+    d = read_trace(run["trace"])
     plant = HeadDynamics.from_file(TIAGO_YAML)
     # the plant's torque limits saturate the applied torque (2.77 N·m on the tilt joint)
     assert np.abs(d.tau2).max() <= plant.chain.torque_limits[1] + 1e-12

@@ -131,14 +131,18 @@ def _inline_servos(data: dict, path: Path) -> dict:
 
 
 def _inline_fault_table(data: dict, path: Path) -> dict:
-    """Read a ``fault.magnitude.csv`` table into ``samples`` (errors name row and column)."""
-    mag = ((data.get("fault") or {}).get("magnitude")) or {}
-    if not isinstance(mag, dict) or mag.get("kind") != "table" or not mag.get("csv"):
+    """Read a ``fault.magnitude.csv`` table into ``samples`` (errors name row and column).
+
+    Anything that is not a table fault is left to the model's validation, which names it.
+    """
+    fault = data.get("fault") if isinstance(data, dict) else None
+    mag = fault.get("magnitude") if isinstance(fault, dict) else None
+    if not isinstance(mag, dict) or mag.get("kind") != "table" or mag.get("csv") is None:
         return data
     f = _table_path(mag["csv"], path, "fault table", "fault.magnitude.csv")
     cols = _read_table(f, "fault table", ("t", "force"), ("phi_deg",))
     out = dict(data)
-    out["fault"] = dict(data["fault"])
+    out["fault"] = dict(fault)
     out["fault"]["magnitude"] = {**mag, "samples": cols}
     return out
 
@@ -147,7 +151,7 @@ def _inline_reference_table(data: dict, path: Path) -> dict:
     """Read a ``reference.table.csv`` trajectory into ``samples`` (errors name row and column)."""
     ref = data.get("reference") if isinstance(data, dict) else None
     table = ref.get("table") if isinstance(ref, dict) and ref.get("kind") == "table" else None
-    if not isinstance(table, dict) or not table.get("csv"):
+    if not isinstance(table, dict) or table.get("csv") is None:
         return data
     f = _table_path(table["csv"], path, "reference table", "reference.table.csv")
     cols = _read_table(
@@ -159,8 +163,15 @@ def _inline_reference_table(data: dict, path: Path) -> dict:
     return {**data, "reference": {**ref, "table": {**table, "samples": cols}}}
 
 
-def _table_path(value: str, path: Path, what: str, key_path: str) -> Path:
-    """``value`` relative to the scenario file ``path``; missing: exit 2 naming the key."""
+def _table_path(value: object, path: Path, what: str, key_path: str) -> Path:
+    """``value`` relative to the scenario file ``path``; not a path, or missing: exit 2
+    naming the key."""
+    if not isinstance(value, str) or not value:
+        raise ConfigError(
+            f"expected the path of a CSV file (a string), got {value!r}",
+            file=str(path),
+            key_path=key_path,
+        )
     f = Path(value)
     f = f if f.is_absolute() else path.resolve().parent / f
     if not f.is_file():

@@ -149,14 +149,19 @@ class RunRecord(BaseModel):
     def synthesis_hash(self) -> str | None:
         return self.resolved_config.get("synthesis_hash")
 
-    def summary(self, csv: str, sidecar: str, skipped: bool) -> dict:
-        """The per-run summary of ``simulate --json`` / ``run --json`` (SPEC §12.2)."""
+    def summary(self, trace: str, sidecar: str, skipped: bool) -> dict:
+        """The per-run summary of ``simulate --json`` / ``run --json`` (SPEC §12.2).
+
+        ``trace`` is the stored trace file (Parquet or CSV); ``csv`` names the same file, the
+        key scripts written for CSV-only traces read.
+        """
         return {
             "experiment": self.experiment,
             "scenario": self.scenario,
             "controller": self.controller,
             "key": self.key,
-            "csv": csv,
+            "trace": trace,
+            "csv": trace,
             "sidecar": sidecar,
             "diverged": self.diverged,
             "diverged_at_s": self.diverged_at_s,
