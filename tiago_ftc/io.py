@@ -63,7 +63,7 @@ def config_hash(obj: Any, length: int = 16) -> str:
 def package_versions() -> dict[str, str]:
     """Installed versions of the packages whose numbers a result depends on.
 
-    Read once per process (each lookup parses a METADATA file: ≈ 10 ms a run otherwise).
+    Read once per process: each lookup parses a METADATA file.
     """
     return dict(_package_versions())
 

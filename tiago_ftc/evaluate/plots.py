@@ -74,10 +74,8 @@ COLORS = _BASE_COLORS
 
 #: Resolution the figures are rendered at (PNG, and the PDF's raster parts), dpi.
 FIGURE_DPI = 120
-# Figures are laid out at the resolution they are saved at: tight_layout, the legend search
-# and the PNG then draw with one and the same Agg renderer, whose text metrics are cached per
-# renderer (at matplotlib's default 100 dpi each had its own; interleaved in one process, all
-# of the thesis's figures: 6 % less CPU).
+# Figures are laid out at the resolution they are saved at: the layout and the PNG then use
+# one Agg renderer, whose text metrics are cached per renderer.
 plt.rcParams["figure.dpi"] = FIGURE_DPI
 
 
@@ -460,8 +458,8 @@ def _decade_ticks(ax) -> None:
     without minor ticks, when it spans two decades or more (else it keeps matplotlib's ticks,
     whose minor labels are then the only ones).
 
-    Same labels; mathtext parses every distinct label once per backend and resolution (about
-    20 ms each), and the minor ticks of MSEs spanning nine decades are 70 tick objects a panel,
+    Same labels; mathtext parses every distinct label once per backend and resolution, and
+    the minor ticks of MSEs spanning nine decades are 70 tick objects a panel,
     built again at every layout and draw.
     """
     lo, hi = ax.get_ylim()

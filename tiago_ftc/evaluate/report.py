@@ -127,104 +127,137 @@ def _ablation_cause(hwt: pd.DataFrame, controller: str) -> str:
     return "each effect alone, mass-on-top (largest f̂ error first) — " + "; ".join(parts)
 
 
-def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
-    """The report's headline: each claim, its tolerance, the number and pass/fail.
-
-    Computed from the tables only; a claim whose runs are absent is left out. ``status`` is
-    ``pass``, ``fail`` or ``info`` (a number shown without a verdict).
-    """
+def _claims_thesis_reproduction(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+    """The thesis's reading against Tables 7.4–7.6: within the tolerance, above the floor,
+    and θ1 unchanged by a tilt-only load."""
     rows: list[dict] = []
     mse = tables.get("mse", pd.DataFrame())
+    if not len(mse):
+        return rows
     tol, floor = spec.ratio_tolerance, spec.ratio_floor
-    if len(mse):
-        like = mse[(mse.controller == spec.thesis_controller) & mse.like_for_like]
-        if len(like):
-            worst = like.loc[like.ratio_to_thesis.abs().idxmax()]
-            within = like[(like.ratio_to_thesis <= tol) & (like.ratio_to_thesis >= 1 / tol)]
-            above_floor = like[(like.ratio_to_thesis > floor) | (like.ratio_to_thesis < 1 / floor)]
+    like = mse[(mse.controller == spec.thesis_controller) & mse.like_for_like]
+    if len(like):
+        worst = like.loc[like.ratio_to_thesis.abs().idxmax()]
+        within = like[(like.ratio_to_thesis <= tol) & (like.ratio_to_thesis >= 1 / tol)]
+        above_floor = like[(like.ratio_to_thesis > floor) | (like.ratio_to_thesis < 1 / floor)]
+        rows.append(
+            _claim(
+                f"{spec.thesis_controller} (thesis reading) reproduces Tables 7.4–7.6",
+                f"every row within {tol:g}× of the thesis",
+                f"{len(within)} of {len(like)} rows; worst {worst.scenario}/{worst.joint} "
+                f"{worst.mse_deg2:.3g} vs {worst.thesis_mse_deg2:.3g} deg² "
+                f"({worst.ratio_to_thesis:.2g}×)",
+                "pass" if len(within) == len(like) else "fail",
+                "rows beyond the tolerance are explained below",
+            )
+        )
+        rows.append(
+            _claim(
+                f"{spec.thesis_controller}: no row beyond the hard floor",
+                f"within {floor:g}×",
+                f"{len(like) - len(above_floor)} of {len(like)} rows",
+                "pass" if not len(above_floor) else "fail",
+            )
+        )
+        nf = like[like.scenario == "no-fault"].set_index("joint").mse_deg2
+        mt = like[like.scenario == "mass-on-top"].set_index("joint").mse_deg2
+        if "theta1" in nf and "theta1" in mt:
+            change = abs(mt["theta1"] - nf["theta1"]) / max(nf["theta1"], 1e-12)
             rows.append(
                 _claim(
-                    f"{spec.thesis_controller} (thesis reading) reproduces Tables 7.4–7.6",
-                    f"every row within {tol:g}× of the thesis",
-                    f"{len(within)} of {len(like)} rows; worst {worst.scenario}/{worst.joint} "
-                    f"{worst.mse_deg2:.3g} vs {worst.thesis_mse_deg2:.3g} deg² "
-                    f"({worst.ratio_to_thesis:.2g}×)",
-                    "pass" if len(within) == len(like) else "fail",
-                    "rows beyond the tolerance are explained below",
+                    "A tilt-only load leaves θ1 unchanged (Tables 7.4/7.5)",
+                    "θ1 MSE changes by ≤ 10 %",
+                    f"{nf['theta1']:.4g} → {mt['theta1']:.4g} deg² ({100 * change:.2g} %)",
+                    "pass" if change <= 0.10 else "fail",
                 )
             )
+    return rows
+
+
+def _claims_our_reading(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+    """Our reading and the literal one: θ1 under the mass at or below the thesis's complete
+    scheme."""
+    rows: list[dict] = []
+    mse = tables.get("mse", pd.DataFrame())
+    if not len(mse):
+        return rows
+    for name, label in (
+        (spec.trajectory_controller, "our reading"),
+        (spec.literal_controller, "eqs. 4.10 and 5.10 as printed"),
+    ):
+        r = mse[
+            (mse.controller == name) & (mse.scenario == "mass-on-top") & (mse.joint == "theta1")
+        ]
+        if name and len(r) and not np.isnan(r.iloc[0].thesis_complete_mse_deg2):
+            r = r.iloc[0]
+            th = r.thesis_complete_mse_deg2
+            ok = r.mse_deg2 <= th
+            literal = name == spec.literal_controller
             rows.append(
                 _claim(
-                    f"{spec.thesis_controller}: no row beyond the hard floor",
-                    f"within {floor:g}×",
-                    f"{len(like) - len(above_floor)} of {len(like)} rows",
-                    "pass" if not len(above_floor) else "fail",
+                    f"{name} ({label}): θ1 under the mass at or below the thesis",
+                    f"≤ {th:.4g} deg² (thesis complete)",
+                    f"{r.mse_deg2:.4g} deg²",
+                    "pass" if ok else ("info" if literal else "fail"),
+                    ""
+                    if ok or not literal
+                    else "the tilt load is not along the literal R̄: it perturbs θ̂̇1",
                 )
             )
-            nf = like[like.scenario == "no-fault"].set_index("joint").mse_deg2
-            mt = like[like.scenario == "mass-on-top"].set_index("joint").mse_deg2
-            if "theta1" in nf and "theta1" in mt:
-                change = abs(mt["theta1"] - nf["theta1"]) / max(nf["theta1"], 1e-12)
-                rows.append(
-                    _claim(
-                        "A tilt-only load leaves θ1 unchanged (Tables 7.4/7.5)",
-                        "θ1 MSE changes by ≤ 10 %",
-                        f"{nf['theta1']:.4g} → {mt['theta1']:.4g} deg² ({100 * change:.2g} %)",
-                        "pass" if change <= 0.10 else "fail",
-                    )
-                )
-        for name, label in (
-            (spec.trajectory_controller, "our reading"),
-            (spec.literal_controller, "eqs. 4.10 and 5.10 as printed"),
-        ):
-            r = mse[
-                (mse.controller == name) & (mse.scenario == "mass-on-top") & (mse.joint == "theta1")
-            ]
-            if name and len(r) and not np.isnan(r.iloc[0].thesis_complete_mse_deg2):
-                r = r.iloc[0]
-                th = r.thesis_complete_mse_deg2
-                ok = r.mse_deg2 <= th
-                literal = name == spec.literal_controller
-                rows.append(
-                    _claim(
-                        f"{name} ({label}): θ1 under the mass at or below the thesis",
-                        f"≤ {th:.4g} deg² (thesis complete)",
-                        f"{r.mse_deg2:.4g} deg²",
-                        "pass" if ok else ("info" if literal else "fail"),
-                        ""
-                        if ok or not literal
-                        else "the tilt load is not along the literal R̄: it perturbs θ̂̇1",
-                    )
-                )
-        cand = spec.candidate_controller
-        c = mse[(mse.controller == cand) & mse.thesis_complete_mse_deg2.notna()] if cand else []
-        if cand and len(c):
-            better = c[c.mse_deg2 <= c.thesis_complete_mse_deg2]
-            rows.append(
-                _claim(
-                    f"{cand} improves on the thesis's complete scheme",
-                    "every row at or below Tables 7.4–7.6 (complete)",
-                    f"{len(better)} of {len(c)} rows",
-                    "pass" if len(better) == len(c) else "fail",
-                )
+    return rows
+
+
+def _claims_candidate(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+    """The candidate controller against the thesis's complete scheme, row by row."""
+    rows: list[dict] = []
+    mse = tables.get("mse", pd.DataFrame())
+    if not len(mse):
+        return rows
+    cand = spec.candidate_controller
+    c = mse[(mse.controller == cand) & mse.thesis_complete_mse_deg2.notna()] if cand else []
+    if cand and len(c):
+        better = c[c.mse_deg2 <= c.thesis_complete_mse_deg2]
+        rows.append(
+            _claim(
+                f"{cand} improves on the thesis's complete scheme",
+                "every row at or below Tables 7.4–7.6 (complete)",
+                f"{len(better)} of {len(c)} rows",
+                "pass" if len(better) == len(c) else "fail",
             )
-        base = spec.baseline_controller
-        b = mse[mse.controller == base] if base else []
-        if base and len(b):
-            worst = b.loc[b.mse_deg2.idxmax()]
-            rows.append(
-                _claim(
-                    f"{base} (stock loop) under load",
-                    "information",
-                    f"worst {worst.scenario}/{worst.joint} {worst.mse_deg2:.4g} deg²"
-                    + (
-                        ""
-                        if np.isnan(worst.thesis_mse_deg2)
-                        else f" (thesis {worst.thesis_mse_deg2:.4g})"
-                    ),
-                    "info",
-                )
+        )
+    return rows
+
+
+def _claims_baseline(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+    """The stock loop under load (information)."""
+    rows: list[dict] = []
+    mse = tables.get("mse", pd.DataFrame())
+    if not len(mse):
+        return rows
+    base = spec.baseline_controller
+    b = mse[mse.controller == base] if base else []
+    if base and len(b):
+        worst = b.loc[b.mse_deg2.idxmax()]
+        rows.append(
+            _claim(
+                f"{base} (stock loop) under load",
+                "information",
+                f"worst {worst.scenario}/{worst.joint} {worst.mse_deg2:.4g} deg²"
+                + (
+                    ""
+                    if np.isnan(worst.thesis_mse_deg2)
+                    else f" (thesis {worst.thesis_mse_deg2:.4g})"
+                ),
+                "info",
             )
+        )
+    return rows
+
+
+def _claims_mismatch(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+    """Controllers designed on the experiment's robot and run on another plant."""
+    rows: list[dict] = []
+    mse = tables.get("mse", pd.DataFrame())
     if len(mse) and "plant" in mse and (mse.plant != "").any():
         mm = mse[mse.plant != ""]
         tol_mm = spec.mismatch_tolerance_deg2
@@ -254,6 +287,12 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
                     "; ".join(parts),
                 )
             )
+    return rows
+
+
+def _claims_hardware(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+    """The hardware chain against the thesis's complete scheme (MSE and f̂)."""
+    rows: list[dict] = []
     hwt = tables.get("hardware", pd.DataFrame())
     if len(hwt) and spec.thesis_comparison:  # judged against the thesis's Tables 7.5/7.6
         full = hwt[hwt.scenario.str.endswith("-hw")]
@@ -295,6 +334,12 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
                     "" if ok_mse and ok_f else _ablation_cause(hwt, name),
                 )
             )
+    return rows
+
+
+def _claims_estimation(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+    """Fault estimation against Table 7.7."""
+    rows: list[dict] = []
     est = tables.get("estimation_error", pd.DataFrame())
     if len(est):
         g = est.dropna(subset=["mean_pct", "thesis_mean_pct"])
@@ -310,6 +355,12 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
                     "pass" if ok == len(best) else "fail",
                 )
             )
+    return rows
+
+
+def _claims_step_ordering(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+    """The tunings' step-test maxima in the order of Table 7.2."""
+    rows: list[dict] = []
     step = tables.get("step_maxima", pd.DataFrame())
     if len(step) and step.thesis_max.notna().any():
         same, total, diffs = 0, 0, []
@@ -335,6 +386,12 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
                     "; ".join(diffs[:3]) + (f"; … {len(diffs) - 3} more" if len(diffs) > 3 else ""),
                 )
             )
+    return rows
+
+
+def _claims_limits(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+    """Where runs left their operating limits."""
+    rows: list[dict] = []
     lim = tables.get("limits", pd.DataFrame())
     if len(lim):
         bad = lim[~lim.limits_ok.astype(bool)]
@@ -375,6 +432,31 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
                 "; ".join(parts),
             )
         )
+    return rows
+
+
+#: The report's claims, in the order the summary lists them: each ``(tables, spec) -> rows``,
+#: no rows when its runs are absent.
+CLAIMS = (
+    _claims_thesis_reproduction,
+    _claims_our_reading,
+    _claims_candidate,
+    _claims_baseline,
+    _claims_mismatch,
+    _claims_hardware,
+    _claims_estimation,
+    _claims_step_ordering,
+    _claims_limits,
+)
+
+
+def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
+    """The report's headline: each claim, its tolerance, the number and pass/fail.
+
+    Computed from the tables only (:data:`CLAIMS`); a claim whose runs are absent is left out.
+    ``status`` is ``pass``, ``fail`` or ``info`` (a number shown without a verdict).
+    """
+    rows = [row for claim in CLAIMS for row in claim(tables, spec)]
     return pd.DataFrame(rows, columns=["claim", "tolerance", "measured", "status", "detail"])
 
 

@@ -219,8 +219,8 @@ class HeadDynamics:
     def from_config(cls, cfg: RobotConfig) -> HeadDynamics:
         """Build from a validated :class:`RobotConfig`.
 
-        Built once per process and robot (by content): the symbolic derivation costs about
-        10 ms, and a batch builds a loop per run from a handful of robots. The result is
+        Built once per process and robot (by content): a batch builds a loop per run from a
+        handful of robots. The result is
         immutable (CasADi functions), so sharing it changes nothing.
         """
         key = cfg.model_dump_json()

@@ -142,12 +142,11 @@ def _task(plan_out, experiment, robot, synth, stored, scen, ctrl, seed, dur, bac
 
 
 #: A loop simulated for fewer samples than this in a batch runs on the ``hybrid`` backend
-#: instead of being compiled whole (``backend: auto``). Measured on the thesis batch: compiling
-#: one loop costs 0.5–0.8 s (more with the hardware chain's sub-steps); the hybrid step (the
-#: controller on CasADi's VM, the plant's RK4 as generated C compiled once for every loop of
-#: that plant) spends ≈ 5.5 µs per 10 ms sample against ≈ 1.2 µs compiled and ≈ 13 µs on the
-#: VM alone, so compiling pays from about 140,000 samples (twenty-three 60 s runs). Every
-#: backend gives the same numbers, bit for bit (tested); only time differs.
+#: instead of being compiled whole (``backend: auto``): compiling a loop costs most of a
+#: second, and the hybrid step (the controller on CasADi's VM, the plant's RK4 as generated C
+#: shared by every loop of that plant) is about 4 µs per sample slower than a compiled one, so
+#: compiling pays from about 140,000 samples. Every backend gives the same numbers, bit for
+#: bit (tested); only time differs.
 AUTO_COMPILE_SAMPLES = 140_000
 
 

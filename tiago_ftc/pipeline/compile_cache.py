@@ -236,9 +236,8 @@ def start_library_build(name: str, code: str, flags: list[str] | None = None) ->
 def lane_plan() -> tuple[int, str | None]:
     """Runs per vector step of a sweep's batch driver, and the GCC target of that step.
 
-    Eight lanes with AVX2 where this CPU has it (the batch call 2.4–2.5 ms per 60 s
-    ``complete-pio`` run against 11.4 ms one lane at a time; AVX2's round instruction makes
-    the plant's ``floor`` a vector operation too), else two (SSE2, baseline x86-64 and NEON;
+    Eight lanes with AVX2 where this CPU has it (AVX2's round instruction makes the plant's
+    ``floor`` a vector operation too), else two (SSE2, baseline x86-64 and NEON;
     ``floor`` per lane). Read from ``/proc/cpuinfo``: the library is built for the machine
     that runs it, and its cache key (the source) differs where the plan does.
     """
@@ -258,8 +257,7 @@ def _cpu_flags() -> frozenset[str]:
 def isa_cflags() -> list[str]:
     """``-msse4.1`` on an x86-64 CPU that has it, else nothing: ``floor`` (three of them in
     each of the plant's arithmetic sines, :mod:`tiago_ftc.model.trig`) becomes one ``roundsd``
-    instead of baseline x86-64's branchy sequence (a 60 s ``complete-pio`` run 10.5 → 9.3 ms
-    scalar). ``floor`` is exact either way, so the numbers do not change; the flag is part of
+    instead of baseline x86-64's branchy sequence. ``floor`` is exact either way, so the numbers do not change; the flag is part of
     the compile-cache key, so a CPU without SSE4.1 sharing the cache builds its own library."""
     is_x86 = platform.machine().lower() in ("x86_64", "amd64")
     return ["-msse4.1"] if is_x86 and "sse4_1" in _cpu_flags() else []

@@ -11,6 +11,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from tiago_ftc import __version__
 from tiago_ftc.config.experiment import FigureSpec, ReportSpec, default_figures
@@ -48,6 +49,9 @@ from tiago_ftc.pipeline.synthesis_store import (
     load_synthesis,
     pole_map_files,
 )
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = [
     "EvaluationOutputs",
@@ -267,6 +271,71 @@ def _draw_all(
     return images
 
 
+def _stored_records(out: Path, experiment: str, manifest: dict) -> tuple[dict, list[str]]:
+    """``{(scenario, controller): (RunRecord, trace path)}`` of the manifest's runs stored with
+    their listed key, and the names of the others. The sidecars alone decide; the traces are
+    read only when the evaluation is not current."""
+    records, missing = {}, []
+    for item in manifest["runs"]:
+        _, side = run_paths(out, experiment, item["scenario"], item["controller"])
+        rec = read_record(side)
+        trace = find_trace(out, experiment, item["scenario"], item["controller"])
+        if rec is None or trace is None or rec.key != item["key"]:
+            missing.append(f"{item['scenario']}/{item['controller']}")
+            continue
+        records[(item["scenario"], item["controller"])] = (rec, trace)
+    return records, missing
+
+
+def _report_spec(manifest: dict, records: dict) -> ReportSpec:
+    """The experiment's report spec; ad-hoc runs get the default figures of what is stored."""
+    spec = ReportSpec.model_validate(manifest.get("report") or {})
+    if spec.figures is not None:
+        return spec
+    pairs = []
+    for (_, c), (rec, _) in records.items():
+        _, _, scen, ctrl = rec.configs()
+        pairs.append((scen, ctrl.model_copy(update={"name": c})))
+    figs = default_figures(pairs, thesis_comparison=spec.thesis_comparison)
+    return spec.model_copy(update={"figures": figs})
+
+
+def _write_tables(d: Path, tables: dict[str, pd.DataFrame]) -> dict[str, Path]:
+    """Each table as ``tables/<name>.csv`` (six significant digits); returns their paths."""
+    paths = {}
+    for name, df in tables.items():
+        p = d / "tables" / f"{name}.csv"
+        atomic_write(
+            p, lambda t, df=df: df.to_csv(t, index=False, float_format="%.6g", lineterminator="\n")
+        )
+        paths[name] = p
+    return paths
+
+
+def _write_report(d: Path, ev, spec: ReportSpec, drawn: dict, missing: list, title: str):
+    """``report.md`` and ``report.html`` (the figures in the report's order, whoever drew
+    them); returns the figures' PNG paths."""
+    images, figs, captioned = {}, [], []
+    for f in spec.figures:
+        if f.stem not in drawn:
+            continue
+        images[f.stem] = (drawn[f.stem], f.caption)
+        figs.append(d / "figures" / f"{f.stem}.png")
+        captioned.append((figs[-1], f.caption))
+    extra = {"summary": ev.summary, "explanations": ev.explanations, "flags": ev.flags}
+    extra["thesis"] = spec.thesis_comparison
+    extra["undrawn"] = [f"{f.stem} ({f.kind})" for f in spec.figures if f.stem not in drawn]
+    atomic_write_text(
+        d / "report.md",
+        render_markdown(ev.tables, ev.verdicts, captioned, missing, title, ev.assumptions, **extra),
+    )
+    atomic_write_text(
+        d / "report.html",
+        render_html(ev.tables, ev.verdicts, images, missing, title, ev.assumptions, **extra),
+    )
+    return figs
+
+
 def evaluate_experiment(
     *,
     out: Path,
@@ -278,7 +347,8 @@ def evaluate_experiment(
     """Evaluate exactly the runs the experiment's manifest lists, and save the outputs.
 
     ``jobs`` > 1 draws the figures in that many worker processes; ``on_figure(stem)`` is
-    called as each figure is saved (progress).
+    called as each figure is saved (progress). An evaluation whose inputs did not change
+    (its stamp, ``evaluate.json``) is reused unless ``force``.
 
     Raises
     ------
@@ -290,17 +360,7 @@ def evaluate_experiment(
     if manifest is None:
         raise ConfigError(f"no experiment {experiment!r} under {out}", key_path="experiment")
     d = experiment_dir(out, experiment)
-    # the sidecars alone decide whether the stored evaluation is current; the traces are read
-    # only when it is not (parsing 67 CSVs costs more than the rest of a warm run)
-    records, missing = {}, []
-    for item in manifest["runs"]:
-        _, side = run_paths(out, experiment, item["scenario"], item["controller"])
-        rec = read_record(side)
-        csv = find_trace(out, experiment, item["scenario"], item["controller"])
-        if rec is None or csv is None or rec.key != item["key"]:
-            missing.append(f"{item['scenario']}/{item['controller']}")
-            continue
-        records[(item["scenario"], item["controller"])] = (rec, csv)
+    records, missing = _stored_records(out, experiment, manifest)
     if not records:
         raise ConfigError(
             f"none of the runs of experiment {experiment!r} is stored; run it first",
@@ -320,46 +380,25 @@ def evaluate_experiment(
     stamp = d / "evaluate.json"
     old = None if force else read_json(stamp)
     if old and old.get("key") == key and all((d / p).is_file() for p in old.get("outputs", [])):
+        tables = {k: d / v for k, v in old["tables"].items()}
+        figures = [d / f for f in old["figures"]]
         return EvaluationOutputs(
-            experiment,
-            d,
-            {k: d / v for k, v in old["tables"].items()},
-            [d / f for f in old["figures"]],
-            d / "report.md",
-            d / "report.html",
-            old["missing"],
-            True,
-            len(records),
-            old.get("headline", {}),
-        )
+            experiment, d, tables, figures, d / "report.md", d / "report.html",
+            old["missing"], True, len(records), old.get("headline", {}),
+        )  # fmt: skip
     designs = load_synthesis(sdir) if (sdir / "ts_model.npz").is_file() else None
-    spec = ReportSpec.model_validate(manifest.get("report") or {})
-    if spec.figures is None:  # ad-hoc runs: the default figures of the runs that are stored
-        pairs = []
-        for (_, c), (rec, _) in records.items():
-            _, _, scen, ctrl = rec.configs()
-            pairs.append((scen, ctrl.model_copy(update={"name": c})))
-        figs = default_figures(pairs, thesis_comparison=spec.thesis_comparison)
-        spec = spec.model_copy(update={"figures": figs})
+    spec = _report_spec(manifest, records)
     table_paths, state = {}, {}
 
     def tables_now() -> tuple[dict, dict]:
         """Read the traces, compute and write the tables (while workers draw, if any)."""
         t = time.perf_counter()
         evruns = {
-            k: EvaluatedRun.from_record(rec, read_trace(csv)) for k, (rec, csv) in records.items()
+            k: EvaluatedRun.from_record(rec, read_trace(p)) for k, (rec, p) in records.items()
         }
         state["load"] = time.perf_counter() - t
         ev = evaluate_runs(evruns, spec=spec, designs=designs, missing=missing, with_figures=False)
-        for name, df in ev.tables.items():
-            p = d / "tables" / f"{name}.csv"
-            atomic_write(
-                p,
-                lambda t, df=df: df.to_csv(
-                    t, index=False, float_format="%.6g", lineterminator="\n"
-                ),
-            )
-            table_paths[name] = p
+        table_paths.update(_write_tables(d, ev.tables))
         state["tables"] = time.perf_counter() - t - state["load"]
         state["ev"] = ev
         return ev.tables, evruns
@@ -370,29 +409,12 @@ def evaluate_experiment(
     )
     t_figures = time.perf_counter()
     ev = state["ev"]
-    images, figs, captioned = {}, [], []
-    for f in spec.figures:  # the report's order, whoever drew them
-        if f.stem not in drawn:
-            continue
-        images[f.stem] = (drawn[f.stem], f.caption)
-        figs.append(d / "figures" / f"{f.stem}.png")
-        captioned.append((figs[-1], f.caption))
     if len(ev.summary):
         p = d / "tables" / "summary.csv"
         atomic_write(p, lambda t: ev.summary.to_csv(t, index=False, lineterminator="\n"))
         table_paths["summary"] = p
     title = manifest.get("title") or f"tiago-ftc: {experiment}"
-    extra = {"summary": ev.summary, "explanations": ev.explanations, "flags": ev.flags}
-    extra["thesis"] = spec.thesis_comparison
-    extra["undrawn"] = [f"{f.stem} ({f.kind})" for f in spec.figures if f.stem not in drawn]
-    atomic_write_text(
-        d / "report.md",
-        render_markdown(ev.tables, ev.verdicts, captioned, missing, title, ev.assumptions, **extra),
-    )
-    atomic_write_text(
-        d / "report.html",
-        render_html(ev.tables, ev.verdicts, images, missing, title, ev.assumptions, **extra),
-    )
+    figs = _write_report(d, ev, spec, drawn, missing, title)
     headline = ev.headline()
     rel = lambda p: str(p.relative_to(d))  # noqa: E731
     outputs = [rel(p) for p in table_paths.values()] + [rel(f) for f in figs]
@@ -407,22 +429,14 @@ def evaluate_experiment(
             "figures": [rel(f) for f in figs],
         },
     )
+    phases = {
+        "load": state["load"],
+        "tables": state["tables"],
+        # the figures overlap the load and tables where workers draw them
+        "figures": t_figures - t_draw - state["load"] - state["tables"],
+        "report": time.perf_counter() - t_figures,
+    }
     return EvaluationOutputs(
-        experiment,
-        d,
-        table_paths,
-        figs,
-        d / "report.md",
-        d / "report.html",
-        missing,
-        False,
-        len(records),
-        headline,
-        {
-            "load": state["load"],
-            "tables": state["tables"],
-            # the figures overlap the load and tables where workers draw them
-            "figures": t_figures - t_draw - state["load"] - state["tables"],
-            "report": time.perf_counter() - t_figures,
-        },
-    )
+        experiment, d, table_paths, figs, d / "report.md", d / "report.html",
+        missing, False, len(records), headline, phases,
+    )  # fmt: skip

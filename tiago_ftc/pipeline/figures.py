@@ -2,9 +2,8 @@
 
 A figure is drawn once, as vector PDF; its PNG is that PDF rasterised (PDFium, through
 pypdfium2) at :data:`~tiago_ftc.evaluate.plots.FIGURE_DPI`. Both files are therefore the same
-picture, and matplotlib does not draw the figure a second time for the raster: over the thesis
-batch's 17 drawn figures, PDFium renders all the pages in 0.3 s of CPU where matplotlib's Agg
-spent 2.2 s (interleaved, one process; the PNG encoding, 0.5 s, is the same for both).
+picture, and matplotlib does not draw the figure a second time for the raster (PDFium's
+rendering costs a fraction of matplotlib's: docs/performance.md).
 """
 
 from __future__ import annotations
@@ -23,9 +22,8 @@ from tiago_ftc.io import atomic_write  # noqa: E402
 __all__ = ["figure_files", "pdf_bytes", "png_bytes", "rasterize", "save_figure"]
 
 _PNG_SOFTWARE = "tiago-ftc"
-#: zlib level of the PNGs: the same pixels; level 3 instead of PIL's 6 writes the thesis
-#: batch's 17 drawn figures in 1.66 instead of 1.81–2.13 s (its 0.48 s of deflate was a
-#: quarter of the PNG time) for 8 % more bytes (2.07 against 1.91 MiB).
+#: zlib level of the PNGs: the same pixels; level 3 instead of PIL's 6 deflates in about half
+#: the time for a few per cent more bytes.
 PNG_COMPRESS_LEVEL = 3
 _META_PDF = {"Creator": "tiago-ftc", "Producer": "tiago-ftc", "CreationDate": None, "ModDate": None}
 

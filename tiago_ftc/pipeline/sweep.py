@@ -59,11 +59,9 @@ __all__ = [
 ]
 
 #: Fewest runs to simulate for which a sweep builds its loops with the vector step
-#: (``build_loop(batched=True)``, docs/sweeps.md). It costs ≈ 0.9 s more compilation, once,
-#: while the workers wait (2.1 s for the two files compiled side by side against 1.1 s for the
-#: one-lane library), and saves ≈ 8.9 ms of CPU per run (11.4 → 2.5 ms per 60 s
-#: ``complete-pio`` run on this 2-core machine, ≈ 4.5 ms of wall time): it pays from about
-#: 200 runs.
+#: (``build_loop(batched=True)``, docs/sweeps.md). The vector step costs about a second more
+#: compilation, once, and saves several ms of CPU per 60 s run: it pays from about 200 runs
+#: (docs/performance.md).
 LANES_MIN_RUNS = 200
 
 
@@ -276,8 +274,7 @@ def _column_type(name: str):
 
 
 def _typed_frame(rows: list[dict]) -> pd.DataFrame:
-    """A shard's rows as a table with fixed column types (built column by column: a 50-run
-    shard in 0.4 ms instead of 3.3 ms through a generic frame and one cast per column)."""
+    """A shard's rows as a table with fixed column types, built column by column."""
     if not rows:
         return pd.DataFrame()
     cols = {}

@@ -55,7 +55,7 @@ _WORKSPACE: dict = {}  # a worker's batch buffers, reused from shard to shard
 
 #: Runs per compiled call: a chunk's inputs (≈ 0.8 MB per 60 s run, by parts) stay in the cache
 #: between NumPy writing them and the driver reading them, and the per-call cost is nothing
-#: (1, 2, 8, 16 and 50 measured: 1 and 2 are 4–10 % slower per run, 8 to 50 alike).
+#: (smaller chunks are slower per run, larger ones no faster).
 BATCH_RUNS = 8
 
 

@@ -345,8 +345,7 @@ class ClosedLoop:
         Y = np.empty((n, self.step.size1_out(1)))
         # The VM runs the horizon VM_CHUNK samples per call, the state carried from call to
         # call (the same arithmetic, so the same bits): building a mapaccum costs time in
-        # proportion to its length (86 ms for 6,000 samples of the hardware loop, 3 ms for
-        # 100), and a short one's work vectors stay in cache. CasADi's buffer evaluation
+        # proportion to its length, and a short one's work vectors stay in cache. CasADi's buffer evaluation
         # reads and writes NumPy memory directly: converting to and from DM would cost as much
         # as the simulation. A horizon's (n_input, c) input and (n_state, c) outputs are
         # column-major, i.e. row-major (c, ·) slices of the arrays here.

@@ -34,9 +34,8 @@ __all__ = [
 PREMISES_NAME = "true_premises"
 
 #: No -march=native and no FMA contraction: results do not depend on the CPU's extensions.
-#: -O2: measured on the sweep's complete-pio loop (25 interleaved rounds), 7.8 ms per 60 s run
-#: against 8.5 ms at -O1 and 7.8 ms at -O3, compiling in 0.37 s against 0.26 s. A batch that
-#: would spend longer compiling than simulating runs on CasADi's VM instead (pipeline.batch).
+#: -O2: as fast as -O3 and faster than -O1 on the loops, at a modest compile time. A batch
+#: that would spend longer compiling than simulating runs hybrid instead (pipeline.batch).
 CFLAGS = ["-O2", "-ffp-contract=off", "-fPIC", "-shared"]
 
 

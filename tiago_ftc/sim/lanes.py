@@ -11,10 +11,8 @@ statement (``sin``, ``cos``, ``fmin`` …) runs per lane on CasADi's own express
 ``sin``/``cos`` pair of the same argument as one ``sincos`` call (what gcc already does for
 the scalar code).
 
-Measured on the sweep's ``complete-pio`` loop (6 RK4 sub-steps, 6,284 instructions per
-sample, the plant's trigonometry as arithmetic: :mod:`tiago_ftc.model.trig`): the batch call
-2.4–2.5 ms per 60 s run with 8 AVX2 lanes against 11.4 ms one lane at a time. With glibc's
-``sincos`` in the plant (49 calls a sample, per lane) it was 5.7–6.2 ms against 8.0–8.7.
+The plant's trigonometry is arithmetic (:mod:`tiago_ftc.model.trig`), so the lanes vectorise
+it too; what the lanes buy is in docs/performance.md.
 """
 
 from __future__ import annotations

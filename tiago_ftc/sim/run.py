@@ -267,8 +267,8 @@ def input_parts(
     ``magnitude_out`` (N, 2s+1), if given, receives the fault magnitudes (and is the
     returned parts' ``magnitude``): a batch writes them straight into its input array.
     ``reference_key`` identifies the reference and robot in ``shared`` (default: their JSON),
-    for a batch that has established once that its runs share them (a recorded reference's
-    JSON is ≈ 0.5 ms per run).
+    for a batch that has established once that its runs share them (serialising a recorded
+    reference for every run would cost more than its inputs).
     """
     if scenario.substeps != layout.substeps:
         raise ValueError(

@@ -272,7 +272,7 @@ _UNPICKLED: dict[str, TSModel] = {}
 def _ts_model_from_payload(arrays: dict, meta: dict) -> TSModel:
     """Unpickle: the model rebuilt from its payload once per process and payload.
 
-    Rebuilding derives the dynamics and the premise functions again (≈ 8 ms); a sweep worker
+    Rebuilding derives the dynamics and the premise functions again; a sweep worker
     receives the same model with every shard it is sent, so the rebuilt (immutable) model is
     reused for an identical payload.
     """
