@@ -21,7 +21,7 @@ from tiago_ftc.cli.common import (
     progress,
 )
 from tiago_ftc.config.loader import CONFIG_ROOT
-from tiago_ftc.errors import ConfigError, DivergenceError
+from tiago_ftc.errors import ConfigError
 
 __all__ = ["run", "evaluate_cmd"]
 
@@ -64,6 +64,7 @@ def run(
     from tiago_ftc.pipeline.batch import execute_batch, plan_batch
     from tiago_ftc.pipeline.evaluation import evaluate_experiment
     from tiago_ftc.pipeline.runtime import shared_pool
+    from tiago_ftc.sim.run import divergence_error
 
     if duration is not None and duration <= 0:
         raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
@@ -90,20 +91,17 @@ def run(
                 task, advance=1, description=f"{row['scenario']}/{row['controller']} ({tag})"
             )
 
-        try:
-            res = execute_batch(
-                plan,
-                jobs=n_jobs,
-                duration=duration,
-                backend=backend,
-                trace_format=trace_format,
-                on_done=done,
-                on_phase=phase,
-                on_compiled=compiled,
-            )
-            diverged = None
-        except DivergenceError as exc:
-            res, diverged = exc.detail, exc
+        res = execute_batch(
+            plan,
+            jobs=n_jobs,
+            duration=duration,
+            backend=backend,
+            trace_format=trace_format,
+            on_done=done,
+            on_phase=phase,
+            on_compiled=compiled,
+        )
+        diverged = divergence_error(res)
         prog.stop_task(task)
         prog.update(task, description=f"{plan.experiment.name}: runs (simulate)")
         prog.start_task(evaluation)

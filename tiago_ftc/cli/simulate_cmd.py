@@ -21,7 +21,7 @@ from tiago_ftc.config.experiment import ADHOC_EXPERIMENT
 from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario, scenario_path
-from tiago_ftc.errors import ConfigError, DivergenceError
+from tiago_ftc.errors import ConfigError
 
 __all__ = ["simulate"]
 
@@ -64,7 +64,7 @@ def simulate(
 ) -> None:
     """Simulate the closed loop; writes DIR/<experiment>/runs/<scenario>/<controller>.csv + .json."""
     from tiago_ftc.pipeline.batch import simulate_runs
-    from tiago_ftc.sim.run import check_reference
+    from tiago_ftc.sim.run import check_reference, divergence_error
 
     if duration is not None and duration <= 0:
         raise ConfigError(f"must be positive, got {duration}", key_path="--duration")
@@ -78,24 +78,21 @@ def simulate(
     plant_cfg = None if plant is None else load_config(plant, RobotConfig)
     # A reference beyond the simulated robot's limits: exit 2 naming the scenario file.
     check_reference(scen, plant_cfg or rob, syn.ts, duration, file=str(scenario_path(scenario)))
-    try:
-        res = simulate_runs(
-            scenario=scen,
-            controllers=ctrls,
-            robot=rob,
-            synthesis=syn,
-            out=out,
-            experiment=experiment,
-            seed=seed,
-            duration=duration,
-            backend=backend,
-            trace_format=trace_format,
-            replace=replace,
-            plant=plant_cfg,
-        )
-        diverged = None
-    except DivergenceError as exc:
-        res, diverged = exc.detail, exc
+    res = simulate_runs(
+        scenario=scen,
+        controllers=ctrls,
+        robot=rob,
+        synthesis=syn,
+        out=out,
+        experiment=experiment,
+        seed=seed,
+        duration=duration,
+        backend=backend,
+        trace_format=trace_format,
+        replace=replace,
+        plant=plant_cfg,
+    )
+    diverged = divergence_error(res)
     runs = res["runs"]
     t = Table(title=f"scenario {scen.name}")
     for c in (

@@ -411,97 +411,24 @@ def load_urdf_robot(
     robot = _parse(path)
     pan, tilt = _pick_joints(robot, path, joints)
     ov = overrides or UrdfRobotFile(urdf=UrdfSource(path=str(path)))
-
-    # The tilt joint must hang below the pan body; the path between is rigid (locked at zero).
-    tilt_path = _path_to(robot, tilt.parent)
-    names_on_path = [j.name for j in tilt_path]
-    if pan.name not in names_on_path and tilt.parent != pan.child:
-        raise ConfigError(
-            f"joint {tilt.name!r} is not below joint {pan.name!r}: not a pan–tilt chain",
-            file=str(path),
-            key_path=f"joint[{tilt.name}]",
-        )
-    T_pan_to_tilt_parent = np.eye(4)
-    if tilt.parent != pan.child:
-        below = names_on_path[names_on_path.index(pan.name) + 1 :]
-        for j in tilt_path:
-            if j.name in below:
-                T_pan_to_tilt_parent = T_pan_to_tilt_parent @ _origin(j)
-    T_tilt = T_pan_to_tilt_parent @ _origin(tilt)  # tilt joint frame in the pan body frame
-
-    stop = {tilt.name}
-    pan_body = _lump(robot, _rigid_subtree(robot, pan.child, stop), pan.child, path)
+    pan_body = _lump(robot, _rigid_subtree(robot, pan.child, {tilt.name}), pan.child, path)
     tilt_body = _lump(robot, _rigid_subtree(robot, tilt.child, set()), tilt.child, path)
-
-    # Gravity: −z of the root, expressed in the base frame (pan's parent) with other joints at 0.
-    if ov.gravity is not None:
-        gravity = tuple(float(v) for v in ov.gravity)
-    else:
-        T_base = np.eye(4)
-        for j in _path_to(robot, pan.parent):
-            T_base = T_base @ _origin(j)
-        g_base = T_base[:3, :3].T @ np.array([0.0, 0.0, -ov.g])
-        gravity = tuple(float(v) for v in np.where(np.abs(g_base) < 1e-15, 0.0, g_base))
-
-    def frame(T: np.ndarray, axis) -> dict:
-        ax = np.asarray(axis if axis is not None else (1.0, 0.0, 0.0), float)
-        return {
-            "xyz": tuple(float(v) for v in T[:3, 3]),
-            "rpy": _rpy_of(T[:3, :3]),
-            "axis": tuple(float(v) for v in ax),
-        }
-
-    def limits(j, k: int) -> dict:
-        if ov.limits is not None:
-            return ov.limits[k].model_dump()
-        lim = j.limit
-        if lim is None or lim.lower is None or lim.upper is None or j.type == "continuous":
-            raise ConfigError(
-                f"joint {j.name!r} has no position limits; give them in a robot YAML 'limits:'",
-                file=str(path),
-                key_path=f"joint[{j.name}].limit",
-            )
-        if lim.velocity is None or lim.velocity <= 0:
-            raise ConfigError(
-                f"joint {j.name!r} has no velocity limit; give it in a robot YAML 'limits:'",
-                file=str(path),
-                key_path=f"joint[{j.name}].limit",
-            )
-        return {
-            "position_deg": (float(np.rad2deg(lim.lower)), float(np.rad2deg(lim.upper))),
-            "velocity": float(lim.velocity),
-        }
-
-    efforts = []
-    for j in (pan, tilt):
-        e = None if j.limit is None else j.limit.effort
-        efforts.append(e)
-    if ov.torque_limit is not None:
-        torque = ov.torque_limit
-    elif all(e is not None and e > 0 for e in efforts):
-        torque = (float(efforts[0]), float(efforts[1]))
-    else:
-        raise ConfigError(
-            "a head joint has no effort limit; give 'torque_limit' in a robot YAML",
-            file=str(path),
-            key_path="limit.effort",
-        )
     data = {
         "name": name or ov.name or robot.robot.name or path.stem,
-        "gravity": gravity,
-        "torque_limit": torque,
+        "gravity": _gravity(robot, pan, ov),
+        "torque_limit": _torque_limit(pan, tilt, ov, path),
         "joints": [
             {
                 "name": pan.name,
-                "frame": frame(_origin(pan), pan.axis),
+                "frame": _frame(_origin(pan), pan.axis),
                 "link": pan_body,
-                "limits": limits(pan, 0),
+                "limits": _joint_limits(pan, 0, ov, path),
             },
             {
                 "name": tilt.name,
-                "frame": frame(T_tilt, tilt.axis),
+                "frame": _frame(_tilt_frame(robot, pan, tilt, path), tilt.axis),
                 "link": tilt_body,
-                "limits": limits(tilt, 1),
+                "limits": _joint_limits(tilt, 1, ov, path),
             },
         ],
         "source": f"urdf:{path.name}#{pan.name},{tilt.name}",
@@ -523,3 +450,83 @@ def load_urdf_robot(
         raise ConfigError(
             err["msg"].removeprefix("Value error, "), file=str(path), key_path=where
         ) from None
+
+
+def _tilt_frame(robot, pan, tilt, path: Path) -> np.ndarray:
+    """The tilt joint's frame in the pan body's frame (4×4). The tilt joint must hang below
+    the pan body; the path between is rigid (locked at zero)."""
+    tilt_path = _path_to(robot, tilt.parent)
+    names_on_path = [j.name for j in tilt_path]
+    if pan.name not in names_on_path and tilt.parent != pan.child:
+        raise ConfigError(
+            f"joint {tilt.name!r} is not below joint {pan.name!r}: not a pan–tilt chain",
+            file=str(path),
+            key_path=f"joint[{tilt.name}]",
+        )
+    T_pan_to_tilt_parent = np.eye(4)
+    if tilt.parent != pan.child:
+        below = names_on_path[names_on_path.index(pan.name) + 1 :]
+        for j in tilt_path:
+            if j.name in below:
+                T_pan_to_tilt_parent = T_pan_to_tilt_parent @ _origin(j)
+    return T_pan_to_tilt_parent @ _origin(tilt)
+
+
+def _gravity(robot, pan, ov: UrdfRobotFile) -> tuple[float, float, float]:
+    """Gravity, m/s²: −z of the root expressed in the base frame (pan's parent) with the
+    other joints at 0, unless the robot file gives it."""
+    if ov.gravity is not None:
+        return tuple(float(v) for v in ov.gravity)
+    T_base = np.eye(4)
+    for j in _path_to(robot, pan.parent):
+        T_base = T_base @ _origin(j)
+    g_base = T_base[:3, :3].T @ np.array([0.0, 0.0, -ov.g])
+    return tuple(float(v) for v in np.where(np.abs(g_base) < 1e-15, 0.0, g_base))
+
+
+def _frame(T: np.ndarray, axis) -> dict:
+    """A joint frame of :class:`RobotConfig` from its 4×4 transform and axis (URDF: x)."""
+    ax = np.asarray(axis if axis is not None else (1.0, 0.0, 0.0), float)
+    return {
+        "xyz": tuple(float(v) for v in T[:3, 3]),
+        "rpy": _rpy_of(T[:3, :3]),
+        "axis": tuple(float(v) for v in ax),
+    }
+
+
+def _joint_limits(j, k: int, ov: UrdfRobotFile, path: Path) -> dict:
+    """Position (deg) and velocity (rad/s) limits of head joint ``k``: the robot file's, else
+    the URDF's, which must then have both."""
+    if ov.limits is not None:
+        return ov.limits[k].model_dump()
+    lim = j.limit
+    if lim is None or lim.lower is None or lim.upper is None or j.type == "continuous":
+        raise ConfigError(
+            f"joint {j.name!r} has no position limits; give them in a robot YAML 'limits:'",
+            file=str(path),
+            key_path=f"joint[{j.name}].limit",
+        )
+    if lim.velocity is None or lim.velocity <= 0:
+        raise ConfigError(
+            f"joint {j.name!r} has no velocity limit; give it in a robot YAML 'limits:'",
+            file=str(path),
+            key_path=f"joint[{j.name}].limit",
+        )
+    return {
+        "position_deg": (float(np.rad2deg(lim.lower)), float(np.rad2deg(lim.upper))),
+        "velocity": float(lim.velocity),
+    }
+
+
+def _torque_limit(pan, tilt, ov: UrdfRobotFile, path: Path) -> tuple[float, float]:
+    """Per-joint torque limit, N·m: the robot file's, else both joints' URDF effort."""
+    if ov.torque_limit is not None:
+        return ov.torque_limit
+    efforts = [None if j.limit is None else j.limit.effort for j in (pan, tilt)]
+    if all(e is not None and e > 0 for e in efforts):
+        return (float(efforts[0]), float(efforts[1]))
+    raise ConfigError(
+        "a head joint has no effort limit; give 'torque_limit' in a robot YAML",
+        file=str(path),
+        key_path="limit.effort",
+    )

@@ -51,7 +51,7 @@ from tiago_ftc.pipeline.workers import (
     run_tasks,
     start_plant_builds,
 )
-from tiago_ftc.sim.run import check_reference, check_servo_substeps, loop_spec, raise_if_diverged
+from tiago_ftc.sim.run import check_reference, check_servo_substeps, loop_spec
 
 __all__ = ["BatchPlan", "plan_batch", "execute_batch", "simulate_runs", "simulate_one"]
 
@@ -285,10 +285,8 @@ def execute_batch(
         flagged), ``wall_time_s``, ``phases_s`` (wall time of ``setup``, ``synthesis``,
         ``compile`` and ``runs``, s).
 
-    Raises
-    ------
-    DivergenceError
-        After every run was stored, if any diverged (``detail`` is the returned dict).
+    A run that diverged is stored and reported in ``runs`` like the others
+    (:func:`~tiago_ftc.sim.run.divergence_error` turns them into the exit-4 error).
     """
     t0 = time.perf_counter()
     marks: dict[str, float] = {}
@@ -384,14 +382,6 @@ def execute_batch(
         "wall_time_s": time.perf_counter() - t0,
         "phases_s": _phase_times(marks, t0),
     }
-    raise_if_diverged(
-        [
-            (f"{r['scenario']}/{r['controller']}", r["diverged_at_s"])
-            for r in results
-            if r["diverged"]
-        ],
-        detail=res,
-    )
     return res
 
 
@@ -428,8 +418,8 @@ def simulate_runs(
     ------
     RunConflictError
         A run of the same name exists with other inputs and ``replace`` is False.
-    DivergenceError
-        After storing, if a run diverged.
+
+    A diverged run is stored and reported in ``runs`` like the others.
     """
     variants = required_variants(synthesis, controllers)
     check_reference(scenario, plant or robot, synthesis.ts, duration)  # before anything is written
@@ -472,12 +462,7 @@ def simulate_runs(
     manifest["runs"] = list(listed.values())
     manifest["synthesis_hash"] = stored.key
     write_manifest(out, experiment, manifest)
-    res = {"experiment": experiment, "runs": rows}
-    raise_if_diverged(
-        [(f"{r['scenario']}/{r['controller']}", r["diverged_at_s"]) for r in rows if r["diverged"]],
-        detail=res,
-    )
-    return res
+    return {"experiment": experiment, "runs": rows}
 
 
 def simulate_one(

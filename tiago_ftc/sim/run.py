@@ -45,7 +45,7 @@ __all__ = [
     "divergence_index",
     "divergence_bounds",
     "check_friction_scale",
-    "raise_if_diverged",
+    "divergence_error",
     "check_reference",
 ]
 
@@ -517,17 +517,19 @@ def check_servo_substeps(
         ) from None
 
 
-def raise_if_diverged(names_and_times: list[tuple[str, float | None]], detail: object = None):
-    """Raise :class:`DivergenceError` naming every diverged run (after they were stored).
+def divergence_error(result: dict) -> DivergenceError | None:
+    """The :class:`DivergenceError` (exit 4) naming every diverged run of a batch's result
+    (its ``runs`` summaries), or None when none diverged. The runs are stored either way:
+    the caller reports them, then raises this.
 
-    Parameters
-    ----------
-    names_and_times : list of (name, diverged_at_s)
-        The diverged runs.
-    detail : object, optional
-        Attached as ``DivergenceError.detail`` (the caller's summary, for ``--json``).
+    ``result`` becomes the error's ``detail`` (the summary ``--json`` prints).
     """
-    if not names_and_times:
-        return
-    what = ", ".join(f"{n} at {t:.2f} s" if t is not None else n for n, t in names_and_times)
-    raise DivergenceError(f"diverged: {what}", detail=detail)
+    bad = [r for r in result["runs"] if r["diverged"]]
+    if not bad:
+        return None
+    what = ", ".join(
+        f"{r['scenario']}/{r['controller']}"
+        + ("" if r["diverged_at_s"] is None else f" at {r['diverged_at_s']:.2f} s")
+        for r in bad
+    )
+    return DivergenceError(f"diverged: {what}", detail=result)
