@@ -59,7 +59,7 @@ def _closed_form_plant(dyn: HeadDynamics):
 
 def scipy_loop(dyn: HeadDynamics, scenario, n_steps: int, ts: float) -> float:
     """Seconds per step of a Python loop calling solve_ivp once per sample with a PD law."""
-    lay = LoopLayout(0, 0, 2, 4, scenario.substeps)
+    lay = LoopLayout((), 2, 4, scenario.substeps)
     t, inp = scenario_inputs(scenario, lay, ts, 0)
     th, dth, force = lay.inputs["theta_des"], lay.inputs["dtheta_des"], lay.inputs["force"]
     rhs, gravity = _closed_form_plant(dyn)

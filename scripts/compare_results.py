@@ -1,11 +1,11 @@
 """Compare two results folders of one experiment: tables byte for byte, traces as values.
 
-    python scripts/compare_results.py A B [--experiment thesis]
+    python scripts/compare_results.py A B [--experiment thesis] [--significant N]
 
-A trace is compared whatever its format (Parquet or CSV) on either side: where one side is a
-CSV (nine significant digits), the other side's values are formatted the same way first, so
-a full-precision Parquet trace matches the CSV written from the same run exactly. Exit 0 when
-everything matches, 1 otherwise (each difference printed).
+A trace is compared as values, whatever its format (Parquet or CSV) on either side: exactly,
+or with ``--significant N`` after formatting both sides with ``%.<N>g`` (for a results folder
+whose traces were stored at N significant digits). Exit 0 when everything matches, 1
+otherwise (each difference printed).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tiago_ftc.pipeline.run_store import CSV_FLOAT_FORMAT, read_trace
+from tiago_ftc.pipeline.run_store import read_trace
 
 
 def _traces(root: Path) -> dict[str, Path]:
@@ -27,12 +27,12 @@ def _traces(root: Path) -> dict[str, Path]:
     return out
 
 
-def _as_csv_values(values: np.ndarray) -> np.ndarray:
-    fmt = np.vectorize(lambda v: float(CSV_FLOAT_FORMAT % v), otypes=[float])
-    return fmt(values)
+def _rounded(values: np.ndarray, significant: int) -> np.ndarray:
+    fmt = f"%.{significant}g"
+    return np.vectorize(lambda v: float(fmt % v), otypes=[float])(values)
 
 
-def compare(a: Path, b: Path) -> list[str]:
+def compare(a: Path, b: Path, significant: int | None = None) -> list[str]:
     """The differences between two experiment folders (empty when they match)."""
     problems = []
     for table in sorted((a / "tables").glob("*.csv")):
@@ -48,11 +48,8 @@ def compare(a: Path, b: Path) -> list[str]:
             problems.append(f"trace {name}: other columns or length")
             continue
         va, vb = da.to_numpy(float), db.to_numpy(float)
-        if (ta[name].suffix == ".csv") != (tb[name].suffix == ".csv"):
-            va, vb = (
-                _as_csv_values(v) if p.suffix != ".csv" else v
-                for v, p in ((va, ta[name]), (vb, tb[name]))
-            )
+        if significant is not None:
+            va, vb = _rounded(va, significant), _rounded(vb, significant)
         if not np.array_equal(va, vb, equal_nan=True):
             k = int(np.argmax(np.any(va != vb, axis=1)))
             problems.append(f"trace {name} differs (first at row {k})")
@@ -64,8 +61,9 @@ def main() -> int:
     parser.add_argument("a", type=Path)
     parser.add_argument("b", type=Path)
     parser.add_argument("--experiment", default="thesis")
+    parser.add_argument("--significant", type=int, default=None)
     args = parser.parse_args()
-    problems = compare(args.a / args.experiment, args.b / args.experiment)
+    problems = compare(args.a / args.experiment, args.b / args.experiment, args.significant)
     for p in problems:
         print(p)
     n = len(_traces(args.a / args.experiment))

@@ -34,9 +34,7 @@ from tiago_ftc.pipeline.run_store import read_trace, resolved_inputs, write_mani
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.run import RunResult
 
-LOG_COLUMNS = LoopLayout(
-    n_observer=6, n_estimator=0, n_premises=2, n_rules=4, substeps=6
-).log_columns
+LOG_COLUMNS = LoopLayout((), n_premises=2, n_rules=4, substeps=6).log_columns
 
 runner = CliRunner()
 

@@ -83,7 +83,7 @@ def _closed_loop_with(ctrl, scenario_name: str):
     robot = load_config(default_config_path("robot", "tiago_head"), RobotConfig)
     synth = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
     scen = load_scenario(scenario_name)
-    lay = LoopLayout(n_observer=0, n_estimator=0, n_premises=2, n_rules=4, substeps=scen.substeps)
+    lay = LoopLayout((), n_premises=2, n_rules=4, substeps=scen.substeps)
     t, inp = scenario_inputs(scen, lay, synth.ts, 0)
     plant = plant_step_function(robot, synth.ts, scen.substeps)
     q, qd = np.zeros(2), np.zeros(2)

@@ -21,7 +21,8 @@ from tiago_ftc.model.dynamics import derive_plant, force_vector
 from tiago_ftc.pipeline.batch import simulate_one
 from tiago_ftc.pipeline.run_store import read_trace, trace_units
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
-from tiago_ftc.sim.closed_loop import LoopSpec, _plant_rk4
+from tiago_ftc.sim.blocks import plant_rk4
+from tiago_ftc.sim.closed_loop import LoopSpec
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.run import scenario_inputs
 from tiago_ftc.sim.scenario import fault_angle, fault_magnitude, reference, stage_times
@@ -50,7 +51,7 @@ def simulate(robot, synth, scen, ctrl, designs, **kw):
     )
 
 
-LAYOUT6 = LoopLayout(n_observer=4, n_estimator=7, n_premises=2, n_rules=4, substeps=6)
+LAYOUT6 = LoopLayout((), n_premises=2, n_rules=4, substeps=6)
 LOG_COLUMNS = LAYOUT6.log_columns
 
 
@@ -67,7 +68,7 @@ def test_plant_rk4_one_step_against_tight_solve_ivp(dyn):
     ns = ScenarioConfig.model_fields["substeps"].default
     lat, vert = ca.SX.sym("fl", 2 * ns + 1), ca.SX.sym("fv", 2 * ns + 1)
     fw, ft = derive_plant(dyn.chain)
-    qn, qdn = _plant_rk4(fw, ft, "x", q, qd, tau, lat, vert, ca.DM.zeros(3), 0.01, ns)
+    qn, qdn = plant_rk4(fw, ft, "x", q, qd, tau, lat, vert, ca.DM.zeros(3), 0.01, ns)
     step = ca.Function("s", [q, qd, tau, lat, vert], [qn, qdn])
     rng = np.random.default_rng(0)
     worst = 0.0
@@ -188,7 +189,7 @@ def _plain_loop(robot_cfg, synth_cfg, scen, ctrl, arrays, n):
     ts_m = build_ts_model(dyn, synth_cfg.ts, synth_cfg.premises)
     ts, psi, ns = synth_cfg.ts, synth_cfg.psi_value, scen.substeps
     K = arrays[f"pdc_{ctrl.variant}"]["K"]
-    lay = LoopLayout(n_observer=4, n_estimator=0, n_premises=2, n_rules=4, substeps=ns)
+    lay = LoopLayout((), n_premises=2, n_rules=4, substeps=ns)
     t, inp = scenario_inputs(scen, lay, ts, 0)
     st_t = stage_times(t, ts, ns)
     q, qd = np.zeros(2), np.zeros(2)
@@ -1042,9 +1043,7 @@ def test_force_inputs_equal_the_in_loop_force_bit_for_bit(name, axis):
     from tiago_ftc.model.dynamics import force_components, force_from_components
 
     scen = load_scenario(name)
-    lay = LoopLayout(
-        n_observer=4, n_estimator=0, n_premises=2, n_rules=4, substeps=6, fault_axis=axis
-    )
+    lay = LoopLayout((), n_premises=2, n_rules=4, substeps=6, fault_axis=axis)
     t, inp = scenario_inputs(scen, lay, 0.01, 0)
     st_t = stage_times(t, 0.01, 6)
     mags, phis = fault_magnitude(scen.fault.magnitude, st_t), fault_angle(scen.fault, st_t)
@@ -1122,7 +1121,8 @@ def test_plant_library_is_one_substep_long_and_gives_the_unrolled_bits(robot_cfg
 
     from tiago_ftc.model.dynamics import HeadDynamics
     from tiago_ftc.pipeline.compile_cache import _plant_source
-    from tiago_ftc.sim.closed_loop import _servo_torque_function, plant_step_function
+    from tiago_ftc.sim.blocks import servo_torque
+    from tiago_ftc.sim.closed_loop import plant_step_function
 
     hw = load_scenario("mass-on-top-hw").hardware if servo else None
     ns = 14 if servo else 6
@@ -1131,7 +1131,7 @@ def test_plant_library_is_one_substep_long_and_gives_the_unrolled_bits(robot_cfg
     q, qd = ca.SX.sym("q", 2), ca.SX.sym("qd", 2)
     drive = ca.SX.sym("drive", 3 if servo else 2)
     if servo:
-        torque = _servo_torque_function(hw)
+        torque = servo_torque(hw)
 
         def tau(qq, vv):
             return torque(drive[0:2], vv, ca.fabs(model.fn.gravity(qq)), drive[2])
@@ -1139,7 +1139,7 @@ def test_plant_library_is_one_substep_long_and_gives_the_unrolled_bits(robot_cfg
         tau = drive
     lat, vert = ca.SX.sym("fl", 2 * ns + 1), ca.SX.sym("fv", 2 * ns + 1)
     p = ca.SX.sym("p", 3)
-    qn, qdn = _plant_rk4(fw, ft, model.chain.fault_axis, q, qd, tau, lat, vert, p, 0.01, ns)
+    qn, qdn = plant_rk4(fw, ft, model.chain.fault_axis, q, qd, tau, lat, vert, p, 0.01, ns)
     unrolled = ca.Function("u", [q, qd, drive, lat, vert, p], [qn, qdn])
     folded = plant_step_function(robot_cfg, 0.01, ns, hw)
     rng = np.random.default_rng(7)
@@ -1228,8 +1228,7 @@ def test_batch_inputs_by_parts_expand_to_each_runs_inputs(axis, actuator, mix):
             _variant("leaning-person", duration=4.0),  # a table, its own lean column
         ]
     layout = LoopLayout(
-        n_observer=4,
-        n_estimator=2,
+        (),
         n_premises=2,
         n_rules=4,
         substeps=s,

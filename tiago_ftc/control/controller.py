@@ -1,12 +1,12 @@
 """The controller alone — observer, estimator, PDC, filter, integral, compensation, saturation.
 
-One sample is the CasADi function ``tftc_step(s, y, ref) -> (s⁺, tau, f_hat, dtheta1_hat, h)``
-(SPEC §16): the same blocks, in the same order, as the controller part of the simulated closed
-loop, without the plant. It is what ``tiago-ftc export`` turns into C, and what
-:class:`Controller` runs in Python.
+:class:`ControllerBlock` is the controller as one block (named state, one step), the same in
+the simulated closed loop and here. One sample is the CasADi function
+``tftc_step(s, y, ref) -> (s⁺, tau, f_hat, dtheta1_hat, h)`` (SPEC §16): that block without the
+plant. It is what ``tiago-ftc export`` turns into C, and what :class:`Controller` runs in Python.
 
-State ``s = [x_I (2), τ_filter (2), observer (n_o), estimator (n_e)]``; zeros at reset (the
-observer at ν = 0 as in SPEC §9).
+State ``s``: :attr:`ControllerBlock.state` (``x_I (2), τ_filter (2), observer (n_o),
+estimator (n_e)``); zeros at reset (the observer at ν = 0 as in SPEC §9).
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ import numpy as np
 from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.control.blocks import Signals, saturate
-from tiago_ftc.control.factory import controller_blocks
+from tiago_ftc.control.factory import ControllerBlocks, controller_blocks
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
@@ -30,7 +30,10 @@ from tiago_ftc.synthesis.pdc import PDCDesign
 from tiago_ftc.takagi_sugeno.model import TSModel
 
 __all__ = [
-    "compose_controller",
+    "ControllerBlock",
+    "controller_block",
+    "split",
+    "join",
     "ControllerFunction",
     "controller_function",
     "Controller",
@@ -40,6 +43,25 @@ __all__ = [
 
 #: Name of the generated step function (and its C symbol prefix).
 STEP_NAME = "tftc_generated_step"
+
+
+def split(v: ca.SX, parts: tuple[tuple[str, int], ...]) -> dict[str, ca.SX]:
+    """A vector as its named parts (``parts``: name and size, in vector order)."""
+    out, k = {}, 0
+    for name, n in parts:
+        out[name] = v[k : k + n]
+        k += n
+    if k != v.shape[0]:
+        raise ValueError(f"{v.shape[0]} entries, the parts have {k}")
+    return out
+
+
+def join(values: dict[str, ca.SX], parts: tuple[tuple[str, int], ...]) -> ca.SX:
+    """Named parts as one vector, in the order of ``parts`` (each of its size)."""
+    for name, n in parts:
+        if values[name].shape[0] != n:
+            raise ValueError(f"part {name!r} has {values[name].shape[0]} entries, expected {n}")
+    return ca.vertcat(*[values[name] for name, _ in parts])
 
 
 @dataclass(frozen=True)
@@ -62,83 +84,133 @@ class ControllerFunction:
     ts: float
 
 
-def compose_controller(
-    controller: ControllerConfig,
-    blocks,
-    gravity: ca.Function,
-    torque_limits: np.ndarray,
-    x_obs: ca.SX,
-    x_est: ca.SX,
-    xI: ca.SX,
-    tauf: ca.SX,
-    sig: Signals,
-    th_des: ca.SX,
-    dth_des: ca.SX,
-    applied: ca.SX | None = None,
-) -> dict[str, ca.SX]:
-    """One sample of the controller on symbols: the single definition of its composition.
+@dataclass(frozen=True)
+class ControllerBlock:
+    """The controller as one block: named state, one :meth:`step`.
 
-    ``applied`` is the torque that reaches the joints this sample when it is not the one just
-    computed (a latency the controller knows: it is its own command from earlier samples); the
-    observer is then given that torque as its known input.
+    The single definition of the controller's composition — observer, scheduler, estimator,
+    law (PDC with Apkarian filter and integral states, or the stock PD), gravity and fault
+    compensation, saturation — used by the simulated closed loop and by
+    :func:`controller_function` (export, :class:`Controller`), so both run the same
+    operations in the same order on the same state layout (:attr:`state`).
 
-    Used by :func:`controller_function` (export, :class:`Controller`) and by the simulated
-    closed loop, so both run the same operations in the same order. ``sig`` carries ``y`` (and,
-    for the blocks that read them, the true ``qd`` and ``f_true``); it is completed in place
-    (``x_hat``, ``f_obs``, ``h``, ``u``).
+    Inside the sample the observer and the estimator give their estimates first and update
+    after the law: the law's torque is their known input of the same sample.
 
-    Returns
-    -------
-    dict
-        ``tau`` (applied, saturated), ``f_hat``, ``u_f``, ``z``, ``xI_next``, ``tauf_next``,
-        ``obs_next``, ``est_next``, ``G`` (the gravity it compensated), N·m / rad.
+    Attributes
+    ----------
+    config : ControllerConfig
+    blocks : ControllerBlocks
+    gravity : casadi.Function
+        ``G(θ)`` of the model the controller compensates with, N·m.
+    torque_limits : (2,) ndarray
+        Saturation of the applied torque, N·m.
     """
-    obs, est = blocks.observer, blocks.estimator
-    y = sig.y
-    out = obs.estimate(x_obs, sig)
-    sig.x_hat, sig.f_obs = out["x_hat"], out["f_obs"]
-    x_ctrl = ca.vertcat(sig.x_hat[0], y)  # measured channels are used as measured
-    z, sig.h = blocks.scheduler.memberships(x_ctrl)
-    theta_meas = y[1:3]
-    f_hat = est.estimate(x_est, sig)["f_hat"]
 
-    # Control law (PDC with Apkarian filter and integral states, or the stock PD).
-    if blocks.filter is not None:
-        x_ref = (
-            ca.vertcat(dth_des, th_des)
-            if controller.reference == "trajectory"
-            else ca.vertcat(0, 0, th_des)
+    config: ControllerConfig
+    blocks: ControllerBlocks
+    gravity: ca.Function
+    torque_limits: np.ndarray
+
+    @property
+    def state(self) -> tuple[tuple[str, int], ...]:
+        """Named state parts in vector order: integral states, filter, observer, estimator."""
+        return (
+            ("xI", 2),
+            ("tauf", 2),
+            ("observer", self.blocks.observer.n_state),
+            ("estimator", self.blocks.estimator.n_state),
         )
-        parts = ([xI] if blocks.integral else []) + [x_ctrl - x_ref, tauf]
-        u_f = blocks.law(sig.h, ca.vertcat(*parts))
-        tau = tauf
-        tauf_next = blocks.filter.step(tauf, u_f)
-        xI_next = blocks.integral.step(xI, theta_meas, th_des) if blocks.integral else xI
-    else:
-        tau = blocks.law(x_ctrl, th_des, dth_des)
-        u_f, tauf_next, xI_next = tau, tauf, xI
 
-    # Gravity and fault compensation, saturation; the observer sees the gravity-free input.
-    G = gravity(theta_meas)
-    tau_c = (
-        tau
-        + (G if controller.compensate_gravity else 0)
-        - (f_hat if controller.compensate_fault else 0)
-    )
-    tau_app = saturate(tau_c, torque_limits)
-    # The known input of the gravity-free TS model (SPEC §7): the torque the joints receive.
-    sig.u = (tau_app if applied is None else applied) - G
-    return {
-        "tau": tau_app,
-        "f_hat": f_hat,
-        "u_f": u_f,
-        "z": z,
-        "xI_next": xI_next,
-        "tauf_next": tauf_next,
-        "obs_next": obs.step(x_obs, sig),
-        "est_next": est.step(x_est, sig),
-        "G": G,
-    }
+    @property
+    def n_state(self) -> int:
+        return sum(n for _, n in self.state)
+
+    def initial(self, x_meas: np.ndarray | None = None) -> np.ndarray:
+        """Initial state: zeros; the observer at ν = 0 or consistent with ``x_meas``."""
+        obs, est = self.blocks.observer, self.blocks.estimator
+        return np.concatenate([np.zeros(4), obs.initial(x_meas), est.initial()])
+
+    def step(self, x: dict[str, ca.SX], u: dict[str, ca.SX]):
+        """One sample on symbols.
+
+        Parameters
+        ----------
+        x : dict
+            The state parts of :attr:`state`.
+        u : dict
+            ``y`` (3) measured ``[θ̇2, θ1, θ2]``; ``theta_des``, ``dtheta_des`` (2 each);
+            optionally ``applied`` (2), the torque that reaches the joints this sample when it
+            is not the one just computed (a latency the controller knows: its own earlier
+            command), ``qd`` (true velocities, read by :class:`FullState`) and ``f_true``
+            (true fault, read by the oracle estimator).
+
+        Returns
+        -------
+        x_next : dict
+            The next state parts.
+        out : dict
+            ``tau`` (applied, saturated), ``f_hat``, ``u_f``, ``z``, ``h``, ``x_hat``, ``G``.
+        """
+        ctrl, blocks = self.config, self.blocks
+        obs, est = blocks.observer, blocks.estimator
+        zeros = ca.SX.zeros(2)
+        sig = Signals(y=u["y"], qd=u.get("qd", zeros), f_true=u.get("f_true", zeros))
+        th_des, dth_des = u["theta_des"], u["dtheta_des"]
+        xI, tauf = x["xI"], x["tauf"]
+        out = obs.estimate(x["observer"], sig)
+        sig.x_hat, sig.f_obs = out["x_hat"], out["f_obs"]
+        x_ctrl = ca.vertcat(sig.x_hat[0], sig.y)  # measured channels are used as measured
+        z, sig.h = blocks.scheduler.memberships(x_ctrl)
+        theta_meas = sig.y[1:3]
+        f_hat = est.estimate(x["estimator"], sig)["f_hat"]
+        if blocks.filter is not None:
+            x_ref = (
+                ca.vertcat(dth_des, th_des)
+                if ctrl.reference == "trajectory"
+                else ca.vertcat(0, 0, th_des)
+            )
+            parts = ([xI] if blocks.integral else []) + [x_ctrl - x_ref, tauf]
+            u_f = blocks.law(sig.h, ca.vertcat(*parts))
+            tau = tauf
+            tauf_next = blocks.filter.step(tauf, u_f)
+            xI_next = blocks.integral.step(xI, theta_meas, th_des) if blocks.integral else xI
+        else:
+            tau = blocks.law(x_ctrl, th_des, dth_des)
+            u_f, tauf_next, xI_next = tau, tauf, xI
+        G = self.gravity(theta_meas)
+        tau_c = (
+            tau + (G if ctrl.compensate_gravity else 0) - (f_hat if ctrl.compensate_fault else 0)
+        )
+        tau_app = saturate(tau_c, self.torque_limits)
+        # The known input of the gravity-free TS model (SPEC §7): the torque the joints receive.
+        sig.u = (tau_app if u.get("applied") is None else u["applied"]) - G
+        x_next = {
+            "xI": xI_next,
+            "tauf": tauf_next,
+            "observer": obs.step(x["observer"], sig),
+            "estimator": est.step(x["estimator"], sig),
+        }
+        outputs = {"tau": tau_app, "f_hat": f_hat, "u_f": u_f, "z": z, "h": sig.h}
+        return x_next, outputs | {"x_hat": sig.x_hat, "G": G}
+
+
+def controller_block(
+    controller: ControllerConfig,
+    *,
+    robot: RobotConfig,
+    ts_model: TSModel,
+    pdc: PDCDesign | None,
+    observer: RUIODesign | PIODesign | None,
+    psi: float,
+    torque_limits: np.ndarray | None = None,
+) -> ControllerBlock:
+    """The :class:`ControllerBlock` of ``controller`` from its designs, compensating with
+    ``robot``'s gravity and saturating at ``torque_limits`` (default the robot's)."""
+    model = HeadDynamics.from_config(robot)
+    blocks = controller_blocks(controller, ts_model=ts_model, pdc=pdc, observer=observer, psi=psi)
+    limits = model.chain.torque_limits if torque_limits is None else torque_limits
+    return ControllerBlock(controller, blocks, model.fn.gravity, limits)
 
 
 def controller_function(
@@ -169,35 +241,23 @@ def controller_function(
             "estimator 'oracle' reads the true fault torque: it cannot be exported",
             key_path=f"{controller.name}.estimator",
         )
-    model = HeadDynamics.from_config(robot)
-    blocks = controller_blocks(controller, ts_model=ts_model, pdc=pdc, observer=observer, psi=psi)
-    n_o, n_e = blocks.observer.n_state, blocks.estimator.n_state
-    n = 4 + n_o + n_e
-    s = ca.SX.sym("s", n)
+    block = controller_block(
+        controller, robot=robot, ts_model=ts_model, pdc=pdc, observer=observer, psi=psi
+    )
+    s = ca.SX.sym("s", block.n_state)
     y = ca.SX.sym("y", 3)
     ref = ca.SX.sym("ref", 4)
-    sig = Signals(y=y, qd=ca.SX.zeros(2), f_true=ca.SX.zeros(2))
-    c = compose_controller(
-        controller,
-        blocks,
-        model.fn.gravity,
-        model.chain.torque_limits,
-        s[4 : 4 + n_o],
-        s[4 + n_o : n],
-        s[0:2],
-        s[2:4],
-        sig,
-        ref[0:2],
-        ref[2:4],
+    x_next, out = block.step(
+        split(s, block.state), {"y": y, "theta_des": ref[0:2], "dtheta_des": ref[2:4]}
     )
-    s_next = ca.vertcat(c["xI_next"], c["tauf_next"], c["obs_next"], c["est_next"])
     fn = ca.Function(
         STEP_NAME,
         [s, y, ref],
-        [s_next, c["tau"], c["f_hat"], sig.x_hat[0], sig.h],
+        [join(x_next, block.state), out["tau"], out["f_hat"], out["x_hat"][0], out["h"]],
         ["s", "y", "ref"],
         ["s_next", "tau", "f_hat", "dtheta1_hat", "h"],
     )
+    n = block.n_state
     return ControllerFunction(fn, n, ts_model.n_rules, ts_model.ts)
 
 

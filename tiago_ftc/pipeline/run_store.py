@@ -29,7 +29,6 @@ from tiago_ftc.sim.layout import column_unit
 from tiago_ftc.sim.run import RunRecord, RunResult
 
 __all__ = [
-    "CSV_FLOAT_FORMAT",
     "TRACE_FORMATS",
     "UNITS_KEY",
     "check_trace_format",
@@ -49,8 +48,6 @@ __all__ = [
     "write_manifest",
 ]
 
-#: Nine significant digits: sub-µrad resolution at a third of the file size of full precision.
-CSV_FLOAT_FORMAT = "%.9g"
 MANIFEST = "experiment.json"
 #: Formats a run's trace is stored in, the default first (the file's suffix names it).
 TRACE_FORMATS = ("parquet", "csv")
@@ -153,7 +150,9 @@ def write_trace(path: Path, data: pd.DataFrame) -> Path:
     """A run's trace, atomically, in the format its suffix names.
 
     Parquet (pyarrow): every value as computed (float64), the columns' units in the schema
-    metadata (:data:`UNITS_KEY`). CSV: :data:`CSV_FLOAT_FORMAT`, a header row, no index.
+    metadata (:data:`UNITS_KEY`). CSV (pyarrow's writer): a header row, then every value in
+    the shortest decimal that reads back as the same double, so both formats hold the same
+    numbers.
     """
     path = Path(path)
     if path.suffix == ".parquet":
@@ -166,12 +165,18 @@ def write_trace(path: Path, data: pd.DataFrame) -> Path:
         table = table.replace_schema_metadata(meta)
         return atomic_write(path, lambda p: pq.write_table(table, p, compression="zstd"))
     if path.suffix == ".csv":
-        return atomic_write(
-            path,
-            lambda p: data.to_csv(
-                p, index=False, float_format=CSV_FLOAT_FORMAT, lineterminator="\n"
-            ),
-        )
+        import pyarrow as pa
+        import pyarrow.csv as pcsv
+
+        table = pa.Table.from_pandas(data, preserve_index=False)
+        options = pcsv.WriteOptions(include_header=False)
+
+        def write(p: Path) -> None:
+            with open(p, "wb") as fh:
+                fh.write((",".join(map(str, data.columns)) + "\n").encode())
+                pcsv.write_csv(table, fh, options)
+
+        return atomic_write(path, write)
     raise ValueError(f"no trace format for {path.name!r} (expected {TRACE_FORMATS})")
 
 

@@ -19,13 +19,20 @@ import numpy as np
 from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.config.scenario import HardwareConfig
-from tiago_ftc.control.blocks import Signals
-from tiago_ftc.control.controller import compose_controller
-from tiago_ftc.control.factory import ControllerBlocks, controller_blocks
+from tiago_ftc.control.controller import ControllerBlock, controller_block
+from tiago_ftc.control.factory import ControllerBlocks
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.io import canonical_json
-from tiago_ftc.model.dynamics import HeadDynamics, force_from_components
+from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.sim import servo
+from tiago_ftc.sim.blocks import (
+    DelayLine,
+    PlantBlock,
+    SensorBlock,
+    ServoBlock,
+    plant_rk4,
+    servo_torque,
+)
 from tiago_ftc.sim.codegen import PREMISES_NAME
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.recipe import BatchInputs
@@ -36,6 +43,8 @@ from tiago_ftc.takagi_sugeno.model import TSModel
 
 __all__ = [
     "LoopSpec",
+    "LoopBlocks",
+    "loop_blocks",
     "ClosedLoop",
     "HorizonRunner",
     "build_closed_loop",
@@ -153,7 +162,8 @@ class ClosedLoop:
     step : casadi.Function
         ``(state, input) -> (state⁺, log)``.
     layout : LoopLayout
-    blocks : ControllerBlocks
+    parts : LoopBlocks
+        The blocks the step is composed of (their initial states make :meth:`x0`).
     ts : float
         Sample time, s.
     compiled : HorizonRunner or None
@@ -165,7 +175,7 @@ class ClosedLoop:
 
     step: ca.Function
     layout: LoopLayout
-    blocks: ControllerBlocks
+    parts: LoopBlocks
     ts: float
     compiled: HorizonRunner | None
     observer_init: str
@@ -186,21 +196,24 @@ class ClosedLoop:
     def substeps(self) -> int:
         return self.layout.substeps
 
+    @property
+    def blocks(self) -> ControllerBlocks:
+        """The controller's runtime blocks (scheduler, observer, estimator, law)."""
+        return self.parts.controller.blocks
+
     def x0(self, q0, qd0) -> np.ndarray:
-        """Initial state: plant at (q0, qd0), controller states zero, observer per ``observer_init``."""
+        """Initial state: plant at (q0, qd0), controller states zero, observer per
+        ``observer_init``, the encoder at the start pose and no torque in the delay line."""
         q0, qd0 = np.asarray(q0, float), np.asarray(qd0, float)
         x_meas = np.array([0.0, qd0[1], q0[0], q0[1]]) if self.observer_init == "measured" else None
-        hw0 = None
-        hw = self.hardware
-        if hw is not None and hw.n_state:
-            # The encoder starts at the start pose; the delay line holds no torque yet.
-            dq = hw.position_quantum
-            prev = q0 if dq is None else np.floor(q0 / dq + 0.5) * dq
-            hw0 = np.concatenate(
-                [prev if hw.velocity == "difference" else [], np.zeros(2 * hw.latency_samples)]
-            )
-        return self.layout.initial_state(
-            q0, qd0, self.blocks.observer.initial(x_meas), self.blocks.estimator.initial(), hw0
+        p = self.parts
+        return np.concatenate(
+            [
+                p.plant.initial(q0, qd0),
+                p.controller.initial(x_meas),
+                p.sensor.initial(q0),
+                p.delay.initial(),
+            ]
         )
 
     @property
@@ -368,66 +381,6 @@ class ClosedLoop:
 VM_CHUNK = 250
 
 
-def _plant_rk4(
-    forward: ca.Function,
-    fault: ca.Function,
-    axis: str,
-    q,
-    qd,
-    tau,
-    lateral,
-    vertical,
-    p,
-    ts: float,
-    n_sub: int,
-):
-    """Fixed-step RK4 of the continuous plant with the torque held and the force at stage times.
-
-    ``forward(q, qd, tau, f, p)`` and ``fault(q, F, p)`` come from
-    :func:`~tiago_ftc.model.dynamics.derive_plant`; ``p`` holds the plant/model mismatch;
-    ``lateral``, ``vertical`` (2·n_sub + 1) are the force's base-frame components at the stage
-    times (:func:`~tiago_ftc.model.dynamics.force_components`).
-    """
-    h = ts / n_sub
-
-    def f(qq, vv, k):
-        F = ca.vertcat(*force_from_components(lateral[k], vertical[k], axis))
-        tq = tau(qq, vv) if callable(tau) else tau  # a servo: torque depends on the state
-        return vv, forward(qq, vv, tq, fault(qq, F, p), p)
-
-    for j in range(n_sub):
-        a = 2 * j
-        k1q, k1v = f(q, qd, a)
-        k2q, k2v = f(q + h / 2 * k1q, qd + h / 2 * k1v, a + 1)
-        k3q, k3v = f(q + h / 2 * k2q, qd + h / 2 * k2v, a + 1)
-        k4q, k4v = f(q + h * k3q, qd + h * k3v, a + 2)
-        q = q + h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q)
-        qd = qd + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
-    return q, qd
-
-
-def _sensors(hw: HardwareConfig, q, qd, state, ts: float):
-    """Measured ``[θ̇2, θ1, θ2]`` through the encoder and the velocity measurement (SPEC §17).
-
-    Returns the measurement and the next "previous quantised positions" state (empty unless
-    the velocity is a difference of positions).
-    """
-    dq = hw.position_quantum
-    qm = q if dq is None else ca.floor(q / dq + 0.5) * dq
-    if hw.velocity == "register":
-        u = hw.velocity_quantum
-        v2 = ca.floor(qd[1] / u + 0.5) * u
-        prev_next = ca.SX.zeros(0)
-    elif hw.velocity == "difference":
-        prev = state[0:2]
-        v2 = (qm[1] - prev[1]) / ts
-        prev_next = qm
-    else:
-        v2 = qd[1]
-        prev_next = ca.SX.zeros(0)
-    return ca.vertcat(v2, qm[0], qm[1]), prev_next
-
-
 def check_servo_stiffness(
     hw: HardwareConfig, plant: HeadDynamics, ts: float, substeps: int
 ) -> float:
@@ -454,7 +407,7 @@ def check_servo_stiffness(
 def _hybrid_step(s, u_in, s_next, log, plant_args, plant: ca.Function) -> ca.Function:
     """The step as an MX graph: the controller's SX part on the VM, the plant ``plant``
     (compiled) called once per sample. ``s_next``'s first four entries are the placeholders
-    of the plant's output (the layout puts q, q̇ first)."""
+    of the plant's output (the plant's state ``[q̇; q]`` comes first in the layout)."""
     rest = s_next[4:]
     ctrl = ca.Function("closed_loop_controller", [s, u_in], [*plant_args, rest, log], {"cse": True})
     S, U = ca.MX.sym("s", s.shape[0]), ca.MX.sym("u", u_in.shape[0])
@@ -463,22 +416,9 @@ def _hybrid_step(s, u_in, s_next, log, plant_args, plant: ca.Function) -> ca.Fun
     return ca.Function(
         "closed_loop_step",
         [S, U],
-        [ca.vertcat(qn, qdn, out[-2]), out[-1]],
+        [ca.vertcat(qdn, qn, out[-2]), out[-1]],
         ["s", "u"],
         ["s_next", "log"],
-    )
-
-
-def _servo_torque_function(hw: HardwareConfig) -> ca.Function:
-    """The plant-side servo torque ``(i, v, load, k) -> τ`` (SPEC §17), one function called at
-    every RK4 stage: building the servo's expression once and calling it is the same graph
-    (same operations, same bits) at a tenth of the construction time of 4 × sub-steps
-    Python-built copies."""
-    i_s, v_s, l_s, k_s = (ca.SX.sym(n, d) for n, d in (("i", 2), ("v", 2), ("load", 2), ("k", 1)))
-    return ca.Function(
-        "servo_torque",
-        [i_s, v_s, l_s, k_s],
-        [servo.net_torque(hw.actuator, i_s, v_s, l_s, k_s, hw.friction_smoothing_velocity)],
     )
 
 
@@ -506,10 +446,10 @@ def plant_step_function(
         tau = drive
     else:
         drive = ca.SX.sym("drive", 3)
-        servo_torque = _servo_torque_function(hardware)
+        torque_fn = servo_torque(hardware)
 
         def tau(qq, vv):
-            return servo_torque(drive[0:2], vv, ca.fabs(model.fn.gravity(qq)), drive[2])
+            return torque_fn(drive[0:2], vv, ca.fabs(model.fn.gravity(qq)), drive[2])
 
     # One sub-step as its own function, called ``substeps`` times: the same operations as the
     # unrolled RK4 (h = (ts/substeps)/1 is the same double as ts/substeps), so the same bits,
@@ -517,7 +457,7 @@ def plant_step_function(
     # plant library (the servo plant's 14 sub-steps were 21,000 lines of straight code).
     lat3, vert3 = ca.SX.sym("force_lateral", 3), ca.SX.sym("force_vertical", 3)
     p = ca.SX.sym("mismatch", 3)
-    qn, qdn = _plant_rk4(
+    qn, qdn = plant_rk4(
         forward, fault, model.chain.fault_axis, q, qd, tau, lat3, vert3, p, ts / substeps, 1
     )
     # cse: common subexpressions computed once (the servo's gravity load repeats the dynamics'
@@ -534,191 +474,96 @@ def plant_step_function(
     return ca.Function("plant_step", [Q, QD, D, LAT, VERT, P], [qn, qdn])
 
 
+@dataclass(frozen=True)
+class LoopBlocks:
+    """The blocks of one closed loop, in the order of its state vector."""
+
+    plant: PlantBlock
+    controller: ControllerBlock
+    sensor: SensorBlock
+    delay: DelayLine
+    servo: ServoBlock | None
+
+    @property
+    def state(self) -> tuple[tuple[str, int], ...]:
+        """The loop's state parts: the plant's, the controller's, the sensor's, the delay's."""
+        return self.plant.state + self.controller.state + self.sensor.state + self.delay.state
+
+
+def loop_blocks(spec: LoopSpec) -> LoopBlocks:
+    """The blocks of ``spec``'s loop: the plant is ``spec.plant_robot``; the controller knows
+    ``spec.robot`` (its designs and gravity compensation) and saturates at the plant's limits."""
+    plant = HeadDynamics.from_config(spec.plant_robot)
+    hw = spec.hardware
+    controller = controller_block(
+        spec.controller,
+        robot=spec.robot,
+        ts_model=spec.ts_model,
+        pdc=spec.pdc,
+        observer=spec.observer,
+        psi=spec.psi,
+        torque_limits=plant.chain.torque_limits,
+    )
+    return LoopBlocks(
+        plant=PlantBlock(plant, spec.ts, spec.substeps),
+        controller=controller,
+        sensor=SensorBlock(hw, spec.ts),
+        delay=DelayLine(0 if hw is None else hw.latency_samples),
+        servo=None if hw is None or hw.actuator is None else ServoBlock(hw, plant.fn.gravity),
+    )
+
+
 def build_closed_loop(
     spec: LoopSpec,
     *,
     compiler: Callable[[ca.Function], HorizonRunner] | None = None,
     plant_compiler: Callable[[LoopSpec], ca.Function] | None = None,
 ) -> ClosedLoop:
-    """Compose plant, observer, estimator, law and compensation into one CasADi step.
+    """Compose the loop's blocks (:func:`loop_blocks`) into one CasADi step.
 
-    Parameters
-    ----------
-    spec : LoopSpec
-    compiler : callable, optional
-        ``step -> HorizonRunner`` (the pipeline's compile cache); None runs CasADi's VM.
-    plant_compiler : callable, optional
-        ``spec -> Function``: :func:`plant_step_function` of the spec's plant (its
-        ``plant_robot``, sample time, sub-steps and hardware), compiled; with no ``compiler``,
-        the VM's step calls the plant through it.
-
-    Returns
-    -------
-    ClosedLoop
+    Per sample: sensors → controller (with the torque the delay line applies) → delay line →
+    servo → plant. ``compiler`` (``step -> HorizonRunner``, the pipeline's compile cache) runs
+    it as generated C, else CasADi's VM; with ``plant_compiler`` (``spec -> Function``:
+    :func:`plant_step_function`, compiled) and no ``compiler`` the VM's step calls the plant
+    as generated C (``hybrid``).
     """
-    ctrl = spec.controller
-    model = HeadDynamics.from_config(spec.robot)  # what the controller knows
-    plant = model if spec.plant is None else HeadDynamics.from_config(spec.plant)
-    plant_forward, plant_fault = plant.plant
-    axis = plant.chain.fault_axis
-    blocks = controller_blocks(
-        ctrl, ts_model=spec.ts_model, pdc=spec.pdc, observer=spec.observer, psi=spec.psi
-    )
-    obs, est = blocks.observer, blocks.estimator
+    b = loop_blocks(spec)
     hw = spec.hardware
-    lay = LoopLayout(
-        n_observer=obs.n_state,
-        n_estimator=est.n_state,
-        n_premises=len(spec.ts_model.premises),
-        n_rules=spec.ts_model.n_rules,
-        substeps=spec.substeps,
-        n_hardware=0 if hw is None else hw.n_state,
-        with_hardware=hw is not None,
-        with_actuator=hw is not None and hw.actuator is not None,
-        fault_axis=axis,
-    )
-    s = ca.SX.sym("s", lay.n_state)
-    u_in = ca.SX.sym("u", lay.n_input)
+    lay = LoopLayout.of(b.state, spec, n_premises=len(spec.ts_model.premises))
+    s, u_in = ca.SX.sym("s", lay.n_state), ca.SX.sym("u", lay.n_input)
     x, w = lay.split_state(s), lay.split_input(u_in)
-    q, qd, th_des, dth_des = x["q"], x["qd"], w["theta_des"], w["dtheta_des"]
-
-    # Measurements, the true fault (for the log and the oracle) and the state estimate.
-    if hw is None:
-        y = ca.vertcat(qd[1], q[0], q[1]) + w["noise"]
-    else:
-        y, hw_meas_next = _sensors(hw, q, qd, x.get("hardware"), spec.ts)
-        y = y + w["noise"]
-    F0 = ca.vertcat(*force_from_components(w["force_lateral"][0], w["force_vertical"][0], axis))
-    sig = Signals(y=y, qd=qd, f_true=plant_fault(q, F0, w["mismatch"]))
-    line, applied = None, None
-    if hw is not None and hw.latency_samples:
-        # The torque reaching the joints is the one commanded latency_samples ago; the
-        # controller knows it (its own earlier command) and gives it to the observer.
-        line = x["hardware"][(2 if hw.velocity == "difference" else 0) :]
-        applied = line[0:2]
-    c = compose_controller(
-        ctrl,
-        blocks,
-        model.fn.gravity,
-        plant.chain.torque_limits,  # the plant's actuators saturate
-        x["observer"],
-        x["estimator"],
-        x["xI"],
-        x["tauf"],
-        sig,
-        th_des,
-        dth_des,
-        applied,
-    )
-    tau_app, f_hat = c["tau"], c["f_hat"]
-    tau_cmd = tau_app
-    if line is not None:
-        tau_app = applied
-        hw_line_next = ca.vertcat(line[2:], tau_cmd)
-    else:
-        hw_line_next = ca.SX.zeros(0)
-
-    servo_log = {}
-    tau_plant = tau_app
-    max_scale = None
-    if lay.with_actuator:
-        max_scale = check_servo_stiffness(hw, plant, spec.ts, spec.substeps)
-        # Controller side: joint torque → quantised Goal Current through the believed servo,
-        # at the controller's velocity estimates and its own gravity model's load.
-        v_hat = ca.vertcat(sig.x_hat[0], sig.x_hat[1])
-        load_hat = ca.fabs(model.fn.gravity(ca.vertcat(sig.y[1], sig.y[2])))
-        i_cmd = servo.current_command(
-            hw.believed_actuator,
-            tau_app,
-            v_hat,
-            load_hat,
-            compensate=hw.compensate_actuator,
-            feedforward=hw.friction_feedforward,
-            smoothing_velocity=hw.feedforward_smoothing_velocity,
-        )
-        scale = w["friction_scale"][0]
-        servo_torque = _servo_torque_function(hw)
-        drive = ca.vertcat(i_cmd, scale)
-
-        def tau_plant(qq, vv):  # plant side, at every RK4 stage
-            load = ca.fabs(plant.fn.gravity(qq))
-            return servo_torque(i_cmd, vv, load, scale)
-
-        servo_log = {"current": i_cmd, "tau_servo": tau_plant(q, qd)}
-
+    q, qd = x["q"], x["qd"]
+    sensor_next, meas = b.sensor.step(x, {"q": q, "qd": qd, "noise": w["noise"]})
+    y, f_true = meas["y"], b.plant.fault_torque(x, w)
+    ctrl_in = {"y": y, "theta_des": w["theta_des"], "dtheta_des": w["dtheta_des"]}
+    ctrl_in |= {"applied": b.delay.applied(x), "qd": qd, "f_true": f_true}
+    ctrl_next, c = b.controller.step(x, ctrl_in)
+    delay_next, d = b.delay.step(x, {"tau_cmd": c["tau"]})
+    drive = tau_plant = d["applied"]
+    extra_log = {} if hw is None else {"y_meas": y, "tau_cmd": c["tau"]}
+    if b.servo is not None:
+        load_hat = ca.fabs(b.controller.gravity(ca.vertcat(y[1], y[2])))
+        servo_in = {"tau": d["applied"], "v_hat": c["x_hat"][0:2], "load_hat": load_hat}
+        _, sv = b.servo.step({}, servo_in | {"friction_scale": w["friction_scale"][0]})
+        drive, tau_plant = sv["drive"], sv["torque"]
+        extra_log |= {"current": sv["current"], "tau_servo": tau_plant(q, qd)}
+    plant_in = {k: w[k] for k in ("force_lateral", "force_vertical", "mismatch")}
+    plant_next = {"qd": ca.SX.sym("qd_next", 2), "q": ca.SX.sym("q_next", 2)}
     hybrid = compiler is None and plant_compiler is not None
-    if hybrid:
-        # the hybrid step puts the plant's output first in the next state (_hybrid_step)
-        if (lay.state["q"], lay.state["qd"]) != (slice(0, 2), slice(2, 4)):
-            raise ValueError("the loop layout must start its state with q, q̇")
-        # the plant's step as its own function, run as generated C shared by every loop of
-        # this plant; the rest of the step stays on the VM
-        q_next, qd_next = ca.SX.sym("q_next", 2), ca.SX.sym("qd_next", 2)
-        plant_args = [
-            q,
-            qd,
-            drive if lay.with_actuator else tau_plant,
-            w["force_lateral"],
-            w["force_vertical"],
-            w["mismatch"],
-        ]
-    else:
-        q_next, qd_next = _plant_rk4(
-            plant_forward,
-            plant_fault,
-            axis,
-            q,
-            qd,
-            tau_plant,
-            w["force_lateral"],
-            w["force_vertical"],
-            w["mismatch"],
-            spec.ts,
-            spec.substeps,
-        )
-    s_next = lay.join_state(
-        {
-            "q": q_next,
-            "qd": qd_next,
-            "xI": c["xI_next"],
-            "tauf": c["tauf_next"],
-            "observer": c["obs_next"],
-            "estimator": c["est_next"],
-        }
-        | (
-            {"hardware": ca.vertcat(hw_meas_next, hw_line_next)}
-            if hw is not None and hw.n_state
-            else {}
-        )
-    )
+    if not hybrid:
+        plant_next, _ = b.plant.step(x, plant_in | {"tau": tau_plant})
+    s_next = lay.join_state(plant_next | ctrl_next | sensor_next | delay_next)
     log = lay.join_log(
-        {
-            "q": q,
-            "qd": qd,
-            "theta_des": th_des,
-            "dtheta_des": dth_des,
-            "dtheta1_hat": sig.x_hat[0],
-            "tau": tau_app,
-            "f": sig.f_true,
-            "f_hat": f_hat,
-            "xI": x["xI"],
-            "tauf": x["tauf"],
-            "u_f": c["u_f"],
-            "z": c["z"],
-            "h": sig.h,
-            "x_hat": sig.x_hat,
-            "force": w["force"][0],
-            "phi": w["phi"][0],
-        }
-        | ({} if hw is None else {"y_meas": y, "tau_cmd": tau_cmd})
-        | servo_log
+        {"q": q, "qd": qd, "theta_des": w["theta_des"], "dtheta_des": w["dtheta_des"]}
+        | {"dtheta1_hat": c["x_hat"][0], "tau": d["applied"], "f": f_true, "f_hat": c["f_hat"]}
+        | {"xI": x["xI"], "tauf": x["tauf"], "u_f": c["u_f"], "z": c["z"], "h": c["h"]}
+        | {"x_hat": c["x_hat"], "force": w["force"][0], "phi": w["phi"][0]}
+        | extra_log
     )
-    # cse: the RK4 stages and the rules repeat subexpressions; merging them takes 20–27 % of
-    # the VM's instructions (and time) off the hardware loops. Equal expressions evaluate to
-    # equal bits, so no result changes (gcc -O2 did this already for the compiled loops).
-    if hybrid:
+    if hybrid:  # the plant as generated C shared by every loop of that plant; the rest on the VM
+        plant_args = [q, qd, drive, *plant_in.values()]
         step = _hybrid_step(s, u_in, s_next, log, plant_args, plant_compiler(spec))
-    else:
+    else:  # cse: the RK4 stages and the rules repeat subexpressions (equal bits when merged)
         step = ca.Function(
             "closed_loop_step",
             [s, u_in],
@@ -727,18 +572,26 @@ def build_closed_loop(
             ["s_next", "log"],
             {"cse": True},
         )
-    # The premises of the plant's *true* state, for the TS-box flag of batched sweeps (the
-    # logged z are the controller's, from its estimates).
+    # the premises of the plant's *true* state, for the TS-box flag of batched sweeps
     premises = ca.Function(
-        PREMISES_NAME, [s], [blocks.scheduler.premises(ca.vertcat(qd, q))], ["s"], ["z"]
+        PREMISES_NAME,
+        [s],
+        [b.controller.blocks.scheduler.premises(ca.vertcat(qd, q))],
+        ["s"],
+        ["z"],
+    )
+    max_scale = (
+        None
+        if b.servo is None
+        else check_servo_stiffness(hw, b.plant.model, spec.ts, spec.substeps)
     )
     return ClosedLoop(
         step=step,
         layout=lay,
-        blocks=blocks,
+        parts=b,
         ts=spec.ts,
         compiled=None if compiler is None else compiler(step, premises),
-        observer_init=ctrl.observer_init,
+        observer_init=spec.controller.observer_init,
         hardware=hw,
         max_friction_scale=max_scale,
         native_plant=hybrid,

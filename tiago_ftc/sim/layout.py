@@ -46,9 +46,10 @@ def column_unit(column: str) -> str:
     if column == "t":
         return LOG_UNITS["t"]
     # every layout names its columns the same way; the largest one names them all
-    for block, names in LoopLayout(
-        6, 9, 5, 32, 1, with_hardware=True, with_actuator=True
-    ).log_blocks:
+    largest = LoopLayout(
+        (), n_premises=5, n_rules=32, substeps=1, with_hardware=True, with_actuator=True
+    )
+    for block, names in largest.log_blocks:
         if column in names:
             unit = LOG_UNITS[block]
             return unit if isinstance(unit, str) else unit[names.index(column)]
@@ -59,8 +60,10 @@ def column_unit(column: str) -> str:
 class LoopLayout:
     """Slices of the loop vectors.
 
-    State ``s``: ``q (2), qd (2), xI (2), tauf (2), observer (n_observer), estimator
-    (n_estimator)``. Input ``u`` per sample: ``theta_des (2), dtheta_des (2), force (1),
+    State ``s``: the loop's blocks' named parts, in order (``state_blocks``, from the blocks:
+    :func:`~tiago_ftc.sim.closed_loop.loop_blocks`): ``qd (2), q (2)`` of the plant, ``xI (2),
+    tauf (2), observer, estimator`` of the controller, ``sensor`` and ``delay`` of the hardware
+    chain (empty without it). Input ``u`` per sample: ``theta_des (2), dtheta_des (2), force (1),
     phi (1), force_lateral (2s+1), force_vertical (2s+1), noise (3), mismatch (3)``: the force's
     magnitude and orientation at the sample (for the log), its two non-zero base-frame
     components at the RK4 stage times (:func:`~tiago_ftc.model.dynamics.force_components`:
@@ -70,8 +73,8 @@ class LoopLayout:
 
     Parameters
     ----------
-    n_observer, n_estimator : int
-        State sizes of the observer and estimator blocks.
+    state_blocks : tuple of (name, size)
+        The state's named parts in vector order.
     n_premises, n_rules : int
         Of the TS model (sizes of the logged ``z`` and ``h``).
     substeps : int
@@ -80,12 +83,10 @@ class LoopLayout:
         The simulated robot's fault axis: which base-frame components the force inputs are.
     """
 
-    n_observer: int
-    n_estimator: int
+    state_blocks: tuple[tuple[str, int], ...]
     n_premises: int
     n_rules: int
     substeps: int
-    n_hardware: int = 0  # hardware-chain state (previous measurement, torque delay line)
     with_hardware: bool = False  # log the measured y and the commanded torque too
     with_actuator: bool = False  # servo in the loop: friction-scale input, current/torque log
     fault_axis: str = "x"
@@ -95,16 +96,20 @@ class LoopLayout:
         """Stage times per sample at which the force is given (2·substeps + 1)."""
         return 2 * self.substeps + 1
 
-    @cached_property
-    def state_blocks(self) -> tuple[tuple[str, int], ...]:
-        return (
-            ("q", 2),
-            ("qd", 2),
-            ("xI", 2),
-            ("tauf", 2),
-            ("observer", self.n_observer),
-            ("estimator", self.n_estimator),
-        ) + ((("hardware", self.n_hardware),) if self.n_hardware else ())
+    @classmethod
+    def of(cls, state_blocks, spec, *, n_premises: int) -> LoopLayout:
+        """The layout of a loop spec's (:class:`~tiago_ftc.sim.closed_loop.LoopSpec`) loop
+        whose blocks have ``state_blocks``."""
+        hw = spec.hardware
+        return cls(
+            state_blocks=tuple(state_blocks),
+            n_premises=n_premises,
+            n_rules=spec.ts_model.n_rules,
+            substeps=spec.substeps,
+            with_hardware=hw is not None,
+            with_actuator=hw is not None and hw.actuator is not None,
+            fault_axis=spec.plant_robot.fault_axis,
+        )
 
     @cached_property
     def input_blocks(self) -> tuple[tuple[str, int], ...]:
@@ -243,15 +248,3 @@ class LoopLayout:
         # one concatenation straight into ``out`` (no temporary to copy): block-by-block writes
         # into its strided columns cost ten times more
         return np.concatenate(cols, axis=1, out=out)
-
-    def initial_state(
-        self,
-        q0: np.ndarray,
-        qd0: np.ndarray,
-        observer0: np.ndarray,
-        estimator0: np.ndarray,
-        hardware0: np.ndarray | None = None,
-    ) -> np.ndarray:
-        """Initial state: plant at ``(q0, qd0)``, filter and integral states zero."""
-        hw = np.zeros(self.n_hardware) if hardware0 is None else np.asarray(hardware0, float)
-        return np.concatenate([q0, qd0, np.zeros(4), observer0, estimator0, hw])
