@@ -194,23 +194,26 @@ class ServoBlock:
     quantised Goal Current through the servo it believes in; the plant side turns that current
     into torque through the true servo, at every RK4 stage.
 
-    Inputs: ``tau`` (2), the torque to realise; ``v_hat`` (2) and ``load_hat`` (2), the
-    controller's velocity estimate and gravity load; ``friction_scale`` (1); stateless.
-    Outputs: ``current`` (2, mA), ``drive`` (the plant function's drive input: current and
-    friction scale), ``torque`` (a function ``(q, q̇) -> τ`` for the plant).
+    Inputs: ``tau`` (2), the torque to realise; ``x_hat`` (4) and ``y`` (3), the controller's
+    state estimate and the measurements (its velocity estimate and, through its own gravity
+    model, the load the servo works against); ``friction_scale`` (1); stateless. Outputs:
+    ``current`` (2, mA), ``drive`` (the plant function's drive input: current and friction
+    scale), ``torque`` (a function ``(q, q̇) -> τ`` for the plant).
     """
 
     hardware: HardwareConfig
+    controller_gravity: Callable
     plant_gravity: Callable
     state: tuple[tuple[str, int], ...] = ()
 
     def step(self, x: dict, u: dict):
-        hw = self.hardware
+        hw, y, x_hat = self.hardware, u["y"], u["x_hat"]
+        load_hat = ca.fabs(self.controller_gravity(ca.vertcat(y[1], y[2])))
         i_cmd = servo.current_command(
             hw.believed_actuator,
             u["tau"],
-            u["v_hat"],
-            u["load_hat"],
+            ca.vertcat(x_hat[0], x_hat[1]),
+            load_hat,
             compensate=hw.compensate_actuator,
             feedforward=hw.friction_feedforward,
             smoothing_velocity=hw.feedforward_smoothing_velocity,

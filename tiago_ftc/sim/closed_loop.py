@@ -509,7 +509,9 @@ def loop_blocks(spec: LoopSpec) -> LoopBlocks:
         controller=controller,
         sensor=SensorBlock(hw, spec.ts),
         delay=DelayLine(0 if hw is None else hw.latency_samples),
-        servo=None if hw is None or hw.actuator is None else ServoBlock(hw, plant.fn.gravity),
+        servo=None
+        if hw is None or hw.actuator is None
+        else ServoBlock(hw, controller.gravity, plant.fn.gravity),
     )
 
 
@@ -519,16 +521,13 @@ def build_closed_loop(
     compiler: Callable[[ca.Function], HorizonRunner] | None = None,
     plant_compiler: Callable[[LoopSpec], ca.Function] | None = None,
 ) -> ClosedLoop:
-    """Compose the loop's blocks (:func:`loop_blocks`) into one CasADi step.
+    """Compose the loop's blocks (:func:`loop_blocks`) into one CasADi step: sensors →
+    controller (given the torque the delay line applies) → delay line → servo → plant.
 
-    Per sample: sensors → controller (with the torque the delay line applies) → delay line →
-    servo → plant. ``compiler`` (``step -> HorizonRunner``, the pipeline's compile cache) runs
-    it as generated C, else CasADi's VM; with ``plant_compiler`` (``spec -> Function``:
-    :func:`plant_step_function`, compiled) and no ``compiler`` the VM's step calls the plant
-    as generated C (``hybrid``).
+    ``compiler`` (``step -> HorizonRunner``, the compile cache) runs it as generated C, else
+    CasADi's VM runs it, calling the plant as ``plant_compiler(spec)`` (``hybrid``) if given.
     """
-    b = loop_blocks(spec)
-    hw = spec.hardware
+    b, hw = loop_blocks(spec), spec.hardware
     lay = LoopLayout.of(b.state, spec, n_premises=len(spec.ts_model.premises))
     s, u_in = ca.SX.sym("s", lay.n_state), ca.SX.sym("u", lay.n_input)
     x, w = lay.split_state(s), lay.split_input(u_in)
@@ -539,60 +538,36 @@ def build_closed_loop(
     ctrl_in |= {"applied": b.delay.applied(x), "qd": qd, "f_true": f_true}
     ctrl_next, c = b.controller.step(x, ctrl_in)
     delay_next, d = b.delay.step(x, {"tau_cmd": c["tau"]})
+    log = {k: w[k] for k in ("theta_des", "dtheta_des")} | {"q": q, "qd": qd, "f": f_true}
+    log |= {k: c[k] for k in ("f_hat", "u_f", "z", "h", "x_hat")} | {"tau": d["applied"]}
+    log |= {"dtheta1_hat": c["x_hat"][0], "xI": x["xI"], "tauf": x["tauf"]}
+    log |= {"force": w["force"][0], "phi": w["phi"][0]}
+    log |= {} if hw is None else {"y_meas": y, "tau_cmd": c["tau"]}
     drive = tau_plant = d["applied"]
-    extra_log = {} if hw is None else {"y_meas": y, "tau_cmd": c["tau"]}
     if b.servo is not None:
-        load_hat = ca.fabs(b.controller.gravity(ca.vertcat(y[1], y[2])))
-        servo_in = {"tau": d["applied"], "v_hat": c["x_hat"][0:2], "load_hat": load_hat}
+        servo_in = {"tau": d["applied"], "x_hat": c["x_hat"], "y": y}
         _, sv = b.servo.step({}, servo_in | {"friction_scale": w["friction_scale"][0]})
         drive, tau_plant = sv["drive"], sv["torque"]
-        extra_log |= {"current": sv["current"], "tau_servo": tau_plant(q, qd)}
+        log |= {"current": sv["current"], "tau_servo": tau_plant(q, qd)}
     plant_in = {k: w[k] for k in ("force_lateral", "force_vertical", "mismatch")}
-    plant_next = {"qd": ca.SX.sym("qd_next", 2), "q": ca.SX.sym("q_next", 2)}
     hybrid = compiler is None and plant_compiler is not None
-    if not hybrid:
-        plant_next, _ = b.plant.step(x, plant_in | {"tau": tau_plant})
-    s_next = lay.join_state(plant_next | ctrl_next | sensor_next | delay_next)
-    log = lay.join_log(
-        {"q": q, "qd": qd, "theta_des": w["theta_des"], "dtheta_des": w["dtheta_des"]}
-        | {"dtheta1_hat": c["x_hat"][0], "tau": d["applied"], "f": f_true, "f_hat": c["f_hat"]}
-        | {"xI": x["xI"], "tauf": x["tauf"], "u_f": c["u_f"], "z": c["z"], "h": c["h"]}
-        | {"x_hat": c["x_hat"], "force": w["force"][0], "phi": w["phi"][0]}
-        | extra_log
+    # hybrid: the plant's output is the compiled plant's, placed by _hybrid_step
+    plant_next = (
+        {"qd": ca.SX.sym("qd_next", 2), "q": ca.SX.sym("q_next", 2)}
+        if hybrid
+        else b.plant.step(x, plant_in | {"tau": tau_plant})[0]
     )
+    s_next = lay.join_state(plant_next | ctrl_next | sensor_next | delay_next)
     if hybrid:  # the plant as generated C shared by every loop of that plant; the rest on the VM
         plant_args = [q, qd, drive, *plant_in.values()]
-        step = _hybrid_step(s, u_in, s_next, log, plant_args, plant_compiler(spec))
+        step = _hybrid_step(s, u_in, s_next, lay.join_log(log), plant_args, plant_compiler(spec))
     else:  # cse: the RK4 stages and the rules repeat subexpressions (equal bits when merged)
-        step = ca.Function(
-            "closed_loop_step",
-            [s, u_in],
-            [s_next, log],
-            ["s", "u"],
-            ["s_next", "log"],
-            {"cse": True},
-        )
+        outs = [s_next, lay.join_log(log)]
+        step = ca.Function("closed_loop_step", [s, u_in], outs, ["s", "u"], ["s_next", "log"], {"cse": True})  # fmt: skip
     # the premises of the plant's *true* state, for the TS-box flag of batched sweeps
-    premises = ca.Function(
-        PREMISES_NAME,
-        [s],
-        [b.controller.blocks.scheduler.premises(ca.vertcat(qd, q))],
-        ["s"],
-        ["z"],
-    )
-    max_scale = (
-        None
-        if b.servo is None
-        else check_servo_stiffness(hw, b.plant.model, spec.ts, spec.substeps)
-    )
-    return ClosedLoop(
-        step=step,
-        layout=lay,
-        parts=b,
-        ts=spec.ts,
-        compiled=None if compiler is None else compiler(step, premises),
-        observer_init=spec.controller.observer_init,
-        hardware=hw,
-        max_friction_scale=max_scale,
-        native_plant=hybrid,
-    )
+    true_z = b.controller.blocks.scheduler.premises(ca.vertcat(qd, q))
+    premises = ca.Function(PREMISES_NAME, [s], [true_z], ["s"], ["z"])
+    compiled = None if compiler is None else compiler(step, premises)
+    scale = b.servo and check_servo_stiffness(hw, b.plant.model, spec.ts, spec.substeps)
+    init = spec.controller.observer_init
+    return ClosedLoop(step, lay, b, spec.ts, compiled, init, hw, scale, native_plant=hybrid)
