@@ -255,6 +255,8 @@ def _manifest(name, title, report, runs: list[dict], synthesis: StoredSynthesis)
     }
 
 
+# Over 100 lines on purpose: the batch's phases (synthesis, compile, runs, manifest) share the
+# plan, the progress callbacks and the phase marks; each phase is a few lines.
 def execute_batch(
     plan: BatchPlan,
     *,

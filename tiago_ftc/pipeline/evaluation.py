@@ -336,6 +336,23 @@ def _write_report(d: Path, ev, spec: ReportSpec, drawn: dict, missing: list, tit
     return figs
 
 
+def _write_stamp(stamp, key, d, table_paths, figs, missing, headline) -> None:
+    """``evaluate.json``: the evaluation's key and outputs, which make a rerun reuse them."""
+    rel = lambda p: str(p.relative_to(d))  # noqa: E731
+    outputs = [rel(p) for p in table_paths.values()] + [rel(f) for f in figs]
+    write_json(
+        stamp,
+        {
+            "key": key,
+            "outputs": outputs + ["report.md", "report.html"],
+            "missing": missing,
+            "headline": headline,
+            "tables": {k: rel(p) for k, p in table_paths.items()},
+            "figures": [rel(f) for f in figs],
+        },
+    )
+
+
 def evaluate_experiment(
     *,
     out: Path,
@@ -416,19 +433,7 @@ def evaluate_experiment(
     title = manifest.get("title") or f"tiago-ftc: {experiment}"
     figs = _write_report(d, ev, spec, drawn, missing, title)
     headline = ev.headline()
-    rel = lambda p: str(p.relative_to(d))  # noqa: E731
-    outputs = [rel(p) for p in table_paths.values()] + [rel(f) for f in figs]
-    write_json(
-        stamp,
-        {
-            "key": key,
-            "outputs": outputs + ["report.md", "report.html"],
-            "missing": missing,
-            "headline": headline,
-            "tables": {k: rel(p) for k, p in table_paths.items()},
-            "figures": [rel(f) for f in figs],
-        },
-    )
+    _write_stamp(stamp, key, d, table_paths, figs, missing, headline)
     phases = {
         "load": state["load"],
         "tables": state["tables"],

@@ -318,6 +318,8 @@ def load_exported(directory: Path) -> ExportedController:
     return Controller.from_export(directory)
 
 
+# Over 100 lines on purpose: every file of the export folder written from one generated
+# function and its metadata, in the order the folder's README lists them.
 def export_controller(
     *,
     controller: ControllerConfig,

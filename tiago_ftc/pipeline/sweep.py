@@ -309,6 +309,8 @@ def read_shards(directory: Path) -> pd.DataFrame:
     return df.sort_values(["run", "controller"], kind="stable").reset_index(drop=True)
 
 
+# Over 100 lines on purpose: the sweep's phases (synthesis, compile, shards, resume) share the
+# plan, the progress callbacks and the timing; each phase is a few lines calling its module.
 def execute_sweep(
     plan: SweepPlan,
     jobs: int = 1,

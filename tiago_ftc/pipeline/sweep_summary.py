@@ -38,6 +38,7 @@ def failure_flags(df: pd.DataFrame, threshold: float) -> pd.Series:
     )
 
 
+# Over 100 lines on purpose: every summary file of a sweep written from one loaded table.
 def summarise_sweep(directory: Path) -> dict:
     """Write ``summary/`` (JSON, CSV, worst-case scenario YAMLs, figures) of a sweep folder."""
     directory = Path(directory)

@@ -83,6 +83,8 @@ class BatchResult:
         return self.n_valid < self.t.size
 
 
+# Over 100 lines on purpose: a batch's inputs built by parts in one pass, writing each run's
+# own signals straight into its place in the shared arrays.
 def batch_inputs(
     loop: ClosedLoop,
     scenarios: list[ScenarioConfig],

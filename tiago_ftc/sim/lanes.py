@@ -60,6 +60,8 @@ def _body(src: str) -> list[str] | None:
     return lines[:-1]
 
 
+# Over 100 lines on purpose: one pass over CasADi's generated statements that rewrites each
+# into its vector form; the cases of that rewrite are one table read top to bottom.
 def lanes_source(
     step: ca.Function,
     name: str,

@@ -544,6 +544,8 @@ class CentreInfo:
     converged: bool
 
 
+# Over 100 lines on purpose: one damped Newton iteration whose barrier, line search and stopping
+# rules share its local state; split, they would pass it all around.
 def analytic_centre(
     lmis: list[LMI],
     start: dict[str, np.ndarray],

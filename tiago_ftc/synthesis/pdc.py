@@ -182,6 +182,8 @@ def envelope_data(
     return out
 
 
+# Over 100 lines on purpose: every constraint group of one PDC design (LQR bound, strip,
+# filter, integral states) assembled together, each group's name beside its matrices.
 def pdc_lmis(
     A: np.ndarray,
     B: np.ndarray,
@@ -303,6 +305,8 @@ def pdc_lmis(
 COST_LADDER = (1.0, 0.1, 0.01, 10.0, 1e-3)
 
 
+# Over 100 lines on purpose: one design from its LMIs to the verified result (solve, NumPy
+# re-check, margins, refusal) in the order of the thesis's chapter 4, each step beside the next.
 def synthesize_pdc(
     name: str,
     aug: AugmentedModel,
