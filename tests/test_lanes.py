@@ -163,7 +163,11 @@ def test_lanes_batch_of_the_closed_loop_equals_the_scalar_batch(
     prem_fn = ca.Function(
         PREMISES_NAME,
         [s],
-        [vm.blocks.scheduler.premises(ca.vertcat(s[2:4], s[0:2]))],
+        [
+            vm.blocks.scheduler.premises(
+                ca.vertcat(s[vm.layout.state["qd"]], s[vm.layout.state["q"]])
+            )
+        ],
         ["s"],
         ["z"],
     )
@@ -171,8 +175,9 @@ def test_lanes_batch_of_the_closed_loop_equals_the_scalar_batch(
     scalar_lib = _library(step, prem_fn, 1, None)
     inputs = batch_inputs(vm, runs, robot=robot_cfg, seeds=list(range(len(runs))))
     X0 = np.stack([vm.x0([0.0, 0.0], [0.0, 0.0])] * len(runs))
-    X0[3, 2] = 35.0  # diverges at its first sample
-    X0[5, 3] = np.nan  # a non-finite log from the first sample
+    qd = vm.layout.state["qd"].start
+    X0[3, qd] = 35.0  # θ̇1 far beyond its limit: diverges at its first sample
+    X0[5, qd + 1] = np.nan  # a non-finite log from the first sample
     reds = _batch_reductions(vm, robot_cfg)
     # a load above 2.5 N (of its 4.9) ends a run: each run stops soon after its load comes
     # on, two never (their load comes after the 2 s)
@@ -212,7 +217,9 @@ def test_lanes_batch_through_the_hardware_chain_equals_the_scalar_batch(
     assert lanes_source(vm.step, "tiago_ftc_lanes", lanes, target) is not None
     s = ca.SX.sym("s", vm.layout.n_state)
     prem_fn = ca.Function(
-        PREMISES_NAME, [s], [vm.blocks.scheduler.premises(ca.vertcat(s[2:4], s[0:2]))]
+        PREMISES_NAME,
+        [s],
+        [vm.blocks.scheduler.premises(s[0:4])],  # the plant's [q̇; q]
     )
     lane_lib = _library(vm.step, prem_fn, lanes, target)
     scalar_lib = _library(vm.step, prem_fn, 1, None)

@@ -850,8 +850,9 @@ def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs
     inputs = batch_inputs(cc, [scen] * 4, robot=robot_cfg, seeds=[1, 2, 3, 4])
     t, U = inputs.t, inputs.expand()
     X0 = np.stack([cc.x0([0.0, 0.0], [0.0, 0.0])] * 4)
-    X0[2, 2] = 35.0  # θ̇1 beyond 10× its 3 rad/s limit: the run diverges at its first sample
-    X0[3, 3] = np.nan  # a non-finite log from the first sample: NaN sums and maxima
+    qd = cc.layout.state["qd"].start
+    X0[2, qd] = 35.0  # θ̇1 beyond 10× its 3 rad/s limit: the run diverges at its first sample
+    X0[3, qd + 1] = np.nan  # a non-finite log from the first sample: NaN sums and maxima
     reds, div = _batch_reductions(cc, robot_cfg), divergence_rules(robot_cfg)
     cols = ["f1", "f2_hat", "theta1", "tau2"]
     sig_vm, val_vm, n_vm = vm.run_batch(X0, inputs, cols, reds, div)
