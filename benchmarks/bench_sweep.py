@@ -111,22 +111,21 @@ def single_run_loop_time(sweep: Path, out: Path, n: int = 20) -> float:
 
 def batch_loop_time(sweep: Path, out: Path, n: int = 8) -> float:
     """Per-run time of the sweep's batch driver on ``n`` of its runs in one call, s: the
-    step, the true premises, assembling the inputs from their parts and folding the sweep's
-    metrics (inputs built beforehand; warm)."""
-    from tiago_ftc.evaluate.batch import sweep_reductions
+    step, the true premises, assembling the inputs from their parts and keeping the signals
+    of the sweep's metrics (inputs built beforehand; warm)."""
+    from tiago_ftc.evaluate.batch import sweep_columns
     from tiago_ftc.sim.batch import batch_inputs, divergence_rules
     from tiago_ftc.sim.scenario import initial_position
 
     plan, loop, scens = _sweep_runs(sweep, out, n)
     inputs = batch_inputs(loop, scens, robot=plan.robot, duration=plan.config.duration)
     X0 = np.stack([loop.x0(initial_position(sc), sc.initial_velocity) for sc in scens])
-    sched = loop.blocks.scheduler
-    reds = sweep_reductions(plan.robot, np.asarray(sched.lower), np.asarray(sched.upper))
+    cols = list(sweep_columns(loop.layout.n_premises))
     div = divergence_rules(plan.robot)
     times = []
     for _ in range(4):
         t0 = time.perf_counter()
-        loop.run_batch(X0, inputs, [], reds, div)
+        loop.run_batch(X0, inputs, cols, div)
         times.append((time.perf_counter() - t0) / n)
     return float(np.min(times[1:]))
 
@@ -173,7 +172,7 @@ def main() -> None:
         print(
             f"batch driver, per run (8 runs per call, stepped {lanes} at a time"
             f" ({target or 'baseline'} lanes): the step, the true premises, inputs assembled"
-            f" from their parts, metrics folded): {1e3 * t_batch:.2f} ms"
+            f" from their parts, the metrics' signals kept): {1e3 * t_batch:.2f} ms"
         )
         print(f"floor = runs × {1e3 * t_loop:.2f} ms ÷ {CORES} cores")
         batch_floor = 10_000 * t_batch / CORES

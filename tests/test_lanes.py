@@ -12,13 +12,13 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from tests.test_sim import _batch_reductions, _variant
+from tests.test_sim import _variant
 from tiago_ftc.config.names import load_controller
 from tiago_ftc.pipeline.compile_cache import build_library, lane_plan
+from tiago_ftc.sim.closed_loop import DivergenceRule
 from tiago_ftc.sim.codegen import PREMISES_NAME, CompiledLoop, generate_source, generate_sources
 from tiago_ftc.sim.lanes import lanes_source
 from tiago_ftc.sim.recipe import BatchInputs
-from tiago_ftc.sim.reductions import MAX_ABS, SUM_SQUARES, DivergenceRule, Reduction, encode
 
 PLANS = [(2, None), (8, None), lane_plan()]
 
@@ -47,6 +47,16 @@ def _library(
     return CompiledLoop(
         lib, step.size1_in(0), step.size1_in(1), step.size1_out(1), premises.size1_out(0)
     )
+
+
+#: No divergence rules (a non-finite log still ends a run).
+NO_RULES = (np.zeros(0, dtype=np.int64), np.zeros((0, 2)))
+
+
+def _encoded(rules, names: list[str]):
+    """Divergence rules as the compiled driver takes them (signal index, scale, threshold)."""
+    idx = np.array([names.index(r.signal) for r in rules], dtype=np.int64)
+    return idx, np.array([(r.scale, r.threshold) for r in rules], dtype=float).reshape(-1, 2)
 
 
 def _toy():
@@ -84,19 +94,16 @@ def test_translated_toy_step_equals_the_scalar_step_in_every_lane(lanes, target)
     X0 = rng.uniform(-1, 1, (R, 3))
     U = rng.normal(size=(R, N, 2))
     inputs = BatchInputs.from_array(np.arange(N) * 0.01, U)
-    cols = np.arange(4)
-    # the true premises (the vector step computes them with the step) folded as maxima
-    reds = (Reduction("z1", MAX_ABS, "true_z1"), Reduction("z2", SUM_SQUARES, "true_z2"))
-    ri, rf, di, df = encode(reds, (), ["b", "c", "d", "e"], 2)
-    got = lane_lib.run_batch(X0, inputs, cols, (ri, rf), (di, df))
-    ref = scalar_lib.run_batch(X0, inputs, cols, (ri, rf), (di, df))
-    alone = one_file.run_batch(X0, inputs, cols, (ri, rf), (di, df))
+    cols = np.arange(6)  # the log and the true premises (the vector step computes them)
+    got = lane_lib.run_batch(X0, inputs, cols, NO_RULES)
+    ref = scalar_lib.run_batch(X0, inputs, cols, NO_RULES)
+    alone = one_file.run_batch(X0, inputs, cols, NO_RULES)
     for x, y, z in zip(got, ref, alone, strict=True):
         assert np.array_equal(x, y, equal_nan=True) and np.array_equal(z, y, equal_nan=True)
-    assert (got[2] == N).all()
+    assert (got[1] == N).all()
     for r in range(R):
         _, log = scalar_lib.run(X0[r], U[r])
-        assert np.array_equal(got[0][r], log.T)
+        assert np.array_equal(got[0][r][:4], log.T)
     assert np.isfinite(got[0]).all() and got[0].std() > 0.1  # a real trajectory
     assert np.isfinite(got[1]).all() and (got[1] > 0).all()
 
@@ -142,8 +149,8 @@ def test_lanes_batch_of_the_closed_loop_equals_the_scalar_batch(
 ):
     """The sweep's ``complete-pio`` loop, fourteen runs whose load comes on at different
     times, twelve diverging (two at their first sample, one with a NaN log) (so lanes go idle mid-group and the
-    driver switches from the vector step to run-by-run stepping): kept signals, every
-    reduction and the valid lengths equal the one-lane driver's, bit for bit."""
+    driver switches from the vector step to run-by-run stepping): kept signals and the valid
+    lengths equal the one-lane driver's, bit for bit."""
     from tiago_ftc.sim.batch import batch_inputs, divergence_rules
     from tiago_ftc.sim.closed_loop import build_closed_loop
     from tiago_ftc.sim.run import loop_spec
@@ -178,22 +185,20 @@ def test_lanes_batch_of_the_closed_loop_equals_the_scalar_batch(
     qd = vm.layout.state["qd"].start
     X0[3, qd] = 35.0  # θ̇1 far beyond its limit: diverges at its first sample
     X0[5, qd + 1] = np.nan  # a non-finite log from the first sample
-    reds = _batch_reductions(vm, robot_cfg)
     # a load above 2.5 N (of its 4.9) ends a run: each run stops soon after its load comes
     # on, two never (their load comes after the 2 s)
     div = divergence_rules(robot_cfg) + (DivergenceRule("force", 1.0, 2.5),)
-    names = layout.log_columns
-    enc = encode(reds, div, names, layout.n_premises)
-    cols = np.arange(len(names))
-    got = lane_lib.run_batch(X0, inputs, cols, enc[:2], enc[2:])
-    ref = scalar_lib.run_batch(X0, inputs, cols, enc[:2], enc[2:])
+    names = vm.signal_names()
+    cols = np.arange(len(names))  # the log and the true premises
+    got = lane_lib.run_batch(X0, inputs, cols, _encoded(div, names))
+    ref = scalar_lib.run_batch(X0, inputs, cols, _encoded(div, names))
     for x, y in zip(got, ref, strict=True):
         assert np.array_equal(x, y, equal_nan=True)
-    n_valid = got[2]
+    n_valid = got[1]
     N = inputs.t.size
     assert n_valid[3] == n_valid[5] == 1
     assert (n_valid < N).sum() == 12 and len(set(n_valid.tolist())) == 12
-    assert np.isnan(got[1][5]).any()  # its sums and maxima are NaN
+    assert np.isnan(got[0][5][:, 0]).any()  # its log is not finite
     assert n_valid[7] == n_valid[13] == N
 
 
@@ -225,14 +230,13 @@ def test_lanes_batch_through_the_hardware_chain_equals_the_scalar_batch(
     scalar_lib = _library(vm.step, prem_fn, 1, None)
     inputs = batch_inputs(vm, runs, robot=robot_cfg, seeds=list(range(len(runs))))
     X0 = np.stack([vm.x0(np.deg2rad([5.0, -3.0]), [0.0, 0.0])] * len(runs))
-    names = vm.layout.log_columns
-    enc = encode(_batch_reductions(vm, robot_cfg), divergence_rules(robot_cfg), names, 2)
+    names = vm.signal_names()
     cols = np.arange(len(names))
-    got = lane_lib.run_batch(X0, inputs, cols, enc[:2], enc[2:])
-    ref = scalar_lib.run_batch(X0, inputs, cols, enc[:2], enc[2:])
+    got = lane_lib.run_batch(X0, inputs, cols, _encoded(divergence_rules(robot_cfg), names))
+    ref = scalar_lib.run_batch(X0, inputs, cols, _encoded(divergence_rules(robot_cfg), names))
     for x, y in zip(got, ref, strict=True):
         assert np.array_equal(x, y, equal_nan=True)
-    assert (got[2] == inputs.t.size).all()
+    assert (got[1] == inputs.t.size).all()
     current = got[0][:, names.index("current2_mA")]
     assert np.unique(current).size > 10  # the servo's current moved through its quanta
 
@@ -263,8 +267,8 @@ def test_a_compiler_that_cannot_build_the_lanes_falls_back_to_one_lane(
     inputs = batch_inputs(good, [scen] * 3, robot=robot_cfg, seeds=[1, 2, 3])
     X0 = np.stack([good.x0([0.0, 0.0], [0.0, 0.0])] * 3)
     cols = ["theta1", "theta2"]
-    a = good.run_batch(X0, inputs, cols, (), divergence_rules(robot_cfg))
-    b = lanes.run_batch(X0, inputs, cols, (), divergence_rules(robot_cfg))
+    a = good.run_batch(X0, inputs, cols, divergence_rules(robot_cfg))
+    b = lanes.run_batch(X0, inputs, cols, divergence_rules(robot_cfg))
     for x, y in zip(a, b, strict=True):
         assert np.array_equal(x, y, equal_nan=True)
 
@@ -315,11 +319,9 @@ def test_floor_and_squares_are_vector_operations_with_the_scalar_bits():
     vals = np.array(special + nonfinite + special[:3])  # 24 runs: three whole groups
     R, N = vals.size, 3
     inputs = BatchInputs.from_array(np.arange(N) * 0.01, np.repeat(vals[:, None, None], N, 1))
-    reds = (Reduction("z1", MAX_ABS, "true_z1"),)
-    ri, rf, di, df = encode(reds, (), ["y", "sq", "m"], 1)
     X0 = np.ones((R, 1))
-    got = lane_lib.run_batch(X0, inputs, np.arange(3), (ri, rf), (di, df))
-    ref = scalar_lib.run_batch(X0, inputs, np.arange(3), (ri, rf), (di, df))
+    got = lane_lib.run_batch(X0, inputs, np.arange(4), NO_RULES)  # the log and the premise
+    ref = scalar_lib.run_batch(X0, inputs, np.arange(4), NO_RULES)
     for x, y in zip(got, ref, strict=True):
         x, y = np.asarray(x, float), np.asarray(y, float)
         assert np.array_equal(x, y, equal_nan=True)

@@ -812,33 +812,17 @@ def test_lowpass_on_the_fault_estimate_is_a_first_order_filter(designs, robot_cf
         np.testing.assert_allclose(fl, prev + a * (fr - prev), rtol=0, atol=1e-12)
 
 
-def _batch_reductions(loop, robot):
-    """The sweep's reductions and one of every kind on other signals (premises included)."""
-    from tiago_ftc.evaluate.batch import sweep_reductions
-    from tiago_ftc.sim import reductions as rd
-
-    sched = loop.blocks.scheduler
-    return sweep_reductions(robot, np.asarray(sched.lower), np.asarray(sched.upper)) + (
-        rd.Reduction("z1_sq", rd.SUM_SQUARES, "true_z1", None, 3.0),
-        rd.Reduction("tau_gap", rd.MAX_ABS, "tau1", "tau2", 2.0),
-        rd.Reduction("z2_max", rd.MAX_ABS, "true_z2"),
-        rd.Reduction("xhat_box", rd.OUTSIDE, "xhat1", None, 1.0, -0.05, 0.05),
-        rd.Reduction("f_ratio", rd.ABS_RATIO_AT_LEAST, "f2", None, 1.0, 2.0, 0.5),
-        rd.Reduction("dtheta2_sq", rd.SUM_SQUARES, "dtheta2"),
-        rd.Reduction("dtheta2_max", rd.MAX_ABS, "dtheta2"),
-    )
-
-
 def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs):
-    """Without a compiler a batch runs run by run on CasADi's VM and folds its reductions in
-    NumPy: the compiled batch driver (every run in one call, folding as it goes, a diverged
-    run stopped at its divergence) gives the same kept signals bit for bit, the same flags and
-    valid lengths, and sums equal to rounding; both equal NumPy on each single run's log."""
+    """Without a compiler a batch runs run by run on CasADi's VM: the compiled batch driver
+    (every run in one call, a diverged run stopped at its divergence) keeps the same signals
+    bit for bit (log columns and the true premises) and the same valid lengths; each run's
+    kept signals are its single run's log; the sweep's metrics of every run equal the
+    single-run functions on that run's valid samples."""
+    from tiago_ftc.evaluate.batch import batch_metrics, sweep_columns
+    from tiago_ftc.evaluate.metrics import estimation_error, mse_deg2
     from tiago_ftc.pipeline.compile_cache import compile_loop
-    from tiago_ftc.sim import reductions as rd
-    from tiago_ftc.sim.batch import batch_inputs, divergence_rules
+    from tiago_ftc.sim.batch import BatchResult, batch_inputs, divergence_rules
     from tiago_ftc.sim.closed_loop import build_closed_loop
-    from tiago_ftc.sim.reductions import ESTIMATION_MEAN_PCT, SUM_SQUARES, reduce_samples
     from tiago_ftc.sim.run import loop_spec
 
     scen = _variant(  # the mass put on within the window: both estimation errors exist
@@ -852,42 +836,41 @@ def test_batch_on_the_vm_equals_the_compiled_batch(robot_cfg, synth_cfg, designs
     X0 = np.stack([cc.x0([0.0, 0.0], [0.0, 0.0])] * 4)
     qd = cc.layout.state["qd"].start
     X0[2, qd] = 35.0  # θ̇1 beyond 10× its 3 rad/s limit: the run diverges at its first sample
-    X0[3, qd + 1] = np.nan  # a non-finite log from the first sample: NaN sums and maxima
-    reds, div = _batch_reductions(cc, robot_cfg), divergence_rules(robot_cfg)
-    cols = ["f1", "f2_hat", "theta1", "tau2"]
-    sig_vm, val_vm, n_vm = vm.run_batch(X0, inputs, cols, reds, div)
-    sig_cc, val_cc, n_cc = cc.run_batch(X0, inputs, cols, reds, div)
+    X0[3, qd + 1] = np.nan  # a non-finite log from the first sample
+    div = divergence_rules(robot_cfg)
+    cols = list(sweep_columns(2)) + ["xhat1"]
+    sig_vm, n_vm = vm.run_batch(X0, inputs, cols, div)
+    sig_cc, n_cc = cc.run_batch(X0, inputs, cols, div)
     assert n_cc.tolist() == n_vm.tolist() == [t.size, t.size, 1, 1]
     assert np.array_equal(sig_cc, sig_vm, equal_nan=True)
     assert np.isnan(sig_cc[2:, :, 1:]).all()
-    assert np.isnan(val_cc[3, -2:]).all() and np.isfinite(val_cc[:2, -2:]).all()
-    summed = (SUM_SQUARES, ESTIMATION_MEAN_PCT)  # NumPy sums pairwise, the driver in order
-    sums = [j for j, r in enumerate(reds) if r.kind in summed]
-    exact = [j for j, r in enumerate(reds) if r.kind not in summed]
-    np.testing.assert_allclose(val_cc[:, sums], val_vm[:, sums], rtol=1e-13, atol=0)
-    assert np.array_equal(val_cc[:, exact], val_vm[:, exact], equal_nan=True)
-    flags = (rd.OUTSIDE, rd.ABS_RATIO_ABOVE, rd.ABS_RATIO_AT_LEAST)
-    assert {val_cc[0, j] for j, r in enumerate(reds) if r.kind in flags} == {0.0, 1.0}
-    est = [j for j, r in enumerate(reds) if r.name.startswith("f2_")]
-    assert np.isfinite(val_cc[0, est]).all()  # the tilt carries the load: its errors exist
     # whole input arrays give the same numbers as the parts the driver assembles
-    whole = cc.run_batch(X0, U, cols, reds, div)
-    for x, y in zip(whole, (sig_cc, val_cc, n_cc), strict=True):
+    whole = cc.run_batch(X0, U, cols, div)
+    for x, y in zip(whole, (sig_cc, n_cc), strict=True):
         assert np.array_equal(x, y, equal_nan=True)
-    # each run's numbers are NumPy's on its single run's log
+    # each run's signals are its single run's log and true premises
     for r in range(4):
         _, log = cc.run(X0[r], U[r])
-        q, qd = cc.layout.log["q"], cc.layout.log["qd"]
-        prem = cc.premise_values(np.hstack([log[:, qd], log[:, q]]))
-        bad = np.flatnonzero(~np.all(np.isfinite(log), axis=1))
-        first_bad = int(bad[0]) if bad.size else t.size
-        ref, n = reduce_samples(
-            np.hstack([log, prem]), reds, div, cc.layout.log_columns, 2, first_bad
-        )
-        assert n == n_cc[r]
-        np.testing.assert_allclose(val_cc[r], ref, rtol=1e-13, atol=0)
-        idx = [cc.layout.log_columns.index(c) for c in cols]
-        assert np.array_equal(sig_cc[r][:, :n], log[:n, idx].T)
+        q, qdl = cc.layout.log["q"], cc.layout.log["qd"]
+        x = np.hstack([log, cc.premise_values(np.hstack([log[:, qdl], log[:, q]]))])
+        idx = [cc.signal_names().index(c) for c in cols]
+        n = n_cc[r]
+        assert np.array_equal(sig_cc[r][:, :n], x[:n, idx].T, equal_nan=True)
+    # the metrics: the single-run functions on each run's valid samples
+    res = BatchResult(t, {c: sig_cc[:, i] for i, c in enumerate(cols)}, n_cc, 0.0, 0.0)
+    sched = cc.blocks.scheduler
+    m = batch_metrics(res, robot=robot_cfg, premise_lower=sched.lower, premise_upper=sched.upper)
+    assert m["diverged"].tolist() == [False, False, True, True]
+    for r in range(4):
+        n = n_cc[r]
+        sig = {c: sig_cc[r, i, :n] for i, c in enumerate(cols)}
+        with np.errstate(all="ignore"):
+            want = mse_deg2(sig["theta2"], sig["theta2_des"])
+            est = estimation_error(sig["f2"], sig["f2_hat"])["mean_pct"]
+        assert np.array_equal(m["mse_theta2_deg2"][r], want, equal_nan=True)
+        assert np.array_equal(m["f2_mean_pct"][r], np.nan if est is None else est, equal_nan=True)
+    assert np.isfinite(m["f2_mean_pct"][:2]).all()  # the tilt carries the load
+    assert m["velocity_exceeded"][2] and not m["limits_ok"][2]
 
 
 def test_compiled_batch_of_mixed_runs_equals_each_single_run(robot_cfg, synth_cfg, designs):
@@ -912,7 +895,7 @@ def test_compiled_batch_of_mixed_runs_equals_each_single_run(robot_cfg, synth_cf
     assert SHARED not in kinds and {PER_SAMPLE, CONSTANT} <= kinds
     X0 = np.stack([cc.x0(np.deg2rad([10.0, -5.0]), [0.0, 0.0])] * 3)
     cols = cc.layout.log_columns
-    log_b, _, n_valid = cc.run_batch(X0, inputs, cols, (), divergence_rules(robot_cfg))
+    log_b, n_valid = cc.run_batch(X0, inputs, cols, divergence_rules(robot_cfg))
     for r, (sc, seed) in enumerate(zip(runs, [4, 5, 6], strict=True)):
         _, U = scenario_inputs(sc, cc.layout, cc.ts, seed, robot=robot_cfg)
         _, log = cc.run(X0[r], U)

@@ -1,11 +1,10 @@
-"""Per-run metrics of a batch of runs, vectorised over the runs (sweeps, SPEC §18).
+"""Per-run metrics of a batch of runs (sweeps, SPEC §18): the single-run functions, run by run.
 
-The same definitions as the single-run metrics (:mod:`tiago_ftc.evaluate.metrics`) and limit
-flags (:func:`tiago_ftc.sim.limits.run_limits`), folded by the compiled batch driver while it
-runs (:func:`sweep_reductions` says what it folds), so a sweep never builds a per-run table
-nor keeps a run's samples: the fault estimation errors, which need a run's peak before its
-samples can be weighed, are folded in a second pass over the run inside the driver. A run that
-diverged is measured on its samples up to the divergence, as its single-run table would be.
+A batch keeps, of each run, the signals its metrics need (:func:`sweep_columns`), up to and
+including the sample at which it diverged (:func:`~tiago_ftc.sim.batch.simulate_batch`); each
+metric of a sweep row is then the function the single-run tables use
+(:mod:`tiago_ftc.evaluate.metrics`, :func:`~tiago_ftc.sim.limits.limit_flags`) on that run's
+valid samples. One definition of every metric, wherever it is computed.
 """
 
 from __future__ import annotations
@@ -13,21 +12,11 @@ from __future__ import annotations
 import numpy as np
 
 from tiago_ftc.config.models import RobotConfig
-from tiago_ftc.evaluate.metrics import ESTIMATION_MASK, NO_FAULT_TOL
+from tiago_ftc.evaluate.metrics import estimation_error, max_abs_error_deg, mse_deg2, observer_error
 from tiago_ftc.sim.batch import BatchResult
-from tiago_ftc.sim.limits import TORQUE_SATURATION_RTOL
-from tiago_ftc.sim.reductions import (
-    ABS_RATIO_ABOVE,
-    ABS_RATIO_AT_LEAST,
-    ESTIMATION_MEAN_PCT,
-    ESTIMATION_PEAK_PCT,
-    MAX_ABS,
-    OUTSIDE,
-    SUM_SQUARES,
-    Reduction,
-)
+from tiago_ftc.sim.limits import limit_flags
 
-__all__ = ["LIMIT_FLAGS", "SWEEP_FLAGS", "SWEEP_METRICS", "batch_metrics", "sweep_reductions"]
+__all__ = ["LIMIT_FLAGS", "SWEEP_FLAGS", "SWEEP_METRICS", "batch_metrics", "sweep_columns"]
 
 #: The limit flags of a run (SPEC §14), named as in its sidecar's ``limits``.
 LIMIT_FLAGS = ("position_exceeded", "velocity_exceeded", "torque_saturated", "ts_box_left")
@@ -49,62 +38,42 @@ SWEEP_METRICS = (
     *SWEEP_FLAGS,
 )
 
-
-#: NumPy's rad2deg factor (the single-run metrics convert with np.rad2deg).
-_RAD2DEG = 180.0 / np.pi
+_PAIRS = ("theta", "dtheta", "tau")
 
 
-def sweep_reductions(
-    robot: RobotConfig, premise_lower: np.ndarray, premise_upper: np.ndarray
-) -> tuple[Reduction, ...]:
-    """What the batch driver folds for a sweep row: the tracking errors' sums of squares and
-    maxima (deg), the θ̇1 estimate's sum of squares, and the limit flags of SPEC §14 (each
-    the single-run definition of :func:`~tiago_ftc.sim.limits.run_limits`, sample by sample).
+def sweep_columns(n_premises: int) -> tuple[str, ...]:
+    """The signals a batch keeps for :func:`batch_metrics` (log columns and true premises)."""
+    joints = tuple(f"{p}{j}" for p in _PAIRS for j in (1, 2))
+    return (
+        joints
+        + ("theta1_des", "theta2_des", "dtheta1_hat", "f1", "f2", "f1_hat", "f2_hat")
+        + tuple(f"true_z{i + 1}" for i in range(n_premises))
+    )
 
-    Parameters
-    ----------
-    robot : RobotConfig
-        The simulated robot (position, velocity and torque limits).
-    premise_lower, premise_upper : (p,) ndarray
-        The synthesis bounds of the premises (the TS box).
-    """
-    reds = []
-    for j, jt in enumerate(robot.joints, start=1):
-        q, qd = f"theta{j}", f"theta{j}_des"
-        reds += [
-            Reduction(f"sse_theta{j}", SUM_SQUARES, q, qd, _RAD2DEG),
-            Reduction(f"max_err_theta{j}_deg", MAX_ABS, q, qd, _RAD2DEG),
-            Reduction(f"position{j}", OUTSIDE, q, None, _RAD2DEG, *jt.limits.position_deg),
-            Reduction(
-                f"velocity{j}", ABS_RATIO_ABOVE, f"dtheta{j}", None, 1.0, jt.limits.velocity, 1.0
-            ),
-        ]
-    for j, lim in enumerate(np.asarray(robot.torque_limits, float), start=1):
-        reds.append(
-            Reduction(
-                f"torque{j}",
-                ABS_RATIO_AT_LEAST,
-                f"tau{j}",
-                None,
-                1.0,
-                float(lim),
-                1.0 - TORQUE_SATURATION_RTOL,
-            )
-        )
-    reds.append(Reduction("sse_dtheta1_hat", SUM_SQUARES, "dtheta1_hat", "dtheta1"))
-    # the single-run definition's mask and "no fault" tolerance
-    mask, none = ESTIMATION_MASK, NO_FAULT_TOL
+
+def _metrics(sig: dict[str, np.ndarray], robot, lower, upper) -> dict:
+    """:data:`SWEEP_METRICS` (bar ``diverged``) of runs whose signals are ``(..., N)``."""
+    out = {}
     for j in (1, 2):
-        f, f_hat = f"f{j}", f"f{j}_hat"
-        reds += [
-            Reduction(f"f{j}_mean_pct", ESTIMATION_MEAN_PCT, f, f_hat, 1.0, mask, none),
-            Reduction(f"f{j}_peak_pct", ESTIMATION_PEAK_PCT, f, f_hat, 1.0, mask, none),
-        ]
-    for i, (lo, hi) in enumerate(zip(premise_lower, premise_upper, strict=True), start=1):
-        reds.append(
-            Reduction(f"premise{i}", OUTSIDE, f"true_z{i}", None, 1.0, float(lo), float(hi))
-        )
-    return tuple(reds)
+        q, q_des = sig[f"theta{j}"], sig[f"theta{j}_des"]
+        out[f"mse_theta{j}_deg2"] = mse_deg2(q, q_des)
+        out[f"max_err_theta{j}_deg"] = max_abs_error_deg(q, q_des)
+    for j in (1, 2):
+        est = estimation_error(sig[f"f{j}"], sig[f"f{j}_hat"])
+        none = est["mean_pct"] is None  # one run without a fault on this joint
+        out[f"f{j}_mean_pct"] = np.nan if none else est["mean_pct"]
+        out[f"f{j}_peak_pct"] = np.nan if none else est["peak_normalised_pct"]
+    out["dtheta1_rms"] = observer_error(sig["dtheta1"], sig["dtheta1_hat"])["rms"]
+    flags = limit_flags(
+        *([sig[f"{p}1"], sig[f"{p}2"]] for p in _PAIRS),
+        [sig[f"true_z{i + 1}"] for i in range(len(lower))],
+        robot=robot,
+        premise_lower=lower,
+        premise_upper=upper,
+    )
+    ok = ~(flags["position_exceeded"] | flags["velocity_exceeded"])
+    ok &= ~(flags["torque_saturated"] | flags["ts_box_left"])
+    return out | flags | {"limits_ok": ok}
 
 
 def batch_metrics(
@@ -114,13 +83,12 @@ def batch_metrics(
     premise_lower: np.ndarray,
     premise_upper: np.ndarray,
 ) -> dict[str, np.ndarray]:
-    """Every :data:`SWEEP_METRICS` column for every run of a batch simulated with
-    :func:`sweep_reductions`.
+    """Every :data:`SWEEP_METRICS` column for every run of a batch that kept
+    :func:`sweep_columns`.
 
     Parameters
     ----------
     res : BatchResult
-        With the reductions of :func:`sweep_reductions`.
     robot : RobotConfig
         The simulated robot.
     premise_lower, premise_upper : (p,) ndarray
@@ -131,25 +99,20 @@ def batch_metrics(
     dict of str to (R,) ndarray
         Float columns (NaN where a fault torque is identically zero) and bool flags.
     """
-    v, n = res.values, res.n_valid.astype(float)
+    R, N = res.runs, res.t.size
+    full = np.flatnonzero(res.n_valid == N)
     out: dict[str, np.ndarray] = {}
     with np.errstate(all="ignore"):  # a diverged run's last sample may be inf or NaN
-        for j in (1, 2):
-            out[f"mse_theta{j}_deg2"] = v[f"sse_theta{j}"] / n
-            out[f"max_err_theta{j}_deg"] = v[f"max_err_theta{j}_deg"].copy()
-        for j in (1, 2):
-            out[f"f{j}_mean_pct"] = v[f"f{j}_mean_pct"].copy()
-            out[f"f{j}_peak_pct"] = v[f"f{j}_peak_pct"].copy()
-        out["dtheta1_rms"] = np.sqrt(v["sse_dtheta1_hat"] / n)
-    n_prem = len(premise_lower)
-    flags = {
-        "position_exceeded": (v["position1"] > 0) | (v["position2"] > 0),
-        "velocity_exceeded": (v["velocity1"] > 0) | (v["velocity2"] > 0),
-        "torque_saturated": (v["torque1"] > 0) | (v["torque2"] > 0),
-        "ts_box_left": np.any([v[f"premise{i}"] > 0 for i in range(1, n_prem + 1)], axis=0)
-        if n_prem
-        else np.zeros(res.runs, dtype=bool),
-    }
-    out["limits_ok"] = ~np.any([flags[f] for f in LIMIT_FLAGS], axis=0)
-    out["diverged"] = res.diverged.copy()
-    return out | flags
+        # the runs that ran to the end together, each diverged one on its valid samples
+        parts = [(full, {k: v[full] for k, v in res.signals.items()})]
+        for r in np.flatnonzero(res.n_valid < N):
+            n = res.n_valid[r]
+            parts.append((np.array([r]), {k: v[r : r + 1, :n] for k, v in res.signals.items()}))
+        for rows, sig in parts:
+            if not rows.size:
+                continue
+            for k, v in _metrics(sig, robot, premise_lower, premise_upper).items():
+                if k not in out:
+                    out[k] = np.empty(R, dtype=np.asarray(v).dtype)
+                out[k][rows] = v
+    return out | {"diverged": res.diverged.copy()}

@@ -1,4 +1,8 @@
-"""Metrics of SPEC §10 on run tables (pure functions of arrays; no simulation here)."""
+"""Metrics of SPEC §10 on run tables (pure functions of arrays; no simulation here).
+
+The tracking and estimation metrics reduce the last axis: a run's samples ``(N,)`` give a
+number, the runs of a batch ``(R, N)`` give one per run, by the same operations.
+"""
 
 from __future__ import annotations
 
@@ -6,6 +10,7 @@ import numpy as np
 
 __all__ = [
     "mse_deg2",
+    "max_abs_error_deg",
     "cumulative_abs_error",
     "estimation_error",
     "observer_error",
@@ -15,15 +20,42 @@ __all__ = [
 ]
 
 
-def mse_deg2(theta: np.ndarray, theta_des: np.ndarray) -> float:
+def _number(v):
+    """A 0-d result as a float, a per-run result as it is."""
+    return float(v) if np.ndim(v) == 0 else v
+
+
+#: The factor of NumPy's rad2deg (numpy/_core/src/umath/funcs.inc.src): ``x * RAD2DEG`` is
+#: ``np.rad2deg(x)`` bit for bit, in one vectorised multiplication.
+RAD2DEG = 180.0 / np.pi
+
+
+def mse_deg2(theta: np.ndarray, theta_des: np.ndarray):
     """Mean squared tracking error in deg² over the whole run.
 
     Parameters
     ----------
-    theta, theta_des : (N,) ndarray, rad
+    theta, theta_des : (..., N) ndarray, rad
+
+    Returns
+    -------
+    float, or (...) ndarray for several runs
     """
-    e = np.rad2deg(np.asarray(theta, float) - np.asarray(theta_des, float))
-    return float(np.mean(e**2))
+    e = (np.asarray(theta, float) - np.asarray(theta_des, float)) * RAD2DEG
+    return _number(np.mean(e**2, axis=-1))
+
+
+def max_abs_error_deg(theta: np.ndarray, theta_des: np.ndarray):
+    """Largest absolute tracking error in deg over the whole run (NaN if a sample is NaN).
+
+    Parameters
+    ----------
+    theta, theta_des : (..., N) ndarray, rad
+    """
+    # rad2deg is monotone and odd: applied to the largest |error| it gives the largest |error in
+    # deg|, bit for bit, at one multiplication instead of N
+    e = np.asarray(theta, float) - np.asarray(theta_des, float)
+    return _number(np.rad2deg(np.max(np.abs(e), axis=-1)))
 
 
 def cumulative_abs_error(theta: np.ndarray, theta_des: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -51,7 +83,7 @@ def estimation_error(
     f_hat: np.ndarray,
     threshold: float = ESTIMATION_MASK,
     zero_tol: float = NO_FAULT_TOL,
-) -> dict[str, float | None]:
+) -> dict:
     """Fault-torque estimation errors in % (SPEC §10, thesis Table 7.7).
 
     Over the samples where ``|f| ≥ threshold·max|f|``: the mean and the max of
@@ -59,36 +91,51 @@ def estimation_error(
 
     Parameters
     ----------
-    f, f_hat : (N,) ndarray, N·m
+    f, f_hat : (..., N) ndarray, N·m
     threshold : float
         Fraction of the peak below which samples are left out of the relative errors.
     zero_tol : float
-        Peaks below this (N·m) mean "no fault on this joint": every entry is None.
+        Peaks below this (N·m) mean "no fault on this joint": every entry is None (NaN for
+        several runs).
 
     Returns
     -------
     dict
-        ``mean_pct``, ``max_pct``, ``peak_normalised_pct`` (None where f ≡ 0), ``samples``.
+        ``mean_pct``, ``max_pct``, ``peak_normalised_pct`` (None where f ≡ 0), ``samples``:
+        floats for one run, (...) arrays for several.
     """
     f = np.asarray(f, float)
     f_hat = np.asarray(f_hat, float)
-    peak = float(np.max(np.abs(f))) if f.size else 0.0
-    if peak <= zero_tol:
-        return {"mean_pct": None, "max_pct": None, "peak_normalised_pct": None, "samples": 0}
-    m = np.abs(f) >= threshold * peak
-    rel = np.abs(f_hat[m] - f[m]) / np.abs(f[m])
-    return {
-        "mean_pct": float(100 * rel.mean()),
-        "max_pct": float(100 * rel.max()),
-        "peak_normalised_pct": float(100 * np.max(np.abs(f_hat - f)) / peak),
-        "samples": int(m.sum()),
+    af = np.abs(f)
+    d = np.abs(f_hat - f)
+    peak = np.max(af, axis=-1) if f.shape[-1] else np.zeros(f.shape[:-1])
+    floor = threshold * peak[..., None]
+    m = af >= floor
+    count = np.add.reduce(m, axis=-1, dtype=np.int64)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # |f̂ − f| / |f| on the mask, 0 off it: off the mask |f| < floor, so dividing by
+        # max(|f|, floor) keeps the quotient finite there and exact on the mask
+        rel = d / np.maximum(af, floor) * m.astype(np.float64)
+        out = {
+            "mean_pct": 100 * (np.sum(rel, axis=-1) / count),
+            "max_pct": 100 * np.max(rel, axis=-1, initial=0.0),
+            "peak_normalised_pct": 100 * np.max(d, axis=-1, initial=0.0) / peak,
+        }
+    none = peak <= zero_tol
+    if np.ndim(peak) == 0:
+        if none:
+            return {"mean_pct": None, "max_pct": None, "peak_normalised_pct": None, "samples": 0}
+        return {k: float(v) for k, v in out.items()} | {"samples": int(count)}
+    return {k: np.where(none, np.nan, v) for k, v in out.items()} | {
+        "samples": np.where(none, 0, count)
     }
 
 
-def observer_error(x: np.ndarray, x_hat: np.ndarray) -> dict[str, float]:
-    """RMS and max of an estimation error (same units as x)."""
+def observer_error(x: np.ndarray, x_hat: np.ndarray) -> dict:
+    """RMS and max of an estimation error (same units as x), over the last axis."""
     e = np.asarray(x_hat, float) - np.asarray(x, float)
-    return {"rms": float(np.sqrt(np.mean(e**2))), "max": float(np.max(np.abs(e)))}
+    rms, peak = np.sqrt(np.mean(e**2, axis=-1)), np.max(np.abs(e), axis=-1)
+    return {"rms": _number(rms), "max": _number(peak)}
 
 
 def state_maxima(columns: dict[str, np.ndarray]) -> dict[str, float]:

@@ -18,7 +18,7 @@ import numpy as np
 
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import apply_parameters
-from tiago_ftc.evaluate.batch import LIMIT_FLAGS, SWEEP_METRICS, batch_metrics, sweep_reductions
+from tiago_ftc.evaluate.batch import LIMIT_FLAGS, SWEEP_METRICS, batch_metrics, sweep_columns
 from tiago_ftc.evaluate.metrics import estimation_error, mse_deg2, observer_error
 from tiago_ftc.pipeline.compile_cache import (
     compile_plant,
@@ -174,7 +174,7 @@ def _run_group(
     traces: dict,
     timing: dict[str, float],
 ) -> None:
-    """Controller ``c``'s runs ``idx`` of a chunk: one compiled call that folds their metrics.
+    """Controller ``c``'s runs ``idx`` of a chunk: one compiled call, then their metrics.
 
     Fills ``cells[(run index, c)]`` with the rows' metrics and ``traces`` with the whole runs
     asked for; adds to ``timing``. ``shared_inputs`` holds the chunk's inputs by layout.
@@ -199,7 +199,7 @@ def _run_group(
         group,
         robot=robot,
         duration=task.duration,
-        reductions=sweep_reductions(robot, lower, upper),
+        columns=sweep_columns(len(lower)),
         inputs=shared_inputs[key],
         workspace=_WORKSPACE,
     )
@@ -221,8 +221,8 @@ def _run_group(
 
 def run_shard(task: ShardTask) -> dict:
     """Simulate every run of a shard for every controller: a controller's runs go through one
-    compiled call per chunk of :data:`BATCH_RUNS`, the metrics folded inside it (no
-    per-run table).
+    compiled call per chunk of :data:`BATCH_RUNS` that keeps the signals the metrics need
+    (no per-run table).
 
     Returns
     -------

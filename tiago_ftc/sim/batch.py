@@ -2,10 +2,10 @@
 
 A sweep needs a handful of numbers per run, not its trace. :func:`simulate_batch` builds the
 per-sample inputs of every run (by parts: the loop's driver assembles them), simulates them
-all through the loop's batch driver (one C call for the whole batch), which folds each run's
-samples into the caller's reductions (:mod:`tiago_ftc.sim.reductions`) and stops a run where
-it diverges, and returns those numbers (with any signals the caller keeps, as ``(R, N)``
-arrays). No DataFrame is built. Pure: nothing here reads or writes files.
+all through the loop's batch driver (one C call for the whole batch), which stops a run where
+it diverges, and returns the signals the caller's metrics need as ``(R, N)`` arrays; the
+metrics are the single-run functions applied run by run (:mod:`tiago_ftc.evaluate.batch`).
+No DataFrame is built. Pure: nothing here reads or writes files.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import numpy as np
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.model.dynamics import force_components
-from tiago_ftc.sim.closed_loop import ClosedLoop
+from tiago_ftc.sim.closed_loop import ClosedLoop, DivergenceRule
 from tiago_ftc.sim.recipe import (
     CONSTANT,
     NEGATED_PRODUCT,
@@ -27,7 +27,6 @@ from tiago_ftc.sim.recipe import (
     SHARED,
     BatchInputs,
 )
-from tiago_ftc.sim.reductions import DivergenceRule, Reduction
 from tiago_ftc.sim.run import (
     check_friction_scale,
     divergence_bounds,
@@ -54,9 +53,7 @@ class BatchResult:
     t : (N,) ndarray
         Sample times, s.
     signals : dict of str to (R, N) ndarray
-        The kept log columns (SI units) up to each run's last valid sample, NaN after it.
-    values : dict of str to (R,) ndarray
-        The reductions, by name, over each run's valid samples.
+        The kept signals (SI units) up to each run's last valid sample, NaN after it.
     n_valid : (R,) int ndarray
         Samples of each run up to and including its divergence (N when it did not diverge):
         the part a single run's table would hold.
@@ -68,7 +65,6 @@ class BatchResult:
 
     t: np.ndarray
     signals: dict[str, np.ndarray]
-    values: dict[str, np.ndarray]
     n_valid: np.ndarray
     wall_time_s: float
     input_time_s: float
@@ -252,12 +248,11 @@ def simulate_batch(
     robot: RobotConfig,
     seeds: list[int] | None = None,
     duration: float | None = None,
-    reductions: tuple[Reduction, ...] = (),
     columns: tuple[str, ...] = (),
     inputs: BatchInputs | None = None,
     workspace: dict | None = None,
 ) -> BatchResult:
-    """Simulate every scenario through ``loop`` in one call, folding each run's samples.
+    """Simulate every scenario through ``loop`` in one call, keeping the signals ``columns``.
 
     Parameters
     ----------
@@ -271,10 +266,9 @@ def simulate_batch(
         Noise seed of each run (the scenario's own seed wins, as in a single run); default 0.
     duration : float, optional
         Override of every scenario's duration, s.
-    reductions : tuple of Reduction
-        Folded over each run's valid samples (up to and including its divergence).
     columns : tuple of str
-        Log columns kept as signals (none by default: a sweep keeps no samples).
+        Signals kept (:meth:`~tiago_ftc.sim.closed_loop.ClosedLoop.signal_names`: log columns
+        and the true premises ``true_z<i>``).
     inputs : BatchInputs, optional
         The runs' inputs from :func:`batch_inputs`, when another loop with the same input
         layout already built them.
@@ -303,14 +297,11 @@ def simulate_batch(
     t_in = time.perf_counter() - t0
     t1 = time.perf_counter()
     Y = _buffer(workspace, f"signals-{len(columns)}", (len(scenarios), len(columns), t.size))
-    signals, values, n_valid = loop.run_batch(
-        X0, inputs, list(columns), reductions, divergence_rules(robot), out=Y
-    )
+    signals, n_valid = loop.run_batch(X0, inputs, list(columns), divergence_rules(robot), out=Y)
     wall = time.perf_counter() - t1
     return BatchResult(
         t=t,
         signals={c: signals[:, i] for i, c in enumerate(columns)},
-        values={r.name: values[:, j] for j, r in enumerate(reductions)},
         n_valid=n_valid,
         wall_time_s=wall,
         input_time_s=t_in,

@@ -36,12 +36,12 @@ from tiago_ftc.sim.blocks import (
 from tiago_ftc.sim.codegen import PREMISES_NAME
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.recipe import BatchInputs
-from tiago_ftc.sim.reductions import DivergenceRule, Reduction, encode, reduce_samples
 from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
 from tiago_ftc.synthesis.pdc import PDCDesign
 from tiago_ftc.takagi_sugeno.model import TSModel
 
 __all__ = [
+    "DivergenceRule",
     "LoopSpec",
     "LoopBlocks",
     "loop_blocks",
@@ -53,10 +53,22 @@ __all__ = [
 ]
 
 
+@dataclass(frozen=True)
+class DivergenceRule:
+    """A run diverges at the first sample where ``|x·scale| > threshold`` (or its log is not
+    finite); that sample is its last valid one. ``signal``: one of
+    :meth:`ClosedLoop.signal_names`."""
+
+    signal: str
+    scale: float
+    threshold: float
+
+
 class HorizonRunner(Protocol):
     """A compiled horizon: ``run(x0, U) -> (S, Y)`` on NumPy arrays.
 
-    A runner with ``batched`` true also has ``run_batch(X0, inputs, columns) -> (Y, first_bad)``
+    A runner with ``batched`` true also has
+    ``run_batch(X0, inputs, columns, divergence) -> (signals, n_valid)``
     (many runs in one call, see :meth:`ClosedLoop.run_batch`).
     """
 
@@ -258,22 +270,25 @@ class ClosedLoop:
             self._horizons[key] = [fn.map(n) for fn in self.blocks.scheduler.premise_fns]
         return np.column_stack([np.asarray(f(x.T)).reshape(-1) for f in self._horizons[key]])
 
+    def signal_names(self) -> list[str]:
+        """What a batch can keep of each sample: the log columns, then ``true_z<i>``, the
+        premises of the plant's true state."""
+        n = self.layout.n_premises
+        return self.layout.log_columns + [f"true_z{i + 1}" for i in range(n)]
+
     def run_batch(
         self,
         x0: np.ndarray,
         inputs: BatchInputs | np.ndarray,
         columns: list[str],
-        reductions: tuple[Reduction, ...] = (),
         divergence: tuple[DivergenceRule, ...] = (),
         out: np.ndarray | None = None,
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Simulate R runs of N samples, folding each run's samples into a few numbers.
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Simulate R runs of N samples, keeping the signals ``columns`` of each.
 
         Generated C runs every run in one call, assembling each sample's inputs from their
-        parts and folding the reductions as it goes (a diverged run stops at its divergence);
-        CasADi's VM runs them one after another on the expanded inputs and folds them in
-        NumPy (:func:`~tiago_ftc.sim.reductions.reduce_samples`). The samples are those of
-        :meth:`run`, bit for bit; the sums differ from NumPy's by rounding only.
+        parts; CasADi's VM runs them one after another on the expanded inputs. A run stops at
+        its divergence. The samples are those of :meth:`run`, bit for bit.
 
         Parameters
         ----------
@@ -281,9 +296,7 @@ class ClosedLoop:
         inputs : BatchInputs or (R, N, n_input) ndarray
             The runs' inputs, by parts (:func:`~tiago_ftc.sim.batch.batch_inputs`) or whole.
         columns : list of str
-            Log columns kept as signals (:attr:`LoopLayout.log_columns`).
-        reductions : tuple of Reduction
-            Folded over each run's valid samples.
+            Signals kept (:meth:`signal_names`).
         divergence : tuple of DivergenceRule
             When a run diverges (besides a non-finite log).
         out : (R, len(columns), N) ndarray, optional
@@ -294,39 +307,33 @@ class ClosedLoop:
         signals : (R, len(columns), N) ndarray
             The kept signals (contiguous per run and signal), NaN after each run's last valid
             sample.
-        values : (R, len(reductions)) ndarray
         n_valid : (R,) int64 ndarray
             Samples up to and including each run's divergence, N without one.
         """
         if not isinstance(inputs, BatchInputs):
             U = np.asarray(inputs, dtype=np.float64)
             inputs = BatchInputs.from_array(np.arange(U.shape[1]) * self.ts, U)
-        names = self.layout.log_columns
-        idx = np.array([names.index(c) for c in columns], dtype=np.int64)
-        n_prem = self.layout.n_premises
+        names = self.signal_names()
+        idx = np.array([_signal_index(names, c) for c in columns], dtype=np.int64)
+        rules = np.array([_signal_index(names, d.signal) for d in divergence], dtype=np.int64)
+        params = np.array([(d.scale, d.threshold) for d in divergence], dtype=float).reshape(-1, 2)
         if self.compiled is not None and getattr(self.compiled, "batched", False):
-            ri, rf, di, df = encode(reductions, divergence, names, n_prem)
-            return self.compiled.run_batch(x0, inputs, idx, (ri, rf), (di, df), out=out)
+            return self.compiled.run_batch(x0, inputs, idx, (rules, params), out=out)
         R, N = inputs.runs, inputs.t.size
         signals = np.full((R, idx.size, N), np.nan)
-        values = np.empty((R, len(reductions)))
         n_valid = np.empty(R, dtype=np.int64)
         q, qd = self.layout.log["q"], self.layout.log["qd"]
         for r in range(R):
             _, log = self.run(x0[r], inputs.expand_run(r))
-            nonfinite = np.flatnonzero(~np.all(np.isfinite(log), axis=1))
-            prem = self.premise_values(np.hstack([log[:, qd], log[:, q]]))
-            values[r], n = reduce_samples(
-                np.hstack([log, prem]),
-                reductions,
-                divergence,
-                names,
-                n_prem,
-                int(nonfinite[0]) if nonfinite.size else N,
-            )
+            x = np.hstack([log, self.premise_values(np.hstack([log[:, qd], log[:, q]]))])
+            with np.errstate(all="ignore"):
+                stop = ~np.all(np.isfinite(log), axis=1)
+                for col, (scale, threshold) in zip(rules, params, strict=True):
+                    stop |= np.abs(x[:, col] * scale) > threshold
+            n = int(np.argmax(stop)) + 1 if stop.any() else N
             n_valid[r] = n
-            signals[r, :, :n] = log[:n, idx].T
-        return signals, values, n_valid
+            signals[r, :, :n] = x[:n, idx].T
+        return signals, n_valid
 
     def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Simulate ``inputs.shape[0]`` samples in one call.
@@ -402,6 +409,13 @@ def check_servo_stiffness(
     return servo.max_stable_friction_scale(
         hw.actuator, hw.friction_smoothing_velocity, j_min, ts, substeps
     )
+
+
+def _signal_index(names: list[str], name: str) -> int:
+    try:
+        return names.index(name)
+    except ValueError:
+        raise ValueError(f"no signal {name!r} in this loop") from None
 
 
 def _hybrid_step(s, u_in, s_next, log, plant_args, plant: ca.Function) -> ca.Function:

@@ -104,12 +104,9 @@ _BATCH_DRIVER = r"""
    Each sample's signals are x = [log (ny), premises of the plant's true state (np), evaluated
    on the state the log describes: by {prem}, or within the vector step]. The run diverges at the first sample whose log
    is not finite or where |x[dcol[d]]*dpar[2d]| > dpar[2d+1] for a rule d; that sample is its
-   last: nvalid[r] = k + 1 (N without divergence), and the run stops there.
-   Over the valid samples it folds the nr reductions (tiago_ftc.sim.reductions; row j:
-   kind, a, b and scale, lo, hi) into acc[r*nr + j] (the estimation errors, kinds 5 and 6,
-   in a second pass over the run once its peak is known), and keeps the m log entries cols[] as
-   signals (signal j of run r at sample k is Y[(r*m + j)*N + k], NaN after the last valid
-   sample).
+   last: nvalid[r] = k + 1 (N without divergence), and the run stops there. It keeps the m
+   entries cols[] of x as signals (signal j of run r at sample k is Y[(r*m + j)*N + k], NaN
+   after the last valid sample): the metrics are computed from them (tiago_ftc.evaluate.batch).
    The runs go TFTC_L at a time, one per lane of the vector step tiago_ftc_lanes (tiago_ftc.sim
    .lanes); a group with few runs still running (the last group, or after divergences) steps
    them one by one on {name}, the same function as in tiago_ftc_run. Every lane does the scalar
@@ -119,8 +116,6 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
                                              const casadi_real* P, long long p,
                                              const casadi_real* C, long long c,
                                              const long long* cols, long long m, casadi_real* Y,
-                                             const long long* red, const casadi_real* redp,
-                                             long long nr, casadi_real* acc,
                                              const long long* dcol, const casadi_real* dpar,
                                              long long nd, long long* nvalid,
                                              long long R, long long N) {{
@@ -128,16 +123,6 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
   casadi_real* res[{sz_res}];
   casadi_int* iw = (casadi_int*) malloc(sizeof(casadi_int) * ({sz_iw} + 1));
   casadi_real* w = (casadi_real*) malloc(sizeof(casadi_real) * ({sz_w} + 1));
-  /* per lane and reduction: running value and Neumaier compensation (sums), NaN seen (maxima) */
-  casadi_real* sum = (casadi_real*) malloc(sizeof(casadi_real) * (2 * TFTC_L * nr + 1));
-  casadi_real* cmp = sum + TFTC_L * nr;
-  long long* rk[7];
-  long long nk[7] = {{0, 0, 0, 0, 0, 0, 0}};
-  long long* rkbuf = (long long*) malloc(sizeof(long long) * (7 * nr + 1));
-  /* per lane, the estimation errors' |x_a| and |x_b - x_a| at every sample: their mask needs
-     the peak */
-  casadi_real* est = 0;
-  long long ne = 0;
   /* lane l of every vector is run r0 + l: state, next state, input, and the signals x =
      [log, premises] (the vector step's own layout; one-lane drivers use one-element arrays) */
   tiago_ftc_vd sv[TFTC_NS], s1v[TFTC_NS], uv[TFTC_NU], xv[TFTC_NY + TFTC_NP];
@@ -150,12 +135,11 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
   long long blk[5][TFTC_NU][5], nb[5] = {{0, 0, 0, 0, 0}};
   long long r0, k, j, i, q;
   int flag = 0, whole = (p == TFTC_NU), l;
-  if (!iw || !w || !sum || !rkbuf) {{ free(iw); free(w); free(sum); free(rkbuf); return -1; }}
-  for (j = 0; j < 7; ++j) rk[j] = rkbuf + j * nr;
+  if (!iw || !w) {{ free(iw); free(w); return -1; }}
   for (j = 0; j < TFTC_NU; ++j) {{
     const long long kind = recipe[3 * j], a = recipe[3 * j + 1], b = recipe[3 * j + 2];
     long long* last;
-    if (kind < 0 || kind > 4) {{ free(iw); free(w); free(sum); free(rkbuf); return -2; }}
+    if (kind < 0 || kind > 4) {{ free(iw); free(w); return -2; }}
     whole = whole && kind == 1 && a == j;
     last = nb[kind] ? blk[kind][nb[kind] - 1] : 0;
     if (last && last[0] + last[4] == j && last[1] + last[4] == a
@@ -168,20 +152,12 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
       n[0] = j; n[1] = a; n[2] = b; n[3] = 0; n[4] = 1;
     }}
   }}
-  for (j = 0; j < nr; ++j) {{
-    if (red[3 * j] < 0 || red[3 * j] > 6 || red[3 * j + 1] < 0
-        || (red[3 * j] >= 5 && red[3 * j + 2] < 0)
-        || red[3 * j + 1] >= {ny} + {np} || red[3 * j + 2] >= {ny} + {np}) {{
-      free(iw); free(w); free(sum); free(rkbuf); return -3;
-    }}
-  }}
   for (j = 0; j < nd; ++j) {{
-    if (dcol[j] < 0 || dcol[j] >= {ny} + {np}) {{ free(iw); free(w); free(sum); free(rkbuf); return -3; }}
+    if (dcol[j] < 0 || dcol[j] >= {ny} + {np}) {{ free(iw); free(w); return -3; }}
   }}
-  for (j = 0; j < nr; ++j) rk[red[3 * j]][nk[red[3 * j]]++] = j;
-  ne = nk[5] + nk[6];
-  est = (casadi_real*) malloc(sizeof(casadi_real) * (TFTC_L * 2 * ne * N + 1));
-  if (!est) {{ free(iw); free(w); free(sum); free(rkbuf); return -1; }}
+  for (j = 0; j < m; ++j) {{
+    if (cols[j] < 0 || cols[j] >= {ny} + {np}) {{ free(iw); free(w); return -3; }}
+  }}
 #define TFTC_X(i) xv[(i)][l]  /* entry i of lane l's signals */
   for (r0 = 0; r0 < R && !flag; r0 += TFTC_L) {{
     const int nl = R - r0 < TFTC_L ? (int) (R - r0) : TFTC_L;  /* lanes of this group */
@@ -196,7 +172,6 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
         for (i = 0; i < nb[j]; ++i)
           for (q = 0; q < blk[j][i][4]; ++q)
             cx[l][blk[j][i][0] + q] = cr[blk[j][i][2] + blk[j][i][3] * q];
-      for (j = 0; j < nr; ++j) {{ sum[l * nr + j] = 0.0; cmp[l * nr + j] = 0.0; }}
       nvalid[r] = N;
       live[l] = 1;
     }}
@@ -274,50 +249,11 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
 #endif
       for (l = 0; l < nl; ++l) {{
         const long long r = r0 + l;
-        casadi_real* sl = sum + l * nr;
-        casadi_real* ml = cmp + l * nr;
-        casadi_real* el = est + l * 2 * ne * N;
         int stop = 0;
         if (!live[l]) continue;
         for (j = 0; j < m; ++j) Y[(r * m + j) * N + k] = TFTC_X(cols[j]);
         stop = !fin[l];
         for (j = 0; j < nd; ++j) stop |= fabs(TFTC_X(dcol[j]) * dpar[2 * j]) > dpar[2 * j + 1];
-        /* the reductions, grouped by kind (rk[kind][0..nk[kind]) index the rows) */
-        for (i = 0; i < nk[0]; ++i) {{
-          const long long j2 = rk[0][i], b = red[3 * j2 + 2];
-          const casadi_real va = TFTC_X(red[3 * j2 + 1]);
-          const casadi_real e = (b >= 0 ? va - TFTC_X(b) : va) * redp[3 * j2];
-          const casadi_real sq = e * e, t = sl[j2] + sq;
-          if (isfinite(t))
-            ml[j2] += fabs(sl[j2]) >= sq ? (sl[j2] - t) + sq : (sq - t) + sl[j2];
-          sl[j2] = t;
-        }}
-        for (i = 0; i < nk[1]; ++i) {{
-          const long long j2 = rk[1][i], b = red[3 * j2 + 2];
-          const casadi_real va = TFTC_X(red[3 * j2 + 1]);
-          const casadi_real e = fabs((b >= 0 ? va - TFTC_X(b) : va) * redp[3 * j2]);
-          if (isnan(e)) sl[j2] = NAN;
-          else if (e > sl[j2]) sl[j2] = e;  /* false once the value is NaN: NaN stays */
-        }}
-        for (i = 0; i < nk[2]; ++i) {{
-          const long long j2 = rk[2][i];
-          const casadi_real v = TFTC_X(red[3 * j2 + 1]) * redp[3 * j2];
-          if (v > redp[3 * j2 + 2] || v < redp[3 * j2 + 1]) sl[j2] = 1.0;
-        }}
-        for (i = 0; i < nk[3]; ++i) {{
-          const long long j2 = rk[3][i];
-          if (fabs(TFTC_X(red[3 * j2 + 1])) / redp[3 * j2 + 1] > redp[3 * j2 + 2]) sl[j2] = 1.0;
-        }}
-        for (i = 0; i < nk[4]; ++i) {{
-          const long long j2 = rk[4][i];
-          if (fabs(TFTC_X(red[3 * j2 + 1])) / redp[3 * j2 + 1] >= redp[3 * j2 + 2]) sl[j2] = 1.0;
-        }}
-        for (i = 0; i < ne; ++i) {{
-          const long long j2 = i < nk[5] ? rk[5][i] : rk[6][i - nk[5]];
-          const casadi_real va = TFTC_X(red[3 * j2 + 1]);
-          el[2 * i * N + k] = fabs(va);
-          el[(2 * i + 1) * N + k] = fabs(TFTC_X(red[3 * j2 + 2]) - va);
-        }}
         if (stop) {{  /* its last sample: the lane is idle from here */
           nvalid[r] = k + 1;
           for (j = 0; j < m; ++j)
@@ -329,47 +265,9 @@ CASADI_SYMBOL_EXPORT int tiago_ftc_run_batch(const casadi_real* X0, const long l
       memcpy(sv, s1v, sizeof(sv));
     }}
     if (flag) break;  /* a failed evaluation: no numbers for this batch */
-    for (l = 0; l < nl; ++l) {{
-      const long long r = r0 + l;
-      casadi_real* sl = sum + l * nr;
-      const casadi_real* ml = cmp + l * nr;
-      const casadi_real* el = est + l * 2 * ne * N;
-      for (i = 0; i < ne; ++i) {{  /* the estimation errors over the valid samples */
-        const long long j2 = i < nk[5] ? rk[5][i] : rk[6][i - nk[5]], n = nvalid[r];
-        const casadi_real* af = el + 2 * i * N;
-        const casadi_real* d = af + N;
-        casadi_real peak = n ? af[0] : NAN, dmax = n ? d[0] : NAN, value;
-        for (k = 1; k < n; ++k) {{  /* maxima as NumPy's: NaN wins */
-          if (!isnan(peak) && (isnan(af[k]) || af[k] > peak)) peak = af[k];
-          if (!isnan(dmax) && (isnan(d[k]) || d[k] > dmax)) dmax = d[k];
-        }}
-        if (red[3 * j2] == 6) {{
-          value = 100.0 * dmax / peak;
-        }} else {{
-          const casadi_real thr = redp[3 * j2 + 1] * peak;
-          casadi_real total = 0.0, comp = 0.0;
-          long long count = 0;
-          for (k = 0; k < n; ++k) {{
-            if (af[k] >= thr) {{
-              const casadi_real qq = d[k] / af[k], t = total + qq;
-              if (isfinite(t)) comp += fabs(total) >= fabs(qq) ? (total - t) + qq : (qq - t) + total;
-              total = t;
-              ++count;
-            }}
-          }}
-          value = 100.0 * ((isfinite(total) ? total + comp : total) / (casadi_real) count);
-        }}
-        sl[j2] = peak <= redp[3 * j2 + 2] ? NAN : value;
-      }}
-      for (j = 0; j < nr; ++j)
-        acc[r * nr + j] = red[3 * j] == 0 && isfinite(sl[j]) ? sl[j] + ml[j] : sl[j];
-    }}
   }}
   free(iw);
   free(w);
-  free(sum);
-  free(rkbuf);
-  free(est);
   return flag;
 }}
 """
@@ -412,8 +310,7 @@ class CompiledLoop:
             ll = ctypes.c_longlong
             bfn.argtypes = [
                 *(ptr, iptr, ptr, ll, ptr, ll, ptr, ll),  # state, recipe, the inputs' parts
-                *(iptr, ll, ptr),  # kept log entries and their signals
-                *(iptr, ptr, ll, ptr),  # reductions and their values
+                *(iptr, ll, ptr),  # kept signals
                 *(iptr, ptr, ll, iptr),  # divergence rules, valid samples
                 *(ll, ll),  # runs, samples
             ]
@@ -430,11 +327,10 @@ class CompiledLoop:
         x0: np.ndarray,
         inputs: BatchInputs,
         columns: np.ndarray,
-        reductions: tuple[np.ndarray, np.ndarray],
         divergence: tuple[np.ndarray, np.ndarray],
         out: np.ndarray | None = None,
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Simulate R runs in one call, folding each run's samples into a few numbers.
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Simulate R runs in one call, keeping the signals their metrics need.
 
         Parameters
         ----------
@@ -442,20 +338,16 @@ class CompiledLoop:
         inputs : BatchInputs
             The R runs' inputs by parts; the driver assembles each sample's vector.
         columns : (m,) int ndarray
-            Indices of the log entries kept as signals.
-        reductions : ((n, 3) int64, (n, 3) float) ndarrays
-            :func:`~tiago_ftc.sim.reductions.encode`'s reductions.
+            Indices of the signals kept, in ``[log (n_output), true premises (n_premises)]``.
         divergence : ((d,) int64, (d, 2) float) ndarrays
-            Its divergence rules.
+            The divergence rules: signal index, and ``(scale, threshold)``.
         out : (R, m, N) float64 C-contiguous ndarray, optional
             Filled and returned as the signals instead of a new array.
 
         Returns
         -------
         signals : (R, m, N) ndarray
-            The kept log entries over the samples, NaN after each run's last valid one.
-        values : (R, n) ndarray
-            The reductions over each run's valid samples.
+            The kept signals over the samples, NaN after each run's last valid one.
         n_valid : (R,) int64 ndarray
             Samples up to and including each run's divergence (N without one).
         """
@@ -468,9 +360,9 @@ class CompiledLoop:
                 f"got {X0.shape} and {inputs.n_input}"
             )
         cols = np.ascontiguousarray(columns, dtype=np.int64)
-        if cols.size and (cols.min() < 0 or cols.max() >= self.n_output):
-            raise ValueError(f"log columns must lie in [0, {self.n_output})")
-        ri, rf = (np.ascontiguousarray(a) for a in reductions)
+        n_signals = self.n_output + self.n_premises
+        if cols.size and (cols.min() < 0 or cols.max() >= n_signals):
+            raise ValueError(f"signal indices must lie in [0, {n_signals})")
         di, df = (np.ascontiguousarray(a) for a in divergence)
         R, N = inputs.runs, inputs.t.size
         shape = (R, cols.size, N)
@@ -484,18 +376,16 @@ class CompiledLoop:
         P = np.ascontiguousarray(inputs.per_sample, dtype=np.float64)
         C = np.ascontiguousarray(inputs.per_run, dtype=np.float64)
         recipe = np.ascontiguousarray(inputs.recipe, dtype=np.int64)
-        values = np.empty((R, ri.shape[0]))
         n_valid = np.empty(R, dtype=np.int64)
         flag = self._batch(
             *(X0, recipe, G, G.shape[1], P, P.shape[2], C, C.shape[1]),
             *(cols, cols.size, Y),
-            *(ri.astype(np.int64), rf.astype(np.float64), ri.shape[0], values),
             *(di.astype(np.int64), df.astype(np.float64), di.shape[0], n_valid),
             *(R, N),
         )
         if flag != 0:
             raise RuntimeError(f"compiled batch failed with flag {flag}")
-        return Y, values, n_valid
+        return Y, n_valid
 
     def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Simulate ``inputs.shape[0]`` samples.

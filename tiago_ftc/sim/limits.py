@@ -14,7 +14,15 @@ from pydantic import BaseModel, ConfigDict
 
 from tiago_ftc.config.models import RobotConfig
 
-__all__ = ["Excursion", "RunLimits", "run_limits", "TORQUE_SATURATION_RTOL"]
+__all__ = [
+    "Excursion",
+    "RunLimits",
+    "run_limits",
+    "limit_flags",
+    "outside",
+    "beyond",
+    "TORQUE_SATURATION_RTOL",
+]
 
 #: |τ| within this relative distance of the limit counts as saturated (the clip is exact).
 TORQUE_SATURATION_RTOL = 1e-9
@@ -97,6 +105,29 @@ class RunLimits(BaseModel):
         return out
 
 
+def _outside(v: np.ndarray, lower, upper) -> np.ndarray:
+    """Elementwise: outside ``[lower, upper]`` (NaN is not)."""
+    return (v > upper) | (v < lower)
+
+
+def _beyond(v: np.ndarray, limit, rtol: float = 0.0) -> np.ndarray:
+    """Elementwise: ``|v| / limit > 1``, or ``≥ 1 − rtol`` with ``rtol`` (a clip that is exact)."""
+    ratio = np.abs(v) / limit
+    return ratio >= 1.0 - rtol if rtol else ratio > 1.0
+
+
+def outside(values: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """Samples of ``values`` (N, k) outside ``[lower, upper]`` (k,) in some column, (N,) bool
+    (a NaN sample is not outside)."""
+    return np.any(_outside(values, lower, upper), axis=1)
+
+
+def beyond(values: np.ndarray, limit: np.ndarray, rtol: float = 0.0) -> np.ndarray:
+    """Samples of ``values`` (N, k) beyond ``limit`` (k,) in magnitude in some column, (N,)
+    bool."""
+    return np.any(_beyond(values, limit, rtol), axis=1)
+
+
 def _two_sided(
     t: np.ndarray, values: np.ndarray, lower: np.ndarray, upper: np.ndarray, names: list[str]
 ) -> Excursion:
@@ -108,17 +139,17 @@ def _two_sided(
     near_upper = abs(upper[j] - v) <= abs(v - lower[j])
     limit = float(upper[j] if near_upper else lower[j])
     margin = limit - v if near_upper else v - limit
-    outside = np.any(excess > 0, axis=1)
-    first = np.flatnonzero(outside)
+    out = outside(values, lower, upper)
+    first = np.flatnonzero(out)
     return Excursion(
-        exceeded=bool(outside.any()),
+        exceeded=bool(out.any()),
         channel=names[j],
         value=v,
         limit=limit,
         margin=float(margin),
         t_s=float(t[k]),
         first_t_s=float(t[first[0]]) if first.size else None,
-        fraction=float(outside.mean()),
+        fraction=float(out.mean()),
     )
 
 
@@ -128,18 +159,17 @@ def _magnitude(
     """Worst ``|values| / limit`` over (N, k) columns; beyond means ``|v| ≥ limit·(1 − rtol)``."""
     ratio = np.abs(values) / limit
     k, j = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
-    beyond = ratio >= 1.0 - rtol if rtol else ratio > 1.0
-    outside = np.any(beyond, axis=1)
-    first = np.flatnonzero(outside)
+    out = beyond(values, limit, rtol)
+    first = np.flatnonzero(out)
     return Excursion(
-        exceeded=bool(outside.any()),
+        exceeded=bool(out.any()),
         channel=names[j],
         value=float(values[k, j]),
         limit=float(limit[j]),
         margin=float(limit[j] - abs(values[k, j])),
         t_s=float(t[k]),
         first_t_s=float(t[first[0]]) if first.size else None,
-        fraction=float(outside.mean()),
+        fraction=float(out.mean()),
     )
 
 
@@ -206,3 +236,73 @@ def run_limits(
         torque=tau,
         premises=prem,
     )
+
+
+def limit_flags(
+    theta,
+    dtheta,
+    tau,
+    premise_values,
+    *,
+    robot: RobotConfig,
+    premise_lower: np.ndarray,
+    premise_upper: np.ndarray,
+) -> dict:
+    """The four flags of :func:`run_limits` alone (no worst values), for a sweep's rows.
+
+    Parameters
+    ----------
+    theta, dtheta, tau : sequence of 2 (..., N) ndarrays
+        Per joint: positions (rad), velocities (rad/s) and applied torques (N·m) of one run
+        ``(N,)`` or of several ``(R, N)``.
+    premise_values : sequence of p (..., N) ndarrays
+        The premises of the true state.
+
+    Returns
+    -------
+    dict
+        ``position_exceeded``, ``velocity_exceeded``, ``torque_saturated``, ``ts_box_left``:
+        bool, or (R,) bool arrays.
+    """
+    joints = robot.joints
+    torque = np.asarray(robot.torque_limits, float)
+
+    # Over the samples, by the extremes: a monotone map (rad2deg, |·|, division by a positive
+    # limit) commutes with max and min, so "some sample beyond" is "the extreme beyond", bit for
+    # bit as the elementwise test of run_limits, which a NaN sample never passes.
+    def extremes(v):
+        top, bottom = np.max(v, axis=-1), np.min(v, axis=-1)
+        if np.isnan(top).any() or np.isnan(bottom).any():  # skip NaN samples, as the test does
+            top, bottom = np.fmax.reduce(v, axis=-1), np.fmin.reduce(v, axis=-1)
+        return top, bottom
+
+    def out_of(v, lower, upper):
+        top, bottom = extremes(v)
+        return (top > upper) | (bottom < lower)
+
+    def largest(v):
+        top, bottom = extremes(v)
+        return np.fmax(top, -bottom)
+
+    pos = []
+    for j in range(2):
+        top, bottom = extremes(theta[j])
+        lower, upper = joints[j].limits.position_deg
+        pos.append((np.rad2deg(top) > upper) | (np.rad2deg(bottom) < lower))
+    vel = [_beyond(largest(dtheta[j]), joints[j].limits.velocity) for j in range(2)]
+    sat = [_beyond(largest(tau[j]), torque[j], TORQUE_SATURATION_RTOL) for j in range(2)]
+    box = [
+        out_of(z, zl, zh)
+        for z, zl, zh in zip(premise_values, premise_lower, premise_upper, strict=True)
+    ]
+    shape = np.shape(theta[0])[:-1]
+    flags = {
+        name: np.logical_or.reduce(parts) if parts else np.zeros(shape, dtype=bool)
+        for name, parts in (
+            ("position_exceeded", pos),
+            ("velocity_exceeded", vel),
+            ("torque_saturated", sat),
+            ("ts_box_left", box),
+        )
+    }
+    return {k: bool(v) if v.ndim == 0 else v for k, v in flags.items()}
