@@ -62,7 +62,7 @@ def simulate(
     ),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
-    """Simulate the closed loop; writes DIR/<experiment>/runs/<scenario>/<controller>.csv + .json."""
+    """Simulate the closed loop; writes DIR/<experiment>/runs/<scenario>/<controller>.parquet (or .csv) + .json."""
     from tiago_ftc.pipeline.batch import simulate_runs
     from tiago_ftc.sim.run import check_reference, divergence_error
 
