@@ -105,12 +105,15 @@ class ControllerBlock:
         ``G(θ)`` of the model the controller compensates with, N·m.
     torque_limits : (2,) ndarray
         Saturation of the applied torque, N·m.
+    ts : float
+        Sample time, s.
     """
 
     config: ControllerConfig
     blocks: ControllerBlocks
     gravity: ca.Function
     torque_limits: np.ndarray
+    ts: float
 
     @property
     def state(self) -> tuple[tuple[str, int], ...]:
@@ -210,19 +213,12 @@ def controller_block(
     model = HeadDynamics.from_config(robot)
     blocks = controller_blocks(controller, ts_model=ts_model, pdc=pdc, observer=observer, psi=psi)
     limits = model.chain.torque_limits if torque_limits is None else torque_limits
-    return ControllerBlock(controller, blocks, model.fn.gravity, limits)
+    return ControllerBlock(controller, blocks, model.fn.gravity, limits, ts_model.ts)
 
 
-def controller_function(
-    controller: ControllerConfig,
-    *,
-    robot: RobotConfig,
-    ts_model: TSModel,
-    pdc: PDCDesign | None,
-    observer: RUIODesign | PIODesign | None,
-    psi: float,
-) -> ControllerFunction:
-    """Build the step of a controller that runs on measurements only (SPEC §16).
+def controller_function(block: ControllerBlock) -> ControllerFunction:
+    """The step of a controller that runs on measurements only (SPEC §16): ``block`` without
+    the plant (:func:`controller_block` builds it from the designs).
 
     Raises
     ------
@@ -230,6 +226,7 @@ def controller_function(
         The controller needs what a robot does not measure (``observer: none`` reads the true
         pan velocity, ``estimator: oracle`` the true fault).
     """
+    controller = block.config
     if controller.observer == "none":
         raise ConfigError(
             "observer 'none' reads the true pan velocity, which the robot does not measure: "
@@ -241,9 +238,6 @@ def controller_function(
             "estimator 'oracle' reads the true fault torque: it cannot be exported",
             key_path=f"{controller.name}.estimator",
         )
-    block = controller_block(
-        controller, robot=robot, ts_model=ts_model, pdc=pdc, observer=observer, psi=psi
-    )
     s = ca.SX.sym("s", block.n_state)
     y = ca.SX.sym("y", 3)
     ref = ca.SX.sym("ref", 4)
@@ -257,8 +251,7 @@ def controller_function(
         ["s", "y", "ref"],
         ["s_next", "tau", "f_hat", "dtheta1_hat", "h"],
     )
-    n = block.n_state
-    return ControllerFunction(fn, n, ts_model.n_rules, ts_model.ts)
+    return ControllerFunction(fn, block.n_state, out["h"].shape[0], block.ts)
 
 
 class Controller:
@@ -289,16 +282,15 @@ class Controller:
     ) -> Controller:
         """The controller of ``controller`` from a :class:`SynthesisResult` (in memory)."""
         pdc = designs.controllers[controller.variant] if controller.law == "pdc" else None
-        return cls(
-            controller_function(
-                controller,
-                robot=robot,
-                ts_model=designs.ts_model,
-                pdc=pdc,
-                observer=designs.observer(controller.observer),
-                psi=psi,
-            )
+        block = controller_block(
+            controller,
+            robot=robot,
+            ts_model=designs.ts_model,
+            pdc=pdc,
+            observer=designs.observer(controller.observer),
+            psi=psi,
         )
+        return cls(controller_function(block))
 
     @classmethod
     def from_export(cls, directory) -> ExportedController:

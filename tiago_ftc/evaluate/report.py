@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import base64
+import functools
 import html
 import math
 import re
@@ -127,13 +128,22 @@ def _ablation_cause(hwt: pd.DataFrame, controller: str) -> str:
     return "each effect alone, mass-on-top (largest f̂ error first) — " + "; ".join(parts)
 
 
-def _claims_thesis_reproduction(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+def _on_mse(claim):
+    """A claim on the MSE table: no rows without one."""
+
+    @functools.wraps(claim)
+    def on_tables(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+        mse = tables.get("mse", pd.DataFrame())
+        return claim(mse, spec) if len(mse) else []
+
+    return on_tables
+
+
+@_on_mse
+def _claims_thesis_reproduction(mse: pd.DataFrame, spec) -> list[dict]:
     """The thesis's reading against Tables 7.4–7.6: within the tolerance, above the floor,
     and θ1 unchanged by a tilt-only load."""
     rows: list[dict] = []
-    mse = tables.get("mse", pd.DataFrame())
-    if not len(mse):
-        return rows
     tol, floor = spec.ratio_tolerance, spec.ratio_floor
     like = mse[(mse.controller == spec.thesis_controller) & mse.like_for_like]
     if len(like):
@@ -174,13 +184,11 @@ def _claims_thesis_reproduction(tables: dict[str, pd.DataFrame], spec) -> list[d
     return rows
 
 
-def _claims_our_reading(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+@_on_mse
+def _claims_our_reading(mse: pd.DataFrame, spec) -> list[dict]:
     """Our reading and the literal one: θ1 under the mass at or below the thesis's complete
     scheme."""
     rows: list[dict] = []
-    mse = tables.get("mse", pd.DataFrame())
-    if not len(mse):
-        return rows
     for name, label in (
         (spec.trajectory_controller, "our reading"),
         (spec.literal_controller, "eqs. 4.10 and 5.10 as printed"),
@@ -207,12 +215,10 @@ def _claims_our_reading(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
     return rows
 
 
-def _claims_candidate(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+@_on_mse
+def _claims_candidate(mse: pd.DataFrame, spec) -> list[dict]:
     """The candidate controller against the thesis's complete scheme, row by row."""
     rows: list[dict] = []
-    mse = tables.get("mse", pd.DataFrame())
-    if not len(mse):
-        return rows
     cand = spec.candidate_controller
     c = mse[(mse.controller == cand) & mse.thesis_complete_mse_deg2.notna()] if cand else []
     if cand and len(c):
@@ -228,12 +234,10 @@ def _claims_candidate(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
     return rows
 
 
-def _claims_baseline(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+@_on_mse
+def _claims_baseline(mse: pd.DataFrame, spec) -> list[dict]:
     """The stock loop under load (information)."""
     rows: list[dict] = []
-    mse = tables.get("mse", pd.DataFrame())
-    if not len(mse):
-        return rows
     base = spec.baseline_controller
     b = mse[mse.controller == base] if base else []
     if base and len(b):

@@ -21,6 +21,7 @@ from tiago_ftc.control.controller import (
     STEP_NAME,
     Controller,
     ExportedController,
+    controller_block,
     controller_function,
 )
 from tiago_ftc.errors import InfeasibleError
@@ -369,7 +370,7 @@ def export_controller(
             group="verification",
             problem="export",
         )
-    fn = controller_function(
+    block = controller_block(
         controller,
         robot=robot,
         ts_model=designs.ts_model,
@@ -377,6 +378,7 @@ def export_controller(
         observer=obs,
         psi=synthesis.psi_value,
     )
+    fn = controller_function(block)
     step = fn.step
     cg = ca.CodeGenerator("tftc_generated.c", {"with_header": True})
     cg.add(step)
