@@ -19,27 +19,41 @@ def interrupt_when(cmd: list[str], ready, timeout: float = 120.0) -> tuple[int, 
     """Start ``cmd`` in its own process group, wait until ``ready()`` is true (some work is
     finished), send SIGINT to the whole group as a terminal's Ctrl-C would, and wait.
 
+    The time is the command's own exit (when a shell's prompt comes back); the group's other
+    processes (the workers' fork server finishing its teardown) must be gone within 10 s more:
+    nothing is left behind.
+
     Returns
     -------
-    returncode, seconds from the signal to the exit, stderr
+    returncode, seconds from the signal to the command's exit, stderr
     """
     import signal
     import subprocess
     import time
 
-    p = subprocess.Popen(
-        cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
-    )
-    deadline = time.time() + timeout
-    while time.time() < deadline and not ready():
-        time.sleep(0.05)
-    if not ready():
-        p.kill()
-        raise AssertionError("no work finished in time")
-    t0 = time.time()
-    os.killpg(p.pid, signal.SIGINT)
-    _, err = p.communicate(timeout=30)
-    return p.returncode, time.time() - t0, err
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        p = subprocess.Popen(cmd, stdout=out, stderr=err, start_new_session=True)
+        deadline = time.time() + timeout
+        while time.time() < deadline and not ready():
+            time.sleep(0.05)
+        if not ready():
+            p.kill()
+            raise AssertionError("no work finished in time")
+        t0 = time.time()
+        os.killpg(p.pid, signal.SIGINT)
+        p.wait(timeout=30)
+        elapsed = time.time() - t0
+        for _ in range(200):  # the rest of the group leaves by itself
+            try:
+                os.killpg(p.pid, 0)
+            except ProcessLookupError:
+                break
+            time.sleep(0.05)
+        else:
+            os.killpg(p.pid, signal.SIGKILL)
+            raise AssertionError("processes of the command were left behind")
+        err.seek(0)
+        return p.returncode, elapsed, err.read().decode(errors="replace")
 
 
 #: Exact algebra (symbolic identities evaluated in floating point).
