@@ -72,7 +72,18 @@ class HorizonRunner(Protocol):
     (many runs in one call, see :meth:`ClosedLoop.run_batch`).
     """
 
+    batched: bool
+
     def run(self, x0: np.ndarray, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
+
+    def run_batch(
+        self,
+        x0: np.ndarray,
+        inputs: BatchInputs,
+        columns: np.ndarray,
+        divergence: tuple[np.ndarray, np.ndarray],
+        out: np.ndarray | None = None,
+    ) -> tuple[np.ndarray, np.ndarray]: ...
 
 
 @dataclass(frozen=True)
@@ -317,7 +328,7 @@ class ClosedLoop:
         idx = np.array([_signal_index(names, c) for c in columns], dtype=np.int64)
         rules = np.array([_signal_index(names, d.signal) for d in divergence], dtype=np.int64)
         params = np.array([(d.scale, d.threshold) for d in divergence], dtype=float).reshape(-1, 2)
-        if self.compiled is not None and getattr(self.compiled, "batched", False):
+        if self.compiled is not None and self.compiled.batched:
             return self.compiled.run_batch(x0, inputs, idx, (rules, params), out=out)
         R, N = inputs.runs, inputs.t.size
         signals = np.full((R, idx.size, N), np.nan)
@@ -532,13 +543,14 @@ def loop_blocks(spec: LoopSpec) -> LoopBlocks:
 def build_closed_loop(
     spec: LoopSpec,
     *,
-    compiler: Callable[[ca.Function], HorizonRunner] | None = None,
+    compiler: Callable[[ca.Function, ca.Function], HorizonRunner] | None = None,
     plant_compiler: Callable[[LoopSpec], ca.Function] | None = None,
 ) -> ClosedLoop:
     """Compose the loop's blocks (:func:`loop_blocks`) into one CasADi step: sensors →
     controller (given the torque the delay line applies) → delay line → servo → plant.
 
-    ``compiler`` (``step -> HorizonRunner``, the compile cache) runs it as generated C, else
+    ``compiler`` (``(step, true premises) -> HorizonRunner``, the compile cache) runs it as
+    generated C, else
     CasADi's VM runs it, calling the plant as ``plant_compiler(spec)`` (``hybrid``) if given.
     """
     b, hw = loop_blocks(spec), spec.hardware

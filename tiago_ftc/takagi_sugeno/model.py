@@ -301,7 +301,7 @@ def _zeta_expressions(dyn: HeadDynamics):
 def build_ts_model(
     dyn: HeadDynamics,
     ts: float = 0.01,
-    premises: Literal["exact", "thesis"] = "exact",
+    premises: Literal["exact", "thesis", "general"] = "exact",
     bounds: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> TSModel:
     """Build the TS model of SPEC §4 from the CasADi dynamics.
