@@ -59,10 +59,9 @@ def _metrics(sig: dict[str, np.ndarray], robot, lower, upper) -> dict:
         out[f"mse_theta{j}_deg2"] = mse_deg2(q, q_des)
         out[f"max_err_theta{j}_deg"] = max_abs_error_deg(q, q_des)
     for j in (1, 2):
-        est = estimation_error(sig[f"f{j}"], sig[f"f{j}_hat"])
-        none = est["mean_pct"] is None  # one run without a fault on this joint
-        out[f"f{j}_mean_pct"] = np.nan if none else est["mean_pct"]
-        out[f"f{j}_peak_pct"] = np.nan if none else est["peak_normalised_pct"]
+        est = estimation_error(sig[f"f{j}"], sig[f"f{j}_hat"])  # NaN without a fault
+        out[f"f{j}_mean_pct"] = est["mean_pct"]
+        out[f"f{j}_peak_pct"] = est["peak_normalised_pct"]
     out["dtheta1_rms"] = observer_error(sig["dtheta1"], sig["dtheta1_hat"])["rms"]
     flags = limit_flags(
         *([sig[f"{p}1"], sig[f"{p}2"]] for p in _PAIRS),
@@ -101,10 +100,12 @@ def batch_metrics(
     """
     R, N = res.runs, res.t.size
     full = np.flatnonzero(res.n_valid == N)
+    # the runs that ran to the end together (the arrays themselves when all did), each
+    # diverged one on its valid samples
+    rows_full = slice(None) if full.size == R else full
     out: dict[str, np.ndarray] = {}
     with np.errstate(all="ignore"):  # a diverged run's last sample may be inf or NaN
-        # the runs that ran to the end together, each diverged one on its valid samples
-        parts = [(full, {k: v[full] for k, v in res.signals.items()})]
+        parts = [(full, {k: v[rows_full] for k, v in res.signals.items()})]
         for r in np.flatnonzero(res.n_valid < N):
             n = res.n_valid[r]
             parts.append((np.array([r]), {k: v[r : r + 1, :n] for k, v in res.signals.items()}))

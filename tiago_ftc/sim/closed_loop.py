@@ -202,7 +202,6 @@ class ClosedLoop:
     ts: float
     compiled: HorizonRunner | None
     observer_init: str
-    hardware: HardwareConfig | None = None
     max_friction_scale: float | None = None  # servo in the loop: stable up to this scale
     native_plant: bool = False
     _horizons: dict = field(default_factory=dict, repr=False)
@@ -376,9 +375,9 @@ class ClosedLoop:
         Y = np.empty((n, self.step.size1_out(1)))
         # The VM runs the horizon VM_CHUNK samples per call, the state carried from call to
         # call (the same arithmetic, so the same bits): building a mapaccum costs time in
-        # proportion to its length, and a short one's work vectors stay in cache. CasADi's buffer evaluation
-        # reads and writes NumPy memory directly: converting to and from DM would cost as much
-        # as the simulation. A horizon's (n_input, c) input and (n_state, c) outputs are
+        # proportion to its length, and a short one's work vectors stay in cache. CasADi's
+        # buffer evaluation reads and writes NumPy memory directly: converting to and from DM
+        # would cost as much as the simulation. A horizon's (n_input, c) input and (n_state, c) outputs are
         # column-major, i.e. row-major (c, ·) slices of the arrays here.
         for k in range(0, n, VM_CHUNK):
             c = min(VM_CHUNK, n - k)
@@ -596,4 +595,4 @@ def build_closed_loop(
     compiled = None if compiler is None else compiler(step, premises)
     scale = b.servo and check_servo_stiffness(hw, b.plant.model, spec.ts, spec.substeps)
     init = spec.controller.observer_init
-    return ClosedLoop(step, lay, b, spec.ts, compiled, init, hw, scale, native_plant=hybrid)
+    return ClosedLoop(step, lay, b, spec.ts, compiled, init, scale, native_plant=hybrid)

@@ -13,6 +13,8 @@ from functools import cached_property
 import casadi as ca
 import numpy as np
 
+from tiago_ftc.control.controller import join, split
+
 __all__ = ["LoopLayout", "column_unit"]
 
 #: Units of the logged signals (SI), by log block; see :func:`column_unit`.
@@ -207,15 +209,15 @@ class LoopLayout:
 
     def split_state(self, s: ca.SX) -> dict[str, ca.SX]:
         """Symbolic state → named parts."""
-        return {k: s[sl] for k, sl in self.state.items()}
+        return split(s, self.state_blocks)
 
     def split_input(self, u: ca.SX) -> dict[str, ca.SX]:
         """Symbolic input → named parts."""
         return {k: u[sl] for k, sl in self.inputs.items()}
 
     def join_state(self, parts: dict[str, ca.SX]) -> ca.SX:
-        """Named parts → state vector (every block present)."""
-        return ca.vertcat(*[parts[k] for k, _ in self.state_blocks])
+        """Named parts → state vector (every block present, each of its size)."""
+        return join(parts, self.state_blocks)
 
     def join_log(self, signals: dict[str, ca.SX]) -> ca.SX:
         """Named signals → log vector; checks every block's size."""
