@@ -136,7 +136,7 @@ def design_bench_pdc(
         aug,
         v,
         synthesis.weights,
-        synthesis.region,
+        synthesis.region.target,
         synthesis.solver,
         ["bench"],
     )

@@ -7,8 +7,8 @@ from pathlib import Path
 import typer
 
 from tiago_ftc.cli.common import console, handle_errors, print_json
-from tiago_ftc.config.loader import default_config_path, load_config
-from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.loader import default_config_path, load_config, synthesis_config
+from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.config.names import load_controller
 
 __all__ = ["export"]
@@ -21,7 +21,9 @@ def export(
         None, "--robot", help="Robot YAML or URDF (default configs/robot/tiago_head.yaml)."
     ),
     config: Path = typer.Option(
-        None, "--config", help="Synthesis YAML (default configs/synthesis/thesis.yaml)."
+        None,
+        "--config",
+        help="Synthesis YAML (default: the thesis's on the thesis head, derived from the robot on any other).",
     ),
     results: Path = typer.Option(
         Path("results"), "--results", help="Results folder holding the verified synthesis."
@@ -34,7 +36,7 @@ def export(
 
     ctrl = load_controller(controller)
     rob = load_config(robot or default_config_path("robot", "tiago_head"), RobotConfig)
-    syn = load_config(config or default_config_path("synthesis", "thesis"), SynthesisConfig)
+    syn = synthesis_config(config, rob)
     res = export_controller(controller=ctrl, robot=rob, synthesis=syn, results=results, out=out)
     console.print(
         f"exported {res['controller']} (design {res['design_hash']}, {res['n_state']} states, "

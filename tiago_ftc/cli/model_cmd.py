@@ -60,19 +60,24 @@ def model(
         ("exact premises (default)", "premises"),
         ("thesis premises", "thesis_premises"),
     ):
-        t = Table(title=title)
-        for c in ("premise", "lower", "upper", "thesis lower", "thesis upper"):
-            t.add_column(c, justify="right" if c != "premise" else "left")
         if not s[key]:
             continue
+        # the thesis's printed bounds only beside the premises the thesis has (its head's)
+        thesis = any(p["thesis_lower"] is not None for p in s[key])
+        t = Table(title=title)
+        columns = ("premise", "lower", "upper") + (
+            ("thesis lower", "thesis upper") if thesis else ()
+        )
+        for c in columns:
+            t.add_column(c, justify="right" if c != "premise" else "left")
         for p in s[key]:
-            t.add_row(
-                p["name"],
-                f"{p['lower']:.6g}",
-                f"{p['upper']:.6g}",
-                "—" if p["thesis_lower"] is None else f"{p['thesis_lower']:.6g}",
-                "—" if p["thesis_upper"] is None else f"{p['thesis_upper']:.6g}",
-            )
+            row = [p["name"], f"{p['lower']:.6g}", f"{p['upper']:.6g}"]
+            if thesis:
+                row += [
+                    "—" if p["thesis_lower"] is None else f"{p['thesis_lower']:.6g}",
+                    "—" if p["thesis_upper"] is None else f"{p['thesis_upper']:.6g}",
+                ]
+            t.add_row(*row)
         print_table(t)
     e, te = s["exact_embedding_error"], s["thesis_embedding_error"]
     console.print(f"TS embedding error, exact premises: max rel {e['max_rel']:.2e}")

@@ -18,8 +18,8 @@ from tiago_ftc.cli.common import (
     print_table,
 )
 from tiago_ftc.config.experiment import ADHOC_EXPERIMENT
-from tiago_ftc.config.loader import default_config_path, load_config
-from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.loader import default_config_path, load_config, synthesis_config
+from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.config.names import load_controller, load_scenario, scenario_path
 from tiago_ftc.errors import ConfigError
 
@@ -38,7 +38,9 @@ def simulate(
     duration: float = typer.Option(None, "--duration", help="Override the scenario duration, s."),
     seed: int = typer.Option(0, "--seed", help="Seed of the measurement noise."),
     config: Path = typer.Option(
-        None, "--config", help="Synthesis YAML (default configs/synthesis/thesis.yaml)."
+        None,
+        "--config",
+        help="Synthesis YAML (default: the thesis's on the thesis head, derived from the robot on any other).",
     ),
     robot: Path = typer.Option(
         None,
@@ -73,8 +75,8 @@ def simulate(
     scen = load_scenario(scenario)
     names = scen.controllers if controller == "all" else [controller]
     ctrls = [load_controller(n) for n in names]
-    syn = load_config(config or default_config_path("synthesis", "thesis"), SynthesisConfig)
     rob = load_config(robot or default_config_path("robot", "tiago_head"), RobotConfig)
+    syn = synthesis_config(config, rob)
     plant_cfg = None if plant is None else load_config(plant, RobotConfig)
     # A reference beyond the simulated robot's limits: exit 2 naming the scenario file.
     check_reference(scen, plant_cfg or rob, syn.ts, duration, file=str(scenario_path(scenario)))

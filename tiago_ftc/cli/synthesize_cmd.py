@@ -10,8 +10,8 @@ from rich.markup import escape
 from rich.table import Table
 
 from tiago_ftc.cli.common import console, handle_errors, print_json, print_table
-from tiago_ftc.config.loader import default_config_path, load_config
-from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.loader import default_config_path, load_config, synthesis_config
+from tiago_ftc.config.models import RobotConfig
 
 __all__ = ["synthesize", "synthesis_table"]
 
@@ -19,7 +19,9 @@ __all__ = ["synthesize", "synthesis_table"]
 @handle_errors
 def synthesize(
     config: Path = typer.Option(
-        None, "--config", help="Synthesis YAML (default configs/synthesis/thesis.yaml)."
+        None,
+        "--config",
+        help="Synthesis YAML (default: the thesis's on the thesis head, derived from the robot on any other).",
     ),
     robot: Path = typer.Option(
         None, "--robot", help="Robot YAML or URDF (default configs/robot/tiago_head.yaml)."
@@ -33,10 +35,9 @@ def synthesize(
     from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
     from tiago_ftc.synthesis.stage import resolve_variants
 
-    cfg_path = config or default_config_path("synthesis", "thesis")
     rob_path = robot or default_config_path("robot", "tiago_head")
-    cfg = load_config(cfg_path, SynthesisConfig)
     rob = load_config(rob_path, RobotConfig)
+    cfg = synthesis_config(config, rob)
     names = resolve_variants(cfg, variant)
     t0 = time.perf_counter()
     stored = ensure_synthesis(robot=rob, synthesis=cfg, variants=names, out=out, force=force)
@@ -53,9 +54,48 @@ def synthesize(
         "timings_s": summary.get("timings_s", {}),
     }
     print_table(synthesis_table(result))
+    for line in region_lines(summary.get("regions", {})):
+        console.print(line)
     console.print(f"artifacts: {result['dir']}")
+    failures = stored.result.failures
+    if failures:
+        console.print(
+            f"{len(shown) + len(summary['observers'])} verified design(s) stored; "
+            f"{len(failures)} failed: {', '.join(failures)}"
+        )
+        stored.result.raise_failures()  # exit 3, every failure with its group and remedy
     if json_out:
-        print_json(result)
+        print_json(result | {"regions": summary.get("regions", {})})
+
+
+def region_lines(regions: dict) -> list[str]:
+    """One line per automatic region search: the region chosen, the probes, and why."""
+    lines, seen = [], set()
+    for r in regions.values():
+        key = (r["design"], r["chosen"], len(r["steps"]))
+        if key in seen:  # the variants of one closed-loop model share their search
+            continue
+        seen.add(key)
+        users = [
+            n for n, o in regions.items() if (o["design"], o["chosen"], len(o["steps"])) == key
+        ]
+        if r["parameter"] == "beta":
+            chosen = (
+                "none"
+                if r["chosen"] is None
+                else f"{r['chosen']:.4g} < Re z < {r['fixed']['alpha']:g}"
+            )
+        else:
+            chosen = (
+                "none"
+                if r["chosen"] is None
+                else f"|z − {r['fixed']['sigma']:g}| < {r['chosen']:.4g}"
+            )
+        verdicts = ", ".join(f"{s['value']:.4g} {s['verdict']}" for s in r["steps"])
+        lines.append(
+            f"region auto ({', '.join(users)}): {chosen} — {r['reason']}; probes: {verdicts}"
+        )
+    return lines
 
 
 def synthesis_table(res: dict) -> Table:

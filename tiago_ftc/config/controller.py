@@ -23,6 +23,11 @@ class PDGains(StrictModel):
     D: tuple[NonNegativeFloat, NonNegativeFloat] = (32.0, 34.0)
     kp_per_unit: PositiveFloat = 1.0 / 8.0
     kd_per_unit: PositiveFloat = 4.0 / 1000.0
+    scale_to_robot: bool = Field(
+        True,
+        description="on a robot other than the thesis head, scale Kp and Kd by its joint "
+        "inertias over the thesis head's: the same bandwidth and damping (docs/robots.md)",
+    )
 
     @model_validator(mode="after")
     def _no_integral(self) -> PDGains:

@@ -6,11 +6,12 @@ Angles are given in degrees in YAML (the keys say so) and converted by the consu
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
 from pydantic import (
     BaseModel,
+    BeforeValidator,
     ConfigDict,
     Field,
     NonNegativeFloat,
@@ -32,6 +33,10 @@ __all__ = [
     "Weights",
     "Region",
     "DiskRegion",
+    "AutoStrip",
+    "AutoDisk",
+    "StripSetting",
+    "DiskSetting",
     "SolverOptions",
     "PDCVariant",
     "RUIOConfig",
@@ -235,6 +240,15 @@ class Region(StrictModel):
     alpha: float = 0.993
     beta: float = 0.9
 
+    @property
+    def target(self) -> Region:
+        """The strip itself (an automatic setting's :attr:`AutoStrip.target` is its first try)."""
+        return self
+
+    def describe(self) -> str:
+        """``β < Re z < α``, for tables and reports."""
+        return f"strip {self.beta:g} < Re z < {self.alpha:g}"
+
     @model_validator(mode="after")
     def _ordered(self) -> Region:
         if not -1.0 < self.beta < self.alpha <= 1.0:
@@ -250,11 +264,94 @@ class DiskRegion(StrictModel):
     sigma: float
     r: PositiveFloat
 
+    def describe(self) -> str:
+        """``D(σ, r)``, for tables and reports."""
+        return f"disk D({self.sigma:g}, {self.r:g})"
+
     @model_validator(mode="after")
     def _inside_unit_circle(self) -> DiskRegion:
         if abs(self.sigma) + self.r > 1.0 + 1e-12:
             raise ValueError("the disk must lie inside the unit circle: |sigma| + r <= 1")
         return self
+
+
+class AutoStrip(StrictModel):
+    """``region: auto``: the tightest strip that verifies, found by bisection on β.
+
+    The target ``beta_max`` (the thesis's 0.9) is tried first; when it is certified infeasible
+    β is bisected down towards ``beta_min`` until the bracket is narrower than ``tol``. Every
+    step is either verified or certified infeasible (or recorded as a numerical failure), and
+    the chosen strip and the steps are stored with the synthesis (docs/synthesis.md).
+    """
+
+    mode: Literal["auto"] = "auto"
+    alpha: float = Field(0.993, description="upper bound of the strip, kept fixed")
+    beta_max: float = Field(0.9, description="the tightest β tried (first), the target")
+    beta_min: float = Field(-0.5, description="the loosest β tried")
+    tol: PositiveFloat = Field(0.01, description="width of the final bracket on β")
+
+    @property
+    def target(self) -> Region:
+        """The tightest strip, tried first."""
+        return Region(alpha=self.alpha, beta=self.beta_max)
+
+    def describe(self) -> str:
+        """For tables and reports (the chosen strip is in the synthesis summary)."""
+        return (
+            f"strip auto (the tightest verified, beta <= {self.beta_max:g}) < Re z < {self.alpha:g}"
+        )
+
+    @model_validator(mode="after")
+    def _ordered(self) -> AutoStrip:
+        if not -1.0 < self.beta_min < self.beta_max < self.alpha <= 1.0:
+            raise ValueError(
+                "need -1 < beta_min < beta_max < alpha <= 1, got "
+                f"beta_min={self.beta_min}, beta_max={self.beta_max}, alpha={self.alpha}"
+            )
+        return self
+
+
+class AutoDisk(StrictModel):
+    """An observer's ``region: auto``: the smallest disk radius around ``sigma`` that verifies.
+
+    ``r_min`` (the target) is tried first, then r is bisected up towards ``r_max`` (default: the
+    largest disk inside the unit circle, 1 − |σ| − 0.005).
+    """
+
+    mode: Literal["auto"] = "auto"
+    sigma: float = Field(0.4, description="centre of the disk, kept fixed")
+    r_min: PositiveFloat = Field(0.35, description="the tightest radius tried (first)")
+    r_max: PositiveFloat | None = Field(None, description="the loosest radius tried")
+    tol: PositiveFloat = Field(0.005, description="width of the final bracket on r")
+
+    def describe(self) -> str:
+        """For tables and reports (the chosen disk is in the synthesis summary)."""
+        return f"disk auto D({self.sigma:g}, the smallest verified r >= {self.r_min:g})"
+
+    @model_validator(mode="after")
+    def _inside_unit_circle(self) -> AutoDisk:
+        if not self.r_min < self.radius_max <= 1.0 - abs(self.sigma) + 1e-12:
+            raise ValueError(
+                f"need r_min < r_max <= 1 - |sigma| = {1 - abs(self.sigma):g}, got "
+                f"r_min={self.r_min}, r_max={self.radius_max}"
+            )
+        return self
+
+    @property
+    def radius_max(self) -> float:
+        """``r_max``, or the largest disk inside the unit circle with a 0.005 margin."""
+        return self.r_max if self.r_max is not None else 1.0 - abs(self.sigma) - 0.005
+
+
+def _auto_region(v: object) -> object:
+    # ``region: auto`` is the automatic region with its defaults
+    return {"mode": "auto"} if v == "auto" else v
+
+
+#: A PDC strip: fixed ``{alpha, beta}`` or ``auto`` (:class:`AutoStrip`).
+StripSetting = Annotated[Region | AutoStrip, BeforeValidator(_auto_region)]
+#: An observer disk: fixed ``{sigma, r}`` or ``auto`` (:class:`AutoDisk`).
+DiskSetting = Annotated[DiskRegion | AutoDisk, BeforeValidator(_auto_region)]
 
 
 class SolverOptions(StrictModel):
@@ -314,6 +411,12 @@ class PDCVariant(StrictModel):
         ),
     )
 
+    @property
+    def fidelity(self) -> bool:
+        """A thesis-fidelity reading (eq. 4.6 or 4.10 as printed: ``objective: centre`` or
+        ``integral_convention: sample``): solved only when a controller asks for it."""
+        return self.objective == "centre" or self.integral_convention == "sample"
+
     @model_validator(mode="after")
     def _centre_needs_lqr(self) -> PDCVariant:
         if self.objective == "centre" and (self.tuning == "stable" or self.envelope is not None):
@@ -333,7 +436,7 @@ RUIO_DIRECTIONS = ("tilt", "literal", "rule-dependent")
 class RUIOConfig(StrictModel):
     """RUIO-TS design (SPEC §6): every direction is synthesised; ``fault_direction`` is ``ruio``."""
 
-    region: DiskRegion = DiskRegion(sigma=0.2391, r=0.2391)
+    region: DiskSetting = DiskRegion(sigma=0.2391, r=0.2391)
     fault_direction: Literal["tilt", "literal", "rule-dependent"] = Field(
         "tilt", description="direction of the observer named plain 'ruio' (SPEC §14)"
     )
@@ -351,7 +454,7 @@ class RUIOConfig(StrictModel):
 class PIObserverConfig(StrictModel):
     """TS proportional-integral observer design (SPEC §7)."""
 
-    region: DiskRegion = DiskRegion(sigma=0.4, r=0.35)
+    region: DiskSetting = DiskRegion(sigma=0.4, r=0.35)
 
 
 class SynthesisConfig(StrictModel):
@@ -366,7 +469,7 @@ class SynthesisConfig(StrictModel):
         "time → κ = ts (Σ e·Ts, rad·s, the scale of Table 7.2)",
     )
     weights: Weights = Weights()
-    region: Region = Region()
+    region: StripSetting = Region()
     solver: SolverOptions = SolverOptions()
     variants: dict[str, PDCVariant] = Field(
         default_factory=lambda: {

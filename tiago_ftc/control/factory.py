@@ -59,6 +59,32 @@ class ControllerBlocks:
     integral: IntegralStates | None
 
 
+#: The thesis head's joint inertias the PD gains of Table 7.3 are tuned for, kg·m²: M11 at
+#: the middle of its range over the tilt limits, and M22 (tests check them against its model).
+THESIS_PD_INERTIA = (0.00798153, 0.00948024)
+#: The robot the thesis's gains belong to (its name in ``configs/robot``).
+THESIS_PD_ROBOT = "tiago_head"
+
+
+def joint_inertias(ts_model: TSModel, n: int = 25) -> np.ndarray:
+    """Each joint's inertia M_jj at the middle of its range over the tilt limits, kg·m² (2,)."""
+    dyn = ts_model.dyn
+    lo, hi = dyn.chain.q_min[1], dyn.chain.q_max[1]
+    diag = np.array([np.diag(dyn.mass_matrix([0.0, q2])) for q2 in np.linspace(lo, hi, n)])
+    return 0.5 * (diag.min(axis=0) + diag.max(axis=0))
+
+
+def pd_inertia_scale(ts_model: TSModel) -> np.ndarray:
+    """Per joint, the factor on the PD gains that keeps the thesis's closed-loop bandwidth.
+
+    A PD loop ``Kp e + Kd ė`` on an inertia M has ω_n = √(Kp/M) and ζ = Kd / (2√(Kp M)):
+    scaling Kp and Kd by ``M / M_thesis`` keeps both. 1 on the thesis head (its own gains).
+    """
+    if ts_model.dyn.config.name == THESIS_PD_ROBOT:
+        return np.ones(2)
+    return joint_inertias(ts_model) / np.array(THESIS_PD_INERTIA)
+
+
 def scheduler_of(ts_model: TSModel) -> Scheduler:
     """The symbolic scheduler of a TS model."""
     return Scheduler(tuple(p.fn for p in ts_model.premises), ts_model.lower, ts_model.upper)
@@ -127,7 +153,8 @@ def controller_blocks(
         filt = ApkarianFilter(psi=psi, ts=ts_model.ts)
         integ = IntegralStates(gain=pdc.integral_gain) if pdc.integral else None
     else:
-        Kp = np.array(controller.pd.P) * controller.pd.kp_per_unit
-        Kd = np.array(controller.pd.D) * controller.pd.kd_per_unit
+        scale = pd_inertia_scale(ts_model) if controller.pd.scale_to_robot else np.ones(2)
+        Kp = np.array(controller.pd.P) * controller.pd.kp_per_unit * scale
+        Kd = np.array(controller.pd.D) * controller.pd.kd_per_unit * scale
         law, filt, integ = PDLaw(Kp=Kp, Kd=Kd, reference=controller.reference), None, None
     return ControllerBlocks(sched, obs, est, law, filt, integ)

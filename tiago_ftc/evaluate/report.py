@@ -681,7 +681,7 @@ def assumptions(runs: list) -> list[str]:
             direction = syn.ruio.fault_direction if ctrl.observer == "ruio" else ctrl.observer[5:]
             add(
                 f"RUIO fault direction of {ctrl.name}",
-                f"{direction}, disk D({syn.ruio.region.sigma:g}, {syn.ruio.region.r:g})",
+                f"{direction}, {syn.ruio.region.describe()}",
             )
         add(
             "Integral states",
@@ -689,7 +689,7 @@ def assumptions(runs: list) -> list[str]:
             if syn.integral == "time"
             else "Σ e per sample (eq. 4.10, rad)",
         )
-        add("TS PI observer disk", f"D({syn.pio.region.sigma:g}, {syn.pio.region.r:g})")
+        add("TS PI observer disk", syn.pio.region.describe().removeprefix("disk "))
         if ctrl.law == "pd":
             add(
                 "PD baseline gains",

@@ -308,7 +308,7 @@ def step_maxima_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
         else:
             parts = ["Lyapunov" if v.tuning == "stable" else f"LQR ({v.tuning})"]
             if v.strip:
-                parts.append(f"strip {syn.region.beta:g} < Re z < {syn.region.alpha:g}")
+                parts.append(syn.region.describe())
             env = v.envelope
             if env is not None:
                 bounds = [f"|θ̇| ≤ {env.velocity_rad_s:g} rad/s"] if env.velocity_rad_s else []

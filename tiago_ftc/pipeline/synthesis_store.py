@@ -166,8 +166,10 @@ def ensure_synthesis(
 ) -> StoredSynthesis:
     """Make sure ``variants`` and both observers exist under ``out/synthesis/<hash>``.
 
-    Everything is solved and verified before the first byte is written, so an infeasible or
-    unverified design leaves the folder as it was.
+    Everything is solved and verified before the first byte is written. When some designs
+    fail, the verified ones are stored and the failures are listed in ``summary.json`` and in
+    the result's ``failures`` (the caller refuses what needs them); when none verifies, the
+    folder is left as it was and the failure is raised.
 
     ``pole_map`` draws the folder's ``pole_map.png``/``.pdf`` now (also for a stored synthesis
     that lacks it). A batch passes False: drawing costs 1.5–2 s of the one process that solves,
@@ -193,7 +195,16 @@ def ensure_synthesis(
         if pole_map and not has_pole_map(directory):
             draw_pole_map(old, directory)
         return StoredSynthesis(old, old_summary, directory, True)
-    new = synthesize(robot, synthesis, missing, observers=not have_obs, map_units=map_units)
+    new = synthesize(
+        robot,
+        synthesis,
+        missing,
+        observers=not have_obs,
+        map_units=map_units,
+        keep_verified=True,
+    )
+    if not new.controllers and not new.observers:
+        new.raise_failures()  # nothing verified: nothing is written
     merged = old.merged_with(new) if old is not None else new
     summary = design_summary(merged) | {
         "hash": key,

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -37,6 +38,7 @@ from tiago_ftc.synthesis.lmi import (
     first_verified,
     verify_lmis,
 )
+from tiago_ftc.synthesis.regions import INFEASIBLE, NUMERICAL, VERIFIED
 from tiago_ftc.takagi_sugeno.augment import AugmentedModel
 from tiago_ftc.takagi_sugeno.model import nonphysical_input_block
 
@@ -49,6 +51,7 @@ __all__ = [
     "envelope_data",
     "verify_pdc_gains",
     "COST_LADDER",
+    "strip_probe",
 ]
 
 
@@ -447,6 +450,40 @@ def synthesize_pdc(
             verdicts[key] = (exc.group, exc.suggestion)
         raise
     raise AssertionError("unreachable")  # raise_failure always raises
+
+
+def strip_probe(
+    aug: AugmentedModel,
+    weights: Weights,
+    alpha: float,
+    solver: SolverOptions,
+    rule_names: list[str],
+) -> Callable[[float], tuple[str, str]]:
+    """``probe(beta) -> (verdict, detail)`` for :func:`~tiago_ftc.synthesis.regions.bisect_region`.
+
+    One probe solves the stability-and-strip LMIs of ``aug`` (the ``stable`` tuning: a
+    necessary condition of every tuning on the same model, homogeneous in (Y, W)) and
+    re-checks the solution in NumPy: ``verified``, ``infeasible`` with a certificate, or
+    ``numerical``.
+    """
+    stable = PDCVariant(tuning="stable", strip=True)
+
+    def probe(beta: float) -> tuple[str, str]:
+        region = Region(alpha=alpha, beta=beta)
+        data = _problem_data(aug, stable, weights, region)
+        data["name"] = f"stability and strip, beta {beta:g}"
+        problem, _ = _problem(data, rule_names)
+        values, info = problem.attempt(solver)
+        if values is None:
+            verdict = INFEASIBLE if problem.certified_infeasible(info) else NUMERICAL
+            return verdict, info.status
+        K, Yv, _ = _gains(values, data, len(aug.A))
+        ver = verify_pdc_gains(aug, K, Yv, None, stable, weights, region, solver.eps, rule_names)
+        if ver.verified:
+            return VERIFIED, info.status
+        return NUMERICAL, f"{info.status}, check fails in {', '.join(ver.failing_groups)}"
+
+    return probe
 
 
 def _design(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -9,7 +10,15 @@ from dataclasses import dataclass, field
 import numpy as np
 from threadpoolctl import threadpool_limits
 
-from tiago_ftc.config.models import RUIO_DIRECTIONS, RobotConfig, SynthesisConfig
+from tiago_ftc.config.models import (
+    RUIO_DIRECTIONS,
+    AutoDisk,
+    AutoStrip,
+    DiskRegion,
+    Region,
+    RobotConfig,
+    SynthesisConfig,
+)
 from tiago_ftc.errors import (
     ConfigError,
     InfeasibleError,
@@ -25,7 +34,14 @@ from tiago_ftc.synthesis.observers import (
     synthesize_pio,
     synthesize_ruio,
 )
-from tiago_ftc.synthesis.pdc import PDCDesign, synthesize_pdc
+from tiago_ftc.synthesis.pdc import PDCDesign, strip_probe, synthesize_pdc
+from tiago_ftc.synthesis.regions import (
+    INFEASIBLE,
+    NUMERICAL,
+    VERIFIED,
+    RegionSearch,
+    bisect_region,
+)
 from tiago_ftc.takagi_sugeno.augment import augment_pdc, pi_observer_model, ruio_fault_directions
 from tiago_ftc.takagi_sugeno.model import TSModel, build_ts_model
 
@@ -77,6 +93,12 @@ class SynthesisResult:
         Existence check (eq. 5.3) per RUIO observer name.
     timings : dict[str, float]
         Wall time per design, s (model building included under ``model``).
+    regions : dict[str, dict]
+        Per design with an automatic region, the search's record
+        (:meth:`~tiago_ftc.synthesis.regions.RegionSearch.to_json`).
+    failures : dict[str, TiagoFtcError]
+        The designs that failed, by name (``synthesize(..., keep_verified=True)``); the
+        verified ones are in ``controllers`` and ``observers``.
     """
 
     ts_model: TSModel
@@ -85,6 +107,8 @@ class SynthesisResult:
     default_ruio: str
     ruio_existence: dict
     timings: dict[str, float] = field(default_factory=dict)
+    regions: dict[str, dict] = field(default_factory=dict)
+    failures: dict[str, TiagoFtcError] = field(default_factory=dict)
 
     @property
     def ruio(self) -> RUIODesign | None:
@@ -132,9 +156,18 @@ class SynthesisResult:
                 "controllers": list(self.controllers),
                 "observers": list(self.observers),
                 "default_ruio": self.default_ruio,
+                "regions": self.regions,
             },
         )
         return out
+
+    def raise_failures(self) -> None:
+        """Raise the failure (one) or :class:`SynthesisFailures` (several), if any."""
+        failures = list(self.failures.values())
+        if len(failures) == 1:
+            raise failures[0]
+        if failures:
+            raise SynthesisFailures(failures)
 
     @classmethod
     def from_artifacts(cls, artifacts: dict[str, tuple[dict, dict]]) -> SynthesisResult:
@@ -160,6 +193,7 @@ class SynthesisResult:
             default_ruio=meta.get("default_ruio", ruio_name("tilt")),
             ruio_existence=meta.get("ruio_existence", {}),
             timings=meta.get("timings", {}),
+            regions=meta.get("regions", {}),
         )
 
     def merged_with(self, newer: SynthesisResult) -> SynthesisResult:
@@ -171,13 +205,20 @@ class SynthesisResult:
             default_ruio=newer.default_ruio,
             ruio_existence=self.ruio_existence | newer.ruio_existence,
             timings=self.timings | newer.timings,
+            regions=self.regions | newer.regions,
+            failures=newer.failures,
         )
 
 
 def resolve_variants(cfg: SynthesisConfig, variant: str) -> list[str]:
-    """``all`` or one configured variant name; anything else is a ConfigError listing the valid ones."""
+    """``all`` or one configured variant name; anything else is a ConfigError listing the valid ones.
+
+    ``all`` is the variants a user of the robot needs: every variant but the thesis-fidelity
+    readings (:attr:`PDCVariant.fidelity`), which are solved when named or when an
+    experiment's controller asks for them.
+    """
     if variant == "all":
-        return list(cfg.variants)
+        return [n for n, v in cfg.variants.items() if not v.fidelity]
     if variant not in cfg.variants:
         raise ConfigError(
             f"unknown variant {variant!r}; valid: all, {', '.join(cfg.variants)}",
@@ -189,23 +230,29 @@ def resolve_variants(cfg: SynthesisConfig, variant: str) -> list[str]:
 @dataclass(frozen=True)
 class DesignUnit:
     """Designs solved together, in order, by one process: a variant and the centre variants
-    that start from its solution (``variants``: any after the first are those), or one observer (``observer``: a RUIO name or
-    :data:`PIO_STEM`). ``cost`` is a rough solve time, s, for spreading units over processes."""
+    that start from its solution (``variants``: any after the first are those), or one observer
+    (``observer``: a RUIO name or :data:`PIO_STEM`). ``cost`` is a rough solve time, s, for
+    spreading units over processes. ``region`` is the strip an automatic region search chose
+    for the unit's variants (None: the config's fixed strip), ``looser`` the strips tried next
+    when the design fails there (one tolerance step looser each)."""
 
     variants: tuple[str, ...] = ()
     observer: str | None = None
     cost: float = 0.0
+    region: Region | None = None
+    looser: tuple[Region, ...] = ()
 
 
 @dataclass
 class UnitResult:
     """What one :class:`DesignUnit` gave: its verified designs, its failures (design name,
-    error) and wall times."""
+    error), wall times and the records of its automatic region searches."""
 
     controllers: dict[str, PDCDesign] = field(default_factory=dict)
     observers: dict[str, RUIODesign | PIODesign] = field(default_factory=dict)
     failures: list[tuple[str, TiagoFtcError]] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
+    regions: dict[str, dict] = field(default_factory=dict)
 
 
 #: Rough solve times, s, of one design (this 2-core machine, thesis config), for balancing.
@@ -288,48 +335,178 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
         aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.variant_integral_gain(name))
         # a unit's later variants are centres started from its first one's solution
         twin = res.controllers.get(unit.variants[0]) if name != unit.variants[0] else None
-        try:
-            res.controllers[name] = synthesize_pdc(
-                name,
-                aug,
-                v,
-                cfg.weights,
-                cfg.region,
-                cfg.solver,
-                model.names,
-                start=twin,
-                region_verdicts=verdicts,
-            )
-        except (InfeasibleError, NumericalError) as exc:
-            res.failures.append((name, exc))
+        regions = [unit.region or cfg.region.target, *unit.looser]
+        for k, region in enumerate(regions):
+            try:
+                res.controllers[name] = synthesize_pdc(
+                    name,
+                    aug,
+                    v,
+                    cfg.weights,
+                    region,
+                    cfg.solver,
+                    model.names,
+                    start=twin,
+                    region_verdicts=verdicts,
+                )
+                break
+            except (InfeasibleError, NumericalError) as exc:
+                if k == len(regions) - 1:
+                    res.failures.append((name, exc))
         res.timings[f"pdc:{name}"] = time.perf_counter() - t
     if unit.observer is None:
         return res
     t = time.perf_counter()
-    try:
+    key = "pio" if unit.observer == PIO_STEM else "ruio"
+    setting = cfg.pio.region if unit.observer == PIO_STEM else cfg.ruio.region
+
+    def design(region: DiskRegion) -> RUIODesign | PIODesign:
         if unit.observer == PIO_STEM:
             A_a, B_a, C_a = pi_observer_model(model)
-            res.observers[PIO_STEM] = synthesize_pio(
-                A_a, B_a, C_a, cfg.pio.region, cfg.solver, model.names
-            )
+            return synthesize_pio(A_a, B_a, C_a, region, cfg.solver, model.names)
+        direction = unit.observer.removeprefix(_RUIO_PREFIX)
+        R_bar, R_rules = ruio_fault_directions(model, cfg.ruio.nominal, direction)
+        return synthesize_ruio(
+            model.Ad,
+            model.Bd,
+            model.C,
+            R_bar,
+            R_rules,
+            region,
+            cfg.solver,
+            model.names,
+            direction,
+        )
+
+    try:
+        if isinstance(setting, AutoDisk):
+            found, search = auto_disk(design, setting, unit.observer, key)
+            res.regions[unit.observer] = search.to_json()
+            res.observers[unit.observer] = found
         else:
-            direction = unit.observer.removeprefix(_RUIO_PREFIX)
-            R_bar, R_rules = ruio_fault_directions(model, cfg.ruio.nominal, direction)
-            res.observers[unit.observer] = synthesize_ruio(
-                model.Ad,
-                model.Bd,
-                model.C,
-                R_bar,
-                R_rules,
-                cfg.ruio.region,
-                cfg.solver,
-                model.names,
-                direction,
-            )
+            res.observers[unit.observer] = design(setting)
     except (InfeasibleError, NumericalError) as exc:
         res.failures.append((unit.observer, exc))
     res.timings[unit.observer] = time.perf_counter() - t
     return res
+
+
+def auto_disk(
+    design: Callable[[DiskRegion], RUIODesign | PIODesign],
+    setting: AutoDisk,
+    name: str,
+    key: str,
+) -> tuple[RUIODesign | PIODesign, RegionSearch]:
+    """The observer design in the smallest disk that verifies (:func:`bisect_region` on r).
+
+    Raises
+    ------
+    InfeasibleError or NumericalError
+        Not even the loosest disk verifies: the error of that design, with the search's
+        reason in its message.
+    """
+    found: dict[float, RUIODesign | PIODesign] = {}
+    errors: dict[float, TiagoFtcError] = {}
+
+    def probe(r: float) -> tuple[str, str]:
+        try:
+            found[r] = design(DiskRegion(sigma=setting.sigma, r=r))
+            return VERIFIED, found[r].info.status
+        except InfeasibleError as exc:
+            errors[r] = exc
+            return INFEASIBLE, f"group {exc.group}"
+        except NumericalError as exc:
+            errors[r] = exc
+            return NUMERICAL, str(exc)[:120]
+
+    search = bisect_region(
+        probe,
+        design=name,
+        parameter="r",
+        target=setting.r_min,
+        limit=setting.radius_max,
+        tol=setting.tol,
+        fixed={"sigma": setting.sigma},
+    )
+    if search.chosen is None:
+        exc = errors[setting.radius_max]
+        message = f"region: auto: {search.reason}"
+        hint = (
+            f"no disk around sigma {setting.sigma:g} verifies up to r = {setting.radius_max:g}; "
+            f"move its centre: {key}.region: {{mode: auto, sigma: "
+            f"{min(0.6, setting.sigma + 0.1):g}}}"
+        )
+        if isinstance(exc, InfeasibleError):
+            raise InfeasibleError(message, group=exc.group, problem=exc.problem, suggestion=hint)
+        raise NumericalError(message, problem=exc.problem, suggestion=hint)
+    return found[search.chosen], search
+
+
+def _strip_searches(
+    model: TSModel, cfg: SynthesisConfig, names: list[str]
+) -> tuple[dict[str, tuple[Region, tuple[Region, ...]]], dict[str, dict], dict[str, TiagoFtcError]]:
+    """Resolve ``region: auto`` for the variants ``names`` (one search per closed-loop model).
+
+    Returns the strip (and the looser fallbacks) per variant, the search records per variant,
+    and the variants for which no strip verifies (their error).
+    """
+    setting = cfg.region
+    strips: dict[str, tuple[Region, tuple[Region, ...]]] = {}
+    records: dict[str, dict] = {}
+    failed: dict[str, TiagoFtcError] = {}
+    if not isinstance(setting, AutoStrip):
+        return strips, records, failed
+    searches: dict[bytes, RegionSearch] = {}
+    for name in names:
+        v = cfg.variants.get(name)
+        if v is None or not v.strip:
+            continue
+        gain = cfg.variant_integral_gain(name)
+        aug = augment_pdc(model, cfg.psi_value, v.integral, gain)
+        key = np.asarray(aug.A).tobytes() + np.asarray(aug.B).tobytes()
+        if key not in searches:
+            probe = strip_probe(aug, cfg.weights, setting.alpha, cfg.solver, model.names)
+            kind = f"κ = {gain:g}" if v.integral else "no integral states"
+            searches[key] = bisect_region(
+                probe,
+                design=f"pdc ({kind})",
+                parameter="beta",
+                target=setting.beta_max,
+                limit=setting.beta_min,
+                tol=setting.tol,
+                fixed={"alpha": setting.alpha},
+            )
+        search = searches[key]
+        records[name] = search.to_json()
+        if search.chosen is None:
+            failed[name] = InfeasibleError(
+                f"no strip verifies between beta {setting.beta_max:g} and {setting.beta_min:g} "
+                f"(region: auto): {search.reason}",
+                group="stability",
+                problem=f"pdc:{name}",
+                suggestion=_nonphysical_hint(model)
+                or "lower region.beta_min, or check the robot's limits and inertias",
+            )
+            continue
+        beta = search.chosen
+        looser = tuple(
+            Region(alpha=setting.alpha, beta=beta - k * setting.tol)
+            for k in (1, 2)
+            if beta - k * setting.tol > -1.0
+        )
+        strips[name] = (Region(alpha=setting.alpha, beta=beta), looser)
+    return strips, records, failed
+
+
+def _nonphysical_hint(model: TSModel) -> str:
+    """With vertices that are no mechanical plant, what to say (computed by the model)."""
+    bad = model.nonphysical_rules
+    if not bad:
+        return ""
+    return (
+        f"{len(bad)} of the TS model's {len(model.names)} vertices are no mechanical plant; "
+        "narrower position limits shrink the premises' ranges (`tiago-ftc model` lists them)"
+    )
 
 
 #: ``map_units(units) -> results``: solves :class:`DesignUnit` s (in this process, or spread
@@ -344,6 +521,7 @@ def synthesize(
     observers: bool = True,
     *,
     map_units: UnitMapper | None = None,
+    keep_verified: bool = False,
 ) -> SynthesisResult:
     """Build the TS model and synthesise the requested PDC variants and the observers.
 
@@ -363,6 +541,11 @@ def synthesize(
     map_units : callable, optional
         ``units -> results`` in the same order, each unit solved by :func:`solve_unit` with
         this ``robot`` and ``cfg``; default: in this process.
+    keep_verified : bool
+        Return the verified designs with the failures in ``failures`` instead of raising.
+
+    With ``region: auto`` the strip of each closed-loop model is searched first (in this
+    process, :mod:`~tiago_ftc.synthesis.regions`), and its variants are designed in it.
 
     Raises
     ------
@@ -374,7 +557,13 @@ def synthesize(
     t0 = time.perf_counter()
     model = _ts_model(robot, cfg)
     timings = {"model": time.perf_counter() - t0}
-    units = design_units(cfg, variants, observers)
+    names = list(cfg.variants) if variants is None else list(dict.fromkeys(variants))
+    strips, region_records, region_failed = _strip_searches(model, cfg, names)
+    timings["regions"] = time.perf_counter() - t0 - timings["model"]
+    units = [
+        _with_strip(u, strips)
+        for u in design_units(cfg, [n for n in names if n not in region_failed], observers)
+    ]
     if map_units is None:
         verdicts: dict = {}  # one feasibility verdict per closed-loop model and region
         results = [solve_unit(robot, cfg, u, model=model, region_verdicts=verdicts) for u in units]
@@ -382,32 +571,50 @@ def synthesize(
         results = map_units(units)
     controllers: dict[str, PDCDesign] = {}
     designs: dict[str, RUIODesign | PIODesign] = {}
-    failed: list[tuple[str, TiagoFtcError]] = []
+    failed: list[tuple[str, TiagoFtcError]] = list(region_failed.items())
+    regions = dict(region_records)
     for r in results:
         controllers |= r.controllers
         designs |= r.observers
         failed += r.failures
         timings |= r.timings
+        regions |= r.regions
     # the config's order, whatever the units' (a centre variant's unit is its γ twin's), then
     # the observers'
     rank = {n: i for i, n in enumerate(cfg.variants)}
     rank |= {u.observer: len(rank) + i for i, u in enumerate(units) if u.observer is not None}
     controllers = dict(sorted(controllers.items(), key=lambda kv: rank.get(kv[0], len(rank))))
-    failures = [exc for _, exc in sorted(failed, key=lambda f: rank.get(f[0], len(rank)))]
+    failures = dict(sorted(failed, key=lambda f: rank.get(f[0], len(rank))))
     exist = {}
     for direction in RUIO_DIRECTIONS:
         R_bar, R_rules = ruio_fault_directions(model, cfg.ruio.nominal, direction)
         exist[ruio_name(direction)] = ruio_existence(
             model.Ad, model.C, np.hstack(list(R_rules)) if direction == "rule-dependent" else R_bar
         )
-    if len(failures) == 1:
-        raise failures[0]
-    if failures:
-        raise SynthesisFailures(failures)
     timings["total"] = time.perf_counter() - t0
-    return SynthesisResult(
-        model, controllers, designs, ruio_name(cfg.ruio.fault_direction), exist, timings
+    result = SynthesisResult(
+        model,
+        controllers,
+        designs,
+        ruio_name(cfg.ruio.fault_direction),
+        exist,
+        timings,
+        regions,
+        failures,
     )
+    if not keep_verified:
+        result.raise_failures()
+    return result
+
+
+def _with_strip(
+    unit: DesignUnit, strips: dict[str, tuple[Region, tuple[Region, ...]]]
+) -> DesignUnit:
+    """``unit`` with the strip its first variant's search chose (all of a unit share a model)."""
+    if not unit.variants or unit.variants[0] not in strips:
+        return unit
+    region, looser = strips[unit.variants[0]]
+    return dataclasses.replace(unit, region=region, looser=looser)
 
 
 def design_summary(res: SynthesisResult) -> dict:
@@ -448,6 +655,8 @@ def design_summary(res: SynthesisResult) -> dict:
         "controllers": ctrl,
         "observers": obs,
         "default_ruio": res.default_ruio,
+        "regions": res.regions,
+        "failures": {name: str(exc) for name, exc in res.failures.items()},
         "timings_s": res.timings,
     }
 

@@ -1,0 +1,260 @@
+"""Synthesis on any head: automatic regions, variant sets, robot-derived defaults, kept designs."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from typer.testing import CliRunner
+
+from tiago_ftc.cli.app import app
+from tiago_ftc.config.loader import (
+    CONFIG_ROOT,
+    default_config_path,
+    load_config,
+    load_robot,
+    synthesis_config,
+    synthesis_for_robot,
+)
+from tiago_ftc.config.models import AutoDisk, AutoStrip, Region, SynthesisConfig
+from tiago_ftc.errors import ConfigError, TiagoFtcError
+from tiago_ftc.synthesis.pdc import strip_probe
+from tiago_ftc.synthesis.regions import INFEASIBLE, NUMERICAL, VERIFIED, bisect_region
+from tiago_ftc.synthesis.stage import resolve_variants, synthesize
+from tiago_ftc.takagi_sugeno.augment import augment_pdc
+
+HEADS = sorted(p.stem for p in (CONFIG_ROOT / "robot" / "heads").glob("*.yaml"))
+
+
+# --- the bisection itself --------------------------------------------------------------------
+
+
+@settings(max_examples=40, deadline=None)
+@given(edge=st.floats(-0.45, 0.85), tol=st.sampled_from([0.01, 0.02, 0.05]))
+def test_bisection_finds_the_edge_of_a_monotone_verdict(edge, tol):
+    """β verifies iff β ≤ edge: the chosen β verifies, is within tol of the edge, and the
+    closest tighter probe failed; the target is always the first probe."""
+    calls = []
+
+    def probe(beta):
+        calls.append(beta)
+        return (VERIFIED, "") if beta <= edge else (INFEASIBLE, "cert")
+
+    s = bisect_region(
+        probe, design="t", parameter="beta", target=0.9, limit=-0.5, tol=tol, fixed={}
+    )
+    assert calls[0] == 0.9
+    assert s.chosen is not None and s.chosen <= edge < s.chosen + tol + 1e-12
+    assert s.tighter_failed.verdict == INFEASIBLE and s.tighter_failed.value > s.chosen
+    assert all(st.verdict in (VERIFIED, INFEASIBLE) for st in s.steps)
+
+
+def test_bisection_for_a_disk_and_when_nothing_verifies():
+    """For a radius tighter is smaller; with no verified value there is no choice, only the
+    reason (with the loosest probe's verdict)."""
+    s = bisect_region(
+        lambda r: (VERIFIED, "") if r >= 0.42 else (INFEASIBLE, ""),
+        design="pio",
+        parameter="r",
+        target=0.3,
+        limit=0.6,
+        tol=0.005,
+        fixed={"sigma": 0.4},
+    )
+    assert 0.42 <= s.chosen < 0.425 and s.tighter_failed.value < s.chosen
+    none = bisect_region(
+        lambda r: (NUMERICAL, "stalled"),
+        design="pio",
+        parameter="r",
+        target=0.3,
+        limit=0.6,
+        tol=0.005,
+        fixed={},
+    )
+    assert none.chosen is None and "not even the loosest r = 0.6" in none.reason
+    assert "numerical" in none.reason and len(none.steps) == 2
+    back = type(none).from_json(json.loads(json.dumps(none.to_json())))
+    assert back == none
+
+
+# --- automatic regions on a real head --------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def tight_auto(synth_cfg):
+    """The thesis head with a target strip too narrow to verify: the search must widen it."""
+    return synth_cfg.model_copy(
+        update={
+            "region": AutoStrip(alpha=0.993, beta_max=0.99, beta_min=0.5, tol=0.01),
+            "variants": {k: synth_cfg.variants[k] for k in ("stable", "weighted-bryson")},
+        }
+    )
+
+
+def test_auto_strip_is_the_tightest_that_verifies(robot_cfg, tight_auto, ts_exact):
+    """Monotone: the chosen β verifies, a β one tolerance tighter is certified infeasible
+    (re-solved here, not read from the record), and every design's poles lie in the strip."""
+    res = synthesize(robot_cfg, tight_auto, ["stable", "weighted-bryson"], observers=False)
+    rec = res.regions["weighted-bryson"]
+    assert rec == res.regions["stable"]  # one closed-loop model, one search
+    beta = rec["chosen"]
+    assert 0.5 < beta < 0.99 and rec["steps"][0] == {
+        "value": 0.99,
+        "verdict": "infeasible",
+        "detail": rec["steps"][0]["detail"],
+    }
+    for d in res.controllers.values():
+        assert d.verification.verified and d.region == Region(alpha=0.993, beta=beta)
+        assert d.pole_real_range[0] > beta
+    aug = augment_pdc(
+        ts_exact, tight_auto.psi_value, True, tight_auto.variant_integral_gain("stable")
+    )
+    probe = strip_probe(aug, tight_auto.weights, 0.993, tight_auto.solver, ts_exact.names)
+    tighter = min(s["value"] for s in rec["steps"] if s["value"] > beta)
+    assert tighter - beta < tight_auto.region.tol
+    assert probe(beta)[0] == VERIFIED
+    assert probe(tighter)[0] == INFEASIBLE
+
+
+def test_auto_disk_widens_a_too_small_observer_disk(robot_cfg, synth_cfg):
+    """PI observer with a target disk that is certified infeasible: the smallest verified r."""
+    cfg = synth_cfg.model_copy(
+        update={
+            "variants": {},
+            "pio": synth_cfg.pio.model_copy(
+                update={"region": AutoDisk(sigma=0.4, r_min=0.1, tol=0.01)}
+            ),
+        }
+    )
+    res = synthesize(robot_cfg, cfg, [], observers=True)
+    rec = res.regions["pio"]
+    assert rec["steps"][0]["verdict"] == "infeasible" and 0.25 < rec["chosen"] <= 0.3
+    d = res.pio
+    assert d.region.r == rec["chosen"] and np.abs(d.poles - 0.4).max() < rec["chosen"]
+    tighter = [s for s in rec["steps"] if s["value"] < rec["chosen"]]
+    assert max(tighter, key=lambda s: s["value"])["verdict"] == "infeasible"
+
+
+def test_region_settings_parse_and_refuse():
+    """``region: auto`` is the automatic strip with its defaults; a nonsense one is refused."""
+    cfg = SynthesisConfig.model_validate({"region": "auto", "pio": {"region": "auto"}})
+    assert isinstance(cfg.region, AutoStrip) and cfg.region.target == Region(alpha=0.993, beta=0.9)
+    assert isinstance(cfg.pio.region, AutoDisk) and cfg.pio.region.radius_max == pytest.approx(
+        0.595
+    )
+    with pytest.raises(ValueError, match="beta_min < beta_max"):
+        SynthesisConfig.model_validate({"region": {"mode": "auto", "beta_max": -0.7}})
+    with pytest.raises(ValueError):
+        SynthesisConfig.model_validate({"region": {"mode": "auto", "beta": 0.5}})
+
+
+# --- variant sets, robot-derived defaults ----------------------------------------------------
+
+
+def test_variant_all_leaves_the_fidelity_readings_out(synth_cfg):
+    names = resolve_variants(synth_cfg, "all")
+    assert names == ["stable", "identity-lqr", "bryson", "weighted-bryson", "no-integral"]
+    assert resolve_variants(synth_cfg, "weighted-bryson-printed") == ["weighted-bryson-printed"]
+    with pytest.raises(ConfigError, match="valid: all"):
+        resolve_variants(synth_cfg, "nope")
+
+
+def test_defaults_derived_from_the_thesis_robot_are_the_thesis_bounds(robot_cfg, synth_cfg):
+    """On the thesis head the limit-derived Bryson bounds are Table 7.1's own; every region is
+    automatic around the thesis's targets."""
+    derived = synthesis_for_robot(robot_cfg)
+    assert derived.weights == synth_cfg.weights
+    assert derived.region.target == synth_cfg.region
+    assert (derived.pio.region.sigma, derived.pio.region.r_min) == (0.4, 0.35)
+    assert synthesis_config(None, robot_cfg) == synth_cfg  # the thesis head keeps thesis.yaml
+
+
+def test_defaults_for_another_head_come_from_its_limits():
+    rob = load_robot(CONFIG_ROOT / "robot" / "heads" / "nao.yaml")
+    cfg = synthesis_config(None, rob)
+    lim = [j.limits for j in rob.joints]
+    assert cfg.weights.e_position_deg == tuple(
+        max(abs(a), abs(b)) for a, b in (lm.position_deg for lm in lim)
+    )
+    assert cfg.weights.e_integral_deg == tuple(b - a for a, b in (lm.position_deg for lm in lim))
+    assert cfg.weights.e_velocity == tuple(lm.velocity for lm in lim)
+    assert cfg.weights.e_torque == tuple(t / 3 for t in rob.torque_limits)
+    assert isinstance(cfg.region, AutoStrip)
+    given_file = synthesis_config(default_config_path("synthesis", "thesis"), rob)
+    assert given_file == load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
+
+
+def test_pd_gains_keep_the_thesis_bandwidth_on_another_head(ts_exact):
+    """Kp/M and Kd/M per joint (ω_n² and 2ζω_n) are the thesis head's on any head."""
+    from tiago_ftc.config.controller import ControllerConfig
+    from tiago_ftc.control.factory import THESIS_PD_INERTIA, controller_blocks, joint_inertias
+    from tiago_ftc.synthesis.stage import _ts_model
+
+    assert joint_inertias(ts_exact) == pytest.approx(THESIS_PD_INERTIA, rel=1e-6)
+    pid = load_config(default_config_path("controllers", "pid"), ControllerConfig)
+    pid = pid.model_copy(update={"observer": "none"})  # the law alone
+    thesis = controller_blocks(pid, ts_model=ts_exact, pdc=None, observer=None, psi=100.0).law
+    nao = _ts_model(load_robot(CONFIG_ROOT / "robot" / "heads" / "nao.yaml"), SynthesisConfig())
+    other = controller_blocks(pid, ts_model=nao, pdc=None, observer=None, psi=100.0).law
+    M_t, M_n = np.array(THESIS_PD_INERTIA), joint_inertias(nao)
+    np.testing.assert_allclose(other.Kp / M_n, thesis.Kp / M_t, rtol=1e-6)
+    np.testing.assert_allclose(other.Kd / M_n, thesis.Kd / M_t, rtol=1e-6)
+    assert np.all(other.Kp < thesis.Kp)  # NAO's head is lighter
+
+
+@pytest.mark.parametrize("head", HEADS)
+def test_shipped_heads_load_and_model(head):
+    """Every shipped public head loads (its URDF's header names source and licence) and gives
+    an exact TS model; iCub's neck has vertices that are no mechanical plant."""
+    from tiago_ftc.model.dynamics import HeadDynamics
+    from tiago_ftc.takagi_sugeno.model import build_ts_model
+
+    path = CONFIG_ROOT / "robot" / "heads" / f"{head}.yaml"
+    urdf = path.with_suffix(".urdf").read_text()
+    assert "Kinematic and inertial elements of" in urdf or "Written for tiago-ftc" in urdf
+    rob = load_robot(path)
+    model = build_ts_model(HeadDynamics.from_config(rob), 0.01, "exact")
+    assert model.n_rules == 32
+    assert bool(model.nonphysical_rules) == (head == "icub")
+
+
+# --- failures keep what verified -------------------------------------------------------------
+
+
+def test_a_failed_design_does_not_throw_the_verified_ones_away(tmp_path, monkeypatch):
+    """One variant certified infeasible (an impossible envelope): the others are stored, the
+    failure is listed in summary.json, `synthesize` exits 3 after printing the verified ones,
+    and a second call does not solve the verified designs again."""
+    monkeypatch.delenv("TIAGO_FTC_SYNTHESIS_CACHE", raising=False)
+    d = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
+    d["variants"] = {
+        "weighted-bryson": {"tuning": "weighted-bryson"},
+        "impossible": {
+            "tuning": "weighted-bryson",
+            "envelope": {"step_deg": [75.0, 52.5], "input_Nm": 1e-4},
+        },
+    }
+    cfg = tmp_path / "mixed.yaml"
+    cfg.write_text(yaml.safe_dump(d))
+    out = tmp_path / "out"
+    args = ["synthesize", "--config", str(cfg), "--out", str(out), "--json"]
+    res = CliRunner().invoke(app, args)
+    assert res.exit_code == 3, res.output
+    assert "verified design(s) stored; 1 failed: impossible" in res.stderr
+    assert json.loads(res.stdout)["problem"] == "pdc:impossible"
+    (summary,) = (out / "synthesis").glob("*/summary.json")
+    s = json.loads(summary.read_text())
+    assert list(s["controllers"]) == ["weighted-bryson"] and "impossible" in s["failures"]
+    assert (summary.parent / "pdc_weighted-bryson.npz").is_file()
+    assert not (summary.parent / "pdc_impossible.npz").exists()
+    with pytest.raises(TiagoFtcError, match="pdc:impossible"):
+        synthesize(
+            load_robot(default_config_path("robot", "tiago_head")),
+            SynthesisConfig.model_validate(d),
+            ["impossible"],
+            observers=False,
+        )

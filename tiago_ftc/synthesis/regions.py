@@ -1,0 +1,182 @@
+"""Automatic D-regions: the tightest strip (or observer disk) that verifies, by bisection.
+
+A region setting ``auto`` names a target (the thesis's strip lower bound β = 0.9, an observer's
+disk radius) and a loosest value. The target is tried first; when it does not verify, the
+loosest value is tried, and the bracket between the tightest value that failed and the loosest
+that verified is halved until it is narrower than the tolerance. Every step is a full solve of
+the problem's stability-and-region LMIs followed by the NumPy re-check, so each step is either
+*verified*, *certified infeasible* by the solver, or a *numerical* failure (neither); the steps
+and their verdicts are recorded with the result, and the chosen value is always a verified one.
+
+Stability and a D-region with one Lyapunov matrix are monotone in the region (a solution for a
+region is one for every region containing it), so the bisection's answer is the tightest value
+on the grid it visits, up to the tolerance.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal
+
+__all__ = ["RegionStep", "RegionSearch", "bisect_region", "VERIFIED", "INFEASIBLE", "NUMERICAL"]
+
+VERIFIED = "verified"
+INFEASIBLE = "infeasible"
+NUMERICAL = "numerical"
+
+Verdict = Literal["verified", "infeasible", "numerical"]
+
+
+@dataclass(frozen=True)
+class RegionStep:
+    """One probe of a region search.
+
+    Attributes
+    ----------
+    value : float
+        The region parameter tried (β of a strip, r of a disk).
+    verdict : str
+        ``verified`` (solved and re-checked in NumPy), ``infeasible`` (a certificate of the
+        solver) or ``numerical`` (neither).
+    detail : str
+        The solver's status, or the failing constraint group.
+    """
+
+    value: float
+    verdict: Verdict
+    detail: str = ""
+
+
+@dataclass(frozen=True)
+class RegionSearch:
+    """The record of one automatic region: what was tried, what was chosen, and why.
+
+    Attributes
+    ----------
+    design : str
+        Which problem the search is for (``pdc`` with or without integral states, ``pio`` …).
+    parameter : str
+        ``beta`` (strip lower bound, tighter is larger) or ``r`` (disk radius, tighter is
+        smaller).
+    target, limit : float
+        The tightest and the loosest value tried.
+    chosen : float or None
+        The tightest verified value (None: not even ``limit`` verified).
+    steps : tuple of RegionStep
+    reason : str
+        One sentence: why this value.
+    fixed : dict
+        The region's other, fixed parameters (``alpha`` of a strip, ``sigma`` of a disk).
+    """
+
+    design: str
+    parameter: str
+    target: float
+    limit: float
+    chosen: float | None
+    steps: tuple[RegionStep, ...]
+    reason: str
+    fixed: dict
+
+    @property
+    def tighter_failed(self) -> RegionStep | None:
+        """The probe just tighter than the chosen value (None when the target verified)."""
+        if self.chosen is None:
+            return None
+        sign = 1.0 if self.parameter == "beta" else -1.0
+        tighter = [s for s in self.steps if sign * (s.value - self.chosen) > 0]
+        return min(tighter, key=lambda s: abs(s.value - self.chosen), default=None)
+
+    def to_json(self) -> dict:
+        """JSON-ready form (``summary.json``'s ``regions``)."""
+        return {
+            "design": self.design,
+            "parameter": self.parameter,
+            "target": self.target,
+            "limit": self.limit,
+            "chosen": self.chosen,
+            "fixed": dict(self.fixed),
+            "reason": self.reason,
+            "steps": [
+                {"value": s.value, "verdict": s.verdict, "detail": s.detail} for s in self.steps
+            ],
+        }
+
+    @classmethod
+    def from_json(cls, d: dict) -> RegionSearch:
+        """Inverse of :meth:`to_json`."""
+        steps = tuple(RegionStep(s["value"], s["verdict"], s.get("detail", "")) for s in d["steps"])
+        return cls(
+            d["design"],
+            d["parameter"],
+            d["target"],
+            d["limit"],
+            d["chosen"],
+            steps,
+            d["reason"],
+            d.get("fixed", {}),
+        )
+
+
+def bisect_region(
+    probe: Callable[[float], tuple[Verdict, str]],
+    *,
+    design: str,
+    parameter: str,
+    target: float,
+    limit: float,
+    tol: float,
+    fixed: dict,
+) -> RegionSearch:
+    """Bisection for the tightest region parameter that verifies.
+
+    Parameters
+    ----------
+    probe : callable
+        ``probe(value) -> (verdict, detail)``: solves and re-checks the problem at one value.
+    design, parameter, fixed
+        Recorded as they are (see :class:`RegionSearch`).
+    target, limit : float
+        The tightest and loosest values; ``target`` is tried first, then ``limit``.
+    tol : float
+        The search stops once the bracket is narrower than this.
+
+    Returns
+    -------
+    RegionSearch
+    """
+    steps: list[RegionStep] = []
+
+    def run(x: float) -> Verdict:
+        verdict, detail = probe(x)
+        steps.append(RegionStep(float(x), verdict, detail))
+        return verdict
+
+    def done(chosen: float | None, reason: str) -> RegionSearch:
+        return RegionSearch(design, parameter, target, limit, chosen, tuple(steps), reason, fixed)
+
+    if run(target) == VERIFIED:
+        return done(target, f"the target {parameter} = {target:g} verifies")
+    first = steps[-1]
+    if run(limit) != VERIFIED:
+        last = steps[-1]
+        return done(
+            None,
+            f"not even the loosest {parameter} = {limit:g} verifies ({last.verdict}"
+            f"{': ' + last.detail if last.detail else ''}); the target was {first.verdict}",
+        )
+    good, bad = limit, target
+    while abs(bad - good) > tol:
+        mid = 0.5 * (good + bad)
+        if run(mid) == VERIFIED:
+            good = mid
+        else:
+            bad = mid
+    failed = next(s for s in steps if s.value == bad)
+    return done(
+        good,
+        f"{parameter} = {good:.4g} is the tightest that verifies; {parameter} = {bad:.4g} is "
+        f"{'certified infeasible' if failed.verdict == INFEASIBLE else 'a numerical failure'}"
+        f" (bracket < {tol:g})",
+    )
