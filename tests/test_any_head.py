@@ -76,7 +76,7 @@ def test_bisection_for_a_disk_and_when_nothing_verifies():
         fixed={},
     )
     assert none.chosen is None and "not even the loosest r = 0.6" in none.reason
-    assert "numerical" in none.reason and len(none.steps) == 2
+    assert "numerical" in none.reason and none.steps[-1].value == 0.6
     back = type(none).from_json(json.loads(json.dumps(none.to_json())))
     assert back == none
 
@@ -258,3 +258,43 @@ def test_a_failed_design_does_not_throw_the_verified_ones_away(tmp_path, monkeyp
             ["impossible"],
             observers=False,
         )
+
+
+# --- the descriptor form -----------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("head", ["thesis", "pantilt_y"])
+def test_both_forms_agree_with_the_nonlinear_step_to_second_order(head, dyn):
+    """One-step error of the standard (ZOH of the frozen vertices, blended) and descriptor
+    (E(z)x⁺ = A(z)x + Bu, semi-implicit Euler) forms against RK4 of the nonlinear model: small,
+    and O(Ts²) (halving Ts divides the largest error by three to six)."""
+    from tiago_ftc.model.dynamics import HeadDynamics
+    from tiago_ftc.takagi_sugeno.descriptor import descriptor_premises, one_step_errors
+    from tiago_ftc.takagi_sugeno.model import build_ts_model
+
+    if head != "thesis":
+        dyn = HeadDynamics.from_file(CONFIG_ROOT.parent / "tests" / "data" / f"{head}.yaml")
+    errs = [one_step_errors(build_ts_model(dyn, ts, "exact"), 60) for ts in (0.01, 0.005)]
+    for form in ("standard", "descriptor"):
+        assert errs[0][form]["rms_rel"] < 0.05, (form, errs[0][form])
+        ratio = errs[0][form]["max_abs"] / errs[1][form]["max_abs"]
+        assert 3.0 < ratio < 6.0, (form, ratio)  # 2 would be first order, 8 third
+    prem = descriptor_premises(dyn)
+    assert prem == (
+        ["M_11(theta2)", "H_21(theta2, dtheta)"]
+        if head == "thesis"
+        else ["M_11(theta2)", "M_12(theta2)", "H_21(theta2, dtheta)", "H_12(theta2, dtheta)"]
+    )
+
+
+def test_model_prints_both_forms(tmp_path):
+    res = CliRunner().invoke(app, ["model", "--json"])
+    assert res.exit_code == 0, res.output
+    s = json.loads(res.stdout)
+    assert s["forms"]["standard"]["rules"] == 4 and s["forms"]["descriptor"]["rules"] == 4
+    assert set(s["one_step_error"]) == {"standard", "descriptor", "left_out"}
+    urdf = CliRunner().invoke(
+        app, ["model", "--robot", str(CONFIG_ROOT / "robot" / "heads" / "pr2.yaml")]
+    )
+    assert "descriptor form" in urdf.stderr and "4 premises, 16 rules" in urdf.stderr
+    assert "thesis lower" not in urdf.stderr  # the thesis's bounds only beside the thesis head

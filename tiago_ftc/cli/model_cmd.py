@@ -79,6 +79,17 @@ def model(
                 ]
             t.add_row(*row)
         print_table(t)
+    for form, what in (
+        ("standard", "x⁺ = A(z)x + B(z)u, synthesised"),
+        ("descriptor", "E(z)x⁺ = A(z)x + Bu, M on the left"),
+    ):
+        f, err = s["forms"][form], s["one_step_error"][form]
+        console.print(
+            f"{form} form ({what}): {len(f['premises'])} premises, {f['rules']} rules "
+            f"({', '.join(f['premises'])}); one-step error vs the nonlinear step: max rel "
+            f"{err['max_rel']:.2e}, RMS rel {err['rms_rel']:.2e}",
+            soft_wrap=True,
+        )
     e, te = s["exact_embedding_error"], s["thesis_embedding_error"]
     console.print(f"TS embedding error, exact premises: max rel {e['max_rel']:.2e}")
     if te is None:

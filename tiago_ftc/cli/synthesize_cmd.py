@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 
@@ -12,6 +13,7 @@ from rich.table import Table
 from tiago_ftc.cli.common import console, handle_errors, print_json, print_table
 from tiago_ftc.config.loader import default_config_path, load_config, synthesis_config
 from tiago_ftc.config.models import RobotConfig
+from tiago_ftc.errors import ConfigError
 
 __all__ = ["synthesize", "synthesis_table"]
 
@@ -30,17 +32,35 @@ def synthesize(
     out: Path = typer.Option(Path("results"), "--out", help="Output folder."),
     force: bool = typer.Option(False, "--force", help="Redo even if a cached result exists."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
+    jobs: int = typer.Option(None, "--jobs", help="Worker processes (default: all cores)."),
 ) -> None:
     """Solve the LMIs, verify every block in NumPy, store gains and certificates."""
-    from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+    from tiago_ftc.pipeline.runtime import shared_pool, warm_shared_pool
+    from tiago_ftc.pipeline.synthesis_store import ensure_synthesis, is_stored
+    from tiago_ftc.pipeline.workers import parallel_units
     from tiago_ftc.synthesis.stage import resolve_variants
+
+    if jobs is not None and jobs < 1:
+        raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
 
     rob_path = robot or default_config_path("robot", "tiago_head")
     rob = load_config(rob_path, RobotConfig)
     cfg = synthesis_config(config, rob)
     names = resolve_variants(cfg, variant)
     t0 = time.perf_counter()
-    stored = ensure_synthesis(robot=rob, synthesis=cfg, variants=names, out=out, force=force)
+    # designs to solve: spread over the cores (the workers start while this process searches
+    # the automatic regions); a stored synthesis starts nothing
+    n_jobs = 1 if is_stored(rob, cfg, names, out) and not force else jobs or os.cpu_count() or 1
+    with shared_pool(n_jobs):
+        warm_shared_pool(synthesis=True)
+        stored = ensure_synthesis(
+            robot=rob,
+            synthesis=cfg,
+            variants=names,
+            out=out,
+            force=force,
+            map_units=parallel_units(rob, cfg, n_jobs),
+        )
     summary, directory, cached = stored.summary, stored.directory, stored.cached
     wall = time.perf_counter() - t0
     shown = {k: v for k, v in summary["controllers"].items() if k in names}

@@ -97,6 +97,14 @@ class ReferenceConfig(StrictModel):
         description="plays the trajectory faster (> 1) or slower (< 1): θ_des(t) = θ_ref(s·t), "
         "θ̇_des(t) = s·θ̇_ref(s·t) (a sweep's reference.time_scale: how fast can it track?)",
     )
+    fit_to_limits: float | None = Field(
+        None,
+        gt=0.0,
+        le=1.0,
+        description="scale each joint's reference down so that it reaches at most this fraction "
+        "of the robot's position and velocity limits (the thesis's trajectories on a smaller "
+        "head); None: as written",
+    )
     clip_to_limits: bool = Field(
         False,
         description="clip the reference to the robot's position limits (and its velocity to "

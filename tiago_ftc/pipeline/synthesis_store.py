@@ -39,6 +39,7 @@ __all__ = [
     "StoredSynthesis",
     "synthesis_key",
     "ensure_synthesis",
+    "is_stored",
     "draw_pole_map",
     "has_pole_map",
     "pole_map_files",
@@ -152,6 +153,20 @@ def draw_pole_map(result: SynthesisResult, directory: Path) -> None:
 
     fig = plot_pole_maps(result)
     save_figure(fig, Path(directory) / "pole_map")  # laid out once, not again per file
+
+
+def is_stored(
+    robot: RobotConfig, synthesis: SynthesisConfig, variants: list[str], out: Path
+) -> bool:
+    """Whether ``out`` already holds these designs and every observer (nothing to solve)."""
+    key, _ = synthesis_key(robot, synthesis)
+    directory = Path(out) / "synthesis" / key
+    summary = read_json(directory / "summary.json")
+    if summary is None:
+        return (
+            shared_cache_dir() is not None and (shared_cache_dir() / key / "summary.json").is_file()
+        )
+    return set(variants) <= set(summary.get("controllers", {})) and not summary.get("failures")
 
 
 def ensure_synthesis(

@@ -63,8 +63,32 @@ def reference(
             th[:, j] = np.deg2rad(s.to_deg)
     if ref.time_scale != 1.0:
         dth = dth * ref.time_scale
+    if robot is not None and ref.fit_to_limits is not None:
+        th, dth = fit_reference(th, dth, robot, ref.fit_to_limits)
     if robot is not None and ref.clip_to_limits:
         th, dth = clip_reference(th, dth, robot)
+    return th, dth
+
+
+def fit_reference(
+    theta: np.ndarray, dtheta: np.ndarray, robot: RobotConfig, fraction: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Each joint's reference scaled down (never up) to reach at most ``fraction`` of its
+    position limits (on the side it goes to) and of its velocity limit over these samples:
+    the same trajectory shape on a head with a smaller range."""
+    th, dth = theta.copy(), dtheta.copy()
+    for j, jt in enumerate(robot.joints[: th.shape[1]]):
+        lo, hi = np.deg2rad(jt.limits.position_deg)
+        bounds = [1.0]
+        if th[:, j].max() > 0:
+            bounds.append(fraction * max(hi, 0.0) / th[:, j].max())
+        if th[:, j].min() < 0:
+            bounds.append(fraction * max(-lo, 0.0) / -th[:, j].min())
+        if np.abs(dth[:, j]).max() > 0:
+            bounds.append(fraction * jt.limits.velocity / np.abs(dth[:, j]).max())
+        scale = min(bounds)
+        th[:, j] *= scale
+        dth[:, j] *= scale
     return th, dth
 
 
@@ -115,7 +139,8 @@ def reference_violation(cfg: ScenarioConfig, robot: RobotConfig, t: np.ndarray) 
         ``joint``, ``kind`` (``position`` / ``velocity``), ``value``, ``limit`` (deg or rad/s)
         and ``t_s``.
     """
-    th, dth = reference(cfg, t)
+    # a fitted reference is checked as fitted (a clipped one is not checked)
+    th, dth = reference(cfg, t, robot if cfg.reference.fit_to_limits is not None else None)
     found = []
     for j, jt in enumerate(robot.joints[: th.shape[1]]):
         lo, hi = jt.limits.position_deg

@@ -1,9 +1,10 @@
 """Automatic D-regions: the tightest strip (or observer disk) that verifies, by bisection.
 
 A region setting ``auto`` names a target (the thesis's strip lower bound β = 0.9, an observer's
-disk radius) and a loosest value. The target is tried first; when it does not verify, the
-loosest value is tried, and the bracket between the tightest value that failed and the loosest
-that verified is halved until it is narrower than the tolerance. Every step is a full solve of
+disk radius) and a loosest value. The target is tried first; when it does not verify, values
+2, 4, 8 … tolerances looser are tried until one verifies (at most the loosest value), and the
+bracket between the tightest value that failed and the loosest that verified is halved until
+it is narrower than the tolerance. Every step is a full solve of
 the problem's stability-and-region LMIs followed by the NumPy re-check, so each step is either
 *verified*, *certified infeasible* by the solver, or a *numerical* failure (neither); the steps
 and their verdicts are recorded with the result, and the chosen value is always a verified one.
@@ -138,7 +139,7 @@ def bisect_region(
     design, parameter, fixed
         Recorded as they are (see :class:`RegionSearch`).
     target, limit : float
-        The tightest and loosest values; ``target`` is tried first, then ``limit``.
+        The tightest and loosest values; ``target`` is tried first.
     tol : float
         The search stops once the bracket is narrower than this.
 
@@ -159,16 +160,24 @@ def bisect_region(
     if run(target) == VERIFIED:
         return done(target, f"the target {parameter} = {target:g} verifies")
     first = steps[-1]
-    if run(limit) != VERIFIED:
-        last = steps[-1]
-        return done(
-            None,
-            f"not even the loosest {parameter} = {limit:g} verifies ({last.verdict}"
-            f"{': ' + last.detail if last.detail else ''}); the target was {first.verdict}",
-        )
-    good, bad = limit, target
+    # Expanding steps away from the target (2, 4, 8 … tolerances): the tightest region is
+    # usually near the target, and a bracket found there needs few halvings.
+    bad, good, k = target, None, 1
+    while good is None:
+        x = round(target + (limit - target) * min(1.0, tol * 2**k / abs(limit - target)), 6)
+        if run(x) == VERIFIED:
+            good = x
+        elif x == limit:
+            last = steps[-1]
+            return done(
+                None,
+                f"not even the loosest {parameter} = {limit:g} verifies ({last.verdict}"
+                f"{': ' + last.detail if last.detail else ''}); the target was {first.verdict}",
+            )
+        else:
+            bad, k = x, k + 1
     while abs(bad - good) > tol:
-        mid = 0.5 * (good + bad)
+        mid = round(0.5 * (good + bad), 6)  # six decimals: values that read as written
         if run(mid) == VERIFIED:
             good = mid
         else:

@@ -405,7 +405,9 @@ def _box(dyn: HeadDynamics) -> tuple[np.ndarray, np.ndarray]:
     return lo, hi
 
 
-def general_structure(dyn: HeadDynamics, n_samples: int = 64, seed: int = 0) -> dict:
+def general_structure(
+    dyn: HeadDynamics, n_samples: int = 64, seed: int = 0, descriptor: bool = False
+) -> dict:
     """Premises of the quasi-LPV form of any 2-DOF head, found from the symbolic model.
 
     With gravity kept outside (it is compensated), ``q̈ = M⁻¹(q)(τ − h(q, q̇))`` and ``h`` is a
@@ -420,6 +422,10 @@ def general_structure(dyn: HeadDynamics, n_samples: int = 64, seed: int = 0) -> 
     reproduce A(x), B(x) exactly (multilinear interpolation is exact for multilinear functions).
     On the thesis head this finds ζ1 = 1/M11 and ζ2 = C21·θ̇1 again.
 
+    With ``descriptor`` the candidates are the entries of M itself and of H: the premises of
+    the descriptor form ``E(z) x⁺ = A(z) x + B u`` with ``E = blkdiag(M, I)``, whose input
+    matrix is constant (``inv`` then holds M's entries).
+
     Returns
     -------
     dict
@@ -431,6 +437,9 @@ def general_structure(dyn: HeadDynamics, n_samples: int = 64, seed: int = 0) -> 
     M = dyn.fn.mass(q)
     det = M[0, 0] * M[1, 1] - M[0, 1] * M[1, 0]
     inv = [[M[1, 1] / det, -M[0, 1] / det], [-M[1, 0] / det, M[0, 0] / det]]
+    if descriptor:
+        inv = [[M[0, 0], M[0, 1]], [M[1, 0], M[1, 1]]]
+    label = "M_{}{}(theta2)" if descriptor else "(M^-1)_{}{}(theta2)"
     h = dyn.fn.bias(q, qd)
     Hess = [ca.hessian(h[i], qd)[0] for i in range(2)]  # 2 c_ijk
     H = [[ca.SX(0), ca.SX(0)], [ca.SX(0), ca.SX(0)]]
@@ -470,7 +479,7 @@ def general_structure(dyn: HeadDynamics, n_samples: int = 64, seed: int = 0) -> 
 
     inv_cls = [[None, None], [None, None]]
     for i, j in ((0, 0), (0, 1), (1, 1)):
-        inv_cls[i][j] = classify(inv[i][j], f"(M^-1)_{i + 1}{j + 1}(theta2)", ref_inv)
+        inv_cls[i][j] = classify(inv[i][j], label.format(i + 1, j + 1), ref_inv)
     inv_cls[1][0] = inv_cls[0][1]  # symmetric
     H_cls = [[None, None], [None, None]]
     for k in range(2):

@@ -6,6 +6,7 @@ import casadi as ca
 import numpy as np
 
 from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.takagi_sugeno.descriptor import descriptor_premises, one_step_errors
 from tiago_ftc.takagi_sugeno.model import THESIS_TABLE_3_4, build_ts_model, embedding_error
 from tiago_ftc.takagi_sugeno.premises import bound_over_box
 
@@ -21,7 +22,10 @@ def model_summary(dyn: HeadDynamics, ts: float = 0.01, n_samples: int = 2000) ->
         ``M11`` {lower, upper} (kg·m²), ``M22``, ``gravity_torque_at_limits`` (N·m),
         ``premises`` (exact, with the thesis's Table 3.4 values converted to ζ1 = 1/M11),
         ``thesis_premises`` (z1 = M11, z2 = C21·θ̇1 beside Table 3.4) and
-        ``thesis_embedding_error`` / ``exact_embedding_error`` (relative, sampled).
+        ``thesis_embedding_error`` / ``exact_embedding_error`` (relative, sampled),
+        ``forms`` (the standard and descriptor forms' premises and rule counts) and
+        ``one_step_error`` of both forms against the nonlinear step
+        (:func:`~tiago_ftc.takagi_sugeno.descriptor.one_step_errors`).
     """
     ch = dyn.chain
     q = ca.SX.sym("q", 2)
@@ -76,4 +80,15 @@ def model_summary(dyn: HeadDynamics, ts: float = 0.01, n_samples: int = 2000) ->
         "exact_embedding_error": embedding_error(exact, n_samples),
         "thesis_embedding_error": None if thesis is None else embedding_error(thesis, n_samples),
         "rules": exact.names,
+        "forms": {
+            "standard": {
+                "premises": [p.name for p in exact.premises],
+                "rules": exact.n_rules,
+            },
+            "descriptor": {
+                "premises": (desc := descriptor_premises(dyn)),
+                "rules": 2 ** len(desc),
+            },
+        },
+        "one_step_error": one_step_errors(exact),
     }
