@@ -241,7 +241,7 @@ def test_too_small_observer_disk_is_infeasible(ts_exact, synth_cfg):
     assert "widen pio.region (now sigma 0.05, r 0.02" in str(exc.value)
 
 
-def test_cli_infeasible_exits_3_and_writes_nothing(tmp_path):
+def test_cli_infeasible_exits_3_and_keeps_only_what_verified(tmp_path):
     d = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
     d["region"] = {"alpha": 0.901, "beta": 0.9}
     d["variants"] = {"weighted-bryson": {"tuning": "weighted-bryson"}}
@@ -259,6 +259,25 @@ def test_cli_infeasible_exits_3_and_writes_nothing(tmp_path):
     assert "region." in strip["suggestion"]
     assert (disk["problem"], disk["group"]) == ("pio", "disk")
     assert disk["suggestion"].startswith("widen pio.region")
+    # the RUIO designs verified: they are stored, the failures listed beside them
+    (summary,) = (out / "synthesis").glob("*/summary.json")
+    s = json.loads(summary.read_text())
+    assert s["controllers"] == {} and set(s["failures"]) == {"weighted-bryson", "pio"}
+    assert sorted(s["observers"]) == ["ruio-literal", "ruio-rule-dependent", "ruio-tilt"]
+    assert not list(summary.parent.glob("pdc_*.npz")) and not (summary.parent / "pio.npz").exists()
+
+
+def test_cli_infeasible_with_nothing_verified_writes_nothing(tmp_path):
+    d = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
+    d["variants"] = {"weighted-bryson": {"tuning": "weighted-bryson"}}
+    d["region"] = {"alpha": 0.901, "beta": 0.9}
+    for obs in ("pio", "ruio"):
+        d[obs]["region"] = {"sigma": 0.05, "r": 0.02}
+    cfg = tmp_path / "narrow.yaml"
+    cfg.write_text(yaml.safe_dump(d))
+    out = tmp_path / "out"
+    res = CliRunner().invoke(app, ["synthesize", "--config", str(cfg), "--out", str(out)])
+    assert res.exit_code == 3, res.output
     assert not out.exists()
 
 

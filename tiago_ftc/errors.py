@@ -85,6 +85,7 @@ class InfeasibleError(TiagoFtcError):
         self.group = group
         self.problem = problem
         self.suggestion = suggestion
+        self.detail = message
         tail = f" — {suggestion}" if suggestion else ""
         super().__init__(f"{problem}: constraint group '{group}': {message}{tail}")
 

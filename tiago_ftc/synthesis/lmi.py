@@ -407,12 +407,17 @@ class LMIProblem:
                 problem=self.name,
                 suggestion=self.remedy(group),
             )
+        # nothing is suggested that is already set
+        levers = [self.hint] if self.hint else []
+        if opts.eps > 1e-7:
+            levers.append("solver.eps 1e-7")
+        levers.append("a wider region (or region: auto)")
+        if "max_iter" not in opts.options:
+            levers.append("solver.options such as {max_iter: 500}")
         raise NumericalError(
             f"{len(infos)} attempt(s) returned {said} without a certificate of infeasibility",
             problem=self.name,
-            suggestion=f"try {self.hint + ', ' if self.hint else ''}solver.eps 1e-7, a wider "
-            "region, or solver.options such as {max_iter: 500}; the problem has not been shown "
-            "infeasible",
+            suggestion=f"try {', '.join(levers)}; the problem has not been shown infeasible",
         )
 
     def solve_checked(self, opts: SolverOptions, check: Callable[[dict], tuple[Any, Verification]]):

@@ -43,7 +43,7 @@ from tiago_ftc.synthesis.regions import (
     bisect_region,
 )
 from tiago_ftc.takagi_sugeno.augment import augment_pdc, pi_observer_model, ruio_fault_directions
-from tiago_ftc.takagi_sugeno.model import TSModel, build_ts_model
+from tiago_ftc.takagi_sugeno.model import TSModel, build_ts_model, physical_tilt_range
 
 __all__ = [
     "DesignUnit",
@@ -498,14 +498,59 @@ def _strip_searches(
     return strips, records, failed
 
 
+def _with_computed_strip(
+    model: TSModel, cfg: SynthesisConfig, failures: dict[str, TiagoFtcError]
+) -> dict[str, TiagoFtcError]:
+    """Failures of a fixed strip, with the tightest strip that verifies on this head (found by
+    the search of ``region: auto`` from the fixed β down) in their suggestion."""
+    strip = {
+        name: exc
+        for name, exc in failures.items()
+        if isinstance(exc, InfeasibleError)
+        and exc.group.startswith("strip")
+        and isinstance(cfg.region, Region)
+    }
+    if not strip:
+        return failures
+    region = cfg.region
+    auto = AutoStrip(
+        alpha=region.alpha, beta_max=region.beta, beta_min=min(-0.5, region.beta - 0.1)
+    )
+    found, records, _ = _strip_searches(model, cfg.model_copy(update={"region": auto}), list(strip))
+    out = dict(failures)
+    for name, exc in strip.items():
+        rec = records.get(name, {})
+        if rec.get("chosen") is None:
+            continue
+        out[name] = InfeasibleError(
+            exc.detail,
+            group=exc.group,
+            problem=exc.problem,
+            suggestion=f"region.beta {rec['chosen']:g} verifies on this head (the tightest strip "
+            f"with alpha {region.alpha:g}, found by bisection), or set region: auto",
+        )
+    return out
+
+
 def _nonphysical_hint(model: TSModel) -> str:
-    """With vertices that are no mechanical plant, what to say (computed by the model)."""
+    """With vertices that are no mechanical plant, what to say: the tilt range (computed for
+    this head) over which every vertex is one."""
     bad = model.nonphysical_rules
     if not bad:
         return ""
+    fit = physical_tilt_range(model.dyn)
+    joint = model.dyn.config.joints[1]
+    head = (
+        f"{len(bad)} of the TS model's {len(model.names)} vertices are no mechanical plant "
+        "(their inverse mass matrix, combined from independent premise ranges, is indefinite)"
+    )
+    if fit is None:
+        return head
+    a, b = fit["position_deg"]
+    ranges = ", ".join(f"{k} in [{lo:.4g}, {hi:.4g}]" for k, (lo, hi) in fit["premises"].items())
     return (
-        f"{len(bad)} of the TS model's {len(model.names)} vertices are no mechanical plant; "
-        "narrower position limits shrink the premises' ranges (`tiago-ftc model` lists them)"
+        f"{head}; with joint {joint.name!r} limited to [{a:.1f}, {b:.1f}] deg every vertex is "
+        f"one ({ranges}): set its limits.position_deg in the robot YAML"
     )
 
 
@@ -585,6 +630,7 @@ def synthesize(
     rank |= {u.observer: len(rank) + i for i, u in enumerate(units) if u.observer is not None}
     controllers = dict(sorted(controllers.items(), key=lambda kv: rank.get(kv[0], len(rank))))
     failures = dict(sorted(failed, key=lambda f: rank.get(f[0], len(rank))))
+    failures = _with_computed_strip(model, cfg, failures)
     exist = {}
     for direction in RUIO_DIRECTIONS:
         R_bar, R_rules = ruio_fault_directions(model, cfg.ruio.nominal, direction)

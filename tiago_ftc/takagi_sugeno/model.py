@@ -43,6 +43,7 @@ __all__ = [
     "OUTPUT_MATRIX",
     "embedding_error",
     "general_structure",
+    "physical_tilt_range",
     "nonphysical_input_block",
 ]
 
@@ -102,6 +103,52 @@ def nonphysical_input_block(b: np.ndarray) -> bool:
     """Whether a vertex's velocity-row input block (2, 2) — an inverse mass matrix, times Ts
     once discretised — is not positive definite."""
     return bool(np.linalg.eigvalsh(0.5 * (b + b.T))[0] <= 0.0)
+
+
+def physical_tilt_range(dyn: HeadDynamics, n: int = 401) -> dict | None:
+    """The widest range of the second joint, centred in its limits, over which every corner
+    of the premise box of M⁻¹ is a mechanical plant (positive definite).
+
+    The entries of M⁻¹ depend on the second joint alone; their independent ranges combine into
+    corners ``[[a, c], [c, b]]``, all positive definite iff ``min a > 0`` and
+    ``min a · min b > max c²``. The range is found by bisection on its width (40 steps), the
+    entries sampled at ``n`` angles per candidate range.
+
+    Returns
+    -------
+    dict or None
+        None when the whole range is already physical; else ``position_deg`` (lower, upper),
+        and ``premises``: the entries' ranges there (``M^-1_11``, ``M^-1_12``, ``M^-1_22``).
+    """
+    lo, hi = dyn.chain.q_min[1], dyn.chain.q_max[1]
+    mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+
+    def entries(f: float) -> np.ndarray:
+        q2 = np.linspace(mid - f * half, mid + f * half, n)
+        inv = np.array([np.linalg.inv(dyn.mass_matrix([0.0, a])) for a in q2])
+        return np.stack([inv[:, 0, 0], inv[:, 0, 1], inv[:, 1, 1]], axis=1)
+
+    def physical(e: np.ndarray) -> bool:
+        a, c, b = e[:, 0], e[:, 1], e[:, 2]
+        return bool(a.min() > 0 and a.min() * b.min() > np.abs(c).max() ** 2)
+
+    if physical(entries(1.0)):
+        return None
+    good, bad = 0.0, 1.0
+    for _ in range(40):
+        f = 0.5 * (good + bad)
+        good, bad = (f, bad) if physical(entries(f)) else (good, f)
+    if good <= 0.0:
+        return None  # not even a vanishing range: M⁻¹ itself is no inertia (refused earlier)
+    e = entries(good)
+    names = ("M^-1_11", "M^-1_12", "M^-1_22")
+    return {
+        "position_deg": (
+            float(np.rad2deg(mid - good * half)),
+            float(np.rad2deg(mid + good * half)),
+        ),
+        "premises": {k: (float(e[:, i].min()), float(e[:, i].max())) for i, k in enumerate(names)},
+    }
 
 
 @dataclass(frozen=True)
