@@ -270,9 +270,7 @@ def test_cli_infeasible_exits_3_and_keeps_only_what_verified(tmp_path):
 def test_cli_infeasible_with_nothing_verified_writes_nothing(tmp_path):
     d = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
     d["variants"] = {"weighted-bryson": {"tuning": "weighted-bryson"}}
-    d["region"] = {"alpha": 0.901, "beta": 0.9}
-    for obs in ("pio", "ruio"):
-        d[obs]["region"] = {"sigma": 0.05, "r": 0.02}
+    d["solver"]["options"] = {"max_iter": 1}  # no design can come back
     cfg = tmp_path / "narrow.yaml"
     cfg.write_text(yaml.safe_dump(d))
     out = tmp_path / "out"

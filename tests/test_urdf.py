@@ -267,7 +267,11 @@ def test_synthesis_and_tracking_on_the_tiago_urdf_head(tmp_path):
     js = json.loads(res.stdout)
     assert all(c["verified"] for c in js["controllers"].values())
     thesis = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
-    assert set(js["controllers"]) == set(thesis.variants)  # every variant of the config
+    # the variants a user of the head needs (the thesis-fidelity readings only on request),
+    # in the automatic strip, found from the thesis's target
+    assert set(js["controllers"]) == {n for n, v in thesis.variants.items() if not v.fidelity}
+    assert js["regions"]["weighted-bryson"]["target"] == 0.9
+    assert "region auto (" in res.stderr
     assert {"ruio-tilt", "pio"} <= set(js["observers"])
     assert all(o["verified"] for o in js["observers"].values())
     res = runner.invoke(

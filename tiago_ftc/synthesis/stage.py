@@ -40,6 +40,7 @@ from tiago_ftc.synthesis.regions import (
     NUMERICAL,
     VERIFIED,
     RegionSearch,
+    RegionStep,
     bisect_region,
 )
 from tiago_ftc.takagi_sugeno.augment import augment_pdc, pi_observer_model, ruio_fault_directions
@@ -467,7 +468,12 @@ def _strip_searches(
         if key not in searches:
             probe = strip_probe(aug, cfg.weights, setting.alpha, cfg.solver, model.names)
             kind = f"κ = {gain:g}" if v.integral else "no integral states"
-            searches[key] = bisect_region(
+            bisect = bisect_region
+            if model.nonphysical_rules:
+                # vertices that are no mechanical plant: the loosest strip first, whose
+                # certificate (the usual verdict) settles the search in one probe
+                bisect = _loosest_first
+            searches[key] = bisect(
                 probe,
                 design=f"pdc ({kind})",
                 parameter="beta",
@@ -496,6 +502,25 @@ def _strip_searches(
         )
         strips[name] = (Region(alpha=setting.alpha, beta=beta), looser)
     return strips, records, failed
+
+
+def _loosest_first(probe, *, limit: float, **kwargs) -> RegionSearch:
+    """:func:`bisect_region`, after a probe of the loosest value: when that one does not
+    verify, the search ends there with its verdict."""
+    verdict, detail = probe(limit)
+    if verdict == VERIFIED:
+        return bisect_region(probe, limit=limit, **kwargs)
+    step = RegionStep(float(limit), verdict, detail)
+    return RegionSearch(
+        kwargs["design"],
+        kwargs["parameter"],
+        kwargs["target"],
+        limit,
+        None,
+        (step,),
+        f"not even the loosest {kwargs['parameter']} = {limit:g} verifies ({verdict}: {detail})",
+        kwargs["fixed"],
+    )
 
 
 def _with_computed_strip(
