@@ -315,6 +315,9 @@ class LMIProblem:
     equalities: list[tuple[str, Any]] = field(default_factory=list)
     hint: str = ""
     remedies: dict[str, str] = field(default_factory=dict)
+    #: cvxpy problems built by :meth:`attempt`, by margin: solved again when the problem's
+    #: cvxpy Parameters change, without a second canonicalisation (a region search)
+    _built: dict = field(default_factory=dict, repr=False)
 
     def remedy(self, group: str) -> str:
         """What relaxes ``group`` (empty when the problem names nothing for it)."""
@@ -333,9 +336,12 @@ class LMIProblem:
         return cons
 
     def _run(
-        self, cons: list, opts: SolverOptions, objective=None
+        self, cons: list, opts: SolverOptions, objective=None, prob=None
     ) -> tuple[str, float, float | None]:
-        prob = cp.Problem(cp.Minimize(objective if objective is not None else self.objective), cons)
+        if prob is None:
+            prob = cp.Problem(
+                cp.Minimize(objective if objective is not None else self.objective), cons
+            )
         t0 = time.perf_counter()
         try:
             with warnings.catch_warnings():
@@ -385,7 +391,10 @@ class LMIProblem:
         ``values`` is None unless the solver returned a (possibly inaccurate) optimum; the caller
         verifies it in NumPy either way. The strict LMIs are imposed as ``⪰ strictness·ε·I``.
         """
-        status, dt, val = self._run(self._constraints(opts.eps * strictness), opts)
+        margin = opts.eps * strictness
+        if margin not in self._built:
+            self._built[margin] = cp.Problem(cp.Minimize(self.objective), self._constraints(margin))
+        status, dt, val = self._run([], opts, prob=self._built[margin])
         info = SolveInfo(solver=opts.name, status=status, solve_time_s=dt, objective=val)
         if status not in _OK:
             return None, info

@@ -464,15 +464,21 @@ def strip_probe(
     One probe solves the stability-and-strip LMIs of ``aug`` (the ``stable`` tuning: a
     necessary condition of every tuning on the same model, homogeneous in (Y, W)) and
     re-checks the solution in NumPy: ``verified``, ``infeasible`` with a certificate, or
-    ``numerical``.
+    ``numerical``. β is a cvxpy Parameter: the problem is canonicalised once for the whole
+    search, and each probe only solves it again.
     """
     stable = PDCVariant(tuning="stable", strip=True)
+    beta = cp.Parameter(name="beta")
+    data = _problem_data(aug, stable, weights, Region(alpha=alpha, beta=alpha - 0.5))
+    n, m = data["B_s"].shape
+    Y = cp.Variable((n, n), symmetric=True)
+    variables = {"Y": Y} | {f"W{i}": cp.Variable((m, n)) for i in range(len(aug.A))}
+    lmis = pdc_lmis(data["A_s"], data["B_s"], rule_names, False, _Strip(alpha, beta))
+    problem = LMIProblem("stability and strip", variables, lmis, cp.trace(Y) / n)
 
-    def probe(beta: float) -> tuple[str, str]:
-        region = Region(alpha=alpha, beta=beta)
-        data = _problem_data(aug, stable, weights, region)
-        data["name"] = f"stability and strip, beta {beta:g}"
-        problem, _ = _problem(data, rule_names)
+    def probe(b: float) -> tuple[str, str]:
+        beta.value = float(b)
+        region = Region(alpha=alpha, beta=b)
         values, info = problem.attempt(solver)
         if values is None:
             verdict = INFEASIBLE if problem.certified_infeasible(info) else NUMERICAL
@@ -484,6 +490,14 @@ def strip_probe(
         return NUMERICAL, f"{info.status}, check fails in {', '.join(ver.failing_groups)}"
 
     return probe
+
+
+@dataclass(frozen=True)
+class _Strip:
+    """A strip whose β is a cvxpy Parameter (what :func:`pdc_lmis` reads of a region)."""
+
+    alpha: float
+    beta: object
 
 
 def _design(
