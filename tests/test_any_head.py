@@ -169,6 +169,10 @@ def test_defaults_derived_from_the_thesis_robot_are_the_thesis_bounds(robot_cfg,
     derived = synthesis_for_robot(robot_cfg)
     assert derived.weights == synth_cfg.weights
     assert derived.region.target == synth_cfg.region
+    # a lighter head's strip target keeps the thesis's stiffness: 1 − β scales by √k
+    heavy, light = np.array([0.1, 0.1]), np.array(derived.region.stiffness_of) / 4
+    assert derived.region.target_for(heavy) == 0.9
+    assert derived.region.target_for(light) == pytest.approx(1 - 0.1 * 2)
     assert (derived.pio.region.sigma, derived.pio.region.r_min) == (0.4, 0.35)
     assert synthesis_config(None, robot_cfg) == synth_cfg  # the thesis head keeps thesis.yaml
 
@@ -191,8 +195,12 @@ def test_defaults_for_another_head_come_from_its_limits():
 def test_pd_gains_keep_the_thesis_bandwidth_on_another_head(ts_exact):
     """Kp/M and Kd/M per joint (ω_n² and 2ζω_n) are the thesis head's on any head."""
     from tiago_ftc.config.controller import ControllerConfig
-    from tiago_ftc.control.factory import THESIS_PD_INERTIA, controller_blocks, joint_inertias
+    from tiago_ftc.config.models import THESIS_JOINT_INERTIA as THESIS_PD_INERTIA
+    from tiago_ftc.control.factory import controller_blocks
     from tiago_ftc.synthesis.stage import _ts_model
+
+    def joint_inertias(model):
+        return model.dyn.joint_inertias()
 
     assert joint_inertias(ts_exact) == pytest.approx(THESIS_PD_INERTIA, rel=1e-6)
     pid = load_config(default_config_path("controllers", "pid"), ControllerConfig)

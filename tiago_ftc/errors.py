@@ -9,6 +9,7 @@ __all__ = [
     "InfeasibleError",
     "NumericalError",
     "SynthesisFailures",
+    "RefusedControllers",
     "DivergenceError",
     "RunConflictError",
 ]
@@ -132,6 +133,29 @@ class SynthesisFailures(TiagoFtcError):
         self.failures = list(failures)
         lines = "\n".join(f"  - {f}" for f in self.failures)
         super().__init__(f"{len(self.failures)} design(s) failed:\n{lines}")
+
+
+class RefusedControllers(TiagoFtcError):
+    """Controllers that need a design which failed (exit 3); the others ran or may run.
+
+    Parameters
+    ----------
+    refused : dict[str, str]
+        Controller name → the failed design it needs and why that design failed.
+    ran : int
+        How many runs were made without them (stored as usual).
+    """
+
+    exit_code = 3
+
+    def __init__(self, refused: dict[str, str], ran: int = 0):
+        self.refused = dict(refused)
+        self.ran = ran
+        lines = "\n".join(f"  - {name}: {why}" for name, why in self.refused.items())
+        done = f"{ran} run(s) of the other controllers stored; " if ran else ""
+        super().__init__(
+            f"{done}{len(self.refused)} controller(s) refused, a design they need failed:\n{lines}"
+        )
 
 
 class DivergenceError(TiagoFtcError):

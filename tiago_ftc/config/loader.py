@@ -272,9 +272,11 @@ def synthesis_for_robot(robot: RobotConfig) -> SynthesisConfig:
     (ē_θ the largest |position limit|, ē_I the joint's range, ē_θ̇ its velocity limit, ē_τ and
     ē_u a third of its torque limit: 75°, 150°, 3 rad/s and 1 N·m on the thesis head), and
     every region ``auto`` around the thesis's targets (the tightest that verifies on this
-    robot). On the thesis head the bounds are the thesis's own.
+    robot; on a head lighter than the thesis's the strip's target is widened to keep the
+    thesis's closed-loop stiffness, :meth:`AutoStrip.target_for`). On the thesis head the
+    bounds are the thesis's own.
     """
-    from tiago_ftc.config.models import AutoDisk, AutoStrip, SynthesisConfig
+    from tiago_ftc.config.models import THESIS_JOINT_INERTIA, AutoDisk, AutoStrip, SynthesisConfig
 
     base = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
     lo = np.array([j.limits.position_deg[0] for j in robot.joints[:2]])
@@ -295,7 +297,9 @@ def synthesis_for_robot(robot: RobotConfig) -> SynthesisConfig:
     return base.model_copy(
         update={
             "weights": weights,
-            "region": AutoStrip(alpha=strip.alpha, beta_max=strip.beta),
+            "region": AutoStrip(
+                alpha=strip.alpha, beta_max=strip.beta, stiffness_of=THESIS_JOINT_INERTIA
+            ),
             "pio": base.pio.model_copy(update={"region": AutoDisk(sigma=pio.sigma, r_min=pio.r)}),
             "ruio": base.ruio.model_copy(
                 update={"region": AutoDisk(sigma=ruio.sigma, r_min=ruio.r)}

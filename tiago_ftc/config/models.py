@@ -34,6 +34,7 @@ __all__ = [
     "Region",
     "DiskRegion",
     "AutoStrip",
+    "THESIS_JOINT_INERTIA",
     "AutoDisk",
     "StripSetting",
     "DiskSetting",
@@ -275,6 +276,12 @@ class DiskRegion(StrictModel):
         return self
 
 
+#: The thesis head's joint inertias, kg·m²: M11 at the middle of its range over the tilt limits,
+#: and M22 (``HeadDynamics.joint_inertias`` of ``configs/robot/tiago_head.yaml``; tested). The
+#: thesis's PD gains and strip are tuned for them.
+THESIS_JOINT_INERTIA = (0.00798153, 0.00948024)
+
+
 class AutoStrip(StrictModel):
     """``region: auto``: the tightest strip that verifies, found by bisection on β.
 
@@ -289,11 +296,33 @@ class AutoStrip(StrictModel):
     beta_max: float = Field(0.9, description="the tightest β tried (first), the target")
     beta_min: float = Field(-0.5, description="the loosest β tried")
     tol: PositiveFloat = Field(0.01, description="width of the final bracket on β")
+    stiffness_of: tuple[PositiveFloat, PositiveFloat] | None = Field(
+        None,
+        description="joint inertias (kg·m²) whose closed-loop stiffness a lighter head keeps: "
+        "the target becomes 1 − (1 − beta_max)·√(max_j I_j / M_jj) when that is looser "
+        "(None: beta_max as it is)",
+    )
 
     @property
     def target(self) -> Region:
-        """The tightest strip, tried first."""
+        """The tightest strip, tried first (before any head's inertia is known)."""
         return Region(alpha=self.alpha, beta=self.beta_max)
+
+    def target_for(self, inertias: np.ndarray) -> float:
+        """The β tried first on a head with joint inertias ``inertias`` (kg·m², (2,)).
+
+        A strip bounds how fast the poles may be; with the same pole speeds a head k times
+        lighter is k times softer against the same load (stiffness M·ω²). So a lighter head's
+        target is widened to the pole speed ω·√k that keeps the reference's stiffness:
+        ``1 − β`` scales by √k (k the largest ratio over the joints); a heavier head keeps
+        ``beta_max``.
+        """
+        if self.stiffness_of is None:
+            return self.beta_max
+        k = float(np.max(np.asarray(self.stiffness_of) / np.asarray(inertias)))
+        if k <= 1.0:
+            return self.beta_max
+        return max(self.beta_min + self.tol, round(1.0 - (1.0 - self.beta_max) * np.sqrt(k), 4))
 
     def describe(self) -> str:
         """For tables and reports (the chosen strip is in the synthesis summary)."""

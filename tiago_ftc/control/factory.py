@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from tiago_ftc.config.controller import ControllerConfig
+from tiago_ftc.config.models import THESIS_JOINT_INERTIA
 from tiago_ftc.control.blocks import (
     RUIO,
     ApkarianFilter,
@@ -59,19 +60,8 @@ class ControllerBlocks:
     integral: IntegralStates | None
 
 
-#: The thesis head's joint inertias the PD gains of Table 7.3 are tuned for, kg·m²: M11 at
-#: the middle of its range over the tilt limits, and M22 (tests check them against its model).
-THESIS_PD_INERTIA = (0.00798153, 0.00948024)
 #: The robot the thesis's gains belong to (its name in ``configs/robot``).
 THESIS_PD_ROBOT = "tiago_head"
-
-
-def joint_inertias(ts_model: TSModel, n: int = 25) -> np.ndarray:
-    """Each joint's inertia M_jj at the middle of its range over the tilt limits, kg·m² (2,)."""
-    dyn = ts_model.dyn
-    lo, hi = dyn.chain.q_min[1], dyn.chain.q_max[1]
-    diag = np.array([np.diag(dyn.mass_matrix([0.0, q2])) for q2 in np.linspace(lo, hi, n)])
-    return 0.5 * (diag.min(axis=0) + diag.max(axis=0))
 
 
 def pd_inertia_scale(ts_model: TSModel) -> np.ndarray:
@@ -82,7 +72,7 @@ def pd_inertia_scale(ts_model: TSModel) -> np.ndarray:
     """
     if ts_model.dyn.config.name == THESIS_PD_ROBOT:
         return np.ones(2)
-    return joint_inertias(ts_model) / np.array(THESIS_PD_INERTIA)
+    return ts_model.dyn.joint_inertias() / np.array(THESIS_JOINT_INERTIA)
 
 
 def scheduler_of(ts_model: TSModel) -> Scheduler:

@@ -299,6 +299,13 @@ class HeadDynamics:
         """Joint-space inertia matrix M(q), kg·m², shape (n, n)."""
         return np.asarray(self.fn.mass(_vec(q, self.n, "q")))
 
+    def joint_inertias(self, n: int = 25) -> np.ndarray:
+        """Each joint's inertia M_jj at the middle of its range over the second joint's limits
+        (M depends on it alone), kg·m², shape (2,)."""
+        lo, hi = self.chain.q_min[1], self.chain.q_max[1]
+        diag = np.array([np.diag(self.mass_matrix([0.0, q2])) for q2 in np.linspace(lo, hi, n)])
+        return 0.5 * (diag.min(axis=0) + diag.max(axis=0))
+
     def gravity(self, q) -> np.ndarray:
         """Gravity torques G(q), N·m, shape (n,)."""
         return np.asarray(self.fn.gravity(_vec(q, self.n, "q"))).reshape(self.n)

@@ -27,7 +27,7 @@ from tiago_ftc.config.loader import load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.config.scenario import ScenarioConfig
-from tiago_ftc.errors import ConfigError
+from tiago_ftc.errors import ConfigError, RefusedControllers
 from tiago_ftc.io import remove_partial_files
 from tiago_ftc.pipeline.compile_cache import cancel_plant_builds
 from tiago_ftc.pipeline.run_store import (
@@ -40,7 +40,11 @@ from tiago_ftc.pipeline.run_store import (
     write_manifest,
 )
 from tiago_ftc.pipeline.runtime import pool_map, warm_shared_pool
-from tiago_ftc.pipeline.synthesis_store import StoredSynthesis, ensure_synthesis
+from tiago_ftc.pipeline.synthesis_store import (
+    StoredSynthesis,
+    ensure_synthesis,
+    refused_controllers,
+)
 from tiago_ftc.pipeline.workers import (
     RunTask,
     count_plants,
@@ -332,6 +336,10 @@ def execute_batch(
     except BaseException:
         cancel_plant_builds()  # an infeasible synthesis or Ctrl-C: no compiler left running
         raise
+    refused = refused_controllers(stored.result, [c for _, c in plan.pairs])
+    if refused:  # an experiment's report needs all its runs: refused before any is made
+        cancel_plant_builds()
+        raise RefusedControllers(refused)
     seed = plan.experiment.seed
     tasks, results = [], []
     for (scen, ctrl), plant in zip(plan.pairs, plants, strict=True):
@@ -426,6 +434,11 @@ def simulate_runs(
     variants = required_variants(synthesis, controllers)
     check_reference(scenario, plant or robot, synthesis.ts, duration)  # before anything is written
     stored = ensure_synthesis(robot=robot, synthesis=synthesis, variants=variants, out=out)
+    # a failed design refuses only the controllers that need it, by name
+    refused = refused_controllers(stored.result, controllers)
+    controllers = [c for c in controllers if c.name not in refused]
+    if not controllers:
+        raise RefusedControllers(refused)
     if plant is not None:
         controllers = [c.model_copy(update={"name": f"{c.name}@{plant.name}"}) for c in controllers]
     tasks = [
@@ -464,6 +477,8 @@ def simulate_runs(
     manifest["runs"] = list(listed.values())
     manifest["synthesis_hash"] = stored.key
     write_manifest(out, experiment, manifest)
+    if refused:
+        raise RefusedControllers(refused, ran=len(rows))
     return {"experiment": experiment, "runs": rows}
 
 

@@ -26,7 +26,7 @@ from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import SweepConfig, apply_parameters
-from tiago_ftc.errors import ConfigError
+from tiago_ftc.errors import ConfigError, RefusedControllers
 from tiago_ftc.evaluate.batch import SWEEP_FLAGS
 from tiago_ftc.io import (
     atomic_write,
@@ -37,7 +37,7 @@ from tiago_ftc.io import (
 )
 from tiago_ftc.pipeline.run_store import write_trace
 from tiago_ftc.pipeline.runtime import pool_map, warm_shared_pool
-from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+from tiago_ftc.pipeline.synthesis_store import ensure_synthesis, refused_controllers
 from tiago_ftc.pipeline.workers import (
     ShardTask,
     loop_groups,
@@ -364,6 +364,9 @@ def execute_sweep(
     stored = ensure_synthesis(
         robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out_root, pole_map=False
     )
+    refused = refused_controllers(stored.result, ctrls)
+    if refused:  # a sweep's table needs every controller: refused before any run
+        raise RefusedControllers(refused)
     base = ScenarioConfig.model_validate(plan.base)
     specs = [loop_spec(plan.robot, plan.synthesis, base, c, stored.result) for c in ctrls]
     todo_runs = [r for s in todo for r in plan.runs[s * cfg.shard_size : (s + 1) * cfg.shard_size]]

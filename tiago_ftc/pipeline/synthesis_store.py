@@ -40,6 +40,7 @@ __all__ = [
     "synthesis_key",
     "ensure_synthesis",
     "is_stored",
+    "refused_controllers",
     "draw_pole_map",
     "has_pole_map",
     "pole_map_files",
@@ -153,6 +154,19 @@ def draw_pole_map(result: SynthesisResult, directory: Path) -> None:
 
     fig = plot_pole_maps(result)
     save_figure(fig, Path(directory) / "pole_map")  # laid out once, not again per file
+
+
+def refused_controllers(result: SynthesisResult, controllers: list) -> dict[str, str]:
+    """The controllers that need a design ``result`` lists as failed: name → which and why."""
+    out = {}
+    for c in controllers:
+        needs = [c.variant] if c.law == "pdc" else []
+        if c.observer != "none":
+            needs.append(result.default_ruio if c.observer == "ruio" else c.observer)
+        bad = [n for n in needs if n in result.failures]
+        if bad:
+            out[c.name] = "; ".join(f"needs {n}, which failed ({result.failures[n]})" for n in bad)
+    return out
 
 
 def is_stored(

@@ -477,7 +477,7 @@ def _strip_searches(
                 probe,
                 design=f"pdc ({kind})",
                 parameter="beta",
-                target=setting.beta_max,
+                target=setting.target_for(model.dyn.joint_inertias()),
                 limit=setting.beta_min,
                 tol=setting.tol,
                 fixed={"alpha": setting.alpha},
