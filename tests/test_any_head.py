@@ -12,16 +12,11 @@ from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 from tiago_ftc.cli.app import app
-from tiago_ftc.config.loader import (
-    CONFIG_ROOT,
-    default_config_path,
-    load_config,
-    load_robot,
-    synthesis_config,
-    synthesis_for_robot,
-)
+from tiago_ftc.cli.common import synthesis_config
+from tiago_ftc.config.loader import CONFIG_ROOT, default_config_path, load_config, load_robot
 from tiago_ftc.config.models import AutoDisk, AutoStrip, Region, SynthesisConfig
 from tiago_ftc.errors import ConfigError, TiagoFtcError
+from tiago_ftc.synthesis.defaults import sample_time_for, synthesis_for_robot
 from tiago_ftc.synthesis.pdc import strip_probe
 from tiago_ftc.synthesis.regions import INFEASIBLE, NUMERICAL, VERIFIED, bisect_region
 from tiago_ftc.synthesis.stage import resolve_variants, synthesize
@@ -166,7 +161,7 @@ def test_variant_all_leaves_the_fidelity_readings_out(synth_cfg):
 def test_defaults_derived_from_the_thesis_robot_are_the_thesis_bounds(robot_cfg, synth_cfg):
     """On the thesis head the limit-derived Bryson bounds are Table 7.1's own; every region is
     automatic around the thesis's targets."""
-    derived = synthesis_for_robot(robot_cfg)
+    derived = synthesis_for_robot(robot_cfg, synth_cfg)
     assert derived.weights == synth_cfg.weights
     assert derived.region.target == synth_cfg.region
     # a lighter head's strip target keeps the thesis's stiffness: 1 − β scales by √k
@@ -187,7 +182,7 @@ def test_defaults_for_another_head_come_from_its_limits():
     assert cfg.weights.e_integral_deg == tuple(b - a for a, b in (lm.position_deg for lm in lim))
     assert cfg.weights.e_velocity == tuple(lm.velocity for lm in lim)
     assert cfg.weights.e_torque == tuple(t / 3 for t in rob.torque_limits)
-    assert isinstance(cfg.region, AutoStrip)
+    assert isinstance(cfg.region, AutoStrip) and cfg.ts == 0.01  # NAO keeps the thesis's 10 ms
     given_file = synthesis_config(default_config_path("synthesis", "thesis"), rob)
     assert given_file == load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
 
@@ -306,3 +301,21 @@ def test_model_prints_both_forms(tmp_path):
     )
     assert "descriptor form" in urdf.stderr and "4 premises, 16 rules" in urdf.stderr
     assert "thesis lower" not in urdf.stderr  # the thesis's bounds only beside the thesis head
+
+
+def test_a_fast_head_gets_a_faster_loop():
+    """The Dynamixel pan–tilt's frozen-premise step errs by 14 % at 10 ms: its derived config
+    samples at 2 ms (within 3.5 %); the thesis head and PR2 keep 10 ms."""
+    from tiago_ftc.model.dynamics import HeadDynamics
+    from tiago_ftc.takagi_sugeno.descriptor import one_step_errors
+    from tiago_ftc.takagi_sugeno.model import build_ts_model
+
+    dyn = HeadDynamics.from_config(
+        load_robot(CONFIG_ROOT / "robot" / "heads" / "dynamixel_pantilt.yaml")
+    )
+    ts = sample_time_for(dyn, 0.01)
+    assert ts == 0.002
+    assert one_step_errors(build_ts_model(dyn, ts, "exact"), 60)["standard"]["rms_rel"] < 0.035
+    assert sample_time_for(HeadDynamics.default(), 0.01) == 0.01
+    pr2 = HeadDynamics.from_config(load_robot(CONFIG_ROOT / "robot" / "heads" / "pr2.yaml"))
+    assert sample_time_for(pr2, 0.01) == 0.01

@@ -11,7 +11,7 @@ import tempfile
 import traceback
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import typer
 from rich.console import Console
@@ -24,6 +24,9 @@ from rich.text import Text
 from tiago_ftc.cli.entry import STOPPING, stop_with_130
 from tiago_ftc.errors import ConfigError, TiagoFtcError
 from tiago_ftc.io import to_jsonable
+
+if TYPE_CHECKING:
+    from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 
 __all__ = [
     "console",
@@ -241,3 +244,16 @@ def phase_bars(prog, synthesis, compile_, work) -> tuple[Callable, Callable]:
         prog.update(compile_, advance=1)
 
     return on_phase, on_compiled
+
+
+def synthesis_config(path: Path | None, robot: RobotConfig) -> SynthesisConfig:
+    """The synthesis config a command uses: the file given, else the thesis's on the thesis
+    robot and :func:`~tiago_ftc.synthesis.defaults.synthesis_for_robot` on any other."""
+    from tiago_ftc.config.loader import default_config_path, load_config
+    from tiago_ftc.config.models import SynthesisConfig
+    from tiago_ftc.synthesis.defaults import THESIS_ROBOT, synthesis_for_robot
+
+    if path is not None:
+        return load_config(path, SynthesisConfig)
+    thesis = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
+    return thesis if robot.name == THESIS_ROBOT else synthesis_for_robot(robot, thesis)

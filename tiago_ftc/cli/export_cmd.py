@@ -6,8 +6,8 @@ from pathlib import Path
 
 import typer
 
-from tiago_ftc.cli.common import console, handle_errors, print_json
-from tiago_ftc.config.loader import default_config_path, load_config, synthesis_config
+from tiago_ftc.cli.common import console, handle_errors, print_json, synthesis_config
+from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.config.names import load_controller
 

@@ -16,9 +16,10 @@ from tiago_ftc.cli.common import (
     handle_errors,
     print_json,
     print_table,
+    synthesis_config,
 )
 from tiago_ftc.config.experiment import ADHOC_EXPERIMENT
-from tiago_ftc.config.loader import default_config_path, load_config, synthesis_config
+from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.config.names import load_controller, load_scenario, scenario_path
 from tiago_ftc.errors import ConfigError

@@ -10,8 +10,8 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from tiago_ftc.cli.common import console, handle_errors, print_json, print_table
-from tiago_ftc.config.loader import default_config_path, load_config, synthesis_config
+from tiago_ftc.cli.common import console, handle_errors, print_json, print_table, synthesis_config
+from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.errors import ConfigError
 

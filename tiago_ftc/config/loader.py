@@ -3,16 +3,12 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, TypeVar
 
-import numpy as np
 import yaml
 from pydantic import BaseModel, ValidationError
 
 from tiago_ftc.errors import ConfigError
-
-if TYPE_CHECKING:
-    from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 
 __all__ = [
     "load_yaml",
@@ -21,9 +17,6 @@ __all__ = [
     "format_loc",
     "default_config_path",
     "CONFIG_ROOT",
-    "THESIS_ROBOT",
-    "synthesis_for_robot",
-    "synthesis_config",
 ]
 
 M = TypeVar("M", bound=BaseModel)
@@ -257,64 +250,3 @@ def load_robot(path: str | Path):
     if not urdf.is_absolute():
         urdf = path.resolve().parent / urdf
     return load_urdf_robot(urdf, joints=spec.urdf.joints, overrides=spec, name=spec.name)
-
-
-#: The thesis's robot: the one ``configs/synthesis/thesis.yaml`` was tuned for.
-THESIS_ROBOT = "tiago_head"
-
-
-def synthesis_for_robot(robot: RobotConfig) -> SynthesisConfig:
-    """The synthesis config for a robot that has none of its own (docs/synthesis.md).
-
-    The thesis's method (``configs/synthesis/thesis.yaml``: sample time, Apkarian filter,
-    integral convention, LQR weights ρ, the variants) with what depends on the robot taken
-    from the robot: the Bryson bounds from its limits, as the thesis's are from the TIAGo's
-    (ē_θ the largest |position limit|, ē_I the joint's range, ē_θ̇ its velocity limit, ē_τ and
-    ē_u a third of its torque limit: 75°, 150°, 3 rad/s and 1 N·m on the thesis head), and
-    every region ``auto`` around the thesis's targets (the tightest that verifies on this
-    robot; on a head lighter than the thesis's the strip's target is widened to keep the
-    thesis's closed-loop stiffness, :meth:`AutoStrip.target_for`). On the thesis head the
-    bounds are the thesis's own.
-    """
-    from tiago_ftc.config.models import THESIS_JOINT_INERTIA, AutoDisk, AutoStrip, SynthesisConfig
-
-    base = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
-    lo = np.array([j.limits.position_deg[0] for j in robot.joints[:2]])
-    hi = np.array([j.limits.position_deg[1] for j in robot.joints[:2]])
-    vel = [float(j.limits.velocity) for j in robot.joints[:2]]
-    torque = [float(t) / 3.0 for t in robot.torque_limits[:2]]
-    weights = base.weights.model_copy(
-        update={
-            "e_position_deg": tuple(float(x) for x in np.maximum(np.abs(lo), np.abs(hi))),
-            "e_integral_deg": tuple(float(x) for x in hi - lo),
-            "e_velocity": tuple(vel),
-            "e_torque": tuple(torque),
-            "e_input": tuple(torque),
-        }
-    )
-    strip = base.region
-    pio, ruio = base.pio.region, base.ruio.region
-    return base.model_copy(
-        update={
-            "weights": weights,
-            "region": AutoStrip(
-                alpha=strip.alpha, beta_max=strip.beta, stiffness_of=THESIS_JOINT_INERTIA
-            ),
-            "pio": base.pio.model_copy(update={"region": AutoDisk(sigma=pio.sigma, r_min=pio.r)}),
-            "ruio": base.ruio.model_copy(
-                update={"region": AutoDisk(sigma=ruio.sigma, r_min=ruio.r)}
-            ),
-        }
-    )
-
-
-def synthesis_config(path: str | Path | None, robot: RobotConfig) -> SynthesisConfig:
-    """The synthesis config a command uses: the file given, else the thesis's on the thesis
-    robot and :func:`synthesis_for_robot` on any other."""
-    from tiago_ftc.config.models import SynthesisConfig
-
-    if path is not None:
-        return load_config(path, SynthesisConfig)
-    if robot.name == THESIS_ROBOT:
-        return load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
-    return synthesis_for_robot(robot)

@@ -1,0 +1,97 @@
+"""The synthesis config of a robot that has none of its own: the thesis's method, adapted."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tiago_ftc.config.models import (
+    THESIS_JOINT_INERTIA,
+    AutoDisk,
+    AutoStrip,
+    RobotConfig,
+    SynthesisConfig,
+)
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.takagi_sugeno.descriptor import one_step_errors
+from tiago_ftc.takagi_sugeno.model import build_ts_model
+
+__all__ = [
+    "THESIS_ROBOT",
+    "SAMPLE_TIMES",
+    "STEP_ERROR_BOUND",
+    "synthesis_for_robot",
+    "sample_time_for",
+]
+
+#: The thesis's robot: the one ``configs/synthesis/thesis.yaml`` was tuned for.
+THESIS_ROBOT = "tiago_head"
+#: Sample times a robot-derived config chooses from, s (the thesis's first).
+SAMPLE_TIMES = (0.01, 0.005, 0.002, 0.001)
+#: The largest RMS relative one-step error of the standard TS form a sample time may give (the
+#: thesis head's is 0.9 % at 10 ms; NAO's 3.0 %).
+STEP_ERROR_BOUND = 0.035
+
+
+def sample_time_for(dyn: HeadDynamics, base_ts: float) -> float:
+    """The largest of :data:`SAMPLE_TIMES` (at most ``base_ts``) at which the frozen-premise
+    step of the TS model stays within :data:`STEP_ERROR_BOUND` of the nonlinear step.
+
+    The one-step error relative to the step is about proportional to the sample time (the
+    error is O(Ts²), the step O(Ts)), so it is measured once at ``base_ts`` and scaled: a head
+    whose dynamics are fast for the thesis's 10 ms (a light Dynamixel pan–tilt: 14 %) gets a
+    faster loop.
+    """
+    err = one_step_errors(build_ts_model(dyn, base_ts, "exact"), n_samples=40)["standard"]
+    rms = err["rms_rel"]
+    if not np.isfinite(rms):
+        return base_ts
+    for ts in SAMPLE_TIMES:
+        if ts <= base_ts + 1e-12 and rms * ts / base_ts <= STEP_ERROR_BOUND:
+            return ts
+    return SAMPLE_TIMES[-1]
+
+
+def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisConfig:
+    """The synthesis config for a robot without one of its own (docs/synthesis.md).
+
+    ``base`` is the thesis's (``configs/synthesis/thesis.yaml``): its Apkarian filter,
+    integral convention, LQR weights ρ and variants are kept; what depends on the robot is
+    taken from it: the Bryson bounds from its limits, as the thesis's are from the TIAGo's (ē_θ
+    the largest |position limit|, ē_I the joint's range, ē_θ̇ its velocity limit, ē_τ and ē_u a
+    third of its torque limit: 75°, 150°, 3 rad/s and 1 N·m on the thesis head), the sample
+    time from its dynamics (:func:`sample_time_for`), and every region ``auto`` around the
+    thesis's targets (the tightest that verifies on this robot; on a head lighter than the
+    thesis's the strip's target is widened to keep the thesis's closed-loop stiffness,
+    :meth:`AutoStrip.target_for`). On the thesis head everything but the regions is the
+    thesis's own.
+    """
+    lo = np.array([j.limits.position_deg[0] for j in robot.joints[:2]])
+    hi = np.array([j.limits.position_deg[1] for j in robot.joints[:2]])
+    vel = [float(j.limits.velocity) for j in robot.joints[:2]]
+    torque = [float(t) / 3.0 for t in robot.torque_limits[:2]]
+    weights = base.weights.model_copy(
+        update={
+            "e_position_deg": tuple(float(x) for x in np.maximum(np.abs(lo), np.abs(hi))),
+            "e_integral_deg": tuple(float(x) for x in hi - lo),
+            "e_velocity": tuple(vel),
+            "e_torque": tuple(torque),
+            "e_input": tuple(torque),
+        }
+    )
+    ts = base.ts
+    if robot.name != THESIS_ROBOT:
+        ts = sample_time_for(HeadDynamics.from_config(robot), base.ts)
+    strip, pio, ruio = base.region.target, base.pio.region, base.ruio.region
+    return base.model_copy(
+        update={
+            "ts": ts,
+            "weights": weights,
+            "region": AutoStrip(
+                alpha=strip.alpha, beta_max=strip.beta, stiffness_of=THESIS_JOINT_INERTIA
+            ),
+            "pio": base.pio.model_copy(update={"region": AutoDisk(sigma=pio.sigma, r_min=pio.r)}),
+            "ruio": base.ruio.model_copy(
+                update={"region": AutoDisk(sigma=ruio.sigma, r_min=ruio.r)}
+            ),
+        }
+    )
