@@ -445,7 +445,9 @@ def test_numerical_failure_is_not_called_infeasible(monkeypatch, ts_exact, synth
     from tiago_ftc.synthesis import lmi
 
     monkeypatch.setattr(
-        lmi.LMIProblem, "_run", lambda self, cons, opts, objective=None: ("solver_error", 0.0, None)
+        lmi.LMIProblem,
+        "_run",
+        lambda self, cons, opts, objective=None, prob=None: ("solver_error", 0.0, None),
     )
     aug = augment_pdc(ts_exact, synth_cfg.psi_value, True)
     with pytest.raises(NumericalError) as exc:
