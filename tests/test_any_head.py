@@ -319,3 +319,24 @@ def test_a_fast_head_gets_a_faster_loop():
     assert sample_time_for(HeadDynamics.default(), 0.01) == 0.01
     pr2 = HeadDynamics.from_config(load_robot(CONFIG_ROOT / "robot" / "heads" / "pr2.yaml"))
     assert sample_time_for(pr2, 0.01) == 0.01
+
+
+@pytest.mark.parametrize(
+    "head,joints",
+    [
+        ("tiago", "head_1_joint,head_2_joint"),
+        ("pr2", "head_pan_joint,head_tilt_joint"),
+        ("romeo", "NeckYaw,NeckPitch"),  # HeadPitch, further down the chain, stays locked
+        ("icub", "neck_pitch,neck_yaw"),  # a tilt–pan neck: the chain's order
+        ("nao", "HeadYaw,HeadPitch"),
+        ("dynamixel_pantilt", "pan_joint,tilt_joint"),  # its only two movable joints
+    ],
+)
+def test_a_whole_robot_urdf_finds_its_head_joints_by_name(head, joints):
+    """``--robot whole_robot.urdf`` with no YAML: the head/neck joints named pan/yaw and
+    tilt/pitch, nearest to each other in one chain, in the chain's order."""
+    rob = load_robot(CONFIG_ROOT / "robot" / "heads" / f"{head}.urdf")
+    assert rob.source.endswith(f"#{joints}")
+    assert rob == load_robot(CONFIG_ROOT / "robot" / "heads" / f"{head}.yaml").model_copy(
+        update={"name": rob.name, "source": rob.source}
+    )

@@ -18,6 +18,7 @@ What the loader assumes, and does:
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -278,9 +279,12 @@ def _pick_joints(robot, path: Path, names: tuple[str, str] | None) -> tuple[Any,
             names = HEAD_JOINTS
         elif len(movable) == 2:
             names = (movable[0], movable[1])
+        elif (named := _head_by_name(robot, movable)) is not None:
+            names = named
         else:
             raise ConfigError(
-                f"cannot tell the head joints: no {HEAD_JOINTS[0]}/{HEAD_JOINTS[1]} and "
+                f"cannot tell the head joints: no {HEAD_JOINTS[0]}/{HEAD_JOINTS[1]}, no "
+                "head/neck joint pair named pan/yaw and tilt/pitch, and "
                 f"{len(movable)} movable joints ({', '.join(movable) or 'none'}); name them with "
                 "a robot YAML 'urdf: {path: ..., joints: [PAN, TILT]}'",
                 file=str(path),
@@ -307,6 +311,36 @@ def _pick_joints(robot, path: Path, names: tuple[str, str] | None) -> tuple[Any,
             )
         out.append(joints[n])
     return out[0], out[1]
+
+
+_YAW = re.compile(r"pan|yaw", re.IGNORECASE)
+_PITCH = re.compile(r"tilt|pitch", re.IGNORECASE)
+_HEAD = re.compile(r"head|neck", re.IGNORECASE)
+
+
+def _head_by_name(robot, movable: list[str]) -> tuple[str, str] | None:
+    """The head joints of a whole robot from their names: among the movable joints named
+    head… or neck…, the first pan/yaw joint of the chain and the pitch/tilt joint nearest to
+    it in the same chain (a descendant first), in the chain's order; None when there is no such
+    pair (the caller says so). PR2's head_pan/head_tilt, NAO's HeadYaw/HeadPitch, Romeo's
+    NeckYaw/NeckPitch (not HeadPitch, further down), iCub's neck_pitch/neck_yaw."""
+    joints = {j.name: j for j in robot.robot.joints}
+    head = [n for n in movable if _HEAD.search(n)]
+
+    def chain(name: str) -> list[str]:
+        return [j.name for j in _path_to(robot, joints[name].child)]
+
+    yaws = sorted((n for n in head if _YAW.search(n)), key=lambda n: len(chain(n)))
+    pitches = [n for n in head if _PITCH.search(n) and not _YAW.search(n)]
+    for yaw in yaws:
+        up = chain(yaw)
+        related = [p for p in pitches if yaw in chain(p) or p in up]
+        if not related:
+            continue
+        # the nearest in the chain, a descendant before an ancestor at the same distance
+        best = min(related, key=lambda p: (abs(len(chain(p)) - len(up)), p in up))
+        return (yaw, best) if yaw in chain(best) else (best, yaw)
+    return None
 
 
 def _path_to(robot, link: str) -> list:

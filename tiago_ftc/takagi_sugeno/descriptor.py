@@ -91,7 +91,8 @@ def one_step_errors(model: TSModel, n_samples: int = 100, seed: int = 0, n_sub: 
             left_out += 1
             continue
         Ad, Bd = model.blend(h, discrete=True)
-        size = max(float(np.linalg.norm(exact - x)), 1e-300)
+        with np.errstate(all="ignore"):
+            size = max(float(np.linalg.norm(exact - x)), 1e-300)
         steps = {
             "standard": Ad @ x + Bd @ u,
             "descriptor": descriptor_step(model.dyn, x, u, model.ts),
