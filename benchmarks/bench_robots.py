@@ -8,7 +8,7 @@ runs it, with no config edit:
 1. ``tiago-ftc model --robot HEAD --json``: premises and rules of the standard and descriptor
    forms;
 2. ``tiago-ftc synthesize --robot HEAD --variant all --json`` into a fresh folder: exit code,
-   wall and CPU time, the automatic regions chosen (strip β of the integral and no-integral
+   wall time, the sample time, the automatic regions chosen (strip β of the integral and no-integral
    models, PI-observer disk radius);
 3. when it verified, ``tiago-ftc simulate --robot HEAD --controller complete-pio`` on the
    thesis's mass-on-top scenario with its reference fitted to 80 % of the head's limits
@@ -24,7 +24,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import resource
 import subprocess
 import sys
 import time
@@ -46,39 +45,38 @@ def _probe() -> float:
     return time.perf_counter() - t
 
 
-def _cli(args: list[str], env: dict) -> tuple[int, dict | None, float, float]:
-    """Run the CLI; (exit code, its JSON or None, wall s, CPU s of it and its children)."""
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+def _cli(args: list[str], env: dict) -> tuple[int, dict | None, float]:
+    """Run the CLI; (exit code, its JSON or None, wall s)."""
     t = time.perf_counter()
     p = subprocess.run([*CLI, *args], capture_output=True, text=True, env=env, cwd=ROOT)
     wall = time.perf_counter() - t
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     try:
         out = json.loads(p.stdout) if p.stdout.strip() else None
     except json.JSONDecodeError:
         out = None
-    return p.returncode, out, wall, cpu
+    return p.returncode, out, wall
 
 
 def bench_head(head: str, out: Path, env: dict) -> dict:
     robot = HEADS / f"{head}.yaml"
     row: dict = {"head": head}
-    _, model, _, _ = _cli(["model", "--robot", str(robot), "--json"], env)
+    _, model, _ = _cli(["model", "--robot", str(robot), "--json"], env)
     row["rules_standard"] = model["forms"]["standard"]["rules"]
     row["rules_descriptor"] = model["forms"]["descriptor"]["rules"]
     row["nonphysical_vertices"] = len(model["nonphysical_rules"])
     row["probe_s"] = _probe()
     folder = out / head
-    rc, syn, wall, cpu = _cli(
+    rc, syn, wall = _cli(
         ["synthesize", "--robot", str(robot), "--variant", "all", "--out", str(folder), "--json"],
         env,
     )
-    row |= {"synthesize_exit": rc, "synthesis_wall_s": wall, "synthesis_cpu_s": cpu}
+    row |= {"synthesize_exit": rc, "synthesis_wall_s": wall}
     if rc != 0 or syn is None:
         summary = next(folder.glob("synthesis/*/summary.json"), None)
         row["failures"] = json.loads(summary.read_text())["failures"] if summary else syn
         return row
+    summary = json.loads(next(folder.glob("synthesis/*/summary.json")).read_text())
+    row["ts_ms"] = 1e3 * summary["resolved_config"]["synthesis"]["ts"]
     regions = syn.get("regions", {})
     row["beta_integral"] = regions.get("weighted-bryson", {}).get("chosen")
     row["beta_no_integral"] = regions.get("no-integral", {}).get("chosen")
@@ -89,7 +87,7 @@ def bench_head(head: str, out: Path, env: dict) -> dict:
     scenario["reference"]["fit_to_limits"] = 0.8
     path = folder / "mass-on-top-fitted.yaml"
     path.write_text(yaml.safe_dump(scenario))
-    rc, sim, _, _ = _cli(
+    rc, sim, _ = _cli(
         [
             "simulate",
             "--robot",
@@ -115,9 +113,9 @@ def bench_head(head: str, out: Path, env: dict) -> dict:
 
 def table(rows: list[dict]) -> str:
     head = (
-        "| head | rules (standard / descriptor) | synthesize | strip β (integral / none) | "
-        "PIO disk r | synthesis wall / CPU [s] | probe [s] | complete-pio MSE θ1 / θ2 [deg²] | "
-        "limits held |\n|---|---|---|---|---|---|---|---|---|\n"
+        "| head | rules (standard / descriptor) | Ts [ms] | synthesize | strip β (integral / none) "
+        "| PIO disk r | synthesis wall [s] | probe [s] | complete-pio MSE θ1 / θ2 [deg²] | "
+        "limits held |\n|---|---|---|---|---|---|---|---|---|---|\n"
     )
     lines = []
     for r in rows:
@@ -129,9 +127,10 @@ def table(rows: list[dict]) -> str:
         mse = r.get("mse_deg2")
         lines.append(
             f"| {r['head']} | {r['rules_standard']} / {r['rules_descriptor']} | "
+            f"{f(r.get('ts_ms'), '{:g}')} | "
             f"{'verified' if ok else 'exit ' + str(r['synthesize_exit'])} | "
             f"{f(r.get('beta_integral'))} / {f(r.get('beta_no_integral'))} | "
-            f"{f(r.get('pio_r'))} | {r['synthesis_wall_s']:.0f} / {r['synthesis_cpu_s']:.0f} | "
+            f"{f(r.get('pio_r'))} | {r['synthesis_wall_s']:.0f} | "
             f"{r['probe_s']:.2f} | "
             f"{'—' if mse is None else f'{mse[0]:.3g} / {mse[1]:.3g}'} | "
             f"{'—' if mse is None else ('yes' if r.get('limits_ok') else 'no')} |"
