@@ -1,4 +1,4 @@
-"""Benchmark: nanoseconds per ``tftc_step`` of the exported C controller (SPEC §16).
+"""Benchmark: nanoseconds per ``tftc_step`` of the exported C controller (docs/deploy.md).
 
 Run with ``make bench``. Synthesises into a temporary folder, exports ``complete`` and
 ``complete-pio``, builds them with the strict flags and runs ``build/bench`` (200,000 steps,

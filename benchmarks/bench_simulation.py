@@ -1,7 +1,7 @@
 """Benchmark: µs per closed-loop step and runs per second for each controller (60 s runs),
 beside a plain SciPy ``solve_ivp`` loop of the same plant in the same process.
 
-Run with ``make bench``. Targets (SPEC, issue): a 60 s ``complete-pio`` run ≤ 50 ms of
+Run with ``make bench``. Targets: a 60 s ``complete-pio`` run ≤ 50 ms of
 simulation wall time (≤ 8 µs per step) after compilation and ≥ 30× faster than solve_ivp.
 """
 
@@ -31,7 +31,7 @@ REPEATS = 5
 
 
 def _closed_form_plant(dyn: HeadDynamics):
-    """NumPy closed forms of SPEC §2.3, parameters read off the derived model.
+    """NumPy closed forms of docs/model.md, parameters read off the derived model.
 
     Returns ``(rhs, gravity)``: ``rhs(x, tau, mag)`` for a vertical force of ``mag`` N at COG2
     (φ = 0, which loads the tilt joint only) and ``gravity(theta2) -> G2``.
@@ -90,7 +90,7 @@ def main() -> None:
         for n in ("complete", "complete-pio", "no-integral", "pid")
         for b in ("compiled", "vm")
     ]
-    # the whole hardware chain (SPEC §17: sensors, latency, MX-64 servo) beside the ideal loop
+    # the whole hardware chain (docs/simulation.md: sensors, latency, MX-64 servo) beside the ideal loop
     cases += [
         (n, "compiled", load_scenario("mass-on-top-hw")) for n in ("complete", "complete-pio")
     ]

@@ -1,5 +1,5 @@
 """Benchmark: sweep throughput against the compute floor, the 10,000-run sweep, and the cold and
-warm thesis pipeline (``make run``), SPEC §18.
+warm thesis pipeline (``make run``), docs/performance.md.
 
 - **Floor**: runs × single-run loop time ÷ cores, the single-run loop time measured here, in
   this process, as the mean of the compiled horizon call over 20 of the sweep's own runs (warm,

@@ -6,7 +6,7 @@ robot: ../configs/robot/tiago_head.yaml          # relative to this file
 synthesis: ../configs/synthesis/thesis.yaml
 seed: 0                                          # seed of the measurement noise (none by default)
 duration: null                                   # s; null = each scenario's own duration
-runs:                                            # the thesis's reading (-pose) beside ours (SPEC §14)
+runs:                                            # the thesis's reading (-pose) beside ours (docs/fidelity.md)
   - scenario: no-fault
     controllers: &tracking [complete-pose, complete-literal-pose, no-integral-pose, pid-pose,
                             complete, complete-literal, no-integral, pid, complete-pio]
@@ -16,7 +16,7 @@ runs:                                            # the thesis's reading (-pose) 
     controllers: *tracking
   - scenario: step
     controllers: [tuning-stable, tuning-identity-lqr, tuning-bryson, tuning-weighted-bryson]
-  # The hardware chain (SPEC §17): MX-64 encoders, velocity register, one sample of latency and
+  # The hardware chain (docs/simulation.md): MX-64 encoders, velocity register, one sample of latency and
   # the servo (quantised current, torque map, friction); then the ablation under the mass, one
   # effect at a time (the servo also without friction feed-forward and uncompensated).
   - scenario: no-fault-hw
@@ -38,7 +38,7 @@ runs:                                            # the thesis's reading (-pose) 
     controllers: [complete-pio, complete]
   - scenario: mass-on-top-hw-servo-raw
     controllers: [complete-pio, complete]
-  # Structural mismatch (SPEC §15): designed on the thesis model, run on the published TIAGo head
+  # Structural mismatch (docs/robots.md): designed on the thesis model, run on the published TIAGo head
   # (URDF: off-axis COM, products of inertia, camera lumped in); runs named <controller>@<plant>.
   - scenario: no-fault
     controllers: &mismatch [complete, complete-pio, pid]
@@ -53,7 +53,7 @@ runs:                                            # the thesis's reading (-pose) 
 report:
   thesis_comparison: true          # these scenarios are the thesis's: its numbers go beside ours
   thesis_controller: complete-pose # our run of the thesis's scheme, in the thesis's reading
-  trajectory_controller: complete  # our reading: velocity feed-forward, the γ-optimal design of SPEC §5.2
+  trajectory_controller: complete  # our reading: velocity feed-forward, the γ-optimal design of docs/synthesis.md
   literal_controller: complete-literal   # eqs. 4.10 and 5.10 as printed (per-sample integral, literal RUIO direction)
   candidate_controller: complete-pio
   baseline_controller: pid-pose    # the robot's stock loop with position set-points

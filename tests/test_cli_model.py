@@ -1,4 +1,4 @@
-"""``tiago-ftc model``: JSON keys and values of SPEC §12.2."""
+"""``tiago-ftc model``: JSON keys and values of docs/architecture.md."""
 
 from __future__ import annotations
 

@@ -385,7 +385,7 @@ def _independent_flags(d: pd.DataFrame, robot: RobotConfig, lower, upper, z) -> 
 
 @pytest.mark.slow
 def test_every_runs_limit_flags_agree_with_its_samples(thesis_batch):
-    """The sidecar's ``limits`` is what the run's own CSV says (SPEC §14)."""
+    """The sidecar's ``limits`` is what the run's own CSV says (docs/fidelity.md)."""
     from tiago_ftc.pipeline.synthesis_store import load_synthesis
 
     _, out, js = thesis_batch

@@ -1,4 +1,4 @@
-"""tiago-ftc export (SPEC §16): the C controller equals the simulated one, builds strictly."""
+"""tiago-ftc export (docs/deploy.md): the C controller equals the simulated one, builds strictly."""
 
 from __future__ import annotations
 

@@ -35,7 +35,7 @@ def test_closed_forms_of_spec(dyn):
 
 
 def test_bias_matches_corrected_coriolis_terms(dyn):
-    """θ̈1 = (τ1 + 2 C21 θ̇1 θ̇2)/M11 and θ̈2 = (τ2 − C21 θ̇1² − G2)/M22 (SPEC §2.3)."""
+    """θ̈1 = (τ1 + 2 C21 θ̇1 θ̇2)/M11 and θ̈2 = (τ2 − C21 θ̇1² − G2)/M22 (docs/model.md)."""
     rng = np.random.default_rng(3)
     k = I2[1, 1] - I2[0, 0] + m2 * L**2
     for _ in range(50):

@@ -1,4 +1,4 @@
-"""The MX-64 servo inside the loop (SPEC §17): symbolic twins against the NumPy actuator model,
+"""The MX-64 servo inside the loop (docs/simulation.md): symbolic twins against the NumPy actuator model,
 the current command the loop logs, the torque the plant feels, friction scale and stiffness."""
 
 from __future__ import annotations

@@ -37,7 +37,7 @@ def _dare_gain(A, B, Q, R):
 
 
 def test_lmi_lqr_equals_dare_on_a_tiago_vertex(ts_exact, synth_cfg):
-    """Single vertex, no region, trace objective → the DARE gain (SPEC §5.4)."""
+    """Single vertex, no region, trace objective → the DARE gain (docs/synthesis.md)."""
     aug = augment_pdc(ts_exact, synth_cfg.psi_value, integral=False)
     S, S_u = pdc_scaling(synth_cfg.weights, integral=False)
     A = np.diag(1 / S) @ aug.A[3] @ np.diag(S)
@@ -103,7 +103,7 @@ def test_ruio_matrices_are_consistent(result):
 
 
 def test_rule_dependent_directions_cannot_be_decoupled(ts_exact):
-    """C e1 = 0 forces T e1 = e1 while the R_i differ in their first entry (SPEC §6)."""
+    """C e1 = 0 forces T e1 = e1 while the R_i differ in their first entry (docs/synthesis.md)."""
     _, R_rules = ruio_fault_directions(ts_exact)
     D = np.hstack(list(R_rules))  # (4, n_rules)
     assert np.linalg.matrix_rank(D) == 2
@@ -338,7 +338,7 @@ def test_shared_synthesis_cache_seeds_a_new_results_folder(tmp_path, monkeypatch
 
 
 def test_every_ruio_direction_is_synthesised(result):
-    """tilt and literal decouple exactly; rule-dependent is a least-squares residual (SPEC §14)."""
+    """tilt and literal decouple exactly; rule-dependent is a least-squares residual (docs/fidelity.md)."""
     assert result.default_ruio == "ruio-tilt" and result.ruio is result.observers["ruio-tilt"]
     tilt, lit = result.observers["ruio-tilt"], result.observers["ruio-literal"]
     b22 = result.ts_model.Bd[:, 1, 1].mean()
@@ -395,7 +395,7 @@ def test_fault_along_the_decoupled_direction_leaves_the_estimate_unchanged(resul
 
 
 def test_a_pan_fault_cannot_be_decoupled(ts_exact, synth_cfg):
-    """Why pan faults are estimated, not decoupled (SPEC §14).
+    """Why pan faults are estimated, not decoupled (docs/fidelity.md).
 
     A pan torque enters the discrete model along the first column of B_i (θ̇1 and, through the
     hold, θ1). Decoupling it leaves T A_i with an eigenvalue at z ≈ −1 (the ZOH sampling zero

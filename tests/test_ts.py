@@ -124,7 +124,7 @@ def test_augmented_models(ts_exact):
     assert R_bar[0, 0] == pytest.approx(ts_exact.Bd[:, 0, 0].mean())
     A_a, B_a, C_a = pi_observer_model(ts_exact)
     assert A_a.shape == (4, 6, 6) and C_a.shape == (3, 6)
-    # (A_a, C_a) is observable although θ̇1 is not measured (SPEC §7).
+    # (A_a, C_a) is observable although θ̇1 is not measured (docs/synthesis.md).
     for Ai in A_a:
         O = np.vstack([C_a @ np.linalg.matrix_power(Ai, k) for k in range(6)])
         assert np.linalg.matrix_rank(O) == 6

@@ -1,4 +1,4 @@
-"""Robots from URDF (SPEC §15): loader, lumping, dynamics against Pinocchio, exact TS, errors."""
+"""Robots from URDF (docs/robots.md): loader, lumping, dynamics against Pinocchio, exact TS, errors."""
 
 from __future__ import annotations
 

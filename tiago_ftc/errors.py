@@ -1,4 +1,4 @@
-"""The project's exception hierarchy; the CLI maps each class to an exit code (SPEC §12.2)."""
+"""The project's exception hierarchy; the CLI maps each class to an exit code (docs/architecture.md)."""
 
 from __future__ import annotations
 
@@ -60,7 +60,7 @@ class ConfigError(TiagoFtcError):
 
 
 class ModelStructureError(TiagoFtcError):
-    """The robot chain does not have the structure the TS model of SPEC §4 assumes."""
+    """The robot chain does not have the structure the TS model of docs/model.md assumes."""
 
     exit_code = 2
 

@@ -1,5 +1,5 @@
 # 'complete-pio' with a first-order low-pass (τ = 0.05 s) on the fault estimate, against the quantisation and
-# velocity-register noise of the hardware chain (SPEC §17, docs/simulation.md).
+# velocity-register noise of the hardware chain (docs/simulation.md).
 name: complete-pio-lowpass
 law: pdc
 variant: weighted-bryson

@@ -1,5 +1,5 @@
 # The project's scheme: as 'complete' with the TS PI observer estimating dtheta1 and both
-# joint fault torques (SPEC §7).
+# joint fault torques (docs/synthesis.md).
 name: complete-pio
 law: pdc
 variant: weighted-bryson

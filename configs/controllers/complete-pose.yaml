@@ -1,10 +1,10 @@
-# 'complete' in the thesis's reading of the reference (SPEC §14): desired poses injected as equilibria.
-# The thesis's scheme (SPEC §8): PDC + integral + Apkarian, RUIO-TS, reference-control estimator,
+# 'complete' in the thesis's reading of the reference (docs/fidelity.md): desired poses injected as equilibria.
+# The thesis's scheme (docs/simulation.md): PDC + integral + Apkarian, RUIO-TS, reference-control estimator,
 # active compensation of gravity and fault.
 name: complete-pose
 law: pdc
 variant: weighted-bryson-printed      # eq. 4.6 as printed: the analytic centre of the LMIs (docs/fidelity.md)
-observer: ruio-tilt                 # R = [0, B22, 0, 0]ᵀ: rejects every tilt load exactly (SPEC §14)
+observer: ruio-tilt                 # R = [0, B22, 0, 0]ᵀ: rejects every tilt load exactly (docs/fidelity.md)
 estimator: reference
 compensate_gravity: true
 compensate_fault: true

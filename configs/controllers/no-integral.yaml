@@ -2,7 +2,7 @@
 name: no-integral
 law: pdc
 variant: no-integral
-observer: ruio-tilt                 # R = [0, B22, 0, 0]ᵀ: rejects every tilt load exactly (SPEC §14)
+observer: ruio-tilt                 # R = [0, B22, 0, 0]ᵀ: rejects every tilt load exactly (docs/fidelity.md)
 estimator: reference
 compensate_gravity: true
 compensate_fault: true

@@ -1,4 +1,4 @@
-# 'pid' in the thesis's reading of the reference (SPEC §14): position set-points only, the D term acts on −θ̇.
+# 'pid' in the thesis's reading of the reference (docs/fidelity.md): position set-points only, the D term acts on −θ̇.
 # The robot's stock joint position loop (thesis Table 7.3): a PD per joint in Dynamixel units,
 # dtheta1 from the RUIO-TS, gravity compensated so that it tracks without fault.
 name: pid-pose
@@ -8,7 +8,7 @@ observer: ruio
 estimator: none
 compensate_gravity: true
 compensate_fault: false
-reference: pose                    # position set-points only: the D term acts on −θ̂̇ (SPEC §14)
+reference: pose                    # position set-points only: the D term acts on −θ̂̇ (docs/fidelity.md)
 pd:
   P: [1.0, 5.0]                    # register units, pan and tilt (Table 7.3)
   I: [0.0, 0.0]

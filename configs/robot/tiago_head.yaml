@@ -1,4 +1,4 @@
-# TIAGo head: 2R pan–tilt unit (thesis §3.1, Tables 3.2 and 3.3; SPEC §2).
+# TIAGo head: 2R pan–tilt unit (thesis §3.1, Tables 3.2 and 3.3; docs/model.md).
 # Modified DH (Craig): T_{i-1,i} = RotX(alpha) TransX(a) RotZ(theta_i + offset) TransZ(d).
 name: tiago_head
 gravity: [0.0, 0.0, -9.8]        # m/s², base frame; the thesis uses g = 9.8
@@ -24,5 +24,5 @@ joints:
     limits:
       position_deg: [-60.0, 45.0]  # deg, Table 3.3 (minus sign restored)
       velocity: 3.0                # rad/s, Table 3.3
-fault_point: {link: -1, point: com}  # the external force acts at COG2 (SPEC §2.4)
+fault_point: {link: -1, point: com}  # the external force acts at COG2 (docs/model.md)
 fault_axis: x                    # phi leans the force about the base x-axis: F = |F|(0, sin phi, -cos phi)

@@ -1,5 +1,5 @@
 # The public TIAGo head (PAL Robotics tiago_description, Apache-2.0) read from its URDF
-# (SPEC §15): off-axis tilt COM, products of inertia, the front camera lumped into the tilt body.
+# (docs/robots.md): off-axis tilt COM, products of inertia, the front camera lumped into the tilt body.
 # Limits and torque limits come from the URDF (efforts 5.197 / 2.77 N·m); override them here.
 name: tiago_head_urdf
 urdf:

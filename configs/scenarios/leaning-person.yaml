@@ -1,4 +1,4 @@
-# A person leaning on the head (SPEC §17): a recorded-style force profile from a table,
+# A person leaning on the head (docs/simulation.md): a recorded-style force profile from a table,
 # data/faults/leaning_person.csv (generated, seeded: scripts/make_leaning_profile.py).
 name: leaning-person
 description: Force and lean angle from a table (t, force, phi_deg), interpolated at the RK4 stage times.

@@ -1,4 +1,4 @@
-# Ablation (SPEC §17): Scenario I with one effect of the hardware chain, encoder.
+# Ablation (docs/simulation.md): Scenario I with one effect of the hardware chain, encoder.
 name: mass-on-top-hw-encoder
 description: Mass on top with only the encoder effect of the hardware chain.
 duration: 60.0

@@ -1,4 +1,4 @@
-# Ablation (SPEC §17): Scenario I with one effect of the hardware chain, latency.
+# Ablation (docs/simulation.md): Scenario I with one effect of the hardware chain, latency.
 name: mass-on-top-hw-latency
 description: Mass on top with only the latency effect of the hardware chain.
 duration: 60.0

@@ -1,4 +1,4 @@
-# Ablation (SPEC §17): Scenario I with one effect of the hardware chain, register.
+# Ablation (docs/simulation.md): Scenario I with one effect of the hardware chain, register.
 name: mass-on-top-hw-register
 description: Mass on top with only the register effect of the hardware chain.
 duration: 60.0

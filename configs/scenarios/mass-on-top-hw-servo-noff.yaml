@@ -1,4 +1,4 @@
-# Ablation (SPEC §17): Scenario I with one effect of the hardware chain: the servo alone, inverse torque map without the friction feed-forward.
+# Ablation (docs/simulation.md): Scenario I with one effect of the hardware chain: the servo alone, inverse torque map without the friction feed-forward.
 name: mass-on-top-hw-servo-noff
 description: Mass on top with the servo alone, inverse torque map without the friction feed-forward.
 duration: 60.0

@@ -1,4 +1,4 @@
-# Ablation (SPEC §17): Scenario I with one effect of the hardware chain: the servo alone, driven through the datasheet's linear constant (no compensation).
+# Ablation (docs/simulation.md): Scenario I with one effect of the hardware chain: the servo alone, driven through the datasheet's linear constant (no compensation).
 name: mass-on-top-hw-servo-raw
 description: Mass on top with the servo alone, driven through the datasheet's linear constant (no compensation).
 duration: 60.0

@@ -1,4 +1,4 @@
-# Ablation (SPEC §17): Scenario I with one effect of the hardware chain: the servo alone, compensated through the identified model (thesis §8.3).
+# Ablation (docs/simulation.md): Scenario I with one effect of the hardware chain: the servo alone, compensated through the identified model (thesis §8.3).
 name: mass-on-top-hw-servo
 description: Mass on top with the servo alone, compensated through the identified model (thesis §8.3).
 duration: 60.0

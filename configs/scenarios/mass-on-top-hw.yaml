@@ -1,4 +1,4 @@
-# Scenario I through the whole hardware chain (SPEC §17): MX-64 encoders (4096 counts
+# Scenario I through the whole hardware chain (docs/simulation.md): MX-64 encoders (4096 counts
 # per revolution), the Present Velocity register (0.229 rpm units) for the measured tilt
 # velocity, and one sample between measurement and applied torque. And the MX-64 itself: the
 # law's torque becomes a quantised Goal Current through the identified model, and the plant feels

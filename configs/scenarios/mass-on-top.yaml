@@ -1,7 +1,7 @@
 # Scenario I (thesis §7.3): a mass placed on top of the head.
 name: mass-on-top
 description: 0.5 kg on COG2 from 10 s to 50 s, raised-cosine edges of 1 s.
-duration: 60.0                     # s (SPEC §9)
+duration: 60.0                     # s (docs/simulation.md)
 reference:
   kind: sine
   sine:

@@ -1,8 +1,8 @@
-# 'no-fault' through the whole hardware chain (SPEC §17): MX-64 encoders, the
+# 'no-fault' through the whole hardware chain (docs/simulation.md): MX-64 encoders, the
 # velocity register, one sample of latency and the servo itself (docs/simulation.md).
 name: no-fault-hw
 description: Tracking of the thesis trajectories, F = 0.
-duration: 60.0                     # s; the thesis does not state it (SPEC §9)
+duration: 60.0                     # s; the thesis does not state it (docs/simulation.md)
 reference:
   kind: sine
   sine:

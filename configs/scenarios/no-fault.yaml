@@ -1,7 +1,7 @@
 # Thesis §7.3 reference trajectories without any external force.
 name: no-fault
 description: Tracking of the thesis trajectories, F = 0.
-duration: 60.0                     # s; the thesis does not state it (SPEC §9)
+duration: 60.0                     # s; the thesis does not state it (docs/simulation.md)
 reference:
   kind: sine
   sine:

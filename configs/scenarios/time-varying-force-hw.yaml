@@ -1,4 +1,4 @@
-# 'time-varying-force' through the whole hardware chain (SPEC §17): MX-64 encoders, the
+# 'time-varying-force' through the whole hardware chain (docs/simulation.md): MX-64 encoders, the
 # velocity register, one sample of latency and the servo itself (docs/simulation.md).
 name: time-varying-force-hw
 description: "|F| = 0.05 (t-20) + 3 sin(t-20)/(t-20) N for t >= 20 s, phi = 45° sin(0.17 t)."

@@ -1,7 +1,7 @@
-# Synthesis of the thesis's designs (SPEC §5–§7, thesis Tables 7.1, eq. 7.4).
+# Synthesis of the thesis's designs (docs/synthesis.md, thesis Tables 7.1, eq. 7.4).
 ts: 0.01                 # s, sample time (thesis §7: Ts = 10 ms)
-premises: exact          # exact: zeta1 = 1/M11, zeta2 = C21*dtheta1 (SPEC §4); thesis: z1 = M11
-integral: time           # x_I⁺ = x_I + Ts·(θ − θ_des): Σ e·Ts, the scale of Table 7.2 (SPEC §14); sample = eq. 4.10 as printed
+premises: exact          # exact: zeta1 = 1/M11, zeta2 = C21*dtheta1 (docs/model.md); thesis: z1 = M11
+integral: time           # x_I⁺ = x_I + Ts·(θ − θ_des): Σ e·Ts, the scale of Table 7.2 (docs/fidelity.md); sample = eq. 4.10 as printed
 psi: null                # 1/s, Apkarian filter gain; null = 1/ts (one-sample delay; thesis: psi <= 1/Ts)
 weights:                 # Bryson-style weights, thesis Table 7.1; Q_ii = rho_i / e_i**exponent
   e_integral_deg: [150.0, 105.0]   # deg (deg·s with integral: time; converted to rad), x_I: each joint's full range
@@ -14,7 +14,7 @@ weights:                 # Bryson-style weights, thesis Table 7.1; Q_ii = rho_i 
   rho_position: 0.01
   rho_torque: 0.05
   rho_input: 0.05
-  exponent: 2.0          # the thesis prints rho/e (exponent 1); SPEC default is 2
+  exponent: 2.0          # the thesis prints rho/e (exponent 1); our default is 2
 region:                  # D-stability strip beta < Re(z) < alpha (thesis §4.3, §7.1)
   alpha: 0.993
   beta: 0.9

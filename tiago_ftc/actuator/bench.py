@@ -82,7 +82,7 @@ def bench_geometry(bench: BenchConfig, act: ActuatorConfig) -> tuple[float, floa
 
 
 def bench_model(J: float, ts: float, psi: float, integral_gain: float = 1.0) -> AugmentedModel:
-    """The one-rule augmented model of the bench joint (SPEC §5.1 with one joint).
+    """The one-rule augmented model of the bench joint (docs/synthesis.md with one joint).
 
     ``ξ = [x_I, θ̇, θ, τ]``: integral state, the ZOH double integrator ``J θ̈ = τ`` (gravity is
     compensated, so the joint is linear and one rule is exact), and the Apkarian filter.
@@ -118,7 +118,7 @@ def bench_model(J: float, ts: float, psi: float, integral_gain: float = 1.0) -> 
 def design_bench_pdc(
     *, inertia: float, ts: float, synthesis: SynthesisConfig, variant: str = "weighted-bryson"
 ) -> BenchDesign:
-    """The bench PDC through :func:`~tiago_ftc.synthesis.pdc.synthesize_pdc` (SPEC §11).
+    """The bench PDC through :func:`~tiago_ftc.synthesis.pdc.synthesize_pdc` (docs/actuator.md).
 
     Same tuning, weights (the tilt joint's), strip, solver, ψ and integral convention as the
     head's ``variant``; verified like every design.

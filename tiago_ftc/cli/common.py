@@ -165,13 +165,13 @@ def _error_object(exc: TiagoFtcError) -> dict:
 
 
 def handle_errors(fn: Callable) -> Callable:
-    """Turn project errors into one message on stderr and their exit code (SPEC §12.2)."""
+    """Turn project errors into one message on stderr and their exit code (docs/architecture.md)."""
 
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
         try:
             out = kwargs.get("out")
-            if isinstance(out, Path | str):  # before any work (SPEC §18)
+            if isinstance(out, Path | str):  # before any work (docs/performance.md)
                 check_writable(Path(out))
             return fn(*args, **kwargs)
         except typer.Exit:

@@ -1,4 +1,4 @@
-"""``tiago-ftc export``: a verified controller as dependency-free C (SPEC §16)."""
+"""``tiago-ftc export``: a verified controller as dependency-free C (docs/deploy.md)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Pydantic model of a Dynamixel-style current-controlled servo (SPEC §11, thesis ch. 8)."""
+"""Pydantic model of a Dynamixel-style current-controlled servo (docs/actuator.md, thesis ch. 8)."""
 
 from __future__ import annotations
 
@@ -32,5 +32,5 @@ class BenchConfig(StrictModel):
     )
     reference: SineReference = Field(
         SineReference(amplitude_deg=45.0, omega=0.2, chirp=-6.6e-3),
-        description="the joint's reference; default the thesis's θ2 chirp (SPEC §9)",
+        description="the joint's reference; default the thesis's θ2 chirp (docs/simulation.md)",
     )

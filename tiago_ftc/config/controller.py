@@ -1,4 +1,4 @@
-"""Pydantic models of controller YAML files (SPEC §8): law, observer, estimator, reference reading."""
+"""Pydantic models of controller YAML files (docs/simulation.md): law, observer, estimator, reference reading."""
 
 from __future__ import annotations
 
@@ -39,7 +39,7 @@ class PDGains(StrictModel):
 
 
 class ControllerConfig(StrictModel):
-    """A controller: law, observer, estimator and compensation (SPEC §8)."""
+    """A controller: law, observer, estimator and compensation (docs/simulation.md)."""
 
     name: str
     description: str = ""
@@ -49,7 +49,7 @@ class ControllerConfig(StrictModel):
         Field(
             "ruio",
             description="ruio: the RUIO-TS with the synthesis's fault_direction; ruio-<direction>: "
-            "a given direction (SPEC §14); pio: the TS PI observer; none: full state",
+            "a given direction (docs/fidelity.md); pio: the TS PI observer; none: full state",
         )
     )
     estimator: Literal["reference", "pio", "oracle", "none"] = Field(
@@ -64,16 +64,16 @@ class ControllerConfig(StrictModel):
     estimator_lowpass_s: PositiveFloat | None = Field(
         None,
         description="time constant of a first-order low-pass on the fault estimate, s (against "
-        "quantisation and velocity-register noise, SPEC §17); None: unfiltered",
+        "quantisation and velocity-register noise, docs/simulation.md); None: unfiltered",
     )
     thesis_counterpart: Literal["complete", "no-integral", "pid"] | None = Field(
         None,
         description="the column of the thesis's Tables 7.4-7.6 this controller is compared with "
-        "(like for like only with reference: pose, SPEC §14)",
+        "(like for like only with reference: pose, docs/fidelity.md)",
     )
     observer_init: Literal["zero", "measured"] = Field(
         "zero",
-        description="zero: ν = 0 (thesis, SPEC §9); measured: start at the measured state, θ̇1 = 0",
+        description="zero: ν = 0 (thesis, docs/simulation.md); measured: start at the measured state, θ̇1 = 0",
     )
 
     @model_validator(mode="after")

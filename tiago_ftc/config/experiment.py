@@ -97,7 +97,7 @@ class FigureSpec(StrictModel):
 
 
 class ReportSpec(StrictModel):
-    """What the report of an experiment shows and against what it is judged (SPEC §14)."""
+    """What the report of an experiment shows and against what it is judged (docs/fidelity.md)."""
 
     thesis_comparison: bool = Field(
         False,

@@ -88,7 +88,7 @@ def validate(data: dict[str, Any], model: type[M], file: str | None = None) -> M
 def load_config(path: str | Path, model: type[M]) -> M:
     """Load and validate a YAML file against a pydantic model.
 
-    A robot may also come from a URDF (SPEC §15): a ``.urdf`` file, or a robot YAML with an
+    A robot may also come from a URDF (docs/robots.md): a ``.urdf`` file, or a robot YAML with an
     ``urdf:`` key (path relative to the YAML, head joints, overrides).
     """
     from tiago_ftc.config.models import RobotConfig

@@ -66,7 +66,7 @@ class DHRow(StrictModel):
 
 
 class JointFrame(StrictModel):
-    """A URDF joint frame: ``T_parent→child = Trans(xyz)·RPY(rpy)·Rot(axis, q)`` (SPEC §15)."""
+    """A URDF joint frame: ``T_parent→child = Trans(xyz)·RPY(rpy)·Rot(axis, q)`` (docs/robots.md)."""
 
     xyz: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="origin, m")
     rpy: tuple[float, float, float] = Field(
@@ -220,7 +220,7 @@ class RobotConfig(StrictModel):
 
 
 class Weights(StrictModel):
-    """Bryson weights of SPEC §5.3 (thesis Table 7.1): Q_ii = rho_i / e_i**exponent."""
+    """Bryson weights of docs/synthesis.md (thesis Table 7.1): Q_ii = rho_i / e_i**exponent."""
 
     e_integral_deg: tuple[PositiveFloat, PositiveFloat] = (150.0, 105.0)
     e_velocity: tuple[PositiveFloat, PositiveFloat] = (3.0, 3.0)
@@ -236,7 +236,7 @@ class Weights(StrictModel):
 
 
 class Region(StrictModel):
-    """Vertical strip beta < Re(z) < alpha of the discrete z-plane (SPEC §5.2)."""
+    """Vertical strip beta < Re(z) < alpha of the discrete z-plane (docs/synthesis.md)."""
 
     alpha: float = 0.993
     beta: float = 0.9
@@ -419,7 +419,7 @@ class Envelope(StrictModel):
 
 
 class PDCVariant(StrictModel):
-    """One PDC tuning (SPEC §5.3), optionally with operating limits (:class:`Envelope`)."""
+    """One PDC tuning (docs/synthesis.md), optionally with operating limits (:class:`Envelope`)."""
 
     tuning: Literal["stable", "identity", "bryson", "weighted-bryson"]
     integral: bool = True
@@ -433,7 +433,7 @@ class PDCVariant(StrictModel):
     objective: Literal["gamma", "centre"] = Field(
         "gamma",
         description=(
-            "gamma: minimise the LQR bound γ with [[γI, I], [I, Y]] ⪰ 0 (SPEC §5.2); centre: "
+            "gamma: minimise the LQR bound γ with [[γI, I], [I, Y]] ⪰ 0 (docs/synthesis.md); centre: "
             "eq. 4.6 as printed, [[γI, 0], [0, Y]] ≻ 0 with a zero initial state, which leaves γ "
             "free: a feasibility problem, solved as an interior-point solver ends it, at the "
             "analytic centre of the LMIs (docs/fidelity.md)"
@@ -456,18 +456,18 @@ class PDCVariant(StrictModel):
         return self
 
 
-#: RUIO fault directions (SPEC §6, §14): ``tilt`` R = [0, B22, 0, 0]ᵀ rejects every tilt load
+#: RUIO fault directions (docs/synthesis.md, §14): ``tilt`` R = [0, B22, 0, 0]ᵀ rejects every tilt load
 #: exactly; ``literal`` R̄ = [B11, B22, 0, 0]ᵀ is eq. 5.10 with B11 at a nominal value;
 #: ``rule-dependent`` is eq. 5.10 per rule, decoupled in the least-squares sense.
 RUIO_DIRECTIONS = ("tilt", "literal", "rule-dependent")
 
 
 class RUIOConfig(StrictModel):
-    """RUIO-TS design (SPEC §6): every direction is synthesised; ``fault_direction`` is ``ruio``."""
+    """RUIO-TS design (docs/synthesis.md): every direction is synthesised; ``fault_direction`` is ``ruio``."""
 
     region: DiskSetting = DiskRegion(sigma=0.2391, r=0.2391)
     fault_direction: Literal["tilt", "literal", "rule-dependent"] = Field(
-        "tilt", description="direction of the observer named plain 'ruio' (SPEC §14)"
+        "tilt", description="direction of the observer named plain 'ruio' (docs/fidelity.md)"
     )
     nominal: Literal["mean", "min", "max"] = Field(
         "mean", description="vertex statistic of B11, B22 in the rule-independent directions"
@@ -481,7 +481,7 @@ class RUIOConfig(StrictModel):
 
 
 class PIObserverConfig(StrictModel):
-    """TS proportional-integral observer design (SPEC §7)."""
+    """TS proportional-integral observer design (docs/synthesis.md)."""
 
     region: DiskSetting = DiskRegion(sigma=0.4, r=0.35)
 

@@ -27,7 +27,7 @@ KINDS: dict[str, type[BaseModel]] = {
 }
 
 
-#: Keys that only one kind of file has at its top level (content first, SPEC §18).
+#: Keys that only one kind of file has at its top level (content first, docs/performance.md).
 _SIGNATURES: tuple[tuple[str, tuple[str, ...]], ...] = (
     # Most specific first: controllers and benches also have a 'reference' key.
     ("sweep", ("dimensions",)),

@@ -1,4 +1,4 @@
-"""Pydantic models of scenario YAML files (SPEC §9): references, fault profiles, noise, mismatch."""
+"""Pydantic models of scenario YAML files (docs/simulation.md): references, fault profiles, noise, mismatch."""
 
 from __future__ import annotations
 
@@ -108,7 +108,7 @@ class ReferenceConfig(StrictModel):
     clip_to_limits: bool = Field(
         False,
         description="clip the reference to the robot's position limits (and its velocity to "
-        "zero there) instead of refusing a reference that leaves them (SPEC §15)",
+        "zero there) instead of refusing a reference that leaves them (docs/robots.md)",
     )
 
     @model_validator(mode="after")
@@ -121,7 +121,7 @@ class ReferenceConfig(StrictModel):
 
 def start_pose_deg(reference: ReferenceConfig | dict) -> list[float]:
     """Where the plant starts unless ``initial_position_deg`` says otherwise, deg: at rest at 0
-    under sine references (SPEC §9), at the step's origin, at a recorded trajectory's first
+    under sine references (docs/simulation.md), at the step's origin, at a recorded trajectory's first
     pose. ``reference`` is the model or its dict (a sweep's runs are dicts until validated).
     """
 
@@ -222,7 +222,7 @@ class OrientationProfile(StrictModel):
 
 
 class FaultConfig(StrictModel):
-    """External force at COG2 (SPEC §2.4)."""
+    """External force at COG2 (docs/model.md)."""
 
     magnitude: MagnitudeProfile = MagnitudeProfile()
     orientation: OrientationProfile = OrientationProfile()
@@ -248,7 +248,7 @@ class MismatchConfig(StrictModel):
 
 
 class HardwareConfig(StrictModel):
-    """The hardware chain (SPEC §17), inside the compiled loop: sensors, latency and servo.
+    """The hardware chain (docs/simulation.md), inside the compiled loop: sensors, latency and servo.
 
     Absent: the ideal loop of chapter 7. Dynamixel MX-64 values: 4096 counts per revolution
     (0.088°), Present Velocity in 0.229 rpm units (0.0240 rad/s), Goal Current in the servo
@@ -336,7 +336,7 @@ class HardwareConfig(StrictModel):
 
 
 class ScenarioConfig(StrictModel):
-    """One closed-loop experiment (SPEC §9)."""
+    """One closed-loop experiment (docs/simulation.md)."""
 
     name: str
     description: str = ""
@@ -350,7 +350,8 @@ class ScenarioConfig(StrictModel):
         None, description="deg; default 0 for trajectories, the step origin for steps"
     )
     hardware: HardwareConfig | None = Field(
-        None, description="sensor quantisation, velocity measurement and latency (SPEC §17)"
+        None,
+        description="sensor quantisation, velocity measurement and latency (docs/simulation.md)",
     )
     substeps: PositiveInt = Field(
         6, description="RK4 sub-steps per 10 ms sample (6: one-step error < 1e-9 rad)"

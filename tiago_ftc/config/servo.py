@@ -1,7 +1,7 @@
-"""Pydantic model of a Dynamixel-style current-controlled servo (SPEC §11, thesis ch. 8).
+"""Pydantic model of a Dynamixel-style current-controlled servo (docs/actuator.md, thesis ch. 8).
 
 Separate from :mod:`tiago_ftc.config.actuator` (the bench) so that scenarios can carry a servo
-in their hardware chain (SPEC §17) without an import cycle.
+in their hardware chain (docs/simulation.md) without an import cycle.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Robots from URDF (SPEC §15): a 2-DOF head chain read from the URDF's XML into a RobotConfig.
+"""Robots from URDF (docs/robots.md): a 2-DOF head chain read from the URDF's XML into a RobotConfig.
 
 What the loader assumes, and does:
 

@@ -1,4 +1,4 @@
-"""Runtime laws, observers and estimators as symbolic CasADi blocks (SPEC §7, §8).
+"""Runtime laws, observers and estimators as symbolic CasADi blocks (docs/synthesis.md, §8).
 
 Observers and fault estimators share one protocol, :class:`Block`: ``n_state``,
 ``initial(x0)`` (NumPy), ``estimate(s, sig)`` returning the named signals the block provides at
@@ -106,7 +106,7 @@ def saturate(u: ca.SX, limit) -> ca.SX:
 
 @dataclass(frozen=True)
 class Scheduler:
-    """Premises of an (estimated) state and their product memberships (SPEC §4)."""
+    """Premises of an (estimated) state and their product memberships (docs/model.md)."""
 
     premise_fns: tuple[ca.Function, ...]
     lower: np.ndarray
@@ -149,7 +149,7 @@ class ApkarianFilter:
 
 @dataclass(frozen=True)
 class IntegralStates:
-    """``x_I(k+1) = x_I(k) + κ (θ(k) − θ_des(k))`` (eq. 4.10; κ = 1 per sample or Ts, SPEC §14)."""
+    """``x_I(k+1) = x_I(k) + κ (θ(k) − θ_des(k))`` (eq. 4.10; κ = 1 per sample or Ts, docs/fidelity.md)."""
 
     gain: float = 1.0
     n_state: int = 2
@@ -163,7 +163,7 @@ class IntegralStates:
 
 @dataclass(frozen=True)
 class PDLaw:
-    """The robot's joint loop, per joint, SI gains (SPEC §8).
+    """The robot's joint loop, per joint, SI gains (docs/simulation.md).
 
     ``reference="trajectory"``: ``τ = Kp (θ_des − θ) + Kd (θ̇_des − θ̂̇)``;
     ``reference="pose"``: position set-points only, ``τ = Kp (θ_des − θ) − Kd θ̂̇`` (what a
@@ -190,7 +190,7 @@ class RUIO:
     n_state: int = 4
 
     def initial(self, x0: np.ndarray | None = None) -> np.ndarray:
-        """ν(0): zero (SPEC §9), or such that x̂(0) = x0 (``x0`` with the measured channels)."""
+        """ν(0): zero (docs/simulation.md), or such that x̂(0) = x0 (``x0`` with the measured channels)."""
         if x0 is None:
             return np.zeros(4)
         return np.asarray(x0, float) + self.E @ (OUTPUT_C @ np.asarray(x0, float))
@@ -206,7 +206,7 @@ class RUIO:
 
 @dataclass(frozen=True)
 class PIObserver:
-    """TS PI observer on ``[x; f]`` (SPEC §7), predictor form."""
+    """TS PI observer on ``[x; f]`` (docs/synthesis.md), predictor form."""
 
     A_a: np.ndarray
     B_a: np.ndarray
@@ -245,7 +245,7 @@ class FullState:
 
 @dataclass(frozen=True)
 class ReferenceEstimator:
-    """Reference-control fault estimate (SPEC §7 reading of eqs. 5.11–5.12).
+    """Reference-control fault estimate (docs/synthesis.md reading of eqs. 5.11–5.12).
 
     ``f̂(k−1) = Θ_f [x̂(k) − (A(x̂(k−1)) x̂(k−1) + B(x̂(k−1)) u(k−1))]_vel`` with Θ_f the inverse
     of the velocity rows of the blended discrete B. State: ``[x̂(k−1) (4); u(k−1) (2); valid]``.

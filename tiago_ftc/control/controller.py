@@ -2,11 +2,11 @@
 
 :class:`ControllerBlock` is the controller as one block (named state, one step), the same in
 the simulated closed loop and here. One sample is the CasADi function
-``tftc_step(s, y, ref) -> (s⁺, tau, f_hat, dtheta1_hat, h)`` (SPEC §16): that block without the
+``tftc_step(s, y, ref) -> (s⁺, tau, f_hat, dtheta1_hat, h)`` (docs/deploy.md): that block without the
 plant. It is what ``tiago-ftc export`` turns into C, and what :class:`Controller` runs in Python.
 
 State ``s``: :attr:`ControllerBlock.state` (``x_I (2), τ_filter (2), observer (n_o),
-estimator (n_e)``); zeros at reset (the observer at ν = 0 as in SPEC §9).
+estimator (n_e)``); zeros at reset (the observer at ν = 0 as in docs/simulation.md).
 """
 
 from __future__ import annotations
@@ -186,7 +186,7 @@ class ControllerBlock:
             tau + (G if ctrl.compensate_gravity else 0) - (f_hat if ctrl.compensate_fault else 0)
         )
         tau_app = saturate(tau_c, self.torque_limits)
-        # The known input of the gravity-free TS model (SPEC §7): the torque the joints receive.
+        # The known input of the gravity-free TS model (docs/synthesis.md): the torque the joints receive.
         sig.u = (tau_app if u.get("applied") is None else u["applied"]) - G
         x_next = {
             "xI": xI_next,
@@ -217,7 +217,7 @@ def controller_block(
 
 
 def controller_function(block: ControllerBlock) -> ControllerFunction:
-    """The step of a controller that runs on measurements only (SPEC §16): ``block`` without
+    """The step of a controller that runs on measurements only (docs/deploy.md): ``block`` without
     the plant (:func:`controller_block` builds it from the designs).
 
     Raises

@@ -1,4 +1,4 @@
-"""Per-run metrics of a batch of runs (sweeps, SPEC §18): the single-run functions, run by run.
+"""Per-run metrics of a batch of runs (sweeps, docs/performance.md): the single-run functions, run by run.
 
 A batch keeps, of each run, the signals its metrics need (:func:`sweep_columns`), up to and
 including the sample at which it diverged (:func:`~tiago_ftc.sim.batch.simulate_batch`); each
@@ -18,7 +18,7 @@ from tiago_ftc.sim.limits import limit_flags
 
 __all__ = ["LIMIT_FLAGS", "SWEEP_FLAGS", "SWEEP_METRICS", "batch_metrics", "sweep_columns"]
 
-#: The limit flags of a run (SPEC §14), named as in its sidecar's ``limits``.
+#: The limit flags of a run (docs/fidelity.md), named as in its sidecar's ``limits``.
 LIMIT_FLAGS = ("position_exceeded", "velocity_exceeded", "torque_saturated", "ts_box_left")
 
 #: The bool columns of a sweep row.

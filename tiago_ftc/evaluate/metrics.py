@@ -1,4 +1,4 @@
-"""Metrics of SPEC §10 on run tables (pure functions of arrays; no simulation here).
+"""Metrics of docs/evaluate.md on run tables (pure functions of arrays; no simulation here).
 
 The tracking and estimation metrics reduce the last axis: a run's samples ``(N,)`` give a
 number, the runs of a batch ``(R, N)`` give one per run, by the same operations.
@@ -84,7 +84,7 @@ def estimation_error(
     threshold: float = ESTIMATION_MASK,
     zero_tol: float = NO_FAULT_TOL,
 ) -> dict:
-    """Fault-torque estimation errors in % (SPEC §10, thesis Table 7.7).
+    """Fault-torque estimation errors in % (docs/evaluate.md, thesis Table 7.7).
 
     Over the samples where ``|f| ≥ threshold·max|f|``: the mean and the max of
     ``|f̂ − f| / |f|``; and the peak-normalised ``max|f̂ − f| / max|f|`` over the whole run.

@@ -550,7 +550,7 @@ def _first_half(r, tol: float) -> str:
             f" The joint reaches |θ̇| = {peak:.2g} rad/s over the run ({peak_half:.2g} within "
             f"the first half), where the thesis reports its runs reached ±"
             f"{THESIS_REACHED_SPEED_RAD_S:g} rad/s (§8): consistent with runs shorter than the "
-            f"{2 * r.first_half_s:.0f} s simulated here (SPEC §9 fixes the duration; the thesis "
+            f"{2 * r.first_half_s:.0f} s simulated here (docs/simulation.md fixes the duration; the thesis "
             "does not state it)."
         )
     return text

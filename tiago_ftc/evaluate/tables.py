@@ -1,4 +1,4 @@
-"""Tidy tables of SPEC §12.3 from loaded runs (pure: DataFrames in, DataFrames out)."""
+"""Tidy tables of docs/architecture.md from loaded runs (pure: DataFrames in, DataFrames out)."""
 
 from __future__ import annotations
 
@@ -47,7 +47,7 @@ def mse_table(runs: dict, thesis: bool = True) -> pd.DataFrame:
     ref_rms_velocity_deg_s, lag_s, accel_s2, share_accel, mse_first_half_deg2, first_half_s,
     peak_velocity_rad_s, peak_velocity_first_half_rad_s, limits_ok, diverged``.
     ``thesis_mse_deg2`` is the thesis's value of the controller's ``thesis_counterpart``; ``like_for_like`` is true when the run also reads the
-    reference as the thesis does (``pose``, SPEC §14). ``lag_s``/``accel_s2``/``share_accel`` are
+    reference as the thesis does (``pose``, docs/fidelity.md). ``lag_s``/``accel_s2``/``share_accel`` are
     the :func:`~tiago_ftc.evaluate.metrics.error_decomposition` of the error;
     ``mse_first_half_deg2`` is the MSE over the samples before ``first_half_s`` (half the run):
     the runs are causal, so it is the MSE a run of half the duration would have had.
@@ -134,7 +134,7 @@ def _effects(hw) -> str:
 
 
 def hardware_table(runs: dict) -> pd.DataFrame:
-    """Runs through the hardware chain beside their ideal counterparts (SPEC §17).
+    """Runs through the hardware chain beside their ideal counterparts (docs/simulation.md).
 
     A hardware scenario named ``<base>-hw[-…]`` is compared with ``<base>`` run by the same
     controller. Columns: ``scenario, base_scenario, controller, effects, mse_theta1_deg2,
@@ -181,7 +181,7 @@ def hardware_table(runs: dict) -> pd.DataFrame:
 
 
 def limits_table(runs: dict) -> pd.DataFrame:
-    """One row per run: the four limit flags and the worst value of each (SPEC §14)."""
+    """One row per run: the four limit flags and the worst value of each (docs/fidelity.md)."""
     rows = []
     for (sc, ctrl), r in sorted(runs.items()):
         lim = r.record.limits

@@ -1,4 +1,4 @@
-"""The thesis's published numbers (SPEC §10.1): the anchor our tables are set beside."""
+"""The thesis's published numbers (docs/evaluate.md): the anchor our tables are set beside."""
 
 from __future__ import annotations
 

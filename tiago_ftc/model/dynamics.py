@@ -76,7 +76,7 @@ class DynamicsFunctions:
 
 
 def derive_dynamics(chain: Chain) -> DynamicsFunctions:
-    """Derive M, G, h, C and forward dynamics symbolically (SPEC §2.3).
+    """Derive M, G, h, C and forward dynamics symbolically (docs/model.md).
 
     Parameters
     ----------
@@ -134,7 +134,7 @@ def derive_dynamics(chain: Chain) -> DynamicsFunctions:
 
 
 def force_vector(magnitude, phi, axis: str = "x"):
-    """External force in the base frame from magnitude and orientation (SPEC §2.4).
+    """External force in the base frame from magnitude and orientation (docs/model.md).
 
     ``phi = 0`` presses straight down; ``phi`` leans the force about the base ``axis``:
     ``F = |F|·Rot_axis(phi)·(0, 0, -1)``. Works on floats, NumPy arrays and CasADi symbols.
@@ -202,7 +202,7 @@ _MAX_MODELS = 16
 
 @dataclass(frozen=True)
 class HeadDynamics:
-    """NumPy facade over the CasADi dynamics of a pan–tilt head (SPEC §12.4).
+    """NumPy facade over the CasADi dynamics of a pan–tilt head (docs/architecture.md).
 
     Examples
     --------
@@ -362,7 +362,7 @@ class HeadDynamics:
 
 
 def derive_plant(chain: Chain) -> tuple[ca.Function, ca.Function]:
-    """Forward dynamics and fault torques with symbolic plant/model mismatch (SPEC §9): the
+    """Forward dynamics and fault torques with symbolic plant/model mismatch (docs/simulation.md): the
     simulated plant. Its joint-angle trigonometry is :func:`tiago_ftc.model.trig.sincos`
     (arithmetic, within 1 ulp of the C library's), so that a batched step vectorises it.
 

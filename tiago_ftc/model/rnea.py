@@ -3,7 +3,7 @@
 Craig's convention: quantities of link ``i`` are expressed in frame ``i``; ``R[i]`` rotates
 frame ``i`` into frame ``i-1`` and ``p[i]`` is the origin of frame ``i`` in frame ``i-1``.
 A joint is a modified-DH row (rotation about its z) or a URDF frame
-``Trans(xyz)·RPY(rpy)·Rot(axis, q)`` (rotation about ``axis``, SPEC §15).
+``Trans(xyz)·RPY(rpy)·Rot(axis, q)`` (rotation about ``axis``, docs/robots.md).
 The base does not rotate; gravity enters as an upward acceleration of the base, ``v̇0 = -g``.
 """
 

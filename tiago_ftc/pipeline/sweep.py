@@ -178,7 +178,7 @@ def _check_references(
     path: Path, cfg: SweepConfig, scen: ScenarioConfig, robot, ts: float, runs: list[dict]
 ) -> None:
     """The base scenario's reference, and the fastest sampled ``reference.time_scale``'s,
-    within the robot's limits (SPEC §15), before any work. The fastest covers every other
+    within the robot's limits (docs/robots.md), before any work. The fastest covers every other
     run: over the same horizon it plays a superset of the trajectory, its velocity scaled most.
     """
     check_reference(scen, robot, ts, cfg.duration, file=str(path))

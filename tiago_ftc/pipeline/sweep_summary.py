@@ -137,7 +137,7 @@ def summarise_sweep(directory: Path) -> dict:
         "failure_rate": {c: float(r.failure_rate) for c, r in rates.iterrows()},
         "failures": {c: int(r.failures) for c, r in rates.iterrows()},
         "diverged": {c: int(r.diverged) for c, r in rates.iterrows()},
-        # share of runs with each limit flag (SPEC §14): limits_ok, position_exceeded, …
+        # share of runs with each limit flag (docs/fidelity.md): limits_ok, position_exceeded, …
         "limits": limits,
         "first_failure": first_fail,
         "worst": worst,

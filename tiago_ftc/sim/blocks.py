@@ -65,7 +65,7 @@ def plant_rk4(
 
 
 def servo_torque(hw: HardwareConfig) -> ca.Function:
-    """The plant-side servo torque ``(i, v, load, k) -> τ`` (SPEC §17), one function called at
+    """The plant-side servo torque ``(i, v, load, k) -> τ`` (docs/simulation.md), one function called at
     every RK4 stage: the same graph (same operations, same bits) as building the servo's
     expression at every stage, at a fraction of the construction time."""
     i_s, v_s, l_s, k_s = (ca.SX.sym(n, d) for n, d in (("i", 2), ("v", 2), ("load", 2), ("k", 1)))
@@ -121,7 +121,7 @@ class PlantBlock:
 
 @dataclass(frozen=True)
 class SensorBlock:
-    """Measured ``y = [θ̇2, θ1, θ2]`` (SPEC §17): the encoder's quantum, the velocity measurement
+    """Measured ``y = [θ̇2, θ1, θ2]`` (docs/simulation.md): the encoder's quantum, the velocity measurement
     (ideal, the register's quantum, or a difference of positions), plus the noise input.
 
     State: the previous quantised positions (only for ``velocity: difference``). Inputs ``q``,
@@ -190,7 +190,7 @@ class DelayLine:
 
 @dataclass(frozen=True)
 class ServoBlock:
-    """The MX-64 in the loop (SPEC §17): the controller side turns the joint torque into a
+    """The MX-64 in the loop (docs/simulation.md): the controller side turns the joint torque into a
     quantised Goal Current through the servo it believes in; the plant side turns that current
     into torque through the true servo, at every RK4 stage.
 

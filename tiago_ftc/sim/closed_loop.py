@@ -1,4 +1,4 @@
-"""The closed loop: plant RK4 + observer + estimator + law + compensation (SPEC §13).
+"""The closed loop: plant RK4 + observer + estimator + law + compensation (docs/performance.md).
 
 One sample is one symbolic CasADi function ``step(state, input) -> (state⁺, log)`` whose
 vectors follow a :class:`~tiago_ftc.sim.layout.LoopLayout`; the horizon is
@@ -458,7 +458,7 @@ def plant_step_function(
     ``force_lateral`` and ``force_vertical`` are the force's base-frame components at the
     ``2·substeps + 1`` RK4 stage times of the sample (as the loop's inputs carry them),
     ``mismatch`` the relative parameter errors. For running an exported controller against the
-    same plant (SPEC §16), and as the compiled plant of the ``hybrid`` backend: the same graph
+    same plant (docs/deploy.md), and as the compiled plant of the ``hybrid`` backend: the same graph
     as inside :func:`build_closed_loop`'s step.
     """
     model = HeadDynamics.from_config(robot)

@@ -1,4 +1,4 @@
-"""Operating limits of a run: where and by how much it left them (SPEC §14).
+"""Operating limits of a run: where and by how much it left them (docs/fidelity.md).
 
 A run is judged against the robot's position and velocity limits (Table 3.3, or the robot file),
 its torque limit, and the box in which the TS model is exact: the premises, evaluated on the true

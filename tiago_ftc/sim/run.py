@@ -1,4 +1,4 @@
-"""One closed-loop run: a built loop + a scenario → a :class:`RunResult` (SPEC §12.3).
+"""One closed-loop run: a built loop + a scenario → a :class:`RunResult` (docs/architecture.md).
 
 Pure: nothing here reads or writes files. The pipeline builds the loop (with its compile cache),
 stores the result as CSV + sidecar (:class:`RunRecord`), and reads it back.
@@ -71,7 +71,7 @@ class RunResult:
     backend : str
         ``compiled`` or ``vm``.
     limits : RunLimits or None
-        Where the run left its operating limits (SPEC §14).
+        Where the run left its operating limits (docs/fidelity.md).
     """
 
     scenario: str
@@ -150,7 +150,7 @@ class RunRecord(BaseModel):
         return self.resolved_config.get("synthesis_hash")
 
     def summary(self, trace: str, sidecar: str, skipped: bool) -> dict:
-        """The per-run summary of ``simulate --json`` / ``run --json`` (SPEC §12.2).
+        """The per-run summary of ``simulate --json`` / ``run --json`` (docs/architecture.md).
 
         ``trace`` is the stored trace file (Parquet or CSV); ``csv`` names the same file, the
         key scripts written for CSV-only traces read.
@@ -468,7 +468,7 @@ def check_reference(
     duration: float | None = None,
     file: str | None = None,
 ) -> None:
-    """Refuse a reference that leaves the robot's limits (SPEC §15), unless it is clipped.
+    """Refuse a reference that leaves the robot's limits (docs/robots.md), unless it is clipped.
 
     Raises
     ------

@@ -1,4 +1,4 @@
-"""Reference trajectories and fault profiles as functions of time (SPEC §9). NumPy only.
+"""Reference trajectories and fault profiles as functions of time (docs/simulation.md). NumPy only.
 
 They are sampled on the controller's grid (references) and on the RK4 stage times (fault)
 before the compiled loop runs, so the loop itself never calls back into Python.

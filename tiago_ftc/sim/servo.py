@@ -1,4 +1,4 @@
-"""The MX-64 servo inside the compiled loop (SPEC §17): symbolic twins of :mod:`tiago_ftc.actuator`.
+"""The MX-64 servo inside the compiled loop (docs/simulation.md): symbolic twins of :mod:`tiago_ftc.actuator`.
 
 Two halves, one per side of the cable:
 

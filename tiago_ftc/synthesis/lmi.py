@@ -3,7 +3,7 @@
 Each constraint is a function ``build(values, bmat) -> matrix`` that must satisfy
 ``matrix ⪰ eps·I``. With cvxpy variables and ``cp.bmat`` it yields the constraint; with the
 recovered NumPy matrices and ``np.block`` the verifier rebuilds the same block independently of
-the solver and checks its smallest eigenvalue (SPEC §5.4: never trust a status alone).
+the solver and checks its smallest eigenvalue (docs/synthesis.md: never trust a status alone).
 """
 
 from __future__ import annotations
@@ -351,7 +351,7 @@ class LMIProblem:
                 prob.solve(solver=getattr(cp, opts.name), **options)
             status = prob.status
         except cp.SolverError:
-            # Clarabel reports some infeasible problems as a numerical error (SPEC §5.4).
+            # Clarabel reports some infeasible problems as a numerical error (docs/synthesis.md).
             status = "solver_error"
         dt = time.perf_counter() - t0
         val = prob.value if status in _OK else None

@@ -1,4 +1,4 @@
-"""Observer synthesis: RUIO-TS (SPEC §6, thesis ch. 5.1) and the TS PI observer (SPEC §7).
+"""Observer synthesis: RUIO-TS (docs/synthesis.md, thesis ch. 5.1) and the TS PI observer (docs/synthesis.md).
 
 Both use the disk region D(σ, r) with a common P for all rules, written as the convex LMI
 
@@ -197,7 +197,7 @@ def synthesize_ruio(
     rule_names: list[str],
     fault_direction: str = "tilt",
 ) -> RUIODesign:
-    """Convex RUIO-TS synthesis (SPEC §6).
+    """Convex RUIO-TS synthesis (docs/synthesis.md).
 
     Parameters
     ----------
@@ -294,7 +294,7 @@ def synthesize_pio(
     solver: SolverOptions,
     rule_names: list[str],
 ) -> PIODesign:
-    """TS PI observer gains from the disk LMI with a common P (SPEC §7).
+    """TS PI observer gains from the disk LMI with a common P (docs/synthesis.md).
 
     ``P (A_a,i − L_i C_a) = P A_a,i − Y_i C_a``; ``L_i = P⁻¹ Y_i``.
     """

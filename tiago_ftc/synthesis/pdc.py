@@ -1,4 +1,4 @@
-"""PDC state-feedback synthesis with the LQR-LMI cost and the D-stability strip (SPEC §5).
+"""PDC state-feedback synthesis with the LQR-LMI cost and the D-stability strip (docs/synthesis.md).
 
 Decision variables ``Y = Yᵀ ≻ 0`` and ``W_i`` (``K_i = W_i Y⁻¹``), ``M_i = Ã_i Y − B̃ W_i``:
 
@@ -12,7 +12,7 @@ free, and the design is the analytic centre of the LQR and strip LMIs (``_centre
 
 The problem is posed in scaled coordinates ``ξ = S ξ_s``, ``u = S_u u_s`` (S = diag ē) with the
 cost normalised by an estimate of 1/γ from the DARE of one vertex, which makes every variant
-well conditioned (SPEC §5.4). Gains are returned in physical units.
+well conditioned (docs/synthesis.md). Gains are returned in physical units.
 """
 
 from __future__ import annotations
@@ -142,10 +142,10 @@ def pdc_scaling(
 def pdc_weights(
     tuning: str, weights: Weights, integral: bool, joints: tuple[int, ...] = (0, 1)
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Diagonal Q and R of a tuning (SPEC §5.3), physical units.
+    """Diagonal Q and R of a tuning (docs/synthesis.md), physical units.
 
     ``identity``: Q = I, R = I; ``bryson``: Q_ii = 1/ē_i², R likewise; ``weighted-bryson``:
-    Q_ii = ρ_i/ē_i^k with k = ``weights.exponent`` (the thesis prints k = 1, SPEC default 2).
+    Q_ii = ρ_i/ē_i^k with k = ``weights.exponent`` (the thesis prints k = 1, our default 2).
     """
     S, S_u = pdc_scaling(weights, integral, joints)
     n = len(joints)
@@ -197,7 +197,7 @@ def pdc_lmis(
     Rinv: np.ndarray | None = None,
     envelope: dict | None = None,
 ) -> list[LMI]:
-    """The LMI list of SPEC §5.2 in (scaled) coordinates, with an optional envelope.
+    """The LMI list of docs/synthesis.md in (scaled) coordinates, with an optional envelope.
 
     Variables in ``values``: ``Y`` (n×n), ``W{i}`` (m×n) and, with ``lqr``, ``gamma``.
 
@@ -301,7 +301,7 @@ def pdc_lmis(
     return lmis
 
 
-#: Multipliers tried on the DARE cost normalisation, in order (SPEC §5.4). The gains do not
+#: Multipliers tried on the DARE cost normalisation, in order (docs/synthesis.md). The gains do not
 #: depend on a common scaling of Q and R (Y scales by 1/c, W likewise), only the conditioning
 #: does: a strip shifts the optimal γ away from the DARE estimate by one to two decades, and
 #: Clarabel's interior point then stalls on some (α, β); one of these lands γ near O(1).
@@ -718,7 +718,7 @@ def _problem_data(
         Q_s, R_s = Q * S**2, R * S_u**2
         c = cost_scale
         if c is None:
-            # Normalise so that the optimal γ is O(1) (SPEC §5.4): 1/λmax of one vertex's DARE.
+            # Normalise so that the optimal γ is O(1) (docs/synthesis.md): 1/λmax of one vertex's DARE.
             try:
                 P0 = solve_discrete_are(A_s[0], B_s, np.diag(Q_s), np.diag(R_s))
                 c = 1.0 / float(np.linalg.eigvalsh(P0).max())
@@ -774,7 +774,7 @@ def lqr_lmi_gain(
     solver: SolverOptions,
     passes: int = 2,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Single-model LMI-LQR with a trace objective: the cross-check against the DARE (SPEC §5.4).
+    """Single-model LMI-LQR with a trace objective: the cross-check against the DARE (docs/synthesis.md).
 
     Minimises ``trace(X)`` subject to ``[[X, I], [I, Y]] ⪰ 0`` (so ``X ⪰ Y⁻¹ = P``) and the LQR
     block of eq. 4.6; at the optimum ``P`` is the stabilising DARE solution.

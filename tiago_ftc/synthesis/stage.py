@@ -87,7 +87,7 @@ class SynthesisResult:
     ts_model : TSModel
     controllers : dict[str, PDCDesign]
     observers : dict[str, RUIODesign | PIODesign]
-        ``ruio-<direction>`` for every RUIO fault direction (SPEC §14) and ``pio``.
+        ``ruio-<direction>`` for every RUIO fault direction (docs/fidelity.md) and ``pio``.
     default_ruio : str
         Name of the observer a controller's plain ``observer: ruio`` means.
     ruio_existence : dict
@@ -607,7 +607,7 @@ def synthesize(
     variants : list of str, optional
         Subset of ``cfg.variants`` (default all).
     observers : bool
-        Also synthesise the RUIO-TS (every fault direction of SPEC §14) and the TS PI observer.
+        Also synthesise the RUIO-TS (every fault direction of docs/fidelity.md) and the TS PI observer.
     map_units : callable, optional
         ``units -> results`` in the same order, each unit solved by :func:`solve_unit` with
         this ``robot`` and ``cfg``; default: in this process.
@@ -689,7 +689,7 @@ def _with_strip(
 
 
 def design_summary(res: SynthesisResult) -> dict:
-    """JSON-ready summary (SPEC §12.2 ``synthesize --json`` keys)."""
+    """JSON-ready summary (docs/architecture.md ``synthesize --json`` keys)."""
     ctrl = {}
     for name, d in res.controllers.items():
         ctrl[name] = {

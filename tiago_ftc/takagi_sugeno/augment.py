@@ -1,4 +1,4 @@
-"""Augmented discrete models for synthesis: PDC (SPEC §5.1), RUIO (§6), PI observer (§7)."""
+"""Augmented discrete models for synthesis: PDC (docs/synthesis.md), RUIO (§6), PI observer (§7)."""
 
 from __future__ import annotations
 
@@ -60,7 +60,7 @@ class AugmentedModel:
 def augment_pdc(
     model: TSModel, psi: float, integral: bool = True, integral_gain: float = 1.0
 ) -> AugmentedModel:
-    """Apkarian-filtered (and optionally integral-augmented) vertices (SPEC §5.1).
+    """Apkarian-filtered (and optionally integral-augmented) vertices (docs/synthesis.md).
 
     ``ξ = [x_I (2); x (4); τ (2)]`` with
 
@@ -77,7 +77,7 @@ def augment_pdc(
         Include the integral states ``x_I(k+1) = x_I(k) + κ (θ(k) − θ_des(k))``.
     integral_gain : float
         κ: 1 sums the error per sample (eq. 4.10 as printed, rad); ``Ts`` makes x_I the time
-        integral Σ e·Ts (rad·s), the scale of the thesis's Table 7.2 maxima (SPEC §14).
+        integral Σ e·Ts (rad·s), the scale of the thesis's Table 7.2 maxima (docs/fidelity.md).
     """
     ts = model.ts
     a_f = 1.0 - psi * ts
@@ -116,7 +116,7 @@ def augment_pdc(
 def ruio_fault_directions(
     model: TSModel, nominal: str = "mean", direction: str = "literal"
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Fault directions for the RUIO (SPEC §6, §14).
+    """Fault directions for the RUIO (docs/synthesis.md, §14).
 
     Parameters
     ----------
@@ -155,7 +155,7 @@ def ruio_fault_directions(
 
 
 def pi_observer_model(model: TSModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Fault-augmented vertices ``x_a = [x; f]`` of the TS PI observer (SPEC §7).
+    """Fault-augmented vertices ``x_a = [x; f]`` of the TS PI observer (docs/synthesis.md).
 
     Returns
     -------

@@ -1,4 +1,4 @@
-"""Takagi–Sugeno model of the pan–tilt head (SPEC §4, thesis ch. 3.2).
+"""Takagi–Sugeno model of the pan–tilt head (docs/model.md, thesis ch. 3.2).
 
 State ``x = [θ̇1, θ̇2, θ1, θ2]`` (rad/s, rad), input ``u = [τ1, τ2]`` (N·m), with gravity kept
 outside: ``ẋ = A(x) x + B(x) u + g_v(θ2)``. The nonlinear entries are functions of two
@@ -50,7 +50,7 @@ __all__ = [
 #: Thesis Table 3.4: bounds of z1 = M11 and z2 = C21·θ̇1 as printed.
 THESIS_TABLE_3_4 = {"z1": (0.0055, 0.0091), "z2": (-0.0110, 0.0110)}
 
-#: Measured outputs [θ̇2, θ1, θ2] (θ̇1 is not measured), SPEC §6.
+#: Measured outputs [θ̇2, θ1, θ2] (θ̇1 is not measured), docs/synthesis.md.
 OUTPUT_MATRIX = np.array([[0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
 
 
@@ -351,7 +351,7 @@ def build_ts_model(
     premises: Literal["exact", "thesis", "general"] = "exact",
     bounds: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> TSModel:
-    """Build the TS model of SPEC §4 from the CasADi dynamics.
+    """Build the TS model of docs/model.md from the CasADi dynamics.
 
     Parameters
     ----------
@@ -380,7 +380,7 @@ def build_ts_model(
     except ModelStructureError:
         if premises == "thesis":
             raise  # the thesis's z1 = M11 needs the thesis's structure
-        return _build_general(dyn, ts, bounds)  # exact premises for any 2-DOF head (SPEC §15)
+        return _build_general(dyn, ts, bounds)  # exact premises for any 2-DOF head (docs/robots.md)
     th2, M11e, C21e = _zeta_expressions(dyn)
     M22 = float(dyn.mass_matrix([0.0, 0.0])[1, 1])
     x = ca.SX.sym("x", 4)

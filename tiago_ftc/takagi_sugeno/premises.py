@@ -1,4 +1,4 @@
-"""Premise variables, their bounds over the operating box and product memberships (SPEC §4)."""
+"""Premise variables, their bounds over the operating box and product memberships (docs/model.md)."""
 
 from __future__ import annotations
 

@@ -14,7 +14,7 @@ __all__ = ["model_summary"]
 
 
 def model_summary(dyn: HeadDynamics, ts: float = 0.01, n_samples: int = 2000) -> dict:
-    """Summarise the derived model (SPEC §12.2 ``model --json`` keys).
+    """Summarise the derived model (docs/architecture.md ``model --json`` keys).
 
     Returns
     -------
@@ -32,7 +32,7 @@ def model_summary(dyn: HeadDynamics, ts: float = 0.01, n_samples: int = 2000) ->
     m11 = ca.Function("m11", [q], [dyn.fn.mass(q)[0, 0]])
     m_lo, m_hi = bound_over_box(m11, ch.q_min, ch.q_max)
     exact = build_ts_model(dyn, ts, "exact")
-    # The thesis's premises exist only for a head with the thesis's structure (SPEC §4).
+    # The thesis's premises exist only for a head with the thesis's structure (docs/model.md).
     thesis = build_ts_model(dyn, ts, "thesis") if exact.kind != "general" else None
 
     def rows(model):
