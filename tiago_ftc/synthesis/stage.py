@@ -381,7 +381,7 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
 
     try:
         if isinstance(setting, AutoDisk):
-            found, search = auto_disk(design, setting, unit.observer, key)
+            found, search = auto_disk(design, setting, unit.observer, key, _nonphysical_hint(model))
             res.regions[unit.observer] = search.to_json()
             res.observers[unit.observer] = found
         else:
@@ -397,6 +397,7 @@ def auto_disk(
     setting: AutoDisk,
     name: str,
     key: str,
+    hint: str = "",
 ) -> tuple[RUIODesign | PIODesign, RegionSearch]:
     """The observer design in the smallest disk that verifies (:func:`bisect_region` on r).
 
@@ -432,10 +433,10 @@ def auto_disk(
     if search.chosen is None:
         exc = errors[setting.radius_max]
         message = f"region: auto: {search.reason}"
-        hint = (
-            f"no disk around sigma {setting.sigma:g} verifies up to r = {setting.radius_max:g}; "
-            f"move its centre: {key}.region: {{mode: auto, sigma: "
-            f"{min(0.6, setting.sigma + 0.1):g}}}"
+        hint = hint or (
+            f"no disk around sigma {setting.sigma:g} verifies up to r = {setting.radius_max:g}: "
+            f"one common P cannot place every vertex's observer poles in a disk with this centre; "
+            f"{key}.region.sigma sets the centre"
         )
         if isinstance(exc, InfeasibleError):
             raise InfeasibleError(message, group=exc.group, problem=exc.problem, suggestion=hint)
