@@ -340,3 +340,19 @@ def test_a_whole_robot_urdf_finds_its_head_joints_by_name(head, joints):
     assert rob == load_robot(CONFIG_ROOT / "robot" / "heads" / f"{head}.yaml").model_copy(
         update={"name": rob.name, "source": rob.source}
     )
+
+
+def test_a_typo_in_a_key_gets_a_suggestion_and_a_region_error_speaks_of_its_kind():
+    from tiago_ftc.config.loader import validate
+
+    cases = [
+        ({"soler": {}}, "soler", "did you mean 'solver'?"),
+        ({"variants": {"x": {"tunning": "stable"}}}, "variants.x.tunning", "'tuning'"),
+        ({"region": {"alpah": 0.9, "beta": 0.5}}, "region.alpah", "did you mean 'alpha'?"),
+        ({"pio": {"region": {"mode": "auto", "sigmaa": 0.3}}}, "pio.region.sigmaa", "'sigma'"),
+    ]
+    for data, where, said in cases:
+        with pytest.raises(ConfigError) as exc:
+            validate(data, SynthesisConfig, file="s.yaml")
+        assert where in str(exc.value) and said in str(exc.value), str(exc.value)
+        assert "fixed" not in str(exc.value).split(":")[1]  # no union tag in the key path

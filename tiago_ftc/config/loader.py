@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import difflib
+import typing
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -30,10 +32,17 @@ def default_config_path(kind: str, name: str) -> Path:
     return CONFIG_ROOT / kind / f"{name}.yaml"
 
 
+#: Tags of the config's tagged unions (a fixed or an automatic region): in an error's location,
+#: not in the file.
+_UNION_TAGS = {"fixed", "auto"}
+
+
 def format_loc(loc: tuple[Any, ...]) -> str:
     """Render a pydantic error location as ``joints[1].link.mass``."""
     out = ""
     for part in loc:
+        if part in _UNION_TAGS:
+            continue  # which member of a tagged union: not a key the user wrote
         if isinstance(part, int):
             out += f"[{part}]"
         else:
@@ -79,10 +88,46 @@ def validate(data: dict[str, Any], model: type[M], file: str | None = None) -> M
             msg = err["msg"].removeprefix("Value error, ")
             got = err.get("input")
             got_txt = "" if isinstance(got, dict | list) or got is None else f" (got {got!r})"
+            if err["type"] == "extra_forbidden" and err["loc"]:
+                msg += _did_you_mean(model, err["loc"])
+                got_txt = ""
             lines.append((format_loc(err["loc"]), msg + got_txt))
         first_path, first_msg = lines[0]
         more = "".join(f"\n  {p}: {m}" for p, m in lines[1:])
         raise ConfigError(first_msg + more, file=file, key_path=first_path) from None
+
+
+def _models_in(annotation: Any) -> list[type[BaseModel]]:
+    """The pydantic models an annotation can hold (through unions, lists, tuples, dicts)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    out: list[type[BaseModel]] = []
+    for arg in typing.get_args(annotation):
+        out += _models_in(arg)
+    return out
+
+
+def _did_you_mean(model: type[BaseModel], loc: tuple[Any, ...]) -> str:
+    """``; did you mean 'duration'?`` for an unknown key, from the keys valid at its place."""
+    models = [model]
+    for part in loc[:-1]:
+        if isinstance(part, int):
+            continue  # an item of a list or tuple: the same models
+        if part in _UNION_TAGS:  # the tagged union's member: automatic regions have a mode
+            models = [m for m in models if ("mode" in m.model_fields) == (part == "auto")]
+            continue
+        nxt: list[type[BaseModel]] = []
+        for m in models:
+            field = m.model_fields.get(str(part))
+            nxt += _models_in(field.annotation) if field is not None else []
+        # a dict's key (a variant's name) or a union's tag is no field: the value is of the
+        # models already here
+        models = nxt or models
+    valid = sorted({name for m in models for name in m.model_fields})
+    close = difflib.get_close_matches(str(loc[-1]), valid, n=1, cutoff=0.6)
+    if close and close[0] != loc[-1]:
+        return f"; did you mean {close[0]!r}?"
+    return f"; valid keys here: {', '.join(valid)}" if valid else ""
 
 
 def load_config(path: str | Path, model: type[M]) -> M:

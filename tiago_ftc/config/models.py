@@ -13,9 +13,11 @@ from pydantic import (
     BaseModel,
     BeforeValidator,
     ConfigDict,
+    Discriminator,
     Field,
     NonNegativeFloat,
     PositiveFloat,
+    Tag,
     field_validator,
     model_validator,
 )
@@ -377,10 +379,25 @@ def _auto_region(v: object) -> object:
     return {"mode": "auto"} if v == "auto" else v
 
 
+def _region_kind(v: object) -> str:
+    # a mapping with ``mode`` (or a model with one) is an automatic region, any other a fixed
+    # one: an error then speaks of the region the user meant
+    mode = v.get("mode") if isinstance(v, dict) else getattr(v, "mode", None)
+    return "auto" if mode is not None else "fixed"
+
+
 #: A PDC strip: fixed ``{alpha, beta}`` or ``auto`` (:class:`AutoStrip`).
-StripSetting = Annotated[Region | AutoStrip, BeforeValidator(_auto_region)]
+StripSetting = Annotated[
+    Annotated[Region, Tag("fixed")] | Annotated[AutoStrip, Tag("auto")],
+    Discriminator(_region_kind),
+    BeforeValidator(_auto_region),
+]
 #: An observer disk: fixed ``{sigma, r}`` or ``auto`` (:class:`AutoDisk`).
-DiskSetting = Annotated[DiskRegion | AutoDisk, BeforeValidator(_auto_region)]
+DiskSetting = Annotated[
+    Annotated[DiskRegion, Tag("fixed")] | Annotated[AutoDisk, Tag("auto")],
+    Discriminator(_region_kind),
+    BeforeValidator(_auto_region),
+]
 
 
 class SolverOptions(StrictModel):
