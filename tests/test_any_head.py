@@ -356,3 +356,11 @@ def test_a_typo_in_a_key_gets_a_suggestion_and_a_region_error_speaks_of_its_kind
             validate(data, SynthesisConfig, file="s.yaml")
         assert where in str(exc.value) and said in str(exc.value), str(exc.value)
         assert "fixed" not in str(exc.value).split(":")[1]  # no union tag in the key path
+
+
+def test_a_file_where_the_synthesis_folder_belongs_is_refused_before_any_solve(tmp_path):
+    (tmp_path / "synthesis").write_text("not a folder")
+    res = CliRunner().invoke(app, ["synthesize", "--out", str(tmp_path), "--json"])
+    assert res.exit_code == 2, res.output
+    err = json.loads(res.stdout)
+    assert err["key_path"] == "out" and "synthesis/ folder" in err["error"]

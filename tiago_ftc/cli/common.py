@@ -93,11 +93,22 @@ def _message(exc: TiagoFtcError) -> str:
     return str(exc)
 
 
+#: Folders the commands write below ``--out`` whatever the experiment (synthesis store, ad-hoc
+#: runs, actuator results), checked before any work.
+OUTPUT_FOLDERS = ("synthesis", "adhoc", "actuator")
+
+
 def check_writable(out: Path) -> None:
     """``--out`` must be a writable folder (or creatable in one) before any work (exit 2)."""
     p = Path(out)
     if p.exists() and not p.is_dir():
         raise ConfigError(f"{p} exists and is not a folder", key_path="out")
+    for sub in OUTPUT_FOLDERS:  # a file where a folder of the results belongs
+        if (p / sub).exists() and not (p / sub).is_dir():
+            raise ConfigError(
+                f"{p / sub} is a file where the results' {sub}/ folder belongs; move it away",
+                key_path="out",
+            )
     probe = p
     while not probe.exists():
         probe = probe.parent
