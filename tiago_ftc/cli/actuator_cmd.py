@@ -147,5 +147,6 @@ def bench_cmd(
         f"max |e| after {res['settle_time_s']:.0f} s = {m['max_abs_after_settle_deg']:.3f}°, "
         f"RMS {m['rms_after_settle_deg']:.3f}°, within ±{res['band_deg']}°: {m['within_band']}"
     )
+    console.print(f"written: {res['csv']}, {res['figure']}")
     if json_out:
         print_json(res)
