@@ -149,16 +149,25 @@ def _starting_workers(submit: Callable):
     return _quietly(submit)
 
 
-def _terminate(pool) -> None:
-    """Stop a pool now (Ctrl-C): pending tasks cancelled, this process's worker processes
-    terminated, then the pool shut down (its manager thread sees the workers gone)."""
-    if threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not stop this
-    for p in mp.active_children():
-        p.terminate()
-    for p in mp.active_children():
-        p.join(timeout=1.0)
-    pool.shutdown(wait=True, cancel_futures=True)
+def _terminate(pool, interrupted: bool = True) -> None:
+    """Stop a pool now (Ctrl-C, or an error): pending tasks cancelled, this process's worker
+    processes terminated, then the pool shut down (its manager thread sees the workers gone).
+
+    During the termination a second Ctrl-C must not stop it: SIGINT is ignored. After a
+    Ctrl-C it stays ignored (the command is ending); after an error the handler is put back,
+    so that a library caller (a test runner, a notebook) keeps its Ctrl-C.
+    """
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    try:
+        for p in mp.active_children():
+            p.terminate()
+        for p in mp.active_children():
+            p.join(timeout=1.0)
+        pool.shutdown(wait=True, cancel_futures=True)
+    finally:
+        if main and not interrupted:
+            signal.signal(signal.SIGINT, previous)
 
 
 @contextlib.contextmanager
@@ -174,11 +183,11 @@ def shared_pool(jobs: int):
     _SHARED["jobs"] = jobs
     try:
         yield
-    except BaseException:
+    except BaseException as exc:
         pool = _SHARED.get("pool")
         _SHARED.clear()
         if pool is not None:
-            _terminate(pool)
+            _terminate(pool, interrupted=isinstance(exc, KeyboardInterrupt))
         raise
     else:
         pool = _SHARED.get("pool")

@@ -1,4 +1,4 @@
-"""Many runs of one loop in one compiled call: the engine of sweeps (docs/performance.md, §18).
+"""Many runs of one loop in one compiled call: the engine of sweeps (docs/performance.md).
 
 A sweep needs a handful of numbers per run, not its trace. :func:`simulate_batch` builds the
 per-sample inputs of every run (by parts: the loop's driver assembles them), simulates them
