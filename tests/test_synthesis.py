@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import signal
 
 import numpy as np
 import pytest
@@ -274,9 +275,13 @@ def test_cli_infeasible_with_nothing_verified_writes_nothing(tmp_path):
     cfg = tmp_path / "narrow.yaml"
     cfg.write_text(yaml.safe_dump(d))
     out = tmp_path / "out"
+    before = signal.getsignal(signal.SIGINT)
     res = CliRunner().invoke(app, ["synthesize", "--config", str(cfg), "--out", str(out)])
     assert res.exit_code == 3, res.output
     assert not out.exists()
+    # the worker pool the error ended gives the caller its Ctrl-C back (a test runner's later
+    # subprocesses would otherwise inherit an ignored SIGINT)
+    assert signal.getsignal(signal.SIGINT) is before
 
 
 def test_cli_synthesize_json_and_cache(tmp_path, monkeypatch):
