@@ -15,6 +15,15 @@ from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.takagi_sugeno.model import build_ts_model
 
 
+def as_from_a_terminal() -> None:
+    """``preexec_fn``: the child starts with SIGINT's default disposition, as a command typed
+    at a terminal does. A suite started in the background (``cmd &`` in a script, a CI runner)
+    ignores SIGINT, every child inherits that, and Python then installs no Ctrl-C handler."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def interrupt_when(cmd: list[str], ready, timeout: float = 120.0) -> tuple[int, float, str]:
     """Start ``cmd`` in its own process group, wait until ``ready()`` is true (some work is
     finished), send SIGINT to the whole group as a terminal's Ctrl-C would, and wait.
@@ -32,7 +41,9 @@ def interrupt_when(cmd: list[str], ready, timeout: float = 120.0) -> tuple[int, 
     import time
 
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
-        p = subprocess.Popen(cmd, stdout=out, stderr=err, start_new_session=True)
+        p = subprocess.Popen(
+            cmd, stdout=out, stderr=err, start_new_session=True, preexec_fn=as_from_a_terminal
+        )
         deadline = time.time() + timeout
         while time.time() < deadline and not ready():
             time.sleep(0.05)

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from tests.conftest import interrupt_when
+from tests.conftest import as_from_a_terminal, interrupt_when
 from tiago_ftc.config.loader import CONFIG_ROOT
 from tiago_ftc.pipeline.run_store import read_trace
 from tiago_ftc.pipeline.runtime import GC_THRESHOLDS
@@ -217,7 +217,9 @@ def test_a_ctrl_c_while_workers_start_is_not_lost():
         "    blocked = signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, set())\n"
         "    print('raised', handler, blocked)\n"
     )
-    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    res = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, preexec_fn=as_from_a_terminal
+    )
     assert res.stdout.strip() == "raised True False", res.stdout + res.stderr
 
 
@@ -254,6 +256,8 @@ def test_ctrl_c_during_the_clis_own_imports_says_stopping(tmp_path):
         "from tiago_ftc.cli.entry import main\n"
         "main()\n"
     )
-    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    res = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, preexec_fn=as_from_a_terminal
+    )
     assert res.returncode == 130 and res.stderr.startswith("stopping…")
     assert "Traceback" not in res.stderr
