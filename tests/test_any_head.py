@@ -45,7 +45,7 @@ def test_bisection_finds_the_edge_of_a_monotone_verdict(edge, tol):
     assert calls[0] == 0.9
     assert s.chosen is not None and s.chosen <= edge < s.chosen + tol + 1e-12
     assert s.tighter_failed.verdict == INFEASIBLE and s.tighter_failed.value > s.chosen
-    assert all(st.verdict in (VERIFIED, INFEASIBLE) for st in s.steps)
+    assert all(step.verdict in (VERIFIED, INFEASIBLE) for step in s.steps)
 
 
 def test_bisection_for_a_disk_and_when_nothing_verifies():
@@ -74,6 +74,21 @@ def test_bisection_for_a_disk_and_when_nothing_verifies():
     assert "numerical" in none.reason and none.steps[-1].value == 0.6
     back = type(none).from_json(json.loads(json.dumps(none.to_json())))
     assert back == none
+    # loosest first: one probe settles a problem that fails everywhere; one that verifies
+    # there is searched as usual
+    calls = []
+
+    def probe(r):
+        calls.append(r)
+        return (INFEASIBLE, "cert") if r < 0.7 else (VERIFIED, "")
+
+    kw = dict(design="pio", parameter="r", target=0.3, limit=0.6, tol=0.005, fixed={})
+    one = bisect_region(probe, loosest_first=True, **kw)
+    assert one.chosen is None and calls == [0.6] and "loosest r = 0.6" in one.reason
+    calls.clear()
+    kw["limit"] = 0.9
+    found = bisect_region(probe, loosest_first=True, **kw)
+    assert calls[:2] == [0.9, 0.3] and 0.7 <= found.chosen < 0.705
 
 
 # --- automatic regions on a real head --------------------------------------------------------

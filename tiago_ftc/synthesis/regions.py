@@ -129,6 +129,7 @@ def bisect_region(
     limit: float,
     tol: float,
     fixed: dict,
+    loosest_first: bool = False,
 ) -> RegionSearch:
     """Bisection for the tightest region parameter that verifies.
 
@@ -142,6 +143,9 @@ def bisect_region(
         The tightest and loosest values; ``target`` is tried first.
     tol : float
         The search stops once the bracket is narrower than this.
+    loosest_first : bool
+        Probe ``limit`` first and stop there when it does not verify (a problem expected to
+        fail everywhere: one certificate settles it).
 
     Returns
     -------
@@ -157,6 +161,16 @@ def bisect_region(
     def done(chosen: float | None, reason: str) -> RegionSearch:
         return RegionSearch(design, parameter, target, limit, chosen, tuple(steps), reason, fixed)
 
+    def not_even_the_loosest(also: str) -> RegionSearch:
+        last = steps[-1]
+        return done(
+            None,
+            f"not even the loosest {parameter} = {limit:g} verifies ({last.verdict}"
+            f"{': ' + last.detail if last.detail else ''}){also}",
+        )
+
+    if loosest_first and run(limit) != VERIFIED:
+        return not_even_the_loosest("")
     if run(target) == VERIFIED:
         return done(target, f"the target {parameter} = {target:g} verifies")
     first = steps[-1]
@@ -168,12 +182,7 @@ def bisect_region(
         if run(x) == VERIFIED:
             good = x
         elif x == limit:
-            last = steps[-1]
-            return done(
-                None,
-                f"not even the loosest {parameter} = {limit:g} verifies ({last.verdict}"
-                f"{': ' + last.detail if last.detail else ''}); the target was {first.verdict}",
-            )
+            return not_even_the_loosest(f"; the target was {first.verdict}")
         else:
             bad, k = x, k + 1
     while abs(bad - good) > tol:

@@ -40,7 +40,6 @@ from tiago_ftc.synthesis.regions import (
     NUMERICAL,
     VERIFIED,
     RegionSearch,
-    RegionStep,
     bisect_region,
 )
 from tiago_ftc.takagi_sugeno.augment import augment_pdc, pi_observer_model, ruio_fault_directions
@@ -381,7 +380,9 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
 
     try:
         if isinstance(setting, AutoDisk):
-            found, search = auto_disk(design, setting, unit.observer, key, _nonphysical_hint(model))
+            found, search = auto_disk(
+                design, setting, unit.observer, key, lambda: _nonphysical_hint(model)
+            )
             res.regions[unit.observer] = search.to_json()
             res.observers[unit.observer] = found
         else:
@@ -397,7 +398,7 @@ def auto_disk(
     setting: AutoDisk,
     name: str,
     key: str,
-    hint: str = "",
+    hint: Callable[[], str] = lambda: "",
 ) -> tuple[RUIODesign | PIODesign, RegionSearch]:
     """The observer design in the smallest disk that verifies (:func:`bisect_region` on r).
 
@@ -433,14 +434,16 @@ def auto_disk(
     if search.chosen is None:
         exc = errors[setting.radius_max]
         message = f"region: auto: {search.reason}"
-        hint = hint or (
+        hint_text = hint() or (
             f"no disk around sigma {setting.sigma:g} verifies up to r = {setting.radius_max:g}: "
             f"one common P cannot place every vertex's observer poles in a disk with this centre; "
             f"{key}.region.sigma sets the centre"
         )
         if isinstance(exc, InfeasibleError):
-            raise InfeasibleError(message, group=exc.group, problem=exc.problem, suggestion=hint)
-        raise NumericalError(message, problem=exc.problem, suggestion=hint)
+            raise InfeasibleError(
+                message, group=exc.group, problem=exc.problem, suggestion=hint_text
+            )
+        raise NumericalError(message, problem=exc.problem, suggestion=hint_text)
     return found[search.chosen], search
 
 
@@ -459,6 +462,7 @@ def _strip_searches(
     if not isinstance(setting, AutoStrip):
         return strips, records, failed
     searches: dict[bytes, RegionSearch] = {}
+    hint: str | None = None  # what a failure says of the model: computed once, when needed
     for name in names:
         v = cfg.variants.get(name)
         if v is None or not v.strip:
@@ -469,12 +473,7 @@ def _strip_searches(
         if key not in searches:
             probe = strip_probe(aug, cfg.weights, setting.alpha, cfg.solver, model.names)
             kind = f"κ = {gain:g}" if v.integral else "no integral states"
-            bisect = bisect_region
-            if model.nonphysical_rules:
-                # vertices that are no mechanical plant: the loosest strip first, whose
-                # certificate (the usual verdict) settles the search in one probe
-                bisect = _loosest_first
-            searches[key] = bisect(
+            searches[key] = bisect_region(
                 probe,
                 design=f"pdc ({kind})",
                 parameter="beta",
@@ -482,16 +481,21 @@ def _strip_searches(
                 limit=setting.beta_min,
                 tol=setting.tol,
                 fixed={"alpha": setting.alpha},
+                # vertices that are no mechanical plant: the loosest strip first, whose
+                # certificate (the usual verdict) settles the search in one probe
+                loosest_first=bool(model.nonphysical_rules),
             )
         search = searches[key]
         records[name] = search.to_json()
         if search.chosen is None:
+            if hint is None:
+                hint = _nonphysical_hint(model)
             failed[name] = InfeasibleError(
                 f"no strip verifies between beta {setting.beta_max:g} and {setting.beta_min:g} "
                 f"(region: auto): {search.reason}",
                 group="stability",
                 problem=f"pdc:{name}",
-                suggestion=_nonphysical_hint(model)
+                suggestion=hint
                 or "lower region.beta_min, or check the robot's limits and inertias",
             )
             continue
@@ -503,25 +507,6 @@ def _strip_searches(
         )
         strips[name] = (Region(alpha=setting.alpha, beta=beta), looser)
     return strips, records, failed
-
-
-def _loosest_first(probe, *, limit: float, **kwargs) -> RegionSearch:
-    """:func:`bisect_region`, after a probe of the loosest value: when that one does not
-    verify, the search ends there with its verdict."""
-    verdict, detail = probe(limit)
-    if verdict == VERIFIED:
-        return bisect_region(probe, limit=limit, **kwargs)
-    step = RegionStep(float(limit), verdict, detail)
-    return RegionSearch(
-        kwargs["design"],
-        kwargs["parameter"],
-        kwargs["target"],
-        limit,
-        None,
-        (step,),
-        f"not even the loosest {kwargs['parameter']} = {limit:g} verifies ({verdict}: {detail})",
-        kwargs["fixed"],
-    )
 
 
 def _with_computed_strip(
