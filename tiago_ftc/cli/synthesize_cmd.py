@@ -111,6 +111,11 @@ def region_lines(regions: dict) -> list[str]:
                 if r["chosen"] is None
                 else f"|z − {r['fixed']['sigma']:g}| < {r['chosen']:.4g}"
             )
+        if "conditions" in r:
+            chosen += f", {r['conditions']} conditions"
+        for step in (o for o in r.get("ladder", []) if o["design"] != r["design"]):
+            got = "none" if step["chosen"] is None else f"{step['chosen']:.4g}"
+            chosen += f" (before: {step['design']} reached {got})"
         verdicts = ", ".join(f"{s['value']:.4g} {s['verdict']}" for s in r["steps"])
         lines.append(
             f"region auto ({', '.join(users)}): {chosen} — {r['reason']}; probes: {verdicts}"

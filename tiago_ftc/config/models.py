@@ -304,6 +304,14 @@ class AutoStrip(StrictModel):
         "the target becomes 1 − (1 − beta_max)·√(max_j I_j / M_jj) when that is looser "
         "(None: beta_max as it is)",
     )
+    conditions: list[Literal["quadratic", "nonquadratic"]] = Field(
+        ["quadratic"],
+        min_length=1,
+        description="condition sets tried in order of conservatism on a variant of "
+        "conditions: quadratic when the previous one misses the target: the next searches "
+        "only for a tighter strip, and the variant is designed with the set that reached the "
+        "tightest (docs/synthesis.md)",
+    )
 
     @property
     def target(self) -> Region:
@@ -447,6 +455,20 @@ class PDCVariant(StrictModel):
     )
     strip: bool = True
     envelope: Envelope | None = None
+    conditions: Literal["quadratic", "nonquadratic"] = Field(
+        "quadratic",
+        description="quadratic: one common Lyapunov matrix and the PDC law (the thesis's); "
+        "nonquadratic: a fuzzy Lyapunov function V = ξᵀP(z)⁻¹ξ over the lyapunov_premises and "
+        "the non-PDC law u = −F(z)P(z)⁻¹ξ, its membership double sum relaxed as in Tuan et al. "
+        "2001 (docs/synthesis.md)",
+    )
+    lyapunov_premises: list[str] | None = Field(
+        None,
+        min_length=1,
+        max_length=3,
+        description="premises (keys z1, z2, …) P(z) depends on, with conditions: nonquadratic; "
+        "None: the one premise whose vertices differ most",
+    )
     objective: Literal["gamma", "centre"] = Field(
         "gamma",
         description=(
@@ -462,6 +484,24 @@ class PDCVariant(StrictModel):
         """A thesis-fidelity reading (eq. 4.6 or 4.10 as printed: ``objective: centre`` or
         ``integral_convention: sample``): solved only when a controller asks for it."""
         return self.objective == "centre" or self.integral_convention == "sample"
+
+    @model_validator(mode="after")
+    def _nonquadratic_carries(self) -> PDCVariant:
+        # what the fuzzy Lyapunov conditions cannot carry is refused, never dropped
+        if self.conditions == "nonquadratic":
+            if self.envelope is not None:
+                raise ValueError(
+                    "conditions 'nonquadratic' cannot carry an envelope: its invariant-ellipsoid "
+                    "bounds need one Lyapunov matrix; use conditions: quadratic"
+                )
+            if self.objective == "centre":
+                raise ValueError(
+                    "conditions 'nonquadratic' solves for the γ optimum only: objective "
+                    "'centre' is the thesis's printed eq. 4.6, posed with one Lyapunov matrix"
+                )
+        elif self.lyapunov_premises is not None:
+            raise ValueError("lyapunov_premises is read with conditions: nonquadratic only")
+        return self
 
     @model_validator(mode="after")
     def _centre_needs_lqr(self) -> PDCVariant:

@@ -124,12 +124,21 @@ class Scheduler:
 
 @dataclass(frozen=True)
 class PDCLaw:
-    """``u_f = −Σ h_i K_i ξ̃`` (eq. 4.1) with ξ̃ = [x_I; x − x_ref; τ]."""
+    """``u_f = −Σ h_i K_i ξ̃`` (eq. 4.1) with ξ̃ = [x_I; x − x_ref; τ].
+
+    With ``F`` and ``P`` (a design of ``conditions: nonquadratic``) the non-PDC law
+    ``u_f = −F(h) P(h)⁻¹ ξ̃`` instead, ``F(h) = Σ h_i F_i``, ``P(h) = Σ h_i P_i``: a linear
+    solve per sample (symbolic, so that the compiled loop and the C export carry it).
+    """
 
     K: np.ndarray  # (n_rules, 2, n_xi)
+    F: np.ndarray | None = None  # (n_rules, 2, n_xi)
+    P: np.ndarray | None = None  # (n_rules, n_xi, n_xi)
 
     def __call__(self, h: ca.SX, xi: ca.SX) -> ca.SX:
-        return -blend(h, self.K) @ xi
+        if self.P is None:
+            return -blend(h, self.K) @ xi
+        return -blend(h, self.F) @ ca.solve(blend(h, self.P), xi)
 
 
 @dataclass(frozen=True)

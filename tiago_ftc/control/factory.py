@@ -139,7 +139,8 @@ def controller_blocks(
     if controller.law == "pdc":
         if pdc is None:
             raise ConfigError("needs a PDC design", key_path=f"{controller.name}.variant")
-        law: PDCLaw | PDLaw = PDCLaw(K=pdc.K)
+        F, P = pdc.law_matrices() or (None, None)
+        law: PDCLaw | PDLaw = PDCLaw(K=pdc.K, F=F, P=P)
         filt = ApkarianFilter(psi=psi, ts=ts_model.ts)
         integ = IntegralStates(gain=pdc.integral_gain) if pdc.integral else None
     else:

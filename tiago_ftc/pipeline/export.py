@@ -497,10 +497,14 @@ def _params(controller, robot, designs, pdc, obs, meta) -> str:
         p["pdc"] = {
             "variant": controller.variant,
             "K": pdc.K.tolist(),
+            "conditions": pdc.conditions,
             "psi": meta["psi"],
             "integral_gain": float(pdc.integral_gain),
             "min_margin": float(pdc.verification.min_margin),
         }
+        law = pdc.law_matrices()
+        if law is not None:  # u = −F(h) P(h)⁻¹ ξ; K holds its value at each rule's vertex
+            p["pdc"] |= {"F": law[0].tolist(), "P": law[1].tolist()}
     if obs is not None:
         arrays, _ = obs.to_payload()
         keep = (

@@ -490,6 +490,9 @@ class DesignPayload:
     """
 
     _MODELS: dict[str, type] = {}
+    #: Fields left out while they hold their default (added after artifacts existed: a design
+    #: that does not use them serialises as before, byte for byte).
+    _OMIT_DEFAULT: tuple[str, ...] = ()
 
     def to_payload(self) -> tuple[dict[str, np.ndarray], dict]:
         """``(arrays, meta)``; see the class docstring."""
@@ -499,6 +502,8 @@ class DesignPayload:
         meta: dict[str, Any] = {}
         for f in dataclasses.fields(self):
             v = getattr(self, f.name)
+            if f.name in self._OMIT_DEFAULT and not isinstance(v, np.ndarray) and v == f.default:
+                continue
             if isinstance(v, np.ndarray):
                 arrays[f.name] = v
             elif isinstance(v, SolveInfo):

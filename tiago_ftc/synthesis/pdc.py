@@ -7,6 +7,9 @@ Decision variables ``Y = Yᵀ ≻ 0`` and ``W_i`` (``K_i = W_i Y⁻¹``), ``M_i 
   ``[[Y, M_iᵀ, Y Q½, W_iᵀ], [M_i, Y, 0, 0], [Q½ Y, 0, I, 0], [W_i, 0, 0, R⁻¹]] ⪰ 0``
 * strip β < Re(λ) < α (thesis §4.3):  ``2αY − M_i − M_iᵀ ≻ 0`` and ``M_i + M_iᵀ − 2βY ≻ 0``
 
+``conditions: nonquadratic`` replaces Y by a fuzzy Lyapunov matrix ``Y(z) = Σ_c w_c(z) Y_c``
+over a few premises and the PDC law by ``u = −W(z) Y(z)⁻¹ ξ`` (:func:`nonquadratic_lmis`).
+
 ``objective: centre`` reads eq. 4.6 as printed instead: ``[[γI, 0], [0, Y]] ≻ 0`` leaves γ
 free, and the design is the analytic centre of the LQR and strip LMIs (``_centre_design``).
 
@@ -41,6 +44,7 @@ from tiago_ftc.synthesis.lmi import (
 from tiago_ftc.synthesis.regions import INFEASIBLE, NUMERICAL, VERIFIED
 from tiago_ftc.takagi_sugeno.augment import AugmentedModel
 from tiago_ftc.takagi_sugeno.model import nonphysical_input_block
+from tiago_ftc.takagi_sugeno.premises import corner_bits
 
 __all__ = [
     "PDCDesign",
@@ -52,6 +56,9 @@ __all__ = [
     "verify_pdc_gains",
     "COST_LADDER",
     "strip_probe",
+    "nonquadratic_lmis",
+    "LyapunovPartition",
+    "lyapunov_partition",
 ]
 
 
@@ -87,6 +94,14 @@ class PDCDesign(DesignPayload):
         κ of the integral states, ``x_I⁺ = x_I + κ (θ − θ_des)``: 1 or Ts (s).
     objective : str
         ``gamma`` (the γ optimum) or ``centre`` (the analytic centre: eq. 4.6 as printed).
+    conditions : str
+        ``quadratic`` (Y is one matrix) or ``nonquadratic`` (Y holds the vertices ``Y_c`` of the
+        fuzzy Lyapunov matrix, shape (n_vertices, n_x, n_x)).
+    lyapunov_vertex : (n_rules,) int ndarray or None
+        With ``nonquadratic``: the Lyapunov vertex ``c`` of each rule (its corner in the
+        Lyapunov premises), so that ``Y(z) = Σ_i h_i Y_{c(i)}``.
+    lyapunov_premises : list of str or None
+        The premises (keys) Y(z) depends on.
     """
 
     name: str
@@ -105,8 +120,25 @@ class PDCDesign(DesignPayload):
     region: Region | None
     integral_gain: float = 1.0
     objective: str = "gamma"
+    conditions: str = "quadratic"
+    lyapunov_vertex: np.ndarray | None = None
+    lyapunov_premises: list[str] | None = None
 
     _MODELS = {"region": Region}
+    _OMIT_DEFAULT = ("conditions", "lyapunov_vertex", "lyapunov_premises")
+
+    def law_matrices(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """The non-PDC law ``u_f = −F(h) P(h)⁻¹ ξ`` in physical units, or None (PDC law).
+
+        Returns ``F`` (n_rules, n_u, n_x) and ``P`` (n_rules, n_x, n_x), blended with the rule
+        memberships: ``P_i = diag(S) Y_{c(i)}`` and ``F_i = K_i P_i``, so that the law is
+        ``K_i ξ`` at rule i's vertex.
+        """
+        if self.conditions != "nonquadratic":
+            return None
+        P = np.array([np.diag(self.S) @ self.Y[c] for c in self.lyapunov_vertex])
+        F = np.array([self.K[i] @ P[i] for i in range(len(self.K))])
+        return F, P
 
     @property
     def pole_real_range(self) -> tuple[float, float]:
@@ -301,6 +333,171 @@ def pdc_lmis(
     return lmis
 
 
+@dataclass(frozen=True)
+class LyapunovPartition:
+    """How the rules split over the premises of a fuzzy Lyapunov matrix.
+
+    Attributes
+    ----------
+    premises : tuple of int
+        Indices of the Lyapunov premises.
+    vertex : (n_rules,) int ndarray
+        Each rule's corner in the Lyapunov premises (``0 … 2^len(premises) − 1``).
+    classes : tuple of tuple of int
+        Rules that differ only in the Lyapunov premises, indexed by vertex:
+        ``classes[g][c]`` is the rule of class g at Lyapunov vertex c.
+    """
+
+    premises: tuple[int, ...]
+    vertex: np.ndarray
+    classes: tuple[tuple[int, ...], ...]
+
+    @property
+    def n_vertices(self) -> int:
+        """Number of Lyapunov vertices ``Y_c``."""
+        return 2 ** len(self.premises)
+
+
+def lyapunov_partition(n_rules: int, premises: tuple[int, ...]) -> LyapunovPartition:
+    """The :class:`LyapunovPartition` of ``n_rules = 2^p`` corner rules (first premise the
+    most significant bit, as :func:`~tiago_ftc.takagi_sugeno.premises.corner_bits`)."""
+    p = int(round(np.log2(n_rules)))
+    bits = corner_bits(p)
+    sub = list(premises)
+    rest = [j for j in range(p) if j not in sub]
+    weights = 2 ** np.arange(len(sub))[::-1]
+    vertex = bits[:, sub] @ weights if sub else np.zeros(n_rules, dtype=int)
+    key = bits[:, rest] @ (2 ** np.arange(len(rest))[::-1]) if rest else np.zeros(n_rules, int)
+    classes: dict[int, list[int]] = {}
+    for i in range(n_rules):
+        classes.setdefault(int(key[i]), [0] * 2 ** len(sub))[int(vertex[i])] = i
+    return LyapunovPartition(
+        tuple(sub), vertex.astype(int), tuple(tuple(c) for _, c in sorted(classes.items()))
+    )
+
+
+def _premise_keys(rule_names: list[str]) -> list[str]:
+    """Premise keys (``z1`` …) from rule names such as ``z1lo-z2hi``."""
+    return [part[:-2] for part in rule_names[0].split("-")]
+
+
+def _lyapunov_premises(A_s: np.ndarray, keys: list[str] | None, rule_names: list[str]) -> tuple[int, ...]:
+    """Indices of the Lyapunov premises: the given keys, or the premise whose vertex matrices
+    differ most (in the problem's scaled coordinates), the one a common Y copes with worst."""
+    names = _premise_keys(rule_names)
+    if keys is not None:
+        unknown = [k for k in keys if k not in names]
+        if unknown:
+            raise ValueError(
+                f"lyapunov_premises {unknown} are not premises of this model (it has {names})"
+            )
+        return tuple(sorted(names.index(k) for k in keys))
+    bits = corner_bits(len(names))
+    spread = []
+    for j in range(len(names)):
+        lo, hi = A_s[bits[:, j] == 0], A_s[bits[:, j] == 1]
+        spread.append(float(np.abs(hi - lo).max()))
+    return (int(np.argmax(spread)),)
+
+
+def nonquadratic_lmis(
+    A: np.ndarray,
+    B: np.ndarray,
+    names: list[str],
+    part: LyapunovPartition,
+    lqr: bool,
+    region: Region | None,
+    Qh: np.ndarray | None = None,
+    Rinv: np.ndarray | None = None,
+) -> list[LMI]:
+    """Fuzzy-Lyapunov conditions with the non-PDC law (docs/synthesis.md, "Condition sets").
+
+    ``V(ξ) = ξᵀ Y(z)⁻¹ ξ`` with ``Y(z) = Σ_c w_c(z) Y_c`` (w: the memberships of the Lyapunov
+    premises) and ``u = −W(z) Y(z)⁻¹ ξ``, ``W(z) = Σ_i h_i W_i`` (Guerra & Vermeiren 2004, in
+    discrete time). With ``M(z) = A(z) Y(z) − B W(z)`` the decrease (and LQR) condition is the
+    thesis's block with ``Y → Y(z)`` in its (1,1) corner and ``Y(z⁺)`` in the next-state one,
+    affine in ``Y(z⁺)``: one condition per next vertex ``b``. In the current premises
+    ``M(z)`` is a double sum ``Σ_g u_g Σ_a Σ_c w_a w_c X_{g,a,c}`` (rule ``(g, a)`` with
+    ``Y_c``), relaxed per class g as Tuan et al. (2001, Theorem 2.2):
+    ``X_aa ≻ 0`` and ``2/(r−1)·X_aa + X_ac + X_ca ≻ 0`` (a ≠ c). The strip holds for every
+    frozen z: ``2αY(z) − M(z) − M(z)ᵀ ≻ 0`` with ``M(z) = A_cl(z) Y(z)``, the same double sum.
+    With no Lyapunov premise (one vertex) these are the quadratic conditions of
+    :func:`pdc_lmis` exactly.
+
+    Variables in ``values``: ``Y{c}`` (n×n), ``W{i}`` (m×n) and, with ``lqr``, ``gamma``.
+    """
+    n, m = B.shape
+    I_n = np.eye(n)
+    r = part.n_vertices
+    Z = np.zeros
+    lmis: list[LMI] = []
+    for c in range(r):
+        if lqr:
+            lmis.append(
+                LMI(
+                    "gamma",
+                    f"gamma[Y{c}]",
+                    lambda v, bm, c=c: bm([[v["gamma"] * I_n, I_n], [I_n, v[f"Y{c}"]]]),
+                )
+            )
+        else:
+            lmis.append(LMI("positivity", f"Y{c}>=I", lambda v, bm, c=c: v[f"Y{c}"] - I_n))
+
+    def M(v, i, c):
+        return A[i] @ v[f"Y{c}"] - B @ v[f"W{i}"]
+
+    def decrease(v, bm, i, c, b):
+        Mi, Y, Yn, W = M(v, i, c), v[f"Y{c}"], v[f"Y{b}"], v[f"W{i}"]
+        if not lqr:
+            return bm([[Y, Mi.T], [Mi, Yn]])
+        return bm(
+            [
+                [Y, Mi.T, Y @ np.diag(Qh), W.T],
+                [Mi, Yn, Z((n, n)), Z((n, m))],
+                [np.diag(Qh) @ Y, Z((n, n)), np.eye(n), Z((n, m))],
+                [W, Z((m, n)), Z((m, n)), np.diag(Rinv)],
+            ]
+        )
+
+    def upper(v, bm, i, c, b):
+        return 2 * region.alpha * v[f"Y{c}"] - M(v, i, c) - M(v, i, c).T
+
+    def lower(v, bm, i, c, b):
+        return M(v, i, c) + M(v, i, c).T - 2 * region.beta * v[f"Y{c}"]
+
+    def relaxed(group: str, term, next_vertices) -> None:
+        for rules in part.classes:
+            for b in next_vertices:
+                tag = "" if b is None else f"→Y{b}"
+                for a, i in enumerate(rules):
+                    lmis.append(
+                        LMI(
+                            group,
+                            f"{group}[{names[i]}]{tag}",
+                            lambda v, bm, i=i, a=a, b=b: term(v, bm, i, a, b),
+                        )
+                    )
+                    for c, k in enumerate(rules):
+                        if c == a:
+                            continue
+                        lmis.append(
+                            LMI(
+                                group,
+                                f"{group}[{names[i]}|Y{c}]{tag}",
+                                lambda v, bm, i=i, k=k, a=a, c=c, b=b: (2.0 / (r - 1))
+                                * term(v, bm, i, a, b)
+                                + term(v, bm, i, c, b)
+                                + term(v, bm, k, a, b),
+                            )
+                        )
+
+    relaxed("lqr" if lqr else "stability", decrease, range(r))
+    if region is not None:
+        relaxed("strip-upper", upper, [None])
+        relaxed("strip-lower", lower, [None])
+    return lmis
+
+
 #: Multipliers tried on the DARE cost normalisation, in order (docs/synthesis.md). The gains do not
 #: depend on a common scaling of Q and R (Y scales by 1/c, W likewise), only the conditioning
 #: does: a strip shifts the optimal γ away from the DARE estimate by one to two decades, and
@@ -363,12 +560,14 @@ def synthesize_pdc(
     label = f"pdc:{name}"
     setting = _Setting(aug, variant, weights, region, solver, rule_names)
     if variant.objective == "centre" and start is not None and start.objective == "gamma":
-        data = _problem_data(aug, variant, weights, region, cost_scale=start.cost_scale)
+        data = _problem_data(
+            aug, variant, weights, region, cost_scale=start.cost_scale, rule_names=rule_names
+        )
         note = f"γ solution of {start.name} (the same problem)"
         info = dataclasses.replace(start.info, solve_time_s=0.0, attempts=[note])
         K, Yv, gamma, info, ver = _centre_design(label, setting, data, start.K, start.Y, info)
         return _design(name, aug, variant, data, K, Yv, gamma, info, ver)
-    base = _problem_data(aug, variant, weights, region)
+    base = _problem_data(aug, variant, weights, region, rule_names=rule_names)
     ladder = COST_LADDER if base["lqr"] else (1.0,)
     problems: list[LMIProblem] = []
     region_checked = False
@@ -377,6 +576,8 @@ def synthesize_pdc(
         np.asarray(aug.A).tobytes(),
         np.asarray(aug.B).tobytes(),
         variant.strip,
+        variant.conditions,
+        None if base["lyapunov"] is None else base["lyapunov"].premises,
         region.alpha,
         region.beta,
         solver.name,
@@ -390,9 +591,7 @@ def synthesize_pdc(
         nonlocal region_checked
         region_checked = True
         if key not in verdicts:
-            feas = _problem_data(
-                aug, PDCVariant(tuning="stable", strip=variant.strip), weights, region
-            )
+            feas = _problem_data(aug, _stable(variant), weights, region, rule_names=rule_names)
             feas["name"] = f"{name} (stability and region only)"
             fproblem, _ = _problem(feas, rule_names)
             _, finfo = fproblem.attempt(solver)
@@ -403,8 +602,8 @@ def synthesize_pdc(
         if verdicts[key] is not None:
             group, remedy = verdicts[key]
             raise InfeasibleError(
-                f"certified infeasible by {solver.name}: no common Lyapunov matrix places every "
-                "vertex in the region, whatever the cost",
+                f"certified infeasible by {solver.name}: {_NO_LYAPUNOV[variant.conditions]} "
+                "places every vertex in the region, whatever the cost",
                 group=group,
                 problem=label,
                 suggestion=remedy,
@@ -420,7 +619,9 @@ def synthesize_pdc(
                 # infeasible strip makes every one of them run to the iteration limit), ask the
                 # cheap necessary condition whether any cost can succeed.
                 raise_if_region_infeasible()
-            data = _problem_data(aug, variant, weights, region, cost_scale=base["c"] * mult)
+            data = _problem_data(
+                aug, variant, weights, region, cost_scale=base["c"] * mult, rule_names=rule_names
+            )
             data["name"] = name
             problem, _ = _problem(data, rule_names)
             problems.append(problem)
@@ -458,6 +659,7 @@ def strip_probe(
     alpha: float,
     solver: SolverOptions,
     rule_names: list[str],
+    variant: PDCVariant | None = None,
 ) -> Callable[[float], tuple[str, str]]:
     """``probe(beta) -> (verdict, detail)`` for :func:`~tiago_ftc.synthesis.regions.bisect_region`.
 
@@ -465,16 +667,19 @@ def strip_probe(
     necessary condition of every tuning on the same model, homogeneous in (Y, W)) and
     re-checks the solution in NumPy: ``verified``, ``infeasible`` with a certificate, or
     ``numerical``. β is a cvxpy Parameter: the problem is canonicalised once for the whole
-    search, and each probe only solves it again.
+    search, and each probe only solves it again. ``variant`` gives the condition set (the
+    quadratic one without it).
     """
-    stable = PDCVariant(tuning="stable", strip=True)
+    stable = _stable(variant or PDCVariant(tuning="stable"))
     beta = cp.Parameter(name="beta")
-    data = _problem_data(aug, stable, weights, Region(alpha=alpha, beta=alpha - 0.5))
+    data = _problem_data(
+        aug, stable, weights, Region(alpha=alpha, beta=alpha - 0.5), rule_names=rule_names
+    )
     n, m = data["B_s"].shape
-    Y = cp.Variable((n, n), symmetric=True)
-    variables = {"Y": Y} | {f"W{i}": cp.Variable((m, n)) for i in range(len(aug.A))}
-    lmis = pdc_lmis(data["A_s"], data["B_s"], rule_names, False, _Strip(alpha, beta))
-    problem = LMIProblem("stability and strip", variables, lmis, cp.trace(Y) / n)
+    variables = _lyapunov_variables(data)
+    variables |= {f"W{i}": cp.Variable((m, n)) for i in range(len(aug.A))}
+    lmis = _data_lmis(data | {"region": _Strip(alpha, beta)}, rule_names)
+    problem = LMIProblem("stability and strip", variables, lmis, _trace_objective(variables, n))
 
     def probe(b: float) -> tuple[str, str]:
         beta.value = float(b)
@@ -490,6 +695,23 @@ def strip_probe(
         return NUMERICAL, f"{info.status}, check fails in {', '.join(ver.failing_groups)}"
 
     return probe
+
+
+#: What certifies an infeasible region, per condition set.
+_NO_LYAPUNOV = {
+    "quadratic": "no common Lyapunov matrix",
+    "nonquadratic": "no fuzzy Lyapunov matrix (over these premises)",
+}
+
+
+def _stable(variant: PDCVariant) -> PDCVariant:
+    """The stability-and-region problem of a variant: its conditions, no cost, strip on."""
+    return PDCVariant(
+        tuning="stable",
+        strip=variant.strip,
+        conditions=variant.conditions,
+        lyapunov_premises=variant.lyapunov_premises,
+    )
 
 
 @dataclass(frozen=True)
@@ -532,6 +754,11 @@ def _design(
         region=data["region"],
         integral_gain=aug.integral_gain,
         objective=variant.objective,
+        conditions=variant.conditions,
+        lyapunov_vertex=None if data["lyapunov"] is None else data["lyapunov"].vertex,
+        lyapunov_premises=None
+        if data["lyapunov"] is None
+        else data["lyapunov_keys"],
     )
 
 
@@ -602,6 +829,17 @@ def _gamma_bound(Y: np.ndarray, eps: float) -> float:
 
 def _data_lmis(data: dict, rule_names: list[str]) -> list[LMI]:
     """The LMIs of one set of problem data: the same list is solved and verified."""
+    if data["lyapunov"] is not None:
+        return nonquadratic_lmis(
+            data["A_s"],
+            data["B_s"],
+            rule_names,
+            data["lyapunov"],
+            data["lqr"],
+            data["region"],
+            data["Qh"],
+            data["Rinv"],
+        )
     return pdc_lmis(
         data["A_s"],
         data["B_s"],
@@ -617,17 +855,34 @@ def _data_lmis(data: dict, rule_names: list[str]) -> list[LMI]:
 def _problem(data: dict, rule_names: list[str]) -> tuple[LMIProblem, dict]:
     """The cvxpy problem of one set of problem data (scaled coordinates)."""
     n, m = data["B_s"].shape
-    Y = cp.Variable((n, n), symmetric=True)
-    variables = {"Y": Y} | {f"W{i}": cp.Variable((m, n)) for i in range(len(data["A_s"]))}
+    variables = _lyapunov_variables(data)
+    variables |= {f"W{i}": cp.Variable((m, n)) for i in range(len(data["A_s"]))}
     if data["lqr"]:
         variables["gamma"] = cp.Variable()
     lmis = _data_lmis(data, rule_names)
-    objective = variables["gamma"] if data["lqr"] else cp.trace(Y) / n
+    objective = variables["gamma"] if data["lqr"] else _trace_objective(variables, n)
     hint = "looser envelope bounds" if data["envelope"] is not None else ""
     problem = LMIProblem(
         f"pdc:{data['name']}", variables, lmis, objective, hint=hint, remedies=_remedies(data)
     )
     return problem, variables
+
+
+def _lyapunov_variables(data: dict) -> dict:
+    """``Y`` (quadratic) or ``Y0 … Y{r−1}`` (nonquadratic), symmetric n×n cvxpy variables."""
+    n = data["B_s"].shape[0]
+    part = data["lyapunov"]
+    if part is None:
+        return {"Y": cp.Variable((n, n), symmetric=True)}
+    return {f"Y{c}": cp.Variable((n, n), symmetric=True) for c in range(part.n_vertices)}
+
+
+def _trace_objective(variables: dict, n: int):
+    """The stability problem's objective: the mean trace of its Lyapunov matrices."""
+    if "Y" in variables:
+        return cp.trace(variables["Y"]) / n
+    Ys = [v for k, v in variables.items() if k.startswith("Y")]
+    return cp.sum([cp.trace(Y) for Y in Ys]) / (n * len(Ys))
 
 
 def _remedies(data: dict) -> dict[str, str]:
@@ -664,9 +919,17 @@ def _remedies(data: dict) -> dict[str, str]:
 def _gains(values: dict, data: dict, n_rules: int) -> tuple[np.ndarray, np.ndarray, float | None]:
     """Physical gains K_i, the scaled Y and γ from a solution in scaled coordinates."""
     S, S_u = data["S"], data["S_u"]
-    Yv = values["Y"]
-    Yinv = np.linalg.inv(Yv)
-    K = np.array([np.diag(S_u) @ values[f"W{i}"] @ Yinv @ np.diag(1 / S) for i in range(n_rules)])
+    part = data["lyapunov"]
+    if part is None:
+        Yv = values["Y"]
+        Yinv = [np.linalg.inv(Yv)] * n_rules
+    else:  # vertex gains K_i = W_i Y_{c(i)}⁻¹: the non-PDC law at rule i's vertex
+        Yv = np.array([values[f"Y{c}"] for c in range(part.n_vertices)])
+        inv = [np.linalg.inv(Y) for Y in Yv]
+        Yinv = [inv[c] for c in part.vertex]
+    K = np.array(
+        [np.diag(S_u) @ values[f"W{i}"] @ Yinv[i] @ np.diag(1 / S) for i in range(n_rules)]
+    )
     gamma = float(values["gamma"]) if data["lqr"] else None
     return K, Yv, gamma
 
@@ -677,21 +940,32 @@ def _problem_data(
     weights: Weights,
     region: Region,
     cost_scale: float | None = None,
+    rule_names: list[str] | None = None,
 ) -> dict:
     """Scaled vertices, normalised weights and the region of one variant (deterministic).
 
     ``cost_scale`` is the normalisation c of Q and R in scaled coordinates; None estimates it
-    as 1/λmax of one vertex's DARE solution.
+    as 1/λmax of one vertex's DARE solution. ``rule_names`` name the premises of
+    ``variant.lyapunov_premises`` (``conditions: nonquadratic``).
     """
     S, S_u = pdc_scaling(weights, aug.integral, aug.joints)
     A_s = np.array([np.diag(1 / S) @ Ai @ np.diag(S) for Ai in aug.A])
     B_s = np.diag(1 / S) @ aug.B @ np.diag(S_u)
     lqr = variant.tuning != "stable"
+    part = None
+    if variant.conditions == "nonquadratic":
+        part = lyapunov_partition(
+            len(aug.A), _lyapunov_premises(A_s, variant.lyapunov_premises, rule_names)
+        )
     # velocity rows and filter-torque columns (two joints, or a one-joint bench)
     rows = [i for i, n in enumerate(aug.state_names) if n.startswith("dtheta")]
     cols = [i for i, n in enumerate(aug.state_names) if n.startswith("tau")]
     out = {
         "name": "",
+        "lyapunov": part,
+        "lyapunov_keys": None
+        if part is None
+        else [_premise_keys(rule_names)[j] for j in part.premises],
         # vertices whose input block (Ts·M⁻¹ where the premises' corners combine) is no
         # mechanical plant: said with an infeasibility certificate (docs/robots.md)
         "nonphysical": sum(nonphysical_input_block(Ai[np.ix_(rows, cols)]) for Ai in aug.A)
@@ -747,8 +1021,9 @@ def verify_pdc_gains(
     aug : AugmentedModel
     K : (n_rules, n_u, n_x) ndarray
         Gains in physical units.
-    Y : (n_x, n_x) ndarray
-        Scaled Lyapunov matrix.
+    Y : (n_x, n_x) or (n_vertices, n_x, n_x) ndarray
+        Scaled Lyapunov matrix, or the vertices of the fuzzy one (``conditions:
+        nonquadratic``; ``W_i = K_i Y_{c(i)}`` in scaled units).
     gamma : float or None
         LQR bound (None for the ``stable`` tuning).
     eps : float
@@ -757,10 +1032,19 @@ def verify_pdc_gains(
         The cost normalisation the design was solved with (``PDCDesign.cost_scale``); None
         re-estimates it from the DARE, as the first attempt does.
     """
-    data = _problem_data(aug, variant, weights, region, cost_scale)
+    data = _problem_data(aug, variant, weights, region, cost_scale, rule_names=rule_names)
     S, S_u = data["S"], data["S_u"]
     lmis = _data_lmis(data, rule_names)
-    values = {"Y": Y} | {f"W{i}": (np.diag(1 / S_u) @ K[i] @ np.diag(S)) @ Y for i in range(len(K))}
+    part = data["lyapunov"]
+    if part is None:
+        values = {"Y": Y}
+        Ys = [Y] * len(K)
+    else:
+        if Y.shape[0] != part.n_vertices:
+            raise ValueError(f"{Y.shape[0]} Lyapunov vertices, the conditions have {part.n_vertices}")
+        values = {f"Y{c}": Y[c] for c in range(part.n_vertices)}
+        Ys = [Y[c] for c in part.vertex]
+    values |= {f"W{i}": (np.diag(1 / S_u) @ K[i] @ np.diag(S)) @ Ys[i] for i in range(len(K))}
     if data["lqr"]:
         values["gamma"] = gamma
     return verify_lmis(lmis, values, eps)

@@ -15,6 +15,7 @@ from tiago_ftc.config.models import (
     AutoDisk,
     AutoStrip,
     DiskRegion,
+    PDCVariant,
     Region,
     RobotConfig,
     SynthesisConfig,
@@ -234,13 +235,15 @@ class DesignUnit:
     (``observer``: a RUIO name or :data:`PIO_STEM`). ``cost`` is a rough solve time, s, for
     spreading units over processes. ``region`` is the strip an automatic region search chose
     for the unit's variants (None: the config's fixed strip), ``looser`` the strips tried next
-    when the design fails there (one tolerance step looser each)."""
+    when the design fails there (one tolerance step looser each), ``conditions`` the condition
+    set that search reached it with (None: the variant's own)."""
 
     variants: tuple[str, ...] = ()
     observer: str | None = None
     cost: float = 0.0
     region: Region | None = None
     looser: tuple[Region, ...] = ()
+    conditions: str | None = None
 
 
 @dataclass
@@ -331,6 +334,8 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
     res = UnitResult()
     for name in unit.variants:
         v = cfg.variants[name]
+        if unit.conditions is not None and unit.conditions != v.conditions:
+            v = v.model_copy(update={"conditions": unit.conditions})
         t = time.perf_counter()
         aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.variant_integral_gain(name))
         # a unit's later variants are centres started from its first one's solution
@@ -449,63 +454,87 @@ def auto_disk(
 
 def _strip_searches(
     model: TSModel, cfg: SynthesisConfig, names: list[str]
-) -> tuple[dict[str, tuple[Region, tuple[Region, ...]]], dict[str, dict], dict[str, TiagoFtcError]]:
+) -> tuple[dict[str, tuple[Region, tuple[Region, ...], str]], dict[str, dict], dict[str, TiagoFtcError]]:
     """Resolve ``region: auto`` for the variants ``names`` (one search per closed-loop model).
 
     Returns the strip (and the looser fallbacks) per variant, the search records per variant,
     and the variants for which no strip verifies (their error).
     """
     setting = cfg.region
-    strips: dict[str, tuple[Region, tuple[Region, ...]]] = {}
+    strips: dict[str, tuple[Region, tuple[Region, ...], str]] = {}
     records: dict[str, dict] = {}
     failed: dict[str, TiagoFtcError] = {}
     if not isinstance(setting, AutoStrip):
         return strips, records, failed
     searches: dict[bytes, RegionSearch] = {}
     hint: str | None = None  # what a failure says of the model: computed once, when needed
-    for name in names:
-        v = cfg.variants.get(name)
-        if v is None or not v.strip:
-            continue
-        gain = cfg.variant_integral_gain(name)
-        aug = augment_pdc(model, cfg.psi_value, v.integral, gain)
+    target = setting.target_for(model.dyn.joint_inertias())
+
+    def search(v: PDCVariant, aug, gain: float, limit: float) -> RegionSearch:
         key = np.asarray(aug.A).tobytes() + np.asarray(aug.B).tobytes()
+        key += repr((v.conditions, v.lyapunov_premises, limit)).encode()
         if key not in searches:
-            probe = strip_probe(aug, cfg.weights, setting.alpha, cfg.solver, model.names)
+            probe = strip_probe(aug, cfg.weights, setting.alpha, cfg.solver, model.names, v)
             kind = f"κ = {gain:g}" if v.integral else "no integral states"
             searches[key] = bisect_region(
                 probe,
-                design=f"pdc ({kind})",
+                design=f"pdc ({kind}, {v.conditions})",
                 parameter="beta",
-                target=setting.target_for(model.dyn.joint_inertias()),
-                limit=setting.beta_min,
+                target=target,
+                limit=limit,
                 tol=setting.tol,
                 fixed={"alpha": setting.alpha},
                 # vertices that are no mechanical plant: the loosest strip first, whose
                 # certificate (the usual verdict) settles the search in one probe
                 loosest_first=bool(model.nonphysical_rules),
             )
-        search = searches[key]
-        records[name] = search.to_json()
-        if search.chosen is None:
+        return searches[key]
+
+    for name in names:
+        v = cfg.variants.get(name)
+        if v is None or not v.strip:
+            continue
+        gain = cfg.variant_integral_gain(name)
+        aug = augment_pdc(model, cfg.psi_value, v.integral, gain)
+        best = search(v, aug, gain, setting.beta_min)
+        tried, chosen_set = [best], v.conditions
+        # the condition-set ladder: a less conservative set only where the previous one
+        # missed the target, searched only above what it reached
+        ladder = setting.conditions
+        later = ladder[ladder.index(v.conditions) + 1 :] if v.conditions in ladder else []
+        for conditions in later:
+            if best.chosen is not None and best.chosen >= target:
+                break
+            floor = setting.beta_min if best.chosen is None else best.chosen + setting.tol
+            if floor > target:
+                break
+            nxt = search(v.model_copy(update={"conditions": conditions}), aug, gain, floor)
+            tried.append(nxt)
+            if nxt.chosen is not None and (best.chosen is None or nxt.chosen > best.chosen):
+                best, chosen_set = nxt, conditions
+        records[name] = best.to_json() | {
+            "conditions": chosen_set,
+            "ladder": [t.to_json() for t in tried] if len(tried) > 1 else [],
+        }
+        if best.chosen is None:
             if hint is None:
                 hint = _nonphysical_hint(model)
             failed[name] = InfeasibleError(
                 f"no strip verifies between beta {setting.beta_max:g} and {setting.beta_min:g} "
-                f"(region: auto): {search.reason}",
+                f"(region: auto): {best.reason}",
                 group="stability",
                 problem=f"pdc:{name}",
                 suggestion=hint
                 or "lower region.beta_min, or check the robot's limits and inertias",
             )
             continue
-        beta = search.chosen
+        beta = best.chosen
         looser = tuple(
             Region(alpha=setting.alpha, beta=beta - k * setting.tol)
             for k in (1, 2)
             if beta - k * setting.tol > -1.0
         )
-        strips[name] = (Region(alpha=setting.alpha, beta=beta), looser)
+        strips[name] = (Region(alpha=setting.alpha, beta=beta), looser, records[name]["conditions"])
     return strips, records, failed
 
 
@@ -614,6 +643,7 @@ def synthesize(
     model = _ts_model(robot, cfg)
     timings = {"model": time.perf_counter() - t0}
     names = list(cfg.variants) if variants is None else list(dict.fromkeys(variants))
+    _check_lyapunov_premises(model, cfg, names)
     strips, region_records, region_failed = _strip_searches(model, cfg, names)
     timings["regions"] = time.perf_counter() - t0 - timings["model"]
     units = [
@@ -664,14 +694,28 @@ def synthesize(
     return result
 
 
+def _check_lyapunov_premises(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> None:
+    """Refuse, before any solve, Lyapunov premises this head's model does not have."""
+    keys = [p.key for p in model.premises]
+    for name in names:
+        v = cfg.variants.get(name)
+        wrong = [k for k in (v.lyapunov_premises or []) if k not in keys] if v else []
+        if wrong:
+            raise ConfigError(
+                f"{wrong} are not premises of this head's TS model; expected some of {keys} "
+                "(`tiago-ftc model` lists them)",
+                key_path=f"variants.{name}.lyapunov_premises",
+            )
+
+
 def _with_strip(
-    unit: DesignUnit, strips: dict[str, tuple[Region, tuple[Region, ...]]]
+    unit: DesignUnit, strips: dict[str, tuple[Region, tuple[Region, ...], str]]
 ) -> DesignUnit:
     """``unit`` with the strip its first variant's search chose (all of a unit share a model)."""
     if not unit.variants or unit.variants[0] not in strips:
         return unit
-    region, looser = strips[unit.variants[0]]
-    return dataclasses.replace(unit, region=region, looser=looser)
+    region, looser, conditions = strips[unit.variants[0]]
+    return dataclasses.replace(unit, region=region, looser=looser, conditions=conditions)
 
 
 def design_summary(res: SynthesisResult) -> dict:
@@ -694,6 +738,8 @@ def design_summary(res: SynthesisResult) -> dict:
             if d.region is None
             else {"alpha": d.region.alpha, "beta": d.region.beta},
             "integral": d.integral,
+            "conditions": d.conditions,
+            "lyapunov_premises": d.lyapunov_premises,
             "n_states": int(d.K.shape[2]),
             "solver": d.info.solver,
             "attempts": list(d.info.attempts),
