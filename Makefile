@@ -66,6 +66,7 @@ bench: $(DEVSTAMP)
 	$(BIN)/python benchmarks/bench_sweep.py
 	$(BIN)/python benchmarks/bench_export.py
 	$(BIN)/python benchmarks/bench_robots.py
+	$(BIN)/python benchmarks/bench_conditions.py
 
 lint: $(DEVSTAMP)
 	$(BIN)/ruff check tiago_ftc tests benchmarks scripts
