@@ -381,7 +381,9 @@ def _premise_keys(rule_names: list[str]) -> list[str]:
     return [part[:-2] for part in rule_names[0].split("-")]
 
 
-def _lyapunov_premises(A_s: np.ndarray, keys: list[str] | None, rule_names: list[str]) -> tuple[int, ...]:
+def _lyapunov_premises(
+    A_s: np.ndarray, keys: list[str] | None, rule_names: list[str]
+) -> tuple[int, ...]:
     """Indices of the Lyapunov premises: the given keys, or the premise whose vertex matrices
     differ most (in the problem's scaled coordinates), the one a common Y copes with worst."""
     names = _premise_keys(rule_names)
@@ -484,10 +486,11 @@ def nonquadratic_lmis(
                             LMI(
                                 group,
                                 f"{group}[{names[i]}|Y{c}]{tag}",
-                                lambda v, bm, i=i, k=k, a=a, c=c, b=b: (2.0 / (r - 1))
-                                * term(v, bm, i, a, b)
-                                + term(v, bm, i, c, b)
-                                + term(v, bm, k, a, b),
+                                lambda v, bm, i=i, k=k, a=a, c=c, b=b: (
+                                    (2.0 / (r - 1)) * term(v, bm, i, a, b)
+                                    + term(v, bm, i, c, b)
+                                    + term(v, bm, k, a, b)
+                                ),
                             )
                         )
 
@@ -756,9 +759,7 @@ def _design(
         objective=variant.objective,
         conditions=variant.conditions,
         lyapunov_vertex=None if data["lyapunov"] is None else data["lyapunov"].vertex,
-        lyapunov_premises=None
-        if data["lyapunov"] is None
-        else data["lyapunov_keys"],
+        lyapunov_premises=None if data["lyapunov"] is None else data["lyapunov_keys"],
     )
 
 
@@ -1041,7 +1042,9 @@ def verify_pdc_gains(
         Ys = [Y] * len(K)
     else:
         if Y.shape[0] != part.n_vertices:
-            raise ValueError(f"{Y.shape[0]} Lyapunov vertices, the conditions have {part.n_vertices}")
+            raise ValueError(
+                f"{Y.shape[0]} Lyapunov vertices, the conditions have {part.n_vertices}"
+            )
         values = {f"Y{c}": Y[c] for c in range(part.n_vertices)}
         Ys = [Y[c] for c in part.vertex]
     values |= {f"W{i}": (np.diag(1 / S_u) @ K[i] @ np.diag(S)) @ Ys[i] for i in range(len(K))}

@@ -454,7 +454,9 @@ def auto_disk(
 
 def _strip_searches(
     model: TSModel, cfg: SynthesisConfig, names: list[str]
-) -> tuple[dict[str, tuple[Region, tuple[Region, ...], str]], dict[str, dict], dict[str, TiagoFtcError]]:
+) -> tuple[
+    dict[str, tuple[Region, tuple[Region, ...], str]], dict[str, dict], dict[str, TiagoFtcError]
+]:
     """Resolve ``region: auto`` for the variants ``names`` (one search per closed-loop model).
 
     Returns the strip (and the looser fallbacks) per variant, the search records per variant,
