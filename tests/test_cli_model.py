@@ -76,3 +76,57 @@ def test_a_table_wider_than_the_terminal_is_listed_row_by_row_never_cut():
     buf = io.StringIO()
     print_table(small, Console(file=buf, width=60, color_system=None))
     assert "┃" in buf.getvalue()  # a table that fits stays a table
+
+
+def test_the_result_tables_go_to_stdout_and_json_keeps_stdout_to_itself():
+    """``tiago-ftc model > m.txt`` keeps the tables; with --json stdout is the JSON alone."""
+    res = CliRunner().invoke(app, ["model"])
+    assert "M11" in res.stdout and "exact premises" in res.stdout
+    res = CliRunner().invoke(app, ["model", "--json"])
+    json.loads(res.stdout)
+
+
+def _cli(*args: str):
+    import subprocess
+    import sys
+
+    return subprocess.run(
+        [sys.executable, "-m", "tiago_ftc.cli", *args], capture_output=True, text=True
+    )
+
+
+@pytest.mark.parametrize(
+    ("args", "says"),
+    [
+        (["simulate", "--json", "--scenario", "no-fault", "--bogus"], "--bogus"),
+        (["simulate", "--json", "--scenario", "no-fault", "--seed", "abc"], "--seed"),
+        (["simulate", "--json"], "--scenario"),
+    ],
+)
+def test_a_usage_error_with_json_is_a_json_error_object(args, says):
+    """Unknown option, malformed value, missing option: exit 2 and the documented keys on
+    stdout, null where they do not apply; the usage text stays on stderr."""
+    p = _cli(*args)
+    assert p.returncode == 2, p.stderr
+    obj = json.loads(p.stdout)
+    assert obj["exit_code"] == 2 and obj["kind"] == "UsageError" and says in obj["error"]
+    for key in ("file", "key_path", "group", "problem", "suggestion"):
+        assert key in obj and obj[key] is None
+    assert "Usage:" in p.stderr
+
+
+def test_a_project_error_with_json_names_every_key():
+    p = _cli("simulate", "--json", "--scenario", "no-such-scenario")
+    assert p.returncode == 2
+    obj = json.loads(p.stdout)
+    assert {
+        "error",
+        "exit_code",
+        "kind",
+        "file",
+        "key_path",
+        "group",
+        "problem",
+        "suggestion",
+    } <= set(obj)
+    assert obj["group"] is None and obj["problem"] is None

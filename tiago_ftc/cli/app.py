@@ -51,5 +51,30 @@ app.add_typer(actuator_app, name="actuator")
 
 
 def main() -> None:
-    """Console-script entry point."""
-    app()
+    """Console-script entry point.
+
+    With ``--json`` a usage error (unknown option, missing or malformed value) is also given on
+    stdout as a JSON error object, exit code 2, like every other error.
+    """
+    import sys
+
+    if "--json" not in sys.argv[1:]:
+        app()
+        return
+    from tiago_ftc.cli.common import print_json, usage_error_object
+
+    try:
+        rv = app(standalone_mode=False)
+    except typer.Abort:
+        sys.stderr.write("Aborted!\n")
+        sys.exit(1)
+    except Exception as exc:
+        # click's exceptions, by their public interface: typer ships its own copy of click
+        # in some versions and uses the installed one in others
+        if not (hasattr(exc, "show") and hasattr(exc, "exit_code")):
+            raise
+        exc.show()
+        if any(c.__name__ == "UsageError" for c in type(exc).__mro__):
+            print_json(usage_error_object(exc.format_message()))
+        sys.exit(exc.exit_code)
+    sys.exit(rv if isinstance(rv, int) else 0)

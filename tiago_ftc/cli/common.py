@@ -37,8 +37,18 @@ __all__ = [
     "phase_bars",
 ]
 
-#: Human-readable output goes to stderr so that ``--json`` stdout stays machine-readable.
+#: Progress, messages and errors go to stderr; so does everything with ``--json``, whose stdout
+#: is the one JSON object.
 console = Console(stderr=True, highlight=False, width=None if sys.stderr.isatty() else 220)
+#: A command's result tables go to stdout (``tiago-ftc model > m.txt`` keeps them), unless
+#: the command prints JSON there.
+results = Console(highlight=False, width=None if sys.stdout.isatty() else 220)
+_JSON_MODE = False
+
+
+def report_console() -> Console:
+    """Where a command's result (its tables) is printed: stdout, or stderr with ``--json``."""
+    return console if _JSON_MODE else results
 
 
 def print_table(table: Table, out: Console | None = None) -> None:
@@ -48,7 +58,7 @@ def print_table(table: Table, out: Console | None = None) -> None:
     names with "…" and drop whole columns; each row is then printed as a block instead, its
     first cell as a heading and every other one as ``column: value`` on a line of its own.
     """
-    out = console if out is None else out
+    out = report_console() if out is None else out
     # measured without the terminal's bound (Measurement.get clamps to it)
     if Measurement.get(out, out.options.update_width(10**6), table).minimum <= out.width:
         out.print(table)
@@ -150,14 +160,23 @@ def check_trace_format(fmt: str) -> None:
     check(fmt)
 
 
-def _error_fields(exc: TiagoFtcError) -> dict:
-    """Where an error is (file, key path, problem, constraint group) and what relaxes it."""
-    out = {}
-    for k in ("file", "key_path", "group", "failing_group", "problem", "suggestion"):
-        v = getattr(exc, k, None)
-        if v:
-            out[k] = v
+#: Keys every ``--json`` error object has (null when they do not apply; docs/architecture.md).
+ERROR_KEYS = ("file", "key_path", "group", "problem", "suggestion")
+
+
+def _error_fields(exc: TiagoFtcError | None) -> dict:
+    """Where an error is (file, key path, problem, constraint group) and what relaxes it:
+    every key of :data:`ERROR_KEYS`, null where it does not apply."""
+    out = {k: getattr(exc, k, None) or None for k in ERROR_KEYS}
+    if getattr(exc, "failing_group", None):
+        out["failing_group"] = exc.failing_group
     return out
+
+
+def usage_error_object(message: str) -> dict:
+    """The ``--json`` form of a command-line usage error (unknown option, missing or
+    malformed value): exit code 2, like a bad config."""
+    return {"error": message, "exit_code": 2, "kind": "UsageError"} | _error_fields(None)
 
 
 def _error_object(exc: TiagoFtcError) -> dict:
@@ -180,6 +199,8 @@ def handle_errors(fn: Callable) -> Callable:
 
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
+        global _JSON_MODE
+        _JSON_MODE = bool(kwargs.get("json_out"))
         try:
             out = kwargs.get("out")
             if isinstance(out, Path | str):  # before any work (docs/performance.md)

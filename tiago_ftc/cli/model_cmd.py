@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 from rich.table import Table
 
-from tiago_ftc.cli.common import console, handle_errors, print_json, print_table
+from tiago_ftc.cli.common import handle_errors, print_json, print_table, report_console
 from tiago_ftc.config.loader import default_config_path
 
 
@@ -30,6 +30,7 @@ def model(
     if json_out:
         print_json(s)
         return
+    console = report_console()  # the summary is the command's result: stdout
     console.print(f"[bold]{s['robot']}[/] ({path})")
     c21 = "" if s["C21_amplitude"] is None else f", |C21|max = {s['C21_amplitude']:.6f} kg·m²"
     console.print(  # + 0.0: a symbolic zero may come out as -0.0

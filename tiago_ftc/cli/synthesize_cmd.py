@@ -10,7 +10,14 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from tiago_ftc.cli.common import console, handle_errors, print_json, print_table, synthesis_config
+from tiago_ftc.cli.common import (
+    console,
+    handle_errors,
+    print_json,
+    print_table,
+    report_console,
+    synthesis_config,
+)
 from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.errors import ConfigError
@@ -75,8 +82,8 @@ def synthesize(
     }
     print_table(synthesis_table(result))
     for line in region_lines(summary.get("regions", {})):
-        console.print(line)
-    console.print(f"artifacts: {result['dir']}")
+        report_console().print(line, soft_wrap=True)
+    report_console().print(f"artifacts: {result['dir']}")
     failures = stored.result.failures
     if failures:
         console.print(
