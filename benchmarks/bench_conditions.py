@@ -82,7 +82,9 @@ def main() -> None:
     rows = []
     for p in paths:
         rows.append(bench_head(p))
-        print(json.dumps({k: v for k, v in rows[-1].items()}, default=str)[:400], flush=True)
+        r = rows[-1]
+        got = ", ".join(f"{s}: β {r[s]['chosen']} in {r[s]['wall_s']:.0f} s" for s in SETS)
+        print(f"{r['head']} ({r['rules']} rules): {got}", flush=True)
     lines = [
         "| head | rules | tightest β, quadratic | tightest β, nonquadratic | search wall [s] "
         "(quadratic / nonquadratic) |",
