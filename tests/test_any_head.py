@@ -314,8 +314,8 @@ def test_model_prints_both_forms(tmp_path):
     urdf = CliRunner().invoke(
         app, ["model", "--robot", str(CONFIG_ROOT / "robot" / "heads" / "pr2.yaml")]
     )
-    assert "descriptor form" in urdf.stderr and "4 premises, 16 rules" in urdf.stderr
-    assert "thesis lower" not in urdf.stderr  # the thesis's bounds only beside the thesis head
+    assert "descriptor form" in urdf.stdout and "4 premises, 16 rules" in urdf.stdout
+    assert "thesis lower" not in urdf.stdout  # the thesis's bounds only beside the thesis head
 
 
 def test_a_fast_head_gets_a_faster_loop():

@@ -1,0 +1,632 @@
+"""``tiago-ftc hardware``: the controller on a Dynamixel Protocol 2.0 bus, and a bus emulator.
+
+:func:`run_hardware` drives two current-controlled MX-64(2.0) servos with ROBOTIS's
+``dynamixel-sdk`` at the controller's sample time: one GroupSyncRead of Present Current,
+Velocity and Position per sample, the same compiled controller as ``simulate`` and ``export``,
+torque → Goal Current through the identified servo model, one GroupSyncWrite. The safety
+supervisor (:mod:`tiago_ftc.actuator.safety`) checks every sample; on any stop both servos get
+Goal Current 0 and Torque Enable 0. The run is logged as ``run.mcap`` (ROS 2 messages) and into
+the run store (experiment ``hardware``).
+
+:func:`emulate` serves :class:`~tiago_ftc.actuator.emulator.BusEmulator` on a pseudo-terminal.
+docs/hardware.md.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+import select
+import signal
+import threading
+import time
+import tty
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from tiago_ftc.actuator import protocol as p2
+from tiago_ftc.actuator.compensation import current_for_torque
+from tiago_ftc.actuator.emulator import (
+    RAD_S_PER_VELOCITY_UNIT,
+    BusEmulator,
+    FaultInjection,
+    HeadPhysics,
+)
+from tiago_ftc.actuator.mx64 import COUNTS_PER_REV, CURRENT_UNIT_MA, ENTRIES
+from tiago_ftc.actuator.safety import Stop, Supervisor
+from tiago_ftc.config.bus import BusConfig
+from tiago_ftc.config.controller import ControllerConfig
+from tiago_ftc.config.loader import load_config
+from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+from tiago_ftc.config.scenario import ScenarioConfig
+from tiago_ftc.config.servo import ActuatorConfig
+from tiago_ftc.control.controller import Controller
+from tiago_ftc.errors import TiagoFtcError
+from tiago_ftc.io import atomic_write_text, write_json
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.pipeline.mcap_log import McapLog
+from tiago_ftc.pipeline.run_store import write_run
+from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+from tiago_ftc.sim.run import RunResult
+from tiago_ftc.sim.scenario import reference
+
+__all__ = [
+    "BusError",
+    "SafetyStopError",
+    "HardwareRun",
+    "run_hardware",
+    "probe",
+    "emulate",
+    "open_link",
+    "serve",
+    "EXIT_DONE",
+    "EXIT_SAFETY",
+    "EXIT_BUS",
+    "EXIT_INTERRUPTED",
+]
+
+EXIT_DONE, EXIT_SAFETY, EXIT_BUS, EXIT_INTERRUPTED = 0, 5, 6, 130
+#: Present Current (126, 2) + Present Velocity (128, 4) + Present Position (132, 4).
+READ_ADDRESS, READ_LENGTH = 126, 10
+_A = {name: (e.address, e.size) for name, e in ENTRIES.items()}
+
+
+class BusError(TiagoFtcError):
+    """The bus or a servo did not answer as expected at start-up (exit code 6).
+
+    ``file`` names the port (or the bus file), ``key_path`` the bus file's key to check.
+    """
+
+    exit_code = EXIT_BUS
+
+    def __init__(self, message: str, file: str | None = None, key_path: str | None = None):
+        self.file, self.key_path, self.detail = file, key_path, message
+        where = ": ".join(p for p in (file, key_path) if p)
+        super().__init__(f"{where}: {message}" if where else message)
+
+
+class SafetyStopError(TiagoFtcError):
+    """The supervisor stopped the run (exit code 5): the rule, joint, value and sample."""
+
+    exit_code = EXIT_SAFETY
+
+    def __init__(self, stop: Stop):
+        self.stop = stop
+        super().__init__(stop.message())
+
+
+@dataclass
+class HardwareRun:
+    """What a hardware run did: its samples, the stop, the cycle times and the files."""
+
+    samples: int
+    exit_code: int
+    stop: Stop | None
+    cycle_ms: dict
+    overruns: int
+    mse_deg2: list[float]
+    files: dict[str, str] = field(default_factory=dict)
+    torque_off_s: float | None = None  # from the stop to the torque-off writes' end
+
+
+# --- the host side: dynamixel-sdk ------------------------------------------------------
+
+
+def _sdk():
+    import dynamixel_sdk
+
+    return dynamixel_sdk
+
+
+def _port(name: str, bus: BusConfig):
+    """A ``dynamixel_sdk.PortHandler`` whose reply timeout is the bus file's (the SDK's own,
+    two 16 ms latency timers, would miss every sample after one lost reply)."""
+    sdk = _sdk()
+
+    class Port(sdk.PortHandler):
+        def setPacketTimeout(self, packet_length):  # noqa: N802 - the SDK's name
+            self.packet_start_time = self.getCurrentTime()
+            self.packet_timeout = self.tx_time_per_byte * packet_length + bus.reply_timeout_ms
+
+    port = Port(name)
+    try:
+        opened = port.openPort()
+    except Exception as exc:  # serial.SerialException and OSError: the device path
+        raise BusError(f"cannot open the port: {exc}", file=name) from None
+    if not opened or not port.setBaudRate(bus.baudrate):
+        raise BusError(f"cannot open the port at {bus.baudrate} baud", file=name)
+    return port
+
+
+class _Bus:
+    """The servos of a bus file through the SDK: start-up, one sample's read and write."""
+
+    def __init__(self, port_name: str, bus: BusConfig):
+        sdk = _sdk()
+        self.sdk, self.bus = sdk, bus
+        self.port = _port(port_name, bus)
+        self.ph = sdk.PacketHandler(2.0)
+        self.ids = [j.id for j in bus.joints]
+        self.reader = sdk.GroupSyncRead(self.port, self.ph, READ_ADDRESS, READ_LENGTH)
+        for i in self.ids:
+            self.reader.addParam(i)
+        self.writer = sdk.GroupSyncWrite(self.port, self.ph, _A["goal_current"][0], 2)
+
+    def close(self) -> None:
+        self.port.closePort()
+
+    def _ok(self, result: int, error: int) -> bool:
+        return result == self.sdk.COMM_SUCCESS and (error & 0x7F) == 0
+
+    def write(self, dxl_id: int, name: str, value: int, tries: int = 3) -> bool:
+        addr, size = _A[name]
+        fn = {1: self.ph.write1ByteTxRx, 2: self.ph.write2ByteTxRx, 4: self.ph.write4ByteTxRx}
+        for _ in range(tries):
+            result, error = fn[size](self.port, dxl_id, addr, int(value) & (2 ** (8 * size) - 1))
+            if self._ok(result, error):
+                return True
+        return False
+
+    def read(self, dxl_id: int, name: str, tries: int = 3) -> int | None:
+        addr, size = _A[name]
+        fn = {1: self.ph.read1ByteTxRx, 2: self.ph.read2ByteTxRx, 4: self.ph.read4ByteTxRx}
+        for _ in range(tries):
+            value, result, error = fn[size](self.port, dxl_id, addr)
+            if self._ok(result, error):
+                return int(value)
+        return None
+
+    def start(self, *, dry_run: bool) -> np.ndarray:
+        """Ping, check the model, read the error status, set current mode and limits, read the
+        start pose, enable torque (unless ``dry_run``). Returns the start pose, rad."""
+        bus = self.bus
+        for j in bus.joints:
+            model, result, error = None, None, 0
+            for _ in range(3):
+                model, result, error = self.ph.ping(self.port, j.id)
+                if result == self.sdk.COMM_SUCCESS:
+                    break
+            if result != self.sdk.COMM_SUCCESS:
+                raise BusError(
+                    f"servo {j.name} (ID {j.id}) does not answer a PING: "
+                    f"{self.ph.getTxRxResult(result)}",
+                    key_path=f"joints[{bus.joints.index(j)}].id",
+                )
+            if model != bus.model_number and model not in bus.allow_models:
+                raise BusError(
+                    f"servo {j.name} (ID {j.id}) is model {model}, not the expected "
+                    f"{bus.model_number} (MX-64(2.0)); list it in allow_models if its control "
+                    "table is the same",
+                    key_path="allow_models",
+                )
+            status = self.read(j.id, "hardware_error_status")
+            if status is None:
+                raise BusError(f"servo {j.name} (ID {j.id}): Hardware Error Status unreadable")
+            if status:
+                raise BusError(
+                    f"servo {j.name} (ID {j.id}) reports Hardware Error Status 0x{status:02x}: "
+                    "clear it (power cycle or REBOOT) before a run"
+                )
+            steps = [("torque_enable", 0), ("operating_mode", 0)]
+            steps.append(("current_limit", round(j.current_limit_mA / CURRENT_UNIT_MA)))
+            if bus.return_delay_us is not None:
+                steps.append(("return_delay_time", bus.return_delay_us // 2))
+            steps.append(("goal_current", 0))
+            for name, value in steps:
+                if not self.write(j.id, name, value):
+                    raise BusError(f"servo {j.name} (ID {j.id}) refused writing {name} = {value}")
+        q0 = np.zeros(2)
+        for k, j in enumerate(bus.joints):
+            counts = self.read(j.id, "present_position")
+            if counts is None:
+                raise BusError(f"servo {j.name} (ID {j.id}): Present Position unreadable")
+            q0[k] = _rad(_signed(counts, 4), j)
+        if not dry_run:
+            for j in bus.joints:
+                if not self.write(j.id, "torque_enable", 1):
+                    raise BusError(f"servo {j.name} (ID {j.id}) refused Torque Enable")
+        return q0
+
+    def sample(self) -> tuple[bool, int, int, np.ndarray, list[int]]:
+        """One GroupSyncRead, retried within the sample: ``(ok, reads, corrupt, raw, errors)``,
+        ``raw`` (n_joints, 3) = Present Current, Velocity, Position in register units."""
+        sdk = self.sdk
+        reads = corrupt = 0
+        for _ in range(1 + self.bus.safety.retries):
+            reads += 1
+            self.port.clearPort()  # no stale bytes of a failed attempt
+            self.last_result = self.reader.txPacket()
+            if self.last_result != sdk.COMM_SUCCESS:
+                continue
+            raw, errors, ok = np.zeros((len(self.ids), 3)), [], True
+            for k, i in enumerate(self.ids):
+                data, result, error = self.ph.readRx(self.port, i, READ_LENGTH)
+                self.last_result = result
+                if result != sdk.COMM_SUCCESS:
+                    corrupt += result == sdk.COMM_RX_CORRUPT
+                    ok = False
+                    break
+                b = bytes(data)
+                raw[k] = (
+                    int.from_bytes(b[0:2], "little", signed=True),
+                    int.from_bytes(b[2:6], "little", signed=True),
+                    int.from_bytes(b[6:10], "little", signed=True),
+                )
+                errors.append(error)
+            if ok:
+                return True, reads, corrupt, raw, errors
+        return False, reads, corrupt, np.zeros((len(self.ids), 3)), []
+
+    def command(self, units: np.ndarray) -> bool:
+        """One GroupSyncWrite of Goal Current (register units, servo frame)."""
+        self.writer.clearParam()
+        for i, u in zip(self.ids, units, strict=True):
+            v = int(u) & 0xFFFF
+            self.writer.addParam(i, [v & 0xFF, v >> 8])
+        return self.writer.txPacket() == self.sdk.COMM_SUCCESS
+
+    def torque_off(self, tries: int) -> bool:
+        """Goal Current 0 and Torque Enable 0 on every servo, each write retried."""
+        ok = True
+        for j in self.bus.joints:
+            ok &= self.write(j.id, "goal_current", 0, tries)
+            ok &= self.write(j.id, "torque_enable", 0, tries)
+        return ok
+
+
+def _last(hw: _Bus) -> str:
+    """What the SDK said of the last failed transfer, for a stop's message."""
+    r = getattr(hw, "last_result", 0)
+    return "" if r == hw.sdk.COMM_SUCCESS else f"; last transfer: {hw.ph.getTxRxResult(r)}"
+
+
+def _signed(value: int, size: int) -> int:
+    bits = 8 * size
+    return value - (1 << bits) if value >= 1 << (bits - 1) else value
+
+
+def _rad(counts: float, j) -> float:
+    return j.direction * (counts - j.zero_offset) * 2 * math.pi / COUNTS_PER_REV
+
+
+def load_bus(path: Path) -> tuple[BusConfig, ActuatorConfig]:
+    """The bus file and the identified servo model it names (relative to it)."""
+    bus = load_config(path, BusConfig)
+    ident = (Path(path).parent / bus.identified).resolve()
+    return bus, load_config(ident, ActuatorConfig)
+
+
+def probe(*, port: str, bus_path: Path) -> list[dict]:
+    """Positions with the torque off (for zero offsets and directions): per joint, the
+    raw counts and the angle the bus file makes of them."""
+    bus, _ = load_bus(bus_path)
+    b = _Bus(port, bus)
+    try:
+        out = []
+        for j in bus.joints:
+            model, result, _ = b.ph.ping(b.port, j.id)
+            if result != b.sdk.COMM_SUCCESS:
+                raise BusError(f"servo {j.name} (ID {j.id}) does not answer a PING")
+            b.write(j.id, "torque_enable", 0)
+            counts = b.read(j.id, "present_position")
+            if counts is None:
+                raise BusError(f"servo {j.name} (ID {j.id}): Present Position unreadable")
+            c = _signed(counts, 4)
+            out.append(
+                {
+                    "joint": j.name,
+                    "id": j.id,
+                    "model": model,
+                    "counts": c,
+                    "deg": math.degrees(_rad(c, j)),
+                }
+            )
+        return out
+    finally:
+        b.close()
+
+
+# Over 100 lines on purpose: the run from start-up to the stop, every step of a sample beside
+# the next (read, convert, supervise, control, command, log) and the one exit path.
+def run_hardware(
+    *,
+    port: str,
+    robot: RobotConfig,
+    synthesis: SynthesisConfig,
+    controller: ControllerConfig,
+    scenario: ScenarioConfig,
+    bus_path: Path,
+    out: Path,
+    duration: float | None = None,
+    dry_run: bool = False,
+    stop_event: threading.Event | None = None,
+) -> HardwareRun:
+    """Run ``controller`` on the servos at ``port`` (docs/hardware.md).
+
+    Returns the :class:`HardwareRun` (also when the supervisor stopped it: ``exit_code`` 5 and
+    ``stop``); raises :class:`BusError` when the bus does not start. ``stop_event`` (tests, a
+    caller's thread) stops it like a Ctrl-C (exit 130).
+    """
+    bus, identified = load_bus(bus_path)
+    designs = ensure_synthesis(
+        robot=robot,
+        synthesis=synthesis,
+        variants=[controller.variant] if controller.law == "pdc" else [],
+        out=out,
+        pole_map=False,
+    ).result
+    ctrl = Controller.from_synthesis(
+        controller, robot=robot, designs=designs, psi=synthesis.psi_value
+    )
+    gravity = HeadDynamics.from_config(robot).fn.gravity
+    ts = ctrl.ts
+    n = int(round((duration if duration is not None else scenario.duration) / ts))
+    t_grid = np.arange(n) * ts
+    th_des, dth_des = reference(scenario, t_grid, robot)
+    run_dir = Path(out) / "hardware" / scenario.name / controller.name
+    run_dir.mkdir(parents=True, exist_ok=True)
+    names = [j.name for j in bus.joints]
+    log = McapLog(run_dir / "run.mcap", names)
+    rows: list[tuple] = []
+    sup = Supervisor(bus)
+    stop: Stop | None = None
+    interrupted = False
+    overruns = 0
+    t_stop_s: float | None = None
+    hw = _Bus(port, bus)
+    previous = signal.getsignal(signal.SIGINT)
+
+    def on_sigint(signum, frame):
+        nonlocal interrupted
+        interrupted = True
+
+    in_main = threading.current_thread() is threading.main_thread()
+    if in_main:
+        signal.signal(signal.SIGINT, on_sigint)
+    try:
+        hw.start(dry_run=dry_run)
+        t0 = time.monotonic()
+        for k in range(n):
+            deadline = t0 + k * ts
+            while (now := time.monotonic()) < deadline:
+                if deadline - now > 1e-3:
+                    time.sleep(deadline - now - 5e-4)
+            if now - deadline > ts:
+                overruns += 1  # this sample starts a whole period late
+            if interrupted or (stop_event is not None and stop_event.is_set()):
+                stop, interrupted = Stop("interrupted", k), True
+                break
+            c0 = time.monotonic()
+            ok, reads, corrupt, raw, errors = hw.sample()
+            c1 = time.monotonic()
+            q = np.array([_rad(raw[j, 2], bj) for j, bj in enumerate(bus.joints)])
+            qd = np.array(
+                [
+                    bj.direction * raw[j, 1] * RAD_S_PER_VELOCITY_UNIT
+                    for j, bj in enumerate(bus.joints)
+                ]
+            )
+            i_meas = np.array(
+                [bj.direction * raw[j, 0] * CURRENT_UNIT_MA for j, bj in enumerate(bus.joints)]
+            )
+            stop = sup.check(
+                k, ok=ok, reads=reads, corrupt=corrupt, q=q if ok else None,
+                qd=qd if ok else None, current_mA=i_meas if ok else None, errors=errors or None,
+            )  # fmt: skip
+            if stop is not None:
+                stop = dataclasses.replace(stop, detail=stop.detail + _last(hw))
+                break
+            if not ok:  # a missed sample below the watchdog's limit: hold the last command
+                rows.append((k * ts, *([np.nan] * 13), c1 - c0, 0.0, 0.0, reads, corrupt))
+                continue
+            ref = np.r_[th_des[k], dth_des[k]]
+            try:
+                tau, f_hat = ctrl.step(np.array([qd[1], q[0], q[1]]), ref)
+                vel = np.array([ctrl.dtheta1_hat, qd[1]])
+                load = np.abs(np.asarray(gravity(q)).ravel())
+                if not bus.friction_feedforward:
+                    vel = np.zeros(2)  # at zero velocity the model adds no friction or CEMF
+                i_cmd = np.array(
+                    [
+                        float(current_for_torque(identified, tau[j], vel[j], load[j], joint))
+                        for j, joint in enumerate(("pan", "tilt"))
+                    ]
+                )
+            except Exception as exc:  # the controller must never leave the torque on
+                stop = Stop("controller-exception", k, detail=f"{type(exc).__name__}: {exc}")
+                break
+            lim = np.array([j.current_limit_mA for j in bus.joints])
+            i_cmd = np.clip(i_cmd, -lim, lim)
+            units = np.array(
+                [
+                    round(bj.direction * i_cmd[j] / CURRENT_UNIT_MA)
+                    for j, bj in enumerate(bus.joints)
+                ]
+            )
+            c2 = time.monotonic()
+            if not dry_run:
+                hw.command(units)
+            c3 = time.monotonic()
+            t = k * ts
+            log.joint_state("/joint_states", t, q, [ctrl.dtheta1_hat, qd[1]], tau)
+            log.joint_state("/joint_reference", t, th_des[k], dth_des[k])
+            log.array("/ftc/fault_estimate", t, f_hat, names)
+            log.array("/ftc/pan_velocity_estimate", t, [ctrl.dtheta1_hat])
+            log.array("/ftc/goal_current", t, i_cmd, names)
+            log.array(
+                "/ftc/cycle_time", t, [c1 - c0, c2 - c1, c3 - c2], ["read", "compute", "write"]
+            )
+            rows.append(
+                (t, *q, *qd, ctrl.dtheta1_hat, *th_des[k], *dth_des[k], *tau, *f_hat,
+                 c1 - c0, c2 - c1, c3 - c2, reads, corrupt)
+            )  # fmt: skip
+        if stop is None and interrupted:
+            stop = Stop("interrupted", len(rows))
+    finally:
+        t_stop = time.monotonic()
+        hw.torque_off(bus.safety.stop_retries)
+        t_stop_s = time.monotonic() - t_stop
+        hw.close()
+        log.close()
+        if in_main:
+            signal.signal(signal.SIGINT, previous)
+    return _finish(rows, stop, overruns, t_stop_s, run_dir, out, robot, scenario, controller, ts)
+
+
+_COLUMNS = [
+    "t", "theta1", "theta2", "dtheta1", "dtheta2", "dtheta1_hat", "theta1_des", "theta2_des",
+    "dtheta1_des", "dtheta2_des", "tau1", "tau2", "f_hat1", "f_hat2",
+    "read_s", "compute_s", "write_s", "reads", "corrupt",
+]  # fmt: skip
+
+
+def _finish(rows, stop, overruns, t_stop_s, run_dir, out, robot, scenario, controller, ts):
+    """The run's files (trace, sidecar, summary) and its :class:`HardwareRun`."""
+    data = pd.DataFrame(rows, columns=_COLUMNS) if rows else pd.DataFrame(columns=_COLUMNS)
+    cyc = (data["read_s"] + data["compute_s"] + data["write_s"]).to_numpy() * 1e3
+    cycle = {
+        "p50": float(np.nanpercentile(cyc, 50)) if len(cyc) else None,
+        "p99": float(np.nanpercentile(cyc, 99)) if len(cyc) else None,
+        "max": float(np.nanmax(cyc)) if len(cyc) else None,
+    }
+    err = np.rad2deg(
+        data[["theta1", "theta2"]].to_numpy() - data[["theta1_des", "theta2_des"]].to_numpy()
+    )
+    mse = [float(v) for v in np.nanmean(err**2, axis=0)] if len(data) else [float("nan")] * 2
+    code = EXIT_DONE
+    if stop is not None:
+        code = EXIT_INTERRUPTED if stop.rule == "interrupted" else EXIT_SAFETY
+    result = RunResult(
+        scenario=scenario.name,
+        controller=controller.name,
+        data=data,
+        diverged=False,
+        diverged_at=None,
+        wall_time_s=float(len(data) * ts),
+        build_time_s=0.0,
+        steps=len(data),
+        seed=0,
+        backend="hardware",
+        limits=None,
+    )
+    resolved = {
+        "robot": robot.model_dump(mode="json"),
+        "scenario": scenario.model_dump(mode="json"),
+        "controller": controller.model_dump(mode="json"),
+    }
+    _, trace, side = write_run(Path(out), "hardware", result, resolved)
+    summary = {
+        "samples": len(data),
+        "exit_code": code,
+        "stop": None if stop is None else stop.__dict__ | {"message": stop.message()},
+        "cycle_ms": cycle,
+        "overruns": overruns,
+        "mse_deg2": mse,
+        "torque_off_s": t_stop_s,
+    }
+    write_json(run_dir / "summary.json", summary)
+    files = {"mcap": str(run_dir / "run.mcap"), "trace": str(trace), "sidecar": str(side)}
+    return HardwareRun(len(data), code, stop, cycle, overruns, mse, files, t_stop_s)
+
+
+# --- the emulator ------------------------------------------------------------------------
+
+
+def _native(fn):
+    """``fn`` compiled (cached), or as it is without a C compiler."""
+    from tiago_ftc.pipeline.compile_cache import compile_plant
+    from tiago_ftc.sim.codegen import compiler_available
+
+    return compile_plant(fn) if compiler_available() else fn
+
+
+def open_link(link: Path) -> tuple[int, int]:
+    """A pseudo-terminal in raw mode with a symlink at ``link`` to its device.
+
+    Returns ``(master_fd, slave_fd)``; the slave stays open so that the master never reads
+    EOF between a client's opening and closing of the port.
+    """
+    master, slave = os.openpty()
+    tty.setraw(slave)
+    tty.setraw(master)
+    link = Path(link)
+    if link.is_symlink() or link.exists():
+        link.unlink()
+    link.symlink_to(os.ttyname(slave))
+    return master, slave
+
+
+def serve(
+    emulator: BusEmulator,
+    master: int,
+    *,
+    stop: threading.Event,
+    clock=time.monotonic,
+    start: float | None = None,
+) -> None:
+    """Answer packets on ``master`` until ``stop`` is set (the emulator's clock starts at
+    ``start``, default now)."""
+    reader = p2.PacketReader()
+    t0 = clock() if start is None else start
+    latency = emulator.faults.latency_ms * 1e-3
+    while not stop.is_set():
+        ready, _, _ = select.select([master], [], [], 0.001)
+        if not ready:
+            emulator.tick(clock() - t0)
+            continue
+        try:
+            data = os.read(master, 4096)
+        except OSError:
+            continue
+        for pk in reader.feed(data):
+            replies = emulator.handle(pk, clock() - t0)
+            if replies and latency:
+                time.sleep(latency)
+            for r in replies:
+                os.write(master, r)
+
+
+def emulate(
+    *,
+    link: Path,
+    bus_path: Path,
+    robot: RobotConfig,
+    scenario: ScenarioConfig,
+    faults: FaultInjection,
+    out: Path | None = None,
+    duration: float | None = None,
+    stop: threading.Event | None = None,
+    ready: threading.Event | None = None,
+) -> dict:
+    """Serve the emulated bus at ``link`` until ``stop`` (or ``duration`` s, or a Ctrl-C).
+
+    Writes the emulator's own truth (``truth.csv``: t, q, q̇, joint currents, true fault
+    torques per physics step) to ``out`` when given. Returns the packet counts.
+    """
+    bus, _ = load_bus(bus_path)
+    physics = HeadPhysics(robot, scenario, compile=_native)
+    em = BusEmulator(bus, physics, faults)
+    master, slave = open_link(link)
+    stop = stop or threading.Event()
+    if duration is not None:
+        threading.Timer(duration, stop.set).start()
+    if ready is not None:
+        ready.set()
+    try:
+        serve(em, master, stop=stop)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        os.close(master)
+        os.close(slave)
+        Path(link).unlink(missing_ok=True)
+        if out is not None:
+            cols = ["t", "q1", "q2", "qd1", "qd2", "i1_mA", "i2_mA", "f1", "f2"]
+            Path(out).mkdir(parents=True, exist_ok=True)
+            frame = pd.DataFrame(physics.truth_table(), columns=cols)
+            atomic_write_text(Path(out) / "truth.csv", frame.to_csv(index=False))
+    return dict(em.counts)
