@@ -149,13 +149,15 @@ class HeadPhysics:
 
 @dataclass
 class FaultInjection:
-    """What the emulator does wrong on purpose (tests, docs/hardware.md)."""
+    """What the emulator does wrong on purpose (tests, docs/hardware.md). Times are on the
+    physics clock, which starts at the first Torque Enable."""
 
     drop: float = 0.0  # probability a reply is not sent
     corrupt: float = 0.0  # probability a reply has one byte flipped (its CRC fails)
     latency_ms: float = 0.0  # added before every reply
-    silent_after: float | None = None  # no replies after this time, s
+    silent_after: float | None = None  # nothing received or answered after this time, s
     hardware_error_at: float | None = None  # overload on the tilt servo from this time, s
+    faults_from: float | None = None  # drop/corrupt only from this physics time on, s
     seed: int = 0
     rng: np.random.Generator = field(init=False)
 
@@ -183,6 +185,9 @@ class BusEmulator:
         self.counts = {"packets": 0, "dropped": 0, "corrupted": 0, "crc_errors": 0}
         #: bus time of the first Torque Enable: the physics' (and the fault's) t = 0
         self.t_start: float | None = None
+        #: (physics time s, ID, Torque Enable) at every change of a servo's Torque Enable
+        self.torque_events: list[tuple[float, int, int]] = []
+        self._torque = {i: 0 for i in self.servos}
         self._sync(0.0)
 
     # --- physics ⇄ registers -----------------------------------------------------------
@@ -210,6 +215,12 @@ class BusEmulator:
             if at is not None and ph is not None and ph.t >= at and k == len(self.servos) - 1:
                 mem.set("hardware_error_status", OVERLOAD)
                 mem.set("torque_enable", 0)  # the servo's shutdown
+        for i, mem in self.servos.items():
+            on = mem.get("torque_enable")
+            if on != self._torque[i]:
+                self._torque[i] = on
+                t = 0.0 if self.t_start is None else now - self.t_start
+                self.torque_events.append((t, i, on))
         if ph is not None:
             ph.current_mA = np.array([self._joint_current(i) for i in self.servos])
 
@@ -221,6 +232,19 @@ class BusEmulator:
         limit = mem.get("current_limit")
         units = max(-limit, min(limit, mem.get("goal_current")))
         return j.direction * units * CURRENT_UNIT_MA
+
+    def registers(self) -> dict:
+        """Each servo's Torque Enable, Goal Current and Hardware Error Status now, and the
+        Torque Enable changes (for judging a run's stop)."""
+        return {
+            "servos": {
+                str(i): {
+                    k: m.get(k) for k in ("torque_enable", "goal_current", "hardware_error_status")
+                }
+                for i, m in self.servos.items()
+            },
+            "torque_events": [list(e) for e in self.torque_events],
+        }
 
     def tick(self, now: float) -> None:
         """Keep the physics within a chunk of ``now`` between packets (a reply then has less
@@ -234,9 +258,14 @@ class BusEmulator:
         """The status packets ``packet`` asks for, at time ``now`` (s), after fault injection."""
         self.counts["packets"] += 1
         f = self.faults
-        if f.silent_after is not None and now >= f.silent_after:
-            return []
+        started = self.t_start is not None
+        if f.silent_after is not None and started and now - self.t_start >= f.silent_after:
+            return []  # a cut cable: nothing arrives, nothing is answered
         replies = self._answer(packet, now)
+        if f.faults_from is not None and (
+            self.t_start is None or now - self.t_start < f.faults_from
+        ):
+            return replies
         out = []
         for r in replies:
             if f.drop and f.rng.random() < f.drop:
@@ -276,6 +305,12 @@ class BusEmulator:
             if pk.id != p2.BROADCAST_ID:
                 return [self._status(pk.id, 0x02)] if ours else []
             return self._group(ins, prm, now)
+        if pk.id == p2.BROADCAST_ID and ins == p2.WRITE and len(prm) >= 3:
+            self._sync(now)  # every servo acts, none replies
+            for mem in self.servos.values():
+                mem.write(int.from_bytes(prm[0:2], "little"), prm[2:])
+            self._sync(now)
+            return []
         if not ours:
             return []
         if ins == p2.READ:

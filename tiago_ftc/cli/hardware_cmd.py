@@ -96,6 +96,7 @@ def run_cmd(
                 "cycle_ms": res.cycle_ms,
                 "overruns": res.overruns,
                 "torque_off_s": res.torque_off_s,
+                "torque_off_confirmed": res.torque_off_confirmed,
                 "files": res.files,
             }
         )
@@ -120,6 +121,9 @@ def emulate_cmd(
     hardware_error_at: float = typer.Option(
         None, "--hardware-error-at", help="The tilt servo reports an overload from, s."
     ),
+    faults_from: float = typer.Option(
+        None, "--faults-from", help="Drop and corrupt only from this time on, s (default: always)."
+    ),
     duration: float = typer.Option(
         None, "--duration", help="Serve this long, s (default: until Ctrl-C)."
     ),
@@ -140,6 +144,7 @@ def emulate_cmd(
         latency_ms=latency_ms,
         silent_after=silent_after,
         hardware_error_at=hardware_error_at,
+        faults_from=faults_from,
         seed=seed,
     )
     console.print(f"emulating on {link} (Ctrl-C stops)")

@@ -310,6 +310,7 @@ class Controller:
         """Observer, filter, integral and estimator states to zero."""
         self._s = np.zeros(self.n_state)
         self.dtheta1_hat = 0.0
+        self.h = None
 
     def step(self, y, ref) -> tuple[np.ndarray, np.ndarray]:
         """One sample.
@@ -331,6 +332,7 @@ class Controller:
         out = self._fn.step(self._s, np.asarray(y, float), np.asarray(ref, float))
         self._s = np.asarray(out[0]).ravel()
         self.dtheta1_hat = float(out[3])
+        self.h = np.asarray(out[4]).ravel()  # the rule memberships of this sample
         return np.asarray(out[1]).ravel(), np.asarray(out[2]).ravel()
 
 

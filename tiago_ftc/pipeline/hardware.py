@@ -110,7 +110,8 @@ class HardwareRun:
     overruns: int
     mse_deg2: list[float]
     files: dict[str, str] = field(default_factory=dict)
-    torque_off_s: float | None = None  # from the stop to the torque-off writes' end
+    torque_off_s: float | None = None  # from the stop until the torque-off commands were sent
+    torque_off_confirmed: bool = False  # every servo acknowledged them
 
 
 # --- the host side: dynamixel-sdk ------------------------------------------------------
@@ -269,13 +270,23 @@ class _Bus:
             self.writer.addParam(i, [v & 0xFF, v >> 8])
         return self.writer.txPacket() == self.sdk.COMM_SUCCESS
 
-    def torque_off(self, tries: int) -> bool:
-        """Goal Current 0 and Torque Enable 0 on every servo, each write retried."""
+    def torque_off(self, tries: int) -> tuple[float, bool]:
+        """Goal Current 0 and Torque Enable 0 on every servo.
+
+        First without waiting for any reply (a SyncWrite of Goal Current 0 and a broadcast
+        WRITE of Torque Enable 0: on the bus within a millisecond, whatever the servos
+        answer), then confirmed per servo, each write retried. Returns the seconds until the
+        unconfirmed commands were sent and whether every confirmation came back.
+        """
+        t0 = time.monotonic()
+        self.command(np.zeros(len(self.ids)))
+        self.ph.write1ByteTxOnly(self.port, p2.BROADCAST_ID, _A["torque_enable"][0], 0)
+        sent = time.monotonic() - t0
         ok = True
         for j in self.bus.joints:
             ok &= self.write(j.id, "goal_current", 0, tries)
             ok &= self.write(j.id, "torque_enable", 0, tries)
-        return ok
+        return sent, ok
 
 
 def _last(hw: _Bus) -> str:
@@ -457,6 +468,8 @@ def run_hardware(
             log.array("/ftc/fault_estimate", t, f_hat, names)
             log.array("/ftc/pan_velocity_estimate", t, [ctrl.dtheta1_hat])
             log.array("/ftc/goal_current", t, i_cmd, names)
+            if ctrl.h is not None:
+                log.array("/ftc/memberships", t, ctrl.h)
             log.array(
                 "/ftc/cycle_time", t, [c1 - c0, c2 - c1, c3 - c2], ["read", "compute", "write"]
             )
@@ -467,14 +480,14 @@ def run_hardware(
         if stop is None and interrupted:
             stop = Stop("interrupted", len(rows))
     finally:
-        t_stop = time.monotonic()
-        hw.torque_off(bus.safety.stop_retries)
-        t_stop_s = time.monotonic() - t_stop
+        t_stop_s, confirmed = hw.torque_off(bus.safety.stop_retries)
         hw.close()
         log.close()
         if in_main:
             signal.signal(signal.SIGINT, previous)
-    return _finish(rows, stop, overruns, t_stop_s, run_dir, out, robot, scenario, controller, ts)
+    res = _finish(rows, stop, overruns, t_stop_s, run_dir, out, robot, scenario, controller, ts)
+    res.torque_off_confirmed = confirmed
+    return res
 
 
 _COLUMNS = [
@@ -612,8 +625,11 @@ def emulate(
     em = BusEmulator(bus, physics, faults)
     master, slave = open_link(link)
     stop = stop or threading.Event()
+    timer = None
     if duration is not None:
-        threading.Timer(duration, stop.set).start()
+        timer = threading.Timer(duration, stop.set)
+        timer.daemon = True  # a Ctrl-C before the end does not wait for it
+        timer.start()
     if ready is not None:
         ready.set()
     try:
@@ -621,6 +637,8 @@ def emulate(
     except KeyboardInterrupt:
         pass
     finally:
+        if timer is not None:
+            timer.cancel()
         os.close(master)
         os.close(slave)
         Path(link).unlink(missing_ok=True)
@@ -629,4 +647,5 @@ def emulate(
             Path(out).mkdir(parents=True, exist_ok=True)
             frame = pd.DataFrame(physics.truth_table(), columns=cols)
             atomic_write_text(Path(out) / "truth.csv", frame.to_csv(index=False))
+            write_json(Path(out) / "registers.json", em.registers())
     return dict(em.counts)
