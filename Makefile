@@ -67,6 +67,7 @@ bench: $(DEVSTAMP)
 	$(BIN)/python benchmarks/bench_export.py
 	$(BIN)/python benchmarks/bench_robots.py
 	$(BIN)/python benchmarks/bench_conditions.py
+	$(BIN)/python benchmarks/bench_hardware.py
 
 lint: $(DEVSTAMP)
 	$(BIN)/ruff check tiago_ftc tests benchmarks scripts

@@ -348,15 +348,16 @@ def test_the_cli_run_exits_130_on_sigint(store, tmp_path):
     emu = Emulator(tmp_path)
     cmd = [sys.executable, "-m", "tiago_ftc.cli", "hardware", "run", "--port", str(emu.link)]
     cmd += ["--controller", "complete-pio", "--duration", "30", "--out", str(store), "--json"]
-    mcap = store / "hardware" / "mass-on-top" / "complete-pio" / "run.mcap"
-    mcap.unlink(missing_ok=True)  # an earlier test's log: wait for this run's own
     proc = subprocess.Popen(
         cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         preexec_fn=as_from_a_terminal, start_new_session=True,
     )  # fmt: skip
-    t0 = time.monotonic()
-    while not (mcap.exists() and mcap.stat().st_size > 20_000) and time.monotonic() - t0 < 90:
-        time.sleep(0.05)
+    # the loop has started when the command says so on stderr; then a second of samples
+    line = ""
+    while "Ctrl-C stops" not in line:
+        line = proc.stderr.readline()
+        assert line, "the run ended before it started"
+    time.sleep(1.0)
     os.killpg(proc.pid, 2)
     out, err = proc.communicate(timeout=60)
     emu.truth()

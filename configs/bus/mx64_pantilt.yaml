@@ -27,3 +27,4 @@ safety:
   corrupt_rate: 0.2
 identified: ../actuator/mx64.yaml
 friction_feedforward: true
+feedforward_smoothing_velocity: 0.02   # rad/s, as the hardware chain of the *-hw scenarios

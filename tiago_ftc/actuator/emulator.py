@@ -92,7 +92,10 @@ class HeadPhysics:
         self.qd = np.zeros(2)
         self.t = 0.0
         self.current_mA = np.zeros(2)  # joint frame, held
-        self.truth: list[tuple] = []  # (t, q1, q2, qd1, qd2, i1, i2) per step
+        # (t, q1, q2, qd1, qd2, i1, i2) per step, in a growing array (a list of tuples would
+        # give the garbage collector tens of thousands of objects to walk: pauses of tens of ms)
+        self._truth = np.zeros((60_000, 7))
+        self._n = 0
 
     def _forces(self, k0: int, m: int) -> tuple[np.ndarray, np.ndarray]:
         """Base-frame force components at the RK4 stage times of steps k0 … k0+m−1:
@@ -108,7 +111,7 @@ class HeadPhysics:
     def truth_table(self) -> np.ndarray:
         """The logged steps with the true fault torques: (n, 9) columns t, q1, q2, q̇1, q̇2,
         i1, i2 (mA, joint frame), f1, f2 (N·m, at each step's start), computed in one call."""
-        rows = np.asarray(self.truth, float).reshape(-1, 7)
+        rows = self._truth[: self._n]
         if not len(rows):
             return np.zeros((0, 9))
         k = np.round(rows[:, 0] / self.dt).astype(int)
@@ -136,9 +139,13 @@ class HeadPhysics:
             x0 = np.r_[self.q, self.qd]
             X = np.asarray(self._acc[n](x0, drive, lat, vert)).reshape(4, n)
             starts = np.c_[x0, X[:, :-1]]
-            i1, i2 = self.current_mA
-            for j in range(n):
-                self.truth.append(((k0 + j) * self.dt, *starts[:, j], i1, i2))
+            if self._n + n > len(self._truth):
+                self._truth = np.concatenate([self._truth, np.zeros_like(self._truth)])
+            rows = self._truth[self._n : self._n + n]
+            rows[:, 0] = (k0 + np.arange(n)) * self.dt
+            rows[:, 1:5] = starts.T
+            rows[:, 5:7] = self.current_mA
+            self._n += n
             self.q, self.qd = X[0:2, -1].copy(), X[2:4, -1].copy()
             k0 += n
             m -= n

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import typer
 from rich.table import Table
 
@@ -73,6 +74,10 @@ def run_cmd(
         out=out,
         duration=duration,
         dry_run=dry_run,
+        on_start=lambda q0: console.print(
+            f"running from {np.rad2deg(q0).round(1).tolist()} deg"
+            f"{' (dry run: torque off)' if dry_run else ''}; Ctrl-C stops with the torque off"
+        ),
     )
     t = Table(title=f"hardware run {controller} on {port}")
     for c in ("samples", "θ1 MSE [deg²]", "θ2 MSE [deg²]", "cycle p50 / p99 [ms]", "overruns"):

@@ -76,6 +76,11 @@ class BusConfig(StrictModel):
     friction_feedforward: bool = Field(
         True, description="add the identified back-EMF and friction at the estimated velocities"
     )
+    feedforward_smoothing_velocity: PositiveFloat | None = Field(
+        0.02,
+        description="rad/s, v_ε of the feed-forward's smoothed sign (as a scenario's hardware "
+        "chain; None: the identified servo's own)",
+    )
 
     @model_validator(mode="after")
     def _distinct(self) -> BusConfig:

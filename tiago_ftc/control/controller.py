@@ -2,7 +2,7 @@
 
 :class:`ControllerBlock` is the controller as one block (named state, one step), the same in
 the simulated closed loop and here. One sample is the CasADi function
-``tftc_step(s, y, ref) -> (s⁺, tau, f_hat, dtheta1_hat, h)`` (docs/deploy.md): that block without the
+``tftc_step(s, y, ref) -> (s⁺, tau, f_hat, dtheta1_hat, h, x_hat)`` (docs/deploy.md): that block without the
 plant. It is what ``tiago-ftc export`` turns into C, and what :class:`Controller` runs in Python.
 
 State ``s``: :attr:`ControllerBlock.state` (``x_I (2), τ_filter (2), observer (n_o),
@@ -71,7 +71,8 @@ class ControllerFunction:
     Attributes
     ----------
     step : casadi.Function
-        ``(s (n_state), y (3), ref (4)) -> (s_next, tau (2), f_hat (2), dtheta1_hat (1), h)``.
+        ``(s (n_state), y (3), ref (4)) -> (s_next, tau (2), f_hat (2), dtheta1_hat (1), h,
+        x_hat (4))``.
     n_state : int
     n_rules : int
     ts : float
@@ -247,9 +248,16 @@ def controller_function(block: ControllerBlock) -> ControllerFunction:
     fn = ca.Function(
         STEP_NAME,
         [s, y, ref],
-        [join(x_next, block.state), out["tau"], out["f_hat"], out["x_hat"][0], out["h"]],
+        [
+            join(x_next, block.state),
+            out["tau"],
+            out["f_hat"],
+            out["x_hat"][0],
+            out["h"],
+            out["x_hat"],
+        ],
         ["s", "y", "ref"],
-        ["s_next", "tau", "f_hat", "dtheta1_hat", "h"],
+        ["s_next", "tau", "f_hat", "dtheta1_hat", "h", "x_hat"],
     )
     return ControllerFunction(fn, block.n_state, out["h"].shape[0], block.ts)
 
@@ -311,6 +319,7 @@ class Controller:
         self._s = np.zeros(self.n_state)
         self.dtheta1_hat = 0.0
         self.h = None
+        self.x_hat = None
 
     def step(self, y, ref) -> tuple[np.ndarray, np.ndarray]:
         """One sample.
@@ -333,6 +342,7 @@ class Controller:
         self._s = np.asarray(out[0]).ravel()
         self.dtheta1_hat = float(out[3])
         self.h = np.asarray(out[4]).ravel()  # the rule memberships of this sample
+        self.x_hat = np.asarray(out[5]).ravel()  # the observer's [θ̇1, θ̇2, θ1, θ2]
         return np.asarray(out[1]).ravel(), np.asarray(out[2]).ravel()
 
 

@@ -135,6 +135,7 @@ void tftc_step(void *state, const double y[3], const double ref[4], double tau[2
     res[2] = f_hat;
     res[3] = &st->dtheta1_hat;
     res[4] = st->h;
+    res[5] = 0; /* x_hat: not kept (the generated code skips a null output) */
     {step}(arg, res, st->iw, st->w, 0);
     memcpy(st->s, st->s_next, sizeof(st->s));
 }}

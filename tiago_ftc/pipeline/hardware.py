@@ -15,6 +15,7 @@ docs/hardware.md.
 from __future__ import annotations
 
 import dataclasses
+import gc
 import math
 import os
 import select
@@ -29,7 +30,6 @@ import numpy as np
 import pandas as pd
 
 from tiago_ftc.actuator import protocol as p2
-from tiago_ftc.actuator.compensation import current_for_torque
 from tiago_ftc.actuator.emulator import (
     RAD_S_PER_VELOCITY_UNIT,
     BusEmulator,
@@ -53,6 +53,7 @@ from tiago_ftc.pipeline.run_store import write_run
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.sim.run import RunResult
 from tiago_ftc.sim.scenario import reference
+from tiago_ftc.sim.servo import current_command
 
 __all__ = [
     "BusError",
@@ -132,6 +133,17 @@ def _port(name: str, bus: BusConfig):
         def setPacketTimeout(self, packet_length):  # noqa: N802 - the SDK's name
             self.packet_start_time = self.getCurrentTime()
             self.packet_timeout = self.tx_time_per_byte * packet_length + bus.reply_timeout_ms
+
+        def readPort(self, length):  # noqa: N802
+            # The SDK polls a non-blocking port in a tight loop while it waits for a status
+            # packet: wait for bytes on the descriptor instead (woken as soon as they come),
+            # so that the wait leaves the CPU to the rest of the machine (an emulator, a
+            # robot's other processes) instead of starving it.
+            data = self.ser.read(length)
+            if not data:
+                select.select([self.ser.fileno()], [], [], 2e-4)
+                data = self.ser.read(length)
+            return data
 
     port = Port(name)
     try:
@@ -355,8 +367,11 @@ def run_hardware(
     duration: float | None = None,
     dry_run: bool = False,
     stop_event: threading.Event | None = None,
+    on_start=None,
 ) -> HardwareRun:
     """Run ``controller`` on the servos at ``port`` (docs/hardware.md).
+
+    ``on_start(q0)`` is called once the servos are up (torque on), before the first sample.
 
     Returns the :class:`HardwareRun` (also when the supervisor stopped it: ``exit_code`` 5 and
     ``stop``); raises :class:`BusError` when the bus does not start. ``stop_event`` (tests, a
@@ -374,6 +389,7 @@ def run_hardware(
         controller, robot=robot, designs=designs, psi=synthesis.psi_value
     )
     gravity = HeadDynamics.from_config(robot).fn.gravity
+    to_current = _current_function(identified, gravity, bus)
     ts = ctrl.ts
     n = int(round((duration if duration is not None else scenario.duration) / ts))
     t_grid = np.arange(n) * ts
@@ -381,8 +397,8 @@ def run_hardware(
     run_dir = Path(out) / "hardware" / scenario.name / controller.name
     run_dir.mkdir(parents=True, exist_ok=True)
     names = [j.name for j in bus.joints]
-    log = McapLog(run_dir / "run.mcap", names)
     rows: list[tuple] = []
+    internals: list[tuple] = []  # per logged sample: memberships and goal currents
     sup = Supervisor(bus)
     stop: Stop | None = None
     interrupted = False
@@ -398,8 +414,16 @@ def run_hardware(
     in_main = threading.current_thread() is threading.main_thread()
     if in_main:
         signal.signal(signal.SIGINT, on_sigint)
+    # no collector pauses inside the loop (a full collection of this process's heap takes
+    # longer than a sample); what it allocates per sample holds no cycles
+    gc_was_enabled = gc.isenabled()
+    gc.collect()
+    gc.freeze()
+    gc.disable()
     try:
-        hw.start(dry_run=dry_run)
+        q0 = hw.start(dry_run=dry_run)
+        if on_start is not None:
+            on_start(q0)
         t0 = time.monotonic()
         for k in range(n):
             deadline = t0 + k * ts
@@ -437,16 +461,9 @@ def run_hardware(
             ref = np.r_[th_des[k], dth_des[k]]
             try:
                 tau, f_hat = ctrl.step(np.array([qd[1], q[0], q[1]]), ref)
-                vel = np.array([ctrl.dtheta1_hat, qd[1]])
-                load = np.abs(np.asarray(gravity(q)).ravel())
-                if not bus.friction_feedforward:
-                    vel = np.zeros(2)  # at zero velocity the model adds no friction or CEMF
-                i_cmd = np.array(
-                    [
-                        float(current_for_torque(identified, tau[j], vel[j], load[j], joint))
-                        for j, joint in enumerate(("pan", "tilt"))
-                    ]
-                )
+                # the feed-forward's velocities: the observer's, as the simulated servo chain
+                vel = ctrl.x_hat[0:2]
+                i_cmd = np.asarray(to_current(tau, vel, q)).ravel()
             except Exception as exc:  # the controller must never leave the torque on
                 stop = Stop("controller-exception", k, detail=f"{type(exc).__name__}: {exc}")
                 break
@@ -463,16 +480,7 @@ def run_hardware(
                 hw.command(units)
             c3 = time.monotonic()
             t = k * ts
-            log.joint_state("/joint_states", t, q, [ctrl.dtheta1_hat, qd[1]], tau)
-            log.joint_state("/joint_reference", t, th_des[k], dth_des[k])
-            log.array("/ftc/fault_estimate", t, f_hat, names)
-            log.array("/ftc/pan_velocity_estimate", t, [ctrl.dtheta1_hat])
-            log.array("/ftc/goal_current", t, i_cmd, names)
-            if ctrl.h is not None:
-                log.array("/ftc/memberships", t, ctrl.h)
-            log.array(
-                "/ftc/cycle_time", t, [c1 - c0, c2 - c1, c3 - c2], ["read", "compute", "write"]
-            )
+            internals.append((ctrl.h, i_cmd))
             rows.append(
                 (t, *q, *qd, ctrl.dtheta1_hat, *th_des[k], *dth_des[k], *tau, *f_hat,
                  c1 - c0, c2 - c1, c3 - c2, reads, corrupt)
@@ -481,13 +489,61 @@ def run_hardware(
             stop = Stop("interrupted", len(rows))
     finally:
         t_stop_s, confirmed = hw.torque_off(bus.safety.stop_retries)
+        if gc_was_enabled:
+            gc.enable()
+        gc.unfreeze()
         hw.close()
-        log.close()
         if in_main:
             signal.signal(signal.SIGINT, previous)
+    # the MCAP after the loop (its messages' serialisation costs a millisecond a sample):
+    # written whatever stopped the run, up to the stop
+    _write_mcap(run_dir / "run.mcap", names, rows, internals)
     res = _finish(rows, stop, overruns, t_stop_s, run_dir, out, robot, scenario, controller, ts)
     res.torque_off_confirmed = confirmed
     return res
+
+
+def _current_function(identified: ActuatorConfig, gravity, bus: BusConfig):
+    """``(tau (2), velocity (2), q (2)) -> Goal Current (2), mA``: the simulated servo chain's
+    controller side (:func:`~tiago_ftc.sim.servo.current_command`: the identified inverse torque
+    map, with back-EMF and friction feed-forward at the estimated velocities and the tilt's
+    gravity load), as one CasADi function."""
+    import casadi as ca
+
+    tau, vel, q = ca.SX.sym("tau", 2), ca.SX.sym("vel", 2), ca.SX.sym("q", 2)
+    load = ca.fabs(gravity(q))
+    i = current_command(
+        identified,
+        tau,
+        vel,
+        load,
+        compensate=True,
+        feedforward=bus.friction_feedforward,
+        smoothing_velocity=bus.feedforward_smoothing_velocity,
+    )
+    return ca.Function("goal_current", [tau, vel, q], [i])
+
+
+def _write_mcap(path: Path, names: list[str], rows: list[tuple], internals: list) -> None:
+    """The run's MCAP (docs/hardware.md) from its logged samples."""
+    log = McapLog(path, names)
+    try:
+        it = iter(internals)
+        for r in rows:
+            if np.isnan(r[1]):
+                continue  # a sample without a reading: nothing measured, nothing commanded
+            h, i_cmd = next(it)
+            t = r[0]
+            log.joint_state("/joint_states", t, r[1:3], (r[5], r[4]), r[10:12])
+            log.joint_state("/joint_reference", t, r[6:8], r[8:10])
+            log.array("/ftc/fault_estimate", t, r[12:14], names)
+            log.array("/ftc/pan_velocity_estimate", t, [r[5]])
+            log.array("/ftc/goal_current", t, i_cmd, names)
+            if h is not None:
+                log.array("/ftc/memberships", t, h)
+            log.array("/ftc/cycle_time", t, r[14:17], ["read", "compute", "write"])
+    finally:
+        log.close()
 
 
 _COLUMNS = [
@@ -586,21 +642,30 @@ def serve(
     reader = p2.PacketReader()
     t0 = clock() if start is None else start
     latency = emulator.faults.latency_ms * 1e-3
+    counts = emulator.counts
+    counts |= {"max_gap_ms": 0.0, "max_answer_ms": 0.0}
+    last = clock()
     while not stop.is_set():
         ready, _, _ = select.select([master], [], [], 0.001)
+        now = clock()
+        # the longest the emulator was away from the bus (a stall the host sees as silence)
+        counts["max_gap_ms"] = max(counts["max_gap_ms"], 1e3 * (now - last))
+        last = now
         if not ready:
-            emulator.tick(clock() - t0)
+            emulator.tick(now - t0)
             continue
         try:
             data = os.read(master, 4096)
         except OSError:
             continue
         for pk in reader.feed(data):
-            replies = emulator.handle(pk, clock() - t0)
+            a = clock()
+            replies = emulator.handle(pk, a - t0)
             if replies and latency:
                 time.sleep(latency)
             for r in replies:
                 os.write(master, r)
+            counts["max_answer_ms"] = max(counts["max_answer_ms"], 1e3 * (clock() - a))
 
 
 def emulate(
@@ -632,6 +697,8 @@ def emulate(
         timer.start()
     if ready is not None:
         ready.set()
+    gc.collect()
+    gc.freeze()  # what is loaded now is never collected: short collections while serving
     try:
         serve(em, master, stop=stop)
     except KeyboardInterrupt:
