@@ -112,6 +112,7 @@ def test_shipped_configs_validate():
         "bench",
         "experiment",
         "sweep",
+        "bus",
     }
 
 

@@ -7,6 +7,7 @@ from pathlib import Path
 from pydantic import BaseModel
 
 from tiago_ftc.config.actuator import ActuatorConfig, BenchConfig
+from tiago_ftc.config.bus import BusConfig
 from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.experiment import ExperimentConfig
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
@@ -24,6 +25,7 @@ KINDS: dict[str, type[BaseModel]] = {
     "sweep": SweepConfig,
     "actuator": ActuatorConfig,
     "bench": BenchConfig,
+    "bus": BusConfig,
 }
 
 
@@ -32,6 +34,8 @@ _SIGNATURES: tuple[tuple[str, tuple[str, ...]], ...] = (
     # Most specific first: controllers and benches also have a 'reference' key.
     ("sweep", ("dimensions",)),
     ("experiment", ("runs",)),
+    # before robot: a bus file has joints too
+    ("bus", ("baudrate", "reply_timeout_ms", "safety", "model_number")),
     ("robot", ("joints", "urdf")),
     ("bench", ("band_deg", "settle_time", "velocity_noise")),
     ("actuator", ("torque_map", "friction", "current_limit_mA")),
