@@ -33,8 +33,11 @@ install: $(STAMP)
 
 install-dev: $(DEVSTAMP)
 
+# The real-time tests (a servo bus emulated in another process, on the wall clock) run after
+# the others, alone: beside a busy suite on two cores they would be testing the machine's load.
 test: $(DEVSTAMP)
-	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadfile
+	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadfile -m "not realtime"
+	$(BIN)/python -m pytest -q -m realtime
 
 run: $(STAMP)
 	$(BIN)/tiago-ftc run experiments/thesis.yaml --out $(OUT)

@@ -38,6 +38,9 @@ from tiago_ftc.pipeline.mcap_log import TOPICS
 
 BUS = default_config_path("bus", "mx64_pantilt")
 
+#: Every test here runs on the wall clock with the emulator in another process.
+pytestmark = pytest.mark.realtime
+
 # --- packets against the e-manual's examples (Protocol 2.0) -----------------------------
 
 EXAMPLES = [
@@ -200,10 +203,27 @@ def store(tmp_path_factory):
         robot=robot, synthesis=synthesis_config(None, robot), variants=[variant], out=out,
         pole_map=False,
     )  # fmt: skip
+    # the shipped bus with a watchdog of 10 samples: what these tests check is each rule's
+    # logic, not whether this machine keeps a 10 ms loop under its load (docs/hardware.md)
+    _bus_file(out / "bus.yaml", comm_failures=10)
     return out
 
 
-def _run(store: Path, emu: Emulator, *, duration: float, bus: Path = BUS, **kw):
+def _bus_file(path: Path, **changes) -> Path:
+    data = yaml.safe_load(BUS.read_text())
+    for key, value in changes.items():
+        if key == "tilt_soft_limits":
+            data["joints"][1]["soft_limits_deg"] = value
+        elif key == "model_number":
+            data[key] = value
+        else:
+            data["safety"][key] = value
+    data["identified"] = str((BUS.parent / data["identified"]).resolve())
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def _run(store: Path, emu: Emulator, *, duration: float, bus: Path | None = None, **kw):
     robot = load_config(default_config_path("robot", "tiago_head"), RobotConfig)
     syn = synthesis_config(None, robot)
     return run_hardware(
@@ -212,7 +232,7 @@ def _run(store: Path, emu: Emulator, *, duration: float, bus: Path = BUS, **kw):
         synthesis=syn,
         controller=load_controller(kw.pop("controller", "complete-pio")),
         scenario=load_scenario("mass-on-top"),
-        bus_path=bus,
+        bus_path=bus or store / "bus.yaml",
         out=store,
         duration=duration,
         **kw,
@@ -261,16 +281,7 @@ def test_a_closed_loop_through_the_emulator_tracks_and_logs(store, tmp_path):
 
 
 def _narrow(tmp_path: Path, **changes) -> Path:
-    data = yaml.safe_load(BUS.read_text())
-    for key, value in changes.items():
-        if key == "tilt_soft_limits":
-            data["joints"][1]["soft_limits_deg"] = value
-        else:
-            data["safety"][key] = value
-    data["identified"] = str((BUS.parent / data["identified"]).resolve())
-    path = tmp_path / "bus.yaml"
-    path.write_text(yaml.safe_dump(data))
-    return path
+    return _bus_file(tmp_path / "bus.yaml", comm_failures=10, **changes)
 
 
 def _stopped(res, rule: str, emu: Emulator, ts: float = 0.01) -> None:
@@ -309,7 +320,7 @@ def _stopped(res, rule: str, emu: Emulator, ts: float = 0.01) -> None:
     ],
 )
 def test_every_safety_rule_stops_with_the_torque_off(store, tmp_path, rule, flags, bus_changes):
-    bus = _narrow(tmp_path, **bus_changes) if bus_changes else BUS
+    bus = _narrow(tmp_path, **bus_changes)
     emu = Emulator(tmp_path, *flags, bus=bus)
     res = _run(store, emu, duration=5.0, bus=bus)
     _stopped(res, rule, emu)
@@ -348,6 +359,7 @@ def test_the_cli_run_exits_130_on_sigint(store, tmp_path):
     emu = Emulator(tmp_path)
     cmd = [sys.executable, "-m", "tiago_ftc.cli", "hardware", "run", "--port", str(emu.link)]
     cmd += ["--controller", "complete-pio", "--duration", "30", "--out", str(store), "--json"]
+    cmd += ["--bus", str(store / "bus.yaml")]
     proc = subprocess.Popen(
         cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         preexec_fn=as_from_a_terminal, start_new_session=True,
@@ -383,11 +395,7 @@ def test_a_bus_nobody_answers_on_is_exit_6(store, tmp_path):
 def test_a_wrong_servo_model_is_refused_by_name(store, tmp_path):
     """The bus file expects another model than the MX-64(2.0)s that answer: exit 6, the model
     named, no torque enabled."""
-    data = yaml.safe_load(BUS.read_text())
-    data["model_number"] = 1020
-    data["identified"] = str((BUS.parent / data["identified"]).resolve())
-    bus = tmp_path / "bus.yaml"
-    bus.write_text(yaml.safe_dump(data))
+    bus = _narrow(tmp_path, model_number=1020)
     emu = Emulator(tmp_path, bus=bus)
     with pytest.raises(BusError, match="is model 311, not the expected 1020"):
         _run(store, emu, duration=1.0, bus=bus)
