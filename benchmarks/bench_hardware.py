@@ -70,9 +70,9 @@ def main() -> None:
     truth = pd.read_csv(out / "emulator" / "truth.csv")
     # the emulator's clock starts at Torque Enable, the run's a few ms later: the truth at the
     # run's sample times, nearest step
-    ok = trace.f_hat2.notna().to_numpy()  # samples without a reading have no estimate
+    ok = trace.f2_hat.notna().to_numpy()  # samples without a reading have no estimate
     f_true = np.interp(trace.t[ok], truth.t, truth.f2)
-    est_hw = estimation_error(f_true, trace.f_hat2.to_numpy()[ok])
+    est_hw = estimation_error(f_true, trace.f2_hat.to_numpy()[ok])
     sim_trace = pd.read_parquet(sim_run["csv"])
     est_sim = estimation_error(sim_trace.f2.to_numpy(), sim_trace.f2_hat.to_numpy())
     row = {

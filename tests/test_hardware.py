@@ -270,7 +270,9 @@ def test_a_closed_loop_through_the_emulator_tracks_and_logs(store, tmp_path):
     assert len(trace) == 400 and valid >= 390
     counts = _mcap(Path(res.files["mcap"]))
     for topic, schema in TOPICS.items():
-        assert counts[(topic, schema)] == valid
+        if topic != "/ftc/fault_true":  # a simulation's truth, not the bus's
+            assert counts[(topic, schema)] == valid
+    assert {"h1", "h4", "current1_mA", "current2_mA", "f2_hat"} <= set(trace.columns)
     side = json.loads(Path(res.files["sidecar"]).read_text())
     assert side["experiment"] == "hardware" and side["backend"] == "hardware"
     # the emulator's head followed the measured one, and its currents were off at the end

@@ -1235,3 +1235,34 @@ def test_batch_inputs_by_parts_expand_to_each_runs_inputs(axis, actuator, mix):
         assert shared.sum() == 4 and parts.per_sample.shape[2] == 2 * s + 1 + 3
     else:
         assert not shared.any()
+
+
+def test_simulate_writes_the_same_mcap_as_a_hardware_run(tmp_path):
+    """``simulate --mcap``: each run also as ROS 2 messages beside its trace, one message per
+    sample on every topic the trace has, the true fault torques included."""
+    from mcap.reader import make_reader
+    from mcap_ros2.decoder import DecoderFactory
+
+    from tiago_ftc.pipeline.mcap_log import TOPICS
+
+    res = runner.invoke(
+        app,
+        ["simulate", "--scenario", "mass-on-top", "--controller", "complete-pio",
+         "--duration", "2", "--out", str(tmp_path), "--mcap", "--json"],
+    )  # fmt: skip
+    assert res.exit_code == 0, res.output
+    run = json.loads(res.stdout)["runs"][0]
+    trace = read_trace(run["csv"])
+    counts: dict = {}
+    with open(run["mcap"], "rb") as f:
+        for schema, channel, _, msg in make_reader(
+            f, decoder_factories=[DecoderFactory()]
+        ).iter_decoded_messages():
+            counts[(channel.topic, schema.name)] = counts.get((channel.topic, schema.name), 0) + 1
+            if channel.topic == "/ftc/fault_true":
+                last_f = list(msg.data)
+    expected = {
+        t: s for t, s in TOPICS.items() if t not in ("/ftc/cycle_time", "/ftc/goal_current")
+    }
+    assert {(t, s): len(trace) for t, s in expected.items()} == counts
+    assert last_f == pytest.approx(trace[["f1", "f2"]].iloc[-1].to_list())

@@ -63,6 +63,11 @@ def simulate(
     replace: bool = typer.Option(
         False, "--replace", help="Overwrite a stored run of the same name made from other inputs."
     ),
+    mcap: bool = typer.Option(
+        False,
+        "--mcap",
+        help="Also write each run as <trace>.mcap (ROS 2 messages, docs/hardware.md).",
+    ),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Simulate the closed loop; writes DIR/<experiment>/runs/<scenario>/<controller>.parquet (or .csv) + .json."""
@@ -97,6 +102,17 @@ def simulate(
     )
     diverged = divergence_error(res)
     runs = res["runs"]
+    if mcap:
+        from tiago_ftc.pipeline.mcap_log import trace_to_mcap
+        from tiago_ftc.pipeline.run_store import read_trace
+
+        joints = [j.name for j in (plant_cfg or rob).joints]
+        for r in runs:
+            r["mcap"] = str(
+                trace_to_mcap(
+                    read_trace(Path(r["csv"])), Path(r["csv"]).with_suffix(".mcap"), joints
+                )
+            )
     t = Table(title=f"scenario {scen.name}")
     for c in (
         "controller",

@@ -48,7 +48,7 @@ from tiago_ftc.control.controller import Controller
 from tiago_ftc.errors import TiagoFtcError
 from tiago_ftc.io import atomic_write_text, write_json
 from tiago_ftc.model.dynamics import HeadDynamics
-from tiago_ftc.pipeline.mcap_log import McapLog
+from tiago_ftc.pipeline.mcap_log import trace_to_mcap
 from tiago_ftc.pipeline.run_store import write_run
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.sim.run import RunResult
@@ -396,7 +396,6 @@ def run_hardware(
     th_des, dth_des = reference(scenario, t_grid, robot)
     run_dir = Path(out) / "hardware" / scenario.name / controller.name
     run_dir.mkdir(parents=True, exist_ok=True)
-    names = [j.name for j in bus.joints]
     rows: list[tuple] = []
     internals: list[tuple] = []  # per logged sample: memberships and goal currents
     sup = Supervisor(bus)
@@ -495,10 +494,9 @@ def run_hardware(
         hw.close()
         if in_main:
             signal.signal(signal.SIGINT, previous)
-    # the MCAP after the loop (its messages' serialisation costs a millisecond a sample):
-    # written whatever stopped the run, up to the stop
-    _write_mcap(run_dir / "run.mcap", names, rows, internals)
-    res = _finish(rows, stop, overruns, t_stop_s, run_dir, out, robot, scenario, controller, ts)
+    res = _finish(
+        rows, internals, stop, overruns, t_stop_s, run_dir, out, robot, scenario, controller, ts
+    )
     res.torque_off_confirmed = confirmed
     return res
 
@@ -524,38 +522,32 @@ def _current_function(identified: ActuatorConfig, gravity, bus: BusConfig):
     return ca.Function("goal_current", [tau, vel, q], [i])
 
 
-def _write_mcap(path: Path, names: list[str], rows: list[tuple], internals: list) -> None:
-    """The run's MCAP (docs/hardware.md) from its logged samples."""
-    log = McapLog(path, names)
-    try:
-        it = iter(internals)
-        for r in rows:
-            if np.isnan(r[1]):
-                continue  # a sample without a reading: nothing measured, nothing commanded
-            h, i_cmd = next(it)
-            t = r[0]
-            log.joint_state("/joint_states", t, r[1:3], (r[5], r[4]), r[10:12])
-            log.joint_state("/joint_reference", t, r[6:8], r[8:10])
-            log.array("/ftc/fault_estimate", t, r[12:14], names)
-            log.array("/ftc/pan_velocity_estimate", t, [r[5]])
-            log.array("/ftc/goal_current", t, i_cmd, names)
-            if h is not None:
-                log.array("/ftc/memberships", t, h)
-            log.array("/ftc/cycle_time", t, r[14:17], ["read", "compute", "write"])
-    finally:
-        log.close()
-
-
 _COLUMNS = [
     "t", "theta1", "theta2", "dtheta1", "dtheta2", "dtheta1_hat", "theta1_des", "theta2_des",
-    "dtheta1_des", "dtheta2_des", "tau1", "tau2", "f_hat1", "f_hat2",
+    "dtheta1_des", "dtheta2_des", "tau1", "tau2", "f1_hat", "f2_hat",
     "read_s", "compute_s", "write_s", "reads", "corrupt",
 ]  # fmt: skip
 
 
-def _finish(rows, stop, overruns, t_stop_s, run_dir, out, robot, scenario, controller, ts):
-    """The run's files (trace, sidecar, summary) and its :class:`HardwareRun`."""
+def _finish(
+    rows, internals, stop, overruns, t_stop_s, run_dir, out, robot, scenario, controller, ts
+):
+    """The run's files (MCAP, trace, sidecar, summary) and its :class:`HardwareRun`.
+
+    The MCAP is written here, after the loop, whatever stopped the run (serialising its
+    messages inside the loop cost a millisecond a sample)."""
     data = pd.DataFrame(rows, columns=_COLUMNS) if rows else pd.DataFrame(columns=_COLUMNS)
+    valid = data.theta1.notna().to_numpy()
+    if internals:  # memberships and commanded currents of the samples that had a reading
+        h = np.array([x[0] for x in internals])
+        cur = np.array([x[1] for x in internals])
+        for j in range(h.shape[1]):
+            data[f"h{j + 1}"] = np.nan
+            data.loc[valid, f"h{j + 1}"] = h[:, j]
+        for j in range(2):
+            data[f"current{j + 1}_mA"] = np.nan
+            data.loc[valid, f"current{j + 1}_mA"] = cur[:, j]
+    trace_to_mcap(data, run_dir / "run.mcap", [j.name for j in robot.joints])
     cyc = (data["read_s"] + data["compute_s"] + data["write_s"]).to_numpy() * 1e3
     cycle = {
         "p50": float(np.nanpercentile(cyc, 50)) if len(cyc) else None,

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["McapLog", "JOINT_STATE", "FLOAT64_MULTI_ARRAY", "TOPICS"]
+__all__ = ["McapLog", "JOINT_STATE", "FLOAT64_MULTI_ARRAY", "TOPICS", "trace_to_mcap"]
 
 _SEP = "=" * 80 + "\n"
 _TIME = "MSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n"
@@ -47,6 +47,7 @@ TOPICS = {
     "/ftc/memberships": FLOAT64_MULTI_ARRAY,
     "/ftc/goal_current": FLOAT64_MULTI_ARRAY,
     "/ftc/cycle_time": FLOAT64_MULTI_ARRAY,
+    "/ftc/fault_true": FLOAT64_MULTI_ARRAY,
 }
 
 
@@ -108,3 +109,49 @@ class McapLog:
             return
         self._writer.finish()
         self._file.close()
+
+
+def trace_to_mcap(data, path: Path, joints: list[str]) -> Path:
+    """A run's trace (the run store's columns, simulated or hardware) as an MCAP of the topics
+    of :data:`TOPICS` the trace has: the same file ``hardware run`` writes, plus the true fault
+    torques (``/ftc/fault_true``) where a simulation knows them.
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        One row per sample: ``t``, ``theta1``, ``theta2``, … (rows without a reading skipped).
+    path : Path
+    joints : list of str
+    """
+    cols = set(data.columns)
+    h_cols = sorted((c for c in cols if c[:1] == "h" and c[1:].isdigit()), key=lambda c: int(c[1:]))
+    current = [c for c in ("current1_mA", "current2_mA") if c in cols]
+    cycle = [c for c in ("read_s", "compute_s", "write_s") if c in cols]
+    has_true = {"f1", "f2"} <= cols
+    vel = ["dtheta1", "dtheta2"] if {"dtheta1", "dtheta2"} <= cols else None
+    log = McapLog(path, joints)
+    try:
+        for row in data[data.theta1.notna()].itertuples(index=False):
+            r = row._asdict()
+            t = r["t"]
+            v = [r[c] for c in vel] if vel else []
+            log.joint_state(
+                "/joint_states", t, (r["theta1"], r["theta2"]), v, (r["tau1"], r["tau2"])
+            )
+            log.joint_state(
+                "/joint_reference", t, (r["theta1_des"], r["theta2_des"]),
+                (r["dtheta1_des"], r["dtheta2_des"]),
+            )  # fmt: skip
+            log.array("/ftc/fault_estimate", t, (r["f1_hat"], r["f2_hat"]), joints)
+            log.array("/ftc/pan_velocity_estimate", t, [r["dtheta1_hat"]])
+            if h_cols:
+                log.array("/ftc/memberships", t, [r[c] for c in h_cols])
+            if len(current) == 2:
+                log.array("/ftc/goal_current", t, [r[c] for c in current], joints)
+            if cycle:
+                log.array("/ftc/cycle_time", t, [r[c] for c in cycle], ["read", "compute", "write"])
+            if has_true:
+                log.array("/ftc/fault_true", t, (r["f1"], r["f2"]), joints)
+    finally:
+        log.close()
+    return Path(path)
