@@ -19,6 +19,7 @@ from tiago_ftc.synthesis.pdc import (
     lyapunov_partition,
     nonquadratic_lmis,
     pdc_lmis,
+    strip_probe,
     verify_pdc_gains,
 )
 from tiago_ftc.synthesis.stage import synthesize
@@ -231,3 +232,28 @@ def test_the_ladder_tries_nonquadratic_only_above_what_quadratic_reached(
     nq = [b for c, b in calls if c == "nonquadratic"]
     assert bool(nq) == probed
     assert all(b > reach["quadratic"] for b in nq)  # only tighter than quadratic's reach
+
+
+@pytest.mark.parametrize(("head", "beta"), [("tiago_pro", 0.79), ("romeo", 0.89)])
+def test_on_a_real_head_nonquadratic_verifies_a_strip_quadratic_is_certified_not_to(head, beta):
+    """With the head's default settings (the integral-state model, α = 0.993), the common
+    Lyapunov matrix for this strip is certified infeasible by Clarabel, and the fuzzy one over
+    1/M11 verifies (benchmarks/bench_conditions.py found these strips: docs/robots.md)."""
+    from tiago_ftc.cli.common import synthesis_config
+    from tiago_ftc.config.loader import CONFIG_ROOT, load_robot
+    from tiago_ftc.synthesis.regions import INFEASIBLE, VERIFIED
+    from tiago_ftc.synthesis.stage import _ts_model
+
+    robot = load_robot(CONFIG_ROOT / "robot" / "heads" / f"{head}.yaml")
+    cfg = synthesis_config(None, robot)
+    model = _ts_model(robot, cfg)
+    aug = augment_pdc(model, cfg.psi_value, True, cfg.variant_integral_gain("weighted-bryson"))
+    alpha = cfg.region.alpha
+    verdict = {
+        c: strip_probe(
+            aug, cfg.weights, alpha, cfg.solver, model.names,
+            PDCVariant(tuning="stable", conditions=c),
+        )(beta)[0]
+        for c in ("quadratic", "nonquadratic")
+    }  # fmt: skip
+    assert verdict == {"quadratic": INFEASIBLE, "nonquadratic": VERIFIED}
