@@ -57,7 +57,6 @@ from tiago_ftc.sim.servo import current_command
 
 __all__ = [
     "BusError",
-    "SafetyStopError",
     "HardwareRun",
     "run_hardware",
     "probe",
@@ -88,16 +87,6 @@ class BusError(TiagoFtcError):
         self.file, self.key_path, self.detail = file, key_path, message
         where = ": ".join(p for p in (file, key_path) if p)
         super().__init__(f"{where}: {message}" if where else message)
-
-
-class SafetyStopError(TiagoFtcError):
-    """The supervisor stopped the run (exit code 5): the rule, joint, value and sample."""
-
-    exit_code = EXIT_SAFETY
-
-    def __init__(self, stop: Stop):
-        self.stop = stop
-        super().__init__(stop.message())
 
 
 @dataclass
@@ -402,7 +391,6 @@ def run_hardware(
     stop: Stop | None = None
     interrupted = False
     overruns = 0
-    t_stop_s: float | None = None
     hw = _Bus(port, bus)
     previous = signal.getsignal(signal.SIGINT)
 
@@ -487,18 +475,26 @@ def run_hardware(
         if stop is None and interrupted:
             stop = Stop("interrupted", len(rows))
     finally:
-        t_stop_s, confirmed = hw.torque_off(bus.safety.stop_retries)
+        torque_off = hw.torque_off(bus.safety.stop_retries)
         if gc_was_enabled:
             gc.enable()
         gc.unfreeze()
         hw.close()
         if in_main:
             signal.signal(signal.SIGINT, previous)
-    res = _finish(
-        rows, internals, stop, overruns, t_stop_s, run_dir, out, robot, scenario, controller, ts
+    return _finish(
+        rows,
+        internals,
+        stop,
+        overruns=overruns,
+        torque_off=torque_off,
+        run_dir=run_dir,
+        out=out,
+        robot=robot,
+        scenario=scenario,
+        controller=controller,
+        ts=ts,
     )
-    res.torque_off_confirmed = confirmed
-    return res
 
 
 def _current_function(identified: ActuatorConfig, gravity, bus: BusConfig):
@@ -530,9 +526,10 @@ _COLUMNS = [
 
 
 def _finish(
-    rows, internals, stop, overruns, t_stop_s, run_dir, out, robot, scenario, controller, ts
+    rows, internals, stop, *, overruns, torque_off, run_dir, out, robot, scenario, controller, ts
 ):
-    """The run's files (MCAP, trace, sidecar, summary) and its :class:`HardwareRun`.
+    """The run's files (MCAP, trace, sidecar, summary) and its :class:`HardwareRun`;
+    ``torque_off`` is what :meth:`_Bus.torque_off` returned (seconds, confirmed).
 
     The MCAP is written here, after the loop, whatever stopped the run (serialising its
     messages inside the loop cost a millisecond a sample)."""
@@ -587,11 +584,12 @@ def _finish(
         "cycle_ms": cycle,
         "overruns": overruns,
         "mse_deg2": mse,
-        "torque_off_s": t_stop_s,
+        "torque_off_s": torque_off[0],
+        "torque_off_confirmed": torque_off[1],
     }
     write_json(run_dir / "summary.json", summary)
     files = {"mcap": str(run_dir / "run.mcap"), "trace": str(trace), "sidecar": str(side)}
-    return HardwareRun(len(data), code, stop, cycle, overruns, mse, files, t_stop_s)
+    return HardwareRun(len(data), code, stop, cycle, overruns, mse, files, *torque_off)
 
 
 # --- the emulator ------------------------------------------------------------------------

@@ -881,6 +881,8 @@ def _lyapunov_variables(data: dict) -> dict:
 def _trace_objective(variables: dict, n: int):
     """The stability problem's objective: the mean trace of its Lyapunov matrices."""
     if "Y" in variables:
+        # the quadratic problem's objective exactly as before: the same canonicalisation, so
+        # the same solutions bit for bit (the thesis batch's designs)
         return cp.trace(variables["Y"]) / n
     Ys = [v for k, v in variables.items() if k.startswith("Y")]
     return cp.sum([cp.trace(Y) for Y in Ys]) / (n * len(Ys))
