@@ -70,6 +70,8 @@ __all__ = [
 ]
 
 EXIT_DONE, EXIT_SAFETY, EXIT_BUS, EXIT_INTERRUPTED = 0, 5, 6, 130
+#: Attempts of each start-up transfer: no deadline yet, so a slow first reply is waited for.
+STARTUP_TRIES = 10
 #: Present Current (126, 2) + Present Velocity (128, 4) + Present Position (132, 4).
 READ_ADDRESS, READ_LENGTH = 126, 10
 _A = {name: (e.address, e.size) for name, e in ENTRIES.items()}
@@ -188,7 +190,7 @@ class _Bus:
         bus = self.bus
         for j in bus.joints:
             model, result, error = None, None, 0
-            for _ in range(3):
+            for _ in range(STARTUP_TRIES):
                 model, result, error = self.ph.ping(self.port, j.id)
                 if result == self.sdk.COMM_SUCCESS:
                     break
@@ -205,7 +207,7 @@ class _Bus:
                     "table is the same",
                     key_path="allow_models",
                 )
-            status = self.read(j.id, "hardware_error_status")
+            status = self.read(j.id, "hardware_error_status", STARTUP_TRIES)
             if status is None:
                 raise BusError(f"servo {j.name} (ID {j.id}): Hardware Error Status unreadable")
             if status:
@@ -219,17 +221,17 @@ class _Bus:
                 steps.append(("return_delay_time", bus.return_delay_us // 2))
             steps.append(("goal_current", 0))
             for name, value in steps:
-                if not self.write(j.id, name, value):
+                if not self.write(j.id, name, value, STARTUP_TRIES):
                     raise BusError(f"servo {j.name} (ID {j.id}) refused writing {name} = {value}")
         q0 = np.zeros(2)
         for k, j in enumerate(bus.joints):
-            counts = self.read(j.id, "present_position")
+            counts = self.read(j.id, "present_position", STARTUP_TRIES)
             if counts is None:
                 raise BusError(f"servo {j.name} (ID {j.id}): Present Position unreadable")
             q0[k] = _rad(_signed(counts, 4), j)
         if not dry_run:
             for j in bus.joints:
-                if not self.write(j.id, "torque_enable", 1):
+                if not self.write(j.id, "torque_enable", 1, STARTUP_TRIES):
                     raise BusError(f"servo {j.name} (ID {j.id}) refused Torque Enable")
         return q0
 
