@@ -417,7 +417,8 @@ def test_every_runs_limit_flags_agree_with_its_samples(thesis_batch):
 
 @pytest.mark.slow
 def test_report_renders_in_headless_chromium(thesis_batch, tmp_path):
-    """Every image of report.html decodes and is visible in a real browser; the summary is there."""
+    """Every image of report.html decodes and is visible in a real browser, each shown at least
+    at 60 % of its natural width (legible); the verdict, contents and summary are there."""
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if not chromium:
         # .ci/run installs Debian's chromium and sets TIAGO_FTC_REQUIRE_BROWSER=1: there the
@@ -434,10 +435,14 @@ window.addEventListener('load', () => {
   const bad = imgs.filter(i => !(i.complete && i.naturalWidth > 0 && i.naturalHeight > 0
       && i.getBoundingClientRect().width > 100 && i.getBoundingClientRect().height > 50
       && getComputedStyle(i).visibility !== 'hidden' && getComputedStyle(i).display !== 'none'));
+  const narrow = imgs.filter(i => i.getBoundingClientRect().width < 0.6 * i.naturalWidth)
+      .map(i => [i.alt.slice(0, 40), i.getBoundingClientRect().width, i.naturalWidth]);
   const s = document.getElementById('summary');
   const rows = s ? s.querySelectorAll('tr').length : 0;
   const r = document.createElement('pre'); r.id = 'probe';
-  r.textContent = JSON.stringify({n: imgs.length, bad: bad.map(i => i.alt), summary_rows: rows,
+  r.textContent = JSON.stringify({n: imgs.length, bad: bad.map(i => i.alt), narrow: narrow,
+      verdict: !!document.querySelector('p.verdict'),
+      contents: document.querySelectorAll('#contents a').length, summary_rows: rows,
       summary_visible: !!s && s.getBoundingClientRect().height > 0});
   document.body.appendChild(r);
 });
@@ -447,7 +452,7 @@ window.addEventListener('load', () => {
     flags = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"]
     flags += [f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=10000"]
     dom = subprocess.run(
-        [chromium, *flags, "--dump-dom", probed.as_uri()],
+        [chromium, *flags, "--window-size=1280,2400", "--dump-dom", probed.as_uri()],
         capture_output=True,
         text=True,
         timeout=120,
@@ -456,6 +461,8 @@ window.addEventListener('load', () => {
     assert m, dom.stderr[-2000:]
     result = json.loads(html_lib.unescape(m.group(1)))
     assert result["n"] >= 16 and result["bad"] == []
+    assert result["narrow"] == []  # at a 1280 px window
+    assert result["verdict"] and result["contents"] >= 8
     assert result["summary_visible"] and result["summary_rows"] >= 5
     shot = tmp_path / "report.png"
     subprocess.run(
@@ -596,7 +603,8 @@ def _mse_without_thesis(scenario, joint, controllers, values, plants=None) -> pd
 def test_summary_claims_judge_only_what_has_a_reference():
     """Outside the thesis's scenarios no claim is judged against a missing thesis value, and the
     limits claim names the run furthest beyond its limit by the signed margin, whichever bound
-    (a premise box need not contain 0: |value| − |limit| would pick the wrong run)."""
+    (a premise box need not contain 0: |value| − |limit| would pick the wrong run), with the
+    direction said."""
     from tiago_ftc.config.experiment import ReportSpec
     from tiago_ftc.evaluate.report import summary_claims
 
@@ -604,6 +612,7 @@ def test_summary_claims_judge_only_what_has_a_reference():
         "mass-on-top", "theta1", ["complete", "complete-literal"], [0.01, 3.0]
     )
     base = {"position_exceeded": False, "velocity_exceeded": False, "torque_saturated": False}
+    base |= {"position_violated": False, "reference_at_limit": False}
     lim = pd.DataFrame(
         [
             base
@@ -621,29 +630,77 @@ def test_summary_claims_judge_only_what_has_a_reference():
     )
     for k in ("position", "velocity", "torque"):
         lim[[f"worst_{k}", f"worst_{k}_value", f"{k}_limit", f"{k}_margin"]] = ["x", 0.0, 1.0, 1.0]
-    claims = summary_claims({"mse": mse, "limits": lim}, ReportSpec(thesis_comparison=False))
+    spec = ReportSpec(thesis_comparison=False, candidate_controller="c")
+    claims = summary_claims({"mse": mse, "limits": lim}, spec)
     assert not claims.claim.str.contains("at or below the thesis").any()
-    (row,) = claims[claims.claim.str.startswith("Every run stays")].itertuples()
-    assert row.status == "fail" and row.measured == "1 of 3 runs"
-    assert "ts box left: 2 runs, worst push/b z2 = -0.76 (limit 1.669, beyond it by 2.43)" in (
-        row.detail
+    assert list(claims.group) == sorted(
+        claims.group, key=["reproduction", "improvement", "information"].index
     )
-    one = summary_claims({"limits": lim.iloc[[0, 2]]}, ReportSpec(thesis_comparison=False))
-    assert "ts box left: 1 run, worst push/a" in one.detail.iloc[0]
-    # positions: runs that only graze a limit (a reference running to it) are counted apart
+    (mine,) = claims[claims.claim == "c stays inside its operating limits"].itertuples()
+    assert mine.status == "pass" and mine.group == "improvement" and mine.measured == "1 of 1 runs"
+    (row,) = claims[claims.claim == "Operating limits, every run"].itertuples()
+    assert row.status == "info" and row.measured.startswith("1 of 3 runs inside")
+    assert (
+        "outside the TS premise box: 2 runs, worst push/b z2 = -0.76 (below the lower bound "
+        "1.669 by 2.43)"
+    ) in row.detail
+    one = summary_claims({"limits": lim.iloc[[0, 2]]}, spec)
+    assert "outside the TS premise box: 1 run, worst push/a" in one.detail.iloc[-1]
+    # positions: a run within the tracking tolerance of a limit is not a violation; the ones
+    # beyond it are, and their references running to the limit are counted
     pos = lim.copy()
+    pos["ts_box_left"] = False
     pos["position_exceeded"] = [True, True, False]
-    pos["limits_ok"] = False
+    pos["position_violated"] = [False, True, False]
+    pos["reference_at_limit"] = [True, True, False]
+    pos["limits_ok"] = [True, False, True]
     pos[["worst_position", "worst_position_value", "position_limit", "position_margin"]] = [
         ["theta2", 45.3, 45.0, -0.3],
         ["theta1", -81.0, -75.0, -6.0],
         ["theta1", 10.0, 75.0, 65.0],
     ]
-    detail = summary_claims({"limits": pos}, ReportSpec(thesis_comparison=False)).detail.iloc[0]
-    assert (
-        "position exceeded: 2 runs (1 of them by under 1 deg: within tracking error of it), "
-        "worst push/b theta1 = -81 deg (limit -75 deg, beyond it by 6 deg)"
-    ) in detail
+    every = summary_claims({"limits": pos}, spec).iloc[-1]
+    assert every.measured == (
+        "2 of 3 runs inside; 2 references run to a position limit; 1 runs pass one by ≤ 2 deg only"
+    )
+    assert every.detail == (
+        "beyond a position limit by more than the tracking tolerance: 1 run, worst push/b "
+        "theta1 = -81 deg (below the lower bound -75 deg by 6 deg)"
+    )
+
+
+def test_rendered_report_states_a_verdict_first_and_nothing_twice():
+    """The report opens with the verdict; no "-0"; every assumption line once; a wide table is
+    split into parts that each repeat its key columns; the HTML has a table of contents."""
+    from tiago_ftc.evaluate.report import render_html, render_markdown, split_columns
+
+    summary = pd.DataFrame(
+        [
+            ["improvement", "x improves", "≤ 1", "6 of 6 rows", "pass", ""],
+            ["reproduction", "y reproduces", "2×", "4 of 6 rows; worst a", "fail", "why; more"],
+            ["information", "z", "information", "1", "info", ""],
+        ],
+        columns=["group", "claim", "tolerance", "measured", "status", "detail"],
+    )
+    wide = pd.DataFrame(
+        {"scenario": ["s"], "controller": ["c"]} | {f"m{k}": [float(k)] for k in range(20)}
+    )
+    parts = split_columns(wide, max_columns=12)
+    assert len(parts) == 2 and all(len(p.columns) <= 12 for p in parts)
+    assert all(list(p.columns[:2]) == ["scenario", "controller"] for p in parts)
+    assert [c for p in parts for c in p.columns[2:]] == [f"m{k}" for k in range(20)]
+    lines = ["A: 1.", "B: 2."]
+    md = render_markdown({"mse": wide}, {}, [], [], "T", lines, summary=summary)
+    first = md.split("\n")[2]
+    assert first.startswith("**Verdict.** Reproduces:") is False  # nothing reproduced here
+    assert first.startswith("**Verdict.** Better than the thesis: x improves (6 of 6 rows).")
+    assert "Does not reproduce: y reproduces (4 of 6 rows) — why." in first
+    assert "Part 1 of 2" in md and "Part 2 of 2" in md
+    for text in (md, render_html({"mse": wide}, {}, {}, [], "T", lines, summary=summary)):
+        assert "-0 " not in text and "by -0" not in text
+        assert all(text.count(a) == 1 for a in lines)
+    html_text = render_html({"mse": wide}, {}, {}, [], "T", lines, summary=summary)
+    assert "<nav id='contents'>" in html_text and "href='#mse'" in html_text
 
 
 def test_premise_table_of_a_head_without_the_thesis_structure():
@@ -1087,3 +1144,57 @@ def test_runs_of_an_experiment_without_figures_get_the_default_ones(thesis_batch
     d["report"] = {"figures": []}  # an explicit empty list: no figures
     (tmp_path / "plain.yaml").write_text(yaml.safe_dump(d))
     assert plan_batch(tmp_path / "plain.yaml", tmp_path / "out").experiment.report.figures == []
+
+
+def test_every_shipped_controller_has_its_own_colour():
+    """One colour per controller across every figure: the shipped controllers, tunings and the
+    thesis batch's runs on another plant are all distinct; only a ``-pose`` twin (the same
+    controller, the thesis's reading, drawn hatched or dashed) shares its controller's."""
+    from tiago_ftc.evaluate.plots import color_of
+
+    names = sorted(p.stem for p in (CONFIG_ROOT / "controllers").glob("*.yaml"))
+    names = [n for n in names if not n.endswith("-pose")]
+    names += ["complete@tiago_head_urdf", "complete-pio@tiago_head_urdf", "pid@tiago_head_urdf"]
+    colours = [color_of(n) for n in names]
+    assert len(set(colours)) == len(names), dict(zip(names, colours, strict=True))
+    assert color_of("complete-pose") == color_of("complete")
+    assert color_of("my-own") == color_of("my-own")  # stable, by the name
+
+
+def test_position_within_the_tracking_tolerance_is_not_a_violation():
+    """A run past a position limit by less than the tracking tolerance is flagged as past it but
+    not violating (``ok``); beyond the tolerance it violates; a reference that runs to the limit
+    is said; the sweep's flags agree with the run's."""
+    from tiago_ftc.sim.limits import TRACKING_TOLERANCE_DEG, limit_flags, run_limits
+
+    robot = RobotConfig.model_validate(
+        yaml.safe_load(default_config_path("robot", "tiago_head").read_text())
+    )
+    hi = robot.joints[1].limits.position_deg[1]
+    t = np.linspace(0, 1, 101)
+    for over, violated in (
+        (0.5 * TRACKING_TOLERANCE_DEG, False),
+        (1.5 * TRACKING_TOLERANCE_DEG, True),
+    ):
+        ref = np.deg2rad(hi) * np.sin(np.pi * t)  # the reference runs exactly to the limit
+        q2 = ref + np.deg2rad(over) * np.sin(np.pi * t) ** 8
+        d = pd.DataFrame(
+            {"t": t, "theta1": 0 * t, "theta2": q2, "dtheta1": 0 * t, "dtheta2": 0 * t}
+            | {"tau1": 0 * t, "tau2": 0 * t, "theta1_des": 0 * t, "theta2_des": ref}
+        )
+        z = np.zeros((len(t), 1))
+        lim = run_limits(d, robot=robot, premise_values=z, premise_lower=[-1], premise_upper=[1])
+        assert lim.position_exceeded and lim.reference_at_limit
+        assert lim.position_violated == violated and lim.ok == (not violated)
+        assert ("tracking tolerance" in lim.violations()[0]) == (not violated)
+        assert "above the upper position limit" in lim.violations()[0]
+        flags = limit_flags(
+            [d.theta1.to_numpy(), q2],
+            [0 * t, 0 * t],
+            [0 * t, 0 * t],
+            [z[:, 0]],
+            robot=robot,
+            premise_lower=[-1],
+            premise_upper=[1],
+        )
+        assert flags["position_exceeded"] and flags["position_violated"] == violated

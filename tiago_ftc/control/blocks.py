@@ -111,6 +111,7 @@ class Scheduler:
     premise_fns: tuple[ca.Function, ...]
     lower: np.ndarray
     upper: np.ndarray
+    names: tuple[str, ...] = ()  # the premises' labels ("zeta1 = 1/M11(theta2)" …), for reports
 
     def premises(self, x: ca.SX) -> ca.SX:
         """z (p×1) at state x = [θ̇1, θ̇2, θ1, θ2]."""

@@ -77,7 +77,12 @@ def pd_inertia_scale(ts_model: TSModel) -> np.ndarray:
 
 def scheduler_of(ts_model: TSModel) -> Scheduler:
     """The symbolic scheduler of a TS model."""
-    return Scheduler(tuple(p.fn for p in ts_model.premises), ts_model.lower, ts_model.upper)
+    return Scheduler(
+        tuple(p.fn for p in ts_model.premises),
+        ts_model.lower,
+        ts_model.upper,
+        tuple(p.name for p in ts_model.premises),
+    )
 
 
 def controller_blocks(

@@ -19,7 +19,13 @@ from tiago_ftc.sim.limits import limit_flags
 __all__ = ["LIMIT_FLAGS", "SWEEP_FLAGS", "SWEEP_METRICS", "batch_metrics", "sweep_columns"]
 
 #: The limit flags of a run (docs/fidelity.md), named as in its sidecar's ``limits``.
-LIMIT_FLAGS = ("position_exceeded", "velocity_exceeded", "torque_saturated", "ts_box_left")
+LIMIT_FLAGS = (
+    "position_exceeded",
+    "position_violated",
+    "velocity_exceeded",
+    "torque_saturated",
+    "ts_box_left",
+)
 
 #: The bool columns of a sweep row.
 SWEEP_FLAGS = ("diverged", "limits_ok", *LIMIT_FLAGS)
@@ -70,7 +76,8 @@ def _metrics(sig: dict[str, np.ndarray], robot, lower, upper) -> dict:
         premise_lower=lower,
         premise_upper=upper,
     )
-    ok = ~(flags["position_exceeded"] | flags["velocity_exceeded"])
+    # a position counts as violated beyond the tracking tolerance only, as in run_limits
+    ok = ~(flags["position_violated"] | flags["velocity_exceeded"])
     ok &= ~(flags["torque_saturated"] | flags["ts_box_left"])
     return out | flags | {"limits_ok": ok}
 

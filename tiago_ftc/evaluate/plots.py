@@ -42,26 +42,53 @@ OKABE_ITO = (
     "#F0E442",  # yellow
     "#000000",
 )
+#: Paul Tol's "muted" scheme: a second set, distinct from Okabe–Ito, for more controllers.
+TOL_MUTED = (
+    "#332288",  # indigo
+    "#88CCEE",  # cyan
+    "#44AA99",  # teal
+    "#117733",  # green
+    "#999933",  # olive
+    "#DDCC77",  # sand
+    "#CC6677",  # rose
+    "#882255",  # wine
+    "#AA4499",  # purple
+)
+#: One colour per shipped controller and tuning, distinct across every figure; the ``-pose``
+#: twin (the same controller reading the reference as the thesis does) shares its colour and is
+#: drawn hatched or dashed. A controller run on another plant (``name@plant``) has its own.
 _BASE_COLORS = {
     "complete": OKABE_ITO[0],
     "complete-pio": OKABE_ITO[2],
     "no-integral": OKABE_ITO[1],
     "pid": OKABE_ITO[3],
     "complete-literal": OKABE_ITO[4],
-    "stable": OKABE_ITO[3],
-    "identity-lqr": OKABE_ITO[1],
-    "bryson": OKABE_ITO[5],
-    "weighted-bryson": OKABE_ITO[0],
+    "complete-lowpass": OKABE_ITO[5],
+    "complete-pio-lowpass": TOL_MUTED[3],
+    "complete@": TOL_MUTED[0],
+    "complete-pio@": TOL_MUTED[2],
+    "pid@": TOL_MUTED[7],
+    "no-integral@": TOL_MUTED[4],
+    "stable": TOL_MUTED[6],
+    "identity-lqr": TOL_MUTED[5],
+    "bryson": TOL_MUTED[1],
+    "weighted-bryson": TOL_MUTED[8],
 }
+#: A controller of the user's own gets one of matplotlib's ``tab20`` colours, picked by its
+#: name's hash (stable across processes, unlike ``hash``).
+_SPARE_COLORS = tuple(matplotlib.colors.to_hex(c) for c in matplotlib.colormaps["tab20"].colors)
 plt.rcParams["axes.prop_cycle"] = matplotlib.cycler(color=list(OKABE_ITO))
 
 
 def color_of(name: str) -> str:
-    """Colour of a controller or tuning, stable across figures (the ``-pose`` twin shares it)."""
-    base = name.removesuffix("-pose").removeprefix("tuning-")
-    if base in _BASE_COLORS:
-        return _BASE_COLORS[base]
-    return OKABE_ITO[sum(map(ord, base)) % 6]
+    """Colour of a controller or tuning, the same in every figure (the ``-pose`` twin shares
+    it; ``name@plant`` has its own)."""
+    base, at, _plant = name.partition("@")
+    base = base.removesuffix("-pose").removeprefix("tuning-")
+    key = f"{base}@" if at else base
+    if key in _BASE_COLORS:
+        return _BASE_COLORS[key]
+    return _SPARE_COLORS[sum(map(ord, key)) % len(_SPARE_COLORS)]
 
 
 def style_of(name: str) -> str:
@@ -231,24 +258,31 @@ def fig_torques(run, title: str, gravity: np.ndarray | None = None) -> plt.Figur
 
 
 def fig_compensation(runs: dict, title: str) -> plt.Figure:
-    """Figs 7.8 / 7.13: true fault torques against each estimator's f̂."""
-    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    """Figs 7.8 / 7.13: true fault torques against each estimator's f̂, and the error f̂ − f.
+
+    Estimates that agree lie on top of each other in the upper panels; the error panels below
+    separate them (each estimator's line is there, at the scale of its error).
+    """
+    fig, axes = plt.subplots(
+        2, 2, figsize=(10, 6), sharex=True, gridspec_kw={"height_ratios": [3, 2]}
+    )
     first = next(iter(runs.values())).data
-    for j, ax in enumerate(axes, start=1):
+    for j in (1, 2):
+        ax, err = axes[0, j - 1], axes[1, j - 1]
         # on top (zorder), so that noisy estimates do not hide the truth they are judged by
         ax.plot(first.t, first[f"f{j}"], "k", lw=1.4, label=f"f{j} true", zorder=5)
         for name, r in runs.items():
-            ax.plot(
-                r.data.t,
-                r.data[f"f{j}_hat"],
-                "--",
-                color=color_of(name),
-                label=f"f̂{j} {name}",
-            )
+            c = color_of(name)
+            ax.plot(r.data.t, r.data[f"f{j}_hat"], "--", color=c, label=f"f̂{j} {name}")
+            err.plot(r.data.t, r.data[f"f{j}_hat"] - r.data[f"f{j}"], color=c, lw=0.9, label=name)
         ax.set_ylabel(f"f{j} [N·m]")
+        ax.set_title(f"joint {j}", fontsize=9)
         _legend(ax)
-    axes[-1].set_xlabel("t [s]")
-    fig.suptitle(f"Fault torques and their estimates — {title}")
+        err.axhline(0.0, color="k", lw=0.6)
+        err.set_ylabel(f"f̂{j} − f{j} [N·m]")
+        err.set_xlabel("t [s]")
+        err.grid(True, lw=0.3)
+    fig.suptitle(f"Fault torques, their estimates and the estimation error — {title}")
     fig.tight_layout()
     return fig
 

@@ -13,11 +13,14 @@ import numpy as np
 import pandas as pd
 
 from tiago_ftc.evaluate.thesis import THESIS_MSE, THESIS_REACHED_SPEED_RAD_S
+from tiago_ftc.sim.limits import TRACKING_TOLERANCE_DEG
 
 __all__ = [
     "markdown_table",
     "verdicts",
     "summary_claims",
+    "headline",
+    "split_columns",
     "row_explanations",
     "limit_flags",
     "assumptions",
@@ -25,11 +28,6 @@ __all__ = [
     "render_html",
     "TABLE_INFO",
 ]
-
-
-#: A run past a position limit by less than this (deg) grazes it: the summary counts those
-#: apart, since a reference that runs to the limit is passed by any tracking overshoot.
-GRAZE_DEG = 1.0
 
 
 def _fmt(v) -> str:
@@ -102,8 +100,19 @@ TABLE_INFO: dict[str, tuple[str, str]] = {
 }
 
 
-def _claim(claim: str, tolerance: str, measured: str, status: str, detail: str = "") -> dict:
+#: The summary's groups, in the order the report shows them.
+GROUPS = {
+    "reproduction": "Reproduction of the thesis",
+    "improvement": "Where we do better than the thesis",
+    "information": "Information (numbers without a verdict, or beyond the thesis's claims)",
+}
+
+
+def _claim(
+    group: str, claim: str, tolerance: str, measured: str, status: str, detail: str = ""
+) -> dict:
     return {
+        "group": group,
         "claim": claim,
         "tolerance": tolerance,
         "measured": measured,
@@ -139,6 +148,20 @@ def _on_mse(claim):
     return on_tables
 
 
+def _reproduction_detail(beyond: pd.DataFrame, tol: float) -> str:
+    """Why rows miss the thesis, as far as measured: how many are within the tolerance over the
+    first half of the run (the thesis does not state its runs' duration)."""
+    if not len(beyond):
+        return ""
+    half = beyond.mse_first_half_deg2 / beyond.thesis_mse_deg2
+    n = int(((half <= tol) & (half >= 1 / tol)).sum())
+    return (
+        f"{n} of the {len(beyond)} rows beyond it are within {tol:g}× over the first half of "
+        "the run (the thesis's runs were probably shorter than ours); each row is explained "
+        "below"
+    )
+
+
 @_on_mse
 def _claims_thesis_reproduction(mse: pd.DataFrame, spec) -> list[dict]:
     """The thesis's reading against Tables 7.4–7.6: within the tolerance, above the floor,
@@ -152,17 +175,19 @@ def _claims_thesis_reproduction(mse: pd.DataFrame, spec) -> list[dict]:
         above_floor = like[(like.ratio_to_thesis > floor) | (like.ratio_to_thesis < 1 / floor)]
         rows.append(
             _claim(
+                "reproduction",
                 f"{spec.thesis_controller} (thesis reading) reproduces Tables 7.4–7.6",
                 f"every row within {tol:g}× of the thesis",
                 f"{len(within)} of {len(like)} rows; worst {worst.scenario}/{worst.joint} "
                 f"{worst.mse_deg2:.3g} vs {worst.thesis_mse_deg2:.3g} deg² "
                 f"({worst.ratio_to_thesis:.2g}×)",
                 "pass" if len(within) == len(like) else "fail",
-                "rows beyond the tolerance are explained below",
+                _reproduction_detail(like.drop(within.index), tol),
             )
         )
         rows.append(
             _claim(
+                "reproduction",
                 f"{spec.thesis_controller}: no row beyond the hard floor",
                 f"within {floor:g}×",
                 f"{len(like) - len(above_floor)} of {len(like)} rows",
@@ -175,6 +200,7 @@ def _claims_thesis_reproduction(mse: pd.DataFrame, spec) -> list[dict]:
             change = abs(mt["theta1"] - nf["theta1"]) / max(nf["theta1"], 1e-12)
             rows.append(
                 _claim(
+                    "reproduction",
                     "A tilt-only load leaves θ1 unchanged (Tables 7.4/7.5)",
                     "θ1 MSE changes by ≤ 10 %",
                     f"{nf['theta1']:.4g} → {mt['theta1']:.4g} deg² ({100 * change:.2g} %)",
@@ -203,6 +229,7 @@ def _claims_our_reading(mse: pd.DataFrame, spec) -> list[dict]:
             literal = name == spec.literal_controller
             rows.append(
                 _claim(
+                    "information" if literal else "improvement",
                     f"{name} ({label}): θ1 under the mass at or below the thesis",
                     f"≤ {th:.4g} deg² (thesis complete)",
                     f"{r.mse_deg2:.4g} deg²",
@@ -225,6 +252,7 @@ def _claims_candidate(mse: pd.DataFrame, spec) -> list[dict]:
         better = c[c.mse_deg2 <= c.thesis_complete_mse_deg2]
         rows.append(
             _claim(
+                "improvement",
                 f"{cand} improves on the thesis's complete scheme",
                 "every row at or below Tables 7.4–7.6 (complete)",
                 f"{len(better)} of {len(c)} rows",
@@ -244,6 +272,7 @@ def _claims_baseline(mse: pd.DataFrame, spec) -> list[dict]:
         worst = b.loc[b.mse_deg2.idxmax()]
         rows.append(
             _claim(
+                "information",
                 f"{base} (stock loop) under load",
                 "information",
                 f"worst {worst.scenario}/{worst.joint} {worst.mse_deg2:.4g} deg²"
@@ -282,6 +311,7 @@ def _claims_mismatch(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
             ok = bool((judged.mse_deg2 <= tol_mm).all()) and not bool(judged.diverged.any())
             rows.append(
                 _claim(
+                    "improvement",
                     f"Designed on the experiment's robot, run on {plant}",
                     f"every MSE ≤ {tol_mm:g} deg², no divergence (the stock loop shown, not judged)",
                     f"{int((judged.mse_deg2 <= tol_mm).sum())} of {len(judged)} rows"
@@ -326,6 +356,7 @@ def _claims_hardware(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
             ok_f = bool((g.f_best_pct.dropna() <= 10.0).all())
             rows.append(
                 _claim(
+                    "improvement",
                     f"{name} through the hardware chain stays at or below the thesis's complete",
                     "MSE ≤ Tables 7.5/7.6 (complete) and the best-estimated torque's mean f̂ "
                     "error ≤ 10 % (the thesis's level)",
@@ -353,6 +384,7 @@ def _claims_estimation(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
             ok = (best <= th).sum()
             rows.append(
                 _claim(
+                    "reproduction",
                     "Fault estimation at least as accurate as Table 7.7",
                     "best estimator's mean error ≤ the thesis's, per torque",
                     f"{ok} of {len(best)} rows",
@@ -383,6 +415,7 @@ def _claims_step_ordering(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
         if total:
             rows.append(
                 _claim(
+                    "reproduction",
                     "Step-test ordering of the tunings as in Table 7.2",
                     "same ordering of the maxima, per quantity",
                     f"{same} of {total} quantities",
@@ -393,49 +426,86 @@ def _claims_step_ordering(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
     return rows
 
 
+def _limit_parts(lim: pd.DataFrame) -> list[str]:
+    """Per kind of limit: how many runs left it and the worst of them, direction said."""
+    parts = []
+    kinds = (
+        (
+            "position_violated",
+            "position",
+            "deg",
+            "beyond a position limit by more than the tracking tolerance",
+        ),
+        ("velocity_exceeded", "velocity", "rad/s", "beyond a velocity limit"),
+        ("torque_saturated", "torque", "N·m", "at the torque limit (saturated)"),
+        ("ts_box_left", "premise", "", "outside the TS premise box"),
+    )
+    for flag, key, unit, what in kinds:
+        hit = lim[lim[flag].astype(bool)] if flag in lim else lim.iloc[:0]
+        if not len(hit):
+            continue
+        # the margin is signed (negative beyond the limit) and knows which bound was hit
+        w = hit.loc[hit[f"{key}_margin"].idxmin()]
+        runs = "run" if len(hit) == 1 else "runs"
+        u = f" {unit}" if unit else ""
+        value, limit = w[f"worst_{key}_value"], w[f"{key}_limit"]
+        if key == "torque":
+            where = f"±{abs(limit):.4g}{u}"
+        elif key == "velocity":
+            where = f"beyond ±{abs(limit):.4g}{u} by {-w[f'{key}_margin']:.3g}{u}"
+        else:
+            side = "above the upper" if value > limit else "below the lower"
+            where = f"{side} bound {limit:.4g}{u} by {-w[f'{key}_margin']:.3g}{u}"
+        parts.append(
+            f"{what}: {len(hit)} {runs}, worst {w.scenario}/{w.controller} "
+            f"{w[f'worst_{key}']} = {value:.4g}{u} ({where})"
+        )
+    return parts
+
+
 def _claims_limits(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
-    """Where runs left their operating limits."""
+    """Where runs left their operating limits: the candidate judged, every run reported.
+
+    A position counts as violated only beyond the tracking tolerance (the thesis's references
+    run exactly to the limits, so any overshoot passes them); a reference that runs to a
+    limit is counted and said.
+    """
     rows: list[dict] = []
     lim = tables.get("limits", pd.DataFrame())
-    if len(lim):
-        bad = lim[~lim.limits_ok.astype(bool)]
-        parts = []
-        for flag, key, unit in (
-            ("position_exceeded", "position", "deg"),
-            ("velocity_exceeded", "velocity", "rad/s"),
-            ("torque_saturated", "torque", "N·m"),
-            ("ts_box_left", "premise", ""),
-        ):
-            hit = lim[lim[flag].astype(bool)]
-            if not len(hit):
-                continue
-            # the margin is signed (negative beyond the limit) and knows which bound was hit
-            w = hit.loc[hit[f"{key}_margin"].idxmin()]
-            runs = "run" if len(hit) == 1 else "runs"
-            u = f" {unit}" if unit else ""
-            near = ""
-            if key == "position":
-                # a reference that runs to a limit (the thesis's both do) is passed by any
-                # overshoot: say how many runs only graze it
-                n = int((hit["position_margin"] >= -GRAZE_DEG).sum())
-                if n:
-                    near = (
-                        f" ({n} of them by under {GRAZE_DEG:g} {unit}: within tracking error of it)"
-                    )
-            parts.append(
-                f"{flag.replace('_', ' ')}: {len(hit)} {runs}{near}, worst {w.scenario}/"
-                f"{w.controller} {w[f'worst_{key}']} = {w[f'worst_{key}_value']:.4g}{u} "
-                f"(limit {w[f'{key}_limit']:.4g}{u}, beyond it by {-w[f'{key}_margin']:.3g}{u})"
-            )
+    if not len(lim):
+        return rows
+    if "position_violated" not in lim:  # a table of flags alone: every excursion counts
+        lim = lim.assign(position_violated=lim.position_exceeded, reference_at_limit=False)
+    tol = f"{TRACKING_TOLERANCE_DEG:g} deg"
+    cand = spec.candidate_controller
+    mine = lim[lim.controller.str.split("@").str[0] == cand] if cand else lim.iloc[:0]
+    if len(mine):
+        bad = mine[~mine.limits_ok.astype(bool)]
         rows.append(
             _claim(
-                "Every run stays inside its operating limits",
-                "position, velocity, torque and TS box",
-                f"{len(lim) - len(bad)} of {len(lim)} runs",
+                "improvement",
+                f"{cand} stays inside its operating limits",
+                f"position within {tol} of its limits (tracking tolerance); velocity, torque "
+                "unsaturated, TS box",
+                f"{len(mine) - len(bad)} of {len(mine)} runs",
                 "pass" if not len(bad) else "fail",
-                "; ".join(parts),
+                "; ".join(_limit_parts(bad)),
             )
         )
+    bad = lim[~lim.limits_ok.astype(bool)]
+    at_limit = int(lim.reference_at_limit.astype(bool).sum())
+    grazing = int((lim.position_exceeded.astype(bool) & ~lim.position_violated.astype(bool)).sum())
+    rows.append(
+        _claim(
+            "information",
+            "Operating limits, every run",
+            f"a position past its limit by ≤ {tol} is tracking error, not a violation",
+            f"{len(lim) - len(bad)} of {len(lim)} runs inside; {at_limit} references run to a "
+            f"position limit; {grazing} runs pass one by ≤ {tol} only",
+            "info",
+            "; ".join(_limit_parts(bad)),
+        )
+    )
     return rows
 
 
@@ -458,10 +528,58 @@ def summary_claims(tables: dict[str, pd.DataFrame], spec) -> pd.DataFrame:
     """The report's headline: each claim, its tolerance, the number and pass/fail.
 
     Computed from the tables only (:data:`CLAIMS`); a claim whose runs are absent is left out.
-    ``status`` is ``pass``, ``fail`` or ``info`` (a number shown without a verdict).
+    ``group`` is one of :data:`GROUPS` (the rows sorted by it, stably); ``status`` is
+    ``pass``, ``fail`` or ``info`` (a number shown without a verdict).
     """
     rows = [row for claim in CLAIMS for row in claim(tables, spec)]
-    return pd.DataFrame(rows, columns=["claim", "tolerance", "measured", "status", "detail"])
+    cols = ["group", "claim", "tolerance", "measured", "status", "detail"]
+    df = pd.DataFrame(rows, columns=cols)
+    order = {g: k for k, g in enumerate(GROUPS)}
+    return df.sort_values("group", key=lambda g: g.map(order), kind="stable").reset_index(drop=True)
+
+
+def _said(r) -> str:
+    """One claim as the verdict names it: the claim and its measured number (its first
+    clause, so that the paragraph stays a paragraph)."""
+    measured = str(r.measured).split("; ")[0]
+    return f"{r.claim} ({measured})"
+
+
+def headline(summary: pd.DataFrame) -> str:
+    """The report's verdict: one paragraph from the claims, each part with its number.
+
+    What reproduces (reproduction claims that pass), what we do better (improvement claims that
+    pass), what does not reproduce and why (reproduction claims that fail, with their detail),
+    and what falls short of our own claims (improvement claims that fail).
+    """
+    if summary is None or not len(summary):
+        return ""
+    g = {k: summary[summary.group == k] for k in GROUPS}
+    rep, imp = g["reproduction"], g["improvement"]
+    sentences = []
+    for rows, lead in (
+        (rep[rep.status == "pass"], "Reproduces"),
+        (imp[imp.status == "pass"], "Better than the thesis"),
+    ):
+        if len(rows):
+            sentences.append(f"{lead}: " + "; ".join(_said(r) for r in rows.itertuples()) + ".")
+    for rows, lead in (
+        (rep[rep.status == "fail"], "Does not reproduce"),
+        (imp[imp.status == "fail"], "Falls short"),
+    ):
+        if len(rows):
+            parts = []
+            for r in rows.itertuples():
+                why = str(r.detail).split("; ")[0] if r.detail else ""
+                why = why if len(why) <= 160 else why[:157] + "…"
+                parts.append(_said(r) + (f" — {why}" if why else ""))
+            sentences.append(f"{lead}: " + "; ".join(parts) + ".")
+    n = {k: int((summary.status == k).sum()) for k in ("pass", "fail", "info")}
+    sentences.append(
+        f"Of {len(summary)} claims, {n['pass']} pass, {n['fail']} fail and {n['info']} are "
+        "information; each is below with its tolerance."
+    )
+    return " ".join(sentences)
 
 
 def row_explanations(
@@ -603,7 +721,8 @@ def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
     if lim is not None and len(lim):
         bad = lim[~lim.limits_ok.astype(bool)]
         v["limits"] = (
-            f"{len(bad)} of {len(lim)} runs leave a limit."
+            f"{len(bad)} of {len(lim)} runs leave a limit (a position only beyond the "
+            f"{TRACKING_TOLERANCE_DEG:g} deg tracking tolerance)."
             if len(bad)
             else f"All {len(lim)} runs stay inside their limits."
         )
@@ -636,13 +755,14 @@ def limit_flags(limit_rows: pd.DataFrame, details: dict[str, list[str]]) -> list
 def assumptions(runs: list) -> list[str]:
     """The modelling choices of these runs, rendered from their resolved configs.
 
-    One line per setting with every distinct value found (so a line never goes stale when a
-    config changes).
+    One line per setting, stated once: with one value, the value; with several, each value
+    with the designs, observers or controllers it belongs to (so a line never goes stale when a
+    config changes, and nothing repeats per controller).
     """
-    lines: dict[str, set] = {}
+    lines: dict[str, dict[str, set]] = {}
 
-    def add(key: str, value: str) -> None:
-        lines.setdefault(key, set()).add(value)
+    def add(key: str, value: str, who: str = "") -> None:
+        lines.setdefault(key, {}).setdefault(value, set()).add(who)
 
     for r in runs:
         sc, ctrl, syn, rob = r.scenario, r.controller, r.synthesis, r.robot
@@ -653,25 +773,32 @@ def assumptions(runs: list) -> list[str]:
             amount = f"{m.mass:g} kg" if m.mass is not None else f"{m.magnitude:g} N"
             off = "" if m.t_off is None else f", off at {m.t_off:g} s"
             add(
-                f"Fault of {sc.name}",
+                "Fault",
                 f"{amount} on at {m.t_on:g} s{off} ({m.rise:g} s / {m.fall:g} s raised-cosine edges)",
+                sc.name,
             )
         elif m.kind == "table":
             n = len(m.samples.t)
             add(
-                f"Fault of {sc.name}",
+                "Fault",
                 f"table of {n} samples over {m.samples.t[0]:g}–{m.samples.t[-1]:g} s"
                 + (f" ({m.csv})" if m.csv else "")
                 + f", linear between samples, {m.after_end} after the last",
+                sc.name,
             )
         elif m.kind == "scenario2":
             add(
-                f"Fault of {sc.name}",
+                "Fault",
                 f"|F| = {m.slope:g}·(t − {m.t_on:g}) + {m.amplitude:g}·sinc from {m.t_on:g} s, "
                 f"φ = {sc.fault.orientation.phi_deg:g}° + {sc.fault.orientation.amplitude_deg:g}°·"
                 f"sin({sc.fault.orientation.omega:g} t)",
+                sc.name,
             )
-        add("Plant integration", f"RK4, {sc.substeps} sub-steps per {syn.ts * 1e3:g} ms sample")
+        add(
+            "Plant integration",
+            f"RK4, {sc.substeps} sub-steps per {syn.ts * 1e3:g} ms sample",
+            sc.name,
+        )
         add("Measurement noise σ [θ̇2, θ1, θ2]", str(list(sc.noise.sigma)))
         add("Torque limit", " / ".join(f"±{v:g}" for v in rob.torque_limits) + " N·m")
         add("TS premises", syn.premises)
@@ -680,8 +807,9 @@ def assumptions(runs: list) -> list[str]:
         if ctrl.observer.startswith("ruio"):
             direction = syn.ruio.fault_direction if ctrl.observer == "ruio" else ctrl.observer[5:]
             add(
-                f"RUIO fault direction of {ctrl.name}",
+                "RUIO fault direction",
                 f"{direction}, {syn.ruio.region.describe()}",
+                ctrl.observer,
             )
         add(
             "Integral states",
@@ -689,15 +817,48 @@ def assumptions(runs: list) -> list[str]:
             if syn.integral == "time"
             else "Σ e per sample (eq. 4.10, rad)",
         )
-        add("TS PI observer disk", syn.pio.region.describe().removeprefix("disk "))
+        if ctrl.observer == "pio":
+            add("TS PI observer disk", syn.pio.region.describe().removeprefix("disk "))
         if ctrl.law == "pd":
             add(
                 "PD baseline gains",
                 f"Kp = {list(ctrl.pd.P)}·{ctrl.pd.kp_per_unit:g} N·m/rad, "
                 f"Kd = {list(ctrl.pd.D)}·{ctrl.pd.kd_per_unit:g} N·m·s/rad",
+                ctrl.name,
             )
-        add(f"Reference reading of {ctrl.name}", ctrl.reference)
-    return [f"{k}: {', '.join(sorted(v))}." for k, v in sorted(lines.items())]
+        add("Reference reading", ctrl.reference, ctrl.name)
+    out = []
+    for key, values in sorted(lines.items()):
+        if len(values) == 1:
+            out.append(f"{key}: {next(iter(values))}.")
+            continue
+        parts = [
+            v + (f" ({', '.join(sorted(w for w in who if w))})" if any(who) else "")
+            for v, who in sorted(values.items())
+        ]
+        out.append(f"{key}: " + "; ".join(parts) + ".")
+    return out
+
+
+def split_columns(df: pd.DataFrame, max_columns: int = 12) -> list[pd.DataFrame]:
+    """``df`` as tables of at most ``max_columns`` columns, each repeating the key columns.
+
+    The key columns are the leading non-numeric ones (scenario, controller, joint …), so that
+    every part reads on its own; a table narrow enough comes back whole.
+    """
+    if len(df.columns) <= max_columns:
+        return [df]
+    keys = []
+    for c in df.columns:
+        if pd.api.types.is_numeric_dtype(df[c]) or pd.api.types.is_bool_dtype(df[c]):
+            break
+        keys.append(c)
+    keys = keys[: max(1, max_columns // 2)]
+    rest = [c for c in df.columns if c not in keys]
+    width = max(1, max_columns - len(keys))
+    n = math.ceil(len(rest) / width)
+    size = math.ceil(len(rest) / n)  # parts of even width
+    return [df[keys + rest[k : k + size]] for k in range(0, len(rest), size)]
 
 
 def _title(name: str, thesis: bool = True) -> tuple[str, str]:
@@ -728,6 +889,22 @@ def _status_md(v: str) -> str:
     return {"pass": "✓ pass", "fail": "✗ fail", "info": "ℹ info"}.get(v, v)
 
 
+def _summary_groups(summary: pd.DataFrame):
+    """(group title, its claims without the group column) in :data:`GROUPS` order."""
+    for key, title in GROUPS.items():
+        g = summary[summary.group == key]
+        if len(g):
+            yield key, title, g.drop(columns="group")
+
+
+def _parts(df: pd.DataFrame) -> list[tuple[str, pd.DataFrame]]:
+    """A wide table's parts with their labels ("" for a table shown whole)."""
+    parts = split_columns(df)
+    if len(parts) == 1:
+        return [("", parts[0])]
+    return [(f"Part {k} of {len(parts)}", p) for k, p in enumerate(parts, start=1)]
+
+
 def render_markdown(
     tables: dict[str, pd.DataFrame],
     verdict: dict[str, str],
@@ -743,26 +920,35 @@ def render_markdown(
 ) -> str:
     """The Markdown report; figure links are relative to the report's folder.
 
+    It opens with the verdict (:func:`headline`), then the claims by group, then every table
+    (split into parts no wider than :func:`split_columns` allows).
     ``figures``: (path, caption) pairs; ``undrawn``: the listed figures with nothing to show.
     """
-    out = [f"# {title}", "", "Generated by `tiago-ftc evaluate`; every number is computed.", ""]
+    out = [f"# {title}", ""]
+    if summary is not None and len(summary):
+        out += [f"**Verdict.** {headline(summary)}", ""]
+    out += ["Generated by `tiago-ftc evaluate`; every number is computed.", ""]
     if missing:
         out += ["**Missing runs:** " + ", ".join(missing), ""]
     if summary is not None and len(summary):
         t, expl = _title("summary", thesis)
-        df = summary.assign(status=summary.status.map(_status_md))
-        out += [f"## {t}", "", expl, "", markdown_table(df), ""]
+        out += [f"## {t}", "", expl, ""]
+        for _, gtitle, g in _summary_groups(summary):
+            df = g.assign(status=g.status.map(_status_md))
+            out += [f"### {gtitle}", "", markdown_table(df), ""]
     if explanations:
         out += ["### Rows beyond the tolerance, and why", ""] + [f"- {e}" for e in explanations]
         out += [""]
     if flags:
-        out += ["### Limit violations", ""] + [f"- {f}" for f in flags] + [""]
+        out += ["### Limits left, per run", ""] + [f"- {f}" for f in flags] + [""]
     for name, df in tables.items():
         if not len(df):  # e.g. no tracking runs in a step-test experiment
             continue
         t, expl = _title(name, thesis)
         said = [verdict[name], ""] if verdict.get(name) else []
-        out += [f"## {t}", "", expl, "", *said, markdown_table(_shown(df, thesis)), ""]
+        out += [f"## {t}", "", expl, "", *said]
+        for label, part in _parts(_shown(df, thesis)):
+            out += ([f"*{label}*", ""] if label else []) + [markdown_table(part), ""]
     out += (
         ["## Assumptions where the thesis is silent", ""]
         + [f"- {a}" for a in assumption_lines]
@@ -797,7 +983,8 @@ def render_html(
     thesis: bool = True,
     undrawn: list[str] | None = None,
 ) -> str:
-    """Self-contained HTML: summary first, tables inline, figures embedded as base64 PNG.
+    """Self-contained HTML: verdict and contents first, then the claims by group, the tables
+    inline (split as in :func:`render_markdown`), the figures embedded as base64 PNG.
 
     ``images``: stem → (PNG bytes, caption).
     """
@@ -808,36 +995,52 @@ def render_html(
         "td.claim,td.detail,td.tolerance,td.measured{text-align:left}"
         ".pass{background:#cfe3f3;font-weight:bold}.fail{background:#f6d5b9;font-weight:bold}"
         ".info{background:#eee}p.expl{color:#555;font-style:italic}"
+        "p.verdict{background:#f7f7f7;border-left:4px solid #777;padding:0.6em 1em}"
         "img{max-width:100%;border:1px solid #ddd;margin:0.5em 0}"
         "figcaption{font-size:13px;color:#333;margin-bottom:1.5em}"
-        ".wide{overflow-x:auto}"
+        ".wide{overflow-x:auto}nav ol{columns:2}"
     )
     esc = html.escape
+    has_summary = summary is not None and len(summary)
+    sections = []  # (anchor, title) for the contents
+    if has_summary:
+        sections.append(("summary", _title("summary", thesis)[0]))
+    sections += [(name, _title(name, thesis)[0]) for name, df in tables.items() if len(df)]
+    sections += [("assumptions", "Assumptions where the thesis is silent"), ("figures", "Figures")]
     parts = [
         f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{esc(title)}</title>"
         f"<style>{css}</style></head><body><h1>{esc(title)}</h1>"
-        "<p>Generated by <code>tiago-ftc evaluate</code>; every number is computed.</p>"
     ]
+    if has_summary:
+        parts.append(f"<p class='verdict'><b>Verdict.</b> {esc(headline(summary))}</p>")
+    parts.append("<p>Generated by <code>tiago-ftc evaluate</code>; every number is computed.</p>")
+    parts.append(
+        "<nav id='contents'><h2>Contents</h2><ol>"
+        + "".join(f"<li><a href='#{esc(a)}'>{esc(t)}</a></li>" for a, t in sections)
+        + "</ol></nav>"
+    )
     if missing:
         parts.append("<p><b>Missing runs:</b> " + esc(", ".join(missing)) + "</p>")
-    if summary is not None and len(summary):
+    if has_summary:
         t, expl = _title("summary", thesis)
         parts.append(f"<section id='summary'><h2>{esc(t)}</h2><p class='expl'>{esc(expl)}</p>")
-        parts.append("<table><tr>" + "".join(f"<th>{c}</th>" for c in summary.columns) + "</tr>")
-        for r in summary.itertuples(index=False):
-            cells = []
-            for c, v in zip(summary.columns, r, strict=True):
-                cls = v if c == "status" else c
-                text = _status_md(v) if c == "status" else v
-                cells.append(f"<td class='{esc(str(cls))}'>{esc(str(text))}</td>")
-            parts.append("<tr>" + "".join(cells) + "</tr>")
-        parts.append("</table>")
+        for key, gtitle, g in _summary_groups(summary):
+            parts.append(f"<h3 id='claims-{key}'>{esc(gtitle)}</h3>")
+            parts.append("<table><tr>" + "".join(f"<th>{c}</th>" for c in g.columns) + "</tr>")
+            for r in g.itertuples(index=False):
+                cells = []
+                for c, v in zip(g.columns, r, strict=True):
+                    cls = v if c == "status" else c
+                    text = _status_md(v) if c == "status" else v
+                    cells.append(f"<td class='{esc(str(cls))}'>{esc(str(text))}</td>")
+                parts.append("<tr>" + "".join(cells) + "</tr>")
+            parts.append("</table>")
         if explanations:
             parts.append("<h3>Rows beyond the tolerance, and why</h3><ul>")
             parts += [f"<li>{esc(e)}</li>" for e in explanations]
             parts.append("</ul>")
         if flags:
-            parts.append("<h3>Limit violations</h3><ul>")
+            parts.append("<h3>Limits left, per run</h3><ul>")
             parts += [f"<li>{esc(f)}</li>" for f in flags]
             parts.append("</ul>")
         parts.append("</section>")
@@ -846,16 +1049,18 @@ def render_html(
             continue
         t, expl = _title(name, thesis)
         parts.append(f"<h2 id='{esc(name)}'>{esc(t)}</h2><p class='expl'>{esc(expl)}</p>")
-        parts.append(f"<p>{esc(verdict.get(name, ''))}</p><div class='wide'>")
-        parts.append(
-            _shown(df, thesis).to_html(
-                index=False, na_rep="—", float_format=lambda x: _fmt(float(x))
+        parts.append(f"<p>{esc(verdict.get(name, ''))}</p>")
+        for label, part in _parts(_shown(df, thesis)):
+            if label:
+                parts.append(f"<p><i>{esc(label)}</i></p>")
+            parts.append("<div class='wide'>")
+            parts.append(
+                part.to_html(index=False, na_rep="—", float_format=lambda x: _fmt(float(x)))
             )
-        )
-        parts.append("</div>")
-    parts.append("<h2>Assumptions where the thesis is silent</h2><ul>")
+            parts.append("</div>")
+    parts.append("<h2 id='assumptions'>Assumptions where the thesis is silent</h2><ul>")
     parts += [f"<li>{esc(a)}</li>" for a in assumption_lines]
-    parts.append("</ul><h2>Figures</h2>")
+    parts.append("</ul><h2 id='figures'>Figures</h2>")
     if undrawn:
         parts.append(f"<p>{esc(_undrawn_line(undrawn))}</p>")
     for n, (stem, (png, caption)) in enumerate(images.items(), start=1):

@@ -181,7 +181,12 @@ def hardware_table(runs: dict) -> pd.DataFrame:
 
 
 def limits_table(runs: dict) -> pd.DataFrame:
-    """One row per run: the four limit flags and the worst value of each (docs/fidelity.md)."""
+    """One row per run: the limit flags and the worst value of each (docs/fidelity.md).
+
+    ``position_exceeded`` is any excursion past a position limit; ``position_violated`` one past
+    it by more than the tracking tolerance (``sim.limits.TRACKING_TOLERANCE_DEG``), which is what
+    ``limits_ok`` counts; ``reference_at_limit`` says the reference itself runs to a limit.
+    """
     rows = []
     for (sc, ctrl), r in sorted(runs.items()):
         lim = r.record.limits
@@ -194,6 +199,8 @@ def limits_table(runs: dict) -> pd.DataFrame:
             "plant": r.plant.name if r.plant is not None else "",
             "limits_ok": lim.ok,
             "position_exceeded": lim.position_exceeded,
+            "position_violated": lim.position_violated,
+            "reference_at_limit": lim.reference_at_limit,
             "velocity_exceeded": lim.velocity_exceeded,
             "torque_saturated": lim.torque_saturated,
             "ts_box_left": lim.ts_box_left,

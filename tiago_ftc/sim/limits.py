@@ -22,10 +22,17 @@ __all__ = [
     "outside",
     "beyond",
     "TORQUE_SATURATION_RTOL",
+    "TRACKING_TOLERANCE_DEG",
 ]
 
 #: |τ| within this relative distance of the limit counts as saturated (the clip is exact).
 TORQUE_SATURATION_RTOL = 1e-9
+
+#: A run beyond a position limit by at most this (deg) is within tracking error of it, not in
+#: violation: the thesis's references run exactly to the 75°/45° limits, so any overshoot
+#: passes them. 2° is the thesis's own complete scheme's worst RMS tracking error rounded up
+#: (√3.35 deg², Table 7.6) (docs/evaluate.md).
+TRACKING_TOLERANCE_DEG = 2.0
 
 
 class Excursion(BaseModel):
@@ -69,8 +76,16 @@ class RunLimits(BaseModel):
     Attributes
     ----------
     position_exceeded, velocity_exceeded, torque_saturated, ts_box_left : bool
+        Some sample beyond the limit (the position by any amount).
+    position_violated : bool
+        Some sample beyond a position limit by more than ``tolerance_deg``.
+    reference_at_limit : bool
+        The reference itself comes within ``tolerance_deg`` of a position limit (or passes it):
+        then a position excursion is tracking error at the limit, reported as such.
+    tolerance_deg : float
+        The tracking tolerance of ``position_violated``, deg.
     ok : bool
-        None of the four.
+        No violation: position within its tolerance, velocity, torque and the TS box inside.
     position, velocity, torque, premises : Excursion
     """
 
@@ -80,6 +95,9 @@ class RunLimits(BaseModel):
     velocity_exceeded: bool
     torque_saturated: bool
     ts_box_left: bool
+    position_violated: bool
+    reference_at_limit: bool
+    tolerance_deg: float
     ok: bool
     position: Excursion
     velocity: Excursion
@@ -87,22 +105,45 @@ class RunLimits(BaseModel):
     premises: Excursion
 
     def violations(self) -> list[str]:
-        """One human sentence per violated limit (empty when ``ok``)."""
+        """One human sentence per limit left (empty when none is): the position also when only
+        within its tolerance, said so."""
         out = []
-        for flag, e, what, unit in (
-            (self.position_exceeded, self.position, "position limit", " deg"),
-            (self.velocity_exceeded, self.velocity, "velocity limit", " rad/s"),
-            (self.torque_saturated, self.torque, "torque limit (saturated)", " N·m"),
-            (self.ts_box_left, self.premises, "TS premise bound", ""),
-        ):
-            if not flag:
-                continue
-            by = f" by {abs(e.margin):.3g}{unit}" if e.margin < 0 else ""
-            out.append(
-                f"{e.channel} = {e.value:.4g}{unit} at t = {e.t_s:.2f} s, beyond the {what} "
-                f"{e.limit:.4g}{unit}{by} ({100 * e.fraction:.1f} % of samples)"
+        if self.position_exceeded:
+            e = self.position
+            note = (
+                f", within the {self.tolerance_deg:g} deg tracking tolerance"
+                if not self.position_violated
+                else ""
             )
+            ref = "; the reference runs to that limit" if self.reference_at_limit else ""
+            out.append(f"{_beyond_text(e, 'position limit', ' deg')}{note}{ref}")
+        if self.velocity_exceeded:
+            out.append(_beyond_text(self.velocity, "velocity limit", " rad/s"))
+        if self.torque_saturated:
+            e = self.torque
+            out.append(
+                f"{e.channel} at its limit ±{abs(e.limit):.4g} N·m at t = {e.t_s:.2f} s "
+                f"(saturated in {100 * e.fraction:.1f} % of samples)"
+            )
+        if self.ts_box_left:
+            out.append(_beyond_text(self.premises, "TS premise bound", ""))
         return out
+
+
+def _beyond_text(e: Excursion, what: str, unit: str) -> str:
+    """``channel = value at t, above the upper … by …`` with the direction said."""
+    if what == "velocity limit":
+        side = f"beyond ±{abs(e.limit):.4g}{unit}"
+    else:
+        side = (
+            f"above the upper {what} {e.limit:.4g}{unit}"
+            if e.value > e.limit
+            else f"below the lower {what} {e.limit:.4g}{unit}"
+        )
+    return (
+        f"{e.channel} = {e.value:.4g}{unit} at t = {e.t_s:.2f} s, {side} by "
+        f"{abs(e.margin):.3g}{unit} ({100 * e.fraction:.1f} % of samples)"
+    )
 
 
 def _outside(v: np.ndarray, lower, upper) -> np.ndarray:
@@ -180,6 +221,8 @@ def run_limits(
     premise_values: np.ndarray,
     premise_lower: np.ndarray,
     premise_upper: np.ndarray,
+    premise_names: tuple[str, ...] = (),
+    tolerance_deg: float = TRACKING_TOLERANCE_DEG,
 ) -> RunLimits:
     """Limit flags and worst values of one run.
 
@@ -187,13 +230,19 @@ def run_limits(
     ----------
     data : pandas.DataFrame
         The run's log: ``t``, ``theta1``, ``theta2`` (rad), ``dtheta1``, ``dtheta2`` (rad/s),
-        ``tau1``, ``tau2`` (applied torque, N·m).
+        ``tau1``, ``tau2`` (applied torque, N·m); ``theta1_des``, ``theta2_des`` (rad) when
+        present make ``reference_at_limit``.
     robot : RobotConfig
         Position and velocity limits per joint, and the torque limit.
     premise_values : (N, p) ndarray
         Premises evaluated on the *true* state of every sample.
     premise_lower, premise_upper : (p,) ndarray
         The bounds the synthesis used (the box where the TS model is exact).
+    premise_names : tuple of str, optional
+        The premises' labels (``"zeta1 = 1/M11(theta2)"``), so that a report names the premise
+        as the premise table does; ``z1``, ``z2`` … without.
+    tolerance_deg : float
+        Tracking tolerance of a position limit, deg (:data:`TRACKING_TOLERANCE_DEG`).
 
     Returns
     -------
@@ -220,17 +269,27 @@ def run_limits(
         z,
         np.asarray(premise_lower, float),
         np.asarray(premise_upper, float),
-        [f"z{i + 1}" for i in range(z.shape[1])],
+        list(premise_names) or [f"z{i + 1}" for i in range(z.shape[1])],
     )
+    excess = np.max(np.maximum(q - hi, lo - q), initial=-np.inf)
+    ref_cols = ["theta1_des", "theta2_des"]
+    at_limit = False
+    if all(c in data for c in ref_cols):
+        r = np.rad2deg(data[ref_cols].to_numpy())
+        at_limit = bool(np.max(np.maximum(r - hi, lo - r), initial=-np.inf) >= -tolerance_deg)
     flags = {
         "position_exceeded": pos.exceeded,
         "velocity_exceeded": vel.exceeded,
         "torque_saturated": tau.exceeded,
         "ts_box_left": prem.exceeded,
     }
+    violated = bool(excess > tolerance_deg)
     return RunLimits(
         **flags,
-        ok=not any(flags.values()),
+        position_violated=violated,
+        reference_at_limit=at_limit,
+        tolerance_deg=float(tolerance_deg),
+        ok=not (violated or vel.exceeded or tau.exceeded or prem.exceeded),
         position=pos,
         velocity=vel,
         torque=tau,
@@ -247,8 +306,9 @@ def limit_flags(
     robot: RobotConfig,
     premise_lower: np.ndarray,
     premise_upper: np.ndarray,
+    tolerance_deg: float = TRACKING_TOLERANCE_DEG,
 ) -> dict:
-    """The four flags of :func:`run_limits` alone (no worst values), for a sweep's rows.
+    """The flags of :func:`run_limits` alone (no worst values), for a sweep's rows.
 
     Parameters
     ----------
@@ -261,8 +321,8 @@ def limit_flags(
     Returns
     -------
     dict
-        ``position_exceeded``, ``velocity_exceeded``, ``torque_saturated``, ``ts_box_left``:
-        bool, or (R,) bool arrays.
+        ``position_exceeded``, ``position_violated`` (beyond by more than ``tolerance_deg``),
+        ``velocity_exceeded``, ``torque_saturated``, ``ts_box_left``: bool, or (R,) bool arrays.
     """
     joints = robot.joints
     torque = np.asarray(robot.torque_limits, float)
@@ -284,11 +344,13 @@ def limit_flags(
         top, bottom = extremes(v)
         return np.fmax(top, -bottom)
 
-    pos = []
+    pos, violated = [], []
     for j in range(2):
         top, bottom = extremes(theta[j])
         lower, upper = joints[j].limits.position_deg
-        pos.append((np.rad2deg(top) > upper) | (np.rad2deg(bottom) < lower))
+        top_deg, bottom_deg = np.rad2deg(top), np.rad2deg(bottom)
+        pos.append((top_deg > upper) | (bottom_deg < lower))
+        violated.append((top_deg > upper + tolerance_deg) | (bottom_deg < lower - tolerance_deg))
     vel = [_beyond(largest(dtheta[j]), joints[j].limits.velocity) for j in range(2)]
     sat = [_beyond(largest(tau[j]), torque[j], TORQUE_SATURATION_RTOL) for j in range(2)]
     box = [
@@ -300,6 +362,7 @@ def limit_flags(
         name: np.logical_or.reduce(parts) if parts else np.zeros(shape, dtype=bool)
         for name, parts in (
             ("position_exceeded", pos),
+            ("position_violated", violated),
             ("velocity_exceeded", vel),
             ("torque_saturated", sat),
             ("ts_box_left", box),

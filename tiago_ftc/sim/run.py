@@ -445,6 +445,7 @@ def simulate(
         premise_values=z_true,
         premise_lower=np.asarray(sched.lower),
         premise_upper=np.asarray(sched.upper),
+        premise_names=sched.names,
     )
     return RunResult(
         scenario=scenario.name,
