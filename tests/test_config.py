@@ -278,3 +278,46 @@ def test_validate_checks_an_experiment_as_run_would_plan_it(tmp_path):
     exp["runs"] = [{"scenario": str(_write(tmp_path, scen, "far.yaml")), "controllers": ["pid"]}]
     res = runner.invoke(app, ["config", "validate", str(_write(tmp_path, exp, "exp.yaml"))])
     assert res.exit_code == 2 and "leaves the position limit" in " ".join(res.output.split())
+
+
+def test_a_shipped_scenario_copied_anywhere_still_runs(tmp_path):
+    """Shipped resources resolve by name (``actuator: mx64_true``, ``csv: leaning_person``), so a
+    scenario copied out of configs/scenarios/ keeps its servo models and tables; a file of that
+    name beside the copy wins over the shipped one; a missing name lists the shipped ones."""
+    import shutil
+
+    from tiago_ftc.config.names import load_scenario
+
+    for name in ("mass-on-top-hw", "leaning-person", "look-around"):
+        copy = tmp_path / f"{name}.yaml"
+        shutil.copy(default_config_path("scenarios", name), copy)
+        res = runner.invoke(app, ["config", "validate", str(copy)])
+        assert res.exit_code == 0, res.output
+    hw = load_scenario(str(tmp_path / "mass-on-top-hw.yaml"))
+    assert hw.hardware.actuator is not None and hw.hardware.identified is not None
+    res = runner.invoke(
+        app,
+        [
+            "simulate",
+            "--scenario",
+            str(tmp_path / "mass-on-top-hw.yaml"),
+            "--controller",
+            "complete-pio",
+            "--duration",
+            "0.5",
+            "--out",
+            str(tmp_path / "out"),
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    # a table of the same name beside the copy is the user's own, and is used
+    own = tmp_path / "leaning_person.csv"
+    own.write_text("t,force\n0,0\n1,2\n")
+    assert len(load_scenario(str(tmp_path / "leaning-person.yaml")).fault.magnitude.samples.t) == 2
+    bad = tmp_path / "bad.yaml"
+    data = yaml.safe_load((tmp_path / "mass-on-top-hw.yaml").read_text())
+    data["hardware"]["actuator"] = "mx65"
+    bad.write_text(yaml.safe_dump(data))
+    res = runner.invoke(app, ["config", "validate", str(bad)])
+    assert res.exit_code == 2 and "hardware.actuator" in res.output
+    assert "shipped actuator by name: mx64, mx64_true" in res.output

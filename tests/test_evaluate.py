@@ -1198,3 +1198,69 @@ def test_position_within_the_tracking_tolerance_is_not_a_violation():
             premise_upper=[1],
         )
         assert flags["position_exceeded"] and flags["position_violated"] == violated
+
+
+@pytest.mark.slow
+def test_plot_and_compare_on_thesis_runs_adhoc_runs_and_files(thesis_batch, tmp_path):
+    """`plot` draws stored runs by name (thesis and ad-hoc experiments) and trace files, alone
+    or overlaid, to PNG or PDF, saying where; `compare` prints the metric table of two runs
+    whose numbers are the sweep row's metrics of each trace; bad names exit 2 with a
+    suggestion."""
+    from PIL import Image
+
+    from tiago_ftc.evaluate.metrics import trace_metrics
+    from tiago_ftc.pipeline.run_store import read_trace
+
+    _, batch_out, _ = thesis_batch
+    out = tmp_path / "out"
+    shutil.copytree(batch_out, out)
+    sim = ["simulate", "--scenario", "mass-on-top", "--controller", "complete", "--duration", "1"]
+    assert runner.invoke(app, [*sim, "--out", str(out)]).exit_code == 0
+    # a bare name is found in adhoc first; a thesis run by its experiment
+    png = tmp_path / "two.png"
+    res = runner.invoke(
+        app,
+        [
+            "plot",
+            "mass-on-top/complete",
+            "thesis/mass-on-top/complete-pio",
+            "--store",
+            str(out),
+            "--out",
+            str(png),
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    assert str(png) in res.output and Image.open(png).size[0] >= 800
+    # a file (and the default output path, under the store)
+    trace = out / "thesis" / "runs" / "no-fault" / "pid.parquet"
+    res = runner.invoke(app, ["plot", str(trace), "--store", str(out), "--json"])
+    assert res.exit_code == 0, res.output
+    written = Path(json.loads(res.stdout)["plot"])
+    assert written.parent == out / "plots" and written.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    pdf = tmp_path / "one.pdf"
+    assert runner.invoke(app, ["plot", str(trace), "--out", str(pdf)]).exit_code == 0
+    assert pdf.read_bytes()[:5] == b"%PDF-"
+    # compare: the table's numbers are each trace's metrics
+    res = runner.invoke(
+        app,
+        ["compare", "thesis/mass-on-top/complete-pio", str(trace), "--store", str(out), "--json"],
+    )
+    assert res.exit_code == 0, res.output
+    table = {r["metric"]: r for r in json.loads(res.stdout)["table"]}
+    want = trace_metrics(read_trace(out / "thesis/runs/mass-on-top/complete-pio.parquet"))
+    got = table["mse_theta2_deg2"]
+    assert got["thesis/mass-on-top/complete-pio"] == pytest.approx(want["mse_theta2_deg2"])
+    assert got["B − A"] == pytest.approx(
+        trace_metrics(read_trace(trace))["mse_theta2_deg2"] - want["mse_theta2_deg2"]
+    )
+    assert table["limits_ok"]["no-fault/pid"] in (True, False)  # the file's sidecar was read
+    human = runner.invoke(app, ["compare", "mass-on-top/complete", str(trace), "--store", str(out)])
+    assert human.exit_code == 0 and "mse_theta1_deg2" in human.stdout
+    assert "adhoc/mass-on-top/complete" in human.stdout  # which of the two stored runs, said
+    # bad input: a typo is suggested; one run is not a comparison; a .txt is not a plot
+    res = runner.invoke(app, ["plot", "mass-on-top/complet", "--store", str(out)])
+    assert res.exit_code == 2 and "did you mean" in res.output, res.output
+    assert runner.invoke(app, ["compare", str(trace)]).exit_code == 2
+    res = runner.invoke(app, ["plot", str(trace), "--out", str(tmp_path / "x.txt")])
+    assert res.exit_code == 2 and ".png or .pdf" in res.output

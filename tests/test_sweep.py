@@ -176,6 +176,7 @@ def test_worst_case_scenario_reproduces_its_row(tmp_path):
         assert set(shares) == {
             "limits_ok",
             "position_exceeded",
+            "position_violated",
             "velocity_exceeded",
             "torque_saturated",
             "ts_box_left",
@@ -394,7 +395,10 @@ def test_batched_metrics_equal_the_per_run_metrics(tmp_path):
     rows, diverged = _shard_against_single_runs(tmp_path, sw, 30, 50)  # run 43 (2.9 kg) diverges
     assert [r["run"] for r in rows[:4]] == [30, 30, 31, 31]
     assert diverged >= 1  # the truncated-run path was exercised
-    assert {r["limits_ok"] for r in rows} == {False}  # every run touches a limit
+    # every run passes a position limit (the reference runs to it); only some by more than
+    # the tracking tolerance, which is what limits_ok counts
+    assert {r["position_exceeded"] for r in rows} == {True}
+    assert {r["limits_ok"] for r in rows} == {False, True}
 
 
 def test_a_recorded_reference_sweeps_like_a_single_run(tmp_path):
@@ -423,9 +427,15 @@ def test_a_recorded_reference_sweeps_like_a_single_run(tmp_path):
 
 def test_save_traces_keeps_whole_runs_beside_the_rows(tmp_path):
     """--save-traces N: the first N runs also keep their trace (a thesis run's columns); its MSE
-    is the row's."""
+    is the row's. Run right after the plain sweep (its shards finished, none traced), the
+    shards that hold those runs run again and write the traces; the rows stay the same."""
     sw = _sweep(tmp_path, name="traces", runs=3, shard=2, duration=2.0)
     out = tmp_path / "out"
+    plain = ["sweep", str(sw), "--out", str(out), "--jobs", "1", "--no-summarise"]
+    assert runner.invoke(app, plain).exit_code == 0
+    (d,) = list((out / "sweeps").iterdir())
+    before = read_shards(d)
+    assert not (d / "traces").exists()
     res = runner.invoke(
         app,
         [
@@ -444,6 +454,9 @@ def test_save_traces_keeps_whole_runs_beside_the_rows(tmp_path):
     (d,) = list((out / "sweeps").iterdir())
     files = sorted(p.name for p in (d / "traces").iterdir())
     assert files == [f"run-{i:05d}-{c}.csv" for i in (0, 1) for c in ("complete-pio", "pid")]
+    timing = [c for c in before.columns if c.endswith("time_s")]  # the wall clock's, not results
+    pd.testing.assert_frame_equal(read_shards(d).drop(columns=timing), before.drop(columns=timing))
+    assert "1 reused" in res.output  # the shard without a traced run is not run again
     rows = read_shards(d).set_index(["run", "controller"])
     tr = pd.read_csv(d / "traces" / "run-00001-pid.csv")
     assert {"t", "theta1", "f2_hat", "xhat4"} <= set(tr.columns)
@@ -561,3 +574,18 @@ def test_swept_dimensions_are_labelled_with_their_units():
     for dim, meaning in DIMENSIONS.items():
         if " — " in meaning and not meaning.startswith("×"):
             assert _axis_label(dim).endswith(f"[{meaning.split(' — ')[0]}]")
+
+
+def test_first_failure_figures_share_one_definition():
+    """ "≥ 50 % failing from" is a failed run's value, never below the first failing one (a bin
+    edge could be: the contradiction a user found)."""
+
+    from tiago_ftc.pipeline.sweep_summary import _first_failing
+
+    mass = np.linspace(0.0, 0.1, 41)
+    failed = mass >= 0.0362  # the second bin [0.01, 0.02) … holds no failure; bin 4 is mixed
+    df = pd.DataFrame({"controller": "pid", "fault.mass": mass, "failed": failed})
+    ff = _first_failing(df, "fault.mass")["pid"]
+    assert ff["smallest_failing"] == pytest.approx(mass[failed].min())
+    assert ff["half_failing_from"] >= ff["smallest_failing"]
+    assert ff["half_failing_from"] in set(mass[failed])

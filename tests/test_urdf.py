@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -380,3 +381,29 @@ def test_vertices_that_are_no_mechanical_plant_are_found_and_named(tmp_path):
     assert 0 < len(bad) < 32
     res = runner.invoke(app, ["model", "--robot", str(wide)])
     assert res.exit_code == 0 and f"{len(bad)} of 32 vertices are no mechanical plant" in res.output
+
+
+def test_every_missing_urdf_limit_is_reported_at_once(tmp_path):
+    """A URDF without limits gets one error listing all of them (both joints' positions,
+    velocities and efforts), not one per try; the robot YAML's values fill them."""
+    bare = re.sub(
+        r"<limit [^>]*/>",
+        "",
+        _two_link_urdf(
+            "<inertial><mass value='0.2'/>"
+            "<inertia ixx='0.001' iyy='0.001' izz='0.001' ixy='0' ixz='0' iyz='0'/></inertial>"
+        ),
+    )
+    p = _urdf(tmp_path, bare)
+    res = runner.invoke(app, ["model", "--robot", str(p)])
+    assert res.exit_code == 2, res.output
+    text = " ".join(res.output.split())
+    for joint in ("'pan'", "'tilt'"):
+        for what in ("position limits", "velocity limit", "effort limit"):
+            assert f"joint {joint}: {what}" in text, text
+    y = tmp_path / "r.yaml"
+    y.write_text(
+        f"urdf: {{path: {p}}}\ntorque_limit: [3, 3]\n"
+        "limits: [{position_deg: [-60, 60], velocity: 3}, {position_deg: [-45, 45], velocity: 3}]\n"
+    )
+    assert runner.invoke(app, ["config", "validate", str(y)]).exit_code == 0

@@ -47,16 +47,26 @@ class ConfigError(TiagoFtcError):
         The file the problem is in.
     key_path : str, optional
         Dotted key path inside the file, e.g. ``links[1].inertia.ixx``.
+    suggestion : str, optional
+        What would work instead (appended to the message after " — ").
     """
 
     exit_code = 2
 
-    def __init__(self, message: str, file: str | None = None, key_path: str | None = None):
+    def __init__(
+        self,
+        message: str,
+        file: str | None = None,
+        key_path: str | None = None,
+        suggestion: str | None = None,
+    ):
         self.file = file
         self.key_path = key_path
         self.detail = message
+        self.suggestion = suggestion
         where = ": ".join(p for p in (file, key_path) if p)
-        super().__init__(f"{where}: {message}" if where else message)
+        text = f"{message} — {suggestion}" if suggestion else message
+        super().__init__(f"{where}: {text}" if where else text)
 
 
 class ModelStructureError(TiagoFtcError):

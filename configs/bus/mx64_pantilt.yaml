@@ -25,6 +25,6 @@ safety:
   retries: 2
   corrupt_window: 50
   corrupt_rate: 0.2
-identified: ../actuator/mx64.yaml
+identified: mx64
 friction_feedforward: true
 feedforward_smoothing_velocity: 0.02   # rad/s, as the hardware chain of the *-hw scenarios

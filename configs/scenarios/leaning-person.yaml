@@ -11,7 +11,7 @@ reference:
 fault:
   magnitude:
     kind: table
-    csv: ../../data/faults/leaning_person.csv   # relative to this file
+    csv: leaning_person   # a shipped table by name (or a path relative to this file)
     after_end: zero                             # no force after the last sample
 substeps: 6
 controllers: [complete, complete-pio, no-integral, pid]

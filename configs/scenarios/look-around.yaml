@@ -7,7 +7,7 @@ duration: 40.0
 reference:
   kind: table
   table:
-    csv: ../../data/references/look_around.csv   # relative to this file; Hermite through its velocities
+    csv: look_around   # a shipped table by name (or a path relative to this file); Hermite through its velocities
 fault:
   magnitude: {kind: trapezoid, mass: 0.5, t_on: 12.0, t_off: 30.0, rise: 1.0, fall: 1.0}
 controllers: [complete, complete-pio, no-integral, pid]

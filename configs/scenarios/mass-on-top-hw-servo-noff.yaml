@@ -10,8 +10,8 @@ reference:
 fault:
   magnitude: {kind: trapezoid, mass: 0.5, t_on: 10.0, t_off: 50.0, rise: 1.0, fall: 1.0}
 hardware:
-  actuator: ../actuator/mx64_true.yaml   # the servo in the plant (documented stand-in, docs/actuator.md)
-  identified: ../actuator/mx64.yaml      # the model the controller believes (fitted by 'actuator identify')
+  actuator: mx64_true     # a shipped actuator by name: the servo in the plant (documented stand-in, docs/actuator.md)
+  identified: mx64        # the model the controller believes (fitted by 'actuator identify')
   compensate_actuator: true        # inverse torque map only
   friction_feedforward: false
   friction_smoothing_velocity: 0.02   # rad/s, sign smoothing of the plant's friction (stiffness)

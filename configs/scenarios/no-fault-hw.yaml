@@ -15,8 +15,8 @@ hardware:
   encoder_counts_per_rev: 4096     # MX-64: 0.088° per count
   velocity: register               # Present Velocity, 0.229 rpm per unit
   latency_samples: 1               # one 10 ms sample between measurement and torque
-  actuator: ../actuator/mx64_true.yaml   # the servo in the plant (documented stand-in, docs/actuator.md)
-  identified: ../actuator/mx64.yaml      # the model the controller believes (fitted by 'actuator identify')
+  actuator: mx64_true     # a shipped actuator by name: the servo in the plant (documented stand-in, docs/actuator.md)
+  identified: mx64        # the model the controller believes (fitted by 'actuator identify')
   compensate_actuator: true        # inverse torque map (thesis §8.3) ...
   friction_feedforward: true       # ... with back-EMF and friction at the estimated velocities
   friction_smoothing_velocity: 0.02   # rad/s, sign smoothing of the plant's friction (stiffness)

@@ -8,6 +8,7 @@ from tiago_ftc.cli.actuator_cmd import actuator_app
 from tiago_ftc.cli.config_cmd import config_app
 from tiago_ftc.cli.export_cmd import export
 from tiago_ftc.cli.hardware_cmd import hardware_app
+from tiago_ftc.cli.look_cmd import compare, plot
 from tiago_ftc.cli.model_cmd import model
 from tiago_ftc.cli.run_cmd import evaluate_cmd, run
 from tiago_ftc.cli.simulate_cmd import simulate
@@ -47,6 +48,8 @@ app.command("evaluate")(evaluate_cmd)
 app.command("run")(run)
 app.command("sweep")(sweep)
 app.command("export")(export)
+app.command("plot")(plot)
+app.command("compare")(compare)
 app.add_typer(config_app, name="config")
 app.add_typer(actuator_app, name="actuator")
 app.add_typer(hardware_app, name="hardware")

@@ -42,7 +42,7 @@ def print_sweep_summary(s: dict) -> None:
         "diverged",
         "first failing",
         "≥ 50 % failing from",
-        "velocity > limit / saturated / TS box left",
+        "position beyond tolerance / velocity > limit / saturated / TS box left",
     ):
         t.add_column(escape(c), no_wrap=True)  # "[s]" is a unit, not rich markup
     for c, rate in s["failure_rate"].items():
@@ -50,7 +50,8 @@ def print_sweep_summary(s: dict) -> None:
         sm = ff.get("smallest_failing")
         hf = ff.get("half_failing_from")
         lim = s.get("limits", {}).get(c, {})
-        shares = [lim.get(k) for k in ("velocity_exceeded", "torque_saturated", "ts_box_left")]
+        keys = ("position_violated", "velocity_exceeded", "torque_saturated", "ts_box_left")
+        shares = [lim.get(k) for k in keys]
         unit = _unit(ff.get("dimension"))
         t.add_row(
             c,

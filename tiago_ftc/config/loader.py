@@ -19,12 +19,55 @@ __all__ = [
     "format_loc",
     "default_config_path",
     "CONFIG_ROOT",
+    "DATA_ROOT",
+    "resolve_resource",
 ]
 
 M = TypeVar("M", bound=BaseModel)
 
 #: Shipped configs live beside the package in a source checkout.
 CONFIG_ROOT = Path(__file__).resolve().parents[2] / "configs"
+#: Shipped data (fault and reference tables, actuator measurements) beside the configs.
+DATA_ROOT = CONFIG_ROOT.parent / "data"
+
+#: Kinds of file a config names that ship with the project: (folder, suffix). A bare name
+#: (``actuator: mx64_true``, ``csv: leaning_person``) resolves to the shipped file, so that a
+#: config copied anywhere still runs.
+SHIPPED_RESOURCES = {
+    "actuator": (CONFIG_ROOT / "actuator", ".yaml"),
+    "fault table": (DATA_ROOT / "faults", ".csv"),
+    "reference table": (DATA_ROOT / "references", ".csv"),
+    "robot": (CONFIG_ROOT / "robot", ".yaml"),
+}
+
+
+def resolve_resource(value: str, path: Path, kind: str) -> Path:
+    """The file a config at ``path`` names in ``value``.
+
+    An absolute path is itself; a relative one is relative to the config's folder; a bare
+    name (no folder) with no such file beside the config is a file of that name with the kind's
+    suffix beside it, else a shipped resource of ``kind`` (:data:`SHIPPED_RESOURCES`). The file need not exist: the
+    caller says what is missing.
+    """
+    f = Path(value)
+    if f.is_absolute():
+        return f
+    beside = Path(path).resolve().parent / f
+    if len(f.parts) == 1 and kind in SHIPPED_RESOURCES and not beside.is_file():
+        root, suffix = SHIPPED_RESOURCES[kind]
+        name = f.name if f.suffix else f.name + suffix
+        for candidate in (beside.with_name(name), root / name):
+            if candidate.is_file():
+                return candidate
+    return beside
+
+
+def _not_found(kind: str, f: Path) -> str:
+    """``actuator file not found: … (shipped: mx64, mx64_true)``."""
+    root, suffix = SHIPPED_RESOURCES.get(kind, (None, ""))
+    names = sorted(p.stem for p in root.glob(f"*{suffix}")) if root and root.is_dir() else []
+    shipped = f" (or a shipped {kind} by name: {', '.join(names)})" if names else ""
+    return f"{kind} file not found: {f}{shipped}"
 
 
 def default_config_path(kind: str, name: str) -> Path:
@@ -165,12 +208,9 @@ def _inline_servos(data: dict, path: Path) -> dict:
         ref = hw.get(key)
         if not isinstance(ref, str):
             continue
-        f = Path(ref)
-        f = f if f.is_absolute() else path.resolve().parent / f
+        f = resolve_resource(ref, path, "actuator")
         if not f.is_file():
-            raise ConfigError(
-                f"actuator file not found: {f}", file=str(path), key_path=f"hardware.{key}"
-            )
+            raise ConfigError(_not_found("actuator", f), file=str(path), key_path=f"hardware.{key}")
         hw[key] = validate(load_yaml(f), ActuatorConfig, file=str(f)).model_dump(mode="json")
     return {**data, "hardware": hw}
 
@@ -217,10 +257,9 @@ def _table_path(value: object, path: Path, what: str, key_path: str) -> Path:
             file=str(path),
             key_path=key_path,
         )
-    f = Path(value)
-    f = f if f.is_absolute() else path.resolve().parent / f
+    f = resolve_resource(value, path, what)
     if not f.is_file():
-        raise ConfigError(f"{what} not found: {f}", file=str(path), key_path=key_path)
+        raise ConfigError(_not_found(what, f), file=str(path), key_path=key_path)
     return f
 
 

@@ -445,6 +445,7 @@ def load_urdf_robot(
     robot = _parse(path)
     pan, tilt = _pick_joints(robot, path, joints)
     ov = overrides or UrdfRobotFile(urdf=UrdfSource(path=str(path)))
+    _check_limits(pan, tilt, ov, path)  # every missing limit at once, before the lumping
     pan_body = _lump(robot, _rigid_subtree(robot, pan.child, {tilt.name}), pan.child, path)
     tilt_body = _lump(robot, _rigid_subtree(robot, tilt.child, set()), tilt.child, path)
     data = {
@@ -526,6 +527,32 @@ def _frame(T: np.ndarray, axis) -> dict:
         "rpy": _rpy_of(T[:3, :3]),
         "axis": tuple(float(v) for v in ax),
     }
+
+
+def _missing_limits(j, ov: UrdfRobotFile) -> list[str]:
+    """The limits of head joint ``j`` that neither the URDF nor the robot file gives."""
+    lim = j.limit
+    out = []
+    if ov.limits is None:
+        if lim is None or lim.lower is None or lim.upper is None or j.type == "continuous":
+            out.append(f"joint {j.name!r}: position limits (<limit lower= upper=>)")
+        if lim is None or lim.velocity is None or lim.velocity <= 0:
+            out.append(f"joint {j.name!r}: velocity limit (<limit velocity=>)")
+    if ov.torque_limit is None and (lim is None or lim.effort is None or lim.effort <= 0):
+        out.append(f"joint {j.name!r}: effort limit (<limit effort=>)")
+    return out
+
+
+def _check_limits(pan, tilt, ov: UrdfRobotFile, path: Path) -> None:
+    """Every limit the head needs and the URDF lacks, reported in one error (exit 2)."""
+    missing = _missing_limits(pan, ov) + _missing_limits(tilt, ov)
+    if missing:
+        raise ConfigError(
+            "the URDF lacks " + "; ".join(missing) + " — give them in a robot YAML beside it "
+            "(urdf: {path: ...}, with 'limits:' per joint and 'torque_limit:'; docs/robots.md)",
+            file=str(path),
+            key_path="limit",
+        )
 
 
 def _joint_limits(j, k: int, ov: UrdfRobotFile, path: Path) -> dict:

@@ -17,6 +17,8 @@ __all__ = [
     "state_maxima",
     "reconstruct_force",
     "error_decomposition",
+    "trace_metrics",
+    "TRACE_METRIC_UNITS",
 ]
 
 
@@ -214,4 +216,50 @@ def error_decomposition(
         "share_lag": float(np.mean((coef[0] * v) ** 2) / ms),
         "share_accel": float(np.mean((coef[1] * acc) ** 2) / ms),
         "r2": float(1.0 - np.mean((e - fit) ** 2) / ms),
+    }
+
+
+#: Unit of each :func:`trace_metrics` value.
+TRACE_METRIC_UNITS = {
+    "mse_theta1_deg2": "deg²",
+    "mse_theta2_deg2": "deg²",
+    "max_err_theta1_deg": "deg",
+    "max_err_theta2_deg": "deg",
+    "f1_mean_pct": "%",
+    "f2_mean_pct": "%",
+    "f1_peak_pct": "%",
+    "f2_peak_pct": "%",
+    "dtheta1_rms": "rad/s",
+}
+
+
+def trace_metrics(data) -> dict[str, float]:
+    """The metrics of one run that its trace alone gives (a sweep row's, bar its flags).
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        A run's trace: ``theta*``, ``theta*_des`` (rad), ``f*``, ``f*_hat`` (N·m),
+        ``dtheta1``, ``dtheta1_hat`` (rad/s).
+
+    Returns
+    -------
+    dict
+        :data:`TRACE_METRIC_UNITS`'s keys; NaN for an estimation error where the true torque is
+        identically zero.
+    """
+    d = data
+    e1 = estimation_error(d.f1.values, d.f1_hat.values)
+    e2 = estimation_error(d.f2.values, d.f2_hat.values)
+    nan = float("nan")
+    return {
+        "mse_theta1_deg2": mse_deg2(d.theta1, d.theta1_des),
+        "mse_theta2_deg2": mse_deg2(d.theta2, d.theta2_des),
+        "max_err_theta1_deg": float(np.max(np.abs(np.rad2deg(d.theta1 - d.theta1_des)))),
+        "max_err_theta2_deg": float(np.max(np.abs(np.rad2deg(d.theta2 - d.theta2_des)))),
+        "f1_mean_pct": nan if e1["mean_pct"] is None else e1["mean_pct"],
+        "f2_mean_pct": nan if e2["mean_pct"] is None else e2["mean_pct"],
+        "f1_peak_pct": nan if e1["peak_normalised_pct"] is None else e1["peak_normalised_pct"],
+        "f2_peak_pct": nan if e2["peak_normalised_pct"] is None else e2["peak_normalised_pct"],
+        "dtheta1_rms": observer_error(d.dtheta1, d.dtheta1_hat)["rms"],
     }

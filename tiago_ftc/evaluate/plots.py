@@ -24,6 +24,7 @@ __all__ = [
     "fig_observer_error",
     "fig_mse_vs_thesis",
     "fig_step_maxima",
+    "fig_runs",
     "color_of",
     "style_of",
     "OKABE_ITO",
@@ -534,5 +535,83 @@ def fig_step_maxima(step) -> plt.Figure:
         ax.grid(True, axis="y", lw=0.3)
     _best_legend(axes[0], fontsize=6)
     fig.suptitle("Step-test maxima beside the thesis's Table 7.2 (diamonds)")
+    fig.tight_layout()
+    return fig
+
+
+def _run_colours(runs: list) -> list[str]:
+    """Each overlaid run's colour: its controller's when the controllers differ, else the
+    palette in order (the same controller in several scenarios)."""
+    ctrls = [r.controller for r in runs]
+    if len(set(ctrls)) == len(ctrls):
+        return [color_of(c) for c in ctrls]
+    return [OKABE_ITO[k % 6] if k < 6 else TOL_MUTED[k % 9] for k in range(len(runs))]
+
+
+def fig_runs(runs: list) -> plt.Figure:
+    """One run, or several overlaid: positions against the reference, applied torques, f̂
+    against f, velocities, and where each run leaves a limit (``tiago-ftc plot``).
+
+    Parameters
+    ----------
+    runs : list
+        Objects with ``label`` (str), ``controller`` (str), ``data`` (a run's trace, rad, rad/s,
+        N·m) and ``robot`` (RobotConfig or None: its limits are drawn dotted when known).
+    """
+    fig, axes = plt.subplots(5, 2, figsize=(10, 11), sharex=True)
+    colours = _run_colours(runs)
+    for j in (1, 2):
+        col = axes[:, j - 1]
+        for r, c in zip(runs, colours, strict=True):
+            d = r.data
+            col[0].plot(d.t, d[f"theta{j}"] * DEG, color=c, label=r.label)
+            col[0].plot(d.t, d[f"theta{j}_des"] * DEG, ":", color=c, lw=0.9)
+            col[1].plot(d.t, d[f"tau{j}"], color=c, lw=0.9, label=r.label)
+            col[2].plot(d.t, d[f"f{j}"], color=c, lw=1.4, label=f"f{j} {r.label}")
+            col[2].plot(d.t, d[f"f{j}_hat"], "--", color=c, lw=0.9, label=f"f̂{j} {r.label}")
+            col[3].plot(d.t, d[f"dtheta{j}"], color=c, lw=0.9, label=r.label)
+        robot = next((r.robot for r in runs if r.robot is not None), None)
+        if robot is not None:
+            lim = robot.joints[j - 1].limits
+            for v in lim.position_deg:
+                col[0].axhline(v, color="0.3", ls=":", lw=1.0)
+            for v in (-lim.velocity, lim.velocity):
+                col[3].axhline(v, color="0.3", ls=":", lw=1.0)
+            for v in (-robot.torque_limits[j - 1], robot.torque_limits[j - 1]):
+                col[1].axhline(v, color="0.3", ls=":", lw=1.0)
+        # one band per run: the samples beyond a position or velocity limit of this joint
+        for k, (r, c) in enumerate(zip(runs, colours, strict=True)):
+            rob = r.robot
+            if rob is None:
+                continue
+            lim = rob.joints[j - 1].limits
+            q = r.data[f"theta{j}"].to_numpy() * DEG
+            out = (q < lim.position_deg[0]) | (q > lim.position_deg[1])
+            out |= np.abs(r.data[f"dtheta{j}"].to_numpy()) > lim.velocity
+            col[4].fill_between(r.data.t, k, k + 0.8 * out, step="mid", color=c, lw=0)
+        col[4].set_yticks([k + 0.4 for k in range(len(runs))])
+        col[4].set_yticklabels([r.label for r in runs], fontsize=6)
+        col[4].set_ylim(-0.1, len(runs))
+        for ax, ylabel in zip(
+            col,
+            (
+                f"θ{j} [deg] (dotted: θ{j}_des)",
+                f"τ{j} applied [N·m]",
+                f"f{j}, f̂{j} [N·m]",
+                f"θ̇{j} [rad/s]",
+                "beyond a limit",
+            ),
+            strict=True,
+        ):
+            ax.set_ylabel(ylabel, fontsize=8)
+            ax.grid(True, lw=0.3)
+        col[-1].set_xlabel("t [s]")
+        col[0].set_title(f"joint {j}", fontsize=9)
+        _best_legend(col[0], "upper right", fontsize=6)
+        _best_legend(col[2], "upper right", fontsize=6)
+    fig.suptitle(
+        ", ".join(r.label for r in runs) + " (dotted horizontal lines: the robot's limits)",
+        fontsize=9,
+    )
     fig.tight_layout()
     return fig

@@ -40,7 +40,7 @@ from tiago_ftc.actuator.mx64 import COUNTS_PER_REV, CURRENT_UNIT_MA, ENTRIES
 from tiago_ftc.actuator.safety import Stop, Supervisor
 from tiago_ftc.config.bus import BusConfig
 from tiago_ftc.config.controller import ControllerConfig
-from tiago_ftc.config.loader import load_config
+from tiago_ftc.config.loader import load_config, resolve_resource
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.servo import ActuatorConfig
@@ -308,9 +308,10 @@ def _rad(counts: float, j) -> float:
 
 
 def load_bus(path: Path) -> tuple[BusConfig, ActuatorConfig]:
-    """The bus file and the identified servo model it names (relative to it)."""
+    """The bus file and the identified servo model it names (relative to it, or a shipped
+    actuator by name)."""
     bus = load_config(path, BusConfig)
-    ident = (Path(path).parent / bus.identified).resolve()
+    ident = resolve_resource(bus.identified, Path(path), "actuator")
     return bus, load_config(ident, ActuatorConfig)
 
 

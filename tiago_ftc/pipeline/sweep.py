@@ -309,6 +309,19 @@ def read_shards(directory: Path) -> pd.DataFrame:
     return df.sort_values(["run", "controller"], kind="stable").reset_index(drop=True)
 
 
+def _lacks_traces(d: Path, plan: SweepPlan, shard: int, save_traces: int) -> bool:
+    """A run of ``shard`` with an index below ``save_traces`` has no trace file of some
+    controller."""
+    size, fmt = plan.config.shard_size, plan.config.format
+    runs = [r["run"] for r in plan.runs[shard * size : (shard + 1) * size]]
+    return any(
+        not (d / "traces" / f"run-{run:05d}-{c['name']}.{fmt}").is_file()
+        for run in runs
+        if run < save_traces
+        for c in plan.controllers
+    )
+
+
 # Over 100 lines on purpose: the sweep's phases (synthesis, compile, shards, resume) share the
 # plan, the progress callbacks and the timing; each phase is a few lines calling its module.
 def execute_sweep(
@@ -354,8 +367,14 @@ def execute_sweep(
     ctrls = [ControllerConfig.model_validate(c) for c in plan.controllers]
     variants = required_variants(plan.synthesis, ctrls)
     n_shards = (len(plan.runs) + cfg.shard_size - 1) // cfg.shard_size
-    # the shards still to run (finished ones are skipped: resume)
-    todo = [s for s in range(n_shards) if not _shard_path(d, s, cfg.format).is_file()]
+    # the shards still to run (finished ones are skipped: resume), and the finished ones that
+    # lack a trace asked for now (a sweep run first without --save-traces): run again, which
+    # gives the same rows, so that the traces are written rather than silently missing
+    todo = [
+        s
+        for s in range(n_shards)
+        if not _shard_path(d, s, cfg.format).is_file() or _lacks_traces(d, plan, s, save_traces)
+    ]
     if scheduler is None and todo:
         warm_shared_pool()  # shards to run: the workers start up during synthesis and compile
     if on_phase:

@@ -154,8 +154,14 @@ def summarise_sweep(directory: Path) -> dict:
 
 
 def _first_failing(df: pd.DataFrame, dim: str | None) -> dict:
-    """Per controller: the smallest swept value of ``dim`` at which runs fail, and the binned
-    value above which at least half of the runs fail."""
+    """Per controller: the smallest swept value of ``dim`` at which a run fails, and where at
+    least half of the runs fail.
+
+    One definition for both, on the runs' own values: ``smallest_failing`` is the smallest
+    value of a failed run; ``half_failing_from`` is the smallest value of a failed run in the
+    first of ten equal bins of ``dim`` where at least half of the runs fail (so it is never
+    below ``smallest_failing``, as a bin edge could be).
+    """
     if dim is None:
         return {}
     out = {}
@@ -164,11 +170,12 @@ def _first_failing(df: pd.DataFrame, dim: str | None) -> dict:
         failed = g[g.failed]
         idx = np.clip(np.digitize(g[dim], edges) - 1, 0, 9)
         rate = pd.Series(g.failed.values).groupby(idx).mean()
-        half = [float(edges[i]) for i, r in rate.items() if r >= 0.5]
+        half = [i for i, r in rate.items() if r >= 0.5]
+        in_bin = g[dim][(idx == half[0]) & g.failed.values] if half else g[dim].iloc[:0]
         out[ctrl] = {
             "dimension": dim,
             "smallest_failing": float(failed[dim].min()) if len(failed) else None,
-            "half_failing_from": min(half) if half else None,
+            "half_failing_from": float(in_bin.min()) if len(in_bin) else None,
             "bins": [
                 {"from": float(edges[i]), "to": float(edges[i + 1]), "failure_rate": float(r)}
                 for i, r in rate.items()

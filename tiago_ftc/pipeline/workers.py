@@ -19,7 +19,7 @@ import numpy as np
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.sweep import apply_parameters
 from tiago_ftc.evaluate.batch import LIMIT_FLAGS, SWEEP_METRICS, batch_metrics, sweep_columns
-from tiago_ftc.evaluate.metrics import estimation_error, mse_deg2, observer_error
+from tiago_ftc.evaluate.metrics import trace_metrics
 from tiago_ftc.pipeline.compile_cache import (
     compile_plant,
     loop_compilers,
@@ -126,21 +126,8 @@ def run_metrics(res: RunResult) -> dict:
     dict
         :data:`~tiago_ftc.evaluate.batch.SWEEP_METRICS`.
     """
-    d = res.data
-    e1 = estimation_error(d.f1.values, d.f1_hat.values)
-    e2 = estimation_error(d.f2.values, d.f2_hat.values)
-    nan = float("nan")
     lim = res.limits
-    return {
-        "mse_theta1_deg2": mse_deg2(d.theta1, d.theta1_des),
-        "mse_theta2_deg2": mse_deg2(d.theta2, d.theta2_des),
-        "max_err_theta1_deg": float(np.max(np.abs(np.rad2deg(d.theta1 - d.theta1_des)))),
-        "max_err_theta2_deg": float(np.max(np.abs(np.rad2deg(d.theta2 - d.theta2_des)))),
-        "f1_mean_pct": nan if e1["mean_pct"] is None else e1["mean_pct"],
-        "f2_mean_pct": nan if e2["mean_pct"] is None else e2["mean_pct"],
-        "f1_peak_pct": nan if e1["peak_normalised_pct"] is None else e1["peak_normalised_pct"],
-        "f2_peak_pct": nan if e2["peak_normalised_pct"] is None else e2["peak_normalised_pct"],
-        "dtheta1_rms": observer_error(d.dtheta1, d.dtheta1_hat)["rms"],
+    return trace_metrics(res.data) | {
         "diverged": bool(res.diverged),
         "limits_ok": lim.ok,
         **{f: getattr(lim, f) for f in LIMIT_FLAGS},
