@@ -22,6 +22,7 @@ def model(
 ) -> None:
     """Derive the head dynamics (Newton–Euler, CasADi) and summarise the TS premises."""
     from tiago_ftc.model.dynamics import HeadDynamics
+    from tiago_ftc.synthesis.defaults import THESIS_ROBOT
     from tiago_ftc.takagi_sugeno.summary import model_summary
 
     path = robot or default_config_path("robot", "tiago_head")
@@ -63,8 +64,9 @@ def model(
     ):
         if not s[key]:
             continue
-        # the thesis's printed bounds only beside the premises the thesis has (its head's)
-        thesis = any(p["thesis_lower"] is not None for p in s[key])
+        # the thesis's printed bounds (Table 3.4) only beside the thesis's own head: another
+        # head with the same premise structure has bounds of its own, not the thesis's
+        thesis = s["robot"] == THESIS_ROBOT and any(p["thesis_lower"] is not None for p in s[key])
         t = Table(title=title)
         columns = ("premise", "lower", "upper") + (
             ("thesis lower", "thesis upper") if thesis else ()

@@ -136,8 +136,9 @@ def reference_violation(cfg: ScenarioConfig, robot: RobotConfig, t: np.ndarray) 
     Returns
     -------
     dict or None
-        ``joint``, ``kind`` (``position`` / ``velocity``), ``value``, ``limit`` (deg or rad/s)
-        and ``t_s``.
+        ``joint``, ``kind`` (``position`` / ``velocity``), ``value`` (the first sample beyond),
+        ``peak`` (the farthest the reference goes on that side), ``limit`` (deg or rad/s) and
+        ``t_s``.
     """
     # a fitted reference is checked as fitted (a clipped one is not checked)
     th, dth = reference(cfg, t, robot if cfg.reference.fit_to_limits is not None else None)
@@ -156,11 +157,16 @@ def reference_violation(cfg: ScenarioConfig, robot: RobotConfig, t: np.ndarray) 
                 k = int(idx[0])
                 x = float(values[k])
                 limit = vmax if kind == "velocity" else (lo if x < lo else hi)
+                if kind == "position":  # the farthest on the side of the limit it passes
+                    peak = float(values.min() if limit == lo else values.max())
+                else:
+                    peak = float(values[np.argmax(np.abs(values))])
                 found.append(
                     {
                         "joint": jt.name,
                         "kind": kind,
                         "value": x,
+                        "peak": peak,
                         "limit": float(limit),
                         "t_s": float(t[k]),
                     }
