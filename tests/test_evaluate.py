@@ -1264,3 +1264,30 @@ def test_plot_and_compare_on_thesis_runs_adhoc_runs_and_files(thesis_batch, tmp_
     assert runner.invoke(app, ["compare", str(trace)]).exit_code == 2
     res = runner.invoke(app, ["plot", str(trace), "--out", str(tmp_path / "x.txt")])
     assert res.exit_code == 2 and ".png or .pdf" in res.output
+
+
+@pytest.mark.slow
+def test_the_thesis_report_reads_in_a_minute(thesis_batch):
+    """report.md of the thesis batch: the verdict first, claims in their three groups, no "-0",
+    every assumption line once and none naming a controller per line, no table wider than 12
+    columns, and no claim that fails only because a reference touches a limit."""
+    _, out, _ = thesis_batch
+    md = (out / "thesis" / "report.md").read_text()
+    lines = md.split("\n")
+    assert lines[2].startswith("**Verdict.** ") and "Better than the thesis:" in lines[2]
+    for title in ("### Reproduction of the thesis", "### Where we do better than the thesis"):
+        assert title in md
+    assert not re.search(r"(?<![\w.])-0(?![.\d])", md), "a '-0' in the report"
+    section = md.split("## Assumptions where the thesis is silent")[1].split("## Figures")[0]
+    assumptions = [a for a in section.split("\n") if a.startswith("- ")]
+    assert assumptions and len(assumptions) == len(set(assumptions))
+    assert not any(" of pid" in a or "Reference reading of" in a for a in assumptions)
+    widths = [line.count("|") - 1 for line in lines if line.startswith("|")]
+    assert max(widths) <= 12
+    summary = pd.read_csv(out / "thesis" / "tables" / "summary.csv")
+    lim = pd.read_csv(out / "thesis" / "tables" / "limits.csv")
+    # a position within the tracking tolerance of its limit is not a violation
+    violated = lim.position_violated | lim.velocity_exceeded | lim.torque_saturated
+    assert (lim.limits_ok == ~(violated | lim.ts_box_left)).all()
+    judged = summary[summary.claim.str.contains("stays inside its operating limits")]
+    assert len(judged) == 1 and judged.group.iloc[0] == "improvement"
