@@ -719,7 +719,7 @@ def test_a_time_scaled_reference_is_the_same_trajectory_on_a_faster_clock(tmp_pa
         ("t,theta1_deg,theta2_deg\n0,0,0\n1,1,x\n", "row 3, column 'theta2_deg': not a number"),
         ("t,theta1_deg,theta2_deg\n0,0,0\n0,1,1\n", "row 3, column 't': t = 0 s is not after"),
         ("t,theta1_deg,theta2_deg\n0,0,0\n", "needs at least two rows"),
-        (None, "reference.table.csv: reference table not found"),
+        (None, "reference.table.csv: reference table file not found"),
     ],
 )
 def test_a_bad_reference_table_is_refused_naming_file_row_and_column(tmp_path, content, match):

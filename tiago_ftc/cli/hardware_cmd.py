@@ -166,6 +166,8 @@ def emulate_cmd(
         print_json(counts)
     else:
         report_console().print(", ".join(f"{k} {v}" for k, v in counts.items()))
+    if out is not None:
+        console.print(f"written: {out / 'truth.csv'}, {out / 'registers.json'}")
 
 
 @hardware_app.command("probe")

@@ -20,12 +20,136 @@ gravity-compensated dynamics) over the operating box.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
+import casadi as ca
 import numpy as np
 
 from tiago_ftc.model.dynamics import HeadDynamics
-from tiago_ftc.takagi_sugeno.model import TSModel, general_structure
+from tiago_ftc.takagi_sugeno.model import TSModel, _box, general_structure
+from tiago_ftc.takagi_sugeno.premises import (
+    Premise,
+    bound_over_box,
+    corner_bits,
+    memberships,
+    rule_names,
+)
 
-__all__ = ["descriptor_premises", "descriptor_step", "one_step_errors"]
+__all__ = [
+    "DescriptorModel",
+    "build_descriptor_model",
+    "descriptor_premises",
+    "descriptor_step",
+    "one_step_errors",
+]
+
+
+@dataclass(frozen=True)
+class DescriptorModel:
+    """The descriptor TS model ``E(z) x⁺ = A(z) x + B u`` of a head (module docstring).
+
+    Attributes
+    ----------
+    premises : tuple of Premise
+        The distinct non-constant entries of M and H, with their bounds over the box.
+    E, A : (n_rules, 4, 4) ndarray
+        Vertices at the premise-box corners, rules ordered as :func:`rule_names` (the same
+        product memberships as the standard form's).
+    B : (4, 2) ndarray
+        Common input matrix ``[[Ts I], [0]]``.
+    ts : float
+        Sample time, s.
+    names : list of str
+        Rule names.
+    """
+
+    premises: tuple[Premise, ...]
+    E: np.ndarray
+    A: np.ndarray
+    B: np.ndarray
+    ts: float
+    names: list[str]
+
+    @property
+    def n_rules(self) -> int:
+        """Number of rules, 2^p."""
+        return self.E.shape[0]
+
+    @property
+    def lower(self) -> np.ndarray:
+        """Premise lower bounds (p,)."""
+        return np.array([p.lower for p in self.premises])
+
+    @property
+    def upper(self) -> np.ndarray:
+        """Premise upper bounds (p,)."""
+        return np.array([p.upper for p in self.premises])
+
+    def premise_values(self, x: np.ndarray) -> np.ndarray:
+        """Premises at states ``x`` (N, 4) or (4,) ``[θ̇; θ]``."""
+        X = np.atleast_2d(np.asarray(x, float))
+        return np.array([[float(p.fn(xi)) for p in self.premises] for xi in X])
+
+    def blend(self, h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(E(h), A(h))`` for memberships ``h`` (n_rules,)."""
+        return np.tensordot(h, self.E, axes=1), np.tensordot(h, self.A, axes=1)
+
+    def memberships(self, x: np.ndarray) -> np.ndarray:
+        """Rule memberships at states ``x`` (N, 4)."""
+        return memberships(self.premise_values(x), self.lower, self.upper)
+
+
+def build_descriptor_model(
+    dyn: HeadDynamics, ts: float, bounds: tuple[np.ndarray, np.ndarray] | None = None
+) -> DescriptorModel:
+    """The descriptor TS model of ``dyn`` (semi-implicit Euler, module docstring).
+
+    Parameters
+    ----------
+    dyn : HeadDynamics
+    ts : float
+        Sample time, s.
+    bounds : (lower, upper), optional
+        Premise bounds to use (a stored design's), else found over the operating box.
+    """
+    st = general_structure(dyn, descriptor=True)
+    x, prem_exprs = st["x"], st["premises"]
+    p = len(prem_exprs)
+    lo_box, hi_box = _box(dyn)
+    prem = []
+    for k, (label, expr) in enumerate(prem_exprs):
+        key = f"d{k + 1}"
+        fn = ca.Function(key, [x], [expr])
+        if bounds is None:
+            lo, hi = bound_over_box(fn, lo_box, hi_box)
+        else:
+            lo, hi = float(bounds[0][k]), float(bounds[1][k])
+        if hi - lo <= 1e-12 * max(abs(lo), abs(hi), 1e-300):
+            hi = lo + max(abs(lo), 1.0) * 1e-9  # a degenerate interval: keep memberships finite
+        prem.append(Premise(f"{key} = {label}", key, fn, lo, hi))
+
+    def entry(c, z):
+        return c[1] if c[0] == "const" else c[2] * z[c[1]]
+
+    lo = np.array([q.lower for q in prem])
+    hi = np.array([q.upper for q in prem])
+    I2 = np.eye(2)
+    Es, As = [], []
+    for row in corner_bits(p):
+        z = np.where(row == 1, hi, lo)
+        M = np.array([[entry(st["inv"][i][j], z) for j in range(2)] for i in range(2)])
+        H = np.array([[entry(st["H"][i][j], z) for j in range(2)] for i in range(2)])
+        Es.append(np.block([[M, np.zeros((2, 2))], [np.zeros((2, 2)), I2]]))
+        As.append(np.block([[M - ts * H, np.zeros((2, 2))], [ts * I2, I2]]))
+    B = np.vstack([ts * I2, np.zeros((2, 2))])
+    return DescriptorModel(
+        premises=tuple(prem),
+        E=np.array(Es),
+        A=np.array(As),
+        B=B,
+        ts=float(ts),
+        names=rule_names(prem),
+    )
 
 
 def descriptor_premises(dyn: HeadDynamics) -> list[str]:
