@@ -462,6 +462,12 @@ class PDCVariant(StrictModel):
         "the non-PDC law u = −F(z)P(z)⁻¹ξ, its membership double sum relaxed as in Tuan et al. "
         "2001 (docs/synthesis.md)",
     )
+    ts_form: Literal["standard", "descriptor"] = Field(
+        "standard",
+        description="the TS form the LMIs are posed on: standard (x⁺ = A(z)x + B(z)u, the "
+        "thesis's) or descriptor (E(z)x⁺ = A(z)x + Bu, the mass matrix kept on the left: fewer "
+        "rules, double sums relaxed as Tuan et al. 2001; docs/synthesis.md)",
+    )
     lyapunov_premises: list[str] | None = Field(
         None,
         min_length=1,
@@ -501,6 +507,17 @@ class PDCVariant(StrictModel):
                 )
         elif self.lyapunov_premises is not None:
             raise ValueError("lyapunov_premises is read with conditions: nonquadratic only")
+        if self.ts_form == "descriptor":
+            for bad, why in (
+                (self.conditions == "nonquadratic", "conditions 'nonquadratic'"),
+                (self.envelope is not None, "an envelope"),
+                (self.objective == "centre", "objective 'centre'"),
+            ):
+                if bad:
+                    raise ValueError(
+                        f"ts_form 'descriptor' does not carry {why} (its conditions are the "
+                        "quadratic ones with the LQR bound and the strip); use ts_form: standard"
+                    )
         return self
 
     @model_validator(mode="after")

@@ -130,11 +130,14 @@ class PDCLaw:
     With ``F`` and ``P`` (a design of ``conditions: nonquadratic``) the non-PDC law
     ``u_f = −F(h) P(h)⁻¹ ξ̃`` instead, ``F(h) = Σ h_i F_i``, ``P(h) = Σ h_i P_i``: a linear
     solve per sample (symbolic, so that the compiled loop and the C export carry it).
+    With ``scheduler`` (a design on the descriptor form) ``h`` are that scheduler's memberships
+    of the same state, its own rules, not the observer's.
     """
 
     K: np.ndarray  # (n_rules, 2, n_xi)
     F: np.ndarray | None = None  # (n_rules, 2, n_xi)
     P: np.ndarray | None = None  # (n_rules, n_xi, n_xi)
+    scheduler: Scheduler | None = None
 
     def __call__(self, h: ca.SX, xi: ca.SX) -> ca.SX:
         if self.P is None:

@@ -175,7 +175,9 @@ class ControllerBlock:
                 else ca.vertcat(0, 0, th_des)
             )
             parts = ([xI] if blocks.integral else []) + [x_ctrl - x_ref, tauf]
-            u_f = blocks.law(sig.h, ca.vertcat(*parts))
+            own = getattr(blocks.law, "scheduler", None)  # a descriptor design's own rules
+            h_law = sig.h if own is None else own.memberships(x_ctrl)[1]
+            u_f = blocks.law(h_law, ca.vertcat(*parts))
             tau = tauf
             tauf_next = blocks.filter.step(tauf, u_f)
             xI_next = blocks.integral.step(xI, theta_meas, th_des) if blocks.integral else xI

@@ -31,6 +31,7 @@ from tiago_ftc.control.blocks import (
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
 from tiago_ftc.synthesis.pdc import PDCDesign
+from tiago_ftc.takagi_sugeno.descriptor import build_descriptor_model
 from tiago_ftc.takagi_sugeno.model import TSModel
 
 __all__ = ["ControllerBlocks", "controller_blocks", "scheduler_of"]
@@ -75,8 +76,8 @@ def pd_inertia_scale(ts_model: TSModel) -> np.ndarray:
     return ts_model.dyn.joint_inertias() / np.array(THESIS_JOINT_INERTIA)
 
 
-def scheduler_of(ts_model: TSModel) -> Scheduler:
-    """The symbolic scheduler of a TS model."""
+def scheduler_of(ts_model) -> Scheduler:
+    """The symbolic scheduler of a TS model (standard or descriptor: premises with bounds)."""
     return Scheduler(
         tuple(p.fn for p in ts_model.premises),
         ts_model.lower,
@@ -145,7 +146,15 @@ def controller_blocks(
         if pdc is None:
             raise ConfigError("needs a PDC design", key_path=f"{controller.name}.variant")
         F, P = pdc.law_matrices() or (None, None)
-        law: PDCLaw | PDLaw = PDCLaw(K=pdc.K, F=F, P=P)
+        own = None
+        if pdc.ts_form == "descriptor":  # the law blends the descriptor model's rules
+            dm = build_descriptor_model(
+                ts_model.dyn,
+                ts_model.ts,
+                bounds=(pdc.descriptor_bounds[0], pdc.descriptor_bounds[1]),
+            )
+            own = scheduler_of(dm)
+        law: PDCLaw | PDLaw = PDCLaw(K=pdc.K, F=F, P=P, scheduler=own)
         filt = ApkarianFilter(psi=psi, ts=ts_model.ts)
         integ = IntegralStates(gain=pdc.integral_gain) if pdc.integral else None
     else:

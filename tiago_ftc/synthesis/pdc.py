@@ -102,6 +102,12 @@ class PDCDesign(DesignPayload):
         Lyapunov premises), so that ``Y(z) = Σ_i h_i Y_{c(i)}``.
     lyapunov_premises : list of str or None
         The premises (keys) Y(z) depends on.
+    ts_form : str
+        ``standard`` or ``descriptor``: the rules (and K's first axis) are then those of the
+        descriptor model, whose memberships the law blends at run time.
+    descriptor_bounds : (2, p) ndarray or None
+        With ``descriptor``: the lower and upper bounds of its premises, which rebuild the same
+        scheduler wherever the design is used.
     """
 
     name: str
@@ -123,9 +129,17 @@ class PDCDesign(DesignPayload):
     conditions: str = "quadratic"
     lyapunov_vertex: np.ndarray | None = None
     lyapunov_premises: list[str] | None = None
+    ts_form: str = "standard"
+    descriptor_bounds: np.ndarray | None = None
 
     _MODELS = {"region": Region}
-    _OMIT_DEFAULT = ("conditions", "lyapunov_vertex", "lyapunov_premises")
+    _OMIT_DEFAULT = (
+        "conditions",
+        "lyapunov_vertex",
+        "lyapunov_premises",
+        "ts_form",
+        "descriptor_bounds",
+    )
 
     def law_matrices(self) -> tuple[np.ndarray, np.ndarray] | None:
         """The non-PDC law ``u_f = −F(h) P(h)⁻¹ ξ`` in physical units, or None (PDC law).
@@ -501,6 +515,106 @@ def nonquadratic_lmis(
     return lmis
 
 
+def descriptor_lmis(
+    A: np.ndarray,
+    B: np.ndarray,
+    E: np.ndarray,
+    names: list[str],
+    part: LyapunovPartition,
+    lqr: bool,
+    region: Region | None,
+    Qh: np.ndarray | None = None,
+    Rinv: np.ndarray | None = None,
+) -> list[LMI]:
+    """Quadratic conditions on the descriptor form ``E(z) ξ⁺ = A(z) ξ + B u`` (docs/synthesis.md,
+    "Condition sets").
+
+    The PDC law ``u = −W(z) Y⁻¹ ξ`` (``W(z) = Σ_i h_i W_i``, one common ``Y``) gives the closed
+    loop ``ξ⁺ = Φ(z) ξ`` with ``Φ Y = E(z)⁻¹ M(z)``, ``M = A Y − B W``. The thesis's conditions on
+    Φ, multiplied by ``E(z)`` on both sides (a congruence: E(z) is the mass matrix block, always
+    invertible), become
+
+    - decrease and LQR: the thesis's block with ``E Y Eᵀ`` in place of the next-state ``Y``;
+    - strip: ``2α E Y Eᵀ − M Eᵀ − E Mᵀ ≻ 0`` and ``M Eᵀ + E Mᵀ − 2β E Y Eᵀ ≻ 0``,
+
+    each exactly a double sum: E depends on the premises of M only (``part``: the rules split
+    into classes g of equal H premises, indexed by their E vertex a), so each condition is
+    ``Σ_g u_g Σ_a Σ_c w_a w_c X_{g,a,c}`` with ``X_{g,a,c}`` built from ``M_{(g,a)}`` and
+    ``E_a Y E_cᵀ``, relaxed per class as Tuan et al. (2001, Theorem 2.2): ``X_aa ≻ 0`` and
+    ``2/(r−1)·X_aa + X_ac + X_ca ≻ 0`` (a ≠ c). No product is bounded: the only conservatism
+    beyond the common Y is the relaxation's.
+
+    Variables in ``values``: ``Y`` (n×n), ``W{i}`` (m×n) and, with ``lqr``, ``gamma``.
+    """
+    n, m = B.shape
+    I_n = np.eye(n)
+    r = part.n_vertices
+    Z = np.zeros
+    first = {int(part.vertex[i]): i for i in reversed(range(len(E)))}
+    Ev = [E[first[c]] for c in range(r)]  # E at each vertex of its own premises
+    lmis: list[LMI] = []
+    if lqr:
+        lmis.append(
+            LMI("gamma", "gamma", lambda v, bm: bm([[v["gamma"] * I_n, I_n], [I_n, v["Y"]]]))
+        )
+    else:
+        lmis.append(LMI("positivity", "Y>=I", lambda v, bm: v["Y"] - I_n))
+
+    def M(v, i):
+        return A[i] @ v["Y"] - B @ v[f"W{i}"]
+
+    def EYE(v, a, c):
+        return Ev[a] @ v["Y"] @ Ev[c].T
+
+    def decrease(v, bm, i, a, c):
+        Mi, Y, W = M(v, i), v["Y"], v[f"W{i}"]
+        if not lqr:
+            return bm([[Y, Mi.T], [Mi, EYE(v, a, c)]])
+        return bm(
+            [
+                [Y, Mi.T, Y @ np.diag(Qh), W.T],
+                [Mi, EYE(v, a, c), Z((n, n)), Z((n, m))],
+                [np.diag(Qh) @ Y, Z((n, n)), np.eye(n), Z((n, m))],
+                [W, Z((m, n)), Z((m, n)), np.diag(Rinv)],
+            ]
+        )
+
+    def upper(v, bm, i, a, c):
+        Mi = M(v, i)
+        return 2 * region.alpha * EYE(v, a, c) - Mi @ Ev[c].T - Ev[c] @ Mi.T
+
+    def lower(v, bm, i, a, c):
+        Mi = M(v, i)
+        return Mi @ Ev[c].T + Ev[c] @ Mi.T - 2 * region.beta * EYE(v, a, c)
+
+    def relaxed(group: str, term) -> None:
+        for rules in part.classes:
+            for a, i in enumerate(rules):
+                lmis.append(
+                    LMI(group, f"{group}[{names[i]}]", lambda v, bm, i=i, a=a: term(v, bm, i, a, a))
+                )
+                for c, k in enumerate(rules):
+                    if c == a:
+                        continue
+                    lmis.append(
+                        LMI(
+                            group,
+                            f"{group}[{names[i]}|E{c}]",
+                            lambda v, bm, i=i, k=k, a=a, c=c: (
+                                (2.0 / (r - 1)) * term(v, bm, i, a, a)
+                                + term(v, bm, i, a, c)
+                                + term(v, bm, k, c, a)
+                            ),
+                        )
+                    )
+
+    relaxed("lqr" if lqr else "stability", decrease)
+    if region is not None:
+        relaxed("strip-upper", upper)
+        relaxed("strip-lower", lower)
+    return lmis
+
+
 #: Multipliers tried on the DARE cost normalisation, in order (docs/synthesis.md). The gains do not
 #: depend on a common scaling of Q and R (Y scales by 1/c, W likewise), only the conditioning
 #: does: a strip shifts the optimal γ away from the DARE estimate by one to two decades, and
@@ -578,6 +692,7 @@ def synthesize_pdc(
     key = (  # the stability-and-region problem this variant implies
         np.asarray(aug.A).tobytes(),
         np.asarray(aug.B).tobytes(),
+        None if aug.E is None else np.asarray(aug.E).tobytes(),
         variant.strip,
         variant.conditions,
         None if base["lyapunov"] is None else base["lyapunov"].premises,
@@ -605,7 +720,8 @@ def synthesize_pdc(
         if verdicts[key] is not None:
             group, remedy = verdicts[key]
             raise InfeasibleError(
-                f"certified infeasible by {solver.name}: {_NO_LYAPUNOV[variant.conditions]} "
+                f"certified infeasible by {solver.name}: {_NO_LYAPUNOV[variant.conditions]}"
+                f"{' (descriptor form)' if aug.E is not None else ''} "
                 "places every vertex in the region, whatever the cost",
                 group=group,
                 problem=label,
@@ -714,6 +830,7 @@ def _stable(variant: PDCVariant) -> PDCVariant:
         strip=variant.strip,
         conditions=variant.conditions,
         lyapunov_premises=variant.lyapunov_premises,
+        ts_form=variant.ts_form,
     )
 
 
@@ -737,7 +854,10 @@ def _design(
     ver: Verification,
 ) -> PDCDesign:
     """The :class:`PDCDesign` of verified gains."""
-    poles = np.array([np.linalg.eigvals(aug.A[i] - aug.B @ K[i]) for i in range(len(K))])
+    E = aug.E if aug.E is not None else [np.eye(aug.n_x)] * len(K)
+    poles = np.array(
+        [np.linalg.eigvals(np.linalg.solve(E[i], aug.A[i] - aug.B @ K[i])) for i in range(len(K))]
+    )
     n, m = data["B_s"].shape
     Q, R = (data["Q"], data["R"]) if data["lqr"] else (np.zeros(n), np.zeros(m))
     return PDCDesign(
@@ -828,8 +948,27 @@ def _gamma_bound(Y: np.ndarray, eps: float) -> float:
     return 2 * eps + 1.0 / (lam - 2 * eps)
 
 
+def _varying_premises(E: np.ndarray) -> tuple[int, ...]:
+    """The premises whose two corners give different vertex matrices ``E`` (n_rules, n, n)."""
+    p = int(round(np.log2(len(E))))
+    bits = corner_bits(p)
+    return tuple(j for j in range(p) if np.abs(E[bits[:, j] == 1] - E[bits[:, j] == 0]).max() > 0)
+
+
 def _data_lmis(data: dict, rule_names: list[str]) -> list[LMI]:
     """The LMIs of one set of problem data: the same list is solved and verified."""
+    if data.get("E_s") is not None:
+        return descriptor_lmis(
+            data["A_s"],
+            data["B_s"],
+            data["E_s"],
+            rule_names,
+            data["e_part"],
+            data["lqr"],
+            data["region"],
+            data["Qh"],
+            data["Rinv"],
+        )
     if data["lyapunov"] is not None:
         return nonquadratic_lmis(
             data["A_s"],
@@ -954,6 +1093,10 @@ def _problem_data(
     S, S_u = pdc_scaling(weights, aug.integral, aug.joints)
     A_s = np.array([np.diag(1 / S) @ Ai @ np.diag(S) for Ai in aug.A])
     B_s = np.diag(1 / S) @ aug.B @ np.diag(S_u)
+    E_s = e_part = None
+    if aug.E is not None:  # the descriptor form: E in the same coordinates
+        E_s = np.array([np.diag(1 / S) @ Ei @ np.diag(S) for Ei in aug.E])
+        e_part = lyapunov_partition(len(aug.E), _varying_premises(E_s))
     lqr = variant.tuning != "stable"
     part = None
     if variant.conditions == "nonquadratic":
@@ -971,7 +1114,11 @@ def _problem_data(
         else [_premise_keys(rule_names)[j] for j in part.premises],
         # vertices whose input block (Ts·M⁻¹ where the premises' corners combine) is no
         # mechanical plant: said with an infeasibility certificate (docs/robots.md)
-        "nonphysical": sum(nonphysical_input_block(Ai[np.ix_(rows, cols)]) for Ai in aug.A)
+        "nonphysical": (
+            sum(nonphysical_input_block(Ai[np.ix_(rows, cols)]) for Ai in aug.A)
+            if aug.E is None  # descriptor: the mass matrix itself, E's velocity block
+            else sum(nonphysical_input_block(Ei[np.ix_(rows, rows)]) for Ei in aug.E)
+        )
         if rows and len(rows) == len(cols)
         else 0,
         "n_rules": len(aug.A),
@@ -979,6 +1126,8 @@ def _problem_data(
         "S_u": S_u,
         "A_s": A_s,
         "B_s": B_s,
+        "E_s": E_s,
+        "e_part": e_part,
         "lqr": lqr,
         "c": 1.0,
         "Qh": None,
@@ -996,8 +1145,14 @@ def _problem_data(
         c = cost_scale
         if c is None:
             # Normalise so that the optimal γ is O(1) (docs/synthesis.md): 1/λmax of one vertex's DARE.
+            # (of the explicit vertex E⁻¹A, E⁻¹B in the descriptor form)
+            A0, B0 = (
+                (A_s[0], B_s)
+                if E_s is None
+                else (np.linalg.solve(E_s[0], A_s[0]), np.linalg.solve(E_s[0], B_s))
+            )
             try:
-                P0 = solve_discrete_are(A_s[0], B_s, np.diag(Q_s), np.diag(R_s))
+                P0 = solve_discrete_are(A0, B0, np.diag(Q_s), np.diag(R_s))
                 c = 1.0 / float(np.linalg.eigvalsh(P0).max())
             except (np.linalg.LinAlgError, ValueError):
                 c = 1.0

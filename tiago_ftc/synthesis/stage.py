@@ -43,7 +43,13 @@ from tiago_ftc.synthesis.regions import (
     RegionSearch,
     bisect_region,
 )
-from tiago_ftc.takagi_sugeno.augment import augment_pdc, pi_observer_model, ruio_fault_directions
+from tiago_ftc.takagi_sugeno.augment import (
+    augment_descriptor,
+    augment_pdc,
+    pi_observer_model,
+    ruio_fault_directions,
+)
+from tiago_ftc.takagi_sugeno.descriptor import DescriptorModel, build_descriptor_model
 from tiago_ftc.takagi_sugeno.model import TSModel, build_ts_model, physical_tilt_range
 
 __all__ = [
@@ -307,6 +313,26 @@ def _ts_model(robot: RobotConfig, cfg: SynthesisConfig) -> TSModel:
     return _MODELS[key]
 
 
+#: The descriptor model of the robot the stage works on (one at a time, as the TS model).
+_DESCRIPTORS: dict[str, DescriptorModel] = {}
+
+
+def _descriptor_model(robot: RobotConfig, cfg: SynthesisConfig) -> DescriptorModel:
+    key = repr((robot.model_dump(mode="json"), cfg.ts))
+    if key not in _DESCRIPTORS:
+        _DESCRIPTORS.clear()
+        _DESCRIPTORS[key] = build_descriptor_model(HeadDynamics.from_config(robot), cfg.ts)
+    return _DESCRIPTORS[key]
+
+
+def _augmented(cfg: SynthesisConfig, model: TSModel, v: PDCVariant, gain: float):
+    """The augmented model of variant ``v`` in its TS form, and its rule names."""
+    if v.ts_form == "descriptor":
+        dm = _descriptor_model(model.dyn.config, cfg)
+        return augment_descriptor(dm, cfg.psi_value, v.integral, gain), dm.names
+    return augment_pdc(model, cfg.psi_value, v.integral, gain), model.names
+
+
 def solve_unit(
     robot: RobotConfig,
     cfg: SynthesisConfig,
@@ -337,7 +363,7 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
         if unit.conditions is not None and unit.conditions != v.conditions:
             v = v.model_copy(update={"conditions": unit.conditions})
         t = time.perf_counter()
-        aug = augment_pdc(model, cfg.psi_value, v.integral, cfg.variant_integral_gain(name))
+        aug, names = _augmented(cfg, model, v, cfg.variant_integral_gain(name))
         # a unit's later variants are centres started from its first one's solution
         twin = res.controllers.get(unit.variants[0]) if name != unit.variants[0] else None
         regions = [unit.region or cfg.region.target, *unit.looser]
@@ -350,10 +376,17 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
                     cfg.weights,
                     region,
                     cfg.solver,
-                    model.names,
+                    names,
                     start=twin,
                     region_verdicts=verdicts,
                 )
+                if v.ts_form == "descriptor":
+                    dm = _descriptor_model(model.dyn.config, cfg)
+                    res.controllers[name] = dataclasses.replace(
+                        res.controllers[name],
+                        ts_form="descriptor",
+                        descriptor_bounds=np.array([dm.lower, dm.upper]),
+                    )
                 break
             except (InfeasibleError, NumericalError) as exc:
                 if k == len(regions) - 1:
@@ -472,15 +505,16 @@ def _strip_searches(
     hint: str | None = None  # what a failure says of the model: computed once, when needed
     target = setting.target_for(model.dyn.joint_inertias())
 
-    def search(v: PDCVariant, aug, gain: float, limit: float) -> RegionSearch:
+    def search(v: PDCVariant, aug, gain: float, limit: float, rule_names) -> RegionSearch:
         key = np.asarray(aug.A).tobytes() + np.asarray(aug.B).tobytes()
-        key += repr((v.conditions, v.lyapunov_premises, limit)).encode()
+        key += repr((v.conditions, v.lyapunov_premises, v.ts_form, limit)).encode()
         if key not in searches:
-            probe = strip_probe(aug, cfg.weights, setting.alpha, cfg.solver, model.names, v)
+            probe = strip_probe(aug, cfg.weights, setting.alpha, cfg.solver, rule_names, v)
             kind = f"κ = {gain:g}" if v.integral else "no integral states"
+            form = "" if v.ts_form == "standard" else ", descriptor form"
             searches[key] = bisect_region(
                 probe,
-                design=f"pdc ({kind}, {v.conditions})",
+                design=f"pdc ({kind}, {v.conditions}{form})",
                 parameter="beta",
                 target=target,
                 limit=limit,
@@ -497,8 +531,8 @@ def _strip_searches(
         if v is None or not v.strip:
             continue
         gain = cfg.variant_integral_gain(name)
-        aug = augment_pdc(model, cfg.psi_value, v.integral, gain)
-        best = search(v, aug, gain, setting.beta_min)
+        aug, rule_names = _augmented(cfg, model, v, gain)
+        best = search(v, aug, gain, setting.beta_min, rule_names)
         tried, chosen_set = [best], v.conditions
         # the condition-set ladder: a less conservative set only where the previous one
         # missed the target, searched only above what it reached
@@ -510,7 +544,9 @@ def _strip_searches(
             floor = setting.beta_min if best.chosen is None else best.chosen + setting.tol
             if floor > target:
                 break
-            nxt = search(v.model_copy(update={"conditions": conditions}), aug, gain, floor)
+            nxt = search(
+                v.model_copy(update={"conditions": conditions}), aug, gain, floor, rule_names
+            )
             tried.append(nxt)
             if nxt.chosen is not None and (best.chosen is None or nxt.chosen > best.chosen):
                 best, chosen_set = nxt, conditions
@@ -741,6 +777,8 @@ def design_summary(res: SynthesisResult) -> dict:
             else {"alpha": d.region.alpha, "beta": d.region.beta},
             "integral": d.integral,
             "conditions": d.conditions,
+            "ts_form": d.ts_form,
+            "n_rules": int(d.K.shape[0]),
             "lyapunov_premises": d.lyapunov_premises,
             "n_states": int(d.K.shape[2]),
             "solver": d.info.solver,

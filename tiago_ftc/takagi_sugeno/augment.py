@@ -11,6 +11,7 @@ from tiago_ftc.takagi_sugeno.model import TSModel
 __all__ = [
     "AugmentedModel",
     "augment_pdc",
+    "augment_descriptor",
     "ruio_fault_directions",
     "pi_observer_model",
     "POSITION_SELECT",
@@ -37,6 +38,9 @@ class AugmentedModel:
     joints : tuple of int
         Which joints' Bryson weights the states stand for (``(0, 1)`` for the head; a one-joint
         bench uses the weights of the joint it reproduces).
+    E : (n_rules, n_x, n_x) ndarray or None
+        The descriptor form's left-hand matrices (``E_i ξ⁺ = A_i ξ + B u``,
+        :func:`augment_descriptor`); None for the standard form (E = I).
     """
 
     A: np.ndarray
@@ -45,6 +49,7 @@ class AugmentedModel:
     integral: bool
     integral_gain: float = 1.0
     joints: tuple[int, ...] = (0, 1)
+    E: np.ndarray | None = None  # (n_rules, n_x, n_x): the descriptor form, E_i ξ⁺ = A_i ξ + B u
 
     @property
     def n_x(self) -> int:
@@ -110,6 +115,70 @@ def augment_pdc(
         state_names=names,
         integral=integral,
         integral_gain=integral_gain if integral else 1.0,
+    )
+
+
+def augment_descriptor(
+    model, psi: float, integral: bool = True, integral_gain: float = 1.0
+) -> AugmentedModel:
+    """The descriptor form of :func:`augment_pdc`: ``Ẽ_i ξ⁺ = Ã_i ξ + B̃ u`` (docs/synthesis.md).
+
+    With the descriptor vertices ``E_i = blkdiag(M_i, I)``, ``A_i``, ``B = [[Ts I], [0]]`` of
+    :func:`~tiago_ftc.takagi_sugeno.descriptor.build_descriptor_model`:
+
+        Ẽ_i = blkdiag(I, D E_i, I),
+        Ã_i = [[I, κ C_des, 0], [0, D A_i, D B], [0, 0, (1 − ψ Ts) I]],   B̃ = [0; 0; ψ Ts I],
+
+    ``D = blkdiag(M̄⁻¹, I)`` with M̄ the mean of the vertices' mass matrices (a row scaling: the
+    same model, better conditioned).
+
+    Parameters
+    ----------
+    model : DescriptorModel
+    psi, integral, integral_gain
+        As :func:`augment_pdc`.
+    """
+    ts = model.ts
+    a_f = 1.0 - psi * ts
+    if not -1.0 < a_f < 1.0 + 1e-12:
+        raise ValueError(f"Apkarian filter pole 1 - psi*ts = {a_f} is not stable")
+    n_i = 2 if integral else 0
+    n = n_i + 4 + 2
+    A = np.zeros((model.n_rules, n, n))
+    E = np.zeros((model.n_rules, n, n))
+    # The velocity rows divided by the mean vertex mass matrix: a row scaling D (D E ξ⁺ =
+    # D A ξ + D B u) leaves every condition congruent to itself, but E's velocity block is then
+    # near I rather than at the scale of the inertias (1e-4 kg·m² on a small head), which the
+    # interior-point solver needs.
+    D = np.linalg.inv(model.E[:, :2, :2].mean(axis=0))
+    rows = np.eye(4)
+    rows[:2, :2] = D
+    for i in range(model.n_rules):
+        E[i] = np.eye(n)
+        E[i, n_i : n_i + 4, n_i : n_i + 4] = rows @ model.E[i]
+        if integral:
+            A[i, :2, :2] = np.eye(2)
+            A[i, :2, 2:6] = integral_gain * POSITION_SELECT
+        A[i, n_i : n_i + 4, n_i : n_i + 4] = rows @ model.A[i]
+        A[i, n_i : n_i + 4, n_i + 4 :] = rows @ model.B
+        A[i, n_i + 4 :, n_i + 4 :] = a_f * np.eye(2)
+    B = np.zeros((n, 2))
+    B[n_i + 4 :, :] = psi * ts * np.eye(2)
+    names = (["xI1", "xI2"] if integral else []) + [
+        "dtheta1",
+        "dtheta2",
+        "theta1",
+        "theta2",
+        "tau1",
+        "tau2",
+    ]
+    return AugmentedModel(
+        A=A,
+        B=B,
+        state_names=names,
+        integral=integral,
+        integral_gain=integral_gain if integral else 1.0,
+        E=E,
     )
 
 
