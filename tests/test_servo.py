@@ -271,3 +271,35 @@ def test_friction_scale_on_a_scenario_without_servo_exits_2_before_any_work(tmp_
     assert res.exit_code == 2, res.output
     assert "dimensions" in res.output and "hardware.actuator" in res.output
     assert not out.exists()
+
+
+def test_a_servo_model_goes_only_on_a_robot_that_names_one(tmp_path):
+    """A robot file says which servo model its joints have (``servo:``); a scenario that puts
+    one (hardware.actuator) on a robot that names none is refused before any work (exit 2,
+    naming the key), never run with a silent MX-64; the TIAGo heads name theirs."""
+    from typer.testing import CliRunner
+
+    from tiago_ftc.cli.app import app
+    from tiago_ftc.config.loader import default_config_path, load_robot
+    from tiago_ftc.config.names import load_scenario
+    from tiago_ftc.errors import ConfigError
+    from tiago_ftc.sim.run import check_servo_substeps
+
+    heads = default_config_path("robot", "tiago_head").parent / "heads"
+    assert load_robot(default_config_path("robot", "tiago_head")).servo == "mx64_true"
+    assert load_robot(heads / "tiago.yaml").servo == "mx64_true"
+    pr2 = load_robot(heads / "pr2.yaml")
+    assert pr2.servo is None
+    hw = load_scenario("mass-on-top-hw")
+    with pytest.raises(ConfigError, match="names none") as exc:
+        check_servo_substeps(hw, pr2, 0.01)
+    assert exc.value.key_path == "scenario[mass-on-top-hw].hardware.actuator"
+    check_servo_substeps(load_scenario("mass-on-top"), pr2, 0.01)  # no servo asked: fine
+    out = tmp_path / "out"
+    res = CliRunner().invoke(
+        app,
+        ["simulate", "--robot", str(heads / "pr2.yaml"), "--scenario", "mass-on-top-hw",
+         "--controller", "complete-pio", "--duration", "0.5", "--out", str(out)],
+    )  # fmt: skip
+    assert res.exit_code == 2 and "servo" in res.output
+    assert not (out / "synthesis").exists()  # before any work

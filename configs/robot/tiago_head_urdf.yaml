@@ -5,3 +5,4 @@ name: tiago_head_urdf
 urdf:
   path: tiago_head_urdf.urdf       # relative to this file
   joints: [head_1_joint, head_2_joint]   # pan, tilt
+servo: mx64_true                   # the TIAGo head's Dynamixel MX-64s (thesis ch. 8; docs/actuator.md)

@@ -203,6 +203,12 @@ class RobotConfig(StrictModel):
     source: str | None = Field(
         None, description="where the robot came from (a URDF path and its head joints)"
     )
+    servo: str | None = Field(
+        None,
+        description="the servo model its joints are driven by (a shipped actuator such as "
+        "mx64_true, docs/actuator.md): a scenario with a hardware.actuator needs one; None: the "
+        "robot has no servo model, and no servo is put on it silently",
+    )
 
     @property
     def torque_limits(self) -> np.ndarray:

@@ -52,6 +52,7 @@ class UrdfRobotFile(StrictModel):
     name: str | None = None
     urdf: UrdfSource
     torque_limit: float | tuple[float, float] | None = None
+    servo: str | None = None  # the servo model of its joints (RobotConfig.servo)
     limits: tuple[JointLimits, JointLimits] | None = None
     fault_point: FaultPoint | None = None
     fault_axis: str | None = None
@@ -472,6 +473,8 @@ def load_urdf_robot(
         data["fault_point"] = ov.fault_point.model_dump()
     if ov.fault_axis is not None:
         data["fault_axis"] = ov.fault_axis
+    if ov.servo is not None:
+        data["servo"] = ov.servo
     try:
         return RobotConfig.model_validate(data)
     except ValidationError as exc:

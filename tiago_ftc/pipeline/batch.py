@@ -433,6 +433,7 @@ def simulate_runs(
     """
     variants = required_variants(synthesis, controllers)
     check_reference(scenario, plant or robot, synthesis.ts, duration)  # before anything is written
+    check_servo_substeps(scenario, plant or robot, synthesis.ts)
     stored = ensure_synthesis(robot=robot, synthesis=synthesis, variants=variants, out=out)
     # a failed design refuses only the controllers that need it, by name
     refused = refused_controllers(stored.result, controllers)

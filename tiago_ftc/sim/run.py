@@ -498,8 +498,9 @@ def check_reference(
 def check_servo_substeps(
     scenario: ScenarioConfig, robot: RobotConfig, ts: float, file: str | None = None
 ) -> None:
-    """Refuse, before any work, a servo friction too stiff for the scenario's RK4 sub-steps on
-    this robot (the loop builder would refuse it later, after the synthesis).
+    """Refuse, before any work, a servo model on a robot that has none (``RobotConfig.servo``),
+    and a servo friction too stiff for the scenario's RK4 sub-steps on this robot (the loop
+    builder would refuse it later, after the synthesis).
 
     Raises
     ------
@@ -509,6 +510,16 @@ def check_servo_substeps(
     hw = scenario.hardware
     if hw is None or hw.actuator is None:
         return
+    if robot.servo is None:
+        raise ConfigError(
+            f"scenario {scenario.name!r} puts a servo model (hardware.actuator) on robot "
+            f"{robot.name!r}, whose robot file names none: a servo's friction and torque map "
+            "belong to the robot that has it. Set servo: in the robot file to the model its "
+            "joints have (mx64_true: the TIAGo head's Dynamixel MX-64), or use a scenario without "
+            "hardware.actuator",
+            file=file,
+            key_path=f"scenario[{scenario.name}].hardware.actuator",
+        )
     try:
         check_servo_stiffness(hw, HeadDynamics.from_config(robot), ts, scenario.substeps)
     except ConfigError as exc:
