@@ -221,11 +221,55 @@ class OrientationProfile(StrictModel):
     omega: float = 0.0
 
 
+class PayloadConfig(StrictModel):
+    """A load that is a body (docs/simulation.md, "MuJoCo plant"): put on the head at ``t_on``,
+    welded to the fault link at its pose, taken off at ``t_off``. MuJoCo plant only."""
+
+    shape: Literal["box", "cylinder"] = "box"
+    mass: PositiveFloat = Field(description="kg")
+    size: tuple[PositiveFloat, ...] = Field(
+        description="m: a box's three edge lengths, a cylinder's radius and length"
+    )
+    pos: tuple[float, float, float] = Field(
+        description="its centre in the fault link's frame (the tilt link's), m"
+    )
+    rpy_deg: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="orientation there")
+    t_on: NonNegativeFloat = Field(
+        description="s: put on (welded at its pose, at rest on the head)"
+    )
+    t_off: PositiveFloat | None = Field(None, description="s: taken off; None: stays")
+    attach: Literal["weld"] = Field(
+        "weld", description="weld: fixed to the link (a load that rests and may slide: not yet)"
+    )
+
+    @model_validator(mode="after")
+    def _sizes(self) -> PayloadConfig:
+        want = 3 if self.shape == "box" else 2
+        if len(self.size) != want:
+            raise ValueError(f"a {self.shape} has {want} sizes, got {len(self.size)}")
+        if self.t_off is not None and self.t_off <= self.t_on:
+            raise ValueError(f"t_off {self.t_off} is not after t_on {self.t_on}")
+        return self
+
+
 class FaultConfig(StrictModel):
-    """External force at COG2 (docs/model.md)."""
+    """External force at COG2 (docs/model.md), and loads that are bodies (MuJoCo plant)."""
 
     magnitude: MagnitudeProfile = MagnitudeProfile()
     orientation: OrientationProfile = OrientationProfile()
+    payloads: list[PayloadConfig] = Field(
+        default_factory=list, description="bodies put on the head (plant.engine: mujoco)"
+    )
+
+
+class PlantConfig(StrictModel):
+    """What simulates the head: the project's compiled CasADi plant, or MuJoCo."""
+
+    engine: Literal["casadi", "mujoco"] = Field(
+        "casadi",
+        description="casadi: the compiled loop (the default); mujoco: a MuJoCo model of the same "
+        "robot, 1 ms steps, payload bodies (docs/simulation.md)",
+    )
 
 
 class NoiseConfig(StrictModel):
@@ -360,3 +404,17 @@ class ScenarioConfig(StrictModel):
         default_factory=lambda: ["complete", "complete-pio", "no-integral", "pid"],
         description="what '--controller all' means for this scenario",
     )
+    plant: PlantConfig = PlantConfig()
+
+    @model_validator(mode="after")
+    def _payloads_need_mujoco(self) -> ScenarioConfig:
+        if self.fault.payloads and self.plant.engine != "mujoco":
+            raise ValueError(
+                "fault.payloads are bodies: they need plant: {engine: mujoco} (the compiled "
+                "plant models a fault as a force)"
+            )
+        if self.plant.engine == "mujoco" and self.hardware is not None:
+            raise ValueError(
+                "the MuJoCo plant runs the ideal loop: drop hardware, or use engine: casadi"
+            )
+        return self

@@ -83,6 +83,7 @@ class ControllerFunction:
     n_state: int
     n_rules: int
     ts: float
+    state_layout: tuple[tuple[str, int], ...] = ()  # named parts of s, in order
 
 
 @dataclass(frozen=True)
@@ -261,7 +262,7 @@ def controller_function(block: ControllerBlock) -> ControllerFunction:
         ["s", "y", "ref"],
         ["s_next", "tau", "f_hat", "dtheta1_hat", "h", "x_hat"],
     )
-    return ControllerFunction(fn, block.n_state, out["h"].shape[0], block.ts)
+    return ControllerFunction(fn, block.n_state, out["h"].shape[0], block.ts, block.state)
 
 
 class Controller:
@@ -279,6 +280,17 @@ class Controller:
         self._fn = fn
         self.n_state = fn.n_state
         self.ts = fn.ts
+        # Evaluated through CasADi's function buffer on arrays bound once: a call with NumPy
+        # arguments converts every input and output to DM (about 0.2 ms a sample on this
+        # machine, more than the evaluation itself); the buffer's costs about 1 µs.
+        step = fn.step
+        self._args = [np.zeros(step.nnz_in(i)) for i in range(step.n_in())]
+        self._res = [np.zeros(step.nnz_out(i)) for i in range(step.n_out())]
+        self._buffer, self._eval = step.buffer()
+        for i, a in enumerate(self._args):
+            self._buffer.set_arg(i, memoryview(a))
+        for i, r in enumerate(self._res):
+            self._buffer.set_res(i, memoryview(r))
         self.reset()
 
     @classmethod
@@ -316,6 +328,15 @@ class Controller:
         """
         return ExportedController(directory)
 
+    def state_part(self, name: str) -> np.ndarray:
+        """One named part of the controller's state now (``xI``, ``tauf``, ``observer`` …)."""
+        k = 0
+        for part, n in self._fn.state_layout:
+            if part == name:
+                return self._s[k : k + n].copy()
+            k += n
+        raise KeyError(name)
+
     def reset(self) -> None:
         """Observer, filter, integral and estimator states to zero."""
         self._s = np.zeros(self.n_state)
@@ -340,12 +361,17 @@ class Controller:
         f_hat : (2,) ndarray
             Fault-torque estimate, N·m.
         """
-        out = self._fn.step(self._s, np.asarray(y, float), np.asarray(ref, float))
-        self._s = np.asarray(out[0]).ravel()
-        self.dtheta1_hat = float(out[3])
-        self.h = np.asarray(out[4]).ravel()  # the rule memberships of this sample
-        self.x_hat = np.asarray(out[5]).ravel()  # the observer's [θ̇1, θ̇2, θ1, θ2]
-        return np.asarray(out[1]).ravel(), np.asarray(out[2]).ravel()
+        s_in, y_in, ref_in = self._args
+        s_in[:] = self._s
+        y_in[:] = y
+        ref_in[:] = ref
+        self._eval()
+        s_next, tau, f_hat, dth1, h, x_hat = self._res
+        self._s = s_next.copy()
+        self.dtheta1_hat = float(dth1[0])
+        self.h = h.copy()  # the rule memberships of this sample
+        self.x_hat = x_hat.copy()  # the observer's [θ̇1, θ̇2, θ1, θ2]
+        return tau.copy(), f_hat.copy()
 
 
 class ExportedController(Controller):

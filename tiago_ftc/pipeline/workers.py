@@ -86,6 +86,14 @@ class RunTask:
 
 def run_task(task: RunTask) -> dict:
     """Simulate and store one run; returns its summary (``simulate --json`` keys)."""
+    if task.scenario.plant.engine == "mujoco":
+        from tiago_ftc.sim.mujoco_plant import run_on_mujoco
+
+        res = run_on_mujoco(task.spec, task.scenario, seed=task.seed, duration=task.duration)
+        rec, trace, side = write_run(
+            task.out, task.experiment, res, task.resolved, task.trace_format
+        )
+        return rec.summary(str(trace), str(side), skipped=False)
     loop = build_loop(task.spec, task.backend)
     res = simulate(
         loop,

@@ -1,0 +1,123 @@
+"""The MuJoCo plant (docs/simulation.md, "MuJoCo plant"): the same head as the compiled plant,
+loads that are bodies, their torque on the joints."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from pydantic import ValidationError
+from typer.testing import CliRunner
+
+from tiago_ftc.cli.app import app
+from tiago_ftc.config.names import load_controller, load_scenario
+from tiago_ftc.config.scenario import ScenarioConfig
+from tiago_ftc.control.controller import Controller
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.pipeline.batch import simulate_one
+from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+
+pytest.importorskip("mujoco", reason="the mujoco extra (make test installs it)")
+
+from tiago_ftc.sim.mujoco_plant import simulate_mujoco  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def designs(robot_cfg, synth_cfg, tmp_path_factory):
+    out = tmp_path_factory.mktemp("mj")
+    return ensure_synthesis(
+        robot=robot_cfg, synthesis=synth_cfg, variants=["weighted-bryson"], out=out
+    ).result
+
+
+def _scenario(base: str, **changes) -> ScenarioConfig:
+    d = load_scenario(base).model_dump()
+    for key, value in changes.items():
+        d[key] = value
+    return ScenarioConfig.model_validate(d)
+
+
+def test_without_a_load_mujoco_is_the_compiled_plant(designs, robot_cfg, synth_cfg):
+    """The same controller on both plants, 60 s of the thesis's reference scaled inside the
+    limits and no fault: the trajectories agree to 1e-6 rad (both RK4: MuJoCo at 1 ms, the
+    compiled plant at Ts/6), so the MuJoCo model has the robot's frames, masses and inertias."""
+    ctrl = load_controller("complete-pio")
+    ref = load_scenario("no-fault").model_dump()["reference"] | {"fit_to_limits": 0.8}
+    scen = _scenario("no-fault", reference=ref)
+    compiled = simulate_one(
+        robot=robot_cfg, synthesis=synth_cfg, scenario=scen, controller=ctrl, designs=designs
+    ).data
+    c = Controller.from_synthesis(ctrl, robot=robot_cfg, designs=designs, psi=synth_cfg.psi_value)
+    data, _ = simulate_mujoco(robot=robot_cfg, controller=c, scenario=scen, ts=synth_cfg.ts)
+    assert len(data) == len(compiled) == 6000
+    for col in ("theta1", "theta2"):
+        assert np.abs(data[col] - compiled[col]).max() < 1e-6, col
+    assert np.abs(data.dtheta1 - compiled.dtheta1).max() < 1e-5
+
+
+def test_a_welded_payload_exerts_its_weight_on_a_still_head(designs, robot_cfg, synth_cfg):
+    """A 0.5 kg box welded at COG2 on a head held at a pose: once still, the torque the load
+    exerts on the tilt joint (MuJoCo's weld constraint forces on the head's DOFs) is its weight
+    times the lever arm, JᵀF of the compiled model's fault Jacobian with F = (0, 0, −m g) at
+    COG2 (a hand computation by another code path)."""
+    pose = (10.0, 20.0)
+    scen = _scenario(
+        "step",
+        name="hold",
+        duration=8.0,
+        initial_position_deg=pose,
+        reference={"kind": "step", "step": [{"from_deg": p, "to_deg": p} for p in pose]},
+        fault={"payloads": [{"mass": 0.5, "size": [0.05] * 3, "pos": [0.098, 0, 0], "t_on": 1.0}]},
+        plant={"engine": "mujoco"},
+    )
+    c = Controller.from_synthesis(
+        load_controller("complete-pio"), robot=robot_cfg, designs=designs, psi=synth_cfg.psi_value
+    )
+    data, _ = simulate_mujoco(robot=robot_cfg, controller=c, scenario=scen, ts=synth_cfg.ts)
+    last = data.iloc[-1]
+    assert abs(last.dtheta2) < 1e-4 and abs(last.theta2 - np.deg2rad(pose[1])) < 1e-3
+    dyn = HeadDynamics.from_config(robot_cfg)
+    _, fault = dyn.plant
+    q = np.array([last.theta1, last.theta2])
+    want = np.asarray(fault(q, [0.0, 0.0, -0.5 * 9.8], [0.0, 0.0, 0.0])).ravel()
+    assert last.f2 == pytest.approx(want[1], rel=0.01)
+    assert data.f2[data.t < 1.0].abs().max() == 0.0  # nothing before it is put on
+    assert last.f2_hat == pytest.approx(last.f2, rel=0.05)  # and the PI observer sees it
+
+
+def test_payload_scenarios_run_from_the_command_line(tmp_path):
+    """mass-on-top-body through ``simulate``: stored as a run (backend mujoco), the tilt tracked
+    within the thesis's complete scheme under its point force and f̂2 within 10 % of the torque
+    MuJoCo reports."""
+    out = tmp_path / "out"
+    res = CliRunner().invoke(
+        app,
+        ["simulate", "--scenario", "mass-on-top-body", "--controller", "complete-pio", "--out",
+         str(out), "--json"],
+    )  # fmt: skip
+    assert res.exit_code == 0, res.output
+    import json
+
+    from tiago_ftc.evaluate.metrics import trace_metrics
+    from tiago_ftc.pipeline.run_store import read_trace
+
+    run = json.loads(res.stdout)["runs"][0]
+    assert json.loads(Path(run["csv"]).with_suffix(".json").read_text())["backend"] == "mujoco"
+    m = trace_metrics(read_trace(run["csv"]))
+    assert m["mse_theta1_deg2"] <= 0.2672 and m["mse_theta2_deg2"] <= 3.3504
+    assert m["f2_mean_pct"] <= 10.0
+
+
+def test_what_the_mujoco_plant_needs_is_checked():
+    with pytest.raises(ValidationError, match="need plant"):
+        _scenario(
+            "mass-on-top",
+            fault={"payloads": [{"mass": 0.5, "size": [0.05] * 3, "pos": [0, 0, 0], "t_on": 1}]},
+        )
+    with pytest.raises(ValidationError, match="has 3 sizes"):
+        _scenario(
+            "mass-on-top",
+            fault={"payloads": [{"mass": 0.5, "size": [0.05], "pos": [0, 0, 0], "t_on": 1}]},
+            plant={"engine": "mujoco"},
+        )

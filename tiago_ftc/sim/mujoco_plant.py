@@ -1,0 +1,428 @@
+"""The head in MuJoCo: the same robot description as the compiled plant, loads that are bodies.
+
+The model is built with ``mujoco.MjSpec`` from the robot's :class:`~tiago_ftc.model.chain.Chain`
+(the thesis YAML or a URDF, the frames the symbolic dynamics use): one body per joint at the
+joint's fixed transform, a hinge about its axis with the operating limits as its range, the
+link's mass, COM and full inertia, a motor actuator per joint; the base is fixed, there are no
+contacts, no armature, damping or friction, gravity is the robot's. MuJoCo integrates with RK4
+at 1 ms; the controller steps every Ts with its torque held in between (docs/simulation.md,
+"MuJoCo plant").
+
+A point-force fault (``fault.magnitude``) is applied at the robot's fault point as MuJoCo's
+``mj_applyFT`` at every 1 ms step. A payload (``fault.payloads``) is a free body welded to the
+world far from the head until its ``t_on``; then it is put at its pose on the fault link with
+the link's velocity and welded to it, and at ``t_off`` welded back. The **true fault torque**
+``f`` is what the loads exert on the head's joints: the weld constraints' forces projected on
+the head's two DOFs, plus the point force's ``Jᵀ F``, at the start of each sample.
+
+``mujoco`` is an optional dependency (the ``mujoco`` extra, installed by ``make test``); this
+module imports it when a model is built.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from tiago_ftc.config.models import RobotConfig
+from tiago_ftc.config.scenario import ScenarioConfig
+from tiago_ftc.errors import ConfigError
+from tiago_ftc.model.chain import Chain, rpy_matrix
+from tiago_ftc.model.dynamics import force_vector
+from tiago_ftc.sim.scenario import fault_angle, fault_magnitude, initial_position, reference
+
+__all__ = ["MUJOCO_DT", "MujocoHead", "build_head", "simulate_mujoco"]
+
+#: MuJoCo's step, s: the controller's torque is held over Ts / MUJOCO_DT steps.
+MUJOCO_DT = 1e-3
+#: Where a payload waits before it is put on, and after it is taken off (m, world frame).
+_PARKED = np.array([10.0, 10.0, 10.0])
+
+
+def _mujoco():
+    try:
+        import mujoco
+    except ImportError:  # an optional extra: say how to get it
+        raise ConfigError(
+            "plant.engine 'mujoco' needs the mujoco package: pip install 'tiago-ftc[mujoco]' "
+            "(make test installs it)",
+            key_path="plant.engine",
+        ) from None
+    return mujoco
+
+
+@dataclass
+class MujocoHead:
+    """A compiled MuJoCo model of the head and the indices the loop uses.
+
+    Attributes
+    ----------
+    model, data : mujoco.MjModel, mujoco.MjData
+    head_dofs : (2,) int ndarray
+        The head joints' DOF (and qpos) addresses.
+    fault_body : int
+        Body the fault point and the payloads are on.
+    payloads : list of dict
+        Per payload: its body, free joint's qpos/qvel addresses, its park and link welds.
+    """
+
+    model: object
+    data: object
+    head_dofs: np.ndarray
+    fault_body: int
+    payloads: list
+
+
+def _quat(R: np.ndarray) -> np.ndarray:
+    mujoco = _mujoco()
+    q = np.zeros(4)
+    mujoco.mju_mat2Quat(q, np.ascontiguousarray(R, float).ravel())
+    return q
+
+
+def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> MujocoHead:
+    """The MuJoCo model of ``robot`` (module docstring), with ``scenario``'s payload bodies."""
+    mujoco = _mujoco()
+    ch = Chain.from_config(robot)
+    spec = mujoco.MjSpec()
+    spec.modelname = robot.name
+    spec.option.timestep = MUJOCO_DT
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_RK4
+    spec.option.gravity = ch.gravity
+    parent = spec.worldbody
+    names = []
+    for i in range(ch.n):
+        body = parent.add_body(
+            name=f"link{i + 1}", pos=ch.frame_pos[i], quat=_quat(ch.frame_rot[i])
+        )
+        I = ch.inertia[i]
+        body.explicitinertial = True
+        body.mass = float(ch.mass[i])
+        body.ipos = ch.com[i]
+        body.fullinertia = [I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]]
+        j = body.add_joint(
+            name=ch.names[i],
+            type=mujoco.mjtJoint.mjJNT_HINGE,
+            axis=ch.axis[i],
+            range=[ch.q_min[i], ch.q_max[i]],
+        )
+        j.limited = mujoco.mjtLimited.mjLIMITED_FALSE  # the operating limits are judged, not stops
+        spec.add_actuator(
+            name=f"motor{i + 1}",
+            target=ch.names[i],
+            trntype=mujoco.mjtTrn.mjTRN_JOINT,
+            gainprm=[1.0] + [0.0] * 9,
+        )
+        names.append(body.name)
+        parent = body
+    fault_link = names[ch.fault_link]
+    loads = []
+    for k, p in enumerate(scenario.fault.payloads if scenario is not None else []):
+        body = spec.worldbody.add_body(name=f"payload{k}", pos=_PARKED + k)
+        body.add_freejoint(name=f"payload{k}_free")
+        body.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_BOX if p.shape == "box" else mujoco.mjtGeom.mjGEOM_CYLINDER,
+            size=[s / 2 for s in p.size] if p.shape == "box" else [p.size[0], p.size[1] / 2, 0],
+            mass=p.mass,
+            contype=0,
+            conaffinity=0,
+        )
+        park = spec.add_equality(
+            type=mujoco.mjtEq.mjEQ_WELD,
+            name1="world",
+            name2=body.name,
+            objtype=mujoco.mjtObj.mjOBJ_BODY,
+        )
+        park.data[0:3] = 0.0  # the anchor, in the payload's frame: its centre
+        park.data[3:6] = _PARKED + k
+        park.data[6:10] = [1, 0, 0, 0]
+        park.data[10] = 1.0
+        weld = spec.add_equality(
+            type=mujoco.mjtEq.mjEQ_WELD,
+            name1=fault_link,
+            name2=body.name,
+            objtype=mujoco.mjtObj.mjOBJ_BODY,
+            active=False,
+        )
+        weld.data[0:3] = 0.0
+        weld.data[3:6] = p.pos
+        weld.data[6:10] = _quat(rpy_matrix(np.deg2rad(p.rpy_deg)))
+        weld.data[10] = 1.0
+        loads.append({"config": p, "body": body.name, "park": k * 2, "weld": k * 2 + 1})
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    dofs = np.array([model.jnt_dofadr[model.joint(n).id] for n in ch.names[:2]])
+    for ld in loads:
+        b = model.body(ld["body"]).id
+        jnt = model.body_jntadr[b]
+        ld |= {"id": b, "qpos": model.jnt_qposadr[jnt], "qvel": model.jnt_dofadr[jnt]}
+    return MujocoHead(model, data, dofs, model.body(fault_link).id, loads)
+
+
+def _put_on(head: MujocoHead, ld: dict) -> None:
+    """Put a payload at its pose on the fault link, moving with it, and weld it there."""
+    mujoco = _mujoco()
+    m, d = head.model, head.data
+    mujoco.mj_kinematics(m, d)
+    mujoco.mj_comPos(m, d)
+    p = ld["config"]
+    R = d.xmat[head.fault_body].reshape(3, 3)
+    pos = d.xpos[head.fault_body] + R @ np.asarray(p.pos)
+    Rp = R @ rpy_matrix(np.deg2rad(p.rpy_deg))
+    vel = np.zeros(6)  # [ω; v] of the link, v at its COM (world frame)
+    mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, head.fault_body, vel, 0)
+    omega, v_com = vel[:3], vel[3:]
+    v = v_com + np.cross(omega, pos - d.xipos[head.fault_body])
+    d.qpos[ld["qpos"] : ld["qpos"] + 3] = pos
+    d.qpos[ld["qpos"] + 3 : ld["qpos"] + 7] = _quat(Rp)
+    d.qvel[ld["qvel"] : ld["qvel"] + 3] = v
+    d.qvel[ld["qvel"] + 3 : ld["qvel"] + 6] = Rp.T @ omega  # a free joint's ω is local
+    d.eq_active[ld["park"]] = 0
+    d.eq_active[ld["weld"]] = 1
+
+
+def _take_off(head: MujocoHead, ld: dict) -> None:
+    d = head.data
+    d.eq_active[ld["weld"]] = 0
+    d.eq_active[ld["park"]] = 1
+    d.qpos[ld["qpos"] : ld["qpos"] + 3] = _PARKED
+    d.qvel[ld["qvel"] : ld["qvel"] + 6] = 0.0
+
+
+def _weld_torque(head: MujocoHead) -> np.ndarray:
+    """The torque the active payload welds exert on the head's joints (their constraint forces
+    projected on the head's DOFs), N·m."""
+    mujoco = _mujoco()
+    m, d = head.model, head.data
+    out = np.zeros(2)
+    if not head.payloads or d.nefc == 0:
+        return out
+    rows = np.flatnonzero(d.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+    welds = {ld["weld"] for ld in head.payloads}
+    rows = [r for r in rows if d.efc_id[r] in welds and d.eq_active[d.efc_id[r]]]
+    if not rows:
+        return out
+    J = d.efc_J.reshape(d.nefc, m.nv)[rows][:, head.head_dofs]
+    return J.T @ d.efc_force[rows]
+
+
+def simulate_mujoco(
+    *,
+    robot: RobotConfig,
+    controller,
+    scenario: ScenarioConfig,
+    ts: float,
+    duration: float | None = None,
+    seed: int = 0,
+) -> tuple[pd.DataFrame, float]:
+    """One closed-loop run of ``controller`` on the MuJoCo head.
+
+    Parameters
+    ----------
+    robot : RobotConfig
+        The robot simulated (its fault point and limits).
+    controller : Controller
+        The same compiled controller as ``hardware run`` and ``export`` (``step(y, ref)``),
+        reset here.
+    scenario : ScenarioConfig
+        Reference, point-force fault, payloads and noise (on y = [θ̇2, θ1, θ2]).
+    ts : float
+        The controller's sample time, s (a multiple of 1 ms).
+    duration : float, optional
+        Override of ``scenario.duration``, s.
+    seed : int
+        Seed of the measurement noise (unless the scenario fixes its own).
+
+    Returns
+    -------
+    data : pandas.DataFrame
+        The run's trace: t, positions, velocities, references, θ̂̇1, applied torques, true and
+        estimated fault torques, memberships (``h*``) and the observer's state (``xhat*``).
+    wall_s : float
+        Wall time of the loop, s.
+    """
+    mujoco = _mujoco()
+    n_sub = round(ts / MUJOCO_DT)
+    if n_sub < 1 or abs(n_sub * MUJOCO_DT - ts) > 1e-12:
+        raise ConfigError(f"the sample time {ts} s is no multiple of MuJoCo's 1 ms step")
+    head = build_head(robot, scenario)
+    m, d = head.model, head.data
+    ch = Chain.from_config(robot)
+    T = scenario.duration if duration is None else duration
+    n = int(round(T / ts))
+    t = np.arange(n) * ts
+    th_des, dth_des = reference(scenario, t, robot)
+    t_fine = np.arange(n * n_sub) * MUJOCO_DT
+    mag = fault_magnitude(scenario.fault.magnitude, t_fine, float(np.linalg.norm(ch.gravity)))
+    phi = fault_angle(scenario.fault, t_fine)
+    F = np.array(force_vector(mag, phi, ch.fault_axis)).T  # (n·n_sub, 3), base = world frame
+    rng = np.random.default_rng(scenario.noise.seed if scenario.noise.seed is not None else seed)
+    sigma = np.asarray(scenario.noise.sigma)
+    noise = rng.standard_normal((n, 3)) * sigma
+    d.qpos[head.head_dofs] = initial_position(scenario)
+    d.qvel[head.head_dofs] = scenario.initial_velocity
+    mujoco.mj_forward(m, d)
+    controller.reset()
+    rows = np.zeros((n, 14))
+    f_hats = np.zeros((n, 2))
+    h_log, xhat_log = [], []
+    parts = {k: np.zeros((n, 2)) for k in ("xI", "tauf", "tauf_next", "y_ctrl")}
+    ys = np.zeros((n, 3))
+    loads = [ld["config"] for ld in head.payloads]
+    events = sorted(
+        [(p.t_on, 0, k) for k, p in enumerate(loads)]
+        + [(p.t_off, 1, k) for k, p in enumerate(loads) if p.t_off is not None]
+    )
+    ev = 0
+    qfrc = np.zeros(m.nv)
+    J = np.zeros((3, m.nv))
+    t0 = time.perf_counter()
+    for k in range(n):
+        while ev < len(events) and events[ev][0] <= t[k] + 1e-12:
+            _, kind, j = events[ev]
+            (_put_on if kind == 0 else _take_off)(head, head.payloads[j])
+            mujoco.mj_forward(m, d)
+            ev += 1
+        q, qd = d.qpos[head.head_dofs].copy(), d.qvel[head.head_dofs].copy()
+        y = np.array([qd[1], q[0], q[1]]) + noise[k]
+        parts["xI"][k], parts["tauf"][k] = (
+            controller.state_part("xI"),
+            controller.state_part("tauf"),
+        )
+        ys[k] = y
+        tau, f_hat = controller.step(y, np.r_[th_des[k], dth_des[k]])
+        parts["tauf_next"][k] = controller.state_part("tauf")
+        d.ctrl[:2] = tau
+        f_true = np.zeros(2)
+        if not mag[k * n_sub : (k + 1) * n_sub].any():  # no point force: the steps in C
+            d.qfrc_applied[:] = 0.0
+            mujoco.mj_step(m, d)
+            f_true += _weld_torque(head)
+            if n_sub > 1:
+                mujoco.mj_step(m, d, nstep=n_sub - 1)
+        for s in range(n_sub if mag[k * n_sub : (k + 1) * n_sub].any() else 0):
+            i = k * n_sub + s
+            d.qfrc_applied[:] = 0.0
+            if mag[i] != 0.0:
+                point = (
+                    d.xpos[head.fault_body] + d.xmat[head.fault_body].reshape(3, 3) @ ch.fault_point
+                )
+                qfrc[:] = 0.0
+                mujoco.mj_applyFT(m, d, F[i], np.zeros(3), point, head.fault_body, qfrc)
+                d.qfrc_applied[:] = qfrc
+                if s == 0:
+                    mujoco.mj_jac(m, d, J, None, point, head.fault_body)
+                    f_true += J[:, head.head_dofs].T @ F[i]
+            mujoco.mj_step(m, d)
+            if s == 0:
+                f_true += _weld_torque(head)
+        rows[k] = [
+            t[k], q[0], q[1], qd[0], qd[1], th_des[k, 0], th_des[k, 1], dth_des[k, 0],
+            dth_des[k, 1], controller.dtheta1_hat, tau[0], tau[1], f_true[0], f_true[1],
+        ]  # fmt: skip
+        f_hats[k] = f_hat
+        h_log.append(controller.h.copy())
+        xhat_log.append(controller.x_hat.copy())
+    wall = time.perf_counter() - t0
+    cols = ["t", "theta1", "theta2", "dtheta1", "dtheta2", "theta1_des", "theta2_des"]
+    cols += ["dtheta1_des", "dtheta2_des", "dtheta1_hat", "tau1", "tau2", "f1", "f2"]
+    data = pd.DataFrame(rows, columns=cols)
+    data["f1_hat"], data["f2_hat"] = f_hats[:, 0], f_hats[:, 1]
+    H, X = np.array(h_log), np.array(xhat_log)
+    for j in range(H.shape[1]):
+        data[f"h{j + 1}"] = H[:, j]
+    for j in range(X.shape[1]):
+        data[f"xhat{j + 1}"] = X[:, j]
+    for j in (1, 2):
+        data[f"xI{j}"] = parts["xI"][:, j - 1]
+        data[f"tauf{j}"] = parts["tauf"][:, j - 1]
+        data[f"tauf_next{j}"] = parts["tauf_next"][:, j - 1]
+    data["force"] = mag[::n_sub]
+    data["phi"] = phi[::n_sub]
+    for j, name in enumerate(("y_dtheta2", "y_theta1", "y_theta2")):
+        data[name] = ys[:, j]
+    return data, wall
+
+
+def run_on_mujoco(spec, scenario: ScenarioConfig, *, seed: int = 0, duration: float | None = None):
+    """The run of ``spec``'s controller on the MuJoCo head of its plant robot: a
+    :class:`~tiago_ftc.sim.run.RunResult` like the compiled loop's, the limits judged on the
+    same premises (the TS model's, evaluated on the true state).
+
+    Parameters
+    ----------
+    spec : LoopSpec
+        The controller and its designs (what the compiled loop is built from).
+    """
+    import casadi as ca
+
+    from tiago_ftc.control.controller import Controller, controller_block, controller_function
+    from tiago_ftc.control.factory import scheduler_of
+    from tiago_ftc.sim.limits import run_limits
+    from tiago_ftc.sim.run import RunResult, divergence_bounds
+
+    t0 = time.perf_counter()
+    block = controller_block(
+        spec.controller,
+        robot=spec.robot,
+        ts_model=spec.ts_model,
+        pdc=spec.pdc,
+        observer=spec.observer,
+        psi=spec.psi,
+    )
+    ctrl = Controller(controller_function(block))
+    build = time.perf_counter() - t0
+    robot = spec.plant_robot
+    data, wall = simulate_mujoco(
+        robot=robot, controller=ctrl, scenario=scenario, ts=spec.ts_model.ts, duration=duration,
+        seed=seed,
+    )  # fmt: skip
+    q_max, v_max = divergence_bounds(robot)
+    state = data[["theta1", "theta2", "dtheta1", "dtheta2"]].to_numpy()
+    bad = ~np.all(np.isfinite(state), axis=1)
+    bad |= np.any(np.abs(np.rad2deg(state[:, :2])) > q_max, axis=1)
+    bad |= np.any(np.abs(state[:, 2:]) > v_max, axis=1)
+    k = int(np.flatnonzero(bad)[0]) if bad.any() else None
+    if k is not None:
+        data = data.iloc[: k + 1].reset_index(drop=True)
+    sched = scheduler_of(spec.ts_model)
+    x = ca.SX.sym("x", 4)
+    premises = ca.Function("z", [x], [sched.premises(x)]).map(len(data))
+    x_true = data[["dtheta1", "dtheta2", "theta1", "theta2"]].to_numpy()
+    z = np.asarray(premises(x_true.T)).T
+    # the controller's own premises (of its state: θ̂̇1 and the measurements), as the compiled
+    # loop logs them; the law's output from the filter's step (exact: the filter is linear)
+    x_ctrl = data[["dtheta1_hat", "y_dtheta2", "y_theta1", "y_theta2"]].to_numpy()
+    z_ctrl = np.asarray(premises(x_ctrl.T)).T
+    for j in range(z_ctrl.shape[1]):
+        data[f"z{j + 1}"] = z_ctrl[:, j]
+    a, b = 1.0 - spec.psi * spec.ts_model.ts, spec.psi * spec.ts_model.ts
+    for j in (1, 2):
+        nxt = data.pop(f"tauf_next{j}")
+        data[f"uf{j}"] = (
+            (nxt - a * data[f"tauf{j}"]) / b if spec.controller.law == "pdc" else data[f"tau{j}"]
+        )
+    limits = run_limits(
+        data,
+        robot=robot,
+        premise_values=z,
+        premise_lower=np.asarray(sched.lower),
+        premise_upper=np.asarray(sched.upper),
+        premise_names=sched.names,
+    )
+    return RunResult(
+        scenario=scenario.name,
+        controller=spec.controller.name,
+        data=data,
+        diverged=k is not None,
+        diverged_at=None if k is None else float(data.t.iloc[-1]),
+        wall_time_s=wall,
+        build_time_s=build,
+        steps=len(data),
+        seed=seed,
+        backend="mujoco",
+        limits=limits,
+    )
