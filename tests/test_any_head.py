@@ -352,7 +352,9 @@ def test_a_whole_robot_urdf_finds_its_head_joints_by_name(head, joints):
     tilt/pitch, nearest to each other in one chain, in the chain's order."""
     rob = load_robot(CONFIG_ROOT / "robot" / "heads" / f"{head}.urdf")
     assert rob.source.endswith(f"#{joints}")
-    assert rob == load_robot(CONFIG_ROOT / "robot" / "heads" / f"{head}.yaml").model_copy(
+    yml = load_robot(CONFIG_ROOT / "robot" / "heads" / f"{head}.yaml")
+    # the YAML may name the servo model (a URDF cannot): everything else is the URDF's
+    assert rob.model_copy(update={"servo": yml.servo}) == yml.model_copy(
         update={"name": rob.name, "source": rob.source}
     )
 

@@ -85,7 +85,10 @@ def test_tiago_urdf_head_is_the_published_one():
     peak = max(abs(dyn.gravity([0.0, v])[1]) for v in q2)
     assert peak == pytest.approx(0.712, abs=2e-3)
     assert abs(dyn.mass_matrix([0.0, 0.3])[0, 1]) > 1e-7  # products of inertia couple the joints
-    assert load_robot(TIAGO_YAML) == r.model_copy(update={"name": "tiago_head_urdf"})
+    # the YAML beside it names the servo its joints have, which a URDF cannot say
+    assert load_robot(TIAGO_YAML) == r.model_copy(
+        update={"name": "tiago_head_urdf", "servo": "mx64_true"}
+    )
 
 
 def test_lumping_matches_the_sum_of_the_parts():
