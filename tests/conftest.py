@@ -151,3 +151,55 @@ def pytest_unconfigure(config):
     if d:
         shutil.rmtree(d, ignore_errors=True)
         os.environ.pop("TIAGO_FTC_SYNTHESIS_CACHE", None)
+
+
+def assert_export_steps_as_casadi(tmp_path, variant: str, update: dict, controller: str) -> dict:
+    """Synthesise the thesis's weighted-bryson as ``variant`` with ``update`` (a condition set
+    or a model form), export ``complete-pio`` on it as ``controller``, build the C99 library
+    and check that it steps exactly as the CasADi controller over 200 random samples.
+    Returns the export's ``params.yaml`` parameters."""
+    import subprocess
+
+    import yaml
+    from typer.testing import CliRunner
+
+    from tiago_ftc.cli.app import app
+    from tiago_ftc.config.loader import default_config_path, load_config
+    from tiago_ftc.config.models import RobotConfig, SynthesisConfig
+    from tiago_ftc.config.names import load_controller
+    from tiago_ftc.control.controller import Controller, ExportedController
+    from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
+
+    synth = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
+    synth["variants"][variant] = synth["variants"]["weighted-bryson"] | update
+    (tmp_path / "synth.yaml").write_text(yaml.safe_dump(synth))
+    ctrl = yaml.safe_load(default_config_path("controllers", "complete-pio").read_text())
+    ctrl |= {"name": controller, "variant": variant}
+    (tmp_path / "ctrl.yaml").write_text(yaml.safe_dump(ctrl))
+    res, out = tmp_path / "res", tmp_path / "export"
+    cfg = ["--config", str(tmp_path / "synth.yaml")]
+    r = CliRunner().invoke(app, ["synthesize", *cfg, "--variant", variant, "--out", str(res)])
+    assert r.exit_code == 0, r.output
+    r = CliRunner().invoke(
+        app, ["export", "--controller", str(tmp_path / "ctrl.yaml"), *cfg, "--results",
+              str(res), "--out", str(out)],
+    )  # fmt: skip
+    assert r.exit_code == 0, r.output
+    b = subprocess.run(["make", "-C", str(out)], capture_output=True, text=True)
+    assert b.returncode == 0, b.stdout + b.stderr
+    robot = load_config(default_config_path("robot", "tiago_head"), RobotConfig)
+    syn = load_config(tmp_path / "synth.yaml", SynthesisConfig)
+    designs = ensure_synthesis(robot=robot, synthesis=syn, variants=[variant], out=res).result
+    py = Controller.from_synthesis(
+        load_controller(str(tmp_path / "ctrl.yaml")), robot=robot, designs=designs,
+        psi=syn.psi_value,
+    )  # fmt: skip
+    c = ExportedController(out)
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        y, ref = rng.normal(size=3) * 0.3, rng.normal(size=4) * 0.3
+        (tau_a, f_a), (tau_b, f_b) = py.step(y, ref), c.step(y, ref)
+        assert np.array_equal(tau_a, tau_b) and np.array_equal(f_a, f_b)
+    return yaml.safe_load((out / "params.yaml").read_text())["tiago_ftc_controller"][
+        "ros__parameters"
+    ]

@@ -266,51 +266,9 @@ def test_on_a_real_head_nonquadratic_verifies_a_strip_quadratic_is_certified_not
 def test_the_exported_c_carries_the_non_pdc_law(tmp_path):
     """``export`` of a nonquadratic controller: the C99 library (no heap, built with -Werror)
     steps exactly as the CasADi controller on random measurements."""
-    import subprocess
+    from conftest import assert_export_steps_as_casadi
 
-    import yaml
-    from typer.testing import CliRunner
-
-    from tiago_ftc.cli.app import app
-    from tiago_ftc.config.loader import default_config_path, load_config
-    from tiago_ftc.config.models import RobotConfig, SynthesisConfig
-    from tiago_ftc.control.controller import Controller, ExportedController
-
-    synth = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
-    synth["variants"]["wb-nq"] = synth["variants"]["weighted-bryson"] | {
-        "conditions": "nonquadratic"
-    }
-    (tmp_path / "synth.yaml").write_text(yaml.safe_dump(synth))
-    ctrl = yaml.safe_load(default_config_path("controllers", "complete-pio").read_text())
-    ctrl |= {"name": "complete-pio-nq", "variant": "wb-nq"}
-    (tmp_path / "ctrl.yaml").write_text(yaml.safe_dump(ctrl))
-    res, out = tmp_path / "res", tmp_path / "export"
-    cfg = ["--config", str(tmp_path / "synth.yaml")]
-    r = CliRunner().invoke(app, ["synthesize", *cfg, "--variant", "wb-nq", "--out", str(res)])
-    assert r.exit_code == 0, r.output
-    r = CliRunner().invoke(
-        app, ["export", "--controller", str(tmp_path / "ctrl.yaml"), *cfg, "--results",
-              str(res), "--out", str(out)],
-    )  # fmt: skip
-    assert r.exit_code == 0, r.output
-    assert (
-        yaml.safe_load((out / "params.yaml").read_text())["tiago_ftc_controller"][
-            "ros__parameters"
-        ]["pdc"]["conditions"]
-        == "nonquadratic"
+    params = assert_export_steps_as_casadi(
+        tmp_path, "wb-nq", {"conditions": "nonquadratic"}, "complete-pio-nq"
     )
-    b = subprocess.run(["make", "-C", str(out)], capture_output=True, text=True)
-    assert b.returncode == 0, b.stdout + b.stderr
-    robot = load_config(default_config_path("robot", "tiago_head"), RobotConfig)
-    syn = load_config(tmp_path / "synth.yaml", SynthesisConfig)
-    designs = ensure_synthesis(robot=robot, synthesis=syn, variants=["wb-nq"], out=res).result
-    py = Controller.from_synthesis(
-        load_controller(str(tmp_path / "ctrl.yaml")), robot=robot, designs=designs,
-        psi=syn.psi_value,
-    )  # fmt: skip
-    c = ExportedController(out)
-    rng = np.random.default_rng(0)
-    for _ in range(200):
-        y, ref = rng.normal(size=3) * 0.3, rng.normal(size=4) * 0.3
-        (tau_a, f_a), (tau_b, f_b) = py.step(y, ref), c.step(y, ref)
-        assert np.array_equal(tau_a, tau_b) and np.array_equal(f_a, f_b)
+    assert params["pdc"]["conditions"] == "nonquadratic"

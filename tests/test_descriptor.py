@@ -4,19 +4,15 @@
 from __future__ import annotations
 
 import shutil
-import subprocess
 
 import casadi as ca
 import numpy as np
 import pytest
-import yaml
 from pydantic import ValidationError
-from typer.testing import CliRunner
 
-from tiago_ftc.cli.app import app
 from tiago_ftc.config.controller import ControllerConfig
-from tiago_ftc.config.loader import default_config_path, load_config, load_robot
-from tiago_ftc.config.models import PDCVariant, RobotConfig, SynthesisConfig
+from tiago_ftc.config.loader import default_config_path, load_robot
+from tiago_ftc.config.models import PDCVariant
 from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.control.factory import controller_blocks
 from tiago_ftc.model.dynamics import HeadDynamics
@@ -165,35 +161,6 @@ def test_what_the_descriptor_form_cannot_carry_is_refused():
 def test_the_exported_c_carries_the_descriptor_law(tmp_path):
     """``export`` of a descriptor controller: the C99 library steps exactly as the CasADi
     controller (its own scheduler compiled in)."""
-    from tiago_ftc.control.controller import Controller, ExportedController
+    from conftest import assert_export_steps_as_casadi
 
-    synth = yaml.safe_load(default_config_path("synthesis", "thesis").read_text())
-    synth["variants"]["wb-d"] = synth["variants"]["weighted-bryson"] | {"ts_form": "descriptor"}
-    (tmp_path / "synth.yaml").write_text(yaml.safe_dump(synth))
-    ctrl = yaml.safe_load(default_config_path("controllers", "complete-pio").read_text())
-    ctrl |= {"name": "complete-pio-d", "variant": "wb-d"}
-    (tmp_path / "ctrl.yaml").write_text(yaml.safe_dump(ctrl))
-    res, out = tmp_path / "res", tmp_path / "export"
-    cfg = ["--config", str(tmp_path / "synth.yaml")]
-    r = CliRunner().invoke(app, ["synthesize", *cfg, "--variant", "wb-d", "--out", str(res)])
-    assert r.exit_code == 0, r.output
-    r = CliRunner().invoke(
-        app, ["export", "--controller", str(tmp_path / "ctrl.yaml"), *cfg, "--results",
-              str(res), "--out", str(out)],
-    )  # fmt: skip
-    assert r.exit_code == 0, r.output
-    b = subprocess.run(["make", "-C", str(out)], capture_output=True, text=True)
-    assert b.returncode == 0, b.stdout + b.stderr
-    robot = load_config(default_config_path("robot", "tiago_head"), RobotConfig)
-    syn = load_config(tmp_path / "synth.yaml", SynthesisConfig)
-    designs = ensure_synthesis(robot=robot, synthesis=syn, variants=["wb-d"], out=res).result
-    py = Controller.from_synthesis(
-        load_controller(str(tmp_path / "ctrl.yaml")), robot=robot, designs=designs,
-        psi=syn.psi_value,
-    )  # fmt: skip
-    c = ExportedController(out)
-    rng = np.random.default_rng(0)
-    for _ in range(200):
-        y, ref = rng.normal(size=3) * 0.3, rng.normal(size=4) * 0.3
-        (tau_a, f_a), (tau_b, f_b) = py.step(y, ref), c.step(y, ref)
-        assert np.array_equal(tau_a, tau_b) and np.array_equal(f_a, f_b)
+    assert_export_steps_as_casadi(tmp_path, "wb-d", {"ts_form": "descriptor"}, "complete-pio-d")

@@ -233,6 +233,23 @@ def envelope_data(
 
 # Over 100 lines on purpose: every constraint group of one PDC design (LQR bound, strip,
 # filter, integral states) assembled together, each group's name beside its matrices.
+def _lqr_block(bm, Y, M, W, Y_next, Qh, Rinv, g=None):
+    """The thesis's LQR block (eq. 4.6, docs/synthesis.md) with ``Y_next`` in its next-state
+    corner: ``[[Y, Mᵀ, Y Q½, Wᵀ], [M, Y⁺, 0, 0], [Q½ Y, 0, gI, 0], [W, 0, 0, g R⁻¹]]``; ``g`` is
+    γ for the initial-state bound, else the identity blocks are unscaled."""
+    n, m = Y.shape[0], W.shape[0]
+    Z = np.zeros
+    I_c, R_c = (np.eye(n), np.diag(Rinv)) if g is None else (g * np.eye(n), g * np.diag(Rinv))
+    return bm(
+        [
+            [Y, M.T, Y @ np.diag(Qh), W.T],
+            [M, Y_next, Z((n, n)), Z((n, m))],
+            [np.diag(Qh) @ Y, Z((n, n)), I_c, Z((n, m))],
+            [W, Z((m, n)), Z((m, n)), R_c],
+        ]
+    )
+
+
 def pdc_lmis(
     A: np.ndarray,
     B: np.ndarray,
@@ -306,18 +323,9 @@ def pdc_lmis(
         if lqr:
 
             def lqr_block(v, bm, i=i):
-                Mi, Y, W = M(v, i), v["Y"], v[f"W{i}"]
-                Z = np.zeros
                 # the initial-state bound (envelope): γ scales the cost blocks
                 g = v["gamma"] if envelope is not None else 1.0
-                return bm(
-                    [
-                        [Y, Mi.T, Y @ np.diag(Qh), W.T],
-                        [Mi, Y, Z((n, n)), Z((n, m))],
-                        [np.diag(Qh) @ Y, Z((n, n)), g * np.eye(n), Z((n, m))],
-                        [W, Z((m, n)), Z((m, n)), g * np.diag(Rinv)],
-                    ]
-                )
+                return _lqr_block(bm, v["Y"], M(v, i), v[f"W{i}"], v["Y"], Qh, Rinv, g)
 
             lmis.append(LMI("lqr", f"lqr[{rn}]", lqr_block))
         else:
@@ -445,7 +453,6 @@ def nonquadratic_lmis(
     n, m = B.shape
     I_n = np.eye(n)
     r = part.n_vertices
-    Z = np.zeros
     lmis: list[LMI] = []
     for c in range(r):
         if lqr:
@@ -466,14 +473,7 @@ def nonquadratic_lmis(
         Mi, Y, Yn, W = M(v, i, c), v[f"Y{c}"], v[f"Y{b}"], v[f"W{i}"]
         if not lqr:
             return bm([[Y, Mi.T], [Mi, Yn]])
-        return bm(
-            [
-                [Y, Mi.T, Y @ np.diag(Qh), W.T],
-                [Mi, Yn, Z((n, n)), Z((n, m))],
-                [np.diag(Qh) @ Y, Z((n, n)), np.eye(n), Z((n, m))],
-                [W, Z((m, n)), Z((m, n)), np.diag(Rinv)],
-            ]
-        )
+        return _lqr_block(bm, Y, Mi, W, Yn, Qh, Rinv)
 
     def upper(v, bm, i, c, b):
         return 2 * region.alpha * v[f"Y{c}"] - M(v, i, c) - M(v, i, c).T
@@ -549,7 +549,6 @@ def descriptor_lmis(
     n, m = B.shape
     I_n = np.eye(n)
     r = part.n_vertices
-    Z = np.zeros
     first = {int(part.vertex[i]): i for i in reversed(range(len(E)))}
     Ev = [E[first[c]] for c in range(r)]  # E at each vertex of its own premises
     lmis: list[LMI] = []
@@ -570,14 +569,7 @@ def descriptor_lmis(
         Mi, Y, W = M(v, i), v["Y"], v[f"W{i}"]
         if not lqr:
             return bm([[Y, Mi.T], [Mi, EYE(v, a, c)]])
-        return bm(
-            [
-                [Y, Mi.T, Y @ np.diag(Qh), W.T],
-                [Mi, EYE(v, a, c), Z((n, n)), Z((n, m))],
-                [np.diag(Qh) @ Y, Z((n, n)), np.eye(n), Z((n, m))],
-                [W, Z((m, n)), Z((m, n)), np.diag(Rinv)],
-            ]
-        )
+        return _lqr_block(bm, Y, Mi, W, EYE(v, a, c), Qh, Rinv)
 
     def upper(v, bm, i, a, c):
         Mi = M(v, i)

@@ -84,21 +84,38 @@ def augment_pdc(
         κ: 1 sums the error per sample (eq. 4.10 as printed, rad); ``Ts`` makes x_I the time
         integral Σ e·Ts (rad·s), the scale of the thesis's Table 7.2 maxima (docs/fidelity.md).
     """
-    ts = model.ts
+    return _augmented(model.Ad, model.Bd, None, model.ts, psi, integral, integral_gain)
+
+
+def _augmented(
+    A_x: np.ndarray,
+    B_x: np.ndarray,
+    E_x: np.ndarray | None,
+    ts: float,
+    psi: float,
+    integral: bool,
+    integral_gain: float,
+) -> AugmentedModel:
+    """The augmented vertices from the plant's (A_x (r, 4, 4), B_x (r, 4, 2) or (4, 2), and
+    E_x (r, 4, 4) for the descriptor form), with the filter and integral states around them."""
     a_f = 1.0 - psi * ts
     if not -1.0 < a_f < 1.0 + 1e-12:
         raise ValueError(f"Apkarian filter pole 1 - psi*ts = {a_f} is not stable")
-    n_r = model.n_rules
+    n_r = len(A_x)
     n_i = 2 if integral else 0
     n = n_i + 4 + 2
     A = np.zeros((n_r, n, n))
+    E = None if E_x is None else np.tile(np.eye(n), (n_r, 1, 1))
+    B_x = np.broadcast_to(B_x, (n_r, 4, 2))
     for i in range(n_r):
         if integral:
             A[i, :2, :2] = np.eye(2)
             A[i, :2, 2:6] = integral_gain * POSITION_SELECT
-        A[i, n_i : n_i + 4, n_i : n_i + 4] = model.Ad[i]
-        A[i, n_i : n_i + 4, n_i + 4 :] = model.Bd[i]
+        A[i, n_i : n_i + 4, n_i : n_i + 4] = A_x[i]
+        A[i, n_i : n_i + 4, n_i + 4 :] = B_x[i]
         A[i, n_i + 4 :, n_i + 4 :] = a_f * np.eye(2)
+        if E is not None:
+            E[i, n_i : n_i + 4, n_i : n_i + 4] = E_x[i]
     B = np.zeros((n, 2))
     B[n_i + 4 :, :] = psi * ts * np.eye(2)
     names = (["xI1", "xI2"] if integral else []) + [
@@ -115,6 +132,7 @@ def augment_pdc(
         state_names=names,
         integral=integral,
         integral_gain=integral_gain if integral else 1.0,
+        E=E,
     )
 
 
@@ -138,48 +156,13 @@ def augment_descriptor(
     psi, integral, integral_gain
         As :func:`augment_pdc`.
     """
-    ts = model.ts
-    a_f = 1.0 - psi * ts
-    if not -1.0 < a_f < 1.0 + 1e-12:
-        raise ValueError(f"Apkarian filter pole 1 - psi*ts = {a_f} is not stable")
-    n_i = 2 if integral else 0
-    n = n_i + 4 + 2
-    A = np.zeros((model.n_rules, n, n))
-    E = np.zeros((model.n_rules, n, n))
     # The velocity rows divided by the mean vertex mass matrix: a row scaling D (D E ξ⁺ =
     # D A ξ + D B u) leaves every condition congruent to itself, but E's velocity block is then
     # near I rather than at the scale of the inertias (1e-4 kg·m² on a small head), which the
     # interior-point solver needs.
-    D = np.linalg.inv(model.E[:, :2, :2].mean(axis=0))
-    rows = np.eye(4)
-    rows[:2, :2] = D
-    for i in range(model.n_rules):
-        E[i] = np.eye(n)
-        E[i, n_i : n_i + 4, n_i : n_i + 4] = rows @ model.E[i]
-        if integral:
-            A[i, :2, :2] = np.eye(2)
-            A[i, :2, 2:6] = integral_gain * POSITION_SELECT
-        A[i, n_i : n_i + 4, n_i : n_i + 4] = rows @ model.A[i]
-        A[i, n_i : n_i + 4, n_i + 4 :] = rows @ model.B
-        A[i, n_i + 4 :, n_i + 4 :] = a_f * np.eye(2)
-    B = np.zeros((n, 2))
-    B[n_i + 4 :, :] = psi * ts * np.eye(2)
-    names = (["xI1", "xI2"] if integral else []) + [
-        "dtheta1",
-        "dtheta2",
-        "theta1",
-        "theta2",
-        "tau1",
-        "tau2",
-    ]
-    return AugmentedModel(
-        A=A,
-        B=B,
-        state_names=names,
-        integral=integral,
-        integral_gain=integral_gain if integral else 1.0,
-        E=E,
-    )
+    D = np.eye(4)
+    D[:2, :2] = np.linalg.inv(model.E[:, :2, :2].mean(axis=0))
+    return _augmented(D @ model.A, D @ model.B, D @ model.E, model.ts, psi, integral, integral_gain)
 
 
 def ruio_fault_directions(

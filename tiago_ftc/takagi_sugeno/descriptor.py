@@ -22,18 +22,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import casadi as ca
 import numpy as np
 
 from tiago_ftc.model.dynamics import HeadDynamics
-from tiago_ftc.takagi_sugeno.model import TSModel, _box, general_structure
-from tiago_ftc.takagi_sugeno.premises import (
-    Premise,
-    bound_over_box,
-    corner_bits,
-    memberships,
-    rule_names,
-)
+from tiago_ftc.takagi_sugeno.model import TSModel, general_structure, premises_over_box
+from tiago_ftc.takagi_sugeno.premises import Premise, corner_bits, memberships, rule_names
 
 __all__ = [
     "DescriptorModel",
@@ -113,20 +106,8 @@ def build_descriptor_model(
         Premise bounds to use (a stored design's), else found over the operating box.
     """
     st = general_structure(dyn, descriptor=True)
-    x, prem_exprs = st["x"], st["premises"]
-    p = len(prem_exprs)
-    lo_box, hi_box = _box(dyn)
-    prem = []
-    for k, (label, expr) in enumerate(prem_exprs):
-        key = f"d{k + 1}"
-        fn = ca.Function(key, [x], [expr])
-        if bounds is None:
-            lo, hi = bound_over_box(fn, lo_box, hi_box)
-        else:
-            lo, hi = float(bounds[0][k]), float(bounds[1][k])
-        if hi - lo <= 1e-12 * max(abs(lo), abs(hi), 1e-300):
-            hi = lo + max(abs(lo), 1.0) * 1e-9  # a degenerate interval: keep memberships finite
-        prem.append(Premise(f"{key} = {label}", key, fn, lo, hi))
+    prem = premises_over_box(dyn, st["x"], st["premises"], bounds, "d")
+    p = len(prem)
 
     def entry(c, z):
         return c[1] if c[0] == "const" else c[2] * z[c[1]]

@@ -535,6 +535,30 @@ def general_structure(
     return {"x": x, "premises": premises, "inv": inv_cls, "H": H_cls}
 
 
+def premises_over_box(
+    dyn: HeadDynamics,
+    x: ca.SX,
+    prem_exprs: list[tuple[str, ca.SX]],
+    bounds: tuple[np.ndarray, np.ndarray] | None,
+    prefix: str,
+) -> list[Premise]:
+    """:class:`Premise` objects (keys ``prefix1`` …) of the expressions in ``x``, bounded over
+    the operating box (or by ``bounds``, a stored design's)."""
+    lo_box, hi_box = _box(dyn)
+    prem = []
+    for k, (label, expr) in enumerate(prem_exprs):
+        key = f"{prefix}{k + 1}"
+        fn = ca.Function(key, [x], [expr])
+        if bounds is None:
+            lo, hi = bound_over_box(fn, lo_box, hi_box)
+        else:
+            lo, hi = float(bounds[0][k]), float(bounds[1][k])
+        if hi - lo <= 1e-12 * max(abs(lo), abs(hi), 1e-300):
+            hi = lo + max(abs(lo), 1.0) * 1e-9  # a degenerate interval: keep memberships finite
+        prem.append(Premise(f"{key} = {label}", key, fn, lo, hi))
+    return prem
+
+
 def _build_general(
     dyn: HeadDynamics, ts: float, bounds: tuple[np.ndarray, np.ndarray] | None
 ) -> TSModel:
@@ -567,18 +591,7 @@ def _build_general(
     AB_of_z = ca.Function("AB_of_z", [zs], [A_sym, B_sym])
     zx = ca.vertcat(*[e for _, e in prem_exprs])
     matrices_fn = ca.Function("AB_of_x", [x], list(AB_of_z(zx)))
-    lo_box, hi_box = _box(dyn)
-    prem = []
-    for k, (label, expr) in enumerate(prem_exprs):
-        key = f"z{k + 1}"
-        fn = ca.Function(key, [x], [expr])
-        if bounds is None:
-            lo, hi = bound_over_box(fn, lo_box, hi_box)
-        else:
-            lo, hi = float(bounds[0][k]), float(bounds[1][k])
-        if hi - lo <= 1e-12 * max(abs(lo), abs(hi), 1e-300):
-            hi = lo + max(abs(lo), 1.0) * 1e-9  # a degenerate interval: keep memberships finite
-        prem.append(Premise(f"{key} = {label}", key, fn, lo, hi))
+    prem = premises_over_box(dyn, x, prem_exprs, bounds, "z")
     A, B, Ad, Bd = _vertices(AB_of_z, prem, ts)
     M_ref = dyn.mass_matrix([0.0, 0.0])
     return TSModel(
