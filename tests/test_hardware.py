@@ -218,7 +218,9 @@ def _bus_file(path: Path, **changes) -> Path:
             data[key] = value
         else:
             data["safety"][key] = value
-    data["identified"] = str((BUS.parent / data["identified"]).resolve())
+    from tiago_ftc.config.loader import resolve_resource
+
+    data["identified"] = str(resolve_resource(data["identified"], BUS, "actuator"))
     path.write_text(yaml.safe_dump(data))
     return path
 
@@ -280,6 +282,35 @@ def test_a_closed_loop_through_the_emulator_tracks_and_logs(store, tmp_path):
     assert (truth[["i1_mA", "i2_mA"]].iloc[-3:] == 0).all().all()
     assert all(s["torque_enable"] == 0 for s in emu.registers["servos"].values())
     assert res.torque_off_confirmed
+    _evaluated_beside_simulation(store, res, emu)
+
+
+def _evaluated_beside_simulation(store: Path, res, emu: Emulator) -> None:
+    """``evaluate --experiment hardware`` puts the run beside the simulation of its scenario's
+    -hw twin (simulated into the same store), with f̂ against the emulator's truth kept in the
+    run's folder, its limit flags and cycle times."""
+    import shutil
+
+    from typer.testing import CliRunner
+
+    from tiago_ftc.cli.app import app
+
+    run_dir = Path(res.files["mcap"]).parent
+    shutil.copy(emu.out / "truth.csv", run_dir / "truth.csv")
+    sim = ["simulate", "--scenario", "mass-on-top-hw", "--controller", "complete-pio"]
+    assert CliRunner().invoke(app, [*sim, "--duration", "4", "--out", str(store)]).exit_code == 0
+    r = CliRunner().invoke(app, ["evaluate", "--out", str(store), "--experiment", "hardware"])
+    assert r.exit_code == 0, r.output
+    table = pd.read_csv(store / "hardware" / "tables" / "hardware_vs_simulation.csv")
+    hw = table[table.source == "hardware"].iloc[0]
+    sim_row = table[table.source == "simulate"].iloc[0]
+    assert (sim_row.experiment, sim_row.scenario) == ("adhoc", "mass-on-top-hw")
+    assert hw.mse_theta2_deg2 < 1.0
+    # 4 s: the mass (on at 10 s) is not on yet, so f̂'s error is undefined on both, alike
+    assert np.isnan(hw.f2_mean_pct) == np.isnan(sim_row.f2_mean_pct)
+    assert hw.cycle_p50_ms == pytest.approx(res.cycle_ms["p50"], rel=1e-5)  # CSV: 6 digits
+    assert hw.limits_ok in (True, False)
+    assert "beside the simulation" in (store / "hardware" / "report.md").read_text()
 
 
 def _narrow(tmp_path: Path, **changes) -> Path:

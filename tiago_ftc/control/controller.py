@@ -30,6 +30,7 @@ from tiago_ftc.synthesis.pdc import PDCDesign
 from tiago_ftc.takagi_sugeno.model import TSModel
 
 __all__ = [
+    "BufferedFunction",
     "ControllerBlock",
     "controller_block",
     "split",
@@ -265,6 +266,36 @@ def controller_function(block: ControllerBlock) -> ControllerFunction:
     return ControllerFunction(fn, block.n_state, out["h"].shape[0], block.ts, block.state)
 
 
+class BufferedFunction:
+    """A CasADi function evaluated on NumPy arrays through its function buffer.
+
+    A call with NumPy arguments converts every input and output to DM, about 0.2 ms a call
+    on this machine (more than a controller's evaluation); through the buffer, on arrays bound
+    once, a call costs about 1 µs. The results are views of those arrays: the next call
+    overwrites them (copy what is kept).
+
+    Parameters
+    ----------
+    fn : casadi.Function
+        Dense inputs and outputs (each flattened column-major, as CasADi stores them).
+    """
+
+    def __init__(self, fn: ca.Function):
+        self._args = [np.zeros(fn.nnz_in(i)) for i in range(fn.n_in())]
+        self._res = [np.zeros(fn.nnz_out(i)) for i in range(fn.n_out())]
+        self._buffer, self._eval = fn.buffer()
+        for i, a in enumerate(self._args):
+            self._buffer.set_arg(i, memoryview(a))
+        for i, r in enumerate(self._res):
+            self._buffer.set_res(i, memoryview(r))
+
+    def __call__(self, *args) -> list[np.ndarray]:
+        for a, v in zip(self._args, args, strict=True):
+            a[:] = np.ravel(v)
+        self._eval()
+        return self._res
+
+
 class Controller:
     """The exported controller in Python: ``reset()``, ``step(y, ref) -> (tau, f_hat)``.
 
@@ -280,17 +311,7 @@ class Controller:
         self._fn = fn
         self.n_state = fn.n_state
         self.ts = fn.ts
-        # Evaluated through CasADi's function buffer on arrays bound once: a call with NumPy
-        # arguments converts every input and output to DM (about 0.2 ms a sample on this
-        # machine, more than the evaluation itself); the buffer's costs about 1 µs.
-        step = fn.step
-        self._args = [np.zeros(step.nnz_in(i)) for i in range(step.n_in())]
-        self._res = [np.zeros(step.nnz_out(i)) for i in range(step.n_out())]
-        self._buffer, self._eval = step.buffer()
-        for i, a in enumerate(self._args):
-            self._buffer.set_arg(i, memoryview(a))
-        for i, r in enumerate(self._res):
-            self._buffer.set_res(i, memoryview(r))
+        self._call = BufferedFunction(fn.step)
         self.reset()
 
     @classmethod
@@ -361,12 +382,7 @@ class Controller:
         f_hat : (2,) ndarray
             Fault-torque estimate, N·m.
         """
-        s_in, y_in, ref_in = self._args
-        s_in[:] = self._s
-        y_in[:] = y
-        ref_in[:] = ref
-        self._eval()
-        s_next, tau, f_hat, dth1, h, x_hat = self._res
+        s_next, tau, f_hat, dth1, h, x_hat = self._call(self._s, y, ref)
         self._s = s_next.copy()
         self.dtheta1_hat = float(dth1[0])
         self.h = h.copy()  # the rule memberships of this sample

@@ -61,12 +61,23 @@ class EvaluatedRun:
     @classmethod
     def from_record(cls, record: RunRecord, data: pd.DataFrame) -> EvaluatedRun:
         plant = record.plant if "plant" in record.resolved_config else None
+        if record.backend == "hardware":
+            # what a bus does not measure (the true fault, the controller's internals) is
+            # unknown, not zero: the tables and figures read NaN there
+            missing = [c for c in _SIMULATED_ONLY if c not in data]
+            data = data.assign(**{c: np.nan for c in missing})
         return cls(record, data, *record.configs(), plant=plant)
 
     @property
     def plant_robot(self) -> RobotConfig:
         """The robot that was simulated (the design robot unless a structural mismatch)."""
         return self.plant if self.plant is not None else self.robot
+
+
+#: Trace columns of a simulated run that a hardware run's trace has not.
+_SIMULATED_ONLY = (
+    "f1", "f2", "xI1", "xI2", "tauf1", "tauf2", "uf1", "uf2", "z1", "z2", "force", "phi",
+)  # fmt: skip
 
 
 @dataclass

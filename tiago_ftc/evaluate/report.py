@@ -93,6 +93,13 @@ TABLE_INFO: dict[str, tuple[str, str]] = {
         "the single-effect rows are the ablation; f̂ best = the best-estimated torque's mean "
         "error; chatter = RMS of the law's torque change per sample.",
     ),
+    "hardware_vs_simulation": (
+        "Runs on the servo bus beside the simulation of the same scenario",
+        "Each hardware run (experiment hardware) with the simulated run of its scenario's -hw "
+        "twin (else the scenario itself) and the same controller found in the store; f̂ errors "
+        "of a hardware run are against the bus emulator's truth when it was kept in the run's "
+        "folder (truth.csv), else empty; cycle = read + compute + write per sample.",
+    ),
     "premise_bounds": (
         "Premise bounds beside Table 3.4",
         "Bounds of the premise variables by optimisation over the operating box.",

@@ -27,6 +27,7 @@ __all__ = [
     "limits_table",
     "hardware_table",
     "premise_table",
+    "hardware_comparison",
 ]
 
 
@@ -380,3 +381,51 @@ def premise_table(
     rows.insert(0, ("z1 = M11", "kg·m²", m11[0], m11[1], *thesis_bounds["z1"]))
     rows.append(("z2 = C21*dtheta1", "kg·m²/s", lo[1], hi[1], *thesis_bounds["z2"]))
     return pd.DataFrame(rows, columns=cols)
+
+
+def hardware_comparison(rows: list[dict]) -> pd.DataFrame:
+    """Runs on the servo bus beside the simulation of the same scenario, one row per run.
+
+    Parameters
+    ----------
+    rows : list of dict
+        ``source`` (``hardware`` or ``simulate``), ``experiment``, ``scenario``, ``controller``,
+        ``data`` (the trace; a hardware run's ``f1``, ``f2`` are the emulator's truth when it
+        was kept, else NaN), ``limits`` (RunLimits or None), and for a hardware run ``cycle``
+        (``p50``, ``p99`` ms) and ``overruns``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``source, experiment, scenario, controller``, the MSE and f̂ errors of
+        :func:`~tiago_ftc.evaluate.metrics.trace_metrics`, the limit flags, the cycle times.
+    """
+    from tiago_ftc.evaluate.metrics import trace_metrics
+
+    out = []
+    for r in rows:
+        d = r["data"]
+        d = d[d.theta1.notna()].reset_index(drop=True)  # a hardware run's missed samples
+        m = trace_metrics(d)
+        lim, cyc = r.get("limits"), r.get("cycle") or {}
+        out.append(
+            {
+                "source": r["source"],
+                "experiment": r["experiment"],
+                "scenario": r["scenario"],
+                "controller": r["controller"],
+                "samples": len(d),
+                "mse_theta1_deg2": m["mse_theta1_deg2"],
+                "mse_theta2_deg2": m["mse_theta2_deg2"],
+                "f1_mean_pct": m["f1_mean_pct"],
+                "f2_mean_pct": m["f2_mean_pct"],
+                "dtheta1_rms": m["dtheta1_rms"],
+                "limits_ok": None if lim is None else lim.ok,
+                "position_violated": None if lim is None else lim.position_violated,
+                "velocity_exceeded": None if lim is None else lim.velocity_exceeded,
+                "cycle_p50_ms": cyc.get("p50", np.nan),
+                "cycle_p99_ms": cyc.get("p99", np.nan),
+                "overruns": r.get("overruns", np.nan),
+            }
+        )
+    return pd.DataFrame(out)

@@ -13,6 +13,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+import numpy as np
+import pandas as pd
+
 from tiago_ftc import __version__
 from tiago_ftc.config.experiment import FigureSpec, ReportSpec, default_figures
 from tiago_ftc.errors import ConfigError
@@ -24,6 +27,7 @@ from tiago_ftc.evaluate.evaluation import (
     figure_inputs,
 )
 from tiago_ftc.evaluate.report import render_html, render_markdown
+from tiago_ftc.evaluate.tables import hardware_comparison
 from tiago_ftc.io import (
     atomic_write,
     atomic_write_text,
@@ -271,6 +275,48 @@ def _draw_all(
     return images
 
 
+def _hardware_rows(out: Path, experiment: str, records: dict, evruns: dict) -> list[dict]:
+    """The rows of :func:`~tiago_ftc.evaluate.tables.hardware_comparison`: each hardware run of
+    ``records`` (with its cycle times from its ``summary.json`` and the emulator's truth from
+    its ``truth.csv`` when kept there), then the simulated run of the same controller on the
+    scenario's ``-hw`` twin, else on the scenario itself, from ``adhoc``, ``thesis`` or any
+    other experiment of the store (the first found)."""
+    rows = []
+    others = sorted(
+        (e for e in list_experiments(out) if e != experiment), key=lambda e: (e != "adhoc", e)
+    )
+    for (sc, ctrl), (rec, _) in records.items():
+        if rec.backend != "hardware":
+            continue
+        run_dir = out / "hardware" / sc / ctrl
+        summary = read_json(run_dir / "summary.json") or {}
+        data = evruns[(sc, ctrl)].data.copy()
+        data["f1"], data["f2"] = np.nan, np.nan
+        truth = run_dir / "truth.csv"
+        if truth.is_file():  # the emulator's clock starts with the torque, as the run's does
+            tr = pd.read_csv(truth)
+            for j in (1, 2):
+                data[f"f{j}"] = np.interp(data.t, tr.t, tr[f"f{j}"], left=np.nan, right=np.nan)
+        rows.append(
+            {"source": "hardware", "experiment": experiment, "scenario": sc, "controller": ctrl,
+             "data": data, "limits": rec.limits, "cycle": summary.get("cycle_ms"),
+             "overruns": summary.get("overruns")}
+        )  # fmt: skip
+        for twin in (f"{sc}-hw", sc):
+            found = next(
+                (e for e in others if read_run(out, e, twin, ctrl) is not None and e != "hardware"),
+                None,
+            )
+            if found is not None:
+                srec, sdata = read_run(out, found, twin, ctrl)
+                rows.append(
+                    {"source": "simulate", "experiment": found, "scenario": twin,
+                     "controller": ctrl, "data": sdata, "limits": srec.limits}
+                )  # fmt: skip
+                break
+    return rows
+
+
 def _stored_records(out: Path, experiment: str, manifest: dict) -> tuple[dict, list[str]]:
     """``{(scenario, controller): (RunRecord, trace path)}`` of the manifest's runs stored with
     their listed key, and the names of the others. The sidecars alone decide; the traces are
@@ -415,6 +461,9 @@ def evaluate_experiment(
         }
         state["load"] = time.perf_counter() - t
         ev = evaluate_runs(evruns, spec=spec, designs=designs, missing=missing, with_figures=False)
+        rows = _hardware_rows(out, experiment, records, evruns)
+        if rows:
+            ev.tables["hardware_vs_simulation"] = hardware_comparison(rows)
         table_paths.update(_write_tables(d, ev.tables))
         state["tables"] = time.perf_counter() - t - state["load"]
         state["ev"] = ev

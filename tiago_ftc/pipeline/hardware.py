@@ -44,7 +44,7 @@ from tiago_ftc.config.loader import load_config, resolve_resource
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.servo import ActuatorConfig
-from tiago_ftc.control.controller import Controller
+from tiago_ftc.control.controller import BufferedFunction, Controller
 from tiago_ftc.errors import TiagoFtcError
 from tiago_ftc.io import atomic_write_text, write_json
 from tiago_ftc.model.dynamics import HeadDynamics
@@ -370,18 +370,19 @@ def run_hardware(
     caller's thread) stops it like a Ctrl-C (exit 130).
     """
     bus, identified = load_bus(bus_path)
-    designs = ensure_synthesis(
+    stored = ensure_synthesis(
         robot=robot,
         synthesis=synthesis,
         variants=[controller.variant] if controller.law == "pdc" else [],
         out=out,
         pole_map=False,
-    ).result
+    )
+    designs = stored.result
     ctrl = Controller.from_synthesis(
         controller, robot=robot, designs=designs, psi=synthesis.psi_value
     )
     gravity = HeadDynamics.from_config(robot).fn.gravity
-    to_current = _current_function(identified, gravity, bus)
+    to_current = BufferedFunction(_current_function(identified, gravity, bus))
     ts = ctrl.ts
     n = int(round((duration if duration is not None else scenario.duration) / ts))
     t_grid = np.arange(n) * ts
@@ -453,7 +454,7 @@ def run_hardware(
                 tau, f_hat = ctrl.step(np.array([qd[1], q[0], q[1]]), ref)
                 # the feed-forward's velocities: the observer's, as the simulated servo chain
                 vel = ctrl.x_hat[0:2]
-                i_cmd = np.asarray(to_current(tau, vel, q)).ravel()
+                i_cmd = to_current(tau, vel, q)[0].copy()
             except Exception as exc:  # the controller must never leave the torque on
                 stop = Stop("controller-exception", k, detail=f"{type(exc).__name__}: {exc}")
                 break
@@ -497,6 +498,9 @@ def run_hardware(
         scenario=scenario,
         controller=controller,
         ts=ts,
+        synthesis=synthesis,
+        designs=designs,
+        synthesis_key=stored.key,
     )
 
 
@@ -529,7 +533,21 @@ _COLUMNS = [
 
 
 def _finish(
-    rows, internals, stop, *, overruns, torque_off, run_dir, out, robot, scenario, controller, ts
+    rows,
+    internals,
+    stop,
+    *,
+    overruns,
+    torque_off,
+    run_dir,
+    out,
+    robot,
+    scenario,
+    controller,
+    ts,
+    synthesis,
+    designs,
+    synthesis_key,
 ):
     """The run's files (MCAP, trace, sidecar, summary) and its :class:`HardwareRun`;
     ``torque_off`` is what :meth:`_Bus.torque_off` returned (seconds, confirmed).
@@ -572,14 +590,16 @@ def _finish(
         steps=len(data),
         seed=0,
         backend="hardware",
-        limits=None,
+        limits=_measured_limits(data, robot, designs),
     )
     resolved = {
         "robot": robot.model_dump(mode="json"),
+        "synthesis": synthesis.model_dump(mode="json"),
         "scenario": scenario.model_dump(mode="json"),
         "controller": controller.model_dump(mode="json"),
     }
-    _, trace, side = write_run(Path(out), "hardware", result, resolved)
+    rec, trace, side = write_run(Path(out), "hardware", result, resolved)
+    _list_run(Path(out), rec, synthesis_key)
     summary = {
         "samples": len(data),
         "exit_code": code,
@@ -593,6 +613,53 @@ def _finish(
     write_json(run_dir / "summary.json", summary)
     files = {"mcap": str(run_dir / "run.mcap"), "trace": str(trace), "sidecar": str(side)}
     return HardwareRun(len(data), code, stop, cycle, overruns, mse, files, *torque_off)
+
+
+def _measured_limits(data: pd.DataFrame, robot: RobotConfig, designs):
+    """The limit flags of a hardware run on what was measured (the samples with a reading;
+    the premises of the measured state, θ̇1 the observer's), or None without a sample."""
+    import casadi as ca
+
+    from tiago_ftc.control.factory import scheduler_of
+    from tiago_ftc.sim.limits import run_limits
+
+    d = data[data.theta1.notna()].reset_index(drop=True)
+    if not len(d):
+        return None
+    sched = scheduler_of(designs.ts_model)
+    x = ca.SX.sym("x", 4)
+    fn = ca.Function("z", [x], [sched.premises(x)]).map(len(d))
+    z = np.asarray(fn(d[["dtheta1_hat", "dtheta2", "theta1", "theta2"]].to_numpy().T)).T
+    return run_limits(
+        d,
+        robot=robot,
+        premise_values=z,
+        premise_lower=np.asarray(sched.lower),
+        premise_upper=np.asarray(sched.upper),
+        premise_names=sched.names,
+    )
+
+
+def _list_run(out: Path, rec, synthesis_key: str) -> None:
+    """List the run in experiment ``hardware``'s manifest, so that ``evaluate --experiment
+    hardware`` reads it (beside the simulated runs of the same scenario)."""
+    from tiago_ftc.pipeline.run_store import read_manifest, write_manifest
+
+    manifest = read_manifest(out, "hardware") or {
+        "name": "hardware",
+        "title": "tiago-ftc: runs on the servo bus",
+        "report": {},
+        "runs": [],
+    }
+    runs = {(r["scenario"], r["controller"]): r for r in manifest["runs"]}
+    runs[(rec.scenario, rec.controller)] = {
+        "scenario": rec.scenario,
+        "controller": rec.controller,
+        "key": rec.key,
+    }
+    manifest["runs"] = list(runs.values())
+    manifest["synthesis_hash"] = synthesis_key
+    write_manifest(out, "hardware", manifest)
 
 
 # --- the emulator ------------------------------------------------------------------------
