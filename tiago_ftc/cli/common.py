@@ -34,6 +34,7 @@ __all__ = [
     "print_json",
     "print_table",
     "check_writable",
+    "limit_flags_text",
     "phase_bars",
 ]
 
@@ -141,6 +142,21 @@ def check_writable(out: Path) -> None:
 #: ``--backend`` values (tiago_ftc.pipeline.compile_cache.BACKENDS, without importing CasADi).
 TRACE_FORMAT_HELP = "parquet (the default: full precision, units in the schema) | csv (%.9g)."
 BACKEND_HELP = "auto | compiled (generated C) | hybrid (VM + C plant) | vm (CasADi VM)."
+
+
+def limit_flags_text(limits: dict | None) -> str:
+    """A run's limit flags for a table: ``ok``, or what it left (``position (beyond 2°),
+    velocity``); ``—`` without a record."""
+    if not limits:
+        return "—"
+    names = (
+        ("position_violated", "position"),
+        ("velocity_exceeded", "velocity"),
+        ("torque_saturated", "torque saturated"),
+        ("ts_box_left", "TS box"),
+    )
+    left = [label for key, label in names if limits.get(key)]
+    return ", ".join(left) if left else "ok"
 
 
 def check_backend(backend: str) -> None:

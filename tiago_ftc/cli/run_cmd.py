@@ -19,6 +19,7 @@ from tiago_ftc.cli.common import (
     print_json,
     print_table,
     progress,
+    report_console,
 )
 from tiago_ftc.config.loader import CONFIG_ROOT
 from tiago_ftc.errors import ConfigError
@@ -123,6 +124,14 @@ def run(
         f"{len(res['runs']) - skipped} runs simulated, {skipped} reused; evaluation "
         f"{'reused' if ev.cached else 'written'}: {len(ev.tables)} tables, {len(ev.figures)} figures, "
         f"{ev.report_html}"
+    )
+    verdicts = [r.get("verdict") for r in res["runs"]]
+    left = sum(r.get("limits_ok") is False for r in res["runs"])
+    report_console().print(
+        "verdicts: "
+        + ", ".join(f"{verdicts.count(v)} {v}" for v in ("tracking", "limit-cycle", "diverged"))
+        + f"; {left} of {len(verdicts)} runs leave a limit (a position beyond the 2° tracking "
+        "tolerance, a velocity, a saturated torque or the TS box)"
     )
     ph = res.get("phases_s", {})
     ev_ph = ev.phases_s

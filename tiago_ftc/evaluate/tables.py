@@ -199,6 +199,7 @@ def limits_table(runs: dict) -> pd.DataFrame:
             "reference": r.controller.reference,
             "plant": r.plant.name if r.plant is not None else "",
             "limits_ok": lim.ok,
+            "verdict": r.record.verdict,
             "position_exceeded": lim.position_exceeded,
             "position_violated": lim.position_violated,
             "reference_at_limit": lim.reference_at_limit,

@@ -26,6 +26,7 @@ from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import ConfigError, RunConflictError
 from tiago_ftc.io import atomic_write, config_hash, package_versions, read_json, write_json
 from tiago_ftc.sim.layout import column_unit
+from tiago_ftc.sim.limits import run_verdict
 from tiago_ftc.sim.run import RunRecord, RunResult
 
 __all__ = [
@@ -226,6 +227,7 @@ def write_run(
         build_time_s=result.build_time_s,
         backend=result.backend,
         limits=result.limits,
+        verdict=run_verdict(result.data, result.diverged),
         versions=package_versions(),
         resolved_config=resolved,
     )

@@ -23,6 +23,9 @@ __all__ = [
     "beyond",
     "TORQUE_SATURATION_RTOL",
     "TRACKING_TOLERANCE_DEG",
+    "run_verdict",
+    "LIMIT_CYCLE_RMS_DEG",
+    "LIMIT_CYCLE_MIN_HZ",
 ]
 
 #: |τ| within this relative distance of the limit counts as saturated (the clip is exact).
@@ -33,6 +36,13 @@ TORQUE_SATURATION_RTOL = 1e-9
 #: passes them. 2° is the thesis's own complete scheme's worst RMS tracking error rounded up
 #: (√3.35 deg², Table 7.6) (docs/evaluate.md).
 TRACKING_TOLERANCE_DEG = 2.0
+
+#: A run's tracking error oscillating by more than this RMS (deg) … (docs/fidelity.md)
+LIMIT_CYCLE_RMS_DEG = 5.0
+#: … at this frequency or faster (Hz) over its last stretch is a limit cycle, not tracking: the
+#: thesis's references move at 0.016–0.03 Hz, so a lag follows them slowly; a loop that chatters
+#: between its limits (a servo's stiction against a light head) crosses its mean many times.
+LIMIT_CYCLE_MIN_HZ = 0.5
 
 
 class Excursion(BaseModel):
@@ -369,3 +379,37 @@ def limit_flags(
         )
     }
     return {k: bool(v) if v.ndim == 0 else v for k, v in flags.items()}
+
+
+def run_verdict(data: pd.DataFrame, diverged: bool, window_s: float = 10.0) -> str:
+    """``tracking``, ``limit-cycle`` or ``diverged`` (docs/fidelity.md, "Verdict").
+
+    A run that did not diverge is a limit cycle when, over its last ``window_s`` seconds (its
+    last quarter when shorter), the tracking error of a joint oscillates about its mean with an
+    RMS above :data:`LIMIT_CYCLE_RMS_DEG` and at :data:`LIMIT_CYCLE_MIN_HZ` or faster (its
+    crossings of the mean counted: two per period).
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        ``t``, ``theta1``, ``theta2``, ``theta1_des``, ``theta2_des`` (rad).
+    diverged : bool
+    """
+    if diverged:
+        return "diverged"
+    t = data["t"].to_numpy()
+    if len(t) < 4:
+        return "tracking"
+    span = min(window_s, 0.25 * (t[-1] - t[0]))
+    last = t >= t[-1] - span
+    for j in (1, 2):
+        e = np.rad2deg((data[f"theta{j}"] - data[f"theta{j}_des"]).to_numpy()[last])
+        e = e[np.isfinite(e)]
+        if len(e) < 4:
+            continue
+        osc = e - e.mean()
+        crossings = int(np.count_nonzero(np.diff(np.signbit(osc))))
+        rms = float(np.sqrt(np.mean(osc**2)))
+        if rms > LIMIT_CYCLE_RMS_DEG and crossings >= 2 * LIMIT_CYCLE_MIN_HZ * span:
+            return "limit-cycle"
+    return "tracking"

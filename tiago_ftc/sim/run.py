@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 import pandas as pd
@@ -121,6 +122,7 @@ class RunRecord(BaseModel):
     build_time_s: float | None = None
     backend: str
     limits: RunLimits | None = None
+    verdict: Literal["tracking", "limit-cycle", "diverged"] | None = None
     versions: dict[str, str]
     resolved_config: dict
 
@@ -170,6 +172,8 @@ class RunRecord(BaseModel):
             "build_time_s": self.build_time_s,
             "steps": self.steps,
             "limits_ok": None if self.limits is None else self.limits.ok,
+            "limits": None if self.limits is None else self.limits.model_dump(mode="json"),
+            "verdict": self.verdict,
             "skipped": skipped,
         }
 
