@@ -4,6 +4,7 @@ name: tiago_head
 gravity: [0.0, 0.0, -9.8]        # m/s², base frame; the thesis uses g = 9.8
 torque_limit: 3.0                # N·m, Dynamixel MX-64 stall range used in thesis ch. 8
 servo: mx64_true                 # its joints are Dynamixel MX-64s (thesis ch. 8; docs/actuator.md)
+joint_stops: null                # the thesis simulates no stops (its PID reaches 89° on the 45° tilt, Table 7.5)
 joints:
   - name: pan                    # joint 1: rotates about the vertical base axis z0
     dh: {alpha_deg: 0.0, a: 0.0, d: 0.0, theta_offset_deg: 0.0}

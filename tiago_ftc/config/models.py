@@ -186,6 +186,21 @@ class FaultPoint(StrictModel):
     point: tuple[float, float, float] | Literal["com"] = "com"
 
 
+class JointStops(StrictModel):
+    """The joints' mechanical stops: a stiff, damped spring beyond each position limit
+    (docs/simulation.md, "Joint stops"). Per joint, ``k = ω² m`` and ``c = 2 ζ ω m`` with m
+    the joint's smallest inertia over its range, so every head's stop has the same dynamics;
+    the stop pushes, never pulls (its torque is clipped to point back into the range)."""
+
+    margin_deg: NonNegativeFloat = Field(
+        0.0, description="where the stop begins beyond each position limit, deg"
+    )
+    omega: PositiveFloat = Field(
+        200.0, description="natural frequency of the stop on the joint's inertia, rad/s"
+    )
+    damping_ratio: NonNegativeFloat = Field(0.7, description="ζ of the stop")
+
+
 class RobotConfig(StrictModel):
     """A serial revolute chain (the TIAGo head by default)."""
 
@@ -202,6 +217,11 @@ class RobotConfig(StrictModel):
 
     source: str | None = Field(
         None, description="where the robot came from (a URDF path and its head joints)"
+    )
+    joint_stops: JointStops | None = Field(
+        default_factory=JointStops,
+        description="the joints' mechanical stops at the position limits; null: none (the "
+        "thesis's own simulation has none: its PID reaches 89° on a 45° joint)",
     )
     servo: str | None = Field(
         None,

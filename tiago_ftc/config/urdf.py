@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 from pydantic import Field, ValidationError
 
-from tiago_ftc.config.models import FaultPoint, JointLimits, RobotConfig, StrictModel
+from tiago_ftc.config.models import FaultPoint, JointLimits, JointStops, RobotConfig, StrictModel
 from tiago_ftc.errors import ConfigError
 
 __all__ = ["UrdfSource", "UrdfRobotFile", "load_urdf_robot", "HEAD_JOINTS"]
@@ -53,6 +53,7 @@ class UrdfRobotFile(StrictModel):
     urdf: UrdfSource
     torque_limit: float | tuple[float, float] | None = None
     servo: str | None = None  # the servo model of its joints (RobotConfig.servo)
+    joint_stops: JointStops | None = Field(default_factory=JointStops)  # RobotConfig.joint_stops
     limits: tuple[JointLimits, JointLimits] | None = None
     fault_point: FaultPoint | None = None
     fault_axis: str | None = None
@@ -475,6 +476,7 @@ def load_urdf_robot(
         data["fault_axis"] = ov.fault_axis
     if ov.servo is not None:
         data["servo"] = ov.servo
+    data["joint_stops"] = None if ov.joint_stops is None else ov.joint_stops.model_dump()
     try:
         return RobotConfig.model_validate(data)
     except ValidationError as exc:

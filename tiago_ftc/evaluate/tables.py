@@ -203,6 +203,7 @@ def limits_table(runs: dict) -> pd.DataFrame:
             "position_exceeded": lim.position_exceeded,
             "position_violated": lim.position_violated,
             "reference_at_limit": lim.reference_at_limit,
+            "stop_hit": lim.stop_hit,
             "velocity_exceeded": lim.velocity_exceeded,
             "torque_saturated": lim.torque_saturated,
             "ts_box_left": lim.ts_box_left,

@@ -235,6 +235,41 @@ class HeadDynamics:
         return dyn
 
     @functools.cached_property
+    def stops(self) -> ca.Function | None:
+        """``(q, q̇) -> τ`` of the joints' stops (``RobotConfig.joint_stops``), or None.
+
+        Beyond a position limit (plus the margin) the joint feels ``−k δ − c q̇``, clipped so
+        that it never pulls the joint further out: ``k = ω² m``, ``c = 2ζω m`` with m the joint's
+        smallest inertia M_jj over the position limits (the stop's dynamics the same on every
+        head, and stable for RK4 sub-steps h with ω h ≤ 1)."""
+        cfg = self.config.joint_stops
+        if cfg is None:
+            return None
+        m = self._smallest_inertias()
+        k = cfg.omega**2 * m
+        c = 2.0 * cfg.damping_ratio * cfg.omega * m
+        margin = np.deg2rad(cfg.margin_deg)
+        lo, hi = self.chain.q_min - margin, self.chain.q_max + margin
+        q, qd = ca.SX.sym("q", self.n), ca.SX.sym("qd", self.n)
+        tau = []
+        for j in range(self.n):
+            push_down = ca.fmin(0.0, -k[j] * (q[j] - hi[j]) - c[j] * qd[j])
+            push_up = ca.fmax(0.0, -k[j] * (q[j] - lo[j]) - c[j] * qd[j])
+            tau.append(ca.if_else(q[j] > hi[j], push_down, ca.if_else(q[j] < lo[j], push_up, 0.0)))
+        return ca.Function("joint_stops", [q, qd], [ca.vertcat(*tau)])
+
+    def _smallest_inertias(self) -> np.ndarray:
+        """Per joint, the smallest M_jj over a grid of the joints after the first (M depends on
+        those only), kg·m²."""
+        grids = [
+            np.deg2rad(np.linspace(*j.limits.position_deg, 61)) for j in self.config.joints[1:]
+        ]
+        poses = np.array(np.meshgrid(*grids, indexing="ij")).reshape(len(grids), -1)
+        Q = np.vstack([np.zeros(poses.shape[1]), poses])
+        M = np.asarray(self.fn.mass.map(Q.shape[1])(Q)).reshape(self.n, Q.shape[1], self.n)
+        return np.array([M[j, :, j].min() for j in range(self.n)])
+
+    @functools.cached_property
     def plant(self) -> tuple[ca.Function, ca.Function]:
         """:func:`derive_plant` of this head, derived once: ``(forward, fault_torques)``."""
         return derive_plant(self.chain)

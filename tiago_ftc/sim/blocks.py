@@ -37,6 +37,7 @@ def plant_rk4(
     p,
     ts: float,
     n_sub: int,
+    stops: ca.Function | None = None,
 ):
     """Fixed-step RK4 of the continuous plant with the torque held and the force at stage times.
 
@@ -44,13 +45,16 @@ def plant_rk4(
     :func:`~tiago_ftc.model.dynamics.derive_plant`; ``p`` holds the plant/model mismatch;
     ``lateral``, ``vertical`` (2·n_sub + 1) are the force's base-frame components at the stage
     times (:func:`~tiago_ftc.model.dynamics.force_components`); ``tau`` is the torque, or a
-    function ``(q, q̇) -> τ`` of the stage state (a servo).
+    function ``(q, q̇) -> τ`` of the stage state (a servo); ``stops`` (``HeadDynamics.stops``)
+    adds the joints' stop torques at every stage.
     """
     h = ts / n_sub
 
     def f(qq, vv, k):
         F = ca.vertcat(*force_from_components(lateral[k], vertical[k], axis))
         tq = tau(qq, vv) if callable(tau) else tau
+        if stops is not None:
+            tq = tq + stops(qq, vv)
         return vv, forward(qq, vv, tq, fault(qq, F, p), p)
 
     for j in range(n_sub):
@@ -115,6 +119,7 @@ class PlantBlock:
             u["mismatch"],
             self.ts,
             self.substeps,
+            self.model.stops,
         )
         return {"qd": qd, "q": q}, {"f_true": self.fault_torque(x, u)}
 

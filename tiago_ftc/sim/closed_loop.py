@@ -482,7 +482,18 @@ def plant_step_function(
     lat3, vert3 = ca.SX.sym("force_lateral", 3), ca.SX.sym("force_vertical", 3)
     p = ca.SX.sym("mismatch", 3)
     qn, qdn = plant_rk4(
-        forward, fault, model.chain.fault_axis, q, qd, tau, lat3, vert3, p, ts / substeps, 1
+        forward,
+        fault,
+        model.chain.fault_axis,
+        q,
+        qd,
+        tau,
+        lat3,
+        vert3,
+        p,
+        ts / substeps,
+        1,
+        model.stops,
     )
     # cse: common subexpressions computed once (the servo's gravity load repeats the dynamics'
     # kinematics): a quarter fewer operations, 10 % less time with the servo (4 % without),

@@ -94,6 +94,9 @@ class RunLimits(BaseModel):
         then a position excursion is tracking error at the limit, reported as such.
     tolerance_deg : float
         The tracking tolerance of ``position_violated``, deg.
+    stop_hit : bool
+        The robot has joint stops and a joint went into one (beyond its limit plus the stops'
+        margin): a limit event, whatever the tolerance.
     ok : bool
         No violation: position within its tolerance, velocity, torque and the TS box inside.
     position, velocity, torque, premises : Excursion
@@ -108,6 +111,7 @@ class RunLimits(BaseModel):
     position_violated: bool
     reference_at_limit: bool
     tolerance_deg: float
+    stop_hit: bool = False
     ok: bool
     position: Excursion
     velocity: Excursion
@@ -126,7 +130,8 @@ class RunLimits(BaseModel):
                 else ""
             )
             ref = "; the reference runs to that limit" if self.reference_at_limit else ""
-            out.append(f"{_beyond_text(e, 'position limit', ' deg')}{note}{ref}")
+            stop = "; it hit the joint's stop" if self.stop_hit else ""
+            out.append(f"{_beyond_text(e, 'position limit', ' deg')}{note}{ref}{stop}")
         if self.velocity_exceeded:
             out.append(_beyond_text(self.velocity, "velocity limit", " rad/s"))
         if self.torque_saturated:
@@ -294,9 +299,12 @@ def run_limits(
         "ts_box_left": prem.exceeded,
     }
     violated = bool(excess > tolerance_deg)
+    stops = robot.joint_stops
+    stop_hit = stops is not None and bool(excess > stops.margin_deg)
     return RunLimits(
         **flags,
         position_violated=violated,
+        stop_hit=stop_hit,
         reference_at_limit=at_limit,
         tolerance_deg=float(tolerance_deg),
         ok=not (violated or vel.exceeded or tau.exceeded or prem.exceeded),

@@ -2,7 +2,8 @@
 
 The model is built with ``mujoco.MjSpec`` from the robot's :class:`~tiago_ftc.model.chain.Chain`
 (the thesis YAML or a URDF, the frames the symbolic dynamics use): one body per joint at the
-joint's fixed transform, a hinge about its axis with the operating limits as its range, the
+joint's fixed transform, a hinge about its axis (its stops, when the robot has them, as
+MuJoCo's limit constraint with the stops' ω and ζ), the
 link's mass, COM and full inertia, a motor actuator per joint; the base is fixed, there are no
 contacts, no armature, damping or friction, gravity is the robot's. MuJoCo integrates with RK4
 at 1 ms; the controller steps every Ts with its torque held in between (docs/simulation.md,
@@ -89,6 +90,7 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
     ch = Chain.from_config(robot)
     spec = mujoco.MjSpec()
     spec.modelname = robot.name
+    spec.compiler.degree = False  # ranges in rad (MJCF's default unit is the degree)
     spec.option.timestep = MUJOCO_DT
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_RK4
     spec.option.gravity = ch.gravity
@@ -109,7 +111,16 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
             axis=ch.axis[i],
             range=[ch.q_min[i], ch.q_max[i]],
         )
-        j.limited = mujoco.mjtLimited.mjLIMITED_FALSE  # the operating limits are judged, not stops
+        stops = robot.joint_stops
+        if stops is None:  # the operating limits are judged, not enforced
+            j.limited = mujoco.mjtLimited.mjLIMITED_FALSE
+        else:  # the robot's stops as MuJoCo's limit constraint with the same ω and ζ
+            margin = np.deg2rad(stops.margin_deg)
+            j.limited = mujoco.mjtLimited.mjLIMITED_TRUE
+            j.range = [ch.q_min[i] - margin, ch.q_max[i] + margin]
+            # MuJoCo's constraint spring: ω ≈ 1/(d·timeconst·ζ) at impedance d ≈ 0.95
+            j.solref_limit = [1.0 / (0.95 * stops.omega * max(stops.damping_ratio, 1e-3)),
+                              max(stops.damping_ratio, 1e-3)]  # fmt: skip
         spec.add_actuator(
             name=f"motor{i + 1}",
             target=ch.names[i],
