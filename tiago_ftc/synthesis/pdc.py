@@ -233,6 +233,24 @@ def envelope_data(
 
 # Over 100 lines on purpose: every constraint group of one PDC design (LQR bound, strip,
 # filter, integral states) assembled together, each group's name beside its matrices.
+def _scale_lmi(lqr: bool, n: int) -> LMI:
+    """What fixes the scale of the homogeneous conditions: the γ bound ``[[γI, I], [I, Y]] ⪰ 0``
+    with an LQR cost, else ``Y ⪰ I``."""
+    I_n = np.eye(n)
+    if lqr:
+        return LMI("gamma", "gamma", lambda v, bm: bm([[v["gamma"] * I_n, I_n], [I_n, v["Y"]]]))
+    return LMI("positivity", "Y>=I", lambda v, bm: v["Y"] - I_n)
+
+
+def _closed_loop(A: np.ndarray, B: np.ndarray):
+    """``M(v, i) = A_i Y − B W_i``: the closed loop of rule i times Y."""
+
+    def M(v, i):
+        return A[i] @ v["Y"] - B @ v[f"W{i}"]
+
+    return M
+
+
 def _lqr_block(bm, Y, M, W, Y_next, Qh, Rinv, g=None):
     """The thesis's LQR block (eq. 4.6, docs/synthesis.md) with ``Y_next`` in its next-state
     corner: ``[[Y, Mᵀ, Y Q½, Wᵀ], [M, Y⁺, 0, 0], [Q½ Y, 0, gI, 0], [W, 0, 0, g R⁻¹]]``; ``g`` is
@@ -309,15 +327,9 @@ def pdc_lmis(
                         ),
                     )
                 )
-    elif lqr:
-        lmis.append(
-            LMI("gamma", "gamma", lambda v, bm: bm([[v["gamma"] * I_n, I_n], [I_n, v["Y"]]]))
-        )
     else:
-        lmis.append(LMI("positivity", "Y>=I", lambda v, bm: v["Y"] - I_n))
-
-    def M(v, i):
-        return A[i] @ v["Y"] - B @ v[f"W{i}"]
+        lmis.append(_scale_lmi(lqr, n))
+    M = _closed_loop(A, B)
 
     for i, rn in enumerate(names):
         if lqr:
@@ -547,20 +559,11 @@ def descriptor_lmis(
     Variables in ``values``: ``Y`` (n×n), ``W{i}`` (m×n) and, with ``lqr``, ``gamma``.
     """
     n, m = B.shape
-    I_n = np.eye(n)
     r = part.n_vertices
     first = {int(part.vertex[i]): i for i in reversed(range(len(E)))}
     Ev = [E[first[c]] for c in range(r)]  # E at each vertex of its own premises
-    lmis: list[LMI] = []
-    if lqr:
-        lmis.append(
-            LMI("gamma", "gamma", lambda v, bm: bm([[v["gamma"] * I_n, I_n], [I_n, v["Y"]]]))
-        )
-    else:
-        lmis.append(LMI("positivity", "Y>=I", lambda v, bm: v["Y"] - I_n))
-
-    def M(v, i):
-        return A[i] @ v["Y"] - B @ v[f"W{i}"]
+    lmis: list[LMI] = [_scale_lmi(lqr, n)]
+    M = _closed_loop(A, B)
 
     def EYE(v, a, c):
         return Ev[a] @ v["Y"] @ Ev[c].T

@@ -26,7 +26,13 @@ import numpy as np
 
 from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.takagi_sugeno.model import TSModel, general_structure, premises_over_box
-from tiago_ftc.takagi_sugeno.premises import Premise, corner_bits, memberships, rule_names
+from tiago_ftc.takagi_sugeno.premises import (
+    Premise,
+    PremiseBox,
+    corner_bits,
+    memberships,
+    rule_names,
+)
 
 __all__ = [
     "DescriptorModel",
@@ -38,7 +44,7 @@ __all__ = [
 
 
 @dataclass(frozen=True)
-class DescriptorModel:
+class DescriptorModel(PremiseBox):
     """The descriptor TS model ``E(z) x⁺ = A(z) x + B u`` of a head (module docstring).
 
     Attributes
@@ -67,16 +73,6 @@ class DescriptorModel:
     def n_rules(self) -> int:
         """Number of rules, 2^p."""
         return self.E.shape[0]
-
-    @property
-    def lower(self) -> np.ndarray:
-        """Premise lower bounds (p,)."""
-        return np.array([p.lower for p in self.premises])
-
-    @property
-    def upper(self) -> np.ndarray:
-        """Premise upper bounds (p,)."""
-        return np.array([p.upper for p in self.premises])
 
     def premise_values(self, x: np.ndarray) -> np.ndarray:
         """Premises at states ``x`` (N, 4) or (4,) ``[θ̇; θ]``."""

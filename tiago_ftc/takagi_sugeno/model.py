@@ -29,6 +29,7 @@ from tiago_ftc.errors import ModelStructureError
 from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.takagi_sugeno.premises import (
     Premise,
+    PremiseBox,
     bound_over_box,
     corner_bits,
     memberships,
@@ -152,7 +153,7 @@ def physical_tilt_range(dyn: HeadDynamics, n: int = 401) -> dict | None:
 
 
 @dataclass(frozen=True)
-class TSModel:
+class TSModel(PremiseBox):
     """Vertex models and scheduling of the TS representation.
 
     Attributes
@@ -253,16 +254,6 @@ class TSModel:
         return [
             self.names[i] for i in range(self.n_rules) if nonphysical_input_block(self.B[i][:2, :])
         ]
-
-    @property
-    def lower(self) -> np.ndarray:
-        """Premise lower bounds, (p,)."""
-        return np.array([p.lower for p in self.premises])
-
-    @property
-    def upper(self) -> np.ndarray:
-        """Premise upper bounds, (p,)."""
-        return np.array([p.upper for p in self.premises])
 
     def premise_values(self, x: np.ndarray) -> np.ndarray:
         """Premises at states ``x`` (4,) or (N, 4) → (p,) or (N, p)."""

@@ -11,6 +11,7 @@ from scipy.optimize import minimize
 
 __all__ = [
     "Premise",
+    "PremiseBox",
     "corner_bits",
     "rule_names",
     "memberships",
@@ -57,6 +58,22 @@ def corner_bits(n_premises: int) -> np.ndarray:
     Rules are ordered with the first premise as the most significant bit.
     """
     return np.array(list(product((0, 1), repeat=n_premises)), dtype=int)
+
+
+class PremiseBox:
+    """The premises' bounds of a model with a ``premises`` tuple (both TS forms)."""
+
+    premises: tuple[Premise, ...]
+
+    @property
+    def lower(self) -> np.ndarray:
+        """Premise lower bounds, (p,)."""
+        return np.array([p.lower for p in self.premises])
+
+    @property
+    def upper(self) -> np.ndarray:
+        """Premise upper bounds, (p,)."""
+        return np.array([p.upper for p in self.premises])
 
 
 def rule_names(premises: tuple[Premise, ...] | list[Premise]) -> list[str]:
