@@ -525,12 +525,11 @@ class LoopBlocks:
         return self.plant.state + self.controller.state + self.sensor.state + self.delay.state
 
 
-def loop_blocks(spec: LoopSpec) -> LoopBlocks:
-    """The blocks of ``spec``'s loop: the plant is ``spec.plant_robot``; the controller knows
-    ``spec.robot`` (its designs and gravity compensation) and saturates at the plant's limits."""
+def spec_controller_block(spec: LoopSpec) -> ControllerBlock:
+    """The controller of ``spec``: it knows ``spec.robot`` (its designs and gravity
+    compensation) and saturates at the plant's torque limits (whichever engine simulates it)."""
     plant = HeadDynamics.from_config(spec.plant_robot)
-    hw = spec.hardware
-    controller = controller_block(
+    return controller_block(
         spec.controller,
         robot=spec.robot,
         ts_model=spec.ts_model,
@@ -539,6 +538,14 @@ def loop_blocks(spec: LoopSpec) -> LoopBlocks:
         psi=spec.psi,
         torque_limits=plant.chain.torque_limits,
     )
+
+
+def loop_blocks(spec: LoopSpec) -> LoopBlocks:
+    """The blocks of ``spec``'s loop: the plant is ``spec.plant_robot``; the controller knows
+    ``spec.robot`` (its designs and gravity compensation) and saturates at the plant's limits."""
+    plant = HeadDynamics.from_config(spec.plant_robot)
+    hw = spec.hardware
+    controller = spec_controller_block(spec)
     return LoopBlocks(
         plant=PlantBlock(plant, spec.ts, spec.substeps),
         controller=controller,

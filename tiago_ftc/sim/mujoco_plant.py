@@ -370,21 +370,14 @@ def run_on_mujoco(spec, scenario: ScenarioConfig, *, seed: int = 0, duration: fl
     """
     import casadi as ca
 
-    from tiago_ftc.control.controller import Controller, controller_block, controller_function
+    from tiago_ftc.control.controller import Controller, controller_function
     from tiago_ftc.control.factory import scheduler_of
+    from tiago_ftc.sim.closed_loop import spec_controller_block
     from tiago_ftc.sim.limits import run_limits
     from tiago_ftc.sim.run import RunResult, divergence_bounds
 
     t0 = time.perf_counter()
-    block = controller_block(
-        spec.controller,
-        robot=spec.robot,
-        ts_model=spec.ts_model,
-        pdc=spec.pdc,
-        observer=spec.observer,
-        psi=spec.psi,
-    )
-    ctrl = Controller(controller_function(block))
+    ctrl = Controller(controller_function(spec_controller_block(spec)))
     build = time.perf_counter() - t0
     robot = spec.plant_robot
     data, wall = simulate_mujoco(
