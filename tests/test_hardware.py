@@ -185,8 +185,15 @@ class Emulator:
 
     def truth(self) -> pd.DataFrame:
         """Stop it (Ctrl-C) and read what it logged (its registers in ``self.registers``)."""
-        self.proc.send_signal(2)
-        self.proc.communicate(timeout=60)
+        for attempt in range(3):  # a Ctrl-C again if a loaded machine kept it from the first
+            self.proc.send_signal(2)
+            try:
+                self.proc.communicate(timeout=30)
+                break
+            except subprocess.TimeoutExpired:
+                if attempt == 2:
+                    self.proc.kill()
+                    raise
         self.registers = json.loads((self.out / "registers.json").read_text())
         return pd.read_csv(self.out / "truth.csv")
 

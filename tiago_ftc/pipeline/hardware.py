@@ -759,11 +759,18 @@ def emulate(
         ready.set()
     gc.collect()
     gc.freeze()  # what is loaded now is never collected: short collections while serving
+    # Ctrl-C sets the stop event rather than raising wherever the interpreter happens to be (a
+    # physics chunk, a write): the loop ends at its next turn and the truth is written whole
+    previous = None
+    if threading.current_thread() is threading.main_thread():
+        previous = signal.signal(signal.SIGINT, lambda signum, frame: stop.set())
     try:
         serve(em, master, stop=stop)
     except KeyboardInterrupt:
         pass
     finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
         if timer is not None:
             timer.cancel()
         os.close(master)
