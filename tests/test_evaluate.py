@@ -1291,3 +1291,21 @@ def test_the_thesis_report_reads_in_a_minute(thesis_batch):
     assert (lim.limits_ok == ~(violated | lim.ts_box_left)).all()
     judged = summary[summary.claim.str.contains("stays inside its operating limits")]
     assert len(judged) == 1 and judged.group.iloc[0] == "improvement"
+
+
+def test_the_error_decomposition_leaves_out_samples_without_a_reading():
+    """A hardware run's missed sample (NaN: its reads failed) is left out of the lag/acceleration
+    fit, which is then the fit of the other samples (a CI run's evaluate failed on one)."""
+    from tiago_ftc.evaluate.metrics import error_decomposition
+
+    t = np.arange(400) * 0.01
+    des, v = np.sin(0.5 * t), 0.5 * np.cos(0.5 * t)
+    theta = des - 0.1 * v
+    gap = theta.copy()
+    gap[[7, 200]] = np.nan
+    keep = np.isfinite(gap)
+    full = error_decomposition(t, gap, des, v)
+    acc = np.gradient(v, t)
+    X = np.column_stack([v, acc])[keep]
+    want = np.linalg.lstsq(X, (des - theta)[keep], rcond=None)[0]
+    assert full["lag_s"] == pytest.approx(want[0]) and full["lag_s"] == pytest.approx(0.1)

@@ -66,6 +66,9 @@ class EvaluatedRun:
             # unknown, not zero: the tables and figures read NaN there
             missing = [c for c in _SIMULATED_ONLY if c not in data]
             data = data.assign(**{c: np.nan for c in missing})
+            # a sample whose reads all failed has no reading (the command was held): the
+            # tables judge the samples that were measured
+            data = data[data["theta1"].notna()].reset_index(drop=True)
         return cls(record, data, *record.configs(), plant=plant)
 
     @property

@@ -206,6 +206,9 @@ def error_decomposition(
     e = np.asarray(theta_des, float) - np.asarray(theta, float)
     v = np.asarray(dtheta_des, float)
     acc = np.gradient(v, np.asarray(t, float))
+    keep = np.isfinite(e) & np.isfinite(v) & np.isfinite(acc)
+    if not keep.all():  # samples without a reading (a hardware run's missed ones): left out
+        e, v, acc = e[keep], v[keep], acc[keep]
     X = np.column_stack([v, acc])
     coef, *_ = np.linalg.lstsq(X, e, rcond=None)
     ms = float(np.mean(e**2)) or 1.0
