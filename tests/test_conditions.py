@@ -210,7 +210,7 @@ def test_the_ladder_tries_nonquadratic_only_above_what_quadratic_reached(
 
     calls: list[tuple[str, float]] = []
 
-    def fake_probe(aug, weights, alpha, solver, names, variant):
+    def fake_probe(aug, weights, alpha, solver, names, variant, keep=None):
         def probe(beta):
             calls.append((variant.conditions, beta))
             return (
@@ -225,8 +225,9 @@ def test_the_ladder_tries_nonquadratic_only_above_what_quadratic_reached(
     auto = AutoStrip(beta_max=0.9, conditions=["quadratic", "nonquadratic"])
     cfg = synth_cfg.model_copy(update={"region": auto})
     model = stage._ts_model(robot_cfg, cfg)
-    strips, records, failed = stage._strip_searches(model, cfg, ["weighted-bryson"])
-    region, _, got = strips["weighted-bryson"]
+    found = stage._strip_searches(model, cfg, ["weighted-bryson"])
+    records, failed = found.records, found.failed
+    region, _, got = found.strips["weighted-bryson"]
     assert not failed and got == conditions == records["weighted-bryson"]["conditions"]
     assert region.beta == pytest.approx(chosen, abs=auto.tol)
     nq = [b for c, b in calls if c == "nonquadratic"]

@@ -21,6 +21,7 @@ region:                  # D-stability strip beta < Re(z) < alpha (thesis §4.3,
 solver:
   name: CLARABEL         # CLARABEL (default) or SCS
   eps: 1.0e-6            # strict LMIs imposed as >= eps*I; verified with margin >= eps/2
+  cost_scale: dare       # LQR cost normalised by vertex 1's DARE (the other heads' default: region-dare)
   options: {}            # passed to the solver, e.g. {max_iter: 200}; Clarabel runs single-threaded unless max_threads is set
 variants:                # PDC tunings (thesis Tables 7.1, 7.2)
   stable: {tuning: stable}

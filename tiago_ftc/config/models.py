@@ -439,6 +439,12 @@ class SolverOptions(StrictModel):
 
     name: Literal["CLARABEL", "SCS"] = "CLARABEL"
     eps: PositiveFloat = Field(1e-6, description="strict LMIs are imposed as >= eps*I")
+    cost_scale: Literal["dare", "region-dare"] = Field(
+        "region-dare",
+        description="normalisation of an LQR cost for the solver: 1/λmax of vertex 1's DARE "
+        "solution ('dare', the thesis head's), or of the DARE whose poles are kept inside the "
+        "strip's α ('region-dare'), aiming at γ = 0.1 (docs/synthesis.md)",
+    )
     options: dict[str, float | int | bool] = Field(default_factory=dict)
 
 

@@ -59,7 +59,9 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
     taken from it: the Bryson bounds from its limits, as the thesis's are from the TIAGo's (ē_θ
     the largest |position limit|, ē_I the joint's range, ē_θ̇ its velocity limit, ē_τ and ē_u a
     third of its torque limit: 75°, 150°, 3 rad/s and 1 N·m on the thesis head), the sample
-    time from its dynamics (:func:`sample_time_for`), and every region ``auto`` around the
+    time from its dynamics (:func:`sample_time_for`), the LQR cost normalised inside the strip
+    (``solver.cost_scale: region-dare``: one solve where the DARE estimate needed up to five),
+    and every region ``auto`` around the
     thesis's targets (the tightest that verifies on this robot; on a head lighter than the
     thesis's the strip's target is widened to keep the thesis's closed-loop stiffness,
     :meth:`AutoStrip.target_for`). On the thesis head everything but the regions is the
@@ -78,13 +80,15 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
             "e_input": tuple(torque),
         }
     )
-    ts = base.ts
+    ts, solver = base.ts, base.solver
     if robot.name != THESIS_ROBOT:
         ts = sample_time_for(HeadDynamics.from_config(robot), base.ts)
+        solver = solver.model_copy(update={"cost_scale": "region-dare"})
     strip, pio, ruio = base.region.target, base.pio.region, base.ruio.region
     return base.model_copy(
         update={
             "ts": ts,
+            "solver": solver,
             "weights": weights,
             "region": AutoStrip(
                 alpha=strip.alpha, beta_max=strip.beta, stiffness_of=THESIS_JOINT_INERTIA

@@ -56,6 +56,8 @@ __all__ = [
     "verify_pdc_gains",
     "COST_LADDER",
     "strip_probe",
+    "is_probe_problem",
+    "probe_design",
     "nonquadratic_lmis",
     "LyapunovPartition",
     "lyapunov_partition",
@@ -679,7 +681,9 @@ def synthesize_pdc(
         info = dataclasses.replace(start.info, solve_time_s=0.0, attempts=[note])
         K, Yv, gamma, info, ver = _centre_design(label, setting, data, start.K, start.Y, info)
         return _design(name, aug, variant, data, K, Yv, gamma, info, ver)
-    base = _problem_data(aug, variant, weights, region, rule_names=rule_names)
+    base = _problem_data(
+        aug, variant, weights, region, rule_names=rule_names, normalisation=solver.cost_scale
+    )
     ladder = COST_LADDER if base["lqr"] else (1.0,)
     problems: list[LMIProblem] = []
     region_checked = False
@@ -774,6 +778,7 @@ def strip_probe(
     solver: SolverOptions,
     rule_names: list[str],
     variant: PDCVariant | None = None,
+    keep: dict | None = None,
 ) -> Callable[[float], tuple[str, str]]:
     """``probe(beta) -> (verdict, detail)`` for :func:`~tiago_ftc.synthesis.regions.bisect_region`.
 
@@ -782,7 +787,8 @@ def strip_probe(
     re-checks the solution in NumPy: ``verified``, ``infeasible`` with a certificate, or
     ``numerical``. β is a cvxpy Parameter: the problem is canonicalised once for the whole
     search, and each probe only solves it again. ``variant`` gives the condition set (the
-    quadratic one without it).
+    quadratic one without it). ``keep``, when given, receives every verified solution by β
+    (for :func:`probe_design`: the ``stable`` tuning's design is that solution).
     """
     stable = _stable(variant or PDCVariant(tuning="stable"))
     beta = cp.Parameter(name="beta")
@@ -805,10 +811,38 @@ def strip_probe(
         K, Yv, _ = _gains(values, data, len(aug.A))
         ver = verify_pdc_gains(aug, K, Yv, None, stable, weights, region, solver.eps, rule_names)
         if ver.verified:
+            if keep is not None:
+                keep[float(b)] = (K, Yv, info, ver)
             return VERIFIED, info.status
         return NUMERICAL, f"{info.status}, check fails in {', '.join(ver.failing_groups)}"
 
     return probe
+
+
+def is_probe_problem(variant: PDCVariant) -> bool:
+    """Whether a variant's own problem is a strip probe's (:func:`strip_probe`): the
+    ``stable`` tuning with its strip and nothing else, so a verified probe is its design."""
+    # the integral states are the augmented model's, which the probe shares by construction
+    plain = variant.model_copy(update={"integral": True, "integral_convention": None})
+    return plain == _stable(variant)
+
+
+def probe_design(
+    name: str,
+    aug: AugmentedModel,
+    variant: PDCVariant,
+    weights: Weights,
+    region: Region,
+    rule_names: list[str],
+    solution: tuple,
+) -> PDCDesign:
+    """The design of a :func:`is_probe_problem` variant from the verified probe ``solution``
+    (``strip_probe``'s ``keep`` entry at ``region.beta``): verified by the probe already."""
+    K, Yv, info, ver = solution
+    data = _problem_data(aug, variant, weights, region, rule_names=rule_names)
+    note = f"strip probe at beta {region.beta:g}: {info.status}, verified"
+    info = dataclasses.replace(info, attempts=[note])
+    return _design(name, aug, variant, data, K, Yv, None, info, ver)
 
 
 #: What certifies an infeasible region, per condition set.
@@ -1078,12 +1112,14 @@ def _problem_data(
     region: Region,
     cost_scale: float | None = None,
     rule_names: list[str] | None = None,
+    normalisation: str = "dare",
 ) -> dict:
     """Scaled vertices, normalised weights and the region of one variant (deterministic).
 
     ``cost_scale`` is the normalisation c of Q and R in scaled coordinates; None estimates it
-    as 1/λmax of one vertex's DARE solution. ``rule_names`` name the premises of
-    ``variant.lyapunov_premises`` (``conditions: nonquadratic``).
+    from one vertex's DARE solution as ``normalisation`` says (:func:`cost_scale_estimate`).
+    ``rule_names`` name the premises of ``variant.lyapunov_premises`` (``conditions:
+    nonquadratic``).
     """
     S, S_u = pdc_scaling(weights, aug.integral, aug.joints)
     A_s = np.array([np.diag(1 / S) @ Ai @ np.diag(S) for Ai in aug.A])
@@ -1139,20 +1175,44 @@ def _problem_data(
         Q_s, R_s = Q * S**2, R * S_u**2
         c = cost_scale
         if c is None:
-            # Normalise so that the optimal γ is O(1) (docs/synthesis.md): 1/λmax of one vertex's DARE.
-            # (of the explicit vertex E⁻¹A, E⁻¹B in the descriptor form)
+            # of the explicit vertex E⁻¹A, E⁻¹B in the descriptor form
             A0, B0 = (
                 (A_s[0], B_s)
                 if E_s is None
                 else (np.linalg.solve(E_s[0], A_s[0]), np.linalg.solve(E_s[0], B_s))
             )
-            try:
-                P0 = solve_discrete_are(A0, B0, np.diag(Q_s), np.diag(R_s))
-                c = 1.0 / float(np.linalg.eigvalsh(P0).max())
-            except (np.linalg.LinAlgError, ValueError):
-                c = 1.0
+            alpha = region.alpha if variant.strip and normalisation == "region-dare" else None
+            c = cost_scale_estimate(A0, B0, Q_s, R_s, alpha)
         out |= {"c": c, "Qh": np.sqrt(c * Q_s), "Rinv": 1.0 / (c * R_s), "Q": Q, "R": R}
     return out
+
+
+#: The γ a ``region-dare`` normalisation aims at: the solves that stalled on 32-rule heads had
+#: γ ≳ 1 at the end (docs/synthesis.md).
+REGION_GAMMA = 0.1
+
+
+def cost_scale_estimate(
+    A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray, alpha: float | None = None
+) -> float:
+    """The normalisation c of an LQR cost (scaled coordinates) that makes the optimal γ O(1).
+
+    Without ``alpha``: ``1/λmax(P)`` of the DARE of ``(A, B, Q, R)`` (``Q``, ``R`` diagonals),
+    the unconstrained optimum's cost (``cost_scale: dare``). With ``alpha``: ``γ₀/λmax(P_α)``,
+    ``P_α`` the DARE of ``(A/α, B/α)``, whose gain keeps every pole inside ``|z| < α``: the
+    price of the strip's upper edge, which the unconstrained estimate misses by up to four
+    decades on a head whose slow modes sit near z = 1 (measured within 1.7–2.9× of the strip's
+    optimum on two heads); ``γ₀`` is :data:`REGION_GAMMA`. 1 when the DARE has no solution.
+    """
+    As, Bs = (A, B) if alpha is None else (A / alpha, B / alpha)
+    try:
+        P = solve_discrete_are(As, Bs, np.diag(Q), np.diag(R))
+    except (np.linalg.LinAlgError, ValueError):
+        return 1.0
+    lam = float(np.linalg.eigvalsh(P).max())
+    if not np.isfinite(lam) or lam <= 0:
+        return 1.0
+    return (1.0 if alpha is None else REGION_GAMMA) / lam
 
 
 def verify_pdc_gains(

@@ -35,7 +35,13 @@ from tiago_ftc.synthesis.observers import (
     synthesize_pio,
     synthesize_ruio,
 )
-from tiago_ftc.synthesis.pdc import PDCDesign, strip_probe, synthesize_pdc
+from tiago_ftc.synthesis.pdc import (
+    PDCDesign,
+    is_probe_problem,
+    probe_design,
+    strip_probe,
+    synthesize_pdc,
+)
 from tiago_ftc.synthesis.regions import (
     INFEASIBLE,
     NUMERICAL,
@@ -242,10 +248,12 @@ class DesignUnit:
     spreading units over processes. ``region`` is the strip an automatic region search chose
     for the unit's variants (None: the config's fixed strip), ``looser`` the strips tried next
     when the design fails there (one tolerance step looser each), ``conditions`` the condition
-    set that search reached it with (None: the variant's own)."""
+    set that search reached it with (None: the variant's own). ``search`` names variants whose
+    ``region: auto`` strip the unit searches instead (one closed-loop model: one search)."""
 
     variants: tuple[str, ...] = ()
     observer: str | None = None
+    search: tuple[str, ...] = ()
     cost: float = 0.0
     region: Region | None = None
     looser: tuple[Region, ...] = ()
@@ -253,19 +261,34 @@ class DesignUnit:
 
 
 @dataclass
+class StripSearches:
+    """What the ``region: auto`` searches of one synthesis found, per variant: the strip (with
+    the looser fallbacks and the condition set that reached it), the search record, the error
+    of a variant no strip verifies for, and the designs the searches solved already (a
+    ``stable`` tuning's problem is a probe's: :func:`~tiago_ftc.synthesis.pdc.probe_design`)."""
+
+    strips: dict[str, tuple[Region, tuple[Region, ...], str]] = field(default_factory=dict)
+    records: dict[str, dict] = field(default_factory=dict)
+    failed: dict[str, TiagoFtcError] = field(default_factory=dict)
+    designs: dict[str, PDCDesign] = field(default_factory=dict)
+
+
+@dataclass
 class UnitResult:
     """What one :class:`DesignUnit` gave: its verified designs, its failures (design name,
-    error), wall times and the records of its automatic region searches."""
+    error), wall times and the records of its automatic region searches (``search``: what a
+    search unit found)."""
 
     controllers: dict[str, PDCDesign] = field(default_factory=dict)
     observers: dict[str, RUIODesign | PIODesign] = field(default_factory=dict)
     failures: list[tuple[str, TiagoFtcError]] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
     regions: dict[str, dict] = field(default_factory=dict)
+    search: StripSearches | None = None
 
 
 #: Rough solve times, s, of one design (this 2-core machine, thesis config), for balancing.
-_UNIT_COST = {"integral": 0.45, "no-integral": 0.15, "centre": 0.1, "observer": 0.05}
+_UNIT_COST = {"integral": 0.45, "no-integral": 0.15, "centre": 0.1, "observer": 0.05, "search": 0.3}
 
 
 def design_units(
@@ -358,6 +381,9 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
     model = _ts_model(robot, cfg) if model is None else model
     verdicts = {} if region_verdicts is None else region_verdicts
     res = UnitResult()
+    if unit.search:
+        res.search = _strip_searches(model, cfg, list(unit.search))
+        return res
     for name in unit.variants:
         v = cfg.variants[name]
         if unit.conditions is not None and unit.conditions != v.conditions:
@@ -485,34 +511,56 @@ def auto_disk(
     return found[search.chosen], search
 
 
-def _strip_searches(
-    model: TSModel, cfg: SynthesisConfig, names: list[str]
-) -> tuple[
-    dict[str, tuple[Region, tuple[Region, ...], str]], dict[str, dict], dict[str, TiagoFtcError]
-]:
-    """Resolve ``region: auto`` for the variants ``names`` (one search per closed-loop model).
+def _search_key(v: PDCVariant, aug) -> bytes:
+    """What a strip search depends on: the closed-loop model and the condition set."""
+    key = np.asarray(aug.A).tobytes() + np.asarray(aug.B).tobytes()
+    return key + repr((v.conditions, v.lyapunov_premises, v.ts_form)).encode()
 
-    Returns the strip (and the looser fallbacks) per variant, the search records per variant,
-    and the variants for which no strip verifies (their error).
-    """
+
+def _search_groups(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> list[tuple[str, ...]]:
+    """The variants of ``names`` with a ``region: auto`` strip, grouped by the search they
+    share (:func:`_search_key`), in the config's order."""
+    groups: dict[bytes, list[str]] = {}
+    for name in names:
+        v = cfg.variants.get(name)
+        if v is None or not v.strip:
+            continue
+        aug, _ = _augmented(cfg, model, v, cfg.variant_integral_gain(name))
+        groups.setdefault(_search_key(v, aug), []).append(name)
+    return [tuple(g) for g in groups.values()]
+
+
+def _merged(parts: list[StripSearches]) -> StripSearches:
+    out = StripSearches()
+    for p in parts:
+        out.strips |= p.strips
+        out.records |= p.records
+        out.failed |= p.failed
+        out.designs |= p.designs
+    return out
+
+
+def _strip_searches(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> StripSearches:
+    """Resolve ``region: auto`` for the variants ``names`` (one search per closed-loop model)."""
     setting = cfg.region
-    strips: dict[str, tuple[Region, tuple[Region, ...], str]] = {}
-    records: dict[str, dict] = {}
-    failed: dict[str, TiagoFtcError] = {}
+    out = StripSearches()
+    strips, records, failed = out.strips, out.records, out.failed
     if not isinstance(setting, AutoStrip):
-        return strips, records, failed
-    searches: dict[bytes, RegionSearch] = {}
+        return out
+    searches: dict[bytes, tuple[RegionSearch, dict]] = {}
     hint: str | None = None  # what a failure says of the model: computed once, when needed
     target = setting.target_for(model.dyn.joint_inertias())
 
-    def search(v: PDCVariant, aug, gain: float, limit: float, rule_names) -> RegionSearch:
-        key = np.asarray(aug.A).tobytes() + np.asarray(aug.B).tobytes()
-        key += repr((v.conditions, v.lyapunov_premises, v.ts_form, limit)).encode()
+    def search(v: PDCVariant, aug, gain: float, limit: float, rule_names):
+        """The search of this closed-loop model and condition set, and its verified probe
+        solutions by β."""
+        key = _search_key(v, aug) + repr(limit).encode()
         if key not in searches:
-            probe = strip_probe(aug, cfg.weights, setting.alpha, cfg.solver, rule_names, v)
+            kept: dict = {}
+            probe = strip_probe(aug, cfg.weights, setting.alpha, cfg.solver, rule_names, v, kept)
             kind = f"κ = {gain:g}" if v.integral else "no integral states"
             form = "" if v.ts_form == "standard" else ", descriptor form"
-            searches[key] = bisect_region(
+            found = bisect_region(
                 probe,
                 design=f"pdc ({kind}, {v.conditions}{form})",
                 parameter="beta",
@@ -524,6 +572,7 @@ def _strip_searches(
                 # certificate (the usual verdict) settles the search in one probe
                 loosest_first=bool(model.nonphysical_rules),
             )
+            searches[key] = (found, kept)
         return searches[key]
 
     for name in names:
@@ -532,7 +581,7 @@ def _strip_searches(
             continue
         gain = cfg.variant_integral_gain(name)
         aug, rule_names = _augmented(cfg, model, v, gain)
-        best = search(v, aug, gain, setting.beta_min, rule_names)
+        best, kept = search(v, aug, gain, setting.beta_min, rule_names)
         tried, chosen_set = [best], v.conditions
         # the condition-set ladder: a less conservative set only where the previous one
         # missed the target, searched only above what it reached
@@ -544,12 +593,12 @@ def _strip_searches(
             floor = setting.beta_min if best.chosen is None else best.chosen + setting.tol
             if floor > target:
                 break
-            nxt = search(
+            nxt, nxt_kept = search(
                 v.model_copy(update={"conditions": conditions}), aug, gain, floor, rule_names
             )
             tried.append(nxt)
             if nxt.chosen is not None and (best.chosen is None or nxt.chosen > best.chosen):
-                best, chosen_set = nxt, conditions
+                best, kept, chosen_set = nxt, nxt_kept, conditions
         records[name] = best.to_json() | {
             "conditions": chosen_set,
             "ladder": [t.to_json() for t in tried] if len(tried) > 1 else [],
@@ -573,7 +622,11 @@ def _strip_searches(
             if beta - k * setting.tol > -1.0
         )
         strips[name] = (Region(alpha=setting.alpha, beta=beta), looser, records[name]["conditions"])
-    return strips, records, failed
+        if chosen_set == v.conditions and is_probe_problem(v) and beta in kept:
+            out.designs[name] = probe_design(
+                name, aug, v, cfg.weights, strips[name][0], rule_names, kept[beta]
+            )
+    return out
 
 
 def _with_computed_strip(
@@ -594,7 +647,7 @@ def _with_computed_strip(
     auto = AutoStrip(
         alpha=region.alpha, beta_max=region.beta, beta_min=min(-0.5, region.beta - 0.1)
     )
-    found, records, _ = _strip_searches(model, cfg.model_copy(update={"region": auto}), list(strip))
+    records = _strip_searches(model, cfg.model_copy(update={"region": auto}), list(strip)).records
     out = dict(failures)
     for name, exc in strip.items():
         rec = records.get(name, {})
@@ -682,21 +735,36 @@ def synthesize(
     timings = {"model": time.perf_counter() - t0}
     names = list(cfg.variants) if variants is None else list(dict.fromkeys(variants))
     _check_lyapunov_premises(model, cfg, names)
-    strips, region_records, region_failed = _strip_searches(model, cfg, names)
+    early: list[UnitResult] = []
+    if map_units is not None and isinstance(cfg.region, AutoStrip):
+        # the strip searches, one per closed-loop model, beside the observers (which need no
+        # strip) on the workers; the PDC designs follow in the strips found
+        groups = _search_groups(model, cfg, names)
+        first = map_units(
+            [DesignUnit(search=g, cost=_UNIT_COST["search"]) for g in groups]
+            + design_units(cfg, [], observers)
+        )
+        found = _merged([r.search for r in first[: len(groups)]])
+        early, observers = first[len(groups) :], False
+    else:
+        found = _strip_searches(model, cfg, names)
     timings["regions"] = time.perf_counter() - t0 - timings["model"]
+    region_failed = found.failed
     units = [
-        _with_strip(u, strips)
-        for u in design_units(cfg, [n for n in names if n not in region_failed], observers)
+        _with_strip(u, found.strips)
+        for u in design_units(
+            cfg, [n for n in names if n not in region_failed and n not in found.designs], observers
+        )
     ]
     if map_units is None:
         verdicts: dict = {}  # one feasibility verdict per closed-loop model and region
         results = [solve_unit(robot, cfg, u, model=model, region_verdicts=verdicts) for u in units]
     else:
-        results = map_units(units)
-    controllers: dict[str, PDCDesign] = {}
+        results = early + map_units(units)
+    controllers: dict[str, PDCDesign] = dict(found.designs)
     designs: dict[str, RUIODesign | PIODesign] = {}
     failed: list[tuple[str, TiagoFtcError]] = list(region_failed.items())
-    regions = dict(region_records)
+    regions = dict(found.records)
     for r in results:
         controllers |= r.controllers
         designs |= r.observers
@@ -706,7 +774,8 @@ def synthesize(
     # the config's order, whatever the units' (a centre variant's unit is its γ twin's), then
     # the observers'
     rank = {n: i for i, n in enumerate(cfg.variants)}
-    rank |= {u.observer: len(rank) + i for i, u in enumerate(units) if u.observer is not None}
+    observer_order = [u.observer for u in design_units(cfg, [], True)]
+    rank |= {name: len(rank) + i for i, name in enumerate(observer_order)}
     controllers = dict(sorted(controllers.items(), key=lambda kv: rank.get(kv[0], len(rank))))
     failures = dict(sorted(failed, key=lambda f: rank.get(f[0], len(rank))))
     failures = _with_computed_strip(model, cfg, failures)
