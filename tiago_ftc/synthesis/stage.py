@@ -248,12 +248,10 @@ class DesignUnit:
     spreading units over processes. ``region`` is the strip an automatic region search chose
     for the unit's variants (None: the config's fixed strip), ``looser`` the strips tried next
     when the design fails there (one tolerance step looser each), ``conditions`` the condition
-    set that search reached it with (None: the variant's own). ``search`` names variants whose
-    ``region: auto`` strip the unit searches instead (one closed-loop model: one search)."""
+    set that search reached it with (None: the variant's own)."""
 
     variants: tuple[str, ...] = ()
     observer: str | None = None
-    search: tuple[str, ...] = ()
     cost: float = 0.0
     region: Region | None = None
     looser: tuple[Region, ...] = ()
@@ -276,19 +274,17 @@ class StripSearches:
 @dataclass
 class UnitResult:
     """What one :class:`DesignUnit` gave: its verified designs, its failures (design name,
-    error), wall times and the records of its automatic region searches (``search``: what a
-    search unit found)."""
+    error), wall times and the records of its automatic region searches."""
 
     controllers: dict[str, PDCDesign] = field(default_factory=dict)
     observers: dict[str, RUIODesign | PIODesign] = field(default_factory=dict)
     failures: list[tuple[str, TiagoFtcError]] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
     regions: dict[str, dict] = field(default_factory=dict)
-    search: StripSearches | None = None
 
 
 #: Rough solve times, s, of one design (this 2-core machine, thesis config), for balancing.
-_UNIT_COST = {"integral": 0.45, "no-integral": 0.15, "centre": 0.1, "observer": 0.05, "search": 0.3}
+_UNIT_COST = {"integral": 0.45, "no-integral": 0.15, "centre": 0.1, "observer": 0.05}
 
 
 def design_units(
@@ -381,9 +377,6 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
     model = _ts_model(robot, cfg) if model is None else model
     verdicts = {} if region_verdicts is None else region_verdicts
     res = UnitResult()
-    if unit.search:
-        res.search = _strip_searches(model, cfg, list(unit.search))
-        return res
     for name in unit.variants:
         v = cfg.variants[name]
         if unit.conditions is not None and unit.conditions != v.conditions:
@@ -515,29 +508,6 @@ def _search_key(v: PDCVariant, aug) -> bytes:
     """What a strip search depends on: the closed-loop model and the condition set."""
     key = np.asarray(aug.A).tobytes() + np.asarray(aug.B).tobytes()
     return key + repr((v.conditions, v.lyapunov_premises, v.ts_form)).encode()
-
-
-def _search_groups(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> list[tuple[str, ...]]:
-    """The variants of ``names`` with a ``region: auto`` strip, grouped by the search they
-    share (:func:`_search_key`), in the config's order."""
-    groups: dict[bytes, list[str]] = {}
-    for name in names:
-        v = cfg.variants.get(name)
-        if v is None or not v.strip:
-            continue
-        aug, _ = _augmented(cfg, model, v, cfg.variant_integral_gain(name))
-        groups.setdefault(_search_key(v, aug), []).append(name)
-    return [tuple(g) for g in groups.values()]
-
-
-def _merged(parts: list[StripSearches]) -> StripSearches:
-    out = StripSearches()
-    for p in parts:
-        out.strips |= p.strips
-        out.records |= p.records
-        out.failed |= p.failed
-        out.designs |= p.designs
-    return out
 
 
 def _strip_searches(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> StripSearches:
@@ -735,19 +705,7 @@ def synthesize(
     timings = {"model": time.perf_counter() - t0}
     names = list(cfg.variants) if variants is None else list(dict.fromkeys(variants))
     _check_lyapunov_premises(model, cfg, names)
-    early: list[UnitResult] = []
-    if map_units is not None and isinstance(cfg.region, AutoStrip):
-        # the strip searches, one per closed-loop model, beside the observers (which need no
-        # strip) on the workers; the PDC designs follow in the strips found
-        groups = _search_groups(model, cfg, names)
-        first = map_units(
-            [DesignUnit(search=g, cost=_UNIT_COST["search"]) for g in groups]
-            + design_units(cfg, [], observers)
-        )
-        found = _merged([r.search for r in first[: len(groups)]])
-        early, observers = first[len(groups) :], False
-    else:
-        found = _strip_searches(model, cfg, names)
+    found = _strip_searches(model, cfg, names)
     timings["regions"] = time.perf_counter() - t0 - timings["model"]
     region_failed = found.failed
     units = [
@@ -760,7 +718,7 @@ def synthesize(
         verdicts: dict = {}  # one feasibility verdict per closed-loop model and region
         results = [solve_unit(robot, cfg, u, model=model, region_verdicts=verdicts) for u in units]
     else:
-        results = early + map_units(units)
+        results = map_units(units)
     controllers: dict[str, PDCDesign] = dict(found.designs)
     designs: dict[str, RUIODesign | PIODesign] = {}
     failed: list[tuple[str, TiagoFtcError]] = list(region_failed.items())
