@@ -7,8 +7,10 @@ settings (``synthesis_for_robot``), the strip search of ``region: auto`` (the sa
 probe and NumPy re-check as ``synthesize``) is run on the model with integral states for each
 condition set and model form: ``quadratic/standard`` (one common Lyapunov matrix, the thesis's),
 ``nonquadratic/standard`` (a fuzzy Lyapunov matrix over the premise whose vertices differ most,
-the non-PDC law) and ``quadratic/descriptor`` (one common Lyapunov matrix on the descriptor form
-``E(z) ξ⁺ = A(z) ξ + B u``, its double sums relaxed as Tuan et al. 2001). The search starts at
+the non-PDC law), ``quadratic/descriptor`` (one common Lyapunov matrix on the descriptor form
+``E(z) ξ⁺ = A(z) ξ + B u``, its double sums relaxed as Tuan et al. 2001) and
+``nonquadratic/descriptor`` (a fuzzy Lyapunov matrix over the mass matrix's premises on the
+descriptor form, the non-PDC law; its strip a triple sum). The search starts at
 β = 0.99 and goes down to 0.5 with a 0.005 bracket, so that it measures the edge itself rather than
 stopping at a head's target. Also the thesis head with its own settings.
 
@@ -26,7 +28,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 HEADS = ROOT / "configs" / "robot" / "heads"
 #: (condition set, model form) pairs, in the table's order.
-SETS = (("quadratic", "standard"), ("nonquadratic", "standard"), ("quadratic", "descriptor"))
+SETS = (
+    ("quadratic", "standard"),
+    ("nonquadratic", "standard"),
+    ("quadratic", "descriptor"),
+    ("nonquadratic", "descriptor"),
+)
 
 
 def _label(conditions: str, form: str) -> str:
@@ -66,7 +73,7 @@ def bench_head(path: Path, sets=SETS) -> dict:
             alpha,
             cfg.solver,
             names,
-            PDCVariant(tuning="stable", conditions=conditions),
+            PDCVariant(tuning="stable", conditions=conditions, ts_form=form),
         )
         t = time.perf_counter()
         search = bisect_region(
@@ -93,7 +100,7 @@ def main() -> None:
     ap.add_argument("--heads", default="", help="comma-separated head names (default: all)")
     ap.add_argument("--out", type=Path, default=ROOT / "results" / "bench" / "conditions")
     ap.add_argument(
-        "--sets", default="", help="comma-separated CONDITIONS/FORM (default: all three)"
+        "--sets", default="", help="comma-separated CONDITIONS/FORM (default: all four)"
     )
     args = ap.parse_args()
     sets = [tuple(x.split("/")) for x in args.sets.split(",") if x] or list(SETS)

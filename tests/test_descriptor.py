@@ -51,31 +51,72 @@ def test_the_descriptor_vertices_blend_to_the_descriptor_step(head):
 def descriptor_synthesis(synth_cfg, robot_cfg):
     """The thesis head's weighted-bryson on both forms, the thesis's strip."""
     v = synth_cfg.variants["weighted-bryson"]
-    variants = dict(synth_cfg.variants) | {"wb-d": v.model_copy(update={"ts_form": "descriptor"})}
+    variants = dict(synth_cfg.variants) | {
+        "wb-d": v.model_copy(update={"ts_form": "descriptor"}),
+        "wb-dn": v.model_copy(update={"ts_form": "descriptor", "conditions": "nonquadratic"}),
+    }
     cfg = synth_cfg.model_copy(update={"variants": variants})
-    res = synthesize(robot_cfg, cfg, ["weighted-bryson", "wb-d"], observers=False)
+    res = synthesize(robot_cfg, cfg, ["weighted-bryson", "wb-d", "wb-dn"], observers=False)
     return cfg, res
 
 
-def test_a_descriptor_design_is_verified_in_the_strip(descriptor_synthesis):
+@pytest.mark.parametrize("name", ["wb-d", "wb-dn"])
+def test_a_descriptor_design_is_verified_in_the_strip(descriptor_synthesis, name):
     """Verified, stored with its form and premise bounds, its vertex poles (of E_i⁻¹(A_i − B K_i))
-    inside the strip."""
+    inside the strip; the fuzzy-Lyapunov one with a Lyapunov vertex per E vertex (the mass
+    matrix's premise: two on the thesis head)."""
     cfg, res = descriptor_synthesis
-    d = res.controllers["wb-d"]
+    d = res.controllers[name]
     assert d.ts_form == "descriptor" and d.verification.verified
     assert d.descriptor_bounds.shape == (2, 2) and d.K.shape[0] == 4
     lo, hi = d.pole_real_range
     assert cfg.region.beta < lo and hi < cfg.region.alpha
     assert {"lqr", "strip-upper", "strip-lower"} <= set(d.verification.group_margins)
+    if name == "wb-dn":
+        assert d.conditions == "nonquadratic" and d.Y.shape[0] == 2
+        assert sorted(set(d.lyapunov_vertex.tolist())) == [0, 1]
+        F, P = d.law_matrices()
+        assert F.shape == (4, 2, 8) and P.shape == (4, 8, 8)
 
 
-def test_a_mutated_descriptor_design_is_refused(descriptor_synthesis, robot_cfg):
+def test_the_fuzzy_descriptor_conditions_are_the_quadratic_ones_with_equal_lyapunov_vertices():
+    """With every Y_a equal to one Y, each fuzzy-Lyapunov decrease block (for every next
+    vertex) is the quadratic descriptor block of the same rules exactly, relaxed blocks
+    included; and the strip's multiset sums are positive combinations of its terms."""
+    from tiago_ftc.config.models import Region
+    from tiago_ftc.synthesis.pdc import descriptor_lmis, lyapunov_partition
+
+    rng = np.random.default_rng(5)
+    n, m, rules = 4, 2, 4
+    A = np.eye(n) + 0.05 * rng.standard_normal((rules, n, n))
+    B = rng.standard_normal((n, m))
+    E = np.array([np.eye(n) * (1 + 0.1 * (i // 2)) for i in range(rules)])
+    part = lyapunov_partition(rules, (0,))
+    names = [f"z1{'lo' if i < 2 else 'hi'}-z2{'lo' if i % 2 == 0 else 'hi'}" for i in range(rules)]
+    Y = np.eye(n) * 3.0
+    W = {f"W{i}": 0.1 * rng.standard_normal((m, n)) for i in range(rules)}
+    v = {"Y": Y, "Y0": Y, "Y1": Y} | W
+    region = Region(alpha=0.99, beta=0.5)
+    quad = {
+        c.name: c.build(v, np.block) for c in descriptor_lmis(A, B, E, names, part, False, region)
+    }
+    fuzzy = descriptor_lmis(A, B, E, names, part, False, region, nonquadratic=True)
+    decrease = [c for c in fuzzy if c.group == "stability"]
+    assert len(decrease) == 2 * len([c for c in quad if c.startswith("stability")])
+    for c in decrease:
+        np.testing.assert_allclose(c.build(v, np.block), quad[c.name.split("→")[0]], atol=1e-14)
+    # strip: 2 classes × C(4, 3) = 4 multisets of two E vertices, each edge
+    assert len([c for c in fuzzy if c.group == "strip-upper"]) == 2 * 4
+
+
+@pytest.mark.parametrize("name", ["wb-d", "wb-dn"])
+def test_a_mutated_descriptor_design_is_refused(descriptor_synthesis, robot_cfg, name):
     """The re-check rebuilds every relaxed double-sum block from the stored matrices: one
     changed gain or a scaled Lyapunov matrix fails it."""
     cfg, res = descriptor_synthesis
-    d, v = res.controllers["wb-d"], cfg.variants["wb-d"]
+    d, v = res.controllers[name], cfg.variants[name]
     dm = build_descriptor_model(HeadDynamics.from_config(robot_cfg), cfg.ts)
-    aug = augment_descriptor(dm, cfg.psi_value, True, cfg.variant_integral_gain("wb-d"))
+    aug = augment_descriptor(dm, cfg.psi_value, True, cfg.variant_integral_gain(name))
 
     def check(K, Y):
         return verify_pdc_gains(
@@ -146,7 +187,7 @@ def test_a_descriptor_controller_tracks_in_the_compiled_loop(
 
 def test_what_the_descriptor_form_cannot_carry_is_refused():
     for extra, what in (
-        ({"conditions": "nonquadratic"}, "conditions 'nonquadratic'"),
+        ({"conditions": "nonquadratic", "lyapunov_premises": ["z1"]}, "leave lyapunov_premises"),
         ({"objective": "centre"}, "objective 'centre'"),
         ({"envelope": {"step_deg": [10, 10]}}, "an envelope"),
     ):
@@ -164,3 +205,20 @@ def test_the_exported_c_carries_the_descriptor_law(tmp_path):
     from conftest import assert_export_steps_as_casadi
 
     assert_export_steps_as_casadi(tmp_path, "wb-d", {"ts_form": "descriptor"}, "complete-pio-d")
+
+
+@pytest.mark.skipif(
+    shutil.which("cc") is None and shutil.which("gcc") is None,
+    reason="no C compiler (cc/gcc) on this machine",
+)
+def test_the_exported_c_carries_the_fuzzy_descriptor_law(tmp_path):
+    """The non-PDC law on the descriptor rules (F(h) P(h)⁻¹ with the descriptor scheduler's
+    memberships) steps in C exactly as in CasADi."""
+    from conftest import assert_export_steps_as_casadi
+
+    assert_export_steps_as_casadi(
+        tmp_path,
+        "wb-dn",
+        {"ts_form": "descriptor", "conditions": "nonquadratic"},
+        "complete-pio-dn",
+    )

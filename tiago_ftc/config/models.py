@@ -541,15 +541,19 @@ class PDCVariant(StrictModel):
             raise ValueError("lyapunov_premises is read with conditions: nonquadratic only")
         if self.ts_form == "descriptor":
             for bad, why in (
-                (self.conditions == "nonquadratic", "conditions 'nonquadratic'"),
                 (self.envelope is not None, "an envelope"),
                 (self.objective == "centre", "objective 'centre'"),
             ):
                 if bad:
                     raise ValueError(
-                        f"ts_form 'descriptor' does not carry {why} (its conditions are the "
-                        "quadratic ones with the LQR bound and the strip); use ts_form: standard"
+                        f"ts_form 'descriptor' does not carry {why} (its conditions carry the "
+                        "LQR bound and the strip only); use ts_form: standard"
                     )
+            if self.lyapunov_premises is not None:
+                raise ValueError(
+                    "with ts_form 'descriptor' the fuzzy Lyapunov matrix depends on the mass "
+                    "matrix's premises (those of E(z)): leave lyapunov_premises unset"
+                )
         return self
 
     @model_validator(mode="after")

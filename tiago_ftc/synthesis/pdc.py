@@ -21,6 +21,7 @@ well conditioned (docs/synthesis.md). Gains are returned in physical units.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -539,8 +540,9 @@ def descriptor_lmis(
     region: Region | None,
     Qh: np.ndarray | None = None,
     Rinv: np.ndarray | None = None,
+    nonquadratic: bool = False,
 ) -> list[LMI]:
-    """Quadratic conditions on the descriptor form ``E(z) ξ⁺ = A(z) ξ + B u`` (docs/synthesis.md,
+    """Quadratic (or, with ``nonquadratic``, fuzzy-Lyapunov) conditions on the descriptor form ``E(z) ξ⁺ = A(z) ξ + B u`` (docs/synthesis.md,
     "Condition sets").
 
     The PDC law ``u = −W(z) Y⁻¹ ξ`` (``W(z) = Σ_i h_i W_i``, one common ``Y``) gives the closed
@@ -559,11 +561,14 @@ def descriptor_lmis(
     beyond the common Y is the relaxation's.
 
     Variables in ``values``: ``Y`` (n×n), ``W{i}`` (m×n) and, with ``lqr``, ``gamma``.
+
+    ``nonquadratic``: :func:`descriptor_nonquadratic_lmis` instead.
     """
+    if nonquadratic:
+        return descriptor_nonquadratic_lmis(A, B, E, names, part, lqr, region, Qh, Rinv)
     n, m = B.shape
     r = part.n_vertices
-    first = {int(part.vertex[i]): i for i in reversed(range(len(E)))}
-    Ev = [E[first[c]] for c in range(r)]  # E at each vertex of its own premises
+    Ev = _e_vertices(E, part)
     lmis: list[LMI] = [_scale_lmi(lqr, n)]
     M = _closed_loop(A, B)
 
@@ -609,6 +614,122 @@ def descriptor_lmis(
     if region is not None:
         relaxed("strip-upper", upper)
         relaxed("strip-lower", lower)
+    return lmis
+
+
+def _e_vertices(E: np.ndarray, part: LyapunovPartition) -> list[np.ndarray]:
+    """E at each vertex of its own premises (``part``: the rules by their E vertex)."""
+    first = {int(part.vertex[i]): i for i in reversed(range(len(E)))}
+    return [E[first[c]] for c in range(part.n_vertices)]
+
+
+def descriptor_nonquadratic_lmis(
+    A: np.ndarray,
+    B: np.ndarray,
+    E: np.ndarray,
+    names: list[str],
+    part: LyapunovPartition,
+    lqr: bool,
+    region: Region | None,
+    Qh: np.ndarray | None = None,
+    Rinv: np.ndarray | None = None,
+) -> list[LMI]:
+    """Fuzzy-Lyapunov conditions on the descriptor form ``E(z) ξ⁺ = A(z) ξ + B u``
+    (docs/synthesis.md, "Condition sets").
+
+    ``V(ξ) = ξᵀ Y(z)⁻¹ ξ`` with ``Y(z) = Σ_a w_a Y_a`` over the mass matrix's premises (those
+    of E: ``part``, rule i = (class g, E vertex a)) and the non-PDC law
+    ``u = −W(z) Y(z)⁻¹ ξ``. With ``M(z) = A(z) Y(z) − B W(z) = Σ_g u_g Σ_a Σ_c w_a w_c
+    (A_(g,a) Y_c − B W_(g,a))``:
+
+    - decrease and LQR: ``[[Y(z), Mᵀ, …], [M, E(z) Y(z⁺) E(z)ᵀ, …], …] ≻ 0`` (the
+      descriptor block with Y(z) in its first corner), affine in ``Y(z⁺)``: one condition per
+      next vertex b, each a double sum ``X_(g,a,c)`` = the block of ``Y_a``, ``A_(g,a) Y_c −
+      B W_(g,a)``, ``E_a Y_b E_cᵀ``, relaxed per class as Tuan et al. (2001, Theorem 2.2);
+    - strip, for every frozen z: ``2α E Y Eᵀ − M Eᵀ − E Mᵀ ≻ 0`` (and the lower edge), a
+      triple sum in the w's (E, Y and M each carry one), imposed on every multiset {a, c, d}
+      of E vertices as the sum of its distinct orderings ≻ 0 (the sum of the terms with
+      equal monomial: Sala & Ariño's 2007 relaxation at its first degree).
+
+    With one E vertex these are :func:`descriptor_lmis` exactly. Variables in ``values``:
+    ``Y{a}`` (n×n), ``W{i}`` (m×n) and, with ``lqr``, ``gamma``.
+    """
+    n, m = B.shape
+    I_n = np.eye(n)
+    r = part.n_vertices
+    Ev = _e_vertices(E, part)
+    lmis: list[LMI] = []
+    for c in range(r):
+        if lqr:
+            lmis.append(
+                LMI(
+                    "gamma",
+                    f"gamma[Y{c}]",
+                    lambda v, bm, c=c: bm([[v["gamma"] * I_n, I_n], [I_n, v[f"Y{c}"]]]),
+                )
+            )
+        else:
+            lmis.append(LMI("positivity", f"Y{c}>=I", lambda v, bm, c=c: v[f"Y{c}"] - I_n))
+
+    def M(v, i, c):
+        return A[i] @ v[f"Y{c}"] - B @ v[f"W{i}"]
+
+    def decrease(v, bm, i, a, c, b):
+        Y, Mi, W, nxt = v[f"Y{a}"], M(v, i, c), v[f"W{i}"], Ev[a] @ v[f"Y{b}"] @ Ev[c].T
+        if not lqr:
+            return bm([[Y, Mi.T], [Mi, nxt]])
+        return _lqr_block(bm, Y, Mi, W, nxt, Qh, Rinv)
+
+    group = "lqr" if lqr else "stability"
+    for rules in part.classes:
+        for b in range(r):
+            for a, i in enumerate(rules):
+                lmis.append(
+                    LMI(
+                        group,
+                        f"{group}[{names[i]}]→Y{b}",
+                        lambda v, bm, i=i, a=a, b=b: decrease(v, bm, i, a, a, b),
+                    )
+                )
+                for c, k in enumerate(rules):
+                    if c == a:
+                        continue
+                    lmis.append(
+                        LMI(
+                            group,
+                            f"{group}[{names[i]}|E{c}]→Y{b}",
+                            lambda v, bm, i=i, k=k, a=a, c=c, b=b: (
+                                (2.0 / (r - 1)) * decrease(v, bm, i, a, a, b)
+                                + decrease(v, bm, i, a, c, b)
+                                + decrease(v, bm, k, c, a, b)
+                            ),
+                        )
+                    )
+    if region is None:
+        return lmis
+
+    def strip_term(v, rules, a, c, d, edge):
+        # E_a Y_c E_dᵀ and M_(g,a),c E_dᵀ: the (a, c, d) term of the triple sum
+        Mi = M(v, rules[a], c)
+        EYE = Ev[a] @ v[f"Y{c}"] @ Ev[d].T
+        if edge == "upper":
+            return 2 * region.alpha * EYE - Mi @ Ev[d].T - Ev[d] @ Mi.T
+        return Mi @ Ev[d].T + Ev[d] @ Mi.T - 2 * region.beta * EYE
+
+    for g, rules in enumerate(part.classes):
+        for triple in itertools.combinations_with_replacement(range(r), 3):
+            orders = sorted(set(itertools.permutations(triple)))
+            tag = "".join(str(x) for x in triple)
+            for edge in ("upper", "lower"):
+                lmis.append(
+                    LMI(
+                        f"strip-{edge}",
+                        f"strip-{edge}[class {g}|E{tag}]",
+                        lambda v, bm, rules=rules, orders=orders, edge=edge: sum(
+                            strip_term(v, rules, a, c, d, edge) for a, c, d in orders
+                        ),
+                    )
+                )
     return lmis
 
 
@@ -997,6 +1118,7 @@ def _data_lmis(data: dict, rule_names: list[str]) -> list[LMI]:
             data["region"],
             data["Qh"],
             data["Rinv"],
+            nonquadratic=data["lyapunov"] is not None,
         )
     if data["lyapunov"] is not None:
         return nonquadratic_lmis(
@@ -1131,8 +1253,13 @@ def _problem_data(
     lqr = variant.tuning != "stable"
     part = None
     if variant.conditions == "nonquadratic":
-        part = lyapunov_partition(
-            len(aug.A), _lyapunov_premises(A_s, variant.lyapunov_premises, rule_names)
+        # on the descriptor form Y(z) follows E(z): the mass matrix's premises (descriptor_lmis)
+        part = (
+            e_part
+            if e_part is not None
+            else lyapunov_partition(
+                len(aug.A), _lyapunov_premises(A_s, variant.lyapunov_premises, rule_names)
+            )
         )
     # velocity rows and filter-torque columns (two joints, or a one-joint bench)
     rows = [i for i, n in enumerate(aug.state_names) if n.startswith("dtheta")]
