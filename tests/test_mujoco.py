@@ -121,3 +121,98 @@ def test_what_the_mujoco_plant_needs_is_checked():
             fault={"payloads": [{"mass": 0.5, "size": [0.05], "pos": [0, 0, 0], "t_on": 1}]},
             plant={"engine": "mujoco"},
         )
+    with pytest.raises(ValidationError, match="apply to attach: rest only"):
+        _scenario(
+            "mass-on-top",
+            fault={
+                "payloads": [
+                    {"mass": 0.5, "size": [0.05] * 3, "pos": [0, 0, 0], "t_on": 1, "friction": 0.3}
+                ]
+            },  # fmt: skip
+            plant={"engine": "mujoco"},
+        )
+
+
+def _hold(pose, payload: dict, duration: float = 8.0) -> ScenarioConfig:
+    return _scenario(
+        "step",
+        name="hold",
+        duration=duration,
+        initial_position_deg=pose,
+        reference={"kind": "step", "step": [{"from_deg": p, "to_deg": p} for p in pose]},
+        fault={"payloads": [payload]},
+        plant={"engine": "mujoco"},
+    )
+
+
+#: A 5 cm, 0.5 kg box resting centred at COG2 on a plate under it, its z along the tilt link's x
+#: (up at theta2 = 0).
+RESTING = {
+    "mass": 0.5, "size": [0.05] * 3, "pos": [0.098, 0, 0], "rpy_deg": [0, 90, 0], "t_on": 1.0,
+    "attach": "rest",
+}  # fmt: skip
+
+
+def test_a_resting_payload_weighs_on_a_still_head_as_a_welded_one(designs, robot_cfg, synth_cfg):
+    """A box resting on its support (μ = 0.6, the head held at a 20° tilt < atan μ) stays on;
+    once the head is still, the torque its contacts exert on the tilt joint is its weight times
+    the lever arm — the hand computation JᵀF at its centre (COG2), as for a welded box."""
+    c = Controller.from_synthesis(
+        load_controller("complete-pio"), robot=robot_cfg, designs=designs, psi=synth_cfg.psi_value
+    )
+    from tiago_ftc.sim.mujoco_plant import load_events
+
+    scen = _hold((10.0, 20.0), RESTING)
+    data, _ = simulate_mujoco(robot=robot_cfg, controller=c, scenario=scen, ts=synth_cfg.ts)
+    last = data.iloc[-1]
+    assert abs(last.dtheta2) < 1e-3
+    _, fault = HeadDynamics.from_config(robot_cfg).plant
+    q = np.array([last.theta1, last.theta2])
+    want = np.asarray(fault(q, [0.0, 0.0, -0.5 * 9.8], [0.0, 0.0, 0.0])).ravel()
+    assert last.f2 == pytest.approx(want[1], rel=0.01)
+    assert data.f2[data.t < 1.0].abs().max() == 0.0
+    assert data.load1_on[data.t >= 1.0].min() == 1.0 and data.load1_on[data.t < 1.0].max() == 0.0
+    assert load_events(data, scen) == [
+        {"load": 1, "attach": "rest", "mass_kg": 0.5, "t_on": 1.0, "left_at": None}
+    ]
+
+
+def test_a_resting_payload_slides_off_past_atan_mu(designs, robot_cfg, synth_cfg):
+    """μ = 0.2 on the same 20° tilt (tan 20° = 0.36 > μ): the box slides off its support; the
+    time is reported, its torque is there before and exactly zero once it has fallen clear."""
+    c = Controller.from_synthesis(
+        load_controller("complete-pio"), robot=robot_cfg, designs=designs, psi=synth_cfg.psi_value
+    )
+    from tiago_ftc.sim.mujoco_plant import load_events
+
+    scen = _hold((10.0, 20.0), RESTING | {"friction": 0.2}, duration=4.0)
+    data, _ = simulate_mujoco(robot=robot_cfg, controller=c, scenario=scen, ts=synth_cfg.ts)
+    (ev,) = load_events(data, scen)
+    assert ev["left_at"] is not None and 1.0 < ev["left_at"] < 2.0
+    before = data[(data.t >= 1.02) & (data.t < ev["left_at"] - 0.05)]
+    assert before.f2.mean() > 0.05  # it weighs on the head while it slides
+    assert data.f2[data.t > ev["left_at"] + 0.5].abs().max() == 0.0
+
+
+def test_sliding_load_reports_when_it_left(tmp_path):
+    """The shipped sliding-load scenario through ``simulate``: the box (μ = 0.6) leaves the
+    head once the tilt nears atan μ = 31°, the table's note and the run's JSON say when, and
+    the tilt is tracked throughout."""
+    import json
+
+    res = CliRunner().invoke(
+        app,
+        ["simulate", "--scenario", "sliding-load", "--controller", "complete", "--out",
+         str(tmp_path / "out"), "--json", "--duration", "40"],
+    )  # fmt: skip
+    assert res.exit_code == 0, res.output
+    (run,) = json.loads(res.stdout)["runs"]
+    (ev,) = run["loads"]
+    assert ev["attach"] == "rest" and 30.0 < ev["left_at"] < 36.0
+    assert f"left the head at {ev['left_at']:.2f} s" in res.stderr
+    from tiago_ftc.pipeline.run_store import read_trace
+
+    d = read_trace(run["csv"])
+    k = int(np.flatnonzero((d.t > 30) & (d.load1_on < 0.5))[0])
+    assert 28.0 < abs(np.rad2deg(d.theta2[k])) < 45.0  # it went near atan 0.6, not before
+    assert max(run["mse_deg2"]) < 1.0

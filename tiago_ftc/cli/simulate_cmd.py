@@ -13,6 +13,7 @@ from tiago_ftc.cli.common import (
     TRACE_FORMAT_HELP,
     check_backend,
     check_trace_format,
+    console,
     handle_errors,
     limit_flags_text,
     print_json,
@@ -138,6 +139,13 @@ def simulate(
             r["csv"],
         )
     print_table(t)
+    for r in runs:
+        for ld in r.get("loads") or []:
+            if ld["left_at"] is not None:
+                console.print(
+                    f"{r['controller']}: load {ld['load']} ({ld['attach']}, {ld['mass_kg']:g} kg) "
+                    f"left the head at {ld['left_at']:.2f} s (put on at {ld['t_on']:g} s)"
+                )
     if json_out:
         print_json(res)
     if diverged is not None:

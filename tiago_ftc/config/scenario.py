@@ -238,8 +238,22 @@ class PayloadConfig(StrictModel):
         description="s: put on (welded at its pose, at rest on the head)"
     )
     t_off: PositiveFloat | None = Field(None, description="s: taken off; None: stays")
-    attach: Literal["weld"] = Field(
-        "weld", description="weld: fixed to the link (a load that rests and may slide: not yet)"
+    attach: Literal["weld", "rest"] = Field(
+        "weld",
+        description="weld: fixed to the link at its pose; rest: set on a support plate under "
+        "it (fixed to the link, normal along the payload's own z), held by contact and "
+        "friction only, so it may slide and fall off",
+    )
+    friction: PositiveFloat = Field(
+        0.6, description="rest: Coulomb friction coefficient μ between payload and support"
+    )
+    drop_height: NonNegativeFloat = Field(
+        0.0, description="rest: m above its resting pose it is let go at t_on (0: set down)"
+    )
+    support_size: tuple[PositiveFloat, PositiveFloat] | None = Field(
+        None,
+        description="rest: the support plate's edge lengths along the payload's x and y, m "
+        "(None: 1.5 times the payload's footprint)",
     )
 
     @model_validator(mode="after")
@@ -249,7 +263,20 @@ class PayloadConfig(StrictModel):
             raise ValueError(f"a {self.shape} has {want} sizes, got {len(self.size)}")
         if self.t_off is not None and self.t_off <= self.t_on:
             raise ValueError(f"t_off {self.t_off} is not after t_on {self.t_on}")
+        if self.attach == "weld":
+            given = self.model_fields_set & {"friction", "drop_height", "support_size"}
+            if given:
+                raise ValueError(
+                    f"{', '.join(sorted(given))} apply to attach: rest only (a welded load "
+                    "neither slides nor drops)"
+                )
         return self
+
+    def footprint(self) -> tuple[float, float, float]:
+        """Edge lengths along the payload's own x, y and z (a cylinder's diameter twice), m."""
+        if self.shape == "box":
+            return tuple(float(x) for x in self.size)
+        return (2 * self.size[0], 2 * self.size[0], float(self.size[1]))
 
 
 class FaultConfig(StrictModel):

@@ -228,6 +228,7 @@ def write_run(
         backend=result.backend,
         limits=result.limits,
         verdict=run_verdict(result.data, result.diverged),
+        loads=result.loads,
         versions=package_versions(),
         resolved_config=resolved,
     )

@@ -12,9 +12,13 @@ at 1 ms; the controller steps every Ts with its torque held in between (docs/sim
 A point-force fault (``fault.magnitude``) is applied at the robot's fault point as MuJoCo's
 ``mj_applyFT`` at every 1 ms step. A payload (``fault.payloads``) is a free body welded to the
 world far from the head until its ``t_on``; then it is put at its pose on the fault link with
-the link's velocity and welded to it, and at ``t_off`` welded back. The **true fault torque**
+the link's velocity and welded to it (``attach: weld``), or set on a support plate fixed to the
+link under it (``attach: rest``: held by contact and Coulomb friction, so it slides and falls
+off when the head tilts past atan μ; let go ``drop_height`` above its rest pose), and at
+``t_off`` welded back. A trace logs ``load<k>_on`` (1 while the payload is on the head). The **true fault torque**
 ``f`` is what the loads exert on the head's joints: the weld constraints' forces projected on
-the head's two DOFs, plus the point force's ``Jᵀ F``, at the start of each sample.
+the head's two DOFs (and those of a resting payload's contacts), plus the point force's
+``Jᵀ F``, at the start of each sample.
 
 ``mujoco`` is an optional dependency (the ``mujoco`` extra, installed by ``make test``); this
 module imports it when a model is built.
@@ -35,7 +39,7 @@ from tiago_ftc.model.chain import Chain, rpy_matrix
 from tiago_ftc.model.dynamics import force_vector
 from tiago_ftc.sim.scenario import fault_angle, fault_magnitude, initial_position, reference
 
-__all__ = ["MUJOCO_DT", "MujocoHead", "build_head", "simulate_mujoco"]
+__all__ = ["MUJOCO_DT", "MujocoHead", "build_head", "load_events", "simulate_mujoco"]
 
 #: MuJoCo's step, s: the controller's torque is held over Ts / MUJOCO_DT steps.
 MUJOCO_DT = 1e-3
@@ -93,6 +97,13 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
     spec.compiler.degree = False  # ranges in rad (MJCF's default unit is the degree)
     spec.option.timestep = MUJOCO_DT
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_RK4
+    # A resting load must stick below atan μ. Soft pyramidal contacts creep under a tangential
+    # load (a 0.5 kg box on a 20° slope with μ = 0.6: 2.5 mm/s, its torque 20 % off its weight's);
+    # the elliptic cone with friction 100 times stiffer than the normal force keeps it within
+    # 0.03 mm/s and its torque within 0.2 %. Both touch contacts only: the head without a
+    # resting load steps exactly as before.
+    spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+    spec.option.impratio = 100.0
     spec.option.gravity = ch.gravity
     parent = spec.worldbody
     names = []
@@ -131,16 +142,35 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
         parent = body
     fault_link = names[ch.fault_link]
     loads = []
+    n_eq = 0
     for k, p in enumerate(scenario.fault.payloads if scenario is not None else []):
+        rest = p.attach == "rest"
         body = spec.worldbody.add_body(name=f"payload{k}", pos=_PARKED + k)
         body.add_freejoint(name=f"payload{k}_free")
+        # contacts only between a resting payload (type 2) and its support (type 1)
         body.add_geom(
+            name=f"payload{k}_geom",
             type=mujoco.mjtGeom.mjGEOM_BOX if p.shape == "box" else mujoco.mjtGeom.mjGEOM_CYLINDER,
             size=[s / 2 for s in p.size] if p.shape == "box" else [p.size[0], p.size[1] / 2, 0],
             mass=p.mass,
-            contype=0,
-            conaffinity=0,
+            contype=2 if rest else 0,
+            conaffinity=1 if rest else 0,
+            friction=[p.friction, 0.005, 0.0001],
         )
+        support = None
+        if rest:
+            support = _support(p)
+            spec.body(fault_link).add_geom(
+                name=f"support{k}",
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=support["half"],
+                pos=support["pos"],
+                quat=_quat(support["R"]),
+                density=0.0,  # the link's inertia is the robot's: the plate adds none
+                contype=1,
+                conaffinity=2,
+                friction=[p.friction, 0.005, 0.0001],
+            )
         park = spec.add_equality(
             type=mujoco.mjtEq.mjEQ_WELD,
             name1="world",
@@ -151,18 +181,23 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
         park.data[3:6] = _PARKED + k
         park.data[6:10] = [1, 0, 0, 0]
         park.data[10] = 1.0
-        weld = spec.add_equality(
-            type=mujoco.mjtEq.mjEQ_WELD,
-            name1=fault_link,
-            name2=body.name,
-            objtype=mujoco.mjtObj.mjOBJ_BODY,
-            active=False,
-        )
-        weld.data[0:3] = 0.0
-        weld.data[3:6] = p.pos
-        weld.data[6:10] = _quat(rpy_matrix(np.deg2rad(p.rpy_deg)))
-        weld.data[10] = 1.0
-        loads.append({"config": p, "body": body.name, "park": k * 2, "weld": k * 2 + 1})
+        ld = {"config": p, "body": body.name, "park": n_eq, "weld": None, "support": support}
+        n_eq += 1
+        if not rest:
+            weld = spec.add_equality(
+                type=mujoco.mjtEq.mjEQ_WELD,
+                name1=fault_link,
+                name2=body.name,
+                objtype=mujoco.mjtObj.mjOBJ_BODY,
+                active=False,
+            )
+            weld.data[0:3] = 0.0
+            weld.data[3:6] = p.pos
+            weld.data[6:10] = _quat(rpy_matrix(np.deg2rad(p.rpy_deg)))
+            weld.data[10] = 1.0
+            ld["weld"] = n_eq
+            n_eq += 1
+        loads.append(ld)
     model = spec.compile()
     data = mujoco.MjData(model)
     dofs = np.array([model.jnt_dofadr[model.joint(n).id] for n in ch.names[:2]])
@@ -170,7 +205,40 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
         b = model.body(ld["body"]).id
         jnt = model.body_jntadr[b]
         ld |= {"id": b, "qpos": model.jnt_qposadr[jnt], "qvel": model.jnt_dofadr[jnt]}
+        ld["geom"] = model.geom(f"{ld['body']}_geom").id
     return MujocoHead(model, data, dofs, model.body(fault_link).id, loads)
+
+
+#: Thickness of a resting payload's support plate, m.
+SUPPORT_THICKNESS = 0.005
+
+
+def _support(p) -> dict:
+    """The plate a resting payload sits on, in the fault link's frame: right under the
+    payload's bottom face (its own −z), as wide as ``support_size`` (default 1.5 × its
+    footprint). ``half``: half edge lengths, ``pos``: centre, ``R``: orientation, ``top``: the
+    centre of its top face."""
+    R = rpy_matrix(np.deg2rad(p.rpy_deg))
+    fx, fy, fz = p.footprint()
+    sx, sy = p.support_size if p.support_size is not None else (1.5 * fx, 1.5 * fy)
+    top = np.asarray(p.pos) - R @ np.array([0.0, 0.0, fz / 2])
+    return {
+        "half": [sx / 2, sy / 2, SUPPORT_THICKNESS / 2],
+        "pos": top - R @ np.array([0.0, 0.0, SUPPORT_THICKNESS / 2]),
+        "R": R,
+        "top": top,
+    }
+
+
+def _on_support(head: MujocoHead, ld: dict) -> bool:
+    """Whether a resting payload's centre is over its support and above its top face (its
+    centre not more than half its height below the rest height)."""
+    d, sup = head.data, ld["support"]
+    R_link = d.xmat[head.fault_body].reshape(3, 3)
+    top_w = d.xpos[head.fault_body] + R_link @ sup["top"]
+    local = (R_link @ sup["R"]).T @ (d.xpos[ld["id"]] - top_w)
+    hx, hy, _ = sup["half"]
+    return bool(abs(local[0]) <= hx and abs(local[1]) <= hy and local[2] >= 0.0)
 
 
 def _put_on(head: MujocoHead, ld: dict) -> None:
@@ -181,8 +249,8 @@ def _put_on(head: MujocoHead, ld: dict) -> None:
     mujoco.mj_comPos(m, d)
     p = ld["config"]
     R = d.xmat[head.fault_body].reshape(3, 3)
-    pos = d.xpos[head.fault_body] + R @ np.asarray(p.pos)
     Rp = R @ rpy_matrix(np.deg2rad(p.rpy_deg))
+    pos = d.xpos[head.fault_body] + R @ np.asarray(p.pos) + Rp[:, 2] * p.drop_height
     vel = np.zeros(6)  # [ω; v] of the link, v at its COM (world frame)
     mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, head.fault_body, vel, 0)
     omega, v_com = vel[:3], vel[3:]
@@ -192,28 +260,41 @@ def _put_on(head: MujocoHead, ld: dict) -> None:
     d.qvel[ld["qvel"] : ld["qvel"] + 3] = v
     d.qvel[ld["qvel"] + 3 : ld["qvel"] + 6] = Rp.T @ omega  # a free joint's ω is local
     d.eq_active[ld["park"]] = 0
-    d.eq_active[ld["weld"]] = 1
+    if ld["weld"] is not None:  # a resting payload is held by its contacts only
+        d.eq_active[ld["weld"]] = 1
 
 
 def _take_off(head: MujocoHead, ld: dict) -> None:
     d = head.data
-    d.eq_active[ld["weld"]] = 0
+    if ld["weld"] is not None:
+        d.eq_active[ld["weld"]] = 0
     d.eq_active[ld["park"]] = 1
     d.qpos[ld["qpos"] : ld["qpos"] + 3] = _PARKED
     d.qvel[ld["qvel"] : ld["qvel"] + 6] = 0.0
 
 
 def _weld_torque(head: MujocoHead) -> np.ndarray:
-    """The torque the active payload welds exert on the head's joints (their constraint forces
-    projected on the head's DOFs), N·m."""
+    """The torque the payloads exert on the head's joints, N·m: the constraint forces of the
+    active welds and of the contacts between a payload and its support, projected on the
+    head's DOFs."""
     mujoco = _mujoco()
     m, d = head.model, head.data
     out = np.zeros(2)
     if not head.payloads or d.nefc == 0:
         return out
-    rows = np.flatnonzero(d.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY)
-    welds = {ld["weld"] for ld in head.payloads}
-    rows = [r for r in rows if d.efc_id[r] in welds and d.eq_active[d.efc_id[r]]]
+    welds = {ld["weld"] for ld in head.payloads if ld["weld"] is not None}
+    geoms = {ld["geom"] for ld in head.payloads if ld["weld"] is None}
+    c = mujoco.mjtConstraint
+    # as ints: numpy's int32 and the enum do not meet in a set
+    contact = {int(k) for k in (c.mjCNSTR_CONTACT_FRICTIONLESS, c.mjCNSTR_CONTACT_PYRAMIDAL,
+                                c.mjCNSTR_CONTACT_ELLIPTIC)}  # fmt: skip
+    rows = []
+    for r in range(d.nefc):
+        kind, i = int(d.efc_type[r]), int(d.efc_id[r])
+        if kind == int(c.mjCNSTR_EQUALITY) and i in welds and d.eq_active[i]:
+            rows.append(r)
+        elif kind in contact and geoms & {int(d.contact.geom1[i]), int(d.contact.geom2[i])}:
+            rows.append(r)
     if not rows:
         return out
     J = d.efc_J.reshape(d.nefc, m.nv)[rows][:, head.head_dofs]
@@ -288,6 +369,8 @@ def simulate_mujoco(
         + [(p.t_off, 1, k) for k, p in enumerate(loads) if p.t_off is not None]
     )
     ev = 0
+    on = np.zeros((n, len(loads)))  # 1 while a payload is on the head (on its support)
+    placed = [False] * len(loads)
     qfrc = np.zeros(m.nv)
     J = np.zeros((3, m.nv))
     t0 = time.perf_counter()
@@ -295,8 +378,11 @@ def simulate_mujoco(
         while ev < len(events) and events[ev][0] <= t[k] + 1e-12:
             _, kind, j = events[ev]
             (_put_on if kind == 0 else _take_off)(head, head.payloads[j])
+            placed[j] = kind == 0
             mujoco.mj_forward(m, d)
             ev += 1
+        for j, ld in enumerate(head.payloads):
+            on[k, j] = placed[j] and (ld["support"] is None or _on_support(head, ld))
         q, qd = d.qpos[head.head_dofs].copy(), d.qvel[head.head_dofs].copy()
         y = np.array([qd[1], q[0], q[1]]) + noise[k]
         parts["xI"][k], parts["tauf"][k] = (
@@ -355,7 +441,28 @@ def simulate_mujoco(
     data["phi"] = phi[::n_sub]
     for j, name in enumerate(("y_dtheta2", "y_theta1", "y_theta2")):
         data[name] = ys[:, j]
+    for j in range(len(loads)):
+        data[f"load{j + 1}_on"] = on[:, j]
     return data, wall
+
+
+def load_events(data: pd.DataFrame, scenario: ScenarioConfig) -> list[dict]:
+    """Per payload of ``scenario``: how it is attached, when it was put on, and when it left
+    the head before its ``t_off`` (``left_at``, s: a resting load that slid or fell off its
+    support; None when it stayed), from the run's ``load*_on`` columns."""
+    out = []
+    for j, p in enumerate(scenario.fault.payloads):
+        col = f"load{j + 1}_on"
+        left = None
+        if col in data:
+            t, on = data["t"].to_numpy(), data[col].to_numpy() > 0.5
+            active = (t >= p.t_on) & ((t < p.t_off) if p.t_off is not None else True)
+            gone = np.flatnonzero(active & ~on)
+            left = float(t[gone[0]]) if gone.size else None
+        out.append(
+            {"load": j + 1, "attach": p.attach, "mass_kg": p.mass, "t_on": p.t_on, "left_at": left}
+        )
+    return out
 
 
 def run_on_mujoco(spec, scenario: ScenarioConfig, *, seed: int = 0, duration: float | None = None):
@@ -429,4 +536,5 @@ def run_on_mujoco(spec, scenario: ScenarioConfig, *, seed: int = 0, duration: fl
         seed=seed,
         backend="mujoco",
         limits=limits,
+        loads=load_events(data, scenario) or None,
     )

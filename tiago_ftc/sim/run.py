@@ -73,6 +73,9 @@ class RunResult:
         ``compiled`` or ``vm``.
     limits : RunLimits or None
         Where the run left its operating limits (docs/fidelity.md).
+    loads : list of dict or None
+        Per payload body (the MuJoCo plant): its attachment, when it was put on and when it
+        left the head (``left_at``, s, or None) (:func:`~tiago_ftc.sim.mujoco_plant.load_events`).
     """
 
     scenario: str
@@ -86,6 +89,7 @@ class RunResult:
     seed: int
     backend: str = "vm"
     limits: RunLimits | None = None
+    loads: list[dict] | None = None
 
     def mse_deg2(self) -> list[float]:
         """MSE of θ1 and θ2 against their references, deg²."""
@@ -123,6 +127,7 @@ class RunRecord(BaseModel):
     backend: str
     limits: RunLimits | None = None
     verdict: Literal["tracking", "limit-cycle", "diverged"] | None = None
+    loads: list[dict] | None = None
     versions: dict[str, str]
     resolved_config: dict
 
@@ -174,6 +179,7 @@ class RunRecord(BaseModel):
             "limits_ok": None if self.limits is None else self.limits.ok,
             "limits": None if self.limits is None else self.limits.model_dump(mode="json"),
             "verdict": self.verdict,
+            "loads": self.loads,
             "skipped": skipped,
         }
 
