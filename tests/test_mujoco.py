@@ -216,3 +216,78 @@ def test_sliding_load_reports_when_it_left(tmp_path):
     k = int(np.flatnonzero((d.t > 30) & (d.load1_on < 0.5))[0])
     assert 28.0 < abs(np.rad2deg(d.theta2[k])) < 45.0  # it went near atan 0.6, not before
     assert max(run["mse_deg2"]) < 1.0
+
+
+def _load_sweep(tmp_path: Path, scenario: str, dims: dict, runs: int = 2) -> Path:
+    import yaml
+
+    p = tmp_path / "loads.yaml"
+    p.write_text(
+        yaml.safe_dump(
+            {
+                "name": "loads",
+                "scenario": scenario,
+                "controllers": ["complete-pio"],
+                "robot": "tiago_head",  # shipped configs by name, from any folder
+                "synthesis": "thesis",
+                "runs": runs,
+                "seed": 3,
+                "shard_size": 1,
+                "duration": 14.0,
+                "dimensions": dims,
+            }
+        )
+    )
+    return p
+
+
+def test_a_sweep_varies_payload_bodies_on_the_mujoco_plant(tmp_path):
+    """payload.mass and payload.y on offset-load-body: each run is its own MuJoCo model, rows
+    are the single-run metrics of that run (a stored run of the same scenario reproduces its
+    row), and a heavier load weighs more on the tilt."""
+    from tiago_ftc.pipeline.sweep import read_shards
+
+    grid = {"payload.mass": {"dist": "grid", "values": [0.2, 1.0]}}
+    path = _load_sweep(
+        tmp_path,
+        "offset-load-body",
+        grid | {"payload.y": {"dist": "grid", "values": [0.02]}},
+        runs=1,
+    )
+    res = CliRunner().invoke(app, ["sweep", str(path), "--out", str(tmp_path / "out")])
+    assert res.exit_code == 0, res.output
+    (d,) = list((tmp_path / "out" / "sweeps").iterdir())
+    rows = read_shards(d).sort_values("payload.mass")
+    assert list(rows["payload.mass"]) == [0.2, 1.0] and set(rows["payload.y"]) == {0.02}
+    assert rows.mse_theta2_deg2.iloc[1] > rows.mse_theta2_deg2.iloc[0]
+    # the row is the run: the same scenario simulated on its own gives the same MSE
+    scen = load_scenario("offset-load-body").model_dump()
+    scen["fault"]["payloads"][0] |= {"mass": 1.0, "pos": [0.098, 0.02, 0.04]}
+    scen |= {"name": "heavy", "duration": 14.0}
+    scen["noise"]["seed"] = int(rows.noise_seed.iloc[1])
+    (tmp_path / "heavy.yaml").write_text(__import__("yaml").safe_dump(scen))
+    one = CliRunner().invoke(
+        app,
+        ["simulate", "--scenario", str(tmp_path / "heavy.yaml"), "--controller", "complete-pio",
+         "--out", str(tmp_path / "one"), "--json"],
+    )  # fmt: skip
+    assert one.exit_code == 0, one.output
+    import json
+
+    mse = json.loads(one.stdout)["runs"][0]["mse_deg2"]
+    assert mse[1] == pytest.approx(rows.mse_theta2_deg2.iloc[1], rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("scenario", "dims", "said"),
+    [
+        ("mass-on-top", {"payload.mass": {"dist": "uniform", "low": 0.1, "high": 1}}, "needs a base scenario with a payload"),
+        ("offset-load-body", {"payload.friction": {"dist": "uniform", "low": 0.1, "high": 1}}, "no effect on a welded payload"),
+    ],
+)  # fmt: skip
+def test_payload_dimensions_the_base_cannot_take_are_refused(tmp_path, scenario, dims, said):
+    res = CliRunner().invoke(
+        app, ["sweep", str(_load_sweep(tmp_path, scenario, dims)), "--out", str(tmp_path / "o")]
+    )
+    assert res.exit_code == 2 and said in res.output
+    assert not (tmp_path / "o").exists() or not any((tmp_path / "o").rglob("*.parquet"))

@@ -9,6 +9,7 @@ from typing import Literal
 from pydantic import Field, PositiveFloat, field_validator
 
 from tiago_ftc.config.controller import ControllerConfig
+from tiago_ftc.config.loader import resolve_resource
 from tiago_ftc.config.models import StrictModel
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import ConfigError
@@ -233,8 +234,13 @@ class ExperimentConfig(StrictModel):
 
     name: str
     title: str = "tiago-ftc experiment"
-    robot: str = "../configs/robot/tiago_head.yaml"
-    synthesis: str = "../configs/synthesis/thesis.yaml"
+    robot: str = Field(
+        "tiago_head",
+        description="robot YAML or URDF: a path from this file, or a shipped robot by name",
+    )
+    synthesis: str = Field(
+        "thesis", description="synthesis YAML: a path from this file, or a shipped config by name"
+    )
     seed: int = 0
     duration: PositiveFloat | None = None
     runs: list[RunGroup] = Field(min_length=1)
@@ -272,8 +278,14 @@ def referenced_file(value: str, base: Path, *, file: str, key_path: str) -> Path
     ------
     ConfigError
         The file does not exist: names ``file``, ``key_path`` and the resolved path.
+
+    A bare name that is no file there is a shipped robot (``robot``, ``plant`` keys) or
+    synthesis config (``synthesis``) of that name: ``robot: tiago_head``.
     """
     p = Path(resolve_relative(value, base))
+    if not p.is_file():
+        kind = "synthesis" if key_path == "synthesis" else "robot"
+        p = resolve_resource(value, base / "_", kind)
     if not p.is_file():
         raise ConfigError(
             f"{value!r} not found (resolved to {p}); expected a YAML or URDF file, "

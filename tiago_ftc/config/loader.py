@@ -38,6 +38,7 @@ SHIPPED_RESOURCES = {
     "fault table": (DATA_ROOT / "faults", ".csv"),
     "reference table": (DATA_ROOT / "references", ".csv"),
     "robot": (CONFIG_ROOT / "robot", ".yaml"),
+    "synthesis": (CONFIG_ROOT / "synthesis", ".yaml"),
 }
 
 

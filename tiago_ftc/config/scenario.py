@@ -264,7 +264,12 @@ class PayloadConfig(StrictModel):
         if self.t_off is not None and self.t_off <= self.t_on:
             raise ValueError(f"t_off {self.t_off} is not after t_on {self.t_on}")
         if self.attach == "weld":
-            given = self.model_fields_set & {"friction", "drop_height", "support_size"}
+            # what differs from the defaults (a dumped and re-read scenario sets every field)
+            given = [
+                k
+                for k in ("friction", "drop_height", "support_size")
+                if getattr(self, k) != type(self).model_fields[k].default
+            ]
             if given:
                 raise ValueError(
                     f"{', '.join(sorted(given))} apply to attach: rest only (a welded load "

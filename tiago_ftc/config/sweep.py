@@ -34,6 +34,11 @@ DIMENSIONS: dict[str, str] = {
     "hardware.encoder_counts_per_rev": "counts per revolution of the encoders (rounded; 0 = ideal)",
     "hardware.friction_scale": "scale of the plant servo's friction (needs hardware.actuator)",
     "reference.time_scale": "× — plays the reference faster (> 1) or slower (< 1)",
+    "payload.mass": "kg — mass of the scenario's first payload body (MuJoCo plant)",
+    "payload.x": "m — shift of the first payload along the fault link's x (from its pose)",
+    "payload.y": "m — shift of the first payload along the fault link's y",
+    "payload.z": "m — shift of the first payload along the fault link's z",
+    "payload.friction": "μ — friction of the first payload on its support (attach: rest)",
 }
 
 
@@ -71,8 +76,13 @@ class SweepConfig(StrictModel):
     description: str = ""
     scenario: str = Field(description="base scenario name or path")
     controllers: list[str] = Field(min_length=1)
-    robot: str = "../configs/robot/tiago_head.yaml"
-    synthesis: str = "../configs/synthesis/thesis.yaml"
+    robot: str = Field(
+        "tiago_head",
+        description="robot YAML or URDF: a path from this file, or a shipped robot by name",
+    )
+    synthesis: str = Field(
+        "thesis", description="synthesis YAML: a path from this file, or a shipped config by name"
+    )
     runs: PositiveInt = Field(description="random draws (per grid point when grids are present)")
     seed: int = Field(
         0, ge=0, description="root of numpy.random.SeedSequence; every run spawns its own stream"
@@ -140,6 +150,30 @@ def _check_fault_dimensions(mag: dict, params: dict[str, float]) -> None:
             )
 
 
+def _apply_payload(fault: dict, key: str, v: float) -> None:
+    """One payload dimension on the (copied) fault of a run: the first payload's."""
+    loads = fault.get("payloads") or []
+    if not loads:
+        raise ValueError(f"{key} needs a base scenario with a payload body (fault.payloads)")
+    first = dict(loads[0])
+    what = key.split(".", 1)[1]
+    if what == "mass":
+        if not v > 0.0:
+            raise ValueError(f"payload.mass must be positive, got {v:g}")
+        first["mass"] = v
+    elif what == "friction":
+        if first.get("attach", "weld") != "rest":
+            raise ValueError("payload.friction has no effect on a welded payload (attach: rest)")
+        if not v > 0.0:
+            raise ValueError(f"payload.friction must be positive, got {v:g}")
+        first["friction"] = v
+    else:
+        pos = list(first["pos"])
+        pos["xyz".index(what)] += v
+        first["pos"] = pos
+    fault["payloads"] = [first, *loads[1:]]
+
+
 def apply_parameters(
     base: dict, params: dict[str, float], noise_seed: int, duration: float | None
 ) -> dict:
@@ -202,6 +236,8 @@ def apply_parameters(
                 raise ValueError("hardware.friction_scale needs a scenario with hardware.actuator")
             hw["friction_scale"] = max(float(v), 0.0)
             s["hardware"] = hw
+        elif key.startswith("payload."):
+            _apply_payload(s["fault"], key, float(v))
         elif key.startswith("hardware."):
             # Structural: the loop is rebuilt (and compiled once) per distinct value.
             hw = dict(s.get("hardware") or {})

@@ -394,7 +394,8 @@ def execute_sweep(
         # once, before the workers start: otherwise each worker compiles every loop itself
         # (a cluster's workers have their own caches and compile there); every sampled
         # hardware variant's too, which the shards would otherwise meet one by one
-        loops = sweep_loops(plan, todo_runs, specs)
+        # a MuJoCo plant's runs build their own models: nothing to compile
+        loops = [] if base.plant.engine == "mujoco" else sweep_loops(plan, todo_runs, specs)
         if on_phase:
             on_phase("compile", len({s.key() for s in loops}))
         precompile(loops, jobs, on_compiled, batched=lanes)

@@ -235,6 +235,9 @@ def run_shard(task: ShardTask) -> dict:
     cells: dict[tuple[int, int], dict] = {}
     traces = {}
     timing = {"inputs_s": 0.0, "loop_s": 0.0, "metrics_s": 0.0}
+    if scens and scens[0].plant.engine == "mujoco":
+        _mujoco_runs(task, scens, cells, traces, timing)
+        return _shard_result(task, cells, traces, timing)
     groups = [loop_groups(spec, scens) for spec in task.specs]
     # A shard runs in chunks of BATCH_RUNS: each chunk's arrays stay in the cache between
     # building the inputs, the compiled call and the metrics, and are reused chunk to chunk.
@@ -246,6 +249,28 @@ def run_shard(task: ShardTask) -> dict:
                 idx = [i for i in all_idx if start <= i < stop]
                 if idx:
                     _run_group(task, spec, c, idx, scens, shared_inputs, cells, traces, timing)
+    return _shard_result(task, cells, traces, timing)
+
+
+def _mujoco_runs(task: ShardTask, scens, cells: dict, traces: dict, timing: dict) -> None:
+    """A shard on the MuJoCo plant: each run on its own MuJoCo model (its payload is part of
+    the model), the same single-run metrics as a batch's."""
+    from tiago_ftc.sim.mujoco_plant import run_on_mujoco
+
+    for i, (r, sc) in enumerate(zip(task.runs, scens, strict=True)):
+        for c, spec in enumerate(task.specs):
+            t0 = time.perf_counter()
+            res = run_on_mujoco(spec, sc, seed=r["noise_seed"], duration=task.duration)
+            t1 = time.perf_counter()
+            cells[(i, c)] = run_metrics(res) | {"wall_time_s": t1 - t0}
+            timing["loop_s"] += res.wall_time_s
+            timing["metrics_s"] += time.perf_counter() - t1
+            if r["run"] < task.traces:
+                traces[(r["run"], spec.controller.name)] = res.data
+
+
+def _shard_result(task: ShardTask, cells: dict, traces: dict, timing: dict) -> dict:
+    """The shard's rows (run by run, controller by controller) and what it kept."""
     rows = []
     for i, r in enumerate(task.runs):
         for c, spec in enumerate(task.specs):
