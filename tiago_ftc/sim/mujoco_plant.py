@@ -27,7 +27,7 @@ module imports it when a model is built.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
@@ -72,6 +72,10 @@ class MujocoHead:
         Body the fault point and the payloads are on.
     payloads : list of dict
         Per payload: its body, free joint's qpos/qvel addresses, its park and link welds.
+    is_weld, is_rest_geom, weld_row, contact_row : bool ndarray
+        Lookup tables by equality id (a link weld), geom id (a resting payload's) and
+        constraint type (equality; contact): what :func:`_weld_torque` picks the load's
+        constraint rows by.
     """
 
     model: object
@@ -79,6 +83,10 @@ class MujocoHead:
     head_dofs: np.ndarray
     fault_body: int
     payloads: list
+    is_weld: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
+    is_rest_geom: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
+    weld_row: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
+    contact_row: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
 
 
 def _quat(R: np.ndarray) -> np.ndarray:
@@ -206,7 +214,24 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
         jnt = model.body_jntadr[b]
         ld |= {"id": b, "qpos": model.jnt_qposadr[jnt], "qvel": model.jnt_dofadr[jnt]}
         ld["geom"] = model.geom(f"{ld['body']}_geom").id
-    return MujocoHead(model, data, dofs, model.body(fault_link).id, loads)
+    c = mujoco.mjtConstraint
+    contact = [
+        c.mjCNSTR_CONTACT_FRICTIONLESS,
+        c.mjCNSTR_CONTACT_PYRAMIDAL,
+        c.mjCNSTR_CONTACT_ELLIPTIC,
+    ]
+    types = 1 + max(int(k) for k in (*contact, c.mjCNSTR_EQUALITY))
+    is_weld = np.zeros(max(model.neq, 1), bool)
+    is_weld[[ld["weld"] for ld in loads if ld["weld"] is not None]] = True
+    is_rest = np.zeros(max(model.ngeom, 1), bool)
+    is_rest[[ld["geom"] for ld in loads if ld["weld"] is None]] = True
+    weld_row, contact_row = np.zeros(types, bool), np.zeros(types, bool)
+    weld_row[int(c.mjCNSTR_EQUALITY)] = True
+    contact_row[[int(k) for k in contact]] = True
+    return MujocoHead(
+        model, data, dofs, model.body(fault_link).id, loads,
+        is_weld=is_weld, is_rest_geom=is_rest, weld_row=weld_row, contact_row=contact_row,
+    )  # fmt: skip
 
 
 #: Thickness of a resting payload's support plate, m.
@@ -277,25 +302,19 @@ def _weld_torque(head: MujocoHead) -> np.ndarray:
     """The torque the payloads exert on the head's joints, N·m: the constraint forces of the
     active welds and of the contacts between a payload and its support, projected on the
     head's DOFs."""
-    mujoco = _mujoco()
     m, d = head.model, head.data
     out = np.zeros(2)
     if not head.payloads or d.nefc == 0:
         return out
-    welds = {ld["weld"] for ld in head.payloads if ld["weld"] is not None}
-    geoms = {ld["geom"] for ld in head.payloads if ld["weld"] is None}
-    c = mujoco.mjtConstraint
-    # as ints: numpy's int32 and the enum do not meet in a set
-    contact = {int(k) for k in (c.mjCNSTR_CONTACT_FRICTIONLESS, c.mjCNSTR_CONTACT_PYRAMIDAL,
-                                c.mjCNSTR_CONTACT_ELLIPTIC)}  # fmt: skip
-    rows = []
-    for r in range(d.nefc):
-        kind, i = int(d.efc_type[r]), int(d.efc_id[r])
-        if kind == int(c.mjCNSTR_EQUALITY) and i in welds and d.eq_active[i]:
-            rows.append(r)
-        elif kind in contact and geoms & {int(d.contact.geom1[i]), int(d.contact.geom2[i])}:
-            rows.append(r)
-    if not rows:
+    kind, ids = d.efc_type, d.efc_id
+    # lookup tables, not set membership: this runs at every sample
+    eq_id = np.minimum(ids, head.is_weld.size - 1)
+    rows = head.weld_row[kind] & head.is_weld[eq_id] & (d.eq_active[eq_id] != 0)
+    if d.ncon and head.is_rest_geom.any():
+        touching = head.is_rest_geom[d.contact.geom1] | head.is_rest_geom[d.contact.geom2]
+        contact = head.contact_row[kind]
+        rows |= contact & touching[np.where(contact, ids, 0)]
+    if not rows.any():
         return out
     J = d.efc_J.reshape(d.nefc, m.nv)[rows][:, head.head_dofs]
     return J.T @ d.efc_force[rows]
@@ -369,6 +388,7 @@ def simulate_mujoco(
         + [(p.t_off, 1, k) for k, p in enumerate(loads) if p.t_off is not None]
     )
     ev = 0
+    refs = np.hstack([th_des, dth_des])  # (n, 4): the controller's reference per sample
     on = np.zeros((n, len(loads)))  # 1 while a payload is on the head (on its support)
     placed = [False] * len(loads)
     qfrc = np.zeros(m.nv)
@@ -390,7 +410,7 @@ def simulate_mujoco(
             controller.state_part("tauf"),
         )
         ys[k] = y
-        tau, f_hat = controller.step(y, np.r_[th_des[k], dth_des[k]])
+        tau, f_hat = controller.step(y, refs[k])
         parts["tauf_next"][k] = controller.state_part("tauf")
         d.ctrl[:2] = tau
         f_true = np.zeros(2)
