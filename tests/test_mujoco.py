@@ -291,3 +291,65 @@ def test_payload_dimensions_the_base_cannot_take_are_refused(tmp_path, scenario,
     )
     assert res.exit_code == 2 and said in res.output
     assert not (tmp_path / "o").exists() or not any((tmp_path / "o").rglob("*.parquet"))
+
+
+def test_a_pushing_hand_presses_with_its_force_on_a_head_that_holds(designs, robot_cfg, synth_cfg):
+    """A hand on a 500 N/m spring pushing COG2 along the base's y with a nominal 2 N, the head
+    held at a pose by complete-pio: once still, it presses with 2 N (the head is back on its
+    reference), the torque on the joints is JᵀF of the compiled model's fault Jacobian, and
+    the PI observer estimates it; nothing before the push."""
+    pose = (10.0, 20.0)
+    push = {"force": {"kind": "trapezoid", "magnitude": 2.0, "t_on": 1.0, "rise": 0.5},
+            "direction": [0.0, 1.0, 0.0]}  # fmt: skip
+    scen = _scenario(
+        "step",
+        name="push",
+        duration=10.0,
+        initial_position_deg=pose,
+        reference={"kind": "step", "step": [{"from_deg": p, "to_deg": p} for p in pose]},
+        fault={"pushes": [push]},
+        plant={"engine": "mujoco"},
+    )
+    c = Controller.from_synthesis(
+        load_controller("complete-pio"), robot=robot_cfg, designs=designs, psi=synth_cfg.psi_value
+    )
+    data, _ = simulate_mujoco(robot=robot_cfg, controller=c, scenario=scen, ts=synth_cfg.ts)
+    last = data.iloc[-1]
+    assert last.push1_force == pytest.approx(2.0, rel=0.01)
+    _, fault = HeadDynamics.from_config(robot_cfg).plant
+    q = np.array([last.theta1, last.theta2])
+    want = np.asarray(fault(q, [0.0, last.push1_force, 0.0], [0.0, 0.0, 0.0])).ravel()
+    assert [last.f1, last.f2] == pytest.approx(list(want), rel=0.005)
+    assert [last.f1_hat, last.f2_hat] == pytest.approx([last.f1, last.f2], rel=0.02)
+    assert data[data.t < 1.0][["f1", "f2", "push1_force"]].abs().to_numpy().max() == 0.0
+
+
+def test_the_hand_presses_by_its_spring_and_never_pulls():
+    """The hand stands force/k past the point's reference position along u: on the path it
+    presses with the nominal force, less by k × how far the point is ahead, damped by the
+    relative speed; a point past the hand (or no force) gets nothing."""
+    from tiago_ftc.sim.mujoco_plant import _hand_force
+
+    u = np.array([0.0, 1.0, 0.0])
+    hand = {"force": np.array([0.0, 3.0]), "u": u, "k": 500.0, "c": 5.0}
+    ref = np.array([0.1, 0.2, 0.3])
+    still = np.zeros(3)
+    np.testing.assert_allclose(_hand_force(hand, 1, ref, still, ref), 3.0 * u)
+    ahead = ref + 0.002 * u  # the head gave way 2 mm: 3 − 500 · 0.002 = 2 N
+    np.testing.assert_allclose(_hand_force(hand, 1, ahead, still, ref), 2.0 * u)
+    np.testing.assert_allclose(_hand_force(hand, 1, ref, 0.1 * u, ref), 2.5 * u)
+    assert not _hand_force(hand, 1, ref + 0.01 * u, still, ref).any()  # past the hand
+    assert not _hand_force(hand, 0, ref, still, ref).any()  # no force, no push
+    assert not _hand_force(hand, 1, ref, 1.0 * u, ref).any()  # never pulls
+
+
+def test_pushes_need_the_mujoco_plant():
+    push = {"force": {"kind": "trapezoid", "magnitude": 2.0}, "direction": [0, 1, 0]}
+    with pytest.raises(ValidationError, match="pushes are a hand on a spring"):
+        _scenario("mass-on-top", fault={"pushes": [push]})
+    with pytest.raises(ValidationError, match="direction must not be zero"):
+        _scenario(
+            "mass-on-top",
+            fault={"pushes": [push | {"direction": [0, 0, 0]}]},
+            plant={"engine": "mujoco"},
+        )

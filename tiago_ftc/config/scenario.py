@@ -284,11 +284,41 @@ class PayloadConfig(StrictModel):
         return (2 * self.size[0], 2 * self.size[0], float(self.size[1]))
 
 
+class PushConfig(StrictModel):
+    """A hand pushing the head (docs/simulation.md, "MuJoCo plant"): a mocap body on a spring
+    of stiffness ``stiffness`` pressing along ``direction`` on a point of the fault link. The
+    hand follows where that point would be on the head's reference path and stands
+    ``force(t)/stiffness`` further along ``direction``: it presses with ``force`` on a head
+    that tracks, less on one that gives way (``stiffness`` times its error along
+    ``direction``), and never pulls. MuJoCo plant only."""
+
+    force: MagnitudeProfile = Field(description="the push's nominal force |F|(t), N")
+    direction: tuple[float, float, float] = Field(
+        description="push direction in the head's base (world) frame; normalised"
+    )
+    point: tuple[float, float, float] | None = Field(
+        None, description="contact point in the fault link's frame, m (None: the fault point)"
+    )
+    stiffness: PositiveFloat = Field(500.0, description="N/m of the hand's spring")
+    damping: NonNegativeFloat = Field(5.0, description="N·s/m of the hand's spring")
+
+    @model_validator(mode="after")
+    def _a_push(self) -> PushConfig:
+        if not np.linalg.norm(self.direction) > 0:
+            raise ValueError("direction must not be zero")
+        if self.force.kind == "none":
+            raise ValueError("a push needs a force profile (force.kind trapezoid, table …)")
+        return self
+
+
 class FaultConfig(StrictModel):
     """External force at COG2 (docs/model.md), and loads that are bodies (MuJoCo plant)."""
 
     magnitude: MagnitudeProfile = MagnitudeProfile()
     orientation: OrientationProfile = OrientationProfile()
+    pushes: list[PushConfig] = Field(
+        default_factory=list, description="hands pushing the head (plant.engine: mujoco)"
+    )
     payloads: list[PayloadConfig] = Field(
         default_factory=list, description="bodies put on the head (plant.engine: mujoco)"
     )
@@ -440,6 +470,11 @@ class ScenarioConfig(StrictModel):
 
     @model_validator(mode="after")
     def _payloads_need_mujoco(self) -> ScenarioConfig:
+        if self.fault.pushes and self.plant.engine != "mujoco":
+            raise ValueError(
+                "fault.pushes are a hand on a spring: they need plant: {engine: mujoco} (a "
+                "point force on the compiled plant is fault.magnitude)"
+            )
         if self.fault.payloads and self.plant.engine != "mujoco":
             raise ValueError(
                 "fault.payloads are bodies: they need plant: {engine: mujoco} (the compiled "

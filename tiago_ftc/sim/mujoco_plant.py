@@ -206,6 +206,9 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
             ld["weld"] = n_eq
             n_eq += 1
         loads.append(ld)
+    for j, _ in enumerate(scenario.fault.pushes if scenario is not None else []):
+        # the hand: a kinematic (mocap) body the push's spring is anchored to
+        spec.worldbody.add_body(name=f"hand{j}", mocap=True, pos=_PARKED - 1.0 - j)
     model = spec.compile()
     data = mujoco.MjData(model)
     dofs = np.array([model.jnt_dofadr[model.joint(n).id] for n in ch.names[:2]])
@@ -389,6 +392,21 @@ def simulate_mujoco(
     )
     ev = 0
     refs = np.hstack([th_des, dth_des])  # (n, 4): the controller's reference per sample
+    g0 = float(np.linalg.norm(ch.gravity))
+    hands = [
+        {
+            "force": fault_magnitude(push.force, t_fine, g0),
+            "u": np.asarray(push.direction, float) / np.linalg.norm(push.direction),
+            "point": np.asarray(ch.fault_point if push.point is None else push.point, float),
+            "k": push.stiffness,
+            "c": push.damping,
+            "at": _PARKED - 1.0 - j,
+            "mocap": int(m.body_mocapid[m.body(f"hand{j}").id]),
+        }
+        for j, push in enumerate(scenario.fault.pushes)
+    ]
+    push_log = np.zeros((n, len(hands)))
+    d_ref = mujoco.MjData(m) if hands else None  # the head on its reference, for the hands
     on = np.zeros((n, len(loads)))  # 1 while a payload is on the head (on its support)
     placed = [False] * len(loads)
     qfrc = np.zeros(m.nv)
@@ -414,25 +432,48 @@ def simulate_mujoco(
         parts["tauf_next"][k] = controller.state_part("tauf")
         d.ctrl[:2] = tau
         f_true = np.zeros(2)
-        if not mag[k * n_sub : (k + 1) * n_sub].any():  # no point force: the steps in C
+        forced = mag[k * n_sub : (k + 1) * n_sub].any() or bool(hands)
+        if not forced:  # no point force and no hand: the steps in C
             d.qfrc_applied[:] = 0.0
             mujoco.mj_step(m, d)
             f_true += _weld_torque(head)
             if n_sub > 1:
                 mujoco.mj_step(m, d, nstep=n_sub - 1)
-        for s in range(n_sub if mag[k * n_sub : (k + 1) * n_sub].any() else 0):
+        for s in range(n_sub if forced else 0):
             i = k * n_sub + s
             d.qfrc_applied[:] = 0.0
+            R = d.xmat[head.fault_body].reshape(3, 3)
             if mag[i] != 0.0:
-                point = (
-                    d.xpos[head.fault_body] + d.xmat[head.fault_body].reshape(3, 3) @ ch.fault_point
-                )
+                point = d.xpos[head.fault_body] + R @ ch.fault_point
                 qfrc[:] = 0.0
                 mujoco.mj_applyFT(m, d, F[i], np.zeros(3), point, head.fault_body, qfrc)
-                d.qfrc_applied[:] = qfrc
+                d.qfrc_applied[:] += qfrc
                 if s == 0:
                     mujoco.mj_jac(m, d, J, None, point, head.fault_body)
                     f_true += J[:, head.head_dofs].T @ F[i]
+            if hands:  # where the contact points would be on the reference path
+                d_ref.qpos[head.head_dofs] = th_des[k] + dth_des[k] * (s * MUJOCO_DT)
+                d_ref.qvel[head.head_dofs] = dth_des[k]
+                mujoco.mj_kinematics(m, d_ref)
+                mujoco.mj_comPos(m, d_ref)
+                R_ref = d_ref.xmat[head.fault_body].reshape(3, 3)
+            for j, hand in enumerate(hands):
+                point = d.xpos[head.fault_body] + R @ hand["point"]
+                mujoco.mj_jac(m, d, J, None, point, head.fault_body)
+                v_point = J @ d.qvel
+                ref = d_ref.xpos[head.fault_body] + R_ref @ hand["point"]
+                mujoco.mj_jac(m, d_ref, J, None, ref, head.fault_body)
+                Fh = _hand_force(hand, i, point, v_point - J @ d_ref.qvel, ref)
+                d.mocap_pos[hand["mocap"]] = hand["at"]
+                if s == 0:
+                    push_log[k, j] = float(np.linalg.norm(Fh))
+                if not Fh.any():
+                    continue
+                qfrc[:] = 0.0
+                mujoco.mj_applyFT(m, d, Fh, np.zeros(3), point, head.fault_body, qfrc)
+                d.qfrc_applied[:] += qfrc
+                if s == 0:
+                    f_true += J[:, head.head_dofs].T @ Fh
             mujoco.mj_step(m, d)
             if s == 0:
                 f_true += _weld_torque(head)
@@ -463,7 +504,29 @@ def simulate_mujoco(
         data[name] = ys[:, j]
     for j in range(len(loads)):
         data[f"load{j + 1}_on"] = on[:, j]
+    for j in range(len(hands)):
+        data[f"push{j + 1}_force"] = push_log[:, j]
     return data, wall
+
+
+def _hand_force(
+    hand: dict, i: int, point: np.ndarray, v_rel: np.ndarray, ref: np.ndarray
+) -> np.ndarray:
+    """The force (N, world frame) a pushing hand exerts at fine step ``i``.
+
+    The hand follows the contact point's reference path (``ref``: where the point would be if
+    the head tracked its reference exactly) and stands ``force/k`` further along ``u``; its
+    spring presses by how far the hand is past the point, damped by the point's speed relative
+    to the path (``v_rel``) along ``u``, and never pulls. On a head that tracks, that is the
+    nominal force; a head that gives way is pushed ``k`` times its error less."""
+    f = hand["force"][i]
+    u = hand["u"]
+    hand["at"] = ref + (f / hand["k"]) * u
+    press = float((hand["at"] - point) @ u)
+    if f <= 0.0 or press <= 0.0:
+        return np.zeros(3)
+    fn = hand["k"] * press - hand["c"] * float(v_rel @ u)
+    return max(fn, 0.0) * u
 
 
 def load_events(data: pd.DataFrame, scenario: ScenarioConfig) -> list[dict]:
