@@ -71,6 +71,7 @@ bench: $(DEVSTAMP)
 	$(BIN)/python benchmarks/bench_robots.py
 	$(BIN)/python benchmarks/bench_conditions.py
 	$(BIN)/python benchmarks/bench_hardware.py
+	$(BIN)/python benchmarks/bench_pan_ablation.py
 
 lint: $(DEVSTAMP)
 	$(BIN)/ruff check tiago_ftc tests benchmarks scripts
