@@ -38,6 +38,19 @@ def _scenario(base: str, **changes) -> ScenarioConfig:
     return ScenarioConfig.model_validate(d)
 
 
+def _hold(pose, payload: dict | None = None, duration: float = 8.0, **fault) -> ScenarioConfig:
+    """The head held at ``pose`` on the MuJoCo plant, with a payload or another fault."""
+    return _scenario(
+        "step",
+        name="hold",
+        duration=duration,
+        initial_position_deg=pose,
+        reference={"kind": "step", "step": [{"from_deg": p, "to_deg": p} for p in pose]},
+        fault=({"payloads": [payload]} if payload else {}) | fault,
+        plant={"engine": "mujoco"},
+    )
+
+
 def test_without_a_load_mujoco_is_the_compiled_plant(designs, robot_cfg, synth_cfg):
     """The same controller on both plants, 60 s of the thesis's reference scaled inside the
     limits and no fault: the trajectories agree to 1e-6 rad (both RK4: MuJoCo at 1 ms, the
@@ -62,15 +75,7 @@ def test_a_welded_payload_exerts_its_weight_on_a_still_head(designs, robot_cfg, 
     times the lever arm, JᵀF of the compiled model's fault Jacobian with F = (0, 0, −m g) at
     COG2 (a hand computation by another code path)."""
     pose = (10.0, 20.0)
-    scen = _scenario(
-        "step",
-        name="hold",
-        duration=8.0,
-        initial_position_deg=pose,
-        reference={"kind": "step", "step": [{"from_deg": p, "to_deg": p} for p in pose]},
-        fault={"payloads": [{"mass": 0.5, "size": [0.05] * 3, "pos": [0.098, 0, 0], "t_on": 1.0}]},
-        plant={"engine": "mujoco"},
-    )
+    scen = _hold(pose, {"mass": 0.5, "size": [0.05] * 3, "pos": [0.098, 0, 0], "t_on": 1.0})
     c = Controller.from_synthesis(
         load_controller("complete-pio"), robot=robot_cfg, designs=designs, psi=synth_cfg.psi_value
     )
@@ -131,18 +136,6 @@ def test_what_the_mujoco_plant_needs_is_checked():
             },  # fmt: skip
             plant={"engine": "mujoco"},
         )
-
-
-def _hold(pose, payload: dict, duration: float = 8.0) -> ScenarioConfig:
-    return _scenario(
-        "step",
-        name="hold",
-        duration=duration,
-        initial_position_deg=pose,
-        reference={"kind": "step", "step": [{"from_deg": p, "to_deg": p} for p in pose]},
-        fault={"payloads": [payload]},
-        plant={"engine": "mujoco"},
-    )
 
 
 #: A 5 cm, 0.5 kg box resting centred at COG2 on a plate under it, its z along the tilt link's x
@@ -301,15 +294,7 @@ def test_a_pushing_hand_presses_with_its_force_on_a_head_that_holds(designs, rob
     pose = (10.0, 20.0)
     push = {"force": {"kind": "trapezoid", "magnitude": 2.0, "t_on": 1.0, "rise": 0.5},
             "direction": [0.0, 1.0, 0.0]}  # fmt: skip
-    scen = _scenario(
-        "step",
-        name="push",
-        duration=10.0,
-        initial_position_deg=pose,
-        reference={"kind": "step", "step": [{"from_deg": p, "to_deg": p} for p in pose]},
-        fault={"pushes": [push]},
-        plant={"engine": "mujoco"},
-    )
+    scen = _hold(pose, duration=10.0, pushes=[push])
     c = Controller.from_synthesis(
         load_controller("complete-pio"), robot=robot_cfg, designs=designs, psi=synth_cfg.psi_value
     )

@@ -439,6 +439,21 @@ def _lyapunov_premises(
     return (int(np.argmax(spread)),)
 
 
+def _vertex_scale_lmis(lqr: bool, n: int, r: int) -> list[LMI]:
+    """:func:`_scale_lmi` for each vertex ``Y{c}`` of a fuzzy Lyapunov matrix."""
+    I_n = np.eye(n)
+    if lqr:
+        return [
+            LMI(
+                "gamma",
+                f"gamma[Y{c}]",
+                lambda v, bm, c=c: bm([[v["gamma"] * I_n, I_n], [I_n, v[f"Y{c}"]]]),
+            )
+            for c in range(r)
+        ]
+    return [LMI("positivity", f"Y{c}>=I", lambda v, bm, c=c: v[f"Y{c}"] - I_n) for c in range(r)]
+
+
 def nonquadratic_lmis(
     A: np.ndarray,
     B: np.ndarray,
@@ -466,20 +481,8 @@ def nonquadratic_lmis(
     Variables in ``values``: ``Y{c}`` (n×n), ``W{i}`` (m×n) and, with ``lqr``, ``gamma``.
     """
     n, m = B.shape
-    I_n = np.eye(n)
     r = part.n_vertices
-    lmis: list[LMI] = []
-    for c in range(r):
-        if lqr:
-            lmis.append(
-                LMI(
-                    "gamma",
-                    f"gamma[Y{c}]",
-                    lambda v, bm, c=c: bm([[v["gamma"] * I_n, I_n], [I_n, v[f"Y{c}"]]]),
-                )
-            )
-        else:
-            lmis.append(LMI("positivity", f"Y{c}>=I", lambda v, bm, c=c: v[f"Y{c}"] - I_n))
+    lmis: list[LMI] = _vertex_scale_lmis(lqr, n, r)
 
     def M(v, i, c):
         return A[i] @ v[f"Y{c}"] - B @ v[f"W{i}"]
@@ -542,8 +545,8 @@ def descriptor_lmis(
     Rinv: np.ndarray | None = None,
     nonquadratic: bool = False,
 ) -> list[LMI]:
-    """Quadratic (or, with ``nonquadratic``, fuzzy-Lyapunov) conditions on the descriptor form ``E(z) ξ⁺ = A(z) ξ + B u`` (docs/synthesis.md,
-    "Condition sets").
+    """Quadratic (or, with ``nonquadratic``, fuzzy-Lyapunov) conditions on the descriptor form
+    ``E(z) ξ⁺ = A(z) ξ + B u`` (docs/synthesis.md, "Condition sets").
 
     The PDC law ``u = −W(z) Y⁻¹ ξ`` (``W(z) = Σ_i h_i W_i``, one common ``Y``) gives the closed
     loop ``ξ⁺ = Φ(z) ξ`` with ``Φ Y = E(z)⁻¹ M(z)``, ``M = A Y − B W``. The thesis's conditions on
@@ -655,21 +658,9 @@ def descriptor_nonquadratic_lmis(
     ``Y{a}`` (n×n), ``W{i}`` (m×n) and, with ``lqr``, ``gamma``.
     """
     n, m = B.shape
-    I_n = np.eye(n)
     r = part.n_vertices
     Ev = _e_vertices(E, part)
-    lmis: list[LMI] = []
-    for c in range(r):
-        if lqr:
-            lmis.append(
-                LMI(
-                    "gamma",
-                    f"gamma[Y{c}]",
-                    lambda v, bm, c=c: bm([[v["gamma"] * I_n, I_n], [I_n, v[f"Y{c}"]]]),
-                )
-            )
-        else:
-            lmis.append(LMI("positivity", f"Y{c}>=I", lambda v, bm, c=c: v[f"Y{c}"] - I_n))
+    lmis: list[LMI] = _vertex_scale_lmis(lqr, n, r)
 
     def M(v, i, c):
         return A[i] @ v[f"Y{c}"] - B @ v[f"W{i}"]
