@@ -321,3 +321,19 @@ def test_a_shipped_scenario_copied_anywhere_still_runs(tmp_path):
     res = runner.invoke(app, ["config", "validate", str(bad)])
     assert res.exit_code == 2 and "hardware.actuator" in res.output
     assert "shipped actuator by name: mx64, mx64_true" in res.output
+
+
+def test_the_emulator_refuses_a_scenario_whose_loads_are_bodies(tmp_path):
+    """A MuJoCo-plant scenario (a payload body, a hand) behind the emulated bus would lose its
+    load silently (the emulator's physics is the compiled plant): exit 2, naming the key,
+    before any link is made."""
+    from typer.testing import CliRunner
+
+    from tiago_ftc.cli.app import app
+
+    link = tmp_path / "tty"
+    res = CliRunner().invoke(
+        app, ["hardware", "emulate", "--link", str(link), "--scenario", "sliding-load"]
+    )
+    assert res.exit_code == 2 and "plant.engine" in res.output and "MuJoCo plant" in res.output
+    assert not link.exists()

@@ -138,7 +138,7 @@ def emulate_cmd(
 ) -> None:
     """A Protocol 2.0 bus of two MX-64(2.0) with the head's physics behind it, on a pty."""
     from tiago_ftc.actuator.emulator import FaultInjection
-    from tiago_ftc.pipeline.hardware import emulate
+    from tiago_ftc.pipeline.hardware import check_emulated, emulate
 
     for name, p in (("--drop", drop), ("--corrupt", corrupt)):
         if not 0.0 <= p <= 1.0:
@@ -152,12 +152,14 @@ def emulate_cmd(
         faults_from=faults_from,
         seed=seed,
     )
+    scen = load_scenario(scenario)
+    check_emulated(scen)
     console.print(f"emulating on {link} (Ctrl-C stops)")
     counts = emulate(
         link=link,
         bus_path=bus or default_config_path("bus", "mx64_pantilt"),
         robot=_robot(robot),
-        scenario=load_scenario(scenario),
+        scenario=scen,
         faults=faults,
         out=out,
         duration=duration,

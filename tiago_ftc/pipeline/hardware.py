@@ -45,7 +45,7 @@ from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.config.servo import ActuatorConfig
 from tiago_ftc.control.controller import BufferedFunction, Controller
-from tiago_ftc.errors import TiagoFtcError
+from tiago_ftc.errors import ConfigError, TiagoFtcError
 from tiago_ftc.io import atomic_write_text, write_json
 from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.pipeline.mcap_log import trace_to_mcap
@@ -728,6 +728,19 @@ def serve(
             counts["max_answer_ms"] = max(counts["max_answer_ms"], 1e3 * (clock() - a))
 
 
+def check_emulated(scenario: ScenarioConfig) -> None:
+    """Refuse a scenario the emulator cannot put behind the bus: one on the MuJoCo plant (its
+    loads are bodies, a hand); the emulator's physics is the compiled plant with a point
+    force."""
+    if scenario.plant.engine == "mujoco":
+        raise ConfigError(
+            f"scenario {scenario.name!r} runs on the MuJoCo plant (its loads are bodies); the "
+            "emulator's physics is the compiled plant with a point-force fault: use a scenario "
+            "without plant.engine mujoco (mass-on-top for mass-on-top-body)",
+            key_path="plant.engine",
+        )
+
+
 def emulate(
     *,
     link: Path,
@@ -745,6 +758,7 @@ def emulate(
     Writes the emulator's own truth (``truth.csv``: t, q, q̇, joint currents, true fault
     torques per physics step) to ``out`` when given. Returns the packet counts.
     """
+    check_emulated(scenario)
     bus, _ = load_bus(bus_path)
     physics = HeadPhysics(robot, scenario, compile=_native)
     em = BusEmulator(bus, physics, faults)
