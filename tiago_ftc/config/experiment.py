@@ -285,7 +285,7 @@ def referenced_file(value: str, base: Path, *, file: str, key_path: str) -> Path
     p = Path(resolve_relative(value, base))
     if not p.is_file():
         kind = "synthesis" if key_path == "synthesis" else "robot"
-        p = resolve_resource(value, base / "_", kind)
+        p = resolve_resource(value, Path(file), kind)
     if not p.is_file():
         raise ConfigError(
             f"{value!r} not found (resolved to {p}); expected a YAML or URDF file, "

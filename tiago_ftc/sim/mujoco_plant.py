@@ -74,7 +74,7 @@ class MujocoHead:
         Per payload: its body, free joint's qpos/qvel addresses, its park and link welds.
     is_weld, is_rest_geom, weld_row, contact_row : bool ndarray
         Lookup tables by equality id (a link weld), geom id (a resting payload's) and
-        constraint type (equality; contact): what :func:`_weld_torque` picks the load's
+        constraint type (equality; contact): what :func:`_load_torque` picks the load's
         constraint rows by.
     """
 
@@ -301,7 +301,7 @@ def _take_off(head: MujocoHead, ld: dict) -> None:
     d.qvel[ld["qvel"] : ld["qvel"] + 6] = 0.0
 
 
-def _weld_torque(head: MujocoHead) -> np.ndarray:
+def _load_torque(head: MujocoHead) -> np.ndarray:
     """The torque the payloads exert on the head's joints, N·m: the constraint forces of the
     active welds and of the contacts between a payload and its support, projected on the
     head's DOFs."""
@@ -406,6 +406,9 @@ def simulate_mujoco(
         for j, push in enumerate(scenario.fault.pushes)
     ]
     push_log = np.zeros((n, len(hands)))
+    pushing = np.zeros(len(t_fine), dtype=bool)
+    for hand in hands:
+        pushing |= hand["force"] > 0.0
     d_ref = mujoco.MjData(m) if hands else None  # the head on its reference, for the hands
     on = np.zeros((n, len(loads)))  # 1 while a payload is on the head (on its support)
     placed = [False] * len(loads)
@@ -432,11 +435,13 @@ def simulate_mujoco(
         parts["tauf_next"][k] = controller.state_part("tauf")
         d.ctrl[:2] = tau
         f_true = np.zeros(2)
-        forced = mag[k * n_sub : (k + 1) * n_sub].any() or bool(hands)
-        if not forced:  # no point force and no hand: the steps in C
+        window = slice(k * n_sub, (k + 1) * n_sub)
+        # a hand presses only while its force is on (_hand_force): elsewhere the steps in C
+        forced = mag[window].any() or pushing[window].any()
+        if not forced:  # no point force and no hand pressing: the steps in C
             d.qfrc_applied[:] = 0.0
             mujoco.mj_step(m, d)
-            f_true += _weld_torque(head)
+            f_true += _load_torque(head)
             if n_sub > 1:
                 mujoco.mj_step(m, d, nstep=n_sub - 1)
         for s in range(n_sub if forced else 0):
@@ -476,7 +481,7 @@ def simulate_mujoco(
                     f_true += J[:, head.head_dofs].T @ Fh
             mujoco.mj_step(m, d)
             if s == 0:
-                f_true += _weld_torque(head)
+                f_true += _load_torque(head)
         rows[k] = [
             t[k], q[0], q[1], qd[0], qd[1], th_des[k, 0], th_des[k, 1], dth_des[k, 0],
             dth_des[k, 1], controller.dtheta1_hat, tau[0], tau[1], f_true[0], f_true[1],
