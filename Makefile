@@ -16,12 +16,13 @@ $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 
-# `make run` installs the runtime dependencies only; `make test` (and lint, bench) add the dev
-# extras (pytest, hypothesis, Pinocchio, Dask, SCS, ruff, import-linter).
+# `make run` installs the runtime dependencies and the mujoco extra (the thesis batch's load
+# scenarios run on the MuJoCo plant); `make test` (and lint, bench) add the dev extras (pytest,
+# hypothesis, Pinocchio, Dask, SCS, ruff, import-linter).
 # --no-compile + compact_venv.py: bytecode for everything but the packages' test suites, and
 # CasADi's triplicated shared libraries hard-linked (same files, a third of the disk).
 $(STAMP): pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install --quiet --no-compile -e .
+	$(BIN)/python -m pip install --quiet --no-compile -e '.[mujoco]'
 	$(BIN)/python scripts/compact_venv.py $(VENV)
 	touch $(STAMP)
 

@@ -49,6 +49,14 @@ runs:                                            # the thesis's reading (-pose) 
   - scenario: time-varying-force
     controllers: *mismatch
     plant: ../configs/robot/tiago_head_urdf.yaml
+  # Physical loads (docs/simulation.md, "MuJoCo plant"): the mass as a body welded on the head, a
+  # heavier one off-centre, and one resting on the plate that slides off; beside the point force.
+  - scenario: mass-on-top-body
+    controllers: &loads [complete, complete-pio, pid]
+  - scenario: offset-load-body
+    controllers: *loads
+  - scenario: sliding-load
+    controllers: *loads
 # What the report shows and against what it is judged (tiago_ftc.config.experiment.ReportSpec).
 report:
   thesis_comparison: true          # these scenarios are the thesis's: its numbers go beside ours
@@ -60,6 +68,10 @@ report:
   ratio_tolerance: 2.0             # a like-for-like row reproduces the thesis within 2x ...
   ratio_floor: 3.0                 # ... and does not at all beyond 3x
   mismatch_tolerance_deg2: 1.0     # runs on the URDF head pass below 1 deg² (stock loop not judged)
+  load_counterparts:               # each physical load beside the point force it stands for
+    mass-on-top-body: mass-on-top
+    offset-load-body: mass-on-top
+    sliding-load: mass-on-top
   figures:
     - {kind: mse_vs_thesis, stem: fig_mse_vs_thesis,
        caption: "Tracking MSE of every controller in the thesis's three scenarios beside its Tables 7.4–7.6; filled diamonds where the run reads the reference as the thesis does (pose)."}

@@ -338,3 +338,56 @@ def test_pushes_need_the_mujoco_plant():
             fault={"pushes": [push | {"direction": [0, 0, 0]}]},
             plant={"engine": "mujoco"},
         )
+
+
+def test_the_loads_table_puts_each_load_beside_its_point_force(tmp_path):
+    """An experiment with a resting load and the point force it stands for: the loads table's
+    row is computed from the two traces (MSE of each, the impact error, the pan torque and its
+    estimate's error while the load acts, when it left; the table keeps six digits), and the
+    report's claims judge it."""
+    import json
+
+    import pandas as pd
+
+    from tiago_ftc.evaluate.metrics import mse_deg2
+    from tiago_ftc.evaluate.tables import LOAD_IMPACT_WINDOW_S
+    from tiago_ftc.pipeline.run_store import read_trace
+
+    exp = tmp_path / "loads.yaml"
+    exp.write_text(
+        "name: loads\nduration: 40.0\nruns:\n"
+        "  - {scenario: sliding-load, controllers: [complete-pio]}\n"
+        "  - {scenario: mass-on-top, controllers: [complete-pio]}\n"
+        "report:\n  thesis_comparison: true\n  load_counterparts: {sliding-load: mass-on-top}\n"
+        "  figures: []\n"
+    )
+    out = tmp_path / "out"
+    res = CliRunner().invoke(app, ["run", str(exp), "--out", str(out), "--json"])
+    assert res.exit_code == 0, res.output
+    runs = {r["scenario"]: r for r in json.loads(res.stdout)["runs"]}
+    body, point = read_trace(runs["sliding-load"]["csv"]), read_trace(runs["mass-on-top"]["csv"])
+    (row,) = pd.read_csv(out / "loads" / "tables" / "loads.csv").itertuples()
+    assert (row.scenario, row.controller, row.counterpart) == (
+        "sliding-load", "complete-pio", "mass-on-top",
+    )  # fmt: skip
+    assert row.mse_theta2_deg2 == pytest.approx(mse_deg2(body.theta2, body.theta2_des), rel=1e-5)
+    assert row.counterpart_mse_theta2_deg2 == pytest.approx(
+        mse_deg2(point.theta2, point.theta2_des), rel=1e-5
+    )
+    (ev,) = runs["sliding-load"]["loads"]
+    assert row.left_at_s == pytest.approx(ev["left_at"]) and 30.0 < row.left_at_s < 36.0
+    t = body.t.to_numpy()
+    w = (t >= 30.0) & (t < 30.0 + LOAD_IMPACT_WINDOW_S)
+    err = np.rad2deg(np.abs(body[["theta1", "theta2"]].to_numpy()
+                            - body[["theta1_des", "theta2_des"]].to_numpy()))  # fmt: skip
+    assert row.impact_err_deg == pytest.approx(err[w].max(), rel=1e-5)
+    acts = t >= 30.0
+    assert row.f1_rms_Nm == pytest.approx(np.sqrt(np.mean(body.f1.to_numpy()[acts] ** 2)), rel=1e-5)
+    summary = pd.read_csv(out / "loads" / "tables" / "summary.csv")
+    claim = summary[summary.claim.str.contains("under physical loads")].iloc[0]
+    ok = row.mse_theta1_deg2 <= 0.2672 and row.mse_theta2_deg2 <= 3.3504 and row.f2_mean_pct <= 10
+    assert claim.status == ("pass" if ok else "fail")
+    assert (
+        "the load left at"
+        in summary[summary.claim.str.startswith("What a physical")].iloc[0].measured
+    )

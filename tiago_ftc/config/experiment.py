@@ -130,6 +130,11 @@ class ReportSpec(StrictModel):
         gt=0,
         description="runs on another plant (structural mismatch) pass when every MSE is below this",
     )
+    load_counterparts: dict[str, str] = Field(
+        default_factory=dict,
+        description="per scenario with physical loads (MuJoCo plant), the point-force scenario "
+        "it is compared with (the loads table: the same controller's MSE under each)",
+    )
     figures: list[FigureSpec] | None = Field(
         None,
         description="the report's figures; omitted: a default set drawn from the experiment's "

@@ -26,6 +26,7 @@ from tiago_ftc.evaluate.tables import (
     estimation_table,
     hardware_table,
     limits_table,
+    loads_table,
     mse_table,
     observer_table,
     premise_table,
@@ -171,6 +172,9 @@ def evaluate_runs(
     hw = hardware_table(runs)
     if len(hw):
         tables["hardware"] = hw
+    loads = loads_table(runs, spec.load_counterparts)
+    if len(loads):
+        tables["loads"] = loads
     kind = _premise_kind(runs)
     if designs is not None:
         tables["premise_bounds"] = premise_table(designs.ts_model, THESIS_TABLE_3_4, kind, thesis)

@@ -100,6 +100,16 @@ TABLE_INFO: dict[str, tuple[str, str]] = {
         "of a hardware run are against the bus emulator's truth when it was kept in the run's "
         "folder (truth.csv), else empty; cycle = read + compute + write per sample.",
     ),
+    "loads": (
+        "Physical loads (MuJoCo plant) beside the point force they stand for",
+        "Payload bodies welded or resting on the head, or a pushing hand, in the MuJoCo plant: "
+        "the true fault torque is what they exert on the joints. Beside each run, the same "
+        "controller under the point-force scenario it stands for; impact_err_deg = largest "
+        "tracking error in the first 2 s after a load is put on; f1_rms_Nm and f1_err_rms_Nm = "
+        "the pan torque the load exerts and the error of its estimate (RMS while it acts, N·m: "
+        "the pan torque is mostly inertial and small, so its relative error says little); "
+        "left_at_s = when a resting load slid or fell off.",
+    ),
     "premise_bounds": (
         "Premise bounds beside Table 3.4",
         "Bounds of the premise variables by optimisation over the operating box.",
@@ -516,6 +526,72 @@ def _claims_limits(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
     return rows
 
 
+def _claims_loads(tables: dict[str, pd.DataFrame], spec) -> list[dict]:
+    """Physical loads: the candidate against the thesis's complete scheme under the point
+    force each load stands for, and what the body changes (information)."""
+    rows: list[dict] = []
+    loads = tables.get("loads", pd.DataFrame())
+    cand = spec.candidate_controller
+    g = loads[loads.controller == cand] if cand and len(loads) else pd.DataFrame()
+    if not len(g):
+        return rows
+    judged = g[g.counterpart != ""] if spec.thesis_comparison else g.iloc[:0]
+    th = {
+        (r.scenario, j): THESIS_MSE.get((r.counterpart, "complete", f"theta{j}"))
+        for r in judged.itertuples()
+        for j in (1, 2)
+    }
+    judged = judged[[th[(r.scenario, 1)] is not None for r in judged.itertuples()]]
+    if len(judged):
+        ok = [
+            r.mse_theta1_deg2 <= th[(r.scenario, 1)]
+            and r.mse_theta2_deg2 <= th[(r.scenario, 2)]
+            and not r.f2_mean_pct > 10.0
+            for r in judged.itertuples()
+        ]
+        rows.append(
+            _claim(
+                "improvement",
+                f"{cand} under physical loads stays at or below the thesis's complete scheme "
+                "under the point force",
+                "MSE ≤ the thesis's complete under the counterpart scenario (Tables 7.4–7.6) and "
+                "the tilt's mean f̂ error ≤ 10 % of the joint torque MuJoCo reports",
+                "; ".join(
+                    f"{r.scenario}: {r.mse_theta1_deg2:.3g}/{r.mse_theta2_deg2:.3g} deg² "
+                    f"(≤ {th[(r.scenario, 1)]:.4g}/{th[(r.scenario, 2)]:.4g}), "
+                    f"f̂2 {r.f2_mean_pct:.2g} %"
+                    for r in judged.itertuples()
+                ),
+                "pass" if all(ok) else "fail",
+            )
+        )
+    parts = []
+    for r in g.itertuples():
+        part = f"{r.scenario}: {r.mse_theta1_deg2:.3g}/{r.mse_theta2_deg2:.3g} deg²"
+        if r.counterpart:
+            part += (
+                f" against {r.counterpart_mse_theta1_deg2:.3g}/"
+                f"{r.counterpart_mse_theta2_deg2:.3g} under the point force ({r.counterpart})"
+            )
+        if not np.isnan(r.impact_err_deg):
+            part += f", impact {r.impact_err_deg:.2g}°"
+        if not np.isnan(r.f1_err_rms_Nm):
+            part += f", pan f̂ error {r.f1_err_rms_Nm:.2g} N·m RMS on {r.f1_rms_Nm:.2g} N·m"
+        if not np.isnan(r.left_at_s):
+            part += f", the load left at {r.left_at_s:.2f} s"
+        parts.append(part)
+    rows.append(
+        _claim(
+            "information",
+            f"What a physical load changes for {cand}",
+            "information",
+            "; ".join(parts),
+            "info",
+        )
+    )
+    return rows
+
+
 #: The report's claims, in the order the summary lists them: each ``(tables, spec) -> rows``,
 #: no rows when its runs are absent.
 CLAIMS = (
@@ -525,6 +601,7 @@ CLAIMS = (
     _claims_baseline,
     _claims_mismatch,
     _claims_hardware,
+    _claims_loads,
     _claims_estimation,
     _claims_step_ordering,
     _claims_limits,
@@ -733,6 +810,19 @@ def verdicts(tables: dict[str, pd.DataFrame], spec) -> dict[str, str]:
             if len(bad)
             else f"All {len(lim)} runs stay inside their limits."
         )
+    loads = tables.get("loads")
+    if loads is not None and len(loads):
+        parts = []
+        for sc, g in loads.groupby("scenario", sort=False):
+            best = g.loc[(g.mse_theta1_deg2 + g.mse_theta2_deg2).idxmin()]
+            part = f"{sc}: best {best.controller} {best.mse_theta1_deg2:.3g}/{best.mse_theta2_deg2:.3g} deg²"
+            left = g.dropna(subset=["left_at_s"])
+            if len(left):
+                part += ", the load left at " + ", ".join(
+                    f"{r.left_at_s:.2f} s ({r.controller})" for r in left.itertuples()
+                )
+            parts.append(part)
+        v["loads"] = "; ".join(parts) + "."
     pb = tables.get("premise_bounds")
     if pb is not None and len(pb):
         parts = []

@@ -28,7 +28,12 @@ __all__ = [
     "hardware_table",
     "premise_table",
     "hardware_comparison",
+    "loads_table",
+    "LOAD_IMPACT_WINDOW_S",
 ]
+
+#: How long after a load is put on its impact is measured (the largest tracking error), s.
+LOAD_IMPACT_WINDOW_S = 2.0
 
 
 def _nan(x):
@@ -431,3 +436,95 @@ def hardware_comparison(rows: list[dict]) -> pd.DataFrame:
             }
         )
     return pd.DataFrame(out)
+
+
+def _load_label(scenario) -> str:
+    """What acts on the head in a load scenario, in a few words."""
+    parts = []
+    for p in scenario.fault.payloads:
+        until = f"–{p.t_off:g} s" if p.t_off is not None else " s on"
+        parts.append(f"{p.mass:g} kg {p.shape} ({p.attach}) at {list(p.pos)} m, {p.t_on:g}{until}")
+    parts += (
+        [f"hand push, {len(scenario.fault.pushes)} contact(s)"] if scenario.fault.pushes else []
+    )
+    return "; ".join(parts)
+
+
+def _load_window(scenario, d: pd.DataFrame) -> np.ndarray:
+    """Samples during which a payload of ``scenario`` is scheduled to act or a hand presses
+    (its ``push<k>_force`` column)."""
+    t = d["t"].to_numpy()
+    on = np.zeros(t.shape, bool)
+    for p in scenario.fault.payloads:
+        on |= (t >= p.t_on) & ((t < p.t_off) if p.t_off is not None else True)
+    for k in range(len(scenario.fault.pushes)):
+        col = f"push{k + 1}_force"
+        if col in d:
+            on |= d[col].to_numpy() > 0
+    return on
+
+
+def loads_table(runs: dict, counterparts: dict[str, str] | None = None) -> pd.DataFrame:
+    """Runs under physical loads (payload bodies, a pushing hand: the MuJoCo plant) beside the
+    point-force scenario each stands for (``counterparts``: load scenario → point-force
+    scenario, run by the same controller), one row per run.
+
+    Columns: ``scenario, controller, load, counterpart, mse_theta1_deg2, mse_theta2_deg2,
+    counterpart_mse_theta1_deg2, counterpart_mse_theta2_deg2, impact_err_deg`` (largest
+    tracking error of either joint within :data:`LOAD_IMPACT_WINDOW_S` of a load being put on),
+    ``f1_mean_pct, f2_mean_pct`` (the relative errors of :func:`estimation_error`),
+    ``f1_rms_Nm`` (the pan torque the load exerts, RMS while it acts), ``f1_err_rms_Nm``
+    (RMS of f̂1 − f1 then: the pan torque of a load is mostly inertial and small, so its
+    relative error says little), ``left_at_s`` (when the first load that came off did),
+    ``verdict``, ``limits_ok``.
+    """
+    counterparts = counterparts or {}
+    rows = []
+    for (sc, ctrl), r in sorted(runs.items()):
+        fault = r.scenario.fault
+        if not (fault.payloads or fault.pushes):
+            continue
+        d = r.data
+        t = d["t"].to_numpy()
+        on = _load_window(r.scenario, d)
+        est = r.controller.estimator != "none"
+        errs = {
+            k: estimation_error(d[f"f{k}"], d[f"f{k}_hat"])["mean_pct"] if est else None
+            for k in (1, 2)
+        }
+        f1 = d["f1"].to_numpy()[on]
+        e1 = (d["f1_hat"].to_numpy() - d["f1"].to_numpy())[on] if est else np.array([np.nan])
+        impact = 0.0
+        for p in fault.payloads:
+            w = (t >= p.t_on) & (t < p.t_on + LOAD_IMPACT_WINDOW_S)
+            for j in (1, 2):
+                e = np.rad2deg(np.abs(d[f"theta{j}"].to_numpy() - d[f"theta{j}_des"].to_numpy()))
+                impact = max(impact, float(e[w].max()) if w.any() else 0.0)
+        left = [e["left_at"] for e in (r.record.loads or []) if e.get("left_at") is not None]
+        base = counterparts.get(sc, "")
+        twin = runs.get((base, ctrl)) if base else None
+        rows.append(
+            {
+                "scenario": sc,
+                "controller": ctrl,
+                "load": _load_label(r.scenario),
+                "counterpart": base if twin is not None else "",
+                "mse_theta1_deg2": mse_deg2(d.theta1, d.theta1_des),
+                "mse_theta2_deg2": mse_deg2(d.theta2, d.theta2_des),
+                "counterpart_mse_theta1_deg2": mse_deg2(twin.data.theta1, twin.data.theta1_des)
+                if twin is not None
+                else np.nan,
+                "counterpart_mse_theta2_deg2": mse_deg2(twin.data.theta2, twin.data.theta2_des)
+                if twin is not None
+                else np.nan,
+                "impact_err_deg": impact if fault.payloads else np.nan,
+                "f1_mean_pct": _nan(errs[1]),
+                "f2_mean_pct": _nan(errs[2]),
+                "f1_rms_Nm": float(np.sqrt(np.mean(f1**2))) if f1.size else np.nan,
+                "f1_err_rms_Nm": float(np.sqrt(np.mean(e1**2))) if e1.size and est else np.nan,
+                "left_at_s": min(left) if left else np.nan,
+                "verdict": r.record.verdict,
+                "limits_ok": _limits_ok(r),
+            }
+        )
+    return pd.DataFrame(rows)
