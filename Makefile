@@ -73,6 +73,7 @@ bench: $(DEVSTAMP)
 	$(BIN)/python benchmarks/bench_conditions.py
 	$(BIN)/python benchmarks/bench_hardware.py
 	$(BIN)/python benchmarks/bench_pan_ablation.py
+	$(BIN)/python benchmarks/bench_inertia_allowance.py
 
 lint: $(DEVSTAMP)
 	$(BIN)/ruff check tiago_ftc tests benchmarks scripts

@@ -46,6 +46,8 @@ __all__ = [
     "RUIO_DIRECTIONS",
     "PIObserverConfig",
     "SynthesisConfig",
+    "InertiaAllowance",
+    "with_inertia_allowance",
 ]
 
 
@@ -596,6 +598,56 @@ class PIObserverConfig(StrictModel):
     region: DiskSetting = DiskRegion(sigma=0.4, r=0.35)
 
 
+class InertiaAllowance(StrictModel):
+    """Inertia the design allows for a load (docs/synthesis.md, "Inertia allowance"): a point
+    mass on the fault link, in the dynamics the TS model, the designs and the observers are
+    built on, but not in the controller's gravity compensation — a load's weight stays the
+    fault the observer estimates, its inertia is what the model expects."""
+
+    mass: PositiveFloat = Field(description="kg of the allowance")
+    point: tuple[float, float, float] | None = Field(
+        None, description="where it sits in the fault link's frame, m (None: the fault point)"
+    )
+
+
+def with_inertia_allowance(robot: RobotConfig, allowance: InertiaAllowance) -> RobotConfig:
+    """``robot`` with the allowance's point mass merged into its fault link: the link's mass,
+    centre of gravity and inertia about it (parallel-axis theorem) become those of the link
+    and the point mass together."""
+    k = robot.fault_point.link % len(robot.joints)
+    link = robot.joints[k].link
+    fp = robot.fault_point.point
+    p = np.asarray(
+        allowance.point if allowance.point is not None else (link.com if fp == "com" else fp),
+        float,
+    )
+    m0, m1 = link.mass, allowance.mass
+    c0 = np.asarray(link.com, float)
+    c = (m0 * c0 + m1 * p) / (m0 + m1)
+
+    def shift(m: float, r: np.ndarray) -> np.ndarray:
+        return m * (float(r @ r) * np.eye(3) - np.outer(r, r))
+
+    inertia = link.inertia_matrix() + shift(m0, c0 - c) + shift(m1, p - c)
+    merged = link.model_copy(
+        update={
+            "mass": m0 + m1,
+            "com": tuple(float(v) for v in c),
+            "inertia": Inertia(
+                ixx=inertia[0, 0],
+                iyy=inertia[1, 1],
+                izz=inertia[2, 2],
+                ixy=inertia[0, 1],
+                ixz=inertia[0, 2],
+                iyz=inertia[1, 2],
+            ),  # fmt: skip
+        }
+    )
+    joints = list(robot.joints)
+    joints[k] = joints[k].model_copy(update={"link": merged})
+    return robot.model_copy(update={"joints": joints})
+
+
 class SynthesisConfig(StrictModel):
     """Everything the synthesize stage needs besides the robot."""
 
@@ -628,6 +680,11 @@ class SynthesisConfig(StrictModel):
     )
     ruio: RUIOConfig = RUIOConfig()
     pio: PIObserverConfig = PIObserverConfig()
+    inertia_allowance: InertiaAllowance | None = Field(
+        None,
+        description="a load's inertia the designs allow for (a point mass on the fault link, "
+        "without its weight); None: the robot as it is",
+    )
 
     @model_validator(mode="after")
     def _psi_range(self) -> SynthesisConfig:

@@ -508,7 +508,12 @@ def simulate_one(
     from tiago_ftc.pipeline.workers import build_loop
     from tiago_ftc.sim.run import simulate
 
-    loop = build_loop(loop_spec(robot, synthesis, scenario, controller, designs), backend)
+    spec = loop_spec(robot, synthesis, scenario, controller, designs)
+    if scenario.plant.engine == "mujoco":  # its payload bodies and hands are MuJoCo's
+        from tiago_ftc.sim.mujoco_plant import run_on_mujoco
+
+        return run_on_mujoco(spec, scenario, seed=seed, duration=duration)
+    loop = build_loop(spec, backend)
     return simulate(
         loop, scenario, robot=robot, controller=controller.name, seed=seed, duration=duration
     )

@@ -19,6 +19,7 @@ from tiago_ftc.config.models import (
     Region,
     RobotConfig,
     SynthesisConfig,
+    with_inertia_allowance,
 )
 from tiago_ftc.errors import (
     ConfigError,
@@ -64,6 +65,7 @@ __all__ = [
     "UnitMapper",
     "UnitResult",
     "design_units",
+    "design_robot",
     "solve_unit",
     "synthesize",
     "resolve_variants",
@@ -324,7 +326,17 @@ def design_units(
 _MODELS: dict[str, TSModel] = {}
 
 
+def design_robot(robot: RobotConfig, cfg: SynthesisConfig) -> RobotConfig:
+    """The robot the TS model and the designs are built on: ``robot``, with the synthesis's
+    inertia allowance merged into its fault link when there is one (the controller still
+    compensates ``robot``'s own gravity)."""
+    if cfg.inertia_allowance is None:
+        return robot
+    return with_inertia_allowance(robot, cfg.inertia_allowance)
+
+
 def _ts_model(robot: RobotConfig, cfg: SynthesisConfig) -> TSModel:
+    robot = design_robot(robot, cfg)
     key = repr((robot.model_dump(mode="json"), cfg.ts, cfg.premises))
     if key not in _MODELS:
         _MODELS.clear()  # one robot at a time: a sweep over robots must not hoard models
