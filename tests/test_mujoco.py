@@ -391,3 +391,37 @@ def test_the_loads_table_puts_each_load_beside_its_point_force(tmp_path):
         "the load left at"
         in summary[summary.claim.str.startswith("What a physical")].iloc[0].measured
     )
+
+
+def test_loads_that_meet_push_each_other(designs, robot_cfg, synth_cfg):
+    """Two boxes resting side by side on the head held at 25° of tilt: the slippery one
+    (μ = 0.3, atan μ = 17°) slides downhill into the sticky one (μ = 1.0) and stays there,
+    held by it; alone it slides off. Once the head holds it carries both weights: the sum
+    of JᵀF at each box's centre (the compiled model's fault Jacobian there), within 1 %."""
+    from tiago_ftc.config.models import FaultPoint
+    from tiago_ftc.sim.mujoco_plant import load_events
+
+    c = Controller.from_synthesis(
+        load_controller("complete-pio"), robot=robot_cfg, designs=designs, psi=synth_cfg.psi_value
+    )
+    box = {"mass": 0.3, "size": [0.05] * 3, "rpy_deg": [0.0, 90.0, 0.0], "t_on": 1.0,
+           "attach": "rest"}  # fmt: skip
+    sticky = box | {"pos": [0.098, 0.0, 0.0], "friction": 1.0}
+    slippery = box | {"pos": [0.098, -0.0505, 0.0], "friction": 0.3}  # 0.5 mm uphill of it
+    pose = (0.0, 25.0)
+    both = _hold(pose, payloads=[sticky, slippery], duration=6.0)
+    data, _ = simulate_mujoco(robot=robot_cfg, controller=c, scenario=both, ts=synth_cfg.ts)
+    assert [e["left_at"] for e in load_events(data, both)] == [None, None]
+    alone = _hold(pose, payloads=[slippery], duration=3.0)
+    data_alone, _ = simulate_mujoco(robot=robot_cfg, controller=c, scenario=alone, ts=synth_cfg.ts)
+    (ev,) = load_events(data_alone, alone)
+    assert ev["left_at"] is not None and ev["left_at"] < 2.0
+    tail = data[data.t >= 4.0]  # the head holds (the boxes' contacts chatter a little)
+    assert np.sqrt((tail.dtheta2**2).mean()) < 0.02
+    q = np.array([tail.theta1.mean(), tail.theta2.mean()])
+    want = 0.0
+    for at in ([0.098, 0.0, 0.0], [0.098, -0.050, 0.0]):  # the slippery box against the other
+        probe = robot_cfg.model_copy(update={"fault_point": FaultPoint(link=-1, point=at)})
+        _, fault = HeadDynamics.from_config(probe).plant
+        want += np.asarray(fault(q, [0.0, 0.0, -0.3 * 9.8], [0.0, 0.0, 0.0])).ravel()[1]
+    assert tail.f2.mean() == pytest.approx(want, rel=0.01)

@@ -97,7 +97,8 @@ def _quat(R: np.ndarray) -> np.ndarray:
 
 
 def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> MujocoHead:
-    """The MuJoCo model of ``robot`` (module docstring), with ``scenario``'s payload bodies."""
+    """The MuJoCo model of ``robot`` (module docstring), with ``scenario``'s payload bodies
+    and pushing hands."""
     mujoco = _mujoco()
     ch = Chain.from_config(robot)
     spec = mujoco.MjSpec()
@@ -113,6 +114,33 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
     spec.option.impratio = 100.0
     spec.option.gravity = ch.gravity
+    names = _add_chain(spec, ch, robot)
+    fault_link = names[ch.fault_link]
+    loads: list[dict] = []
+    n_eq = 0  # the equalities so far: a park weld per payload, and a welded one's weld
+    for k, p in enumerate(scenario.fault.payloads if scenario is not None else []):
+        loads.append(_add_payload(spec, k, p, fault_link, n_eq))
+        n_eq += 1 + (loads[-1]["weld"] is not None)
+    for j, _ in enumerate(scenario.fault.pushes if scenario is not None else []):
+        # the hand: a kinematic (mocap) body the push's spring is anchored to
+        spec.worldbody.add_body(name=f"hand{j}", mocap=True, pos=_PARKED - 1.0 - j)
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    dofs = np.array([model.jnt_dofadr[model.joint(n).id] for n in ch.names[:2]])
+    for ld in loads:
+        b = model.body(ld["body"]).id
+        jnt = model.body_jntadr[b]
+        ld |= {"id": b, "qpos": model.jnt_qposadr[jnt], "qvel": model.jnt_dofadr[jnt]}
+        ld["geom"] = model.geom(f"{ld['body']}_geom").id
+    return MujocoHead(
+        model, data, dofs, model.body(fault_link).id, loads, **_constraint_tables(model, loads)
+    )
+
+
+def _add_chain(spec, ch: Chain, robot: RobotConfig) -> list[str]:
+    """The head's bodies, hinges (with the robot's stops) and motors; returns the bodies'
+    names, base first."""
+    mujoco = _mujoco()
     parent = spec.worldbody
     names = []
     for i in range(ch.n):
@@ -148,75 +176,77 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
         )
         names.append(body.name)
         parent = body
-    fault_link = names[ch.fault_link]
-    loads = []
-    n_eq = 0
-    for k, p in enumerate(scenario.fault.payloads if scenario is not None else []):
-        rest = p.attach == "rest"
-        body = spec.worldbody.add_body(name=f"payload{k}", pos=_PARKED + k)
-        body.add_freejoint(name=f"payload{k}_free")
-        # contacts only between a resting payload (type 2) and its support (type 1)
-        body.add_geom(
-            name=f"payload{k}_geom",
-            type=mujoco.mjtGeom.mjGEOM_BOX if p.shape == "box" else mujoco.mjtGeom.mjGEOM_CYLINDER,
-            size=[s / 2 for s in p.size] if p.shape == "box" else [p.size[0], p.size[1] / 2, 0],
-            mass=p.mass,
-            contype=2 if rest else 0,
-            conaffinity=1 if rest else 0,
+    return names
+
+
+#: Contact bits: a resting payload touches its support plate and any other payload; a welded
+#: one touches other payloads only (so loads that meet push each other, through a weld into
+#: the head or along the plate).
+_SUPPORT_BIT, _REST_BIT, _LOAD_BIT = 1, 2, 4
+
+
+def _add_payload(spec, k: int, p, fault_link: str, n_eq: int) -> dict:
+    """Payload ``k``: a free body parked by a weld to the world, its support plate on the
+    fault link (``attach: rest``) or its weld to the link (``weld``, inactive until ``t_on``);
+    ``n_eq`` is the index its first equality gets. Returns its record (:class:`MujocoHead`)."""
+    mujoco = _mujoco()
+    rest = p.attach == "rest"
+    body = spec.worldbody.add_body(name=f"payload{k}", pos=_PARKED + k)
+    body.add_freejoint(name=f"payload{k}_free")
+    body.add_geom(
+        name=f"payload{k}_geom",
+        type=mujoco.mjtGeom.mjGEOM_BOX if p.shape == "box" else mujoco.mjtGeom.mjGEOM_CYLINDER,
+        size=[s / 2 for s in p.size] if p.shape == "box" else [p.size[0], p.size[1] / 2, 0],
+        mass=p.mass,
+        contype=(_REST_BIT if rest else 0) | _LOAD_BIT,
+        conaffinity=(_SUPPORT_BIT if rest else 0) | _LOAD_BIT,
+        friction=[p.friction, 0.005, 0.0001],
+    )
+    support = None
+    if rest:
+        support = _support(p)
+        spec.body(fault_link).add_geom(
+            name=f"support{k}",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=support["half"],
+            pos=support["pos"],
+            quat=_quat(support["R"]),
+            density=0.0,  # the link's inertia is the robot's: the plate adds none
+            contype=_SUPPORT_BIT,
+            conaffinity=_REST_BIT,
             friction=[p.friction, 0.005, 0.0001],
         )
-        support = None
-        if rest:
-            support = _support(p)
-            spec.body(fault_link).add_geom(
-                name=f"support{k}",
-                type=mujoco.mjtGeom.mjGEOM_BOX,
-                size=support["half"],
-                pos=support["pos"],
-                quat=_quat(support["R"]),
-                density=0.0,  # the link's inertia is the robot's: the plate adds none
-                contype=1,
-                conaffinity=2,
-                friction=[p.friction, 0.005, 0.0001],
-            )
-        park = spec.add_equality(
+    park = spec.add_equality(
+        type=mujoco.mjtEq.mjEQ_WELD,
+        name1="world",
+        name2=body.name,
+        objtype=mujoco.mjtObj.mjOBJ_BODY,
+    )
+    park.data[0:3] = 0.0  # the anchor, in the payload's frame: its centre
+    park.data[3:6] = _PARKED + k
+    park.data[6:10] = [1, 0, 0, 0]
+    park.data[10] = 1.0
+    ld = {"config": p, "body": body.name, "park": n_eq, "weld": None, "support": support}
+    if not rest:
+        weld = spec.add_equality(
             type=mujoco.mjtEq.mjEQ_WELD,
-            name1="world",
+            name1=fault_link,
             name2=body.name,
             objtype=mujoco.mjtObj.mjOBJ_BODY,
+            active=False,
         )
-        park.data[0:3] = 0.0  # the anchor, in the payload's frame: its centre
-        park.data[3:6] = _PARKED + k
-        park.data[6:10] = [1, 0, 0, 0]
-        park.data[10] = 1.0
-        ld = {"config": p, "body": body.name, "park": n_eq, "weld": None, "support": support}
-        n_eq += 1
-        if not rest:
-            weld = spec.add_equality(
-                type=mujoco.mjtEq.mjEQ_WELD,
-                name1=fault_link,
-                name2=body.name,
-                objtype=mujoco.mjtObj.mjOBJ_BODY,
-                active=False,
-            )
-            weld.data[0:3] = 0.0
-            weld.data[3:6] = p.pos
-            weld.data[6:10] = _quat(rpy_matrix(np.deg2rad(p.rpy_deg)))
-            weld.data[10] = 1.0
-            ld["weld"] = n_eq
-            n_eq += 1
-        loads.append(ld)
-    for j, _ in enumerate(scenario.fault.pushes if scenario is not None else []):
-        # the hand: a kinematic (mocap) body the push's spring is anchored to
-        spec.worldbody.add_body(name=f"hand{j}", mocap=True, pos=_PARKED - 1.0 - j)
-    model = spec.compile()
-    data = mujoco.MjData(model)
-    dofs = np.array([model.jnt_dofadr[model.joint(n).id] for n in ch.names[:2]])
-    for ld in loads:
-        b = model.body(ld["body"]).id
-        jnt = model.body_jntadr[b]
-        ld |= {"id": b, "qpos": model.jnt_qposadr[jnt], "qvel": model.jnt_dofadr[jnt]}
-        ld["geom"] = model.geom(f"{ld['body']}_geom").id
+        weld.data[0:3] = 0.0
+        weld.data[3:6] = p.pos
+        weld.data[6:10] = _quat(rpy_matrix(np.deg2rad(p.rpy_deg)))
+        weld.data[10] = 1.0
+        ld["weld"] = n_eq + 1
+    return ld
+
+
+def _constraint_tables(model, loads: list[dict]) -> dict[str, np.ndarray]:
+    """The lookup tables :func:`_load_torque` reads the constraint rows with: which equality is
+    a payload's weld, which geom a resting payload's, which row types are equality / contact."""
+    mujoco = _mujoco()
     c = mujoco.mjtConstraint
     contact = [
         c.mjCNSTR_CONTACT_FRICTIONLESS,
@@ -231,10 +261,12 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
     weld_row, contact_row = np.zeros(types, bool), np.zeros(types, bool)
     weld_row[int(c.mjCNSTR_EQUALITY)] = True
     contact_row[[int(k) for k in contact]] = True
-    return MujocoHead(
-        model, data, dofs, model.body(fault_link).id, loads,
-        is_weld=is_weld, is_rest_geom=is_rest, weld_row=weld_row, contact_row=contact_row,
-    )  # fmt: skip
+    return {
+        "is_weld": is_weld,
+        "is_rest_geom": is_rest,
+        "weld_row": weld_row,
+        "contact_row": contact_row,
+    }
 
 
 #: Thickness of a resting payload's support plate, m.
@@ -323,6 +355,139 @@ def _load_torque(head: MujocoHead) -> np.ndarray:
     return J.T @ d.efc_force[rows]
 
 
+@dataclass
+class _Schedule:
+    """What a run's samples and MuJoCo steps are fed, computed before the loop: sample times,
+    the reference (``refs``: the controller's, per sample), the point force per 1 ms step, the
+    measurement noise per sample and the payloads' events ``(time, 0 on / 1 off, payload)``."""
+
+    t: np.ndarray
+    th_des: np.ndarray
+    dth_des: np.ndarray
+    refs: np.ndarray
+    mag: np.ndarray
+    phi: np.ndarray
+    F: np.ndarray
+    noise: np.ndarray
+    events: list[tuple[float, int, int]]
+
+
+def _schedule(
+    robot: RobotConfig, scenario: ScenarioConfig, ch: Chain, ts: float, n_sub: int, T: float,
+    seed: int,
+) -> _Schedule:  # fmt: skip
+    n = int(round(T / ts))
+    t = np.arange(n) * ts
+    th_des, dth_des = reference(scenario, t, robot)
+    t_fine = np.arange(n * n_sub) * MUJOCO_DT
+    mag = fault_magnitude(scenario.fault.magnitude, t_fine, float(np.linalg.norm(ch.gravity)))
+    phi = fault_angle(scenario.fault, t_fine)
+    F = np.array(force_vector(mag, phi, ch.fault_axis)).T  # (n·n_sub, 3), base = world frame
+    rng = np.random.default_rng(scenario.noise.seed if scenario.noise.seed is not None else seed)
+    noise = rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma)
+    loads = scenario.fault.payloads
+    events = sorted(
+        [(p.t_on, 0, k) for k, p in enumerate(loads)]
+        + [(p.t_off, 1, k) for k, p in enumerate(loads) if p.t_off is not None]
+    )
+    refs = np.hstack([th_des, dth_des])
+    return _Schedule(t, th_des, dth_des, refs, mag, phi, F, noise, events)
+
+
+class _Hands:
+    """The scenario's pushing hands (:func:`_hand_force`) and the head on its reference path,
+    where their contact points would be."""
+
+    def __init__(self, head: MujocoHead, ch: Chain, scenario: ScenarioConfig, n_fine: int):
+        mujoco = _mujoco()
+        m = head.model
+        g0 = float(np.linalg.norm(ch.gravity))
+        t_fine = np.arange(n_fine) * MUJOCO_DT
+        self.head = head
+        self.hands = [
+            {
+                "force": fault_magnitude(push.force, t_fine, g0),
+                "u": np.asarray(push.direction, float) / np.linalg.norm(push.direction),
+                "point": np.asarray(ch.fault_point if push.point is None else push.point, float),
+                "k": push.stiffness,
+                "c": push.damping,
+                "at": _PARKED - 1.0 - j,
+                "mocap": int(m.body_mocapid[m.body(f"hand{j}").id]),
+            }
+            for j, push in enumerate(scenario.fault.pushes)
+        ]
+        self.pushing = np.zeros(n_fine, dtype=bool)  # any hand presses at this step
+        for hand in self.hands:
+            self.pushing |= hand["force"] > 0.0
+        self.d_ref = mujoco.MjData(m) if self.hands else None
+
+    def press(self, i: int, pose: np.ndarray, rate: np.ndarray, qfrc: np.ndarray, J: np.ndarray):
+        """Add every hand's force at fine step ``i`` to ``head.data.qfrc_applied`` (the head's
+        reference at ``pose``, moving at ``rate``); returns per hand its force (N) and its
+        torque on the head's joints ``JᵀF`` (N·m)."""
+        mujoco = _mujoco()
+        head, d, d_ref = self.head, self.head.data, self.d_ref
+        m, body = head.model, head.fault_body
+        d_ref.qpos[head.head_dofs] = pose
+        d_ref.qvel[head.head_dofs] = rate
+        mujoco.mj_kinematics(m, d_ref)
+        mujoco.mj_comPos(m, d_ref)
+        R, R_ref = d.xmat[body].reshape(3, 3), d_ref.xmat[body].reshape(3, 3)
+        out = []
+        for hand in self.hands:
+            point = d.xpos[body] + R @ hand["point"]
+            mujoco.mj_jac(m, d, J, None, point, body)
+            v_point = J @ d.qvel
+            ref = d_ref.xpos[body] + R_ref @ hand["point"]
+            mujoco.mj_jac(m, d_ref, J, None, ref, body)
+            Fh = _hand_force(hand, i, point, v_point - J @ d_ref.qvel, ref)
+            d.mocap_pos[hand["mocap"]] = hand["at"]
+            if not Fh.any():
+                out.append((0.0, np.zeros(2)))
+                continue
+            qfrc[:] = 0.0
+            mujoco.mj_applyFT(m, d, Fh, np.zeros(3), point, body, qfrc)
+            d.qfrc_applied[:] += qfrc
+            out.append((float(np.linalg.norm(Fh)), J[:, head.head_dofs].T @ Fh))
+        return out
+
+
+class _Log:
+    """The samples of a run as the loop produces them, then its trace (:meth:`frame`)."""
+
+    def __init__(self, n: int, n_loads: int, n_hands: int):
+        self.rows = np.zeros((n, 14))
+        self.f_hats = np.zeros((n, 2))
+        self.h, self.xhat = [], []
+        self.parts = {k: np.zeros((n, 2)) for k in ("xI", "tauf", "tauf_next")}
+        self.ys = np.zeros((n, 3))
+        self.on = np.zeros((n, n_loads))  # 1 while a payload is on the head (on its support)
+        self.push = np.zeros((n, n_hands))
+
+    def frame(self, sched: _Schedule, n_sub: int) -> pd.DataFrame:
+        cols = ["t", "theta1", "theta2", "dtheta1", "dtheta2", "theta1_des", "theta2_des"]
+        cols += ["dtheta1_des", "dtheta2_des", "dtheta1_hat", "tau1", "tau2", "f1", "f2"]
+        data = pd.DataFrame(self.rows, columns=cols)
+        data["f1_hat"], data["f2_hat"] = self.f_hats[:, 0], self.f_hats[:, 1]
+        H, X = np.array(self.h), np.array(self.xhat)
+        for j in range(H.shape[1]):
+            data[f"h{j + 1}"] = H[:, j]
+        for j in range(X.shape[1]):
+            data[f"xhat{j + 1}"] = X[:, j]
+        for j in (1, 2):
+            for part in ("xI", "tauf", "tauf_next"):
+                data[f"{part}{j}"] = self.parts[part][:, j - 1]
+        data["force"] = sched.mag[::n_sub]
+        data["phi"] = sched.phi[::n_sub]
+        for j, name in enumerate(("y_dtheta2", "y_theta1", "y_theta2")):
+            data[name] = self.ys[:, j]
+        for j in range(self.on.shape[1]):
+            data[f"load{j + 1}_on"] = self.on[:, j]
+        for j in range(self.push.shape[1]):
+            data[f"push{j + 1}_force"] = self.push[:, j]
+        return data
+
+
 def simulate_mujoco(
     *,
     robot: RobotConfig,
@@ -342,7 +507,7 @@ def simulate_mujoco(
         The same compiled controller as ``hardware run`` and ``export`` (``step(y, ref)``),
         reset here.
     scenario : ScenarioConfig
-        Reference, point-force fault, payloads and noise (on y = [θ̇2, θ1, θ2]).
+        Reference, point-force fault, payloads, pushing hands and noise (on y = [θ̇2, θ1, θ2]).
     ts : float
         The controller's sample time, s (a multiple of 1 ms).
     duration : float, optional
@@ -366,152 +531,86 @@ def simulate_mujoco(
     m, d = head.model, head.data
     ch = Chain.from_config(robot)
     T = scenario.duration if duration is None else duration
-    n = int(round(T / ts))
-    t = np.arange(n) * ts
-    th_des, dth_des = reference(scenario, t, robot)
-    t_fine = np.arange(n * n_sub) * MUJOCO_DT
-    mag = fault_magnitude(scenario.fault.magnitude, t_fine, float(np.linalg.norm(ch.gravity)))
-    phi = fault_angle(scenario.fault, t_fine)
-    F = np.array(force_vector(mag, phi, ch.fault_axis)).T  # (n·n_sub, 3), base = world frame
-    rng = np.random.default_rng(scenario.noise.seed if scenario.noise.seed is not None else seed)
-    sigma = np.asarray(scenario.noise.sigma)
-    noise = rng.standard_normal((n, 3)) * sigma
+    sched = _schedule(robot, scenario, ch, ts, n_sub, T, seed)
+    n = len(sched.t)
+    hands = _Hands(head, ch, scenario, n * n_sub)
+    log = _Log(n, len(head.payloads), len(hands.hands))
     d.qpos[head.head_dofs] = initial_position(scenario)
     d.qvel[head.head_dofs] = scenario.initial_velocity
     mujoco.mj_forward(m, d)
     controller.reset()
-    rows = np.zeros((n, 14))
-    f_hats = np.zeros((n, 2))
-    h_log, xhat_log = [], []
-    parts = {k: np.zeros((n, 2)) for k in ("xI", "tauf", "tauf_next", "y_ctrl")}
-    ys = np.zeros((n, 3))
-    loads = [ld["config"] for ld in head.payloads]
-    events = sorted(
-        [(p.t_on, 0, k) for k, p in enumerate(loads)]
-        + [(p.t_off, 1, k) for k, p in enumerate(loads) if p.t_off is not None]
-    )
+    placed = [False] * len(head.payloads)
+    qfrc, J = np.zeros(m.nv), np.zeros((3, m.nv))
     ev = 0
-    refs = np.hstack([th_des, dth_des])  # (n, 4): the controller's reference per sample
-    g0 = float(np.linalg.norm(ch.gravity))
-    hands = [
-        {
-            "force": fault_magnitude(push.force, t_fine, g0),
-            "u": np.asarray(push.direction, float) / np.linalg.norm(push.direction),
-            "point": np.asarray(ch.fault_point if push.point is None else push.point, float),
-            "k": push.stiffness,
-            "c": push.damping,
-            "at": _PARKED - 1.0 - j,
-            "mocap": int(m.body_mocapid[m.body(f"hand{j}").id]),
-        }
-        for j, push in enumerate(scenario.fault.pushes)
-    ]
-    push_log = np.zeros((n, len(hands)))
-    pushing = np.zeros(len(t_fine), dtype=bool)
-    for hand in hands:
-        pushing |= hand["force"] > 0.0
-    d_ref = mujoco.MjData(m) if hands else None  # the head on its reference, for the hands
-    on = np.zeros((n, len(loads)))  # 1 while a payload is on the head (on its support)
-    placed = [False] * len(loads)
-    qfrc = np.zeros(m.nv)
-    J = np.zeros((3, m.nv))
     t0 = time.perf_counter()
     for k in range(n):
-        while ev < len(events) and events[ev][0] <= t[k] + 1e-12:
-            _, kind, j = events[ev]
+        while ev < len(sched.events) and sched.events[ev][0] <= sched.t[k] + 1e-12:
+            _, kind, j = sched.events[ev]
             (_put_on if kind == 0 else _take_off)(head, head.payloads[j])
             placed[j] = kind == 0
             mujoco.mj_forward(m, d)
             ev += 1
         for j, ld in enumerate(head.payloads):
-            on[k, j] = placed[j] and (ld["support"] is None or _on_support(head, ld))
+            log.on[k, j] = placed[j] and (ld["support"] is None or _on_support(head, ld))
         q, qd = d.qpos[head.head_dofs].copy(), d.qvel[head.head_dofs].copy()
-        y = np.array([qd[1], q[0], q[1]]) + noise[k]
-        parts["xI"][k], parts["tauf"][k] = (
-            controller.state_part("xI"),
-            controller.state_part("tauf"),
-        )
-        ys[k] = y
-        tau, f_hat = controller.step(y, refs[k])
-        parts["tauf_next"][k] = controller.state_part("tauf")
+        y = np.array([qd[1], q[0], q[1]]) + sched.noise[k]
+        log.parts["xI"][k] = controller.state_part("xI")
+        log.parts["tauf"][k] = controller.state_part("tauf")
+        log.ys[k] = y
+        tau, f_hat = controller.step(y, sched.refs[k])
+        log.parts["tauf_next"][k] = controller.state_part("tauf")
         d.ctrl[:2] = tau
-        f_true = np.zeros(2)
         window = slice(k * n_sub, (k + 1) * n_sub)
-        # a hand presses only while its force is on (_hand_force): elsewhere the steps in C
-        forced = mag[window].any() or pushing[window].any()
-        if not forced:  # no point force and no hand pressing: the steps in C
+        if sched.mag[window].any() or hands.pushing[window].any():
+            f_true = _forced_steps(head, ch, sched, hands, log, k, n_sub, qfrc, J)
+        else:  # no point force and no hand pressing: the steps in C
             d.qfrc_applied[:] = 0.0
             mujoco.mj_step(m, d)
-            f_true += _load_torque(head)
+            f_true = np.zeros(2) + _load_torque(head)
             if n_sub > 1:
                 mujoco.mj_step(m, d, nstep=n_sub - 1)
-        for s in range(n_sub if forced else 0):
-            i = k * n_sub + s
-            d.qfrc_applied[:] = 0.0
-            R = d.xmat[head.fault_body].reshape(3, 3)
-            if mag[i] != 0.0:
-                point = d.xpos[head.fault_body] + R @ ch.fault_point
-                qfrc[:] = 0.0
-                mujoco.mj_applyFT(m, d, F[i], np.zeros(3), point, head.fault_body, qfrc)
-                d.qfrc_applied[:] += qfrc
-                if s == 0:
-                    mujoco.mj_jac(m, d, J, None, point, head.fault_body)
-                    f_true += J[:, head.head_dofs].T @ F[i]
-            if hands:  # where the contact points would be on the reference path
-                d_ref.qpos[head.head_dofs] = th_des[k] + dth_des[k] * (s * MUJOCO_DT)
-                d_ref.qvel[head.head_dofs] = dth_des[k]
-                mujoco.mj_kinematics(m, d_ref)
-                mujoco.mj_comPos(m, d_ref)
-                R_ref = d_ref.xmat[head.fault_body].reshape(3, 3)
-            for j, hand in enumerate(hands):
-                point = d.xpos[head.fault_body] + R @ hand["point"]
-                mujoco.mj_jac(m, d, J, None, point, head.fault_body)
-                v_point = J @ d.qvel
-                ref = d_ref.xpos[head.fault_body] + R_ref @ hand["point"]
-                mujoco.mj_jac(m, d_ref, J, None, ref, head.fault_body)
-                Fh = _hand_force(hand, i, point, v_point - J @ d_ref.qvel, ref)
-                d.mocap_pos[hand["mocap"]] = hand["at"]
-                if s == 0:
-                    push_log[k, j] = float(np.linalg.norm(Fh))
-                if not Fh.any():
-                    continue
-                qfrc[:] = 0.0
-                mujoco.mj_applyFT(m, d, Fh, np.zeros(3), point, head.fault_body, qfrc)
-                d.qfrc_applied[:] += qfrc
-                if s == 0:
-                    f_true += J[:, head.head_dofs].T @ Fh
-            mujoco.mj_step(m, d)
-            if s == 0:
-                f_true += _load_torque(head)
-        rows[k] = [
-            t[k], q[0], q[1], qd[0], qd[1], th_des[k, 0], th_des[k, 1], dth_des[k, 0],
-            dth_des[k, 1], controller.dtheta1_hat, tau[0], tau[1], f_true[0], f_true[1],
+        log.rows[k] = [
+            sched.t[k], q[0], q[1], qd[0], qd[1], *sched.th_des[k], *sched.dth_des[k],
+            controller.dtheta1_hat, tau[0], tau[1], f_true[0], f_true[1],
         ]  # fmt: skip
-        f_hats[k] = f_hat
-        h_log.append(controller.h.copy())
-        xhat_log.append(controller.x_hat.copy())
+        log.f_hats[k] = f_hat
+        log.h.append(controller.h.copy())
+        log.xhat.append(controller.x_hat.copy())
     wall = time.perf_counter() - t0
-    cols = ["t", "theta1", "theta2", "dtheta1", "dtheta2", "theta1_des", "theta2_des"]
-    cols += ["dtheta1_des", "dtheta2_des", "dtheta1_hat", "tau1", "tau2", "f1", "f2"]
-    data = pd.DataFrame(rows, columns=cols)
-    data["f1_hat"], data["f2_hat"] = f_hats[:, 0], f_hats[:, 1]
-    H, X = np.array(h_log), np.array(xhat_log)
-    for j in range(H.shape[1]):
-        data[f"h{j + 1}"] = H[:, j]
-    for j in range(X.shape[1]):
-        data[f"xhat{j + 1}"] = X[:, j]
-    for j in (1, 2):
-        data[f"xI{j}"] = parts["xI"][:, j - 1]
-        data[f"tauf{j}"] = parts["tauf"][:, j - 1]
-        data[f"tauf_next{j}"] = parts["tauf_next"][:, j - 1]
-    data["force"] = mag[::n_sub]
-    data["phi"] = phi[::n_sub]
-    for j, name in enumerate(("y_dtheta2", "y_theta1", "y_theta2")):
-        data[name] = ys[:, j]
-    for j in range(len(loads)):
-        data[f"load{j + 1}_on"] = on[:, j]
-    for j in range(len(hands)):
-        data[f"push{j + 1}_force"] = push_log[:, j]
-    return data, wall
+    return log.frame(sched, n_sub), wall
+
+
+def _forced_steps(
+    head: MujocoHead, ch: Chain, sched: _Schedule, hands: _Hands, log: _Log, k: int, n_sub: int,
+    qfrc: np.ndarray, J: np.ndarray,
+) -> np.ndarray:  # fmt: skip
+    """Sample ``k``'s MuJoCo steps with the point force and the hands applied at each (in
+    Python: they change every 1 ms); returns the true fault torque at the sample's start."""
+    mujoco = _mujoco()
+    m, d, body = head.model, head.data, head.fault_body
+    f_true = np.zeros(2)
+    for s in range(n_sub):
+        i = k * n_sub + s
+        d.qfrc_applied[:] = 0.0
+        if sched.mag[i] != 0.0:
+            point = d.xpos[body] + d.xmat[body].reshape(3, 3) @ ch.fault_point
+            qfrc[:] = 0.0
+            mujoco.mj_applyFT(m, d, sched.F[i], np.zeros(3), point, body, qfrc)
+            d.qfrc_applied[:] += qfrc
+            if s == 0:
+                mujoco.mj_jac(m, d, J, None, point, body)
+                f_true += J[:, head.head_dofs].T @ sched.F[i]
+        if hands.hands:
+            pose = sched.th_des[k] + sched.dth_des[k] * (s * MUJOCO_DT)
+            pressed = hands.press(i, pose, sched.dth_des[k], qfrc, J)
+            if s == 0:
+                for j, (force, torque) in enumerate(pressed):
+                    log.push[k, j] = force
+                    f_true += torque
+        mujoco.mj_step(m, d)
+        if s == 0:
+            f_true += _load_torque(head)
+    return f_true
 
 
 def _hand_force(
