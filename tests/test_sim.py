@@ -1266,3 +1266,27 @@ def test_simulate_writes_the_same_mcap_as_a_hardware_run(tmp_path):
     }
     assert {(t, s): len(trace) for t, s in expected.items()} == counts
     assert last_f == pytest.approx(trace[["f1", "f2"]].iloc[-1].to_list())
+
+
+def test_simulate_fits_a_scenarios_reference_to_the_limits(tmp_path):
+    """``simulate --fit-to-limits 0.8``: the run is named ``<scenario>-fit0.8`` and its reference
+    reaches at most 80 % of each joint's position limit; a fraction outside (0, 1] exits 2
+    naming the option."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from tiago_ftc.cli.app import app
+    from tiago_ftc.pipeline.run_store import read_trace
+
+    args = ["simulate", "--scenario", "mass-on-top", "--controller", "pid", "--duration", "20",
+            "--out", str(tmp_path)]  # fmt: skip
+    res = CliRunner().invoke(app, [*args, "--fit-to-limits", "0.8", "--json"])
+    assert res.exit_code == 0, res.output
+    (run,) = json.loads(res.stdout)["runs"]
+    assert run["scenario"] == "mass-on-top-fit0.8"
+    d = read_trace(run["csv"])
+    assert np.rad2deg(d.theta1_des.abs().max()) <= 0.8 * 75.0 + 1e-9
+    assert np.rad2deg(d.theta2_des.max()) <= 0.8 * 45.0 + 1e-9
+    bad = CliRunner().invoke(app, [*args, "--fit-to-limits", "1.5"])
+    assert bad.exit_code == 2 and "--fit-to-limits" in bad.output

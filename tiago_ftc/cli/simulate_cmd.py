@@ -29,6 +29,23 @@ from tiago_ftc.errors import ConfigError
 __all__ = ["simulate"]
 
 
+def _fitted(scen, fraction: float):
+    """``scen`` with its reference fitted to ``fraction`` of the limits, under its own name."""
+    from pydantic import ValidationError
+
+    from tiago_ftc.config.scenario import ScenarioConfig
+
+    d = scen.model_dump()
+    d["reference"]["fit_to_limits"] = fraction
+    d["name"] = f"{scen.name}-fit{fraction:g}"
+    try:
+        return ScenarioConfig.model_validate(d)
+    except ValidationError:
+        raise ConfigError(
+            f"must be in (0, 1], got {fraction:g}", key_path="--fit-to-limits"
+        ) from None
+
+
 @handle_errors
 def simulate(
     scenario: str = typer.Option(
@@ -40,6 +57,12 @@ def simulate(
     out: Path = typer.Option(Path("results"), "--out", help="Output folder."),
     duration: float = typer.Option(None, "--duration", help="Override the scenario duration, s."),
     seed: int = typer.Option(0, "--seed", help="Seed of the measurement noise."),
+    fit_to_limits: float = typer.Option(
+        None,
+        "--fit-to-limits",
+        help="Scale the reference to this fraction (0–1] of the robot's position and velocity "
+        "limits (the scenario's reference.fit_to_limits; runs named <scenario>-fit<fraction>).",
+    ),
     config: Path = typer.Option(
         None,
         "--config",
@@ -81,6 +104,8 @@ def simulate(
     check_backend(backend)
     check_trace_format(trace_format)
     scen = load_scenario(scenario)
+    if fit_to_limits is not None:
+        scen = _fitted(scen, fit_to_limits)
     names = scen.controllers if controller == "all" else [controller]
     ctrls = [load_controller(n) for n in names]
     rob = load_config(robot or default_config_path("robot", "tiago_head"), RobotConfig)

@@ -498,8 +498,8 @@ def check_reference(
         f"the reference of scenario {scenario.name!r} leaves the {bad['kind']} limit of joint "
         f"{bad['joint']!r} of robot {robot.name!r}: it reaches {bad['peak']:.4g} {unit} where "
         f"the limit is {bad['limit']:.4g} {unit} (first beyond it at t = {bad['t_s']:.2f} s); "
-        "change the reference, or set reference.fit_to_limits: 0.8 (scaled inside the limits) "
-        "or reference.clip_to_limits: true",
+        "change the reference, or set reference.fit_to_limits: 0.8 (scaled inside the limits; "
+        "simulate --fit-to-limits 0.8 does it for one run) or reference.clip_to_limits: true",
         file=file,
         key_path=f"scenario[{scenario.name}].reference",
     )
