@@ -59,6 +59,8 @@ def run(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Synthesize (cached) → simulate (unchanged runs skipped) → evaluate; resumable."""
+    # Over 100 lines because of its options and the progress display of the batch's phases; the
+    # work is one execute_batch call.
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
     n_jobs = jobs or os.cpu_count() or 1

@@ -1085,6 +1085,8 @@ def render_html(
 
     ``images``: stem → (PNG bytes, caption).
     """
+    # Over 100 lines because it is one page written top to bottom: the parts follow in the order
+    # the report shows them, each a few lines of markup.
     css = (
         "body{font-family:sans-serif;max-width:1150px;margin:2em auto;color:#222;line-height:1.4}"
         "table{border-collapse:collapse;font-size:12px;margin-bottom:1em}"
