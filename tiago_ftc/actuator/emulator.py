@@ -29,6 +29,7 @@ from tiago_ftc.actuator.mx64 import (
 from tiago_ftc.config.bus import BusConfig
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.config.scenario import ScenarioConfig
+from tiago_ftc.control.controller import BufferedFunction
 from tiago_ftc.model.dynamics import HeadDynamics, force_components
 from tiago_ftc.sim.closed_loop import plant_step_function
 from tiago_ftc.sim.scenario import fault_angle, fault_magnitude, initial_position
@@ -39,6 +40,8 @@ __all__ = ["HeadPhysics", "BusEmulator", "FaultInjection", "RAD_S_PER_VELOCITY_U
 RAD_S_PER_VELOCITY_UNIT = VELOCITY_UNIT_RPM * 2 * math.pi / 60.0
 #: Physics steps per compiled call.
 CHUNK = 10
+#: Steps whose forces are computed together (:meth:`HeadPhysics._chunk_forces`).
+FORCE_BLOCK = 1000
 #: Hardware Error Status bit the emulator raises on request: overload (bit 5).
 OVERLOAD = 0x20
 
@@ -86,6 +89,9 @@ class HeadPhysics:
         # up to CHUNK steps per call (the currents are held between packets): one call per
         # advance, whatever its length
         self._acc = {n: one.mapaccum(n) for n in range(1, CHUNK + 1)}
+        # called through their buffers (no DM conversions: a reply waits on every call)
+        self._calls = {n: BufferedFunction(f) for n, f in self._acc.items()}
+        self._blocks: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # forces per block of steps
         self._fault = fault
         self.axis = self.model.chain.fault_axis
         self.q = np.asarray(initial_position(scenario), float).copy()
@@ -96,6 +102,23 @@ class HeadPhysics:
         # give the garbage collector tens of thousands of objects to walk: pauses of tens of ms)
         self._truth = np.zeros((60_000, 7))
         self._n = 0
+
+    def _chunk_forces(self, k0: int, m: int) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`_forces` of a chunk, sliced from blocks of :data:`FORCE_BLOCK` steps computed
+        once each (the same elementwise values: a chunk's force costs a slice, not a
+        profile evaluation)."""
+        out = []
+        for b in range(k0 // FORCE_BLOCK, (k0 + m - 1) // FORCE_BLOCK + 1):
+            if b not in self._blocks:
+                if len(self._blocks) > 2:  # the physics only moves forward
+                    del self._blocks[min(self._blocks)]
+                self._blocks[b] = self._forces(b * FORCE_BLOCK, FORCE_BLOCK)
+            lo = max(k0 - b * FORCE_BLOCK, 0)
+            hi = min(k0 + m - b * FORCE_BLOCK, FORCE_BLOCK)
+            out.append(tuple(f[:, lo:hi] for f in self._blocks[b]))
+        if len(out) == 1:
+            return out[0]
+        return tuple(np.concatenate(parts, axis=1) for parts in zip(*out, strict=True))
 
     def _forces(self, k0: int, m: int) -> tuple[np.ndarray, np.ndarray]:
         """Base-frame force components at the RK4 stage times of steps k0 … k0+m−1:
@@ -125,20 +148,20 @@ class HeadPhysics:
         F[1 if self.axis == "x" else 0], F[2] = lat, vert
         return F
 
-    def advance(self, t: float, whole_chunks: bool = False) -> None:
-        """Step to time ``t`` (s) with the held currents, logging the truth per step
-        (``whole_chunks``: only as far as whole chunks of steps go)."""
+    def advance(self, t: float) -> None:
+        """Step to time ``t`` (s) with the held currents, logging the truth per step."""
         k0 = int(round(self.t / self.dt))
         m = int(np.floor(t / self.dt + 1e-9)) - k0
-        if whole_chunks:
-            m -= m % CHUNK
-        drive = np.r_[self.current_mA, 1.0]
+        drive = np.array([self.current_mA[0], self.current_mA[1], 1.0])
         while m > 0:
             n = min(m, CHUNK)
-            lat, vert = self._forces(k0, n)
-            x0 = np.r_[self.q, self.qd]
-            X = np.asarray(self._acc[n](x0, drive, lat, vert)).reshape(4, n)
-            starts = np.c_[x0, X[:, :-1]]
+            lat, vert = self._chunk_forces(k0, n)
+            x0 = np.concatenate((self.q, self.qd))
+            # CasADi's buffers are column-major: a (rows, n) input goes in as its transpose, and
+            # the held drive as n copies (a call with arrays would repeat the column itself)
+            (out,) = self._calls[n](x0, np.tile(drive, n), lat.T, vert.T)
+            X = out.reshape(n, 4).T
+            starts = np.concatenate((x0[:, None], X[:, :-1]), axis=1)
             if self._n + n > len(self._truth):
                 self._truth = np.concatenate([self._truth, np.zeros_like(self._truth)])
             rows = self._truth[self._n : self._n + n]
@@ -254,10 +277,10 @@ class BusEmulator:
         }
 
     def tick(self, now: float) -> None:
-        """Keep the physics within a chunk of ``now`` between packets (a reply then has less
-        than a chunk left to integrate before it is sent)."""
+        """Keep the physics within a step of ``now`` between packets (a reply then has at most
+        a step left to integrate before it is sent: one buffered call, about 0.2 ms)."""
         if self.physics is not None and self.t_start is not None:
-            self.physics.advance(now - self.t_start, whole_chunks=True)
+            self.physics.advance(now - self.t_start)
 
     # --- packets -----------------------------------------------------------------------
 
