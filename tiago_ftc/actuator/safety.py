@@ -62,6 +62,17 @@ class Supervisor:
         s = bus.safety
         self.failed_in_a_row = 0
         self.window: deque[tuple[int, int]] = deque(maxlen=s.corrupt_window)
+        self._sums = [0, 0]  # reads and corrupt replies in the window, kept as it slides
+        # per joint, in the units the samples come in (checked every 10 ms: nothing converted
+        # there)
+        self._joints = [
+            (
+                joint.name,
+                *(float(v) for v in np.deg2rad(joint.soft_limits_deg)),
+                s.current_margin * joint.current_limit_mA,
+            )
+            for joint in bus.joints
+        ]
 
     def check(
         self,
@@ -91,9 +102,14 @@ class Supervisor:
             Each servo's status error byte (bit 7: Alert).
         """
         s = self.bus.safety
+        if len(self.window) == self.window.maxlen:
+            gone = self.window[0]
+            self._sums[0] -= gone[0]
+            self._sums[1] -= gone[1]
         self.window.append((reads, corrupt))
-        n_reads = sum(r for r, _ in self.window)
-        n_bad = sum(c for _, c in self.window)
+        self._sums[0] += reads
+        self._sums[1] += corrupt
+        n_reads, n_bad = self._sums
         if len(self.window) >= min(10, s.corrupt_window) and n_reads:
             if n_bad / n_reads > s.corrupt_rate:
                 return Stop(
@@ -115,17 +131,14 @@ class Supervisor:
                 )
             return None
         self.failed_in_a_row = 0
-        for j, joint in enumerate(self.bus.joints):
+        for j, (name, lo, hi, current_limit) in enumerate(self._joints):
             if errors is not None and errors[j] & 0x80:
-                return Stop("hardware-error", k, joint.name, detail="Alert bit set")
-            lo, hi = np.deg2rad(joint.soft_limits_deg)
+                return Stop("hardware-error", k, name, detail="Alert bit set")
             if q is not None and not lo <= q[j] <= hi:
                 lim = float(np.rad2deg(hi if q[j] > hi else lo))
-                return Stop("position", k, joint.name, float(np.rad2deg(q[j])), lim, "deg")
+                return Stop("position", k, name, float(np.rad2deg(q[j])), lim, "deg")
             if qd is not None and abs(qd[j]) > s.velocity_limit:
-                return Stop("velocity", k, joint.name, float(qd[j]), s.velocity_limit, "rad/s")
-            if current_mA is not None:
-                lim = s.current_margin * joint.current_limit_mA
-                if abs(current_mA[j]) > lim:
-                    return Stop("current", k, joint.name, float(current_mA[j]), lim, "mA")
+                return Stop("velocity", k, name, float(qd[j]), s.velocity_limit, "rad/s")
+            if current_mA is not None and abs(current_mA[j]) > current_limit:
+                return Stop("current", k, name, float(current_mA[j]), current_limit, "mA")
         return None
