@@ -381,3 +381,29 @@ def test_a_file_where_the_synthesis_folder_belongs_is_refused_before_any_solve(t
     assert res.exit_code == 2, res.output
     err = json.loads(res.stdout)
     assert err["key_path"] == "out" and "synthesis/ folder" in err["error"]
+
+
+@pytest.mark.slow
+def test_a_head_unlike_the_shipped_ones_verifies_and_tracks_with_defaults(tmp_path):
+    """Out of the box on a head unlike every shipped one (a camera hanging from a ceiling
+    mount: the base frame flipped, the tilt about x): ``synthesize --variant all`` verifies
+    every design and prints the region it achieved, and complete-pio tracks the thesis's
+    mass-on-top, fitted to 80 % of the limits, within 1 deg² per joint inside the limits."""
+    from pathlib import Path
+
+    urdf = str(Path(__file__).parent / "data" / "hanging_cam.urdf")
+    out = str(tmp_path / "out")
+    res = CliRunner().invoke(app, ["synthesize", "--robot", urdf, "--out", out, "--json"])
+    assert res.exit_code == 0, res.output
+    js = json.loads(res.stdout)
+    assert js["controllers"] and all(c["verified"] for c in js["controllers"].values())
+    assert all(o["verified"] for o in js["observers"].values())
+    assert "region auto" in res.stderr
+    res = CliRunner().invoke(
+        app,
+        ["simulate", "--robot", urdf, "--scenario", "mass-on-top", "--fit-to-limits", "0.8",
+         "--controller", "complete-pio", "--out", out, "--json"],
+    )  # fmt: skip
+    assert res.exit_code == 0, res.output
+    (run,) = json.loads(res.stdout)["runs"]
+    assert max(run["mse_deg2"]) <= 1.0 and run["limits_ok"] and run["verdict"] == "tracking"
