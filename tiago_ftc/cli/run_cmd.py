@@ -42,6 +42,8 @@ def _evaluation_json(ev) -> dict:
     }
 
 
+# Over 100 lines on purpose: its options (one typer parameter per flag) and the progress display
+# of the batch's phases; the work is one execute_batch call.
 @handle_errors
 def run(
     experiment: Path = typer.Argument(
@@ -59,8 +61,6 @@ def run(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Synthesize (cached) → simulate (unchanged runs skipped) → evaluate; resumable."""
-    # Over 100 lines because of its options and the progress display of the batch's phases; the
-    # work is one execute_batch call.
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
     n_jobs = jobs or os.cpu_count() or 1

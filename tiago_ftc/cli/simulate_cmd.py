@@ -46,6 +46,8 @@ def _fitted(scen, fraction: float):
         ) from None
 
 
+# Over 100 lines on purpose: its options (one typer parameter per flag); the body is a few checks,
+# one simulate_runs call and the table.
 @handle_errors
 def simulate(
     scenario: str = typer.Option(
@@ -96,8 +98,6 @@ def simulate(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Simulate the closed loop; writes DIR/<experiment>/runs/<scenario>/<controller>.parquet (or .csv) + .json."""
-    # Over 100 lines because of its options (one typer parameter per flag); the body is a few
-    # checks, one simulate_runs call and the table.
     from tiago_ftc.pipeline.batch import simulate_runs
     from tiago_ftc.sim.run import check_reference, divergence_error
 

@@ -1067,6 +1067,8 @@ def _undrawn_line(undrawn: list[str]) -> str:
     )
 
 
+# Over 100 lines on purpose: one page written top to bottom, its parts in the order the report
+# shows them, each a few lines of markup.
 def render_html(
     tables: dict[str, pd.DataFrame],
     verdict: dict[str, str],
@@ -1085,8 +1087,6 @@ def render_html(
 
     ``images``: stem → (PNG bytes, caption).
     """
-    # Over 100 lines because it is one page written top to bottom: the parts follow in the order
-    # the report shows them, each a few lines of markup.
     css = (
         "body{font-family:sans-serif;max-width:1150px;margin:2em auto;color:#222;line-height:1.4}"
         "table{border-collapse:collapse;font-size:12px;margin-bottom:1em}"

@@ -294,9 +294,6 @@ def execute_batch(
     A run that diverged is stored and reported in ``runs`` like the others
     (:func:`~tiago_ftc.sim.run.divergence_error` turns them into the exit-4 error).
     """
-    # Over 100 lines because it runs the batch's phases in order (synthesis, compile, runs,
-    # manifest) with their progress and timing marks; each phase is a call, the rest is their
-    # bookkeeping.
     t0 = time.perf_counter()
     marks: dict[str, float] = {}
 

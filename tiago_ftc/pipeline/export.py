@@ -362,8 +362,6 @@ def export_controller(
     ConfigError
         The controller cannot run on measurements alone.
     """
-    # Over 100 lines because it writes the export's files one after the other (header, generated
-    # code, wrapper, examples, build files, parameters), each a few lines over the same names.
     key, _ = synthesis_key(robot, synthesis)
     sdir = Path(results) / "synthesis" / key
     if not (sdir / "ts_model.npz").is_file():

@@ -369,8 +369,6 @@ def run_hardware(
     ``stop``); raises :class:`BusError` when the bus does not start. ``stop_event`` (tests, a
     caller's thread) stops it like a Ctrl-C (exit 130).
     """
-    # Over 100 lines because the bus start-up, the sampling loop and the stop are one
-    # try/finally: the safe stop (Goal Current 0, Torque Enable 0) must follow every exit.
     bus, identified = load_bus(bus_path)
     stored = ensure_synthesis(
         robot=robot,

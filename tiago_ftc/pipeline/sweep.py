@@ -358,8 +358,6 @@ def execute_sweep(
         ``directory``, ``shards`` (total), ``skipped`` (already finished), ``wall_time_s``,
         ``worker_time_s`` (seconds the workers spent in compiled calls, inputs and metrics).
     """
-    # Over 100 lines because it runs the sweep's phases in order (plan, synthesis, compile,
-    # shards) with their progress and resume bookkeeping; each phase is a call.
     t0 = time.perf_counter()
     cfg = plan.config
     d = plan.directory

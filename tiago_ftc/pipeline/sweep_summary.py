@@ -41,8 +41,6 @@ def failure_flags(df: pd.DataFrame, threshold: float) -> pd.Series:
 # Over 100 lines on purpose: every summary file of a sweep written from one loaded table.
 def summarise_sweep(directory: Path) -> dict:
     """Write ``summary/`` (JSON, CSV, worst-case scenario YAMLs, figures) of a sweep folder."""
-    # Over 100 lines because it writes the summary's files in turn (JSON, CSV, worst cases,
-    # figures) from one table of shards; each block reads the one before.
     directory = Path(directory)
     meta_f = directory / "sweep.json"
     if not meta_f.is_file():

@@ -101,8 +101,6 @@ def batch_inputs(
     share it share them. With ``workspace`` (a dict the caller keeps) the per-sample array is
     reused from call to call: it is valid until the next call with the same workspace.
     """
-    # Over 100 lines because the columns are laid out first and filled in place in one pass over
-    # the runs (no per-run arrays copied between helpers).
     seeds = [0] * len(scenarios) if seeds is None else list(seeds)
     if len(seeds) != len(scenarios):
         raise ValueError(f"{len(seeds)} seeds for {len(scenarios)} scenarios")

@@ -99,7 +99,6 @@ def lanes_source(
         after CasADi's generated code, whose helpers it calls), or None where the step's code
         has a statement this translation does not know (the caller then steps run by run).
     """
-    # Over 100 lines because it is the C source of the lanes, written as one template.
     if lanes not in (2, 4, 8) or not step.is_a("SXFunction"):
         return None
     lines = _body(_dump(step, name) if generated is None else generated)

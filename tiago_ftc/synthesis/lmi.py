@@ -606,8 +606,6 @@ def analytic_centre(
         ``start`` is not strictly feasible, or the barrier is not strictly convex in some
         coordinate (its centre is not unique).
     """
-    # Over 100 lines because it is one damped Newton method on the log-barrier (its steps, line
-    # search and stopping tests read as the algorithm).
     names = list(start)
     shapes = {k: np.shape(start[k]) for k in names}
     coords: list[tuple[str, tuple[int, ...]]] = []

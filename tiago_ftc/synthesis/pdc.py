@@ -783,8 +783,6 @@ def synthesize_pdc(
         No certificate, and no attempt's solution passed the verification (the failing
         group named) or none came back.
     """
-    # Over 100 lines because the attempts, the cheap feasibility certificate and the refusal share
-    # one variant's state (its closures): read in order they are the decision the docstring says.
     label = f"pdc:{name}"
     setting = _Setting(aug, variant, weights, region, solver, rule_names)
     if variant.objective == "centre" and start is not None and start.objective == "gamma":
