@@ -206,3 +206,36 @@ def test_refusals(tmp_path):
     )
     assert res.exit_code == 3 and "synthesize" in res.output
     assert not (tmp_path / "o").exists()
+
+
+@needs_cc
+@pytest.mark.slow
+def test_the_exported_controller_drives_the_mujoco_plant_with_a_load(exported):
+    """The built C library driving the MuJoCo head with a welded 0.8 kg box off-centre (20 s
+    of offset-load-body) steps exactly as the CasADi controller does there (≤ 1e-9 rad), and
+    tracks within the thesis's complete scheme under its point force."""
+    pytest.importorskip("mujoco", reason="the mujoco extra (make test installs it)")
+    from tiago_ftc.config.scenario import ScenarioConfig
+    from tiago_ftc.sim.mujoco_plant import simulate_mujoco
+
+    root, dirs, key = exported
+    robot = load_config(default_config_path("robot", "tiago_head"), RobotConfig)
+    synth = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
+    d = load_scenario("offset-load-body").model_dump()
+    d["fault"]["payloads"][0]["t_on"] = 2.0
+    scen = ScenarioConfig.model_validate(d)
+    designs = load_synthesis(root / "results" / "synthesis" / key)
+    py = Controller.from_synthesis(
+        load_controller("complete-pio"), robot=robot, designs=designs, psi=synth.psi_value
+    )
+    runs = [
+        simulate_mujoco(robot=robot, controller=c, scenario=scen, ts=synth.ts, duration=20.0)[0]
+        for c in (py, load_exported(dirs["complete-pio"]))
+    ]
+    err = np.abs(runs[0][["theta1", "theta2"]] - runs[1][["theta1", "theta2"]]).to_numpy().max()
+    assert err <= 1e-9, err
+    c_run = runs[1]
+    mse = [
+        float(np.mean(np.rad2deg(c_run[f"theta{j}"] - c_run[f"theta{j}_des"]) ** 2)) for j in (1, 2)
+    ]
+    assert mse[0] <= 0.2672 and mse[1] <= 3.3504

@@ -415,16 +415,40 @@ class ExportedController(Controller):
         self._lib.tftc_dtheta1_hat.restype = ctypes.c_double
         dp = ctypes.POINTER(ctypes.c_double)
         self._lib.tftc_step.argtypes = [ctypes.c_void_p, dp, dp, dp, dp]
+        self._lib.tftc_memberships.argtypes = [ctypes.c_void_p, dp]
         self._buf = ctypes.create_string_buffer(int(self._lib.tftc_state_size()) + 16)
         self._state = ctypes.cast(self._buf, ctypes.c_void_p)
         self.n_state = int(self.meta["n_state"])
         self.ts = float(self.meta["ts"])
         self.state_bytes = int(self._lib.tftc_state_size())
+        # the wrapper's state struct starts with the controller state s[n_state] (doubles)
+        self._s_view = np.frombuffer(self._buf, dtype=np.float64, count=self.n_state)
+        self._h = np.zeros(int(self.meta["n_rules"]))
+        self._layout = [(str(p), int(n)) for p, n in self.meta.get("state_layout", [])]
         self.reset()
 
     def reset(self) -> None:
         self._lib.tftc_init(self._state)
         self.dtheta1_hat = 0.0
+        self.h = np.zeros_like(self._h)
+        # the C library does not keep the observer's full estimate (only θ̂̇1): unknown here
+        self.x_hat = np.full(4, np.nan)
+
+    def state_part(self, name: str) -> np.ndarray:
+        """One named part of the library's state now, read from its buffer (the layout is
+        export.json's ``state_layout``)."""
+        if not self._layout:
+            raise ConfigError(
+                "export.json has no state_layout (an export older than this tiago-ftc): export "
+                "the controller again",
+                key_path="state_layout",
+            )
+        k = 0
+        for part, n in self._layout:
+            if part == name:
+                return self._s_view[k : k + n].copy()
+            k += n
+        raise KeyError(name)
 
     def step(self, y, ref) -> tuple[np.ndarray, np.ndarray]:
         y = np.ascontiguousarray(y, dtype=float)
@@ -439,4 +463,6 @@ class ExportedController(Controller):
             f.ctypes.data_as(dp),
         )
         self.dtheta1_hat = float(self._lib.tftc_dtheta1_hat(self._state))
+        self._lib.tftc_memberships(self._state, self._h.ctypes.data_as(dp))
+        self.h = self._h.copy()  # the rule memberships of this sample
         return tau, f

@@ -414,6 +414,7 @@ def export_controller(
         "design_hash": key,
         "ts": float(fn.ts),
         "n_state": fn.n_state,
+        "state_layout": [[part, int(n)] for part, n in fn.state_layout],
         "n_rules": fn.n_rules,
         "torque_limits": tl,
         "joints": [j.name for j in robot.joints[:2]],
