@@ -309,6 +309,7 @@ class Controller:
 
     def __init__(self, fn: ControllerFunction):
         self._fn = fn
+        self.state_layout = tuple(fn.state_layout)  # named parts of the state, in order
         self.n_state = fn.n_state
         self.ts = fn.ts
         self._call = BufferedFunction(fn.step)
@@ -351,12 +352,21 @@ class Controller:
 
     def state_part(self, name: str) -> np.ndarray:
         """One named part of the controller's state now (``xI``, ``tauf``, ``observer`` …)."""
+        if not self.state_layout:
+            raise ConfigError(
+                "the controller lists no state_layout (an export older than this tiago-ftc): "
+                "export the controller again",
+                key_path="state_layout",
+            )
         k = 0
-        for part, n in self._fn.state_layout:
+        for part, n in self.state_layout:
             if part == name:
-                return self._s[k : k + n].copy()
+                return self._state_now()[k : k + n].copy()
             k += n
         raise KeyError(name)
+
+    def _state_now(self) -> np.ndarray:
+        return self._s
 
     def reset(self) -> None:
         """Observer, filter, integral and estimator states to zero."""
@@ -424,7 +434,7 @@ class ExportedController(Controller):
         # the wrapper's state struct starts with the controller state s[n_state] (doubles)
         self._s_view = np.frombuffer(self._buf, dtype=np.float64, count=self.n_state)
         self._h = np.zeros(int(self.meta["n_rules"]))
-        self._layout = [(str(p), int(n)) for p, n in self.meta.get("state_layout", [])]
+        self.state_layout = tuple((str(p), int(n)) for p, n in self.meta.get("state_layout", []))
         self.reset()
 
     def reset(self) -> None:
@@ -434,21 +444,8 @@ class ExportedController(Controller):
         # the C library does not keep the observer's full estimate (only θ̂̇1): unknown here
         self.x_hat = np.full(4, np.nan)
 
-    def state_part(self, name: str) -> np.ndarray:
-        """One named part of the library's state now, read from its buffer (the layout is
-        export.json's ``state_layout``)."""
-        if not self._layout:
-            raise ConfigError(
-                "export.json has no state_layout (an export older than this tiago-ftc): export "
-                "the controller again",
-                key_path="state_layout",
-            )
-        k = 0
-        for part, n in self._layout:
-            if part == name:
-                return self._s_view[k : k + n].copy()
-            k += n
-        raise KeyError(name)
+    def _state_now(self) -> np.ndarray:
+        return self._s_view  # the library's buffer (state parts: export.json's state_layout)
 
     def step(self, y, ref) -> tuple[np.ndarray, np.ndarray]:
         y = np.ascontiguousarray(y, dtype=float)

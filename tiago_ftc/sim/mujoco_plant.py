@@ -26,6 +26,7 @@ module imports it when a model is built.
 
 from __future__ import annotations
 
+import functools
 import time
 from dataclasses import dataclass, field
 
@@ -47,6 +48,7 @@ MUJOCO_DT = 1e-3
 _PARKED = np.array([10.0, 10.0, 10.0])
 
 
+@functools.cache  # called from the per-step paths: the import is looked up once
 def _mujoco():
     try:
         import mujoco
