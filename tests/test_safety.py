@@ -62,3 +62,54 @@ def test_each_limit_names_its_joint_and_value(bus):
     stop = Supervisor(bus).check(0, ok=True, reads=1, corrupt=0, **(inside | {"current_mA": i}))
     assert (stop.rule, stop.joint) == ("current", tilt.name)
     assert stop.limit == pytest.approx(s.current_margin * tilt.current_limit_mA)
+
+
+@pytest.fixture
+def port(bus):
+    """The host's port on a pty with nobody answering, on a clock the test sets (ms)."""
+    import os
+    import pty
+
+    from tiago_ftc.pipeline.hardware import _port
+
+    master, slave = pty.openpty()
+    p = _port(os.ttyname(slave), bus)
+    clock = [1000.0]
+    p.getCurrentTime = lambda: clock[0]
+    yield p, clock
+    p.closePort()
+    os.close(master)
+    os.close(slave)
+
+
+def test_a_stall_of_the_host_is_not_silence_of_the_bus(bus, port):
+    """The reply timeout counts only time the host was polling: a gap between polls longer than
+    STALL_MS (the process did not run) is credited, up to STALL_CAP_MS per packet; a bus that
+    stays silent still times out after the reply timeout of polling awake."""
+    from tiago_ftc.pipeline.hardware import STALL_CAP_MS, STALL_MS
+
+    p, clock = port
+    p.setPacketTimeout(0)
+    timeout = p.packet_timeout
+    assert timeout == pytest.approx(bus.reply_timeout_ms)
+
+    def poll_until_timeout(step: float) -> float:
+        start = clock[0]
+        while not p.isPacketTimeout():
+            clock[0] += step
+        return clock[0] - start
+
+    # awake polling every 0.2 ms: the plain timeout
+    assert poll_until_timeout(0.2) == pytest.approx(timeout, abs=0.21)
+    # one 40 ms stall in the middle of the wait: the timeout moves by the stall
+    p.setPacketTimeout(0)
+    clock[0] += 1.0
+    assert not p.isPacketTimeout()
+    clock[0] += 40.0
+    assert not p.isPacketTimeout()
+    assert poll_until_timeout(0.2) + 41.0 == pytest.approx(timeout + 40.0, abs=0.21)
+    # a host that keeps stalling: at most STALL_CAP_MS is credited, then it times out
+    p.setPacketTimeout(0)
+    waited = poll_until_timeout(STALL_MS * 1.5)
+    assert waited <= timeout + STALL_CAP_MS + STALL_MS * 1.5
+    assert waited >= timeout + STALL_CAP_MS - STALL_MS * 1.5

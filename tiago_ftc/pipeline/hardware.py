@@ -109,6 +109,14 @@ class HardwareRun:
 # --- the host side: dynamixel-sdk ------------------------------------------------------
 
 
+#: A gap between two polls of a status-packet wait longer than this, ms, is a stall of this
+#: process, not silence of the bus (the wait polls every 0.2 ms).
+STALL_MS = 2.0
+#: The most stall time one packet's reply timeout is extended by, ms: a bound for a host that
+#: keeps stalling; a silent bus is still found after the reply timeout of waiting awake.
+STALL_CAP_MS = 100.0
+
+
 def _sdk():
     import dynamixel_sdk
 
@@ -124,6 +132,20 @@ def _port(name: str, bus: BusConfig):
         def setPacketTimeout(self, packet_length):  # noqa: N802 - the SDK's name
             self.packet_start_time = self.getCurrentTime()
             self.packet_timeout = self.tx_time_per_byte * packet_length + bus.reply_timeout_ms
+            self.last_poll = self.packet_start_time
+            self.stalled_ms = 0.0
+
+        def isPacketTimeout(self):  # noqa: N802
+            # The wait polls every 0.2 ms. A longer gap between two polls is time this process
+            # did not run (the scheduler, a paused VM): not time the servos were silent, so it
+            # does not count towards the reply timeout, up to STALL_CAP_MS per packet.
+            now = self.getCurrentTime()
+            gap, self.last_poll = now - self.last_poll, now
+            if gap > STALL_MS:
+                credit = min(gap, STALL_CAP_MS - self.stalled_ms)
+                self.packet_start_time += credit
+                self.stalled_ms += credit
+            return super().isPacketTimeout()
 
         def readPort(self, length):  # noqa: N802
             # The SDK polls a non-blocking port in a tight loop while it waits for a status
