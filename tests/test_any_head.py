@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,7 +17,15 @@ from tiago_ftc.cli.common import synthesis_config
 from tiago_ftc.config.loader import CONFIG_ROOT, default_config_path, load_config, load_robot
 from tiago_ftc.config.models import AutoDisk, AutoStrip, Region, SynthesisConfig
 from tiago_ftc.errors import ConfigError, TiagoFtcError
-from tiago_ftc.synthesis.defaults import sample_time_for, synthesis_for_robot
+from tiago_ftc.model.dynamics import HeadDynamics
+from tiago_ftc.synthesis.defaults import (
+    NEED_TIME,
+    PLACEHOLDER_EFFORT,
+    sample_time_for,
+    synthesis_for_robot,
+    torque_need,
+    usable_torque_limits,
+)
 from tiago_ftc.synthesis.pdc import strip_probe
 from tiago_ftc.synthesis.regions import INFEASIBLE, NUMERICAL, VERIFIED, bisect_region
 from tiago_ftc.synthesis.stage import resolve_variants, synthesize
@@ -200,6 +209,45 @@ def test_defaults_for_another_head_come_from_its_limits():
     assert isinstance(cfg.region, AutoStrip) and cfg.ts == 0.01  # NAO keeps the thesis's 10 ms
     given_file = synthesis_config(default_config_path("synthesis", "thesis"), rob)
     assert given_file == load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
+
+
+@pytest.mark.parametrize("head", HEADS)
+def test_the_shipped_heads_effort_limits_are_taken_as_given(head):
+    rob = load_robot(CONFIG_ROOT / "robot" / "heads" / f"{head}.yaml")
+    limits, placeholders = usable_torque_limits(rob)
+    assert placeholders == [] and np.array_equal(limits, rob.torque_limits[:2])
+
+
+def test_a_placeholder_effort_limit_is_replaced_by_a_multiple_of_the_need(tmp_path):
+    """A URDF effort of 100 N·m on a 2 N·m camera head (a placeholder, as many URDFs carry)
+    would make the one-step error sampling, the Bryson bounds and the LMIs those of a 100 N·m
+    actuator: the derived config works with PLACEHOLDER_EFFORT × the joint's need instead."""
+    text = (
+        (Path(__file__).parent / "data" / "hanging_cam.urdf")
+        .read_text()
+        .replace('effort="2.0"', 'effort="100.0"')
+    )
+    (tmp_path / "cam.urdf").write_text(text)
+    rob = load_robot(tmp_path / "cam.urdf")
+    dyn = HeadDynamics.from_config(rob)
+    need = torque_need(dyn)
+    # the need by hand: the largest |G| plus the heaviest M_jj times the velocity limit / 10 ms
+    q = [np.array([a, b]) for a in np.linspace(-3, 3, 21) for b in np.linspace(-0.8, 0.8, 21)]
+    G = max(np.abs(np.asarray(dyn.fn.gravity(x)).ravel())[1] for x in q)
+    M = max(np.asarray(dyn.fn.mass(x))[1, 1] for x in q)
+    assert need[1] == pytest.approx(G + M * 3.0 / NEED_TIME)
+    limits, placeholders = usable_torque_limits(rob)
+    assert placeholders == [0, 1]
+    assert np.allclose(limits, PLACEHOLDER_EFFORT * need) and np.all(limits < 100)
+    cfg = synthesis_config(None, rob)
+    assert cfg.weights.e_torque == pytest.approx(tuple(limits / 3))
+    capped = rob.model_copy(update={"torque_limit": tuple(float(t) for t in limits)})
+    assert cfg.ts == sample_time_for(HeadDynamics.from_config(capped), 0.01)
+    # the original file, with its own 2 N·m, is taken as given
+    assert (
+        usable_torque_limits(load_robot(Path(__file__).parent / "data" / "hanging_cam.urdf"))[1]
+        == []
+    )
 
 
 def test_pd_gains_keep_the_thesis_bandwidth_on_another_head(ts_exact):

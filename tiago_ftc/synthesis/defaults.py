@@ -21,6 +21,8 @@ __all__ = [
     "STEP_ERROR_BOUND",
     "synthesis_for_robot",
     "sample_time_for",
+    "torque_need",
+    "usable_torque_limits",
 ]
 
 #: The thesis's robot: the one ``configs/synthesis/thesis.yaml`` was tuned for.
@@ -51,6 +53,39 @@ def sample_time_for(dyn: HeadDynamics, base_ts: float) -> float:
     return SAMPLE_TIMES[-1]
 
 
+#: An effort limit above this multiple of a joint's :func:`torque_need` is read as a URDF
+#: placeholder (100 N·m on a 0.2 kg camera head) and the derived config uses this multiple
+#: instead. The shipped heads' limits are 0.2–18× their need, the placeholders seen 250×.
+PLACEHOLDER_EFFORT = 40.0
+#: The time in which :func:`torque_need` takes a joint to its velocity limit, s (the thesis's
+#: sample time; the thesis head's 3 N·m limit is its need over it).
+NEED_TIME = 0.01
+
+
+def torque_need(dyn: HeadDynamics, grid: int = 21) -> np.ndarray:
+    """What each joint needs, N·m (2,): its largest gravity torque over the position box plus
+    the torque that takes its heaviest pose from rest to its velocity limit in
+    :data:`NEED_TIME`."""
+    ch = dyn.chain
+    g = np.zeros(2)
+    m = np.zeros(2)
+    for q1 in np.linspace(ch.q_min[0], ch.q_max[0], grid):
+        for q2 in np.linspace(ch.q_min[1], ch.q_max[1], grid):
+            q = np.array([q1, q2])
+            g = np.maximum(g, np.abs(np.asarray(dyn.fn.gravity(q), dtype=float).ravel()))
+            m = np.maximum(m, np.diag(np.asarray(dyn.fn.mass(q), dtype=float)))
+    return g + m * np.asarray(ch.qd_max, dtype=float) / NEED_TIME
+
+
+def usable_torque_limits(robot: RobotConfig) -> tuple[np.ndarray, list[int]]:
+    """The torque limits a derived config works with, N·m (2,), and the joints whose limit
+    was read as a placeholder (above :data:`PLACEHOLDER_EFFORT` × :func:`torque_need`: that
+    multiple is used instead)."""
+    limit = np.asarray(robot.torque_limits[:2], dtype=float)
+    cap = PLACEHOLDER_EFFORT * torque_need(HeadDynamics.from_config(robot))
+    return np.minimum(limit, cap), [j for j in range(2) if limit[j] > cap[j]]
+
+
 def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisConfig:
     """The synthesis config for a robot without one of its own (docs/synthesis.md).
 
@@ -58,7 +93,8 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
     integral convention, LQR weights ρ and variants are kept; what depends on the robot is
     taken from it: the Bryson bounds from its limits, as the thesis's are from the TIAGo's (ē_θ
     the largest |position limit|, ē_I the joint's range, ē_θ̇ its velocity limit, ē_τ and ē_u a
-    third of its torque limit: 75°, 150°, 3 rad/s and 1 N·m on the thesis head), the sample
+    third of its torque limit: 75°, 150°, 3 rad/s and 1 N·m on the thesis head; a placeholder
+    effort limit is replaced first, :func:`usable_torque_limits`), the sample
     time from its dynamics (:func:`sample_time_for`), the LQR cost normalised inside the strip
     (``solver.cost_scale: region-dare``: one solve where the DARE estimate needed up to five),
     and every region ``auto`` around the
@@ -70,7 +106,8 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
     lo = np.array([j.limits.position_deg[0] for j in robot.joints[:2]])
     hi = np.array([j.limits.position_deg[1] for j in robot.joints[:2]])
     vel = [float(j.limits.velocity) for j in robot.joints[:2]]
-    torque = [float(t) / 3.0 for t in robot.torque_limits[:2]]
+    limits, placeholders = usable_torque_limits(robot)
+    torque = [float(t) / 3.0 for t in limits]
     weights = base.weights.model_copy(
         update={
             "e_position_deg": tuple(float(x) for x in np.maximum(np.abs(lo), np.abs(hi))),
@@ -82,7 +119,10 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
     )
     ts, solver = base.ts, base.solver
     if robot.name != THESIS_ROBOT:
-        ts = sample_time_for(HeadDynamics.from_config(robot), base.ts)
+        usable = robot
+        if placeholders:  # the one-step error is sampled over the torques the loop can use
+            usable = robot.model_copy(update={"torque_limit": tuple(float(t) for t in limits)})
+        ts = sample_time_for(HeadDynamics.from_config(usable), base.ts)
         solver = solver.model_copy(update={"cost_scale": "region-dare"})
     strip, pio, ruio = base.region.target, base.pio.region, base.ruio.region
     return base.model_copy(
