@@ -432,6 +432,35 @@ def test_a_bus_nobody_answers_on_is_exit_6(store, tmp_path):
     os.close(slave)
 
 
+def test_a_slow_device_gets_the_reply_timeout_its_round_trip_needs(store, tmp_path):
+    """A device that answers 4.5 ms late (beyond the 3 ms reply timeout): start-up waits for
+    it, measures the round trip, and the loop waits 1.5× that, so no sample is lost and no late
+    reply is read as the next request's (the Hardware Error Status read as the ping's model
+    number, before the start-up timeout)."""
+    emu = Emulator(tmp_path, "--latency-ms", "4.5")
+    res = _run(store, emu, duration=2.0)
+    emu.truth()
+    assert res.exit_code == EXIT_DONE, res.stop
+    summary = json.loads((Path(res.files["mcap"]).parent / "summary.json").read_text())
+    assert 4.5 < summary["bus_round_trip_ms"] < 8.0
+    assert summary["reply_timeout_ms"] == pytest.approx(
+        min(1.5 * summary["bus_round_trip_ms"], 8.0)
+    )
+    trace = pd.read_parquet(res.files["trace"])
+    assert trace.theta1.notna().mean() > 0.97  # the odd sample a loaded machine loses
+
+
+def test_a_bus_too_slow_for_the_period_is_refused_before_the_torque(store, tmp_path):
+    """A round trip over 80 % of the 10 ms sample: exit 6 with the measured round trip and
+    the adapter's latency timer named, and the torque never enabled."""
+    emu = Emulator(tmp_path, "--latency-ms", "9")
+    with pytest.raises(BusError, match=r"round trip is \d+\.\d ms.*latency timer") as exc:
+        _run(store, emu, duration=1.0)
+    assert exc.value.exit_code == EXIT_BUS
+    emu.truth()
+    assert emu.registers["torque_events"] == []  # Torque Enable was never written 1
+
+
 def test_a_wrong_servo_model_is_refused_by_name(store, tmp_path):
     """The bus file expects another model than the MX-64(2.0)s that answer: exit 6, the model
     named, no torque enabled."""

@@ -60,6 +60,11 @@ class BusConfig(StrictModel):
     reply_timeout_ms: PositiveFloat = Field(
         3.0, description="wait for a status packet before a read counts as failed, ms"
     )
+    startup_timeout_ms: PositiveFloat = Field(
+        50.0,
+        description="wait for a status packet during start-up, ms (not real-time: a slow "
+        "adapter or device still answers, and no late reply is read as the next one's)",
+    )
     return_delay_us: int | None = Field(
         0, ge=0, le=508, description="written to Return Delay Time (9) at start-up (None: kept)"
     )

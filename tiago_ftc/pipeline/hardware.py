@@ -72,6 +72,8 @@ __all__ = [
 EXIT_DONE, EXIT_SAFETY, EXIT_BUS, EXIT_INTERRUPTED = 0, 5, 6, 130
 #: Attempts of each start-up transfer: no deadline yet, so a slow first reply is waited for.
 STARTUP_TRIES = 10
+#: The share of a sample period a read may take (the rest: the controller and the write).
+READ_BUDGET = 0.8
 #: Present Current (126, 2) + Present Velocity (128, 4) + Present Position (132, 4).
 READ_ADDRESS, READ_LENGTH = 126, 10
 _A = {name: (e.address, e.size) for name, e in ENTRIES.items()}
@@ -131,7 +133,7 @@ def _port(name: str, bus: BusConfig):
     class Port(sdk.PortHandler):
         def setPacketTimeout(self, packet_length):  # noqa: N802 - the SDK's name
             self.packet_start_time = self.getCurrentTime()
-            self.packet_timeout = self.tx_time_per_byte * packet_length + bus.reply_timeout_ms
+            self.packet_timeout = self.tx_time_per_byte * packet_length + self.reply_timeout_ms
             self.last_poll = self.packet_start_time
             self.stalled_ms = 0.0
 
@@ -159,6 +161,7 @@ def _port(name: str, bus: BusConfig):
             return data
 
     port = Port(name)
+    port.reply_timeout_ms = bus.reply_timeout_ms
     try:
         opened = port.openPort()
     except Exception as exc:  # serial.SerialException and OSError: the device path
@@ -177,6 +180,8 @@ class _Bus:
         self.port = _port(port_name, bus)
         self.ph = sdk.PacketHandler(2.0)
         self.ids = [j.id for j in bus.joints]
+        self.round_trips: list[float] = []  # s, of the start-up transactions
+        self.round_trip_ms = float("nan")  # the slowest of them
         self.reader = sdk.GroupSyncRead(self.port, self.ph, READ_ADDRESS, READ_LENGTH)
         for i in self.ids:
             self.reader.addParam(i)
@@ -192,8 +197,10 @@ class _Bus:
         addr, size = _A[name]
         fn = {1: self.ph.write1ByteTxRx, 2: self.ph.write2ByteTxRx, 4: self.ph.write4ByteTxRx}
         for _ in range(tries):
+            t0 = time.monotonic()
             result, error = fn[size](self.port, dxl_id, addr, int(value) & (2 ** (8 * size) - 1))
             if self._ok(result, error):
+                self.round_trips.append(time.monotonic() - t0)
                 return True
         return False
 
@@ -201,20 +208,32 @@ class _Bus:
         addr, size = _A[name]
         fn = {1: self.ph.read1ByteTxRx, 2: self.ph.read2ByteTxRx, 4: self.ph.read4ByteTxRx}
         for _ in range(tries):
+            t0 = time.monotonic()
             value, result, error = fn[size](self.port, dxl_id, addr)
             if self._ok(result, error):
+                self.round_trips.append(time.monotonic() - t0)
                 return int(value)
         return None
 
-    def start(self, *, dry_run: bool) -> np.ndarray:
+    def start(self, *, dry_run: bool, period_s: float) -> np.ndarray:
         """Ping, check the model, read the error status, set current mode and limits, read the
-        start pose, enable torque (unless ``dry_run``). Returns the start pose, rad."""
+        start pose, enable torque (unless ``dry_run``). Returns the start pose, rad.
+
+        Start-up waits up to ``startup_timeout_ms`` for each reply, and measures the bus's round
+        trip on the way. The sample loop then waits ``reply_timeout_ms``, or 1.5× the slowest
+        start-up round trip when that is longer (a slow adapter or device), at most
+        :data:`READ_BUDGET` of the period; a round trip over that budget cannot keep the
+        period, and is refused before the torque is enabled."""
         bus = self.bus
+        self.port.reply_timeout_ms = bus.startup_timeout_ms
+        self.round_trips = []
         for j in bus.joints:
             model, result, error = None, None, 0
             for _ in range(STARTUP_TRIES):
+                t0 = time.monotonic()
                 model, result, error = self.ph.ping(self.port, j.id)
                 if result == self.sdk.COMM_SUCCESS:
+                    self.round_trips.append(time.monotonic() - t0)
                     break
             if result != self.sdk.COMM_SUCCESS:
                 raise BusError(
@@ -251,6 +270,19 @@ class _Bus:
             if counts is None:
                 raise BusError(f"servo {j.name} (ID {j.id}): Present Position unreadable")
             q0[k] = _rad(_signed(counts, 4), j)
+        self.round_trip_ms = 1e3 * max(self.round_trips)
+        budget = READ_BUDGET * 1e3 * period_s
+        if self.round_trip_ms > budget:
+            raise BusError(
+                f"the bus's round trip is {self.round_trip_ms:.1f} ms at start-up, more than "
+                f"{READ_BUDGET:.0%} of the {1e3 * period_s:g} ms sample: the loop cannot keep "
+                "its period (a USB adapter's latency timer left at 16 ms? set it to 1 ms, "
+                "docs/hardware.md)",
+                key_path="reply_timeout_ms",
+            )
+        self.port.reply_timeout_ms = min(
+            max(bus.reply_timeout_ms, 1.5 * self.round_trip_ms), budget
+        )
         if not dry_run:
             for j in bus.joints:
                 if not self.write(j.id, "torque_enable", 1, STARTUP_TRIES):
@@ -342,6 +374,7 @@ def probe(*, port: str, bus_path: Path) -> list[dict]:
     raw counts and the angle the bus file makes of them."""
     bus, _ = load_bus(bus_path)
     b = _Bus(port, bus)
+    b.port.reply_timeout_ms = bus.startup_timeout_ms  # nothing here is real-time
     try:
         out = []
         for j in bus.joints:
@@ -434,7 +467,7 @@ def run_hardware(
     gc.freeze()
     gc.disable()
     try:
-        q0 = hw.start(dry_run=dry_run)
+        q0 = hw.start(dry_run=dry_run, period_s=ts)
         if on_start is not None:
             on_start(q0)
         t0 = time.monotonic()
@@ -514,6 +547,7 @@ def run_hardware(
         stop,
         overruns=overruns,
         torque_off=torque_off,
+        bus_timing=(hw.round_trip_ms, hw.port.reply_timeout_ms),
         run_dir=run_dir,
         out=out,
         robot=robot,
@@ -561,6 +595,7 @@ def _finish(
     *,
     overruns,
     torque_off,
+    bus_timing,
     run_dir,
     out,
     robot,
@@ -572,7 +607,8 @@ def _finish(
     synthesis_key,
 ):
     """The run's files (MCAP, trace, sidecar, summary) and its :class:`HardwareRun`;
-    ``torque_off`` is what :meth:`_Bus.torque_off` returned (seconds, confirmed).
+    ``torque_off`` is what :meth:`_Bus.torque_off` returned (seconds, confirmed),
+    ``bus_timing`` the start-up round trip and the reply timeout of the loop, ms.
 
     The MCAP is written here, after the loop, whatever stopped the run (serialising its
     messages inside the loop cost a millisecond a sample)."""
@@ -627,6 +663,8 @@ def _finish(
         "exit_code": code,
         "stop": None if stop is None else stop.__dict__ | {"message": stop.message()},
         "cycle_ms": cycle,
+        "bus_round_trip_ms": bus_timing[0],  # the slowest start-up transaction
+        "reply_timeout_ms": bus_timing[1],  # what the sample loop waited
         "overruns": overruns,
         "mse_deg2": mse,
         "torque_off_s": torque_off[0],
