@@ -248,6 +248,14 @@ def test_a_placeholder_effort_limit_is_replaced_by_a_multiple_of_the_need(tmp_pa
         usable_torque_limits(load_robot(Path(__file__).parent / "data" / "hanging_cam.urdf"))[1]
         == []
     )
+    # `model` says so, and its JSON carries the need and the limit a derived synthesis uses
+    res = CliRunner().invoke(app, ["model", "--robot", str(tmp_path / "cam.urdf")])
+    assert res.exit_code == 0, res.output
+    assert res.output.count("read as a URDF placeholder") == 2
+    res = CliRunner().invoke(app, ["model", "--robot", str(tmp_path / "cam.urdf"), "--json"])
+    out = json.loads(res.output)
+    assert out["usable_torque_limit"] == pytest.approx(list(limits))
+    assert out["torque_need"] == pytest.approx(list(need))
 
 
 def test_pd_gains_keep_the_thesis_bandwidth_on_another_head(ts_exact):

@@ -21,13 +21,22 @@ def model(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
 ) -> None:
     """Derive the head dynamics (Newton–Euler, CasADi) and summarise the TS premises."""
+    from tiago_ftc.config.loader import load_robot
     from tiago_ftc.model.dynamics import HeadDynamics
-    from tiago_ftc.synthesis.defaults import THESIS_ROBOT
+    from tiago_ftc.synthesis.defaults import (
+        PLACEHOLDER_EFFORT,
+        THESIS_ROBOT,
+        torque_need,
+        usable_torque_limits,
+    )
     from tiago_ftc.takagi_sugeno.summary import model_summary
 
     path = robot or default_config_path("robot", "tiago_head")
     dyn = HeadDynamics.from_file(path)
     s = model_summary(dyn)
+    usable, placeholders = usable_torque_limits(load_robot(path))
+    s["torque_need"] = [float(x) for x in torque_need(dyn)]
+    s["usable_torque_limit"] = [float(x) for x in usable]  # what a derived synthesis uses
     if json_out:
         print_json(s)
         return
@@ -57,6 +66,13 @@ def model(
             f"gravity also loads the first joint (|G1| up to {s['G1_max']:.4f} N·m): its axis is "
             "not vertical, so this is not a pan–tilt head as the thesis's is (G is compensated "
             "either way; the TS model is exact for any 2-DOF chain)"
+        )
+    for j in placeholders:
+        console.print(
+            f"joint {j + 1}: effort limit {dyn.chain.torque_limits[j]:g} N·m is over "
+            f"{PLACEHOLDER_EFFORT:g}× its torque need ({s['torque_need'][j]:.3g} N·m): read as a "
+            f"URDF placeholder, a derived synthesis uses {usable[j]:.3g} N·m (docs/synthesis.md)",
+            soft_wrap=True,
         )
     for title, key in (
         ("exact premises (default)", "premises"),
