@@ -182,6 +182,7 @@ class _Bus:
         self.ids = [j.id for j in bus.joints]
         self.round_trips: list[float] = []  # s, of the start-up transactions
         self.round_trip_ms = float("nan")  # the slowest of them
+        self.loop_timeout_ms = bus.reply_timeout_ms  # the sample loop's reply timeout
         self.reader = sdk.GroupSyncRead(self.port, self.ph, READ_ADDRESS, READ_LENGTH)
         for i in self.ids:
             self.reader.addParam(i)
@@ -280,9 +281,8 @@ class _Bus:
                 "docs/hardware.md)",
                 key_path="reply_timeout_ms",
             )
-        self.port.reply_timeout_ms = min(
-            max(bus.reply_timeout_ms, 1.5 * self.round_trip_ms), budget
-        )
+        self.loop_timeout_ms = min(max(bus.reply_timeout_ms, 1.5 * self.round_trip_ms), budget)
+        self.port.reply_timeout_ms = self.loop_timeout_ms
         if not dry_run:
             for j in bus.joints:
                 if not self.write(j.id, "torque_enable", 1, STARTUP_TRIES):
@@ -339,6 +339,9 @@ class _Bus:
         self.command(np.zeros(len(self.ids)))
         self.ph.write1ByteTxOnly(self.port, p2.BROADCAST_ID, _A["torque_enable"][0], 0)
         sent = time.monotonic() - t0
+        # the torque is off already: the confirmations are not real-time, and wait as long as
+        # start-up does (a stalled machine or a slow device still acknowledges)
+        self.port.reply_timeout_ms = self.bus.startup_timeout_ms
         ok = True
         for j in self.bus.joints:
             ok &= self.write(j.id, "goal_current", 0, tries)
@@ -547,7 +550,7 @@ def run_hardware(
         stop,
         overruns=overruns,
         torque_off=torque_off,
-        bus_timing=(hw.round_trip_ms, hw.port.reply_timeout_ms),
+        bus_timing=(hw.round_trip_ms, hw.loop_timeout_ms),
         run_dir=run_dir,
         out=out,
         robot=robot,
