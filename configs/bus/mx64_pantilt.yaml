@@ -3,6 +3,7 @@
 #   tiago-ftc hardware probe --port /dev/ttyUSB0
 baudrate: 1000000
 reply_timeout_ms: 3.0       # set the USB adapter's latency timer to 1 ms (docs/hardware.md)
+startup_timeout_ms: 50.0    # per reply at start-up; the loop then waits max(reply_timeout_ms, 1.5x its round trip)
 return_delay_us: 0          # Return Delay Time (9), written at start-up (default 500 µs)
 model_number: 311           # MX-64(2.0)
 joints:
