@@ -114,6 +114,33 @@ def test_payload_scenarios_run_from_the_command_line(tmp_path):
     assert m["f2_mean_pct"] <= 10.0
 
 
+def test_simulate_plant_names_the_engine(tmp_path):
+    """``simulate --plant mujoco`` runs a point-force scenario on the MuJoCo plant (runs named
+    ``<scenario>-mujoco``, backend mujoco), on the compiled plant's trajectory to 1e-6 rad;
+    ``--plant casadi`` cannot take a payload body (exit 2, the flag named)."""
+    import json
+
+    from tiago_ftc.pipeline.run_store import read_trace
+
+    out = str(tmp_path / "out")
+    base = ["simulate", "--scenario", "no-fault", "--controller", "complete", "--duration", "3"]
+    runs = {}
+    for flags in ([], ["--plant", "mujoco"]):
+        res = CliRunner().invoke(app, [*base, *flags, "--out", out, "--json"])
+        assert res.exit_code == 0, res.output
+        runs[tuple(flags)] = json.loads(res.stdout)["runs"][0]
+    on = runs[("--plant", "mujoco")]
+    assert on["scenario"] == "no-fault-mujoco"
+    assert json.loads(Path(on["csv"]).with_suffix(".json").read_text())["backend"] == "mujoco"
+    a, b = read_trace(runs[()]["csv"]), read_trace(on["csv"])
+    for col in ("theta1", "theta2"):
+        np.testing.assert_allclose(b[col], a[col], rtol=0, atol=1e-6)
+    res = CliRunner().invoke(
+        app, ["simulate", "--scenario", "mass-on-top-body", "--plant", "casadi", "--out", out]
+    )
+    assert res.exit_code == 2 and "--plant" in res.output and "payloads" in res.output
+
+
 def test_what_the_mujoco_plant_needs_is_checked():
     with pytest.raises(ValidationError, match="need plant"):
         _scenario(

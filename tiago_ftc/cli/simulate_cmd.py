@@ -46,6 +46,29 @@ def _fitted(scen, fraction: float):
         ) from None
 
 
+#: ``--plant`` values that name an engine (``plant.engine``), not a robot file.
+ENGINES = ("mujoco", "casadi")
+
+
+def _on_engine(scen, engine: str):
+    """``scen`` on another plant engine, under the name ``<scenario>-<engine>``; a scenario the
+    engine cannot run (a payload on the compiled plant) is refused by its own check."""
+    from pydantic import ValidationError
+
+    from tiago_ftc.config.scenario import ScenarioConfig
+
+    if scen.plant.engine == engine:
+        return scen
+    d = scen.model_dump()
+    d["plant"] = {"engine": engine}
+    d["name"] = f"{scen.name}-{engine}"
+    try:
+        return ScenarioConfig.model_validate(d)
+    except ValidationError as exc:
+        msg = "; ".join(e["msg"].removeprefix("Value error, ") for e in exc.errors())
+        raise ConfigError(msg, key_path="--plant") from None
+
+
 # Over 100 lines on purpose: its options (one typer parameter per flag); the body is a few checks,
 # one simulate_runs call and the table.
 @handle_errors
@@ -78,7 +101,8 @@ def simulate(
     plant: Path = typer.Option(
         None,
         "--plant",
-        help="Robot YAML or URDF to simulate instead (structural mismatch; runs named <ctrl>@<plant>).",
+        help="mujoco or casadi: the plant engine (runs named <scenario>-<engine>); else a robot "
+        "YAML or URDF to simulate instead (structural mismatch; runs named <ctrl>@<plant>).",
     ),
     backend: str = typer.Option("auto", "--backend", help=BACKEND_HELP),
     trace_format: str = typer.Option(
@@ -112,6 +136,8 @@ def simulate(
     ctrls = [load_controller(n) for n in names]
     rob = load_config(robot or default_config_path("robot", "tiago_head"), RobotConfig)
     syn = synthesis_config(config, rob)
+    if plant is not None and str(plant) in ENGINES:
+        scen, plant = _on_engine(scen, str(plant)), None
     plant_cfg = None if plant is None else load_config(plant, RobotConfig)
     # A reference beyond the simulated robot's limits: exit 2 naming the scenario file.
     check_reference(scen, plant_cfg or rob, syn.ts, duration, file=str(scenario_path(scenario)))
