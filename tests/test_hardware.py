@@ -444,7 +444,7 @@ def test_a_slow_device_gets_the_reply_timeout_its_round_trip_needs(store, tmp_pa
     summary = json.loads((Path(res.files["mcap"]).parent / "summary.json").read_text())
     assert 4.5 < summary["bus_round_trip_ms"] < 8.0
     assert summary["reply_timeout_ms"] == pytest.approx(
-        min(1.5 * summary["bus_round_trip_ms"], 8.0)
+        max(3.0, min(1.5 * summary["bus_round_trip_ms"], 8.0))
     )
     trace = pd.read_parquet(res.files["trace"])
     assert trace.theta1.notna().mean() > 0.97  # the odd sample a loaded machine loses

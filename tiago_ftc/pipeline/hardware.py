@@ -222,7 +222,7 @@ class _Bus:
 
         Start-up waits up to ``startup_timeout_ms`` for each reply, and measures the bus's round
         trip on the way. The sample loop then waits ``reply_timeout_ms``, or 1.5× the slowest
-        start-up round trip when that is longer (a slow adapter or device), at most
+        start-up round trip when that is longer (a slow adapter or device), raised to at most
         :data:`READ_BUDGET` of the period; a round trip over that budget cannot keep the
         period, and is refused before the torque is enabled."""
         bus = self.bus
@@ -281,7 +281,8 @@ class _Bus:
                 "docs/hardware.md)",
                 key_path="reply_timeout_ms",
             )
-        self.loop_timeout_ms = min(max(bus.reply_timeout_ms, 1.5 * self.round_trip_ms), budget)
+        # the bus file's timeout at least (a fast loop, 2 ms, keeps its tolerance of stalls)
+        self.loop_timeout_ms = max(bus.reply_timeout_ms, min(1.5 * self.round_trip_ms, budget))
         self.port.reply_timeout_ms = self.loop_timeout_ms
         if not dry_run:
             for j in bus.joints:
