@@ -181,7 +181,7 @@ class _Bus:
         self.ph = sdk.PacketHandler(2.0)
         self.ids = [j.id for j in bus.joints]
         self.round_trips: list[float] = []  # s, of the start-up transactions
-        self.round_trip_ms = float("nan")  # the slowest of them
+        self.round_trip_ms = float("nan")  # their median
         self.loop_timeout_ms = bus.reply_timeout_ms  # the sample loop's reply timeout
         self.reader = sdk.GroupSyncRead(self.port, self.ph, READ_ADDRESS, READ_LENGTH)
         for i in self.ids:
@@ -221,7 +221,7 @@ class _Bus:
         start pose, enable torque (unless ``dry_run``). Returns the start pose, rad.
 
         Start-up waits up to ``startup_timeout_ms`` for each reply, and measures the bus's round
-        trip on the way. The sample loop then waits ``reply_timeout_ms``, or 1.5× the slowest
+        trip on the way. The sample loop then waits ``reply_timeout_ms``, or 1.5× the median
         start-up round trip when that is longer (a slow adapter or device), raised to at most
         :data:`READ_BUDGET` of the period; a round trip over that budget cannot keep the
         period, and is refused before the torque is enabled."""
@@ -271,7 +271,8 @@ class _Bus:
             if counts is None:
                 raise BusError(f"servo {j.name} (ID {j.id}): Present Position unreadable")
             q0[k] = _rad(_signed(counts, 4), j)
-        self.round_trip_ms = 1e3 * max(self.round_trips)
+        # the median: one stalled transaction (of about fourteen) says nothing of the bus
+        self.round_trip_ms = 1e3 * float(np.median(self.round_trips))
         budget = READ_BUDGET * 1e3 * period_s
         if self.round_trip_ms > budget:
             raise BusError(
@@ -667,7 +668,7 @@ def _finish(
         "exit_code": code,
         "stop": None if stop is None else stop.__dict__ | {"message": stop.message()},
         "cycle_ms": cycle,
-        "bus_round_trip_ms": bus_timing[0],  # the slowest start-up transaction
+        "bus_round_trip_ms": bus_timing[0],  # the median start-up transaction
         "reply_timeout_ms": bus_timing[1],  # what the sample loop waited
         "overruns": overruns,
         "mse_deg2": mse,
