@@ -72,6 +72,8 @@ __all__ = [
 EXIT_DONE, EXIT_SAFETY, EXIT_BUS, EXIT_INTERRUPTED = 0, 5, 6, 130
 #: Attempts of each start-up transfer: no deadline yet, so a slow first reply is waited for.
 STARTUP_TRIES = 10
+#: How long the line must stay quiet after a failed start-up transaction before the next, ms.
+QUIET_MS = 10.0
 #: The share of a sample period a read may take (the rest: the controller and the write).
 READ_BUDGET = 0.8
 #: Present Current (126, 2) + Present Velocity (128, 4) + Present Position (132, 4).
@@ -203,6 +205,7 @@ class _Bus:
             if self._ok(result, error):
                 self.round_trips.append(time.monotonic() - t0)
                 return True
+            self.drain()
         return False
 
     def read(self, dxl_id: int, name: str, tries: int = 3) -> int | None:
@@ -214,7 +217,23 @@ class _Bus:
             if self._ok(result, error):
                 self.round_trips.append(time.monotonic() - t0)
                 return int(value)
+            self.drain()
         return None
+
+    def drain(self) -> None:
+        """After a failed transaction outside the sample loop: wait until the line has been
+        quiet for :data:`QUIET_MS` (at most ``startup_timeout_ms``), then drop what came. A
+        Protocol 2.0 status packet does not say which request it answers, so a late reply to
+        the failed request would be taken for the next one's (a PING's model number read as
+        Hardware Error Status)."""
+        ser = self.port.ser
+        now = time.monotonic()
+        deadline, quiet_since, seen = now + self.bus.startup_timeout_ms / 1e3, now, ser.in_waiting
+        while (now := time.monotonic()) < deadline and now - quiet_since < QUIET_MS / 1e3:
+            time.sleep(0.002)
+            if (n := ser.in_waiting) != seen:
+                seen, quiet_since = n, time.monotonic()
+        self.port.clearPort()
 
     def start(self, *, dry_run: bool, period_s: float) -> np.ndarray:
         """Ping, check the model, read the error status, set current mode and limits, read the
@@ -236,6 +255,7 @@ class _Bus:
                 if result == self.sdk.COMM_SUCCESS:
                     self.round_trips.append(time.monotonic() - t0)
                     break
+                self.drain()
             if result != self.sdk.COMM_SUCCESS:
                 raise BusError(
                     f"servo {j.name} (ID {j.id}) does not answer a PING: "
