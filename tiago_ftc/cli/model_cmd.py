@@ -34,8 +34,9 @@ def model(
     path = robot or default_config_path("robot", "tiago_head")
     dyn = HeadDynamics.from_file(path)
     s = model_summary(dyn)
-    usable, placeholders = usable_torque_limits(load_robot(path))
-    s["torque_need"] = [float(x) for x in torque_need(dyn)]
+    need = torque_need(dyn)
+    usable, placeholders = usable_torque_limits(load_robot(path), need)
+    s["torque_need"] = [float(x) for x in need]
     s["usable_torque_limit"] = [float(x) for x in usable]  # what a derived synthesis uses
     if json_out:
         print_json(s)

@@ -55,7 +55,7 @@ def sample_time_for(dyn: HeadDynamics, base_ts: float) -> float:
 
 #: An effort limit above this multiple of a joint's :func:`torque_need` is read as a URDF
 #: placeholder (100 N·m on a 0.2 kg camera head) and the derived config uses this multiple
-#: instead. The shipped heads' limits are 0.2–18× their need, the placeholders seen 250×.
+#: instead. The shipped heads' limits are 0.05–18× their need, the placeholders seen 250×.
 PLACEHOLDER_EFFORT = 40.0
 #: The time in which :func:`torque_need` takes a joint to its velocity limit, s (the thesis's
 #: sample time; the thesis head's 3 N·m limit is its need over it).
@@ -77,12 +77,16 @@ def torque_need(dyn: HeadDynamics, grid: int = 21) -> np.ndarray:
     return g + m * np.asarray(ch.qd_max, dtype=float) / NEED_TIME
 
 
-def usable_torque_limits(robot: RobotConfig) -> tuple[np.ndarray, list[int]]:
+def usable_torque_limits(
+    robot: RobotConfig, need: np.ndarray | None = None
+) -> tuple[np.ndarray, list[int]]:
     """The torque limits a derived config works with, N·m (2,), and the joints whose limit
     was read as a placeholder (above :data:`PLACEHOLDER_EFFORT` × :func:`torque_need`: that
-    multiple is used instead)."""
+    multiple is used instead). ``need``: the robot's :func:`torque_need`, when known."""
     limit = np.asarray(robot.torque_limits[:2], dtype=float)
-    cap = PLACEHOLDER_EFFORT * torque_need(HeadDynamics.from_config(robot))
+    if need is None:
+        need = torque_need(HeadDynamics.from_config(robot))
+    cap = PLACEHOLDER_EFFORT * need
     return np.minimum(limit, cap), [j for j in range(2) if limit[j] > cap[j]]
 
 
@@ -106,7 +110,8 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
     lo = np.array([j.limits.position_deg[0] for j in robot.joints[:2]])
     hi = np.array([j.limits.position_deg[1] for j in robot.joints[:2]])
     vel = [float(j.limits.velocity) for j in robot.joints[:2]]
-    limits, placeholders = usable_torque_limits(robot)
+    dyn = HeadDynamics.from_config(robot)
+    limits, placeholders = usable_torque_limits(robot, torque_need(dyn))
     torque = [float(t) / 3.0 for t in limits]
     weights = base.weights.model_copy(
         update={
@@ -119,10 +124,10 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
     )
     ts, solver = base.ts, base.solver
     if robot.name != THESIS_ROBOT:
-        usable = robot
         if placeholders:  # the one-step error is sampled over the torques the loop can use
             usable = robot.model_copy(update={"torque_limit": tuple(float(t) for t in limits)})
-        ts = sample_time_for(HeadDynamics.from_config(usable), base.ts)
+            dyn = HeadDynamics.from_config(usable)
+        ts = sample_time_for(dyn, base.ts)
         solver = solver.model_copy(update={"cost_scale": "region-dare"})
     strip, pio, ruio = base.region.target, base.pio.region, base.ruio.region
     return base.model_copy(
