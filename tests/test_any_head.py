@@ -440,14 +440,87 @@ def test_a_file_where_the_synthesis_folder_belongs_is_refused_before_any_solve(t
 
 
 @pytest.mark.slow
-def test_a_head_unlike_the_shipped_ones_verifies_and_tracks_with_defaults(tmp_path):
+def _cam(tmp_path, **replace) -> Path:
+    """tests/data/hanging_cam.urdf with its text replaced (old=new pairs, in order)."""
+    text = (Path(__file__).parent / "data" / "hanging_cam.urdf").read_text()
+    for old, new in replace.values():
+        assert old in text
+        text = text.replace(old, new, 1)
+    (tmp_path / "cam.urdf").write_text(text)
+    return tmp_path / "cam.urdf"
+
+
+def test_a_placeholder_velocity_limit_becomes_the_speed_that_crosses_the_range(tmp_path):
+    """``velocity="100"`` (iCub's URDF) or ``"0"`` is no head's speed: it would widen the Coriolis
+    premises and the Bryson bound until no strip verifies. The loader works with the joint's
+    range over RANGE_CROSSING_TIME instead, and says so (``model``, its JSON, stderr of the
+    commands); a velocity in (0, PLACEHOLDER_VELOCITY] and a robot YAML's limits are kept."""
+    from tiago_ftc.config.urdf import PLACEHOLDER_VELOCITY, RANGE_CROSSING_TIME
+
+    p = _cam(tmp_path, a=('velocity="3.0"', 'velocity="100"'), b=('velocity="3.0"', 'velocity="0"'))
+    notes: list[str] = []
+    rob = load_robot(p, notes=notes)
+    # yaw spans ±3 rad, pitch ±0.8 rad
+    assert rob.joints[0].limits.velocity == pytest.approx(6.0 / RANGE_CROSSING_TIME)
+    assert rob.joints[1].limits.velocity == pytest.approx(1.6 / RANGE_CROSSING_TIME)
+    assert len(notes) == 2 and "'yaw'" in notes[0] and "'pitch'" in notes[1]
+    assert "over 12.6 rad/s" in notes[0] and "not positive" in notes[1]
+    res = CliRunner().invoke(app, ["model", "--robot", str(p), "--json"])
+    assert res.exit_code == 0 and json.loads(res.stdout)["loader_notes"] == notes
+    res = CliRunner().invoke(app, ["model", "--robot", str(p)])
+    assert res.output.count("read as a URDF placeholder; the head works with") == 2
+    # just inside the bound, and the YAML's own limits: kept as given, nothing said
+    edge = f'velocity="{PLACEHOLDER_VELOCITY - 1e-6:.6f}"'
+    p = _cam(tmp_path, a=('velocity="3.0"', edge))
+    notes = []
+    assert load_robot(p, notes=notes).joints[0].limits.velocity == pytest.approx(
+        PLACEHOLDER_VELOCITY, abs=1e-5
+    )
+    assert notes == []
+    y = tmp_path / "cam.yaml"
+    y.write_text(
+        "urdf: {path: cam.urdf}\nlimits: [{position_deg: [-90, 90], velocity: 40},"
+        " {position_deg: [-40, 40], velocity: 2}]\n"
+    )
+    _cam(tmp_path, a=('velocity="3.0"', 'velocity="100"'))
+    assert load_robot(y, notes=notes).joints[0].limits.velocity == 40 and notes == []
+
+
+def test_a_continuous_pan_joint_works_over_one_turn(tmp_path):
+    """A continuous joint has no position limits; the loader gives it one turn about its zero
+    (and says so) instead of refusing the head."""
+    p = _cam(
+        tmp_path,
+        a=('type="revolute"', 'type="continuous"'),
+        b=('lower="-3.0" upper="3.0" ', ""),
+    )
+    notes: list[str] = []
+    rob = load_robot(p, notes=notes)
+    assert rob.joints[0].limits.position_deg == (-180.0, 180.0)
+    assert rob.joints[0].limits.velocity == 3.0  # its own, a real head's speed
+    assert len(notes) == 1 and "continuous" in notes[0] and "'yaw'" in notes[0]
+
+
+@pytest.mark.parametrize("head", HEADS)
+def test_the_shipped_heads_velocity_limits_are_taken_as_given_but_icubs(head):
+    notes: list[str] = []
+    load_robot(CONFIG_ROOT / "robot" / "heads" / f"{head}.yaml", notes=notes)
+    assert len(notes) == (2 if head == "icub" else 0), notes
+
+
+@pytest.mark.parametrize("placeholders", [False, True], ids=["as-given", "placeholder-limits"])
+def test_a_head_unlike_the_shipped_ones_verifies_and_tracks_with_defaults(tmp_path, placeholders):
     """Out of the box on a head unlike every shipped one (a camera hanging from a ceiling
     mount: the base frame flipped, the tilt about x): ``synthesize --variant all`` verifies
     every design and prints the region it achieved, and complete-pio tracks the thesis's
-    mass-on-top, fitted to 80 % of the limits, within 1 deg² per joint inside the limits."""
-    from pathlib import Path
-
+    mass-on-top, fitted to 80 % of the limits, within 1 deg² per joint inside the limits. The
+    same holds when its URDF carries placeholder limits, 100 N·m and 100 rad/s on every joint
+    (without the rules that read them as such, every design with integral states failed)."""
     urdf = str(Path(__file__).parent / "data" / "hanging_cam.urdf")
+    if placeholders:
+        text = Path(urdf).read_text().replace('effort="2.0"', 'effort="100"')
+        urdf = str(tmp_path / "cam.urdf")
+        Path(urdf).write_text(text.replace('velocity="3.0"', 'velocity="100"'))
     out = str(tmp_path / "out")
     res = CliRunner().invoke(app, ["synthesize", "--robot", urdf, "--out", out, "--json"])
     assert res.exit_code == 0, res.output

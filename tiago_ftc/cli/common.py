@@ -305,3 +305,15 @@ def synthesis_config(path: Path | None, robot: RobotConfig) -> SynthesisConfig:
         return load_config(path, SynthesisConfig)
     thesis = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
     return thesis if robot.name == THESIS_ROBOT else synthesis_for_robot(robot, thesis)
+
+
+def load_robot_noted(path: Path) -> RobotConfig:
+    """The robot of ``path``, each value its URDF's loader chose in place of the file's said on
+    stderr (a placeholder velocity limit, a continuous joint's range)."""
+    from tiago_ftc.config.loader import load_robot
+
+    notes: list[str] = []
+    robot = load_robot(path, notes=notes)
+    for note in notes:
+        console.print(f"note: {escape(note)}", soft_wrap=True)
+    return robot

@@ -6,9 +6,14 @@ from pathlib import Path
 
 import typer
 
-from tiago_ftc.cli.common import console, handle_errors, print_json, synthesis_config
-from tiago_ftc.config.loader import default_config_path, load_config
-from tiago_ftc.config.models import RobotConfig
+from tiago_ftc.cli.common import (
+    console,
+    handle_errors,
+    load_robot_noted,
+    print_json,
+    synthesis_config,
+)
+from tiago_ftc.config.loader import default_config_path
 from tiago_ftc.config.names import load_controller
 
 __all__ = ["export"]
@@ -35,7 +40,7 @@ def export(
     from tiago_ftc.pipeline.export import export_controller
 
     ctrl = load_controller(controller)
-    rob = load_config(robot or default_config_path("robot", "tiago_head"), RobotConfig)
+    rob = load_robot_noted(robot or default_config_path("robot", "tiago_head"))
     syn = synthesis_config(config, rob)
     res = export_controller(controller=ctrl, robot=rob, synthesis=syn, results=results, out=out)
     console.print(

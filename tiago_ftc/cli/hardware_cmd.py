@@ -11,12 +11,13 @@ from rich.table import Table
 from tiago_ftc.cli.common import (
     console,
     handle_errors,
+    load_robot_noted,
     print_json,
     print_table,
     report_console,
     synthesis_config,
 )
-from tiago_ftc.config.loader import default_config_path, load_config
+from tiago_ftc.config.loader import default_config_path
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.errors import ConfigError
@@ -31,7 +32,7 @@ _ROBOT_HELP = "Robot YAML or URDF (default configs/robot/tiago_head.yaml)."
 
 
 def _robot(path: Path | None) -> RobotConfig:
-    return load_config(path or default_config_path("robot", "tiago_head"), RobotConfig)
+    return load_robot_noted(path or default_config_path("robot", "tiago_head"))
 
 
 @hardware_app.command("run")

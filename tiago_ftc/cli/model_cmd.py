@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import typer
+from rich.markup import escape
 from rich.table import Table
 
 from tiago_ftc.cli.common import handle_errors, print_json, print_table, report_console
@@ -35,7 +36,9 @@ def model(
     dyn = HeadDynamics.from_file(path)
     s = model_summary(dyn)
     need = torque_need(dyn)
-    usable, placeholders = usable_torque_limits(load_robot(path), need)
+    notes: list[str] = []
+    usable, placeholders = usable_torque_limits(load_robot(path, notes=notes), need)
+    s["loader_notes"] = notes  # values the URDF's loader chose in place of the file's
     s["torque_need"] = [float(x) for x in need]
     s["usable_torque_limit"] = [float(x) for x in usable]  # what a derived synthesis uses
     if json_out:
@@ -68,6 +71,8 @@ def model(
             "not vertical, so this is not a pan–tilt head as the thesis's is (G is compensated "
             "either way; the TS model is exact for any 2-DOF chain)"
         )
+    for note in notes:
+        console.print(escape(note), soft_wrap=True)
     for j in placeholders:
         console.print(
             f"joint {j + 1}: effort limit {dyn.chain.torque_limits[j]:g} N·m is over "

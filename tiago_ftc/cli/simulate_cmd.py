@@ -16,6 +16,7 @@ from tiago_ftc.cli.common import (
     console,
     handle_errors,
     limit_flags_text,
+    load_robot_noted,
     print_json,
     print_table,
     synthesis_config,
@@ -134,7 +135,7 @@ def simulate(
         scen = _fitted(scen, fit_to_limits)
     names = scen.controllers if controller == "all" else [controller]
     ctrls = [load_controller(n) for n in names]
-    rob = load_config(robot or default_config_path("robot", "tiago_head"), RobotConfig)
+    rob = load_robot_noted(robot or default_config_path("robot", "tiago_head"))
     syn = synthesis_config(config, rob)
     if plant is not None and str(plant) in ENGINES:
         scen, plant = _on_engine(scen, str(plant)), None

@@ -13,13 +13,13 @@ from rich.table import Table
 from tiago_ftc.cli.common import (
     console,
     handle_errors,
+    load_robot_noted,
     print_json,
     print_table,
     report_console,
     synthesis_config,
 )
-from tiago_ftc.config.loader import default_config_path, load_config
-from tiago_ftc.config.models import RobotConfig
+from tiago_ftc.config.loader import default_config_path
 from tiago_ftc.errors import ConfigError
 
 __all__ = ["synthesize", "synthesis_table"]
@@ -51,7 +51,7 @@ def synthesize(
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
 
     rob_path = robot or default_config_path("robot", "tiago_head")
-    rob = load_config(rob_path, RobotConfig)
+    rob = load_robot_noted(rob_path)
     cfg = synthesis_config(config, rob)
     names = resolve_variants(cfg, variant)
     t0 = time.perf_counter()

@@ -319,14 +319,17 @@ def _read_table(
     return cols
 
 
-def load_robot(path: str | Path):
-    """A :class:`~tiago_ftc.config.models.RobotConfig` from a robot YAML or a URDF file."""
+def load_robot(path: str | Path, *, notes: list[str] | None = None):
+    """A :class:`~tiago_ftc.config.models.RobotConfig` from a robot YAML or a URDF file.
+
+    ``notes`` receives a sentence for every value a URDF's loader chose in place of the file's
+    (:func:`~tiago_ftc.config.urdf.load_urdf_robot`)."""
     from tiago_ftc.config.models import RobotConfig
     from tiago_ftc.config.urdf import UrdfRobotFile, load_urdf_robot
 
     path = Path(path)
     if path.suffix.lower() == ".urdf":
-        return load_urdf_robot(path)
+        return load_urdf_robot(path, notes=notes)
     data = load_yaml(path)
     if "urdf" not in data:
         return validate(data, RobotConfig, file=str(path))
@@ -334,4 +337,6 @@ def load_robot(path: str | Path):
     urdf = Path(spec.urdf.path)
     if not urdf.is_absolute():
         urdf = path.resolve().parent / urdf
-    return load_urdf_robot(urdf, joints=spec.urdf.joints, overrides=spec, name=spec.name)
+    return load_urdf_robot(
+        urdf, joints=spec.urdf.joints, overrides=spec, name=spec.name, notes=notes
+    )

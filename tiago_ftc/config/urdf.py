@@ -2,7 +2,8 @@
 
 What the loader assumes, and does:
 
-* the two head joints are revolute (or continuous with limits given in the overrides); every
+* the two head joints are revolute or continuous (a continuous one works over one turn unless
+  the overrides give its limits); every
   other joint is locked at zero — its pose fixes the head's base frame and so the direction of
   gravity (−z of the URDF root, expressed in the base frame);
 * the base frame is the pan joint's parent link; the pan body is the pan joint's child link with
@@ -12,7 +13,8 @@ What the loader assumes, and does:
   mass-weighted, inertias are rotated into the body frame and moved to the common COM by the
   parallel-axis theorem; a link without ``<inertial>`` is massless;
 * joint angles are the URDF joint positions (same zero, same sign); limits and the torque limit
-  default to the URDF's ``lower/upper/velocity/effort``;
+  default to the URDF's ``lower/upper/velocity/effort``; a velocity limit no head reaches (a
+  placeholder such as ``velocity="100"``) becomes the speed that crosses the joint's range in 1 s;
 * meshes, ``package://`` URIs, transmissions, ``<dynamics>`` and Gazebo tags are ignored.
 """
 
@@ -422,6 +424,7 @@ def load_urdf_robot(
     joints: tuple[str, str] | None = None,
     overrides: UrdfRobotFile | None = None,
     name: str | None = None,
+    notes: list[str] | None = None,
 ) -> RobotConfig:
     """A :class:`RobotConfig` of the 2-DOF head in a URDF (module docstring: what is assumed).
 
@@ -435,6 +438,9 @@ def load_urdf_robot(
         Values that replace what the URDF says (limits, torque limit, fault point, gravity).
     name : str, optional
         Robot name (default the URDF's).
+    notes : list of str, optional
+        Receives a sentence for every value the loader chose in place of the URDF's (a
+        continuous joint's range, a placeholder velocity limit).
 
     Raises
     ------
@@ -459,13 +465,13 @@ def load_urdf_robot(
                 "name": pan.name,
                 "frame": _frame(_origin(pan), pan.axis),
                 "link": pan_body,
-                "limits": _joint_limits(pan, 0, ov, path),
+                "limits": _joint_limits(pan, 0, ov, notes),
             },
             {
                 "name": tilt.name,
                 "frame": _frame(_tilt_frame(robot, pan, tilt, path), tilt.axis),
                 "link": tilt_body,
-                "limits": _joint_limits(tilt, 1, ov, path),
+                "limits": _joint_limits(tilt, 1, ov, notes),
             },
         ],
         "source": f"urdf:{path.name}#{pan.name},{tilt.name}",
@@ -539,9 +545,9 @@ def _missing_limits(j, ov: UrdfRobotFile) -> list[str]:
     lim = j.limit
     out = []
     if ov.limits is None:
-        if lim is None or lim.lower is None or lim.upper is None or j.type == "continuous":
+        if j.type != "continuous" and (lim is None or lim.lower is None or lim.upper is None):
             out.append(f"joint {j.name!r}: position limits (<limit lower= upper=>)")
-        if lim is None or lim.velocity is None or lim.velocity <= 0:
+        if lim is None or lim.velocity is None:
             out.append(f"joint {j.name!r}: velocity limit (<limit velocity=>)")
     if ov.torque_limit is None and (lim is None or lim.effort is None or lim.effort <= 0):
         out.append(f"joint {j.name!r}: effort limit (<limit effort=>)")
@@ -560,28 +566,48 @@ def _check_limits(pan, tilt, ov: UrdfRobotFile, path: Path) -> None:
         )
 
 
-def _joint_limits(j, k: int, ov: UrdfRobotFile, path: Path) -> dict:
+#: A head joint's URDF velocity limit above this, rad/s (two turns a second; the fastest head
+#: joints shipped reach 8.3 rad/s), or not positive, is read as a placeholder (``velocity="100"``
+#: as in iCub's URDF): it bounds the Coriolis premises and the Bryson weights, and a bound no
+#: head reaches widens them until no strip verifies.
+PLACEHOLDER_VELOCITY = 4.0 * np.pi
+#: A placeholder velocity limit is replaced by the speed that crosses the joint's range in this
+#: time, s (TIAGo's pan: 2.6 rad in 0.87 s at its 3 rad/s; PR2's 5.9 rad in 0.98 s).
+RANGE_CROSSING_TIME = 1.0
+#: The operating range of a continuous head joint, deg: one turn, centred on its zero.
+CONTINUOUS_RANGE_DEG = (-180.0, 180.0)
+
+
+def _joint_limits(j, k: int, ov: UrdfRobotFile, notes: list[str] | None) -> dict:
     """Position (deg) and velocity (rad/s) limits of head joint ``k``: the robot file's, else
-    the URDF's, which must then have both."""
+    the URDF's (:func:`_check_limits` has made sure they are there). A continuous joint works
+    over :data:`CONTINUOUS_RANGE_DEG`; a placeholder velocity limit (:data:`PLACEHOLDER_VELOCITY`)
+    is replaced by the range over :data:`RANGE_CROSSING_TIME`. Each replacement is said in
+    ``notes``."""
     if ov.limits is not None:
         return ov.limits[k].model_dump()
     lim = j.limit
-    if lim is None or lim.lower is None or lim.upper is None or j.type == "continuous":
-        raise ConfigError(
-            f"joint {j.name!r} has no position limits; give them in a robot YAML 'limits:'",
-            file=str(path),
-            key_path=f"joint[{j.name}].limit",
+    notes = [] if notes is None else notes
+    if j.type == "continuous":
+        lo, hi = CONTINUOUS_RANGE_DEG
+        notes.append(
+            f"joint {j.name!r} is continuous: it works over {lo:g}..{hi:g} deg (give 'limits:' in "
+            "a robot YAML for another range)"
         )
-    if lim.velocity is None or lim.velocity <= 0:
-        raise ConfigError(
-            f"joint {j.name!r} has no velocity limit; give it in a robot YAML 'limits:'",
-            file=str(path),
-            key_path=f"joint[{j.name}].limit",
+    else:
+        lo, hi = float(np.rad2deg(lim.lower)), float(np.rad2deg(lim.upper))
+    velocity = float(lim.velocity)
+    if not 0.0 < velocity <= PLACEHOLDER_VELOCITY:
+        crossing = float(np.deg2rad(hi - lo)) / RANGE_CROSSING_TIME
+        used = float(min(max(crossing, 0.1), PLACEHOLDER_VELOCITY))
+        why = "not positive" if velocity <= 0 else f"over {PLACEHOLDER_VELOCITY:.3g} rad/s"
+        notes.append(
+            f"joint {j.name!r}: velocity limit {velocity:g} rad/s is {why}, read as a URDF "
+            f"placeholder; the head works with {used:.3g} rad/s, its range in "
+            f"{RANGE_CROSSING_TIME:g} s (give 'limits:' in a robot YAML to set it)"
         )
-    return {
-        "position_deg": (float(np.rad2deg(lim.lower)), float(np.rad2deg(lim.upper))),
-        "velocity": float(lim.velocity),
-    }
+        velocity = used
+    return {"position_deg": (lo, hi), "velocity": velocity}
 
 
 def _torque_limit(pan, tilt, ov: UrdfRobotFile, path: Path) -> tuple[float, float]:
