@@ -311,6 +311,7 @@ class Controller:
         self._fn = fn
         self.state_layout = tuple(fn.state_layout)  # named parts of the state, in order
         self.n_state = fn.n_state
+        self.n_rules = fn.n_rules
         self.ts = fn.ts
         self._call = BufferedFunction(fn.step)
         self.reset()
@@ -350,8 +351,8 @@ class Controller:
         """
         return ExportedController(directory)
 
-    def state_part(self, name: str) -> np.ndarray:
-        """One named part of the controller's state now (``xI``, ``tauf``, ``observer`` …)."""
+    def state_slice(self, name: str) -> slice:
+        """Where one named part (``xI``, ``tauf``, ``observer`` …) sits in :attr:`state`."""
         if not self.state_layout:
             raise ConfigError(
                 "the controller lists no state_layout (an export older than this tiago-ftc): "
@@ -361,9 +362,19 @@ class Controller:
         k = 0
         for part, n in self.state_layout:
             if part == name:
-                return self._state_now()[k : k + n].copy()
+                return slice(k, k + n)
             k += n
         raise KeyError(name)
+
+    def state_part(self, name: str) -> np.ndarray:
+        """One named part of the controller's state now (a copy)."""
+        return self.state[self.state_slice(name)].copy()
+
+    @property
+    def state(self) -> np.ndarray:
+        """The controller's state now, (n_state,): a view the next :meth:`step` changes (a
+        loop that logs parts of it every sample reads them through :meth:`state_slice`)."""
+        return self._state_now()
 
     def _state_now(self) -> np.ndarray:
         return self._s
@@ -433,7 +444,8 @@ class ExportedController(Controller):
         self.state_bytes = int(self._lib.tftc_state_size())
         # the wrapper's state struct starts with the controller state s[n_state] (doubles)
         self._s_view = np.frombuffer(self._buf, dtype=np.float64, count=self.n_state)
-        self._h = np.zeros(int(self.meta["n_rules"]))
+        self.n_rules = int(self.meta["n_rules"])
+        self._h = np.zeros(self.n_rules)
         self.state_layout = tuple((str(p), int(n)) for p, n in self.meta.get("state_layout", []))
         self.reset()
 

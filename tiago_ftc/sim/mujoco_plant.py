@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import functools
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -74,10 +74,6 @@ class MujocoHead:
         Body the fault point and the payloads are on.
     payloads : list of dict
         Per payload: its body, free joint's qpos/qvel addresses, its park and link welds.
-    is_weld, is_rest_geom, weld_row, contact_row : bool ndarray
-        Lookup tables by equality id (a link weld), geom id (a resting payload's) and
-        constraint type (equality; contact): what :func:`_load_torque` picks the load's
-        constraint rows by.
     """
 
     model: object
@@ -85,10 +81,6 @@ class MujocoHead:
     head_dofs: np.ndarray
     fault_body: int
     payloads: list
-    is_weld: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
-    is_rest_geom: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
-    weld_row: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
-    contact_row: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
 
 
 def _quat(R: np.ndarray) -> np.ndarray:
@@ -134,9 +126,7 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
         jnt = model.body_jntadr[b]
         ld |= {"id": b, "qpos": model.jnt_qposadr[jnt], "qvel": model.jnt_dofadr[jnt]}
         ld["geom"] = model.geom(f"{ld['body']}_geom").id
-    return MujocoHead(
-        model, data, dofs, model.body(fault_link).id, loads, **_constraint_tables(model, loads)
-    )
+    return MujocoHead(model, data, dofs, model.body(fault_link).id, loads)
 
 
 def _add_chain(spec, ch: Chain, robot: RobotConfig) -> list[str]:
@@ -245,32 +235,6 @@ def _add_payload(spec, k: int, p, fault_link: str, n_eq: int) -> dict:
     return ld
 
 
-def _constraint_tables(model, loads: list[dict]) -> dict[str, np.ndarray]:
-    """The lookup tables :func:`_load_torque` reads the constraint rows with: which equality is
-    a payload's weld, which geom a resting payload's, which row types are equality / contact."""
-    mujoco = _mujoco()
-    c = mujoco.mjtConstraint
-    contact = [
-        c.mjCNSTR_CONTACT_FRICTIONLESS,
-        c.mjCNSTR_CONTACT_PYRAMIDAL,
-        c.mjCNSTR_CONTACT_ELLIPTIC,
-    ]
-    types = 1 + max(int(k) for k in (*contact, c.mjCNSTR_EQUALITY))
-    is_weld = np.zeros(max(model.neq, 1), bool)
-    is_weld[[ld["weld"] for ld in loads if ld["weld"] is not None]] = True
-    is_rest = np.zeros(max(model.ngeom, 1), bool)
-    is_rest[[ld["geom"] for ld in loads if ld["weld"] is None]] = True
-    weld_row, contact_row = np.zeros(types, bool), np.zeros(types, bool)
-    weld_row[int(c.mjCNSTR_EQUALITY)] = True
-    contact_row[[int(k) for k in contact]] = True
-    return {
-        "is_weld": is_weld,
-        "is_rest_geom": is_rest,
-        "weld_row": weld_row,
-        "contact_row": contact_row,
-    }
-
-
 #: Thickness of a resting payload's support plate, m.
 SUPPORT_THICKNESS = 0.005
 
@@ -338,23 +302,21 @@ def _take_off(head: MujocoHead, ld: dict) -> None:
 def _load_torque(head: MujocoHead) -> np.ndarray:
     """The torque the payloads exert on the head's joints, N·m: the constraint forces of the
     active welds and of the contacts between a payload and its support, projected on the
-    head's DOFs."""
+    head's DOFs.
+
+    That is MuJoCo's constraint torque on those DOFs less the joint stops' own: every other
+    constraint row has no component there (a payload is a free body, so a weld to the world
+    that parks it, a contact between payloads or with the world, and a hand, which pushes
+    through applied forces, move none of the head's joints; only supports collide with
+    resting payloads)."""
     m, d = head.model, head.data
-    out = np.zeros(2)
-    if not head.payloads or d.nefc == 0:
-        return out
-    kind, ids = d.efc_type, d.efc_id
-    # lookup tables, not set membership: this runs at every sample
-    eq_id = np.minimum(ids, head.is_weld.size - 1)
-    rows = head.weld_row[kind] & head.is_weld[eq_id] & (d.eq_active[eq_id] != 0)
-    if d.ncon and head.is_rest_geom.any():
-        touching = head.is_rest_geom[d.contact.geom1] | head.is_rest_geom[d.contact.geom2]
-        contact = head.contact_row[kind]
-        rows |= contact & touching[np.where(contact, ids, 0)]
-    if not rows.any():
-        return out
-    J = d.efc_J.reshape(d.nefc, m.nv)[rows][:, head.head_dofs]
-    return J.T @ d.efc_force[rows]
+    dofs = head.head_dofs
+    out = d.qfrc_constraint[dofs].copy()
+    if d.nefc:
+        stops = d.efc_type == int(_mujoco().mjtConstraint.mjCNSTR_LIMIT_JOINT)
+        if stops.any():
+            out -= d.efc_J.reshape(d.nefc, m.nv)[stops][:, dofs].T @ d.efc_force[stops]
+    return out
 
 
 @dataclass
@@ -457,10 +419,10 @@ class _Hands:
 class _Log:
     """The samples of a run as the loop produces them, then its trace (:meth:`frame`)."""
 
-    def __init__(self, n: int, n_loads: int, n_hands: int):
+    def __init__(self, n: int, n_loads: int, n_hands: int, n_rules: int):
         self.rows = np.zeros((n, 14))
         self.f_hats = np.zeros((n, 2))
-        self.h, self.xhat = [], []
+        self.h, self.xhat = np.zeros((n, n_rules)), np.zeros((n, 4))
         self.parts = {k: np.zeros((n, 2)) for k in ("xI", "tauf", "tauf_next")}
         self.ys = np.zeros((n, 3))
         self.on = np.zeros((n, n_loads))  # 1 while a payload is on the head (on its support)
@@ -471,7 +433,7 @@ class _Log:
         cols += ["dtheta1_des", "dtheta2_des", "dtheta1_hat", "tau1", "tau2", "f1", "f2"]
         data = pd.DataFrame(self.rows, columns=cols)
         data["f1_hat"], data["f2_hat"] = self.f_hats[:, 0], self.f_hats[:, 1]
-        H, X = np.array(self.h), np.array(self.xhat)
+        H, X = self.h, self.xhat
         for j in range(H.shape[1]):
             data[f"h{j + 1}"] = H[:, j]
         for j in range(X.shape[1]):
@@ -536,14 +498,22 @@ def simulate_mujoco(
     sched = _schedule(robot, scenario, ch, ts, n_sub, T, seed)
     n = len(sched.t)
     hands = _Hands(head, ch, scenario, n * n_sub)
-    log = _Log(n, len(head.payloads), len(hands.hands))
+    controller.reset()
+    step = controller.step
+    log = _Log(n, len(head.payloads), len(hands.hands), controller.n_rules)
     d.qpos[head.head_dofs] = initial_position(scenario)
     d.qvel[head.head_dofs] = scenario.initial_velocity
     mujoco.mj_forward(m, d)
-    controller.reset()
     placed = [False] * len(head.payloads)
     qfrc, J = np.zeros(m.nv), np.zeros((3, m.nv))
     ev = 0
+    # computed once, not per sample: which samples apply forces step by step, and where the
+    # logged state parts sit
+    forced = (sched.mag.reshape(n, n_sub) != 0).any(axis=1) | hands.pushing.reshape(n, n_sub).any(
+        axis=1
+    )
+    xI, tauf = controller.state_slice("xI"), controller.state_slice("tauf")
+    state = controller.state
     t0 = time.perf_counter()
     for k in range(n):
         while ev < len(sched.events) and sched.events[ev][0] <= sched.t[k] + 1e-12:
@@ -556,14 +526,14 @@ def simulate_mujoco(
             log.on[k, j] = placed[j] and (ld["support"] is None or _on_support(head, ld))
         q, qd = d.qpos[head.head_dofs].copy(), d.qvel[head.head_dofs].copy()
         y = np.array([qd[1], q[0], q[1]]) + sched.noise[k]
-        log.parts["xI"][k] = controller.state_part("xI")
-        log.parts["tauf"][k] = controller.state_part("tauf")
+        log.parts["xI"][k] = state[xI]
+        log.parts["tauf"][k] = state[tauf]
         log.ys[k] = y
-        tau, f_hat = controller.step(y, sched.refs[k])
-        log.parts["tauf_next"][k] = controller.state_part("tauf")
+        tau, f_hat = step(y, sched.refs[k])
+        state = controller.state  # the Python controller replaces its state array
+        log.parts["tauf_next"][k] = state[tauf]
         d.ctrl[:2] = tau
-        window = slice(k * n_sub, (k + 1) * n_sub)
-        if sched.mag[window].any() or hands.pushing[window].any():
+        if forced[k]:
             f_true = _forced_steps(head, ch, sched, hands, log, k, n_sub, qfrc, J)
         else:  # no point force and no hand pressing: the steps in C
             d.qfrc_applied[:] = 0.0
@@ -576,8 +546,8 @@ def simulate_mujoco(
             controller.dtheta1_hat, tau[0], tau[1], f_true[0], f_true[1],
         ]  # fmt: skip
         log.f_hats[k] = f_hat
-        log.h.append(controller.h.copy())
-        log.xhat.append(controller.x_hat.copy())
+        log.h[k] = controller.h
+        log.xhat[k] = controller.x_hat
     wall = time.perf_counter() - t0
     return log.frame(sched, n_sub), wall
 
