@@ -415,6 +415,52 @@ def test_a_whole_robot_urdf_finds_its_head_joints_by_name(head, joints):
     )
 
 
+def _robot_urdf(joints: list[tuple[str, str, str, str]]) -> str:
+    """A URDF of revolute joints ``(name, parent, child, axis)``, each child a small box."""
+    links = {"base"} | {c for _, _, c, _ in joints}
+    body = "".join(
+        f'<link name="{n}"><inertial><mass value="0.3"/><origin xyz="0.02 0 0.03"/>'
+        '<inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial></link>'
+        for n in sorted(links - {"base"})
+    )
+    js = "".join(
+        f'<joint name="{n}" type="revolute"><parent link="{p}"/><child link="{c}"/>'
+        f'<origin xyz="0 0 0.05"/><axis xyz="{a}"/>'
+        '<limit lower="-1" upper="1" effort="3" velocity="3"/></joint>'
+        for n, p, c, a in joints
+    )
+    return f'<robot name="r"><link name="base"/>{body}{js}</robot>'
+
+
+@pytest.mark.parametrize(
+    "joints,expected",
+    [
+        (  # a pan–tilt unit on a base with an arm: pan and tilt of any name, not the arm's
+            [("shoulder_pan_joint", "base", "upper", "0 0 1"),
+             ("shoulder_lift_joint", "upper", "fore", "0 1 0"),
+             ("ptu_pan", "base", "ptu_pan_link", "0 0 1"),
+             ("ptu_tilt", "ptu_pan_link", "ptu_tilt_link", "0 1 0")],
+            "ptu_pan,ptu_tilt",
+        ),
+        (  # Nextage: two head joints named by number, an arm beside them
+            [("CHEST_JOINT0", "base", "chest", "0 0 1"),
+             ("HEAD_JOINT1", "head0", "head1", "0 1 0"),
+             ("HEAD_JOINT0", "chest", "head0", "0 0 1"),
+             ("LARM_JOINT0", "chest", "larm", "0 0 1")],
+            "HEAD_JOINT0,HEAD_JOINT1",
+        ),
+        (  # the only two movable joints, the tilt listed first: the chain's order
+            [("tilt", "pan_link", "tilt_link", "0 1 0"), ("pan", "base", "pan_link", "0 0 1")],
+            "pan,tilt",
+        ),
+    ],
+)  # fmt: skip
+def test_more_head_joint_names_are_recognised(tmp_path, joints, expected):
+    p = tmp_path / "r.urdf"
+    p.write_text(_robot_urdf(joints))
+    assert load_robot(p).source.endswith(f"#{expected}")
+
+
 def test_a_typo_in_a_key_gets_a_suggestion_and_a_region_error_speaks_of_its_kind():
     from tiago_ftc.config.loader import validate
 

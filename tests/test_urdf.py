@@ -174,8 +174,11 @@ def test_bad_urdf_inputs_exit_2_naming_file_and_element(tmp_path):
     # a URDF that does not parse
     p = _urdf(tmp_path, good.replace("</robot>", ""))
     _expect_exit_2(["config", "validate", str(p)], "bad.urdf", "does not parse")
-    # three movable joints and no names: the movable ones are listed
-    _expect_exit_2(["model", "--robot", str(TEST_URDF)], "pan_joint", "tilt_joint", "torso_joint")
+    # three movable joints, none named as a head's: the movable ones are listed (named pan
+    # and tilt, the test head's are found)
+    assert load_robot(TEST_URDF).source.endswith("#pan_joint,tilt_joint")
+    p = _urdf(tmp_path, good.replace("pan_joint", "j_a").replace("tilt_joint", "j_b"))
+    _expect_exit_2(["model", "--robot", str(p)], "j_a", "j_b", "torso_joint")
     # a missing joint name
     y = tmp_path / "r.yaml"
     y.write_text(f"urdf: {{path: {TEST_URDF}, joints: [pan_joint, nope_joint]}}\n")

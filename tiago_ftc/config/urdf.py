@@ -281,14 +281,16 @@ def _pick_joints(robot, path: Path, names: tuple[str, str] | None) -> tuple[Any,
     if names is None:
         if all(n in joints for n in HEAD_JOINTS):
             names = HEAD_JOINTS
-        elif len(movable) == 2:
-            names = (movable[0], movable[1])
+        elif len(movable) == 2:  # in the chain's order, whatever the file's
+            a, b = movable
+            deeper = a in [j.name for j in _path_to(robot, joints[b].child)]
+            names = (a, b) if deeper else (b, a)
         elif (named := _head_by_name(robot, movable)) is not None:
             names = named
         else:
             raise ConfigError(
                 f"cannot tell the head joints: no {HEAD_JOINTS[0]}/{HEAD_JOINTS[1]}, no "
-                "head/neck joint pair named pan/yaw and tilt/pitch, and "
+                "head/neck joint pair named pan/yaw and tilt/pitch, no pan/tilt pair, and "
                 f"{len(movable)} movable joints ({', '.join(movable) or 'none'}); name them with "
                 "a robot YAML 'urdf: {path: ..., joints: [PAN, TILT]}'",
                 file=str(path),
@@ -320,31 +322,49 @@ def _pick_joints(robot, path: Path, names: tuple[str, str] | None) -> tuple[Any,
 _YAW = re.compile(r"pan|yaw", re.IGNORECASE)
 _PITCH = re.compile(r"tilt|pitch", re.IGNORECASE)
 _HEAD = re.compile(r"head|neck", re.IGNORECASE)
+_PAN_TILT = (re.compile(r"pan", re.IGNORECASE), re.compile(r"tilt", re.IGNORECASE))
 
 
 def _head_by_name(robot, movable: list[str]) -> tuple[str, str] | None:
-    """The head joints of a whole robot from their names: among the movable joints named
-    head… or neck…, the first pan/yaw joint of the chain and the pitch/tilt joint nearest to
-    it in the same chain (a descendant first), in the chain's order; None when there is no such
-    pair (the caller says so). PR2's head_pan/head_tilt, NAO's HeadYaw/HeadPitch, Romeo's
-    NeckYaw/NeckPitch (not HeadPitch, further down), iCub's neck_pitch/neck_yaw."""
+    """The head joints of a whole robot from their names, in the chain's order; None when no
+    rule finds a pair (the caller says so). In turn:
+
+    1. among the movable joints named head… or neck…, the first pan/yaw joint of the chain and
+       the pitch/tilt joint nearest to it in the same chain (a descendant first): PR2's
+       head_pan/head_tilt, NAO's HeadYaw/HeadPitch, Romeo's NeckYaw/NeckPitch (not HeadPitch,
+       further down), iCub's neck_pitch/neck_yaw;
+    2. the same with a pan and a tilt joint of any name: a pan–tilt unit on a mobile base
+       (ptu_pan/ptu_tilt); arms say yaw and pitch, not pan and tilt;
+    3. exactly two head/neck joints in one chain: Nextage's HEAD_JOINT0/HEAD_JOINT1.
+    """
     joints = {j.name: j for j in robot.robot.joints}
     head = [n for n in movable if _HEAD.search(n)]
 
     def chain(name: str) -> list[str]:
         return [j.name for j in _path_to(robot, joints[name].child)]
 
-    yaws = sorted((n for n in head if _YAW.search(n)), key=lambda n: len(chain(n)))
-    pitches = [n for n in head if _PITCH.search(n) and not _YAW.search(n)]
-    for yaw in yaws:
-        up = chain(yaw)
-        related = [p for p in pitches if yaw in chain(p) or p in up]
-        if not related:
-            continue
-        # the nearest in the chain, a descendant before an ancestor at the same distance
-        best = min(related, key=lambda p: (abs(len(chain(p)) - len(up)), p in up))
-        return (yaw, best) if yaw in chain(best) else (best, yaw)
-    return None
+    def pair(yaws: list[str], pitches: list[str]) -> tuple[str, str] | None:
+        for yaw in sorted(yaws, key=lambda n: len(chain(n))):
+            up = chain(yaw)
+            related = [p for p in pitches if p != yaw and (yaw in chain(p) or p in up)]
+            if not related:
+                continue
+            # the nearest in the chain, a descendant before an ancestor at the same distance
+            best = min(related, key=lambda p: (abs(len(chain(p)) - len(up)), p in up))
+            return (yaw, best) if yaw in chain(best) else (best, yaw)
+        return None
+
+    pan, tilt = _PAN_TILT
+    found = pair(
+        [n for n in head if _YAW.search(n)],
+        [n for n in head if _PITCH.search(n) and not _YAW.search(n)],
+    ) or pair(
+        [n for n in movable if pan.search(n)],
+        [n for n in movable if tilt.search(n) and not pan.search(n)],
+    )
+    if found is None and len(head) == 2:
+        found = pair(head[:1], head[1:]) or pair(head[1:], head[:1])
+    return found
 
 
 def _path_to(robot, link: str) -> list:
