@@ -213,9 +213,13 @@ def test_defaults_for_another_head_come_from_its_limits():
 
 @pytest.mark.parametrize("head", HEADS)
 def test_the_shipped_heads_effort_limits_are_taken_as_given(head):
+    """All but iCub's neck yaw: 20 N·m, 93× what the neck needs at the speed that crosses its
+    range in 1 s (its URDF's 100 rad/s is a placeholder too)."""
     rob = load_robot(CONFIG_ROOT / "robot" / "heads" / f"{head}.yaml")
     limits, placeholders = usable_torque_limits(rob)
-    assert placeholders == [] and np.array_equal(limits, rob.torque_limits[:2])
+    assert placeholders == ([1] if head == "icub" else [])
+    kept = [j for j in range(2) if j not in placeholders]
+    assert np.array_equal(limits[kept], rob.torque_limits[kept])
 
 
 def test_a_placeholder_effort_limit_is_replaced_by_a_multiple_of_the_need(tmp_path):

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import typer
 
-from tiago_ftc.cli.common import console, handle_errors, print_json
-from tiago_ftc.config.loader import load_config, load_robot, load_yaml, validate
+from tiago_ftc.cli.common import console, handle_errors, load_robot_noted, print_json
+from tiago_ftc.config.loader import load_config, load_yaml, validate
 from tiago_ftc.config.registry import KINDS, detect_kind
 from tiago_ftc.errors import ConfigError
 
@@ -98,11 +98,11 @@ def show_cmd(
 def _load_any(path: Path, kind: str | None):
     """(validated config, kind); robots go through the robot loader (URDF aware)."""
     if Path(path).suffix.lower() == ".urdf":
-        return load_robot(path), "robot"
+        return load_robot_noted(path), "robot"
     data = load_yaml(path)
     k = _kind(path, kind, data)
     if k == "robot":
-        return load_robot(path), k
+        return load_robot_noted(path), k
     if k == "scenario":  # a fault table is read and checked with its scenario
         return load_config(path, KINDS[k]), k
     return validate(data, KINDS[k], file=str(path)), k

@@ -55,7 +55,8 @@ def sample_time_for(dyn: HeadDynamics, base_ts: float) -> float:
 
 #: An effort limit above this multiple of a joint's :func:`torque_need` is read as a URDF
 #: placeholder (100 N·m on a 0.2 kg camera head) and the derived config uses this multiple
-#: instead. The shipped heads' limits are 0.05–18× their need, the placeholders seen 250×.
+#: instead. The shipped heads' limits are 0.05–18× their need but iCub's yaw (93×, the URDF's 20 N·m
+#: on a neck that needs 0.2 N·m), the placeholders seen 250×.
 PLACEHOLDER_EFFORT = 40.0
 #: The time in which :func:`torque_need` takes a joint to its velocity limit, s (the thesis's
 #: sample time; the thesis head's 3 N·m limit is its need over it).
