@@ -465,6 +465,66 @@ def test_more_head_joint_names_are_recognised(tmp_path, joints, expected):
     assert load_robot(p).source.endswith(f"#{expected}")
 
 
+_OFF_ZERO_HEAD = """<robot name="off_zero">
+  <link name="base_link"/>
+  <link name="pan_link"><inertial><origin xyz="0 0 0.02"/><mass value="0.25"/>
+    <inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="8e-5"/></inertial></link>
+  <joint name="head_pan_joint" type="revolute"><origin xyz="0 0 0.3"/><parent link="base_link"/>
+    <child link="pan_link"/><axis xyz="0 0 1"/>
+    <limit effort="2" lower="0.2" upper="3.0" velocity="3"/></joint>
+  <link name="tilt_link"><inertial><origin xyz="0.03 0.005 0.04"/><mass value="0.5"/>
+    <inertia ixx="6e-4" ixy="0" ixz="0" iyy="5e-4" iyz="0" izz="4e-4"/></inertial></link>
+  <joint name="head_tilt_joint" type="revolute"><origin xyz="0 0 0.04"/><parent link="pan_link"/>
+    <child link="tilt_link"/><axis xyz="0 1 0"/>
+    <limit effort="2" lower="-0.6" upper="0.9" velocity="3"/></joint>
+</robot>"""
+
+
+def test_a_fitted_reference_is_centred_in_a_range_without_zero(tmp_path):
+    """A pan whose range is 11°…172° cannot follow a trajectory about 0, however scaled: the
+    fitted reference is about the range's middle there, the plant and its observer start
+    there, and complete-pio tracks it with default settings (before: exit 2, suggesting the
+    fit that was already set). A joint whose range contains 0 is fitted about 0 as before."""
+    from tiago_ftc.config.scenario import ScenarioConfig
+    from tiago_ftc.sim.scenario import fit_centre, initial_position, reference
+
+    urdf = tmp_path / "off_zero.urdf"
+    urdf.write_text(_OFF_ZERO_HEAD)
+    rob = load_robot(urdf)
+    sc = load_config(default_config_path("scenarios", "mass-on-top"), ScenarioConfig)
+    sc = sc.model_copy(update={"reference": sc.reference.model_copy(update={"fit_to_limits": 0.8})})
+    assert fit_centre(rob) == pytest.approx([1.6, 0.0])
+    t = np.arange(6000) * 0.01
+    th, _ = reference(sc, t, rob)
+    lo, hi = np.deg2rad(rob.joints[0].limits.position_deg)
+    assert lo < th[:, 0].min() and th[:, 0].max() < hi
+    assert th[:, 0].max() - 1.6 == pytest.approx(0.8 * (hi - 1.6))  # 80 % of the half range
+    plain = sc.model_copy(
+        update={"reference": sc.reference.model_copy(update={"fit_to_limits": None})}
+    )
+    th0, _ = reference(plain, t)
+    scale = th[:, 1].max() / th0[:, 1].max()  # the tilt (0 in range): about 0, as before
+    assert np.array_equal(th[:, 1], th0[:, 1] * scale)
+    assert initial_position(sc, rob) == pytest.approx([1.6, 0.0])
+    out = str(tmp_path / "out")
+    assert (
+        CliRunner()
+        .invoke(
+            app, ["synthesize", "--robot", str(urdf), "--out", out, "--variant", "weighted-bryson"]
+        )
+        .exit_code
+        == 0
+    )
+    res = CliRunner().invoke(
+        app,
+        ["simulate", "--robot", str(urdf), "--scenario", "mass-on-top", "--fit-to-limits", "0.8",
+         "--controller", "complete-pio", "--out", out, "--json"],
+    )  # fmt: skip
+    assert res.exit_code == 0, res.output
+    (run,) = json.loads(res.stdout)["runs"]
+    assert max(run["mse_deg2"]) <= 1.0 and run["limits_ok"] and run["verdict"] == "tracking"
+
+
 def test_a_typo_in_a_key_gets_a_suggestion_and_a_region_error_speaks_of_its_kind():
     from tiago_ftc.config.loader import validate
 

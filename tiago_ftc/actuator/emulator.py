@@ -94,7 +94,7 @@ class HeadPhysics:
         self._blocks: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # forces per block of steps
         self._fault = fault
         self.axis = self.model.chain.fault_axis
-        self.q = np.asarray(initial_position(scenario), float).copy()
+        self.q = np.asarray(initial_position(scenario, robot), float).copy()
         self.qd = np.zeros(2)
         self.t = 0.0
         self.current_mA = np.zeros(2)  # joint frame, held

@@ -103,7 +103,7 @@ class ReferenceConfig(StrictModel):
         le=1.0,
         description="scale each joint's reference down so that it reaches at most this fraction "
         "of the robot's position and velocity limits (the thesis's trajectories on a smaller "
-        "head); None: as written",
+        "head; about the middle of a range that does not contain 0); None: as written",
     )
     clip_to_limits: bool = Field(
         False,

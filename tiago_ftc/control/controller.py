@@ -379,9 +379,10 @@ class Controller:
     def _state_now(self) -> np.ndarray:
         return self._s
 
-    def reset(self) -> None:
-        """Observer, filter, integral and estimator states to zero."""
-        self._s = np.zeros(self.n_state)
+    def reset(self, state: np.ndarray | None = None) -> None:
+        """Observer, filter, integral and estimator states to zero, or to ``state``
+        (n_state,), e.g. the controller block's ``initial(x_meas)``."""
+        self._s = np.zeros(self.n_state) if state is None else np.array(state, float)
         self.dtheta1_hat = 0.0
         self.h = None
         self.x_hat = None

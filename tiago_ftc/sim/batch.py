@@ -33,7 +33,7 @@ from tiago_ftc.sim.run import (
     input_parts,
     reference_identity,
 )
-from tiago_ftc.sim.scenario import constant_fault_angle, initial_position
+from tiago_ftc.sim.scenario import constant_fault_angle
 
 __all__ = [
     "BatchInputs",
@@ -293,7 +293,7 @@ def simulate_batch(
     X0 = np.empty((len(scenarios), loop.n_state))
     for r, sc in enumerate(scenarios):
         check_friction_scale(loop, sc)
-        X0[r] = loop.x0(initial_position(sc), sc.initial_velocity)
+        X0[r] = loop.start(sc, robot)
     t_in = time.perf_counter() - t0
     t1 = time.perf_counter()
     Y = _buffer(workspace, f"signals-{len(columns)}", (len(scenarios), len(columns), t.size))

@@ -36,6 +36,7 @@ from tiago_ftc.sim.blocks import (
 from tiago_ftc.sim.codegen import PREMISES_NAME
 from tiago_ftc.sim.layout import LoopLayout
 from tiago_ftc.sim.recipe import BatchInputs
+from tiago_ftc.sim.scenario import initial_position, starts_at_fit_centre
 from tiago_ftc.synthesis.observers import PIODesign, RUIODesign
 from tiago_ftc.synthesis.pdc import PDCDesign
 from tiago_ftc.takagi_sugeno.model import TSModel
@@ -223,11 +224,13 @@ class ClosedLoop:
         """The controller's runtime blocks (scheduler, observer, estimator, law)."""
         return self.parts.controller.blocks
 
-    def x0(self, q0, qd0) -> np.ndarray:
+    def x0(self, q0, qd0, *, measured: bool = False) -> np.ndarray:
         """Initial state: plant at (q0, qd0), controller states zero, observer per
-        ``observer_init``, the encoder at the start pose and no torque in the delay line."""
+        ``observer_init`` (or consistent with the measured start when ``measured``), the
+        encoder at the start pose and no torque in the delay line."""
         q0, qd0 = np.asarray(q0, float), np.asarray(qd0, float)
-        x_meas = np.array([0.0, qd0[1], q0[0], q0[1]]) if self.observer_init == "measured" else None
+        measured = measured or self.observer_init == "measured"
+        x_meas = np.array([0.0, qd0[1], q0[0], q0[1]]) if measured else None
         p = self.parts
         return np.concatenate(
             [
@@ -237,6 +240,17 @@ class ClosedLoop:
                 p.delay.initial(),
             ]
         )
+
+    def start(self, scenario, robot) -> np.ndarray:
+        """The initial state of ``scenario`` on ``robot``: :meth:`x0` at the scenario's start.
+
+        A reference fitted about the middle of a range that does not contain 0
+        (:func:`~tiago_ftc.sim.scenario.fit_centre`) starts the plant there, and the observer
+        with it: the thesis's ν = 0 is the head at rest at 0, and an observer that far from the
+        head kicks it with its first estimates."""
+        q0 = initial_position(scenario, robot)
+        centred = starts_at_fit_centre(scenario, robot)
+        return self.x0(q0, scenario.initial_velocity, measured=centred)
 
     @property
     def backend(self) -> str:

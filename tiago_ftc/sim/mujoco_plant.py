@@ -38,7 +38,13 @@ from tiago_ftc.config.scenario import ScenarioConfig
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.model.chain import Chain, rpy_matrix
 from tiago_ftc.model.dynamics import force_vector
-from tiago_ftc.sim.scenario import fault_angle, fault_magnitude, initial_position, reference
+from tiago_ftc.sim.scenario import (
+    fault_angle,
+    fault_magnitude,
+    initial_position,
+    reference,
+    starts_at_fit_centre,
+)
 
 __all__ = ["MUJOCO_DT", "MujocoHead", "build_head", "load_events", "simulate_mujoco"]
 
@@ -460,6 +466,7 @@ def simulate_mujoco(
     ts: float,
     duration: float | None = None,
     seed: int = 0,
+    initial_state: np.ndarray | None = None,
 ) -> tuple[pd.DataFrame, float]:
     """One closed-loop run of ``controller`` on the MuJoCo head.
 
@@ -478,6 +485,8 @@ def simulate_mujoco(
         Override of ``scenario.duration``, s.
     seed : int
         Seed of the measurement noise (unless the scenario fixes its own).
+    initial_state : (n_state,) ndarray, optional
+        The controller's state at the start (default its reset state, zeros).
 
     Returns
     -------
@@ -498,10 +507,10 @@ def simulate_mujoco(
     sched = _schedule(robot, scenario, ch, ts, n_sub, T, seed)
     n = len(sched.t)
     hands = _Hands(head, ch, scenario, n * n_sub)
-    controller.reset()
+    controller.reset(initial_state)
     step = controller.step
     log = _Log(n, len(head.payloads), len(hands.hands), controller.n_rules)
-    d.qpos[head.head_dofs] = initial_position(scenario)
+    d.qpos[head.head_dofs] = initial_position(scenario, robot)
     d.qvel[head.head_dofs] = scenario.initial_velocity
     mujoco.mj_forward(m, d)
     placed = [False] * len(head.payloads)
@@ -643,12 +652,17 @@ def run_on_mujoco(spec, scenario: ScenarioConfig, *, seed: int = 0, duration: fl
     from tiago_ftc.sim.run import RunResult, divergence_bounds
 
     t0 = time.perf_counter()
-    ctrl = Controller(controller_function(spec_controller_block(spec)))
+    block = spec_controller_block(spec)
+    ctrl = Controller(controller_function(block))
     build = time.perf_counter() - t0
     robot = spec.plant_robot
+    initial = None  # the observer starts where the head does (ClosedLoop.start)
+    if starts_at_fit_centre(scenario, robot):
+        q0 = initial_position(scenario, robot)
+        initial = block.initial(np.array([0.0, scenario.initial_velocity[1], *q0]))
     data, wall = simulate_mujoco(
         robot=robot, controller=ctrl, scenario=scenario, ts=spec.ts_model.ts, duration=duration,
-        seed=seed,
+        seed=seed, initial_state=initial,
     )  # fmt: skip
     q_max, v_max = divergence_bounds(robot)
     state = data[["theta1", "theta2", "dtheta1", "dtheta2"]].to_numpy()

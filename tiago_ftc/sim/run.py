@@ -26,7 +26,6 @@ from tiago_ftc.sim.scenario import (
     constant_fault_angle,
     fault_angle,
     fault_magnitude,
-    initial_position,
     reference,
     reference_violation,
     stage_times,
@@ -436,7 +435,7 @@ def simulate(
     t, inputs = scenario_inputs(scenario, loop.layout, loop.ts, seed, duration, robot)
     loop.prepare(len(t))  # building the VM's functions is not part of the simulation
     build = time.perf_counter() - t0
-    x0 = loop.x0(initial_position(scenario), scenario.initial_velocity)
+    x0 = loop.start(scenario, robot)
     t1 = time.perf_counter()
     _, log = loop.run(x0, inputs)
     wall = time.perf_counter() - t1
@@ -494,12 +493,17 @@ def check_reference(
     if bad is None:
         return
     unit = "deg" if bad["kind"] == "position" else "rad/s"
+    fit = (
+        ""  # nothing is suggested that is already set
+        if scenario.reference.fit_to_limits is not None
+        else "reference.fit_to_limits: 0.8 (scaled inside the limits; simulate "
+        "--fit-to-limits 0.8 does it for one run) or "
+    )
     raise ConfigError(
         f"the reference of scenario {scenario.name!r} leaves the {bad['kind']} limit of joint "
         f"{bad['joint']!r} of robot {robot.name!r}: it reaches {bad['peak']:.4g} {unit} where "
         f"the limit is {bad['limit']:.4g} {unit} (first beyond it at t = {bad['t_s']:.2f} s); "
-        "change the reference, or set reference.fit_to_limits: 0.8 (scaled inside the limits; "
-        "simulate --fit-to-limits 0.8 does it for one run) or reference.clip_to_limits: true",
+        f"change the reference, or set {fit}reference.clip_to_limits: true",
         file=file,
         key_path=f"scenario[{scenario.name}].reference",
     )

@@ -70,15 +70,40 @@ def reference(
     return th, dth
 
 
+def fit_centre(robot: RobotConfig, n: int = 2) -> np.ndarray:
+    """Where a fitted reference is centred, rad (n,): 0 for a joint whose position limits
+    contain 0 (the thesis's trajectories are about 0), the middle of its range otherwise (a
+    joint whose zero is outside its range, e.g. 10°…170°)."""
+    out = np.zeros(n)
+    for j, jt in enumerate(robot.joints[:n]):
+        lo, hi = np.deg2rad(jt.limits.position_deg)
+        if not lo <= 0.0 <= hi:
+            out[j] = 0.5 * (lo + hi)
+    return out
+
+
+def starts_at_fit_centre(cfg: ScenarioConfig, robot: RobotConfig) -> bool:
+    """The plant of ``cfg`` starts at a :func:`fit_centre` away from 0 (a fitted reference
+    on a joint whose range does not contain 0, and no start pose of the scenario's own)."""
+    return (
+        cfg.reference.fit_to_limits is not None
+        and cfg.initial_position_deg is None
+        and bool(fit_centre(robot).any())
+    )
+
+
 def fit_reference(
     theta: np.ndarray, dtheta: np.ndarray, robot: RobotConfig, fraction: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """Each joint's reference scaled down (never up) to reach at most ``fraction`` of its
     position limits (on the side it goes to) and of its velocity limit over these samples:
-    the same trajectory shape on a head with a smaller range."""
+    the same trajectory shape on a head with a smaller range. A joint whose range does not
+    contain 0 gets its reference about the range's middle instead (:func:`fit_centre`;
+    :func:`initial_position` starts the plant there too)."""
     th, dth = theta.copy(), dtheta.copy()
+    centre = fit_centre(robot, th.shape[1])
     for j, jt in enumerate(robot.joints[: th.shape[1]]):
-        lo, hi = np.deg2rad(jt.limits.position_deg)
+        lo, hi = np.deg2rad(jt.limits.position_deg) - centre[j]
         bounds = [1.0]
         if th[:, j].max() > 0:
             bounds.append(fraction * max(hi, 0.0) / th[:, j].max())
@@ -89,6 +114,8 @@ def fit_reference(
         scale = min(bounds)
         th[:, j] *= scale
         dth[:, j] *= scale
+        if centre[j] != 0.0:  # not even + 0.0 where it is 0: −0.0 stays −0.0
+            th[:, j] += centre[j]
     return th, dth
 
 
@@ -174,12 +201,18 @@ def reference_violation(cfg: ScenarioConfig, robot: RobotConfig, t: np.ndarray) 
     return min(found, key=lambda c: c["t_s"]) if found else None
 
 
-def initial_position(cfg: ScenarioConfig) -> np.ndarray:
+def initial_position(cfg: ScenarioConfig, robot: RobotConfig | None = None) -> np.ndarray:
     """Plant start pose, rad: as configured, else 0 for sine trajectories, the step's origin for
-    steps and the first sample's pose for a recorded trajectory."""
+    steps and the first sample's pose for a recorded trajectory; moved by :func:`fit_centre`
+    when the reference is fitted to ``robot``'s limits."""
     if cfg.initial_position_deg is not None:
         return np.deg2rad(cfg.initial_position_deg)
-    return np.deg2rad(start_pose_deg(cfg.reference))
+    pose = np.deg2rad(start_pose_deg(cfg.reference))
+    if robot is not None and cfg.reference.fit_to_limits is not None:
+        centre = fit_centre(robot, len(pose))
+        if centre.any():
+            pose = pose + centre
+    return pose
 
 
 def _raised_cosine(x: np.ndarray) -> np.ndarray:
