@@ -1290,3 +1290,31 @@ def test_simulate_fits_a_scenarios_reference_to_the_limits(tmp_path):
     assert np.rad2deg(d.theta2_des.max()) <= 0.8 * 45.0 + 1e-9
     bad = CliRunner().invoke(app, [*args, "--fit-to-limits", "1.5"])
     assert bad.exit_code == 2 and "--fit-to-limits" in bad.output
+
+
+def test_a_controller_reset_at_the_heads_pose_is_not_kicked(designs, robot_cfg, synth_cfg):
+    """``hardware run`` starts its controller where the servos report the head
+    (``Controller.reset_at``): the observer's state is the block's ``initial`` at that pose,
+    and at rest there its fault estimates are those of a head at rest at 0 — not the kick of
+    an observer that believes the head is at 0 (at 0 both are the thesis's reset state)."""
+    from tiago_ftc.control.controller import Controller
+
+    ctrl = Controller.from_synthesis(
+        load_controller("complete-pio"), robot=robot_cfg, designs=designs, psi=synth_cfg.psi_value
+    )
+    ctrl.reset_at(np.zeros(2))
+    assert np.array_equal(ctrl.state, np.zeros(ctrl.n_state))
+
+    def estimates(y, ref):  # f̂ over the first three samples at rest
+        return np.array([ctrl.step(y, ref)[1] for _ in range(3)])
+
+    at_zero = estimates(np.zeros(3), np.zeros(4))
+    q = np.array([0.6, -0.4])
+    ref = np.r_[q, 0.0, 0.0]
+    ctrl.reset()
+    kicked = estimates(np.r_[0.0, q], ref)
+    ctrl.reset_at(q)
+    f_hat = estimates(np.r_[0.0, q], ref)
+    assert np.abs(kicked).max() > 1.0  # N·m (7.7 on the pan): the observer's error as a fault
+    # at rest at q with gravity compensated there is no fault to see, as at 0
+    assert np.abs(f_hat - at_zero).max() < 1e-9

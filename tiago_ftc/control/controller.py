@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import ctypes
 import json
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import casadi as ca
@@ -85,6 +86,9 @@ class ControllerFunction:
     n_rules: int
     ts: float
     state_layout: tuple[tuple[str, int], ...] = ()  # named parts of s, in order
+    #: ``x_meas -> s`` (the block's :meth:`ControllerBlock.initial`): the state that starts
+    #: the observer at a measured plant state ``[θ̇1, θ̇2, θ1, θ2]``
+    initial: Callable[[np.ndarray], np.ndarray] | None = field(default=None, compare=False)
 
 
 @dataclass(frozen=True)
@@ -263,7 +267,9 @@ def controller_function(block: ControllerBlock) -> ControllerFunction:
         ["s", "y", "ref"],
         ["s_next", "tau", "f_hat", "dtheta1_hat", "h", "x_hat"],
     )
-    return ControllerFunction(fn, block.n_state, out["h"].shape[0], block.ts, block.state)
+    return ControllerFunction(
+        fn, block.n_state, out["h"].shape[0], block.ts, block.state, initial=block.initial
+    )
 
 
 class BufferedFunction:
@@ -379,6 +385,12 @@ class Controller:
     def _state_now(self) -> np.ndarray:
         return self._s
 
+    def reset_at(self, q: np.ndarray) -> None:
+        """:meth:`reset`, the observer started at the head at rest at ``q`` (rad, (2,)): a
+        head that is not at 0 is not kicked by an observer that believes it is."""
+        initial = self._fn.initial
+        self.reset(None if initial is None else initial(np.array([0.0, 0.0, *q], float)))
+
     def reset(self, state: np.ndarray | None = None) -> None:
         """Observer, filter, integral and estimator states to zero, or to ``state``
         (n_state,), e.g. the controller block's ``initial(x_meas)``."""
@@ -450,7 +462,9 @@ class ExportedController(Controller):
         self.state_layout = tuple((str(p), int(n)) for p, n in self.meta.get("state_layout", []))
         self.reset()
 
-    def reset(self) -> None:
+    def reset(self, state: np.ndarray | None = None) -> None:
+        if state is not None:
+            raise ValueError("the exported C controller starts at its reset state only")
         self._lib.tftc_init(self._state)
         self.dtheta1_hat = 0.0
         self.h = np.zeros_like(self._h)
@@ -459,6 +473,10 @@ class ExportedController(Controller):
 
     def _state_now(self) -> np.ndarray:
         return self._s_view  # the library's buffer (state parts: export.json's state_layout)
+
+    def reset_at(self, q: np.ndarray) -> None:
+        """:meth:`reset`: the C library has its reset state only (docs/deploy.md)."""
+        self.reset()
 
     def step(self, y, ref) -> tuple[np.ndarray, np.ndarray]:
         y = np.ascontiguousarray(y, dtype=float)

@@ -493,6 +493,7 @@ def run_hardware(
     gc.disable()
     try:
         q0 = hw.start(dry_run=dry_run, period_s=ts)
+        ctrl.reset_at(q0)  # the observer where the head is (0 at 0: the thesis's reset state)
         if on_start is not None:
             on_start(q0)
         t0 = time.monotonic()
