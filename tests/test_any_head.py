@@ -646,3 +646,30 @@ def test_a_head_unlike_the_shipped_ones_verifies_and_tracks_with_defaults(tmp_pa
     assert res.exit_code == 0, res.output
     (run,) = json.loads(res.stdout)["runs"]
     assert max(run["mse_deg2"]) <= 1.0 and run["limits_ok"] and run["verdict"] == "tracking"
+
+
+def test_the_physical_range_suggested_keeps_the_vertices_away_from_singular():
+    """iCub's suggestion: every corner of the M⁻¹ premise box positive definite with the
+    margin (at the bare edge, ±38.4°, the corners are nearly singular and the designs were
+    certified infeasible; ±31.4° verifies them, docs/synthesis.md), and the range is the widest
+    such: a little wider breaks the margin."""
+    from tiago_ftc.takagi_sugeno.model import PHYSICAL_MARGIN, physical_tilt_range
+
+    dyn = HeadDynamics.from_file(CONFIG_ROOT / "robot" / "heads" / "icub.yaml")
+    fit = physical_tilt_range(dyn)
+    lo, hi = np.deg2rad(fit["position_deg"])
+
+    def corners_ok(a_, b_, k):
+        inv = np.array([np.linalg.inv(dyn.mass_matrix([0.0, q])) for q in np.linspace(a_, b_, 401)])
+        a, c, b = inv[:, 0, 0], inv[:, 0, 1], inv[:, 1, 1]
+        return a.min() * b.min() > k * np.abs(c).max() ** 2
+
+    assert corners_ok(lo, hi, PHYSICAL_MARGIN * 0.999)
+    assert not corners_ok(lo - 0.01, hi + 0.01, PHYSICAL_MARGIN)
+    assert corners_ok(lo - 0.05, hi + 0.05, 1.0)  # the bare edge lies further out
+    assert fit["position_deg"][1] == pytest.approx(31.4, abs=0.1)
+    # a head whose vertices are all physical gets no suggestion
+    assert (
+        physical_tilt_range(HeadDynamics.from_file(CONFIG_ROOT / "robot" / "heads" / "pr2.yaml"))
+        is None
+    )

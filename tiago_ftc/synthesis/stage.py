@@ -663,7 +663,7 @@ def _nonphysical_hint(model: TSModel) -> str:
     ranges = ", ".join(f"{k} in [{lo:.4g}, {hi:.4g}]" for k, (lo, hi) in fit["premises"].items())
     return (
         f"{head}; with joint {joint.name!r} limited to [{a:.1f}, {b:.1f}] deg every vertex is "
-        f"one ({ranges}): set its limits.position_deg in the robot YAML"
+        f"one, with margin ({ranges}): set its limits.position_deg in the robot YAML"
     )
 
 

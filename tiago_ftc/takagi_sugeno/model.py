@@ -45,6 +45,7 @@ __all__ = [
     "embedding_error",
     "general_structure",
     "physical_tilt_range",
+    "PHYSICAL_MARGIN",
     "nonphysical_input_block",
 ]
 
@@ -106,13 +107,23 @@ def nonphysical_input_block(b: np.ndarray) -> bool:
     return bool(np.linalg.eigvalsh(0.5 * (b + b.T))[0] <= 0.0)
 
 
-def physical_tilt_range(dyn: HeadDynamics, n: int = 401) -> dict | None:
+#: How far from singular a vertex of M⁻¹ must be for :func:`physical_tilt_range`: ``min a ·
+#: min b ≥ PHYSICAL_MARGIN · max c²`` (each corner's |c|/√(ab) ≤ 0.71). At the bare edge (1) the
+#: corners are nearly singular and no common Lyapunov matrix exists: on iCub's neck the yaw's
+#: ±38.4° is certified infeasible down to β = −0.5; ±31.4° (margin 2) verifies every design.
+PHYSICAL_MARGIN = 2.0
+
+
+def physical_tilt_range(
+    dyn: HeadDynamics, n: int = 401, margin: float = PHYSICAL_MARGIN
+) -> dict | None:
     """The widest range of the second joint, centred in its limits, over which every corner
-    of the premise box of M⁻¹ is a mechanical plant (positive definite).
+    of the premise box of M⁻¹ is a mechanical plant (positive definite) with ``margin``.
 
     The entries of M⁻¹ depend on the second joint alone; their independent ranges combine into
     corners ``[[a, c], [c, b]]``, all positive definite iff ``min a > 0`` and
-    ``min a · min b > max c²``. The range is found by bisection on its width (40 steps), the
+    ``min a · min b > max c²``; this asks ``min a · min b ≥ margin · max c²``
+    (:data:`PHYSICAL_MARGIN`). The range is found by bisection on its width (40 steps), the
     entries sampled at ``n`` angles per candidate range.
 
     Returns
@@ -129,11 +140,11 @@ def physical_tilt_range(dyn: HeadDynamics, n: int = 401) -> dict | None:
         inv = np.array([np.linalg.inv(dyn.mass_matrix([0.0, a])) for a in q2])
         return np.stack([inv[:, 0, 0], inv[:, 0, 1], inv[:, 1, 1]], axis=1)
 
-    def physical(e: np.ndarray) -> bool:
+    def physical(e: np.ndarray, k: float = margin) -> bool:
         a, c, b = e[:, 0], e[:, 1], e[:, 2]
-        return bool(a.min() > 0 and a.min() * b.min() > np.abs(c).max() ** 2)
+        return bool(a.min() > 0 and a.min() * b.min() > k * np.abs(c).max() ** 2)
 
-    if physical(entries(1.0)):
+    if physical(entries(1.0), 1.0):  # every vertex physical already: nothing to suggest
         return None
     good, bad = 0.0, 1.0
     for _ in range(40):
