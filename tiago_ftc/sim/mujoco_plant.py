@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import functools
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
@@ -80,6 +80,10 @@ class MujocoHead:
         Body the fault point and the payloads are on.
     payloads : list of dict
         Per payload: its body, free joint's qpos/qvel addresses, its park and link welds.
+    is_weld, is_rest_geom, weld_row, contact_row : bool ndarray
+        Lookup tables by equality id (a link weld), geom id (a resting payload's) and
+        constraint type (equality; contact): what :func:`_load_torque` picks the load's
+        constraint rows by.
     """
 
     model: object
@@ -87,6 +91,10 @@ class MujocoHead:
     head_dofs: np.ndarray
     fault_body: int
     payloads: list
+    is_weld: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
+    is_rest_geom: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
+    weld_row: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
+    contact_row: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
 
 
 def _quat(R: np.ndarray) -> np.ndarray:
@@ -132,7 +140,9 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
         jnt = model.body_jntadr[b]
         ld |= {"id": b, "qpos": model.jnt_qposadr[jnt], "qvel": model.jnt_dofadr[jnt]}
         ld["geom"] = model.geom(f"{ld['body']}_geom").id
-    return MujocoHead(model, data, dofs, model.body(fault_link).id, loads)
+    return MujocoHead(
+        model, data, dofs, model.body(fault_link).id, loads, **_constraint_tables(model, loads)
+    )
 
 
 def _add_chain(spec, ch: Chain, robot: RobotConfig) -> list[str]:
@@ -241,6 +251,32 @@ def _add_payload(spec, k: int, p, fault_link: str, n_eq: int) -> dict:
     return ld
 
 
+def _constraint_tables(model, loads: list[dict]) -> dict[str, np.ndarray]:
+    """The lookup tables :func:`_load_torque` reads the constraint rows with: which equality is
+    a payload's weld, which geom a resting payload's, which row types are equality / contact."""
+    mujoco = _mujoco()
+    c = mujoco.mjtConstraint
+    contact = [
+        c.mjCNSTR_CONTACT_FRICTIONLESS,
+        c.mjCNSTR_CONTACT_PYRAMIDAL,
+        c.mjCNSTR_CONTACT_ELLIPTIC,
+    ]
+    types = 1 + max(int(k) for k in (*contact, c.mjCNSTR_EQUALITY))
+    is_weld = np.zeros(max(model.neq, 1), bool)
+    is_weld[[ld["weld"] for ld in loads if ld["weld"] is not None]] = True
+    is_rest = np.zeros(max(model.ngeom, 1), bool)
+    is_rest[[ld["geom"] for ld in loads if ld["weld"] is None]] = True
+    weld_row, contact_row = np.zeros(types, bool), np.zeros(types, bool)
+    weld_row[int(c.mjCNSTR_EQUALITY)] = True
+    contact_row[[int(k) for k in contact]] = True
+    return {
+        "is_weld": is_weld,
+        "is_rest_geom": is_rest,
+        "weld_row": weld_row,
+        "contact_row": contact_row,
+    }
+
+
 #: Thickness of a resting payload's support plate, m.
 SUPPORT_THICKNESS = 0.005
 
@@ -308,21 +344,23 @@ def _take_off(head: MujocoHead, ld: dict) -> None:
 def _load_torque(head: MujocoHead) -> np.ndarray:
     """The torque the payloads exert on the head's joints, N·m: the constraint forces of the
     active welds and of the contacts between a payload and its support, projected on the
-    head's DOFs.
-
-    That is MuJoCo's constraint torque on those DOFs less the joint stops' own: every other
-    constraint row has no component there (a payload is a free body, so a weld to the world
-    that parks it, a contact between payloads or with the world, and a hand, which pushes
-    through applied forces, move none of the head's joints; only supports collide with
-    resting payloads)."""
+    head's DOFs."""
     m, d = head.model, head.data
-    dofs = head.head_dofs
-    out = d.qfrc_constraint[dofs].copy()
-    if d.nefc:
-        stops = d.efc_type == int(_mujoco().mjtConstraint.mjCNSTR_LIMIT_JOINT)
-        if stops.any():
-            out -= d.efc_J.reshape(d.nefc, m.nv)[stops][:, dofs].T @ d.efc_force[stops]
-    return out
+    out = np.zeros(2)
+    if not head.payloads or d.nefc == 0:
+        return out
+    kind, ids = d.efc_type, d.efc_id
+    # lookup tables, not set membership: this runs at every sample
+    eq_id = np.minimum(ids, head.is_weld.size - 1)
+    rows = head.weld_row[kind] & head.is_weld[eq_id] & (d.eq_active[eq_id] != 0)
+    if d.ncon and head.is_rest_geom.any():
+        touching = head.is_rest_geom[d.contact.geom1] | head.is_rest_geom[d.contact.geom2]
+        contact = head.contact_row[kind]
+        rows |= contact & touching[np.where(contact, ids, 0)]
+    if not rows.any():
+        return out
+    J = d.efc_J.reshape(d.nefc, m.nv)[rows][:, head.head_dofs]
+    return J.T @ d.efc_force[rows]
 
 
 @dataclass
