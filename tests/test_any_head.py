@@ -618,19 +618,25 @@ def test_the_shipped_heads_velocity_limits_are_taken_as_given_but_icubs(head):
     assert len(notes) == (2 if head == "icub" else 0), notes
 
 
-@pytest.mark.parametrize("placeholders", [False, True], ids=["as-given", "placeholder-limits"])
+@pytest.mark.parametrize(
+    "placeholders", [None, "100", "0"], ids=["as-given", "placeholder-limits", "zero-limits"]
+)
 def test_a_head_unlike_the_shipped_ones_verifies_and_tracks_with_defaults(tmp_path, placeholders):
     """Out of the box on a head unlike every shipped one (a camera hanging from a ceiling
     mount: the base frame flipped, the tilt about x): ``synthesize --variant all`` verifies
     every design and prints the region it achieved, and complete-pio tracks the thesis's
     mass-on-top, fitted to 80 % of the limits, within 1 deg² per joint inside the limits. The
     same holds when its URDF carries placeholder limits, 100 N·m and 100 rad/s on every joint
-    (without the rules that read them as such, every design with integral states failed)."""
+    (without the rules that read them as such, every design with integral states failed), or
+    an exporter's default 0 for both (refused before)."""
     urdf = str(Path(__file__).parent / "data" / "hanging_cam.urdf")
     if placeholders:
-        text = Path(urdf).read_text().replace('effort="2.0"', 'effort="100"')
+        text = Path(urdf).read_text().replace('effort="2.0"', f'effort="{placeholders}"')
         urdf = str(tmp_path / "cam.urdf")
-        Path(urdf).write_text(text.replace('velocity="3.0"', 'velocity="100"'))
+        Path(urdf).write_text(text.replace('velocity="3.0"', f'velocity="{placeholders}"'))
+        notes: list[str] = []
+        load_robot(urdf, notes=notes)
+        assert len(notes) == (4 if placeholders == "0" else 2)  # each joint's effort, velocity
     out = str(tmp_path / "out")
     res = CliRunner().invoke(app, ["synthesize", "--robot", urdf, "--out", out, "--json"])
     assert res.exit_code == 0, res.output

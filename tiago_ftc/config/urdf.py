@@ -479,7 +479,7 @@ def load_urdf_robot(
     data = {
         "name": name or ov.name or robot.robot.name or path.stem,
         "gravity": _gravity(robot, pan, ov),
-        "torque_limit": _torque_limit(pan, tilt, ov, path),
+        "torque_limit": _torque_limit(pan, tilt, ov, notes),
         "joints": [
             {
                 "name": pan.name,
@@ -569,7 +569,7 @@ def _missing_limits(j, ov: UrdfRobotFile) -> list[str]:
             out.append(f"joint {j.name!r}: position limits (<limit lower= upper=>)")
         if lim is None or lim.velocity is None:
             out.append(f"joint {j.name!r}: velocity limit (<limit velocity=>)")
-    if ov.torque_limit is None and (lim is None or lim.effort is None or lim.effort <= 0):
+    if ov.torque_limit is None and (lim is None or lim.effort is None):
         out.append(f"joint {j.name!r}: effort limit (<limit effort=>)")
     return out
 
@@ -630,15 +630,29 @@ def _joint_limits(j, k: int, ov: UrdfRobotFile, notes: list[str] | None) -> dict
     return {"position_deg": (lo, hi), "velocity": velocity}
 
 
-def _torque_limit(pan, tilt, ov: UrdfRobotFile, path: Path) -> tuple[float, float]:
-    """Per-joint torque limit, N·m: the robot file's, else both joints' URDF effort."""
+#: The torque limit of a head joint whose URDF effort is not positive (``effort="0"``, as
+#: exporters write by default), N·m: no head's, so the plant is not saturated, and a derived
+#: synthesis reads it as a placeholder and works with a multiple of the joint's need
+#: (:func:`tiago_ftc.synthesis.defaults.usable_torque_limits`), as it does with 100 N·m.
+UNKNOWN_EFFORT = 1000.0
+
+
+def _torque_limit(pan, tilt, ov: UrdfRobotFile, notes: list[str] | None) -> tuple[float, float]:
+    """Per-joint torque limit, N·m: the robot file's, else both joints' URDF effort (present:
+    :func:`_check_limits`); a non-positive one is :data:`UNKNOWN_EFFORT`, said in ``notes``."""
     if ov.torque_limit is not None:
         return ov.torque_limit
-    efforts = [None if j.limit is None else j.limit.effort for j in (pan, tilt)]
-    if all(e is not None and e > 0 for e in efforts):
-        return (float(efforts[0]), float(efforts[1]))
-    raise ConfigError(
-        "a head joint has no effort limit; give 'torque_limit' in a robot YAML",
-        file=str(path),
-        key_path="limit.effort",
-    )
+    out = []
+    for j in (pan, tilt):
+        effort = float(j.limit.effort)
+        if effort <= 0.0:
+            if notes is not None:
+                notes.append(
+                    f"joint {j.name!r}: effort limit {effort:g} N·m is not positive, read as a "
+                    f"URDF placeholder; the plant works unsaturated ({UNKNOWN_EFFORT:g} N·m) and a "
+                    "derived synthesis with a multiple of the joint's need (give 'torque_limit' "
+                    "in a robot YAML to set it)"
+                )
+            effort = UNKNOWN_EFFORT
+        out.append(effort)
+    return (out[0], out[1])
