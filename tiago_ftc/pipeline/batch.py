@@ -510,9 +510,10 @@ def simulate_one(
 
     spec = loop_spec(robot, synthesis, scenario, controller, designs)
     if scenario.plant.engine == "mujoco":  # its payload bodies and hands are MuJoCo's
+        from tiago_ftc.pipeline.compile_cache import native
         from tiago_ftc.sim.mujoco_plant import run_on_mujoco
 
-        return run_on_mujoco(spec, scenario, seed=seed, duration=duration)
+        return run_on_mujoco(spec, scenario, seed=seed, duration=duration, compile=native)
     loop = build_loop(spec, backend)
     return simulate(
         loop, scenario, robot=robot, controller=controller.name, seed=seed, duration=duration

@@ -310,6 +310,14 @@ def compile_plant(plant: ca.Function) -> ca.Function:
     return ca.external(plant.name(), str(lib))
 
 
+def native(fn: ca.Function) -> ca.Function:
+    """``fn`` compiled (cached, :func:`compile_plant`), or as it is without a C compiler: the
+    same numbers either way (generated C does the VM's operations in its order)."""
+    from tiago_ftc.sim.codegen import compiler_available
+
+    return compile_plant(fn) if compiler_available() else fn
+
+
 _PLANTS: dict[str, ca.Function] = {}  # this process's loaded plants, by plant key
 
 

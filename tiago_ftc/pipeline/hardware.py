@@ -751,14 +751,6 @@ def _list_run(out: Path, rec, synthesis_key: str) -> None:
 # --- the emulator ------------------------------------------------------------------------
 
 
-def _native(fn):
-    """``fn`` compiled (cached), or as it is without a C compiler."""
-    from tiago_ftc.pipeline.compile_cache import compile_plant
-    from tiago_ftc.sim.codegen import compiler_available
-
-    return compile_plant(fn) if compiler_available() else fn
-
-
 def open_link(link: Path) -> tuple[int, int]:
     """A pseudo-terminal in raw mode with a symlink at ``link`` to its device.
 
@@ -846,7 +838,9 @@ def emulate(
     """
     check_emulated(scenario)
     bus, _ = load_bus(bus_path)
-    physics = HeadPhysics(robot, scenario, compile=_native)
+    from tiago_ftc.pipeline.compile_cache import native
+
+    physics = HeadPhysics(robot, scenario, compile=native)
     em = BusEmulator(bus, physics, faults)
     master, slave = open_link(link)
     stop = stop or threading.Event()

@@ -23,6 +23,7 @@ from tiago_ftc.evaluate.metrics import trace_metrics
 from tiago_ftc.pipeline.compile_cache import (
     compile_plant,
     loop_compilers,
+    native,
     plant_key,
     start_plant_build,
 )
@@ -89,7 +90,9 @@ def run_task(task: RunTask) -> dict:
     if task.scenario.plant.engine == "mujoco":
         from tiago_ftc.sim.mujoco_plant import run_on_mujoco
 
-        res = run_on_mujoco(task.spec, task.scenario, seed=task.seed, duration=task.duration)
+        res = run_on_mujoco(
+            task.spec, task.scenario, seed=task.seed, duration=task.duration, compile=native
+        )
         rec, trace, side = write_run(
             task.out, task.experiment, res, task.resolved, task.trace_format
         )
@@ -260,7 +263,9 @@ def _mujoco_runs(task: ShardTask, scens, cells: dict, traces: dict, timing: dict
     for i, (r, sc) in enumerate(zip(task.runs, scens, strict=True)):
         for c, spec in enumerate(task.specs):
             t0 = time.perf_counter()
-            res = run_on_mujoco(spec, sc, seed=r["noise_seed"], duration=task.duration)
+            res = run_on_mujoco(
+                spec, sc, seed=r["noise_seed"], duration=task.duration, compile=native
+            )
             t1 = time.perf_counter()
             cells[(i, c)] = run_metrics(res) | {"wall_time_s": t1 - t0}
             timing["loop_s"] += res.wall_time_s

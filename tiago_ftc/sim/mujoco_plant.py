@@ -26,6 +26,7 @@ module imports it when a model is built.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import time
 from dataclasses import dataclass, field
@@ -671,7 +672,14 @@ def load_events(data: pd.DataFrame, scenario: ScenarioConfig) -> list[dict]:
     return out
 
 
-def run_on_mujoco(spec, scenario: ScenarioConfig, *, seed: int = 0, duration: float | None = None):
+def run_on_mujoco(
+    spec,
+    scenario: ScenarioConfig,
+    *,
+    seed: int = 0,
+    duration: float | None = None,
+    compile=None,
+):
     """The run of ``spec``'s controller on the MuJoCo head of its plant robot: a
     :class:`~tiago_ftc.sim.run.RunResult` like the compiled loop's, the limits judged on the
     same premises (the TS model's, evaluated on the true state).
@@ -680,6 +688,10 @@ def run_on_mujoco(spec, scenario: ScenarioConfig, *, seed: int = 0, duration: fl
     ----------
     spec : LoopSpec
         The controller and its designs (what the compiled loop is built from).
+    compile : callable, optional
+        ``SX function -> function`` evaluated natively (the pipeline's compile cache) for the
+        controller's step: the same numbers as CasADi's virtual machine, a third faster per
+        run without a load. None: the virtual machine.
     """
     import casadi as ca
 
@@ -691,7 +703,10 @@ def run_on_mujoco(spec, scenario: ScenarioConfig, *, seed: int = 0, duration: fl
 
     t0 = time.perf_counter()
     block = spec_controller_block(spec)
-    ctrl = Controller(controller_function(block))
+    fn = controller_function(block)
+    if compile is not None:
+        fn = dataclasses.replace(fn, step=compile(fn.step))
+    ctrl = Controller(fn)
     build = time.perf_counter() - t0
     robot = spec.plant_robot
     initial = None  # the observer starts where the head does (ClosedLoop.start)
