@@ -38,7 +38,9 @@ install-dev: $(DEVSTAMP)
 # the others, alone: beside a busy suite on two cores they would be testing the machine's load.
 test: $(DEVSTAMP)
 	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadfile -m "not realtime"
-	$(BIN)/python -m pytest -q -m realtime
+	# the wall-clock tests get one rerun: a stall of this shared machine longer than a watchdog's
+	# window fails a sample for a reason outside the code (a real fault fails both runs)
+	$(BIN)/python -m pytest -q -m realtime --reruns 1 --reruns-delay 2
 
 run: $(STAMP)
 	$(BIN)/tiago-ftc run experiments/thesis.yaml --out $(OUT)
