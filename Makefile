@@ -36,10 +36,10 @@ install-dev: $(DEVSTAMP)
 
 # The real-time tests (a servo bus emulated in another process, on the wall clock) run after
 # the others, alone: beside a busy suite on two cores they would be testing the machine's load.
+# A failed one runs once more: a stall of a shared machine longer than a watchdog's window fails
+# a sample for a reason outside the code (a real fault fails both runs).
 test: $(DEVSTAMP)
 	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadfile -m "not realtime"
-	# the wall-clock tests get one rerun: a stall of this shared machine longer than a watchdog's
-	# window fails a sample for a reason outside the code (a real fault fails both runs)
 	$(BIN)/python -m pytest -q -m realtime --reruns 1 --reruns-delay 2
 
 run: $(STAMP)
