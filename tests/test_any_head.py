@@ -674,6 +674,12 @@ def test_the_physical_range_suggested_keeps_the_vertices_away_from_singular():
     assert not corners_ok(lo - 0.01, hi + 0.01, PHYSICAL_MARGIN)
     assert corners_ok(lo - 0.05, hi + 0.05, 1.0)  # the bare edge lies further out
     assert fit["position_deg"][1] == pytest.approx(31.4, abs=0.1)
+    # `model` names the same range, and its JSON carries it
+    path = str(CONFIG_ROOT / "robot" / "heads" / "icub.yaml")
+    res = CliRunner().invoke(app, ["model", "--robot", path])
+    assert "with joint 'neck_yaw' limited to [-31.4, 31.4] deg" in " ".join(res.output.split())
+    js = json.loads(CliRunner().invoke(app, ["model", "--robot", path, "--json"]).stdout)
+    assert js["physical_range"]["position_deg"] == pytest.approx(list(fit["position_deg"]))
     # a head whose vertices are all physical gets no suggestion
     assert (
         physical_tilt_range(HeadDynamics.from_file(CONFIG_ROOT / "robot" / "heads" / "pr2.yaml"))

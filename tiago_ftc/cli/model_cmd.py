@@ -58,10 +58,18 @@ def model(
         console.print(f"G2 at {k} ({v['theta2_deg']:.0f}°) = {v['G2'] + 0.0:.4f} N·m")
     bad = s["nonphysical_rules"]
     if bad:
+        fit = s["physical_range"]
+        hint = (
+            "narrower position limits may help"
+            if fit is None
+            else f"with joint {fit['joint']!r} limited to [{fit['position_deg'][0]:.1f}, "
+            f"{fit['position_deg'][1]:.1f}] deg every vertex is one, with margin (set its "
+            "limits.position_deg in a robot YAML)"
+        )
         console.print(
             f"{len(bad)} of {s['n_rules']} vertices are no mechanical plant (an indefinite "
             "inverse mass matrix where independent premise ranges combine): a common Lyapunov "
-            f"design may be infeasible; narrower position limits may help ({', '.join(bad[:4])}"
+            f"design may be infeasible; {hint} ({', '.join(bad[:4])}"
             + (", …)" if len(bad) > 4 else ")"),
             soft_wrap=True,
         )

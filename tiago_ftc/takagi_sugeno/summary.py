@@ -7,7 +7,12 @@ import numpy as np
 
 from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.takagi_sugeno.descriptor import descriptor_premises, one_step_errors
-from tiago_ftc.takagi_sugeno.model import THESIS_TABLE_3_4, build_ts_model, embedding_error
+from tiago_ftc.takagi_sugeno.model import (
+    THESIS_TABLE_3_4,
+    build_ts_model,
+    embedding_error,
+    physical_tilt_range,
+)
 from tiago_ftc.takagi_sugeno.premises import bound_over_box
 
 __all__ = ["model_summary"]
@@ -59,9 +64,14 @@ def model_summary(dyn: HeadDynamics, ts: float = 0.01, n_samples: int = 2000) ->
     grid = [np.linspace(ch.q_min[j], ch.q_max[j], 13) for j in range(2)]
     g1 = max(abs(float(dyn.gravity([a, b])[0])) for a in grid[0] for b in grid[1])
     M0 = dyn.mass_matrix([0.0, 0.0])
+    fit = physical_tilt_range(dyn) if exact.nonphysical_rules else None
+    if fit is not None:
+        fit["joint"] = dyn.config.joints[1].name
     return {
         "G1_max": g1,
         "nonphysical_rules": exact.nonphysical_rules,
+        # the second joint's range over which every vertex would be one (None: they all are)
+        "physical_range": fit,
         "robot": dyn.config.name,
         "source": dyn.config.source,
         "ts_structure": exact.kind,  # exact: the thesis's structure; general: any 2-DOF head
