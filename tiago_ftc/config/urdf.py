@@ -470,6 +470,7 @@ def load_urdf_robot(
         named.
     """
     path = Path(path)
+    notes = [] if notes is None else notes
     robot = _parse(path)
     pan, tilt = _pick_joints(robot, path, joints)
     ov = overrides or UrdfRobotFile(urdf=UrdfSource(path=str(path)))
@@ -598,7 +599,7 @@ RANGE_CROSSING_TIME = 1.0
 CONTINUOUS_RANGE_DEG = (-180.0, 180.0)
 
 
-def _joint_limits(j, k: int, ov: UrdfRobotFile, notes: list[str] | None) -> dict:
+def _joint_limits(j, k: int, ov: UrdfRobotFile, notes: list[str]) -> dict:
     """Position (deg) and velocity (rad/s) limits of head joint ``k``: the robot file's, else
     the URDF's (:func:`_check_limits` has made sure they are there). A continuous joint works
     over :data:`CONTINUOUS_RANGE_DEG`; a placeholder velocity limit (:data:`PLACEHOLDER_VELOCITY`)
@@ -607,7 +608,6 @@ def _joint_limits(j, k: int, ov: UrdfRobotFile, notes: list[str] | None) -> dict
     if ov.limits is not None:
         return ov.limits[k].model_dump()
     lim = j.limit
-    notes = [] if notes is None else notes
     if j.type == "continuous":
         lo, hi = CONTINUOUS_RANGE_DEG
         notes.append(
@@ -637,7 +637,7 @@ def _joint_limits(j, k: int, ov: UrdfRobotFile, notes: list[str] | None) -> dict
 UNKNOWN_EFFORT = 1000.0
 
 
-def _torque_limit(pan, tilt, ov: UrdfRobotFile, notes: list[str] | None) -> tuple[float, float]:
+def _torque_limit(pan, tilt, ov: UrdfRobotFile, notes: list[str]) -> tuple[float, float]:
     """Per-joint torque limit, N·m: the robot file's, else both joints' URDF effort (present:
     :func:`_check_limits`); a non-positive one is :data:`UNKNOWN_EFFORT`, said in ``notes``."""
     if ov.torque_limit is not None:
@@ -646,13 +646,12 @@ def _torque_limit(pan, tilt, ov: UrdfRobotFile, notes: list[str] | None) -> tupl
     for j in (pan, tilt):
         effort = float(j.limit.effort)
         if effort <= 0.0:
-            if notes is not None:
-                notes.append(
-                    f"joint {j.name!r}: effort limit {effort:g} N·m is not positive, read as a "
-                    f"URDF placeholder; the plant works unsaturated ({UNKNOWN_EFFORT:g} N·m) and a "
-                    "derived synthesis with a multiple of the joint's need (give 'torque_limit' "
-                    "in a robot YAML to set it)"
-                )
+            notes.append(
+                f"joint {j.name!r}: effort limit {effort:g} N·m is not positive, read as a URDF "
+                f"placeholder; the plant works unsaturated ({UNKNOWN_EFFORT:g} N·m) and a "
+                "derived synthesis with a multiple of the joint's need (give 'torque_limit' in a "
+                "robot YAML to set it)"
+            )
             effort = UNKNOWN_EFFORT
         out.append(effort)
     return (out[0], out[1])

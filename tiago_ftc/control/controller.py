@@ -41,6 +41,7 @@ __all__ = [
     "Controller",
     "ExportedController",
     "STEP_NAME",
+    "measured_state",
 ]
 
 #: Name of the generated step function (and its C symbol prefix).
@@ -64,6 +65,12 @@ def join(values: dict[str, ca.SX], parts: tuple[tuple[str, int], ...]) -> ca.SX:
         if values[name].shape[0] != n:
             raise ValueError(f"part {name!r} has {values[name].shape[0]} entries, expected {n}")
     return ca.vertcat(*[values[name] for name, _ in parts])
+
+
+def measured_state(q, qd=(0.0, 0.0)) -> np.ndarray:
+    """The plant state ``[θ̇1, θ̇2, θ1, θ2]`` an observer can start from, given the head's pose
+    ``q`` (rad) and velocities ``qd`` (rad/s): θ̇1 is not measured, so it is taken as 0."""
+    return np.array([0.0, float(qd[1]), float(q[0]), float(q[1])])
 
 
 @dataclass(frozen=True)
@@ -385,11 +392,12 @@ class Controller:
     def _state_now(self) -> np.ndarray:
         return self._s
 
-    def reset_at(self, q: np.ndarray) -> None:
-        """:meth:`reset`, the observer started at the head at rest at ``q`` (rad, (2,)): a
-        head that is not at 0 is not kicked by an observer that believes it is."""
+    def reset_at(self, q: np.ndarray, qd=(0.0, 0.0)) -> None:
+        """:meth:`reset`, the observer started at the head at ``q`` (rad, (2,)) moving at
+        ``qd`` (rad/s; :func:`measured_state`): a head that is not at 0 is not kicked by an
+        observer that believes it is."""
         initial = self._fn.initial
-        self.reset(None if initial is None else initial(np.array([0.0, 0.0, *q], float)))
+        self.reset(None if initial is None else initial(measured_state(q, qd)))
 
     def reset(self, state: np.ndarray | None = None) -> None:
         """Observer, filter, integral and estimator states to zero, or to ``state``
@@ -474,7 +482,7 @@ class ExportedController(Controller):
     def _state_now(self) -> np.ndarray:
         return self._s_view  # the library's buffer (state parts: export.json's state_layout)
 
-    def reset_at(self, q: np.ndarray) -> None:
+    def reset_at(self, q: np.ndarray, qd=(0.0, 0.0)) -> None:
         """:meth:`reset`: the C library has its reset state only (docs/deploy.md)."""
         self.reset()
 

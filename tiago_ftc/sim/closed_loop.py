@@ -19,7 +19,7 @@ import numpy as np
 from tiago_ftc.config.controller import ControllerConfig
 from tiago_ftc.config.models import RobotConfig
 from tiago_ftc.config.scenario import HardwareConfig
-from tiago_ftc.control.controller import ControllerBlock, controller_block
+from tiago_ftc.control.controller import ControllerBlock, controller_block, measured_state
 from tiago_ftc.control.factory import ControllerBlocks
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.io import canonical_json
@@ -230,7 +230,7 @@ class ClosedLoop:
         encoder at the start pose and no torque in the delay line."""
         q0, qd0 = np.asarray(q0, float), np.asarray(qd0, float)
         measured = measured or self.observer_init == "measured"
-        x_meas = np.array([0.0, qd0[1], q0[0], q0[1]]) if measured else None
+        x_meas = measured_state(q0, qd0) if measured else None
         p = self.parts
         return np.concatenate(
             [

@@ -695,7 +695,7 @@ def run_on_mujoco(
     """
     import casadi as ca
 
-    from tiago_ftc.control.controller import Controller, controller_function
+    from tiago_ftc.control.controller import Controller, controller_function, measured_state
     from tiago_ftc.control.factory import scheduler_of
     from tiago_ftc.sim.closed_loop import spec_controller_block
     from tiago_ftc.sim.limits import run_limits
@@ -712,7 +712,7 @@ def run_on_mujoco(
     initial = None  # the observer starts where the head does (ClosedLoop.start)
     if starts_at_fit_centre(scenario, robot):
         q0 = initial_position(scenario, robot)
-        initial = block.initial(np.array([0.0, scenario.initial_velocity[1], *q0]))
+        initial = block.initial(measured_state(q0, scenario.initial_velocity))
     data, wall = simulate_mujoco(
         robot=robot, controller=ctrl, scenario=scenario, ts=spec.ts_model.ts, duration=duration,
         seed=seed, initial_state=initial,
