@@ -3,6 +3,12 @@ beside a plain SciPy ``solve_ivp`` loop of the same plant in the same process.
 
 Run with ``make bench``. Targets: a 60 s ``complete-pio`` run ≤ 50 ms of
 simulation wall time (≤ 8 µs per step) after compilation and ≥ 30× faster than solve_ivp.
+
+Then the same controller on the MuJoCo plant (``plant: {engine: mujoco}``; MuJoCo's RK4 at
+1 ms, the controller's step as generated C): the loop's wall time of a 60 s run without a
+load, with the point force (stepped in Python every 1 ms while it acts) and with payload
+bodies, beside MuJoCo's own 60,000 RK4 steps without a controller. Target: the run without a
+load ≤ 1 s.
 """
 
 from __future__ import annotations
@@ -21,11 +27,12 @@ from tiago_ftc.config.loader import default_config_path, load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.names import load_controller, load_scenario
 from tiago_ftc.model.dynamics import HeadDynamics
-from tiago_ftc.pipeline.compile_cache import loop_compilers
+from tiago_ftc.pipeline.compile_cache import loop_compilers, native
 from tiago_ftc.pipeline.synthesis_store import ensure_synthesis
 from tiago_ftc.sim.closed_loop import build_closed_loop
 from tiago_ftc.sim.layout import LoopLayout
-from tiago_ftc.sim.run import initial_position, loop_spec, scenario_inputs
+from tiago_ftc.sim.run import loop_spec, scenario_inputs
+from tiago_ftc.sim.scenario import initial_position
 
 REPEATS = 5
 
@@ -105,7 +112,7 @@ def main() -> None:
         n = len(t)
         loop.prepare(n)
         build = time.perf_counter() - tb
-        x0 = loop.x0(initial_position(sc), (0.0, 0.0))
+        x0 = loop.x0(initial_position(sc, robot), (0.0, 0.0))
         times = []
         for _ in range(REPEATS):
             t0 = time.perf_counter()
@@ -146,6 +153,49 @@ def main() -> None:
         f"{1 / (per_step_ivp * n):.2f}",
         "1",
     )
+    Console(width=220).print(tab)
+    mujoco_table(robot, syn, designs)
+
+
+def mujoco_table(robot, syn, designs) -> None:
+    """The 60 s complete-pio runs on the MuJoCo plant (module docstring), best of REPEATS."""
+    try:
+        import mujoco
+    except ImportError:
+        Console().print("MuJoCo plant: skipped (the mujoco extra is not installed)")
+        return
+    from tiago_ftc.sim.mujoco_plant import build_head, run_on_mujoco
+
+    ctrl = load_controller("complete-pio")
+    tab = Table(title=f"complete-pio on the MuJoCo plant, 60 s runs, best of {REPEATS}")
+    for c in ("scenario", "what MuJoCo steps", "loop [s]", "µs/sample", "MSE θ1 / θ2 [deg²]"):
+        tab.add_column(escape(c))
+    head = build_head(robot, load_scenario("no-fault"))
+    times = []
+    for _ in range(REPEATS):
+        mujoco.mj_resetData(head.model, head.data)
+        t0 = time.perf_counter()
+        mujoco.mj_step(head.model, head.data, nstep=60_000)
+        times.append(time.perf_counter() - t0)
+    tab.add_row("—", "60,000 RK4 steps, no controller", f"{min(times):.3f}", "—", "—")
+    for name, what in (
+        ("no-fault", "the head, no load"),
+        ("mass-on-top", "point force, stepped per ms in Python"),
+        ("mass-on-top-body", "a welded box (a free body and its welds)"),
+    ):
+        sc = load_scenario(name)
+        sc = sc.model_copy(update={"plant": sc.plant.model_copy(update={"engine": "mujoco"})})
+        spec = loop_spec(robot, syn, sc, ctrl, designs)
+        walls, res = [], None
+        for _ in range(REPEATS):
+            res = run_on_mujoco(spec, sc, duration=60.0, compile=native)
+            walls.append(res.wall_time_s)
+        mse = res.mse_deg2()
+        n = len(res.data)
+        tab.add_row(
+            name, what, f"{min(walls):.3f}", f"{min(walls) / n * 1e6:.0f}",
+            f"{mse[0]:.3g} / {mse[1]:.3g}",
+        )  # fmt: skip
     Console(width=220).print(tab)
 
 

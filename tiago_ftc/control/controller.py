@@ -304,7 +304,10 @@ class BufferedFunction:
 
     def __call__(self, *args) -> list[np.ndarray]:
         for a, v in zip(self._args, args, strict=True):
-            a[:] = np.ravel(v)
+            try:  # a flat argument is copied as it is: this runs at every sample
+                a[:] = v
+            except ValueError:  # a column: flattened (the caller flattens a matrix column-major)
+                a[:] = np.ravel(v)
         self._eval()
         return self._res
 
