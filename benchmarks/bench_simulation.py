@@ -180,7 +180,8 @@ def mujoco_table(robot, syn, designs) -> None:
     tab.add_row("—", "60,000 RK4 steps, no controller", f"{min(times):.3f}", "—", "—")
     for name, what in (
         ("no-fault", "the head, no load"),
-        ("mass-on-top", "point force, stepped per ms in Python"),
+        ("mass-on-top", "point force: a constant one in C, its edges per ms in Python"),
+        ("leaning-person", "a time-varying point force, per ms in Python"),
         ("mass-on-top-body", "a welded box (a free body and its welds)"),
     ):
         sc = load_scenario(name)

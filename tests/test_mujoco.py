@@ -69,6 +69,36 @@ def test_without_a_load_mujoco_is_the_compiled_plant(designs, robot_cfg, synth_c
     assert np.abs(data.dtheta1 - compiled.dtheta1).max() < 1e-5
 
 
+@pytest.mark.parametrize("point", ["com", (0.098, 0.03, 0.05)], ids=["at-com", "off-com"])
+def test_a_point_force_on_mujoco_is_the_compiled_plant_s(designs, robot_cfg, synth_cfg, point):
+    """A constant point force from the start, down and sideways (it loads both joints), at the
+    tilt link's COM or off it: MuJoCo applies it on a massless body at the fault point through
+    each RK4 stage's Jacobian, as the compiled plant applies Jᵀ(q)F, so with both at 1 ms
+    steps the runs agree to rounding; a raised-cosine rise held at each step's midpoint stays
+    within 1e-5 rad of the compiled plant's stage-time force."""
+    robot = robot_cfg.model_copy(
+        update={"fault_point": robot_cfg.fault_point.model_copy(update={"point": point})}
+    )
+    ctrl = load_controller("complete-pio")
+    ref = load_scenario("no-fault").model_dump()["reference"] | {"fit_to_limits": 0.8}
+    c = Controller.from_synthesis(ctrl, robot=robot, designs=designs, psi=synth_cfg.psi_value)
+    for rise, tol in ((0.0, 1e-12), (1.0, 1e-5)):
+        fault = {
+            "magnitude": {"kind": "trapezoid", "mass": 0.5, "t_on": 2.0 * rise, "rise": rise},
+            "orientation": {"phi_deg": 30.0},
+        }
+        scen = _scenario("no-fault", reference=ref, fault=fault, duration=10.0, substeps=10)
+        compiled = simulate_one(
+            robot=robot, synthesis=synth_cfg, scenario=scen, controller=ctrl, designs=designs
+        ).data
+        data, _ = simulate_mujoco(robot=robot, controller=c, scenario=scen, ts=synth_cfg.ts)
+        assert np.abs(compiled.f1).max() > 0.05 and np.abs(compiled.f2).max() > 0.05
+        for col in ("theta1", "theta2"):
+            assert np.abs(data[col] - compiled[col]).max() < tol, (rise, col)
+        for col in ("f1", "f2"):  # the true fault torque, Jᵀ(q)F at each sample
+            assert np.abs(data[col] - compiled[col]).max() < max(100 * tol, 1e-8), (rise, col)
+
+
 def test_a_welded_payload_exerts_its_weight_on_a_still_head(designs, robot_cfg, synth_cfg):
     """A 0.5 kg box welded at COG2 on a head held at a pose: once still, the torque the load
     exerts on the tilt joint (MuJoCo's weld constraint forces on the head's DOFs) is its weight

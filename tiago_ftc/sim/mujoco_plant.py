@@ -9,8 +9,10 @@ contacts, no armature, damping or friction, gravity is the robot's. MuJoCo integ
 at 1 ms; the controller steps every Ts with its torque held in between (docs/simulation.md,
 "MuJoCo plant").
 
-A point-force fault (``fault.magnitude``) is applied at the robot's fault point as MuJoCo's
-``mj_applyFT`` at every 1 ms step. A payload (``fault.payloads``) is a free body welded to the
+A point-force fault (``fault.magnitude``) acts on a massless body fixed on the fault link at
+the robot's fault point (``xfrc_applied`` at its COM), so MuJoCo maps it through each RK4
+stage's Jacobian as the compiled plant maps its Jᵀ(q)F; each 1 ms step holds the force of its
+midpoint. A payload (``fault.payloads``) is a free body welded to the
 world far from the head until its ``t_on``; then it is put at its pose on the fault link with
 the link's velocity and welded to it (``attach: weld``), or set on a support plate fixed to the
 link under it (``attach: rest``: held by contact and Coulomb friction, so it slides and falls
@@ -79,6 +81,8 @@ class MujocoHead:
         The head joints' DOF (and qpos) addresses.
     fault_body : int
         Body the fault point and the payloads are on.
+    force_body : int
+        The massless body at the fault point, fixed on the fault link (the point force's).
     payloads : list of dict
         Per payload: its body, free joint's qpos/qvel addresses, its park and link welds.
     is_weld, is_rest_geom, weld_row, contact_row : bool ndarray
@@ -92,6 +96,7 @@ class MujocoHead:
     head_dofs: np.ndarray
     fault_body: int
     payloads: list
+    force_body: int = 0
     is_weld: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
     is_rest_geom: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
     weld_row: np.ndarray = field(default_factory=lambda: np.zeros(1, bool))
@@ -125,6 +130,11 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
     spec.option.gravity = ch.gravity
     names = _add_chain(spec, ch, robot)
     fault_link = names[ch.fault_link]
+    # the point force's body: massless, fixed on the fault link at the fault point, so that the
+    # force applied at its COM (xfrc_applied) acts at that point in every RK4 stage
+    spec.body(fault_link).add_body(
+        name="fault_point", pos=ch.fault_point, ipos=[0.0, 0.0, 0.0], explicitinertial=True
+    )
     loads: list[dict] = []
     n_eq = 0  # the equalities so far: a park weld per payload, and a welded one's weld
     for k, p in enumerate(scenario.fault.payloads if scenario is not None else []):
@@ -146,8 +156,9 @@ def build_head(robot: RobotConfig, scenario: ScenarioConfig | None = None) -> Mu
         ld |= {"id": b, "qpos": model.jnt_qposadr[jnt], "qvel": model.jnt_dofadr[jnt]}
         ld["geom"] = model.geom(f"{ld['body']}_geom").id
     return MujocoHead(
-        model, data, dofs, model.body(fault_link).id, loads, **_constraint_tables(model, loads)
-    )
+        model, data, dofs, model.body(fault_link).id, loads, model.body("fault_point").id,
+        **_constraint_tables(model, loads),
+    )  # fmt: skip
 
 
 def _add_chain(spec, ch: Chain, robot: RobotConfig) -> list[str]:
@@ -371,8 +382,11 @@ def _load_torque(head: MujocoHead) -> np.ndarray:
 @dataclass
 class _Schedule:
     """What a run's samples and MuJoCo steps are fed, computed before the loop: sample times,
-    the reference (``refs``: the controller's, per sample), the point force per 1 ms step, the
-    measurement noise per sample and the payloads' events ``(time, 0 on / 1 off, payload)``."""
+    the reference (``refs``: the controller's, per sample), the point force at each 1 ms step's
+    start (``mag``, ``phi``, ``F``: the true fault torque's) and the force a step holds
+    (``F_step``: its value half a step later, at the step's midpoint, which integrates a
+    changing force to second order), the measurement noise per sample and the payloads'
+    events ``(time, 0 on / 1 off, payload)``."""
 
     t: np.ndarray
     th_des: np.ndarray
@@ -381,6 +395,7 @@ class _Schedule:
     mag: np.ndarray
     phi: np.ndarray
     F: np.ndarray
+    F_step: np.ndarray
     noise: np.ndarray
     events: list[tuple[float, int, int]]
 
@@ -393,9 +408,15 @@ def _schedule(
     t = np.arange(n) * ts
     th_des, dth_des = reference(scenario, t, robot)
     t_fine = np.arange(n * n_sub) * MUJOCO_DT
-    mag = fault_magnitude(scenario.fault.magnitude, t_fine, float(np.linalg.norm(ch.gravity)))
-    phi = fault_angle(scenario.fault, t_fine)
-    F = np.array(force_vector(mag, phi, ch.fault_axis)).T  # (n·n_sub, 3), base = world frame
+    g0 = float(np.linalg.norm(ch.gravity))
+
+    def force(times):  # (len(times), 3), base = world frame
+        mag = fault_magnitude(scenario.fault.magnitude, times, g0)
+        phi = fault_angle(scenario.fault, times)
+        return mag, phi, np.array(force_vector(mag, phi, ch.fault_axis)).T
+
+    mag, phi, F = force(t_fine)
+    F_step = force(t_fine + MUJOCO_DT / 2)[2]
     rng = np.random.default_rng(scenario.noise.seed if scenario.noise.seed is not None else seed)
     noise = rng.standard_normal((n, 3)) * np.asarray(scenario.noise.sigma)
     loads = scenario.fault.payloads
@@ -404,7 +425,7 @@ def _schedule(
         + [(p.t_off, 1, k) for k, p in enumerate(loads) if p.t_off is not None]
     )
     refs = np.hstack([th_des, dth_des])
-    return _Schedule(t, th_des, dth_des, refs, mag, phi, F, noise, events)
+    return _Schedule(t, th_des, dth_des, refs, mag, phi, F, F_step, noise, events)
 
 
 class _Hands:
@@ -580,9 +601,9 @@ def simulate_mujoco(
     qfrc, J = np.zeros(m.nv), np.zeros((3, m.nv))
     ev = 0
     # computed once, not per sample: which samples apply forces step by step
-    forced = (sched.mag.reshape(n, n_sub) != 0).any(axis=1) | hands.pushing.reshape(n, n_sub).any(
-        axis=1
-    )
+    F3 = sched.F_step.reshape(n, n_sub, 3)
+    forced = (F3 != 0).any(axis=(1, 2)) | hands.pushing.reshape(n, n_sub).any(axis=1)
+    steady = np.all(F3 == F3[:, :1], axis=(1, 2)) & (not hands.hands)
     y, no_load = np.zeros(3), np.zeros(2)
     t0 = time.perf_counter()
     for k in range(n):
@@ -603,7 +624,7 @@ def simulate_mujoco(
         tau, f_hat = step(y, sched.refs[k])
         d.ctrl[:2] = tau
         if forced[k]:
-            f_true = _forced_steps(head, ch, sched, hands, log, k, n_sub, qfrc, J)
+            f_true = _forced_steps(head, sched, hands, log, k, n_sub, qfrc, J, steady[k])
         else:  # no point force and no hand pressing: the steps in C
             d.qfrc_applied[:] = 0.0
             if head.payloads:  # their torque is read after the sample's first step
@@ -626,25 +647,28 @@ def simulate_mujoco(
 
 
 def _forced_steps(
-    head: MujocoHead, ch: Chain, sched: _Schedule, hands: _Hands, log: _Log, k: int, n_sub: int,
-    qfrc: np.ndarray, J: np.ndarray,
+    head: MujocoHead, sched: _Schedule, hands: _Hands, log: _Log, k: int, n_sub: int,
+    qfrc: np.ndarray, J: np.ndarray, steady: bool,
 ) -> np.ndarray:  # fmt: skip
-    """Sample ``k``'s MuJoCo steps with the point force and the hands applied at each (in
-    Python: they change every 1 ms); returns the true fault torque at the sample's start."""
+    """Sample ``k``'s MuJoCo steps with the point force and the hands applied; returns the true
+    fault torque at the sample's start.
+
+    The point force acts on the massless fault-point body (``xfrc_applied`` at its COM, the
+    fault point), so MuJoCo maps it through each RK4 stage's Jacobian, as the compiled plant
+    does with Jᵀ(q)F. It is set per 1 ms step from the schedule (``F_step``); ``steady`` (one
+    force over the sample, no hand) runs the sample's steps as one call in C.
+    """
     mujoco = _mujoco()
-    m, d, body = head.model, head.data, head.fault_body
+    m, d, body = head.model, head.data, head.force_body
     f_true = np.zeros(2)
-    for s in range(n_sub):
+    s = 0
+    while s < n_sub:
         i = k * n_sub + s
         d.qfrc_applied[:] = 0.0
-        if sched.mag[i] != 0.0:
-            point = d.xpos[body] + d.xmat[body].reshape(3, 3) @ ch.fault_point
-            qfrc[:] = 0.0
-            mujoco.mj_applyFT(m, d, sched.F[i], np.zeros(3), point, body, qfrc)
-            d.qfrc_applied[:] += qfrc
-            if s == 0:
-                mujoco.mj_jac(m, d, J, None, point, body)
-                f_true += J[:, head.head_dofs].T @ sched.F[i]
+        d.xfrc_applied[body, :3] = sched.F_step[i]
+        if s == 0 and sched.mag[i] != 0.0:
+            mujoco.mj_jac(m, d, J, None, d.xpos[body], body)
+            f_true += J[:, head.head_dofs].T @ sched.F[i]
         if hands.hands:
             pose = sched.th_des[k] + sched.dth_des[k] * (s * MUJOCO_DT)
             pressed = hands.press(i, pose, sched.dth_des[k], qfrc, J)
@@ -652,9 +676,13 @@ def _forced_steps(
                 for j, (force, torque) in enumerate(pressed):
                     log.push[k, j] = force
                     f_true += torque
-        mujoco.mj_step(m, d)
+        # the sample's steps at once when nothing changes (its first alone with payloads)
+        run = n_sub - s if steady and not (head.payloads and s == 0) else 1
+        mujoco.mj_step(m, d, nstep=run)
         if s == 0:
             f_true += _load_torque(head)
+        s += run
+    d.xfrc_applied[body] = 0.0
     return f_true
 
 
