@@ -31,6 +31,11 @@ from tiago_ftc.synthesis.regions import INFEASIBLE, NUMERICAL, VERIFIED, bisect_
 from tiago_ftc.synthesis.stage import resolve_variants, synthesize
 from tiago_ftc.takagi_sugeno.augment import augment_pdc
 
+def cfg_variant(name: str):
+    """A variant of the thesis synthesis, by name."""
+    return load_config(default_config_path("synthesis", "thesis"), SynthesisConfig).variants[name]
+
+
 HEADS = sorted(p.stem for p in (CONFIG_ROOT / "robot" / "heads").glob("*.yaml"))
 
 
@@ -156,6 +161,55 @@ def test_auto_disk_widens_a_too_small_observer_disk(robot_cfg, synth_cfg):
     assert d.region.r == rec["chosen"] and np.abs(d.poles - 0.4).max() < rec["chosen"]
     tighter = [s for s in rec["steps"] if s["value"] < rec["chosen"]]
     assert max(tighter, key=lambda s: s["value"])["verdict"] == "infeasible"
+
+
+def test_searches_in_worker_processes_give_the_serial_designs(robot_cfg, tight_auto):
+    """The strip searches (one per closed-loop model) and the observers' disk search run in
+    the pool's workers before the variants' designs: the same regions and the same bits as
+    everything solved in this process."""
+    from tiago_ftc.pipeline.workers import parallel_units
+
+    cfg = tight_auto.model_copy(
+        update={
+            "variants": tight_auto.variants | {"no-integral": cfg_variant("no-integral")},
+            "pio": tight_auto.pio.model_copy(
+                update={"region": AutoDisk(sigma=0.4, r_min=0.1, tol=0.02)}
+            ),
+        }
+    )
+    names = ["stable", "weighted-bryson", "no-integral"]
+    serial = synthesize(robot_cfg, cfg, names, observers=True)
+    pooled = synthesize(
+        robot_cfg, cfg, names, observers=True, map_units=parallel_units(robot_cfg, cfg, 2)
+    )
+    assert serial.regions == pooled.regions
+    assert serial.regions["no-integral"] != serial.regions["stable"]  # two models, two searches
+    assert list(serial.controllers) == list(pooled.controllers) == names
+    for name in names:
+        a, b = serial.controllers[name], pooled.controllers[name]
+        assert np.array_equal(a.K, b.K) and np.array_equal(a.Y, b.Y), name
+    for name, d in serial.observers.items():
+        e = pooled.observers[name]
+        assert np.array_equal(d.P, e.P) and np.array_equal(d.L, e.L), name
+
+
+def test_a_disk_search_that_finds_nothing_names_the_failing_group(robot_cfg, synth_cfg):
+    """The search's probes take the certificate's verdict only; when not even the loosest disk
+    verifies, its certificate is localised: the refusal names the disk group."""
+    cfg = synth_cfg.model_copy(
+        update={
+            "variants": {},
+            "pio": synth_cfg.pio.model_copy(
+                update={"region": AutoDisk(sigma=0.4, r_min=0.05, r_max=0.1, tol=0.02)}
+            ),
+        }
+    )
+    res = synthesize(robot_cfg, cfg, [], observers=True, keep_verified=True)
+    exc = res.failures["pio"]
+    assert exc.group == "disk" and "region: auto" in str(exc)
+    assert {s["verdict"] for s in res.regions.get("pio", {"steps": []})["steps"]} <= {
+        "infeasible"
+    }
 
 
 def test_region_settings_parse_and_refuse():

@@ -72,6 +72,8 @@ SOLVER_DEFAULTS: dict[str, dict[str, float | int | bool]] = {"CLARABEL": {"max_t
 #: such in the message; anything else that is not optimal is a numerical failure and is never
 #: reported as infeasibility.
 _CERTIFIED_INFEASIBLE = {"infeasible", "infeasible_inaccurate"}
+#: The group an infeasibility certificate names when it was not localised (a search's probe).
+UNLOCALISED = "unlocalised"
 
 
 def sym(X):
@@ -405,11 +407,18 @@ class LMIProblem:
         """Whether the solver's status is a certificate of infeasibility."""
         return info.status in _CERTIFIED_INFEASIBLE
 
-    def raise_failure(self, opts: SolverOptions, infos: list[SolveInfo]) -> None:
-        """Raise the right error after failed attempts: certified infeasible or numerical."""
+    def raise_failure(
+        self, opts: SolverOptions, infos: list[SolveInfo], diagnose: bool = True
+    ) -> None:
+        """Raise the right error after failed attempts: certified infeasible or numerical.
+
+        ``diagnose``: localise a certificate to its constraint group (:meth:`diagnose`, more
+        solves); a region search's probe only needs the verdict, and names the group
+        "unlocalised".
+        """
         said = ", ".join(f"'{i.status}'" for i in infos)
         if any(self.certified_infeasible(i) for i in infos):
-            group = self.diagnose(opts, opts.eps)
+            group = self.diagnose(opts, opts.eps) if diagnose else UNLOCALISED
             raise InfeasibleError(
                 f"certified infeasible by {opts.name} (statuses {said})",
                 group=group,
@@ -429,7 +438,12 @@ class LMIProblem:
             suggestion=f"try {', '.join(levers)}; the problem has not been shown infeasible",
         )
 
-    def solve_checked(self, opts: SolverOptions, check: Callable[[dict], tuple[Any, Verification]]):
+    def solve_checked(
+        self,
+        opts: SolverOptions,
+        check: Callable[[dict], tuple[Any, Verification]],
+        diagnose: bool = True,
+    ):
         """Solve and check in NumPy; while the check fails, solve again with a stricter margin.
 
         ``check(values) -> (result, Verification)`` recovers what the caller uses (gains) and
@@ -457,7 +471,7 @@ class LMIProblem:
         if ver is not None:
             return result, info, ver
         log.raise_if_refused(self.name, hint=self.hint)
-        self.raise_failure(opts, log.infos)
+        self.raise_failure(opts, log.infos, diagnose)
         raise AssertionError("unreachable")  # raise_failure always raises
 
     def solve(self, opts: SolverOptions) -> tuple[dict[str, np.ndarray], SolveInfo]:

@@ -10,6 +10,7 @@ For the RUIO the thesis's BMI becomes linear with U = P E and Y_i = P K_i, since
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,6 +31,9 @@ __all__ = [
     "PIODesign",
     "synthesize_ruio",
     "synthesize_pio",
+    "pio_designer",
+    "ruio_designer",
+    "disk_search",
     "ruio_existence",
     "project_decoupling",
     "DECOUPLING_TOL",
@@ -221,6 +225,23 @@ def synthesize_ruio(
     InfeasibleError
     NumericalError
     """
+    designer = ruio_designer(Ad, Bd, C, R_bar, R_rules, rule_names, fault_direction, region)
+    return designer(region, solver)
+
+
+def ruio_designer(
+    Ad: np.ndarray,
+    Bd: np.ndarray,
+    C: np.ndarray,
+    R_bar: np.ndarray,
+    R_rules: np.ndarray,
+    rule_names: list[str],
+    fault_direction: str,
+    disk,
+) -> Callable[..., RUIODesign]:
+    """``design(region, solver, diagnose=True)``: :func:`synthesize_ruio`'s problem, posed once
+    on ``disk`` (a :class:`DiskRegion`, or :func:`disk_search`'s disk whose radius is a cvxpy
+    Parameter) and solved, then verified on ``region``'s numbers, at each call."""
     exact = fault_direction != "rule-dependent"
     n_r, n, _ = Ad.shape
     p = C.shape[0]
@@ -232,58 +253,70 @@ def synthesize_ruio(
     def PN(v, i):
         return v["P"] @ Ad[i] + v["U"] @ C @ Ad[i] - v[f"Y{i}"] @ C
 
-    lmis = [LMI("positivity", "P>=I", lambda v, bm: v["P"] - np.eye(n))]
-    for i, rn in enumerate(rule_names):
-        lmis.append(
-            LMI("disk", f"disk[{rn}]", lambda v, bm, i=i: _disk_block(v["P"], PN(v, i), region, bm))
-        )
+    def lmis_on(region) -> list[LMI]:
+        lmis = [LMI("positivity", "P>=I", lambda v, bm: v["P"] - np.eye(n))]
+        for i, rn in enumerate(rule_names):
+            lmis.append(
+                LMI(
+                    "disk",
+                    f"disk[{rn}]",
+                    lambda v, bm, i=i: _disk_block(v["P"], PN(v, i), region, bm),
+                )
+            )
+        return lmis
+
     equalities = []
     objective = cp.trace(P) / n
     if exact:
         equalities.append(("decoupling", P @ R_bar + U @ C @ R_bar == 0))
     else:
         objective = sum(cp.norm(P @ Ri + U @ C @ Ri) for Ri in R_rules) + 1e-6 * objective
-    remedies = {"disk": disk_remedy("ruio", region)}
-    problem = LMIProblem(
-        f"ruio-{fault_direction}", variables, lmis, objective, equalities, remedies=remedies
-    )
+    problem = LMIProblem(f"ruio-{fault_direction}", variables, lmis_on(disk), objective, equalities)
     Rs = [R_bar] if exact else list(R_rules)
 
-    def recover(values):
-        """The observer's matrices from a solution, and the LMIs verified on them."""
-        Pv = values["P"]
-        Pinv = np.linalg.inv(Pv)
-        E = Pinv @ values["U"]
-        if exact:
-            E = project_decoupling(E, C, R_bar)
-        K = np.array([Pinv @ values[f"Y{i}"] for i in range(n_r)])
-        T = np.eye(n) + E @ C
-        residual = max(float(np.linalg.norm(T @ Ri)) for Ri in Rs)
-        used = {"P": Pv, "U": Pv @ E} | {f"Y{i}": Pv @ K[i] for i in range(n_r)}
-        extra = {"decoupling": DECOUPLING_TOL - residual} if exact else None
-        return (Pv, E, K, T, residual), verify_lmis(lmis, used, solver.eps, extra)
+    def design(region: DiskRegion, solver: SolverOptions, diagnose: bool = True) -> RUIODesign:
+        lmis = lmis_on(region)
+        problem.remedies["disk"] = disk_remedy("ruio", region)
 
-    (Pv, E, K, T, residual), info, ver = problem.solve_checked(solver, recover)
-    N = np.array([T @ Ad[i] - K[i] @ C for i in range(n_r)])
-    G = np.array([T @ Bd[i] for i in range(n_r)])
-    L = np.array([K[i] - N[i] @ E for i in range(n_r)])
-    poles = np.array([np.linalg.eigvals(Ni) for Ni in N])
-    return RUIODesign(
-        E=E,
-        T=T,
-        K=K,
-        N=N,
-        G=G,
-        L=L,
-        P=Pv,
-        R=R_bar if exact else R_rules,
-        fault_direction=fault_direction,
-        decoupling_residual=residual,
-        poles=poles,
-        region=region,
-        info=info,
-        verification=ver,
-    )
+        def recover(values):
+            """The observer's matrices from a solution, and the LMIs verified on them."""
+            Pv = values["P"]
+            Pinv = np.linalg.inv(Pv)
+            E = Pinv @ values["U"]
+            if exact:
+                E = project_decoupling(E, C, R_bar)
+            K = np.array([Pinv @ values[f"Y{i}"] for i in range(n_r)])
+            T = np.eye(n) + E @ C
+            residual = max(float(np.linalg.norm(T @ Ri)) for Ri in Rs)
+            used = {"P": Pv, "U": Pv @ E} | {f"Y{i}": Pv @ K[i] for i in range(n_r)}
+            extra = {"decoupling": DECOUPLING_TOL - residual} if exact else None
+            return (Pv, E, K, T, residual), verify_lmis(lmis, used, solver.eps, extra)
+
+        (Pv, E, K, T, residual), info, ver = problem.solve_checked(
+            solver, recover, diagnose=diagnose
+        )
+        N = np.array([T @ Ad[i] - K[i] @ C for i in range(n_r)])
+        G = np.array([T @ Bd[i] for i in range(n_r)])
+        L = np.array([K[i] - N[i] @ E for i in range(n_r)])
+        poles = np.array([np.linalg.eigvals(Ni) for Ni in N])
+        return RUIODesign(
+            E=E,
+            T=T,
+            K=K,
+            N=N,
+            G=G,
+            L=L,
+            P=Pv,
+            R=R_bar if exact else R_rules,
+            fault_direction=fault_direction,
+            decoupling_residual=residual,
+            poles=poles,
+            region=region,
+            info=info,
+            verification=ver,
+        )
+
+    return design
 
 
 def synthesize_pio(
@@ -298,42 +331,84 @@ def synthesize_pio(
 
     ``P (A_a,i − L_i C_a) = P A_a,i − Y_i C_a``; ``L_i = P⁻¹ Y_i``.
     """
+    return pio_designer(A_a, B_a, C_a, rule_names, region)(region, solver)
+
+
+def pio_designer(
+    A_a: np.ndarray, B_a: np.ndarray, C_a: np.ndarray, rule_names: list[str], disk
+) -> Callable[..., PIODesign]:
+    """``design(region, solver, diagnose=True)``: :func:`synthesize_pio`'s problem, posed once
+    on ``disk`` (as :func:`ruio_designer`'s) and solved, then verified on ``region``, per call."""
     n_r, n, _ = A_a.shape
     p = C_a.shape[0]
     P = cp.Variable((n, n), symmetric=True)
     variables = {"P": P} | {f"Y{i}": cp.Variable((n, p)) for i in range(n_r)}
-    lmis = [LMI("positivity", "P>=I", lambda v, bm: v["P"] - np.eye(n))]
-    for i, rn in enumerate(rule_names):
-        lmis.append(
-            LMI(
-                "disk",
-                f"disk[{rn}]",
-                lambda v, bm, i=i: _disk_block(
-                    v["P"], v["P"] @ A_a[i] - v[f"Y{i}"] @ C_a, region, bm
-                ),
+
+    def lmis_on(region) -> list[LMI]:
+        lmis = [LMI("positivity", "P>=I", lambda v, bm: v["P"] - np.eye(n))]
+        for i, rn in enumerate(rule_names):
+            lmis.append(
+                LMI(
+                    "disk",
+                    f"disk[{rn}]",
+                    lambda v, bm, i=i: _disk_block(
+                        v["P"], v["P"] @ A_a[i] - v[f"Y{i}"] @ C_a, region, bm
+                    ),
+                )
             )
+        return lmis
+
+    problem = LMIProblem("pio", variables, lmis_on(disk), cp.trace(P) / n)
+
+    def design(region: DiskRegion, solver: SolverOptions, diagnose: bool = True) -> PIODesign:
+        lmis = lmis_on(region)
+        problem.remedies["disk"] = disk_remedy("pio", region)
+
+        def recover(values):
+            """The observer gains L_i = P⁻¹Y_i, and the LMIs verified on them."""
+            Pv = values["P"]
+            L = np.array([np.linalg.solve(Pv, values[f"Y{i}"]) for i in range(n_r)])
+            used = {"P": Pv} | {f"Y{i}": Pv @ L[i] for i in range(n_r)}
+            return (Pv, L), verify_lmis(lmis, used, solver.eps)
+
+        (Pv, L), info, ver = problem.solve_checked(solver, recover, diagnose=diagnose)
+        poles = np.array([np.linalg.eigvals(A_a[i] - L[i] @ C_a) for i in range(n_r)])
+        return PIODesign(
+            L=L,
+            P=Pv,
+            A_a=A_a,
+            B_a=B_a,
+            C_a=C_a,
+            poles=poles,
+            region=region,
+            info=info,
+            verification=ver,
         )
-    problem = LMIProblem(
-        "pio", variables, lmis, cp.trace(P) / n, remedies={"disk": disk_remedy("pio", region)}
-    )
 
-    def recover(values):
-        """The observer gains L_i = P⁻¹Y_i, and the LMIs verified on them."""
-        Pv = values["P"]
-        L = np.array([np.linalg.solve(Pv, values[f"Y{i}"]) for i in range(n_r)])
-        used = {"P": Pv} | {f"Y{i}": Pv @ L[i] for i in range(n_r)}
-        return (Pv, L), verify_lmis(lmis, used, solver.eps)
+    return design
 
-    (Pv, L), info, ver = problem.solve_checked(solver, recover)
-    poles = np.array([np.linalg.eigvals(A_a[i] - L[i] @ C_a) for i in range(n_r)])
-    return PIODesign(
-        L=L,
-        P=Pv,
-        A_a=A_a,
-        B_a=B_a,
-        C_a=C_a,
-        poles=poles,
-        region=region,
-        info=info,
-        verification=ver,
-    )
+
+@dataclass(frozen=True)
+class _Disk:
+    """A disk whose radius is a cvxpy Parameter (what the disk LMIs read of a region)."""
+
+    sigma: float
+    r: object
+
+
+def disk_search(build: Callable[[object], Callable[..., object]], sigma: float):
+    """``design(region, solver, diagnose=True)`` for the disks of one radius search (centre
+    ``sigma``): ``build(disk)`` (:func:`pio_designer`, :func:`ruio_designer`) poses the problem
+    once with the radius a cvxpy Parameter, so cvxpy canonicalises it once for the whole search
+    and each probe only sets r and solves. Every probe's solution is verified on its own
+    radius, as a design posed on that disk would be."""
+    radius = cp.Parameter(name="r", nonneg=True)
+    design = build(_Disk(sigma, radius))
+
+    def at(region: DiskRegion, solver: SolverOptions, diagnose: bool = True):
+        if region.sigma != sigma:
+            raise ValueError(f"this search's disks have centre {sigma}, not {region.sigma}")
+        radius.value = float(region.r)
+        return design(region, solver, diagnose)
+
+    return at

@@ -32,9 +32,10 @@ from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.synthesis.observers import (
     PIODesign,
     RUIODesign,
+    disk_search,
+    pio_designer,
+    ruio_designer,
     ruio_existence,
-    synthesize_pio,
-    synthesize_ruio,
 )
 from tiago_ftc.synthesis.pdc import (
     PDCDesign,
@@ -247,13 +248,15 @@ class DesignUnit:
     """Designs solved together, in order, by one process: a variant and the centre variants
     that start from its solution (``variants``: any after the first are those), or one observer
     (``observer``: a RUIO name or :data:`PIO_STEM`). ``cost`` is a rough solve time, s, for
-    spreading units over processes. ``region`` is the strip an automatic region search chose
-    for the unit's variants (None: the config's fixed strip), ``looser`` the strips tried next
+    spreading units over processes. A unit with ``search`` runs the ``region: auto`` strip
+    search of those variants (one closed-loop model) instead. ``region`` is the strip an
+    automatic region search chose for the unit's variants (None: the config's fixed strip), ``looser`` the strips tried next
     when the design fails there (one tolerance step looser each), ``conditions`` the condition
     set that search reached it with (None: the variant's own)."""
 
     variants: tuple[str, ...] = ()
     observer: str | None = None
+    search: tuple[str, ...] = ()  # the variants whose automatic strip search this unit runs
     cost: float = 0.0
     region: Region | None = None
     looser: tuple[Region, ...] = ()
@@ -283,10 +286,18 @@ class UnitResult:
     failures: list[tuple[str, TiagoFtcError]] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
     regions: dict[str, dict] = field(default_factory=dict)
+    searches: StripSearches | None = None
 
 
 #: Rough solve times, s, of one design (this 2-core machine, thesis config), for balancing.
-_UNIT_COST = {"integral": 0.45, "no-integral": 0.15, "centre": 0.1, "observer": 0.05}
+_UNIT_COST = {
+    "integral": 0.45,
+    "no-integral": 0.15,
+    "centre": 0.1,
+    "observer": 0.05,
+    "search": 0.1,  # per rule: a search's few probes of the model's stability-and-strip LMIs
+    "pio-auto": 4.0,  # a 32-rule head's PI-observer disk search: about ten probes
+}
 
 
 def design_units(
@@ -317,7 +328,11 @@ def design_units(
         units += [
             DesignUnit(observer=ruio_name(d), cost=_UNIT_COST["observer"]) for d in RUIO_DIRECTIONS
         ]
-        units.append(DesignUnit(observer=PIO_STEM, cost=_UNIT_COST["observer"]))
+        # a PI observer's disk search can be a synthesis's longest unit: it starts first
+        pio_auto = isinstance(cfg.pio.region, AutoDisk)
+        units.append(
+            DesignUnit(observer=PIO_STEM, cost=_UNIT_COST["pio-auto" if pio_auto else "observer"])
+        )
     return units
 
 
@@ -389,6 +404,11 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
     model = _ts_model(robot, cfg) if model is None else model
     verdicts = {} if region_verdicts is None else region_verdicts
     res = UnitResult()
+    if unit.search:
+        t = time.perf_counter()
+        res.searches = _strip_searches(model, cfg, list(unit.search))
+        res.timings[f"search:{unit.search[0]}"] = time.perf_counter() - t
+        return res
     for name in unit.variants:
         v = cfg.variants[name]
         if unit.conditions is not None and unit.conditions != v.conditions:
@@ -429,28 +449,29 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
     key = "pio" if unit.observer == PIO_STEM else "ruio"
     setting = cfg.pio.region if unit.observer == PIO_STEM else cfg.ruio.region
 
-    def design(region: DiskRegion) -> RUIODesign | PIODesign:
+    def build(disk):
+        """The unit's observer problem on ``disk``: ``design(region, solver, diagnose)``."""
         if unit.observer == PIO_STEM:
             A_a, B_a, C_a = pi_observer_model(model)
-            return synthesize_pio(A_a, B_a, C_a, region, cfg.solver, model.names)
+            return pio_designer(A_a, B_a, C_a, model.names, disk)
         direction = unit.observer.removeprefix(_RUIO_PREFIX)
         R_bar, R_rules = ruio_fault_directions(model, cfg.ruio.nominal, direction)
-        return synthesize_ruio(
-            model.Ad,
-            model.Bd,
-            model.C,
-            R_bar,
-            R_rules,
-            region,
-            cfg.solver,
-            model.names,
-            direction,
+        return ruio_designer(
+            model.Ad, model.Bd, model.C, R_bar, R_rules, model.names, direction, disk
         )
+
+    def design(region: DiskRegion) -> RUIODesign | PIODesign:
+        return build(region)(region, cfg.solver)
 
     try:
         if isinstance(setting, AutoDisk):
+            searched = disk_search(build, setting.sigma)
             found, search = auto_disk(
-                design, setting, unit.observer, key, lambda: _nonphysical_hint(model)
+                lambda region, diagnose: searched(region, cfg.solver, diagnose),
+                setting,
+                unit.observer,
+                key,
+                lambda: _nonphysical_hint(model),
             )
             res.regions[unit.observer] = search.to_json()
             res.observers[unit.observer] = found
@@ -463,13 +484,17 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
 
 
 def auto_disk(
-    design: Callable[[DiskRegion], RUIODesign | PIODesign],
+    design: Callable[[DiskRegion, bool], RUIODesign | PIODesign],
     setting: AutoDisk,
     name: str,
     key: str,
     hint: Callable[[], str] = lambda: "",
 ) -> tuple[RUIODesign | PIODesign, RegionSearch]:
     """The observer design in the smallest disk that verifies (:func:`bisect_region` on r).
+
+    ``design(region, diagnose)`` solves and verifies one disk; the probes do not localise a
+    certificate of infeasibility (the verdict is what the search needs), the loosest disk's
+    failure does when nothing verifies.
 
     Raises
     ------
@@ -482,11 +507,11 @@ def auto_disk(
 
     def probe(r: float) -> tuple[str, str]:
         try:
-            found[r] = design(DiskRegion(sigma=setting.sigma, r=r))
+            found[r] = design(DiskRegion(sigma=setting.sigma, r=r), False)
             return VERIFIED, found[r].info.status
         except InfeasibleError as exc:
             errors[r] = exc
-            return INFEASIBLE, f"group {exc.group}"
+            return INFEASIBLE, "certified infeasible"
         except NumericalError as exc:
             errors[r] = exc
             return NUMERICAL, str(exc)[:120]
@@ -502,6 +527,13 @@ def auto_disk(
     )
     if search.chosen is None:
         exc = errors[setting.radius_max]
+        if isinstance(exc, InfeasibleError):  # the loosest disk's certificate, localised
+            try:
+                design(DiskRegion(sigma=setting.sigma, r=setting.radius_max), True)
+            except InfeasibleError as localised:
+                exc = localised
+            except NumericalError:
+                pass
         message = f"region: auto: {search.reason}"
         hint_text = hint() or (
             f"no disk around sigma {setting.sigma:g} verifies up to r = {setting.radius_max:g}: "
@@ -520,6 +552,35 @@ def _search_key(v: PDCVariant, aug) -> bytes:
     """What a strip search depends on: the closed-loop model and the condition set."""
     key = np.asarray(aug.A).tobytes() + np.asarray(aug.B).tobytes()
     return key + repr((v.conditions, v.lyapunov_premises, v.ts_form)).encode()
+
+
+def _search_units(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> list[DesignUnit]:
+    """The ``region: auto`` strip searches of ``names`` as units, one per closed-loop model
+    (the variants that share it search once), costliest models first."""
+    if not isinstance(cfg.region, AutoStrip):
+        return []
+    groups: dict[bytes, list[str]] = {}
+    for name in names:
+        v = cfg.variants.get(name)
+        if v is None or not v.strip:
+            continue
+        aug, _ = _augmented(cfg, model, v, cfg.variant_integral_gain(name))
+        groups.setdefault(_search_key(v, aug), []).append(name)
+    return [
+        DesignUnit(search=tuple(g), cost=_UNIT_COST["search"] * len(model.names))
+        for g in groups.values()
+    ]
+
+
+def _merged(parts: list[StripSearches]) -> StripSearches:
+    """The searches of several units as one (their variants are disjoint)."""
+    out = StripSearches()
+    for p in parts:
+        out.strips |= p.strips
+        out.records |= p.records
+        out.failed |= p.failed
+        out.designs |= p.designs
+    return out
 
 
 def _strip_searches(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> StripSearches:
@@ -717,20 +778,26 @@ def synthesize(
     timings = {"model": time.perf_counter() - t0}
     names = list(cfg.variants) if variants is None else list(dict.fromkeys(variants))
     _check_lyapunov_premises(model, cfg, names)
-    found = _strip_searches(model, cfg, names)
+    searches = _search_units(model, cfg, names) if map_units is not None else []
+    first: list[UnitResult] = []
+    if searches:
+        # the searches in the workers, one per closed-loop model, beside the observers (which
+        # need no strip); the variants' designs once their strips are known
+        first = map_units(searches + design_units(cfg, [], observers))
+        found = _merged([r.searches for r in first if r.searches is not None])
+    else:
+        found = _strip_searches(model, cfg, names)
     timings["regions"] = time.perf_counter() - t0 - timings["model"]
     region_failed = found.failed
+    todo = [n for n in names if n not in region_failed and n not in found.designs]
     units = [
-        _with_strip(u, found.strips)
-        for u in design_units(
-            cfg, [n for n in names if n not in region_failed and n not in found.designs], observers
-        )
+        _with_strip(u, found.strips) for u in design_units(cfg, todo, observers and not searches)
     ]
     if map_units is None:
         verdicts: dict = {}  # one feasibility verdict per closed-loop model and region
         results = [solve_unit(robot, cfg, u, model=model, region_verdicts=verdicts) for u in units]
     else:
-        results = map_units(units)
+        results = first + (map_units(units) if units else [])
     controllers: dict[str, PDCDesign] = dict(found.designs)
     designs: dict[str, RUIODesign | PIODesign] = {}
     failed: list[tuple[str, TiagoFtcError]] = list(region_failed.items())
