@@ -31,6 +31,7 @@ from tiago_ftc.synthesis.regions import INFEASIBLE, NUMERICAL, VERIFIED, bisect_
 from tiago_ftc.synthesis.stage import resolve_variants, synthesize
 from tiago_ftc.takagi_sugeno.augment import augment_pdc
 
+
 def cfg_variant(name: str):
     """A variant of the thesis synthesis, by name."""
     return load_config(default_config_path("synthesis", "thesis"), SynthesisConfig).variants[name]
@@ -207,9 +208,7 @@ def test_a_disk_search_that_finds_nothing_names_the_failing_group(robot_cfg, syn
     res = synthesize(robot_cfg, cfg, [], observers=True, keep_verified=True)
     exc = res.failures["pio"]
     assert exc.group == "disk" and "region: auto" in str(exc)
-    assert {s["verdict"] for s in res.regions.get("pio", {"steps": []})["steps"]} <= {
-        "infeasible"
-    }
+    assert {s["verdict"] for s in res.regions.get("pio", {"steps": []})["steps"]} <= {"infeasible"}
 
 
 def test_region_settings_parse_and_refuse():
