@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -66,6 +67,7 @@ def bench_head(head: str, out: Path, env: dict) -> dict:
     row["nonphysical_vertices"] = len(model["nonphysical_rules"])
     row["probe_s"] = _probe()
     folder = out / head
+    shutil.rmtree(folder, ignore_errors=True)  # a fresh folder: nothing stored is reused
     rc, syn, wall = _cli(
         ["synthesize", "--robot", str(robot), "--variant", "all", "--out", str(folder), "--json"],
         env,

@@ -566,10 +566,12 @@ def _search_units(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> lis
             continue
         aug, _ = _augmented(cfg, model, v, cfg.variant_integral_gain(name))
         groups.setdefault(_search_key(v, aug), []).append(name)
-    return [
+    units = [
         DesignUnit(search=tuple(g), cost=_UNIT_COST["search"] * len(model.names))
         for g in groups.values()
     ]
+    # the model with integral states first: the larger problem, so the longer search
+    return sorted(units, key=lambda u: not cfg.variants[u.search[0]].integral)
 
 
 def _merged(parts: list[StripSearches]) -> StripSearches:
@@ -728,9 +730,10 @@ def _nonphysical_hint(model: TSModel) -> str:
     )
 
 
-#: ``map_units(units) -> results``: solves :class:`DesignUnit` s (in this process, or spread
-#: over several) and returns their :class:`UnitResult` s in the same order.
-UnitMapper = Callable[[list[DesignUnit]], list[UnitResult]]
+#: ``map_units(units, here=()) -> results``: solves :class:`DesignUnit` s (in this process, or
+#: spread over several; those of ``here`` in this process) and returns their
+#: :class:`UnitResult` s in the same order, ``units`` then ``here``.
+UnitMapper = Callable[..., list[UnitResult]]
 
 
 def synthesize(
@@ -781,9 +784,10 @@ def synthesize(
     searches = _search_units(model, cfg, names) if map_units is not None else []
     first: list[UnitResult] = []
     if searches:
-        # the searches in the workers, one per closed-loop model, beside the observers (which
-        # need no strip); the variants' designs once their strips are known
-        first = map_units(searches + design_units(cfg, [], observers))
+        # the searches, one per closed-loop model (the costliest in this process while the
+        # workers start), beside the observers (which need no strip); the variants' designs
+        # once their strips are known
+        first = map_units(searches[1:] + design_units(cfg, [], observers), here=searches[:1])
         found = _merged([r.searches for r in first if r.searches is not None])
     else:
         found = _strip_searches(model, cfg, names)
