@@ -783,11 +783,15 @@ def synthesize(
     _check_lyapunov_premises(model, cfg, names)
     searches = _search_units(model, cfg, names) if map_units is not None else []
     first: list[UnitResult] = []
+    early: list[DesignUnit] = []  # observers solved beside the searches
     if searches:
-        # the searches, one per closed-loop model (the costliest in this process while the
-        # workers start), beside the observers (which need no strip); the variants' designs
-        # once their strips are known
-        first = map_units(searches[1:] + design_units(cfg, [], observers), here=searches[:1])
+        # The searches, one per closed-loop model (the costliest in this process while the
+        # workers start), and beside them a PI observer's disk search, which needs no strip
+        # and can be as long; the variants' designs once their strips are known, with the
+        # short observer designs filling the workers' gaps.
+        if observers and isinstance(cfg.pio.region, AutoDisk):
+            early = [u for u in design_units(cfg, [], True) if u.observer == PIO_STEM]
+        first = map_units(searches[1:] + early, here=searches[:1])
         found = _merged([r.searches for r in first if r.searches is not None])
     else:
         found = _strip_searches(model, cfg, names)
@@ -795,7 +799,9 @@ def synthesize(
     region_failed = found.failed
     todo = [n for n in names if n not in region_failed and n not in found.designs]
     units = [
-        _with_strip(u, found.strips) for u in design_units(cfg, todo, observers and not searches)
+        _with_strip(u, found.strips)
+        for u in design_units(cfg, todo, observers)
+        if u.observer is None or u not in early
     ]
     if map_units is None:
         verdicts: dict = {}  # one feasibility verdict per closed-loop model and region
