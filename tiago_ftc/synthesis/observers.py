@@ -59,6 +59,20 @@ def _disk_block(P, PN, region: DiskRegion, bm):
     return -bm([[-r * P, X], [X.T, -r * P]])
 
 
+def _observer_lmis(n: int, rule_names: list[str], PN, region) -> list[LMI]:
+    """``P ⪰ I`` and every rule's disk LMI, ``PN(v, i)`` the rule's ``P N_i``."""
+    lmis = [LMI("positivity", "P>=I", lambda v, bm: v["P"] - np.eye(n))]
+    for i, rn in enumerate(rule_names):
+        lmis.append(
+            LMI(
+                "disk",
+                f"disk[{rn}]",
+                lambda v, bm, i=i: _disk_block(v["P"], PN(v, i), region, bm),
+            )
+        )
+    return lmis
+
+
 @dataclass(frozen=True)
 class RUIODesign(DesignPayload):
     """A verified RUIO-TS (eq. 5.4): ``ν⁺ = Σh(N_i ν + G_i u + L_i y)``, ``x̂ = ν − E y``.
@@ -254,16 +268,7 @@ def ruio_designer(
         return v["P"] @ Ad[i] + v["U"] @ C @ Ad[i] - v[f"Y{i}"] @ C
 
     def lmis_on(region) -> list[LMI]:
-        lmis = [LMI("positivity", "P>=I", lambda v, bm: v["P"] - np.eye(n))]
-        for i, rn in enumerate(rule_names):
-            lmis.append(
-                LMI(
-                    "disk",
-                    f"disk[{rn}]",
-                    lambda v, bm, i=i: _disk_block(v["P"], PN(v, i), region, bm),
-                )
-            )
-        return lmis
+        return _observer_lmis(n, rule_names, PN, region)
 
     equalities = []
     objective = cp.trace(P) / n
@@ -344,19 +349,11 @@ def pio_designer(
     P = cp.Variable((n, n), symmetric=True)
     variables = {"P": P} | {f"Y{i}": cp.Variable((n, p)) for i in range(n_r)}
 
+    def PN(v, i):
+        return v["P"] @ A_a[i] - v[f"Y{i}"] @ C_a
+
     def lmis_on(region) -> list[LMI]:
-        lmis = [LMI("positivity", "P>=I", lambda v, bm: v["P"] - np.eye(n))]
-        for i, rn in enumerate(rule_names):
-            lmis.append(
-                LMI(
-                    "disk",
-                    f"disk[{rn}]",
-                    lambda v, bm, i=i: _disk_block(
-                        v["P"], v["P"] @ A_a[i] - v[f"Y{i}"] @ C_a, region, bm
-                    ),
-                )
-            )
-        return lmis
+        return _observer_lmis(n, rule_names, PN, region)
 
     problem = LMIProblem("pio", variables, lmis_on(disk), cp.trace(P) / n)
 
