@@ -165,9 +165,8 @@ def test_auto_disk_widens_a_too_small_observer_disk(robot_cfg, synth_cfg):
 
 
 def test_searches_in_worker_processes_give_the_serial_designs(robot_cfg, tight_auto):
-    """The strip searches (one per closed-loop model) and the observers' disk search run in
-    the pool's workers before the variants' designs: the same regions and the same bits as
-    everything solved in this process."""
+    """With workers (two closed-loop models' strip searches, the PI observer's disk search in a
+    worker): the same regions and the same bits as everything solved in this process."""
     from tiago_ftc.pipeline.workers import parallel_units
 
     cfg = tight_auto.model_copy(

@@ -397,27 +397,19 @@ def parallel_units(robot, cfg, jobs: int) -> UnitMapper | None:
     then everything is solved here, as without it). Each unit is solved by the same code
     wherever it runs, so the designs are the same bits.
 
-    The workers' fork server has imported cvxpy
-    (:func:`~tiago_ftc.pipeline.runtime.warm_shared_pool` with ``synthesis``); the units of
-    ``here`` are solved in this process while the workers solve the others (the first of a
-    synthesis's phases, while the workers are still starting)."""
+    This process does not solve any itself: the workers' fork server has imported cvxpy
+    (:func:`~tiago_ftc.pipeline.runtime.warm_shared_pool` with ``synthesis``)."""
     if jobs <= 1:
         return None
 
-    def map_units(units: list[DesignUnit], here: tuple = ()) -> list[UnitResult]:
-        results: list[UnitResult | None] = [None] * (len(units) + len(here))
+    def map_units(units: list[DesignUnit]) -> list[UnitResult]:
+        results: list[UnitResult | None] = [None] * len(units)
 
         def got(item: tuple[int, UnitResult]) -> None:
             results[item[0]] = item[1]
 
-        def meanwhile() -> list:
-            for j, unit in enumerate(here):
-                results[len(units) + j] = solve_unit(robot, cfg, unit)
-            return []
-
         order = sorted(range(len(units)), key=lambda i: -units[i].cost)  # longest first
-        tasks = [(i, robot, cfg, units[i]) for i in order]
-        pool_map(_solve_unit_task, tasks, jobs, got, meanwhile=meanwhile if here else None)
+        pool_map(_solve_unit_task, [(i, robot, cfg, units[i]) for i in order], jobs, got)
         return results
 
     return map_units

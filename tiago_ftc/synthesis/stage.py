@@ -248,15 +248,13 @@ class DesignUnit:
     """Designs solved together, in order, by one process: a variant and the centre variants
     that start from its solution (``variants``: any after the first are those), or one observer
     (``observer``: a RUIO name or :data:`PIO_STEM`). ``cost`` is a rough solve time, s, for
-    spreading units over processes. A unit with ``search`` runs the ``region: auto`` strip
-    search of those variants (one closed-loop model) instead. ``region`` is the strip an
-    automatic region search chose for the unit's variants (None: the config's fixed strip), ``looser`` the strips tried next
+    spreading units over processes. ``region`` is the strip an automatic region search chose
+    for the unit's variants (None: the config's fixed strip), ``looser`` the strips tried next
     when the design fails there (one tolerance step looser each), ``conditions`` the condition
     set that search reached it with (None: the variant's own)."""
 
     variants: tuple[str, ...] = ()
     observer: str | None = None
-    search: tuple[str, ...] = ()  # the variants whose automatic strip search this unit runs
     cost: float = 0.0
     region: Region | None = None
     looser: tuple[Region, ...] = ()
@@ -286,7 +284,6 @@ class UnitResult:
     failures: list[tuple[str, TiagoFtcError]] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
     regions: dict[str, dict] = field(default_factory=dict)
-    searches: StripSearches | None = None
 
 
 #: Rough solve times, s, of one design (this 2-core machine, thesis config), for balancing.
@@ -295,7 +292,6 @@ _UNIT_COST = {
     "no-integral": 0.15,
     "centre": 0.1,
     "observer": 0.05,
-    "search": 0.1,  # per rule: a search's few probes of the model's stability-and-strip LMIs
     "pio-auto": 4.0,  # a 32-rule head's PI-observer disk search: about ten probes
 }
 
@@ -404,11 +400,6 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
     model = _ts_model(robot, cfg) if model is None else model
     verdicts = {} if region_verdicts is None else region_verdicts
     res = UnitResult()
-    if unit.search:
-        t = time.perf_counter()
-        res.searches = _strip_searches(model, cfg, list(unit.search))
-        res.timings[f"search:{unit.search[0]}"] = time.perf_counter() - t
-        return res
     for name in unit.variants:
         v = cfg.variants[name]
         if unit.conditions is not None and unit.conditions != v.conditions:
@@ -552,37 +543,6 @@ def _search_key(v: PDCVariant, aug) -> bytes:
     """What a strip search depends on: the closed-loop model and the condition set."""
     key = np.asarray(aug.A).tobytes() + np.asarray(aug.B).tobytes()
     return key + repr((v.conditions, v.lyapunov_premises, v.ts_form)).encode()
-
-
-def _search_units(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> list[DesignUnit]:
-    """The ``region: auto`` strip searches of ``names`` as units, one per closed-loop model
-    (the variants that share it search once), costliest models first."""
-    if not isinstance(cfg.region, AutoStrip):
-        return []
-    groups: dict[bytes, list[str]] = {}
-    for name in names:
-        v = cfg.variants.get(name)
-        if v is None or not v.strip:
-            continue
-        aug, _ = _augmented(cfg, model, v, cfg.variant_integral_gain(name))
-        groups.setdefault(_search_key(v, aug), []).append(name)
-    units = [
-        DesignUnit(search=tuple(g), cost=_UNIT_COST["search"] * len(model.names))
-        for g in groups.values()
-    ]
-    # the model with integral states first: the larger problem, so the longer search
-    return sorted(units, key=lambda u: not cfg.variants[u.search[0]].integral)
-
-
-def _merged(parts: list[StripSearches]) -> StripSearches:
-    """The searches of several units as one (their variants are disjoint)."""
-    out = StripSearches()
-    for p in parts:
-        out.strips |= p.strips
-        out.records |= p.records
-        out.failed |= p.failed
-        out.designs |= p.designs
-    return out
 
 
 def _strip_searches(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> StripSearches:
@@ -730,10 +690,9 @@ def _nonphysical_hint(model: TSModel) -> str:
     )
 
 
-#: ``map_units(units, here=()) -> results``: solves :class:`DesignUnit` s (in this process, or
-#: spread over several; those of ``here`` in this process) and returns their
-#: :class:`UnitResult` s in the same order, ``units`` then ``here``.
-UnitMapper = Callable[..., list[UnitResult]]
+#: ``map_units(units) -> results``: solves :class:`DesignUnit` s (in this process, or spread
+#: over several) and returns their :class:`UnitResult` s in the same order.
+UnitMapper = Callable[[list[DesignUnit]], list[UnitResult]]
 
 
 def synthesize(
@@ -781,33 +740,16 @@ def synthesize(
     timings = {"model": time.perf_counter() - t0}
     names = list(cfg.variants) if variants is None else list(dict.fromkeys(variants))
     _check_lyapunov_premises(model, cfg, names)
-    searches = _search_units(model, cfg, names) if map_units is not None else []
-    first: list[UnitResult] = []
-    early: list[DesignUnit] = []  # observers solved beside the searches
-    if searches:
-        # The searches, one per closed-loop model (the costliest in this process while the
-        # workers start), and beside them a PI observer's disk search, which needs no strip
-        # and can be as long; the variants' designs once their strips are known, with the
-        # short observer designs filling the workers' gaps.
-        if observers and isinstance(cfg.pio.region, AutoDisk):
-            early = [u for u in design_units(cfg, [], True) if u.observer == PIO_STEM]
-        first = map_units(searches[1:] + early, here=searches[:1])
-        found = _merged([r.searches for r in first if r.searches is not None])
-    else:
-        found = _strip_searches(model, cfg, names)
+    found = _strip_searches(model, cfg, names)
     timings["regions"] = time.perf_counter() - t0 - timings["model"]
     region_failed = found.failed
     todo = [n for n in names if n not in region_failed and n not in found.designs]
-    units = [
-        _with_strip(u, found.strips)
-        for u in design_units(cfg, todo, observers)
-        if u.observer is None or u not in early
-    ]
+    units = [_with_strip(u, found.strips) for u in design_units(cfg, todo, observers)]
     if map_units is None:
         verdicts: dict = {}  # one feasibility verdict per closed-loop model and region
         results = [solve_unit(robot, cfg, u, model=model, region_verdicts=verdicts) for u in units]
     else:
-        results = first + (map_units(units) if units else [])
+        results = map_units(units) if units else []
     controllers: dict[str, PDCDesign] = dict(found.designs)
     designs: dict[str, RUIODesign | PIODesign] = {}
     failed: list[tuple[str, TiagoFtcError]] = list(region_failed.items())
