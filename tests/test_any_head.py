@@ -31,12 +31,6 @@ from tiago_ftc.synthesis.regions import INFEASIBLE, NUMERICAL, VERIFIED, bisect_
 from tiago_ftc.synthesis.stage import resolve_variants, synthesize
 from tiago_ftc.takagi_sugeno.augment import augment_pdc
 
-
-def cfg_variant(name: str):
-    """A variant of the thesis synthesis, by name."""
-    return load_config(default_config_path("synthesis", "thesis"), SynthesisConfig).variants[name]
-
-
 HEADS = sorted(p.stem for p in (CONFIG_ROOT / "robot" / "heads").glob("*.yaml"))
 
 
@@ -164,14 +158,14 @@ def test_auto_disk_widens_a_too_small_observer_disk(robot_cfg, synth_cfg):
     assert max(tighter, key=lambda s: s["value"])["verdict"] == "infeasible"
 
 
-def test_searches_in_worker_processes_give_the_serial_designs(robot_cfg, tight_auto):
+def test_searches_in_worker_processes_give_the_serial_designs(robot_cfg, synth_cfg, tight_auto):
     """With workers (two closed-loop models' strip searches, the PI observer's disk search in a
     worker): the same regions and the same bits as everything solved in this process."""
     from tiago_ftc.pipeline.workers import parallel_units
 
     cfg = tight_auto.model_copy(
         update={
-            "variants": tight_auto.variants | {"no-integral": cfg_variant("no-integral")},
+            "variants": tight_auto.variants | {"no-integral": synth_cfg.variants["no-integral"]},
             "pio": tight_auto.pio.model_copy(
                 update={"region": AutoDisk(sigma=0.4, r_min=0.1, tol=0.02)}
             ),
@@ -206,8 +200,8 @@ def test_a_disk_search_that_finds_nothing_names_the_failing_group(robot_cfg, syn
     )
     res = synthesize(robot_cfg, cfg, [], observers=True, keep_verified=True)
     exc = res.failures["pio"]
-    assert exc.group == "disk" and "region: auto" in str(exc)
-    assert {s["verdict"] for s in res.regions.get("pio", {"steps": []})["steps"]} <= {"infeasible"}
+    assert exc.group == "disk" and "not even the loosest r = 0.1 verifies" in str(exc)
+    assert "pio" not in res.observers
 
 
 def test_region_settings_parse_and_refuse():

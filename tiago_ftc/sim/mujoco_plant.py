@@ -600,11 +600,11 @@ def simulate_mujoco(
     placed = [False] * len(head.payloads)
     qfrc, J = np.zeros(m.nv), np.zeros((3, m.nv))
     ev = 0
-    # computed once, not per sample: which samples apply forces step by step
+    # computed once, not per sample: the samples over which nothing applied changes (one
+    # point force, no hand pressing), whose steps run as one call into MuJoCo
     F3 = sched.F_step.reshape(n, n_sub, 3)
-    forced = (F3 != 0).any(axis=(1, 2)) | hands.pushing.reshape(n, n_sub).any(axis=1)
-    steady = np.all(F3 == F3[:, :1], axis=(1, 2)) & (not hands.hands)
-    y, no_load = np.zeros(3), np.zeros(2)
+    steady = np.all(F3 == F3[:, :1], axis=(1, 2)) & ~hands.pushing.reshape(n, n_sub).any(axis=1)
+    y = np.zeros(3)
     t0 = time.perf_counter()
     for k in range(n):
         while ev < len(sched.events) and sched.events[ev][0] <= sched.t[k] + 1e-12:
@@ -623,18 +623,7 @@ def simulate_mujoco(
         log.states[k] = controller.state
         tau, f_hat = step(y, sched.refs[k])
         d.ctrl[:2] = tau
-        if forced[k]:
-            f_true = _forced_steps(head, sched, hands, log, k, n_sub, qfrc, J, steady[k])
-        else:  # no point force and no hand pressing: the steps in C
-            d.qfrc_applied[:] = 0.0
-            if head.payloads:  # their torque is read after the sample's first step
-                mujoco.mj_step(m, d)
-                f_true = np.zeros(2) + _load_torque(head)
-                if n_sub > 1:
-                    mujoco.mj_step(m, d, nstep=n_sub - 1)
-            else:
-                mujoco.mj_step(m, d, nstep=n_sub)
-                f_true = no_load
+        f_true = _sample_steps(head, sched, hands, log, k, n_sub, qfrc, J, steady[k])
         log.outs[k] = controller.dtheta1_hat, tau[0], tau[1], f_true[0], f_true[1]
         log.f_hats[k] = f_hat
         log.h[k] = controller.h
@@ -646,17 +635,18 @@ def simulate_mujoco(
     ), wall
 
 
-def _forced_steps(
+def _sample_steps(
     head: MujocoHead, sched: _Schedule, hands: _Hands, log: _Log, k: int, n_sub: int,
     qfrc: np.ndarray, J: np.ndarray, steady: bool,
 ) -> np.ndarray:  # fmt: skip
     """Sample ``k``'s MuJoCo steps with the point force and the hands applied; returns the true
-    fault torque at the sample's start.
+    fault torque at the sample's start (the payloads' read after its first step).
 
     The point force acts on the massless fault-point body (``xfrc_applied`` at its COM, the
     fault point), so MuJoCo maps it through each RK4 stage's Jacobian, as the compiled plant
-    does with Jᵀ(q)F. It is set per 1 ms step from the schedule (``F_step``); ``steady`` (one
-    force over the sample, no hand) runs the sample's steps as one call in C.
+    does with Jᵀ(q)F. It is set per 1 ms step from the schedule (``F_step``), and a hand
+    presses at the steps it pushes; ``steady`` (one force over the sample, no hand pressing)
+    runs the sample's steps as one call in C.
     """
     mujoco = _mujoco()
     m, d, body = head.model, head.data, head.force_body
@@ -669,7 +659,7 @@ def _forced_steps(
         if s == 0 and sched.mag[i] != 0.0:
             mujoco.mj_jac(m, d, J, None, d.xpos[body], body)
             f_true += J[:, head.head_dofs].T @ sched.F[i]
-        if hands.hands:
+        if hands.pushing[i]:
             pose = sched.th_des[k] + sched.dth_des[k] * (s * MUJOCO_DT)
             pressed = hands.press(i, pose, sched.dth_des[k], qfrc, J)
             if s == 0:
