@@ -21,6 +21,7 @@ from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.synthesis.defaults import (
     NEED_TIME,
     PLACEHOLDER_EFFORT,
+    WORKING_VARIANTS,
     sample_time_for,
     synthesis_for_robot,
     torque_need,
@@ -226,6 +227,25 @@ def test_variant_all_leaves_the_fidelity_readings_out(synth_cfg):
     assert resolve_variants(synth_cfg, "weighted-bryson-printed") == ["weighted-bryson-printed"]
     with pytest.raises(ConfigError, match="valid: all"):
         resolve_variants(synth_cfg, "nope")
+
+
+def test_variant_all_on_another_head_is_its_working_set(robot_cfg, synth_cfg):
+    """A robot-derived config's ``all`` is the tunings its controllers use and the stabilising
+    design; the thesis's tuning study is left to when it is named. On the thesis head, and
+    with a config file, ``all`` is every variant but the fidelity readings, as before."""
+    nao = synthesis_config(None, load_robot(CONFIG_ROOT / "robot" / "heads" / "nao.yaml"))
+    assert nao.all_variants == list(WORKING_VARIANTS)
+    assert resolve_variants(nao, "all") == ["stable", "weighted-bryson", "no-integral"]
+    assert resolve_variants(nao, "bryson") == ["bryson"]  # still there, when named
+    assert set(nao.variants) == set(synth_cfg.variants)
+    assert synthesis_for_robot(robot_cfg, synth_cfg).all_variants is None
+    assert synth_cfg.all_variants is None
+    # a config's own list is kept on any robot, and a name it has no variant for is refused
+    own = synth_cfg.model_copy(update={"all_variants": ["weighted-bryson"]})
+    derived = synthesis_for_robot(load_robot(CONFIG_ROOT / "robot" / "heads" / "nao.yaml"), own)
+    assert resolve_variants(derived, "all") == ["weighted-bryson"]
+    with pytest.raises(ValueError, match="all_variants names nope, not in variants"):
+        SynthesisConfig.model_validate({"all_variants": ["weighted-bryson", "nope"]})
 
 
 def test_defaults_derived_from_the_thesis_robot_are_the_thesis_bounds(robot_cfg, synth_cfg):

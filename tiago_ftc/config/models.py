@@ -678,6 +678,12 @@ class SynthesisConfig(StrictModel):
             ),
         }
     )
+    all_variants: list[str] | None = Field(
+        None,
+        description="what `synthesize --variant all` solves; None: every variant but the "
+        "thesis-fidelity readings (the others are solved when named or when a controller asks "
+        "for them)",
+    )
     ruio: RUIOConfig = RUIOConfig()
     pio: PIObserverConfig = PIObserverConfig()
     inertia_allowance: InertiaAllowance | None = Field(
@@ -685,6 +691,16 @@ class SynthesisConfig(StrictModel):
         description="a load's inertia the designs allow for (a point mass on the fault link, "
         "without its weight); None: the robot as it is",
     )
+
+    @model_validator(mode="after")
+    def _all_variants_known(self) -> SynthesisConfig:
+        unknown = [n for n in self.all_variants or [] if n not in self.variants]
+        if unknown:
+            raise ValueError(
+                f"all_variants names {', '.join(unknown)}, not in variants "
+                f"({', '.join(self.variants)})"
+            )
+        return self
 
     @model_validator(mode="after")
     def _psi_range(self) -> SynthesisConfig:

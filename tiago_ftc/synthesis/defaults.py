@@ -18,6 +18,7 @@ from tiago_ftc.takagi_sugeno.model import build_ts_model
 __all__ = [
     "THESIS_ROBOT",
     "SAMPLE_TIMES",
+    "WORKING_VARIANTS",
     "STEP_ERROR_BOUND",
     "synthesis_for_robot",
     "sample_time_for",
@@ -52,6 +53,12 @@ def sample_time_for(dyn: HeadDynamics, base_ts: float) -> float:
             return ts
     return SAMPLE_TIMES[-1]
 
+
+#: What ``--variant all`` solves on a robot with a derived config: the tunings its controllers
+#: use (``complete*``: weighted-bryson; ``no-integral``) and the plain stabilising design (the
+#: strip search's own solution, so free). The thesis's tuning study (identity-lqr, bryson:
+#: Tables 7.1–7.2 compare them on TIAGo) is solved when named or when a controller asks for it.
+WORKING_VARIANTS = ("stable", "weighted-bryson", "no-integral")
 
 #: An effort limit above this multiple of a joint's :func:`torque_need` is read as a URDF
 #: placeholder (100 N·m on a 0.2 kg camera head) and the derived config uses this multiple
@@ -105,8 +112,8 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
     and every region ``auto`` around the
     thesis's targets (the tightest that verifies on this robot; on a head lighter than the
     thesis's the strip's target is widened to keep the thesis's closed-loop stiffness,
-    :meth:`AutoStrip.target_for`). On the thesis head everything but the regions is the
-    thesis's own.
+    :meth:`AutoStrip.target_for`), and ``--variant all`` solves :data:`WORKING_VARIANTS`. On the
+    thesis head everything but the regions is the thesis's own.
     """
     lo = np.array([j.limits.position_deg[0] for j in robot.joints[:2]])
     hi = np.array([j.limits.position_deg[1] for j in robot.joints[:2]])
@@ -130,11 +137,15 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
             dyn = HeadDynamics.from_config(usable)
         ts = sample_time_for(dyn, base.ts)
         solver = solver.model_copy(update={"cost_scale": "region-dare"})
+    working = base.all_variants
+    if working is None and robot.name != THESIS_ROBOT:
+        working = [n for n in WORKING_VARIANTS if n in base.variants]
     strip, pio, ruio = base.region.target, base.pio.region, base.ruio.region
     return base.model_copy(
         update={
             "ts": ts,
             "solver": solver,
+            "all_variants": working,
             "weights": weights,
             "region": AutoStrip(
                 alpha=strip.alpha, beta_max=strip.beta, stiffness_of=THESIS_JOINT_INERTIA

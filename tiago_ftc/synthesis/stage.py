@@ -229,11 +229,14 @@ class SynthesisResult:
 def resolve_variants(cfg: SynthesisConfig, variant: str) -> list[str]:
     """``all`` or one configured variant name; anything else is a ConfigError listing the valid ones.
 
-    ``all`` is the variants a user of the robot needs: every variant but the thesis-fidelity
-    readings (:attr:`PDCVariant.fidelity`), which are solved when named or when an
-    experiment's controller asks for them.
+    ``all`` is the variants a user of the robot needs: ``cfg.all_variants`` when given (a
+    robot-derived config's, :func:`~tiago_ftc.synthesis.defaults.synthesis_for_robot`), else
+    every variant but the thesis-fidelity readings (:attr:`PDCVariant.fidelity`). The others
+    are solved when named or when an experiment's controller asks for them.
     """
     if variant == "all":
+        if cfg.all_variants is not None:
+            return list(cfg.all_variants)
         return [n for n, v in cfg.variants.items() if not v.fidelity]
     if variant not in cfg.variants:
         raise ConfigError(
