@@ -24,12 +24,7 @@ def model(
     """Derive the head dynamics (Newton–Euler, CasADi) and summarise the TS premises."""
     from tiago_ftc.config.loader import load_robot
     from tiago_ftc.model.dynamics import HeadDynamics
-    from tiago_ftc.synthesis.defaults import (
-        PLACEHOLDER_EFFORT,
-        THESIS_ROBOT,
-        torque_need,
-        usable_torque_limits,
-    )
+    from tiago_ftc.synthesis.defaults import torque_need, usable_torque_limits
     from tiago_ftc.takagi_sugeno.summary import model_summary
 
     path = robot or default_config_path("robot", "tiago_head")
@@ -56,6 +51,18 @@ def model(
     )
     for k, v in s["gravity_torque_at_limits"].items():
         console.print(f"G2 at {k} ({v['theta2_deg']:.0f}°) = {v['G2'] + 0.0:.4f} N·m")
+    _print_cautions(console, s, dyn, notes, placeholders, usable)
+    _print_premise_tables(s)
+    _print_forms(console, s)
+
+
+def _print_cautions(
+    console, s: dict, dyn, notes: list[str], placeholders: list[int], usable
+) -> None:
+    """What the summary ``s`` warns of: vertices that are no plant, a gravity-loaded first joint,
+    the loader's notes and placeholder effort limits."""
+    from tiago_ftc.synthesis.defaults import PLACEHOLDER_EFFORT
+
     bad = s["nonphysical_rules"]
     if bad:
         fit = s["physical_range"]
@@ -88,6 +95,12 @@ def model(
             f"URDF placeholder, a derived synthesis uses {usable[j]:.3g} N·m (docs/synthesis.md)",
             soft_wrap=True,
         )
+
+
+def _print_premise_tables(s: dict) -> None:
+    """The premises' bounds, exact and (where the model has them) the thesis's."""
+    from tiago_ftc.synthesis.defaults import THESIS_ROBOT
+
     for title, key in (
         ("exact premises (default)", "premises"),
         ("thesis premises", "thesis_premises"),
@@ -112,6 +125,10 @@ def model(
                 ]
             t.add_row(*row)
         print_table(t)
+
+
+def _print_forms(console, s: dict) -> None:
+    """Both TS forms' premises, rules and one-step errors, and the embedding errors."""
     for form, what in (
         ("standard", "x⁺ = A(z)x + B(z)u, synthesised"),
         ("descriptor", "E(z)x⁺ = A(z)x + Bu, M on the left"),
