@@ -708,6 +708,8 @@ def test_a_head_unlike_the_shipped_ones_verifies_and_tracks_with_defaults(tmp_pa
     assert res.exit_code == 0, res.output
     js = json.loads(res.stdout)
     assert js["controllers"] and all(c["verified"] for c in js["controllers"].values())
+    assert set(js["controllers"]) == set(WORKING_VARIANTS)  # the working set, said so
+    assert "not solved by --variant all on this robot: identity-lqr, bryson" in res.stderr
     assert all(o["verified"] for o in js["observers"].values())
     assert "region auto" in res.stderr
     res = CliRunner().invoke(

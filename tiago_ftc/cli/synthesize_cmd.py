@@ -84,6 +84,13 @@ def synthesize(
     for line in region_lines(summary.get("regions", {})):
         report_console().print(line, soft_wrap=True)
     report_console().print(f"artifacts: {result['dir']}")
+    left = [n for n in cfg.variants if n not in names] if variant == "all" else []
+    if left:  # what `all` did not solve here is a flag away: say so, and how
+        report_console().print(
+            f"not solved by --variant all on this robot: {', '.join(left)} "
+            f"(solved when named, e.g. --variant {left[0]}, or when a controller asks for one)",
+            soft_wrap=True,
+        )
     failures = stored.result.failures
     if failures:
         console.print(
