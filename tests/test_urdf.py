@@ -14,11 +14,11 @@ from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 from tiago_ftc.cli.app import app
-from tiago_ftc.config.loader import CONFIG_ROOT, default_config_path, load_config, load_robot
-from tiago_ftc.config.models import SynthesisConfig
+from tiago_ftc.config.loader import CONFIG_ROOT, load_robot
 from tiago_ftc.errors import ConfigError
 from tiago_ftc.model.dynamics import HeadDynamics
 from tiago_ftc.pipeline.run_store import read_trace
+from tiago_ftc.synthesis.defaults import WORKING_VARIANTS
 from tiago_ftc.takagi_sugeno.model import build_ts_model
 
 runner = CliRunner()
@@ -273,10 +273,9 @@ def test_synthesis_and_tracking_on_the_tiago_urdf_head(tmp_path):
     assert res.exit_code == 0, res.output
     js = json.loads(res.stdout)
     assert all(c["verified"] for c in js["controllers"].values())
-    thesis = load_config(default_config_path("synthesis", "thesis"), SynthesisConfig)
-    # the variants a user of the head needs (the thesis-fidelity readings only on request),
-    # in the automatic strip, found from the thesis's target
-    assert set(js["controllers"]) == {n for n, v in thesis.variants.items() if not v.fidelity}
+    # the variants a user of the head needs (the thesis's tuning study and fidelity readings
+    # only on request), in the automatic strip, found from the thesis's target
+    assert set(js["controllers"]) == set(WORKING_VARIANTS)
     # the thesis's 0.9, or a little looser where this head is a little lighter
     assert 0.89 <= js["regions"]["weighted-bryson"]["target"] <= 0.9
     assert "region auto (" in res.stderr
