@@ -447,6 +447,12 @@ class SolverOptions(StrictModel):
         "solution ('dare', the thesis head's), or of the DARE whose poles are kept inside the "
         "strip's α ('region-dare'), aiming at γ = 0.1 (docs/synthesis.md)",
     )
+    merge_premises: bool = Field(
+        False,
+        description="solve a PDC design first with the premises of small effect merged into "
+        "perturbations (fewer rules, gains not scheduled on them), kept only if every full "
+        "vertex passes the NumPy check; else the full problem (docs/synthesis.md)",
+    )
     options: dict[str, float | int | bool] = Field(default_factory=dict)
 
 

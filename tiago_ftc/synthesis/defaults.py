@@ -136,7 +136,7 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
             usable = robot.model_copy(update={"torque_limit": tuple(float(t) for t in limits)})
             dyn = HeadDynamics.from_config(usable)
         ts = sample_time_for(dyn, base.ts)
-        solver = solver.model_copy(update={"cost_scale": "region-dare"})
+        solver = solver.model_copy(update={"cost_scale": "region-dare", "merge_premises": True})
     working = base.all_variants
     if working is None and robot.name != THESIS_ROBOT:
         working = [n for n in WORKING_VARIANTS if n in base.variants]

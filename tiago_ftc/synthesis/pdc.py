@@ -843,6 +843,20 @@ def synthesize_pdc(
         raise_if_region_infeasible()  # another variant's certificate covers this one
 
     def attempts():
+        merged = _merged_problem(base | {"name": name}) if solver.merge_premises else None
+        if merged is not None:
+            # the merged premises' problem first: a fraction of the rules; its solution is
+            # kept only if every full vertex passes the check, and its verdicts certify nothing
+            problem, merge = merged
+            zs = ", ".join(f"z{k + 1}" for k in merge.premises)
+
+            def solve_merged(problem=problem, merge=merge):
+                values, info = problem.attempt(solver)
+                status = info.status if values is not None else f"merged: {info.status}"
+                return _expanded(values, merge), dataclasses.replace(info, status=status)
+
+            label = f"c×1, {zs} merged ({len(merge.groups)} of {len(aug.A)} rules)"
+            yield label, base | {"name": name}, solve_merged
         for k, mult in enumerate(ladder):
             if k == 1 and base["lqr"]:
                 # The first normalisation failed: before the others (each as costly, and an
@@ -912,10 +926,33 @@ def strip_probe(
     variables |= {f"W{i}": cp.Variable((m, n)) for i in range(len(aug.A))}
     lmis = _data_lmis(data | {"region": _Strip(alpha, beta)}, rule_names)
     problem = LMIProblem("stability and strip", variables, lmis, _trace_objective(variables, n))
+    merged = (
+        _merged_problem(data | {"region": _Strip(alpha, beta), "name": "stability and strip"})
+        if solver.merge_premises
+        else None
+    )
+
+    def verified_merged(region: Region):
+        """The merged premises' solution, when every full vertex passes the check."""
+        mproblem, merge = merged
+        mvalues, info = mproblem.attempt(solver)
+        values = _expanded(mvalues, merge)
+        if values is None:
+            return None
+        K, Yv, _ = _gains(values, data, len(aug.A))
+        ver = verify_pdc_gains(aug, K, Yv, None, stable, weights, region, solver.eps, rule_names)
+        return (K, Yv, info, ver) if ver.verified else None
 
     def probe(b: float) -> tuple[str, str]:
         beta.value = float(b)
         region = Region(alpha=alpha, beta=b)
+        # a verified merged solution settles the probe; anything else asks the full problem,
+        # whose verdict is the certificate
+        found = verified_merged(region) if merged is not None else None
+        if found is not None:
+            if keep is not None:
+                keep[float(b)] = found
+            return VERIFIED, f"{found[2].status}, {len(merged[1].groups)} of {len(aug.A)} rules"
         values, info = problem.attempt(solver)
         if values is None:
             verdict = INFEASIBLE if problem.certified_infeasible(info) else NUMERICAL
@@ -1148,6 +1185,157 @@ def _problem(data: dict, rule_names: list[str]) -> tuple[LMIProblem, dict]:
         f"pdc:{data['name']}", variables, lmis, objective, hint=hint, remedies=_remedies(data)
     )
     return problem, variables
+
+
+#: A premise is merged (:func:`merged_premises`) when its change of the vertices is at most
+#: this fraction of the largest premise's and of rank one to this fraction.
+MERGE_RATIO = 1e-2
+#: How much wider than the measured change a merged premise's perturbation is posed: it also
+#: covers what its rank-one part and the mean over the other premises leave out.
+MERGE_INFLATION = 1.5
+
+
+@dataclass(frozen=True)
+class Merge:
+    """Vertices with some premises merged into perturbations (:func:`merged_premises`).
+
+    Attributes
+    ----------
+    premises : tuple of int
+        The merged premises (0-based).
+    groups : tuple of tuple of int
+        The full rules each reduced rule stands for (those differing only in merged premises).
+    mid : (r, n, n) ndarray
+        Each reduced rule's vertex: the mean of its group's.
+    u, v : (r, q, n) ndarray
+        Merged premise k of reduced rule j moves its vertex by ``δ u[j, k] v[j, k]ᵀ``, |δ| ≤ 1.
+    """
+
+    premises: tuple[int, ...]
+    groups: tuple[tuple[int, ...], ...]
+    mid: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+
+
+def merged_premises(A: np.ndarray) -> Merge | None:
+    """The premises of the vertices ``A`` (n_rules, n, n) whose effect is small enough to be a
+    perturbation instead of a split of every rule, or None when there is none.
+
+    Premise k's effect is half the mean difference between the vertices at its upper and lower
+    bound; it is merged when its largest singular value is at most :data:`MERGE_RATIO` of the
+    largest premise's and its second at most that fraction of its first (rank one). The gains
+    then do not depend on it, and each reduced rule's LMIs carry one multiplier per merged
+    premise (Petersen's lemma: ``L + δ(UᵀV + VᵀU) ⪰ 0`` for all |δ| ≤ 1 if
+    ``[[L − λUᵀU, Vᵀ], [V, λ]] ⪰ 0``). The vertices are ZOH-discretised, so a premise's change is
+    neither exactly of rank one nor the same at every corner: the perturbation is posed
+    :data:`MERGE_INFLATION` times wider, and a design is kept only when every full vertex's LMIs
+    pass the NumPy check (:func:`synthesize_pdc`).
+    """
+    N = len(A)
+    p = int(round(np.log2(N)))
+    if N < 2 or 2**p != N:
+        return None
+    bits = corner_bits(p)
+    sv = [
+        np.linalg.svd((A[bits[:, k] == 1] - A[bits[:, k] == 0]).mean(axis=0) / 2, compute_uv=False)
+        for k in range(p)
+    ]
+    top = max(s[0] for s in sv)
+    merged = tuple(
+        k for k, s in enumerate(sv) if s[0] <= MERGE_RATIO * top and s[1] <= MERGE_RATIO * s[0]
+    )
+    if not merged or len(merged) == p:
+        return None
+    keep = [k for k in range(p) if k not in merged]
+    by_key: dict[tuple, list[int]] = {}
+    for i in range(N):
+        by_key.setdefault(tuple(bits[i, keep]), []).append(i)
+    groups = tuple(tuple(g) for g in by_key.values())
+    mid, us, vs = [], [], []
+    for g in groups:
+        G = np.array(g)
+        mid.append(A[G].mean(axis=0))
+        u_j, v_j = [], []
+        for k in merged:
+            hi, lo = G[bits[G, k] == 1], G[bits[G, k] == 0]
+            U, sig, Vt = np.linalg.svd((A[hi].mean(axis=0) - A[lo].mean(axis=0)) / 2)
+            r = np.sqrt(sig[0])
+            u_j.append(U[:, 0] * r * MERGE_INFLATION)
+            v_j.append(Vt[0] * r)
+        us.append(u_j)
+        vs.append(v_j)
+    return Merge(merged, groups, np.array(mid), np.array(us), np.array(vs))
+
+
+def _merged_problem(data: dict) -> tuple[LMIProblem, Merge] | None:
+    """The LMI problem of ``data`` (quadratic, standard form, no envelope) on the reduced
+    rules of :func:`merged_premises`, or None when nothing merges. Solved only: its solution
+    is checked on every full vertex (:func:`verify_pdc_gains`), and its verdicts certify
+    nothing of the full problem."""
+    if data["lyapunov"] is not None or data.get("E_s") is not None or data["envelope"] is not None:
+        return None
+    merge = merged_premises(data["A_s"])
+    if merge is None:
+        return None
+    B, lqr, region = data["B_s"], data["lqr"], data["region"]
+    n, m = B.shape
+    q = len(merge.premises)
+    Z = np.zeros
+    variables = {"Y": cp.Variable((n, n), symmetric=True)}
+    variables |= {f"W{j}": cp.Variable((m, n)) for j in range(len(merge.groups))}
+    kinds = ["lqr" if lqr else "stability"] + (["strip-upper", "strip-lower"] if region else [])
+    variables |= {f"lam{j}-{g}": cp.Variable(q) for j in range(len(merge.groups)) for g in kinds}
+    if lqr:
+        variables["gamma"] = cp.Variable()
+        Qh, Rinv = np.diag(data["Qh"]), np.diag(data["Rinv"])
+
+    def robust(L, lam, U, V):
+        """``[[L − Σ λ_k U_kᵀU_k, Vᵀ], [V, diag λ]]``: U rows constant, V rows affine in Y."""
+        UU = sum(lam[k] * np.outer(U[k], U[k]) for k in range(q))
+        Vs = cp.vstack(V)
+        return cp.bmat([[L - UU, Vs.T], [Vs, cp.diag(lam)]])
+
+    def block(v, j, group):
+        Y, W, lam = v["Y"], v[f"W{j}"], v[f"lam{j}-{group}"]
+        M = merge.mid[j] @ Y - B @ W
+        u, w = merge.u[j], merge.v[j]
+        if group in ("lqr", "stability"):  # M sits below the first block row
+            pad = 2 * n + m if lqr else n
+            U = [np.r_[Z(n), u[k], Z(pad - n)] for k in range(q)]
+            V = [cp.hstack([w[k] @ Y, Z(pad)]) for k in range(q)]
+            if lqr:
+                L = cp.bmat(
+                    [
+                        [Y, M.T, Y @ Qh, W.T],
+                        [M, Y, Z((n, n)), Z((n, m))],
+                        [Qh @ Y, Z((n, n)), np.eye(n), Z((n, m))],
+                        [W, Z((m, n)), Z((m, n)), Rinv],
+                    ]
+                )
+            else:
+                L = cp.bmat([[Y, M.T], [M, Y]])
+            return robust(L, lam, U, V)
+        a, b = region.alpha, region.beta
+        L = 2 * a * Y - M - M.T if group == "strip-upper" else M + M.T - 2 * b * Y
+        return robust(L, lam, list(u), [w[k] @ Y for k in range(q)])
+
+    lmis = [_scale_lmi(lqr, n)]
+    for j in range(len(merge.groups)):
+        for g in kinds:
+            lmis.append(LMI(g, f"{g}[merged {j}]", lambda v, bm, j=j, g=g: block(v, j, g)))
+    objective = variables["gamma"] if lqr else _trace_objective(variables, n)
+    return LMIProblem(f"pdc:{data['name']} (merged premises)", variables, lmis, objective), merge
+
+
+def _expanded(values: dict | None, merge: Merge) -> dict | None:
+    """A merged problem's solution on the full rules: each rule the gain of its group."""
+    if values is None:
+        return None
+    out = {"Y": values["Y"]} | ({"gamma": values["gamma"]} if "gamma" in values else {})
+    for j, g in enumerate(merge.groups):
+        out |= {f"W{i}": values[f"W{j}"] for i in g}
+    return out
 
 
 def _lyapunov_variables(data: dict) -> dict:
