@@ -84,3 +84,19 @@ def test_a_merged_solution_that_fails_the_full_check_is_refused(pr2, monkeypatch
         assert verdict in d.info.attempts[0], d.info.attempts
         assert "merged" not in d.info.attempts[-1] and d.info.attempts[-1].endswith("verified")
         assert d.verification.verified
+
+
+def test_a_strip_below_its_target_is_designed_on_the_full_problem():
+    """Where a search had to go below the target, the strip is at the edge of what verifies
+    and a merged design (posed with margin to spare) would fail the full check: the unit
+    solves the full problem at once; at the target it tries the merged one first."""
+    from tiago_ftc.synthesis.stage import DesignUnit, solve_unit
+
+    robot = load_robot(CONFIG_ROOT / "robot" / "heads" / "pr2.yaml")
+    cfg = synthesis_config(None, robot)
+    target = cfg.region.target_for(_ts_model(robot, cfg).dyn.joint_inertias())
+    for beta, merged in ((target, True), (target - 0.05, False)):
+        unit = DesignUnit(variants=("no-integral",), region=Region(alpha=0.993, beta=beta))
+        res = solve_unit(robot, cfg, unit)
+        attempts = res.controllers["no-integral"].info.attempts
+        assert ("merged" in attempts[0]) is merged, attempts

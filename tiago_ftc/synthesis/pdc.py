@@ -926,11 +926,14 @@ def strip_probe(
     variables |= {f"W{i}": cp.Variable((m, n)) for i in range(len(aug.A))}
     lmis = _data_lmis(data | {"region": _Strip(alpha, beta)}, rule_names)
     problem = LMIProblem("stability and strip", variables, lmis, _trace_objective(variables, n))
+    # the merged premises' problem settles the probes it verifies, until one it does not:
+    # a search that goes on past that probe is near the edge, where the full problem decides
     merged = (
         _merged_problem(data | {"region": _Strip(alpha, beta), "name": "stability and strip"})
-        if solver.merge_premises
+        if solver.merge_premises and not data["nonphysical"]
         else None
     )
+    live = [merged is not None]
 
     def verified_merged(region: Region):
         """The merged premises' solution, when every full vertex passes the check."""
@@ -948,7 +951,8 @@ def strip_probe(
         region = Region(alpha=alpha, beta=b)
         # a verified merged solution settles the probe; anything else asks the full problem,
         # whose verdict is the certificate
-        found = verified_merged(region) if merged is not None else None
+        found = verified_merged(region) if live[0] else None
+        live[0] = found is not None
         if found is not None:
             if keep is not None:
                 keep[float(b)] = found

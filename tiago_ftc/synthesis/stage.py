@@ -403,6 +403,18 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
     model = _ts_model(robot, cfg) if model is None else model
     verdicts = {} if region_verdicts is None else region_verdicts
     res = UnitResult()
+    solver = cfg.solver
+    setting = cfg.region
+    if (
+        solver.merge_premises
+        and isinstance(setting, AutoStrip)
+        and unit.region is not None
+        and unit.region.beta != setting.target_for(model.dyn.joint_inertias())
+    ):
+        # a strip a search found below its target lies at the edge of what verifies, where a
+        # merged-premise design (posed with margin to spare) fails the full check: the full
+        # problem at once
+        solver = solver.model_copy(update={"merge_premises": False})
     for name in unit.variants:
         v = cfg.variants[name]
         if unit.conditions is not None and unit.conditions != v.conditions:
@@ -420,7 +432,7 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
                     v,
                     cfg.weights,
                     region,
-                    cfg.solver,
+                    solver,
                     names,
                     start=twin,
                     region_verdicts=verdicts,
