@@ -61,11 +61,13 @@ def test_the_first_normalisation_verifies_where_the_dare_estimate_stalled():
     v = cfg.variants["weighted-bryson"]
     aug, names = stage._augmented(cfg, model, v, cfg.variant_integral_gain("weighted-bryson"))
     region = Region(alpha=cfg.region.alpha, beta=0.39)
-    d = synthesize_pdc("weighted-bryson", aug, v, cfg.weights, region, cfg.solver, names)
+    # the full problem's normalisation (no merged premises' attempt before it)
+    solver = cfg.solver.model_copy(update={"merge_premises": False})
+    d = synthesize_pdc("weighted-bryson", aug, v, cfg.weights, region, solver, names)
     assert d.info.attempts[0].startswith("c×1:") and d.info.attempts[0].endswith("verified")
     assert len(d.info.attempts) == 1
     ver = verify_pdc_gains(
-        aug, d.K, d.Y, d.gamma, v, cfg.weights, region, cfg.solver.eps, names, d.cost_scale
+        aug, d.K, d.Y, d.gamma, v, cfg.weights, region, solver.eps, names, d.cost_scale
     )
     assert ver.verified
 
