@@ -57,9 +57,10 @@ def test_a_merged_design_is_verified_on_every_full_vertex(pr2):
     assert "z3 merged (16 of 32 rules)" in merged.info.attempts[0]
     assert merged.info.attempts[0].endswith("verified") and len(merged.info.attempts) == 1
     bits = corner_bits(5)
-    for i in range(32):
-        twin = int(np.flatnonzero((np.delete(bits, 2, 1) == np.delete(bits[i], 2)).all(1))[-1])
-        assert np.array_equal(merged.K[i], merged.K[twin])
+    for i in np.flatnonzero(bits[:, 2] == 0):  # each rule and its z3 twin: one gain
+        twin = int(np.flatnonzero((bits == np.where(np.arange(5) == 2, 1, bits[i])).all(1))[0])
+        assert twin != i and np.array_equal(merged.K[i], merged.K[twin])
+    assert not np.array_equal(merged.K[0], merged.K[-1])  # the other premises still schedule
     ver = verify_pdc_gains(
         aug, merged.K, merged.Y, merged.gamma, v, cfg.weights, region, cfg.solver.eps, names,
         merged.cost_scale,

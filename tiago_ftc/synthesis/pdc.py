@@ -933,7 +933,7 @@ def strip_probe(
         if solver.merge_premises and not data["nonphysical"]
         else None
     )
-    live = [merged is not None]
+    live = merged is not None
 
     def verified_merged(region: Region):
         """The merged premises' solution, when every full vertex passes the check."""
@@ -947,12 +947,13 @@ def strip_probe(
         return (K, Yv, info, ver) if ver.verified else None
 
     def probe(b: float) -> tuple[str, str]:
+        nonlocal live
         beta.value = float(b)
         region = Region(alpha=alpha, beta=b)
         # a verified merged solution settles the probe; anything else asks the full problem,
         # whose verdict is the certificate
-        found = verified_merged(region) if live[0] else None
-        live[0] = found is not None
+        found = verified_merged(region) if live else None
+        live = found is not None
         if found is not None:
             if keep is not None:
                 keep[float(b)] = found
@@ -1292,7 +1293,7 @@ def _merged_problem(data: dict) -> tuple[LMIProblem, Merge] | None:
     variables |= {f"lam{j}-{g}": cp.Variable(q) for j in range(len(merge.groups)) for g in kinds}
     if lqr:
         variables["gamma"] = cp.Variable()
-        Qh, Rinv = np.diag(data["Qh"]), np.diag(data["Rinv"])
+    closed_loop = _closed_loop(merge.mid, B)  # reduced rule j's A_j Y − B W_j
 
     def robust(L, lam, U, V):
         """``[[L − Σ λ_k U_kᵀU_k, Vᵀ], [V, diag λ]]``: U rows constant, V rows affine in Y."""
@@ -1302,21 +1303,14 @@ def _merged_problem(data: dict) -> tuple[LMIProblem, Merge] | None:
 
     def block(v, j, group):
         Y, W, lam = v["Y"], v[f"W{j}"], v[f"lam{j}-{group}"]
-        M = merge.mid[j] @ Y - B @ W
+        M = closed_loop(v, j)
         u, w = merge.u[j], merge.v[j]
         if group in ("lqr", "stability"):  # M sits below the first block row
             pad = 2 * n + m if lqr else n
             U = [np.r_[Z(n), u[k], Z(pad - n)] for k in range(q)]
             V = [cp.hstack([w[k] @ Y, Z(pad)]) for k in range(q)]
             if lqr:
-                L = cp.bmat(
-                    [
-                        [Y, M.T, Y @ Qh, W.T],
-                        [M, Y, Z((n, n)), Z((n, m))],
-                        [Qh @ Y, Z((n, n)), np.eye(n), Z((n, m))],
-                        [W, Z((m, n)), Z((m, n)), Rinv],
-                    ]
-                )
+                L = _lqr_block(cp.bmat, Y, M, W, Y, data["Qh"], data["Rinv"])
             else:
                 L = cp.bmat([[Y, M.T], [M, Y]])
             return robust(L, lam, U, V)
