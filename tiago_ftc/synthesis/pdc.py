@@ -42,7 +42,7 @@ from tiago_ftc.synthesis.lmi import (
     first_verified,
     verify_lmis,
 )
-from tiago_ftc.synthesis.regions import INFEASIBLE, NUMERICAL, VERIFIED
+from tiago_ftc.synthesis.regions import INFEASIBLE, NUMERICAL, VERIFIED, corner_subset
 from tiago_ftc.takagi_sugeno.augment import AugmentedModel
 from tiago_ftc.takagi_sugeno.model import nonphysical_input_block
 from tiago_ftc.takagi_sugeno.premises import corner_bits
@@ -934,6 +934,38 @@ def strip_probe(
         else None
     )
     live = merged is not None
+    # a few rules' problem first (regions.corner_subset): its certificate is the full one's
+    subset = (
+        corner_subset(data["A_s"])
+        if data["lyapunov"] is None and data["E_s"] is None and not data["nonphysical"]
+        else None
+    )
+    sub_problem = None
+    if subset is not None:
+        sub_data = data | {"A_s": data["A_s"][list(subset)], "region": _Strip(alpha, beta)}
+        sub_names = [rule_names[i] for i in subset]
+        sub_vars = _lyapunov_variables(sub_data) | {
+            f"W{j}": cp.Variable((m, n)) for j in range(len(subset))
+        }
+        sub_problem = LMIProblem(
+            "stability and strip (corner rules)",
+            sub_vars,
+            _data_lmis(sub_data, sub_names),
+            _trace_objective(sub_vars, n),
+        )
+    sub_feasible = -np.inf  # the largest β the subset did not refute: it cannot below
+
+    def refuted(b: float) -> str | None:
+        """The subset's certificate at β, if it gives one."""
+        nonlocal sub_feasible
+        if sub_problem is None or b <= sub_feasible:
+            return None
+        values, info = sub_problem.attempt(solver)
+        if sub_problem.certified_infeasible(info):
+            return f"{info.status} on {len(subset)} of {len(aug.A)} rules"
+        if values is not None:
+            sub_feasible = b
+        return None
 
     def verified_merged(region: Region):
         """The merged premises' solution, when every full vertex passes the check."""
@@ -950,6 +982,9 @@ def strip_probe(
         nonlocal live
         beta.value = float(b)
         region = Region(alpha=alpha, beta=b)
+        certificate = refuted(b)
+        if certificate is not None:
+            return INFEASIBLE, certificate
         # a verified merged solution settles the probe; anything else asks the full problem,
         # whose verdict is the certificate
         found = verified_merged(region) if live else None

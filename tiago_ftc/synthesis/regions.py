@@ -9,6 +9,11 @@ the problem's stability-and-region LMIs followed by the NumPy re-check, so each 
 *verified*, *certified infeasible* by the solver, or a *numerical* failure (neither); the steps
 and their verdicts are recorded with the result, and the chosen value is always a verified one.
 
+On a model with many rules, a probe first solves the LMIs of a few of them
+(:func:`corner_subset`): those constraints are a subset of the full problem's, over a subset of
+its variables, so a certificate of infeasibility there is one for the full problem. Only a
+probe the subset does not refute solves every rule.
+
 Stability and a D-region with one Lyapunov matrix are monotone in the region (a solution for a
 region is one for every region containing it), so the bisection's answer is the tightest value
 on the grid it visits, up to the tolerance.
@@ -20,7 +25,19 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
-__all__ = ["RegionStep", "RegionSearch", "bisect_region", "VERIFIED", "INFEASIBLE", "NUMERICAL"]
+import numpy as np
+
+from tiago_ftc.takagi_sugeno.premises import corner_bits
+
+__all__ = [
+    "RegionStep",
+    "RegionSearch",
+    "bisect_region",
+    "corner_subset",
+    "VERIFIED",
+    "INFEASIBLE",
+    "NUMERICAL",
+]
 
 VERIFIED = "verified"
 INFEASIBLE = "infeasible"
@@ -198,3 +215,34 @@ def bisect_region(
         f"{'certified infeasible' if failed.verdict == INFEASIBLE else 'a numerical failure'}"
         f" (bracket < {tol:g})",
     )
+
+
+#: Fewest rules a model needs before a probe tries :func:`corner_subset` first.
+SUBSET_MIN_RULES = 16
+
+
+def corner_subset(A: np.ndarray) -> tuple[int, ...] | None:
+    """A few rules of the vertices ``A`` (n_rules, n, n) whose LMIs alone are likely infeasible
+    wherever the full problem is: the corners of the two premises that move the vertices most,
+    with every other premise at its lower bound or every one at its upper bound (8 rules).
+
+    A premise's influence is the largest singular value of the mean difference between the
+    vertices at its upper and its lower bound. None when the model has fewer than
+    :data:`SUBSET_MIN_RULES` rules (or not 2^p of them): the subset would save little.
+
+    Returns
+    -------
+    tuple of int or None
+        Rule indices, ascending.
+    """
+    N = len(A)
+    p = int(round(np.log2(N))) if N > 0 else 0
+    if N < SUBSET_MIN_RULES or 2**p != N:
+        return None
+    bits = corner_bits(p)
+    influence = [
+        np.linalg.norm((A[bits[:, k] == 1] - A[bits[:, k] == 0]).mean(axis=0), 2) for k in range(p)
+    ]
+    rest = sorted(range(p), key=lambda k: -influence[k])[2:]
+    # every other premise at one bound: all lower, or all upper
+    return tuple(i for i in range(N) if len(set(bits[i, rest])) == 1)

@@ -1,0 +1,63 @@
+"""A region probe's corner subset (:func:`tiago_ftc.synthesis.regions.corner_subset`): a few
+rules' LMIs, whose certificate of infeasibility is the full problem's, settle a probe first."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tiago_ftc.cli.common import synthesis_config
+from tiago_ftc.config.loader import CONFIG_ROOT, load_robot
+from tiago_ftc.config.models import Region
+from tiago_ftc.synthesis import pdc
+from tiago_ftc.synthesis.pdc import strip_probe
+from tiago_ftc.synthesis.regions import INFEASIBLE, VERIFIED, corner_subset
+from tiago_ftc.synthesis.stage import _augmented, _ts_model
+from tiago_ftc.takagi_sugeno.premises import corner_bits
+
+
+def test_the_subset_is_the_corners_of_the_two_strongest_premises():
+    rng = np.random.default_rng(3)
+    bits = corner_bits(5)
+    scale = np.array([0.01, 1.0, 0.1, 2.0, 0.001])  # premises 4 and 2 (1-based) move A most
+    D = rng.standard_normal((5, 3, 3))
+    A = np.array([np.eye(3) + np.einsum("k,k,kij->ij", b, scale, D) for b in bits])
+    subset = corner_subset(A)
+    assert subset is not None and len(subset) == 8
+    strong, weak = [1, 3], [0, 2, 4]
+    # all four corners of the strong premises, each with the weak ones all low and all high
+    seen = {(tuple(bits[i, strong]), tuple(bits[i, weak])) for i in subset}
+    assert {s for s, _ in seen} == {(0, 0), (0, 1), (1, 0), (1, 1)}
+    assert {w for _, w in seen} == {(0, 0, 0), (1, 1, 1)}
+    # too few rules to save anything, or no product of premises
+    assert corner_subset(A[:8]) is None and corner_subset(A[:24]) is None
+
+
+@pytest.fixture(scope="module")
+def tiago_pro():
+    """TIAGo Pro's head, integral model: its tightest strip is beta 0.75 (docs/robots.md)."""
+    robot = load_robot(CONFIG_ROOT / "robot" / "heads" / "tiago_pro.yaml")
+    cfg = synthesis_config(None, robot)
+    model = _ts_model(robot, cfg)
+    v = cfg.variants["stable"]
+    aug, names = _augmented(cfg, model, v, cfg.variant_integral_gain("stable"))
+    solver = cfg.solver.model_copy(update={"merge_premises": False})
+    return cfg, aug, names, v, solver
+
+
+def test_a_subset_certificate_is_one_of_the_full_problem(tiago_pro):
+    """At beta 0.8 the corner rules refute the probe; the full 32-rule problem, solved on its
+    own, is certified infeasible there too. At beta 0.7 the subset cannot refute, and the
+    full problem's verified solution answers."""
+    cfg, aug, names, v, solver = tiago_pro
+    probe = strip_probe(aug, cfg.weights, cfg.region.alpha, solver, names, v, {})
+    verdict, detail = probe(0.8)
+    assert verdict == INFEASIBLE and detail.endswith("on 8 of 32 rules")
+    data = pdc._problem_data(
+        aug, pdc._stable(v), cfg.weights, Region(alpha=cfg.region.alpha, beta=0.8), rule_names=names
+    )
+    full, _ = pdc._problem(data, names)
+    values, info = full.attempt(solver)
+    assert values is None and full.certified_infeasible(info)
+    verdict, detail = probe(0.7)
+    assert verdict == VERIFIED and "rules" not in detail
