@@ -9,7 +9,7 @@ import pytest
 from tiago_ftc.cli.common import synthesis_config
 from tiago_ftc.config.loader import CONFIG_ROOT, load_robot
 from tiago_ftc.config.models import Region
-from tiago_ftc.synthesis import pdc
+from tiago_ftc.synthesis import pdc, stage
 from tiago_ftc.synthesis.pdc import strip_probe
 from tiago_ftc.synthesis.regions import INFEASIBLE, VERIFIED, corner_subset
 from tiago_ftc.synthesis.stage import _augmented, _ts_model
@@ -61,3 +61,41 @@ def test_a_subset_certificate_is_one_of_the_full_problem(tiago_pro):
     assert values is None and full.certified_infeasible(info)
     verdict, detail = probe(0.7)
     assert verdict == VERIFIED and "rules" not in detail
+
+
+def test_a_model_with_only_lqr_designs_is_designed_at_the_target_without_a_probe():
+    """PR2's no-integral model (one LQR variant) is not searched: its corners do not refute the
+    target, and its design verified there is the search's answer. The integral model, whose
+    ``stable`` tuning is a probe's problem, is searched as before."""
+    robot = load_robot(CONFIG_ROOT / "robot" / "heads" / "pr2.yaml")
+    cfg = synthesis_config(None, robot)
+    model = _ts_model(robot, cfg)
+    found = stage._strip_searches(model, cfg, ["stable", "no-integral"])
+    assert found.provisional == {"no-integral"} and "stable" in found.records
+    assert found.strips["no-integral"][0].beta == 0.9
+    unit = stage._with_strip(stage.DesignUnit(variants=("no-integral",)), found)
+    assert unit.provisional
+    res = stage.solve_unit(robot, cfg, unit, model=model)
+    record = res.regions["no-integral"]
+    assert record["chosen"] == 0.9 and len(record["steps"]) == 1
+    assert record["steps"][0]["detail"] == "the no-integral design there, verified"
+    assert res.controllers["no-integral"].verification.verified
+
+
+def test_a_provisional_target_that_fails_is_searched_by_its_unit(tiago_pro, monkeypatch):
+    """With the corner refutation switched off, TIAGo Pro's no-integral model is designed at the
+    target first; that fails, and the unit searches the strip itself: the same strip as the
+    search in the synthesis's own process (0.785, 0.79 certified infeasible)."""
+    cfg = tiago_pro[0]
+    robot = load_robot(CONFIG_ROOT / "robot" / "heads" / "tiago_pro.yaml")
+    model = _ts_model(robot, cfg)
+    monkeypatch.setattr(stage, "corner_certificate", lambda *a, **k: None)
+    found = stage._strip_searches(model, cfg, ["no-integral"])
+    assert found.provisional == {"no-integral"}
+    unit = stage._with_strip(stage.DesignUnit(variants=("no-integral",)), found)
+    res = stage.solve_unit(robot, cfg, unit, model=model)
+    record = res.regions["no-integral"]
+    assert record["chosen"] == 0.785 and record["steps"][0]["value"] == 0.9
+    assert any(s["value"] == 0.79 and s["verdict"] == INFEASIBLE for s in record["steps"])
+    design = res.controllers["no-integral"]
+    assert design.verification.verified and design.region.beta == 0.785

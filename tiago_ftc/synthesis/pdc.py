@@ -935,37 +935,18 @@ def strip_probe(
     )
     live = merged is not None
     # a few rules' problem first (regions.corner_subset): its certificate is the full one's
-    subset = (
-        corner_subset(data["A_s"])
-        if data["lyapunov"] is None and data["E_s"] is None and not data["nonphysical"]
-        else None
-    )
-    sub_problem = None
-    if subset is not None:
-        sub_data = data | {"A_s": data["A_s"][list(subset)], "region": _Strip(alpha, beta)}
-        sub_names = [rule_names[i] for i in subset]
-        sub_vars = _lyapunov_variables(sub_data) | {
-            f"W{j}": cp.Variable((m, n)) for j in range(len(subset))
-        }
-        sub_problem = LMIProblem(
-            "stability and strip (corner rules)",
-            sub_vars,
-            _data_lmis(sub_data, sub_names),
-            _trace_objective(sub_vars, n),
-        )
-    sub_feasible = -np.inf  # the largest β the subset did not refute: it cannot below
+    corners = _corner_problem(data, rule_names, _Strip(alpha, beta))
+    sub_feasible = -np.inf  # the largest β the corners did not refute: they cannot below
 
     def refuted(b: float) -> str | None:
-        """The subset's certificate at β, if it gives one."""
+        """The corner rules' certificate at β, if they give one."""
         nonlocal sub_feasible
-        if sub_problem is None or b <= sub_feasible:
+        if corners is None or b <= sub_feasible:
             return None
-        values, info = sub_problem.attempt(solver)
-        if sub_problem.certified_infeasible(info):
-            return f"{info.status} on {len(subset)} of {len(aug.A)} rules"
-        if values is not None:
+        certificate, feasible = _corner_verdict(*corners, len(aug.A), solver)
+        if feasible:
             sub_feasible = b
-        return None
+        return certificate
 
     def verified_merged(region: Region):
         """The merged premises' solution, when every full vertex passes the check."""
@@ -1006,6 +987,56 @@ def strip_probe(
         return NUMERICAL, f"{info.status}, check fails in {', '.join(ver.failing_groups)}"
 
     return probe
+
+
+def _corner_problem(data: dict, rule_names: list[str], region) -> tuple[LMIProblem, int] | None:
+    """The stability-and-region LMIs of ``data`` on the corner rules only
+    (:func:`~tiago_ftc.synthesis.regions.corner_subset`; quadratic, standard form), and their
+    number; None when the model has no such subset. Its constraints are a subset of the full
+    problem's over a subset of its variables: its certificate of infeasibility is the full
+    problem's."""
+    if data["lyapunov"] is not None or data["E_s"] is not None or data["nonphysical"]:
+        return None
+    subset = corner_subset(data["A_s"])
+    if subset is None:
+        return None
+    sub = data | {"A_s": data["A_s"][list(subset)], "region": region}
+    n, m = data["B_s"].shape
+    variables = _lyapunov_variables(sub) | {
+        f"W{j}": cp.Variable((m, n)) for j in range(len(subset))
+    }
+    lmis = _data_lmis(sub, [rule_names[i] for i in subset])
+    problem = LMIProblem(
+        "stability and region (corner rules)", variables, lmis, _trace_objective(variables, n)
+    )
+    return problem, len(subset)
+
+
+def _corner_verdict(
+    problem: LMIProblem, k: int, n_rules: int, solver: SolverOptions
+) -> tuple[str | None, bool]:
+    """Solve :func:`_corner_problem`'s problem: ``(certificate, feasible)``, the certificate's
+    description when it is one (else None) and whether a solution came back."""
+    values, info = problem.attempt(solver)
+    if problem.certified_infeasible(info):
+        return f"{info.status} on {k} of {n_rules} rules", False
+    return None, values is not None
+
+
+def corner_certificate(
+    aug: AugmentedModel,
+    variant: PDCVariant,
+    weights: Weights,
+    region: Region,
+    solver: SolverOptions,
+    rule_names: list[str],
+) -> str | None:
+    """The corner rules' certificate that ``variant``'s stability-and-region problem on
+    ``aug`` is infeasible in ``region`` (one solve on a few rules), or None: not refuted there
+    (or no corner subset). A cheap refutation only: None proves nothing."""
+    data = _problem_data(aug, _stable(variant), weights, region, rule_names=rule_names)
+    corners = _corner_problem(data, rule_names, region)
+    return None if corners is None else _corner_verdict(*corners, len(aug.A), solver)[0]
 
 
 def is_probe_problem(variant: PDCVariant) -> bool:

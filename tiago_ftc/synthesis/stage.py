@@ -18,6 +18,7 @@ from tiago_ftc.config.models import (
     PDCVariant,
     Region,
     RobotConfig,
+    SolverOptions,
     SynthesisConfig,
     with_inertia_allowance,
 )
@@ -39,6 +40,7 @@ from tiago_ftc.synthesis.observers import (
 )
 from tiago_ftc.synthesis.pdc import (
     PDCDesign,
+    corner_certificate,
     is_probe_problem,
     probe_design,
     strip_probe,
@@ -49,6 +51,7 @@ from tiago_ftc.synthesis.regions import (
     NUMERICAL,
     VERIFIED,
     RegionSearch,
+    RegionStep,
     bisect_region,
 )
 from tiago_ftc.takagi_sugeno.augment import (
@@ -254,7 +257,9 @@ class DesignUnit:
     spreading units over processes. ``region`` is the strip an automatic region search chose
     for the unit's variants (None: the config's fixed strip), ``looser`` the strips tried next
     when the design fails there (one tolerance step looser each), ``conditions`` the condition
-    set that search reached it with (None: the variant's own)."""
+    set that search reached it with (None: the variant's own). ``provisional``: ``region`` is
+    the automatic strip's target, not searched (:func:`_strip_searches`): when the design fails
+    there, the unit searches the strip itself and designs in what it finds."""
 
     variants: tuple[str, ...] = ()
     observer: str | None = None
@@ -262,6 +267,7 @@ class DesignUnit:
     region: Region | None = None
     looser: tuple[Region, ...] = ()
     conditions: str | None = None
+    provisional: bool = False
 
 
 @dataclass
@@ -269,12 +275,14 @@ class StripSearches:
     """What the ``region: auto`` searches of one synthesis found, per variant: the strip (with
     the looser fallbacks and the condition set that reached it), the search record, the error
     of a variant no strip verifies for, and the designs the searches solved already (a
-    ``stable`` tuning's problem is a probe's: :func:`~tiago_ftc.synthesis.pdc.probe_design`)."""
+    ``stable`` tuning's problem is a probe's: :func:`~tiago_ftc.synthesis.pdc.probe_design`),
+    and the variants whose strip is the target, not searched (``DesignUnit.provisional``)."""
 
     strips: dict[str, tuple[Region, tuple[Region, ...], str]] = field(default_factory=dict)
     records: dict[str, dict] = field(default_factory=dict)
     failed: dict[str, TiagoFtcError] = field(default_factory=dict)
     designs: dict[str, PDCDesign] = field(default_factory=dict)
+    provisional: set[str] = field(default_factory=set)
 
 
 @dataclass
@@ -399,51 +407,76 @@ def solve_unit(
         return _solve_unit(robot, cfg, unit, model, region_verdicts)
 
 
-def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
-    model = _ts_model(robot, cfg) if model is None else model
-    verdicts = {} if region_verdicts is None else region_verdicts
-    res = UnitResult()
-    solver = cfg.solver
+def _unit_solver(cfg: SynthesisConfig, unit: DesignUnit, model: TSModel) -> SolverOptions:
+    """The solver options of a unit's designs: the config's, without merged premises in a
+    strip a search found below its target. That strip lies at the edge of what verifies, where
+    a merged-premise design (posed with margin to spare) fails the full check: the full problem
+    at once."""
     setting = cfg.region
     if (
-        solver.merge_premises
+        cfg.solver.merge_premises
         and isinstance(setting, AutoStrip)
         and unit.region is not None
         and unit.region.beta != setting.target_for(model.dyn.joint_inertias())
     ):
-        # a strip a search found below its target lies at the edge of what verifies, where a
-        # merged-premise design (posed with margin to spare) fails the full check: the full
-        # problem at once
-        solver = solver.model_copy(update={"merge_premises": False})
-    for name in unit.variants:
+        return cfg.solver.model_copy(update={"merge_premises": False})
+    return cfg.solver
+
+
+def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
+    model = _ts_model(robot, cfg) if model is None else model
+    verdicts = {} if region_verdicts is None else region_verdicts
+    res = UnitResult()
+    solver = _unit_solver(cfg, unit, model)
+
+    def variant(name: str) -> tuple[PDCVariant, object, list[str]]:
+        """The variant as the unit designs it (its search's condition set), its model."""
         v = cfg.variants[name]
         if unit.conditions is not None and unit.conditions != v.conditions:
             v = v.model_copy(update={"conditions": unit.conditions})
-        t = time.perf_counter()
         aug, names = _augmented(cfg, model, v, cfg.variant_integral_gain(name))
+        return v, aug, names
+
+    def design(name: str, region: Region, twin: PDCDesign | None) -> PDCDesign:
+        v, aug, names = variant(name)
+        d = synthesize_pdc(
+            name, aug, v, cfg.weights, region, solver, names, start=twin, region_verdicts=verdicts
+        )
+        if v.ts_form == "descriptor":
+            dm = _descriptor_model(model.dyn.config, cfg)
+            d = dataclasses.replace(
+                d, ts_form="descriptor", descriptor_bounds=np.array([dm.lower, dm.upper])
+            )
+        return d
+
+    if unit.provisional and unit.variants:
+        # the target strip, not searched: its design verified there is the search's answer;
+        # when it fails, the strip is searched here and the unit designed in what it finds
+        first, t = unit.variants[0], time.perf_counter()
+        try:
+            res.controllers[first] = design(first, unit.region, None)
+            record = _target_record(first, variant(first)[0], cfg, unit.region.beta)
+            res.regions |= {name: record for name in unit.variants}
+        except (InfeasibleError, NumericalError):
+            found = _strip_searches(model, cfg, [first], defer=False)
+            res.regions |= {name: found.records[first] for name in unit.variants}
+            if first in found.failed:
+                res.failures += [(name, found.failed[first]) for name in unit.variants]
+                res.timings[f"pdc:{first}"] = time.perf_counter() - t
+                return res
+            unit = _with_strip(dataclasses.replace(unit, provisional=False), found)
+            solver = _unit_solver(cfg, unit, model)
+        res.timings[f"pdc:{first}"] = time.perf_counter() - t
+    for name in unit.variants:
+        if name in res.controllers:  # the provisional target's design
+            continue
+        t = time.perf_counter()
         # a unit's later variants are centres started from its first one's solution
         twin = res.controllers.get(unit.variants[0]) if name != unit.variants[0] else None
         regions = [unit.region or cfg.region.target, *unit.looser]
         for k, region in enumerate(regions):
             try:
-                res.controllers[name] = synthesize_pdc(
-                    name,
-                    aug,
-                    v,
-                    cfg.weights,
-                    region,
-                    solver,
-                    names,
-                    start=twin,
-                    region_verdicts=verdicts,
-                )
-                if v.ts_form == "descriptor":
-                    dm = _descriptor_model(model.dyn.config, cfg)
-                    res.controllers[name] = dataclasses.replace(
-                        res.controllers[name],
-                        ts_form="descriptor",
-                        descriptor_bounds=np.array([dm.lower, dm.upper]),
-                    )
+                res.controllers[name] = design(name, region, twin)
                 break
             except (InfeasibleError, NumericalError) as exc:
                 if k == len(regions) - 1:
@@ -560,13 +593,24 @@ def _search_key(v: PDCVariant, aug) -> bytes:
     return key + repr((v.conditions, v.lyapunov_premises, v.ts_form)).encode()
 
 
-def _strip_searches(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> StripSearches:
-    """Resolve ``region: auto`` for the variants ``names`` (one search per closed-loop model)."""
+def _strip_searches(
+    model: TSModel, cfg: SynthesisConfig, names: list[str], defer: bool = True
+) -> StripSearches:
+    """Resolve ``region: auto`` for the variants ``names`` (one search per closed-loop model).
+
+    With ``defer``, a model none of whose variants is a probe's problem (no ``stable`` tuning:
+    every design there is an LQR one) is not searched when its corner rules do not refute
+    the target (:func:`~tiago_ftc.synthesis.pdc.corner_certificate`): its variants are
+    designed at the target, provisionally (``DesignUnit.provisional``), and a verified design
+    there is the search's answer, found without a probe.
+    """
     setting = cfg.region
     out = StripSearches()
     strips, records, failed = out.strips, out.records, out.failed
     if not isinstance(setting, AutoStrip):
         return out
+    if defer:
+        names = _deferred(model, cfg, names, out)
     searches: dict[bytes, tuple[RegionSearch, dict]] = {}
     hint: str | None = None  # what a failure says of the model: computed once, when needed
     target = setting.target_for(model.dyn.joint_inertias())
@@ -649,6 +693,51 @@ def _strip_searches(model: TSModel, cfg: SynthesisConfig, names: list[str]) -> S
     return out
 
 
+def _deferred(model: TSModel, cfg: SynthesisConfig, names: list[str], out: StripSearches):
+    """The variants of ``names`` to search; the others (see :func:`_strip_searches`) get the
+    target strip, provisionally, in ``out``."""
+    setting = cfg.region
+    target = Region(alpha=setting.alpha, beta=setting.target_for(model.dyn.joint_inertias()))
+    by_model: dict[bytes, list[str]] = {}
+    for name in names:
+        v = cfg.variants.get(name)
+        if v is None or not v.strip:
+            continue
+        aug, _ = _augmented(cfg, model, v, cfg.variant_integral_gain(name))
+        by_model.setdefault(_search_key(v, aug), []).append(name)
+    later: set[str] = set()
+    for group in by_model.values():
+        if any(is_probe_problem(cfg.variants[n]) for n in group):
+            continue
+        v = cfg.variants[group[0]]
+        aug, rule_names = _augmented(cfg, model, v, cfg.variant_integral_gain(group[0]))
+        if corner_certificate(aug, v, cfg.weights, target, cfg.solver, rule_names) is None:
+            later.update(group)
+            for name in group:
+                out.strips[name] = (target, (), cfg.variants[name].conditions)
+    out.provisional = later
+    return [n for n in names if n not in later]
+
+
+def _target_record(name: str, v: PDCVariant, cfg: SynthesisConfig, beta: float) -> dict:
+    """The record of a provisional strip whose design verified at the target: the search's
+    answer, with the design's own solve and check as its one step."""
+    setting = cfg.region
+    kind = f"κ = {cfg.variant_integral_gain(name):g}" if v.integral else "no integral states"
+    form = "" if v.ts_form == "standard" else ", descriptor form"
+    search = RegionSearch(
+        design=f"pdc ({kind}, {v.conditions}{form})",
+        parameter="beta",
+        target=beta,
+        limit=setting.beta_min,
+        chosen=beta,
+        steps=(RegionStep(beta, VERIFIED, f"the {name} design there, verified"),),
+        reason=f"the target beta = {beta:g} verifies (the {name} design there)",
+        fixed={"alpha": setting.alpha},
+    )
+    return search.to_json() | {"conditions": v.conditions, "ladder": []}
+
+
 def _with_computed_strip(
     model: TSModel, cfg: SynthesisConfig, failures: dict[str, TiagoFtcError]
 ) -> dict[str, TiagoFtcError]:
@@ -667,7 +756,9 @@ def _with_computed_strip(
     auto = AutoStrip(
         alpha=region.alpha, beta_max=region.beta, beta_min=min(-0.5, region.beta - 0.1)
     )
-    records = _strip_searches(model, cfg.model_copy(update={"region": auto}), list(strip)).records
+    records = _strip_searches(
+        model, cfg.model_copy(update={"region": auto}), list(strip), defer=False
+    ).records
     out = dict(failures)
     for name, exc in strip.items():
         rec = records.get(name, {})
@@ -759,7 +850,7 @@ def synthesize(
     timings["regions"] = time.perf_counter() - t0 - timings["model"]
     region_failed = found.failed
     todo = [n for n in names if n not in region_failed and n not in found.designs]
-    units = [_with_strip(u, found.strips) for u in design_units(cfg, todo, observers)]
+    units = [_with_strip(u, found) for u in design_units(cfg, todo, observers)]
     if map_units is None:
         verdicts: dict = {}  # one feasibility verdict per closed-loop model and region
         results = [solve_unit(robot, cfg, u, model=model, region_verdicts=verdicts) for u in units]
@@ -819,14 +910,15 @@ def _check_lyapunov_premises(model: TSModel, cfg: SynthesisConfig, names: list[s
             )
 
 
-def _with_strip(
-    unit: DesignUnit, strips: dict[str, tuple[Region, tuple[Region, ...], str]]
-) -> DesignUnit:
+def _with_strip(unit: DesignUnit, found: StripSearches) -> DesignUnit:
     """``unit`` with the strip its first variant's search chose (all of a unit share a model)."""
-    if not unit.variants or unit.variants[0] not in strips:
+    if not unit.variants or unit.variants[0] not in found.strips:
         return unit
-    region, looser, conditions = strips[unit.variants[0]]
-    return dataclasses.replace(unit, region=region, looser=looser, conditions=conditions)
+    region, looser, conditions = found.strips[unit.variants[0]]
+    provisional = unit.variants[0] in found.provisional
+    return dataclasses.replace(
+        unit, region=region, looser=looser, conditions=conditions, provisional=provisional
+    )
 
 
 def design_summary(res: SynthesisResult) -> dict:
