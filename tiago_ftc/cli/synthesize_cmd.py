@@ -45,7 +45,7 @@ def synthesize(
     from tiago_ftc.pipeline.runtime import shared_pool, warm_shared_pool
     from tiago_ftc.pipeline.synthesis_store import ensure_synthesis, is_stored
     from tiago_ftc.pipeline.workers import parallel_units
-    from tiago_ftc.synthesis.stage import resolve_variants
+    from tiago_ftc.synthesis.stage import every_observer, resolve_variants
 
     if jobs is not None and jobs < 1:
         raise ConfigError(f"must be at least 1, got {jobs}", key_path="--jobs")
@@ -89,6 +89,13 @@ def synthesize(
         report_console().print(
             f"not solved by --variant all on this robot: {', '.join(left)} "
             f"(solved when named, e.g. --variant {left[0]}, or when a controller asks for one)",
+            soft_wrap=True,
+        )
+    unsolved = [o for o in every_observer() if o not in stored.result.observers]
+    if unsolved and not stored.result.failures:
+        report_console().print(
+            f"observers not solved on this robot: {', '.join(unsolved)} (solved when a "
+            "controller asks for one, e.g. `simulate --controller complete-literal`)",
             soft_wrap=True,
         )
     failures = stored.result.failures

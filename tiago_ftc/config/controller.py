@@ -9,7 +9,7 @@ from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 from tiago_ftc.config.models import StrictModel, SynthesisConfig
 from tiago_ftc.errors import ConfigError
 
-__all__ = ["PDGains", "ControllerConfig", "required_variants"]
+__all__ = ["PDGains", "ControllerConfig", "required_observers", "required_variants"]
 
 
 class PDGains(StrictModel):
@@ -89,6 +89,17 @@ class ControllerConfig(StrictModel):
         if self.law == "pdc" and not self.variant:
             raise ValueError("law 'pdc' needs a synthesis 'variant'")
         return self
+
+
+def required_observers(synth: SynthesisConfig, controllers: list[ControllerConfig]) -> list[str]:
+    """The observers the controllers need (``ruio`` is the config's fault direction), in
+    order."""
+    need = []
+    for c in controllers:
+        name = f"ruio-{synth.ruio.fault_direction}" if c.observer == "ruio" else c.observer
+        if name != "none" and name not in need:
+            need.append(name)
+    return need
 
 
 def required_variants(

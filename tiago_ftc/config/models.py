@@ -690,6 +690,13 @@ class SynthesisConfig(StrictModel):
         "thesis-fidelity readings (the others are solved when named or when a controller asks "
         "for them)",
     )
+    all_observers: (
+        list[Literal["ruio-tilt", "ruio-literal", "ruio-rule-dependent", "pio"]] | None
+    ) = Field(
+        None,
+        description="the observers a synthesis solves unless a controller asks for more; "
+        "None: every RUIO direction and the PI observer",
+    )
     ruio: RUIOConfig = RUIOConfig()
     pio: PIObserverConfig = PIObserverConfig()
     inertia_allowance: InertiaAllowance | None = Field(

@@ -15,7 +15,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from tiago_ftc.config.controller import ControllerConfig, required_variants
+from tiago_ftc.config.controller import ControllerConfig, required_observers, required_variants
 from tiago_ftc.config.experiment import (
     ADHOC_EXPERIMENT,
     ExperimentConfig,
@@ -328,6 +328,7 @@ def execute_batch(
             robot=plan.robot,
             synthesis=plan.synthesis,
             variants=variants,
+            observers=required_observers(plan.synthesis, [c for _, c in plan.pairs]),
             out=out,
             pole_map=False,  # drawn by the figure workers (evaluation)
             # with runs to simulate the pool is warm: it solves part of the designs
@@ -434,7 +435,13 @@ def simulate_runs(
     variants = required_variants(synthesis, controllers)
     check_reference(scenario, plant or robot, synthesis.ts, duration)  # before anything is written
     check_servo_substeps(scenario, plant or robot, synthesis.ts)
-    stored = ensure_synthesis(robot=robot, synthesis=synthesis, variants=variants, out=out)
+    stored = ensure_synthesis(
+        robot=robot,
+        synthesis=synthesis,
+        variants=variants,
+        observers=required_observers(synthesis, controllers),
+        out=out,
+    )
     # a failed design refuses only the controllers that need it, by name
     refused = refused_controllers(stored.result, controllers)
     controllers = [c for c in controllers if c.name not in refused]

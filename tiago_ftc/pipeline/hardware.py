@@ -39,7 +39,7 @@ from tiago_ftc.actuator.emulator import (
 from tiago_ftc.actuator.mx64 import COUNTS_PER_REV, CURRENT_UNIT_MA, ENTRIES
 from tiago_ftc.actuator.safety import Stop, Supervisor
 from tiago_ftc.config.bus import BusConfig
-from tiago_ftc.config.controller import ControllerConfig
+from tiago_ftc.config.controller import ControllerConfig, required_observers
 from tiago_ftc.config.loader import load_config, resolve_resource
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
 from tiago_ftc.config.scenario import ScenarioConfig
@@ -454,6 +454,7 @@ def run_hardware(
         robot=robot,
         synthesis=synthesis,
         variants=[controller.variant] if controller.law == "pdc" else [],
+        observers=required_observers(synthesis, [controller]),
         out=out,
         pole_map=False,
     )

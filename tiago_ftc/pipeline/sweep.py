@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 from pydantic import ValidationError
 
-from tiago_ftc.config.controller import ControllerConfig, required_variants
+from tiago_ftc.config.controller import ControllerConfig, required_observers, required_variants
 from tiago_ftc.config.experiment import referenced_file, resolve_relative
 from tiago_ftc.config.loader import load_config
 from tiago_ftc.config.models import RobotConfig, SynthesisConfig
@@ -381,7 +381,12 @@ def execute_sweep(
         on_phase("synthesis", 1)
     # no pole map: a sweep's synthesis folder is its designs (`synthesize` draws the map)
     stored = ensure_synthesis(
-        robot=plan.robot, synthesis=plan.synthesis, variants=variants, out=out_root, pole_map=False
+        robot=plan.robot,
+        synthesis=plan.synthesis,
+        variants=variants,
+        observers=required_observers(plan.synthesis, ctrls),
+        out=out_root,
+        pole_map=False,
     )
     refused = refused_controllers(stored.result, ctrls)
     if refused:  # a sweep's table needs every controller: refused before any run

@@ -32,6 +32,7 @@ from tiago_ftc.synthesis.stage import (
     UnitMapper,
     design_summary,
     pdc_stem,
+    resolve_observers,
     synthesize,
 )
 
@@ -172,7 +173,8 @@ def refused_controllers(result: SynthesisResult, controllers: list) -> dict[str,
 def is_stored(
     robot: RobotConfig, synthesis: SynthesisConfig, variants: list[str], out: Path
 ) -> bool:
-    """Whether ``out`` already holds these designs and every observer (nothing to solve)."""
+    """Whether ``out`` already holds these designs and the config's observers
+    (:func:`~tiago_ftc.synthesis.stage.resolve_observers`): nothing to solve."""
     key, _ = synthesis_key(robot, synthesis)
     directory = Path(out) / "synthesis" / key
     summary = read_json(directory / "summary.json")
@@ -180,7 +182,11 @@ def is_stored(
         return (
             shared_cache_dir() is not None and (shared_cache_dir() / key / "summary.json").is_file()
         )
-    return set(variants) <= set(summary.get("controllers", {})) and not summary.get("failures")
+    return (
+        set(variants) <= set(summary.get("controllers", {}))
+        and set(resolve_observers(synthesis)) <= set(summary.get("observers", {}))
+        and not summary.get("failures")
+    )
 
 
 def ensure_synthesis(
@@ -192,8 +198,11 @@ def ensure_synthesis(
     force: bool = False,
     pole_map: bool = True,
     map_units: UnitMapper | None = None,
+    observers: list[str] = (),
 ) -> StoredSynthesis:
-    """Make sure ``variants`` and both observers exist under ``out/synthesis/<hash>``.
+    """Make sure ``variants`` and the observers exist under ``out/synthesis/<hash>``: the
+    config's (:func:`~tiago_ftc.synthesis.stage.resolve_observers`) and ``observers``, those
+    the caller's controllers ask for.
 
     Everything is solved and verified before the first byte is written. When some designs
     fail, the verified ones are stored and the failures are listed in ``summary.json`` and in
@@ -218,9 +227,10 @@ def ensure_synthesis(
         except (OSError, KeyError, ValueError):
             old, old_summary = None, None
     have = set(old.controllers) if old else set()
-    have_obs = old is not None and old.has_all_observers()
+    wanted = resolve_observers(synthesis, list(observers))
+    missing_obs = [o for o in wanted if old is None or o not in old.observers]
     missing = [v for v in variants if v not in have]
-    if old is not None and not missing and have_obs:
+    if old is not None and not missing and not missing_obs:
         if pole_map and not has_pole_map(directory):
             draw_pole_map(old, directory)
         return StoredSynthesis(old, old_summary, directory, True)
@@ -228,7 +238,7 @@ def ensure_synthesis(
         robot,
         synthesis,
         missing,
-        observers=not have_obs,
+        observers=missing_obs,
         map_units=map_units,
         keep_verified=True,
     )

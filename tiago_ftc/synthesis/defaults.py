@@ -112,8 +112,9 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
     and every region ``auto`` around the
     thesis's targets (the tightest that verifies on this robot; on a head lighter than the
     thesis's the strip's target is widened to keep the thesis's closed-loop stiffness,
-    :meth:`AutoStrip.target_for`), and ``--variant all`` solves :data:`WORKING_VARIANTS`. On the
-    thesis head everything but the regions is the thesis's own.
+    :meth:`AutoStrip.target_for`), and ``--variant all`` solves :data:`WORKING_VARIANTS`, with
+    the default RUIO direction and the PI observer (``all_observers``). On the thesis head
+    everything but the regions is the thesis's own.
     """
     lo = np.array([j.limits.position_deg[0] for j in robot.joints[:2]])
     hi = np.array([j.limits.position_deg[1] for j in robot.joints[:2]])
@@ -137,15 +138,20 @@ def synthesis_for_robot(robot: RobotConfig, base: SynthesisConfig) -> SynthesisC
             dyn = HeadDynamics.from_config(usable)
         ts = sample_time_for(dyn, base.ts)
         solver = solver.model_copy(update={"cost_scale": "region-dare", "merge_premises": True})
-    working = base.all_variants
+    working, observers = base.all_variants, base.all_observers
     if working is None and robot.name != THESIS_ROBOT:
         working = [n for n in WORKING_VARIANTS if n in base.variants]
+    if observers is None and robot.name != THESIS_ROBOT:
+        # what `observer: ruio` and `observer: pio` mean; the thesis's other RUIO directions
+        # (docs/fidelity.md) are solved when a controller asks for one
+        observers = [f"ruio-{base.ruio.fault_direction}", "pio"]
     strip, pio, ruio = base.region.target, base.pio.region, base.ruio.region
     return base.model_copy(
         update={
             "ts": ts,
             "solver": solver,
             "all_variants": working,
+            "all_observers": observers,
             "weights": weights,
             "region": AutoStrip(
                 alpha=strip.alpha, beta_max=strip.beta, stiffness_of=THESIS_JOINT_INERTIA

@@ -69,6 +69,8 @@ __all__ = [
     "UnitMapper",
     "UnitResult",
     "design_units",
+    "every_observer",
+    "resolve_observers",
     "design_robot",
     "solve_unit",
     "synthesize",
@@ -141,10 +143,9 @@ class SynthesisResult:
         d = self.observers.get(PIO_STEM)
         return d if isinstance(d, PIODesign) else None
 
-    def has_all_observers(self) -> bool:
-        """Whether every RUIO direction and the PI observer are present."""
-        need = {ruio_name(d) for d in RUIO_DIRECTIONS} | {PIO_STEM}
-        return need <= set(self.observers)
+    def has_observers(self, names: list[str]) -> bool:
+        """Whether the observers ``names`` (``ruio-<direction>``, ``pio``) are present."""
+        return set(names) <= set(self.observers)
 
     def observer(self, name: str) -> RUIODesign | PIODesign | None:
         """``ruio``, ``ruio-<direction>``, ``pio`` or ``none`` → the design (None for ``none``).
@@ -249,6 +250,20 @@ def resolve_variants(cfg: SynthesisConfig, variant: str) -> list[str]:
     return [variant]
 
 
+def every_observer() -> list[str]:
+    """Every observer a synthesis can solve: the RUIO-TS of each fault direction, then the PI
+    observer."""
+    return [ruio_name(d) for d in RUIO_DIRECTIONS] + [PIO_STEM]
+
+
+def resolve_observers(cfg: SynthesisConfig, extra: list[str] = ()) -> list[str]:
+    """The observers a synthesis solves: ``cfg.all_observers`` (every one when None) and
+    ``extra`` (those its controllers ask for), in :func:`every_observer`'s order."""
+    wanted = set(every_observer() if cfg.all_observers is None else cfg.all_observers)
+    wanted |= set(extra)
+    return [o for o in every_observer() if o in wanted]
+
+
 @dataclass(frozen=True)
 class DesignUnit:
     """Designs solved together, in order, by one process: a variant and the centre variants
@@ -308,11 +323,12 @@ _UNIT_COST = {
 
 
 def design_units(
-    cfg: SynthesisConfig, variants: list[str] | None = None, observers: bool = True
+    cfg: SynthesisConfig, variants: list[str] | None = None, observers: bool | list[str] = True
 ) -> list[DesignUnit]:
     """The independent units of a synthesis, in the config's order (variants, then the RUIO
     directions, then the PI observer); a centre variant joins the unit of its requested γ twin
-    (the same problem, solved once)."""
+    (the same problem, solved once). ``observers``: every one (True), none (False), or these
+    names."""
     requested = list(cfg.variants) if variants is None else list(dict.fromkeys(variants))
     order = [n for n in cfg.variants if n in requested]
     chains: dict[str, list[str]] = {}
@@ -331,10 +347,13 @@ def design_units(
         units.append(DesignUnit(variants=tuple(names), cost=cost))
     # unknown names are the unit solver's to report (as synthesize_pdc would)
     units += [DesignUnit(variants=(n,)) for n in requested if n not in cfg.variants]
-    if observers:
-        units += [
-            DesignUnit(observer=ruio_name(d), cost=_UNIT_COST["observer"]) for d in RUIO_DIRECTIONS
-        ]
+    names = every_observer() if observers is True else list(observers or [])
+    units += [
+        DesignUnit(observer=o, cost=_UNIT_COST["observer"])
+        for o in every_observer()
+        if o in names and o != PIO_STEM
+    ]
+    if PIO_STEM in names:
         # a PI observer's disk search can be a synthesis's longest unit: it starts first
         pio_auto = isinstance(cfg.pio.region, AutoDisk)
         units.append(
@@ -805,7 +824,7 @@ def synthesize(
     robot: RobotConfig,
     cfg: SynthesisConfig,
     variants: list[str] | None = None,
-    observers: bool = True,
+    observers: bool | list[str] = True,
     *,
     map_units: UnitMapper | None = None,
     keep_verified: bool = False,
@@ -823,8 +842,9 @@ def synthesize(
     cfg : SynthesisConfig
     variants : list of str, optional
         Subset of ``cfg.variants`` (default all).
-    observers : bool
-        Also synthesise the RUIO-TS (every fault direction of docs/fidelity.md) and the TS PI observer.
+    observers : bool or list of str
+        Also synthesise the RUIO-TS (every fault direction of docs/fidelity.md) and the TS PI
+        observer (True), or the observers named (``ruio-<direction>``, ``pio``).
     map_units : callable, optional
         ``units -> results`` in the same order, each unit solved by :func:`solve_unit` with
         this ``robot`` and ``cfg``; default: in this process.
