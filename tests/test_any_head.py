@@ -53,9 +53,22 @@ def test_bisection_finds_the_edge_of_a_monotone_verdict(edge, tol):
         probe, design="t", parameter="beta", target=0.9, limit=-0.5, tol=tol, fixed={}
     )
     assert calls[0] == 0.9
-    assert s.chosen is not None and s.chosen <= edge < s.chosen + tol + 1e-12
+    assert s.chosen is not None and s.chosen <= edge < s.chosen + tol * (1 + 1e-9) + 1e-12
     assert s.tighter_failed.verdict == INFEASIBLE and s.tighter_failed.value > s.chosen
     assert all(step.verdict in (VERIFIED, INFEASIBLE) for step in s.steps)
+
+
+def test_a_probes_verdict_does_not_depend_on_the_probes_before_it(robot_cfg, synth_cfg, ts_exact):
+    """Each probe is solved by a new solver: on the thesis head beta 0.97 is certified
+    infeasible whether it comes first or after a verified 0.96 (a reused solver returned a
+    solver error there)."""
+    aug = augment_pdc(
+        ts_exact, synth_cfg.psi_value, True, synth_cfg.variant_integral_gain("stable")
+    )
+    alone = strip_probe(aug, synth_cfg.weights, 0.993, synth_cfg.solver, ts_exact.names)
+    after = strip_probe(aug, synth_cfg.weights, 0.993, synth_cfg.solver, ts_exact.names)
+    assert after(0.96)[0] == VERIFIED
+    assert alone(0.97) == after(0.97) and alone(0.97)[0] == INFEASIBLE
 
 
 def test_bisection_for_a_disk_and_when_nothing_verifies():
@@ -135,7 +148,7 @@ def test_auto_strip_is_the_tightest_that_verifies(robot_cfg, tight_auto, ts_exac
     )
     probe = strip_probe(aug, tight_auto.weights, 0.993, tight_auto.solver, ts_exact.names)
     tighter = min(s["value"] for s in rec["steps"] if s["value"] > beta)
-    assert tighter - beta < tight_auto.region.tol
+    assert tighter - beta <= tight_auto.region.tol * (1 + 1e-9)
     assert probe(beta)[0] == VERIFIED
     assert probe(tighter)[0] == INFEASIBLE
 

@@ -225,7 +225,7 @@ def test_the_ladder_tries_nonquadratic_only_above_what_quadratic_reached(
     auto = AutoStrip(beta_max=0.9, conditions=["quadratic", "nonquadratic"])
     cfg = synth_cfg.model_copy(update={"region": auto})
     model = stage._ts_model(robot_cfg, cfg)
-    found = stage._strip_searches(model, cfg, ["weighted-bryson"])
+    found = stage._strip_searches(model, cfg, ["weighted-bryson"], defer=False)
     records, failed = found.records, found.failed
     region, _, got = found.strips["weighted-bryson"]
     assert not failed and got == conditions == records["weighted-bryson"]["conditions"]

@@ -350,7 +350,10 @@ class LMIProblem:
                 # "Solution may be inaccurate" is not a verdict: the NumPy verifier decides.
                 warnings.simplefilter("ignore", UserWarning)
                 options = SOLVER_DEFAULTS.get(opts.name, {}) | opts.options
-                prob.solve(solver=getattr(cp, opts.name), **options)
+                # a new solver each time: cvxpy's reuse of the last one (a region search's
+                # re-solves) made a verdict depend on the probes before it (TIAGo's head at
+                # beta 0.97: certified infeasible solved first, a solver error after 0.96)
+                prob.solve(solver=getattr(cp, opts.name), warm_start=False, **options)
             status = prob.status
         except cp.SolverError:
             # Clarabel reports some infeasible problems as a numerical error (docs/synthesis.md).

@@ -4,7 +4,7 @@ A region setting ``auto`` names a target (the thesis's strip lower bound β = 0.
 disk radius) and a loosest value. The target is tried first; when it does not verify, values
 2, 4, 8 … tolerances looser are tried until one verifies (at most the loosest value), and the
 bracket between the tightest value that failed and the loosest that verified is halved until
-it is narrower than the tolerance. Every step is a full solve of
+it is no wider than the tolerance. Every step is a full solve of
 the problem's stability-and-region LMIs followed by the NumPy re-check, so each step is either
 *verified*, *certified infeasible* by the solver, or a *numerical* failure (neither); the steps
 and their verdicts are recorded with the result, and the chosen value is always a verified one.
@@ -159,7 +159,8 @@ def bisect_region(
     target, limit : float
         The tightest and loosest values; ``target`` is tried first.
     tol : float
-        The search stops once the bracket is narrower than this.
+        The search stops once the bracket is no wider than this (to a rounding error: a
+        bracket of 0.79 − 0.78 is one tolerance of 0.01, not a hair more).
     loosest_first : bool
         Probe ``limit`` first and stop there when it does not verify (a problem expected to
         fail everywhere: one certificate settles it).
@@ -202,7 +203,7 @@ def bisect_region(
             return not_even_the_loosest(f"; the target was {first.verdict}")
         else:
             bad, k = x, k + 1
-    while abs(bad - good) > tol:
+    while abs(bad - good) > tol * (1 + 1e-9):
         mid = round(0.5 * (good + bad), 6)  # six decimals: values that read as written
         if run(mid) == VERIFIED:
             good = mid
@@ -213,7 +214,7 @@ def bisect_region(
         good,
         f"{parameter} = {good:.4g} is the tightest that verifies; {parameter} = {bad:.4g} is "
         f"{'certified infeasible' if failed.verdict == INFEASIBLE else 'a numerical failure'}"
-        f" (bracket < {tol:g})",
+        f" (bracket ≤ {tol:g})",
     )
 
 
