@@ -99,3 +99,25 @@ def test_a_provisional_target_that_fails_is_searched_by_its_unit(tiago_pro, monk
     assert any(s["value"] == 0.79 and s["verdict"] == INFEASIBLE for s in record["steps"])
     design = res.controllers["no-integral"]
     assert design.verification.verified and design.region.beta == 0.78
+
+
+def test_a_head_whose_vertices_are_no_plant_is_settled_by_one_probe_per_search():
+    """iCub's 24 non-mechanical vertices: no model is designed provisionally, each strip search
+    and the PI observer's disk search probe the loosest value first, and its certificate ends
+    the search."""
+    robot = load_robot(CONFIG_ROOT / "robot" / "heads" / "icub.yaml")
+    cfg = synthesis_config(None, robot)
+    model = _ts_model(robot, cfg)
+    assert model.nonphysical_rules
+    found = stage._strip_searches(model, cfg, ["stable", "no-integral"])
+    assert not found.provisional and set(found.failed) == {"stable", "no-integral"}
+    for name in ("stable", "no-integral"):
+        steps = found.records[name]["steps"]
+        assert [s["value"] for s in steps] == [cfg.region.beta_min]
+        assert steps[0]["verdict"] == INFEASIBLE
+    res = stage.solve_unit(robot, cfg, stage.DesignUnit(observer="pio"), model=model)
+    ((name, exc),) = res.failures
+    assert name == "pio" and "limits.position_deg" in exc.suggestion
+    # the loosest disk alone: no target probed before it ("; the target was …")
+    assert f"not even the loosest r = {cfg.pio.region.radius_max:g}" in str(exc)
+    assert "the target was" not in str(exc)

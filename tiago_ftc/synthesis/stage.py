@@ -530,6 +530,7 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
                 unit.observer,
                 key,
                 lambda: _nonphysical_hint(model),
+                loosest_first=bool(model.nonphysical_rules),
             )
             res.regions[unit.observer] = search.to_json()
             res.observers[unit.observer] = found
@@ -547,12 +548,14 @@ def auto_disk(
     name: str,
     key: str,
     hint: Callable[[], str] = lambda: "",
+    loosest_first: bool = False,
 ) -> tuple[RUIODesign | PIODesign, RegionSearch]:
     """The observer design in the smallest disk that verifies (:func:`bisect_region` on r).
 
     ``design(region, diagnose)`` solves and verifies one disk; the probes do not localise a
     certificate of infeasibility (the verdict is what the search needs), the loosest disk's
-    failure does when nothing verifies.
+    failure does when nothing verifies. ``loosest_first``: the loosest disk is probed first
+    (vertices that are no plant: its certificate settles the search in one probe).
 
     Raises
     ------
@@ -582,6 +585,7 @@ def auto_disk(
         limit=setting.radius_max,
         tol=setting.tol,
         fixed={"sigma": setting.sigma},
+        loosest_first=loosest_first,
     )
     if search.chosen is None:
         exc = errors[setting.radius_max]
@@ -716,6 +720,8 @@ def _deferred(model: TSModel, cfg: SynthesisConfig, names: list[str], out: Strip
     """The variants of ``names`` to search; the others (see :func:`_strip_searches`) get the
     target strip, provisionally, in ``out``."""
     setting = cfg.region
+    if model.nonphysical_rules:  # the loosest strip's certificate settles these: searched
+        return names
     target = Region(alpha=setting.alpha, beta=setting.target_for(model.dyn.joint_inertias()))
     by_model: dict[bytes, list[str]] = {}
     for name in names:
