@@ -8,6 +8,7 @@ runs it, with no config edit:
 1. ``tiago-ftc model --robot HEAD --json``: premises and rules of the standard and descriptor
    forms;
 2. ``tiago-ftc synthesize --robot HEAD --variant all --json`` into a fresh folder: exit code,
+   the synthesis stage's own time (``summary.json``'s ``timings_s.total``) and the command's
    wall time, the sample time, the automatic regions chosen (strip β of the integral and no-integral
    models, PI-observer disk radius);
 3. when it verified, ``tiago-ftc simulate --robot HEAD --controller complete-pio`` on the
@@ -78,6 +79,7 @@ def bench_head(head: str, out: Path, env: dict) -> dict:
         row["failures"] = json.loads(summary.read_text())["failures"] if summary else syn
         return row
     summary = json.loads(next(folder.glob("synthesis/*/summary.json")).read_text())
+    row["stage_s"] = summary["timings_s"]["total"]
     row["ts_ms"] = 1e3 * summary["resolved_config"]["synthesis"]["ts"]
     regions = syn.get("regions", {})
     row["beta_integral"] = regions.get("weighted-bryson", {}).get("chosen")
@@ -116,8 +118,9 @@ def bench_head(head: str, out: Path, env: dict) -> dict:
 def table(rows: list[dict]) -> str:
     head = (
         "| head | rules (standard / descriptor) | Ts [ms] | synthesize | strip β (integral / none) "
-        "| PIO disk r | synthesis wall [s] | probe [s] | complete-pio MSE θ1 / θ2 [deg²] | "
-        "limits held |\n|---|---|---|---|---|---|---|---|---|---|\n"
+        "| PIO disk r | synthesis stage [s] | synthesize wall [s] | probe [s] | "
+        "complete-pio MSE θ1 / θ2 [deg²] | limits held |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     lines = []
     for r in rows:
@@ -132,7 +135,8 @@ def table(rows: list[dict]) -> str:
             f"{f(r.get('ts_ms'), '{:g}')} | "
             f"{'verified' if ok else 'exit ' + str(r['synthesize_exit'])} | "
             f"{f(r.get('beta_integral'))} / {f(r.get('beta_no_integral'))} | "
-            f"{f(r.get('pio_r'))} | {r['synthesis_wall_s']:.0f} | "
+            f"{f(r.get('pio_r'))} | {f(r.get('stage_s'), '{:.1f}')} | "
+            f"{r['synthesis_wall_s']:.0f} | "
             f"{r['probe_s']:.2f} | "
             f"{'—' if mse is None else f'{mse[0]:.3g} / {mse[1]:.3g}'} | "
             f"{'—' if mse is None else ('yes' if r.get('limits_ok') else 'no')} |"
