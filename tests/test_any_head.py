@@ -724,6 +724,9 @@ def test_a_head_unlike_the_shipped_ones_verifies_and_tracks_with_defaults(tmp_pa
     assert set(js["controllers"]) == set(WORKING_VARIANTS)  # the working set, said so
     assert "not solved by --variant all on this robot: identity-lqr, bryson" in res.stderr
     assert all(o["verified"] for o in js["observers"].values())
+    # the observers its controllers use; the thesis's other RUIO directions are named
+    assert set(js["observers"]) == {"ruio-tilt", "pio"}
+    assert "observers not solved on this robot: ruio-literal, ruio-rule-dependent" in res.stderr
     assert "region auto" in res.stderr
     res = CliRunner().invoke(
         app,

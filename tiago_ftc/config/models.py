@@ -581,7 +581,8 @@ RUIO_DIRECTIONS = ("tilt", "literal", "rule-dependent")
 
 
 class RUIOConfig(StrictModel):
-    """RUIO-TS design (docs/synthesis.md): every direction is synthesised; ``fault_direction`` is ``ruio``."""
+    """RUIO-TS design (docs/synthesis.md): the directions of ``all_observers`` are synthesised
+    (every one when it is not given); ``fault_direction`` is what ``observer: ruio`` means."""
 
     region: DiskSetting = DiskRegion(sigma=0.2391, r=0.2391)
     fault_direction: Literal["tilt", "literal", "rule-dependent"] = Field(
