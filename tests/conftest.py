@@ -100,6 +100,20 @@ def ts_thesis(dyn):
     return build_ts_model(dyn, 0.01, "thesis")
 
 
+def head_closed_loop(head: str, variant: str):
+    """A shipped head's derived synthesis config and the closed-loop model of one variant:
+    ``(cfg, aug, rule names, variant)``."""
+    from tiago_ftc.cli.common import synthesis_config
+    from tiago_ftc.config.loader import CONFIG_ROOT, load_robot
+    from tiago_ftc.synthesis.stage import _augmented, _ts_model
+
+    robot = load_robot(CONFIG_ROOT / "robot" / "heads" / f"{head}.yaml")
+    cfg = synthesis_config(None, robot)
+    v = cfg.variants[variant]
+    aug, names = _augmented(cfg, _ts_model(robot, cfg), v, cfg.variant_integral_gain(variant))
+    return cfg, aug, names, v
+
+
 def box_samples(dyn: HeadDynamics, n: int, seed: int) -> np.ndarray:
     """States x = [θ̇1, θ̇2, θ1, θ2] uniform in the operating box, (n, 4)."""
     ch = dyn.chain

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import head_closed_loop
 
 from tiago_ftc.cli.common import synthesis_config
 from tiago_ftc.config.loader import CONFIG_ROOT, load_robot
@@ -19,12 +20,7 @@ from tiago_ftc.takagi_sugeno.premises import corner_bits
 @pytest.fixture(scope="module")
 def pr2():
     """PR2's head with its derived config: 32 rules, (M⁻¹)22 (z3) nearly constant."""
-    robot = load_robot(CONFIG_ROOT / "robot" / "heads" / "pr2.yaml")
-    cfg = synthesis_config(None, robot)
-    model = _ts_model(robot, cfg)
-    v = cfg.variants["weighted-bryson"]
-    aug, names = _augmented(cfg, model, v, cfg.variant_integral_gain("weighted-bryson"))
-    return cfg, aug, names, v
+    return head_closed_loop("pr2", "weighted-bryson")
 
 
 def test_only_a_premise_of_small_rank_one_effect_merges(pr2):

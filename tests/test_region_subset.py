@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import head_closed_loop
 
 from tiago_ftc.cli.common import synthesis_config
 from tiago_ftc.config.loader import CONFIG_ROOT, load_robot
@@ -12,7 +13,7 @@ from tiago_ftc.config.models import Region
 from tiago_ftc.synthesis import pdc, stage
 from tiago_ftc.synthesis.pdc import strip_probe
 from tiago_ftc.synthesis.regions import INFEASIBLE, VERIFIED, corner_subset
-from tiago_ftc.synthesis.stage import _augmented, _ts_model
+from tiago_ftc.synthesis.stage import _ts_model
 from tiago_ftc.takagi_sugeno.premises import corner_bits
 
 
@@ -36,13 +37,8 @@ def test_the_subset_is_the_corners_of_the_two_strongest_premises():
 @pytest.fixture(scope="module")
 def tiago_pro():
     """TIAGo Pro's head, integral model: its tightest strip is beta 0.75 (docs/robots.md)."""
-    robot = load_robot(CONFIG_ROOT / "robot" / "heads" / "tiago_pro.yaml")
-    cfg = synthesis_config(None, robot)
-    model = _ts_model(robot, cfg)
-    v = cfg.variants["stable"]
-    aug, names = _augmented(cfg, model, v, cfg.variant_integral_gain("stable"))
-    solver = cfg.solver.model_copy(update={"merge_premises": False})
-    return cfg, aug, names, v, solver
+    cfg, aug, names, v = head_closed_loop("tiago_pro", "stable")
+    return cfg, aug, names, v, cfg.solver.model_copy(update={"merge_premises": False})
 
 
 def test_a_subset_certificate_is_one_of_the_full_problem(tiago_pro):

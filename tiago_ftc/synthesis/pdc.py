@@ -1026,10 +1026,11 @@ def _corner_verdict(
 def corner_certificate(
     aug: AugmentedModel,
     variant: PDCVariant,
-    weights: Weights,
     region: Region,
-    solver: SolverOptions,
     rule_names: list[str],
+    *,
+    weights: Weights,
+    solver: SolverOptions,
 ) -> str | None:
     """The corner rules' certificate that ``variant``'s stability-and-region problem on
     ``aug`` is infeasible in ``region`` (one solve on a few rules), or None: not refuted there

@@ -736,7 +736,10 @@ def _deferred(model: TSModel, cfg: SynthesisConfig, names: list[str], out: Strip
             continue
         v = cfg.variants[group[0]]
         aug, rule_names = _augmented(cfg, model, v, cfg.variant_integral_gain(group[0]))
-        if corner_certificate(aug, v, cfg.weights, target, cfg.solver, rule_names) is None:
+        refuted = corner_certificate(
+            aug, v, target, rule_names, weights=cfg.weights, solver=cfg.solver
+        )
+        if refuted is None:
             later.update(group)
             for name in group:
                 out.strips[name] = (target, (), cfg.variants[name].conditions)
