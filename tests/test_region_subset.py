@@ -112,6 +112,10 @@ def test_a_head_whose_vertices_are_no_plant_is_settled_by_one_probe_per_search()
         assert [s["value"] for s in steps] == [cfg.region.beta_min]
         assert steps[0]["verdict"] == INFEASIBLE
     res = stage.solve_unit(robot, cfg, stage.DesignUnit(observer="pio"), model=model)
+    # the refused search is recorded too (summary.json's regions): one step, certified
+    steps = res.regions["pio"]["steps"]
+    assert [s["value"] for s in steps] == [cfg.pio.region.radius_max]
+    assert steps[0]["verdict"] == INFEASIBLE and res.regions["pio"]["chosen"] is None
     ((name, exc),) = res.failures
     assert name == "pio" and "limits.position_deg" in exc.suggestion
     # the loosest disk alone: no target probed before it ("; the target was …")

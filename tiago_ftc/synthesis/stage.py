@@ -524,15 +524,16 @@ def _solve_unit(robot, cfg, unit, model, region_verdicts) -> UnitResult:
     try:
         if isinstance(setting, AutoDisk):
             searched = disk_search(build, setting.sigma)
-            found, search = auto_disk(
+            found, _ = auto_disk(
                 lambda region, diagnose: searched(region, cfg.solver, diagnose),
                 setting,
                 unit.observer,
                 key,
                 lambda: _nonphysical_hint(model),
                 loosest_first=bool(model.nonphysical_rules),
+                # recorded whatever it found: a search that ends in a refusal too
+                on_search=lambda s: res.regions.__setitem__(unit.observer, s.to_json()),
             )
-            res.regions[unit.observer] = search.to_json()
             res.observers[unit.observer] = found
         else:
             res.observers[unit.observer] = design(setting)
@@ -549,6 +550,7 @@ def auto_disk(
     key: str,
     hint: Callable[[], str] = lambda: "",
     loosest_first: bool = False,
+    on_search: Callable[[RegionSearch], None] | None = None,
 ) -> tuple[RUIODesign | PIODesign, RegionSearch]:
     """The observer design in the smallest disk that verifies (:func:`bisect_region` on r).
 
@@ -556,6 +558,7 @@ def auto_disk(
     certificate of infeasibility (the verdict is what the search needs), the loosest disk's
     failure does when nothing verifies. ``loosest_first``: the loosest disk is probed first
     (vertices that are no plant: its certificate settles the search in one probe).
+    ``on_search(search)`` is called once the search ends, before a refusal is raised.
 
     Raises
     ------
@@ -587,6 +590,8 @@ def auto_disk(
         fixed={"sigma": setting.sigma},
         loosest_first=loosest_first,
     )
+    if on_search is not None:
+        on_search(search)
     if search.chosen is None:
         exc = errors[setting.radius_max]
         if isinstance(exc, InfeasibleError):  # the loosest disk's certificate, localised
