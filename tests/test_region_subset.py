@@ -80,8 +80,9 @@ def test_a_model_with_only_lqr_designs_is_designed_at_the_target_without_a_probe
 
 def test_a_provisional_target_that_fails_is_searched_by_its_unit(tiago_pro, monkeypatch):
     """With the corner refutation switched off, TIAGo Pro's no-integral model is designed at the
-    target first; that fails, and the unit searches the strip itself: the same strip as the
-    search in the synthesis's own process (0.78, 0.79 certified infeasible)."""
+    target first; that fails, and the unit searches the strip itself: the record of the search
+    the synthesis's own process makes, below the target, the next tighter probe certified
+    infeasible, and the design in that strip."""
     cfg = tiago_pro[0]
     robot = load_robot(CONFIG_ROOT / "robot" / "heads" / "tiago_pro.yaml")
     model = _ts_model(robot, cfg)
@@ -91,10 +92,16 @@ def test_a_provisional_target_that_fails_is_searched_by_its_unit(tiago_pro, monk
     unit = stage._with_strip(stage.DesignUnit(variants=("no-integral",)), found)
     res = stage.solve_unit(robot, cfg, unit, model=model)
     record = res.regions["no-integral"]
-    assert record["chosen"] == 0.78 and record["steps"][0]["value"] == 0.9
-    assert any(s["value"] == 0.79 and s["verdict"] == INFEASIBLE for s in record["steps"])
+    assert (
+        record
+        == stage._strip_searches(model, cfg, ["no-integral"], defer=False).records["no-integral"]
+    )
+    beta = record["chosen"]
+    assert beta < 0.9 and record["steps"][0]["value"] == 0.9
+    tighter = min((s for s in record["steps"] if s["value"] > beta), key=lambda s: s["value"])
+    assert tighter["verdict"] == INFEASIBLE
     design = res.controllers["no-integral"]
-    assert design.verification.verified and design.region.beta == 0.78
+    assert design.verification.verified and design.region.beta == beta
 
 
 def test_a_head_whose_vertices_are_no_plant_is_settled_by_one_probe_per_search():

@@ -14,6 +14,7 @@ from __future__ import annotations
 import os
 import shutil
 import tempfile
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -198,7 +199,7 @@ def ensure_synthesis(
     force: bool = False,
     pole_map: bool = True,
     map_units: UnitMapper | None = None,
-    observers: list[str] = (),
+    observers: Sequence[str] = (),
 ) -> StoredSynthesis:
     """Make sure ``variants`` and the observers exist under ``out/synthesis/<hash>``: the
     config's (:func:`~tiago_ftc.synthesis.stage.resolve_observers`) and ``observers``, those

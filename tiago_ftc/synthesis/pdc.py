@@ -42,7 +42,13 @@ from tiago_ftc.synthesis.lmi import (
     first_verified,
     verify_lmis,
 )
-from tiago_ftc.synthesis.regions import INFEASIBLE, NUMERICAL, VERIFIED, corner_subset
+from tiago_ftc.synthesis.regions import (
+    INFEASIBLE,
+    NUMERICAL,
+    VERIFIED,
+    corner_subset,
+    premise_effects,
+)
 from tiago_ftc.takagi_sugeno.augment import AugmentedModel
 from tiago_ftc.takagi_sugeno.model import nonphysical_input_block
 from tiago_ftc.takagi_sugeno.premises import corner_bits
@@ -1309,10 +1315,7 @@ def merged_premises(A: np.ndarray) -> Merge | None:
     if N < 2 or 2**p != N:
         return None
     bits = corner_bits(p)
-    sv = [
-        np.linalg.svd((A[bits[:, k] == 1] - A[bits[:, k] == 0]).mean(axis=0) / 2, compute_uv=False)
-        for k in range(p)
-    ]
+    sv = premise_effects(A)
     top = max(s[0] for s in sv)
     merged = tuple(
         k for k, s in enumerate(sv) if s[0] <= MERGE_RATIO * top and s[1] <= MERGE_RATIO * s[0]

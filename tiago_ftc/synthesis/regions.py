@@ -34,6 +34,7 @@ __all__ = [
     "RegionSearch",
     "bisect_region",
     "corner_subset",
+    "premise_effects",
     "VERIFIED",
     "INFEASIBLE",
     "NUMERICAL",
@@ -218,6 +219,17 @@ def bisect_region(
     )
 
 
+def premise_effects(A: np.ndarray) -> list[np.ndarray]:
+    """Per premise of the vertices ``A`` (2^p, n, n), the singular values of its effect: half
+    the mean difference between the vertices at its upper and at its lower bound."""
+    p = int(round(np.log2(len(A))))
+    bits = corner_bits(p)
+    return [
+        np.linalg.svd((A[bits[:, k] == 1] - A[bits[:, k] == 0]).mean(axis=0) / 2, compute_uv=False)
+        for k in range(p)
+    ]
+
+
 #: Fewest rules a model needs before a probe tries :func:`corner_subset` first.
 SUBSET_MIN_RULES = 16
 
@@ -227,8 +239,7 @@ def corner_subset(A: np.ndarray) -> tuple[int, ...] | None:
     wherever the full problem is: the corners of the two premises that move the vertices most,
     with every other premise at its lower bound or every one at its upper bound (8 rules).
 
-    A premise's influence is the largest singular value of the mean difference between the
-    vertices at its upper and its lower bound. None when the model has fewer than
+    A premise's influence is the largest singular value of its effect (:func:`premise_effects`). None when the model has fewer than
     :data:`SUBSET_MIN_RULES` rules (or not 2^p of them): the subset would save little.
 
     Returns
@@ -241,9 +252,7 @@ def corner_subset(A: np.ndarray) -> tuple[int, ...] | None:
     if N < SUBSET_MIN_RULES or 2**p != N:
         return None
     bits = corner_bits(p)
-    influence = [
-        np.linalg.norm((A[bits[:, k] == 1] - A[bits[:, k] == 0]).mean(axis=0), 2) for k in range(p)
-    ]
+    influence = [sv[0] for sv in premise_effects(A)]
     rest = sorted(range(p), key=lambda k: -influence[k])[2:]
     # every other premise at one bound: all lower, or all upper
     return tuple(i for i in range(N) if len(set(bits[i, rest])) == 1)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -143,10 +143,6 @@ class SynthesisResult:
         d = self.observers.get(PIO_STEM)
         return d if isinstance(d, PIODesign) else None
 
-    def has_observers(self, names: list[str]) -> bool:
-        """Whether the observers ``names`` (``ruio-<direction>``, ``pio``) are present."""
-        return set(names) <= set(self.observers)
-
     def observer(self, name: str) -> RUIODesign | PIODesign | None:
         """``ruio``, ``ruio-<direction>``, ``pio`` or ``none`` → the design (None for ``none``).
 
@@ -256,7 +252,7 @@ def every_observer() -> list[str]:
     return [ruio_name(d) for d in RUIO_DIRECTIONS] + [PIO_STEM]
 
 
-def resolve_observers(cfg: SynthesisConfig, extra: list[str] = ()) -> list[str]:
+def resolve_observers(cfg: SynthesisConfig, extra: Sequence[str] = ()) -> list[str]:
     """The observers a synthesis solves: ``cfg.all_observers`` (every one when None) and
     ``extra`` (those its controllers ask for), in :func:`every_observer`'s order."""
     wanted = set(every_observer() if cfg.all_observers is None else cfg.all_observers)
@@ -621,6 +617,13 @@ def _search_key(v: PDCVariant, aug) -> bytes:
     return key + repr((v.conditions, v.lyapunov_premises, v.ts_form)).encode()
 
 
+def _search_design(v: PDCVariant, gain: float) -> str:
+    """What a strip search's record calls its problem: ``pdc (κ = 1, quadratic)`` …"""
+    kind = f"κ = {gain:g}" if v.integral else "no integral states"
+    form = "" if v.ts_form == "standard" else ", descriptor form"
+    return f"pdc ({kind}, {v.conditions}{form})"
+
+
 def _strip_searches(
     model: TSModel, cfg: SynthesisConfig, names: list[str], defer: bool = True
 ) -> StripSearches:
@@ -650,11 +653,9 @@ def _strip_searches(
         if key not in searches:
             kept: dict = {}
             probe = strip_probe(aug, cfg.weights, setting.alpha, cfg.solver, rule_names, v, kept)
-            kind = f"κ = {gain:g}" if v.integral else "no integral states"
-            form = "" if v.ts_form == "standard" else ", descriptor form"
             found = bisect_region(
                 probe,
-                design=f"pdc ({kind}, {v.conditions}{form})",
+                design=_search_design(v, gain),
                 parameter="beta",
                 target=target,
                 limit=limit,
@@ -728,19 +729,17 @@ def _deferred(model: TSModel, cfg: SynthesisConfig, names: list[str], out: Strip
     if model.nonphysical_rules:  # the loosest strip's certificate settles these: searched
         return names
     target = Region(alpha=setting.alpha, beta=setting.target_for(model.dyn.joint_inertias()))
-    by_model: dict[bytes, list[str]] = {}
+    by_model: dict[bytes, tuple[PDCVariant, object, list[str], list[str]]] = {}
     for name in names:
         v = cfg.variants.get(name)
         if v is None or not v.strip:
             continue
-        aug, _ = _augmented(cfg, model, v, cfg.variant_integral_gain(name))
-        by_model.setdefault(_search_key(v, aug), []).append(name)
+        aug, rule_names = _augmented(cfg, model, v, cfg.variant_integral_gain(name))
+        by_model.setdefault(_search_key(v, aug), (v, aug, rule_names, []))[3].append(name)
     later: set[str] = set()
-    for group in by_model.values():
+    for v, aug, rule_names, group in by_model.values():
         if any(is_probe_problem(cfg.variants[n]) for n in group):
             continue
-        v = cfg.variants[group[0]]
-        aug, rule_names = _augmented(cfg, model, v, cfg.variant_integral_gain(group[0]))
         refuted = corner_certificate(
             aug, v, target, rule_names, weights=cfg.weights, solver=cfg.solver
         )
@@ -756,10 +755,8 @@ def _target_record(name: str, v: PDCVariant, cfg: SynthesisConfig, beta: float) 
     """The record of a provisional strip whose design verified at the target: the search's
     answer, with the design's own solve and check as its one step."""
     setting = cfg.region
-    kind = f"κ = {cfg.variant_integral_gain(name):g}" if v.integral else "no integral states"
-    form = "" if v.ts_form == "standard" else ", descriptor form"
     search = RegionSearch(
-        design=f"pdc ({kind}, {v.conditions}{form})",
+        design=_search_design(v, cfg.variant_integral_gain(name)),
         parameter="beta",
         target=beta,
         limit=setting.beta_min,
